@@ -1,0 +1,12 @@
+# CMake generated Testfile for 
+# Source directory: /work/main
+# Build directory: /work/main/build
+# 
+# This file includes the relevant testing commands required for 
+# testing this directory and lists subdirectories to be tested as well.
+subdirs("src/core")
+subdirs("src/la")
+subdirs("src/fe")
+subdirs("src/io")
+subdirs("src/cli")
+subdirs("tests")

@@ -1,0 +1,50 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Third-party libraries, all from Debian's archive (see docs/dependencies.md).
+find_package(SUNDIALS 6.4 REQUIRED CONFIG
+             COMPONENTS ida kinsol sunlinsolklu sunmatrixsparse nvecserial)
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+foreach(lib klu amd colamd btf suitesparseconfig)
+  find_library(SUITESPARSE_${lib}_LIBRARY ${lib} REQUIRED)
+  list(APPEND SUITESPARSE_LIBRARIES ${SUITESPARSE_${lib}_LIBRARY})
+endforeach()
+pkg_check_modules(ARPACK REQUIRED IMPORTED_TARGET arpack)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
+find_package(GSL 2.7 REQUIRED)
+find_package(BLAS REQUIRED)
+find_package(LAPACK REQUIRED)
+
+# One interface target that carries every dependency; rooms link it PRIVATE.
+add_library(csub_deps INTERFACE)
+target_include_directories(csub_deps INTERFACE ${KLU_INCLUDE_DIR})
+target_link_libraries(csub_deps INTERFACE
+  SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial
+  SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
+  ${SUITESPARSE_LIBRARIES} PkgConfig::ARPACK PkgConfig::LAPACKE
+  LAPACK::LAPACK BLAS::BLAS GSL::gsl PkgConfig::FYAML m)
+
+# csub_add_room(<room> SOURCES ... [DEPENDS other rooms])
+function(csub_add_room room)
+  cmake_parse_arguments(R "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(csub_${room}_obj OBJECT ${R_SOURCES})
+  target_include_directories(csub_${room}_obj PUBLIC
+    ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(csub_${room}_obj PRIVATE CSUB_BUILDING_LIBRARY)
+  target_link_libraries(csub_${room}_obj PUBLIC csub_deps)
+  add_library(csub_${room} STATIC $<TARGET_OBJECTS:csub_${room}_obj>)
+  target_include_directories(csub_${room} PUBLIC
+    ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(csub_${room} PUBLIC ${R_DEPENDS} csub_deps)
+endfunction()
+
+# csub_add_test(<name> SOURCES ... LIBS ... LABELS ... [ARGS ...])
+function(csub_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} csub_testlib)
+  add_test(NAME ${name} COMMAND ${name} ${T_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+endfunction()

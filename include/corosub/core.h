@@ -1,0 +1,108 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/**
+ * @file core.h
+ * @brief Basic types, status codes, the context object and error reporting.
+ *
+ * Every public function of corosub returns an `int` status: CSUB_OK (0) on
+ * success, a positive CSUB_E* code on failure. Callbacks handed to SUNDIALS
+ * follow SUNDIALS' contract instead (0 ok, > 0 recoverable, < 0 fatal); the
+ * wrappers translate at the boundary.
+ */
+#ifndef COROSUB_CORE_H
+#define COROSUB_CORE_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(CSUB_BUILDING_LIBRARY)
+#define CSUB_API __attribute__((visibility("default")))
+#else
+#define CSUB_API
+#endif
+
+/** The one real type (SI units throughout). */
+typedef double csub_real;
+/** The one index type; 64-bit to match SUNDIALS' sunindextype and klu_l_*. */
+typedef int64_t csub_index;
+
+/** Print format for reals in logs and tables (round-trip exact). */
+#define CSUB_REAL_FMT "%.17g"
+
+/* X-macro: status code, value, message. Keep values stable (they are API). */
+#define CSUB_STATUS_LIST(X)                                                   \
+  X(CSUB_OK, 0, "success")                                                    \
+  X(CSUB_ENOMEM, 1, "out of memory")                                          \
+  X(CSUB_EINVAL, 2, "invalid argument")                                       \
+  X(CSUB_EINPUT, 3, "invalid input")                                          \
+  X(CSUB_EIO, 4, "input/output error")                                        \
+  X(CSUB_ESINGULAR, 5, "singular matrix")                                     \
+  X(CSUB_ECONV, 6, "no convergence")                                          \
+  X(CSUB_ESOLVER, 7, "solver failure")                                        \
+  X(CSUB_ERECOVERABLE, 8, "recoverable failure (step should be cut)")         \
+  X(CSUB_EUNAVAIL, 9, "not available in this version")                        \
+  X(CSUB_ERANGE, 10, "value out of range")                                    \
+  X(CSUB_ENOTFOUND, 11, "not found")                                          \
+  X(CSUB_EINTERNAL, 12, "internal error")
+
+enum csub_status {
+#define CSUB_STATUS_ENUM(name, value, text) name = value,
+  CSUB_STATUS_LIST(CSUB_STATUS_ENUM)
+#undef CSUB_STATUS_ENUM
+};
+
+/** Message text of a status code (never NULL; unknown codes give "unknown status"). */
+CSUB_API const char *csub_strerror(int status);
+
+/** Opaque context: error handler, last error message, log verbosity. */
+typedef struct csub_context csub_context;
+
+/**
+ * Error handler: called for every reported error with the status, the
+ * location in corosub's source (file, line, function) and the message.
+ */
+typedef void (*csub_error_handler)(int status, const char *file, int line,
+                                   const char *func, const char *message,
+                                   void *user_data);
+
+/** Create a context. Writes the new context to *ctx; returns CSUB_OK or CSUB_ENOMEM. */
+CSUB_API int csub_context_create(csub_context **ctx);
+/** Free a context and set *ctx to NULL; accepts NULL and *ctx == NULL. */
+CSUB_API void csub_context_free(csub_context **ctx);
+/** Install an error handler (NULL restores the default, which is silent). */
+CSUB_API void csub_context_set_error_handler(csub_context *ctx, csub_error_handler handler,
+                                             void *user_data);
+/** Last error message recorded in ctx ("" if none). Valid until the next error. */
+CSUB_API const char *csub_context_last_error(const csub_context *ctx);
+/** Status of the last error recorded in ctx (CSUB_OK if none). */
+CSUB_API int csub_context_last_status(const csub_context *ctx);
+/** Clear the recorded error. */
+CSUB_API void csub_context_clear_error(csub_context *ctx);
+/** Log verbosity: 0 quiet, 1 progress (default), 2 debug. Logs go to stderr. */
+CSUB_API void csub_context_set_verbosity(csub_context *ctx, int level);
+CSUB_API int csub_context_verbosity(const csub_context *ctx);
+
+/**
+ * Record an error in ctx (ctx may be NULL: then it is only returned).
+ * Returns `status`, so callers can write `return CSUB_ERROR(ctx, CSUB_EINPUT, "...")`.
+ * The one place to put a breakpoint on.
+ */
+CSUB_API int csub_error_report(csub_context *ctx, int status, const char *file, int line,
+                               const char *func, const char *fmt, ...)
+    __attribute__((format(printf, 6, 7)));
+
+#define CSUB_ERROR(ctx, status, ...) \
+  csub_error_report((ctx), (status), __FILE__, __LINE__, __func__, __VA_ARGS__)
+
+/** Log a line on stderr if ctx's verbosity is at least `level`; format `label: key = value`. */
+CSUB_API void csub_log(const csub_context *ctx, int level, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+#ifdef __cplusplus
+}
+#endif
+#endif

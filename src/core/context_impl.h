@@ -1,0 +1,14 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Private layout of the context (not installed). */
+#ifndef CSUB_CORE_CONTEXT_IMPL_H
+#define CSUB_CORE_CONTEXT_IMPL_H
+#include "corosub/core.h"
+
+struct csub_context {
+  int status;              /* last error status, CSUB_OK if none */
+  char message[1024];      /* last error message */
+  csub_error_handler handler;
+  void *handler_data;
+  int verbosity;
+};
+#endif
