@@ -33,13 +33,16 @@ configure_file(include/corosub/version.h.in ${PROJECT_BINARY_DIR}/include/corosu
 
 # Each room (folder of src/) is an object library; csub_<room> is a static
 # archive of it for the room's own tests, and `corosub` joins all rooms.
-set(CSUB_ROOMS core la fe io)
-foreach(room IN LISTS CSUB_ROOMS)
-  add_subdirectory(src/${room})
+set(CSUB_ROOM_DIRS core la mesh io fe/shell fe/beam fe study)
+foreach(dir IN LISTS CSUB_ROOM_DIRS)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${dir}/CMakeLists.txt)
+    add_subdirectory(src/${dir})
+  endif()
 endforeach()
 
+get_property(_csub_rooms GLOBAL PROPERTY CSUB_ROOM_NAMES)
 set(_csub_objects)
-foreach(room IN LISTS CSUB_ROOMS)
+foreach(room IN LISTS _csub_rooms)
   list(APPEND _csub_objects $<TARGET_OBJECTS:csub_${room}_obj>)
 endforeach()
 add_library(corosub SHARED ${_csub_objects})

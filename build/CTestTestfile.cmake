@@ -6,7 +6,10 @@
 # testing this directory and lists subdirectories to be tested as well.
 subdirs("src/core")
 subdirs("src/la")
-subdirs("src/fe")
+subdirs("src/mesh")
 subdirs("src/io")
+subdirs("src/fe/shell")
+subdirs("src/fe/beam")
+subdirs("src/fe")
 subdirs("src/cli")
 subdirs("tests")

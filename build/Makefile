@@ -237,30 +237,30 @@ csub_la/fast:
 .PHONY : csub_la/fast
 
 #=============================================================================
-# Target rules for targets named csub_fe_obj
+# Target rules for targets named csub_mesh_obj
 
 # Build rule for target.
-csub_fe_obj: cmake_check_build_system
-	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 csub_fe_obj
-.PHONY : csub_fe_obj
+csub_mesh_obj: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 csub_mesh_obj
+.PHONY : csub_mesh_obj
 
 # fast build rule for target.
-csub_fe_obj/fast:
-	$(MAKE) $(MAKESILENT) -f src/fe/CMakeFiles/csub_fe_obj.dir/build.make src/fe/CMakeFiles/csub_fe_obj.dir/build
-.PHONY : csub_fe_obj/fast
+csub_mesh_obj/fast:
+	$(MAKE) $(MAKESILENT) -f src/mesh/CMakeFiles/csub_mesh_obj.dir/build.make src/mesh/CMakeFiles/csub_mesh_obj.dir/build
+.PHONY : csub_mesh_obj/fast
 
 #=============================================================================
-# Target rules for targets named csub_fe
+# Target rules for targets named csub_mesh
 
 # Build rule for target.
-csub_fe: cmake_check_build_system
-	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 csub_fe
-.PHONY : csub_fe
+csub_mesh: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 csub_mesh
+.PHONY : csub_mesh
 
 # fast build rule for target.
-csub_fe/fast:
-	$(MAKE) $(MAKESILENT) -f src/fe/CMakeFiles/csub_fe.dir/build.make src/fe/CMakeFiles/csub_fe.dir/build
-.PHONY : csub_fe/fast
+csub_mesh/fast:
+	$(MAKE) $(MAKESILENT) -f src/mesh/CMakeFiles/csub_mesh.dir/build.make src/mesh/CMakeFiles/csub_mesh.dir/build
+.PHONY : csub_mesh/fast
 
 #=============================================================================
 # Target rules for targets named csub_io_obj
@@ -287,6 +287,84 @@ csub_io: cmake_check_build_system
 csub_io/fast:
 	$(MAKE) $(MAKESILENT) -f src/io/CMakeFiles/csub_io.dir/build.make src/io/CMakeFiles/csub_io.dir/build
 .PHONY : csub_io/fast
+
+#=============================================================================
+# Target rules for targets named csub_fe_shell_obj
+
+# Build rule for target.
+csub_fe_shell_obj: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 csub_fe_shell_obj
+.PHONY : csub_fe_shell_obj
+
+# fast build rule for target.
+csub_fe_shell_obj/fast:
+	$(MAKE) $(MAKESILENT) -f src/fe/shell/CMakeFiles/csub_fe_shell_obj.dir/build.make src/fe/shell/CMakeFiles/csub_fe_shell_obj.dir/build
+.PHONY : csub_fe_shell_obj/fast
+
+#=============================================================================
+# Target rules for targets named csub_fe_shell
+
+# Build rule for target.
+csub_fe_shell: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 csub_fe_shell
+.PHONY : csub_fe_shell
+
+# fast build rule for target.
+csub_fe_shell/fast:
+	$(MAKE) $(MAKESILENT) -f src/fe/shell/CMakeFiles/csub_fe_shell.dir/build.make src/fe/shell/CMakeFiles/csub_fe_shell.dir/build
+.PHONY : csub_fe_shell/fast
+
+#=============================================================================
+# Target rules for targets named csub_fe_beam_obj
+
+# Build rule for target.
+csub_fe_beam_obj: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 csub_fe_beam_obj
+.PHONY : csub_fe_beam_obj
+
+# fast build rule for target.
+csub_fe_beam_obj/fast:
+	$(MAKE) $(MAKESILENT) -f src/fe/beam/CMakeFiles/csub_fe_beam_obj.dir/build.make src/fe/beam/CMakeFiles/csub_fe_beam_obj.dir/build
+.PHONY : csub_fe_beam_obj/fast
+
+#=============================================================================
+# Target rules for targets named csub_fe_beam
+
+# Build rule for target.
+csub_fe_beam: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 csub_fe_beam
+.PHONY : csub_fe_beam
+
+# fast build rule for target.
+csub_fe_beam/fast:
+	$(MAKE) $(MAKESILENT) -f src/fe/beam/CMakeFiles/csub_fe_beam.dir/build.make src/fe/beam/CMakeFiles/csub_fe_beam.dir/build
+.PHONY : csub_fe_beam/fast
+
+#=============================================================================
+# Target rules for targets named csub_fe_obj
+
+# Build rule for target.
+csub_fe_obj: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 csub_fe_obj
+.PHONY : csub_fe_obj
+
+# fast build rule for target.
+csub_fe_obj/fast:
+	$(MAKE) $(MAKESILENT) -f src/fe/CMakeFiles/csub_fe_obj.dir/build.make src/fe/CMakeFiles/csub_fe_obj.dir/build
+.PHONY : csub_fe_obj/fast
+
+#=============================================================================
+# Target rules for targets named csub_fe
+
+# Build rule for target.
+csub_fe: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 csub_fe
+.PHONY : csub_fe
+
+# fast build rule for target.
+csub_fe/fast:
+	$(MAKE) $(MAKESILENT) -f src/fe/CMakeFiles/csub_fe.dir/build.make src/fe/CMakeFiles/csub_fe.dir/build
+.PHONY : csub_fe/fast
 
 #=============================================================================
 # Target rules for targets named corosub_cli
@@ -345,11 +423,17 @@ help:
 	@echo "... csub_core"
 	@echo "... csub_core_obj"
 	@echo "... csub_fe"
+	@echo "... csub_fe_beam"
+	@echo "... csub_fe_beam_obj"
 	@echo "... csub_fe_obj"
+	@echo "... csub_fe_shell"
+	@echo "... csub_fe_shell_obj"
 	@echo "... csub_io"
 	@echo "... csub_io_obj"
 	@echo "... csub_la"
 	@echo "... csub_la_obj"
+	@echo "... csub_mesh"
+	@echo "... csub_mesh_obj"
 	@echo "... csub_testlib"
 	@echo "... test_core"
 .PHONY : help

@@ -35,6 +35,7 @@ function(csub_add_room room)
   target_include_directories(csub_${room} PUBLIC
     ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(csub_${room} PUBLIC ${R_DEPENDS} csub_deps)
+  set_property(GLOBAL APPEND PROPERTY CSUB_ROOM_NAMES ${room})
 endfunction()
 
 # csub_add_test(<name> SOURCES ... LIBS ... LABELS ... [ARGS ...])
