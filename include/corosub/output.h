@@ -1,0 +1,84 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/**
+ * @file output.h
+ * @brief Result files: CSV tables and summary.json, written so that a crash
+ *        never leaves a file that looks complete.
+ *
+ * Tables are written to `<path>.partial` while rows are added and renamed to
+ * `<path>` by csub_table_close(); a run that dies leaves only the `.partial`
+ * file (with every row written so far, flushed at each row). JSON summaries
+ * are built in memory and written atomically (temporary file + rename).
+ */
+#ifndef COROSUB_OUTPUT_H
+#define COROSUB_OUTPUT_H
+
+#include "corosub/core.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- CSV tables ---------------------------------------------------------- */
+
+typedef struct csub_table csub_table;
+
+/**
+ * Open a table with a header row of n_columns names (units in the names, e.g.
+ * "time_s"). Returns CSUB_OK, CSUB_EIO (file cannot be created; message names
+ * the path) or CSUB_ENOMEM. On failure *out is NULL and nothing is left on disk.
+ */
+CSUB_API int csub_table_open(csub_context *ctx, const char *path, int n_columns,
+                             const char *const *column_names, csub_table **out);
+/** Write one row of n_columns reals (CSUB_REAL_FMT precision). */
+CSUB_API int csub_table_row(csub_table *table, const csub_real *values);
+/** Cell-by-cell rows for mixed text/number tables: put exactly n_columns cells, then end. */
+CSUB_API int csub_table_put_real(csub_table *table, csub_real value);
+CSUB_API int csub_table_put_int(csub_table *table, long long value);
+CSUB_API int csub_table_put_text(csub_table *table, const char *text);
+CSUB_API int csub_table_end_row(csub_table *table);
+/** Number of data rows written so far. */
+CSUB_API long csub_table_rows(const csub_table *table);
+/**
+ * Close the table: flush and rename `<path>.partial` to `<path>` (complete = 1),
+ * or leave the `.partial` file as it is (complete = 0, after a failure).
+ * Frees the table and sets *table to NULL; accepts NULL.
+ */
+CSUB_API int csub_table_close(csub_table **table, int complete);
+
+/* ---- JSON summaries ------------------------------------------------------ */
+
+typedef struct csub_json csub_json;
+
+/** Create an empty JSON object builder. */
+CSUB_API int csub_json_create(csub_json **out);
+/** Free the builder; accepts NULL and clears the pointer. */
+CSUB_API void csub_json_free(csub_json **json);
+/** Add "key": value to the current object (keys are written as given, escaped). */
+CSUB_API int csub_json_real(csub_json *json, const char *key, csub_real value);
+CSUB_API int csub_json_int(csub_json *json, const char *key, long long value);
+CSUB_API int csub_json_bool(csub_json *json, const char *key, int value);
+CSUB_API int csub_json_string(csub_json *json, const char *key, const char *value);
+/** Add "key": [v0, v1, ...] of n reals. Non-finite reals are written as null. */
+CSUB_API int csub_json_real_array(csub_json *json, const char *key, int n, const csub_real *values);
+/** Open a nested object under key (NULL key inside an array); close with csub_json_end_object. */
+CSUB_API int csub_json_begin_object(csub_json *json, const char *key);
+CSUB_API int csub_json_end_object(csub_json *json);
+/** Open an array of objects under key; elements with csub_json_begin_object(json, NULL). */
+CSUB_API int csub_json_begin_array(csub_json *json, const char *key);
+CSUB_API int csub_json_end_array(csub_json *json);
+/** Write the document atomically to path (temporary file + rename). */
+CSUB_API int csub_json_write(csub_context *ctx, const csub_json *json, const char *path);
+/** The document text so far (closing braces not yet added for open objects). */
+CSUB_API const char *csub_json_text(const csub_json *json);
+
+/* ---- files and folders ---------------------------------------------------- */
+
+/** Create a directory and its parents (like mkdir -p). CSUB_EIO on failure. */
+CSUB_API int csub_mkdir_p(csub_context *ctx, const char *path);
+/** Write a whole buffer to path atomically (temporary file in the same folder + rename). */
+CSUB_API int csub_write_file_atomic(csub_context *ctx, const char *path, const char *data, size_t size);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,48 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Directory creation and atomic whole-file writes (temporary file + rename). */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "corosub/output.h"
+
+int csub_mkdir_p(csub_context *ctx, const char *path)
+{
+  char buf[4096];
+  size_t n = strlen(path);
+  if (n == 0 || n >= sizeof buf) return CSUB_ERROR(ctx, CSUB_EINVAL, "directory path too long or empty");
+  memcpy(buf, path, n + 1);
+  for (char *p = buf + 1; *p; p++) {
+    if (*p != '/') continue;
+    *p = '\0';
+    if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+      return CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot create directory: %s", buf, strerror(errno));
+    *p = '/';
+  }
+  if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+    return CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot create directory: %s", buf, strerror(errno));
+  return CSUB_OK;
+}
+
+int csub_write_file_atomic(csub_context *ctx, const char *path, const char *data, size_t size)
+{
+  char tmp[4200];
+  if (snprintf(tmp, sizeof tmp, "%s.tmp%ld", path, (long)getpid()) >= (int)sizeof tmp)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "%s: path too long", path);
+  FILE *f = fopen(tmp, "wb");
+  if (f == NULL) return CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot write: %s", path, strerror(errno));
+  int ok = fwrite(data, 1, size, f) == size;
+  ok = (fflush(f) == 0) && ok;
+  ok = (fsync(fileno(f)) == 0 || errno == EINVAL) && ok;
+  ok = (fclose(f) == 0) && ok;
+  if (!ok || rename(tmp, path) != 0) {
+    int err = errno;
+    remove(tmp);
+    return CSUB_ERROR(ctx, CSUB_EIO, "%s: write failed: %s", path, strerror(err));
+  }
+  return CSUB_OK;
+}

@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+csub_add_test(test_output SOURCES test_output.c LIBS csub_output LABELS unit)
