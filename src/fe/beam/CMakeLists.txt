@@ -1,2 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-csub_add_room(fe_beam SOURCES ${PROJECT_SOURCE_DIR}/src/core/empty.c DEPENDS csub_core)
+# The mixed moderate-rotation beam element (kind "beam_mixed", see docs/beam.md).
+csub_add_room(fe_beam
+  SOURCES beam_frame.c beam_linear.c beam_cubic.c beam_mass.c beam_output.c beam_kind.c
+  DEPENDS csub_core)
