@@ -1,3 +1,3 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Sources of the la room (owned by its module; list every .c here).
-csub_add_room(la SOURCES ${PROJECT_SOURCE_DIR}/src/core/empty.c DEPENDS csub_core)
+# Sources of the la room: SO(3), sparse CSC assembly, KLU, ARPACK eigensolvers.
+csub_add_room(la SOURCES so3.c DEPENDS csub_core)

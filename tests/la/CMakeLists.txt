@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+csub_add_test(test_so3 SOURCES test_so3.c LIBS csub_la LABELS unit)
