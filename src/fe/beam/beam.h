@@ -34,5 +34,7 @@ extern const csub_element_kind csub_element_beam_mixed;
 #define CSUB_BEAM_NE 13
 /** Index of the axial-force unknown N inside the element vector. */
 #define CSUB_BEAM_N_INDEX 12
+/** Scratch doubles the kernels need (the kind's work_size). */
+#define CSUB_BEAM_WORK_SIZE (2 * CSUB_BEAM_NE * CSUB_BEAM_NE + 2 * CSUB_BEAM_NE)
 
 #endif

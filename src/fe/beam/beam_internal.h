@@ -17,8 +17,7 @@ typedef struct csub_beam_geom {
 enum {
   CSUB_BEAM_W_LOCAL = 0,                              /* 13x13 local matrix */
   CSUB_BEAM_W_TMP = CSUB_BEAM_NE * CSUB_BEAM_NE,      /* 13x13 product */
-  CSUB_BEAM_W_VEC = 2 * CSUB_BEAM_NE * CSUB_BEAM_NE,  /* 2 x 13 vectors */
-  CSUB_BEAM_WORK_SIZE = 2 * CSUB_BEAM_NE * CSUB_BEAM_NE + 2 * CSUB_BEAM_NE
+  CSUB_BEAM_W_VEC = 2 * CSUB_BEAM_NE * CSUB_BEAM_NE   /* 2 x 13 vectors, up to CSUB_BEAM_WORK_SIZE */
 };
 
 /** Validate X and the section and compute frame and constants.
