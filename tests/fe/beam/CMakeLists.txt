@@ -2,3 +2,4 @@
 add_library(csub_beam_testutil STATIC beam_testutil.c)
 target_link_libraries(csub_beam_testutil PUBLIC csub_fe_beam csub_testlib)
 csub_add_test(test_beam_linear SOURCES test_beam_linear.c LIBS csub_beam_testutil LABELS unit)
+csub_add_test(test_beam_cubic SOURCES test_beam_cubic.c LIBS csub_beam_testutil LABELS unit)
