@@ -1,4 +1,133 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+/* corosub command line: argument parsing, help, dispatch to the verbs. */
 #include <stdio.h>
-#include "corosub/core.h"
-int main(void) { puts("corosub"); return 0; }
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "corosub/version.h"
+
+static const char *const common_options =
+    "Options:\n"
+    "  -o, --output DIR     write results into DIR (default results/<model>-<verb>/)\n"
+    "  --set NAME=VALUE     override the model parameter NAME (repeatable)\n"
+    "  --resume             continue an interrupted study from its last checkpoint\n"
+    "  -q, --quiet          no progress on stderr\n"
+    "  -v, --verbose        more detail on stderr\n"
+    "  -h, --help           this text\n"
+    "\n"
+    "Exit codes: 0 success, 1 solver failure (results so far are kept),\n"
+    "            2 bad input or usage (nothing is written).\n";
+
+static void print_usage(FILE *out)
+{
+  fprintf(out,
+          "corosub %s - dynamics of light thin-walled structures in large rotations\n\n"
+          "Usage: corosub VERB MODEL [options]\n"
+          "       corosub VERB --help\n\n"
+          "Verbs:\n",
+          CSUB_VERSION_STRING);
+  for (const cli_verb *v = cli_verbs; v->name; v++)
+    fprintf(out, "  %-8s %s%s\n", v->name, v->summary, v->pending_issue ? " [not yet available]" : "");
+  fprintf(out, "\n%s", common_options);
+}
+
+static const cli_verb *find_verb(const char *name)
+{
+  for (const cli_verb *v = cli_verbs; v->name; v++)
+    if (strcmp(v->name, name) == 0) return v;
+  return NULL;
+}
+
+static int usage_error(const char *fmt, const char *what)
+{
+  fprintf(stderr, "corosub: ");
+  fprintf(stderr, fmt, what);
+  fprintf(stderr, "\nTry 'corosub --help'.\n");
+  return CSUB_EXIT_INPUT;
+}
+
+static void error_to_stderr(int status, const char *file, int line, const char *func,
+                            const char *message, void *data)
+{
+  (void)file; (void)line; (void)func; (void)data; (void)status;
+  fprintf(stderr, "corosub: error: %s\n", message);
+}
+
+int main(int argc, char **argv)
+{
+  if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+    print_usage(stdout);
+    return argc < 2 ? CSUB_EXIT_INPUT : CSUB_EXIT_OK;
+  }
+  if (strcmp(argv[1], "--version") == 0) {
+    printf("corosub %s\n", CSUB_VERSION_STRING);
+    return CSUB_EXIT_OK;
+  }
+  const cli_verb *verb = find_verb(argv[1]);
+  if (verb == NULL) return usage_error("unknown verb '%s'", argv[1]);
+
+  cli_args args = {.verb = verb->name, .verbosity = 1};
+  int available_query = 0;
+  for (int i = 2; i < argc; i++) {
+    const char *a = argv[i];
+    if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+      printf("Usage: corosub %s %s [options]\n\n%s\n%s%s", verb->name,
+             strcmp(verb->name, "plot") == 0 ? "DIR" : "MODEL", verb->summary, verb->help,
+             common_options);
+      return CSUB_EXIT_OK;
+    } else if (strcmp(a, "--available") == 0) {
+      available_query = 1;
+    } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
+      if (++i >= argc) return usage_error("%s needs a directory", a);
+      args.output_dir = argv[i];
+    } else if (strcmp(a, "--set") == 0 || strncmp(a, "--set=", 6) == 0) {
+      const char *kv = a[5] == '=' ? a + 6 : (++i < argc ? argv[i] : NULL);
+      if (kv == NULL) return usage_error("%s needs NAME=VALUE", "--set");
+      if (strchr(kv, '=') == NULL || kv[0] == '=')
+        return usage_error("--set '%s': expected NAME=VALUE", kv);
+      if (args.n_sets >= CLI_MAX_SET) return usage_error("%s: too many overrides", "--set");
+      args.sets[args.n_sets++] = kv;
+    } else if (strcmp(a, "--resume") == 0) {
+      args.resume = 1;
+    } else if (strcmp(a, "-q") == 0 || strcmp(a, "--quiet") == 0) {
+      args.verbosity = 0;
+    } else if (strcmp(a, "-v") == 0 || strcmp(a, "--verbose") == 0) {
+      args.verbosity = 2;
+    } else if (a[0] == '-' && a[1] != '\0') {
+      return usage_error("unknown option '%s'", a);
+    } else if (args.model_path == NULL) {
+      args.model_path = a;
+    } else {
+      return usage_error("unexpected argument '%s'", a);
+    }
+  }
+  if (available_query) return verb->pending_issue ? CSUB_EXIT_INPUT : CSUB_EXIT_OK;
+  if (verb->pending_issue) {
+    fprintf(stderr, "corosub: '%s' is not available in this version (%s); nothing was run.\n",
+            verb->name, verb->pending_issue);
+    return CSUB_EXIT_INPUT;
+  }
+  if (args.model_path == NULL) return usage_error("'%s' needs a model file", verb->name);
+
+  csub_context *ctx = NULL;
+  if (csub_context_create(&ctx) != CSUB_OK) {
+    fprintf(stderr, "corosub: out of memory\n");
+    return CSUB_EXIT_SOLVER;
+  }
+  csub_context_set_verbosity(ctx, args.verbosity);
+  csub_context_set_error_handler(ctx, error_to_stderr, NULL);
+  int code = verb->run(ctx, &args);
+  csub_context_free(&ctx);
+  return code;
+}
+
+int cli_exit_code(int status)
+{
+  switch (status) {
+  case CSUB_OK: return CSUB_EXIT_OK;
+  case CSUB_EINPUT: case CSUB_EINVAL: case CSUB_ENOTFOUND: case CSUB_ERANGE: case CSUB_EUNAVAIL:
+    return CSUB_EXIT_INPUT;
+  default: return CSUB_EXIT_SOLVER;
+  }
+}

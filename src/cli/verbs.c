@@ -1,0 +1,41 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The table of verbs: name, help text, and the function that runs each. */
+#include <stddef.h>
+
+#include "cli/cli.h"
+
+const cli_verb cli_verbs[] = {
+    {"check", "validate a model and print its size",
+     "Reads MODEL (with its includes and --set overrides), builds its meshes and\n"
+     "prints elements, nodes and unknowns by kind. Exit 0 for a valid model, 2 with\n"
+     "file:line:col: field: message for an invalid one. Writes nothing.\n",
+     NULL, cli_verb_check},
+    {"modes", "natural frequencies and mode shapes",
+     "Lowest natural frequencies of each substructure (ARPACK shift-invert with KLU).\n"
+     "Writes modes.csv (frequency_hz, classification), modes VTU, summary.json\n"
+     "(frequencies_hz ascending).\n",
+     "issue #3", NULL},
+    {"buckle", "linear buckling load factors",
+     "Linear buckling about the linear prestress state of the static load case.\n"
+     "Writes buckling.csv and summary.json (load_factors).\n",
+     "issue #3", NULL},
+    {"path", "static equilibrium path by arc-length continuation",
+     "Traces R(z, lambda) = f_int(z) - lambda p = 0 with KINSOL, detects limit and\n"
+     "bifurcation points. Writes path.csv, VTU states and summary.json.\n",
+     "issue #4", NULL},
+    {"reduce", "build the reduced substructure (component mode synthesis)",
+     "Constraint modes, fixed-interface natural modes and static equilibrium modes;\n"
+     "writes the reduced-substructure file used by path, modes and run.\n",
+     "issue #5", NULL},
+    {"run", "dynamics of the maneuver with IDA",
+     "Integrates the corotational equations of motion from 0 to t_end. Writes\n"
+     "history.csv, a VTU/PVD series and summary.json.\n",
+     "issue #6", NULL},
+    {"sweep", "instability-threshold search over a parameter",
+     "Brackets and bisects the critical value of a model parameter (default\n"
+     "accel_scale). Writes sweep.csv and summary.json (critical_value).\n",
+     "issue #7", NULL},
+    {"plot", "PNG figures of a result folder (gnuplot)",
+     "Draws the figures of the result folder DIR.\n",
+     "issue #7", NULL},
+    {NULL, NULL, NULL, NULL, NULL}};
