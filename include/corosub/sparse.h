@@ -1,0 +1,298 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/**
+ * @file sparse.h
+ * @brief Sparse matrices in compressed sparse column (CSC) form with a fixed
+ *        pattern, assembled from element blocks; KLU factorization; inertia.
+ *
+ * Workflow: collect the coupling pattern once (csub_sparse_pattern_*), finalize
+ * it into a csub_sparse whose values are then zeroed and re-assembled as often
+ * as needed (csub_sparse_zero + csub_sparse_add_block*), without allocation.
+ *
+ * Layout (csub_sparse): exactly SUNDIALS' SUNSparseMatrix CSC_MAT layout with
+ * 64-bit sunindextype: `colptr[ncols+1]`, `rowind[nnz]`, `values[nnz]`; the
+ * entries of column j are positions colptr[j] .. colptr[j+1]-1, with row
+ * indices strictly ascending (no duplicates). A Jacobian can therefore be
+ * copied straight into SM_INDEXPTRS_S / SM_INDEXVALS_S / SM_DATA_S of a
+ * SUNSparseMatrix with the same nnz (memcpy), and handed to KLU unchanged.
+ *
+ * Index convention of blocks: global indices are 0-based; a NEGATIVE index
+ * means "eliminated dof": its row and column of the block are skipped.
+ * Dense blocks are column-major (entry (i,j) of an n×n block at dense[i + n*j]).
+ *
+ * Lookup choice for re-assembly: csub_sparse_add_block() finds each entry by a
+ * binary search within the column (a few comparisons for the ~50 entries per
+ * column of shell meshes) and needs no memory per element. For the hot loop
+ * of a Jacobian assembled at every Newton iteration, csub_sparse_block_map()
+ * precomputes the n² positions of a block once (8 bytes per entry, owned by
+ * the caller) and csub_sparse_add_block_mapped() then does no search at all;
+ * bench_la measures both.
+ *
+ * Thread safety: distinct objects may be used from distinct threads.
+ */
+#ifndef COROSUB_SPARSE_H
+#define COROSUB_SPARSE_H
+
+#include "corosub/core.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/**
+ * A CSC matrix. Fields are read-only for users except `values`, which may be
+ * written freely (the pattern must not be changed). Create with
+ * csub_sparse_pattern_finalize(), csub_sparse_create_csc(),
+ * csub_sparse_create_like() or csub_sparse_create_sum(); free with csub_sparse_free().
+ */
+typedef struct csub_sparse {
+  csub_index nrows;   /**< number of rows */
+  csub_index ncols;   /**< number of columns */
+  csub_index nnz;     /**< number of stored entries (= colptr[ncols]) */
+  csub_index *colptr; /**< [ncols+1] start of each column in rowind/values */
+  csub_index *rowind; /**< [nnz] row of each entry, ascending within a column */
+  csub_real *values;  /**< [nnz] values */
+} csub_sparse;
+
+/** Opaque pattern builder. */
+typedef struct csub_sparse_pattern csub_sparse_pattern;
+
+/* ------------------------------------------------------------------ pattern */
+
+/**
+ * Create an empty pattern for an nrows × ncols matrix.
+ * @param ctx   context for error messages (may be NULL); must outlive the pattern
+ * @param out   receives the pattern (NULL on failure)
+ * @return CSUB_OK, CSUB_EINVAL (negative sizes, out == NULL), CSUB_ENOMEM
+ */
+CSUB_API int csub_sparse_pattern_create(csub_context *ctx, csub_index nrows, csub_index ncols,
+                                        csub_sparse_pattern **out);
+
+/** Free a pattern and set *p to NULL; accepts NULL and *p == NULL. */
+CSUB_API void csub_sparse_pattern_free(csub_sparse_pattern **p);
+
+/**
+ * Add the dense n×n block coupling the global indices dofs[0..n-1] with each
+ * other (rows and columns both `dofs`; the pattern must be square enough for
+ * every index to be a valid row and column). Negative indices are skipped;
+ * repeated indices are allowed (merged at finalization).
+ * @return CSUB_OK; CSUB_EINPUT if an index is ≥ nrows or ≥ ncols (nothing added);
+ *         CSUB_EINVAL (n < 0 or dofs == NULL with n > 0); CSUB_ENOMEM (pattern unchanged)
+ */
+CSUB_API int csub_sparse_pattern_add_block(csub_sparse_pattern *p, int n, const csub_index *dofs);
+
+/**
+ * Add a rectangular block: entries (rows[i], cols[j]) for all i < nr, j < nc
+ * (e.g. a constraint coupling). Negative indices are skipped.
+ * @return as csub_sparse_pattern_add_block
+ */
+CSUB_API int csub_sparse_pattern_add_block_rect(csub_sparse_pattern *p, int nr,
+                                                const csub_index *rows, int nc,
+                                                const csub_index *cols);
+
+/** Add one entry (row, col); skipped if either is negative. Returns as add_block. */
+CSUB_API int csub_sparse_pattern_add_entry(csub_sparse_pattern *p, csub_index row,
+                                           csub_index col);
+
+/** Make the finalized pattern contain the whole main diagonal (i, i), i < min(nrows, ncols). */
+CSUB_API void csub_sparse_pattern_add_diagonal(csub_sparse_pattern *p);
+
+/**
+ * Build the CSC matrix of the pattern (duplicates merged, rows sorted), with
+ * all values 0. The pattern stays valid (more blocks may be added and it may be
+ * finalized again). Cost O(nnz log(nnz per column)) time, O(nnz + ncols) memory.
+ * @param out receives the new matrix (NULL on failure)
+ * @return CSUB_OK, CSUB_EINVAL, CSUB_ENOMEM
+ */
+CSUB_API int csub_sparse_pattern_finalize(const csub_sparse_pattern *p, csub_sparse **out);
+
+/* ------------------------------------------------------------------ matrix */
+
+/**
+ * Create a matrix from CSC arrays (copied). Rows must be strictly ascending
+ * within each column. values may be NULL (zeros).
+ * @return CSUB_OK, CSUB_EINPUT (invalid arrays, with a message), CSUB_EINVAL, CSUB_ENOMEM
+ */
+CSUB_API int csub_sparse_create_csc(csub_context *ctx, csub_index nrows, csub_index ncols,
+                                    const csub_index *colptr, const csub_index *rowind,
+                                    const csub_real *values, csub_sparse **out);
+
+/** New matrix with A's pattern (copied) and zero values. Returns CSUB_OK, CSUB_EINVAL, CSUB_ENOMEM. */
+CSUB_API int csub_sparse_create_like(csub_context *ctx, const csub_sparse *A, csub_sparse **out);
+
+/**
+ * New matrix C = a A + b B whose pattern is the union of A's and B's
+ * (same dimensions required). Set-up cost (allocates); use csub_sparse_lincomb
+ * to refill it later.
+ * @return CSUB_OK, CSUB_EINPUT (dimensions differ), CSUB_EINVAL, CSUB_ENOMEM
+ */
+CSUB_API int csub_sparse_create_sum(csub_context *ctx, csub_real a, const csub_sparse *A,
+                                    csub_real b, const csub_sparse *B, csub_sparse **out);
+
+/**
+ * New matrix holding the rows and columns i with keep[i] != 0 (square A only),
+ * renumbered in order. Used to remove fixed dofs.
+ * @return CSUB_OK, CSUB_EINPUT (A not square), CSUB_EINVAL, CSUB_ENOMEM
+ */
+CSUB_API int csub_sparse_submatrix(csub_context *ctx, const csub_sparse *A,
+                                   const csub_index *keep, csub_sparse **out);
+
+/** Free a matrix and set *A to NULL; accepts NULL and *A == NULL. */
+CSUB_API void csub_sparse_free(csub_sparse **A);
+
+/** Set all stored values to 0 (pattern kept). */
+CSUB_API void csub_sparse_zero(csub_sparse *A);
+
+/** 1 if A and B have identical dimensions and patterns, else 0. O(nnz). */
+CSUB_API int csub_sparse_same_pattern(const csub_sparse *A, const csub_sparse *B);
+
+/** Position of entry (row, col) in rowind/values, or -1 if not in the pattern (binary search). */
+CSUB_API csub_index csub_sparse_find(const csub_sparse *A, csub_index row, csub_index col);
+
+/** Value of entry (row, col); 0 if outside the pattern or out of range. */
+CSUB_API csub_real csub_sparse_get(const csub_sparse *A, csub_index row, csub_index col);
+
+/**
+ * A(dofs[i], dofs[j]) += scale * dense[i + n*j] for all i, j with both
+ * indices ≥ 0. No allocation.
+ * @return CSUB_OK; CSUB_ENOTFOUND if some entry is not in the pattern (that
+ *         entry is dropped, all others are added); CSUB_EINPUT if an index is
+ *         out of range (that entry is dropped).
+ */
+CSUB_API int csub_sparse_add_block(csub_sparse *A, int n, const csub_index *dofs,
+                                   const csub_real *dense_colmajor, csub_real scale);
+
+/**
+ * A(rows[i], cols[j]) += scale * dense[i + nr*j] (nr × nc column-major block).
+ * @return as csub_sparse_add_block
+ */
+CSUB_API int csub_sparse_add_block_rect(csub_sparse *A, int nr, const csub_index *rows, int nc,
+                                        const csub_index *cols, const csub_real *dense_colmajor,
+                                        csub_real scale);
+
+/**
+ * Precompute the value positions of an n×n block: map[i + n*j] = position of
+ * (dofs[i], dofs[j]) or -1 if an index is negative. map has n*n entries
+ * (caller-owned, typically allocated at set-up per element).
+ * @return CSUB_OK; CSUB_ENOTFOUND if some entry is not in the pattern (its map is -1)
+ */
+CSUB_API int csub_sparse_block_map(const csub_sparse *A, int n, const csub_index *dofs,
+                                   csub_index *map);
+
+/** values[map[k]] += scale * dense[k] for k < n*n with map[k] ≥ 0. No search, no allocation. */
+CSUB_API void csub_sparse_add_block_mapped(csub_sparse *A, int n, const csub_index *map,
+                                           const csub_real *dense_colmajor, csub_real scale);
+
+/** y = A x (x has ncols entries, y nrows; x and y must not overlap). */
+CSUB_API void csub_sparse_matvec(const csub_sparse *A, const csub_real *x, csub_real *y);
+
+/** y += alpha A x (x and y must not overlap). */
+CSUB_API void csub_sparse_matvec_add(const csub_sparse *A, csub_real alpha, const csub_real *x,
+                                     csub_real *y);
+
+/**
+ * C = a A + b B for three matrices of the same pattern (C may be A or B).
+ * @return CSUB_OK; CSUB_EINPUT if the patterns differ (C unchanged)
+ */
+CSUB_API int csub_sparse_lincomb(csub_sparse *C, csub_real a, const csub_sparse *A, csub_real b,
+                                 const csub_sparse *B);
+
+/**
+ * C = a A + b B where C's pattern contains both A's and B's (as made by
+ * csub_sparse_create_sum); entries of C outside A ∪ B become 0. No allocation.
+ * @return CSUB_OK; CSUB_EINPUT if an entry of A or B is missing in C
+ *         (C is then partially overwritten)
+ */
+CSUB_API int csub_sparse_lincomb_into(csub_sparse *C, csub_real a, const csub_sparse *A,
+                                      csub_real b, const csub_sparse *B);
+
+/** Write A densely, column-major with leading dimension ld ≥ nrows (zeros outside the pattern). */
+CSUB_API void csub_sparse_to_dense(const csub_sparse *A, csub_real *dense, csub_index ld);
+
+/**
+ * Inertia of a symmetric matrix (Sylvester's law) by a dense Bunch–Kaufman
+ * LDLᵀ factorization (LAPACK dsytrf): counts of negative, zero and positive
+ * eigenvalues. For checks on small problems: O(n²) memory, O(n³) time (n up
+ * to a few thousand). An eigenvalue of a 1×1 or 2×2 pivot block D_k is
+ * counted as zero when its magnitude is ≤ n · 1e-15 · max|A_ij|. Symmetry is
+ * checked first (|A_ij − A_ji| ≤ 1e-12 · max|A_ij|), then the lower triangle is used.
+ * @param n_neg, n_zero, n_pos  outputs (any may be NULL)
+ * @return CSUB_OK; CSUB_EINPUT (A not square or not symmetric); CSUB_ENOMEM;
+ *         CSUB_ESOLVER (LAPACK failure). Outputs untouched on failure.
+ */
+CSUB_API int csub_sparse_inertia_dense(csub_context *ctx, const csub_sparse *A,
+                                       csub_index *n_neg, csub_index *n_zero,
+                                       csub_index *n_pos);
+
+/* ------------------------------------------------------------------ KLU */
+
+/** Opaque KLU factorization (symbolic analysis kept across numeric factorizations). */
+typedef struct csub_klu csub_klu;
+
+/** Counters of a csub_klu (for tests and logs). */
+typedef struct csub_klu_stats {
+  long n_analyze;           /**< symbolic analyses (klu_l_analyze) */
+  long n_factor;            /**< fresh numeric factorizations (klu_l_factor) */
+  long n_refactor;          /**< refactorizations with the old pivots (klu_l_refactor) */
+  long n_refactor_fallback; /**< refactorizations replaced by a fresh factor (tiny pivot) */
+  long n_solve;             /**< calls of csub_klu_solve / csub_klu_solve_transpose */
+} csub_klu_stats;
+
+/**
+ * Symbolic analysis (ordering AMD + BTF) of the square matrix A's pattern,
+ * done once. The values of A are not used here.
+ * @param ctx  context for errors (may be NULL); must outlive the object
+ * @param out  receives the object (NULL on failure)
+ * @return CSUB_OK, CSUB_EINPUT (A not square or invalid), CSUB_ENOMEM, CSUB_ESOLVER
+ */
+CSUB_API int csub_klu_create(csub_context *ctx, const csub_sparse *A, csub_klu **out);
+
+/** Free and set *k to NULL; accepts NULL. */
+CSUB_API void csub_klu_free(csub_klu **k);
+
+/**
+ * Numeric LU factorization of A (same pattern as at creation). The first call
+ * does a fresh factorization with partial pivoting (klu_l_factor); later calls
+ * reuse the pivot sequence (klu_l_refactor) and fall back to a fresh
+ * factorization when the refactorization hits a zero pivot or its reciprocal
+ * pivot growth estimate (klu_l_rcond) drops below 1e-12 × that of the last
+ * fresh factorization (the old pivots no longer suit the values).
+ * @return CSUB_OK; CSUB_ESINGULAR (message names the first singular column,
+ *         0-based, in A's numbering; the object holds no factorization then);
+ *         CSUB_EINPUT (pattern differs); CSUB_ENOMEM; CSUB_ESOLVER
+ */
+CSUB_API int csub_klu_factor(csub_klu *k, const csub_sparse *A);
+
+/**
+ * Solve A X = B in place: b is n × nrhs column-major (leading dimension n).
+ * @return CSUB_OK; CSUB_EINVAL (no factorization, nrhs < 1); CSUB_ESOLVER
+ */
+CSUB_API int csub_klu_solve(csub_klu *k, csub_real *b, int nrhs);
+
+/** Solve Aᵀ X = B in place (as csub_klu_solve). */
+CSUB_API int csub_klu_solve_transpose(csub_klu *k, csub_real *b, int nrhs);
+
+/**
+ * Sign and log|det| of the factored A: det A = sign · exp(log_abs_det), from
+ * sign(row permutation Pnum) · sign(column permutation Q) · ∏ sign(U_ii)
+ * (the row scaling is positive) and Σ log|U_ii| + Σ log R_ii.
+ * The sign gives the PARITY of the number of negative eigenvalues of a
+ * symmetric A, not their count (use csub_sparse_inertia_dense for that).
+ * @param sign  receives -1 or +1 (0 never: a singular matrix is not factored)
+ * @param log_abs_det  receives ln|det A| (may be NULL)
+ * @return CSUB_OK; CSUB_EINVAL (no factorization)
+ */
+CSUB_API int csub_klu_det_sign(const csub_klu *k, int *sign, double *log_abs_det);
+
+/**
+ * Cheap reciprocal condition estimate min|U_ii| / max|U_ii| (klu_l_rcond).
+ * @return CSUB_OK; CSUB_EINVAL (no factorization)
+ */
+CSUB_API int csub_klu_rcond(csub_klu *k, double *rcond);
+
+/** Counters since creation. */
+CSUB_API void csub_klu_get_stats(const csub_klu *k, csub_klu_stats *stats);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
