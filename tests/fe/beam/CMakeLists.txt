@@ -5,3 +5,4 @@ csub_add_test(test_beam_linear SOURCES test_beam_linear.c LIBS csub_beam_testuti
 csub_add_test(test_beam_cubic SOURCES test_beam_cubic.c LIBS csub_beam_testutil LABELS unit)
 csub_add_test(test_beam_buckling SOURCES test_beam_buckling.c LIBS csub_beam_testutil LABELS unit)
 csub_add_test(test_beam_modes SOURCES test_beam_modes.c LIBS csub_beam_testutil LABELS unit)
+csub_add_test(test_beam_newton SOURCES test_beam_newton.c LIBS csub_beam_testutil LABELS unit)
