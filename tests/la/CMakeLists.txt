@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 csub_add_test(test_so3 SOURCES test_so3.c LIBS csub_la LABELS unit)
 csub_add_test(test_sparse SOURCES test_sparse.c LIBS csub_la LABELS unit)
+csub_add_test(test_klu SOURCES test_klu.c LIBS csub_la LABELS unit)
