@@ -1,3 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Sources of the fe room (owned by its module; list every .c here).
-csub_add_room(fe SOURCES ${PROJECT_SOURCE_DIR}/src/core/empty.c DEPENDS csub_core)
+# The fe room: dof manager, constraints, assembly, statics, modes, buckling (docs/fe.md).
+csub_add_room(fe
+  SOURCES model.c finalize.c assemble.c lu.c statics.c modes.c element_registry.c
+          model_create.c
+  DEPENDS csub_core csub_la csub_mesh csub_fe_shell csub_fe_beam)
+
+if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_fe.c)
+  add_executable(bench_fe ${PROJECT_SOURCE_DIR}/benchmarks/bench_fe.c)
+  target_link_libraries(bench_fe PRIVATE csub_fe)
+endif()

@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Tests of the fe room: assembly identities (unit) and comparisons with published values (verify).
+csub_add_test(test_fe_beam SOURCES test_fe_beam.c LIBS csub_fe LABELS verify TIMEOUT 60)
