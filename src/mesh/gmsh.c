@@ -24,6 +24,12 @@ static int fail_at(reader *r, const char *what, const char *expected)
                     expected);
 }
 
+static int fail_at_line(reader *r, long line, const char *what, const char *expected)
+{
+  return CSUB_ERROR(r->ctx, CSUB_EINPUT, "%s:%ld: %s (expected %s)", r->path, line, what,
+                    expected);
+}
+
 static int is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
 /* Move to the first non-blank character of the next non-empty line. */
@@ -212,9 +218,11 @@ static int read_mesh_format(reader *r)
   int status = begin_line(r, "version 4.1");
   if (!status) status = field(r, &tok, &n, "version 4.1");
   if (status) return status;
-  if (n >= 1 && tok[0] == '2')
-    return fail_at(r, "Gmsh format 2.x (e.g. 2.2) is not supported",
-                   "version 4.1: export with Mesh.MshFileVersion = 4.1");
+  if (n >= 1 && (tok[0] == '2' || tok[0] == '1' || tok[0] == '3')) {
+    char what[96];
+    snprintf(what, sizeof what, "Gmsh format %.*s is not supported", (int)(n < 40 ? n : 40), tok);
+    return fail_at(r, what, "version 4.1: export with Mesh.MshFileVersion = 4.1");
+  }
   if (!token_is(tok, n, "4.1") && !token_is(tok, n, "4.1.0")) {
     char what[96];
     snprintf(what, sizeof what, "unsupported version '%.*s'", (int)(n < 40 ? n : 40), tok);
@@ -339,7 +347,9 @@ static int read_nodes(reader *r, gmsh_file *g)
   long long n_blocks, n_nodes, min_tag, max_tag;
   const char *head = "numEntityBlocks numNodes minNodeTag maxNodeTag";
   int status;
-  if ((status = begin_line(r, head)) || (status = field_record_count(r, &n_blocks, head)) ||
+  if ((status = begin_line(r, head))) return status;
+  const long head_line = r->line;
+  if ((status = field_record_count(r, &n_blocks, head)) ||
       (status = field_record_count(r, &n_nodes, head)) ||
       (status = field_count(r, 0, (long long)1 << 62, &min_tag, head)) ||
       (status = field_count(r, 0, (long long)1 << 62, &max_tag, head)) ||
@@ -394,7 +404,8 @@ static int read_nodes(reader *r, gmsh_file *g)
     char what[128];
     snprintf(what, sizeof what, "%lld nodes in the blocks but %lld announced", (long long)seen,
              n_nodes);
-    return fail_at(r, what, "numNodes in the $Nodes header = sum of the block sizes");
+    return fail_at_line(r, head_line, what,
+                        "numNodes in the $Nodes header = sum of the block sizes");
   }
   g->n_nodes = seen;
   qsort(g->keys, (size_t)seen, sizeof *g->keys, key_compare);
@@ -420,7 +431,9 @@ static int read_elements(reader *r, gmsh_file *g)
   const char *head = "numEntityBlocks numElements minElementTag maxElementTag";
   int status;
   if (g->keys == NULL) return fail_at(r, "$Elements before $Nodes", "$Nodes first");
-  if ((status = begin_line(r, head)) || (status = field_record_count(r, &n_blocks, head)) ||
+  if ((status = begin_line(r, head))) return status;
+  const long head_line = r->line;
+  if ((status = field_record_count(r, &n_blocks, head)) ||
       (status = field_record_count(r, &n_elements, head)) ||
       (status = field_count(r, 0, (long long)1 << 62, &min_tag, head)) ||
       (status = field_count(r, 0, (long long)1 << 62, &max_tag, head)) ||
@@ -496,7 +509,8 @@ static int read_elements(reader *r, gmsh_file *g)
     char what[128];
     snprintf(what, sizeof what, "%lld elements in the blocks but %lld announced",
              (long long)seen, n_elements);
-    return fail_at(r, what, "numElements in the $Elements header = sum of the block sizes");
+    return fail_at_line(r, head_line, what,
+                        "numElements in the $Elements header = sum of the block sizes");
   }
   g->n_elements = seen;
   return expect_marker(r, "$EndElements");

@@ -1,0 +1,117 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* VTU (ParaView XML UnstructuredGrid, ASCII) output of a mesh with point and cell fields. */
+#include <math.h>
+#include <stdio.h>
+
+#include "mesh/atomic_file.h"
+#include "mesh/mesh_impl.h"
+#include "mesh/xml.h"
+
+/* 9 significant digits: enough to plot, a third of the size of round-trip output. */
+#define VTU_REAL_FMT "%.9g"
+
+enum { VTK_LINE = 3, VTK_QUAD = 9 };
+
+static int check_field(csub_context *ctx, const char *where, const csub_vtu_field *f,
+                       csub_index count)
+{
+  if (f->name == NULL || f->data == NULL)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "vtu: %s field with NULL name or data", where);
+  if (f->n_components < 1 || f->n_components > 9)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "vtu: %s field '%s' has %d components (expected 1..9)",
+                      where, f->name, f->n_components);
+  for (csub_index i = 0; i < count * f->n_components; i++)
+    if (!isfinite(f->data[i]))
+      return CSUB_ERROR(ctx, CSUB_EINPUT, "vtu: %s field '%s' is not finite at %s %lld", where,
+                        f->name, where, (long long)(i / f->n_components));
+  return CSUB_OK;
+}
+
+static void write_array(FILE *out, const char *name, int ncomp, const csub_real *data,
+                        csub_index count)
+{
+  fputs("        <DataArray type=\"Float64\" Name=\"", out);
+  csub_xml_escape(out, name);
+  fprintf(out, "\" NumberOfComponents=\"%d\" format=\"ascii\">\n", ncomp);
+  for (csub_index i = 0; i < count; i++) {
+    fputs("          ", out);
+    for (int k = 0; k < ncomp; k++)
+      fprintf(out, k ? " " VTU_REAL_FMT : VTU_REAL_FMT, data[i * ncomp + k]);
+    fputc('\n', out);
+  }
+  fputs("        </DataArray>\n", out);
+}
+
+int csub_vtu_write(csub_context *ctx, const char *path, const csub_mesh *mesh,
+                   const csub_real *displacement, int n_point_fields,
+                   const csub_vtu_field *point_fields, int n_cell_fields,
+                   const csub_vtu_field *cell_fields)
+{
+  if (path == NULL || mesh == NULL)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "vtu: NULL path or mesh");
+  if (n_point_fields < 0 || n_cell_fields < 0 || (n_point_fields > 0 && point_fields == NULL) ||
+      (n_cell_fields > 0 && cell_fields == NULL))
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "vtu: bad field counts or NULL field arrays");
+  int status;
+  /* Validate everything before creating a file, so a refusal leaves nothing behind. */
+  if (displacement) {
+    csub_vtu_field u = {"displacement", 3, displacement};
+    if ((status = check_field(ctx, "node", &u, mesh->n_nodes))) return status;
+  }
+  for (int i = 0; i < n_point_fields; i++)
+    if ((status = check_field(ctx, "node", &point_fields[i], mesh->n_nodes))) return status;
+  for (int i = 0; i < n_cell_fields; i++)
+    if ((status = check_field(ctx, "cell", &cell_fields[i], mesh->n_elements))) return status;
+
+  csub_atomic_file af;
+  if ((status = csub_atomic_file_open(ctx, path, &af))) return status;
+  FILE *out = af.f;
+  fputs("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+        "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n", out);
+  fprintf(out, "    <Piece NumberOfPoints=\"%lld\" NumberOfCells=\"%lld\">\n",
+          (long long)mesh->n_nodes, (long long)mesh->n_elements);
+  if (displacement || n_point_fields > 0) {
+    fputs("      <PointData>\n", out);
+    if (displacement) write_array(out, "displacement", 3, displacement, mesh->n_nodes);
+    for (int i = 0; i < n_point_fields; i++)
+      write_array(out, point_fields[i].name, point_fields[i].n_components, point_fields[i].data,
+                  mesh->n_nodes);
+    fputs("      </PointData>\n", out);
+  }
+  if (n_cell_fields > 0) {
+    fputs("      <CellData>\n", out);
+    for (int i = 0; i < n_cell_fields; i++)
+      write_array(out, cell_fields[i].name, cell_fields[i].n_components, cell_fields[i].data,
+                  mesh->n_elements);
+    fputs("      </CellData>\n", out);
+  }
+  /* Points at the current configuration x + u, so ParaView shows the motion directly. */
+  fputs("      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+        "format=\"ascii\">\n", out);
+  for (csub_index v = 0; v < mesh->n_nodes; v++) {
+    const csub_real *x = mesh->xyz + 3 * v;
+    const csub_real *u = displacement ? displacement + 3 * v : NULL;
+    fprintf(out, "          " VTU_REAL_FMT " " VTU_REAL_FMT " " VTU_REAL_FMT "\n",
+            x[0] + (u ? u[0] : 0), x[1] + (u ? u[1] : 0), x[2] + (u ? u[2] : 0));
+  }
+  fputs("        </DataArray>\n      </Points>\n      <Cells>\n"
+        "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n", out);
+  const int npe = mesh->npe;
+  for (csub_index e = 0; e < mesh->n_elements; e++) {
+    fputs("          ", out);
+    for (int k = 0; k < npe; k++)
+      fprintf(out, k ? " %lld" : "%lld", (long long)mesh->conn[e * npe + k]);
+    fputc('\n', out);
+  }
+  fputs("        </DataArray>\n"
+        "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n", out);
+  for (csub_index e = 0; e < mesh->n_elements; e++)
+    fprintf(out, "          %lld\n", (long long)((e + 1) * npe));
+  fputs("        </DataArray>\n"
+        "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n", out);
+  for (csub_index e = 0; e < mesh->n_elements; e++)
+    fprintf(out, "          %d\n", npe == 4 ? VTK_QUAD : VTK_LINE);
+  fputs("        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
+        "</VTKFile>\n", out);
+  return csub_atomic_file_commit(ctx, &af);
+}

@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+csub_add_test(test_mesh_generate SOURCES test_mesh_generate.c LIBS csub_mesh LABELS unit verify)
