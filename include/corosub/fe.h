@@ -24,9 +24,10 @@
  * adds a reference node numbered n_nodes + k (k = 0, 1, ...). Constraints,
  * masses and loads take such point numbers.
  *
- * Matrices are returned as values in the model's one CSC pattern (computed
- * once at finalize, both triangles stored, all diagonal entries present),
- * see csub_fe_pattern().
+ * Matrices live in the model's one CSC pattern (computed once at finalize,
+ * both triangles stored, all diagonal entries present): make a csub_sparse
+ * with csub_fe_matrix_create() and refill it as often as needed; the raw
+ * arrays are available through csub_fe_pattern() (e.g. for a SUNSparseMatrix).
  *
  * Thread safety: a model holds its element workspaces, so calls on the same
  * model must not run concurrently.
@@ -35,6 +36,7 @@
 #define COROSUB_FE_H
 
 #include "corosub/core.h"
+#include "corosub/sparse.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -199,22 +201,29 @@ CSUB_API int csub_fe_pattern(const csub_fe_model *model, csub_index *nnz,
                              const csub_index **colptr, const csub_index **rowind);
 
 /* ------------------------------------------------------------- assembly
- * z, f have n_unknowns entries; matrix values have nnz entries in pattern
- * order. Return CSUB_OK, CSUB_EINVAL (not finalized / NULL), or
- * CSUB_ERECOVERABLE for a bad state (non-finite values, a kernel refusing
- * the state); outputs are then unspecified. Nothing is allocated. */
+ * z, f have n_unknowns entries; matrices must come from csub_fe_matrix_create
+ * (their values are overwritten). Return CSUB_OK, CSUB_EINVAL (not finalized,
+ * NULL, or a matrix of another pattern), or CSUB_ERECOVERABLE for a bad state
+ * (non-finite values, a kernel refusing the state); outputs are then
+ * unspecified. Nothing is allocated. */
+
+/** New matrix with the model's pattern and zero values (free with csub_sparse_free).
+ *  @return CSUB_OK, CSUB_EINVAL (not finalized), CSUB_ENOMEM. */
+CSUB_API int csub_fe_matrix_create(const csub_fe_model *model, csub_sparse **out);
 
 /** f = f_int(z) = A_lin z + ½A1(z) z (seed Eq. 13). Units: N, N m, and for the
  *  stress rows the conjugate strain measures. */
 CSUB_API int csub_fe_internal_force(csub_fe_model *model, const csub_real *z, csub_real *f);
-/** K = A_lin + A1(z) (seed Eq. 15), values in pattern order. */
-CSUB_API int csub_fe_tangent(csub_fe_model *model, const csub_real *z, csub_real *K);
-/** A_lin (values in pattern order). */
-CSUB_API int csub_fe_linear_matrix(const csub_fe_model *model, csub_real *K);
-/** A1(z) alone (values in pattern order); used for linear buckling. */
-CSUB_API int csub_fe_cubic_matrix(csub_fe_model *model, const csub_real *z, csub_real *A1);
-/** Consistent mass matrix with point masses (values in pattern order) [kg, kg m^2]. */
-CSUB_API int csub_fe_mass(const csub_fe_model *model, csub_real *M);
+/** K = A_lin + A1(z) (seed Eq. 15). */
+CSUB_API int csub_fe_tangent(csub_fe_model *model, const csub_real *z, csub_sparse *K);
+/** As csub_fe_tangent, into nnz values in pattern order (e.g. SUNSparseMatrix data). */
+CSUB_API int csub_fe_tangent_values(csub_fe_model *model, const csub_real *z, csub_real *K);
+/** A_lin. */
+CSUB_API int csub_fe_linear_matrix(const csub_fe_model *model, csub_sparse *K);
+/** A1(z) alone; used for linear buckling. */
+CSUB_API int csub_fe_cubic_matrix(csub_fe_model *model, const csub_real *z, csub_sparse *A1);
+/** Consistent mass matrix with point masses [kg, kg m^2]; zero rows for stress unknowns. */
+CSUB_API int csub_fe_mass(const csub_fe_model *model, csub_sparse *M);
 /** Strain energy W(z) = ½zᵀA_lin z + ⅙zᵀA1(z)z [J] (seed Eq. 12). */
 CSUB_API int csub_fe_energy(csub_fe_model *model, const csub_real *z, csub_real *W);
 

@@ -54,7 +54,23 @@ int csub_fe_internal_force(csub_fe_model *m, const csub_real *z, csub_real *f)
   return cubic_loop(m, z, NULL, f);
 }
 
-int csub_fe_tangent(csub_fe_model *m, const csub_real *z, csub_real *K)
+static int check_matrix(const csub_fe_model *m, const csub_sparse *A)
+{
+  if (!A) return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: NULL matrix");
+  if (A->ncols != m->n || A->nnz != m->nnz)
+    return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: matrix does not have the model's pattern "
+                      "(make it with csub_fe_matrix_create)");
+  return CSUB_OK;
+}
+
+int csub_fe_matrix_create(const csub_fe_model *m, csub_sparse **out)
+{
+  int rc = check_ready(m);
+  if (rc) return rc;
+  return csub_sparse_create_like(m->ctx, m->Alin_s, out);
+}
+
+int csub_fe_tangent_values(csub_fe_model *m, const csub_real *z, csub_real *K)
 {
   int rc = check_ready(m);
   if (rc) return rc;
@@ -64,30 +80,40 @@ int csub_fe_tangent(csub_fe_model *m, const csub_real *z, csub_real *K)
   return cubic_loop(m, z, K, NULL);
 }
 
-int csub_fe_cubic_matrix(csub_fe_model *m, const csub_real *z, csub_real *A1)
+int csub_fe_tangent(csub_fe_model *m, const csub_real *z, csub_sparse *K)
 {
   int rc = check_ready(m);
-  if (rc) return rc;
-  if (!z || !A1) return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: NULL argument");
-  memset(A1, 0, (size_t)m->nnz * sizeof *A1);
-  return cubic_loop(m, z, A1, NULL);
+  if (rc || (rc = check_matrix(m, K))) return rc;
+  return csub_fe_tangent_values(m, z, K->values);
 }
 
-int csub_fe_linear_matrix(const csub_fe_model *m, csub_real *K)
+int fe_cubic_values(csub_fe_model *m, const csub_real *z, csub_real *V)
+{
+  memset(V, 0, (size_t)m->nnz * sizeof *V);
+  return cubic_loop(m, z, V, NULL);
+}
+
+int csub_fe_cubic_matrix(csub_fe_model *m, const csub_real *z, csub_sparse *A1)
 {
   int rc = check_ready(m);
-  if (rc) return rc;
-  if (!K) return CSUB_EINVAL;
-  memcpy(K, m->Alin, (size_t)m->nnz * sizeof *K);
+  if (rc || (rc = check_matrix(m, A1))) return rc;
+  if (!z) return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: NULL state");
+  return fe_cubic_values(m, z, A1->values);
+}
+
+int csub_fe_linear_matrix(const csub_fe_model *m, csub_sparse *K)
+{
+  int rc = check_ready(m);
+  if (rc || (rc = check_matrix(m, K))) return rc;
+  memcpy(K->values, m->Alin, (size_t)m->nnz * sizeof *K->values);
   return CSUB_OK;
 }
 
-int csub_fe_mass(const csub_fe_model *m, csub_real *M)
+int csub_fe_mass(const csub_fe_model *m, csub_sparse *M)
 {
   int rc = check_ready(m);
-  if (rc) return rc;
-  if (!M) return CSUB_EINVAL;
-  memcpy(M, m->M, (size_t)m->nnz * sizeof *M);
+  if (rc || (rc = check_matrix(m, M))) return rc;
+  memcpy(M->values, m->M, (size_t)m->nnz * sizeof *M->values);
   return CSUB_OK;
 }
 

@@ -224,6 +224,11 @@ static int build_pattern(csub_fe_model *m)
   rc = CSUB_OK;
 fail:
   if (rc == CSUB_ENOMEM) CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: sparse pattern");
+  if (rc) {
+    free(m->colptr);
+    free(m->rowind);
+    m->colptr = m->rowind = NULL;
+  }
   free(pairs); free(adjptr); free(gfirst); free(gcnt);
   return rc;
 }
@@ -274,11 +279,8 @@ static int alloc_workspaces(csub_fe_model *m)
   m->wT = malloc(ne * ne * sizeof *m->wT);
   m->wtmp = malloc(((size_t)m->n + 1) * sizeof *m->wtmp);
   m->work = malloc(((size_t)m->kind->work_size + 1) * sizeof *m->work);
-  m->Alin = calloc((size_t)m->nnz, sizeof *m->Alin);
-  m->M = calloc((size_t)m->nnz, sizeof *m->M);
   m->p = calloc((size_t)m->n + 1, sizeof *m->p);
-  if (!m->wX || !m->wz || !m->wf || !m->wA || !m->wT || !m->wtmp || !m->work || !m->Alin ||
-      !m->M || !m->p)
+  if (!m->wX || !m->wz || !m->wf || !m->wA || !m->wT || !m->wtmp || !m->work || !m->p)
     return CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: workspaces");
   return CSUB_OK;
 }
@@ -360,8 +362,19 @@ int csub_fe_model_finalize(csub_fe_model *m)
   if (!m) return CSUB_EINVAL;
   if (m->finalized) return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: model already finalized");
   int rc;
-  if ((rc = number_unknowns(m)) || (rc = build_pattern(m)) || (rc = build_element_maps(m)) ||
-      (rc = alloc_workspaces(m)) || (rc = assemble_constant(m)))
+  if ((rc = number_unknowns(m)) || (rc = build_pattern(m))) return rc;
+  /* hand the pattern to csub_sparse matrices: they own it from here on */
+  rc = csub_sparse_create_csc(m->ctx, m->n, m->n, m->colptr, m->rowind, NULL, &m->Alin_s);
+  free(m->colptr);
+  free(m->rowind);
+  m->colptr = m->rowind = NULL;
+  if (rc) return rc;
+  if ((rc = csub_sparse_create_like(m->ctx, m->Alin_s, &m->M_s))) return rc;
+  m->colptr = m->Alin_s->colptr;
+  m->rowind = m->Alin_s->rowind;
+  m->Alin = m->Alin_s->values;
+  m->M = m->M_s->values;
+  if ((rc = build_element_maps(m)) || (rc = alloc_workspaces(m)) || (rc = assemble_constant(m)))
     return rc;
   assemble_points(m);
   m->finalized = 1;

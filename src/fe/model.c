@@ -78,8 +78,10 @@ void csub_fe_model_free(csub_fe_model **model)
   free(m->X); free(m->conn); free(m->ref); free(m->master); free(m->fixed);
   free(m->pm); free(m->nload);
   free(m->pdof); free(m->sdof); free(m->edof); free(m->eslave);
-  free(m->colptr); free(m->rowind); free(m->emap);
-  free(m->Alin); free(m->M); free(m->p);
+  free(m->emap);
+  csub_sparse_free(&m->Alin_s);
+  csub_sparse_free(&m->M_s);
+  free(m->p);
   free(m->wX); free(m->wz); free(m->wA); free(m->wf); free(m->wT); free(m->wtmp);
   free(m->work);
   free(m);

@@ -45,7 +45,8 @@ struct csub_fe_model {
   csub_index nnz;
   csub_index *colptr, *rowind;
   int *emap;            /* n_elem x ne x ne positions in values (-1 skipped), column-major */
-  csub_real *Alin, *M;  /* nnz values */
+  csub_sparse *Alin_s, *M_s; /* own the pattern (colptr/rowind point into Alin_s) */
+  csub_real *Alin, *M;  /* their values */
   csub_real *p;         /* n load vector */
   /* workspaces (sized at finalize) */
   csub_real *wX, *wz, *wA, *wf, *wT, *wtmp, *work;
@@ -66,5 +67,7 @@ void fe_transform(const csub_fe_model *m, csub_index e, int mode, csub_real *x);
 void fe_scatter_matrix(const csub_fe_model *m, csub_index e, const csub_real *Ae, csub_real *V);
 /** y = A x for values A in the model's pattern (symmetric storage of both triangles). */
 void fe_matvec(const csub_fe_model *m, const csub_real *A, const csub_real *x, csub_real *y);
+/** A1(z) values into V (zeroed first). */
+int fe_cubic_values(csub_fe_model *m, const csub_real *z, csub_real *V);
 
 #endif

@@ -127,7 +127,7 @@ int csub_fe_buckle(csub_fe_model *m, int n_req, csub_real *factors, csub_real *s
   const int lworkl = 3 * ncv * ncv + 6 * ncv;
   int rc = CSUB_OK;
   fe_lu *lu = NULL;
-  csub_real *A1 = malloc((size_t)m->nnz * sizeof *A1);
+  csub_real *A1 = malloc(((size_t)m->nnz + 1) * sizeof *A1);
   csub_real *z0 = malloc((size_t)n * sizeof *z0);
   csub_real *resid = malloc((size_t)n * sizeof *resid);
   csub_real *v = malloc((size_t)n * ncv * sizeof *v);
@@ -147,7 +147,7 @@ int csub_fe_buckle(csub_fe_model *m, int n_req, csub_real *factors, csub_real *s
   if ((rc = fe_lu_create(m, &lu)) || (rc = fe_lu_factor(lu, m->Alin))) goto done;
   for (int i = 0; i < n; i++) z0[i] = m->p[i];
   if ((rc = fe_lu_solve(lu, z0, 1))) goto done; /* linear prestress state at λ = 1 */
-  if ((rc = csub_fe_cubic_matrix(m, z0, A1))) goto done;
+  if ((rc = fe_cubic_values(m, z0, A1))) goto done;
 
   int ido = 0, info = 0, iparam[11] = {0}, ipntr[14] = {0};
   iparam[0] = 1;

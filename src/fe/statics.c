@@ -57,7 +57,7 @@ static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vect
   (void)fu; (void)t1; (void)t2;
   fe_kin *k = data;
   /* the CSC arrays of J were filled with our pattern at set-up; only values change */
-  int rc = csub_fe_tangent(k->m, N_VGetArrayPointer(u), SUNSparseMatrix_Data(J));
+  int rc = csub_fe_tangent_values(k->m, N_VGetArrayPointer(u), SUNSparseMatrix_Data(J));
   if (rc) {
     k->last_rc = rc;
     return rc == CSUB_ERECOVERABLE ? 1 : -1;

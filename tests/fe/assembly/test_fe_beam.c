@@ -118,7 +118,7 @@ static void finite_differences(csub_context *ctx)
   const csub_index *cp, *ri;
   CHECK_OK(csub_fe_pattern(m, &nnz, &cp, &ri));
   double *z = malloc(n * sizeof *z), *f = malloc(n * sizeof *f), *fp = malloc(n * sizeof *fp),
-         *fm = malloc(n * sizeof *fm), *K = malloc(nnz * sizeof *K), *scale = malloc(n * sizeof *scale);
+         *fm = malloc(n * sizeof *fm), *K = NULL, *scale = malloc(n * sizeof *scale);
   unsigned seed = 7;
   for (csub_index p = 0; p < csub_fe_n_points(m); p++)
     for (int k = 0; k < 6; k++) {
@@ -128,7 +128,10 @@ static void finite_differences(csub_context *ctx)
   for (csub_index e = 0; e < NEL; e++) scale[csub_fe_stress_index(m, e, 0)] = 1e5;
   for (csub_index i = 0; i < n; i++) z[i] = scale[i] * urand(&seed);
   CHECK_OK(csub_fe_internal_force(m, z, f));
-  CHECK_OK(csub_fe_tangent(m, z, K));
+  csub_sparse *Ks = NULL;
+  CHECK_OK(csub_fe_matrix_create(m, &Ks));
+  CHECK_OK(csub_fe_tangent(m, z, Ks));
+  K = Ks->values;
   double errf = 0, maxf = 0, errk = 0, maxk = 0;
   for (csub_index j = 0; j < n; j++) {
     const double h = 1e-5 * scale[j], zj = z[j];
@@ -165,7 +168,8 @@ static void finite_differences(csub_context *ctx)
   double d[3] = {L - Xr[0], 0 - Xr[1], 0 - Xr[2]};
   double want = ur[1] + (th[2] * d[0] - th[0] * d[2]);
   CHECK_CLOSE(csub_fe_point_value(m, z, NEL, 1), want, 1e-12, 1e-15);
-  free(z); free(f); free(fp); free(fm); free(K); free(scale);
+  csub_sparse_free(&Ks);
+  free(z); free(f); free(fp); free(fm); free(scale);
   csub_fe_model_free(&m);
 }
 
