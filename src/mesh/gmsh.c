@@ -39,7 +39,11 @@ static int begin_line(reader *r, const char *expected)
     if (r->buf[r->pos] == '\n') r->line++;
     r->pos++;
   }
-  if (r->pos >= r->len) return fail_at(r, "unexpected end of file (truncated?)", expected);
+  if (r->pos >= r->len) {
+    /* Name the last line of the file, not the empty one after its final newline. */
+    long last = r->line - (r->len > 0 && r->buf[r->len - 1] == '\n' && r->line > 1);
+    return fail_at_line(r, last, "unexpected end of file (truncated?)", expected);
+  }
   return CSUB_OK;
 }
 
@@ -365,7 +369,7 @@ static int read_nodes(reader *r, gmsh_file *g)
     const char *bh = "node block: entityDim entityTag parametric numNodesInBlock";
     if ((status = begin_line(r, bh)) || (status = field_count(r, 0, 3, &dim, bh)) ||
         (status = field_int(r, &tag, bh)) || (status = field_count(r, 0, 1, &parametric, bh)) ||
-        (status = field_record_count(r, &count, bh)) || (status = end_line(r, bh)))
+        (status = field_record_count(r, &count, bh)))
       return status;
     if (seen + count > n_nodes) {
       char what[128];
@@ -373,11 +377,11 @@ static int read_nodes(reader *r, gmsh_file *g)
                n_nodes);
       return fail_at(r, what, "numNodes in the $Nodes header = sum of the block sizes");
     }
+    if ((status = end_line(r, bh))) return status;
     for (long long i = 0; i < count; i++) {
       long long t;
       if ((status = begin_line(r, "node tag")) ||
-          (status = field_count(r, 1, (long long)1 << 62, &t, "node tag")) ||
-          (status = end_line(r, "the node tag")))
+          (status = field_count(r, 1, (long long)1 << 62, &t, "node tag")))
         return status;
       if (t < min_tag || t > max_tag) {
         char what[128];
@@ -385,6 +389,7 @@ static int read_nodes(reader *r, gmsh_file *g)
                  min_tag, max_tag);
         return fail_at(r, what, "minNodeTag <= tag <= maxNodeTag");
       }
+      if ((status = end_line(r, "the node tag"))) return status;
       g->keys[seen + i] = (node_key){t, seen + i};
     }
     int extra = parametric ? (int)dim : 0;
@@ -452,7 +457,7 @@ static int read_elements(reader *r, gmsh_file *g)
     const char *bh = "element block: entityDim entityTag elementType numElementsInBlock";
     if ((status = begin_line(r, bh)) || (status = field_count(r, 0, 3, &dim, bh)) ||
         (status = field_int(r, &tag, bh)) || (status = field_int(r, &type, bh)) ||
-        (status = field_record_count(r, &count, bh)) || (status = end_line(r, bh)))
+        (status = field_record_count(r, &count, bh)))
       return status;
     int npe;
     switch (type) {
@@ -480,6 +485,7 @@ static int read_elements(reader *r, gmsh_file *g)
                n_elements);
       return fail_at(r, what, "numElements in the $Elements header = sum of the block sizes");
     }
+    if ((status = end_line(r, bh))) return status;
     long long ent = entity_find(g, (int)dim, tag);
     for (long long i = 0; i < count; i++) {
       const char *eh = npe == 4 ? "element tag and 4 node tags"

@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 csub_add_test(test_mesh_generate SOURCES test_mesh_generate.c LIBS csub_mesh LABELS unit verify)
+csub_add_test(test_mesh_gmsh SOURCES test_mesh_gmsh.c LIBS csub_mesh LABELS unit)
