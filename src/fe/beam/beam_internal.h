@@ -48,4 +48,16 @@ void csub_beam_add_block4(csub_real *K, const int d[4], const csub_real *sg, csu
  *  (4x4 row-major) for dofs (v0, v0', v1, v1'). */
 void csub_beam_hermite_geometric(csub_real L, csub_real G[16]);
 
+/* The four kernels of the kind table (contracts in element.h and beam.h). */
+int csub_beam_linear(const csub_real *X, const csub_element_section *sec, csub_real *A_lin,
+                     csub_real *work);
+int csub_beam_cubic(const csub_real *X, const csub_element_section *sec, const csub_real *z_e,
+                    csub_real *A1, csub_real *f3, csub_real *work);
+int csub_beam_mass(const csub_real *X, const csub_element_section *sec, int lumped,
+                   csub_real *M, csub_real *work);
+int csub_beam_output(const csub_real *X, const csub_element_section *sec, const csub_real *z_e,
+                     csub_real *out, csub_real *work);
+/** Names (with units) of the 6 output values. */
+extern const char *const csub_beam_output_names[6];
+
 #endif
