@@ -77,17 +77,24 @@ static int check_quad(const csub_mesh *m, csub_index e, const csub_mesh_check_op
   csub_real area = 0.5 * csub_v3_norm(n);
   r->min_area = fmin(r->min_area, area);
   r->max_area = fmax(r->max_area, area);
-  if (!(area > o->min_area_ratio * h2)) {
+  /* Corner cross products (twice the corner triangles' vector areas). A flat element
+   * has all of them ~0; a bow tie has large corners but a zero mean normal n. */
+  csub_real corner[4][3], corner_max = 0;
+  for (int k = 0; k < 4; k++) {
+    csub_real out[3], in[3];
+    csub_v3_sub(p[(k + 1) % 4], p[k], out);
+    csub_v3_sub(p[(k + 3) % 4], p[k], in);
+    csub_v3_cross(out, in, corner[k]);
+    corner_max = fmax(corner_max, csub_v3_norm(corner[k]));
+  }
+  if (!(0.5 * corner_max > o->min_area_ratio * h2)) {
     snprintf(what, sizeof what, "zero area (%g m^2 for a longest edge of %g m)", area, sqrt(h2));
     note(first, m, e, what);
     r->n_degenerate++;
     return 1;
   }
   for (int k = 0; k < 4; k++) { /* every corner must turn like the mean normal */
-    csub_real out[3], in[3], ck[3];
-    csub_v3_sub(p[(k + 1) % 4], p[k], out);
-    csub_v3_sub(p[(k + 3) % 4], p[k], in);
-    csub_v3_cross(out, in, ck);
+    const csub_real *ck = corner[k];
     if (!(csub_v3_dot(ck, n) > 0)) {
       snprintf(what, sizeof what, "inverted or re-entrant corner at node %lld (bow tie or "
                "non-convex quad)", (long long)c[k]);
