@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Tests of the fe room: assembly identities (unit) and comparisons with published values (verify).
 csub_add_test(test_fe_beam SOURCES test_fe_beam.c LIBS csub_fe LABELS verify TIMEOUT 60)
+csub_add_test(test_fe_obstacle SOURCES test_fe_obstacle.c LIBS csub_fe LABELS verify TIMEOUT 60)
