@@ -2,3 +2,4 @@
 # Tests of the fe room: assembly identities (unit) and comparisons with published values (verify).
 csub_add_test(test_fe_beam SOURCES test_fe_beam.c LIBS csub_fe LABELS verify TIMEOUT 60)
 csub_add_test(test_fe_obstacle SOURCES test_fe_obstacle.c LIBS csub_fe LABELS verify TIMEOUT 60)
+csub_add_test(test_fe_shell_verify SOURCES test_fe_shell_verify.c LIBS csub_fe LABELS verify TIMEOUT 60)
