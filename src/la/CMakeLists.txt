@@ -3,3 +3,9 @@
 csub_add_room(la SOURCES so3.c sparse_pattern.c sparse_matrix.c klu_solver.c inertia.c
               eigen_common.c eigen_arpack.c eigen_buckling.c
               DEPENDS csub_core)
+
+# Benchmark (run by benchmarks/run; argument: elements per side, default 200).
+if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_la.c)
+  add_executable(bench_la ${PROJECT_SOURCE_DIR}/benchmarks/bench_la.c)
+  target_link_libraries(bench_la PRIVATE csub_la)
+endif()
