@@ -95,10 +95,11 @@ typedef struct csub_mesh_spec {
   csub_real width;      /**< plate, strip [m] */
   csub_real angle;      /**< panel opening angle [rad] */
   csub_real hole_angle; /**< hemisphere: polar angle of the hole's edge from the pole [rad] */
-  csub_real grading;    /**< tube: tip/root element length ratio (1 uniform) */
-  int n_circ;           /**< tube, panel: elements around */
+  csub_real grading;    /**< tube, line: tip/root element length ratio (1 uniform; 0 is read as 1) */
+  int n_circ;           /**< tube, panel: elements around (tube: >= 3 full, >= 2 half) */
   int n_axial;          /**< tube, panel, line: elements along */
-  int n1, n2;           /**< plate, strip, hemisphere: elements in each direction */
+  int n1, n2;           /**< plate, strip: along x, along y; hemisphere: meridian, azimuth;
+                             line: n1 is used when n_axial is 0 */
   int half;             /**< tube: 1 for the half model (symmetry about z = 0) */
   char path[1024];      /**< gmsh: path of the .msh file, already resolved */
   int quarter;          /**< panel: 1 for the quarter model (0 <= x <= length/2, p >= 0) */
