@@ -27,7 +27,8 @@
  *   Node k of ring j (x = x_j) is node j*n_ring + k with n_ring = n_circ (full:
  *   the circumference closes without a duplicate node) or n_circ + 1 (half);
  *   node k sits at a = k * (2 pi or pi) / n_circ. Element k of band j is
- *   element j*n_circ + k with nodes (j,k) (j,k+1) (j+1,k+1) (j+1,k).
+ *   element j*n_circ + k with nodes (j,k) (j,k+1) (j+1,k+1) (j+1,k), k+1 taken
+ *   modulo n_circ for the full tube.
  *   Node sets: "root" (x = 0), "tip" (x = length), "symmetry" (z = 0 edges,
  *   half only: a = 0 then a = pi, ring by ring), "symmetry_a0" (a = 0, y > 0)
  *   and "symmetry_api" (a = pi, y < 0), half only. Element sets: "all".
@@ -186,7 +187,7 @@ CSUB_API const char *csub_mesh_kind_name(csub_mesh_kind kind);
  */
 CSUB_API int csub_mesh_read_gmsh(csub_context *ctx, const char *path, csub_mesh **out);
 
-/* ---- access -------------------------------------------------------------- */
+/* ---- access (a NULL mesh gives 0 counts and NULL arrays) ------------------ */
 
 CSUB_API csub_element_type csub_mesh_element_type(const csub_mesh *mesh);
 /** Nodes per element (4 or 2). */

@@ -210,9 +210,15 @@ const char *csub_mesh_element_set_name(const csub_mesh *mesh, int i)
   return mesh->element_sets.sets[i].name;
 }
 
-csub_element_type csub_mesh_element_type(const csub_mesh *mesh) { return mesh->type; }
-int csub_mesh_nodes_per_element(const csub_mesh *mesh) { return mesh->npe; }
+csub_element_type csub_mesh_element_type(const csub_mesh *mesh)
+{
+  return mesh ? mesh->type : CSUB_ELEMENT_QUAD4;
+}
+int csub_mesh_nodes_per_element(const csub_mesh *mesh) { return mesh ? mesh->npe : 0; }
 csub_index csub_mesh_n_nodes(const csub_mesh *mesh) { return mesh ? mesh->n_nodes : 0; }
 csub_index csub_mesh_n_elements(const csub_mesh *mesh) { return mesh ? mesh->n_elements : 0; }
-const csub_real *csub_mesh_coordinates(const csub_mesh *mesh) { return mesh->xyz; }
-const csub_index *csub_mesh_connectivity(const csub_mesh *mesh) { return mesh->conn; }
+const csub_real *csub_mesh_coordinates(const csub_mesh *mesh) { return mesh ? mesh->xyz : NULL; }
+const csub_index *csub_mesh_connectivity(const csub_mesh *mesh)
+{
+  return mesh ? mesh->conn : NULL;
+}

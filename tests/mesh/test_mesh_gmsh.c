@@ -46,6 +46,12 @@ static void test_good_file(void)
   if (n == 1) CHECK(x[3 * idx[0]] == 2 && x[3 * idx[0] + 1] == 2);
   CHECK(csub_mesh_n_node_sets(m) == 4 && csub_mesh_n_element_sets(m) == 1);
   csub_mesh_free(&m);
+  /* The same through a model file's spec. */
+  csub_mesh_spec spec = {.kind = CSUB_MESH_GMSH};
+  snprintf(spec.path, sizeof spec.path, "%s", "tests/mesh/data/plate2x2.msh");
+  CHECK_OK(csub_mesh_generate(ctx, &spec, &m));
+  CHECK(csub_mesh_n_elements(m) == 4);
+  csub_mesh_free(&m);
 }
 
 /* Lines become the elements when there are no quadrangles; sparse node tags are fine. */
