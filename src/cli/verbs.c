@@ -13,12 +13,13 @@ const cli_verb cli_verbs[] = {
     {"modes", "natural frequencies and mode shapes",
      "Lowest natural frequencies of each substructure (ARPACK shift-invert with KLU).\n"
      "Writes modes.csv (frequency_hz, classification), modes VTU, summary.json\n"
-     "(frequencies_hz ascending).\n",
-     "issue #3", NULL},
+     "(frequencies_hz ascending). The joints hold their nodes still (the hub at rest).\n"
+     "The half tube has only the modes symmetric about its symmetry plane.\n",
+     NULL, cli_verb_modes},
     {"buckle", "linear buckling load factors",
      "Linear buckling about the linear prestress state of the static load case.\n"
-     "Writes buckling.csv and summary.json (load_factors).\n",
-     "issue #3", NULL},
+     "Writes buckling.csv, buckle_<k>.vtu and summary.json (load_factors).\n",
+     NULL, cli_verb_buckle},
     {"path", "static equilibrium path by arc-length continuation",
      "Traces R(z, lambda) = f_int(z) - lambda p = 0 with KINSOL, detects limit and\n"
      "bifurcation points. Writes path.csv, VTU states and summary.json.\n",

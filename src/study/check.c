@@ -1,0 +1,40 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* `corosub check`: build every substructure and print the model's size. */
+#include "corosub/study.h"
+
+int csub_study_check(csub_context *ctx, const csub_model *model, FILE *out)
+{
+  fprintf(out, "check: model = %s\n", model->name);
+  fprintf(out, "check: hash = %s\n", model->hash);
+  fprintf(out, "check: substructures = %d\n", model->n_substructures);
+  fprintf(out, "check: system_nodes = %d\n", model->n_nodes);
+  fprintf(out, "check: joints = %d\n", model->n_joints);
+  csub_index total = 0;
+  for (int i = 0; i < model->n_substructures; i++) {
+    const csub_model_substructure *sub = &model->substructures[i];
+    csub_study_fe *s = NULL;
+    int rc = csub_study_fe_build(ctx, model, i, NULL, CSUB_SUPPORT_JOINTS_FIXED, &s);
+    if (rc) return rc;
+    csub_fe_counts c;
+    csub_fe_counts_get(s->fe, &c);
+    const char *name = sub->name;
+    fprintf(out, "check: %s.mesh = %s\n", name, csub_mesh_kind_name(sub->mesh.kind));
+    fprintf(out, "check: %s.element = %s\n", name,
+            sub->element == CSUB_ELEMENT_BEAM_MIXED ? "beam_mixed" : "shell_mixed");
+    fprintf(out, "check: %s.elements = %lld\n", name, (long long)csub_mesh_n_elements(s->mesh));
+    fprintf(out, "check: %s.nodes = %lld\n", name, (long long)csub_mesh_n_nodes(s->mesh));
+    fprintf(out, "check: %s.interfaces = %d\n", name, sub->n_interfaces);
+    fprintf(out, "check: %s.unknowns = %lld\n", name, (long long)c.total);
+    fprintf(out, "check: %s.unknowns_displacement = %lld\n", name, (long long)c.displacement);
+    fprintf(out, "check: %s.unknowns_rotation = %lld\n", name, (long long)c.rotation);
+    fprintf(out, "check: %s.unknowns_stress = %lld\n", name, (long long)c.stress);
+    fprintf(out, "check: %s.dofs_eliminated = %lld\n", name, (long long)c.eliminated);
+    fprintf(out, "check: %s.dofs_slave = %lld\n", name, (long long)c.slave);
+    static const char *const reductions[] = {"full", "model1", "model2", "custom"};
+    fprintf(out, "check: %s.reduction = %s\n", name, reductions[sub->reduction.kind]);
+    total += c.total;
+    csub_study_fe_free(&s);
+  }
+  fprintf(out, "check: unknowns_total = %lld\n", (long long)total);
+  return CSUB_OK;
+}

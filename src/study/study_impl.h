@@ -1,0 +1,17 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Private helpers shared by the studies (not installed). */
+#ifndef CSUB_STUDY_IMPL_H
+#define CSUB_STUDY_IMPL_H
+#include "corosub/study.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/** Unknown-vector shape -> mesh-node displacements (n_nodes x 3); work6 holds n_points x 6. */
+int csub_study_shape_to_nodes(const csub_study_fe *s, const csub_real *shape, csub_real *work6,
+                              csub_real *u3);
+/** Write n shapes (columns of n_unknowns) as <dir>/<prefix>_<k>.vtu, scaled for viewing. */
+int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const char *dir,
+                            const char *prefix, int n, const csub_real *shapes);
+#endif
