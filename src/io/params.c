@@ -93,6 +93,7 @@ static int resolve_scalar(csub_context *ctx, ynode *n, const char *field, plooku
     for (int i = 0; i < L->visible; i++) {
       const csub_model_param *p = &L->m->parameters[i];
       if (strcmp(p->name, t + 1) != 0) continue;
+      n->param = i + 1;
       if (p->is_string) {
         n->is_num = 0;
         n->quoted = 1;
@@ -119,7 +120,9 @@ static int resolve_scalar(csub_context *ctx, ynode *n, const char *field, plooku
   if (t[0] == '$' && t[1] == '{') {
     const char *close = strchr(t, '}');
     if (close == NULL)
-      return io_fail(ctx, &n->loc, field, "unterminated '${' (expected '}')");
+      return io_fail(ctx, &n->loc, field,
+                     "unterminated '${' (expected '}'; note that ' #' starts a YAML comment: "
+                     "quote the value)");
     if (close == t + len - 1) {
       double v;
       int st = eval_at(ctx, n, field, 2, t + 2, (size_t)(close - t - 2), L, &v);
@@ -134,6 +137,13 @@ static int resolve_scalar(csub_context *ctx, ynode *n, const char *field, plooku
   char *buf = malloc(cap);
   if (buf == NULL) return CSUB_ENOMEM;
   for (size_t i = 0; i < len;) {
+    if (t[i] == '$' && t[i + 1] != '{') {
+      free(buf);
+      csub_model_location loc = n->loc;
+      loc.col += (int)i;
+      return io_fail(ctx, &loc, field,
+                     "'$' inside a text (expected ${expression} there; $name only as the whole value)");
+    }
     if (t[i] == '$' && t[i + 1] == '{') {
       const char *close = strchr(t + i, '}');
       if (close == NULL) {

@@ -22,7 +22,7 @@ static int read_csv(mreader *r, const ynode *fnode, const char *field, const cha
     return io_fail(r->ctx, &fnode->loc, field, "cannot read the table file '%s': %s", path,
                    strerror(errno));
   const char *file = yfiles_add(r->files, path);
-  int st = CSUB_OK, line = 0, cap = 0, seen_data = 0;
+  int st = CSUB_OK, line = 0, cap = 0, seen_data = 0, seen_header = 0;
   char buf[512];
   while (st == CSUB_OK && fgets(buf, sizeof buf, fp)) {
     line++;
@@ -32,7 +32,10 @@ static int read_csv(mreader *r, const ynode *fnode, const char *field, const cha
     char *end;
     double t = strtod(s, &end);
     if (end == s) {
-      if (!seen_data && line == 1) continue; /* header line */
+      if (!seen_data && !seen_header) { /* one header line before the data */
+        seen_header = 1;
+        continue;
+      }
       csub_model_location loc = {file ? file : path, line, (int)(s - buf) + 1};
       st = io_fail(r->ctx, &loc, field, "expected two numbers 'time, value'");
       break;
@@ -40,6 +43,7 @@ static int read_csv(mreader *r, const ynode *fnode, const char *field, const cha
     char *q = end;
     while (isspace((unsigned char)*q)) q++;
     if (*q == ',' || *q == ';') q++;
+    while (isspace((unsigned char)*q)) q++;
     double y = strtod(q, &end);
     char *rest = end;
     while (isspace((unsigned char)*rest)) rest++;

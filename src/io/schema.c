@@ -27,6 +27,18 @@ csub_model_location sch_loc(const ynode *map, const char *key)
   return v ? v->loc : map->kloc;
 }
 
+/* " (parameter 'x' from file:line:col)" when a value came from $x, else "". */
+static const char *origin(const mreader *r, const ynode *v, char *buf, size_t size)
+{
+  buf[0] = '\0';
+  if (v == NULL || v->param <= 0 || v->param > r->m->n_parameters) return buf;
+  const csub_model_param *p = &r->m->parameters[v->param - 1];
+  char where[600];
+  csub_model_location_format(&p->loc, where, sizeof where);
+  snprintf(buf, size, " (value of parameter '%s' set at %s)", p->name, where);
+  return buf;
+}
+
 static void describe(char *buf, size_t size, const ynode *n)
 {
   if (n->kind != Y_SCALAR)
@@ -84,9 +96,10 @@ static int number_of(mreader *r, const ynode *v, const char *field, const char *
     *out = v->num;
     return CSUB_OK;
   }
-  char got[100];
+  char got[100], from[700];
   describe(got, sizeof got, v);
-  return io_fail(r->ctx, &v->loc, field, "expected %s, got %s", expected, got);
+  return io_fail(r->ctx, &v->loc, field, "expected %s, got %s%s", expected, got,
+                 origin(r, v, from, sizeof from));
 }
 
 int sch_real(mreader *r, const ynode *map, const char *path, const char *key, int required,
@@ -118,8 +131,11 @@ int sch_int(mreader *r, const ynode *map, const char *path, const char *key, int
   sch_field(field, sizeof field, path, key);
   st = number_of(r, v, field, "an integer", &x);
   if (st) return st;
-  if (x != floor(x) || fabs(x) > 1e15)
-    return io_fail(r->ctx, &v->loc, field, "expected an integer, got %.15g", x);
+  if (x != floor(x) || fabs(x) > 1e15) {
+    char from[700];
+    return io_fail(r->ctx, &v->loc, field, "expected an integer, got %.15g%s", x,
+                   origin(r, v, from, sizeof from));
+  }
   *out = (long)x;
   return CSUB_OK;
 }
@@ -215,11 +231,11 @@ int sch_enum(mreader *r, const ynode *map, const char *path, const char *key, in
   if (v->kind == Y_SCALAR && !v->is_num)
     for (int k = 0; k < count; k++)
       if (strcmp(v->text, names[k]) == 0) return *out = k, CSUB_OK;
-  char got[100], sugg[128] = "";
+  char got[100], sugg[128] = "", from[700];
   describe(got, sizeof got, v);
   if (v->kind == Y_SCALAR) io_suggestion(sugg, sizeof sugg, v->text, names, count);
-  return io_fail(r->ctx, &v->loc, field, "unknown value, got %s%s (expected %s)", got, sugg,
-                 expected);
+  return io_fail(r->ctx, &v->loc, field, "unknown value, got %s%s (expected %s)%s", got, sugg,
+                 expected, origin(r, v, from, sizeof from));
 }
 
 int sch_reals(mreader *r, const ynode *map, const char *path, const char *key, int min_n,
@@ -267,7 +283,9 @@ int sch_require(mreader *r, const ynode *map, const char *path, const char *key,
   vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
   csub_model_location loc = key ? sch_loc(map, key) : map->kloc;
-  return io_fail(r->ctx, &loc, sch_field(field, sizeof field, path, key), "%s", msg);
+  char from[700];
+  origin(r, key ? ymap_get(map, key) : NULL, from, sizeof from);
+  return io_fail(r->ctx, &loc, sch_field(field, sizeof field, path, key), "%s%s", msg, from);
 }
 
 int sch_resolve_path(const char *from, const char *rel, char *out, size_t cap)

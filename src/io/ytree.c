@@ -65,6 +65,7 @@ ynode *ynode_copy(const ynode *n)
   c->quoted = n->quoted;
   c->is_num = n->is_num;
   c->num = n->num;
+  c->param = n->param;
   if (n->text && (c->text = strdup(n->text)) == NULL) goto fail;
   for (size_t i = 0; i < n->n; i++) {
     ynode *v = ynode_copy(n->e[i].val);
@@ -248,6 +249,8 @@ static int yb_attach(ybuild *b, ynode *v)
     if (v->kind != Y_SCALAR)
       return io_fail(b->ctx, &v->loc, yb_field(b),
                      "complex mapping key (expected a plain name)");
+    b->path[b->path_len[lvl]] = '\0';
+    yb_path_push(b, v->text, 0);
     for (size_t i = 0; i < top->n; i++)
       if (strcmp(top->e[i].key, v->text) == 0)
         return io_fail(b->ctx, &v->loc, yb_field(b),
@@ -256,8 +259,6 @@ static int yb_attach(ybuild *b, ynode *v)
     b->pending_key[lvl] = v->text;
     v->text = NULL;
     b->pending_loc[lvl] = v->loc;
-    b->path[b->path_len[lvl]] = '\0';
-    yb_path_push(b, b->pending_key[lvl], 0);
     return CSUB_ERANGE; /* key consumed: tell the caller to free v */
   }
   int st = ynode_append(top, b->pending_key[lvl], &b->pending_loc[lvl], v);

@@ -24,6 +24,7 @@ struct ynode {
   int quoted;  /* 1 for quoted/literal/folded scalars: never a number */
   int is_num;  /* set by number inference and parameter substitution */
   double num;
+  int param;   /* 1 + index of the parameter a $name/${} value came from, 0 if none */
   /* maps and sequences */
   size_t n, cap;
   yentry *e;

@@ -1,0 +1,3 @@
+parameters:
+  a: 0
+  b: ${1 / a}

@@ -1,0 +1,2 @@
+outputs:
+  directory: results/$name-run

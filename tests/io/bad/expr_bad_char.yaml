@@ -1,0 +1,3 @@
+parameters:
+  radius: 0.05
+  circ: ${2 * pi ; radius}

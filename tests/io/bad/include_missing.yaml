@@ -1,0 +1,2 @@
+include:
+  - base/does-not-exist.yaml

@@ -1,0 +1,2 @@
+nodes:
+  hub: {position: [0, 0]}

@@ -1,0 +1,12 @@
+materials:
+  alu: {young: 70e9, poisson: 0.3, density: 2700}
+nodes:
+  hub: {position: [0, 0, 0]}
+  tip: {position: [1, 0, 0]}
+substructures:
+  part:
+    mesh:
+      generator: gmsh
+      file: meshes/nothing-here.msh
+    material: alu
+    thickness: 0.001

@@ -1,0 +1,3 @@
+parameters:
+  area: ${pi * radius^2}
+  radius: 0.05

@@ -1,0 +1,5 @@
+materials:
+  alu:
+    young: 70e9
+    poisson: 0.7
+    density: 2700

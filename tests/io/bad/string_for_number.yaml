@@ -1,0 +1,2 @@
+materials:
+  alu: {young: seventy, poisson: 0.3, density: 2700}

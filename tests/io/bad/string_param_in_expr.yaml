@@ -1,0 +1,3 @@
+parameters:
+  symmetry: half
+  n: ${2 * symmetry}

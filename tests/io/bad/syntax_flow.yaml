@@ -1,0 +1,3 @@
+parameters:
+  a: [1, 2
+  b: 3

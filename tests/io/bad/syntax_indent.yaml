@@ -1,0 +1,4 @@
+materials:
+  alu:
+    young: 1
+   poisson: 0.3

@@ -1,0 +1,2 @@
+materials:
+	alu: 1

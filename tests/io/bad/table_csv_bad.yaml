@@ -1,0 +1,5 @@
+motions:
+  m:
+    law: table
+    quantity: angle
+    file: parts/bad_table.csv

@@ -1,0 +1,4 @@
+parameters:
+  radius: 0.05
+nodes:
+  hub: {position: [$radiu, 0, 0]}

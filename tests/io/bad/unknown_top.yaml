@@ -1,0 +1,2 @@
+materails:
+  alu: {young: 70e9, poisson: 0.3, density: 2700}

@@ -1,0 +1,2 @@
+materials:
+  alu: {young: -1, poisson: 0.3, density: 2700}

@@ -1,0 +1,7 @@
+# hash test: same content as hash_b.yaml, written differently
+parameters:
+  e: 70e9
+materials:
+  alu: {young: $e, poisson: 0.3, density: 2700}
+nodes:
+  hub: {position: [0, 0, 0]}

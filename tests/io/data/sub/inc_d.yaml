@@ -1,0 +1,2 @@
+parameters:
+  w: 4
