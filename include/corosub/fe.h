@@ -130,7 +130,8 @@ CSUB_API int csub_fe_add_rigid_section(csub_fe_model *model, const csub_index *n
                                        csub_index *point);
 
 /** Clamp the dofs in `dofs` (csub_fe_dof_bits) of each listed point (node or
- *  reference node). Clamping a slave of a rigid section is CSUB_EINPUT at finalize. */
+ *  reference node). A clamp on a slave of a rigid section is applied to its
+ *  reference node at finalize (exact for a symmetry plane through the reference point). */
 CSUB_API int csub_fe_clamp(csub_fe_model *model, const csub_index *points, csub_index n,
                            unsigned dofs);
 
@@ -257,7 +258,9 @@ typedef struct csub_fe_static_options {
   int n_steps;          /**< equal load steps from the start state to λ [10] */
   int max_iters;        /**< Newton iterations per step [50] */
   csub_real ftol;       /**< scaled residual tolerance ‖R‖∞/(‖λp‖∞ + 1e-300) [1e-9] */
-  int no_line_search;   /**< 1: plain Newton; 0: KINSOL line search [0] */
+  int line_search;      /**< 1: KINSOL line search (KIN_LINESEARCH); 0: full Newton steps,
+                             a failed step is cut instead [0]. The line search took many
+                             short steps on the mixed problem in our tests, hence the default. */
   int max_halvings;     /**< a failed step is retried with half the increment this often [6] */
 } csub_fe_static_options;
 
@@ -272,8 +275,11 @@ typedef struct csub_fe_static_stats {
 } csub_fe_static_stats;
 
 /**
- * Nonlinear statics f_int(z) = λ p with KINSOL (Newton with line search, sparse
- * KLU on the tangent) in load steps from λ = 0 and the state in z.
+ * Nonlinear statics f_int(z) = λ p with KINSOL (exact Newton, optional line search,
+ * sparse KLU on the tangent) in load steps from λ = 0 and the state in z; a failed
+ * step is retried with half the increment. Convergence: ‖D_F R‖∞ ≤ ftol with
+ * D_F = 1/(sqrt|A_lin,ii|·r0), r0 = max_i |λ p_i|/sqrt|A_lin,ii| (energy scaling that
+ * makes force rows and stress (compatibility) rows comparable).
  * @param z      in: start state at λ = 0 (usually zeros); out: state at the last
  *               converged load factor (stats->lambda)
  * @param opts   may be NULL (defaults); @param stats may be NULL

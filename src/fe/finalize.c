@@ -118,14 +118,13 @@ static int number_unknowns(csub_fe_model *m)
   if (!m->pdof || !m->sdof) return CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: dof tables");
   csub_index n = 0;
   memset(&m->counts, 0, sizeof m->counts);
+  /* a constraint on a slave node acts on its reference node (exact for symmetry planes
+   * through the reference point, the case met in practice) */
+  for (csub_index p = 0; p < m->n_nodes; p++)
+    if (m->master[p] >= 0 && m->fixed[p]) m->ref[m->master[p]].fixed |= m->fixed[p];
   for (csub_index p = 0; p < np; p++) {
     int slave = p < m->n_nodes && m->master[p] >= 0;
-    unsigned fixed = p < m->n_nodes ? m->fixed[p] : m->ref[p - m->n_nodes].fixed;
-    if (slave && fixed)
-      return CSUB_ERROR(m->ctx, CSUB_EINPUT,
-                        "fe: node %lld is clamped but follows rigid section %lld: clamp the "
-                        "reference point %lld instead", (long long)p, (long long)m->master[p],
-                        (long long)(m->n_nodes + m->master[p]));
+    unsigned fixed = slave ? 0u : p < m->n_nodes ? m->fixed[p] : m->ref[p - m->n_nodes].fixed;
     for (int k = 0; k < 6; k++) {
       csub_index *d = &m->pdof[6 * p + k];
       if (slave) { *d = CSUB_FE_SLAVE; m->counts.slave++; }

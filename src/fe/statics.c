@@ -56,7 +56,11 @@ static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vect
 {
   (void)fu; (void)t1; (void)t2;
   fe_kin *k = data;
-  /* the CSC arrays of J were filled with our pattern at set-up; only values change */
+  /* KINSOL zeroes the whole matrix (SUNMatZero clears the index arrays as well), so
+   * the pattern is copied back each time before the values */
+  memcpy(SUNSparseMatrix_IndexPointers(J), k->m->colptr,
+         ((size_t)k->m->n + 1) * sizeof *k->m->colptr);
+  memcpy(SUNSparseMatrix_IndexValues(J), k->m->rowind, (size_t)k->m->nnz * sizeof *k->m->rowind);
   int rc = csub_fe_tangent_values(k->m, N_VGetArrayPointer(u), SUNSparseMatrix_Data(J));
   if (rc) {
     k->last_rc = rc;
@@ -130,7 +134,7 @@ int csub_fe_solve_static(csub_fe_model *m, csub_real lambda, const csub_fe_stati
       KINSetLinearSolver(kin, LS, J) || KINSetJacFn(kin, kin_jacobian) ||
       KINSetErrHandlerFn(kin, kin_error, &k) || KINSetMaxSetupCalls(kin, 1) ||
       KINSetNumMaxIters(kin, opt.max_iters) || KINSetFuncNormTol(kin, opt.ftol) ||
-      KINSetScaledStepTol(kin, 1e-14)) {
+      KINSetScaledStepTol(kin, 1e-14) || KINSetMaxNewtonStep(kin, 1e30)) {
     rc = CSUB_ERROR(m->ctx, CSUB_ESOLVER, "fe: KINSOL set-up failed: %s", k.msg);
     goto done;
   }
@@ -145,7 +149,7 @@ int csub_fe_solve_static(csub_fe_model *m, csub_real lambda, const csub_fe_stati
     k.msg[0] = 0;
     k.last_rc = 0;
     memcpy(zsave, N_VGetArrayPointer(u), (size_t)m->n * sizeof *zsave);
-    int flag = KINSol(kin, u, opt.no_line_search ? KIN_NONE : KIN_LINESEARCH, us, fs);
+    int flag = KINSol(kin, u, opt.line_search ? KIN_LINESEARCH : KIN_NONE, us, fs);
     long it = 0, nf = 0;
     csub_real fnorm = 0;
     KINGetNumNonlinSolvIters(kin, &it);
@@ -173,8 +177,9 @@ int csub_fe_solve_static(csub_fe_model *m, csub_real lambda, const csub_fe_stati
       char *name = KINGetReturnFlagName(flag); /* malloc'ed by KINSOL */
       rc = CSUB_ERROR(m->ctx, CSUB_ECONV,
                       "fe: static solve failed at load step %d (lambda %.6g -> %.6g of %.6g) "
-                      "after %d halvings: scaled residual norm %.3e, KINSOL %s%s%s",
-                      step, lam, k.lambda, lambda, opt.max_halvings, fnorm,
+                      "after %d halvings: scaled residual norm %.3e, callback status %d, "
+                      "KINSOL %s%s%s",
+                      step, lam, k.lambda, lambda, opt.max_halvings, fnorm, k.last_rc,
                       name ? name : "?", k.msg[0] ? ": " : "", k.msg);
       free(name);
       goto done;
