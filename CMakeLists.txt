@@ -33,7 +33,7 @@ configure_file(include/corosub/version.h.in ${PROJECT_BINARY_DIR}/include/corosu
 
 # Each room (folder of src/) is an object library; csub_<room> is a static
 # archive of it for the room's own tests, and `corosub` joins all rooms.
-set(CSUB_ROOM_DIRS core output la mesh io fe/shell fe/beam fe path study)
+set(CSUB_ROOM_DIRS core output la mesh io fe/shell fe/beam fe path reduce dyn study)
 foreach(dir IN LISTS CSUB_ROOM_DIRS)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${dir}/CMakeLists.txt)
     add_subdirectory(src/${dir})
