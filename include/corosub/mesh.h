@@ -65,7 +65,7 @@
  *   (R, 0, 0) and "equator_y" (0, R, 0). Element sets: "all".
  * - line: 2-node beam elements along +x from x = 0 to x = length, n_axial
  *   elements (n1 is accepted when n_axial is 0), graded like the tube. Node i
- *   is at x_i. Node sets "x0", "x1". Element sets: "all".
+ *   is at x_i. Node sets "x0" and "root" (x = 0), "x1" and "tip" (x = length). Element sets: "all".
  * - gmsh: a `.msh` 4.1 ASCII file; physical groups become named sets (see
  *   csub_mesh_read_gmsh).
  */

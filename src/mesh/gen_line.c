@@ -30,6 +30,9 @@ int csub_mesh_generate_line(csub_context *ctx, const csub_mesh_spec *spec, csub_
   }
   if ((status = csub_mesh_add_node_range(ctx, m, "x0", 1, 0, 1)) ||
       (status = csub_mesh_add_node_range(ctx, m, "x1", 1, n, 1)) ||
+      /* "root"/"tip" as for the tube, so beam and shell models read alike */
+      (status = csub_mesh_add_node_range(ctx, m, "root", 1, 0, 1)) ||
+      (status = csub_mesh_add_node_range(ctx, m, "tip", 1, n, 1)) ||
       (status = csub_mesh_add_all_elements(ctx, m)))
     goto fail;
   free(x);
