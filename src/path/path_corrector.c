@@ -1,0 +1,221 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Corrector: KINSOL Newton on [f(z) − λp ; aᵀy − c] = 0 with our KLU as a custom SUNLinearSolver. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <kinsol/kinsol.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include "path/path_internal.h"
+
+/* ---------------------------------------------- custom SUNLinearSolver
+ * Why our own and not SUNLinSol_KLU: the la room's wrapper is the one KLU path of the
+ * project (refactor with fallback, determinant sign, statistics), and the tangent of the
+ * converged point reuses the same symbolic analysis; SUNMatrix and csub_sparse share the
+ * CSC layout, so setup only wraps the SUNMatrix arrays in a csub_sparse view. */
+
+static SUNLinearSolver_Type ls_gettype(SUNLinearSolver S)
+{
+  (void)S;
+  return SUNLINEARSOLVER_DIRECT;
+}
+
+static SUNLinearSolver_ID ls_getid(SUNLinearSolver S)
+{
+  (void)S;
+  return SUNLINEARSOLVER_CUSTOM;
+}
+
+static int ls_initialize(SUNLinearSolver S)
+{
+  (void)S;
+  return SUNLS_SUCCESS;
+}
+
+static int ls_setup(SUNLinearSolver S, SUNMatrix A)
+{
+  csub_path *P = S->content;
+  csub_sparse view = {.nrows = SUNSparseMatrix_Rows(A), .ncols = SUNSparseMatrix_Columns(A),
+                      .nnz = P->B->nnz, .colptr = SUNSparseMatrix_IndexPointers(A),
+                      .rowind = SUNSparseMatrix_IndexValues(A),
+                      .values = SUNSparseMatrix_Data(A)};
+  int rc = csub_klu_factor(P->klu, &view);
+  if (rc == CSUB_ESINGULAR) return SUNLS_PACKAGE_FAIL_REC; /* KINSOL gives up: step is cut */
+  return rc ? SUNLS_PACKAGE_FAIL_UNREC : SUNLS_SUCCESS;
+}
+
+static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol)
+{
+  (void)A;
+  (void)tol;
+  csub_path *P = S->content;
+  memcpy(N_VGetArrayPointer(x), N_VGetArrayPointer(b), (size_t)P->N * sizeof(csub_real));
+  return csub_klu_solve(P->klu, N_VGetArrayPointer(x), 1) ? SUNLS_PACKAGE_FAIL_UNREC
+                                                          : SUNLS_SUCCESS;
+}
+
+static int ls_free(SUNLinearSolver S)
+{
+  if (S) SUNLinSolFreeEmpty(S); /* the content is the path object: not ours to free */
+  return SUNLS_SUCCESS;
+}
+
+static SUNLinearSolver ls_create(csub_path *P)
+{
+  SUNLinearSolver S = SUNLinSolNewEmpty(P->sun);
+  if (!S) return NULL;
+  S->content = P;
+  S->ops->gettype = ls_gettype;
+  S->ops->getid = ls_getid;
+  S->ops->initialize = ls_initialize;
+  S->ops->setup = ls_setup;
+  S->ops->solve = ls_solve;
+  S->ops->free = ls_free;
+  return S;
+}
+
+/* ---------------------------------------------------------- callbacks */
+
+static int cb_code(csub_path *P, int rc)
+{
+  P->last_cb_rc = rc;
+  return rc == CSUB_ERECOVERABLE ? 1 : -1; /* SUNDIALS: > 0 recoverable, < 0 fatal */
+}
+
+/* F(y) = [f(z) − λp ; aᵀy − c] (seed Fig. 2 paths: R(z, λ) plus the step constraint). */
+static int kin_residual(N_Vector u, N_Vector F, void *data)
+{
+  csub_path *P = data;
+  const csub_real *y = N_VGetArrayPointer(u);
+  csub_real *r = N_VGetArrayPointer(F);
+  const csub_index n = P->n;
+  int rc = P->force(P->user, y, r);
+  if (rc) return cb_code(P, rc);
+  const csub_real lam = y[n];
+  csub_real c = -P->c;
+  for (csub_index i = 0; i < n; i++) {
+    r[i] -= lam * P->p[i];
+    c += P->a[i] * y[i];
+    if (!isfinite(r[i])) return cb_code(P, CSUB_ERECOVERABLE);
+  }
+  r[n] = c + P->a[n] * lam;
+  return 0;
+}
+
+static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vector t1,
+                        N_Vector t2)
+{
+  (void)fu;
+  (void)t1;
+  (void)t2;
+  csub_path *P = data;
+  int rc = P->tangent(P->user, N_VGetArrayPointer(u), P->K);
+  if (rc) return cb_code(P, rc);
+  /* KINSOL calls SUNMatZero(J) before this callback, and SUNMatZero_Sparse zeroes the
+   * index arrays too (measured with SUNDIALS 6.4): restore the pattern every time */
+  memcpy(SUNSparseMatrix_IndexPointers(J), P->B->colptr,
+         ((size_t)P->N + 1) * sizeof *P->B->colptr);
+  memcpy(SUNSparseMatrix_IndexValues(J), P->B->rowind,
+         (size_t)P->B->nnz * sizeof *P->B->rowind);
+  path_fill_bordered(P, SUNSparseMatrix_Data(J), P->a);
+  return 0;
+}
+
+static void kin_error(int code, const char *module, const char *function, char *msg,
+                      void *data)
+{
+  csub_path *P = data;
+  snprintf(P->kin_msg, sizeof P->kin_msg, "%s %s (%d): %s", module, function, code, msg);
+}
+
+int path_kinsol_setup(csub_path *P)
+{
+  const sunindextype N = (sunindextype)P->N;
+  if (SUNContext_Create(NULL, &P->sun)) return CSUB_ENOMEM;
+  P->u = N_VNew_Serial(N, P->sun);
+  P->us = N_VNew_Serial(N, P->sun);
+  P->fs = N_VNew_Serial(N, P->sun);
+  P->J = SUNSparseMatrix(N, N, (sunindextype)P->B->nnz, CSC_MAT, P->sun);
+  if (!P->u || !P->us || !P->fs || !P->J) return CSUB_ENOMEM;
+  memcpy(SUNSparseMatrix_IndexPointers(P->J), P->B->colptr,
+         ((size_t)P->N + 1) * sizeof *P->B->colptr);
+  memcpy(SUNSparseMatrix_IndexValues(P->J), P->B->rowind,
+         (size_t)P->B->nnz * sizeof *P->B->rowind);
+  P->LS = ls_create(P);
+  P->kin = KINCreate(P->sun);
+  if (!P->LS || !P->kin) return CSUB_ENOMEM;
+  N_VConst(1.0, P->us);
+  N_VConst(1.0, P->fs);
+  if (KINInit(P->kin, kin_residual, P->u) || KINSetUserData(P->kin, P) ||
+      KINSetErrHandlerFn(P->kin, kin_error, P) || KINSetLinearSolver(P->kin, P->LS, P->J) ||
+      KINSetJacFn(P->kin, kin_jacobian) || KINSetMaxSetupCalls(P->kin, 1) ||
+      KINSetScaledStepTol(P->kin, 1e-15))
+    return CSUB_ERROR(P->ctx, CSUB_ESOLVER, "path: KINSOL set-up failed: %s", P->kin_msg);
+  return CSUB_OK;
+}
+
+void path_kinsol_free(csub_path *P)
+{
+  if (P->kin) KINFree(&P->kin);
+  if (P->LS) SUNLinSolFree(P->LS);
+  if (P->J) SUNMatDestroy(P->J);
+  if (P->u) N_VDestroy(P->u);
+  if (P->us) N_VDestroy(P->us);
+  if (P->fs) N_VDestroy(P->fs);
+  if (P->sun) SUNContext_Free(&P->sun);
+  P->kin = NULL;
+  P->LS = NULL;
+  P->J = NULL;
+  P->u = P->us = P->fs = NULL;
+}
+
+/* Residual scaling: force rows by the energy-consistent 1/(d_i r0) of the start
+ * tangent times 1/Λ (the load level), the constraint row by 1/|its increment|, so
+ * ftol is a relative tolerance on both (docs/path.md). */
+static void set_scales(csub_path *P, const csub_real *y, csub_real cref)
+{
+  const csub_index n = P->n;
+  csub_real *fs = N_VGetArrayPointer(P->fs), *us = N_VGetArrayPointer(P->us);
+  const csub_real Lam = fmax(fabs(y[n]), P->lam_scale);
+  csub_real zmax = 0;
+  for (csub_index i = 0; i < n; i++) zmax = fmax(zmax, fabs(y[i]));
+  for (csub_index i = 0; i < n; i++) {
+    fs[i] = P->fscale_base[i] / Lam;
+    us[i] = 1.0 / (zmax > 0 ? zmax : 1.0);
+  }
+  cref = fabs(cref);
+  fs[n] = 1.0 / (cref > 0 ? cref : 1.0);
+  us[n] = 1.0 / Lam;
+}
+
+int path_correct(csub_path *P, csub_real *y, csub_real cref, int *iters)
+{
+  *iters = 0;
+  memcpy(N_VGetArrayPointer(P->u), y, (size_t)P->N * sizeof *y);
+  set_scales(P, y, cref);
+  KINSetNumMaxIters(P->kin, P->opt.max_iters);
+  KINSetFuncNormTol(P->kin, P->opt.ftol);
+  P->last_cb_rc = 0;
+  P->kin_msg[0] = 0;
+  int flag = KINSol(P->kin, P->u, P->opt.line_search ? KIN_LINESEARCH : KIN_NONE, P->us, P->fs);
+  long it = 0;
+  csub_real fnorm = 0;
+  KINGetNumNonlinSolvIters(P->kin, &it);
+  KINGetFuncNorm(P->kin, &fnorm);
+  *iters = (int)it;
+  P->res.newton_iters += it;
+  P->res.corrector_calls++;
+  const int ok = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
+                 (flag == KIN_STEP_LT_STPTOL && fnorm <= 1e3 * P->opt.ftol);
+  if (ok) {
+    memcpy(y, N_VGetArrayPointer(P->u), (size_t)P->N * sizeof *y);
+    return CSUB_OK;
+  }
+  if (P->last_cb_rc && P->last_cb_rc != CSUB_ERECOVERABLE)
+    return CSUB_ERROR(P->ctx, P->last_cb_rc, "path: model callback failed (status %d) at "
+                      "lambda = %.6g", P->last_cb_rc, y[P->n]);
+  csub_log(P->ctx, 2, "path: corrector = failed, kinsol_flag = %d, iters = %ld, fnorm = %.3e, "
+           "msg = %s; %s", flag, it, fnorm, P->kin_msg, csub_context_last_error(P->ctx));
+  return CSUB_ECONV;
+}
