@@ -121,7 +121,8 @@ void path_state_copy(const csub_path *P, path_state *dst, const path_state *src)
 int path_deliver(csub_path *P, const path_state *s, csub_path_point_type type, csub_real arc,
                  csub_real ds);
 /* Corrector + tangent for a step of size h (control units, > 0) from `from` along its
- * tangent, into s. Returns CSUB_OK, CSUB_ECONV (cut the step), callback codes. */
+ * tangent, into s. Returns CSUB_OK, CSUB_ECONV (cut the step), CSUB_ESINGULAR (converged,
+ * but the bordered matrix is singular there: no tangent), callback codes. */
 int path_try(csub_path *P, const path_state *from, csub_real h, path_state *s);
 /* Tangent at s->y with the border of the control (tprev NULL: the start, border e_λ),
  * oriented; sets s->t, det sign and log|det|. */

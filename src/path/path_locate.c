@@ -50,6 +50,14 @@ int path_locate(csub_path *P, csub_real h_step, int bifurcation)
     if (!(m > a + 0.001 * (b - a) && m < b - 0.001 * (b - a))) m = 0.5 * (a + b);
     int rc = path_try(P, &P->cur, m, &P->loc);
     if (rc == CSUB_ECONV) break; /* keep the bracket we have */
+    if (rc == CSUB_ESINGULAR) {
+      /* converged exactly onto the singular point (regula falsi is exact when det K is
+       * linear in s): the root itself; keep the old tangent as its direction */
+      memcpy(P->loc.t, P->cur.t, (size_t)P->N * sizeof *P->loc.t);
+      P->loc.det_sign = 0;
+      P->loc.log_abs_det = -INFINITY;
+      rc = CSUB_OK;
+    }
     if (rc) return rc;
     const csub_real gm = test_value(P, &P->loc, bifurcation);
     if (gm == 0) {
@@ -77,11 +85,15 @@ int path_locate(csub_path *P, csub_real h_step, int bifurcation)
   path_state *s = take_lo ? &P->lo : &P->hi;
   const csub_real hs = take_lo ? a : b;
   /* K and stability at the chosen point (the last evaluation may have been the other) */
-  int rc = path_tangent_at(P, s, P->cur.t);
-  if (rc && rc != CSUB_ESINGULAR) return rc == CSUB_ECONV ? CSUB_OK : rc;
+  int rc = s->det_sign == 0 ? CSUB_ESINGULAR : path_tangent_at(P, s, P->cur.t);
   if (rc == CSUB_OK) {
     rc = path_stability(P, s);
     if (rc) return rc;
+  } else if (rc == CSUB_ESINGULAR || rc == CSUB_ECONV) {
+    s->n_unstable = -1; /* singular: the count is not defined at the point itself */
+    s->eig_min = 0;
+  } else {
+    return rc;
   }
   csub_path_point_type type = CSUB_PATH_BIFURCATION;
   if (!bifurcation) type = P->cur.t[P->n] > 0 ? CSUB_PATH_LIMIT_MAX : CSUB_PATH_LIMIT_MIN;
@@ -160,6 +172,7 @@ int csub_path_switch_branch(csub_path *P, int choice)
   path_state from = {.y = b->y, .t = phi};
   for (int k = 0; k < 12; k++) {
     rc = path_try(P, &from, h, s);
+    if (rc == CSUB_ESINGULAR) rc = CSUB_ECONV;
     if (rc != CSUB_ECONV) break;
     P->res.failed_steps++;
     h *= 0.5;

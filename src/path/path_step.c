@@ -106,8 +106,7 @@ int path_try(csub_path *P, const path_state *from, csub_real h, path_state *s)
     dp += wi * (P->ypred[i] - from->y[i]) * (P->ypred[i] - from->y[i]);
   }
   if (dc > dp) return CSUB_ECONV;
-  rc = path_tangent_at(P, s, from->t);
-  return rc == CSUB_ESINGULAR ? CSUB_ECONV : rc;
+  return path_tangent_at(P, s, from->t); /* CSUB_ESINGULAR: B singular at s->y */
 }
 
 int path_deliver(csub_path *P, const path_state *s, csub_path_point_type type, csub_real arc,
@@ -276,6 +275,7 @@ int csub_path_step(csub_path *P, csub_path_stop *stop)
   for (;;) {
     h = clip_dlambda(P, fmin(P->ds, P->dsmax));
     rc = path_try(P, &P->cur, h, &P->trial);
+    if (rc == CSUB_ESINGULAR) rc = CSUB_ECONV; /* landed on a singular point: cut */
     if (rc == CSUB_OK && path_dot(P, P->trial.t, P->cur.t) < cos_max) rc = CSUB_ECONV;
     if (rc == CSUB_OK) break;
     if (rc != CSUB_ECONV) return rc;
