@@ -1,0 +1,296 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The component-mode basis of seed Eq. (20): frame rigid-body fields, constraint
+ * modes by static condensation, fixed-interface natural modes, static equilibrium
+ * modes and modal derivatives, the internal ones M-orthonormalized. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "corosub/eigen.h"
+#include "reduce/reduce_internal.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static const char *const dof_name[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+
+typedef struct iface_dof {
+  csub_index point, index;
+  int dof, itf;
+} iface_dof;
+
+/* Mass inner product on the displacement part (M is zero on stress unknowns). */
+static csub_real m_dot(const csub_sparse *M, const csub_real *a, const csub_real *b,
+                       csub_real *work, csub_index N)
+{
+  csub_sparse_matvec(M, b, work);
+  csub_real s = 0;
+  for (csub_index i = 0; i < N; i++) s += a[i] * work[i];
+  return s;
+}
+
+/* Modified Gram–Schmidt (two passes) of candidate c against the accepted columns
+ * U[0..m-1] in the M inner product; returns 1 if kept (c normalized), 0 if dependent. */
+static int m_orthonormalize(const csub_sparse *M, csub_real *U, int m, csub_real *c,
+                            csub_real *work, csub_index N)
+{
+  csub_real n0 = sqrt(fabs(m_dot(M, c, c, work, N)));
+  if (!(n0 > 0) || !isfinite(n0)) return 0;
+  for (int pass = 0; pass < 2; pass++)
+    for (int k = 0; k < m; k++) {
+      csub_real *u = U + (size_t)N * k, s = m_dot(M, u, c, work, N);
+      for (csub_index i = 0; i < N; i++) c[i] -= s * u[i];
+    }
+  csub_real n1 = sqrt(fabs(m_dot(M, c, c, work, N)));
+  if (!(n1 > 1e-8 * n0)) return 0;
+  for (csub_index i = 0; i < N; i++) c[i] /= n1;
+  return 1;
+}
+
+int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
+                      const csub_index *interfaces, const csub_reduce_options *opts,
+                      csub_reduced **out, csub_reduce_stats *stats)
+{
+  if (out == NULL) return CSUB_EINVAL;
+  *out = NULL;
+  if (!fe || !interfaces || n_interfaces < 1)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "reduce: NULL argument or no interface");
+  const csub_index N = csub_fe_n_unknowns(fe), np = csub_fe_n_points(fe);
+  if (N < 1) return CSUB_ERROR(ctx, CSUB_EINVAL, "reduce: fe model not finalized");
+  csub_reduce_options o = {0};
+  if (opts) o = *opts;
+  if (o.d_factor == 0) o.d_factor = 1.5;
+  if (o.natural_modes < 0 || o.modal_derivatives < 0 ||
+      (o.static_modes != 0 && o.static_modes != 2 && o.static_modes != 4) || o.d_factor <= 1)
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "reduce: bad counts (natural %d, static %d: expected 0, 2 or 4, "
+                      "derivatives %d, d_factor %g: expected > 1)",
+                      o.natural_modes, o.static_modes, o.modal_derivatives, o.d_factor);
+  if (o.modal_derivatives > 0 && o.natural_modes < 1)
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: modal derivatives need natural modes");
+  for (int i = 0; i < n_interfaces; i++)
+    if (interfaces[i] < 0 || interfaces[i] >= np)
+      return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: interface %d: point %lld out of range", i,
+                        (long long)interfaces[i]);
+  csub_reduce_stats st;
+  memset(&st, 0, sizeof st);
+  double t0 = red_now();
+
+  int rc = CSUB_ENOMEM;
+  csub_sparse *A = NULL, *M = NULL, *A1 = NULL;
+  red_sub *sub = NULL;
+  csub_reduced *red = NULL;
+  iface_dof *idof = malloc((size_t)6 * n_interfaces * sizeof *idof);
+  csub_index *keep = malloc((size_t)N * sizeof *keep);
+  csub_index *fixed = calloc((size_t)N, sizeof *fixed);
+  const int nm = o.natural_modes, ns = o.static_modes, nd = o.modal_derivatives;
+  const int ncand_max = nm + ns + nd;
+  csub_real *cand = malloc((size_t)N * (ncand_max > 0 ? ncand_max : 1) * sizeof *cand);
+  csub_real *eval = malloc((size_t)(nm > 0 ? nm : 1) * sizeof *eval);
+  csub_real *work = malloc((size_t)N * 2 * sizeof *work);
+  csub_real *cons = NULL, *rhs = NULL;
+  csub_mode_info *cinfo = calloc((size_t)(ncand_max > 0 ? ncand_max : 1), sizeof *cinfo);
+  if (!idof || !keep || !fixed || !cand || !eval || !work || !cinfo) goto fail;
+  if ((rc = csub_fe_matrix_create(fe, &A)) || (rc = csub_fe_matrix_create(fe, &M))) goto fail;
+  if ((rc = csub_fe_linear_matrix(fe, A)) || (rc = csub_fe_mass(fe, M))) goto fail;
+
+  /* interface unknowns */
+  int nf = 0, nc = 0, ni = 0;
+  for (csub_index i = 0; i < N; i++) keep[i] = 1;
+  for (int t = 0; t < n_interfaces; t++)
+    for (int d = 0; d < 6; d++) {
+      csub_index k = csub_fe_dof_index(fe, interfaces[t], d);
+      if (k < 0) continue;
+      if (!keep[k]) {
+        rc = CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: interface %d repeats a point", t);
+        goto fail;
+      }
+      keep[k] = 0;
+      if (t == 0) fixed[k] = 1;
+      idof[ni++] = (iface_dof){interfaces[t], k, d, t};
+      if (t == 0) nf++;
+      else nc++;
+    }
+  if (ni == 0 && nm + ns + nd == 0) {
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: no interface unknowns and no modes requested");
+    goto fail;
+  }
+
+  /* constraint modes: A_II x_I = −A_Ib e_b, interfaces held (static condensation) */
+  rc = red_sub_create(ctx, A, keep, &sub);
+  if (rc) goto fail;
+  rc = red_sub_factor(sub, A);
+  if (rc) {
+    CSUB_ERROR(ctx, rc, "reduce: the substructure with its interfaces held is a mechanism or "
+                        "singular (%s)", csub_strerror(rc));
+    goto fail;
+  }
+  rc = CSUB_ENOMEM;
+  cons = calloc((size_t)N * (nc > 0 ? nc : 1), sizeof *cons);
+  rhs = malloc((size_t)sub->n * (nc > 0 ? nc : 1) * sizeof *rhs);
+  if (!cons || !rhs) goto fail;
+  for (int c = 0; c < nc; c++) {
+    csub_index b = idof[nf + c].index;
+    csub_real *r = rhs + (size_t)sub->n * c;
+    memset(r, 0, (size_t)sub->n * sizeof *r);
+    for (csub_index k = A->colptr[b]; k < A->colptr[b + 1]; k++) {
+      csub_index i = sub->to_sub[A->rowind[k]];
+      if (i >= 0) r[i] = -A->values[k];
+    }
+  }
+  if (nc > 0 && (rc = csub_klu_solve(sub->klu, rhs, nc))) goto fail;
+  for (int c = 0; c < nc; c++) {
+    csub_real *col = cons + (size_t)N * c;
+    for (csub_index i = 0; i < sub->n; i++) col[sub->from_sub[i]] = rhs[(size_t)sub->n * c + i];
+    col[idof[nf + c].index] = 1;
+  }
+  st.time_constraint = red_now() - t0;
+
+  /* fixed-interface natural modes (ARPACK shift-invert about 0, interfaces clamped) */
+  double t1 = red_now();
+  int ncand = 0;
+  if (nm > 0) {
+    csub_eigen_stats es;
+    rc = csub_eigen_shift_invert(ctx, A, M, 0.0, nm, keep, eval, cand, &es);
+    if (rc) goto fail;
+    for (int k = 0; k < nm; k++) {
+      csub_real f = eval[k] >= 0 ? sqrt(eval[k]) / (2 * M_PI) : -sqrt(-eval[k]) / (2 * M_PI);
+      cinfo[k] = (csub_mode_info){CSUB_MODE_NATURAL, -1, -1, f, ""};
+      snprintf(cinfo[k].label, sizeof cinfo[k].label, "natural %d f=%.6gHz", k + 1, f);
+    }
+    ncand = nm;
+  }
+  st.time_natural = red_now() - t1;
+
+  /* static equilibrium modes, minus their weighted constraint-mode part */
+  double t2 = red_now();
+  if (ns > 0) {
+    int got = 0;
+    csub_real lam[4] = {0};
+    rc = red_static_states(ctx, fe, fixed, ns, o.d_factor, o.static_source,
+                           cand + (size_t)N * ncand, &got, lam, &st);
+    if (rc) goto fail;
+    static const char *const names[4] = {"+C", "-C", "+D", "-D"};
+    for (int s = 0; s < got; s++) {
+      csub_real *z = cand + (size_t)N * (ncand + s);
+      for (int c = 0; c < nc; c++) {
+        csub_real w = z[idof[nf + c].index];
+        const csub_real *col = cons + (size_t)N * c;
+        for (csub_index i = 0; i < N; i++) z[i] -= w * col[i];
+      }
+      for (int f = 0; f < nf; f++) z[idof[f].index] = 0;
+      cinfo[ncand + s] = (csub_mode_info){CSUB_MODE_STATIC, -1, -1, lam[s], ""};
+      snprintf(cinfo[ncand + s].label, sizeof cinfo[ncand + s].label, "static %s lambda=%.6g%s",
+               names[s], lam[s], st.static_provisional ? " provisional" : "");
+    }
+    ncand += got;
+  }
+  st.time_static = red_now() - t2;
+
+  /* modal derivatives (Idelsohn–Cardona): A_II x = −A1(φ_b) φ_a, interfaces fixed;
+   * symmetric in (a, b) since A1(φ_b)φ_a = A1(φ_a)φ_b for a cubic potential */
+  if (nd > 0) {
+    rc = csub_fe_matrix_create(fe, &A1);
+    if (rc) goto fail;
+    int made = 0;
+    for (int b = 0; b < nm && made < nd; b++) {
+      rc = csub_fe_cubic_matrix(fe, cand + (size_t)N * b, A1);
+      if (rc) goto fail;
+      for (int a = 0; a <= b && made < nd; a++) {
+        csub_sparse_matvec(A1, cand + (size_t)N * a, work);
+        csub_real *r = rhs;
+        for (csub_index i = 0; i < sub->n; i++) r[i] = -work[sub->from_sub[i]];
+        if ((rc = csub_klu_solve(sub->klu, r, 1))) goto fail;
+        csub_real *z = cand + (size_t)N * (ncand + made);
+        memset(z, 0, (size_t)N * sizeof *z);
+        for (csub_index i = 0; i < sub->n; i++) z[sub->from_sub[i]] = r[i];
+        cinfo[ncand + made] = (csub_mode_info){CSUB_MODE_DERIVATIVE, -1, -1, 0, ""};
+        snprintf(cinfo[ncand + made].label, sizeof cinfo[ncand + made].label,
+                 "derivative d(phi%d)/d(eta%d)", a + 1, b + 1);
+        made++;
+      }
+    }
+    ncand += made;
+  }
+
+  /* M-orthonormal internal modes (in place, candidates compacted) */
+  int nint = 0;
+  for (int c = 0; c < ncand; c++) {
+    csub_real *z = cand + (size_t)N * c;
+    int kept = o.no_orthonormalize ? 1 : m_orthonormalize(M, cand, nint, z, work, N);
+    if (!kept) {
+      st.n_dropped++;
+      continue;
+    }
+    if (nint != c) {
+      memcpy(cand + (size_t)N * nint, z, (size_t)N * sizeof *z);
+      cinfo[nint] = cinfo[c];
+    }
+    if (cinfo[nint].kind == CSUB_MODE_NATURAL) st.n_natural++;
+    else if (cinfo[nint].kind == CSUB_MODE_STATIC) st.n_static++;
+    else st.n_derivative++;
+    nint++;
+  }
+
+  /* assemble Ψ = [frame | constraint | internal] and the operators */
+  double t3 = red_now();
+  const int n = nf + nc + nint;
+  if ((rc = red_alloc(ctx, N, n, &red))) goto fail;
+  red->n_frame = nf;
+  csub_real X0[3];
+  csub_fe_point_coords(fe, interfaces[0], X0);
+  for (int f = 0; f < nf; f++) {
+    red_rigid_field(fe, X0, idof[f].dof, red->psi + (size_t)N * f);
+    red->info[f] = (csub_mode_info){CSUB_MODE_FRAME, idof[f].point, idof[f].dof, 0, ""};
+    snprintf(red->info[f].label, sizeof red->info[f].label, "frame %s", dof_name[idof[f].dof]);
+  }
+  for (int c = 0; c < nc; c++) {
+    memcpy(red->psi + (size_t)N * (nf + c), cons + (size_t)N * c, (size_t)N * sizeof *cons);
+    const iface_dof *d = &idof[nf + c];
+    red->info[nf + c] = (csub_mode_info){CSUB_MODE_CONSTRAINT, d->point, d->dof, 0, ""};
+    snprintf(red->info[nf + c].label, sizeof red->info[nf + c].label,
+             "constraint interface %d %s", d->itf, dof_name[d->dof]);
+  }
+  if (nint > 0) {
+    memcpy(red->psi + (size_t)N * (nf + nc), cand, (size_t)N * nint * sizeof *cand);
+    memcpy(red->info + nf + nc, cinfo, (size_t)nint * sizeof *cinfo);
+  }
+  /* how rigid the frame fields are: ‖A_lin Γ‖∞ relative to max |A_lin| */
+  csub_real amax = 0;
+  for (csub_index k = 0; k < A->nnz; k++) amax = fmax(amax, fabs(A->values[k]));
+  for (int f = 0; f < nf; f++) {
+    csub_sparse_matvec(A, red->psi + (size_t)N * f, work);
+    for (csub_index i = 0; i < N; i++) st.frame_residual = fmax(st.frame_residual, fabs(work[i]) / amax);
+  }
+  if ((rc = red_operators(red, fe, X0))) goto fail;
+  st.time_operators = red_now() - t3;
+  st.n_frame = nf;
+  st.n_constraint = nc;
+  st.tensor_asymmetry = red->tensor_asymmetry;
+  csub_log(ctx, 2, "reduce: modes = %d (frame %d, constraint %d, natural %d, static %d, "
+           "derivative %d, dropped %d)", n, nf, nc, st.n_natural, st.n_static, st.n_derivative,
+           st.n_dropped);
+  *out = red;
+  red = NULL;
+  rc = CSUB_OK;
+fail:
+  if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, rc, "reduce: basis workspace");
+  if (stats) *stats = st;
+  csub_reduced_free(&red);
+  csub_sparse_free(&A);
+  csub_sparse_free(&M);
+  csub_sparse_free(&A1);
+  red_sub_free(&sub);
+  free(idof);
+  free(keep);
+  free(fixed);
+  free(cand);
+  free(eval);
+  free(work);
+  free(cons);
+  free(rhs);
+  free(cinfo);
+  return rc;
+}

@@ -1,0 +1,61 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Private layout of a reduced substructure and the helpers shared by the reduce room. */
+#ifndef CSUB_REDUCE_INTERNAL_H
+#define CSUB_REDUCE_INTERNAL_H
+
+#include "corosub/reduce.h"
+#include "corosub/sparse.h"
+
+struct csub_reduced {
+  csub_context *ctx;
+  int n, n_frame;
+  csub_index N;
+  csub_mode_info *info; /* n */
+  csub_real *psi;       /* N x n */
+  csub_real *alin;      /* n x n */
+  csub_real *T;         /* n^3, slab j = Psi^T A1(psi_j) Psi */
+  csub_real *mass;      /* n x n */
+  csub_real *load;      /* n */
+  csub_real *coupling;  /* n x 6 */
+  csub_real rigid_mass[36];
+  int rigid_mask[6];
+  double tensor_asymmetry;
+};
+
+/** Empty object with arrays for n modes of N unknowns (values zero). */
+int red_alloc(csub_context *ctx, csub_index N, int n, csub_reduced **out);
+
+/** Rigid-body field k (0..2 translation, 3..5 rotation about X0) in z; returns 1 if
+ *  representable (every eliminated dof would get 0), else 0 (field still written). */
+int red_rigid_field(const csub_fe_model *fe, const csub_real X0[3], int k, csub_real *z);
+
+/** Fill Ā_lin, T, M̄, Ψᵀp and the rigid couplings from red->psi (frame point X0). */
+int red_operators(csub_reduced *red, csub_fe_model *fe, const csub_real X0[3]);
+
+/** Wall-clock seconds (monotonic). */
+double red_now(void);
+
+/** A_lin restricted to the unknowns with keep[i] != 0, with the positions of its
+ *  entries in the full pattern so the values can be refreshed from any full matrix. */
+typedef struct red_sub {
+  csub_index N, n;      /* full and restricted sizes */
+  csub_index *keep;     /* N flags */
+  csub_index *to_sub;   /* N: restricted index or -1 */
+  csub_index *from_sub; /* n: full index */
+  csub_sparse *A;       /* restricted matrix */
+  csub_index *pos;      /* A->nnz: position in the full pattern */
+  csub_klu *klu;
+} red_sub;
+
+int red_sub_create(csub_context *ctx, const csub_sparse *full, const csub_index *keep,
+                   red_sub **out);
+void red_sub_free(red_sub **s);
+/** Copy the restricted values of a full matrix (same pattern as at creation) and factor. */
+int red_sub_factor(red_sub *s, const csub_sparse *full);
+
+/** Static equilibrium states for ±P on the fe model with the unknowns fixed[i] != 0 held
+ *  at zero: writes up to 4 states (N each) C+, C−, D+, D− into states; n_states out. */
+int red_static_states(csub_context *ctx, csub_fe_model *fe, const csub_index *fixed, int want,
+                      csub_real d_factor, csub_static_source source, csub_real *states,
+                      int *n_states, csub_real *lambda, csub_reduce_stats *stats);
+#endif

@@ -1,0 +1,175 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The reduced substructure object: storage, accessors and the O(n³) evaluation
+ * of the reduced cubic energy, force and tangent (seed Eqs. 13, 15, 21). */
+#define _POSIX_C_SOURCE 200809L
+#include <cblas.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "reduce/reduce_internal.h"
+
+double red_now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int red_alloc(csub_context *ctx, csub_index N, int n, csub_reduced **out)
+{
+  *out = NULL;
+  if (N < 1 || n < 1) return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: empty basis (%d modes)", n);
+  csub_reduced *r = calloc(1, sizeof *r);
+  if (r == NULL) return CSUB_ERROR(ctx, CSUB_ENOMEM, "reduce: object");
+  size_t nn = (size_t)n * (size_t)n;
+  r->ctx = ctx;
+  r->n = n;
+  r->N = N;
+  r->info = calloc((size_t)n, sizeof *r->info);
+  r->psi = calloc((size_t)N * (size_t)n, sizeof *r->psi);
+  r->alin = calloc(nn, sizeof *r->alin);
+  r->T = calloc(nn * (size_t)n, sizeof *r->T);
+  r->mass = calloc(nn, sizeof *r->mass);
+  r->load = calloc((size_t)n, sizeof *r->load);
+  r->coupling = calloc((size_t)n * 6, sizeof *r->coupling);
+  if (!r->info || !r->psi || !r->alin || !r->T || !r->mass || !r->load || !r->coupling) {
+    csub_reduced_free(&r);
+    return CSUB_ERROR(ctx, CSUB_ENOMEM, "reduce: arrays for %d modes of %lld unknowns", n,
+                      (long long)N);
+  }
+  for (int i = 0; i < n; i++) {
+    r->info[i].kind = CSUB_MODE_CUSTOM;
+    r->info[i].point = -1;
+    r->info[i].dof = -1;
+  }
+  *out = r;
+  return CSUB_OK;
+}
+
+void csub_reduced_free(csub_reduced **red)
+{
+  if (red == NULL || *red == NULL) return;
+  csub_reduced *r = *red;
+  free(r->info);
+  free(r->psi);
+  free(r->alin);
+  free(r->T);
+  free(r->mass);
+  free(r->load);
+  free(r->coupling);
+  free(r);
+  *red = NULL;
+}
+
+int csub_reduced_size(const csub_reduced *red) { return red ? red->n : 0; }
+int csub_reduced_n_frame(const csub_reduced *red) { return red ? red->n_frame : 0; }
+csub_index csub_reduced_n_full(const csub_reduced *red) { return red ? red->N : 0; }
+const csub_mode_info *csub_reduced_mode(const csub_reduced *red, int i)
+{
+  return (red && i >= 0 && i < red->n) ? &red->info[i] : NULL;
+}
+const csub_real *csub_reduced_basis(const csub_reduced *red) { return red ? red->psi : NULL; }
+const csub_real *csub_reduced_linear(const csub_reduced *red) { return red ? red->alin : NULL; }
+const csub_real *csub_reduced_tensor(const csub_reduced *red) { return red ? red->T : NULL; }
+const csub_real *csub_reduced_mass(const csub_reduced *red) { return red ? red->mass : NULL; }
+const csub_real *csub_reduced_load_vector(const csub_reduced *red) { return red ? red->load : NULL; }
+csub_index csub_reduced_work_size(const csub_reduced *red)
+{
+  return red ? (csub_index)red->n * red->n : 0;
+}
+
+void csub_reduced_rigid_coupling(const csub_reduced *red, const csub_real **C,
+                                 const csub_real **rigid_mass, const int **mask)
+{
+  if (C) *C = red ? red->coupling : NULL;
+  if (rigid_mass) *rigid_mass = red ? red->rigid_mass : NULL;
+  if (mask) *mask = red ? red->rigid_mask : NULL;
+}
+
+const char *csub_mode_kind_name(csub_mode_kind kind)
+{
+  switch (kind) {
+  case CSUB_MODE_FRAME: return "frame";
+  case CSUB_MODE_CONSTRAINT: return "constraint";
+  case CSUB_MODE_NATURAL: return "natural";
+  case CSUB_MODE_STATIC: return "static";
+  case CSUB_MODE_DERIVATIVE: return "derivative";
+  case CSUB_MODE_CUSTOM: return "custom";
+  }
+  return "unknown";
+}
+
+static int finite_vector(int n, const csub_real *q)
+{
+  for (int i = 0; i < n; i++)
+    if (!isfinite(q[i])) return 0;
+  return 1;
+}
+
+/* B(q) = Σ_j q_j T_·j· : one matrix-vector product with T seen as n² × n. */
+static void contract(const csub_reduced *r, const csub_real *q, csub_real *B)
+{
+  const int n = r->n, nn = n * n;
+  cblas_dgemv(CblasColMajor, CblasNoTrans, nn, n, 1.0, r->T, nn, q, 1, 0.0, B, 1);
+}
+
+int csub_reduced_force_tangent(const csub_reduced *red, const csub_real *q, csub_real *f,
+                               csub_real *K, csub_real *work)
+{
+  if (!red || !q || (f && !work && !K)) return CSUB_EINVAL;
+  if (!finite_vector(red->n, q)) return CSUB_ERECOVERABLE;
+  const int n = red->n, nn = n * n;
+  csub_real *B = K ? K : work;
+  if (B == NULL) return CSUB_EINVAL;
+  contract(red, q, B);
+  if (f) { /* f = Ā q + ½ B q */
+    cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 0.5, B, n, q, 1, 0.0, f, 1);
+    cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 1.0, red->alin, n, q, 1, 1.0, f, 1);
+  }
+  if (K)
+    for (int k = 0; k < nn; k++) K[k] += red->alin[k];
+  return CSUB_OK;
+}
+
+int csub_reduced_force(const csub_reduced *red, const csub_real *q, csub_real *f,
+                       csub_real *work)
+{
+  if (!f || !work) return CSUB_EINVAL;
+  return csub_reduced_force_tangent(red, q, f, NULL, work);
+}
+
+int csub_reduced_tangent(const csub_reduced *red, const csub_real *q, csub_real *K)
+{
+  if (!K) return CSUB_EINVAL;
+  return csub_reduced_force_tangent(red, q, NULL, K, NULL);
+}
+
+int csub_reduced_energy(const csub_reduced *red, const csub_real *q, csub_real *W,
+                        csub_real *work)
+{
+  if (!red || !q || !W || !work) return CSUB_EINVAL;
+  if (!finite_vector(red->n, q)) return CSUB_ERECOVERABLE;
+  const int n = red->n;
+  contract(red, q, work); /* work = B(q) */
+  csub_real e = 0;
+  for (int j = 0; j < n; j++) {
+    csub_real s2 = 0, s3 = 0;
+    for (int i = 0; i < n; i++) {
+      s2 += red->alin[i + (size_t)n * j] * q[i];
+      s3 += work[i + (size_t)n * j] * q[i];
+    }
+    e += q[j] * (0.5 * s2 + s3 / 6.0);
+  }
+  *W = e;
+  return CSUB_OK;
+}
+
+int csub_reduced_expand(const csub_reduced *red, const csub_real *q, csub_real *z)
+{
+  if (!red || !q || !z) return CSUB_EINVAL;
+  cblas_dgemv(CblasColMajor, CblasNoTrans, (int)red->N, red->n, 1.0, red->psi, (int)red->N, q,
+              1, 0.0, z, 1);
+  return CSUB_OK;
+}

@@ -1,0 +1,179 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Static equilibrium states C and D for ±P (seed Figs. 2, 5, 6) on the substructure
+ * with its frame clamped. PROVISIONAL source (until the arc-length path is wired in):
+ * load stepping with Newton and step halving up to the limit load (C = the last
+ * converged state, within 1 % of the limit in λ), and D = C moved along the
+ * path tangent K(C)⁻¹p, which near the limit point is the critical (null)
+ * direction, until the deflection pᵀz/‖p‖ is d_factor times C's. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "corosub/eigen.h"
+#include "reduce/reduce_internal.h"
+
+typedef struct stepper {
+  csub_context *ctx;
+  csub_fe_model *fe;
+  red_sub *sub;
+  csub_sparse *K;
+  csub_real *p, *f, *r;
+  csub_index N;
+} stepper;
+
+/* Newton on f_int(z) = λ p over the restricted unknowns, from the guess in z. */
+static int newton(stepper *s, csub_real lambda, csub_real *z)
+{
+  const csub_index n = s->sub->n;
+  for (int it = 0; it < 25; it++) {
+    int rc = csub_fe_internal_force(s->fe, z, s->f);
+    if (rc) return CSUB_ECONV;
+    for (csub_index i = 0; i < n; i++) {
+      csub_index k = s->sub->from_sub[i];
+      s->r[i] = lambda * s->p[k] - s->f[k];
+    }
+    if ((rc = csub_fe_tangent(s->fe, z, s->K))) return CSUB_ECONV;
+    if ((rc = red_sub_factor(s->sub, s->K))) return CSUB_ECONV;
+    if ((rc = csub_klu_solve(s->sub->klu, s->r, 1))) return rc;
+    csub_real dmax = 0, zmax = 0;
+    for (csub_index i = 0; i < n; i++) {
+      csub_index k = s->sub->from_sub[i];
+      if (!isfinite(s->r[i])) return CSUB_ECONV;
+      z[k] += s->r[i];
+      dmax = fmax(dmax, fabs(s->r[i]));
+      zmax = fmax(zmax, fabs(z[k]));
+    }
+    if (dmax <= 1e-10 * zmax) return CSUB_OK;
+  }
+  return CSUB_ECONV;
+}
+
+static csub_real deflection(const stepper *s, const csub_real *z, csub_real pnorm)
+{
+  csub_real w = 0;
+  for (csub_index i = 0; i < s->N; i++) w += s->p[i] * z[i];
+  return w / pnorm;
+}
+
+/* Trace λ from 0 in direction `sign` up to the limit; z receives C, lambda_c its λ. */
+static int trace_to_limit(stepper *s, csub_real lam_est, csub_real sign, csub_real *z,
+                          csub_real *zprev, csub_real *trial, csub_real *lambda_c)
+{
+  const csub_index N = s->N;
+  memset(z, 0, (size_t)N * sizeof *z);
+  memset(zprev, 0, (size_t)N * sizeof *zprev);
+  csub_real lam = 0, h = 0.1 * lam_est, hprev = 0;
+  int accepted = 0;
+  while (h > 0.005 * lam_est && fabs(lam) < 1.5 * lam_est) {
+    for (csub_index i = 0; i < N; i++)
+      trial[i] = z[i] + (hprev > 0 ? (z[i] - zprev[i]) * h / hprev : 0);
+    if (newton(s, lam + sign * h, trial) == CSUB_OK) {
+      memcpy(zprev, z, (size_t)N * sizeof *z);
+      memcpy(z, trial, (size_t)N * sizeof *z);
+      lam += sign * h;
+      hprev = h;
+      accepted++;
+    } else {
+      h *= 0.5;
+    }
+  }
+  *lambda_c = lam;
+  if (accepted == 0)
+    return CSUB_ERROR(s->ctx, CSUB_ECONV, "reduce: no static state converged for %cP",
+                      sign > 0 ? '+' : '-');
+  return CSUB_OK;
+}
+
+int red_static_states(csub_context *ctx, csub_fe_model *fe, const csub_index *fixed, int want,
+                      csub_real d_factor, csub_static_source source, csub_real *states,
+                      int *n_states, csub_real *lambda, csub_reduce_stats *stats)
+{
+  (void)source; /* only the provisional stepping source in this version */
+  *n_states = 0;
+  const csub_index N = csub_fe_n_unknowns(fe);
+  stepper s = {ctx, fe, NULL, NULL, NULL, NULL, NULL, N};
+  csub_sparse *A = NULL, *A1 = NULL;
+  csub_index *keep = malloc((size_t)N * sizeof *keep);
+  csub_real *zprev = malloc((size_t)N * sizeof *zprev);
+  csub_real *trial = malloc((size_t)N * sizeof *trial);
+  s.p = malloc((size_t)N * sizeof *s.p);
+  s.f = malloc((size_t)N * sizeof *s.f);
+  s.r = malloc((size_t)N * sizeof *s.r);
+  int rc = CSUB_ENOMEM;
+  if (!keep || !zprev || !trial || !s.p || !s.f || !s.r) goto done;
+  for (csub_index i = 0; i < N; i++) keep[i] = !fixed[i];
+  if ((rc = csub_fe_load_vector(fe, s.p))) goto done;
+  csub_real pnorm = 0;
+  for (csub_index i = 0; i < N; i++) pnorm += s.p[i] * s.p[i];
+  pnorm = sqrt(pnorm);
+  if (!(pnorm > 0)) {
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: static modes need a load (the load case of the "
+                                      "static states is empty)");
+    goto done;
+  }
+  if ((rc = csub_fe_matrix_create(fe, &s.K)) || (rc = csub_fe_matrix_create(fe, &A)) ||
+      (rc = csub_fe_matrix_create(fe, &A1)))
+    goto done;
+  if ((rc = csub_fe_linear_matrix(fe, A))) goto done;
+  if ((rc = red_sub_create(ctx, A, keep, &s.sub))) goto done;
+  /* linear buckling estimate about the linear state z0 = A_lin⁻¹ p (frame clamped) */
+  if ((rc = red_sub_factor(s.sub, A))) goto done;
+  for (csub_index i = 0; i < s.sub->n; i++) s.r[i] = s.p[s.sub->from_sub[i]];
+  if ((rc = csub_klu_solve(s.sub->klu, s.r, 1))) goto done;
+  memset(zprev, 0, (size_t)N * sizeof *zprev);
+  for (csub_index i = 0; i < s.sub->n; i++) zprev[s.sub->from_sub[i]] = s.r[i];
+  if ((rc = csub_fe_cubic_matrix(fe, zprev, A1))) goto done;
+  csub_real fac[2] = {0, 0};
+  csub_eigen_stats es;
+  rc = csub_eigen_buckling(ctx, A, A1, 2, keep, fac, NULL, &es);
+  if (rc && es.n_found < 1) goto done;
+  csub_real lam_pos = 0, lam_neg = 0;
+  for (int k = 0; k < es.n_found && k < 2; k++) {
+    if (fac[k] > 0 && lam_pos == 0) lam_pos = fac[k];
+    if (fac[k] < 0 && lam_neg == 0) lam_neg = -fac[k];
+  }
+  if (lam_pos == 0) lam_pos = lam_neg;
+  if (lam_neg == 0) lam_neg = lam_pos;
+  csub_log(ctx, 2, "reduce: linear buckling estimate lambda = %g, %g", lam_pos, -lam_neg);
+
+  int nsign = want >= 2 ? 2 : 1;
+  for (int sg = 0; sg < nsign; sg++) {
+    csub_real sign = sg == 0 ? 1 : -1, lc;
+    csub_real *zc = states + (size_t)N * sg;
+    rc = trace_to_limit(&s, sg == 0 ? lam_pos : lam_neg, sign, zc, zprev, trial, &lc);
+    if (rc) goto done;
+    lambda[sg] = lc;
+    if (stats) {
+      stats->lambda_c[sg] = lc;
+      stats->deflection_c[sg] = deflection(&s, zc, pnorm);
+    }
+    if (want == 4) { /* D = C + α K(C)⁻¹p with w(D) = d_factor w(C) */
+      csub_real *zd = states + (size_t)N * (2 + sg);
+      if ((rc = csub_fe_tangent(fe, zc, s.K)) || (rc = red_sub_factor(s.sub, s.K))) goto done;
+      for (csub_index i = 0; i < s.sub->n; i++) s.r[i] = s.p[s.sub->from_sub[i]];
+      if ((rc = csub_klu_solve(s.sub->klu, s.r, 1))) goto done;
+      memset(trial, 0, (size_t)N * sizeof *trial);
+      for (csub_index i = 0; i < s.sub->n; i++) trial[s.sub->from_sub[i]] = s.r[i];
+      csub_real wc = deflection(&s, zc, pnorm), wt = deflection(&s, trial, pnorm);
+      csub_real alpha = fabs(wt) > 0 ? (d_factor - 1) * wc / wt : 0;
+      for (csub_index i = 0; i < N; i++) zd[i] = zc[i] + alpha * trial[i];
+      lambda[2 + sg] = lc;
+    }
+  }
+  *n_states = want == 4 ? 4 : nsign;
+  if (stats) stats->static_provisional = 1;
+  rc = CSUB_OK;
+done:
+  if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, rc, "reduce: static-state workspace");
+  red_sub_free(&s.sub);
+  csub_sparse_free(&s.K);
+  csub_sparse_free(&A);
+  csub_sparse_free(&A1);
+  free(keep);
+  free(zprev);
+  free(trial);
+  free(s.p);
+  free(s.f);
+  free(s.r);
+  return rc;
+}

@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Tests of the reduce room: identities (unit) and external references (verify).
+add_library(csub_reduce_testutil STATIC reduce_testutil.c)
+target_link_libraries(csub_reduce_testutil PUBLIC csub_fe csub_mesh)
+csub_add_test(test_reduce_identities SOURCES test_reduce_identities.c
+              LIBS csub_reduce csub_reduce_testutil LABELS unit TIMEOUT 60)

@@ -1,0 +1,239 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Identities of the reduced operators: a full-space basis reproduces the fe model's
+ * force, tangent and energy to round-off; tensor symmetry; reduced force and
+ * tangent against finite differences of the reduced energy; rigid frame fields;
+ * M-orthonormal internal modes that vanish on the interfaces. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "corosub/reduce.h"
+#include "reduce_testutil.h"
+#include "testlib.h"
+
+static csub_context *ctx;
+
+static double urand(unsigned *s)
+{
+  *s = *s * 1103515245u + 12345u;
+  return ((*s >> 8) & 0xffff) / 65535.0 - 0.5;
+}
+
+/* A random full-rank basis of the whole z space: Ψ = I + 0.3 R. Compare with the fe model. */
+static void full_space(void)
+{
+  csub_fe_model *fe = NULL;
+  csub_index pts[2];
+  CHECK_OK(rt_tube(ctx, 3, 3, 1, 0.3, 0, 50.0, 0, &fe, pts));
+  const csub_index N = csub_fe_n_unknowns(fe);
+  printf("test_reduce_identities: full space N = %lld\n", (long long)N);
+  const int n = (int)N;
+  unsigned seed = 7;
+  csub_real *psi = malloc((size_t)N * N * sizeof *psi);
+  for (csub_index k = 0; k < N * N; k++) psi[k] = 0.3 * urand(&seed);
+  for (csub_index k = 0; k < N; k++) psi[k + N * k] += 1;
+  csub_reduced *red = NULL;
+  CHECK_OK(csub_reduced_create(ctx, fe, n, psi, NULL, 0, &red));
+  csub_real *q = malloc((size_t)n * sizeof *q), *z = malloc((size_t)N * sizeof *z);
+  csub_real *f = malloc((size_t)N * sizeof *f), *fr = malloc((size_t)n * sizeof *fr);
+  csub_real *Kr = malloc((size_t)n * n * sizeof *Kr), *work = malloc((size_t)n * n * sizeof *work);
+  csub_real *KD = malloc((size_t)N * N * sizeof *KD), *Y = malloc((size_t)N * N * sizeof *Y);
+  /* a state with realistic sizes: displacements ~1e-3 m, stresses from A_lin */
+  for (int i = 0; i < n; i++) q[i] = 1e-3 * urand(&seed);
+  CHECK_OK(csub_reduced_expand(red, q, z));
+  CHECK_OK(csub_fe_internal_force(fe, z, f));
+  CHECK_OK(csub_reduced_force_tangent(red, q, fr, Kr, work));
+  /* reference: Ψᵀ f(Ψq), Ψᵀ K(Ψq) Ψ, W(Ψq) */
+  double emax = 0, fmax_ = 0;
+  for (int i = 0; i < n; i++) {
+    double s = 0;
+    for (csub_index k = 0; k < N; k++) s += psi[k + N * i] * f[k];
+    emax = fmax(emax, fabs(s - fr[i]));
+    fmax_ = fmax(fmax_, fabs(s));
+  }
+  printf("test_reduce_identities: full-space force error %.3g of %.3g\n", emax, fmax_);
+  CHECK(emax <= 1e-10 * fmax_);
+  csub_sparse *K = NULL;
+  CHECK_OK(csub_fe_matrix_create(fe, &K));
+  CHECK_OK(csub_fe_tangent(fe, z, K));
+  csub_sparse_to_dense(K, KD, N);
+  /* Y = K Ψ, then Ψᵀ Y */
+  emax = 0, fmax_ = 0;
+  for (int j = 0; j < n; j++)
+    for (csub_index r = 0; r < N; r++) {
+      double s = 0;
+      for (csub_index k = 0; k < N; k++) s += KD[r + N * k] * psi[k + N * j];
+      Y[r + N * j] = s;
+    }
+  for (int j = 0; j < n; j++)
+    for (int i = 0; i < n; i++) {
+      double s = 0;
+      for (csub_index k = 0; k < N; k++) s += psi[k + N * i] * Y[k + N * j];
+      emax = fmax(emax, fabs(s - Kr[i + n * j]));
+      fmax_ = fmax(fmax_, fabs(s));
+    }
+  printf("test_reduce_identities: full-space tangent error %.3g of %.3g\n", emax, fmax_);
+  CHECK(emax <= 1e-10 * fmax_);
+  double W = 0, Wr = 0;
+  CHECK_OK(csub_fe_energy(fe, z, &W));
+  CHECK_OK(csub_reduced_energy(red, q, &Wr, work));
+  printf("test_reduce_identities: full-space energy %.12g vs fe %.12g\n", Wr, W);
+  CHECK_CLOSE(Wr, W, 1e-10, 0);
+  /* reduced load = Ψᵀp */
+  csub_real *p = malloc((size_t)N * sizeof *p);
+  csub_fe_load_vector(fe, p);
+  const csub_real *pr = csub_reduced_load_vector(red);
+  emax = 0;
+  for (int i = 0; i < n; i++) {
+    double s = 0;
+    for (csub_index k = 0; k < N; k++) s += psi[k + N * i] * p[k];
+    emax = fmax(emax, fabs(s - pr[i]));
+  }
+  CHECK(emax <= 1e-12 * 50);
+  free(p);
+  csub_sparse_free(&K);
+  free(q), free(z), free(f), free(fr), free(Kr), free(work), free(KD), free(Y), free(psi);
+  csub_reduced_free(&red);
+  CHECK(red == NULL);
+  csub_reduced_free(NULL);
+  csub_fe_model_free(&fe);
+}
+
+/* A built basis on a free half tube: frame, constraint, natural, derivative modes. */
+static void built_basis(void)
+{
+  csub_fe_model *fe = NULL;
+  csub_index pts[2];
+  CHECK_OK(rt_tube(ctx, 6, 8, 1, 0.5, 0, 100.0, 2.0, &fe, pts));
+  const csub_index N = csub_fe_n_unknowns(fe);
+  csub_reduce_options o = {.natural_modes = 6, .modal_derivatives = 3};
+  csub_reduce_stats st;
+  csub_reduced *red = NULL;
+  CHECK_OK(csub_reduce_build(ctx, fe, 2, pts, &o, &red, &st));
+  if (red == NULL) {
+    csub_fe_model_free(&fe);
+    return;
+  }
+  const int n = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
+  printf("test_reduce_identities: built n = %d (frame %d, constraint %d, natural %d, "
+         "derivative %d), asymmetry %.3g, frame residual %.3g\n", n, st.n_frame,
+         st.n_constraint, st.n_natural, st.n_derivative, st.tensor_asymmetry, st.frame_residual);
+  CHECK(nf == 3 && st.n_constraint == 3 && st.n_natural == 6 && st.n_derivative == 3);
+  CHECK(n == 15);
+  /* kinds in the documented order */
+  for (int i = 0; i < n; i++) {
+    const csub_mode_info *mi = csub_reduced_mode(red, i);
+    csub_mode_kind want = i < 3 ? CSUB_MODE_FRAME : i < 6 ? CSUB_MODE_CONSTRAINT
+                          : i < 12 ? CSUB_MODE_NATURAL : CSUB_MODE_DERIVATIVE;
+    CHECK(mi->kind == want);
+  }
+  CHECK(csub_reduced_mode(red, n) == NULL);
+  /* tensor symmetric in all index pairs (a property of the cubic potential, not enforced) */
+  const csub_real *T = csub_reduced_tensor(red);
+  double tmax = 0, d1 = 0, d2 = 0;
+  size_t nn = (size_t)n * n;
+  for (size_t k = 0; k < nn * n; k++) tmax = fmax(tmax, fabs(T[k]));
+  for (int j = 0; j < n; j++)
+    for (int k = 0; k < n; k++)
+      for (int i = 0; i < n; i++) {
+        double t = T[i + n * k + nn * j];
+        d1 = fmax(d1, fabs(t - T[k + n * i + nn * j]));
+        d2 = fmax(d2, fabs(t - T[j + n * k + nn * i]));
+      }
+  printf("test_reduce_identities: tensor asymmetry (i,k) %.3g (i,j) %.3g of %.3g\n", d1, d2, tmax);
+  CHECK(d1 <= 1e-9 * tmax && d2 <= 1e-9 * tmax);
+  /* frame fields are strain-free: Ā_lin vanishes on the frame rows and columns */
+  const csub_real *Al = csub_reduced_linear(red);
+  double amax = 0, afr = 0;
+  for (size_t k = 0; k < nn; k++) amax = fmax(amax, fabs(Al[k]));
+  for (int i = 0; i < n; i++)
+    for (int f = 0; f < nf; f++) afr = fmax(afr, fabs(Al[i + n * f]));
+  printf("test_reduce_identities: frame block of A_lin %.3g of %.3g\n", afr, amax);
+  CHECK(afr <= 1e-9 * amax);
+  /* internal modes: M-orthonormal, zero on the interface dofs */
+  const csub_real *Mb = csub_reduced_mass(red), *psi = csub_reduced_basis(red);
+  double oerr = 0, ierr = 0;
+  for (int i = 6; i < n; i++)
+    for (int j = 6; j < n; j++) oerr = fmax(oerr, fabs(Mb[i + n * j] - (i == j)));
+  for (int i = 6; i < n; i++)
+    for (int k = 0; k < 2; k++)
+      for (int d = 0; d < 6; d++) {
+        csub_index idx = csub_fe_dof_index(fe, pts[k], d);
+        if (idx >= 0) ierr = fmax(ierr, fabs(psi[idx + N * i]));
+      }
+  CHECK(oerr < 1e-9);
+  CHECK(ierr == 0);
+  /* constraint modes are unit on their own dof, zero on the others */
+  for (int c = 3; c < 6; c++) {
+    const csub_mode_info *mi = csub_reduced_mode(red, c);
+    for (int d = 0; d < 6; d++) {
+      csub_index idx = csub_fe_dof_index(fe, pts[1], d);
+      if (idx >= 0) CHECK(psi[idx + N * c] == (d == mi->dof ? 1.0 : 0.0));
+    }
+  }
+  /* rigid-body mass about the root: total mass and first moment (shell + tip mass) */
+  const csub_real *C, *RM;
+  const int *mask;
+  csub_reduced_rigid_coupling(red, &C, &RM, &mask);
+  CHECK(mask[0] && mask[1] && !mask[2] && !mask[3] && !mask[4] && mask[5]);
+  double mshell = 3.14159265358979 * TUBE_R * TUBE_T * 0.5 * TUBE_RHO; /* half tube */
+  CHECK_CLOSE(RM[0], mshell + 2.0, 1e-3, 0);
+  CHECK_CLOSE(RM[1 + 6 * 1], mshell + 2.0, 1e-3, 0);
+  /* ∫ρ x dm for rotation about z: M_{uy,rz} = Σ m x = mshell L/2 + 2 L */
+  CHECK_CLOSE(RM[1 + 6 * 5], mshell * 0.25 + 2.0 * 0.5, 1e-3, 0);
+  /* frame columns of M̄ equal the couplings ΨᵀMΓ */
+  for (int i = 0; i < n; i++) {
+    CHECK_CLOSE(Mb[i + n * 0], C[i + n * 0], 1e-12, 1e-14);
+    CHECK_CLOSE(Mb[i + n * 2], C[i + n * 5], 1e-12, 1e-14);
+  }
+
+  /* force and tangent against central differences of the reduced energy / force */
+  csub_real *q = calloc((size_t)n, sizeof *q), *f = malloc((size_t)n * sizeof *f);
+  csub_real *K = malloc(nn * sizeof *K), *work = malloc(nn * sizeof *work);
+  csub_real *fp = malloc((size_t)n * sizeof *fp), *fm = malloc((size_t)n * sizeof *fm);
+  unsigned seed = 3;
+  for (int i = 3; i < n; i++) q[i] = (i < 6 ? 2e-3 : 0.02) * urand(&seed);
+  CHECK_OK(csub_reduced_force_tangent(red, q, f, K, work));
+  double ferr = 0, fsc = 0, kerr = 0, ksc = 0;
+  for (int j = 0; j < n; j++) {
+    double h = 1e-6 * (j < 6 ? 1e-1 : 1), qj = q[j], Wp, Wm;
+    q[j] = qj + h;
+    csub_reduced_energy(red, q, &Wp, work);
+    csub_reduced_force(red, q, fp, work);
+    q[j] = qj - h;
+    csub_reduced_energy(red, q, &Wm, work);
+    csub_reduced_force(red, q, fm, work);
+    q[j] = qj;
+    ferr = fmax(ferr, fabs((Wp - Wm) / (2 * h) - f[j]));
+    fsc = fmax(fsc, fabs(f[j]));
+    for (int i = 0; i < n; i++) {
+      kerr = fmax(kerr, fabs((fp[i] - fm[i]) / (2 * h) - K[i + n * j]));
+      ksc = fmax(ksc, fabs(K[i + n * j]));
+    }
+  }
+  printf("test_reduce_identities: FD force %.3g of %.3g, tangent %.3g of %.3g\n", ferr, fsc,
+         kerr, ksc);
+  CHECK(ferr <= 1e-6 * fsc);
+  CHECK(kerr <= 1e-6 * ksc);
+  /* tangent differs from Ā_lin (the cubic part matters) and the failure contract */
+  double kd = 0;
+  for (size_t k = 0; k < nn; k++) kd = fmax(kd, fabs(K[k] - Al[k]));
+  CHECK(kd > 1e-6 * ksc);
+  q[0] = NAN;
+  CHECK(csub_reduced_force(red, q, f, work) == CSUB_ERECOVERABLE);
+  CHECK(csub_reduced_tangent(NULL, q, K) == CSUB_EINVAL);
+  free(q), free(f), free(K), free(work), free(fp), free(fm);
+  csub_reduced_free(&red);
+  csub_fe_model_free(&fe);
+}
+
+int main(void)
+{
+  csub_context_create(&ctx);
+  full_space();
+  built_basis();
+  if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
+  csub_context_free(&ctx);
+  return csub_test_summary("test_reduce_identities");
+}
