@@ -1,0 +1,210 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/**
+ * @file dyn.h
+ * @brief Corotational dynamics of a substructure on a moving frame, integrated
+ *        with SUNDIALS IDA and a sparse KLU Jacobian (docs/dynamics.md).
+ *
+ * The substructure rides on a frame (Y_0, T_0) attached to its first interface
+ * (seed Eqs. 1–2). Its coordinates q are the elastic unknowns in that frame:
+ * for a full finite-element substructure q = z, the fe unknown vector of a model
+ * whose first interface reference point is clamped (its 6 dofs are the frame).
+ * The kinetic energy uses the corotated total velocities of seed Eqs. 17–19,
+ *
+ *     ẏ = q̇ + H ξ + S(Ω) q,    T = ½ ẏᵀ M ẏ,     ξ = (v_0, Ω_0)
+ *
+ * (H: rigid-body velocity field at the reference positions; S(Ω): Ω̃ acting on
+ * every point's displacement), and the Lagrange equations (seed Eq. 24) are
+ *
+ *     M (q̈ + H ξ̇ + S(Ω̇) q + S(Ω) q̇) + S(Ω) M ẏ + f_int(q) = f_ext,
+ *
+ * posed for IDA as F(t, y, y') = 0 with y = [q, v = q̇, w_hub]: q' − v = 0 for
+ * massive coordinates, the equation above, and the stress unknowns (massless)
+ * as algebraic variables f_int,σ(q) = 0. w_hub is the work done by the drive
+ * (w_hub' = τ ψ'), so energy balance is checkable: T + W − w_hub = const.
+ *
+ * This version prescribes the frame: it turns about a fixed axis through a fixed
+ * origin with the angle ψ(t) of a motion law (seed Eq. 25, the spin-up law),
+ * Ω_0 = ψ' a, Ω̇_0 = ψ'' a, v_0 = 0. The drive torque τ (the reaction moment
+ * about the axis) is the rate of the angular momentum about the axis.
+ *
+ * The Jacobian dF/dy + c_j dF/dy' lives in ONE CSC pattern built at creation
+ * from the fe pattern; SUNLinSol_KLU analyses it once and refactors it at every
+ * Jacobian evaluation. Residual and Jacobian callbacks allocate nothing; a bad
+ * state (non-finite values, an element refusing the state) makes them return
+ * +1 so IDA cuts the step.
+ *
+ * Thread safety: a csub_dyn uses its fe model's workspaces; one thread per object.
+ */
+#ifndef COROSUB_DYN_H
+#define COROSUB_DYN_H
+
+#include "corosub/core.h"
+#include "corosub/fe.h"
+#include "corosub/sparse.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Opaque dynamic system with its integrator. */
+typedef struct csub_dyn csub_dyn;
+
+/**
+ * A prescribed rotation law: writes the angle psi [rad], rate [rad/s] and
+ * acceleration [rad/s²] at time t [s] into out[0..2]. Returns 0 (CSUB_OK) or a
+ * status (treated as a fatal error of the run).
+ */
+typedef int (*csub_dyn_motion_fn)(void *user, csub_real t, csub_real out[3]);
+
+/** The prescribed frame motion: rotation about a fixed axis through a fixed origin. */
+typedef struct csub_dyn_frame_motion {
+  csub_real axis[3];       /**< rotation axis, global axes (normalized at creation) [-] */
+  csub_real origin[3];     /**< frame origin on the axis, model coordinates [m]: the
+                                clamped (first) interface's reference point */
+  csub_dyn_motion_fn eval; /**< the law ψ(t); NULL = at rest (ψ = 0) */
+  void *user;              /**< passed to eval */
+} csub_dyn_frame_motion;
+
+/** Integrator options (zero fields take the value in brackets). */
+typedef struct csub_dyn_options {
+  csub_real rtol;         /**< IDA relative tolerance [1e-6] */
+  csub_real atol;         /**< IDA absolute tolerance (m, rad, m/s, J) [1e-8] */
+  csub_real max_step;     /**< largest step [s], 0 = unlimited */
+  csub_real initial_step; /**< first step [s], 0 = IDA's choice */
+  long max_steps;         /**< steps per csub_dyn_advance call [100000] */
+  csub_index tip_point;   /**< fe point whose displacement is reported, -1 = none (the
+                               default of csub_dyn_options_default; 0 is a valid point) */
+  csub_real tip_bound;    /**< root function: stop when |u_tip| reaches this [m]; 0 = none */
+  csub_real gravity[3];   /**< gravity, global axes [m/s²] (zeros: none) */
+  csub_real share;        /**< modelled fraction of the structure (½ for a half model by
+                               symmetry); torque and work are divided by it [1] */
+} csub_dyn_options;
+
+/** Default options (tolerances as in brackets above, tip_point = -1, share = 1). */
+CSUB_API void csub_dyn_options_default(csub_dyn_options *opts);
+
+/** Counters of the integration so far (IDA's counters, KLU's through IDA). */
+typedef struct csub_dyn_stats {
+  long steps;              /**< time steps taken */
+  long residual_evals;     /**< residual evaluations (IDA's own, not FD) */
+  long jacobian_evals;     /**< Jacobian evaluations = KLU numeric (re)factorizations */
+  long linsolv_setups;     /**< linear solver setups */
+  long newton_iters;       /**< nonlinear (Newton) iterations */
+  long newton_fails;       /**< nonlinear convergence failures */
+  long error_test_fails;   /**< local error test failures */
+  long bad_states;         /**< residual/Jacobian calls refused as a bad state (+1 to IDA) */
+  int last_order;          /**< order of the last step */
+  csub_real last_step;     /**< size of the last step [s] */
+  csub_real time;          /**< current internal time of IDA [s] */
+} csub_dyn_stats;
+
+/** Quantities of the current output state. */
+typedef struct csub_dyn_quantities {
+  csub_real t;            /**< time [s] */
+  csub_real psi, rate, accel; /**< drive angle [rad], rate [rad/s], acceleration [rad/s²] */
+  csub_real torque;       /**< drive torque about the axis, whole structure [N m] */
+  csub_real kinetic;      /**< kinetic energy T, modelled part [J] */
+  csub_real strain;       /**< strain energy W, modelled part [J] */
+  csub_real work;         /**< work of the drive ∫τψ'dt, modelled part [J] */
+  csub_real tip[3];       /**< tip point's displacement in the frame (components in the
+                               rotating frame, relative to the undeformed rotating axis) [m] */
+} csub_dyn_quantities;
+
+/**
+ * Create the system of a full fe substructure on a prescribed frame.
+ * @param ctx    context (must outlive the object)
+ * @param fe     finalized fe model whose first interface reference point is clamped
+ *               (not owned; must outlive the object; its workspaces are used)
+ * @param motion frame motion (copied)
+ * @param opts   options (copied); NULL = defaults
+ * @param out    receives the system (NULL on failure)
+ * @return CSUB_OK; CSUB_EINVAL (NULL, not finalized, zero axis); CSUB_EINTERNAL
+ *         (fe pattern not closed under point blocks); CSUB_ESOLVER (SUNDIALS set-up
+ *         failed); CSUB_ENOMEM. Nothing is left allocated on failure.
+ */
+CSUB_API int csub_dyn_create(csub_context *ctx, csub_fe_model *fe,
+                             const csub_dyn_frame_motion *motion, const csub_dyn_options *opts,
+                             csub_dyn **out);
+
+/** Free the system and its integrator; accepts NULL and clears the pointer. */
+CSUB_API void csub_dyn_free(csub_dyn **dyn);
+
+/** Number of substructure coordinates n (the state y has 2n + 1 entries). */
+CSUB_API csub_index csub_dyn_n_coords(const csub_dyn *dyn);
+/** Length of the IDA state y (2n + 1). */
+CSUB_API csub_index csub_dyn_n_state(const csub_dyn *dyn);
+
+/**
+ * Start the integration at t0 from q0 (n values, NULL = zeros) and q̇0 (NULL =
+ * zeros). The algebraic unknowns (stresses) and all derivatives are made
+ * consistent by IDACalcIC (IDA_YA_YDP_INIT); w_hub starts at 0.
+ * @return CSUB_OK; CSUB_ECONV (no consistent initial condition: message gives
+ *         IDA's flag); CSUB_ESOLVER. On failure the object may only be freed or
+ *         initialized again.
+ */
+CSUB_API int csub_dyn_init(csub_dyn *dyn, csub_real t0, const csub_real *q0,
+                           const csub_real *qdot0);
+
+/** Result of csub_dyn_advance. */
+typedef enum csub_dyn_event {
+  CSUB_DYN_REACHED = 0, /**< tout reached */
+  CSUB_DYN_TIP_BOUND    /**< the tip displacement reached opts.tip_bound (root located) */
+} csub_dyn_event;
+
+/**
+ * Integrate up to tout (IDA_NORMAL; the state at *tret is interpolated).
+ * @param tret  receives the time reached (tout, or an event time)
+ * @param event receives the reason (may be NULL)
+ * @return CSUB_OK; CSUB_ECONV (IDA failed: the message names the time, the step
+ *         size and IDA's flag, e.g. IDA_CONV_FAIL); CSUB_ESOLVER (other IDA
+ *         failure); CSUB_EINVAL (not initialized). The state stays the last one
+ *         IDA accepted.
+ */
+CSUB_API int csub_dyn_advance(csub_dyn *dyn, csub_real tout, csub_real *tret, int *event);
+
+/** The current output state: y = [q, v, w_hub] and y' (2n + 1 each; read-only). */
+CSUB_API int csub_dyn_state(const csub_dyn *dyn, const csub_real **y, const csub_real **yp);
+
+/** Quantities (energies, torque, tip displacement) of the current output state. */
+CSUB_API int csub_dyn_get_quantities(csub_dyn *dyn, csub_dyn_quantities *q);
+
+/** Quantities of an arbitrary state (t, y, y'); same meaning as above. */
+CSUB_API int csub_dyn_eval_quantities(csub_dyn *dyn, csub_real t, const csub_real *y,
+                                      const csub_real *yp, csub_dyn_quantities *q);
+
+/** Integration counters so far. */
+CSUB_API void csub_dyn_get_stats(const csub_dyn *dyn, csub_dyn_stats *stats);
+
+/**
+ * The residual F(t, y, y') (2n + 1 values) exactly as IDA sees it.
+ * @return CSUB_OK; CSUB_ERECOVERABLE (bad state); CSUB_EINVAL
+ */
+CSUB_API int csub_dyn_residual(csub_dyn *dyn, csub_real t, const csub_real *y,
+                               const csub_real *yp, csub_real *F);
+
+/**
+ * The iteration matrix J = dF/dy + c_j dF/dy' at (t, y, y') in the system's fixed
+ * CSC pattern, as IDA sees it (for tests). *J points to storage owned by dyn,
+ * valid until the next call or csub_dyn_free.
+ * The row of w_hub holds only c_j (its coupling to the other unknowns is left
+ * out: an inexact Newton step for a variable that feeds back into nothing).
+ * @return CSUB_OK; CSUB_ERECOVERABLE (bad state); CSUB_EINVAL
+ */
+CSUB_API int csub_dyn_jacobian(csub_dyn *dyn, csub_real t, const csub_real *y,
+                               const csub_real *yp, csub_real c_j, const csub_sparse **J);
+
+/**
+ * Relative equilibrium in the frame spinning at the constant rate ψ'(t) of the
+ * law at time t (ψ'' taken as 0): solves f_int(q) + S(Ω) M (Hξ + S(Ω) q) = f_ext
+ * for q by Newton's method with KLU on the system's own Jacobian (c_j = 0):
+ * centrifugal stretching and stiffening, no velocity in the frame.
+ * @param q in: start (n values, e.g. zeros); out: the steady state
+ * @return CSUB_OK; CSUB_ECONV (30 iterations without ‖Δq‖∞ ≤ 1e-12 (1 + ‖q‖∞));
+ *         CSUB_ESINGULAR; CSUB_ENOMEM
+ */
+CSUB_API int csub_dyn_steady_state(csub_dyn *dyn, csub_real t, csub_real *q);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,56 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Private layout of csub_dyn, shared by the system, integrator and steady-state files. */
+#ifndef CSUB_DYN_IMPL_H
+#define CSUB_DYN_IMPL_H
+
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include "corosub/dyn.h"
+#include "dyn/substructure.h"
+
+struct csub_dyn {
+  csub_context *ctx;
+  csub_dyn_frame_motion motion;
+  csub_dyn_options opts;
+  /* the substructure */
+  const csub_dyn_sub_kind *kind;
+  void *sub;
+  csub_index n;              /* coordinates; state y = [q (n), v (n), w_hub] */
+  csub_index ny;             /* 2n + 1 */
+  unsigned char *alg;        /* [n] */
+  csub_index nnzP;           /* kind's pattern */
+  const csub_index *Pcol, *Prow;
+  /* the one Jacobian pattern (ny × ny) and the scatter maps of the kind's values */
+  csub_sparse *J;
+  csub_index *mapTL, *mapBL, *mapBR; /* [nnzP], -1 = not stored */
+  csub_index *diagTL, *diagTR, *diagBR; /* [n] */
+  csub_index diagW;
+  /* workspaces */
+  csub_real *f, *fext, *Kq, *Dv; /* f, fext [n]; Kq, Dv [nnzP] */
+  csub_real *dq, *F;             /* [ny] steady-state Newton */
+  int have_gravity;
+  /* IDA */
+  SUNContext sun;
+  void *ida;
+  N_Vector y, yp, id;
+  SUNMatrix A;
+  SUNLinearSolver LS;
+  int initialized;
+  csub_real t;               /* time of the output state in y, yp */
+  long bad_states;
+  int status;                /* last status of a callback (for messages) */
+  char ida_message[512];     /* IDA's last error message */
+};
+
+/* Frame state at time t from the prescribed motion; motion values into m[3]. */
+int csub_dyn_frame_at(const csub_dyn *d, csub_real t, csub_dyn_frame_state *fr, csub_real m[3]);
+/* Body force at time t (gravity rotated into the frame), into d->fext. */
+int csub_dyn_external(csub_dyn *d, csub_real t, const csub_real m[3]);
+/* Jacobian values into d->J->values (pattern fixed). */
+int csub_dyn_fill_jacobian(csub_dyn *d, csub_real t, const csub_real *y, const csub_real *yp,
+                           csub_real c_j);
+
+#endif

@@ -1,0 +1,206 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The IDA driver: callbacks, consistent initial conditions, advancing, events, counters. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <ida/ida.h>
+
+#include "dyn/dyn_impl.h"
+
+int csub_dyn_ida_setup(csub_dyn *d);
+void csub_dyn_ida_free(csub_dyn *d);
+
+/* SUNDIALS contract: 0 ok, > 0 recoverable (IDA cuts the step), < 0 fatal. */
+static int to_sundials(csub_dyn *d, int rc)
+{
+  if (rc == CSUB_OK) return 0;
+  d->status = rc;
+  if (rc == CSUB_ERECOVERABLE) {
+    d->bad_states++;
+    return 1;
+  }
+  return -1;
+}
+
+static int res_fn(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void *user)
+{
+  csub_dyn *d = user;
+  return to_sundials(d, csub_dyn_residual(d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
+                                          N_VGetArrayPointer(r)));
+}
+
+static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector r,
+                  SUNMatrix A, void *user, N_Vector t1, N_Vector t2, N_Vector t3)
+{
+  (void)r;
+  (void)t1;
+  (void)t2;
+  (void)t3;
+  csub_dyn *d = user;
+  int rc = csub_dyn_fill_jacobian(d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), cj);
+  if (rc) return to_sundials(d, rc);
+  /* IDA zeroes the matrix (indices included) before calling us: restore the
+   * one fixed pattern, so KLU's symbolic analysis stays valid. */
+  const csub_sparse *J = d->J;
+  memcpy(SUNSparseMatrix_IndexPointers(A), J->colptr, (size_t)(J->ncols + 1) * sizeof *J->colptr);
+  memcpy(SUNSparseMatrix_IndexValues(A), J->rowind, (size_t)J->nnz * sizeof *J->rowind);
+  memcpy(SUNSparseMatrix_Data(A), J->values, (size_t)J->nnz * sizeof *J->values);
+  return 0;
+}
+
+/* Event: bound² − |u_tip|² crosses zero when the tip displacement reaches the bound. */
+static int root_fn(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype *g, void *user)
+{
+  (void)t;
+  (void)yp;
+  csub_dyn *d = user;
+  csub_real u[6];
+  int rc = d->kind->point_value(d->sub, N_VGetArrayPointer(y), d->opts.tip_point, u);
+  if (rc) return -1;
+  g[0] = d->opts.tip_bound * d->opts.tip_bound - (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  return 0;
+}
+
+static void err_fn(int code, const char *module, const char *function, char *msg, void *user)
+{
+  csub_dyn *d = user;
+  snprintf(d->ida_message, sizeof d->ida_message, "%s/%s (%d): %s", module, function, code,
+           msg);
+  csub_log(d->ctx, 2, "dyn: ida = %s", d->ida_message);
+}
+
+int csub_dyn_ida_setup(csub_dyn *d)
+{
+  if (SUNContext_Create(NULL, &d->sun)) return CSUB_ESOLVER;
+  d->y = N_VNew_Serial(d->ny, d->sun);
+  d->yp = N_VNew_Serial(d->ny, d->sun);
+  d->id = N_VNew_Serial(d->ny, d->sun);
+  if (!d->y || !d->yp || !d->id) return CSUB_ENOMEM;
+  N_VConst(0, d->y);
+  N_VConst(0, d->yp);
+  csub_real *id = N_VGetArrayPointer(d->id);
+  for (csub_index i = 0; i < d->n; i++) id[i] = id[d->n + i] = d->alg[i] ? 0.0 : 1.0;
+  id[2 * d->n] = 1.0;
+  d->A = SUNSparseMatrix(d->ny, d->ny, d->J->nnz, CSC_MAT, d->sun);
+  if (d->A == NULL) return CSUB_ENOMEM;
+  d->LS = SUNLinSol_KLU(d->y, d->A, d->sun);
+  if (d->LS == NULL) return CSUB_ESOLVER;
+  d->ida = IDACreate(d->sun);
+  if (d->ida == NULL) return CSUB_ENOMEM;
+  int f = IDAInit(d->ida, res_fn, 0.0, d->y, d->yp);
+  if (f == IDA_SUCCESS) f = IDASetUserData(d->ida, d);
+  if (f == IDA_SUCCESS) f = IDASetErrHandlerFn(d->ida, err_fn, d);
+  if (f == IDA_SUCCESS) f = IDASStolerances(d->ida, d->opts.rtol, d->opts.atol);
+  if (f == IDA_SUCCESS) f = IDASetLinearSolver(d->ida, d->LS, d->A);
+  if (f == IDA_SUCCESS) f = IDASetJacFn(d->ida, jac_fn);
+  if (f == IDA_SUCCESS) f = IDASetId(d->ida, d->id);
+  if (f == IDA_SUCCESS) f = IDASetSuppressAlg(d->ida, SUNTRUE);
+  if (f == IDA_SUCCESS) f = IDASetMaxNumSteps(d->ida, d->opts.max_steps);
+  if (f == IDA_SUCCESS && d->opts.max_step > 0) f = IDASetMaxStep(d->ida, d->opts.max_step);
+  if (f == IDA_SUCCESS && d->opts.initial_step > 0)
+    f = IDASetInitStep(d->ida, d->opts.initial_step);
+  if (f == IDA_SUCCESS && d->opts.tip_bound > 0 && d->opts.tip_point >= 0)
+    f = IDARootInit(d->ida, 1, root_fn);
+  if (f != IDA_SUCCESS)
+    return CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDA set-up failed (flag %d)", f);
+  return CSUB_OK;
+}
+
+void csub_dyn_ida_free(csub_dyn *d)
+{
+  if (d->ida) IDAFree(&d->ida);
+  if (d->LS) SUNLinSolFree(d->LS);
+  if (d->A) SUNMatDestroy(d->A);
+  if (d->y) N_VDestroy(d->y);
+  if (d->yp) N_VDestroy(d->yp);
+  if (d->id) N_VDestroy(d->id);
+  if (d->sun) SUNContext_Free(&d->sun);
+  d->LS = NULL;
+  d->A = NULL;
+}
+
+static int flag_error(csub_dyn *d, int status, const char *what, int flag)
+{
+  sunrealtype tcur = 0, h = 0;
+  IDAGetCurrentTime(d->ida, &tcur);
+  IDAGetCurrentStep(d->ida, &h);
+  char *name = IDAGetReturnFlagName(flag);
+  int rc = CSUB_ERROR(d->ctx, status,
+                      "dyn: %s failed at t = %.9g s (step size %.3g s): %s%s%s%s%s", what, tcur,
+                      h, name ? name : "IDA error",
+                      d->status ? " after a callback reported: " : "",
+                      d->status ? csub_strerror(d->status) : "",
+                      d->ida_message[0] ? "; IDA: " : "", d->ida_message);
+  free(name);
+  return rc;
+}
+
+int csub_dyn_init(csub_dyn *d, csub_real t0, const csub_real *q0, const csub_real *qdot0)
+{
+  if (d == NULL) return CSUB_EINVAL;
+  csub_real *y = N_VGetArrayPointer(d->y), *yp = N_VGetArrayPointer(d->yp);
+  memset(y, 0, (size_t)d->ny * sizeof *y);
+  memset(yp, 0, (size_t)d->ny * sizeof *yp);
+  for (csub_index i = 0; i < d->n; i++) {
+    y[i] = q0 ? q0[i] : 0;
+    if (!d->alg[i]) y[d->n + i] = qdot0 ? qdot0[i] : 0;
+    if (!d->alg[i]) yp[i] = y[d->n + i];
+  }
+  d->ida_message[0] = 0;
+  d->status = CSUB_OK;
+  d->initialized = 0;
+  int f = IDAReInit(d->ida, t0, d->y, d->yp);
+  if (f != IDA_SUCCESS) return CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDAReInit flag %d", f);
+  /* the first output time only fixes the direction and scale of IDACalcIC's test */
+  f = IDACalcIC(d->ida, IDA_YA_YDP_INIT, t0 + 1e-3);
+  if (f < 0) return flag_error(d, CSUB_ECONV, "IDACalcIC (consistent initial conditions)", f);
+  f = IDAGetConsistentIC(d->ida, d->y, d->yp);
+  if (f != IDA_SUCCESS) return CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDAGetConsistentIC %d", f);
+  d->t = t0;
+  d->initialized = 1;
+  return CSUB_OK;
+}
+
+int csub_dyn_advance(csub_dyn *d, csub_real tout, csub_real *tret, int *event)
+{
+  if (d == NULL || !d->initialized) return CSUB_EINVAL;
+  if (event) *event = CSUB_DYN_REACHED;
+  sunrealtype tr = d->t;
+  d->status = CSUB_OK;
+  int f = IDASolve(d->ida, tout, &tr, d->y, d->yp, IDA_NORMAL);
+  if (f < 0) {
+    int status = (f == IDA_CONV_FAIL || f == IDA_ERR_FAIL || f == IDA_TOO_MUCH_WORK ||
+                  f == IDA_REP_RES_ERR || f == IDA_LSETUP_FAIL || f == IDA_LSOLVE_FAIL ||
+                  f == IDA_TOO_MUCH_ACC)
+                     ? CSUB_ECONV
+                     : CSUB_ESOLVER;
+    if (d->status && d->status != CSUB_ERECOVERABLE) status = d->status;
+    return flag_error(d, status, "IDASolve", f);
+  }
+  d->t = tr;
+  if (tret) *tret = tr;
+  if (f == IDA_ROOT_RETURN && event) *event = CSUB_DYN_TIP_BOUND;
+  return CSUB_OK;
+}
+
+void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
+{
+  memset(s, 0, sizeof *s);
+  if (d == NULL || d->ida == NULL) return;
+  IDAGetNumSteps(d->ida, &s->steps);
+  IDAGetNumResEvals(d->ida, &s->residual_evals);
+  IDAGetNumJacEvals(d->ida, &s->jacobian_evals);
+  IDAGetNumLinSolvSetups(d->ida, &s->linsolv_setups);
+  IDAGetNumNonlinSolvIters(d->ida, &s->newton_iters);
+  IDAGetNumNonlinSolvConvFails(d->ida, &s->newton_fails);
+  IDAGetNumErrTestFails(d->ida, &s->error_test_fails);
+  IDAGetLastOrder(d->ida, &s->last_order);
+  sunrealtype h = 0, t = 0;
+  IDAGetLastStep(d->ida, &h);
+  IDAGetCurrentTime(d->ida, &t);
+  s->last_step = h;
+  s->time = t;
+  s->bad_states = d->bad_states;
+}

@@ -1,0 +1,392 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The full finite-element substructure kind: q = z, inertia from the constant fe mass. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "corosub/so3.h"
+#include "corosub/sparse.h"
+#include "dyn/substructure.h"
+
+typedef struct full_sub {
+  csub_context *ctx;
+  csub_fe_model *fe;        /* not owned */
+  csub_index n, nnz;
+  csub_sparse *M;           /* fe mass in the fe pattern (owned) */
+  signed char *dkind;       /* [n] 0..2 translation x,y,z; 3..5 rotation; -1 other */
+  unsigned char *alg;       /* [n] 1 = massless (algebraic) */
+  csub_index *tr3;          /* [3n] for a translational dof: the point's x, y, z dofs (-1 none) */
+  csub_real *Xr;            /* [n] reference coordinate relative to the origin (translations) */
+  int nb;                   /* number of precomputed angular-velocity directions */
+  csub_real basis[3][3];
+  csub_real *MS[3];         /* [nnz] values of M S(b_m) */
+  csub_real *SMS[9];        /* [nnz] values of S(b_m) M S(b_l), index 3m + l */
+  csub_index *tpos;         /* [nnz] position of the transposed entry */
+  csub_real *w, *acc, *Mw, *Macc, *tmp; /* [n] workspaces */
+} full_sub;
+
+/* out = S(Ω) x: Ω × (each point's displacement part of x), zero on other dofs. */
+static void s_apply(const full_sub *s, const csub_real om[3], const csub_real *x, csub_real *out)
+{
+  for (csub_index i = 0; i < s->n; i++) {
+    int k = s->dkind[i];
+    if (k < 0 || k > 2) {
+      out[i] = 0;
+      continue;
+    }
+    const csub_index *t = s->tr3 + 3 * i;
+    csub_real xp[3];
+    for (int c = 0; c < 3; c++) xp[c] = t[c] >= 0 ? x[t[c]] : 0;
+    int a = (k + 1) % 3, b = (k + 2) % 3;
+    out[i] = om[a] * xp[b] - om[b] * xp[a];
+  }
+}
+
+/* out += H ξ with ξ = (vel, om): the rigid velocity field at the reference positions. */
+static void h_add(const full_sub *s, const csub_real vel[3], const csub_real om[3], csub_real *out)
+{
+  for (csub_index i = 0; i < s->n; i++) {
+    int k = s->dkind[i];
+    if (k < 0) continue;
+    if (k >= 3) {
+      out[i] += om[k - 3];
+      continue;
+    }
+    const csub_index *t = s->tr3 + 3 * i;
+    csub_real X[3];
+    for (int c = 0; c < 3; c++) X[c] = t[c] >= 0 ? s->Xr[t[c]] : 0;
+    int a = (k + 1) % 3, b = (k + 2) % 3;
+    out[i] += vel[k] + om[a] * X[b] - om[b] * X[a];
+  }
+}
+
+static csub_index full_n(const void *self) { return ((const full_sub *)self)->n; }
+static int full_alg(const void *self, csub_index i) { return ((const full_sub *)self)->alg[i]; }
+
+static int full_pattern(const void *self, csub_index *nnz, const csub_index **colptr,
+                        const csub_index **rowind)
+{
+  const full_sub *s = self;
+  *nnz = s->nnz;
+  *colptr = s->M->colptr;
+  *rowind = s->M->rowind;
+  return CSUB_OK;
+}
+
+/* w = v + Hξ + S(Ω)q (seed Eq. 17) and its rate acc = v̇ + Hξ̇ + S(Ω̇)q + S(Ω)v. */
+static void velocities(full_sub *s, const csub_dyn_frame_state *fr, const csub_real *q,
+                       const csub_real *v, const csub_real *vdot)
+{
+  s_apply(s, fr->omega, q, s->w);
+  for (csub_index i = 0; i < s->n; i++) s->w[i] += v ? v[i] : 0;
+  h_add(s, fr->v0, fr->omega, s->w);
+  if (vdot == NULL) return;
+  s_apply(s, fr->omega_dot, q, s->acc);
+  if (v) {
+    s_apply(s, fr->omega, v, s->tmp);
+    for (csub_index i = 0; i < s->n; i++) s->acc[i] += s->tmp[i];
+  }
+  for (csub_index i = 0; i < s->n; i++) s->acc[i] += vdot[i];
+  h_add(s, fr->a0, fr->omega_dot, s->acc);
+}
+
+/* Momentum (about the origin, frame components) of the momentum density p = M w:
+ * P = Σ p_trans, L = Σ x_p × p_p + Σ p_rot with x_p = X_p + q_p. With `pd` =
+ * d/dt p and v = q̇ the same sums give the rates (ẋ_p × p_p added). */
+static void momentum(const full_sub *s, const csub_real *q, const csub_real *v,
+                     const csub_real *p, const csub_real *pd, csub_real out[6])
+{
+  memset(out, 0, 6 * sizeof *out);
+  const csub_real *src = pd ? pd : p;
+  for (csub_index i = 0; i < s->n; i++) {
+    int k = s->dkind[i];
+    if (k < 0) continue;
+    if (k >= 3) {
+      out[k] += src[i];
+      continue;
+    }
+    out[k] += src[i];
+    const csub_index *t = s->tr3 + 3 * i;
+    csub_real x[3], e[3] = {0, 0, 0};
+    for (int c = 0; c < 3; c++) x[c] = t[c] >= 0 ? s->Xr[t[c]] + q[t[c]] : 0;
+    e[k] = src[i];
+    /* x × e, e along axis k */
+    out[3] += x[1] * e[2] - x[2] * e[1];
+    out[4] += x[2] * e[0] - x[0] * e[2];
+    out[5] += x[0] * e[1] - x[1] * e[0];
+    if (pd && v) {
+      csub_real xd[3], f[3] = {0, 0, 0};
+      for (int c = 0; c < 3; c++) xd[c] = t[c] >= 0 ? v[t[c]] : 0;
+      f[k] = p[i];
+      out[3] += xd[1] * f[2] - xd[2] * f[1];
+      out[4] += xd[2] * f[0] - xd[0] * f[2];
+      out[5] += xd[0] * f[1] - xd[1] * f[0];
+    }
+  }
+}
+
+static int finite_all(const csub_real *x, csub_index n)
+{
+  for (csub_index i = 0; i < n; i++)
+    if (!isfinite(x[i])) return 0;
+  return 1;
+}
+
+/* f = f_int(q) + M ẏ' + S(Ω) M ẏ: the Lagrange equations (seed Eq. 24) of
+ * T = ½ ẏᵀMẏ (Eq. 19) with ẏ = w; ∂T/∂q = S(Ω)ᵀ M w = −S(Ω) M w. */
+static int full_forces(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                       const csub_real *v, const csub_real *vdot, csub_real *f,
+                       csub_real Ldot[6])
+{
+  full_sub *s = self;
+  if (!finite_all(q, s->n) || (v && !finite_all(v, s->n)) || (vdot && !finite_all(vdot, s->n)))
+    return CSUB_ERECOVERABLE;
+  int rc = csub_fe_internal_force(s->fe, q, f);
+  if (rc) return rc;
+  velocities(s, fr, q, v, vdot);
+  csub_sparse_matvec(s->M, s->w, s->Mw);
+  csub_sparse_matvec(s->M, s->acc, s->Macc);
+  s_apply(s, fr->omega, s->Mw, s->tmp);
+  for (csub_index i = 0; i < s->n; i++) f[i] += s->Macc[i] + s->tmp[i];
+  if (Ldot) momentum(s, q, v, s->Mw, s->Macc, Ldot);
+  return finite_all(f, s->n) ? CSUB_OK : CSUB_ERECOVERABLE;
+}
+
+/* Kq = K(q) + M S(Ω̇) + S(Ω) M S(Ω);  Dv = M S(Ω) + S(Ω) M + c_j M, with
+ * S(Ω) = Σ ω_m S(b_m) over the precomputed directions (S(Ω)M = −(M S(Ω))ᵀ). */
+static int full_jacobian(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                         const csub_real *v, csub_real c_j, csub_real *Kq, csub_real *Dv)
+{
+  full_sub *s = self;
+  (void)v;
+  if (!finite_all(q, s->n)) return CSUB_ERECOVERABLE;
+  int rc = csub_fe_tangent_values(s->fe, q, Kq);
+  if (rc) return rc;
+  csub_real om[3], omd[3];
+  for (int m = 0; m < s->nb; m++) {
+    om[m] = s->basis[m][0] * fr->omega[0] + s->basis[m][1] * fr->omega[1] +
+            s->basis[m][2] * fr->omega[2];
+    omd[m] = s->basis[m][0] * fr->omega_dot[0] + s->basis[m][1] * fr->omega_dot[1] +
+             s->basis[m][2] * fr->omega_dot[2];
+  }
+  const csub_real *M = s->M->values;
+  for (csub_index k = 0; k < s->nnz; k++) Dv[k] = c_j * M[k];
+  for (int m = 0; m < s->nb; m++) {
+    const csub_real *A = s->MS[m];
+    if (omd[m] != 0)
+      for (csub_index k = 0; k < s->nnz; k++) Kq[k] += omd[m] * A[k];
+    if (om[m] != 0)
+      for (csub_index k = 0; k < s->nnz; k++) Dv[k] += om[m] * (A[k] - A[s->tpos[k]]);
+    for (int l = 0; l < s->nb; l++) {
+      csub_real c = om[m] * om[l];
+      if (c == 0) continue;
+      const csub_real *B = s->SMS[3 * m + l];
+      for (csub_index k = 0; k < s->nnz; k++) Kq[k] += c * B[k];
+    }
+  }
+  return finite_all(Kq, s->nnz) ? CSUB_OK : CSUB_ERECOVERABLE;
+}
+
+static int full_energies(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                         const csub_real *v, csub_real *kinetic, csub_real *strain,
+                         csub_real L[6])
+{
+  full_sub *s = self;
+  velocities(s, fr, q, v, NULL);
+  csub_sparse_matvec(s->M, s->w, s->Mw);
+  if (kinetic) {
+    csub_real t = 0;
+    for (csub_index i = 0; i < s->n; i++) t += s->w[i] * s->Mw[i];
+    *kinetic = 0.5 * t;
+  }
+  if (L) momentum(s, q, NULL, s->Mw, NULL, L);
+  if (strain) return csub_fe_energy(s->fe, q, strain);
+  return CSUB_OK;
+}
+
+static int full_body_force(void *self, const csub_real g[3], csub_real *f)
+{
+  full_sub *s = self;
+  for (csub_index i = 0; i < s->n; i++) s->tmp[i] = (s->dkind[i] >= 0 && s->dkind[i] < 3) ? g[s->dkind[i]] : 0;
+  csub_sparse_matvec(s->M, s->tmp, f);
+  return CSUB_OK;
+}
+
+static int full_point_value(const void *self, const csub_real *q, csub_index point,
+                            csub_real u[6])
+{
+  const full_sub *s = self;
+  if (point < 0 || point >= csub_fe_n_points(s->fe)) return CSUB_EINVAL;
+  for (int d = 0; d < 6; d++) u[d] = csub_fe_point_value(s->fe, q, point, d);
+  return CSUB_OK;
+}
+
+static void full_destroy(void *self)
+{
+  full_sub *s = self;
+  if (s == NULL) return;
+  csub_sparse_free(&s->M);
+  free(s->dkind);
+  free(s->alg);
+  free(s->tr3);
+  free(s->Xr);
+  for (int m = 0; m < 3; m++) free(s->MS[m]);
+  for (int m = 0; m < 9; m++) free(s->SMS[m]);
+  free(s->tpos);
+  free(s->w);
+  free(s->acc);
+  free(s->Mw);
+  free(s->Macc);
+  free(s->tmp);
+  free(s);
+}
+
+const csub_dyn_sub_kind csub_dyn_sub_full = {
+    "full",         full_n,        full_alg,        full_pattern,     full_forces,
+    full_jacobian,  full_energies, full_body_force, full_point_value, full_destroy};
+
+/* Add scale·value at (row, col) of the pattern; CSUB_EINTERNAL if it is not there. */
+static int add_at(const full_sub *s, csub_real *V, csub_index row, csub_index col, csub_real val)
+{
+  csub_index pos = csub_sparse_find(s->M, row, col);
+  if (pos < 0) return CSUB_EINTERNAL;
+  V[pos] += val;
+  return CSUB_OK;
+}
+
+/* MS = M S(b): column tr(p,c) of MS gathers b̃_kc × column tr(p,k) of M. */
+static int build_ms(const full_sub *s, const csub_real bh[9], csub_real *MS)
+{
+  const csub_sparse *M = s->M;
+  for (csub_index l = 0; l < s->n; l++) {
+    int k = s->dkind[l];
+    if (k < 0 || k > 2) continue;
+    for (csub_index pos = M->colptr[l]; pos < M->colptr[l + 1]; pos++) {
+      csub_real m = M->values[pos];
+      if (m == 0) continue;
+      for (int c = 0; c < 3; c++) {
+        csub_index j = s->tr3[3 * l + c];
+        if (j < 0 || bh[3 * k + c] == 0) continue;
+        if (add_at(s, MS, M->rowind[pos], j, m * bh[3 * k + c])) return CSUB_EINTERNAL;
+      }
+    }
+  }
+  return CSUB_OK;
+}
+
+/* SB = S(b) B: row tr(p,k) of SB gathers b̃_kc × row tr(p,c) of B. */
+static int build_sb(const full_sub *s, const csub_real bh[9], const csub_real *B, csub_real *SB)
+{
+  const csub_sparse *M = s->M;
+  for (csub_index j = 0; j < s->n; j++)
+    for (csub_index pos = M->colptr[j]; pos < M->colptr[j + 1]; pos++) {
+      csub_index r = M->rowind[pos];
+      int c = s->dkind[r];
+      if (c < 0 || c > 2 || B[pos] == 0) continue;
+      for (int k = 0; k < 3; k++) {
+        csub_index i = s->tr3[3 * r + k];
+        if (i < 0 || bh[3 * k + c] == 0) continue;
+        if (add_at(s, SB, i, j, bh[3 * k + c] * B[pos])) return CSUB_EINTERNAL;
+      }
+    }
+  return CSUB_OK;
+}
+
+int csub_dyn_sub_full_create(csub_context *ctx, csub_fe_model *fe, const csub_real origin[3],
+                             int n_axes, const csub_real axes[][3], void **self)
+{
+  *self = NULL;
+  if (fe == NULL || n_axes < 1 || n_axes > 3) return CSUB_EINVAL;
+  full_sub *s = calloc(1, sizeof *s);
+  if (s == NULL) return CSUB_ENOMEM;
+  int rc = CSUB_ENOMEM;
+  s->ctx = ctx;
+  s->fe = fe;
+  s->n = csub_fe_n_unknowns(fe);
+  if (s->n <= 0) {
+    rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: fe model is not finalized");
+    goto fail;
+  }
+  rc = csub_fe_matrix_create(fe, &s->M);
+  if (rc) goto fail;
+  rc = csub_fe_mass(fe, s->M);
+  if (rc) goto fail;
+  rc = CSUB_ENOMEM;
+  s->nnz = s->M->nnz;
+  size_t n = (size_t)s->n, nnz = (size_t)s->nnz;
+  s->dkind = malloc(n);
+  s->alg = calloc(n, 1);
+  s->tr3 = malloc(3 * n * sizeof *s->tr3);
+  s->Xr = calloc(n, sizeof *s->Xr);
+  s->tpos = malloc(nnz * sizeof *s->tpos);
+  s->w = calloc(n, sizeof *s->w);
+  s->acc = calloc(n, sizeof *s->acc);
+  s->Mw = calloc(n, sizeof *s->Mw);
+  s->Macc = calloc(n, sizeof *s->Macc);
+  s->tmp = calloc(n, sizeof *s->tmp);
+  if (!s->dkind || !s->alg || !s->tr3 || !s->Xr || !s->tpos || !s->w || !s->acc || !s->Mw ||
+      !s->Macc || !s->tmp)
+    goto fail;
+  memset(s->dkind, -1, n);
+  for (size_t i = 0; i < 3 * n; i++) s->tr3[i] = -1;
+  csub_index np = csub_fe_n_points(fe);
+  for (csub_index p = 0; p < np; p++) {
+    csub_index idx[6];
+    csub_real X[3];
+    csub_fe_point_coords(fe, p, X);
+    for (int d = 0; d < 6; d++) {
+      idx[d] = csub_fe_dof_index(fe, p, d);
+      if (idx[d] >= 0) s->dkind[idx[d]] = (signed char)d;
+    }
+    for (int d = 0; d < 3; d++) {
+      if (idx[d] < 0) continue;
+      s->Xr[idx[d]] = X[d] - origin[d];
+      for (int c = 0; c < 3; c++) s->tr3[3 * idx[d] + c] = idx[c] >= 0 ? idx[c] : -1;
+    }
+  }
+  /* massless coordinates: an all-zero column (M is symmetric) */
+  for (csub_index j = 0; j < s->n; j++) {
+    int massless = 1;
+    for (csub_index pos = s->M->colptr[j]; pos < s->M->colptr[j + 1]; pos++)
+      if (s->M->values[pos] != 0) massless = 0;
+    s->alg[j] = (unsigned char)massless;
+  }
+  for (csub_index j = 0; j < s->n; j++)
+    for (csub_index pos = s->M->colptr[j]; pos < s->M->colptr[j + 1]; pos++) {
+      s->tpos[pos] = csub_sparse_find(s->M, j, s->M->rowind[pos]);
+      if (s->tpos[pos] < 0) {
+        rc = CSUB_ERROR(ctx, CSUB_EINTERNAL, "dyn: fe pattern is not structurally symmetric");
+        goto fail;
+      }
+    }
+  s->nb = n_axes;
+  for (int m = 0; m < n_axes; m++) {
+    memcpy(s->basis[m], axes[m], sizeof s->basis[m]);
+    s->MS[m] = calloc(nnz, sizeof(csub_real));
+    if (s->MS[m] == NULL) goto fail;
+    csub_real bh[9];
+    csub_so3_hat(axes[m], bh);
+    if ((rc = build_ms(s, bh, s->MS[m]))) {
+      rc = CSUB_ERROR(ctx, rc, "dyn: fe pattern lacks a point-block entry of M S");
+      goto fail;
+    }
+    rc = CSUB_ENOMEM;
+  }
+  for (int m = 0; m < n_axes; m++)
+    for (int l = 0; l < n_axes; l++) {
+      csub_real bh[9];
+      csub_so3_hat(axes[m], bh);
+      s->SMS[3 * m + l] = calloc(nnz, sizeof(csub_real));
+      if (s->SMS[3 * m + l] == NULL) goto fail;
+      if ((rc = build_sb(s, bh, s->MS[l], s->SMS[3 * m + l]))) {
+        rc = CSUB_ERROR(ctx, rc, "dyn: fe pattern lacks a point-block entry of S M S");
+        goto fail;
+      }
+      rc = CSUB_ENOMEM;
+    }
+  *self = s;
+  return CSUB_OK;
+fail:
+  full_destroy(s);
+  return rc;
+}

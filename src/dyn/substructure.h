@@ -1,0 +1,59 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The interface a substructure (full FE now, reduced later) offers to the dynamic system. */
+#ifndef CSUB_DYN_SUBSTRUCTURE_H
+#define CSUB_DYN_SUBSTRUCTURE_H
+
+#include "corosub/core.h"
+#include "corosub/fe.h"
+
+/* Motion of the substructure's frame, components in the frame (seed Eqs. 9, 17):
+ * v0 = T_0ᵀ Ẏ_0, omega = left-invariant Ω_0 (A14), and the time derivatives of
+ * these components. */
+typedef struct csub_dyn_frame_state {
+  csub_real v0[3], omega[3];
+  csub_real a0[3], omega_dot[3];
+} csub_dyn_frame_state;
+
+/*
+ * A substructure kind: a static const table of functions on an opaque `self`.
+ * Coordinates q (n of them) are the substructure's generalized coordinates in
+ * its frame; the full kind has q = z (fe unknowns, first interface clamped), a
+ * reduced kind (issue #5) will have z = Ψ q and the same frame. All matrices
+ * are value arrays in the kind's own CSC pattern (square n × n, structurally
+ * symmetric, every diagonal entry present). Nothing allocates after create.
+ */
+typedef struct csub_dyn_sub_kind {
+  const char *name;
+  csub_index (*n_coords)(const void *self);
+  /* 1 if coordinate i carries no inertia (stress unknowns): an algebraic variable */
+  int (*algebraic)(const void *self, csub_index i);
+  int (*pattern)(const void *self, csub_index *nnz, const csub_index **colptr,
+                 const csub_index **rowind);
+  /* f = f_int(q) + f_iner(q, v, v̇; frame), the left side of seed Eq. 24 in the
+   * coordinates; Ldot (may be NULL) receives the time derivative of the
+   * components of the linear and angular momentum (about the frame origin,
+   * frame components) [6]. Returns CSUB_OK or CSUB_ERECOVERABLE. */
+  int (*forces)(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                const csub_real *v, const csub_real *vdot, csub_real *f, csub_real Ldot[6]);
+  /* Kq = ∂f/∂q, Dv = ∂f/∂v + c_j ∂f/∂v̇ (values in the kind's pattern). */
+  int (*jacobian)(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                  const csub_real *v, csub_real c_j, csub_real *Kq, csub_real *Dv);
+  /* Kinetic and strain energy [J]; linear and angular momentum [6] (may be NULL). */
+  int (*energies)(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                  const csub_real *v, csub_real *kinetic, csub_real *strain, csub_real L[6]);
+  /* Generalized force of a uniform acceleration field g (frame components) [N]. */
+  int (*body_force)(void *self, const csub_real g[3], csub_real *f);
+  /* Displacement [m] and small rotation [rad] of fe point p in the frame. */
+  int (*point_value)(const void *self, const csub_real *q, csub_index point, csub_real u[6]);
+  void (*destroy)(void *self);
+} csub_dyn_sub_kind;
+
+/* The full finite-element kind. `axes` (n_axes = 1 or 3, orthonormal) spans the
+ * angular velocities the frame will have: the inertia couplings M S(b) and
+ * S(b) M S(b') are precomputed for these directions only. `origin` is the frame
+ * origin in model coordinates [m]. */
+extern const csub_dyn_sub_kind csub_dyn_sub_full;
+int csub_dyn_sub_full_create(csub_context *ctx, csub_fe_model *fe, const csub_real origin[3],
+                             int n_axes, const csub_real axes[][3], void **self);
+
+#endif

@@ -1,0 +1,301 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The dynamic system: state layout, the one Jacobian pattern, residual and Jacobian. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "corosub/so3.h"
+#include "dyn/dyn_impl.h"
+
+void csub_dyn_options_default(csub_dyn_options *o)
+{
+  memset(o, 0, sizeof *o);
+  o->rtol = 1e-6;
+  o->atol = 1e-8;
+  o->max_steps = 100000;
+  o->tip_point = -1;
+  o->share = 1;
+}
+
+csub_index csub_dyn_n_coords(const csub_dyn *d) { return d ? d->n : 0; }
+csub_index csub_dyn_n_state(const csub_dyn *d) { return d ? d->ny : 0; }
+
+int csub_dyn_frame_at(const csub_dyn *d, csub_real t, csub_dyn_frame_state *fr, csub_real m[3])
+{
+  m[0] = m[1] = m[2] = 0;
+  if (d->motion.eval) {
+    int rc = d->motion.eval(d->motion.user, t, m);
+    if (rc) return rc;
+  }
+  memset(fr, 0, sizeof *fr);
+  /* Rotation about a fixed axis: Ω = ψ' a is left- and right-invariant alike
+   * (a is an eigenvector of T_0), Ω̇ = ψ'' a; the origin is on the axis. */
+  for (int k = 0; k < 3; k++) {
+    fr->omega[k] = m[1] * d->motion.axis[k];
+    fr->omega_dot[k] = m[2] * d->motion.axis[k];
+  }
+  return CSUB_OK;
+}
+
+/* Pattern of J: rows 0..n-1 hold q' − v (massive) or f_int,σ (algebraic);
+ * rows n..2n-1 the equations of motion (massive) or v = 0 (algebraic); row 2n
+ * the drive work. */
+static int build_pattern(csub_dyn *d)
+{
+  csub_index n = d->n;
+  csub_sparse_pattern *p = NULL;
+  int rc = csub_sparse_pattern_create(d->ctx, d->ny, d->ny, &p);
+  if (rc) return rc;
+  for (csub_index c = 0; c < n && rc == CSUB_OK; c++)
+    for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1] && rc == CSUB_OK; k++) {
+      csub_index r = d->Prow[k];
+      if (d->alg[r]) {
+        rc = csub_sparse_pattern_add_entry(p, r, c);
+      } else {
+        rc = csub_sparse_pattern_add_entry(p, n + r, c);
+        if (rc == CSUB_OK) rc = csub_sparse_pattern_add_entry(p, n + r, n + c);
+      }
+    }
+  for (csub_index i = 0; i < n && rc == CSUB_OK; i++) {
+    if (d->alg[i]) {
+      rc = csub_sparse_pattern_add_entry(p, n + i, n + i);
+    } else {
+      rc = csub_sparse_pattern_add_entry(p, i, i);
+      if (rc == CSUB_OK) rc = csub_sparse_pattern_add_entry(p, i, n + i);
+    }
+  }
+  if (rc == CSUB_OK) rc = csub_sparse_pattern_add_entry(p, 2 * n, 2 * n);
+  if (rc == CSUB_OK) rc = csub_sparse_pattern_finalize(p, &d->J);
+  csub_sparse_pattern_free(&p);
+  if (rc) return rc;
+  size_t np = (size_t)d->nnzP;
+  d->mapTL = malloc(np * sizeof *d->mapTL);
+  d->mapBL = malloc(np * sizeof *d->mapBL);
+  d->mapBR = malloc(np * sizeof *d->mapBR);
+  d->diagTL = malloc((size_t)n * sizeof *d->diagTL);
+  d->diagTR = malloc((size_t)n * sizeof *d->diagTR);
+  d->diagBR = malloc((size_t)n * sizeof *d->diagBR);
+  if (!d->mapTL || !d->mapBL || !d->mapBR || !d->diagTL || !d->diagTR || !d->diagBR)
+    return CSUB_ENOMEM;
+  for (csub_index c = 0; c < n; c++)
+    for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1]; k++) {
+      csub_index r = d->Prow[k];
+      d->mapTL[k] = d->alg[r] ? csub_sparse_find(d->J, r, c) : -1;
+      d->mapBL[k] = d->alg[r] ? -1 : csub_sparse_find(d->J, n + r, c);
+      d->mapBR[k] = d->alg[r] ? -1 : csub_sparse_find(d->J, n + r, n + c);
+    }
+  for (csub_index i = 0; i < n; i++) {
+    d->diagTL[i] = d->alg[i] ? -1 : csub_sparse_find(d->J, i, i);
+    d->diagTR[i] = d->alg[i] ? -1 : csub_sparse_find(d->J, i, n + i);
+    d->diagBR[i] = d->alg[i] ? csub_sparse_find(d->J, n + i, n + i) : -1;
+  }
+  d->diagW = csub_sparse_find(d->J, 2 * n, 2 * n);
+  return CSUB_OK;
+}
+
+int csub_dyn_external(csub_dyn *d, csub_real t, const csub_real m[3])
+{
+  (void)t;
+  if (!d->have_gravity) {
+    memset(d->fext, 0, (size_t)d->n * sizeof *d->fext);
+    return CSUB_OK;
+  }
+  /* frame components of g: T_0ᵀ g with T_0 = exp(ψ ã) */
+  csub_real th[3], R[9], g[3];
+  for (int k = 0; k < 3; k++) th[k] = m[0] * d->motion.axis[k];
+  csub_so3_exp(th, R);
+  csub_so3_rotate_t(R, d->opts.gravity, g);
+  return d->kind->body_force(d->sub, g, d->fext);
+}
+
+int csub_dyn_residual(csub_dyn *d, csub_real t, const csub_real *y, const csub_real *yp,
+                      csub_real *F)
+{
+  if (d == NULL || y == NULL || yp == NULL || F == NULL) return CSUB_EINVAL;
+  csub_index n = d->n;
+  csub_dyn_frame_state fr;
+  csub_real m[3], Ld[6];
+  int rc = csub_dyn_frame_at(d, t, &fr, m);
+  if (rc) return rc;
+  if ((rc = csub_dyn_external(d, t, m))) return rc;
+  rc = d->kind->forces(d->sub, &fr, y, y + n, yp + n, d->f, Ld);
+  if (rc) return rc;
+  for (csub_index i = 0; i < n; i++) {
+    if (d->alg[i]) {
+      F[i] = d->f[i] - d->fext[i];
+      F[n + i] = y[n + i];
+    } else {
+      F[i] = yp[i] - y[n + i];
+      F[n + i] = d->f[i] - d->fext[i];
+    }
+  }
+  /* drive work of the modelled part: w' = τ ψ' with τ = a · dL/dt */
+  const csub_real *a = d->motion.axis;
+  csub_real tau = a[0] * Ld[3] + a[1] * Ld[4] + a[2] * Ld[5];
+  F[2 * n] = yp[2 * n] - tau * m[1];
+  for (csub_index i = 0; i < d->ny; i++)
+    if (!isfinite(F[i])) return CSUB_ERECOVERABLE;
+  return CSUB_OK;
+}
+
+int csub_dyn_fill_jacobian(csub_dyn *d, csub_real t, const csub_real *y, const csub_real *yp,
+                           csub_real c_j)
+{
+  (void)yp;
+  csub_index n = d->n;
+  csub_dyn_frame_state fr;
+  csub_real m[3];
+  int rc = csub_dyn_frame_at(d, t, &fr, m);
+  if (rc) return rc;
+  rc = d->kind->jacobian(d->sub, &fr, y, y + n, c_j, d->Kq, d->Dv);
+  if (rc) return rc;
+  csub_real *J = d->J->values;
+  memset(J, 0, (size_t)d->J->nnz * sizeof *J);
+  for (csub_index k = 0; k < d->nnzP; k++) {
+    if (d->mapTL[k] >= 0) J[d->mapTL[k]] += d->Kq[k];
+    if (d->mapBL[k] >= 0) J[d->mapBL[k]] += d->Kq[k];
+    if (d->mapBR[k] >= 0) J[d->mapBR[k]] += d->Dv[k];
+  }
+  for (csub_index i = 0; i < n; i++) {
+    if (d->alg[i]) {
+      J[d->diagBR[i]] += 1;
+    } else {
+      J[d->diagTL[i]] += c_j;
+      J[d->diagTR[i]] -= 1;
+    }
+  }
+  J[d->diagW] = c_j;
+  return CSUB_OK;
+}
+
+int csub_dyn_jacobian(csub_dyn *d, csub_real t, const csub_real *y, const csub_real *yp,
+                      csub_real c_j, const csub_sparse **J)
+{
+  if (d == NULL || y == NULL || J == NULL) return CSUB_EINVAL;
+  int rc = csub_dyn_fill_jacobian(d, t, y, yp, c_j);
+  *J = d->J;
+  return rc;
+}
+
+int csub_dyn_eval_quantities(csub_dyn *d, csub_real t, const csub_real *y, const csub_real *yp,
+                             csub_dyn_quantities *q)
+{
+  if (d == NULL || y == NULL || yp == NULL || q == NULL) return CSUB_EINVAL;
+  memset(q, 0, sizeof *q);
+  csub_index n = d->n;
+  csub_dyn_frame_state fr;
+  csub_real m[3], Ld[6];
+  int rc = csub_dyn_frame_at(d, t, &fr, m);
+  if (rc) return rc;
+  q->t = t;
+  q->psi = m[0];
+  q->rate = m[1];
+  q->accel = m[2];
+  rc = d->kind->forces(d->sub, &fr, y, y + n, yp + n, d->f, Ld);
+  if (rc) return rc;
+  const csub_real *a = d->motion.axis;
+  q->torque = (a[0] * Ld[3] + a[1] * Ld[4] + a[2] * Ld[5]) / d->opts.share;
+  rc = d->kind->energies(d->sub, &fr, y, y + n, &q->kinetic, &q->strain, NULL);
+  if (rc) return rc;
+  q->work = y[2 * n];
+  if (d->opts.tip_point >= 0) {
+    csub_real u[6];
+    rc = d->kind->point_value(d->sub, y, d->opts.tip_point, u);
+    if (rc) return rc;
+    memcpy(q->tip, u, sizeof q->tip);
+  }
+  return CSUB_OK;
+}
+
+int csub_dyn_get_quantities(csub_dyn *d, csub_dyn_quantities *q)
+{
+  if (d == NULL || !d->initialized) return CSUB_EINVAL;
+  return csub_dyn_eval_quantities(d, d->t, N_VGetArrayPointer(d->y), N_VGetArrayPointer(d->yp),
+                                  q);
+}
+
+int csub_dyn_state(const csub_dyn *d, const csub_real **y, const csub_real **yp)
+{
+  if (d == NULL || d->y == NULL) return CSUB_EINVAL;
+  if (y) *y = N_VGetArrayPointer(d->y);
+  if (yp) *yp = N_VGetArrayPointer(d->yp);
+  return CSUB_OK;
+}
+
+/* the SUNDIALS objects live in integrator.c */
+int csub_dyn_ida_setup(csub_dyn *d);
+void csub_dyn_ida_free(csub_dyn *d);
+
+int csub_dyn_create(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_motion *motion,
+                    const csub_dyn_options *opts, csub_dyn **out)
+{
+  if (out == NULL) return CSUB_EINVAL;
+  *out = NULL;
+  if (fe == NULL || motion == NULL) return CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: NULL argument");
+  csub_real an = sqrt(motion->axis[0] * motion->axis[0] + motion->axis[1] * motion->axis[1] +
+                      motion->axis[2] * motion->axis[2]);
+  if (!(an > 0)) return CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: zero rotation axis");
+  csub_dyn *d = calloc(1, sizeof *d);
+  if (d == NULL) return CSUB_ENOMEM;
+  d->ctx = ctx;
+  d->motion = *motion;
+  for (int k = 0; k < 3; k++) d->motion.axis[k] /= an;
+  if (opts) d->opts = *opts;
+  else csub_dyn_options_default(&d->opts);
+  if (!(d->opts.share > 0)) d->opts.share = 1;
+  if (!(d->opts.rtol > 0)) d->opts.rtol = 1e-6;
+  if (!(d->opts.atol > 0)) d->opts.atol = 1e-8;
+  if (d->opts.max_steps <= 0) d->opts.max_steps = 100000;
+  d->have_gravity = d->opts.gravity[0] != 0 || d->opts.gravity[1] != 0 || d->opts.gravity[2] != 0;
+  int rc;
+  const csub_real axes[1][3] = {{d->motion.axis[0], d->motion.axis[1], d->motion.axis[2]}};
+  d->kind = &csub_dyn_sub_full;
+  rc = csub_dyn_sub_full_create(ctx, fe, d->motion.origin, 1, axes, &d->sub);
+  if (rc) goto fail;
+  d->n = d->kind->n_coords(d->sub);
+  d->ny = 2 * d->n + 1;
+  rc = CSUB_ENOMEM;
+  d->alg = malloc((size_t)d->n);
+  if (d->alg == NULL) goto fail;
+  for (csub_index i = 0; i < d->n; i++) d->alg[i] = (unsigned char)d->kind->algebraic(d->sub, i);
+  d->kind->pattern(d->sub, &d->nnzP, &d->Pcol, &d->Prow);
+  if ((rc = build_pattern(d))) goto fail;
+  rc = CSUB_ENOMEM;
+  d->f = malloc((size_t)d->n * sizeof *d->f);
+  d->fext = calloc((size_t)d->n, sizeof *d->fext);
+  d->Kq = malloc((size_t)d->nnzP * sizeof *d->Kq);
+  d->Dv = malloc((size_t)d->nnzP * sizeof *d->Dv);
+  d->dq = malloc((size_t)d->ny * sizeof *d->dq);
+  d->F = malloc((size_t)d->ny * sizeof *d->F);
+  if (!d->f || !d->fext || !d->Kq || !d->Dv || !d->dq || !d->F) goto fail;
+  if ((rc = csub_dyn_ida_setup(d))) goto fail;
+  *out = d;
+  return CSUB_OK;
+fail:
+  csub_dyn_free(&d);
+  return rc;
+}
+
+void csub_dyn_free(csub_dyn **dp)
+{
+  if (dp == NULL || *dp == NULL) return;
+  csub_dyn *d = *dp;
+  csub_dyn_ida_free(d);
+  if (d->kind && d->sub) d->kind->destroy(d->sub);
+  free(d->alg);
+  csub_sparse_free(&d->J);
+  free(d->mapTL);
+  free(d->mapBL);
+  free(d->mapBR);
+  free(d->diagTL);
+  free(d->diagTR);
+  free(d->diagBR);
+  free(d->f);
+  free(d->fext);
+  free(d->Kq);
+  free(d->Dv);
+  free(d->dq);
+  free(d->F);
+  free(d);
+  *dp = NULL;
+}

@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+csub_add_test(test_dyn_jacobian SOURCES test_dyn_jacobian.c LIBS csub_dyn csub_mesh LABELS unit)
