@@ -146,8 +146,20 @@ int csub_fe_buckle(csub_fe_model *m, int n_req, csub_real *factors, csub_real *s
   }
   if ((rc = fe_lu_create(m, &lu)) || (rc = fe_lu_factor(lu, m->Alin))) goto done;
   for (int i = 0; i < n; i++) z0[i] = m->p[i];
-  if ((rc = fe_lu_solve(lu, z0, 1))) goto done; /* linear prestress state at λ = 1 */
-  if ((rc = fe_cubic_values(m, z0, A1))) goto done;
+  if ((rc = fe_lu_solve(lu, z0, 1))) goto done; /* linear solution at λ = 1 */
+  /* Classical linear buckling about the linear PRESTRESS state: keep only the
+   * stress resultants of z0. A1 of the full z0 would add the coupling of the
+   * prestate rotations with the stress unknowns (uN blocks), which is not a
+   * prestress effect and yields spurious ±λ pairs on bending-dominated
+   * structures (the cantilever tube under a tip force). */
+  for (csub_index i = 0; i < m->n; i++) resid[i] = 0;
+  for (csub_index e = 0; e < m->n_elem; e++)
+    for (int k = 0; k < m->nst; k++) {
+      csub_index j = m->sdof[(size_t)e * m->nst + k];
+      if (j >= 0) resid[j] = z0[j];
+    }
+  if ((rc = fe_cubic_values(m, resid, A1))) goto done;
+  for (csub_index i = 0; i < m->n; i++) resid[i] = 0;
 
   int ido = 0, info = 0, iparam[11] = {0}, ipntr[14] = {0};
   iparam[0] = 1;

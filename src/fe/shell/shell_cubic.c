@@ -4,14 +4,23 @@
 
 #include "fe/shell/shell_internal.h"
 
-/* Seed Eqs. 7 and 12: the membrane strain of moderate rotations
- * e_ab = sym(u_a,b) + ½ phi_a phi_b makes the HR energy cubic through
- *   W3 = ∫ ½ N_ab phi_a phi_b dA,   phi = (w,x, w,y) = (-ry, rx)
- * with the nodal rotations interpolated bilinearly (N_i), N from the
- * Pian–Sumihara field. A1 is the Hessian of W3 (linear in z):
- *   uu: ∫ Phiᵀ N Phi dA (geometric stiffness), u-beta_k: ∫ Phiᵀ N_k phi dA,
- *   beta-beta: 0; so zᵀ A1 z = 6 W3 and ½ A1 z = grad W3.
- * 2x2 Gauss is exact (integrand cubic in each of xi, eta). */
+/* Seed Eqs. 5, 7 and 12: the Green membrane strain of moderate rotations,
+ *   e_ab = sym(u_a,b) + ½ u_k,a u_k,b   (k = 1..3, element frame),
+ * keeps the quadratic terms of all three displacement components: the
+ * out-of-plane slopes phi_a = w,a (Kirchhoff rotations) and the in-plane
+ * rotation omega = ½(v,x − u,y), which gives ½ omega² δ_ab (the strain-squared
+ * terms are negligible for small strains). The HR energy is cubic through
+ *   W3 = ∫ ½ N_ab u_k,a u_k,b dA
+ * with bilinear u_k and N from the Pian–Sumihara field. A1 is the Hessian of
+ * W3 (linear in z): u_k–u_k blocks ∫ Gᵀ N G dA (geometric stiffness),
+ * u_k–beta_j blocks ∫ Gᵀ N_j (∇u_k) dA, beta–beta 0; so zᵀA1z = 6 W3.
+ * Why displacement gradients and not the nodal rotations: DKQ ties rotations
+ * to slopes only at discrete points, so rotation fields with w = 0 cost only
+ * bending energy ~ D/h²; a geometric stiffness on rotations gives spurious
+ * buckling loads falling with h² (seen on the tube). Why the in-plane part:
+ * on a faceted tube bending as a beam, the side facets rotate in their own
+ * plane; without omega² the Euler load of the tube came out twice too high.
+ * 2x2 Gauss is exact on parallelograms (integrand cubic in xi, eta). */
 void shell_cubic_local(const shell_geom *g, const csub_real *z, csub_real *A1, csub_real *f3)
 {
   const int ld = SHELL_NE;
@@ -19,7 +28,7 @@ void shell_cubic_local(const shell_geom *g, const csub_real *z, csub_real *A1, c
   if (f3) memset(f3, 0, sizeof(csub_real) * SHELL_NE);
   const csub_real *beta = z + SHELL_NU;
   for (int q = 0; q < SHELL_NGP; q++) {
-    const csub_real *Nq = g->N[q], dA = g->dA[q];
+    const csub_real *Gx = g->dNdx[q], *Gy = g->dNdy[q], dA = g->dA[q];
     csub_real P[3][5];
     shell_ps_modes(g, g->xi[q], g->eta[q], P);
     csub_real n[3];
@@ -27,39 +36,32 @@ void shell_cubic_local(const shell_geom *g, const csub_real *z, csub_real *A1, c
       n[r] = 0.0;
       for (int k = 0; k < 5; k++) n[r] += P[r][k] * beta[k];
     }
-    csub_real p1 = 0.0, p2 = 0.0;
-    for (int i = 0; i < 4; i++) {
-      p1 -= Nq[i] * z[6 * i + 4];
-      p2 += Nq[i] * z[6 * i + 3];
-    }
-    /* geometric stiffness on (rx, ry): N_a N_b [[Nyy, -Nxy], [-Nxy, Nxx]] */
-    for (int a = 0; a < 4; a++)
-      for (int b = 0; b < 4; b++) {
-        const csub_real w = Nq[a] * Nq[b] * dA;
-        const int ra = 6 * a + 3, rb = 6 * b + 3;
-        A1[ra + rb * ld] += w * n[1];
-        A1[ra + (rb + 1) * ld] -= w * n[2];
-        A1[(ra + 1) + rb * ld] -= w * n[2];
-        A1[(ra + 1) + (rb + 1) * ld] += w * n[0];
+    for (int c = 0; c < 3; c++) { /* displacement component u_c */
+      csub_real p1 = 0.0, p2 = 0.0; /* u_c,x and u_c,y */
+      for (int i = 0; i < 4; i++) {
+        p1 += Gx[i] * z[6 * i + c];
+        p2 += Gy[i] * z[6 * i + c];
       }
-    for (int k = 0; k < 5; k++) {
-      const csub_real m1 = (P[0][k] * p1 + P[2][k] * p2) * dA; /* (N_k phi)_1 dA */
-      const csub_real m2 = (P[2][k] * p1 + P[1][k] * p2) * dA; /* (N_k phi)_2 dA */
-      const int s = SHELL_NU + k;
-      for (int a = 0; a < 4; a++) {
-        const int ra = 6 * a + 3;
-        A1[ra + s * ld] += Nq[a] * m2;
-        A1[s + ra * ld] += Nq[a] * m2;
-        A1[(ra + 1) + s * ld] -= Nq[a] * m1;
-        A1[s + (ra + 1) * ld] -= Nq[a] * m1;
+      for (int a = 0; a < 4; a++)
+        for (int b = 0; b < 4; b++) {
+          const csub_real kab = (Gx[a] * (n[0] * Gx[b] + n[2] * Gy[b]) +
+                                 Gy[a] * (n[2] * Gx[b] + n[1] * Gy[b])) * dA;
+          A1[(6 * a + c) + (6 * b + c) * ld] += kab;
+        }
+      for (int k = 0; k < 5; k++) {
+        const csub_real m1 = (P[0][k] * p1 + P[2][k] * p2) * dA; /* (N_k ∇u_c)_1 dA */
+        const csub_real m2 = (P[2][k] * p1 + P[1][k] * p2) * dA; /* (N_k ∇u_c)_2 dA */
+        const int s = SHELL_NU + k;
+        for (int a = 0; a < 4; a++) {
+          const csub_real v = Gx[a] * m1 + Gy[a] * m2;
+          A1[(6 * a + c) + s * ld] += v;
+          A1[s + (6 * a + c) * ld] += v;
+        }
+        if (f3) f3[s] += 0.5 * (P[0][k] * p1 * p1 + P[1][k] * p2 * p2 + 2.0 * P[2][k] * p1 * p2) * dA;
       }
-      if (f3) f3[s] += 0.5 * (P[0][k] * p1 * p1 + P[1][k] * p2 * p2 + 2.0 * P[2][k] * p1 * p2) * dA;
-    }
-    if (f3) {
-      const csub_real np1 = (n[0] * p1 + n[2] * p2) * dA, np2 = (n[2] * p1 + n[1] * p2) * dA;
-      for (int a = 0; a < 4; a++) {
-        f3[6 * a + 3] += Nq[a] * np2;
-        f3[6 * a + 4] -= Nq[a] * np1;
+      if (f3) {
+        const csub_real np1 = (n[0] * p1 + n[2] * p2) * dA, np2 = (n[2] * p1 + n[1] * p2) * dA;
+        for (int a = 0; a < 4; a++) f3[6 * a + c] += Gx[a] * np1 + Gy[a] * np2;
       }
     }
   }

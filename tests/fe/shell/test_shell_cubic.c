@@ -128,23 +128,25 @@ int main(void)
   CHECK_CLOSE(zf, 3.0 * w3, 1e-12, 0.0);
 
   /* 6. analytic W3 for a rectangle in the xy plane (element frame = global axes):
-   * uniform N and uniform nodal rotations (rx, ry) give phi = (-ry, rx) and
-   *   W3 = ½ A (Nxx ry² + Nyy rx² - 2 Nxy rx ry),
-   * whatever the displacements. */
+   * uniform N and a linear displacement field u_c = a_c x + b_c y (reproduced
+   * exactly by the bilinear interpolation) give
+   *   W3 = ½ A Σ_c (Nxx a_c² + Nyy b_c² + 2 Nxy a_c b_c),
+   * whatever the rotations (moderate-rotation Green strain, all three components). */
   const double Xr[12] = {0, 0, 0, 0.3, 0, 0, 0.3, 0.2, 0, 0, 0.2, 0};
-  const double Nxx = 1.2e4, Nyy = -3.1e4, Nxy = 0.8e4, rx = 0.02, ry = -0.035;
+  const double Nxx = 1.2e4, Nyy = -3.1e4, Nxy = 0.8e4;
+  const double ga[3] = {0.004, -0.03, 0.02}, gb[3] = {0.025, -0.002, -0.035};
   double zr[NE];
   random_state(zr, 5);
-  for (int n = 0; n < 4; n++) {
-    zr[6 * n + 3] = rx;
-    zr[6 * n + 4] = ry;
-  }
+  for (int n = 0; n < 4; n++)
+    for (int c = 0; c < 3; c++) zr[6 * n + c] = ga[c] * Xr[3 * n] + gb[c] * Xr[3 * n + 1];
   zr[24] = Nxx; zr[25] = Nyy; zr[26] = Nxy; zr[27] = 0.0; zr[28] = 0.0;
   CHECK_OK(k->cubic(Xr, &sec, zr, A1, NULL, work));
-  double w3r = 0.0;
+  double w3r = 0.0, w3_exact = 0.0;
   for (int r = 0; r < NE; r++)
     for (int c = 0; c < NE; c++) w3r += zr[r] * A1[r + NE * c] * zr[c] / 6.0;
-  CHECK_CLOSE(w3r, 0.5 * 0.06 * (Nxx * ry * ry + Nyy * rx * rx - 2.0 * Nxy * rx * ry), 1e-12, 0.0);
+  for (int c = 0; c < 3; c++)
+    w3_exact += 0.5 * 0.06 * (Nxx * ga[c] * ga[c] + Nyy * gb[c] * gb[c] + 2.0 * Nxy * ga[c] * gb[c]);
+  CHECK_CLOSE(w3r, w3_exact, 1e-12, 0.0);
   /* and the membrane-force output returns the uniform N */
   double out[6];
   CHECK_OK(k->output(Xr, &sec, zr, out, work));
