@@ -351,6 +351,31 @@ static void yb_release(ybuild *b)
   free(b->anchors);
 }
 
+/* Model files are UTF-8 text. libfyaml 0.7.12 (Debian 12) loops forever on
+ * some invalid UTF-8 (e.g. "%m\xb9" in a directive, found by tests/fuzz), so
+ * bytes are checked before it sees them: the first bad one is reported. */
+static int check_utf8(csub_context *ctx, FILE *fp, const char *file)
+{
+  int line = 1, col = 1, c;
+  while ((c = getc(fp)) != EOF) {
+    int more = c < 0x80 ? 0 : (c & 0xe0) == 0xc0 ? 1 : (c & 0xf0) == 0xe0 ? 2
+             : (c & 0xf8) == 0xf0 ? 3 : -1;
+    int bad = more < 0 || c == 0xc0 || c == 0xc1 || c > 0xf4;
+    for (int k = 0; k < more && !bad; k++) {
+      int d = getc(fp);
+      bad = d == EOF || (d & 0xc0) != 0x80;
+    }
+    if (bad || c == 0) {
+      csub_model_location loc = {file, line, col};
+      return io_fail(ctx, &loc, NULL, "byte 0x%02x is not UTF-8 text (expected a UTF-8 text file)",
+                     c);
+    }
+    if (c == '\n') line++, col = 1;
+    else col++;
+  }
+  return CSUB_OK;
+}
+
 int ytree_load_file(csub_context *ctx, yfiles *files, const char *path,
                     const csub_model_location *from, const char *from_field, ynode **out)
 {
@@ -361,13 +386,13 @@ int ytree_load_file(csub_context *ctx, yfiles *files, const char *path,
     if (from) return io_fail(ctx, from, from_field, "cannot read '%s': %s", path, strerror(err));
     return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: cannot read the model file: %s", path, strerror(err));
   }
-  fclose(fp);
-
   ybuild b;
   memset(&b, 0, sizeof b);
   b.ctx = ctx;
   b.file = yfiles_add(files, path);
-  if (b.file == NULL) return CSUB_ENOMEM;
+  int utf8 = b.file ? check_utf8(ctx, fp, b.file) : CSUB_ENOMEM;
+  fclose(fp);
+  if (utf8 != CSUB_OK) return utf8;
 
   int st = CSUB_OK;
   struct fy_diag *diag = NULL;

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "corosub/study.h"
+#include "study/validate.h"
 
 static int node_set(csub_context *ctx, const csub_study_fe *s, const char *name,
                     const csub_model_location *loc, const char *field, csub_index *n,
@@ -164,6 +165,7 @@ int csub_study_fe_build(csub_context *ctx, const csub_model *model, int isub,
     rereport(ctx, rc, &sub->mesh_loc, "mesh");
     goto fail;
   }
+  if ((rc = csub_study_validate_mesh(ctx, sub, s->mesh)) != CSUB_OK) goto fail;
   csub_fe_section sec;
   fill_section(model, sub, &sec);
   const char *kind = sub->element == CSUB_ELEMENT_BEAM_MIXED ? "beam_mixed" : "shell_mixed";
@@ -262,6 +264,7 @@ int csub_study_fe_build(csub_context *ctx, const csub_model *model, int isub,
     rereport(ctx, rc, &sub->loc, NULL);
     goto fail;
   }
+  if ((rc = csub_study_validate_fe(ctx, s, support)) != CSUB_OK) goto fail;
   free(slave);
   free(filtered);
   *out = s;

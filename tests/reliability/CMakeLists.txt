@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Reliability: fuzz regressions, the bad-input catalogue through the program, determinism.
+csub_add_test(test_regress SOURCES test_regress.c LIBS csub_io csub_mesh csub_core
+              LABELS unit TIMEOUT 10)
+add_test(NAME test_bad_catalogue
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_catalogue.sh $<TARGET_FILE:corosub_cli>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_bad_catalogue PROPERTIES LABELS "unit;nomemcheck" TIMEOUT 60)
+add_test(NAME test_determinism
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_determinism.sh $<TARGET_FILE:corosub_cli>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_determinism PROPERTIES LABELS "unit;nomemcheck" TIMEOUT 60)

@@ -1,0 +1,2 @@
+%maters¹:
+	alu: 3
