@@ -70,7 +70,8 @@ typedef enum csub_mode_kind {
   CSUB_MODE_NATURAL = 2,    /**< fixed-interface natural mode */
   CSUB_MODE_STATIC = 3,     /**< static equilibrium mode (state C or D, ±P) */
   CSUB_MODE_DERIVATIVE = 4, /**< modal derivative ∂φ_a/∂η_b */
-  CSUB_MODE_CUSTOM = 5      /**< supplied by the caller */
+  CSUB_MODE_CUSTOM = 5,     /**< supplied by the caller */
+  CSUB_MODE_STRESS = 6      /**< stress part of internal modes alone (split_stress) */
 } csub_mode_kind;
 
 /** Capacity of a mode label (provenance text, e.g. "natural 3 f=41.2Hz"). */
@@ -102,6 +103,13 @@ typedef struct csub_reduce_options {
   csub_real d_factor;    /**< state D at d_factor × C's deflection [1.5] */
   csub_static_source static_source; /**< [CSUB_STATIC_AUTO] */
   int no_orthonormalize; /**< 1: keep internal modes as computed (tests) [0] */
+  /** 1: give the stress resultants of the internal modes their own coordinates: each
+   *  internal mode contributes its displacement part (stress part zero) and its
+   *  stress part as a separate massless column (Euclidean-orthonormalized, dependent
+   *  ones dropped). Doubles the internal count; see docs/reduction.md for why
+   *  (stresses tied to displacement amplitudes make the reduced mixed model
+   *  softer). [0] */
+  int split_stress;
 } csub_reduce_options;
 
 /** Statistics and measured numbers of a build (all outputs). */
