@@ -67,6 +67,8 @@ int red_operators(csub_reduced *red, csub_fe_model *fe, const csub_real X0[3])
     goto done;
   if ((rc = csub_fe_linear_matrix(fe, A)) || (rc = csub_fe_mass(fe, M))) goto done;
   const csub_real *psi = red->psi;
+  red->n_points = csub_fe_n_points(fe);
+  red->n_elements = csub_fe_n_elements(fe);
   /* Ā_lin, M̄ */
   for (int k = 0; k < n; k++) csub_sparse_matvec(A, psi + (size_t)N * k, Y + (size_t)N * k);
   cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, n, n, (int)N, 1.0, psi, (int)N, Y,

@@ -10,6 +10,7 @@ struct csub_reduced {
   csub_context *ctx;
   int n, n_frame;
   csub_index N;
+  csub_index n_points, n_elements; /* mesh size of the fe model (provenance) */
   csub_mode_info *info; /* n */
   csub_real *psi;       /* N x n */
   csub_real *alin;      /* n x n */

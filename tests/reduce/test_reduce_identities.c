@@ -223,6 +223,59 @@ static void built_basis(void)
   q[0] = NAN;
   CHECK(csub_reduced_force(red, q, f, work) == CSUB_ERECOVERABLE);
   CHECK(csub_reduced_tangent(NULL, q, K) == CSUB_EINVAL);
+
+  /* projection error: a state in the span is represented exactly, a random one is not */
+  csub_real *z = malloc((size_t)N * sizeof *z), *qp = malloc((size_t)n * sizeof *qp), rel = 1;
+  for (int i = 0; i < n; i++) q[i] = urand(&seed);
+  csub_reduced_expand(red, q, z);
+  for (int nm = 0; nm < 2; nm++) {
+    CHECK_OK(csub_reduced_projection_error(ctx, red, fe, z, (csub_reduce_norm)nm, qp, &rel));
+    printf("test_reduce_identities: projection error of a state in the span (%s norm) %.3g\n",
+           nm ? "energy" : "mass", rel);
+    CHECK(rel < 1e-6);
+  }
+  for (csub_index i = 0; i < N; i++) z[i] = urand(&seed);
+  CHECK_OK(csub_reduced_projection_error(ctx, red, fe, z, CSUB_NORM_MASS, qp, &rel));
+  printf("test_reduce_identities: projection error of a random state %.3g\n", rel);
+  CHECK(rel > 0.1 && rel <= 1.0); /* the 2 kg tip mass (in the span) dominates the mass norm */
+  memset(z, 0, (size_t)N * sizeof *z);
+  CHECK(csub_reduced_projection_error(ctx, red, fe, z, CSUB_NORM_MASS, qp, &rel) == CSUB_EINPUT);
+
+  /* file round trip: same arrays bit for bit, same evaluation; damaged files refused */
+  const char *file = "build-reduce-test.csubred";
+  CHECK_OK(csub_reduced_write(ctx, red, file, "abc123", "tube"));
+  csub_reduced *back = NULL;
+  char hash[65];
+  CHECK_OK(csub_reduced_load(ctx, file, &back, hash));
+  if (back) {
+    CHECK(strcmp(hash, "abc123") == 0);
+    CHECK(csub_reduced_size(back) == n && csub_reduced_n_frame(back) == nf);
+    CHECK(memcmp(csub_reduced_tensor(back), T, nn * n * sizeof *T) == 0);
+    CHECK(memcmp(csub_reduced_basis(back), psi, (size_t)N * n * sizeof *psi) == 0);
+    CHECK(memcmp(csub_reduced_mass(back), Mb, nn * sizeof *Mb) == 0);
+    CHECK(strcmp(csub_reduced_mode(back, 7)->label, csub_reduced_mode(red, 7)->label) == 0);
+    CHECK(csub_reduced_mode(back, 7)->kind == CSUB_MODE_NATURAL);
+  }
+  csub_reduced_free(&back);
+  FILE *fp_ = fopen(file, "rb");
+  fseek(fp_, 0, SEEK_END);
+  long size = ftell(fp_);
+  fseek(fp_, 0, SEEK_SET);
+  char *buf = malloc((size_t)size);
+  CHECK(fread(buf, 1, (size_t)size, fp_) == (size_t)size);
+  fclose(fp_);
+  fp_ = fopen(file, "wb");
+  fwrite(buf, 1, (size_t)size / 2, fp_);
+  fclose(fp_);
+  CHECK(csub_reduced_load(ctx, file, &back, NULL) == CSUB_EINPUT && back == NULL);
+  buf[0] = 'X';
+  fp_ = fopen(file, "wb");
+  fwrite(buf, 1, (size_t)size, fp_);
+  fclose(fp_);
+  CHECK(csub_reduced_load(ctx, file, &back, NULL) == CSUB_EINPUT && back == NULL);
+  remove(file);
+  CHECK(csub_reduced_load(ctx, file, &back, NULL) == CSUB_EIO);
+  free(buf), free(z), free(qp);
   free(q), free(f), free(K), free(work), free(fp), free(fm);
   csub_reduced_free(&red);
   csub_fe_model_free(&fe);
