@@ -259,6 +259,37 @@ CSUB_API int csub_reduced_write(csub_context *ctx, const csub_reduced *red, cons
 CSUB_API int csub_reduced_load(csub_context *ctx, const char *file, csub_reduced **out,
                                char *hash_out);
 
+/* ------------------------------------------------ model-file level (study room)
+ * Implemented in src/study/reduce.c (the study room links the reduce room). */
+struct csub_model;
+
+/**
+ * The reduced substructure `isub` of a model, cached in `file`: if the file exists
+ * and holds the model's hash (model->hash) it is loaded, otherwise the basis is
+ * built (fe model with ALL interfaces free: the first interface becomes the frame,
+ * its rigid fields the leading columns; counts from substructure.reduction, `full`
+ * taken as model 1; static states from its load case) and written atomically.
+ * @param file     cache file (NULL: csub_study_reduced_path)
+ * @param rebuild  1: build even if the cache is valid
+ * @param out      receives the object (NULL on failure)
+ * @param stats    build statistics (zeros when loaded from the cache); may be NULL
+ * @param cached   receives 1 if loaded from the cache; may be NULL
+ * @return the codes of csub_study_fe_build, csub_reduce_build, csub_reduced_write.
+ */
+CSUB_API int csub_study_reduce(csub_context *ctx, const struct csub_model *model, int isub,
+                               const char *file, int rebuild, csub_reduced **out,
+                               csub_reduce_stats *stats, int *cached);
+/** Default cache file of substructure isub: results/<model name>-reduce/<substructure>.csubred. */
+CSUB_API int csub_study_reduced_path(const struct csub_model *model, int isub, char *buf,
+                                     size_t size);
+/**
+ * `corosub reduce`: reduce every substructure into <dir>/<substructure>.csubred and write
+ * <dir>/reduce.csv (substructure, column, kind, value, label) and <dir>/summary.json
+ * (counts by kind, build times, static states, asymmetry). Prints `reduce: key = value`.
+ */
+CSUB_API int csub_study_reduce_run(csub_context *ctx, const struct csub_model *model,
+                                   const char *dir);
+
 #ifdef __cplusplus
 }
 #endif

@@ -4,6 +4,8 @@
 
 #include "cli/cli.h"
 
+int cli_verb_reduce(csub_context *ctx, const cli_args *args); /* verb_reduce.c */
+
 const cli_verb cli_verbs[] = {
     {"check", "validate a model and print its size",
      "Reads MODEL (with its includes and --set overrides), builds its meshes and\n"
@@ -27,7 +29,7 @@ const cli_verb cli_verbs[] = {
     {"reduce", "build the reduced substructure (component mode synthesis)",
      "Constraint modes, fixed-interface natural modes and static equilibrium modes;\n"
      "writes the reduced-substructure file used by path, modes and run.\n",
-     "issue #5", NULL},
+     NULL, cli_verb_reduce},
     {"run", "dynamics of the maneuver with IDA",
      "Integrates the corotational equations of motion from 0 to t_end. Writes\n"
      "history.csv, a VTU/PVD series and summary.json.\n",
