@@ -2,3 +2,8 @@
 # Component mode synthesis with static equilibrium modes (seed Eqs. 20-23).
 csub_add_room(reduce SOURCES reduced.c operators.c sub.c basis.c statics.c file.c project.c
               DEPENDS csub_core csub_la csub_fe csub_output csub_path)
+
+if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_reduce.c)
+  add_executable(bench_reduce ${PROJECT_SOURCE_DIR}/benchmarks/bench_reduce.c)
+  target_link_libraries(bench_reduce PRIVATE corosub csub_deps)
+endif()

@@ -42,8 +42,11 @@ static void put_i64(wbuf *b, int64_t v) { put(b, &v, 8); }
 static void put_i32(wbuf *b, int32_t v) { put(b, &v, 4); }
 static void put_text(wbuf *b, const char *s, size_t width)
 {
-  char tmp[128] = {0};
-  if (s) snprintf(tmp, width < sizeof tmp ? width : sizeof tmp, "%s", s);
+  char tmp[128] = {0}; /* fixed width, NUL-padded; a full-width text has no NUL */
+  if (s) {
+    size_t len = strlen(s);
+    memcpy(tmp, s, len < width ? len : width);
+  }
   put(b, tmp, width);
 }
 

@@ -243,12 +243,13 @@ static void built_basis(void)
 
   /* file round trip: same arrays bit for bit, same evaluation; damaged files refused */
   const char *file = "build-reduce-test.csubred";
-  CHECK_OK(csub_reduced_write(ctx, red, file, "abc123", "tube"));
+  const char *h64 = "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef";
+  CHECK_OK(csub_reduced_write(ctx, red, file, h64, "tube"));
   csub_reduced *back = NULL;
   char hash[65];
   CHECK_OK(csub_reduced_load(ctx, file, &back, hash));
   if (back) {
-    CHECK(strcmp(hash, "abc123") == 0);
+    CHECK(strcmp(hash, h64) == 0);
     CHECK(csub_reduced_size(back) == n && csub_reduced_n_frame(back) == nf);
     CHECK(memcmp(csub_reduced_tensor(back), T, nn * n * sizeof *T) == 0);
     CHECK(memcmp(csub_reduced_basis(back), psi, (size_t)N * n * sizeof *psi) == 0);

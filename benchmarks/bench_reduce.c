@@ -1,0 +1,86 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* bench_reduce: time to build model 1 and model 2 of the paper-like half tube (20 x 40,
+ * models/tube.yaml) and the reduced force + tangent evaluation for n = 20 and 26.
+ * Run from the repository root. Prints `bench_reduce: key = value` lines. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "corosub/model.h"
+#include "corosub/reduce.h"
+#include "corosub/study.h"
+
+static double now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void eval_timing(const csub_reduced *red)
+{
+  const int n = csub_reduced_size(red);
+  csub_real *q = calloc((size_t)n, sizeof *q), *f = malloc((size_t)n * sizeof *f);
+  csub_real *K = malloc((size_t)n * n * sizeof *K), *w = malloc((size_t)n * n * sizeof *w);
+  for (int i = csub_reduced_n_frame(red); i < n; i++) q[i] = 1e-3 * (i % 5 - 2);
+  const int reps = 20000;
+  double t0 = now();
+  for (int r = 0; r < reps; r++) csub_reduced_force_tangent(red, q, f, K, w);
+  double t = (now() - t0) / reps;
+  printf("bench_reduce: n = %d\nbench_reduce: force_tangent_us_n%d = %.3f\n", n, n, 1e6 * t);
+  free(q), free(f), free(K), free(w);
+}
+
+int main(int argc, char **argv)
+{
+  const char *model_file = argc > 1 ? argv[1] : "models/tube.yaml";
+  csub_context *ctx = NULL;
+  csub_context_create(&ctx);
+  csub_context_set_verbosity(ctx, 0);
+  csub_model *model = NULL;
+  csub_study_fe *s = NULL;
+  if (csub_model_load(ctx, model_file, 0, NULL, &model) ||
+      csub_study_fe_build(ctx, model, 0, "path", CSUB_SUPPORT_FREE, &s)) {
+    fprintf(stderr, "bench_reduce: %s\n", csub_context_last_error(ctx));
+    return 1;
+  }
+  const csub_model_substructure *sub = &model->substructures[0];
+  csub_index pts[8];
+  for (int i = 0; i < sub->n_interfaces && i < 8; i++)
+    pts[i] = s->node_point[sub->interfaces[i].node_index];
+  printf("bench_reduce: unknowns = %lld\nbench_reduce: elements = %lld\n",
+         (long long)csub_fe_n_unknowns(s->fe), (long long)csub_fe_n_elements(s->fe));
+  struct { const char *name; csub_reduce_options o; } cases[3] = {
+      {"model1", {.natural_modes = 14}},
+      {"model2", {.natural_modes = 10, .static_modes = 4}},
+      {"n26", {.natural_modes = 20}}};
+  int rc = 0;
+  for (int c = 0; c < 3; c++) {
+    csub_reduced *red = NULL;
+    csub_reduce_stats st;
+    double t0 = now();
+    rc = csub_reduce_build(ctx, s->fe, sub->n_interfaces, pts, &cases[c].o, &red, &st);
+    double t = now() - t0;
+    if (rc) {
+      fprintf(stderr, "bench_reduce: %s: %s\n", cases[c].name, csub_context_last_error(ctx));
+      break;
+    }
+    printf("bench_reduce: %s_build_s = %.3f\nbench_reduce: %s_modes = %d\n"
+           "bench_reduce: %s_time_constraint_s = %.3f\nbench_reduce: %s_time_natural_s = %.3f\n"
+           "bench_reduce: %s_time_static_s = %.3f\nbench_reduce: %s_time_operators_s = %.3f\n",
+           cases[c].name, t, cases[c].name, csub_reduced_size(red), cases[c].name,
+           st.time_constraint, cases[c].name, st.time_natural, cases[c].name, st.time_static,
+           cases[c].name, st.time_operators);
+    if (c == 1)
+      printf("bench_reduce: model2_lambda_c = %.6g\nbench_reduce: model2_deflection_c_m = %.6g\n",
+             st.lambda_c[0], st.deflection_c[0]);
+    if (c != 1) eval_timing(red);
+    csub_reduced_free(&red);
+  }
+  csub_study_fe_free(&s);
+  csub_model_free(&model);
+  csub_context_free(&ctx);
+  return rc ? 1 : 0;
+}
