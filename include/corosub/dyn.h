@@ -72,6 +72,11 @@ typedef struct csub_dyn_options {
   csub_real max_step;     /**< largest step [s], 0 = unlimited */
   csub_real initial_step; /**< first step [s], 0 = IDA's choice */
   long max_steps;         /**< steps per csub_dyn_advance call [100000] */
+  int max_order;          /**< largest BDF order [2]. BDF1–2 are A-stable; orders 3–5 are
+                               not, and the undamped stiff modes of a structure (axial,
+                               shear, rotary: |λ| ~ 1e5 rad/s for the spin-up beam) sit
+                               on the imaginary axis where they are unstable: with order 5
+                               IDA took 70 times more steps on the spin-up beam. */
   csub_index tip_point;   /**< fe point whose displacement is reported, -1 = none (the
                                default of csub_dyn_options_default; 0 is a valid point) */
   csub_real tip_bound;    /**< root function: stop when |u_tip| reaches this [m]; 0 = none */

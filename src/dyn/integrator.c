@@ -98,6 +98,7 @@ int csub_dyn_ida_setup(csub_dyn *d)
   if (f == IDA_SUCCESS) f = IDASetId(d->ida, d->id);
   if (f == IDA_SUCCESS) f = IDASetSuppressAlg(d->ida, SUNTRUE);
   if (f == IDA_SUCCESS) f = IDASetMaxNumSteps(d->ida, d->opts.max_steps);
+  if (f == IDA_SUCCESS) f = IDASetMaxOrd(d->ida, d->opts.max_order);
   if (f == IDA_SUCCESS && d->opts.max_step > 0) f = IDASetMaxStep(d->ida, d->opts.max_step);
   if (f == IDA_SUCCESS && d->opts.initial_step > 0)
     f = IDASetInitStep(d->ida, d->opts.initial_step);

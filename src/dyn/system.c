@@ -15,6 +15,7 @@ void csub_dyn_options_default(csub_dyn_options *o)
   o->max_steps = 100000;
   o->tip_point = -1;
   o->share = 1;
+  o->max_order = 2;
 }
 
 csub_index csub_dyn_n_coords(const csub_dyn *d) { return d ? d->n : 0; }
@@ -246,6 +247,7 @@ int csub_dyn_create(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_m
   if (!(d->opts.rtol > 0)) d->opts.rtol = 1e-6;
   if (!(d->opts.atol > 0)) d->opts.atol = 1e-8;
   if (d->opts.max_steps <= 0) d->opts.max_steps = 100000;
+  if (d->opts.max_order < 1 || d->opts.max_order > 5) d->opts.max_order = 2;
   d->have_gravity = d->opts.gravity[0] != 0 || d->opts.gravity[1] != 0 || d->opts.gravity[2] != 0;
   int rc;
   const csub_real axes[1][3] = {{d->motion.axis[0], d->motion.axis[1], d->motion.axis[2]}};
