@@ -209,6 +209,38 @@ CSUB_API int csub_dyn_jacobian(csub_dyn *dyn, csub_real t, const csub_real *y,
  */
 CSUB_API int csub_dyn_steady_state(csub_dyn *dyn, csub_real t, csub_real *q);
 
+/* ------------------------------------------------------------------ the run study
+ * Implemented in src/study/run.c (the study room); declared here until the
+ * study header takes it over. */
+struct csub_model;
+
+/**
+ * `corosub run`: dynamics of the model's maneuver from 0 to solver.t_end.
+ * Supported in this version: one full (reduction: full) substructure whose frame
+ * is its first interface node, driven by one prescribed_rotation joint to ground;
+ * no other joints. Writes into dir (which must exist):
+ *  - history.csv (history.csv.partial while running or after a failure): time_s,
+ *    tip_ux_m, tip_uy_m, tip_uz_m (tip displacement in the rotating frame relative
+ *    to the undeformed rotating axis), hub_angle_rad, hub_rate_rad_per_s,
+ *    hub_accel_rad_per_s2, hub_torque_Nm, kinetic_J, strain_J, work_external_J
+ *    (whole structure: a half model by symmetry is doubled), step_s, order,
+ *    newton_iters — every outputs.history_interval (t_end/1000 if 0);
+ *  - vtu/state_NNNNN.vtu and run.pvd every outputs.vtu_interval (none if 0);
+ *  - summary.json: tip_displacement_max_m (largest |component| of the first
+ *    relative_displacement output, or the magnitude if it has no component),
+ *    stable, t_end_reached, wall_time_s, step statistics.
+ * Stability criterion (documented in docs/dynamics.md): stable = the run reached
+ * t_end and |u_tip| stayed below 0.25 × the distance from the frame origin to the
+ * tip reference point (a root function stops the run at that bound).
+ * Progress lines `run: t = ..., steps = ...` on stderr.
+ * @return CSUB_OK (also for an unstable run stopped at the bound); CSUB_EUNAVAIL
+ *         (a model this version cannot run: the message says which part);
+ *         CSUB_ECONV / CSUB_ESOLVER (the integration failed: the message names the
+ *         time, the step size and IDA's flag; history.csv.partial and summary.json
+ *         with "error" are left); CSUB_EIO; CSUB_ENOMEM.
+ */
+CSUB_API int csub_study_run(csub_context *ctx, const struct csub_model *model, const char *dir);
+
 #ifdef __cplusplus
 }
 #endif

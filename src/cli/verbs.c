@@ -6,6 +6,8 @@
 
 int cli_verb_reduce(csub_context *ctx, const cli_args *args); /* verb_reduce.c */
 
+int cli_verb_run(csub_context *ctx, const cli_args *args); /* verb_run.c (dyn room) */
+
 const cli_verb cli_verbs[] = {
     {"check", "validate a model and print its size",
      "Reads MODEL (with its includes and --set overrides), builds its meshes and\n"
@@ -33,7 +35,7 @@ const cli_verb cli_verbs[] = {
     {"run", "dynamics of the maneuver with IDA",
      "Integrates the corotational equations of motion from 0 to t_end. Writes\n"
      "history.csv, a VTU/PVD series and summary.json.\n",
-     "issue #6", NULL},
+     NULL, cli_verb_run},
     {"sweep", "instability-threshold search over a parameter",
      "Brackets and bisects the critical value of a model parameter (default\n"
      "accel_scale). Writes sweep.csv and summary.json (critical_value).\n",

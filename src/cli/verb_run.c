@@ -1,0 +1,33 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The `run` verb: load the model, prepare the result folder, run the dynamics study. */
+#include <stdio.h>
+
+#include "cli/cli.h"
+#include "corosub/dyn.h"
+#include "corosub/model.h"
+#include "corosub/output.h"
+
+int cli_verb_run(csub_context *ctx, const cli_args *args);
+
+int cli_verb_run(csub_context *ctx, const cli_args *args)
+{
+  csub_model *model = NULL;
+  char dir[4096];
+  int rc = csub_model_load(ctx, args->model_path, args->n_sets, args->sets, &model);
+  if (rc == CSUB_OK) {
+    /* -o DIR, else the model's outputs.directory (default results/<model name>) */
+    snprintf(dir, sizeof dir, "%s",
+             args->output_dir ? args->output_dir
+                              : (model->outputs.directory[0] ? model->outputs.directory
+                                                              : "results/run"));
+    rc = csub_mkdir_p(ctx, dir);
+  }
+  if (rc == CSUB_OK) {
+    rc = csub_study_run(ctx, model, dir);
+    if (rc == CSUB_OK) fprintf(stderr, "run: results = %s/\n", dir);
+    else fprintf(stderr, "run: failed (%s); results written so far are in %s/\n",
+                 csub_strerror(rc), dir);
+  }
+  csub_model_free(&model);
+  return cli_exit_code(rc);
+}
