@@ -364,6 +364,9 @@ static int check_utf8(csub_context *ctx, FILE *fp, const char *file)
     for (int k = 0; k < more && !bad; k++) {
       int d = getc(fp);
       bad = d == EOF || (d & 0xc0) != 0x80;
+      if (k == 0 && !bad) /* overlong forms, surrogates, beyond U+10FFFF (RFC 3629) */
+        bad = (c == 0xe0 && d < 0xa0) || (c == 0xed && d >= 0xa0) || (c == 0xf0 && d < 0x90) ||
+              (c == 0xf4 && d >= 0x90);
     }
     if (bad || c == 0) {
       csub_model_location loc = {file, line, col};
