@@ -84,6 +84,11 @@ int csub_klu_create(csub_context *ctx, const csub_sparse *A, csub_klu **out)
   memcpy(k->colptr, A->colptr, ((size_t)k->n + 1) * sizeof *k->colptr);
   memcpy(k->rowind, A->rowind, (size_t)k->nnz * sizeof *k->rowind);
   klu_l_defaults(&k->common);
+  /* COLAMD instead of KLU's default AMD: on the mixed shell systems (29x29
+   * element blocks, stress unknowns with zero diagonal) the factorization is
+   * twice as fast with the same fill (measured on the 20x40 half tube:
+   * 0.31 s vs 0.67 s, 2.60M vs 2.67M nonzeros in L+U). docs/la.md. */
+  k->common.ordering = 1;
   k->sym = klu_l_analyze(k->n, (SuiteSparse_long *)k->colptr, (SuiteSparse_long *)k->rowind,
                          &k->common);
   k->stats.n_analyze++;

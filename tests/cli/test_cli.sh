@@ -28,7 +28,7 @@ contains err "unknown verb 'frobnicate'" "unknown verb named"
 expect 0 "verb help" -- "$exe" modes --help
 expect 2 "unknown option" -- "$exe" check models/tube.yaml --bogus
 expect 2 "--set without =" -- "$exe" check models/tube.yaml --set n_circ
-expect 2 "pending verb says so" -- "$exe" run models/tube.yaml
+expect 2 "pending verb says so" -- "$exe" sweep models/tube.yaml
 contains err "not available in this version" "pending verb message"
 
 expect 0 "check tube" -- "$exe" check models/tube.yaml
