@@ -36,5 +36,6 @@ int cli_exit_code(int status);
 int cli_verb_check(csub_context *ctx, const cli_args *args);
 int cli_verb_modes(csub_context *ctx, const cli_args *args);
 int cli_verb_buckle(csub_context *ctx, const cli_args *args);
+int cli_verb_path(csub_context *ctx, const cli_args *args);
 
 #endif

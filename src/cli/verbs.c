@@ -27,7 +27,7 @@ const cli_verb cli_verbs[] = {
     {"path", "static equilibrium path by arc-length continuation",
      "Traces R(z, lambda) = f_int(z) - lambda p = 0 with KINSOL, detects limit and\n"
      "bifurcation points. Writes path.csv, VTU states and summary.json.\n",
-     "issue #4", NULL},
+     NULL, cli_verb_path},
     {"reduce", "build the reduced substructure (component mode synthesis)",
      "Constraint modes, fixed-interface natural modes and static equilibrium modes;\n"
      "writes the reduced-substructure file used by path, modes and run.\n",

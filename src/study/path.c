@@ -1,0 +1,700 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* `corosub path`: the model's static equilibrium path (seed Figs. 2, 5-7) with path.csv,
+ * VTU states, summary.json, the saved states C and D, checkpoints and resume. */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "corosub/output.h"
+#include "corosub/path.h"
+#include "corosub/study.h"
+#include "study/study_impl.h"
+
+enum { N_OUT = 8 }; /* tip ux uy uz rx ry rz, ovalization, its ring's x */
+static const char *const out_names[N_OUT] = {"tip_ux_m",   "tip_uy_m",     "tip_uz_m",
+                                             "tip_rx_rad", "tip_ry_rad",   "tip_rz_rad",
+                                             "ovalization", "ovalization_x_m"};
+static const char state_magic[8] = {'C', 'S', 'U', 'B', 'Z', 'S', 'T', '1'};
+
+/* Everything one tracing needs; workspaces sized at set-up. */
+typedef struct ps_run {
+  csub_context *ctx;
+  const csub_model *model;
+  csub_study_fe *s;
+  const char *dir;               /* NULL: in memory */
+  const csub_study_path_options *opts;
+  csub_study_path_result *res;
+  csub_index n, n_points;
+  csub_real *p, *u6, *u3;
+  unsigned char *mask;
+  csub_sparse *pattern;
+  csub_index mon_point, mon_dof;  /* monitor point and its dof index in z */
+  int mon_comp;                   /* 0..2: component of the deflection */
+  csub_real mon_sign;             /* sign of p along that component */
+  csub_real load_ref;             /* N per unit λ */
+  csub_real radius;
+  csub_index n_rings, *ring_a, *ring_b; /* nodes at +R and −R along the load direction */
+  csub_real *ring_x;
+  csub_table *table;
+  int vtu_every;
+  /* states C and D */
+  csub_real d_factor;
+  csub_real *zc, *zd, *zlast, wlast;
+  int have_last;
+  long last_step;
+  csub_real last_lambda;
+  /* resume: the previous rows, copied when the restored point arrives */
+  const char *resume_csv;
+  long lim_step[16], bif_step[16];
+  int n_lim_rows, n_bif_rows;   /* critical points recovered from the old rows */
+} ps_run;
+
+static double now(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int cb_force(void *user, const csub_real *z, csub_real *f)
+{
+  ps_run *r = user;
+  return csub_fe_internal_force(r->s->fe, z, f) ? CSUB_ERECOVERABLE : 0;
+}
+
+static int cb_tangent(void *user, const csub_real *z, csub_sparse *K)
+{
+  ps_run *r = user;
+  return csub_fe_tangent_values(r->s->fe, z, K->values) ? CSUB_ERECOVERABLE : 0;
+}
+
+/* Named outputs: the monitor point's 6 values and the largest ovalization
+ * ov_j = (D_j − 2R)/(2R), D_j the deformed distance of the ring's two nodes at ±R along
+ * the load direction (the bending plane holds the axis and the load). Rigid motions of
+ * the section leave D unchanged to first order; Brazier flattening makes it negative. */
+static int cb_outputs(void *user, const csub_real *z, csub_real lambda, csub_real *v)
+{
+  (void)lambda;
+  ps_run *r = user;
+  int rc = csub_fe_expand(r->s->fe, z, r->u6);
+  if (rc) return CSUB_ERECOVERABLE;
+  for (int k = 0; k < 6; k++) v[k] = r->u6[6 * r->mon_point + k];
+  v[6] = v[7] = NAN;
+  if (r->n_rings > 0) {
+    const csub_real *X = csub_mesh_coordinates(r->s->mesh);
+    const int c = r->mon_comp;
+    csub_real best = 0;
+    csub_index jbest = -1;
+    for (csub_index j = 0; j < r->n_rings; j++) {
+      csub_index a = r->ring_a[j], b = r->ring_b[j];
+      csub_real d = (X[3 * a + c] + r->u6[6 * a + c]) - (X[3 * b + c] + r->u6[6 * b + c]);
+      csub_real ov = (fabs(d) - 2 * r->radius) / (2 * r->radius);
+      if (jbest < 0 || fabs(ov) > fabs(best)) {
+        best = ov;
+        jbest = j;
+      }
+    }
+    v[6] = best;
+    v[7] = r->ring_x[jbest];
+  }
+  return 0;
+}
+
+/* Ring pairs of a tube mesh: nodes where the load direction's coordinate is ±R and the
+ * other transverse coordinate is 0, paired in ring order (the generator numbers ring by
+ * ring). Nothing for other meshes. */
+static int find_rings(ps_run *r)
+{
+  const csub_model_substructure *sub = &r->model->substructures[r->s->substructure];
+  if (sub->mesh.kind != CSUB_MESH_TUBE || r->mon_comp == 0) return CSUB_OK;
+  const csub_index nn = csub_mesh_n_nodes(r->s->mesh);
+  const csub_real *X = csub_mesh_coordinates(r->s->mesh), R = sub->mesh.radius;
+  const int c = r->mon_comp, o = 3 - c;
+  r->radius = R;
+  r->ring_a = malloc((size_t)nn * sizeof *r->ring_a);
+  r->ring_b = malloc((size_t)nn * sizeof *r->ring_b);
+  r->ring_x = malloc((size_t)nn * sizeof *r->ring_x);
+  if (!r->ring_a || !r->ring_b || !r->ring_x) return CSUB_ENOMEM;
+  csub_index na = 0, nb = 0;
+  for (csub_index i = 0; i < nn; i++) {
+    if (fabs(X[3 * i + o]) > 1e-9 * R) continue;
+    if (X[3 * i + c] > 0) r->ring_a[na++] = i;
+    else r->ring_b[nb++] = i;
+  }
+  if (na != nb) return CSUB_OK; /* e.g. a full tube with odd n_circ: no diameter pairs */
+  for (csub_index j = 0; j < na; j++) {
+    if (fabs(X[3 * r->ring_a[j]] - X[3 * r->ring_b[j]]) > 1e-9 * (1 + fabs(X[3 * r->ring_a[j]])))
+      return CSUB_OK;
+    r->ring_x[j] = X[3 * r->ring_a[j]];
+  }
+  r->n_rings = na;
+  return CSUB_OK;
+}
+
+/* Monitor point: the first interface whose node has a free dof, else the mesh node with
+ * the largest load; deflection component: its largest load component. */
+static int find_monitor(ps_run *r)
+{
+  const csub_model_substructure *sub = &r->model->substructures[r->s->substructure];
+  csub_fe_model *fe = r->s->fe;
+  r->mon_point = -1;
+  for (int i = 0; i < sub->n_interfaces && r->mon_point < 0; i++) {
+    csub_index pt = r->s->node_point[sub->interfaces[i].node_index];
+    for (int d = 0; d < 6 && pt >= 0; d++)
+      if (csub_fe_dof_index(fe, pt, d) >= 0) {
+        r->mon_point = pt;
+        break;
+      }
+  }
+  if (r->mon_point < 0) { /* the mesh point with the largest load */
+    csub_real best = -1;
+    for (csub_index pt = 0; pt < csub_fe_n_points(fe); pt++)
+      for (int d = 0; d < 3; d++) {
+        csub_index k = csub_fe_dof_index(fe, pt, d);
+        if (k >= 0 && fabs(r->p[k]) > best) {
+          best = fabs(r->p[k]);
+          r->mon_point = pt;
+        }
+      }
+  }
+  r->mon_dof = -1;
+  csub_real best = 0;
+  for (int d = 0; d < 3 && r->mon_point >= 0; d++) {
+    csub_index k = csub_fe_dof_index(fe, r->mon_point, d);
+    if (k >= 0 && fabs(r->p[k]) > best) {
+      best = fabs(r->p[k]);
+      r->mon_dof = k;
+      r->mon_comp = d;
+      r->mon_sign = r->p[k] > 0 ? 1 : -1;
+    }
+  }
+  if (r->mon_dof < 0) { /* a load on other points only (e.g. a moment): free dof of the point */
+    for (int d = 0; d < 3 && r->mon_point >= 0 && r->mon_dof < 0; d++) {
+      csub_index k = csub_fe_dof_index(fe, r->mon_point, d);
+      if (k >= 0) {
+        r->mon_dof = k;
+        r->mon_comp = d;
+        r->mon_sign = 1;
+      }
+    }
+  }
+  if (r->mon_dof < 0)
+    return CSUB_ERROR(r->ctx, CSUB_EINPUT, "path: no free translation to monitor (the model "
+                      "has no free interface node and no loaded free node)");
+  return CSUB_OK;
+}
+
+static int state_write(ps_run *r, const char *name, const csub_real *z, csub_real lambda,
+                       csub_real w)
+{
+  if (r->dir == NULL) return CSUB_OK;
+  size_t size = 8 + 8 + 3 * 8 + (size_t)r->n * sizeof(double);
+  char *buf = malloc(size);
+  if (buf == NULL) return CSUB_ERROR(r->ctx, CSUB_ENOMEM, "path: state file buffer");
+  int64_t n = r->n;
+  double head[3] = {lambda, lambda * r->load_ref, w};
+  memcpy(buf, state_magic, 8);
+  memcpy(buf + 8, &n, 8);
+  memcpy(buf + 16, head, sizeof head);
+  memcpy(buf + 40, z, (size_t)r->n * sizeof(double));
+  char path[4200];
+  snprintf(path, sizeof path, "%s/%s", r->dir, name);
+  int rc = csub_write_file_atomic(r->ctx, path, buf, size);
+  free(buf);
+  return rc;
+}
+
+int csub_study_path_state_read(csub_context *ctx, const char *file, csub_index n, csub_real *z,
+                               csub_real *lambda, csub_real *load, csub_real *deflection)
+{
+  if (file == NULL || z == NULL || n < 1) return CSUB_EINVAL;
+  FILE *f = fopen(file, "rb");
+  if (f == NULL) return CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot open the state file", file);
+  char magic[8];
+  int64_t nf = 0;
+  double head[3];
+  int rc = CSUB_OK;
+  if (fread(magic, 1, 8, f) != 8 || memcmp(magic, state_magic, 8) != 0)
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s: not a corosub state file (expected CSUBZST1)", file);
+  else if (fread(&nf, 8, 1, f) != 1 || fread(head, sizeof head, 1, f) != 1)
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s: truncated header", file);
+  else if (nf != n)
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s: the state has %lld unknowns, expected %lld", file,
+                    (long long)nf, (long long)n);
+  else if (fread(z, sizeof(double), (size_t)n, f) != (size_t)n)
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s: truncated state", file);
+  fclose(f);
+  if (rc == CSUB_OK) {
+    if (lambda) *lambda = head[0];
+    if (load) *load = head[1];
+    if (deflection) *deflection = head[2];
+  }
+  return rc;
+}
+
+static int write_vtu(ps_run *r, long step, const csub_real *z)
+{
+  if (r->dir == NULL || r->vtu_every < 0) return CSUB_OK;
+  int rc = csub_study_shape_to_nodes(r->s, z, r->u6, r->u3);
+  if (rc) return rc;
+  char path[4200];
+  snprintf(path, sizeof path, "%s/state_%04ld.vtu", r->dir, step);
+  return csub_vtu_write(r->ctx, path, r->s->mesh, r->u3, 0, NULL, 0, NULL);
+}
+
+/* C = the first limit maximum of branch 0; D = the first later point with
+ * w ≥ d_factor w_C, interpolated linearly from the point before. Files written at once,
+ * so an interrupted run keeps them. */
+static int capture_states(ps_run *r, const csub_path_point *pt, csub_real w)
+{
+  csub_study_path_result *res = r->res;
+  int rc = CSUB_OK;
+  if (!res->have_c && pt->type == CSUB_PATH_LIMIT_MAX && pt->branch == 0) {
+    memcpy(r->zc, pt->z, (size_t)r->n * sizeof *r->zc);
+    res->have_c = 1;
+    res->lambda_c = pt->lambda;
+    res->deflection_c = w;
+    rc = state_write(r, "state_C.bin", pt->z, pt->lambda, w);
+  } else if (res->have_c && !res->have_d && pt->type != CSUB_PATH_LIMIT_MAX &&
+             w >= r->d_factor * res->deflection_c) {
+    csub_real wt = r->d_factor * res->deflection_c;
+    csub_real a = r->have_last && w > r->wlast ? (wt - r->wlast) / (w - r->wlast) : 1;
+    for (csub_index i = 0; i < r->n; i++)
+      r->zd[i] = r->have_last ? (1 - a) * r->zlast[i] + a * pt->z[i] : pt->z[i];
+    res->have_d = 1;
+    res->lambda_d = r->have_last ? (1 - a) * r->last_lambda + a * pt->lambda : pt->lambda;
+    res->deflection_d = wt;
+    rc = state_write(r, "state_D.bin", r->zd, res->lambda_d, wt);
+  }
+  memcpy(r->zlast, pt->z, (size_t)r->n * sizeof *r->zlast);
+  r->wlast = w;
+  r->have_last = 1;
+  return rc;
+}
+
+static const char *const csv_cols[] = {
+    "step", "branch", "load_factor", "load_N", "arc_length", "tip_ux_m", "tip_uy_m",
+    "tip_uz_m", "tip_rx_rad", "tip_ry_rad", "tip_rz_rad", "ovalization", "ovalization_x_m",
+    "deflection_m", "det_sign", "unstable_parity", "n_unstable", "eig_min", "newton_iters",
+    "point_type"};
+enum { N_COLS = (int)(sizeof csv_cols / sizeof csv_cols[0]) };
+
+/* On resume: copy the rows of the previous path.csv(.partial) up to the checkpointed
+ * step into the new table and recover the critical points and C from them. */
+static int resume_rows(ps_run *r, const char *csv, long upto)
+{
+  FILE *f = fopen(csv, "r");
+  if (f == NULL) return CSUB_OK;
+  char line[4096];
+  int rc = CSUB_OK, first = 1;
+  while (rc == CSUB_OK && fgets(line, sizeof line, f)) {
+    if (first) { first = 0; continue; }
+    line[strcspn(line, "\r\n")] = 0;
+    char *cell[N_COLS], *save = NULL;
+    int nc = 0;
+    for (char *t = strtok_r(line, ",", &save); t && nc < N_COLS; t = strtok_r(NULL, ",", &save))
+      cell[nc++] = t;
+    if (nc != N_COLS || atol(cell[0]) > upto) continue;
+    for (int k = 0; k < N_COLS; k++) csub_table_put_text(r->table, cell[k]);
+    rc = csub_table_end_row(r->table);
+    const char *type = cell[N_COLS - 1];
+    double lam = atof(cell[2]), w = atof(cell[13]), ov = atof(cell[11]);
+    csub_study_path_result *res = r->res;
+    if (isfinite(ov) && fabs(ov) > fabs(res->max_ovalization)) {
+      res->max_ovalization = ov;
+      res->max_ovalization_x = atof(cell[12]);
+    }
+    if (strcmp(type, "limit_max") == 0 && res->lambda_c == 0) {
+      res->lambda_c = lam;
+      res->deflection_c = w;
+    }
+    if ((strcmp(type, "limit_max") == 0 || strcmp(type, "limit_min") == 0) && r->n_lim_rows < 16) {
+      res->limit_load[r->n_lim_rows] = lam * r->load_ref;
+      res->limit_deflection[r->n_lim_rows] = w;
+      res->limit_is_max[r->n_lim_rows] = type[6] == 'm' && type[7] == 'a';
+      r->lim_step[r->n_lim_rows++] = atol(cell[0]);
+    }
+    if (strcmp(type, "bifurcation") == 0 && r->n_bif_rows < 16) {
+      res->bifurcation_load[r->n_bif_rows] = lam * r->load_ref;
+      res->bifurcation_deflection[r->n_bif_rows] = w;
+      r->bif_step[r->n_bif_rows++] = atol(cell[0]);
+    }
+  }
+  fclose(f);
+  return rc;
+}
+
+/* On resume: C and D found before the interruption come back from their files. */
+static void restore_states(ps_run *r)
+{
+  char file[4200];
+  csub_real lam, w;
+  snprintf(file, sizeof file, "%s/state_C.bin", r->dir);
+  if (r->res->lambda_c != 0 &&
+      csub_study_path_state_read(r->ctx, file, r->n, r->zc, &lam, NULL, &w) == CSUB_OK) {
+    r->res->have_c = 1;
+    r->res->lambda_c = lam;
+    r->res->deflection_c = w;
+    snprintf(file, sizeof file, "%s/state_D.bin", r->dir);
+    if (csub_study_path_state_read(r->ctx, file, r->n, r->zd, &lam, NULL, &w) == CSUB_OK) {
+      r->res->have_d = 1;
+      r->res->lambda_d = lam;
+      r->res->deflection_d = w;
+    }
+  }
+  csub_context_clear_error(r->ctx);
+}
+
+static int cb_point(void *user, const csub_path_point *pt)
+{
+  ps_run *r = user;
+  csub_study_path_result *res = r->res;
+  const csub_real *v = pt->outputs;
+  csub_study_path_sample smp = {.step = pt->step, .type = csub_path_point_type_name(pt->type),
+                                .lambda = pt->lambda, .load = pt->lambda * r->load_ref,
+                                .arc = pt->arc, .newton_iters = pt->newton_iters,
+                                .det_sign = pt->det_sign, .n_unstable = pt->n_unstable,
+                                .ovalization = v[6], .ovalization_x = v[7], .z = pt->z};
+  memcpy(smp.tip, v, 6 * sizeof *v);
+  smp.deflection = r->mon_sign * v[r->mon_comp];
+  /* det_sign = (−1)^(n_unstable + n_stress) for the mixed saddle-point tangent */
+  csub_fe_counts cnt;
+  csub_fe_counts_get(r->s->fe, &cnt);
+  smp.unstable_parity = pt->det_sign == 0 ? -1
+                        : (int)(((pt->det_sign < 0 ? 1 : 0) + cnt.stress) % 2);
+  if (isfinite(v[6]) && fabs(v[6]) > fabs(res->max_ovalization)) {
+    res->max_ovalization = v[6];
+    res->max_ovalization_x = v[7];
+  }
+  res->n_points++;
+  csub_log(r->ctx, 1, "path: point = %ld, lambda = %.6g, load_N = %.6g, tip = %.6g, "
+           "type = %s, iters = %d", pt->step, pt->lambda, smp.load, smp.deflection, smp.type,
+           pt->newton_iters);
+  int rc = CSUB_OK;
+  if (r->resume_csv && pt->type == CSUB_PATH_START) {
+    rc = resume_rows(r, r->resume_csv, pt->step - 1);
+    remove(r->resume_csv);
+    r->resume_csv = NULL;
+    if (rc) return rc;
+    restore_states(r);
+  }
+  if (r->table) {
+    csub_table_put_int(r->table, pt->step);
+    csub_table_put_int(r->table, pt->branch);
+    csub_table_put_real(r->table, pt->lambda);
+    csub_table_put_real(r->table, smp.load);
+    csub_table_put_real(r->table, pt->arc);
+    for (int k = 0; k < N_OUT; k++) csub_table_put_real(r->table, v[k]);
+    csub_table_put_real(r->table, smp.deflection);
+    csub_table_put_int(r->table, pt->det_sign);
+    csub_table_put_int(r->table, smp.unstable_parity);
+    csub_table_put_int(r->table, pt->n_unstable);
+    csub_table_put_real(r->table, pt->eig_min);
+    csub_table_put_int(r->table, pt->newton_iters);
+    csub_table_put_text(r->table, smp.type);
+    rc = csub_table_end_row(r->table);
+  }
+  int critical = pt->type == CSUB_PATH_LIMIT_MAX || pt->type == CSUB_PATH_LIMIT_MIN ||
+                 pt->type == CSUB_PATH_BIFURCATION;
+  if (rc == CSUB_OK && (critical || (r->vtu_every > 0 && pt->step % r->vtu_every == 0)))
+    rc = write_vtu(r, pt->step, pt->z);
+  if (rc == CSUB_OK) rc = capture_states(r, pt, smp.deflection);
+  r->last_step = pt->step;
+  r->last_lambda = pt->lambda;
+  if (rc) return rc;
+  if (r->opts->point_cb && r->opts->point_cb(r->opts->point_user, &smp)) return 1;
+  return 0;
+}
+
+/* Trace the path. sign: 0 keeps the load case's sign, ±1 replaces it. zc, zd receive
+ * the states (zd may stay unset). */
+static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
+                 const char *dir, const csub_study_path_options *opts_in,
+                 csub_study_path_result *res, csub_real *zc_out, csub_real *zd_out)
+{
+  csub_study_path_options defaults = {0};
+  const csub_study_path_options *opts = opts_in ? opts_in : &defaults;
+  memset(res, 0, sizeof *res);
+  res->max_ovalization_x = NAN;
+  res->stop = "none";
+  const int lci = model->solver.path.load_case_index;
+  if (lci < 0 || lci >= model->n_load_cases)
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: path: solver.path.load_case '%s' is not a load "
+                      "case of the model (expected a key of `loads:`)", model->path,
+                      model->solver.path.load_case);
+  const csub_model_load_case *lc = &model->load_cases[lci];
+  ps_run r = {.ctx = ctx, .model = model, .dir = dir, .opts = opts, .res = res};
+  r.vtu_every = opts->vtu_every == 0 ? 10 : opts->vtu_every;
+  r.d_factor = model->substructures[isub].reduction.d_factor > 0
+                   ? model->substructures[isub].reduction.d_factor : 1.5;
+  csub_path *P = NULL;
+  char file[4200], ckpt[4200];
+  int rc = csub_study_fe_build(ctx, model, isub, lc->name, CSUB_SUPPORT_JOINTS_FIXED, &r.s);
+  if (rc) return rc;
+  csub_fe_model *fe = r.s->fe;
+  r.n = csub_fe_n_unknowns(fe);
+  r.n_points = csub_fe_n_points(fe);
+  res->n_unknowns = r.n;
+  rc = CSUB_ENOMEM;
+  r.p = malloc((size_t)r.n * sizeof *r.p);
+  r.mask = calloc((size_t)r.n, 1);
+  r.u6 = malloc((size_t)r.n_points * 6 * sizeof *r.u6);
+  r.u3 = malloc((size_t)csub_mesh_n_nodes(r.s->mesh) * 3 * sizeof *r.u3);
+  r.zc = malloc((size_t)r.n * sizeof *r.zc);
+  r.zd = malloc((size_t)r.n * sizeof *r.zd);
+  r.zlast = malloc((size_t)r.n * sizeof *r.zlast);
+  csub_real *z0 = calloc((size_t)r.n, sizeof *z0);
+  if (!r.p || !r.mask || !r.u6 || !r.u3 || !r.zc || !r.zd || !r.zlast || !z0) goto done;
+  if ((rc = csub_fe_load_vector(fe, r.p))) goto done;
+  if (sign != 0 && sign != lc->sign)
+    for (csub_index i = 0; i < r.n; i++) r.p[i] = -r.p[i];
+  const int applied_sign = sign != 0 ? sign : lc->sign;
+  /* reference magnitude: the load case's resultant force (whole structure) times factor */
+  csub_real F[3] = {0, 0, 0}, pres = 0;
+  for (int i = 0; i < lc->n_items; i++) {
+    for (int k = 0; k < 3; k++) F[k] += lc->items[i].force[k];
+    if (lc->items[i].kind == CSUB_LOAD_PRESSURE) pres += fabs(lc->items[i].pressure);
+  }
+  r.load_ref = fabs(lc->factor) * (sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]) + pres);
+  if (!(r.load_ref > 0)) r.load_ref = 1;
+  res->load_ref = r.load_ref;
+  csub_index nnz;
+  const csub_index *cp, *ri;
+  csub_fe_counts cnt;
+  if ((rc = csub_fe_counts_get(fe, &cnt)) || (rc = csub_fe_pattern(fe, &nnz, &cp, &ri)) ||
+      (rc = csub_sparse_create_csc(ctx, r.n, r.n, cp, ri, NULL, &r.pattern)))
+    goto done;
+  for (csub_index e = 0; e < csub_fe_n_elements(fe); e++)
+    for (int k = 0; k < 64; k++) {
+      csub_index i = csub_fe_stress_index(fe, e, k);
+      if (i < 0) break;
+      r.mask[i] = 1;
+    }
+  if ((rc = find_monitor(&r)) || (rc = find_rings(&r))) goto done;
+
+  /* λ scale of the steps */
+  csub_real lambda_ref = 1;
+  if (model->solver.path.max_load > 0) {
+    lambda_ref = model->solver.path.max_load / r.load_ref;
+  } else if (model->solver.path.max_deflection > 0) {
+    /* linear tip deflection per unit λ; sign-independent */
+    if ((rc = csub_fe_solve_linear(fe, 1.0, z0))) goto done;
+    csub_real wl = fabs(z0[r.mon_dof]);
+    memset(z0, 0, (size_t)r.n * sizeof *z0);
+    if (wl > 0) lambda_ref = model->solver.path.max_deflection / wl;
+  }
+  res->lambda_ref = lambda_ref;
+  csub_real ai = model->solver.path.arc_initial > 0 ? model->solver.path.arc_initial : 1e-2;
+  csub_real amax = model->solver.path.arc_max > 0 ? model->solver.path.arc_max : 1e-1;
+  csub_real amin = model->solver.path.arc_min > 0 ? model->solver.path.arc_min : 1e-6;
+  csub_path_problem pb = {.n = r.n, .force = cb_force, .tangent = cb_tangent,
+                          .pattern = r.pattern, .load = r.p, .n_stress = cnt.stress,
+                          .stress_mask = r.mask, .n_outputs = N_OUT, .output_names = out_names,
+                          .outputs = cb_outputs, .user = &r};
+  csub_path_options po = {
+      .step0 = ai * lambda_ref,
+      .dlambda_max = amax * lambda_ref,
+      .max_points = opts->max_points > 0 ? opts->max_points
+                    : model->solver.path.max_points > 0 ? model->solver.path.max_points : 200,
+      .lambda_max = model->solver.path.max_load > 0 ? lambda_ref * (1 + 1e-9) : 0,
+      .monitor_dof = r.mon_dof,
+      .max_deflection = model->solver.path.max_deflection,
+      .load_drop = opts->load_drop < 0 ? 0 : opts->load_drop > 0 ? opts->load_drop : 0.5,
+      .eigenvalue = opts->eigenvalue,
+      .point_cb = cb_point,
+      .point_user = &r};
+  (void)amin; /* ds_min keeps the path room's default (1e-8 of the first step) */
+  if (dir) {
+    snprintf(ckpt, sizeof ckpt, "%s/path.ckpt", dir);
+    po.checkpoint_file = ckpt;
+  }
+  if ((rc = csub_path_create(ctx, &pb, &po, &P))) goto done;
+  char old[4200];
+  if (dir) {
+    snprintf(file, sizeof file, "%s/path.csv", dir);
+    if (opts->resume) {
+      FILE *f = fopen(ckpt, "rb");
+      if (f == NULL) {
+        rc = CSUB_ERROR(ctx, CSUB_EIO, "%s: --resume: no checkpoint in this folder (run "
+                        "without --resume first)", ckpt);
+        goto done;
+      }
+      fclose(f);
+      /* the old rows go aside; the restored point copies those before it */
+      char partial[4300];
+      snprintf(old, sizeof old, "%s/path.csv.resume", dir);
+      snprintf(partial, sizeof partial, "%s.partial", file);
+      if (rename(partial, old) == 0 || rename(file, old) == 0) r.resume_csv = old;
+    }
+    if ((rc = csub_table_open(ctx, file, N_COLS, csv_cols, &r.table))) goto done;
+  }
+  double t0 = now();
+  if (dir && opts->resume) {
+    rc = csub_path_resume(P, ckpt);
+    if (rc == CSUB_OK) csub_log(ctx, 1, "path: resumed = %s, point = %ld, lambda = %.6g", ckpt,
+                                r.last_step, r.last_lambda);
+  } else {
+    rc = csub_path_start(P, z0, 0.0);
+  }
+  csub_path_result pr;
+  memset(&pr, 0, sizeof pr);
+  if (rc == CSUB_OK) rc = csub_path_run(P, &pr);
+  csub_path_get_result(P, &pr);
+  res->time_s = now() - t0;
+  res->stop = csub_path_stop_name(pr.stop);
+  res->max_load = fmax(fabs(pr.max_load), 0) * r.load_ref;
+  res->newton_iters = pr.newton_iters;
+  res->failed_steps = pr.failed_steps;
+  res->n_limit = r.n_lim_rows;
+  for (int i = 0; i < pr.n_limit && i < CSUB_PATH_MAX_CRITICAL && res->n_limit < 16; i++) {
+    int k = res->n_limit++;
+    res->limit_load[k] = pr.limit_points[i].lambda * r.load_ref;
+    res->limit_deflection[k] = r.mon_sign * pr.limit_points[i].monitor;
+    res->limit_is_max[k] = pr.limit_points[i].type == CSUB_PATH_LIMIT_MAX;
+    r.lim_step[k] = pr.limit_points[i].step;
+  }
+  res->n_bifurcation = r.n_bif_rows;
+  for (int i = 0; i < pr.n_bifurcation && i < CSUB_PATH_MAX_CRITICAL && res->n_bifurcation < 16;
+       i++) {
+    int k = res->n_bifurcation++;
+    res->bifurcation_load[k] = pr.bifurcation_points[i].lambda * r.load_ref;
+    res->bifurcation_deflection[k] = r.mon_sign * pr.bifurcation_points[i].monitor;
+    r.bif_step[k] = pr.bifurcation_points[i].step;
+  }
+  if (rc == CSUB_OK && pr.stop == CSUB_PATH_STEP_FAILED) {
+    char why[600];
+    snprintf(why, sizeof why, "%s", csub_context_last_error(ctx));
+    rc = CSUB_ERROR(ctx, CSUB_ECONV, "path: the step after point %ld (lambda = %.6g, load = "
+                    "%.6g N) failed below the smallest arc length; last solver message: %s",
+                    r.last_step, r.last_lambda, r.last_lambda * r.load_ref,
+                    why[0] ? why : "none");
+  } else if (rc != CSUB_OK && rc != CSUB_ENOMEM) {
+    char why[600];
+    snprintf(why, sizeof why, "%s", csub_context_last_error(ctx));
+    rc = CSUB_ERROR(ctx, rc, "path: failed after point %ld (lambda = %.6g): %s", r.last_step,
+                    r.last_lambda, why);
+  }
+  if (r.table) {
+    int crc = csub_table_close(&r.table, rc == CSUB_OK);
+    if (rc == CSUB_OK) rc = crc;
+  }
+  if (dir) { /* summary even after a failure: it says how far the path got */
+    csub_json *js = NULL;
+    int jrc = csub_json_create(&js);
+    if (jrc == CSUB_OK) {
+      csub_json_string(js, "model", model->name);
+      csub_json_string(js, "model_hash", model->hash);
+      csub_json_string(js, "study", "path");
+      csub_json_string(js, "load_case", lc->name);
+      csub_json_int(js, "load_sign", applied_sign);
+      csub_json_real(js, "load_ref_N", r.load_ref);
+      csub_json_real(js, "lambda_ref", lambda_ref);
+      csub_json_int(js, "unknowns", r.n);
+      csub_json_string(js, "stop", res->stop);
+      csub_json_bool(js, "complete", rc == CSUB_OK);
+      csub_json_int(js, "points", res->n_points);
+      csub_json_real(js, "max_load", res->max_load);
+      csub_json_begin_array(js, "limit_points");
+      for (int i = 0; i < res->n_limit; i++) {
+        csub_json_begin_object(js, NULL);
+        csub_json_string(js, "type", res->limit_is_max[i] ? "max" : "min");
+        csub_json_real(js, "load_factor", res->limit_load[i] / r.load_ref);
+        csub_json_real(js, "load_N", res->limit_load[i]);
+        csub_json_real(js, "tip_deflection_m", res->limit_deflection[i]);
+        csub_json_int(js, "step", r.lim_step[i]);
+        csub_json_end_object(js);
+      }
+      csub_json_end_array(js);
+      csub_json_begin_array(js, "bifurcation_points");
+      for (int i = 0; i < res->n_bifurcation; i++) {
+        csub_json_begin_object(js, NULL);
+        csub_json_real(js, "load_factor", res->bifurcation_load[i] / r.load_ref);
+        csub_json_real(js, "load_N", res->bifurcation_load[i]);
+        csub_json_real(js, "tip_deflection_m", res->bifurcation_deflection[i]);
+        csub_json_int(js, "step", r.bif_step[i]);
+        csub_json_end_object(js);
+      }
+      csub_json_end_array(js);
+      csub_json_real(js, "max_ovalization", res->max_ovalization);
+      csub_json_real(js, "max_ovalization_x_m", res->max_ovalization_x);
+      if (res->have_c) {
+        csub_json_begin_object(js, "state_C");
+        csub_json_string(js, "file", "state_C.bin");
+        csub_json_real(js, "load_N", res->lambda_c * r.load_ref);
+        csub_json_real(js, "tip_deflection_m", res->deflection_c);
+        csub_json_end_object(js);
+      }
+      if (res->have_d) {
+        csub_json_begin_object(js, "state_D");
+        csub_json_string(js, "file", "state_D.bin");
+        csub_json_real(js, "load_N", res->lambda_d * r.load_ref);
+        csub_json_real(js, "tip_deflection_m", res->deflection_d);
+        csub_json_real(js, "d_factor", r.d_factor);
+        csub_json_end_object(js);
+      }
+      csub_json_int(js, "newton_iters", pr.newton_iters);
+      csub_json_int(js, "failed_steps", pr.failed_steps);
+      csub_json_int(js, "factorizations", pr.factorizations);
+      csub_json_real(js, "time_s", res->time_s);
+      snprintf(file, sizeof file, "%s/summary.json", dir);
+      jrc = csub_json_write(ctx, js, file);
+    }
+    csub_json_free(&js);
+    if (rc == CSUB_OK) rc = jrc;
+  }
+  if (zc_out && res->have_c) memcpy(zc_out, r.zc, (size_t)r.n * sizeof *zc_out);
+  if (zd_out && res->have_d) memcpy(zd_out, r.zd, (size_t)r.n * sizeof *zd_out);
+done:
+  if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, rc, "path: workspace");
+  if (r.table) csub_table_close(&r.table, 0);
+  csub_path_free(&P);
+  csub_sparse_free(&r.pattern);
+  csub_study_fe_free(&r.s);
+  free(r.p), free(r.mask), free(r.u6), free(r.u3), free(r.zc), free(r.zd), free(r.zlast);
+  free(r.ring_a), free(r.ring_b), free(r.ring_x), free(z0);
+  return rc;
+}
+
+int csub_study_path(csub_context *ctx, const csub_model *model, const char *dir,
+                    const csub_study_path_options *opts, csub_study_path_result *result)
+{
+  if (model == NULL) return CSUB_EINVAL;
+  if (model->n_substructures < 1)
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: path: the model has no substructure", model->path);
+  csub_study_path_result local;
+  return trace(ctx, model, 0, 0, dir, opts, result ? result : &local, NULL, NULL);
+}
+
+int csub_study_path_states(csub_context *ctx, const csub_model *model, int isub, int sign,
+                           csub_index n, csub_real *z_C, csub_real *z_D,
+                           csub_study_path_result *result)
+{
+  if (model == NULL || z_C == NULL) return CSUB_EINVAL;
+  if (sign != 1 && sign != -1)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "path states: sign must be +1 or -1, got %d", sign);
+  if (isub < 0 || isub >= model->n_substructures)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "path states: substructure %d does not exist", isub);
+  csub_study_path_result local, *res = result ? result : &local;
+  csub_study_path_options o = {.vtu_every = -1};
+  /* n is checked before the (costly) trace by a build of the same substructure */
+  csub_study_fe *s = NULL;
+  int rc = csub_study_fe_build(ctx, model, isub, model->solver.path.load_case,
+                               CSUB_SUPPORT_JOINTS_FIXED, &s);
+  if (rc) return rc;
+  csub_index nu = csub_fe_n_unknowns(s->fe);
+  csub_study_fe_free(&s);
+  if (nu != n)
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "path states: n = %lld, but the substructure has %lld "
+                      "unknowns", (long long)n, (long long)nu);
+  if (z_D) o.load_drop = -1; /* D lies past the load drop of a steep post-limit path */
+  rc = trace(ctx, model, isub, sign, NULL, &o, res, z_C, z_D);
+  if (rc) return rc;
+  if (!res->have_c || (z_D && !res->have_d))
+    return CSUB_ERROR(ctx, CSUB_ECONV, "path states: the %cP path ended (%s) before state %s",
+                      sign > 0 ? '+' : '-', res->stop, res->have_c ? "D" : "C");
+  return CSUB_OK;
+}
