@@ -304,7 +304,8 @@ static int resume_rows(ps_run *r, const char *csv, long upto)
     const char *type = cell[N_COLS - 1];
     double lam = atof(cell[2]), w = atof(cell[13]), ov = atof(cell[11]);
     csub_study_path_result *res = r->res;
-    if (isfinite(ov) && fabs(ov) > fabs(res->max_ovalization)) {
+    if (isfinite(ov) &&
+        (!isfinite(res->max_ovalization) || fabs(ov) > fabs(res->max_ovalization))) {
       res->max_ovalization = ov;
       res->max_ovalization_x = atof(cell[12]);
     }
@@ -366,7 +367,8 @@ static int cb_point(void *user, const csub_path_point *pt)
   csub_fe_counts_get(r->s->fe, &cnt);
   smp.unstable_parity = pt->det_sign == 0 ? -1
                         : (int)(((pt->det_sign < 0 ? 1 : 0) + cnt.stress) % 2);
-  if (isfinite(v[6]) && fabs(v[6]) > fabs(res->max_ovalization)) {
+  if (isfinite(v[6]) &&
+      (!isfinite(res->max_ovalization) || fabs(v[6]) > fabs(res->max_ovalization))) {
     res->max_ovalization = v[6];
     res->max_ovalization_x = v[7];
   }
@@ -419,7 +421,7 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
   csub_study_path_options defaults = {0};
   const csub_study_path_options *opts = opts_in ? opts_in : &defaults;
   memset(res, 0, sizeof *res);
-  res->max_ovalization_x = NAN;
+  res->max_ovalization = res->max_ovalization_x = NAN;
   res->stop = "none";
   const int lci = model->solver.path.load_case_index;
   if (lci < 0 || lci >= model->n_load_cases)
