@@ -81,6 +81,10 @@ typedef struct csub_dyn_options {
                                default of csub_dyn_options_default; 0 is a valid point) */
   csub_real tip_bound;    /**< root function: stop when |u_tip| reaches this [m]; 0 = none */
   csub_real gravity[3];   /**< gravity, global axes [m/s²] (zeros: none) */
+  int linear_solver;      /**< 0: csub_klu as a SUNDIALS linear solver (symbolic analysis
+                               once, klu_refactor, fresh factorization only when the pivots
+                               degrade; default); 1: SUNLinSol_KLU, which re-factors from
+                               scratch whenever rcond < 4e-11 (every setup on shells) */
   csub_real share;        /**< modelled fraction of the structure (½ for a half model by
                                symmetry); torque and work are divided by it [1] */
 } csub_dyn_options;
@@ -98,6 +102,8 @@ typedef struct csub_dyn_stats {
   long newton_fails;       /**< nonlinear convergence failures */
   long error_test_fails;   /**< local error test failures */
   long bad_states;         /**< residual/Jacobian calls refused as a bad state (+1 to IDA) */
+  long klu_factor;         /**< fresh KLU factorizations (-1: SUNLinSol_KLU, not counted) */
+  long klu_refactor;       /**< KLU refactorizations with the old pivots (-1 as above) */
   int last_order;          /**< order of the last step */
   csub_real last_step;     /**< size of the last step [s] */
   csub_real time;          /**< current internal time of IDA [s] */

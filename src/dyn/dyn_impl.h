@@ -38,6 +38,10 @@ struct csub_dyn {
   N_Vector y, yp, id;
   SUNMatrix A;
   SUNLinearSolver LS;
+  csub_klu *klu;             /* our KLU on the reduced matrix (linear_solver 0) */
+  csub_sparse *R;            /* reduced n × n iteration matrix Kq + c_j Dv (kind's pattern) */
+  csub_real *xr;             /* [n] reduced right-hand side */
+  csub_real cj;              /* c_j of the blocks in Kq, Dv */
   int initialized;
   csub_real t;               /* time of the output state in y, yp */
   long bad_states;
@@ -50,6 +54,10 @@ int csub_dyn_frame_at(const csub_dyn *d, csub_real t, csub_dyn_frame_state *fr, 
 /* Body force at time t (gravity rotated into the frame), into d->fext. */
 int csub_dyn_external(csub_dyn *d, csub_real t, const csub_real m[3]);
 /* Jacobian values into d->J->values (pattern fixed). */
+/* The SUNDIALS linear solver over csub_klu (linsol.c). */
+SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d);
+/* Kq, Dv of the kind at (t, y) and c_j (stored in d->cj). */
+int csub_dyn_eval_blocks(csub_dyn *d, csub_real t, const csub_real *y, csub_real c_j);
 int csub_dyn_fill_jacobian(csub_dyn *d, csub_real t, const csub_real *y, const csub_real *yp,
                            csub_real c_j);
 

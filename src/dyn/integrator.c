@@ -39,6 +39,8 @@ static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vect
   (void)t2;
   (void)t3;
   csub_dyn *d = user;
+  if (d->opts.linear_solver == 0) /* the reduced solver needs only the blocks */
+    return to_sundials(d, csub_dyn_eval_blocks(d, t, N_VGetArrayPointer(y), cj));
   int rc = csub_dyn_fill_jacobian(d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), cj);
   if (rc) return to_sundials(d, rc);
   /* IDA zeroes the matrix (indices included) before calling us: restore the
@@ -85,7 +87,7 @@ int csub_dyn_ida_setup(csub_dyn *d)
   id[2 * d->n] = 1.0;
   d->A = SUNSparseMatrix(d->ny, d->ny, d->J->nnz, CSC_MAT, d->sun);
   if (d->A == NULL) return CSUB_ENOMEM;
-  d->LS = SUNLinSol_KLU(d->y, d->A, d->sun);
+  d->LS = d->opts.linear_solver == 1 ? SUNLinSol_KLU(d->y, d->A, d->sun) : csub_dyn_linsol_klu(d);
   if (d->LS == NULL) return CSUB_ESOLVER;
   d->ida = IDACreate(d->sun);
   if (d->ida == NULL) return CSUB_ENOMEM;
@@ -118,6 +120,10 @@ void csub_dyn_ida_free(csub_dyn *d)
   if (d->yp) N_VDestroy(d->yp);
   if (d->id) N_VDestroy(d->id);
   if (d->sun) SUNContext_Free(&d->sun);
+  csub_klu_free(&d->klu);
+  csub_sparse_free(&d->R);
+  free(d->xr);
+  d->xr = NULL;
   d->LS = NULL;
   d->A = NULL;
 }
@@ -204,4 +210,13 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
   s->last_step = h;
   s->time = t;
   s->bad_states = d->bad_states;
+  if (d->klu) {
+    csub_klu_stats ks;
+    csub_klu_get_stats(d->klu, &ks);
+    s->klu_factor = ks.n_factor;
+    s->klu_refactor = ks.n_refactor;
+  } else {
+    s->klu_factor = -1; /* SUNLinSol_KLU: not counted separately */
+    s->klu_refactor = -1;
+  }
 }

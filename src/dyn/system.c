@@ -139,16 +139,22 @@ int csub_dyn_residual(csub_dyn *d, csub_real t, const csub_real *y, const csub_r
   return CSUB_OK;
 }
 
+int csub_dyn_eval_blocks(csub_dyn *d, csub_real t, const csub_real *y, csub_real c_j)
+{
+  csub_dyn_frame_state fr;
+  csub_real m[3];
+  int rc = csub_dyn_frame_at(d, t, &fr, m);
+  if (rc) return rc;
+  d->cj = c_j;
+  return d->kind->jacobian(d->sub, &fr, y, y + d->n, c_j, d->Kq, d->Dv);
+}
+
 int csub_dyn_fill_jacobian(csub_dyn *d, csub_real t, const csub_real *y, const csub_real *yp,
                            csub_real c_j)
 {
   (void)yp;
   csub_index n = d->n;
-  csub_dyn_frame_state fr;
-  csub_real m[3];
-  int rc = csub_dyn_frame_at(d, t, &fr, m);
-  if (rc) return rc;
-  rc = d->kind->jacobian(d->sub, &fr, y, y + n, c_j, d->Kq, d->Dv);
+  int rc = csub_dyn_eval_blocks(d, t, y, c_j);
   if (rc) return rc;
   csub_real *J = d->J->values;
   memset(J, 0, (size_t)d->J->nnz * sizeof *J);

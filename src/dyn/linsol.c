@@ -1,0 +1,125 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* A SUNDIALS linear solver over csub_klu on the velocity-eliminated n × n iteration matrix. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "dyn/dyn_impl.h"
+
+/* Why not SUNLinSol_KLU alone: after each klu_refactor it estimates rcond =
+ * min|U_ii|/max|U_ii| and, below uround^(2/3) ≈ 4e-11, runs klu_condest and a
+ * fresh klu_factor. The DAE iteration matrix mixes units (c_j, stiffness ~1e8,
+ * shell compliance ~1e-8), so that test fires at every setup: on the tube a fresh
+ * factorization (plus condest) dominated the run. csub_klu refactors with the
+ * old pivots and falls back to a fresh factorization only when rcond drops
+ * below 1e-12 × the rcond of the last fresh factorization (sparse.h).
+ *
+ * Velocity elimination: the kinematic rows c_j x_q − x_v = b_q give x_v = c_j x_q
+ * − b_q, so the (2n+1)-system reduces to R x_q = b̂ with R = Kq + c_j Dv on massive
+ * rows (Kq on algebraic rows) — the Newmark-like "effective stiffness", in the fe
+ * pattern — and a factor with a quarter of the fill of the full matrix. */
+
+/* R = Kq + c_j Dv (massive rows and columns), Kq elsewhere; values in the kind's pattern. */
+static void reduced_values(csub_dyn *d)
+{
+  csub_real *R = d->R->values;
+  for (csub_index c = 0; c < d->n; c++)
+    for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1]; k++) {
+      csub_index r = d->Prow[k];
+      R[k] = d->Kq[k] + ((d->alg[r] || d->alg[c]) ? 0 : d->cj * d->Dv[k]);
+    }
+}
+
+static SUNLinearSolver_Type ls_type(SUNLinearSolver S)
+{
+  (void)S;
+  return SUNLINEARSOLVER_DIRECT;
+}
+
+static SUNLinearSolver_ID ls_id(SUNLinearSolver S)
+{
+  (void)S;
+  return SUNLINEARSOLVER_CUSTOM;
+}
+
+static int ls_init(SUNLinearSolver S)
+{
+  (void)S;
+  return SUNLS_SUCCESS;
+}
+
+/* The values are already in d->J (the Jacobian callback fills it). */
+static int ls_setup(SUNLinearSolver S, SUNMatrix A)
+{
+  (void)A;
+  csub_dyn *d = S->content;
+  int rc = CSUB_OK;
+  if (d->R == NULL) {
+    rc = csub_sparse_create_csc(d->ctx, d->n, d->n, d->Pcol, d->Prow, NULL, &d->R);
+    d->xr = rc == CSUB_OK ? malloc((size_t)d->n * sizeof *d->xr) : NULL;
+    if (rc == CSUB_OK && d->xr == NULL) rc = CSUB_ENOMEM;
+    if (rc == CSUB_OK) rc = csub_klu_create(d->ctx, d->R, &d->klu);
+    if (rc) return SUNLS_MEM_FAIL;
+  }
+  reduced_values(d);
+  rc = csub_klu_factor(d->klu, d->R);
+  if (rc == CSUB_ESINGULAR) return SUNLS_PACKAGE_FAIL_REC; /* IDA cuts the step */
+  return rc == CSUB_OK ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_UNREC;
+}
+
+static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
+{
+  (void)A;
+  (void)tol;
+  csub_dyn *d = S->content;
+  csub_index n = d->n;
+  const csub_real *bb = N_VGetArrayPointer(b);
+  csub_real *xx = N_VGetArrayPointer(x), *xr = d->xr;
+  /* b̂: algebraic rows b_i; massive rows b_{n+i} + Σ_dyn Dv_ij b_j − Σ_alg Dv_ij b_{n+j} */
+  for (csub_index i = 0; i < n; i++) xr[i] = d->alg[i] ? bb[i] : bb[n + i];
+  for (csub_index c = 0; c < n; c++) {
+    csub_real bc = d->alg[c] ? -bb[n + c] : bb[c];
+    if (bc == 0) continue;
+    for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1]; k++) {
+      csub_index r = d->Prow[k];
+      if (!d->alg[r]) xr[r] += d->Dv[k] * bc;
+    }
+  }
+  int rc = csub_klu_solve(d->klu, xr, 1);
+  if (rc) return SUNLS_PACKAGE_FAIL_UNREC;
+  csub_real w = bb[2 * n] / d->cj;
+  for (csub_index i = 0; i < n; i++) {
+    csub_real xq = xr[i];
+    xx[n + i] = d->alg[i] ? bb[n + i] : d->cj * xq - bb[i];
+    xx[i] = xq;
+  }
+  xx[2 * n] = w;
+  return SUNLS_SUCCESS;
+}
+
+static sunindextype ls_lastflag(SUNLinearSolver S)
+{
+  (void)S;
+  return 0;
+}
+
+static int ls_free(SUNLinearSolver S)
+{
+  SUNLinSolFreeEmpty(S);
+  return SUNLS_SUCCESS;
+}
+
+SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d);
+SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d)
+{
+  SUNLinearSolver S = SUNLinSolNewEmpty(d->sun);
+  if (S == NULL) return NULL;
+  S->ops->gettype = ls_type;
+  S->ops->getid = ls_id;
+  S->ops->initialize = ls_init;
+  S->ops->setup = ls_setup;
+  S->ops->solve = ls_solve;
+  S->ops->lastflag = ls_lastflag;
+  S->ops->free = ls_free;
+  S->content = d;
+  return S;
+}
