@@ -59,6 +59,16 @@ CSUB_API int csub_study_fe_build(csub_context *ctx, const csub_model *model, int
 CSUB_API void csub_study_fe_free(csub_study_fe **sub);
 
 /**
+ * Validate a loaded model as the studies will use it: at least one
+ * substructure, and every substructure builds (mesh, checks, constraints,
+ * interfaces, joints per `support`). Verbs call it before they create their
+ * output folder, so bad input writes nothing.
+ * @return CSUB_OK, or the first error (CSUB_EINPUT with file:line:col).
+ */
+CSUB_API int csub_study_validate_model(csub_context *ctx, const csub_model *model,
+                                       csub_study_support support);
+
+/**
  * `corosub check`: build every substructure and print the model's size to `out`
  * (elements, nodes, unknowns by kind) as `check: key = value` lines.
  */
@@ -206,6 +216,211 @@ CSUB_API int csub_study_path_states(csub_context *ctx, const csub_model *model, 
 CSUB_API int csub_study_path_state_read(csub_context *ctx, const char *file, csub_index n,
                                         csub_real *z, csub_real *lambda, csub_real *load,
                                         csub_real *deflection);
+
+/* ------------------------------------------------------------- stiffness */
+
+/** Which states a stiffness study linearizes about. */
+typedef enum csub_study_stiffness_kind {
+  CSUB_STIFFNESS_ROTATING = 0, /**< steady rotation at hub rates 0..rate_max */
+  CSUB_STIFFNESS_PATH,         /**< the static equilibrium path of solver.path.load_case */
+  CSUB_STIFFNESS_MANEUVER      /**< snapshots of the maneuver (frozen-time linearization) */
+} csub_study_stiffness_kind;
+
+/** Eigenproblem solved about each state. */
+typedef enum csub_study_stiffness_method {
+  /** GYROSCOPIC when the first-order state (2n + 1) has at most 2000 entries, else
+   *  SYMMETRIC. The static path always uses the symmetric tangent problem. */
+  CSUB_STIFFNESS_AUTO = 0,
+  /** The linearized DAE F_y x + s F_y' x = 0 (Coriolis/gyroscopic terms kept), dense
+   *  QZ (LAPACK dggev); eigenvalues s = ±iω, a real s > 0 is a divergence. */
+  CSUB_STIFFNESS_GYROSCOPIC,
+  /** K_eff x = ω² M x with K_eff = K_t(q) + (centrifugal and Ω̇ terms), symmetrized, and
+   *  Coriolis dropped; ARPACK shift-invert with KLU (any size). */
+  CSUB_STIFFNESS_SYMMETRIC
+} csub_study_stiffness_method;
+
+/** One linearization, handed to point_cb. */
+typedef struct csub_study_stiffness_sample {
+  csub_study_stiffness_kind kind;
+  long index;                /**< sample number (0 = first) */
+  csub_real parameter;       /**< rotating: hub rate [rad/s]; path: load [N]; maneuver: time [s] */
+  csub_real rate;            /**< hub rate of the state [rad/s] (0 on a static path) */
+  int n;                     /**< frequencies in freq_hz */
+  const csub_real *freq_hz;  /**< [n] ascending; a negative value −σ/2π marks a divergence
+                                  (real growth rate σ [1/s]: the state is unstable) */
+  const char *const *label;  /**< [n] "flapwise" (along the drive axis), "chordwise" (in the
+                                  rotation plane, across the span), "axial", "torsion", or the
+                                  tube class of csub_fe_mode_classify on static paths */
+} csub_study_stiffness_sample;
+
+/** Options of csub_study_stiffness (zero fields take the defaults in brackets). */
+typedef struct csub_study_stiffness_options {
+  csub_study_stiffness_kind kind; /**< [CSUB_STIFFNESS_ROTATING] */
+  csub_study_stiffness_method method; /**< [CSUB_STIFFNESS_AUTO] */
+  int n_modes;          /**< frequencies per state [6] */
+  int n_points;         /**< rotating: rates 0, rate_max/(n−1), ..., rate_max [11];
+                             maneuver: snapshots at t_end k/(n−1) [21] */
+  csub_real rate_max;   /**< rotating: largest hub rate [rad/s]; 0: the largest |ψ'| of the
+                             drive law sampled on [0, t_end] */
+  int path_every;       /**< path: linearize at every k-th point (critical points always) [1] */
+  /** per-sample callback (tests); nonzero return stops the study with CSUB_OK */
+  int (*point_cb)(void *user, const csub_study_stiffness_sample *sample);
+  void *point_user;
+} csub_study_stiffness_options;
+
+/**
+ * Fill options from the model's optional parameters `stiffness_study` (string
+ * rotating | path | maneuver), `stiffness_points`, `stiffness_modes`,
+ * `stiffness_rate_max` [rad/s] and `stiffness_method` (auto | gyroscopic | symmetric);
+ * absent parameters leave zero (the defaults).
+ * @return CSUB_OK; CSUB_EINPUT (a value out of range or unknown; reported at the
+ *         parameter's location).
+ */
+CSUB_API int csub_study_stiffness_options_from_model(csub_context *ctx, const csub_model *model,
+                                                     csub_study_stiffness_options *opts);
+
+/**
+ * `corosub stiffness`: linearized natural frequencies of substructure 0 about a
+ * family of states (docs/stiffness.md):
+ *  - ROTATING: the relative equilibrium at constant hub rate Ω (csub_dyn_steady_state:
+ *    centrifugal stretching; the mixed beam/shell axial force gives the geometric
+ *    stiffening, the frame's −Ω² terms the softening), for the drive joint's axis;
+ *  - PATH: the states of csub_study_path (joints fixed), K_t(z) x = ω² M x: the lowest
+ *    ω² falls to zero at limit and bifurcation points and is negative beyond;
+ *  - MANEUVER: the states of the run (IDA, as csub_study_run) at snapshot times,
+ *    frozen-time linearization of F(t, y, y') (frequencies of the instantaneous state).
+ * Writes into dir: `stiffness_<kind>.csv` (parameter columns, then f01_hz, class01, ...,
+ * then flapwise1_hz and chordwise1_hz: the lowest of each class, NaN if none) and
+ * `summary.json` (study, method, parameter name, lowest frequency per sample, wall time).
+ * @param dir   existing folder, or NULL (no files; point_cb only)
+ * @param opts  may be NULL (defaults)
+ * @return CSUB_OK; CSUB_EUNAVAIL (ROTATING/MANEUVER without one prescribed_rotation joint
+ *         on the first interface's node, or a reduced substructure); CSUB_EINPUT;
+ *         CSUB_ECONV (steady state, path or integration failed: message names the
+ *         sample; files so far stay); CSUB_ESOLVER (eigen solver); CSUB_EIO; CSUB_ENOMEM.
+ */
+CSUB_API int csub_study_stiffness(csub_context *ctx, const csub_model *model, const char *dir,
+                                  const csub_study_stiffness_options *opts);
+
+/* ------------------------------------------------------------------ sweep
+ * Instability-threshold search (`corosub sweep`, docs/sweep.md). */
+
+/** The instability criterion of a sweep point. */
+typedef enum csub_sweep_criterion {
+  /** |u_tip| (the first relative_displacement output, its component if it names one)
+   *  reaches bound × the distance frame origin–tip reference point (bound ≤ 0.25, the
+   *  run's own stop; default 0.25) */
+  CSUB_SWEEP_TIP = 0,
+  /** the strain energy of the whole structure exceeds bound [J] (bound required) */
+  CSUB_SWEEP_ENERGY,
+  /** the tangent's lowest eigenvalue stays negative longer than a dwell time: NOT
+   *  available in this version (dyn exposes no tangent eigenvalue or event) */
+  CSUB_SWEEP_TANGENT
+} csub_sweep_criterion;
+
+/** Verdict of one sweep point. A numerical failure is never an instability. */
+typedef enum csub_sweep_verdict {
+  CSUB_SWEEP_STABLE = 0,
+  CSUB_SWEEP_UNSTABLE,
+  CSUB_SWEEP_FAILED   /**< the run did not converge (IDA failure): no verdict on stability */
+} csub_sweep_verdict;
+
+/** Criterion name ("tip", "energy", "tangent") or NULL for an unknown value. */
+CSUB_API const char *csub_sweep_criterion_name(int criterion);
+/** Criterion by name; CSUB_OK or CSUB_EINPUT (unknown name, *out untouched). */
+CSUB_API int csub_sweep_criterion_parse(const char *name, int *out);
+/** "stable", "unstable", "failed". */
+CSUB_API const char *csub_sweep_verdict_name(int verdict);
+
+/** The outcome of one point (one dynamics run). */
+typedef struct csub_sweep_point {
+  csub_real value;           /**< parameter value */
+  int verdict;               /**< csub_sweep_verdict */
+  /** continuous instability indicator: peak measure / bound (< 1) for a stable run,
+   *  1 + (t_end − t_instability) / t_end (≥ 1) for an unstable one; NaN if failed */
+  csub_real indicator;
+  csub_real tip_max_m;       /**< peak |tip displacement| (as the criterion measures it) [m] */
+  csub_real t_instability_s; /**< time the criterion was first met [s]; NaN if never */
+  csub_real wall_time_s;     /**< wall time of the run [s] */
+  long steps;                /**< integrator steps */
+  char message[256];         /**< why the point failed ("" otherwise) */
+} csub_sweep_point;
+
+/**
+ * Evaluates one point: fills *out (verdict FAILED for a numerical failure, with
+ * message) and returns CSUB_OK; any other return (bad input, I/O) stops the sweep.
+ * @param point_dir existing folder of this point (DIR/points/<k>)
+ * Called in a worker process when workers > 1 (its side effects stay there).
+ */
+typedef int (*csub_sweep_eval_fn)(void *user, csub_real value, const char *point_dir,
+                                  csub_sweep_point *out);
+
+/** Options of a sweep (zero fields take the value in brackets). */
+typedef struct csub_sweep_options {
+  char param[CSUB_MODEL_NAME_MAX]; /**< parameter to vary ["accel_scale"] */
+  csub_real lo, hi;      /**< initial bracket [1, 1.5]; expanded if it does not bracket */
+  csub_real tol;         /**< stop when bracket_hi − bracket_lo ≤ tol (parameter units) [0.01] */
+  int criterion;         /**< csub_sweep_criterion [CSUB_SWEEP_TIP] */
+  csub_real bound;       /**< criterion bound: TIP fraction of the tip distance [0.25];
+                              ENERGY [J] (required) */
+  int workers;           /**< worker processes [number of online cores]; 1 = serial, in
+                              this process */
+  /** interior points per refinement round [3]: a round is a (per_round+1)-section of
+   *  the bracket. The sequence of points depends on this, never on workers or timing */
+  int per_round;
+  int max_expand;        /**< bracket expansion rounds [4] */
+  int max_rounds;        /**< refinement rounds [40] */
+} csub_sweep_options;
+
+/** Result of a sweep. */
+typedef struct csub_sweep_result {
+  int bracketed;          /**< 1 if a stable point lies below an unstable one */
+  csub_real bracket_lo;   /**< highest stable value below bracket_hi (NaN if none) */
+  csub_real bracket_hi;   /**< lowest unstable value (NaN if none) */
+  /** critical value: where the indicator, interpolated linearly between the bracket
+   *  ends, reaches 1 (inside the bracket); NaN if not bracketed */
+  csub_real critical_value;
+  int n_points, n_failed, n_rounds;
+  const char *stop;       /**< "converged", "not_bracketed", "failed_points", "max_rounds" */
+  csub_real wall_time_s;
+} csub_sweep_result;
+
+/**
+ * The search engine, for any evaluator: round 0 evaluates lo and hi; expansion rounds
+ * add per_round points beyond the failing end (hi + w·2^j, or lo − w·2^j, halving
+ * towards 0 instead for a positive lo; w = hi − lo); refinement rounds evaluate the
+ * per_round interior points of the bracket [highest stable below the lowest unstable,
+ * lowest unstable]. Failed points are skipped (logged) and never bound the bracket;
+ * a round whose interior points all fail stops the search ("failed_points").
+ * Points of a round run in up to opts->workers processes (fork per point, results
+ * over pipes); the sequence and all results are identical for any worker count.
+ * Writes into dir (existing): points/<k>/ per point (k = 0, 1, ... in order of the
+ * rounds, ascending values within a round), sweep.csv (point, round, value, verdict,
+ * indicator, tip_max_m, t_instability_s, wall_time_s, steps; sweep.csv.partial until
+ * complete) and summary.json (parameter, criterion, bound, tolerance, critical_value,
+ * bracket_lo, bracket_hi, bracketed, stop, points, failed points with messages).
+ * @param result may be NULL
+ * @return CSUB_OK (also when not bracketed or stopped by failed points: see
+ *         result->stop); CSUB_EINVAL (bad options: lo ≥ hi, tol ≤ 0); CSUB_EUNAVAIL
+ *         (criterion TANGENT); CSUB_EIO; an evaluator's fatal code. The files
+ *         written so far stay.
+ */
+CSUB_API int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts,
+                               csub_sweep_eval_fn eval, void *user, const char *dir,
+                               csub_sweep_result *result);
+
+/**
+ * `corosub sweep`: csub_sweep_search where each point is `corosub run` of the model
+ * file with the overrides `sets` plus "<param>=<value>" (csub_study_run into the
+ * point's folder, so `reduction: model1/model2` use the cached reduced file). The
+ * verdict is computed from the point's history.csv and summary.json by the chosen
+ * criterion; an IDA failure (CSUB_ECONV, CSUB_ESOLVER) makes the point FAILED.
+ * @return as csub_sweep_search; CSUB_EINPUT (unknown parameter, a non-numeric one,
+ *         a TIP bound above 0.25, an ENERGY criterion without bound); model codes.
+ */
+CSUB_API int csub_study_sweep(csub_context *ctx, const char *model_path, int n_sets,
+                              const char *const *sets, const csub_sweep_options *opts,
+                              const char *dir, csub_sweep_result *result);
 
 #ifdef __cplusplus
 }

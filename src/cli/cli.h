@@ -36,6 +36,7 @@ int cli_exit_code(int status);
 int cli_verb_check(csub_context *ctx, const cli_args *args);
 int cli_verb_modes(csub_context *ctx, const cli_args *args);
 int cli_verb_buckle(csub_context *ctx, const cli_args *args);
+int cli_verb_reduce(csub_context *ctx, const cli_args *args);
 int cli_verb_path(csub_context *ctx, const cli_args *args);
 
 #endif

@@ -6,14 +6,14 @@
 #include "corosub/model.h"
 #include "corosub/output.h"
 #include "corosub/reduce.h"
-
-int cli_verb_reduce(csub_context *ctx, const cli_args *args);
+#include "corosub/study.h"
 
 int cli_verb_reduce(csub_context *ctx, const cli_args *args)
 {
   csub_model *model = NULL;
   char dir[4096];
   int rc = csub_model_load(ctx, args->model_path, args->n_sets, args->sets, &model);
+  if (rc == CSUB_OK) rc = csub_study_validate_model(ctx, model, CSUB_SUPPORT_FREE);
   if (rc == CSUB_OK) {
     /* -o DIR, else the default cache folder results/<model name>-reduce/ */
     if (args->output_dir) snprintf(dir, sizeof dir, "%s", args->output_dir);

@@ -38,6 +38,7 @@ static int run_study(csub_context *ctx, const cli_args *args,
   csub_model *model = NULL;
   char dir[4096];
   int rc = load_model(ctx, args, &model);
+  if (rc == CSUB_OK) rc = csub_study_validate_model(ctx, model, CSUB_SUPPORT_JOINTS_FIXED);
   if (rc == CSUB_OK) rc = prepare_output_dir(ctx, args, model, dir, sizeof dir);
   if (rc == CSUB_OK) {
     rc = study(ctx, model, dir);

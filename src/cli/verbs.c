@@ -4,7 +4,6 @@
 
 #include "cli/cli.h"
 
-int cli_verb_reduce(csub_context *ctx, const cli_args *args); /* verb_reduce.c */
 
 int cli_verb_run(csub_context *ctx, const cli_args *args); /* verb_run.c (dyn room) */
 

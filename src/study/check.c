@@ -2,8 +2,29 @@
 /* `corosub check`: build every substructure and print the model's size. */
 #include "corosub/study.h"
 
+int csub_study_validate_model(csub_context *ctx, const csub_model *model,
+                              csub_study_support support)
+{
+  if (model->n_substructures == 0) {
+    csub_model_location loc = {model->path, 1, 1};
+    return csub_model_report(ctx, CSUB_EINPUT, &loc, "substructures",
+                             "the model has no substructures (expected a `substructures:` block "
+                             "with at least one mesh)");
+  }
+  for (int i = 0; i < model->n_substructures; i++) {
+    csub_study_fe *s = NULL;
+    int rc = csub_study_fe_build(ctx, model, i, NULL, support, &s);
+    csub_study_fe_free(&s);
+    if (rc) return rc;
+  }
+  return CSUB_OK;
+}
+
 int csub_study_check(csub_context *ctx, const csub_model *model, FILE *out)
 {
+  /* Validate everything first: an invalid model prints nothing but the error. */
+  int vrc = csub_study_validate_model(ctx, model, CSUB_SUPPORT_JOINTS_FIXED);
+  if (vrc) return vrc;
   fprintf(out, "check: model = %s\n", model->name);
   fprintf(out, "check: hash = %s\n", model->hash);
   fprintf(out, "check: substructures = %d\n", model->n_substructures);

@@ -9,13 +9,12 @@ exe=$1
 dir=tests/reliability/bad
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail=0 n=0 known=0
+fail=0 n=0
 
 # file | extended regex the error must match | fixed words it must contain | stage
 # stage L: refused while loading; B: refused while building the substructure.
-# `corosub modes` creates its -o folder after loading and before building, so
-# for stage B a created folder is a known defect of the CLI (reported to the
-# lead); it turns into a failure here once fixed (strict expected failure).
+# Either way no result folder may be created (the verbs validate the whole
+# model before they create their -o folder).
 cases=(
   "truncated_yaml.yaml|truncated_yaml\.yaml:[67]:[0-9]+: nodes\.hub\.position|YAML syntax error|L"
   "truncated_key.yaml|truncated_key\.yaml:[0-9]+:[0-9]+: substructures\.tube\.thickness: |got an empty value|L"
@@ -62,16 +61,8 @@ for entry in "${cases[@]}"; do
   rc=$?
   if [ $rc != 2 ]; then say "FAIL: $file: modes exit $rc, expected 2"; cat "$tmp/err2"; fail=1; continue; fi
   if [ -e "$tmp/res" ]; then
-    if [ "$stage" = B ]; then
-      say "known: $file: modes created its result folder before building (CLI defect)"
-      known=$((known + 1))
-    else
-      say "FAIL: $file: modes wrote a result folder for bad input"; fail=1
-    fi
+    say "FAIL: $file: modes wrote a result folder for bad input"; fail=1
     rm -rf "$tmp/res"
-    continue
-  elif [ "$stage" = B ]; then
-    say "FAIL: $file: modes no longer creates the folder: mark the case L in this table"; fail=1
     continue
   fi
   say "ok: $file"
@@ -84,5 +75,4 @@ else
   say "FAIL: good_tube.yaml refused"; cat "$tmp/err"; fail=1
 fi
 echo "catalogue: cases = $n"
-echo "catalogue: known_folder_defects = $known"
 exit $fail
