@@ -692,11 +692,12 @@ int csub_study_path_states(csub_context *ctx, const csub_model *model, int isub,
   if (nu != n)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "path states: n = %lld, but the substructure has %lld "
                       "unknowns", (long long)n, (long long)nu);
-  if (z_D) o.load_drop = -1; /* D lies past the load drop of a steep post-limit path */
   rc = trace(ctx, model, isub, sign, NULL, &o, res, z_C, z_D);
   if (rc) return rc;
   if (!res->have_c || (z_D && !res->have_d))
-    return CSUB_ERROR(ctx, CSUB_ECONV, "path states: the %cP path ended (%s) before state %s",
-                      sign > 0 ? '+' : '-', res->stop, res->have_c ? "D" : "C");
+    return CSUB_ERROR(ctx, CSUB_ECONV, "path states: the %cP path ended (%s) before state %s%s",
+                      sign > 0 ? '+' : '-', res->stop, res->have_c ? "D" : "C",
+                      res->have_c ? " (the path snaps back: the deflection falls after the "
+                                    "limit point, so it never reaches d_factor times C's)" : "");
   return CSUB_OK;
 }
