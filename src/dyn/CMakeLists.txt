@@ -3,3 +3,9 @@
 csub_add_room(dyn
   SOURCES sub_full.c system.c integrator.c steady.c linsol.c
   DEPENDS csub_core csub_la csub_fe csub_output)
+
+# Benchmark (run from the repository root; argument: t_end in s, default 3).
+if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_dyn.c)
+  add_executable(bench_dyn ${PROJECT_SOURCE_DIR}/benchmarks/bench_dyn.c)
+  target_link_libraries(bench_dyn PRIVATE csub_study csub_dyn)
+endif()
