@@ -1,0 +1,252 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* One sweep point of a model: `corosub run` with the overridden parameter, judged by the criterion. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "corosub/dyn.h"
+#include "corosub/output.h"
+#include "corosub/study.h"
+
+typedef struct model_sweep {
+  const char *model_path;
+  int n_sets;
+  const char **sets;     /* the user's overrides minus the swept parameter, + 1 slot */
+  const char *param;
+  int criterion;
+  csub_real bound;       /* TIP: fraction; ENERGY: J */
+  csub_context *ctx;
+} model_sweep;
+
+static double wall_now(void)
+{
+  struct timespec ts;
+  timespec_get(&ts, TIME_UTC);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The tip measure of the run study (run.c): the first relative_displacement output's
+ * component (its magnitude if it names none), distance from the frame origin. */
+static void tip_setup(const csub_model *m, int *component, csub_real *dist)
+{
+  const csub_model_substructure *sub = &m->substructures[0];
+  int tip = -1;
+  *component = -1;
+  for (int i = 0; i < m->outputs.n_quantities && tip < 0; i++)
+    if (m->outputs.quantities[i].kind == CSUB_OUTPUT_RELATIVE_DISPLACEMENT) {
+      tip = m->outputs.quantities[i].node_index;
+      *component = m->outputs.quantities[i].component;
+    }
+  if (tip < 0) tip = sub->interfaces[sub->n_interfaces - 1].node_index;
+  const csub_real *a = m->nodes[sub->interfaces[0].node_index].position;
+  const csub_real *b = m->nodes[tip].position;
+  *dist = sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+               (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+/* An integer value "key": N from our own summary.json (-1 if absent). */
+static long json_int(const char *text, const char *key)
+{
+  char pat[80];
+  snprintf(pat, sizeof pat, "\"%s\": ", key);
+  const char *p = text ? strstr(text, pat) : NULL;
+  return p ? strtol(p + strlen(pat), NULL, 10) : -1;
+}
+
+static char *read_text(const char *path)
+{
+  FILE *f = fopen(path, "rb");
+  if (!f) return NULL;
+  char *buf = NULL;
+  size_t n = 0, cap = 0;
+  for (;;) {
+    if (n + 4096 + 1 > cap) {
+      cap = 2 * cap + 8192;
+      char *nb = realloc(buf, cap);
+      if (!nb) break;
+      buf = nb;
+    }
+    size_t r = fread(buf + n, 1, 4096, f);
+    n += r;
+    if (r < 4096) break;
+  }
+  fclose(f);
+  if (buf) buf[n] = '\0';
+  return buf;
+}
+
+/* Scan history.csv (or its .partial): peak measure and the first time the criterion
+ * holds (linear interpolation between samples). */
+static int scan_history(const char *dir, int criterion, int component, csub_real bound_abs,
+                        csub_real *peak, csub_real *peak_tip, csub_real *t_cross,
+                        csub_real *t_last)
+{
+  char path[4200];
+  snprintf(path, sizeof path, "%s/history.csv", dir);
+  char *text = read_text(path);
+  if (!text) {
+    snprintf(path, sizeof path, "%s/history.csv.partial", dir);
+    text = read_text(path);
+  }
+  *peak = *peak_tip = 0;
+  *t_cross = NAN;
+  *t_last = 0;
+  if (!text) return CSUB_EIO;
+  /* columns of run.c's history.csv */
+  const char *want[5] = {"time_s", "tip_ux_m", "tip_uy_m", "tip_uz_m", "strain_J"};
+  int col[5] = {-1, -1, -1, -1, -1};
+  char *line = text, *eol = strchr(line, '\n');
+  if (eol) *eol = '\0';
+  int c = 0;
+  for (char *tok = line; tok; c++) {
+    char *comma = strchr(tok, ',');
+    if (comma) *comma = '\0';
+    for (int i = 0; i < 5; i++)
+      if (strcmp(tok, want[i]) == 0) col[i] = c;
+    tok = comma ? comma + 1 : NULL;
+  }
+  for (int i = 0; i < 5; i++)
+    if (col[i] < 0) {
+      free(text);
+      return CSUB_EIO;
+    }
+  csub_real prev_t = 0, prev_v = 0;
+  int first = 1;
+  for (line = eol ? eol + 1 : NULL; line && *line; line = eol ? eol + 1 : NULL) {
+    eol = strchr(line, '\n');
+    if (eol) *eol = '\0';
+    csub_real v[32];
+    int nv = 0;
+    for (char *p = line; nv < 32;) {
+      char *end;
+      v[nv++] = strtod(p, &end);
+      if (*end != ',') break;
+      p = end + 1;
+    }
+    int maxc = 0;
+    for (int i = 0; i < 5; i++) maxc = col[i] > maxc ? col[i] : maxc;
+    if (nv <= maxc) break; /* truncated last row of a partial file */
+    csub_real t = v[col[0]], u[3] = {v[col[1]], v[col[2]], v[col[3]]};
+    csub_real tip = component >= 0 ? fabs(u[component])
+                                   : sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    csub_real meas = criterion == CSUB_SWEEP_ENERGY ? v[col[4]] : tip;
+    *peak = fmax(*peak, meas);
+    *peak_tip = fmax(*peak_tip, tip);
+    if (isnan(*t_cross) && meas >= bound_abs)
+      *t_cross = first ? t : prev_t + (bound_abs - prev_v) / (meas - prev_v) * (t - prev_t);
+    prev_t = t;
+    prev_v = meas;
+    *t_last = t;
+    first = 0;
+  }
+  free(text);
+  return CSUB_OK;
+}
+
+static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_point *out)
+{
+  model_sweep *ms = user;
+  csub_context *ctx = ms->ctx;
+  double w0 = wall_now();
+  char kv[CSUB_MODEL_NAME_MAX + 40];
+  snprintf(kv, sizeof kv, "%s=%.17g", ms->param, value);
+  ms->sets[ms->n_sets] = kv;
+  csub_model *m = NULL;
+  int rc = csub_model_load(ctx, ms->model_path, ms->n_sets + 1, ms->sets, &m);
+  if (rc) return rc;
+  int level = csub_context_verbosity(ctx);
+  csub_context_set_verbosity(ctx, level > 1 ? level : 0); /* the runs' progress only with -v */
+  rc = csub_study_run(ctx, m, dir);
+  csub_context_set_verbosity(ctx, level);
+  if (rc == CSUB_ECONV || rc == CSUB_ESOLVER) {
+    out->verdict = CSUB_SWEEP_FAILED;
+    snprintf(out->message, sizeof out->message, "%s", csub_context_last_error(ctx));
+    rc = CSUB_OK;
+  } else if (rc) {
+    csub_model_free(&m);
+    return rc;
+  }
+  int component;
+  csub_real dist, peak, peak_tip, t_cross, t_last;
+  tip_setup(m, &component, &dist);
+  csub_real bound_abs = ms->criterion == CSUB_SWEEP_TIP ? ms->bound * dist : ms->bound;
+  csub_real t_end = m->solver.t_end;
+  csub_model_free(&m);
+  int rs = scan_history(dir, ms->criterion, component, bound_abs, &peak, &peak_tip, &t_cross,
+                        &t_last);
+  char spath[4200];
+  snprintf(spath, sizeof spath, "%s/summary.json", dir);
+  char *summary = read_text(spath);
+  out->steps = json_int(summary, "steps");
+  free(summary);
+  out->tip_max_m = peak_tip;
+  out->wall_time_s = wall_now() - w0;
+  if (out->verdict == CSUB_SWEEP_FAILED) {
+    out->indicator = NAN;
+    out->t_instability_s = NAN;
+    return CSUB_OK;
+  }
+  if (rs)
+    return CSUB_ERROR(ctx, CSUB_EIO, "sweep: %s: no readable history.csv after the run", dir);
+  /* the run stops itself at |u_tip| = 0.25 × distance (its root function): an early
+   * stop that was not a failure is an instability even if our measure is just below */
+  int stopped_early = t_last < t_end * (1 - 1e-9);
+  if (isnan(t_cross) && stopped_early) t_cross = t_last;
+  if (isnan(t_cross)) {
+    out->verdict = CSUB_SWEEP_STABLE;
+    out->indicator = peak / bound_abs;
+    out->t_instability_s = NAN;
+  } else {
+    out->verdict = CSUB_SWEEP_UNSTABLE;
+    out->t_instability_s = t_cross;
+    out->indicator = 1 + (t_end - t_cross) / t_end;
+  }
+  return CSUB_OK;
+}
+
+int csub_study_sweep(csub_context *ctx, const char *model_path, int n_sets,
+                     const char *const *sets, const csub_sweep_options *opts, const char *dir,
+                     csub_sweep_result *result)
+{
+  if (!model_path || !opts || !dir || n_sets < 0 || (n_sets > 0 && !sets))
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "sweep: NULL argument");
+  csub_sweep_options o = *opts;
+  if (!o.param[0]) snprintf(o.param, sizeof o.param, "accel_scale");
+  if (o.criterion == CSUB_SWEEP_TIP && o.bound == 0) o.bound = 0.25;
+  if (o.criterion == CSUB_SWEEP_TIP && !(o.bound > 0 && o.bound <= 0.25))
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: criterion tip: bound %g must be in (0, 0.25] "
+                      "(a fraction of the tip distance; the run itself stops at 0.25)",
+                      o.bound);
+  if (o.criterion == CSUB_SWEEP_ENERGY && !(o.bound > 0))
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: criterion energy needs a bound > 0 [J] "
+                      "(--bound)");
+  model_sweep ms = {.model_path = model_path, .param = o.param, .criterion = o.criterion,
+                    .bound = o.bound, .ctx = ctx};
+  ms.sets = malloc((size_t)(n_sets + 1) * sizeof *ms.sets);
+  if (!ms.sets) return CSUB_ENOMEM;
+  size_t plen = strlen(o.param);
+  for (int i = 0; i < n_sets; i++) /* the swept value replaces a --set of the same name */
+    if (!(strncmp(sets[i], o.param, plen) == 0 && sets[i][plen] == '='))
+      ms.sets[ms.n_sets++] = sets[i];
+  /* check the parameter once here, so that a typo is an input error, not n failed points */
+  csub_model *m = NULL;
+  int rc = csub_model_load(ctx, model_path, ms.n_sets, ms.sets, &m);
+  if (rc == CSUB_OK) {
+    const csub_model_param *p = NULL;
+    if (csub_model_parameter(m, o.param, &p) != CSUB_OK)
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: %s has no parameter '%s' (see its "
+                      "`parameters:` block)", model_path, o.param);
+    else if (p->is_string)
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: parameter '%s' of %s is a string; a sweep "
+                      "needs a number", o.param, model_path);
+    else if (m->n_substructures < 1 || m->substructures[0].n_interfaces < 1)
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: %s: need a substructure with an interface",
+                      model_path);
+  }
+  csub_model_free(&m);
+  if (rc == CSUB_OK) rc = csub_sweep_search(ctx, &o, eval_model, &ms, dir, result);
+  free(ms.sets);
+  return rc;
+}
