@@ -6,6 +6,8 @@
 
 
 int cli_verb_run(csub_context *ctx, const cli_args *args); /* verb_run.c (dyn room) */
+int cli_verb_stiffness(csub_context *ctx, const cli_args *args); /* verb_stiffness.c */
+int cli_verb_plot(csub_context *ctx, const cli_args *args);      /* verb_plot.c */
 
 const cli_verb cli_verbs[] = {
     {"check", "validate a model and print its size",
@@ -39,7 +41,20 @@ const cli_verb cli_verbs[] = {
      "Brackets and bisects the critical value of a model parameter (default\n"
      "accel_scale). Writes sweep.csv and summary.json (critical_value).\n",
      "issue #7", NULL},
-    {"plot", "PNG figures of a result folder (gnuplot)",
-     "Draws the figures of the result folder DIR.\n",
-     "issue #7", NULL},
+    {"stiffness", "natural frequencies about rotating, path or maneuver states",
+     "Linearized natural frequencies of substructure 0 about a family of states,\n"
+     "chosen by the model parameter stiffness_study: rotating (steady rotation at hub\n"
+     "rates 0..max rate of the drive law), path (the static equilibrium path) or\n"
+     "maneuver (snapshots of the run). Optional parameters stiffness_points,\n"
+     "stiffness_modes, stiffness_rate_max [rad/s], stiffness_method (auto, gyroscopic,\n"
+     "symmetric). Writes stiffness_<kind>.csv and summary.json (docs/stiffness.md).\n",
+     NULL, cli_verb_stiffness},
+    {"plot", "PNG figures of result folders (gnuplot)",
+     "Draws DIR/<figure>.png from the tables DIR holds: path.png (load vs tip\n"
+     "deflection), history.png, energy.png, participation.png (eta_* columns),\n"
+     "sweep.png, stiffness_<kind>.png, modes.png, buckling.png, work_precision.png.\n"
+     "DIR may be a comma-separated list of folders (e.g. full and reduced paths):\n"
+     "their curves are overlaid and the figures written into the first folder, or\n"
+     "into -o DIR. Needs gnuplot (Debian package gnuplot-nox); exit 2 without it.\n",
+     NULL, cli_verb_plot},
     {NULL, NULL, NULL, NULL, NULL}};

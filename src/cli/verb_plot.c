@@ -1,0 +1,624 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* `corosub plot DIR[,DIR...]`: PNG figures of result folders, drawn by gnuplot through a pipe. */
+#define _POSIX_C_SOURCE 200809L /* popen, pclose, strtok_r */
+#include <ctype.h>
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include "cli/cli.h"
+
+enum { MAX_DIRS = 8, MAX_SERIES = 64, PATH_LEN = 4200 };
+
+/* ------------------------------------------------------------ CSV tables */
+
+/* A CSV table of the result files (csub_table format: header row, quoted text
+ * with "" escapes, numbers or nan). Cells are kept as text and as numbers (NaN
+ * for text). */
+typedef struct csv {
+  char *buf;           /* the file, cells cut in place */
+  int ncols;
+  long nrows;
+  char **names;        /* [ncols] */
+  char **text;         /* [nrows * ncols] */
+  double *num;         /* [nrows * ncols] */
+} csv;
+
+static void csv_free(csv *t)
+{
+  free(t->buf);
+  free(t->names);
+  free(t->text);
+  free(t->num);
+  memset(t, 0, sizeof *t);
+}
+
+/* Cut one cell starting at *p (quotes removed); returns its start, advances *p past
+ * the separator; *eol set at the end of a line. */
+static char *cut_cell(char **p, int *eol)
+{
+  char *s = *p, *w = s, *start = s;
+  *eol = 0;
+  if (*s == '"') {
+    s++;
+    for (;;) {
+      if (*s == '\0') break;
+      if (*s == '"' && s[1] == '"') {
+        *w++ = '"';
+        s += 2;
+      } else if (*s == '"') {
+        s++;
+        break;
+      } else {
+        *w++ = *s++;
+      }
+    }
+  }
+  while (*s && *s != ',' && *s != '\n' && *s != '\r') *w++ = *s++;
+  if (*s == '\r') s++;
+  if (*s == '\n' || *s == '\0') *eol = 1;
+  if (*s) s++;
+  *w = '\0';
+  *p = s;
+  return start;
+}
+
+/* 0 ok, 1 absent, -1 unreadable or malformed (message on stderr). */
+static int csv_read(const char *path, csv *t)
+{
+  memset(t, 0, sizeof *t);
+  FILE *f = fopen(path, "rb");
+  if (f == NULL) return 1;
+  fseek(f, 0, SEEK_END);
+  long size = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  t->buf = malloc((size_t)size + 1);
+  if (t->buf == NULL || fread(t->buf, 1, (size_t)size, f) != (size_t)size) {
+    fclose(f);
+    csv_free(t);
+    fprintf(stderr, "corosub: error: %s: cannot read\n", path);
+    return -1;
+  }
+  fclose(f);
+  t->buf[size] = '\0';
+  long lines = 0;
+  for (long i = 0; i < size; i++) lines += t->buf[i] == '\n';
+  char *p = t->buf;
+  int eol = 0, nc = 0;
+  for (char *q = p; *q && *q != '\n'; q++) nc += *q == ',';
+  t->ncols = nc + 1;
+  t->names = malloc((size_t)t->ncols * sizeof *t->names);
+  t->text = malloc((size_t)(lines + 1) * (size_t)t->ncols * sizeof *t->text);
+  t->num = malloc((size_t)(lines + 1) * (size_t)t->ncols * sizeof *t->num);
+  if (!t->names || !t->text || !t->num) {
+    csv_free(t);
+    return -1;
+  }
+  for (int c = 0; c < t->ncols; c++) t->names[c] = cut_cell(&p, &eol);
+  while (*p) {
+    if (*p == '\n' || *p == '\r') {
+      p++;
+      continue;
+    }
+    long r = t->nrows;
+    int c = 0;
+    do {
+      char *cell = cut_cell(&p, &eol);
+      if (c < t->ncols) {
+        t->text[r * t->ncols + c] = cell;
+        char *end;
+        double v = strtod(cell, &end);
+        t->num[r * t->ncols + c] = (end != cell && *end == '\0') ? v : NAN;
+      }
+      c++;
+    } while (!eol);
+    for (; c < t->ncols; c++) {
+      t->text[r * t->ncols + c] = "";
+      t->num[r * t->ncols + c] = NAN;
+    }
+    t->nrows++;
+  }
+  return 0;
+}
+
+static int csv_col(const csv *t, const char *name)
+{
+  for (int c = 0; c < t->ncols; c++)
+    if (strcmp(t->names[c], name) == 0) return c;
+  return -1;
+}
+
+/* ------------------------------------------------------------ gnuplot */
+
+typedef struct series {
+  const csv *t;
+  int x, y;              /* columns */
+  double xs, ys;         /* scale factors */
+  const char *filter_col_name; /* NULL, or keep rows whose text in this column ... */
+  const char *filter;    /* ... contains this substring */
+  char title[160];
+  const char *style;     /* "lines", "points", "linespoints", "impulses" */
+} series;
+
+typedef struct figure {
+  char name[64];         /* file stem */
+  char title[160];
+  char xlabel[96], ylabel[96];
+  int logx, logy;
+  int n;
+  series s[MAX_SERIES];
+} figure;
+
+typedef struct plotter {
+  const char *out_dir;
+  const char *terminal;  /* pngcairo or png */
+  int n_written;
+  int failed;
+} plotter;
+
+/* gnuplot single-quoted string: '' escapes a quote. */
+static void put_quoted(FILE *g, const char *s)
+{
+  fputc('\'', g);
+  for (; *s; s++) {
+    if (*s == '\'') fputc('\'', g);
+    if (*s != '\n') fputc(*s, g);
+  }
+  fputc('\'', g);
+}
+
+static int row_kept(const series *s, long r)
+{
+  if (s->filter_col_name == NULL) return 1;
+  int c = csv_col(s->t, s->filter_col_name);
+  if (c < 0) return 0;
+  return strstr(s->t->text[r * s->t->ncols + c], s->filter) != NULL;
+}
+
+/* Draw one figure into out_dir/<name>.png; the data travel inline as datablocks. */
+static void draw(plotter *pl, const figure *fig)
+{
+  if (fig->n == 0) return;
+  char png[PATH_LEN];
+  snprintf(png, sizeof png, "%s/%s.png", pl->out_dir, fig->name);
+  FILE *g = popen("gnuplot", "w");
+  if (g == NULL) {
+    fprintf(stderr, "corosub: error: cannot start gnuplot\n");
+    pl->failed = 1;
+    return;
+  }
+  fprintf(g, "set terminal %s size 960,640 noenhanced font ',12'\n", pl->terminal);
+  fprintf(g, "set output ");
+  put_quoted(g, png);
+  fprintf(g, "\nset datafile missing 'NaN'\nset grid\nset key outside right top\n");
+  fprintf(g, "set title ");
+  put_quoted(g, fig->title);
+  fprintf(g, "\nset xlabel ");
+  put_quoted(g, fig->xlabel);
+  fprintf(g, "\nset ylabel ");
+  put_quoted(g, fig->ylabel);
+  fprintf(g, "\n");
+  if (fig->logx) fprintf(g, "set logscale x\n");
+  if (fig->logy) fprintf(g, "set logscale y\n");
+  int drawn = 0;
+  for (int k = 0; k < fig->n; k++) {
+    const series *s = &fig->s[k];
+    fprintf(g, "$d%d << EOD\n", k);
+    long rows = 0;
+    for (long r = 0; r < s->t->nrows; r++) {
+      if (!row_kept(s, r)) continue;
+      double x = s->t->num[r * s->t->ncols + s->x] * s->xs;
+      double y = s->t->num[r * s->t->ncols + s->y] * s->ys;
+      if ((fig->logx && !(x > 0)) || (fig->logy && !(y > 0))) continue;
+      if (isfinite(x) && isfinite(y)) fprintf(g, "%.10g %.10g\n", x, y);
+      else fprintf(g, "NaN NaN\n");
+      rows++;
+    }
+    if (rows == 0) fprintf(g, "NaN NaN\n");
+    fprintf(g, "EOD\n");
+    drawn += rows > 0;
+  }
+  fprintf(g, "plot ");
+  for (int k = 0; k < fig->n; k++) {
+    fprintf(g, "%s$d%d using 1:2 with %s lw 2 title ", k ? ", " : "", k, fig->s[k].style);
+    put_quoted(g, fig->s[k].title);
+  }
+  fprintf(g, "\nunset output\nquit\n");
+  int st = pclose(g);
+  struct stat sb;
+  if (st != 0 || drawn == 0 || stat(png, &sb) != 0 || sb.st_size == 0) {
+    fprintf(stderr, "corosub: error: %s: gnuplot failed (status %d, %d series with data)\n", png,
+            st, drawn);
+    pl->failed = 1;
+    return;
+  }
+  fprintf(stderr, "plot: figure = %s\n", png);
+  pl->n_written++;
+}
+
+static series *add_series(figure *f, const csv *t, int x, int y, const char *title,
+                          const char *style)
+{
+  if (f->n >= MAX_SERIES || x < 0 || y < 0) return NULL;
+  series *s = &f->s[f->n++];
+  memset(s, 0, sizeof *s);
+  s->t = t;
+  s->x = x;
+  s->y = y;
+  s->xs = s->ys = 1;
+  snprintf(s->title, sizeof s->title, "%s", title);
+  s->style = style;
+  return s;
+}
+
+static void fig_init(figure *f, const char *name, const char *title, const char *xl,
+                     const char *yl)
+{
+  memset(f, 0, sizeof *f);
+  snprintf(f->name, sizeof f->name, "%s", name);
+  snprintf(f->title, sizeof f->title, "%s", title);
+  snprintf(f->xlabel, sizeof f->xlabel, "%s", xl);
+  snprintf(f->ylabel, sizeof f->ylabel, "%s", yl);
+}
+
+/* ------------------------------------------------------------ the figures */
+
+typedef struct folder {
+  const char *dir;
+  const char *label;   /* last path component */
+  csv path, history, sweep, modes, buckling;
+  csv stiff[3];
+  csv extra[16];       /* accuracy*.csv and any other table with eta_* columns */
+  char extra_name[16][256];
+  int n_extra;
+} folder;
+
+static const char *const stiff_kinds[3] = {"rotating", "path", "maneuver"};
+
+static void fig_paths(plotter *pl, folder *fd, int nd)
+{
+  figure f;
+  fig_init(&f, "path", "Static equilibrium path (load vs tip deflection)",
+           "tip deflection along the load [m]", "load [N]");
+  for (int i = 0; i < nd; i++) {
+    const csv *t = &fd[i].path;
+    if (t->buf == NULL) continue;
+    int x = csv_col(t, "deflection_m"), y = csv_col(t, "load_N");
+    if (x < 0) x = csv_col(t, "tip_uy_m");
+    char title[160];
+    snprintf(title, sizeof title, "%s", fd[i].label);
+    add_series(&f, t, x, y, title, "lines");
+    series *s = add_series(&f, t, x, y, "", "points pt 7 ps 1.5");
+    if (s) {
+      snprintf(s->title, sizeof s->title, "%s: limit points", fd[i].label);
+      s->filter_col_name = "point_type";
+      s->filter = "limit";
+    }
+    s = add_series(&f, t, x, y, "", "points pt 5 ps 1.5");
+    if (s) {
+      snprintf(s->title, sizeof s->title, "%s: bifurcations", fd[i].label);
+      s->filter_col_name = "point_type";
+      s->filter = "bifurcation";
+    }
+  }
+  draw(pl, &f);
+}
+
+static void fig_history(plotter *pl, folder *fd, int nd)
+{
+  static const char *const comp[3] = {"tip_ux_m", "tip_uy_m", "tip_uz_m"};
+  figure f, e;
+  fig_init(&f, "history", "Tip displacement relative to the rotating undeformed axis",
+           "time [s]", "tip displacement [m]");
+  fig_init(&e, "energy", "Energies", "time [s]", "energy [J]");
+  for (int i = 0; i < nd; i++) {
+    const csv *t = &fd[i].history;
+    if (t->buf == NULL) continue;
+    int x = csv_col(t, "time_s");
+    for (int c = 0; c < 3; c++) {
+      int y = csv_col(t, comp[c]);
+      if (y < 0) continue;
+      double amax = 0;
+      for (long r = 0; r < t->nrows; r++) amax = fmax(amax, fabs(t->num[r * t->ncols + y]));
+      if (nd > 1 && amax == 0) continue; /* several folders: skip zero components */
+      char title[160];
+      snprintf(title, sizeof title, "%s%s%s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "",
+               comp[c]);
+      add_series(&f, t, x, y, title, "lines");
+    }
+    static const char *const en[3] = {"kinetic_J", "strain_J", "work_external_J"};
+    for (int c = 0; c < 3; c++) {
+      char title[160];
+      snprintf(title, sizeof title, "%s%s%s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "",
+               en[c]);
+      add_series(&e, t, x, csv_col(t, en[c]), title, "lines");
+    }
+  }
+  draw(pl, &f);
+  draw(pl, &e);
+}
+
+/* Participation factors: columns eta_* of any table, against its first column. */
+static void fig_participation(plotter *pl, folder *fd, int nd)
+{
+  figure f;
+  fig_init(&f, "participation", "Participation factors of the reduced basis", "", "eta [-]");
+  for (int i = 0; i < nd; i++) {
+    csv *tabs[20] = {&fd[i].history};
+    const char *tnames[20] = {"history"};
+    int nt = 1;
+    for (int k = 0; k < fd[i].n_extra && nt < 20; k++) {
+      tabs[nt] = &fd[i].extra[k];
+      tnames[nt++] = fd[i].extra_name[k];
+    }
+    for (int k = 0; k < nt; k++) {
+      const csv *t = tabs[k];
+      if (t->buf == NULL) continue;
+      for (int c = 0; c < t->ncols; c++) {
+        if (strncmp(t->names[c], "eta_", 4) != 0) continue;
+        if (f.xlabel[0] == '\0') {
+          snprintf(f.xlabel, sizeof f.xlabel, "%s", t->names[0]);
+          if (strcmp(t->names[0], "time_s") == 0) snprintf(f.xlabel, sizeof f.xlabel, "time [s]");
+        }
+        char title[160];
+        snprintf(title, sizeof title, "%s%s%s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "",
+                 t->names[c]);
+        add_series(&f, t, 0, c, title, "lines");
+      }
+      (void)tnames;
+    }
+  }
+  draw(pl, &f);
+}
+
+static void fig_sweep(plotter *pl, folder *fd, int nd)
+{
+  static const char *const verdicts[3] = {"stable", "unstable", "failed"};
+  static const char *const styles[3] = {"points pt 7 ps 2 lc rgb '#1a9850'",
+                                        "points pt 9 ps 2 lc rgb '#d73027'",
+                                        "points pt 2 ps 2 lc rgb '#555555'"};
+  figure f;
+  fig_init(&f, "sweep", "Instability-threshold search", "parameter value [-]",
+           "peak tip displacement [m]");
+  for (int i = 0; i < nd; i++) {
+    const csv *t = &fd[i].sweep;
+    if (t->buf == NULL) continue;
+    int x = csv_col(t, "value"), y = csv_col(t, "tip_max_m");
+    for (int v = 0; v < 3; v++) {
+      char title[160];
+      snprintf(title, sizeof title, "%s%s%s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "",
+               verdicts[v]);
+      series *s = add_series(&f, t, x, y, title, styles[v]);
+      if (s) {
+        s->filter_col_name = "verdict";
+        s->filter = verdicts[v];
+      }
+    }
+  }
+  draw(pl, &f);
+}
+
+static void fig_stiffness(plotter *pl, folder *fd, int nd)
+{
+  static const char *const xcol[3] = {"hub_rate_rad_per_s", "tip_deflection_m", "time_s"};
+  static const char *const xlab[3] = {"hub rate [rad/s]", "tip deflection along the load [m]",
+                                      "time [s]"};
+  static const char *const ttl[3] = {
+      "Natural frequencies of the steadily rotating structure",
+      "Natural frequencies along the static path (zero at limit and bifurcation points)",
+      "Natural frequencies of the instantaneous state along the maneuver"};
+  for (int k = 0; k < 3; k++) {
+    figure f;
+    char name[64];
+    snprintf(name, sizeof name, "stiffness_%s", stiff_kinds[k]);
+    fig_init(&f, name, ttl[k], xlab[k], "frequency [Hz] (negative: divergence rate / 2 pi)");
+    for (int i = 0; i < nd; i++) {
+      const csv *t = &fd[i].stiff[k];
+      if (t->buf == NULL) continue;
+      int x = csv_col(t, xcol[k]);
+      for (int c = 0; c < t->ncols; c++) {
+        const char *nm = t->names[c];
+        if (!(nm[0] == 'f' && isdigit((unsigned char)nm[1]) && strstr(nm, "_hz"))) continue;
+        char title[160];
+        snprintf(title, sizeof title, "%s%s%.*s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "",
+                 (int)(strstr(nm, "_hz") - nm), nm);
+        add_series(&f, t, x, c, title, "linespoints pt 7 ps 0.6");
+      }
+    }
+    draw(pl, &f);
+  }
+}
+
+static void fig_modes(plotter *pl, folder *fd, int nd)
+{
+  figure f, b;
+  fig_init(&f, "modes", "Natural frequencies (joints fixed)", "mode number [-]",
+           "frequency [Hz]");
+  fig_init(&b, "buckling", "Linear buckling load factors", "mode number [-]",
+           "load factor [-]");
+  for (int i = 0; i < nd; i++) {
+    if (fd[i].modes.buf)
+      add_series(&f, &fd[i].modes, csv_col(&fd[i].modes, "mode"),
+                 csv_col(&fd[i].modes, "frequency_hz"), fd[i].label, "linespoints pt 7 ps 1.2");
+    const csv *t = &fd[i].buckling;
+    if (t->buf) {
+      int y = csv_col(t, "load_factor");
+      if (y < 0) y = t->ncols > 1 ? 1 : -1;
+      add_series(&b, t, csv_col(t, "mode"), y, fd[i].label, "linespoints pt 7 ps 1.2");
+    }
+  }
+  draw(pl, &f);
+  draw(pl, &b);
+}
+
+/* Work-precision: tables accuracy*.csv with a column *error* and wall_time_s (or
+ * steps), one series per integrator (a text column named integrator or method). */
+static void fig_work_precision(plotter *pl, folder *fd, int nd)
+{
+  figure f;
+  fig_init(&f, "work_precision", "Work-precision diagram", "wall time [s]", "error");
+  f.logx = f.logy = 1;
+  for (int i = 0; i < nd; i++)
+    for (int k = 0; k < fd[i].n_extra; k++) {
+      const csv *t = &fd[i].extra[k];
+      if (strncmp(fd[i].extra_name[k], "accuracy", 8) != 0) continue;
+      int x = csv_col(t, "wall_time_s"), y = -1;
+      if (x < 0) {
+        x = csv_col(t, "steps");
+        snprintf(f.xlabel, sizeof f.xlabel, "steps [-]");
+      }
+      for (int c = 0; c < t->ncols && y < 0; c++)
+        if (strstr(t->names[c], "error")) y = c;
+      if (x < 0 || y < 0) continue;
+      snprintf(f.ylabel, sizeof f.ylabel, "%s", t->names[y]);
+      int g = csv_col(t, "integrator");
+      if (g < 0) g = csv_col(t, "method");
+      if (g < 0) {
+        add_series(&f, t, x, y, fd[i].label, "linespoints pt 7");
+        continue;
+      }
+      /* one series per distinct group value */
+      for (long r = 0; r < t->nrows; r++) {
+        const char *v = t->text[r * t->ncols + g];
+        int seen = 0;
+        for (long q = 0; q < r && !seen; q++) seen = strcmp(t->text[q * t->ncols + g], v) == 0;
+        if (seen) continue;
+        char title[160];
+        snprintf(title, sizeof title, "%s%s%s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "", v);
+        series *s = add_series(&f, t, x, y, title, "linespoints pt 7");
+        if (s) {
+          s->filter_col_name = t->names[g];
+          s->filter = v;
+        }
+      }
+    }
+  draw(pl, &f);
+}
+
+/* ------------------------------------------------------------ the verb */
+
+static int gnuplot_terminal(const char **term)
+{
+  FILE *p = popen("gnuplot -e 'set terminal' 2>&1 </dev/null", "r");
+  if (p == NULL) return -1;
+  char line[512];
+  int cairo = 0, png = 0;
+  while (fgets(line, sizeof line, p)) {
+    char *s = line;
+    while (*s == ' ') s++;
+    if (strncmp(s, "pngcairo ", 9) == 0) cairo = 1;
+    else if (strncmp(s, "png ", 4) == 0) png = 1;
+  }
+  int st = pclose(p);
+  if (st == -1 || !WIFEXITED(st) || WEXITSTATUS(st) != 0) return -1;
+  *term = cairo ? "pngcairo" : "png";
+  return cairo || png ? 0 : 1;
+}
+
+static void load_folder(folder *f)
+{
+  static const char *names[5] = {"path.csv", "history.csv", "sweep.csv", "modes.csv",
+                                 "buckling.csv"};
+  csv *dst[5] = {&f->path, &f->history, &f->sweep, &f->modes, &f->buckling};
+  char p[PATH_LEN];
+  for (int k = 0; k < 5; k++) {
+    snprintf(p, sizeof p, "%s/%s", f->dir, names[k]);
+    csv_read(p, dst[k]);
+  }
+  for (int k = 0; k < 3; k++) {
+    snprintf(p, sizeof p, "%s/stiffness_%s.csv", f->dir, stiff_kinds[k]);
+    csv_read(p, &f->stiff[k]);
+  }
+  DIR *d = opendir(f->dir);
+  if (d == NULL) return;
+  struct dirent *e;
+  while ((e = readdir(d)) != NULL && f->n_extra < 16) {
+    size_t len = strlen(e->d_name);
+    if (len < 5 || strcmp(e->d_name + len - 4, ".csv") != 0) continue;
+    int known = 0;
+    for (int k = 0; k < 5; k++) known |= strcmp(e->d_name, names[k]) == 0;
+    if (known || strncmp(e->d_name, "stiffness_", 10) == 0) continue;
+    snprintf(p, sizeof p, "%s/%s", f->dir, e->d_name);
+    if (csv_read(p, &f->extra[f->n_extra]) == 0) {
+      snprintf(f->extra_name[f->n_extra], sizeof f->extra_name[0], "%s", e->d_name);
+      f->n_extra++;
+    }
+  }
+  closedir(d);
+}
+
+static void free_folder(folder *f)
+{
+  csv_free(&f->path);
+  csv_free(&f->history);
+  csv_free(&f->sweep);
+  csv_free(&f->modes);
+  csv_free(&f->buckling);
+  for (int k = 0; k < 3; k++) csv_free(&f->stiff[k]);
+  for (int k = 0; k < f->n_extra; k++) csv_free(&f->extra[k]);
+}
+
+int cli_verb_plot(csub_context *ctx, const cli_args *args)
+{
+  (void)ctx;
+  const char *term = NULL;
+  int g = gnuplot_terminal(&term);
+  if (g < 0) {
+    fprintf(stderr, "corosub: error: plot needs gnuplot, which was not found on PATH: "
+                    "install the Debian package gnuplot-nox (apt-get install gnuplot-nox)\n");
+    return CSUB_EXIT_INPUT;
+  }
+  if (g > 0) {
+    fprintf(stderr, "corosub: error: this gnuplot has no png terminal: install the Debian "
+                    "package gnuplot-nox\n");
+    return CSUB_EXIT_INPUT;
+  }
+  /* DIR may list several folders separated by commas (reduced vs full paths) */
+  char list[PATH_LEN];
+  snprintf(list, sizeof list, "%s", args->model_path);
+  static folder fd[MAX_DIRS];
+  int nd = 0;
+  for (char *save = NULL, *tok = strtok_r(list, ",", &save); tok && nd < MAX_DIRS;
+       tok = strtok_r(NULL, ",", &save)) {
+    size_t len = strlen(tok);
+    while (len > 1 && tok[len - 1] == '/') tok[--len] = '\0';
+    struct stat sb;
+    if (stat(tok, &sb) != 0 || !S_ISDIR(sb.st_mode)) {
+      fprintf(stderr, "corosub: error: %s: not a result folder\n", tok);
+      for (int i = 0; i < nd; i++) free_folder(&fd[i]);
+      return CSUB_EXIT_INPUT;
+    }
+    memset(&fd[nd], 0, sizeof fd[nd]);
+    fd[nd].dir = tok;
+    const char *slash = strrchr(tok, '/');
+    fd[nd].label = slash ? slash + 1 : tok;
+    load_folder(&fd[nd]);
+    nd++;
+  }
+  if (nd == 0) {
+    fprintf(stderr, "corosub: error: plot needs a result folder\n");
+    return CSUB_EXIT_INPUT;
+  }
+  plotter pl = {args->output_dir ? args->output_dir : fd[0].dir, term, 0, 0};
+  if (args->output_dir) mkdir(args->output_dir, 0777);
+  fig_paths(&pl, fd, nd);
+  fig_history(&pl, fd, nd);
+  fig_participation(&pl, fd, nd);
+  fig_sweep(&pl, fd, nd);
+  fig_stiffness(&pl, fd, nd);
+  fig_modes(&pl, fd, nd);
+  fig_work_precision(&pl, fd, nd);
+  for (int i = 0; i < nd; i++) free_folder(&fd[i]);
+  if (pl.n_written == 0 && !pl.failed) {
+    fprintf(stderr, "corosub: error: %s: no result table to plot (path.csv, history.csv, "
+                    "sweep.csv, stiffness_*.csv, modes.csv, buckling.csv, accuracy*.csv)\n",
+            args->model_path);
+    return CSUB_EXIT_INPUT;
+  }
+  fprintf(stderr, "plot: figures = %d, folder = %s\n", pl.n_written, pl.out_dir);
+  return pl.failed ? CSUB_EXIT_SOLVER : CSUB_EXIT_OK;
+}
