@@ -301,6 +301,7 @@ static int resume_rows(ps_run *r, const char *csv, long upto)
     if (nc != N_COLS || atol(cell[0]) > upto) continue;
     for (int k = 0; k < N_COLS; k++) csub_table_put_text(r->table, cell[k]);
     rc = csub_table_end_row(r->table);
+    r->res->n_points++;
     const char *type = cell[N_COLS - 1];
     double lam = atof(cell[2]), w = atof(cell[13]), ov = atof(cell[11]);
     csub_study_path_result *res = r->res;
