@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* bench_dyn: the tube maneuver (seed Eq. 25) with the full paper-like model on IDA/KLU. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -60,8 +61,8 @@ int main(int argc, char **argv)
   for (int k = 1; rc == CSUB_OK && k <= 30; k++) {
     rc = csub_dyn_advance(d, t_end * k / 30, &tr, NULL);
     csub_dyn_quantities q;
-    if (rc == CSUB_OK && csub_dyn_get_quantities(d, &q) == CSUB_OK && -q.tip[1] > tmax)
-      tmax = -q.tip[1];
+    if (rc == CSUB_OK && csub_dyn_get_quantities(d, &q) == CSUB_OK && fabs(q.tip[1]) > tmax)
+      tmax = fabs(q.tip[1]);
   }
   double w2 = now();
   csub_dyn_stats st;
@@ -78,7 +79,7 @@ int main(int argc, char **argv)
   printf("bench_dyn: klu_factor = %ld\n", st.klu_factor);
   printf("bench_dyn: klu_refactor = %ld\n", st.klu_refactor);
   printf("bench_dyn: newton_iters = %ld\n", st.newton_iters);
-  printf("bench_dyn: tip_minus_uy_max_m = %.6g\n", tmax);
+  printf("bench_dyn: tip_uy_abs_max_m = %.6g\n", tmax);
   csub_dyn_free(&d);
   csub_study_fe_free(&s);
   csub_model_free(&model);
