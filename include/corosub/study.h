@@ -336,8 +336,9 @@ CSUB_API const char *csub_sweep_verdict_name(int verdict);
 typedef struct csub_sweep_point {
   csub_real value;           /**< parameter value */
   int verdict;               /**< csub_sweep_verdict */
-  /** continuous instability indicator: peak measure / bound (< 1) for a stable run,
-   *  1 + (t_end − t_instability) / t_end (≥ 1) for an unstable one; NaN if failed */
+  /** instability indicator (< 1 stable, ≥ 1 unstable; NaN if failed): for model runs
+   *  the peak measure / bound, plus (t_end − t_stop) / t_end when the run stopped at its
+   *  own tip bound before t_end (its peak is capped there) */
   csub_real indicator;
   csub_real tip_max_m;       /**< peak |tip displacement| (as the criterion measures it) [m] */
   csub_real t_instability_s; /**< time the criterion was first met [s]; NaN if never */

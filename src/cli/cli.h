@@ -38,5 +38,6 @@ int cli_verb_modes(csub_context *ctx, const cli_args *args);
 int cli_verb_buckle(csub_context *ctx, const cli_args *args);
 int cli_verb_reduce(csub_context *ctx, const cli_args *args);
 int cli_verb_path(csub_context *ctx, const cli_args *args);
+int cli_verb_sweep(csub_context *ctx, const cli_args *args); /* verb_sweep.c */
 
 #endif

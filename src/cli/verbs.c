@@ -39,8 +39,19 @@ const cli_verb cli_verbs[] = {
      NULL, cli_verb_run},
     {"sweep", "instability-threshold search over a parameter",
      "Brackets and bisects the critical value of a model parameter (default\n"
-     "accel_scale). Writes sweep.csv and summary.json (critical_value).\n",
-     "issue #7", NULL},
+     "accel_scale): each point is one `run` with the parameter overridden; rounds of\n"
+     "per_round points (a k-section) run in parallel worker processes with results\n"
+     "identical to a serial run. Writes sweep.csv, points/<k>/ and summary.json\n"
+     "(critical_value, bracket_lo, bracket_hi). A run that fails to converge is\n"
+     "reported as failed, never as unstable. Sweep options (see docs/sweep.md):\n"
+     "  --set sweep.param=NAME      parameter to vary [accel_scale]\n"
+     "  --set sweep.lo=X, sweep.hi=X  initial bracket [1, 1.5], expanded if needed\n"
+     "  --set sweep.tol=X           bracket width to reach [0.01]\n"
+     "  --set sweep.criterion=C     tip | energy (tangent: not available) [tip]\n"
+     "  --set sweep.bound=X         tip: fraction of the tip distance [0.25]; energy: J\n"
+     "  --set sweep.workers=N       worker processes [number of cores]\n"
+     "  --set sweep.per_round=N     points per round [3]\n",
+     NULL, cli_verb_sweep},
     {"stiffness", "natural frequencies about rotating, path or maneuver states",
      "Linearized natural frequencies of substructure 0 about a family of states,\n"
      "chosen by the model parameter stiffness_study: rotating (steady rotation at hub\n"

@@ -10,6 +10,10 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#ifdef __linux__
+#include <signal.h>
+#include <sys/prctl.h>
+#endif
 
 #include "corosub/output.h"
 #include "corosub/study.h"
@@ -164,7 +168,8 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
         }
         fflush(stdout);
         fflush(stderr);
-        pid_t pid = fork();
+        pid_t parent = getpid(), pid = fork();
+        (void)parent; /* used by the worker on Linux */
         if (pid < 0) {
           close(fds[0]);
           close(fds[1]);
@@ -173,6 +178,12 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
         }
         if (pid == 0) { /* worker: evaluate, send, leave without running exit handlers */
           close(fds[0]);
+#ifdef __linux__
+          /* a worker must not outlive a sweep that was killed (Ctrl-C, a test timeout):
+           * a tube run takes long */
+          prctl(PR_SET_PDEATHSIG, SIGTERM);
+          if (getppid() != parent) _exit(4);
+#endif
           worker_msg msg;
           memset(&msg, 0, sizeof msg);
           snprintf(pdir, sizeof pdir, "%s/points/%d", dir, k0 + next);

@@ -194,14 +194,18 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
    * stop that was not a failure is an instability even if our measure is just below */
   int stopped_early = t_last < t_end * (1 - 1e-9);
   if (isnan(t_cross) && stopped_early) t_cross = t_last;
+  /* indicator: the peak measure over the bound, continuous across the threshold as
+   * long as the run goes on past the bound; a run cut short by its own stop has a
+   * capped peak, so the missing time ranks earlier stops as more unstable */
+  out->indicator = peak / bound_abs;
+  if (stopped_early) out->indicator = fmax(out->indicator, 1) + (t_end - t_last) / t_end;
   if (isnan(t_cross)) {
     out->verdict = CSUB_SWEEP_STABLE;
-    out->indicator = peak / bound_abs;
     out->t_instability_s = NAN;
   } else {
     out->verdict = CSUB_SWEEP_UNSTABLE;
     out->t_instability_s = t_cross;
-    out->indicator = 1 + (t_end - t_cross) / t_end;
+    out->indicator = fmax(out->indicator, 1);
   }
   return CSUB_OK;
 }

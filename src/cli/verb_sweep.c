@@ -1,0 +1,102 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* `corosub sweep MODEL`: the sweep's own options, the result folder, the printed summary. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "corosub/model.h"
+#include "corosub/output.h"
+#include "corosub/study.h"
+
+/* One sweep option NAME=VALUE (NAME without its "sweep." prefix). The program's
+ * argument parser (main.c) knows only the common options, so the sweep's options are
+ * given as `--set sweep.NAME=VALUE`; they never reach the model. */
+static int sweep_option(csub_sweep_options *o, const char *kv)
+{
+  const char *eq = strchr(kv, '=');
+  char key[64];
+  size_t len = (size_t)(eq - kv);
+  if (len >= sizeof key) len = sizeof key - 1;
+  memcpy(key, kv, len);
+  key[len] = '\0';
+  const char *v = eq + 1;
+  char *end = NULL;
+  if (strcmp(key, "param") == 0) {
+    if (!*v || strlen(v) >= sizeof o->param) goto bad;
+    snprintf(o->param, sizeof o->param, "%s", v);
+    return CSUB_OK;
+  }
+  if (strcmp(key, "criterion") == 0)
+    return csub_sweep_criterion_parse(v, &o->criterion) ? (fprintf(stderr,
+           "corosub: sweep.criterion '%s': expected tip, energy or tangent\n", v), CSUB_EINPUT)
+                                                        : CSUB_OK;
+  if (strcmp(key, "workers") == 0 || strcmp(key, "per_round") == 0) {
+    long n = strtol(v, &end, 10);
+    if (end == v || *end || n < 1 || n > 4096) goto bad;
+    if (key[0] == 'w') o->workers = (int)n;
+    else o->per_round = (int)n;
+    return CSUB_OK;
+  }
+  double x = strtod(v, &end);
+  if (end == v || *end) goto bad;
+  if (strcmp(key, "lo") == 0) o->lo = x;
+  else if (strcmp(key, "hi") == 0) o->hi = x;
+  else if (strcmp(key, "tol") == 0) o->tol = x;
+  else if (strcmp(key, "bound") == 0) o->bound = x;
+  else {
+    fprintf(stderr, "corosub: unknown sweep option 'sweep.%s' (param, lo, hi, tol, criterion, "
+                    "bound, workers, per_round)\n", key);
+    return CSUB_EINPUT;
+  }
+  return CSUB_OK;
+bad:
+  fprintf(stderr, "corosub: sweep.%s: bad value '%s'\n", key, v);
+  return CSUB_EINPUT;
+}
+
+int cli_verb_sweep(csub_context *ctx, const cli_args *args)
+{
+  csub_sweep_options o;
+  memset(&o, 0, sizeof o);
+  const char *sets[CLI_MAX_SET];
+  int n_sets = 0, rc = CSUB_OK;
+  for (int i = 0; i < args->n_sets && rc == CSUB_OK; i++) {
+    if (strncmp(args->sets[i], "sweep.", 6) == 0) rc = sweep_option(&o, args->sets[i] + 6);
+    else sets[n_sets++] = args->sets[i];
+  }
+  if (rc) return CSUB_EXIT_INPUT;
+  if (o.lo == 0 && o.hi == 0) {
+    o.lo = 1;
+    o.hi = 1.5;
+  }
+  csub_model *model = NULL;
+  char dir[4096];
+  rc = csub_model_load(ctx, args->model_path, n_sets, sets, &model);
+  if (rc == CSUB_OK) rc = csub_study_validate_model(ctx, model, CSUB_SUPPORT_JOINTS_FIXED);
+  if (rc == CSUB_OK) {
+    if (args->output_dir) snprintf(dir, sizeof dir, "%s", args->output_dir);
+    else snprintf(dir, sizeof dir, "results/%s-sweep", model->name);
+    rc = csub_mkdir_p(ctx, dir);
+  }
+  csub_model_free(&model);
+  if (rc == CSUB_OK) {
+    csub_sweep_result r;
+    memset(&r, 0, sizeof r);
+    rc = csub_study_sweep(ctx, args->model_path, n_sets, sets, &o, dir, &r);
+    if (rc == CSUB_OK) {
+      printf("sweep: parameter = %s\nsweep: criterion = %s\nsweep: stop = %s\n",
+             o.param[0] ? o.param : "accel_scale",
+             csub_sweep_criterion_name(o.criterion), r.stop);
+      printf("sweep: critical_value = %.6g\nsweep: bracket_lo = %.6g\nsweep: bracket_hi = %.6g\n"
+             "sweep: points = %d\nsweep: failed = %d\nsweep: wall_time_s = %.2f\n",
+             r.critical_value, r.bracket_lo, r.bracket_hi, r.n_points, r.n_failed,
+             r.wall_time_s);
+      fprintf(stderr, "sweep: results = %s/\n", dir);
+    } else {
+      fprintf(stderr, "sweep: failed (%s); results written so far are in %s/\n",
+              csub_strerror(rc), dir);
+    }
+  }
+  return cli_exit_code(rc);
+}
