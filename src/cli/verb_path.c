@@ -20,7 +20,7 @@ int cli_verb_path(csub_context *ctx, const cli_args *args)
   }
   if (rc == CSUB_OK) {
     csub_study_path_options o = {.resume = args->resume};
-    csub_study_path_result r;
+    csub_study_path_result r = {.stop = "none"};
     rc = csub_study_path(ctx, model, dir, &o, &r);
     printf("path: unknowns = %lld\npath: points = %ld\npath: stop = %s\n"
            "path: max_load_N = %.6g\n", (long long)r.n_unknowns, r.n_points, r.stop,
