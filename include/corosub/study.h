@@ -423,6 +423,63 @@ CSUB_API int csub_study_sweep(csub_context *ctx, const char *model_path, int n_s
                               const char *const *sets, const csub_sweep_options *opts,
                               const char *dir, csub_sweep_result *result);
 
+/* ------------------------------------------------------------------ accuracy
+ * Adaptive-step accuracy benchmark (docs/accuracy.md). */
+
+/** Options of csub_study_accuracy (zero fields take the defaults in brackets). */
+typedef struct csub_accuracy_options {
+  int n_rtol;              /**< IDA relative tolerances in rtol [7] */
+  const csub_real *rtol;   /**< [n_rtol]; NULL: 1e-2, 1e-3, ..., 1e-8. atol = 1e-2 rtol */
+  csub_real ref_rtol;      /**< reference IDA run [1e-10, atol 1e-12] */
+  int n_ga;                /**< generalized-α runs [4] */
+  const long *ga_steps;    /**< [n_ga] steps over [0, t_end]; NULL: 1, 2, 4, 8 × the samples */
+  csub_real rho_inf;       /**< generalized-α spectral radius at infinity [0.9] */
+  csub_real t_end;         /**< end time [s] [the model's solver.t_end] */
+  int n_samples;           /**< sample times t_end k / n_samples of the tip history [200] */
+} csub_accuracy_options;
+
+/** One row of the work-precision table. */
+typedef struct csub_accuracy_row {
+  const char *method;      /**< "ida" or "genalpha" */
+  csub_real rtol;          /**< IDA: relative tolerance; genalpha: NaN */
+  csub_real step;          /**< genalpha: step [s]; IDA: mean step t_end / steps */
+  /** max over the sample times of |u_tip − u_tip,ref|, relative to max |u_tip,ref| */
+  csub_real err_tip;
+  /** ‖q(t_end) − q_ref(t_end)‖∞ / ‖q_ref(t_end)‖∞ over the fe unknowns q */
+  csub_real err_final;
+  csub_real wall_time_s;
+  long steps, residual_evals, jacobian_evals, newton_iters;
+  int failed;              /**< 1 if the run did not reach t_end (errors are NaN) */
+} csub_accuracy_row;
+
+/** Result of csub_study_accuracy: rows of IDA runs first, then generalized-α. */
+typedef struct csub_accuracy_result {
+  int n_rows;
+  csub_accuracy_row rows[32];
+  csub_real ref_wall_time_s; /**< wall time of the reference run [s] */
+  long ref_steps;
+  csub_real tip_ref_max_m;   /**< max |u_tip,ref| over the samples [m] */
+} csub_accuracy_result;
+
+/**
+ * Work-precision benchmark of the model's maneuver (the `run` set-up: one full
+ * substructure on a prescribed frame): IDA at each tolerance and the fixed-step
+ * generalized-α method (first-order form of Jansen, Whiting & Hulbert 2000 with
+ * Chung & Hulbert's parameters, Newton with KLU on csub_dyn_residual /
+ * csub_dyn_jacobian) against a tight-tolerance IDA reference. The tip measure is the
+ * first relative_displacement output (its component).
+ * Writes into dir (existing; NULL: no files) accuracy.csv (method, rtol, step_s,
+ * err_tip_rel, err_final_rel, wall_time_s, steps, residual_evals, jacobian_evals,
+ * newton_iters) and summary.json (the same rows, the reference's statistics).
+ * @param result may be NULL
+ * @return CSUB_OK (a failed run is a row with failed = 1); CSUB_ECONV (the reference
+ *         failed); CSUB_EUNAVAIL (a model `run` cannot run); CSUB_EINVAL (more than 32
+ *         rows, a step count not a multiple of n_samples); CSUB_EIO; build codes.
+ */
+CSUB_API int csub_study_accuracy(csub_context *ctx, const csub_model *model,
+                                 const csub_accuracy_options *opts, const char *dir,
+                                 csub_accuracy_result *result);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,3 +1,364 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Work-precision benchmark of IDA against generalized-alpha (placeholder while written). */
+/* Work-precision benchmark: IDA over tolerances and fixed-step generalized-α vs a tight IDA reference. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "corosub/dyn.h"
+#include "corosub/output.h"
 #include "corosub/study.h"
+#include "study/genalpha.h"
+
+static double wall_now(void)
+{
+  struct timespec ts;
+  timespec_get(&ts, TIME_UTC);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int model_law(void *user, csub_real t, csub_real out[3])
+{
+  return csub_model_motion_eval(user, t, &out[0], &out[1], &out[2]);
+}
+
+/* The set-up of the run study (run.c): frame on the first interface's node driven by
+ * a prescribed rotation, tip output, symmetry share. */
+typedef struct acc_setup {
+  csub_study_fe *s;
+  csub_dyn_frame_motion fm;
+  csub_dyn_options o;
+  int component;       /* tip component, -1 = magnitude */
+  csub_real t_end;
+  int ns;              /* samples */
+  csub_real *tip_ref;  /* [ns + 1] */
+  csub_real *q_ref;    /* [n] final state of the reference */
+  csub_real *tip;      /* [ns + 1] scratch */
+  csub_index n;
+} acc_setup;
+
+static int setup(csub_context *ctx, const csub_model *m, acc_setup *a)
+{
+  if (m->n_substructures != 1 || m->substructures[0].reduction.kind != CSUB_REDUCTION_FULL ||
+      m->substructures[0].n_interfaces < 1)
+    return CSUB_ERROR(ctx, CSUB_EUNAVAIL, "%s: accuracy: needs one full substructure with an "
+                      "interface (as `run` in this version)", m->path);
+  const csub_model_substructure *sub = &m->substructures[0];
+  int frame = sub->interfaces[0].node_index;
+  const csub_model_joint *drive = NULL;
+  for (int i = 0; i < m->n_joints; i++)
+    if (m->joints[i].kind == CSUB_JOINT_PRESCRIBED_ROTATION && m->joints[i].node_index == frame &&
+        m->joints[i].motion_index >= 0)
+      drive = &m->joints[i];
+  if (!drive)
+    return CSUB_ERROR(ctx, CSUB_EUNAVAIL, "%s: accuracy: needs a prescribed_rotation joint on "
+                      "the first interface's node", m->path);
+  const csub_model_motion *mo = &m->motions[drive->motion_index];
+  int tip = -1;
+  a->component = -1;
+  for (int i = 0; i < m->outputs.n_quantities && tip < 0; i++)
+    if (m->outputs.quantities[i].kind == CSUB_OUTPUT_RELATIVE_DISPLACEMENT) {
+      tip = m->outputs.quantities[i].node_index;
+      a->component = m->outputs.quantities[i].component;
+    }
+  if (tip < 0) tip = sub->interfaces[sub->n_interfaces - 1].node_index;
+  int rc = csub_study_fe_build(ctx, m, 0, NULL, CSUB_SUPPORT_JOINTS_FIXED, &a->s);
+  if (rc) return rc;
+  memset(&a->fm, 0, sizeof a->fm);
+  memcpy(a->fm.axis, mo->axis, sizeof a->fm.axis);
+  memcpy(a->fm.origin, m->nodes[frame].position, sizeof a->fm.origin);
+  a->fm.eval = model_law;
+  a->fm.user = (void *)mo;
+  csub_dyn_options_default(&a->o);
+  a->o.max_steps = m->solver.max_steps > 0 ? m->solver.max_steps : 100000;
+  a->o.max_step = m->solver.max_step;
+  a->o.tip_point = a->s->node_point[tip];
+  a->o.share = 1;
+  for (int i = 0; i < sub->n_bcs; i++)
+    if (sub->bcs[i].kind == CSUB_BC_SYMMETRY) a->o.share *= 0.5;
+  if (m->has_gravity) memcpy(a->o.gravity, m->gravity, sizeof a->o.gravity);
+  if (a->o.tip_point < 0)
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: accuracy: tip node not on the substructure",
+                      m->path);
+  return CSUB_OK;
+}
+
+static csub_real tip_of(const acc_setup *a, const csub_dyn_quantities *q)
+{
+  if (a->component >= 0) return q->tip[a->component];
+  return sqrt(q->tip[0] * q->tip[0] + q->tip[1] * q->tip[1] + q->tip[2] * q->tip[2]);
+}
+
+/* One IDA run at rtol/atol: the tip at the sample times into a->tip, the final q into q. */
+static int run_ida(csub_context *ctx, acc_setup *a, csub_real rtol, csub_real atol,
+                   csub_real *q_final, csub_accuracy_row *row)
+{
+  csub_dyn *d = NULL;
+  csub_dyn_options o = a->o;
+  o.rtol = rtol;
+  o.atol = atol;
+  double w0 = wall_now();
+  int rc = csub_dyn_create(ctx, a->s->fe, &a->fm, &o, &d);
+  if (rc == CSUB_OK) rc = csub_dyn_init(d, 0, NULL, NULL);
+  csub_dyn_quantities q;
+  if (rc == CSUB_OK && (rc = csub_dyn_get_quantities(d, &q)) == CSUB_OK) a->tip[0] = tip_of(a, &q);
+  for (int k = 1; k <= a->ns && rc == CSUB_OK; k++) {
+    csub_real tr;
+    int ev;
+    rc = csub_dyn_advance(d, a->t_end * k / a->ns, &tr, &ev);
+    if (rc == CSUB_OK) rc = csub_dyn_get_quantities(d, &q);
+    if (rc == CSUB_OK) a->tip[k] = tip_of(a, &q);
+  }
+  if (rc == CSUB_OK) {
+    const csub_real *y;
+    csub_dyn_state(d, &y, NULL);
+    memcpy(q_final, y, (size_t)a->n * sizeof *q_final);
+  }
+  row->wall_time_s = wall_now() - w0;
+  if (d) {
+    csub_dyn_stats st;
+    csub_dyn_get_stats(d, &st);
+    row->steps = st.steps;
+    row->residual_evals = st.residual_evals;
+    row->jacobian_evals = st.jacobian_evals;
+    row->newton_iters = st.newton_iters;
+  }
+  csub_dyn_free(&d);
+  return rc;
+}
+
+static int ga_res(void *u, csub_real t, const csub_real *y, const csub_real *yp, csub_real *F)
+{
+  return csub_dyn_residual(u, t, y, yp, F);
+}
+
+static int ga_jac(void *u, csub_real t, const csub_real *y, const csub_real *yp, csub_real cj,
+                  const csub_sparse **J)
+{
+  return csub_dyn_jacobian(u, t, y, yp, cj, J);
+}
+
+/* One generalized-α run with nsteps fixed steps, from IDA's consistent initial state. */
+static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho,
+                  csub_real *q_final, csub_accuracy_row *row)
+{
+  csub_dyn *d = NULL;
+  csub_ga *g = NULL;
+  double w0 = wall_now();
+  int rc = csub_dyn_create(ctx, a->s->fe, &a->fm, &a->o, &d);
+  if (rc == CSUB_OK) rc = csub_dyn_init(d, 0, NULL, NULL);
+  const csub_real *y0 = NULL, *yp0 = NULL;
+  if (rc == CSUB_OK) rc = csub_dyn_state(d, &y0, &yp0);
+  if (rc == CSUB_OK)
+    rc = csub_ga_create(ctx, csub_dyn_n_state(d), rho, 1e-10, 1e-14, ga_res, ga_jac, d, &g);
+  if (rc == CSUB_OK) rc = csub_ga_init(g, 0, y0, yp0);
+  csub_dyn_quantities q;
+  const csub_real *y, *yp;
+  csub_real t;
+  if (rc == CSUB_OK && (rc = csub_dyn_get_quantities(d, &q)) == CSUB_OK) a->tip[0] = tip_of(a, &q);
+  long per = nsteps / a->ns;
+  csub_real h = a->t_end / (csub_real)nsteps;
+  for (long s = 1; s <= nsteps && rc == CSUB_OK; s++) {
+    rc = csub_ga_step(g, h);
+    if (rc == CSUB_OK && s % per == 0) {
+      csub_ga_state(g, &t, &y, &yp);
+      rc = csub_dyn_eval_quantities(d, t, y, yp, &q);
+      if (rc == CSUB_OK) a->tip[s / per] = tip_of(a, &q);
+    }
+  }
+  if (rc == CSUB_OK) {
+    csub_ga_state(g, &t, &y, &yp);
+    memcpy(q_final, y, (size_t)a->n * sizeof *q_final);
+  }
+  row->wall_time_s = wall_now() - w0;
+  if (g) {
+    csub_ga_stats st;
+    csub_ga_get_stats(g, &st);
+    row->steps = st.steps;
+    row->residual_evals = st.residual_evals;
+    row->jacobian_evals = st.jacobian_evals;
+    row->newton_iters = st.newton_iters;
+  }
+  row->step = h;
+  csub_ga_free(&g);
+  csub_dyn_free(&d);
+  return rc;
+}
+
+/* Errors of the run just made against the reference. */
+static void errors(const acc_setup *a, const csub_real *q, csub_accuracy_row *row,
+                   csub_real tip_ref_max)
+{
+  csub_real et = 0, eq = 0, nq = 0;
+  for (int k = 0; k <= a->ns; k++) et = fmax(et, fabs(a->tip[k] - a->tip_ref[k]));
+  for (csub_index i = 0; i < a->n; i++) {
+    eq = fmax(eq, fabs(q[i] - a->q_ref[i]));
+    nq = fmax(nq, fabs(a->q_ref[i]));
+  }
+  row->err_tip = et / tip_ref_max;
+  row->err_final = eq / nq;
+}
+
+static int write_files(csub_context *ctx, const csub_accuracy_result *r, const char *dir,
+                       const csub_accuracy_options *o, const csub_model *m)
+{
+  static const char *const cols[] = {"method", "rtol", "step_s", "err_tip_rel",
+                                     "err_final_rel", "wall_time_s", "steps",
+                                     "residual_evals", "jacobian_evals", "newton_iters"};
+  char path[4200];
+  snprintf(path, sizeof path, "%s/accuracy.csv", dir);
+  csub_table *t = NULL;
+  int rc = csub_table_open(ctx, path, 10, cols, &t);
+  if (rc) return rc;
+  for (int i = 0; i < r->n_rows && !rc; i++) {
+    const csub_accuracy_row *w = &r->rows[i];
+    csub_table_put_text(t, w->method);
+    csub_table_put_real(t, w->rtol);
+    csub_table_put_real(t, w->step);
+    csub_table_put_real(t, w->err_tip);
+    csub_table_put_real(t, w->err_final);
+    csub_table_put_real(t, w->wall_time_s);
+    csub_table_put_int(t, w->steps);
+    csub_table_put_int(t, w->residual_evals);
+    csub_table_put_int(t, w->jacobian_evals);
+    csub_table_put_int(t, w->newton_iters);
+    rc = csub_table_end_row(t);
+  }
+  int rc2 = csub_table_close(&t, rc == CSUB_OK);
+  if (rc) return rc;
+  if (rc2) return rc2;
+  csub_json *js = NULL;
+  if (csub_json_create(&js)) return CSUB_ENOMEM;
+  csub_json_string(js, "model", m->name);
+  csub_json_real(js, "t_end_s", o->t_end);
+  csub_json_int(js, "samples", o->n_samples);
+  csub_json_real(js, "rho_inf", o->rho_inf);
+  csub_json_real(js, "reference_rtol", o->ref_rtol);
+  csub_json_real(js, "reference_wall_time_s", r->ref_wall_time_s);
+  csub_json_int(js, "reference_steps", r->ref_steps);
+  csub_json_real(js, "tip_ref_max_m", r->tip_ref_max_m);
+  csub_json_begin_array(js, "runs");
+  for (int i = 0; i < r->n_rows; i++) {
+    const csub_accuracy_row *w = &r->rows[i];
+    csub_json_begin_object(js, NULL);
+    csub_json_string(js, "method", w->method);
+    csub_json_real(js, "rtol", w->rtol);
+    csub_json_real(js, "step_s", w->step);
+    csub_json_real(js, "err_tip_rel", w->err_tip);
+    csub_json_real(js, "err_final_rel", w->err_final);
+    csub_json_real(js, "wall_time_s", w->wall_time_s);
+    csub_json_int(js, "steps", w->steps);
+    csub_json_int(js, "residual_evals", w->residual_evals);
+    csub_json_int(js, "jacobian_evals", w->jacobian_evals);
+    csub_json_int(js, "newton_iters", w->newton_iters);
+    csub_json_bool(js, "failed", w->failed);
+    csub_json_end_object(js);
+  }
+  csub_json_end_array(js);
+  snprintf(path, sizeof path, "%s/summary.json", dir);
+  rc = csub_json_write(ctx, js, path);
+  csub_json_free(&js);
+  return rc;
+}
+
+int csub_study_accuracy(csub_context *ctx, const csub_model *model,
+                        const csub_accuracy_options *opts, const char *dir,
+                        csub_accuracy_result *result)
+{
+  static const csub_real rtol_default[] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
+  if (!model) return CSUB_ERROR(ctx, CSUB_EINVAL, "accuracy: NULL model");
+  csub_accuracy_options o;
+  memset(&o, 0, sizeof o);
+  if (opts) o = *opts;
+  if (!o.rtol) {
+    o.rtol = rtol_default;
+    o.n_rtol = 7;
+  }
+  if (o.ref_rtol <= 0) o.ref_rtol = 1e-10;
+  if (o.rho_inf <= 0) o.rho_inf = 0.9;
+  if (o.t_end <= 0) o.t_end = model->solver.t_end;
+  if (o.n_samples <= 0) o.n_samples = 200;
+  long ga_default[4];
+  if (!o.ga_steps) {
+    for (int i = 0; i < 4; i++) ga_default[i] = (long)o.n_samples << i;
+    o.ga_steps = ga_default;
+    o.n_ga = 4;
+  }
+  if (o.n_rtol + o.n_ga > 32 || o.n_rtol < 0 || o.n_ga < 0)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "accuracy: at most 32 runs");
+  for (int i = 0; i < o.n_ga; i++)
+    if (o.ga_steps[i] < o.n_samples || o.ga_steps[i] % o.n_samples)
+      return CSUB_ERROR(ctx, CSUB_EINVAL, "accuracy: generalized-alpha steps %ld: not a "
+                        "multiple of the %d samples", o.ga_steps[i], o.n_samples);
+  acc_setup a;
+  memset(&a, 0, sizeof a);
+  a.t_end = o.t_end;
+  a.ns = o.n_samples;
+  csub_accuracy_result r;
+  memset(&r, 0, sizeof r);
+  csub_real *q = NULL;
+  int rc = setup(ctx, model, &a);
+  if (rc) goto done;
+  {
+    csub_dyn *probe = NULL; /* the state size */
+    if ((rc = csub_dyn_create(ctx, a.s->fe, &a.fm, &a.o, &probe))) goto done;
+    a.n = csub_dyn_n_coords(probe);
+    csub_dyn_free(&probe);
+  }
+  a.tip_ref = malloc((size_t)(a.ns + 1) * sizeof *a.tip_ref);
+  a.tip = malloc((size_t)(a.ns + 1) * sizeof *a.tip);
+  a.q_ref = malloc((size_t)a.n * sizeof *a.q_ref);
+  q = malloc((size_t)a.n * sizeof *q);
+  if (!a.tip_ref || !a.tip || !a.q_ref || !q) {
+    rc = CSUB_ENOMEM;
+    goto done;
+  }
+  csub_accuracy_row ref = {0};
+  rc = run_ida(ctx, &a, o.ref_rtol, 1e-2 * o.ref_rtol, a.q_ref, &ref);
+  if (rc) {
+    rc = CSUB_ERROR(ctx, CSUB_ECONV, "accuracy: the reference run (rtol %g) failed: %s",
+                    o.ref_rtol, csub_context_last_error(ctx));
+    goto done;
+  }
+  memcpy(a.tip_ref, a.tip, (size_t)(a.ns + 1) * sizeof *a.tip);
+  r.ref_wall_time_s = ref.wall_time_s;
+  r.ref_steps = ref.steps;
+  for (int k = 0; k <= a.ns; k++) r.tip_ref_max_m = fmax(r.tip_ref_max_m, fabs(a.tip_ref[k]));
+  csub_log(ctx, 1, "accuracy: reference rtol = %g, steps = %ld, wall_time_s = %.3f, "
+           "tip_ref_max_m = %.6g", o.ref_rtol, ref.steps, ref.wall_time_s, r.tip_ref_max_m);
+  csub_real tip_scale = r.tip_ref_max_m > 0 ? r.tip_ref_max_m : 1;
+  for (int i = 0; i < o.n_rtol + o.n_ga; i++) {
+    csub_accuracy_row *w = &r.rows[r.n_rows++];
+    int is_ida = i < o.n_rtol, rr;
+    w->method = is_ida ? "ida" : "genalpha";
+    w->rtol = is_ida ? o.rtol[i] : NAN;
+    if (is_ida) rr = run_ida(ctx, &a, o.rtol[i], 1e-2 * o.rtol[i], q, w);
+    else rr = run_ga(ctx, &a, o.ga_steps[i - o.n_rtol], o.rho_inf, q, w);
+    if (is_ida && w->steps > 0) w->step = a.t_end / (csub_real)w->steps;
+    if (rr == CSUB_ECONV || rr == CSUB_ESOLVER || rr == CSUB_ESINGULAR) {
+      w->failed = 1;
+      w->err_tip = w->err_final = NAN;
+      csub_log(ctx, 1, "accuracy: %s run failed: %s", w->method, csub_context_last_error(ctx));
+      continue;
+    }
+    if (rr) {
+      rc = rr;
+      goto done;
+    }
+    errors(&a, q, w, tip_scale);
+    csub_log(ctx, 1, "accuracy: method = %s, rtol = %g, step_s = %.4g, err_tip_rel = %.3e, "
+             "err_final_rel = %.3e, wall_time_s = %.3f, steps = %ld, residual_evals = %ld, "
+             "jacobian_evals = %ld", w->method, w->rtol, w->step, w->err_tip, w->err_final,
+             w->wall_time_s, w->steps, w->residual_evals, w->jacobian_evals);
+  }
+  if (dir) rc = write_files(ctx, &r, dir, &o, model);
+done:
+  if (result) *result = r;
+  free(q);
+  free(a.tip_ref);
+  free(a.tip);
+  free(a.q_ref);
+  csub_study_fe_free(&a.s);
+  return rc;
+}
