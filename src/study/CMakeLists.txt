@@ -2,3 +2,7 @@
 csub_add_room(study SOURCES build.c check.c modes.c buckle.c run.c reduce.c validate.c path.c
               sweep.c sweep_point.c genalpha.c accuracy.c stiffness.c
               DEPENDS csub_core csub_output csub_io csub_mesh csub_fe csub_reduce csub_dyn csub_path)
+if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_accuracy.c)
+  add_executable(bench_accuracy ${PROJECT_SOURCE_DIR}/benchmarks/bench_accuracy.c)
+  target_link_libraries(bench_accuracy PRIVATE csub_study)
+endif()

@@ -1,0 +1,74 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Work-precision benchmark (docs/accuracy.md): IDA over rtol 1e-2..1e-8 and fixed-step
+ * generalized-alpha against IDA at 1e-10, on the spin-up beam (0-30 s) and a coarse tube
+ * maneuver (short window). Writes benchmarks/out/accuracy-<case>/accuracy.csv and
+ * summary.json; prints `bench_accuracy: key = value` lines.
+ * Usage: bench_accuracy [MODEL T_END [--set NAME=VALUE ...]]  (default: both cases) */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "corosub/model.h"
+#include "corosub/output.h"
+#include "corosub/study.h"
+
+static int bench(csub_context *ctx, const char *label, const char *path, double t_end,
+                 int n_samples, int n_sets, const char **sets)
+{
+  csub_model *m = NULL;
+  int rc = csub_model_load(ctx, path, n_sets, sets, &m);
+  if (rc) return rc;
+  char dir[512];
+  snprintf(dir, sizeof dir, "benchmarks/out/accuracy-%s", label);
+  rc = csub_mkdir_p(ctx, dir);
+  csub_accuracy_options o = {.t_end = t_end, .n_samples = n_samples};
+  csub_accuracy_result r;
+  if (rc == CSUB_OK) rc = csub_study_accuracy(ctx, m, &o, dir, &r);
+  if (rc == CSUB_OK) {
+    printf("bench_accuracy: %s.t_end = %g s\n", label, t_end);
+    printf("bench_accuracy: %s.reference_wall_time = %.3f s\n", label, r.ref_wall_time_s);
+    printf("bench_accuracy: %s.reference_steps = %ld\n", label, r.ref_steps);
+    for (int i = 0; i < r.n_rows; i++) {
+      const csub_accuracy_row *w = &r.rows[i];
+      char key[96];
+      if (strcmp(w->method, "ida") == 0) snprintf(key, sizeof key, "%s.ida_rtol_%.0e", label, w->rtol);
+      else snprintf(key, sizeof key, "%s.genalpha_h_%.3g", label, w->step);
+      if (w->failed) {
+        printf("bench_accuracy: %s.failed = 1\n", key);
+        continue;
+      }
+      printf("bench_accuracy: %s.err_tip = %.3e\n", key, w->err_tip);
+      printf("bench_accuracy: %s.err_final = %.3e\n", key, w->err_final);
+      printf("bench_accuracy: %s.wall_time = %.3f s\n", key, w->wall_time_s);
+      printf("bench_accuracy: %s.steps = %ld\n", key, w->steps);
+      printf("bench_accuracy: %s.residual_evals = %ld\n", key, w->residual_evals);
+      printf("bench_accuracy: %s.jacobian_evals = %ld\n", key, w->jacobian_evals);
+    }
+  }
+  csub_model_free(&m);
+  return rc;
+}
+
+int main(int argc, char **argv)
+{
+  csub_context *ctx = NULL;
+  if (csub_context_create(&ctx)) return 1;
+  csub_context_set_verbosity(ctx, 1);
+  int rc;
+  if (argc >= 3) {
+    const char *sets[64];
+    int n = 0;
+    for (int i = 3; i + 1 < argc && n < 64; i += 2)
+      if (strcmp(argv[i], "--set") == 0) sets[n++] = argv[i + 1];
+    rc = bench(ctx, "model", argv[1], atof(argv[2]), 100, n, sets);
+  } else {
+    rc = bench(ctx, "spinup", "models/spinup-beam.yaml", 30.0, 300, 0, NULL);
+    /* the paper-like tube (20 x 40 half) takes minutes per 0.01 s with IDA in this
+     * version: a coarse tube over the first 0.1 s shows the trend */
+    const char *tube[] = {"n_circ=8", "n_axial=10"};
+    if (rc == CSUB_OK) rc = bench(ctx, "tube8x10", "models/tube.yaml", 0.1, 50, 2, tube);
+  }
+  if (rc) fprintf(stderr, "bench_accuracy: failed: %s\n", csub_context_last_error(ctx));
+  csub_context_free(&ctx);
+  return rc ? 1 : 0;
+}
