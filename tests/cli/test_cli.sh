@@ -28,8 +28,7 @@ contains err "unknown verb 'frobnicate'" "unknown verb named"
 expect 0 "verb help" -- "$exe" modes --help
 expect 2 "unknown option" -- "$exe" check models/tube.yaml --bogus
 expect 2 "--set without =" -- "$exe" check models/tube.yaml --set n_circ
-expect 2 "pending verb says so" -- "$exe" sweep models/tube.yaml
-contains err "not available in this version" "pending verb message"
+expect 0 "--available for an implemented verb" -- "$exe" modes --available
 
 expect 0 "check tube" -- "$exe" check models/tube.yaml
 contains out "check: tube.elements = 800" "paper-like mesh has 800 elements"
