@@ -40,6 +40,7 @@
 
 #include "corosub/core.h"
 #include "corosub/fe.h"
+#include "corosub/reduce.h"
 #include "corosub/sparse.h"
 
 #ifdef __cplusplus
@@ -136,6 +137,29 @@ typedef struct csub_dyn_quantities {
 CSUB_API int csub_dyn_create(csub_context *ctx, csub_fe_model *fe,
                              const csub_dyn_frame_motion *motion, const csub_dyn_options *opts,
                              csub_dyn **out);
+
+/**
+ * Create the system of a REDUCED substructure (z = Ψ q, seed Eqs. 20–23) on a
+ * prescribed frame. The coordinates are the columns of Ψ after its frame columns
+ * (coordinate i = column csub_reduced_n_frame(red) + i: constraint modes of the other
+ * interfaces [m, rad], then internal modes [participation factors η]); the frame
+ * columns stay 0 (the substructure rides its frame). The kinetic energy is the full
+ * model's T = ½ ẏᵀ M ẏ with ẏ = Ψ q̇ + H ξ + S(Ω) Ψ q (seed Eq. 22 projected): its
+ * constant matrices Ψᵀ M Ψ, Ψᵀ M S(a) Ψ, Ψᵀ S(a) M S(a) Ψ, Ψᵀ M H, Ψᵀ S(a) M H are
+ * computed here once from fe's mass (O(N n²)); forces and tangents then cost O(n³)
+ * (csub_reduced_force_tangent). Columns without mass (stress-only columns) are
+ * algebraic variables. The Jacobian block is dense n × n.
+ * With Ψ = identity on fe this system equals the one of csub_dyn_create (tested).
+ * @param red  reduced substructure (not owned; must outlive the object)
+ * @param fe   the finalized fe model the basis was built on (same unknowns N; the
+ *             frame interface may be free or clamped in it); its mass is read here, its
+ *             points later for csub_dyn_options.tip_point (not owned, must outlive)
+ * Other arguments and returns as csub_dyn_create; in addition CSUB_EINPUT (N of red
+ * differs from fe's, or Ψ has no non-frame column).
+ */
+CSUB_API int csub_dyn_create_reduced(csub_context *ctx, const csub_reduced *red,
+                                     csub_fe_model *fe, const csub_dyn_frame_motion *motion,
+                                     const csub_dyn_options *opts, csub_dyn **out);
 
 /** Free the system and its integrator; accepts NULL and clears the pointer. */
 CSUB_API void csub_dyn_free(csub_dyn **dyn);

@@ -5,6 +5,7 @@
 
 #include "corosub/core.h"
 #include "corosub/fe.h"
+#include "corosub/reduce.h"
 
 /* Motion of the substructure's frame, components in the frame (seed Eqs. 9, 17):
  * v0 = T_0ᵀ Ẏ_0, omega = left-invariant Ω_0 (A14), and the time derivatives of
@@ -55,5 +56,14 @@ typedef struct csub_dyn_sub_kind {
 extern const csub_dyn_sub_kind csub_dyn_sub_full;
 int csub_dyn_sub_full_create(csub_context *ctx, csub_fe_model *fe, const csub_real origin[3],
                              int n_axes, const csub_real axes[][3], void **self);
+
+/* The reduced kind (sub_reduced.c): q = the non-frame columns of Ψ (q_frame = 0),
+ * fe = the model the basis was built on (its mass gives the inertia couplings at
+ * creation; its points the output). Neither red nor fe is owned; both must
+ * outlive the object. */
+extern const csub_dyn_sub_kind csub_dyn_sub_reduced;
+int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub_fe_model *fe,
+                                const csub_real origin[3], int n_axes, const csub_real axes[][3],
+                                void **self);
 
 #endif

@@ -233,12 +233,17 @@ int csub_dyn_state(const csub_dyn *d, const csub_real **y, const csub_real **yp)
 int csub_dyn_ida_setup(csub_dyn *d);
 void csub_dyn_ida_free(csub_dyn *d);
 
-int csub_dyn_create(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_motion *motion,
-                    const csub_dyn_options *opts, csub_dyn **out)
+/* Common part of the constructors: options, the kind `make` creates, pattern, IDA. */
+typedef int (*make_fn)(csub_context *ctx, void *arg, const csub_real origin[3],
+                       const csub_real axes[][3], void **sub);
+
+static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn make,
+                       void *arg, const csub_dyn_frame_motion *motion,
+                       const csub_dyn_options *opts, csub_dyn **out)
 {
   if (out == NULL) return CSUB_EINVAL;
   *out = NULL;
-  if (fe == NULL || motion == NULL) return CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: NULL argument");
+  if (arg == NULL || motion == NULL) return CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: NULL argument");
   csub_real an = sqrt(motion->axis[0] * motion->axis[0] + motion->axis[1] * motion->axis[1] +
                       motion->axis[2] * motion->axis[2]);
   if (!(an > 0)) return CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: zero rotation axis");
@@ -257,8 +262,8 @@ int csub_dyn_create(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_m
   d->have_gravity = d->opts.gravity[0] != 0 || d->opts.gravity[1] != 0 || d->opts.gravity[2] != 0;
   int rc;
   const csub_real axes[1][3] = {{d->motion.axis[0], d->motion.axis[1], d->motion.axis[2]}};
-  d->kind = &csub_dyn_sub_full;
-  rc = csub_dyn_sub_full_create(ctx, fe, d->motion.origin, 1, axes, &d->sub);
+  d->kind = kind;
+  rc = make(ctx, arg, d->motion.origin, axes, &d->sub);
   if (rc) goto fail;
   d->n = d->kind->n_coords(d->sub);
   d->ny = 2 * d->n + 1;
@@ -282,6 +287,40 @@ int csub_dyn_create(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_m
 fail:
   csub_dyn_free(&d);
   return rc;
+}
+
+static int make_full(csub_context *ctx, void *arg, const csub_real origin[3],
+                     const csub_real axes[][3], void **sub)
+{
+  return csub_dyn_sub_full_create(ctx, arg, origin, 1, axes, sub);
+}
+
+int csub_dyn_create(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_motion *motion,
+                    const csub_dyn_options *opts, csub_dyn **out)
+{
+  return create_kind(ctx, &csub_dyn_sub_full, make_full, fe, motion, opts, out);
+}
+
+typedef struct reduced_arg {
+  const csub_reduced *red;
+  csub_fe_model *fe;
+} reduced_arg;
+
+static int make_reduced(csub_context *ctx, void *arg, const csub_real origin[3],
+                        const csub_real axes[][3], void **sub)
+{
+  reduced_arg *r = arg;
+  return csub_dyn_sub_reduced_create(ctx, r->red, r->fe, origin, 1, axes, sub);
+}
+
+int csub_dyn_create_reduced(csub_context *ctx, const csub_reduced *red, csub_fe_model *fe,
+                            const csub_dyn_frame_motion *motion, const csub_dyn_options *opts,
+                            csub_dyn **out)
+{
+  if (out) *out = NULL;
+  if (red == NULL || fe == NULL) return CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: NULL argument");
+  reduced_arg r = {red, fe};
+  return create_kind(ctx, &csub_dyn_sub_reduced, make_reduced, &r, motion, opts, out);
 }
 
 void csub_dyn_free(csub_dyn **dp)

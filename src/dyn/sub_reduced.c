@@ -1,0 +1,556 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The reduced substructure kind: z = Ψ q on a frame-riding basis (seed Eqs. 20–23). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "corosub/so3.h"
+#include "corosub/sparse.h"
+#include "dyn/substructure.h"
+
+/*
+ * Coordinates q = the columns of Ψ after the frame columns (constraint modes of the
+ * other interfaces, then the internal modes); q_frame = 0 (the substructure rides
+ * its frame). With P = those columns (N × n), Γ the six rigid fields through the
+ * frame origin in the fe unknowns (translations x, y, z; rotations about x, y, z)
+ * and S_m = S(b_m) (b_m × on every point's displacement), the corotated total
+ * velocity of seed Eqs. 17/22 projected on the basis is
+ *
+ *     w = P q̇ + Γ ξ + S(Ω) P q,          ξ = (v_0, Ω_0),  Ω = Σ ω_m b_m,
+ *
+ * and T = ½ wᵀ M w (Eqs. 19, 23) is the full model's kinetic energy restricted to
+ * z = P q. The Lagrange equations (Eq. 24) are Pᵀ(M ẇ + S M w) + f̄_int = f̄_ext:
+ *
+ *   f = f̄_int(q) + M̄ q̈ + C ξ̇ + Σ ω̇_m G_m q + Σ ω_m (G_m − G_mᵀ) q̇
+ *       + Σ ω_m D_m ξ + Σ ω_m ω_l E_ml q,
+ *
+ *   M̄ = Pᵀ M P,  G_m = Pᵀ M S_m P,  E_ml = Pᵀ S_m M S_l P,  C = Pᵀ M Γ,  D_m = Pᵀ S_m M Γ,
+ *
+ * all constant (precomputed once from the fe mass, O(N n²)), so a force or
+ * tangent costs O(n³) (the cubic strain energy, reduce.h) plus O(n²) inertia.
+ * With Ψ = identity on a clamped-frame fe model this is exactly the full kind.
+ */
+typedef struct red_sub {
+  const csub_reduced *red; /* not owned */
+  csub_fe_model *fe;       /* not owned: points for output */
+  int ntot, nf, n;         /* columns of Ψ, frame columns, coordinates n = ntot − nf */
+  csub_index N;
+  const csub_real *P;      /* N × n: Ψ's non-frame columns (view) */
+  int nb;
+  csub_real basis[3][3];
+  csub_real *Mr, *G[3], *GA[3], *E[9]; /* n × n column-major */
+  csub_real *C, *D[3];     /* n × 6 */
+  csub_real RB[36];        /* Γᵀ M Γ */
+  unsigned char *alg;      /* [n] */
+  csub_index *colptr, *rowind; /* dense pattern */
+  /* workspaces */
+  csub_real *qf, *ff, *Kf, *work; /* ntot, ntot, ntot², ntot² */
+  csub_real *a, *b, *c;           /* [n] */
+  csub_real *z;                   /* [N] output expansion */
+} red_sub;
+
+static void matvec(int n, int m, const csub_real *A, const csub_real *x, csub_real s, csub_real *y)
+{ /* y += s A x, A n × m column-major */
+  for (int j = 0; j < m; j++) {
+    csub_real xj = s * x[j];
+    if (xj == 0) continue;
+    const csub_real *col = A + (size_t)n * j;
+    for (int i = 0; i < n; i++) y[i] += col[i] * xj;
+  }
+}
+
+static void matvec_t(int n, int m, const csub_real *A, const csub_real *x, csub_real s, csub_real *y)
+{ /* y += s Aᵀ x, A n × m column-major, y has m entries */
+  for (int j = 0; j < m; j++) {
+    const csub_real *col = A + (size_t)n * j;
+    csub_real t = 0;
+    for (int i = 0; i < n; i++) t += col[i] * x[i];
+    y[j] += s * t;
+  }
+}
+
+static csub_real dot(int n, const csub_real *a, const csub_real *b)
+{
+  csub_real t = 0;
+  for (int i = 0; i < n; i++) t += a[i] * b[i];
+  return t;
+}
+
+static int finite_all(const csub_real *x, csub_index n)
+{
+  for (csub_index i = 0; i < n; i++)
+    if (!isfinite(x[i])) return 0;
+  return 1;
+}
+
+static void axis_rates(const red_sub *s, const csub_dyn_frame_state *fr, csub_real om[3],
+                       csub_real omd[3], csub_real xi[6], csub_real xid[6])
+{
+  for (int m = 0; m < s->nb; m++) {
+    om[m] = dot(3, s->basis[m], fr->omega);
+    omd[m] = dot(3, s->basis[m], fr->omega_dot);
+  }
+  for (int k = 0; k < 3; k++) {
+    xi[k] = fr->v0[k];
+    xi[3 + k] = fr->omega[k];
+    if (xid) {
+      xid[k] = fr->a0[k];
+      xid[3 + k] = fr->omega_dot[k];
+    }
+  }
+}
+
+static csub_index red_n(const void *self) { return ((const red_sub *)self)->n; }
+static int red_alg(const void *self, csub_index i) { return ((const red_sub *)self)->alg[i]; }
+
+static int red_pattern(const void *self, csub_index *nnz, const csub_index **colptr,
+                       const csub_index **rowind)
+{
+  const red_sub *s = self;
+  *nnz = (csub_index)s->n * s->n;
+  *colptr = s->colptr;
+  *rowind = s->rowind;
+  return CSUB_OK;
+}
+
+/* f̄_int (and K̄ if K != NULL) of the coordinates: the reduced cubic energy with q_frame = 0. */
+static int internal(red_sub *s, const csub_real *q, csub_real *f, csub_real *K)
+{
+  memset(s->qf, 0, (size_t)s->nf * sizeof *s->qf);
+  memcpy(s->qf + s->nf, q, (size_t)s->n * sizeof *q);
+  int rc = csub_reduced_force_tangent(s->red, s->qf, f ? s->ff : NULL, K ? s->Kf : NULL, s->work);
+  if (rc) return rc;
+  if (f) memcpy(f, s->ff + s->nf, (size_t)s->n * sizeof *f);
+  if (K)
+    for (int j = 0; j < s->n; j++)
+      memcpy(K + (size_t)s->n * j, s->Kf + (size_t)s->ntot * (s->nf + j) + s->nf,
+             (size_t)s->n * sizeof *K);
+  return CSUB_OK;
+}
+
+/* a = Pᵀ S_m M w = −G_mᵀ v + D_m ξ + Σ_l ω_l E_ml q (v may be NULL). */
+static void psmw(const red_sub *s, int m, const csub_real *om, const csub_real *xi,
+                 const csub_real *q, const csub_real *v, csub_real *a)
+{
+  int n = s->n;
+  memset(a, 0, (size_t)n * sizeof *a);
+  if (v) matvec_t(n, n, s->G[m], v, -1, a);
+  matvec(n, 6, s->D[m], xi, 1, a);
+  for (int l = 0; l < s->nb; l++)
+    if (om[l] != 0) matvec(n, n, s->E[3 * m + l], q, om[l], a);
+}
+
+/* Γᵀ M w = Cᵀ v + RB ξ − Σ ω_l D_lᵀ q  (6 values). */
+static void gmw(const red_sub *s, const csub_real *om, const csub_real *xi, const csub_real *q,
+                const csub_real *v, csub_real r[6])
+{
+  int n = s->n;
+  for (int k = 0; k < 6; k++) {
+    r[k] = v ? dot(n, s->C + (size_t)n * k, v) : 0;
+    for (int l = 0; l < 6; l++) r[k] += s->RB[k + 6 * l] * xi[l];
+    for (int m = 0; m < s->nb; m++)
+      if (om[m] != 0) r[k] -= om[m] * dot(n, s->D[m] + (size_t)n * k, q);
+  }
+}
+
+static int red_forces(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                      const csub_real *v, const csub_real *vdot, csub_real *f, csub_real Ldot[6])
+{
+  red_sub *s = self;
+  int n = s->n;
+  if (!finite_all(q, n) || (v && !finite_all(v, n)) || (vdot && !finite_all(vdot, n)))
+    return CSUB_ERECOVERABLE;
+  int rc = internal(s, q, f, NULL);
+  if (rc) return rc;
+  csub_real om[3] = {0}, omd[3] = {0}, xi[6], xid[6];
+  axis_rates(s, fr, om, omd, xi, xid);
+  if (vdot) matvec(n, n, s->Mr, vdot, 1, f);
+  matvec(n, 6, s->C, xid, 1, f);
+  for (int m = 0; m < s->nb; m++) {
+    if (omd[m] != 0) matvec(n, n, s->G[m], q, omd[m], f);
+    if (om[m] == 0) continue;
+    if (v) matvec(n, n, s->GA[m], v, om[m], f);
+    matvec(n, 6, s->D[m], xi, om[m], f);
+    for (int l = 0; l < s->nb; l++)
+      if (om[l] != 0) matvec(n, n, s->E[3 * m + l], q, om[m] * om[l], f);
+  }
+  if (Ldot) {
+    /* Γᵀ M ẇ = Cᵀ q̈ + RB ξ̇ − Σ ω̇_m D_mᵀ q − Σ ω_m D_mᵀ q̇ */
+    csub_real r[6];
+    for (int k = 0; k < 6; k++) {
+      r[k] = vdot ? dot(n, s->C + (size_t)n * k, vdot) : 0;
+      for (int l = 0; l < 6; l++) r[k] += s->RB[k + 6 * l] * xid[l];
+      for (int m = 0; m < s->nb; m++) {
+        const csub_real *Dk = s->D[m] + (size_t)n * k;
+        if (omd[m] != 0) r[k] -= omd[m] * dot(n, Dk, q);
+        if (om[m] != 0 && v) r[k] -= om[m] * dot(n, Dk, v);
+      }
+    }
+    Ldot[0] = r[0];
+    Ldot[1] = r[1];
+    Ldot[2] = r[2];
+    Ldot[3] = Ldot[4] = Ldot[5] = 0;
+    /* about axis b_m: L̇_m = b_m·(Γᵀ M ẇ)_rot − qᵀ Pᵀ S_m M ẇ − q̇ᵀ Pᵀ S_m M w */
+    for (int m = 0; m < s->nb; m++) {
+      csub_real *a = s->a;
+      memset(a, 0, (size_t)n * sizeof *a);
+      if (vdot) matvec_t(n, n, s->G[m], vdot, -1, a);
+      matvec(n, 6, s->D[m], xid, 1, a);
+      for (int l = 0; l < s->nb; l++) {
+        if (omd[l] != 0) matvec(n, n, s->E[3 * m + l], q, omd[l], a);
+        if (om[l] != 0 && v) matvec(n, n, s->E[3 * m + l], v, om[l], a);
+      }
+      csub_real Lm = dot(3, s->basis[m], r + 3) - dot(n, q, a);
+      if (v) {
+        psmw(s, m, om, xi, q, v, s->b);
+        Lm -= dot(n, v, s->b);
+      }
+      for (int k = 0; k < 3; k++) Ldot[3 + k] += Lm * s->basis[m][k];
+    }
+  }
+  return finite_all(f, n) ? CSUB_OK : CSUB_ERECOVERABLE;
+}
+
+/* Kq = K̄(q) + Σ ω̇_m G_m + Σ ω_m ω_l E_ml;  Dv = Σ ω_m (G_m − G_mᵀ) + c_j M̄. */
+static int red_jacobian(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                        const csub_real *v, csub_real c_j, csub_real *Kq, csub_real *Dv)
+{
+  red_sub *s = self;
+  (void)v;
+  if (!finite_all(q, s->n)) return CSUB_ERECOVERABLE;
+  int rc = internal(s, q, NULL, Kq);
+  if (rc) return rc;
+  csub_real om[3] = {0}, omd[3] = {0}, xi[6];
+  axis_rates(s, fr, om, omd, xi, NULL);
+  size_t nn = (size_t)s->n * s->n;
+  for (size_t k = 0; k < nn; k++) Dv[k] = c_j * s->Mr[k];
+  for (int m = 0; m < s->nb; m++) {
+    if (omd[m] != 0)
+      for (size_t k = 0; k < nn; k++) Kq[k] += omd[m] * s->G[m][k];
+    if (om[m] != 0)
+      for (size_t k = 0; k < nn; k++) Dv[k] += om[m] * s->GA[m][k];
+    for (int l = 0; l < s->nb; l++) {
+      csub_real c = om[m] * om[l];
+      if (c == 0) continue;
+      for (size_t k = 0; k < nn; k++) Kq[k] += c * s->E[3 * m + l][k];
+    }
+  }
+  return finite_all(Kq, (csub_index)nn) ? CSUB_OK : CSUB_ERECOVERABLE;
+}
+
+/* T = ½ wᵀMw = ½ [q̇ᵀ Pᵀ M w + ξᵀ Γᵀ M w − Σ ω_m qᵀ Pᵀ S_m M w]; L from the same vectors. */
+static int red_energies(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                        const csub_real *v, csub_real *kinetic, csub_real *strain, csub_real L[6])
+{
+  red_sub *s = self;
+  int n = s->n;
+  csub_real om[3] = {0}, omd[3] = {0}, xi[6], r[6];
+  axis_rates(s, fr, om, omd, xi, NULL);
+  gmw(s, om, xi, q, v, r);
+  csub_real t2 = dot(6, xi, r);
+  if (v) { /* Pᵀ M w = M̄ v + C ξ + Σ ω_l G_l q */
+    csub_real *a = s->a;
+    memset(a, 0, (size_t)n * sizeof *a);
+    matvec(n, n, s->Mr, v, 1, a);
+    matvec(n, 6, s->C, xi, 1, a);
+    for (int l = 0; l < s->nb; l++)
+      if (om[l] != 0) matvec(n, n, s->G[l], q, om[l], a);
+    t2 += dot(n, v, a);
+  }
+  if (L) {
+    memcpy(L, r, 3 * sizeof *L);
+    L[3] = L[4] = L[5] = 0;
+  }
+  for (int m = 0; m < s->nb; m++) {
+    psmw(s, m, om, xi, q, v, s->b);
+    csub_real qa = dot(n, q, s->b);
+    t2 -= om[m] * qa;
+    if (L) {
+      csub_real Lm = dot(3, s->basis[m], r + 3) - qa;
+      for (int k = 0; k < 3; k++) L[3 + k] += Lm * s->basis[m][k];
+    }
+  }
+  if (kinetic) *kinetic = 0.5 * t2;
+  if (strain) {
+    memset(s->qf, 0, (size_t)s->nf * sizeof *s->qf);
+    memcpy(s->qf + s->nf, q, (size_t)n * sizeof *q);
+    return csub_reduced_energy(s->red, s->qf, strain, s->work);
+  }
+  return CSUB_OK;
+}
+
+/* Pᵀ M (uniform field g) = C[:, 0..2] g. */
+static int red_body_force(void *self, const csub_real g[3], csub_real *f)
+{
+  red_sub *s = self;
+  memset(f, 0, (size_t)s->n * sizeof *f);
+  matvec(s->n, 3, s->C, g, 1, f);
+  return CSUB_OK;
+}
+
+/* u of point p from z = P q: an unknown dof is one row of P (O(n)); otherwise expand. */
+static int red_point_value(const void *self, const csub_real *q, csub_index point, csub_real u[6])
+{
+  red_sub *s = (red_sub *)self; /* the expansion workspace is scratch */
+  if (point < 0 || point >= csub_fe_n_points(s->fe)) return CSUB_EINVAL;
+  int expanded = 0;
+  for (int d = 0; d < 6; d++) {
+    csub_index i = csub_fe_dof_index(s->fe, point, d);
+    if (i >= 0) {
+      csub_real t = 0;
+      for (int j = 0; j < s->n; j++) t += s->P[i + (size_t)s->N * j] * q[j];
+      u[d] = t;
+      continue;
+    }
+    if (!expanded) {
+      memset(s->z, 0, (size_t)s->N * sizeof *s->z);
+      matvec((int)s->N, s->n, s->P, q, 1, s->z);
+      expanded = 1;
+    }
+    u[d] = csub_fe_point_value(s->fe, s->z, point, d);
+  }
+  return CSUB_OK;
+}
+
+static void red_destroy(void *self)
+{
+  red_sub *s = self;
+  if (s == NULL) return;
+  free(s->Mr);
+  for (int m = 0; m < 3; m++) {
+    free(s->G[m]);
+    free(s->GA[m]);
+    free(s->D[m]);
+  }
+  for (int m = 0; m < 9; m++) free(s->E[m]);
+  free(s->C);
+  free(s->alg);
+  free(s->colptr);
+  free(s->rowind);
+  free(s->qf);
+  free(s->ff);
+  free(s->Kf);
+  free(s->work);
+  free(s->a);
+  free(s->b);
+  free(s->c);
+  free(s->z);
+  free(s);
+}
+
+const csub_dyn_sub_kind csub_dyn_sub_reduced = {
+    "reduced",    red_n,        red_alg,        red_pattern,     red_forces,
+    red_jacobian, red_energies, red_body_force, red_point_value, red_destroy};
+
+/* ----------------------------------------------------------------- set-up */
+
+/* Point structure of the fe unknowns (as in sub_full.c): kind of each dof and its
+ * point's x, y, z dofs; reference coordinates relative to the origin. */
+typedef struct fields {
+  csub_index N;
+  signed char *dkind;
+  csub_index *tr3;
+  csub_real *Xr;
+} fields;
+
+static void fields_free(fields *f)
+{
+  free(f->dkind);
+  free(f->tr3);
+  free(f->Xr);
+}
+
+static int fields_init(csub_fe_model *fe, const csub_real origin[3], fields *f)
+{
+  csub_index N = f->N = csub_fe_n_unknowns(fe);
+  f->dkind = malloc((size_t)N);
+  f->tr3 = malloc(3 * (size_t)N * sizeof *f->tr3);
+  f->Xr = calloc((size_t)N, sizeof *f->Xr);
+  if (!f->dkind || !f->tr3 || !f->Xr) return CSUB_ENOMEM;
+  memset(f->dkind, -1, (size_t)N);
+  for (csub_index i = 0; i < 3 * N; i++) f->tr3[i] = -1;
+  for (csub_index p = 0; p < csub_fe_n_points(fe); p++) {
+    csub_index idx[6];
+    csub_real X[3];
+    csub_fe_point_coords(fe, p, X);
+    for (int d = 0; d < 6; d++) {
+      idx[d] = csub_fe_dof_index(fe, p, d);
+      if (idx[d] >= 0) f->dkind[idx[d]] = (signed char)d;
+    }
+    for (int d = 0; d < 3; d++) {
+      if (idx[d] < 0) continue;
+      f->Xr[idx[d]] = X[d] - origin[d];
+      for (int c = 0; c < 3; c++) f->tr3[3 * idx[d] + c] = idx[c];
+    }
+  }
+  return CSUB_OK;
+}
+
+/* out = b × (displacement part of x), zero on other dofs: S(b) x. */
+static void s_apply(const fields *f, const csub_real b[3], const csub_real *x, csub_real *out)
+{
+  for (csub_index i = 0; i < f->N; i++) {
+    int k = f->dkind[i];
+    if (k < 0 || k > 2) {
+      out[i] = 0;
+      continue;
+    }
+    const csub_index *t = f->tr3 + 3 * i;
+    csub_real xp[3];
+    for (int c = 0; c < 3; c++) xp[c] = t[c] >= 0 ? x[t[c]] : 0;
+    int a = (k + 1) % 3, bb = (k + 2) % 3;
+    out[i] = b[a] * xp[bb] - b[bb] * xp[a];
+  }
+}
+
+/* Rigid field k (0..2 translation e_k, 3..5 rotation e_{k−3} through the origin). */
+static void rigid_field(const fields *f, int k, csub_real *g)
+{
+  for (csub_index i = 0; i < f->N; i++) {
+    int d = f->dkind[i];
+    g[i] = 0;
+    if (d < 0) continue;
+    if (d >= 3) {
+      g[i] = (k >= 3 && d == k) ? 1 : 0;
+      continue;
+    }
+    if (k < 3) {
+      g[i] = d == k ? 1 : 0;
+      continue;
+    }
+    const csub_index *t = f->tr3 + 3 * i;
+    csub_real X[3], e[3] = {0, 0, 0};
+    for (int c = 0; c < 3; c++) X[c] = t[c] >= 0 ? f->Xr[t[c]] : 0;
+    e[k - 3] = 1;
+    int a = (d + 1) % 3, b = (d + 2) % 3;
+    g[i] = e[a] * X[b] - e[b] * X[a];
+  }
+}
+
+int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub_fe_model *fe,
+                                const csub_real origin[3], int n_axes, const csub_real axes[][3],
+                                void **self)
+{
+  *self = NULL;
+  if (red == NULL || fe == NULL || n_axes < 1 || n_axes > 3) return CSUB_EINVAL;
+  csub_index N = csub_fe_n_unknowns(fe);
+  if (N <= 0 || csub_reduced_n_full(red) != N)
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "dyn: reduced basis has %lld rows, the fe model %lld unknowns",
+                      (long long)csub_reduced_n_full(red), (long long)N);
+  int ntot = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
+  if (ntot - nf < 1) return CSUB_ERROR(ctx, CSUB_EINPUT, "dyn: reduced basis has no elastic columns");
+  red_sub *s = calloc(1, sizeof *s);
+  if (s == NULL) return CSUB_ENOMEM;
+  fields fl = {0};
+  csub_sparse *M = NULL;
+  csub_real *MP = NULL, *SP = NULL, *MSP = NULL, *Gm = NULL, *MG = NULL;
+  int rc = CSUB_ENOMEM;
+  s->red = red;
+  s->fe = fe;
+  s->ntot = ntot;
+  s->nf = nf;
+  s->n = ntot - nf;
+  s->N = N;
+  s->P = csub_reduced_basis(red) + (size_t)N * nf;
+  s->nb = n_axes;
+  for (int m = 0; m < n_axes; m++) memcpy(s->basis[m], axes[m], sizeof s->basis[m]);
+  int n = s->n;
+  size_t nn = (size_t)n * n, Nn = (size_t)N * n;
+  s->Mr = calloc(nn, sizeof *s->Mr);
+  s->C = calloc(6 * (size_t)n, sizeof *s->C);
+  s->alg = calloc((size_t)n, 1);
+  s->colptr = malloc(((size_t)n + 1) * sizeof *s->colptr);
+  s->rowind = malloc(nn * sizeof *s->rowind);
+  s->qf = calloc((size_t)ntot, sizeof *s->qf);
+  s->ff = calloc((size_t)ntot, sizeof *s->ff);
+  s->Kf = calloc((size_t)ntot * ntot, sizeof *s->Kf);
+  csub_index wsz = csub_reduced_work_size(red);
+  s->work = calloc((size_t)(wsz > (csub_index)ntot * ntot ? wsz : (csub_index)ntot * ntot),
+                   sizeof *s->work);
+  s->a = calloc((size_t)n, sizeof *s->a);
+  s->b = calloc((size_t)n, sizeof *s->b);
+  s->c = calloc((size_t)n, sizeof *s->c);
+  s->z = calloc((size_t)N, sizeof *s->z);
+  MP = malloc(Nn * sizeof *MP);
+  SP = malloc(Nn * (size_t)n_axes * sizeof *SP);
+  MSP = malloc(Nn * (size_t)n_axes * sizeof *MSP);
+  Gm = malloc(6 * (size_t)N * sizeof *Gm);
+  MG = malloc(6 * (size_t)N * sizeof *MG);
+  if (!s->Mr || !s->C || !s->alg || !s->colptr || !s->rowind || !s->qf || !s->ff || !s->Kf ||
+      !s->work || !s->a || !s->b || !s->c || !s->z || !MP || !SP || !MSP || !Gm || !MG)
+    goto fail;
+  for (int m = 0; m < n_axes; m++) {
+    s->G[m] = calloc(nn, sizeof(csub_real));
+    s->GA[m] = calloc(nn, sizeof(csub_real));
+    s->D[m] = calloc(6 * (size_t)n, sizeof(csub_real));
+    if (!s->G[m] || !s->GA[m] || !s->D[m]) goto fail;
+    for (int l = 0; l < n_axes; l++)
+      if ((s->E[3 * m + l] = calloc(nn, sizeof(csub_real))) == NULL) goto fail;
+  }
+  for (int j = 0; j <= n; j++) s->colptr[j] = (csub_index)j * n;
+  for (size_t k = 0; k < nn; k++) s->rowind[k] = (csub_index)(k % (size_t)n);
+  if ((rc = fields_init(fe, origin, &fl))) goto fail;
+  if ((rc = csub_fe_matrix_create(fe, &M)) || (rc = csub_fe_mass(fe, M))) goto fail;
+  /* M P, S_m P, M S_m P, Γ, M Γ */
+  for (int j = 0; j < n; j++) csub_sparse_matvec(M, s->P + (size_t)N * j, MP + (size_t)N * j);
+  for (int m = 0; m < n_axes; m++)
+    for (int j = 0; j < n; j++) {
+      csub_real *sp = SP + Nn * m + (size_t)N * j;
+      s_apply(&fl, axes[m], s->P + (size_t)N * j, sp);
+      csub_sparse_matvec(M, sp, MSP + Nn * m + (size_t)N * j);
+    }
+  for (int k = 0; k < 6; k++) {
+    rigid_field(&fl, k, Gm + (size_t)N * k);
+    csub_sparse_matvec(M, Gm + (size_t)N * k, MG + (size_t)N * k);
+  }
+  for (int k = 0; k < 6; k++)
+    for (int l = 0; l < 6; l++)
+      s->RB[k + 6 * l] = dot((int)N, Gm + (size_t)N * k, MG + (size_t)N * l);
+  for (int j = 0; j < n; j++) {
+    const csub_real *mpj = MP + (size_t)N * j;
+    for (int i = 0; i < n; i++) s->Mr[i + (size_t)n * j] = dot((int)N, s->P + (size_t)N * i, mpj);
+    for (int k = 0; k < 6; k++) s->C[j + (size_t)n * k] = dot((int)N, mpj, Gm + (size_t)N * k);
+  }
+  for (int m = 0; m < n_axes; m++) {
+    const csub_real *SPm = SP + Nn * m;
+    for (int j = 0; j < n; j++) {
+      for (int i = 0; i < n; i++) /* G_m[i,j] = (M P_i)ᵀ S_m P_j */
+        s->G[m][i + (size_t)n * j] = dot((int)N, MP + (size_t)N * i, SPm + (size_t)N * j);
+      for (int k = 0; k < 6; k++) /* D_m[j,k] = P_jᵀ S_m M Γ_k = −(S_m P_j)ᵀ M Γ_k */
+        s->D[m][j + (size_t)n * k] = -dot((int)N, SPm + (size_t)N * j, MG + (size_t)N * k);
+    }
+    for (int l = 0; l < n_axes; l++) /* E_ml[i,j] = P_iᵀ S_m M S_l P_j (S_mᵀ = −S_m) */
+      for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++)
+          s->E[3 * m + l][i + (size_t)n * j] =
+              -dot((int)N, SPm + (size_t)N * i, MSP + Nn * l + (size_t)N * j);
+  }
+  for (int m = 0; m < n_axes; m++)
+    for (int j = 0; j < n; j++)
+      for (int i = 0; i < n; i++)
+        s->GA[m][i + (size_t)n * j] = s->G[m][i + (size_t)n * j] - s->G[m][j + (size_t)n * i];
+  /* massless coordinates (stress-only columns): zero row of M̄ */
+  csub_real mmax = 0;
+  for (size_t k = 0; k < nn; k++) mmax = fmax(mmax, fabs(s->Mr[k]));
+  for (int i = 0; i < n; i++) {
+    csub_real r = 0;
+    for (int j = 0; j < n; j++) r = fmax(r, fabs(s->Mr[i + (size_t)n * j]));
+    s->alg[i] = r <= 1e-14 * mmax;
+  }
+  rc = CSUB_OK;
+fail:
+  csub_sparse_free(&M);
+  fields_free(&fl);
+  free(MP);
+  free(SP);
+  free(MSP);
+  free(Gm);
+  free(MG);
+  if (rc) {
+    red_destroy(s);
+    return rc;
+  }
+  *self = s;
+  return CSUB_OK;
+}
