@@ -228,7 +228,7 @@ typedef enum csub_study_stiffness_kind {
 
 /** Eigenproblem solved about each state. */
 typedef enum csub_study_stiffness_method {
-  /** GYROSCOPIC when the first-order state (2n + 1) has at most 2000 entries, else
+  /** GYROSCOPIC when the first-order state (2n + 1) has at most 700 entries, else
    *  SYMMETRIC. The static path always uses the symmetric tangent problem. */
   CSUB_STIFFNESS_AUTO = 0,
   /** The linearized DAE F_y x + s F_y' x = 0 (Coriolis/gyroscopic terms kept), dense
@@ -251,6 +251,9 @@ typedef struct csub_study_stiffness_sample {
   const char *const *label;  /**< [n] "flapwise" (along the drive axis), "chordwise" (in the
                                   rotation plane, across the span), "axial", "torsion", or the
                                   tube class of csub_fe_mode_classify on static paths */
+  const char *point_type;    /**< path: the point's type ("start", "regular", "limit_max",
+                                  "limit_min", "bifurcation"); NULL for the other kinds */
+  csub_real deflection;      /**< path: tip deflection along the load [m]; else 0 */
 } csub_study_stiffness_sample;
 
 /** Options of csub_study_stiffness (zero fields take the defaults in brackets). */

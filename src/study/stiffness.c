@@ -15,7 +15,7 @@
 #include "corosub/study.h"
 #include "study/study_impl.h"
 
-enum { LABEL_LEN = 32, DENSE_MAX = 2000 };
+enum { LABEL_LEN = 32, DENSE_MAX = 700 };
 
 static double wall_now(void)
 {
@@ -407,7 +407,8 @@ static int open_table(stiff *st, const char *dir, const char *name, int n_lead,
 }
 
 /* One row (lead values already put by the caller), the callback and the summary. */
-static int emit(stiff *st, csub_real parameter, csub_real rate, int n)
+static int emit(stiff *st, csub_real parameter, csub_real rate, int n, const char *type,
+                csub_real deflection)
 {
   csub_real flap = NAN, chord = NAN;
   for (int m = 0; m < n; m++) {
@@ -438,7 +439,7 @@ static int emit(stiff *st, csub_real parameter, csub_real rate, int n)
   st->sum_low[st->n_samples] = n > 0 ? st->freq[0] : NAN;
   for (int m = 0; m < n; m++) st->label_ptr[m] = st->label[m];
   csub_study_stiffness_sample smp = {st->o.kind, st->n_samples, parameter, rate, n,
-                                     st->freq, st->label_ptr};
+                                     st->freq, st->label_ptr, type, deflection};
   st->n_samples++;
   csub_log(st->ctx, 1, "stiffness: sample = %ld, parameter = %.6g, f1_hz = %.6g (%s)",
            smp.index, parameter, n > 0 ? st->freq[0] : NAN, n > 0 ? st->label[0] : "none");
@@ -611,7 +612,7 @@ static int study_rotating(stiff *st, const char *dir)
       csub_table_put_real(st->table, spin.rate);
       csub_table_put_real(st->table, spin.rate * 30 / M_PI);
     }
-    if ((rc = emit(st, spin.rate, spin.rate, n))) break;
+    if ((rc = emit(st, spin.rate, spin.rate, n, NULL, 0))) break;
   }
   free(y);
   return rc;
@@ -649,7 +650,7 @@ static int study_maneuver(stiff *st, const char *dir)
       const csub_real lead_v[6] = {q.t, q.rate, q.accel, q.tip[0], q.tip[1], q.tip[2]};
       for (int c = 0; c < 6; c++) csub_table_put_real(st->table, lead_v[c]);
     }
-    if ((rc = emit(st, q.t, q.rate, n))) break;
+    if ((rc = emit(st, q.t, q.rate, n, NULL, 0))) break;
     if (event != CSUB_DYN_REACHED) {
       csub_log(st->ctx, 1, "stiffness: run stopped at t = %.6g s (tip bound)", q.t);
       break;
@@ -678,7 +679,7 @@ static int path_point(void *user, const csub_study_path_sample *p)
     csub_table_put_real(st->table, p->load);
     csub_table_put_real(st->table, p->deflection);
   }
-  if (rc == CSUB_OK) rc = emit(st, p->load, 0.0, n);
+  if (rc == CSUB_OK) rc = emit(st, p->load, 0.0, n, p->type, p->deflection);
   if (rc) {
     st->rc_cb = rc;
     return 1;
