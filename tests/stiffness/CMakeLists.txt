@@ -4,3 +4,8 @@ csub_add_test(test_stiffness_rotating SOURCES test_stiffness_rotating.c LIBS csu
               LABELS verify TIMEOUT 60)
 csub_add_test(test_stiffness_path SOURCES test_stiffness_path.c LIBS csub_study
               LABELS verify TIMEOUT 60)
+if(TARGET corosub_cli)
+  add_test(NAME test_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.sh
+           $<TARGET_FILE:corosub_cli> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(test_plot PROPERTIES LABELS "unit;nomemcheck" TIMEOUT 60)
+endif()

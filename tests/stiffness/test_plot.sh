@@ -1,0 +1,58 @@
+#!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# corosub plot on a synthetic result folder: the expected PNG files appear, are PNG
+# images and non-empty, nothing else is left behind; exit 2 naming gnuplot-nox when
+# gnuplot is missing. Skips (passes with a message) only if gnuplot is absent.
+set -u
+corosub="$1"
+fail=0
+check() { if ! eval "$1"; then echo "FAIL: $1"; fail=1; fi; }
+
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+d="$tmp/full"; r="$tmp/reduced"
+mkdir -p "$d" "$r"
+
+# gnuplot missing: a clear error, exit 2 (checked whether or not gnuplot is installed)
+msg=$(env PATH=/nonexistent "$corosub" plot "$d" 2>&1); rc=$?
+check "[ $rc -eq 2 ]"
+check "grep -q gnuplot-nox <<< \"\$msg\""
+
+if ! command -v gnuplot > /dev/null 2>&1; then
+  echo "test_plot: gnuplot is not installed (Debian package gnuplot-nox): figures not checked"
+  exit $fail
+fi
+
+# synthetic tables in the result-file formats of the studies
+awk 'BEGIN { print "step,branch,load_factor,load_N,arc_length,tip_ux_m,tip_uy_m,tip_uz_m,deflection_m,point_type";
+  for (i = 0; i <= 40; i++) { w = i / 100; p = 800 * sin(3.1416 * w / 0.3);
+    t = (i == 15) ? "limit_max" : "regular"; printf "%d,0,%g,%g,%g,0,%g,0,%g,%s\n", i, p, p, i, -w, w, t } }' > "$d/path.csv"
+awk 'BEGIN { print "step,branch,load_factor,load_N,arc_length,tip_ux_m,tip_uy_m,tip_uz_m,deflection_m,point_type";
+  for (i = 0; i <= 40; i++) { w = i / 100; p = 820 * sin(3.1416 * w / 0.3);
+    printf "%d,0,%g,%g,%g,0,%g,0,%g,regular\n", i, p, p, i, -w, w } }' > "$r/path.csv"
+awk 'BEGIN { print "time_s,tip_ux_m,tip_uy_m,tip_uz_m,hub_angle_rad,kinetic_J,strain_J,work_external_J,eta_1,eta_2";
+  for (i = 0; i <= 300; i++) { t = i / 100; printf "%g,%g,%g,0,%g,%g,%g,%g,%g,%g\n", t, -1e-3 * t, 0.02 * sin(6 * t), t * t, t, 0.5 * t, 1.5 * t, cos(t), sin(t) } }' > "$d/history.csv"
+printf 'point,round,value,verdict,indicator,tip_max_m,t_instability_s,wall_time_s,steps\n1,0,1,stable,0.1,0.05,nan,2,300\n2,0,1.5,unstable,2,0.5,1.7,3,500\n3,1,1.25,"failed",nan,0.2,nan,1,100\n' > "$d/sweep.csv"
+printf 'hub_rate_rad_per_s,hub_rate_rpm,f01_hz,class01,f02_hz,class02,flapwise1_hz,chordwise1_hz\n0,0,1,flapwise,1,chordwise,1,1\n10,95.5,1.5,chordwise,2,flapwise,2,1.5\n' > "$d/stiffness_rotating.csv"
+printf 'substructure,mode,frequency_hz,omega_rad_per_s,class,wave_number,class_share\ntube,1,1.5,9.4,bending_xy,1,0.99\ntube,2,50,314,axial,0,0.9\n' > "$d/modes.csv"
+printf 'integrator,rtol,wall_time_s,steps,tip_error_m\nida,1e-2,0.1,50,1e-2\nida,1e-4,0.3,150,1e-4\ngenalpha,0,0.2,100,1e-3\ngenalpha,0,0.8,400,6e-5\n' > "$d/accuracy.csv"
+
+"$corosub" plot "$d" > "$tmp/out.txt" 2>&1; rc=$?
+check "[ $rc -eq 0 ]"
+for f in path history energy participation sweep stiffness_rotating modes work_precision; do
+  check "[ -s '$d/$f.png' ]"
+  check "[ \"\$(head -c 8 '$d/$f.png' | od -An -tx1 | tr -d ' \n')\" = 89504e470d0a1a0a ]"
+done
+# nothing but the tables and the figures in the folder
+check "[ -z \"\$(ls -A '$d' | grep -v -e '\.csv$' -e '\.png$')\" ]"
+# several folders: curves overlaid into the first one, or into -o
+"$corosub" plot "$d,$r" -o "$tmp/cmp" > "$tmp/out2.txt" 2>&1; rc=$?
+check "[ $rc -eq 0 ]"
+check "[ -s '$tmp/cmp/path.png' ]"
+# a folder without tables: input error
+mkdir "$tmp/empty"
+"$corosub" plot "$tmp/empty" > /dev/null 2>&1; rc=$?
+check "[ $rc -eq 2 ]"
+[ $fail -ne 0 ] && cat "$tmp/out.txt" "$tmp/out2.txt"
+echo "test_plot: failures = $fail"
+exit $fail
