@@ -2,6 +2,8 @@
 # The dyn room: corotational substructure dynamics on IDA with KLU (docs/dynamics.md).
 csub_add_room(dyn
   SOURCES sub_full.c sub_reduced.c system.c integrator.c steady.c linsol.c
+          rigid_system.c rigid_joint.c rigid_spring.c rigid_residual.c rigid_ic.c
+          rigid_integrator.c rigid_output.c
   DEPENDS csub_core csub_la csub_fe csub_output csub_reduce)
 
 # Benchmark (run from the repository root; argument: t_end in s, default 3).
