@@ -428,6 +428,19 @@ static void fig_stiffness(plotter *pl, folder *fd, int nd)
                  (int)(strstr(nm, "_hz") - nm), nm);
         add_series(&f, t, x, c, title, "linespoints pt 7 ps 0.6");
       }
+      /* the lowest of each beam class, open symbols over the sorted curves */
+      static const char *const cls[2][2] = {{"flapwise1_hz", "1st flapwise"},
+                                            {"chordwise1_hz", "1st chordwise"}};
+      for (int c = 0; c < 2; c++) {
+        int y = csv_col(t, cls[c][0]);
+        int any = 0;
+        for (long r = 0; y >= 0 && r < t->nrows; r++) any |= !isnan(t->num[r * t->ncols + y]);
+        if (!any) continue;
+        char title[160];
+        snprintf(title, sizeof title, "%s%s%s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "",
+                 cls[c][1]);
+        add_series(&f, t, x, y, title, c ? "points pt 8 ps 2" : "points pt 6 ps 2");
+      }
     }
     draw(pl, &f);
   }
