@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* bench_reduce: time to build model 1 and model 2 of the paper-like half tube (20 x 40,
- * models/tube.yaml) and the reduced force + tangent evaluation for n = 20 and 26.
+ * models/tube.yaml) and the reduced force + tangent evaluation for n = 20 and 26
+ * (condensed, quartic, and tied, cubic).
  * Run from the repository root. Prints `bench_reduce: key = value` lines. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -23,13 +24,16 @@ static void eval_timing(const csub_reduced *red)
 {
   const int n = csub_reduced_size(red);
   csub_real *q = calloc((size_t)n, sizeof *q), *f = malloc((size_t)n * sizeof *f);
-  csub_real *K = malloc((size_t)n * n * sizeof *K), *w = malloc((size_t)n * n * sizeof *w);
+  csub_real *K = malloc((size_t)n * n * sizeof *K);
+  csub_real *w = malloc((size_t)csub_reduced_work_size(red) * sizeof *w);
   for (int i = csub_reduced_n_frame(red); i < n; i++) q[i] = 1e-3 * (i % 5 - 2);
   const int reps = 20000;
   double t0 = now();
   for (int r = 0; r < reps; r++) csub_reduced_force_tangent(red, q, f, K, w);
   double t = (now() - t0) / reps;
-  printf("bench_reduce: n = %d\nbench_reduce: force_tangent_us_n%d = %.3f\n", n, n, 1e6 * t);
+  const char *kind = csub_reduced_stress_kind(red) == CSUB_STRESS_CONDENSED ? "condensed" : "tied";
+  printf("bench_reduce: n = %d\nbench_reduce: force_tangent_us_n%d_%s = %.3f\n", n, n, kind,
+         1e6 * t);
   free(q), free(f), free(K), free(w);
 }
 
@@ -52,12 +56,13 @@ int main(int argc, char **argv)
     pts[i] = s->node_point[sub->interfaces[i].node_index];
   printf("bench_reduce: unknowns = %lld\nbench_reduce: elements = %lld\n",
          (long long)csub_fe_n_unknowns(s->fe), (long long)csub_fe_n_elements(s->fe));
-  struct { const char *name; csub_reduce_options o; } cases[3] = {
+  struct { const char *name; csub_reduce_options o; } cases[4] = {
       {"model1", {.natural_modes = 14}},
       {"model2", {.natural_modes = 10, .static_modes = 4}},
-      {"n26", {.natural_modes = 20}}};
+      {"n26", {.natural_modes = 20}},
+      {"n26_tied", {.natural_modes = 20, .stress = CSUB_STRESS_TIED}}};
   int rc = 0;
-  for (int c = 0; c < 3; c++) {
+  for (int c = 0; c < 4; c++) {
     csub_reduced *red = NULL;
     csub_reduce_stats st;
     double t0 = now();

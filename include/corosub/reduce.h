@@ -71,7 +71,7 @@ typedef enum csub_mode_kind {
   CSUB_MODE_STATIC = 3,     /**< static equilibrium mode (state C or D, ±P) */
   CSUB_MODE_DERIVATIVE = 4, /**< modal derivative ∂φ_a/∂η_b */
   CSUB_MODE_CUSTOM = 5,     /**< supplied by the caller */
-  CSUB_MODE_STRESS = 6      /**< stress part of internal modes alone (split_stress) */
+  CSUB_MODE_STRESS = 6      /**< stress part of internal modes alone (CSUB_STRESS_SPLIT) */
 } csub_mode_kind;
 
 /** Capacity of a mode label (provenance text, e.g. "natural 3 f=41.2Hz"). */
@@ -93,6 +93,33 @@ typedef enum csub_static_source {
                                 along the critical mode (see docs/reduction.md) */
 } csub_static_source;
 
+/**
+ * How the stress unknowns of the mixed form enter a reduced model (docs/reduction.md,
+ * "Why the tied model is too soft").
+ *
+ * CONDENSED: the reduced coordinates describe the displacement field u = Φq only; the
+ *   element stress resultants are condensed element by element, σ*(u) = H⁻¹ε(u) with
+ *   ε(u) = Bu + ½Q(u,u) the element strains and H the element flexibility. Since the
+ *   stresses are element-local this is exactly the full model's energy W(u, σ*(u)) as a
+ *   function of u, so the reduced model is a Rayleigh–Ritz approximation of a minimum
+ *   principle (stiffer than the full model, a state in the span is an exact
+ *   equilibrium). The energy is QUARTIC in q, not cubic:
+ *     W = ½qᵀĀq + ⅙T(q,q,q) + (1/24)T4(q,q,q,q),  T4 from ⅛‖Q(Φq,Φq)‖²_{H⁻¹};
+ *   force and tangent cost O(n⁴). The stress parts of Ψ's columns are set to the
+ *   linear stresses H⁻¹Bφ_i (so Ā and T equal Ψᵀ A_lin Ψ and ψ_iᵀA1(ψ_j)ψ_k).
+ * TIED: the seed's Eq. 20–21 read literally: z = Ψq with each column's stress part
+ *   carried at the amplitude of its displacement part; cubic energy, O(n³). The
+ *   stresses are confined to the span of the modes' stress parts and the functional is
+ *   a maximum in the stresses, so the model is SOFTER than the full one (measured).
+ * SPLIT: as TIED, but the stress parts of the internal modes get their own massless
+ *   coordinates (CSUB_MODE_STRESS columns, Euclidean-orthonormalized). Cubic, O(n³).
+ */
+typedef enum csub_reduce_stress {
+  CSUB_STRESS_CONDENSED = 0,
+  CSUB_STRESS_TIED = 1,
+  CSUB_STRESS_SPLIT = 2
+} csub_reduce_stress;
+
 /** Options of csub_reduce_build (zero fields take the defaults in brackets). */
 typedef struct csub_reduce_options {
   int natural_modes;     /**< fixed-interface natural modes [0] */
@@ -103,13 +130,9 @@ typedef struct csub_reduce_options {
   csub_real d_factor;    /**< state D at d_factor × C's deflection [1.5] */
   csub_static_source static_source; /**< [CSUB_STATIC_AUTO] */
   int no_orthonormalize; /**< 1: keep internal modes as computed (tests) [0] */
-  /** 1: give the stress resultants of the internal modes their own coordinates: each
-   *  internal mode contributes its displacement part (stress part zero) and its
-   *  stress part as a separate massless column (Euclidean-orthonormalized, dependent
-   *  ones dropped). Doubles the internal count; see docs/reduction.md for why
-   *  (stresses tied to displacement amplitudes make the reduced mixed model
-   *  softer). [0] */
-  int split_stress;
+  /** how the element stress resultants enter the reduced model
+   *  [CSUB_STRESS_CONDENSED]; see csub_reduce_stress and docs/reduction.md */
+  csub_reduce_stress stress;
 } csub_reduce_options;
 
 /** Statistics and measured numbers of a build (all outputs). */
@@ -164,11 +187,16 @@ CSUB_API int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_inter
  *               of z vectors (e.g. the identity for a test)
  * @param info   n mode descriptions (copied) or NULL (all CSUB_MODE_CUSTOM)
  * @param n_frame number of leading columns that are frame modes (0..n)
+ * @param stress  CSUB_STRESS_TIED: the columns are used as given (stress parts
+ *               included, cubic energy); CSUB_STRESS_CONDENSED: only their displacement
+ *               parts count, the stresses are condensed (quartic energy; the stored
+ *               columns get the linear stresses H⁻¹Bφ). CSUB_STRESS_SPLIT is refused
+ *               here (CSUB_EINPUT): split the columns yourself and pass them TIED.
  * Other arguments and returns as csub_reduce_build.
  */
 CSUB_API int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n,
                                  const csub_real *psi, const csub_mode_info *info, int n_frame,
-                                 csub_reduced **out);
+                                 csub_reduce_stress stress, csub_reduced **out);
 
 /** Free and set *red to NULL; accepts NULL and *red == NULL. */
 CSUB_API void csub_reduced_free(csub_reduced **red);
@@ -179,6 +207,8 @@ CSUB_API int csub_reduced_size(const csub_reduced *red);
 CSUB_API int csub_reduced_n_frame(const csub_reduced *red);
 /** Length N of the full z (fe unknowns). */
 CSUB_API csub_index csub_reduced_n_full(const csub_reduced *red);
+/** Stress formulation of the object (CSUB_STRESS_TIED for NULL). */
+CSUB_API csub_reduce_stress csub_reduced_stress_kind(const csub_reduced *red);
 /** Description of column i (NULL if out of range). */
 CSUB_API const csub_mode_info *csub_reduced_mode(const csub_reduced *red, int i);
 /** Name of a mode kind ("frame", "constraint", "natural", ...). */
@@ -191,6 +221,10 @@ CSUB_API const csub_real *csub_reduced_basis(const csub_reduced *red);
 CSUB_API const csub_real *csub_reduced_linear(const csub_reduced *red);
 /** T, n³: T_ijk = ψ_iᵀ A1(ψ_j) ψ_k at tensor[i + n k + n² j] (slab j = Ψᵀ A1(ψ_j) Ψ). */
 CSUB_API const csub_real *csub_reduced_tensor(const csub_reduced *red);
+/** Quartic tensor T4 (n⁴, fully symmetric, T4[i + n k + n² j + n³ l]) of a CONDENSED
+ *  object, NULL otherwise: T4_ijkl = b_ijkl + b_ikjl + b_iljk, b_ijkl = E_ijᵀH⁻¹E_kl,
+ *  E_ij = Q(φ_i, φ_j) the quadratic element strains of two modes. */
+CSUB_API const csub_real *csub_reduced_quartic(const csub_reduced *red);
 /** M̄ = Ψᵀ M Ψ, n × n [kg, kg m, kg m² by column kinds]. */
 CSUB_API const csub_real *csub_reduced_mass(const csub_reduced *red);
 /** Ψᵀ p, n (p the fe model's reference load). */
@@ -206,24 +240,43 @@ CSUB_API void csub_reduced_rigid_coupling(const csub_reduced *red, const csub_re
                                           const csub_real **rigid_mass, const int **mask);
 
 /* -------------------------------------------------------------- evaluation
- * q has n entries; no allocation; cost O(n³). Return CSUB_OK, CSUB_EINVAL
- * (NULL), CSUB_ERECOVERABLE (non-finite q; outputs unspecified). */
+ * q has n entries; no allocation; cost O(n³) (TIED, SPLIT) or O(n⁴) (CONDENSED:
+ * the quartic terms ⅙T4(·,q,q,q) in the force, ½T4(·,·,q,q) in the tangent and
+ * (1/24)T4(q,q,q,q) in the energy are added to the formulas below). Return CSUB_OK,
+ * CSUB_EINVAL (NULL), CSUB_ERECOVERABLE (non-finite q; outputs unspecified). */
 
-/** Minimal workspace length (reals) of the evaluation functions: n². */
+/** Minimal workspace length (reals) of the evaluation functions: n² (TIED, SPLIT) or
+ *  n³ + 2n² (CONDENSED). */
 CSUB_API csub_index csub_reduced_work_size(const csub_reduced *red);
 /** f̄(q) = Ā_lin q + ½ B(q) q, B(q) = Σ_j q_j T_·j· (seed Eqs. 13, 21). */
 CSUB_API int csub_reduced_force(const csub_reduced *red, const csub_real *q, csub_real *f,
                                 csub_real *work);
-/** K̄(q) = Ā_lin + B(q) into K (n × n column-major); the tangent of f̄ (Eq. 15). */
-CSUB_API int csub_reduced_tangent(const csub_reduced *red, const csub_real *q, csub_real *K);
+/** K̄(q) = Ā_lin + B(q) into K (n × n column-major); the tangent of f̄ (Eq. 15).
+ *  work: csub_reduced_work_size() reals for CONDENSED objects, may be NULL otherwise. */
+CSUB_API int csub_reduced_tangent(const csub_reduced *red, const csub_real *q, csub_real *K,
+                                  csub_real *work);
 /** Force and tangent together (one tensor contraction); f or K may be NULL. */
 CSUB_API int csub_reduced_force_tangent(const csub_reduced *red, const csub_real *q,
                                         csub_real *f, csub_real *K, csub_real *work);
 /** W(q) = ½ qᵀĀ_lin q + ⅙ qᵀB(q)q [J] (Eq. 21). */
 CSUB_API int csub_reduced_energy(const csub_reduced *red, const csub_real *q, csub_real *W,
                                  csub_real *work);
-/** z = Ψ q (N entries: displacements, rotations and stress resultants for output). */
+/** z = Ψ q (N entries: displacements, rotations and stress resultants for output).
+ *  CONDENSED objects: the stresses are the linear part H⁻¹BΦq only (exact
+ *  displacements; the quadratic stresses need the fe model: csub_reduced_expand_condensed). */
 CSUB_API int csub_reduced_expand(const csub_reduced *red, const csub_real *q, csub_real *z);
+
+/**
+ * z = (Φq, σ*(Φq)) with the stresses condensed element by element from the
+ * displacements (σ* = H⁻¹ε(u), the full model's stress equations solved exactly):
+ * the state a CONDENSED model represents. Works for any object (only Ψ's displacement
+ * parts are used). Factorizes the stress block of A_lin (KLU) at each call.
+ * @param fe the fe model the basis was built on
+ * @return CSUB_OK; CSUB_EINPUT (N differs); CSUB_ENOMEM; the fe/KLU codes.
+ */
+CSUB_API int csub_reduced_expand_condensed(csub_context *ctx, const csub_reduced *red,
+                                           csub_fe_model *fe, const csub_real *q,
+                                           csub_real *z);
 
 /**
  * How well the basis represents a full state z* (e.g. a state of the full

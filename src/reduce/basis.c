@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The component-mode basis of seed Eq. (20): frame rigid-body fields, constraint
  * modes by static condensation, fixed-interface natural modes, static equilibrium
- * modes and modal derivatives, the internal ones M-orthonormalized. */
+ * modes and modal derivatives, the internal ones M-orthonormalized; the stress
+ * formulation (condensed, tied, split) decides what the columns' stress parts mean. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -62,6 +63,8 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   csub_reduce_options o = {0};
   if (opts) o = *opts;
   if (o.d_factor == 0) o.d_factor = 1.5;
+  if ((unsigned)o.stress > CSUB_STRESS_SPLIT)
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: unknown stress formulation %d", (int)o.stress);
   if (o.natural_modes < 0 || o.modal_derivatives < 0 ||
       (o.static_modes != 0 && o.static_modes != 2 && o.static_modes != 4) || o.d_factor <= 1)
     return CSUB_ERROR(ctx, CSUB_EINPUT,
@@ -237,7 +240,7 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   /* optional split: displacement parts and (separately) stress parts of the internal modes */
   int nstr = 0;
   csub_real *scol = NULL;
-  if (o.split_stress && nint > 0) {
+  if (o.stress == CSUB_STRESS_SPLIT && nint > 0) {
     scol = calloc((size_t)N * nint, sizeof *scol);
     unsigned char *is_s = calloc((size_t)N, 1);
     if (!scol || !is_s) {
@@ -315,7 +318,10 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     csub_sparse_matvec(A, red->psi + (size_t)N * f, work);
     for (csub_index i = 0; i < N; i++) st.frame_residual = fmax(st.frame_residual, fabs(work[i]) / amax);
   }
+  red->stress = o.stress == CSUB_STRESS_CONDENSED ? CSUB_STRESS_CONDENSED : CSUB_STRESS_TIED;
+  if (o.stress == CSUB_STRESS_CONDENSED && (rc = red_condense_columns(red, fe))) goto fail;
   if ((rc = red_operators(red, fe, X0))) goto fail;
+  if (o.stress == CSUB_STRESS_CONDENSED && (rc = red_quartic(red, fe))) goto fail;
   st.time_operators = red_now() - t3;
   st.n_frame = nf;
   st.n_constraint = nc;

@@ -12,7 +12,7 @@
 
 #define RED_MAGIC "CSUBRED"
 #define RED_END "CSUBEND"
-#define RED_VERSION 1u
+#define RED_VERSION 2u
 #define RED_MODE_BYTES (4 + 4 + 8 + 8 + CSUB_MODE_LABEL_MAX)
 
 typedef struct wbuf {
@@ -68,7 +68,7 @@ int csub_reduced_write(csub_context *ctx, const csub_reduced *red, const char *f
   wbuf b = {0};
   put(&b, RED_MAGIC "", 8);
   put_i32(&b, RED_VERSION);
-  put_i32(&b, 0);
+  put_i32(&b, (int32_t)red->stress);
   put_text(&b, hash, 64);
   put_text(&b, name, 64);
   put_i64(&b, red->N);
@@ -87,6 +87,7 @@ int csub_reduced_write(csub_context *ctx, const csub_reduced *red, const char *f
   put(&b, red->psi, N * n * 8);
   put(&b, red->alin, n * n * 8);
   put(&b, red->T, n * n * n * 8);
+  if (red->T4) put(&b, red->T4, n * n * n * n * 8);
   put(&b, red->mass, n * n * 8);
   put(&b, red->load, n * 8);
   put(&b, red->coupling, 6 * n * 8);
@@ -163,12 +164,25 @@ int csub_reduced_load(csub_context *ctx, const char *file, csub_reduced **out, c
   if (!get(&b, hash, 64) || !get(&b, name, 64) || !get(&b, &N, 8) || !get(&b, &n, 8) ||
       !get(&b, &nf, 8) || !get(&b, &npts, 8) || !get(&b, &nel, 8))
     goto truncated;
-  if (N < 1 || n < 1 || n > 100000 || nf < 0 || nf > n || (double)N * (double)n * 8 > (double)size) {
+  if (N < 1 || n < 1 || n > 100000 || nf < 0 || nf > n || (double)N * (double)n * 8 > (double)size ||
+      (double)n * n * n * (reserved == CSUB_STRESS_CONDENSED ? n : 1) * 8 > (double)size) {
     CSUB_ERROR(ctx, rc, "reduce: '%s': inconsistent sizes (N = %lld, n = %lld)", file,
                (long long)N, (long long)n);
     goto fail;
   }
+  if (reserved > CSUB_STRESS_SPLIT) {
+    CSUB_ERROR(ctx, rc, "reduce: '%s': unknown stress formulation %u", file, (unsigned)reserved);
+    goto fail;
+  }
   if ((rc = red_alloc(ctx, N, (int)n, &r))) goto fail;
+  r->stress = (csub_reduce_stress)reserved;
+  if (r->stress == CSUB_STRESS_CONDENSED) {
+    r->T4 = malloc((size_t)n * n * n * n * sizeof *r->T4);
+    if (!r->T4) {
+      rc = CSUB_ERROR(ctx, CSUB_ENOMEM, "reduce: quartic tensor of '%s'", file);
+      goto fail;
+    }
+  }
   rc = CSUB_EINPUT;
   r->n_frame = (int)nf;
   r->n_points = npts;
@@ -187,7 +201,8 @@ int csub_reduced_load(csub_context *ctx, const char *file, csub_reduced **out, c
   }
   const size_t nn = (size_t)n * (size_t)n;
   if (!get(&b, r->psi, (size_t)N * (size_t)n * 8) || !get(&b, r->alin, nn * 8) ||
-      !get(&b, r->T, nn * (size_t)n * 8) || !get(&b, r->mass, nn * 8) ||
+      !get(&b, r->T, nn * (size_t)n * 8) || (r->T4 && !get(&b, r->T4, nn * nn * 8)) ||
+      !get(&b, r->mass, nn * 8) ||
       !get(&b, r->load, (size_t)n * 8) || !get(&b, r->coupling, 6 * (size_t)n * 8) ||
       !get(&b, r->rigid_mass, 36 * 8))
     goto truncated;

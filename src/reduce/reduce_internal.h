@@ -15,6 +15,8 @@ struct csub_reduced {
   csub_real *psi;       /* N x n */
   csub_real *alin;      /* n x n */
   csub_real *T;         /* n^3, slab j = Psi^T A1(psi_j) Psi */
+  csub_reduce_stress stress; /* formulation */
+  csub_real *T4;        /* n^4 quartic tensor (CONDENSED only, else NULL) */
   csub_real *mass;      /* n x n */
   csub_real *load;      /* n */
   csub_real *coupling;  /* n x 6 */
@@ -32,6 +34,15 @@ int red_rigid_field(const csub_fe_model *fe, const csub_real X0[3], int k, csub_
 
 /** Fill Ā_lin, T, M̄, Ψᵀp and the rigid couplings from red->psi (frame point X0). */
 int red_operators(csub_reduced *red, csub_fe_model *fe, const csub_real X0[3]);
+
+/** CONDENSED formulation: replace the stress parts of red->psi by the linear stresses
+ *  H⁻¹Bφ_i (before red_operators). */
+int red_condense_columns(csub_reduced *red, csub_fe_model *fe);
+/** CONDENSED formulation: allocate and fill red->T4 from the displacement parts of
+ *  red->psi (after red_condense_columns). */
+int red_quartic(csub_reduced *red, csub_fe_model *fe);
+/** 1-flags of the stress unknowns of fe (N entries, caller frees). NULL on ENOMEM. */
+csub_index *red_stress_mask(const csub_fe_model *fe);
 
 /** Wall-clock seconds (monotonic). */
 double red_now(void);

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The reduced substructure object: storage, accessors and the O(n³) evaluation
- * of the reduced cubic energy, force and tangent (seed Eqs. 13, 15, 21). */
+ * of the reduced cubic (or condensed quartic) energy, force and tangent (seed Eqs. 13,
+ * 15, 21). */
 #define _POSIX_C_SOURCE 200809L
 #include <cblas.h>
 #include <math.h>
@@ -27,6 +28,7 @@ int red_alloc(csub_context *ctx, csub_index N, int n, csub_reduced **out)
   r->ctx = ctx;
   r->n = n;
   r->N = N;
+  r->stress = CSUB_STRESS_TIED;
   r->info = calloc((size_t)n, sizeof *r->info);
   r->psi = calloc((size_t)N * (size_t)n, sizeof *r->psi);
   r->alin = calloc(nn, sizeof *r->alin);
@@ -56,6 +58,7 @@ void csub_reduced_free(csub_reduced **red)
   free(r->psi);
   free(r->alin);
   free(r->T);
+  free(r->T4);
   free(r->mass);
   free(r->load);
   free(r->coupling);
@@ -73,11 +76,18 @@ const csub_mode_info *csub_reduced_mode(const csub_reduced *red, int i)
 const csub_real *csub_reduced_basis(const csub_reduced *red) { return red ? red->psi : NULL; }
 const csub_real *csub_reduced_linear(const csub_reduced *red) { return red ? red->alin : NULL; }
 const csub_real *csub_reduced_tensor(const csub_reduced *red) { return red ? red->T : NULL; }
+const csub_real *csub_reduced_quartic(const csub_reduced *red) { return red ? red->T4 : NULL; }
+csub_reduce_stress csub_reduced_stress_kind(const csub_reduced *red)
+{
+  return red ? red->stress : CSUB_STRESS_TIED;
+}
 const csub_real *csub_reduced_mass(const csub_reduced *red) { return red ? red->mass : NULL; }
 const csub_real *csub_reduced_load_vector(const csub_reduced *red) { return red ? red->load : NULL; }
 csub_index csub_reduced_work_size(const csub_reduced *red)
 {
-  return red ? (csub_index)red->n * red->n : 0;
+  if (!red) return 0;
+  const csub_index n = red->n;
+  return red->T4 ? n * n * n + 2 * n * n : n * n;
 }
 
 void csub_reduced_rigid_coupling(const csub_reduced *red, const csub_real **C,
@@ -116,14 +126,38 @@ static void contract(const csub_reduced *r, const csub_real *q, csub_real *B)
   cblas_dgemv(CblasColMajor, CblasNoTrans, nn, n, 1.0, r->T, nn, q, 1, 0.0, B, 1);
 }
 
+/* X(q) = Σ_jl q_j q_l T4_·j·l (CONDENSED): T4 as n³ × n, then n² × n; w has n³ reals. */
+static void contract4(const csub_reduced *r, const csub_real *q, csub_real *X, csub_real *w)
+{
+  const int n = r->n, nn = n * n, n3 = nn * n;
+  cblas_dgemv(CblasColMajor, CblasNoTrans, n3, n, 1.0, r->T4, n3, q, 1, 0.0, w, 1);
+  cblas_dgemv(CblasColMajor, CblasNoTrans, nn, n, 1.0, w, nn, q, 1, 0.0, X, 1);
+}
+
+/* f = Ā q + ½ B q [+ ⅙ X q],  K = Ā + B [+ ½ X]  (seed Eqs. 13, 15; quartic terms of the
+ * condensed energy, docs/reduction.md). */
 int csub_reduced_force_tangent(const csub_reduced *red, const csub_real *q, csub_real *f,
                                csub_real *K, csub_real *work)
 {
-  if (!red || !q || (f && !work && !K)) return CSUB_EINVAL;
+  if (!red || !q || (!f && !K)) return CSUB_EINVAL;
+  if (red->T4 && !work) return CSUB_EINVAL;
   if (!finite_vector(red->n, q)) return CSUB_ERECOVERABLE;
   const int n = red->n, nn = n * n;
   csub_real *B = K ? K : work;
   if (B == NULL) return CSUB_EINVAL;
+  if (red->T4) {
+    csub_real *X = work + (size_t)nn * n, *Bf = X + nn;
+    contract4(red, q, X, work);
+    contract(red, q, B);
+    if (f) { /* Bf = B + X/3 */
+      for (int k = 0; k < nn; k++) Bf[k] = B[k] + X[k] / 3.0;
+      cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 0.5, Bf, n, q, 1, 0.0, f, 1);
+      cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 1.0, red->alin, n, q, 1, 1.0, f, 1);
+    }
+    if (K)
+      for (int k = 0; k < nn; k++) K[k] += red->alin[k] + 0.5 * X[k];
+    return CSUB_OK;
+  }
   contract(red, q, B);
   if (f) { /* f = Ā q + ½ B q */
     cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 0.5, B, n, q, 1, 0.0, f, 1);
@@ -141,27 +175,32 @@ int csub_reduced_force(const csub_reduced *red, const csub_real *q, csub_real *f
   return csub_reduced_force_tangent(red, q, f, NULL, work);
 }
 
-int csub_reduced_tangent(const csub_reduced *red, const csub_real *q, csub_real *K)
+int csub_reduced_tangent(const csub_reduced *red, const csub_real *q, csub_real *K,
+                         csub_real *work)
 {
   if (!K) return CSUB_EINVAL;
-  return csub_reduced_force_tangent(red, q, NULL, K, NULL);
+  return csub_reduced_force_tangent(red, q, NULL, K, work);
 }
 
+/* W = ½qᵀĀq + ⅙qᵀB(q)q [+ (1/24)qᵀX(q)q]  (seed Eq. 21; quartic term if condensed). */
 int csub_reduced_energy(const csub_reduced *red, const csub_real *q, csub_real *W,
                         csub_real *work)
 {
   if (!red || !q || !W || !work) return CSUB_EINVAL;
   if (!finite_vector(red->n, q)) return CSUB_ERECOVERABLE;
-  const int n = red->n;
-  contract(red, q, work); /* work = B(q) */
+  const int n = red->n, nn = n * n;
+  csub_real *X = red->T4 ? work + (size_t)nn * n : NULL, *Bq = X ? X + nn : work;
+  if (X) contract4(red, q, X, work);
+  contract(red, q, Bq); /* B(q) */
   csub_real e = 0;
   for (int j = 0; j < n; j++) {
-    csub_real s2 = 0, s3 = 0;
+    csub_real s2 = 0, s3 = 0, s4 = 0;
     for (int i = 0; i < n; i++) {
       s2 += red->alin[i + (size_t)n * j] * q[i];
-      s3 += work[i + (size_t)n * j] * q[i];
+      s3 += Bq[i + (size_t)n * j] * q[i];
+      if (X) s4 += X[i + (size_t)n * j] * q[i];
     }
-    e += q[j] * (0.5 * s2 + s3 / 6.0);
+    e += q[j] * (0.5 * s2 + s3 / 6.0 + s4 / 24.0);
   }
   *W = e;
   return CSUB_OK;

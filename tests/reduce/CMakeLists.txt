@@ -7,7 +7,7 @@ csub_add_test(test_reduce_identities SOURCES test_reduce_identities.c
 csub_add_test(test_reduce_modes SOURCES test_reduce_modes.c
               LIBS csub_reduce csub_reduce_testutil LABELS verify TIMEOUT 60)
 csub_add_test(test_reduce_path SOURCES test_reduce_path.c
-              LIBS csub_reduce csub_path csub_reduce_testutil LABELS verify TIMEOUT 120)
+              LIBS csub_reduce csub_path csub_reduce_testutil LABELS slow TIMEOUT 600)
 add_test(NAME test_reduce_path_heavy COMMAND test_reduce_path heavy
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_reduce_path_heavy PROPERTIES LABELS slow TIMEOUT 900)

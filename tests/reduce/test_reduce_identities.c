@@ -34,7 +34,7 @@ static void full_space(void)
   for (csub_index k = 0; k < N * N; k++) psi[k] = 0.3 * urand(&seed);
   for (csub_index k = 0; k < N; k++) psi[k + N * k] += 1;
   csub_reduced *red = NULL;
-  CHECK_OK(csub_reduced_create(ctx, fe, n, psi, NULL, 0, &red));
+  CHECK_OK(csub_reduced_create(ctx, fe, n, psi, NULL, 0, CSUB_STRESS_TIED, &red));
   csub_real *q = malloc((size_t)n * sizeof *q), *z = malloc((size_t)N * sizeof *z);
   csub_real *f = malloc((size_t)N * sizeof *f), *fr = malloc((size_t)n * sizeof *fr);
   csub_real *Kr = malloc((size_t)n * n * sizeof *Kr), *work = malloc((size_t)n * n * sizeof *work);
@@ -97,6 +97,71 @@ static void full_space(void)
   csub_reduced_free(&red);
   CHECK(red == NULL);
   csub_reduced_free(NULL);
+  csub_fe_model_free(&fe);
+}
+
+/* CONDENSED formulation against the fe model: for any basis, the reduced energy and force
+ * at q equal the fe model's W and Ψᵀf at z* = (Φq, σ*(Φq)), the state whose stress
+ * resultants solve the full model's stress equations (checked: f_σ(z*) = 0). */
+static void condensed_vs_fe(void)
+{
+  csub_fe_model *fe = NULL;
+  csub_index pts[2];
+  CHECK_OK(rt_tube(ctx, 4, 4, 1, 0.3, 0, 50.0, 0, &fe, pts));
+  const csub_index N = csub_fe_n_unknowns(fe);
+  const int n = 24;
+  unsigned seed = 11;
+  csub_real *psi = malloc((size_t)N * n * sizeof *psi);
+  for (csub_index k = 0; k < N * n; k++) psi[k] = urand(&seed);
+  csub_reduced *red = NULL;
+  CHECK_OK(csub_reduced_create(ctx, fe, n, psi, NULL, 0, CSUB_STRESS_CONDENSED, &red));
+  csub_reduced *bad = NULL;
+  CHECK(csub_reduced_create(ctx, fe, n, psi, NULL, 0, CSUB_STRESS_SPLIT, &bad) == CSUB_EINPUT);
+  CHECK(bad == NULL);
+  if (!red) {
+    free(psi);
+    csub_fe_model_free(&fe);
+    return;
+  }
+  csub_real *q = malloc((size_t)n * sizeof *q), *z = malloc((size_t)N * sizeof *z);
+  csub_real *f = malloc((size_t)N * sizeof *f), *fr = malloc((size_t)n * sizeof *fr);
+  csub_real *work = malloc((size_t)csub_reduced_work_size(red) * sizeof *work);
+  csub_index *smask = calloc((size_t)N, sizeof *smask);
+  for (csub_index e = 0; e < csub_fe_n_elements(fe); e++)
+    for (int k = 0; k < 64 && csub_fe_stress_index(fe, e, k) >= 0; k++)
+      smask[csub_fe_stress_index(fe, e, k)] = 1;
+  /* amplitudes large enough for the quartic term to matter (slopes ~ 0.1) */
+  for (int i = 0; i < n; i++) q[i] = 0.01 * urand(&seed);
+  CHECK_OK(csub_reduced_expand_condensed(ctx, red, fe, q, z));
+  CHECK_OK(csub_fe_internal_force(fe, z, f));
+  double fs = 0, fu = 0;
+  for (csub_index k = 0; k < N; k++) (smask[k] ? (fs = fmax(fs, fabs(f[k]))) : (fu = fmax(fu, fabs(f[k]))));
+  double W = 0, Wr = 0, W2 = 0;
+  CHECK_OK(csub_fe_energy(fe, z, &W));
+  CHECK_OK(csub_reduced_energy(red, q, &Wr, work));
+  CHECK_OK(csub_reduced_force(red, q, fr, work));
+  double emax = 0, fmax_ = 0;
+  for (int i = 0; i < n; i++) {
+    double s = 0;
+    for (csub_index k = 0; k < N; k++) s += psi[k + N * i] * (smask[k] ? 0 : f[k]);
+    emax = fmax(emax, fabs(s - fr[i]));
+    fmax_ = fmax(fmax_, fabs(s));
+  }
+  /* the tied model with the same (linear-stress) columns lacks the quartic term */
+  csub_reduced *tied = NULL;
+  CHECK_OK(csub_reduced_create(ctx, fe, n, csub_reduced_basis(red), NULL, 0, CSUB_STRESS_TIED,
+                               &tied));
+  if (tied) CHECK_OK(csub_reduced_energy(tied, q, &W2, work));
+  printf("test_reduce_identities: condensed vs fe: energy %.12g (fe %.12g, tied %.6g), force "
+         "error %.3g of %.3g, stress residual %.3g (force scale %.3g)\n", Wr, W, W2, emax, fmax_,
+         fs, fu);
+  CHECK(fs <= 1e-9 * fu);
+  CHECK_CLOSE(Wr, W, 1e-9, 0);
+  CHECK(emax <= 1e-9 * fmax_);
+  CHECK(W2 < W * (1 - 1e-3)); /* tied energy lower: the softening of the tied model */
+  csub_reduced_free(&tied);
+  free(psi), free(q), free(z), free(f), free(fr), free(work), free(smask);
+  csub_reduced_free(&red);
   csub_fe_model_free(&fe);
 }
 
@@ -190,7 +255,9 @@ static void built_basis(void)
 
   /* force and tangent against central differences of the reduced energy / force */
   csub_real *q = calloc((size_t)n, sizeof *q), *f = malloc((size_t)n * sizeof *f);
-  csub_real *K = malloc(nn * sizeof *K), *work = malloc(nn * sizeof *work);
+  csub_real *K = malloc(nn * sizeof *K);
+  csub_real *work = malloc((size_t)csub_reduced_work_size(red) * sizeof *work);
+  CHECK(csub_reduced_stress_kind(red) == CSUB_STRESS_CONDENSED && csub_reduced_quartic(red));
   csub_real *fp = malloc((size_t)n * sizeof *fp), *fm = malloc((size_t)n * sizeof *fm);
   unsigned seed = 3;
   for (int i = 3; i < n; i++) q[i] = (i < 6 ? 2e-3 : 0.02) * urand(&seed);
@@ -222,7 +289,8 @@ static void built_basis(void)
   CHECK(kd > 1e-6 * ksc);
   q[0] = NAN;
   CHECK(csub_reduced_force(red, q, f, work) == CSUB_ERECOVERABLE);
-  CHECK(csub_reduced_tangent(NULL, q, K) == CSUB_EINVAL);
+  CHECK(csub_reduced_tangent(NULL, q, K, work) == CSUB_EINVAL);
+  CHECK(csub_reduced_tangent(red, q, K, NULL) == CSUB_EINVAL); /* condensed needs work */
 
   /* projection error: a state in the span is represented exactly, a random one is not */
   csub_real *z = malloc((size_t)N * sizeof *z), *qp = malloc((size_t)n * sizeof *qp), rel = 1;
@@ -286,6 +354,7 @@ int main(void)
 {
   csub_context_create(&ctx);
   full_space();
+  condensed_vs_fe();
   built_basis();
   if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
