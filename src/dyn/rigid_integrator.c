@@ -131,7 +131,16 @@ int csub_rigid_ida_start(csub_rigid *s, csub_real t0)
   int f = IDAInit(s->ida, res_fn, t0, s->ny_y, s->ny_yp);
   if (f == IDA_SUCCESS) f = IDASetUserData(s->ida, s);
   if (f == IDA_SUCCESS) f = IDASetErrHandlerFn(s->ida, err_fn, s);
-  if (f == IDA_SUCCESS) f = IDASStolerances(s->ida, s->opts.rtol, s->opts.atol);
+  /* λ and μ are index-2 variables: their Newton corrections carry rounding noise
+   * of order ε/h², so they are kept out of the Newton convergence test as well as
+   * out of the error test (a huge absolute tolerance; they still converge through
+   * the differential variables they drive). */
+  N_Vector atol = N_VClone(s->ny_y);
+  if (!atol) return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: vectors");
+  csub_real *at = N_VGetArrayPointer(atol);
+  for (csub_index i = 0; i < s->ny; i++) at[i] = i < s->off_lam ? s->opts.atol : 1e20;
+  if (f == IDA_SUCCESS) f = IDASVtolerances(s->ida, s->opts.rtol, atol);
+  N_VDestroy(atol);
   if (f == IDA_SUCCESS) f = IDASetLinearSolver(s->ida, s->LS, s->A);
   if (f == IDA_SUCCESS) f = IDASetJacFn(s->ida, jac_fn);
   if (f == IDA_SUCCESS) f = IDASetId(s->ida, s->ny_id);
