@@ -7,3 +7,4 @@ csub_add_test(test_dyn_frame SOURCES test_dyn_frame.c ref_planar_beam.c
 csub_add_test(test_dyn_reduced SOURCES test_dyn_reduced.c LIBS csub_dyn csub_reduce LABELS unit)
 csub_add_test(test_rigid_jacobian SOURCES test_rigid_jacobian.c LIBS csub_dyn LABELS unit)
 csub_add_test(test_andrews SOURCES test_andrews.c LIBS csub_dyn LABELS verify)
+csub_add_test(test_rigid_motion SOURCES test_rigid_motion.c LIBS csub_dyn LABELS verify)
