@@ -38,6 +38,8 @@
 #ifndef COROSUB_DYN_H
 #define COROSUB_DYN_H
 
+#include <signal.h>
+
 #include "corosub/core.h"
 #include "corosub/fe.h"
 #include "corosub/reduce.h"
@@ -88,6 +90,10 @@ typedef struct csub_dyn_options {
                                scratch whenever rcond < 4e-11 (every setup on shells) */
   csub_real share;        /**< modelled fraction of the structure (½ for a half model by
                                symmetry); torque and work are divided by it [1] */
+  csub_real min_step;     /**< smallest step [s] (IDASetMinStep), 0 = none */
+  csub_real dcj_lsetup;   /**< relative change of c_j that triggers a new Jacobian and KLU
+                               refactorization (IDASetDeltaCjLSetup) [IDA's 0.25]; a larger
+                               value means fewer Jacobians (docs/dynamics.md §6) */
 } csub_dyn_options;
 
 /** Default options (tolerances as in brackets above, tip_point = -1, share = 1). */
@@ -207,6 +213,32 @@ CSUB_API int csub_dyn_get_quantities(csub_dyn *dyn, csub_dyn_quantities *q);
 CSUB_API int csub_dyn_eval_quantities(csub_dyn *dyn, csub_real t, const csub_real *y,
                                       const csub_real *yp, csub_dyn_quantities *q);
 
+/**
+ * Write a checkpoint of the current output state into `path` (atomically: a
+ * temporary file in the same folder, renamed): t, y, y', the counters, and n_extra
+ * caller values (e.g. the run's output index and running maxima). Step size and order
+ * are not stored (IDA re-derives them on restart).
+ * @return CSUB_OK; CSUB_EINVAL (not initialized, NULL); CSUB_EIO (message names the file).
+ *         The state of dyn is unchanged either way.
+ */
+CSUB_API int csub_dyn_checkpoint_write(csub_dyn *dyn, const char *path, const csub_real *extra,
+                                       int n_extra);
+
+/**
+ * Restart from a checkpoint written by csub_dyn_checkpoint_write for a system of the
+ * same size: sets (t, y, y') and re-initializes IDA there (IDAReInit, no new consistent
+ * initial condition: the stored state already is one); the counters continue from the
+ * stored ones.
+ * @param extra     receives the caller values (up to max_extra)
+ * @param n_extra   receives their number (may be NULL)
+ * @return CSUB_OK; CSUB_EIO (unreadable); CSUB_EINPUT (not a checkpoint, another size,
+ *         more than max_extra values, truncated); CSUB_ESOLVER. On failure dyn is
+ *         unchanged when the file was refused before reading the state, else it must be
+ *         initialized again.
+ */
+CSUB_API int csub_dyn_checkpoint_read(csub_dyn *dyn, const char *path, csub_real *extra,
+                                      int max_extra, int *n_extra);
+
 /** Integration counters so far. */
 CSUB_API void csub_dyn_get_stats(const csub_dyn *dyn, csub_dyn_stats *stats);
 
@@ -246,19 +278,28 @@ struct csub_model;
 
 /**
  * `corosub run`: dynamics of the model's maneuver from 0 to solver.t_end.
- * Supported in this version: one full (reduction: full) substructure whose frame
- * is its first interface node, driven by one prescribed_rotation joint to ground;
- * no other joints. Writes into dir (which must exist):
+ * Supported in this version: one substructure, full or reduced (reduction: model1,
+ * model2, custom: the basis comes from the cache of csub_study_reduce, built on the
+ * fe model with every interface free, and the dynamics use csub_dyn_create_reduced),
+ * whose frame is its first interface node, driven by one prescribed_rotation joint to
+ * ground; no other joints. Equivalent to csub_study_run_ex with the default run
+ * options (checkpoint every 60 s of wall time, no resume). Writes into dir (which
+ * must exist):
  *  - history.csv (history.csv.partial while running or after a failure): time_s,
  *    tip_ux_m, tip_uy_m, tip_uz_m (tip displacement in the rotating frame relative
  *    to the undeformed rotating axis), hub_angle_rad, hub_rate_rad_per_s,
  *    hub_accel_rad_per_s2, hub_torque_Nm, kinetic_J, strain_J, work_external_J
  *    (whole structure: a half model by symmetry is doubled), step_s, order,
- *    newton_iters — every outputs.history_interval (t_end/1000 if 0);
- *  - vtu/state_NNNNN.vtu and run.pvd every outputs.vtu_interval (none if 0);
+ *    newton_iters, and for a reduced model eta_1, eta_2, ... (participation factors
+ *    of the internal modes, in the order of Ψ's internal columns, seed Fig. 9) —
+ *    every outputs.history_interval (t_end/1000 if 0);
+ *  - vtu/state_NNNNN.vtu and run.pvd every outputs.vtu_interval (none if 0); a
+ *    reduced model is expanded to the full field (csub_reduced_expand);
+ *  - checkpoint.bin (csub_dyn_checkpoint_write: state and the run's counters);
  *  - summary.json: tip_displacement_max_m (largest |component| of the first
  *    relative_displacement output, or the magnitude if it has no component),
- *    stable, t_end_reached, wall_time_s, step statistics.
+ *    stable, t_end_reached, wall_time_s, setup_s, integration_wall_s, reduction,
+ *    step statistics (steps, residual and Jacobian evaluations, KLU factorizations).
  * Stability criterion (documented in docs/dynamics.md): stable = the run reached
  * t_end and |u_tip| stayed below 0.25 × the distance from the frame origin to the
  * tip reference point (a root function stops the run at that bound).
@@ -270,6 +311,33 @@ struct csub_model;
  *         with "error" are left); CSUB_EIO; CSUB_ENOMEM.
  */
 CSUB_API int csub_study_run(csub_context *ctx, const struct csub_model *model, const char *dir);
+
+/** Options of csub_study_run_ex (zero fields take the values in brackets). */
+typedef struct csub_run_options {
+  int resume;                 /**< 1: continue from dir/checkpoint.bin (IDAReInit at its
+                                   state); history.csv continues the earlier rows (the
+                                   earlier file is kept as history.resumed-from.csv) [0] */
+  csub_real stop_time;        /**< > 0: stop at the first output time ≥ stop_time, with a
+                                   checkpoint, history.csv.partial and summary.json
+                                   "stopped_at_s" (an interruption; resume later) [0] */
+  csub_real checkpoint_wall;  /**< wall-clock seconds between checkpoints; ≤ 0 none
+                                   (csub_run_options_default: 60) */
+  long checkpoint_rows;       /**< also a checkpoint every this many output rows [0: none] */
+  volatile sig_atomic_t *interrupt; /**< if set (e.g. by a SIGINT handler): checkpoint and
+                                   stop at the next output row, as stop_time [NULL] */
+  csub_real dcj_lsetup;       /**< csub_dyn_options.dcj_lsetup for the run [IDA's 0.25] */
+} csub_run_options;
+
+/** Default run options: no resume, no stop, a checkpoint every 60 s of wall time. */
+CSUB_API void csub_run_options_default(csub_run_options *opts);
+
+/**
+ * csub_study_run with options (checkpoint/restart, stop time, interrupt flag).
+ * @return as csub_study_run; with resume also CSUB_EIO / CSUB_EINPUT (no or another
+ *         model's checkpoint: the message names the file). A stopped run returns CSUB_OK.
+ */
+CSUB_API int csub_study_run_ex(csub_context *ctx, const struct csub_model *model,
+                               const char *dir, const csub_run_options *opts);
 
 #ifdef __cplusplus
 }

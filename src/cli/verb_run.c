@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The `run` verb: load the model, prepare the result folder, run the dynamics study. */
+#include <signal.h>
 #include <stdio.h>
 
 #include "cli/cli.h"
@@ -8,6 +9,16 @@
 #include "corosub/output.h"
 
 int cli_verb_run(csub_context *ctx, const cli_args *args);
+
+/* Ctrl-C: the run writes a checkpoint at its next output row and stops (resume with
+ * --resume); a second Ctrl-C kills as usual. */
+static volatile sig_atomic_t interrupted = 0;
+static void on_sigint(int sig)
+{
+  (void)sig;
+  interrupted = 1;
+  signal(SIGINT, SIG_DFL);
+}
 
 int cli_verb_run(csub_context *ctx, const cli_args *args)
 {
@@ -23,7 +34,13 @@ int cli_verb_run(csub_context *ctx, const cli_args *args)
     rc = csub_mkdir_p(ctx, dir);
   }
   if (rc == CSUB_OK) {
-    rc = csub_study_run(ctx, model, dir);
+    csub_run_options ro;
+    csub_run_options_default(&ro);
+    ro.resume = args->resume;
+    ro.interrupt = &interrupted;
+    void (*prev)(int) = signal(SIGINT, on_sigint);
+    rc = csub_study_run_ex(ctx, model, dir, &ro);
+    signal(SIGINT, prev == SIG_ERR ? SIG_DFL : prev);
     if (rc == CSUB_OK) fprintf(stderr, "run: results = %s/\n", dir);
     else fprintf(stderr, "run: failed (%s); results written so far are in %s/\n",
                  csub_strerror(rc), dir);

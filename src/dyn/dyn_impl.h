@@ -45,6 +45,7 @@ struct csub_dyn {
   int initialized;
   csub_real t;               /* time of the output state in y, yp */
   long bad_states;
+  csub_dyn_stats base;       /* counters of the runs before a restart from a checkpoint */
   int status;                /* last status of a callback (for messages) */
   char ida_message[512];     /* IDA's last error message */
 };

@@ -102,6 +102,9 @@ int csub_dyn_ida_setup(csub_dyn *d)
   if (f == IDA_SUCCESS) f = IDASetMaxNumSteps(d->ida, d->opts.max_steps);
   if (f == IDA_SUCCESS) f = IDASetMaxOrd(d->ida, d->opts.max_order);
   if (f == IDA_SUCCESS && d->opts.max_step > 0) f = IDASetMaxStep(d->ida, d->opts.max_step);
+  if (f == IDA_SUCCESS && d->opts.min_step > 0) f = IDASetMinStep(d->ida, d->opts.min_step);
+  if (f == IDA_SUCCESS && d->opts.dcj_lsetup > 0)
+    f = IDASetDeltaCjLSetup(d->ida, d->opts.dcj_lsetup);
   if (f == IDA_SUCCESS && d->opts.initial_step > 0)
     f = IDASetInitStep(d->ida, d->opts.initial_step);
   if (f == IDA_SUCCESS && d->opts.tip_bound > 0 && d->opts.tip_point >= 0)
@@ -167,6 +170,7 @@ int csub_dyn_init(csub_dyn *d, csub_real t0, const csub_real *q0, const csub_rea
   if (f != IDA_SUCCESS) return CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDAGetConsistentIC %d", f);
   d->t = t0;
   d->initialized = 1;
+  memset(&d->base, 0, sizeof d->base);
   return CSUB_OK;
 }
 
@@ -210,6 +214,15 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
   s->last_step = h;
   s->time = t;
   s->bad_states = d->bad_states;
+  /* counters before a restart (IDAReInit sets IDA's to zero) */
+  s->steps += d->base.steps;
+  s->residual_evals += d->base.residual_evals;
+  s->jacobian_evals += d->base.jacobian_evals;
+  s->linsolv_setups += d->base.linsolv_setups;
+  s->newton_iters += d->base.newton_iters;
+  s->newton_fails += d->base.newton_fails;
+  s->error_test_fails += d->base.error_test_fails;
+  s->bad_states += d->base.bad_states;
   if (d->klu) {
     csub_klu_stats ks;
     csub_klu_get_stats(d->klu, &ks);

@@ -8,6 +8,7 @@
 
 #include "corosub/dyn.h"
 #include "corosub/output.h"
+#include "corosub/reduce.h"
 #include "corosub/so3.h"
 #include "corosub/study.h"
 
@@ -43,11 +44,6 @@ static int check_model(csub_context *ctx, const csub_model *model, run_setup *rs
                       "(several coupled by joints: issue #6, free frames and joints)",
                       model->path, model->n_substructures);
   const csub_model_substructure *sub = &model->substructures[0];
-  if (sub->reduction.kind != CSUB_REDUCTION_FULL)
-    return csub_model_report(ctx, CSUB_EUNAVAIL, &sub->reduction.loc, "reduction",
-                             "run needs `reduction: full` in this version (reduced "
-                             "substructures plug into dyn's substructure interface once "
-                             "issue #5 provides them)");
   if (sub->n_interfaces < 1)
     return csub_model_report(ctx, CSUB_EINPUT, &sub->loc, "interfaces",
                              "run needs an interface: the first one carries the frame");
@@ -94,11 +90,11 @@ static int check_model(csub_context *ctx, const csub_model *model, run_setup *rs
 }
 
 /* VTU of the deformed structure in the inertial frame: Y = O + T_0 (X − O + u). */
-static int write_vtu(csub_context *ctx, const csub_study_fe *s, const csub_real *y,
+static int write_vtu(csub_context *ctx, const csub_study_fe *s, const csub_real *z,
                      const csub_dyn_frame_motion *fm, csub_real psi, const char *dir, int k,
                      csub_pvd *pvd, csub_real t, csub_real *work6, csub_real *disp, csub_real *def)
 {
-  int rc = csub_fe_expand(s->fe, y, work6);
+  int rc = csub_fe_expand(s->fe, z, work6);
   if (rc) return rc;
   csub_real th[3] = {psi * fm->axis[0], psi * fm->axis[1], psi * fm->axis[2]}, R[9];
   csub_so3_exp(th, R);
@@ -128,29 +124,109 @@ static csub_real tip_measure(const run_setup *rs, const csub_real u[3])
   return sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
 }
 
+/* Rows of the earlier history (moved to `old`) with time ≤ t_stop, copied into the new
+ * table on resume. Stops at the first row that does not parse. */
+static int copy_history(csub_context *ctx, const char *old, int ncol, csub_real t_stop,
+                        csub_table *table, csub_real *row)
+{
+  FILE *f = fopen(old, "r");
+  if (f == NULL) {
+    csub_log(ctx, 1, "run: warning = no earlier history: the resumed history.csv starts at "
+                     "the checkpoint");
+    return CSUB_OK;
+  }
+  static char line[65536];
+  int rc = CSUB_OK;
+  long rows = 0;
+  if (fgets(line, sizeof line, f) != NULL) /* header */
+    while (rc == CSUB_OK && fgets(line, sizeof line, f) != NULL) {
+      char *p = line, *e = NULL;
+      int c = 0;
+      for (; c < ncol; c++) {
+        row[c] = strtod(p, &e);
+        if (e == p) break;
+        p = e;
+        while (*p == ',' || *p == ' ') p++;
+      }
+      if (c < ncol || row[0] > t_stop * (1 + 1e-12) + 1e-15) break;
+      rc = csub_table_row(table, row);
+      rows++;
+    }
+  fclose(f);
+  csub_log(ctx, 1, "run: resumed_history_rows = %ld (from %s)", rows, old);
+  return rc;
+}
+
+void csub_run_options_default(csub_run_options *o)
+{
+  memset(o, 0, sizeof *o);
+  o->checkpoint_wall = 60;
+}
+
+/* Values a checkpoint carries for the run besides the IDA state. */
+enum { X_K, X_T, X_TIPMAX, X_TIPMAG, X_TORQUE, X_NVTU, X_NEXTVTU, X_SETUP, X_WALL, NX };
+
 int csub_study_run(csub_context *ctx, const struct csub_model *model, const char *dir)
 {
-  static const char *const cols[] = {
+  csub_run_options ro;
+  csub_run_options_default(&ro);
+  return csub_study_run_ex(ctx, model, dir, &ro);
+}
+
+int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const char *dir,
+                      const csub_run_options *ropt)
+{
+  static const char *const base_cols[] = {
       "time_s",         "tip_ux_m",           "tip_uy_m",      "tip_uz_m",
       "hub_angle_rad",  "hub_rate_rad_per_s", "hub_accel_rad_per_s2",
       "hub_torque_Nm",  "kinetic_J",          "strain_J",      "work_external_J",
       "step_s",         "order",              "newton_iters"};
-  enum { NCOL = 14 };
+  enum { NBASE = 14, MAXETA = 64 };
   double wall0 = wall_now();
+  csub_run_options ro;
+  if (ropt) ro = *ropt;
+  else csub_run_options_default(&ro);
   run_setup rs;
   int rc = check_model(ctx, model, &rs);
   if (rc) return rc;
   if (model->damping_alpha != 0 || model->damping_beta != 0)
     csub_log(ctx, 1, "run: warning = Rayleigh damping is not implemented in this version; "
                      "the run is undamped");
+  const csub_model_substructure *sub = &model->substructures[0];
+  int reduced = sub->reduction.kind != CSUB_REDUCTION_FULL;
+  const char *red_name = sub->reduction.kind == CSUB_REDUCTION_MODEL1   ? "model1"
+                         : sub->reduction.kind == CSUB_REDUCTION_MODEL2 ? "model2"
+                         : reduced                                       ? "custom"
+                                                                         : "full";
   csub_study_fe *s = NULL;
   csub_dyn *d = NULL;
   csub_table *table = NULL;
   csub_pvd *pvd = NULL;
   csub_json *js = NULL;
-  csub_real *work6 = NULL, *disp = NULL, *def = NULL;
-  rc = csub_study_fe_build(ctx, model, 0, NULL, CSUB_SUPPORT_JOINTS_FIXED, &s);
-  if (rc) return rc;
+  csub_reduced *red = NULL;
+  csub_real *work6 = NULL, *disp = NULL, *def = NULL, *zfull = NULL, *qf = NULL, *row = NULL;
+  int eta_coord[MAXETA], n_eta = 0, cached = 0, nf = 0;
+  char eta_names[MAXETA][16];
+  const char *cols[NBASE + MAXETA];
+  if (reduced) {
+    /* the basis from the cache (built on the fe model with every interface free) */
+    /* one cache file per model variant (hash prefix), so meshes and strategies coexist */
+    char cache[4200], def_path[4096];
+    rc = csub_study_reduced_path(model, 0, def_path, sizeof def_path);
+    if (rc) return CSUB_ERROR(ctx, rc, "run: no cache path for the reduced basis");
+    size_t L = strlen(def_path);
+    if (L > 8 && strcmp(def_path + L - 8, ".csubred") == 0) def_path[L - 8] = 0;
+    snprintf(cache, sizeof cache, "%s-%.12s.csubred", def_path, model->hash);
+    rc = csub_study_reduce(ctx, model, 0, cache, 0, &red, NULL, &cached);
+    if (rc) return rc;
+    rc = csub_study_fe_build(ctx, model, 0, NULL, CSUB_SUPPORT_FREE, &s);
+  } else {
+    rc = csub_study_fe_build(ctx, model, 0, NULL, CSUB_SUPPORT_JOINTS_FIXED, &s);
+  }
+  if (rc) {
+    csub_reduced_free(&red);
+    return rc;
+  }
   csub_dyn_frame_motion fm;
   memset(&fm, 0, sizeof fm);
   memcpy(fm.axis, rs.motion->axis, sizeof fm.axis);
@@ -165,6 +241,7 @@ int csub_study_run(csub_context *ctx, const struct csub_model *model, const char
   o.initial_step = model->solver.initial_step;
   o.max_steps = model->solver.max_steps;
   o.share = rs.share;
+  o.dcj_lsetup = ro.dcj_lsetup;
   o.tip_point = s->node_point[rs.tip_node];
   if (o.tip_point < 0) {
     rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s: run: output node '%s' is not attached to the "
@@ -176,15 +253,72 @@ int csub_study_run(csub_context *ctx, const struct csub_model *model, const char
   for (int c = 0; c < 3; c++) dist += (Xt[c] - fm.origin[c]) * (Xt[c] - fm.origin[c]);
   o.tip_bound = 0.25 * sqrt(dist);
   if (model->has_gravity) memcpy(o.gravity, model->gravity, sizeof o.gravity);
-  rc = csub_dyn_create(ctx, s->fe, &fm, &o, &d);
+  if (reduced) rc = csub_dyn_create_reduced(ctx, red, s->fe, &fm, &o, &d);
+  else rc = csub_dyn_create(ctx, s->fe, &fm, &o, &d);
   if (rc) goto done;
+  int ncol = NBASE;
+  for (int c = 0; c < NBASE; c++) cols[c] = base_cols[c];
+  if (reduced) {
+    /* participation factors η of the internal modes (seed Fig. 9) */
+    nf = csub_reduced_n_frame(red);
+    for (csub_index i = 0; i < csub_dyn_n_coords(d) && n_eta < MAXETA; i++) {
+      const csub_mode_info *mi = csub_reduced_mode(red, nf + (int)i);
+      if (mi == NULL || mi->kind == CSUB_MODE_CONSTRAINT || mi->kind == CSUB_MODE_STRESS ||
+          mi->kind == CSUB_MODE_FRAME)
+        continue;
+      eta_coord[n_eta] = (int)i;
+      snprintf(eta_names[n_eta], sizeof eta_names[n_eta], "eta_%d", n_eta + 1);
+      cols[ncol++] = eta_names[n_eta];
+      n_eta++;
+    }
+    csub_log(ctx, 1, "run: reduction = %s, coordinates = %lld, internal_modes = %d, basis = %s",
+             red_name, (long long)csub_dyn_n_coords(d), n_eta, cached ? "cached" : "built");
+  }
   csub_log(ctx, 1, "run: unknowns = %lld, state = %lld, t_end = %g s, tip_bound_m = %g",
            (long long)csub_dyn_n_coords(d), (long long)csub_dyn_n_state(d),
            model->solver.t_end, o.tip_bound);
-  char path[4200];
+  row = calloc((size_t)ncol, sizeof *row);
+  if (row == NULL) {
+    rc = CSUB_ENOMEM;
+    goto done;
+  }
+  csub_real x[NX] = {0};
+  char path[4200], ckpt[4200];
+  snprintf(ckpt, sizeof ckpt, "%s/checkpoint.bin", dir);
+  double setup_s = wall_now() - wall0;
+  long k_start = 0;
+  if (ro.resume) {
+    int nx = 0;
+    rc = csub_dyn_checkpoint_read(d, ckpt, x, NX, &nx);
+    if (rc == CSUB_OK && nx != NX)
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "run: checkpoint %s is not a run checkpoint", ckpt);
+    if (rc) goto done;
+    k_start = (long)x[X_K] + 1;
+    csub_log(ctx, 1, "run: resume = %s, t = %.9g s", ckpt, x[X_T]);
+  }
+  char moved[4200];
+  snprintf(moved, sizeof moved, "%s/history.resumed-from.csv", dir);
+  if (ro.resume) { /* move the earlier history aside before the new table opens */
+    char src[4200];
+    remove(moved);
+    snprintf(src, sizeof src, "%s/history.csv.partial", dir);
+    FILE *f = fopen(src, "r");
+    if (f == NULL) {
+      snprintf(src, sizeof src, "%s/history.csv", dir);
+      f = fopen(src, "r");
+    }
+    if (f) {
+      fclose(f);
+      if (rename(src, moved) != 0) {
+        rc = CSUB_ERROR(ctx, CSUB_EIO, "run: cannot rename %s", src);
+        goto done;
+      }
+    }
+  }
   snprintf(path, sizeof path, "%s/history.csv", dir);
-  rc = csub_table_open(ctx, path, NCOL, cols, &table);
+  rc = csub_table_open(ctx, path, ncol, cols, &table);
   if (rc) goto done;
+  if (ro.resume && (rc = copy_history(ctx, moved, ncol, x[X_T], table, row))) goto done;
   csub_real vtu_dt = model->outputs.vtu_interval;
   csub_index nn = csub_mesh_n_nodes(s->mesh);
   if (vtu_dt > 0) {
@@ -199,18 +333,31 @@ int csub_study_run(csub_context *ctx, const struct csub_model *model, const char
       rc = CSUB_ENOMEM;
       goto done;
     }
+    for (int i = 0; i < (int)x[X_NVTU]; i++) { /* entries of the run before a resume */
+      char rel[64];
+      snprintf(rel, sizeof rel, "vtu/state_%05d.vtu", i);
+      if ((rc = csub_pvd_add(ctx, pvd, i * vtu_dt, rel))) goto done;
+    }
   }
-  rc = csub_dyn_init(d, 0.0, NULL, NULL);
-  if (rc) goto done;
+  if (reduced) {
+    zfull = calloc((size_t)csub_fe_n_unknowns(s->fe), sizeof *zfull);
+    qf = calloc((size_t)csub_reduced_size(red), sizeof *qf);
+    if (!zfull || !qf) {
+      rc = CSUB_ENOMEM;
+      goto done;
+    }
+  }
+  if (!ro.resume && (rc = csub_dyn_init(d, 0.0, NULL, NULL))) goto done;
   csub_real t_end = model->solver.t_end;
   csub_real dt = model->outputs.history_interval > 0 ? model->outputs.history_interval
                                                      : t_end / 1000;
   long n_out = (long)ceil(t_end / dt - 1e-9);
-  csub_real tip_max = 0, tip_mag_max = 0, torque_max = 0, t_reached = 0;
-  int event = CSUB_DYN_REACHED, n_vtu = 0;
-  csub_real next_vtu = 0, next_log = 0.1 * t_end;
-  double wall_log = wall_now();
-  for (long k = 0; k <= n_out; k++) {
+  csub_real t_reached = 0;
+  int event = CSUB_DYN_REACHED, stopped = 0;
+  csub_real next_log = 0.1 * t_end;
+  double wall_log = wall_now(), wall_ckpt = wall_now(), wall_int0 = wall_now();
+  long rows_since_ckpt = 0;
+  for (long k = k_start; k <= n_out; k++) {
     csub_real t = k == n_out ? t_end : (csub_real)k * dt, tr = 0;
     if (k > 0) {
       rc = csub_dyn_advance(d, t, &tr, &event);
@@ -221,22 +368,34 @@ int csub_study_run(csub_context *ctx, const struct csub_model *model, const char
     if ((rc = csub_dyn_get_quantities(d, &q))) break;
     csub_dyn_stats st;
     csub_dyn_get_stats(d, &st);
-    csub_real row[NCOL] = {q.t, q.tip[0], q.tip[1], q.tip[2], q.psi, q.rate, q.accel,
+    csub_real r0[NBASE] = {q.t, q.tip[0], q.tip[1], q.tip[2], q.psi, q.rate, q.accel,
                            q.torque, q.kinetic / rs.share, q.strain / rs.share,
                            q.work / rs.share, st.last_step, st.last_order,
                            (csub_real)st.newton_iters};
+    memcpy(row, r0, sizeof r0);
+    const csub_real *y;
+    csub_dyn_state(d, &y, NULL);
+    for (int e = 0; e < n_eta; e++) row[NBASE + e] = y[eta_coord[e]];
     if ((rc = csub_table_row(table, row))) break;
     t_reached = q.t;
-    tip_max = fmax(tip_max, tip_measure(&rs, q.tip));
-    tip_mag_max = fmax(tip_mag_max, sqrt(q.tip[0] * q.tip[0] + q.tip[1] * q.tip[1] +
+    x[X_K] = (csub_real)k;
+    x[X_T] = q.t;
+    x[X_TIPMAX] = fmax(x[X_TIPMAX], tip_measure(&rs, q.tip));
+    x[X_TIPMAG] = fmax(x[X_TIPMAG], sqrt(q.tip[0] * q.tip[0] + q.tip[1] * q.tip[1] +
                                          q.tip[2] * q.tip[2]));
-    torque_max = fmax(torque_max, fabs(q.torque));
-    if (pvd && q.t >= next_vtu - 1e-12 * t_end) {
-      const csub_real *y;
-      csub_dyn_state(d, &y, NULL);
-      if ((rc = write_vtu(ctx, s, y, &fm, q.psi, dir, n_vtu++, pvd, q.t, work6, disp, def)))
+    x[X_TORQUE] = fmax(x[X_TORQUE], fabs(q.torque));
+    if (pvd && q.t >= x[X_NEXTVTU] - 1e-12 * t_end) {
+      const csub_real *z = y;
+      if (reduced) { /* expanded to the full field: z = Ψ [0; q] */
+        memcpy(qf + nf, y, (size_t)csub_dyn_n_coords(d) * sizeof *qf);
+        if ((rc = csub_reduced_expand(red, qf, zfull))) break;
+        z = zfull;
+      }
+      if ((rc = write_vtu(ctx, s, z, &fm, q.psi, dir, (int)x[X_NVTU], pvd, q.t, work6, disp,
+                          def)))
         break;
-      next_vtu += vtu_dt;
+      x[X_NVTU] += 1;
+      x[X_NEXTVTU] += vtu_dt;
     }
     if (q.t >= next_log || wall_now() - wall_log > 10 || event != CSUB_DYN_REACHED) {
       csub_log(ctx, 1, "run: t = %.6g s, steps = %ld, h = %.3g s, order = %d, tip_m = %.6g",
@@ -245,36 +404,66 @@ int csub_study_run(csub_context *ctx, const struct csub_model *model, const char
       wall_log = wall_now();
     }
     if (event != CSUB_DYN_REACHED) break;
+    rows_since_ckpt++;
+    int stop_now = (ro.stop_time > 0 && q.t >= ro.stop_time * (1 - 1e-12) && k < n_out) ||
+                   (ro.interrupt && *ro.interrupt);
+    int due = (ro.checkpoint_rows > 0 && rows_since_ckpt >= ro.checkpoint_rows) ||
+              (ro.checkpoint_wall > 0 && wall_now() - wall_ckpt > ro.checkpoint_wall);
+    if (stop_now || (due && k < n_out)) {
+      x[X_SETUP] = setup_s;
+      x[X_WALL] += wall_now() - wall_int0;
+      wall_int0 = wall_now();
+      if ((rc = csub_dyn_checkpoint_write(d, ckpt, x, NX))) break;
+      csub_log(ctx, 2, "run: checkpoint = %s, t = %.9g s", ckpt, q.t);
+      wall_ckpt = wall_now();
+      rows_since_ckpt = 0;
+    }
+    if (stop_now) {
+      stopped = 1;
+      csub_log(ctx, 1, "run: stopped = t %.9g s, checkpoint %s (continue with --resume)", q.t,
+               ckpt);
+      break;
+    }
   }
-  int reached = rc == CSUB_OK && event == CSUB_DYN_REACHED && t_reached >= t_end * (1 - 1e-12);
-  int stable = reached && tip_mag_max < o.tip_bound;
+  double integration_s = x[X_WALL] + (wall_now() - wall_int0);
+  int reached = rc == CSUB_OK && event == CSUB_DYN_REACHED && !stopped &&
+                t_reached >= t_end * (1 - 1e-12);
+  int stable = reached && x[X_TIPMAG] < o.tip_bound;
   if (event == CSUB_DYN_TIP_BOUND)
     csub_log(ctx, 1, "run: event = tip displacement reached the bound %g m at t = %.6g s",
              o.tip_bound, t_reached);
   char errmsg[1024] = "";
   if (rc) snprintf(errmsg, sizeof errmsg, "%s", csub_context_last_error(ctx));
-  int rc_close = csub_table_close(&table, rc == CSUB_OK);
+  int rc_close = csub_table_close(&table, rc == CSUB_OK && !stopped);
   if (rc == CSUB_OK) rc = rc_close;
   /* summary, also after a failure */
   csub_dyn_stats st;
   csub_dyn_get_stats(d, &st);
   if (csub_json_create(&js) == CSUB_OK) {
-    csub_json_real(js, "tip_displacement_max_m", tip_max);
-    csub_json_real(js, "tip_displacement_magnitude_max_m", tip_mag_max);
+    csub_json_real(js, "tip_displacement_max_m", x[X_TIPMAX]);
+    csub_json_real(js, "tip_displacement_magnitude_max_m", x[X_TIPMAG]);
     csub_json_bool(js, "stable", stable);
     csub_json_string(js, "stable_criterion",
                      "reached t_end and |tip displacement| < 0.25 x distance frame origin-tip");
     csub_json_real(js, "tip_bound_m", o.tip_bound);
     csub_json_bool(js, "t_end_reached", reached);
     csub_json_real(js, "t_reached_s", t_reached);
-    csub_json_real(js, "hub_torque_max_Nm", torque_max);
+    if (stopped) csub_json_real(js, "stopped_at_s", t_reached);
+    csub_json_bool(js, "resumed", ro.resume != 0);
+    csub_json_real(js, "hub_torque_max_Nm", x[X_TORQUE]);
     csub_json_real(js, "wall_time_s", wall_now() - wall0);
+    csub_json_real(js, "setup_s", ro.resume ? x[X_SETUP] : setup_s);
+    csub_json_real(js, "integration_wall_s", integration_s);
+    csub_json_string(js, "reduction", red_name);
+    if (reduced) csub_json_bool(js, "basis_cached", cached);
     csub_json_int(js, "unknowns", (long long)csub_dyn_n_coords(d));
+    csub_json_int(js, "internal_modes", n_eta);
     csub_json_begin_object(js, "statistics");
     csub_json_int(js, "steps", st.steps);
     csub_json_int(js, "residual_evals", st.residual_evals);
     csub_json_int(js, "jacobian_evals", st.jacobian_evals);
-    csub_json_int(js, "klu_factorizations", st.jacobian_evals);
+    csub_json_int(js, "klu_factorizations", st.klu_factor);
+    csub_json_int(js, "klu_refactorizations", st.klu_refactor);
     csub_json_int(js, "newton_iters", st.newton_iters);
     csub_json_int(js, "newton_fails", st.newton_fails);
     csub_json_int(js, "error_test_fails", st.error_test_fails);
@@ -287,9 +476,10 @@ int csub_study_run(csub_context *ctx, const struct csub_model *model, const char
   }
   csub_log(ctx, 1,
            "run: steps = %ld, residual_evals = %ld, jacobian_evals = %ld, newton_iters = %ld, "
-           "wall_time_s = %.3f, tip_displacement_max_m = %.6g, stable = %s",
+           "wall_time_s = %.3f, integration_wall_s = %.4f, tip_displacement_max_m = %.6g, "
+           "stable = %s",
            st.steps, st.residual_evals, st.jacobian_evals, st.newton_iters, wall_now() - wall0,
-           tip_max, stable ? "true" : "false");
+           integration_s, x[X_TIPMAX], stable ? "true" : "false");
 done:
   if (table) csub_table_close(&table, 0);
   if (pvd) {
@@ -300,7 +490,11 @@ done:
   free(work6);
   free(disp);
   free(def);
+  free(zfull);
+  free(qf);
+  free(row);
   csub_dyn_free(&d);
   csub_study_fe_free(&s);
+  csub_reduced_free(&red);
   return rc;
 }
