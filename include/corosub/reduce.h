@@ -58,6 +58,7 @@
 
 #include "corosub/core.h"
 #include "corosub/fe.h"
+#include "corosub/path.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -290,6 +291,45 @@ CSUB_API int csub_reduced_projection_error(csub_context *ctx, const csub_reduced
                                            csub_fe_model *fe, const csub_real *zstar,
                                            csub_reduce_norm norm, csub_real *q, csub_real *rel);
 
+/* ------------------------------------------------- verbs on a reduced model */
+
+/**
+ * Natural frequencies of the reduced model with its frame clamped (q_frame = 0):
+ * Ā_lin x = ω² M̄ x on the other coordinates (dense, LAPACK dsygv). Rayleigh–Ritz
+ * upper bounds of the full model's frequencies (root clamped).
+ * @param n_modes  1 ≤ n_modes ≤ n − n_frame
+ * @param freq_hz  out, n_modes frequencies [Hz], ascending (negative ω² as −|f|)
+ * @param vectors  out (n × n_modes, M̄-normalized, frame entries 0) or NULL
+ * @return CSUB_OK; CSUB_EINVAL; CSUB_EINPUT (count); CSUB_ESINGULAR (dsygv failed:
+ *         M̄ not positive definite, e.g. SPLIT stress columns are massless); CSUB_ENOMEM.
+ */
+CSUB_API int csub_reduced_modes(csub_context *ctx, const csub_reduced *red, int n_modes,
+                                csub_real *freq_hz, csub_real *vectors);
+
+/** A reduced model set up as a static path problem (opaque). */
+typedef struct csub_reduced_path csub_reduced_path;
+
+/**
+ * Fill a csub_path_problem for the reduced model with its frame clamped: unknowns
+ * x = the m = n − n_frame non-frame coordinates [m, rad, mode amplitudes], force
+ * f̄(q) and tangent K̄(q) restricted to them, load Ψᵀp (the fe model's reference load at
+ * build time, e.g. the tip force P). The tangent is dense in a CSC container with the
+ * full m × m pattern (fine for m ≤ a few hundred). n_stress = number of SPLIT stress
+ * columns (0 for CONDENSED and TIED). Use: csub_path_create(ctx, pb, opts, &P), then
+ * csub_reduced_path_expand + csub_reduced_expand[_condensed] for output states.
+ * @param red  must outlive the object and the problem
+ * @param out  receives the object owning the problem's arrays; free it after the path
+ * @param pb   filled (its user pointer is *out)
+ * @return CSUB_OK; CSUB_EINVAL; CSUB_EINPUT (no coordinates besides the frame); CSUB_ENOMEM.
+ */
+CSUB_API int csub_reduced_path_create(csub_context *ctx, const csub_reduced *red,
+                                      csub_reduced_path **out, csub_path_problem *pb);
+/** Free and clear; accepts NULL. */
+CSUB_API void csub_reduced_path_free(csub_reduced_path **p);
+/** q (n) ← path unknowns x (m) with q_frame = 0. */
+CSUB_API int csub_reduced_path_expand(const csub_reduced_path *p, const csub_real *x,
+                                      csub_real *q);
+
 /* ------------------------------------------------------------------ files
  * Format in docs/reduction.md: little-endian binary, magic "CSUBRED\0",
  * version 1, model hash, sizes, mode list, Ψ, Ā_lin, T, M̄, couplings, Ψᵀp,
@@ -342,6 +382,29 @@ CSUB_API int csub_study_reduced_path(const struct csub_model *model, int isub, c
  */
 CSUB_API int csub_study_reduce_run(csub_context *ctx, const struct csub_model *model,
                                    const char *dir);
+
+/**
+ * The reduced model of substructure isub (csub_study_reduce with the default cache
+ * file) as a static path problem with its frame clamped (csub_reduced_path_create):
+ * what `corosub path --set reduction=model2` traces. The load is the one of the
+ * substructure's static-state load case (reduction.static_states.load_case) or none
+ * for model 1 built without static states: then Ψᵀp is zero and csub_path_create
+ * refuses the problem — build the fe model's load explicitly in that case.
+ * @param red  receives the reduced model (caller frees after *rp)
+ * @param rp   receives the path object (caller frees with csub_reduced_path_free)
+ * @param pb   filled; valid while *rp and *red live
+ * @return the codes of csub_study_reduce and csub_reduced_path_create; on failure
+ *         *red and *rp are NULL.
+ */
+CSUB_API int csub_study_reduced_path_problem(csub_context *ctx, const struct csub_model *model,
+                                             int isub, csub_reduced **red,
+                                             csub_reduced_path **rp, csub_path_problem *pb);
+/**
+ * `corosub modes` on a reduced substructure: the lowest n_modes frequencies [Hz] of
+ * the reduced model (csub_study_reduce, then csub_reduced_modes).
+ */
+CSUB_API int csub_study_reduced_modes(csub_context *ctx, const struct csub_model *model,
+                                      int isub, int n_modes, csub_real *freq_hz);
 
 #ifdef __cplusplus
 }

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "corosub/output.h"
+#include "corosub/reduce.h"
 #include "corosub/study.h"
 #include "study/study_impl.h"
 
@@ -67,6 +68,27 @@ int csub_study_modes(csub_context *ctx, const csub_model *model, const char *dir
   int rc = csub_table_open(ctx, path, 7, cols, &table);
   if (rc) return rc;
   for (int isub = 0; isub < model->n_substructures && rc == CSUB_OK; isub++) {
+    if (model->substructures[isub].reduction.kind != CSUB_REDUCTION_FULL) {
+      /* reduced substructure: Ā_lin x = ω² M̄ x, frame clamped (docs/reduction.md) */
+      csub_real fr[64];
+      int n = n_req < 64 ? n_req : 64;
+      csub_real *grown = realloc(all, (size_t)(n_all + n) * sizeof *all);
+      if (!grown) { rc = CSUB_ENOMEM; break; }
+      all = grown;
+      rc = csub_study_reduced_modes(ctx, model, isub, n, fr);
+      for (int m = 0; m < n && rc == CSUB_OK; m++) {
+        csub_table_put_text(table, model->substructures[isub].name);
+        csub_table_put_int(table, m + 1);
+        csub_table_put_real(table, fr[m]);
+        csub_table_put_real(table, 2 * M_PI * fr[m]);
+        csub_table_put_text(table, "reduced");
+        csub_table_put_int(table, -1);
+        csub_table_put_real(table, 0.0 / 0.0);
+        rc = csub_table_end_row(table);
+        all[n_all++] = fr[m];
+      }
+      continue;
+    }
     rc = csub_study_fe_build(ctx, model, isub, NULL, CSUB_SUPPORT_JOINTS_FIXED, &s);
     if (rc) break;
     csub_index nu = csub_fe_n_unknowns(s->fe);

@@ -68,7 +68,12 @@ int csub_study_reduce(csub_context *ctx, const csub_model *model, int isub, cons
                              "a reduced substructure needs at least one interface (its frame)");
   csub_reduce_options o;
   options_of(&sub->reduction, &o);
+  /* the static states' load case; also loaded without static modes (if the model has
+   * it) so that Ψᵀp is the reference load of a reduced path study */
   const char *lc = o.static_modes > 0 ? sub->reduction.load_case : NULL;
+  for (int k = 0; lc == NULL && k < model->n_load_cases; k++)
+    if (strcmp(model->load_cases[k].name, sub->reduction.load_case) == 0)
+      lc = sub->reduction.load_case;
   csub_study_fe *s = NULL;
   int rc = csub_study_fe_build(ctx, model, isub, lc, CSUB_SUPPORT_FREE, &s);
   if (rc) return rc;
@@ -175,5 +180,30 @@ done:
     if (rc == CSUB_OK) rc = crc;
   }
   csub_json_free(&js);
+  return rc;
+}
+
+int csub_study_reduced_path_problem(csub_context *ctx, const csub_model *model, int isub,
+                                    csub_reduced **red, csub_reduced_path **rp,
+                                    csub_path_problem *pb)
+{
+  if (!red || !rp || !pb) return CSUB_EINVAL;
+  *red = NULL;
+  *rp = NULL;
+  int rc = csub_study_reduce(ctx, model, isub, NULL, 0, red, NULL, NULL);
+  if (rc) return rc;
+  rc = csub_reduced_path_create(ctx, *red, rp, pb);
+  if (rc) csub_reduced_free(red);
+  return rc;
+}
+
+int csub_study_reduced_modes(csub_context *ctx, const csub_model *model, int isub, int n_modes,
+                             csub_real *freq_hz)
+{
+  csub_reduced *red = NULL;
+  int rc = csub_study_reduce(ctx, model, isub, NULL, 0, &red, NULL, NULL);
+  if (rc) return rc;
+  rc = csub_reduced_modes(ctx, red, n_modes, freq_hz, NULL);
+  csub_reduced_free(&red);
   return rc;
 }

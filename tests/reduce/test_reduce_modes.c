@@ -102,7 +102,13 @@ static void frequencies(void)
     CHECK_OK(csub_reduce_build(ctx, fe, 2, pts, &o, &red, NULL));
     if (!red) continue;
     double f[8];
-    CHECK_OK(reduced_frequencies(red, 8, f));
+    for (int k = 0; k < 8; k++) f[k] = NAN;
+    const int nev = csub_reduced_size(red) - csub_reduced_n_frame(red) < 8
+                        ? csub_reduced_size(red) - csub_reduced_n_frame(red) : 8;
+    CHECK_OK(csub_reduced_modes(ctx, red, nev, f, NULL));
+    double f2[8];
+    CHECK_OK(reduced_frequencies(red, 8, f2)); /* the test's own dsygv of the same block */
+    CHECK_CLOSE(f[0], f2[0], 1e-10, 0);
     double err6 = 0;
     const int m = csub_reduced_size(red) - csub_reduced_n_frame(red);
     for (int k = 0; k < 6 && k < m; k++) {
