@@ -111,6 +111,19 @@ int main(void)
   printf("rigid_jacobian: n = %lld, nnz = %lld, worst column error = %.3g\n", (long long)n,
          (long long)J->nnz, worst);
   CHECK(worst < 1e-7);
+  /* contracts: no adds after init, time must advance, a failed call leaves the state */
+  csub_rigid_body_desc late = {.mass = 1, .inertia = {1, 0, 0, 0, 1, 0, 0, 0, 1},
+                               .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  CHECK(csub_rigid_add_body(sys, &late, NULL) == CSUB_EINVAL);
+  CHECK(csub_rigid_init(sys, 0) == CSUB_EINVAL);
+  CHECK(csub_rigid_advance(sys, 0.0) == CSUB_EINVAL);
+  CHECK(csub_rigid_time(sys) == 0.0);
+  CHECK_OK(csub_rigid_advance(sys, 0.01));
+  CHECK(csub_rigid_time(sys) == 0.01);
+  csub_rigid_options bad = {.rebase_angle = 4};
+  csub_rigid *s3 = NULL;
+  CHECK(csub_rigid_create(ctx, &bad, &s3) == CSUB_EINVAL && s3 == NULL);
+  CHECK(csub_rigid_body_state(sys, 99, NULL, NULL, NULL, NULL) == CSUB_EINVAL);
   /* input checks: bad mass, bad joint */
   csub_rigid *s2 = NULL;
   CHECK_OK(csub_rigid_create(ctx, NULL, &s2));
