@@ -28,18 +28,6 @@ static int fe_tangent(void *u, const csub_real *z, csub_sparse *K)
   return csub_fe_tangent(((fe_user *)u)->fe, z, K) ? CSUB_ERECOVERABLE : 0;
 }
 
-typedef struct red_user { const csub_reduced *red; csub_real *work; } red_user;
-static int red_force(void *u, const csub_real *q, csub_real *f)
-{
-  red_user *r = u;
-  return csub_reduced_force(r->red, q, f, r->work) ? CSUB_ERECOVERABLE : 0;
-}
-static int red_tangent(void *u, const csub_real *q, csub_sparse *K)
-{
-  red_user *r = u; /* dense pattern: values are the column-major matrix */
-  return csub_reduced_tangent(r->red, q, K->values, r->work) ? CSUB_ERECOVERABLE : 0;
-}
-
 typedef struct track {
   int have;
   csub_real lambda;
@@ -94,31 +82,27 @@ static double reduced_limit(const csub_reduced *red, double sign, double step0, 
                             double lc, const csub_real *qc, double *cross_err)
 {
   const int n = csub_reduced_size(red);
-  csub_index *cp = malloc((size_t)(n + 1) * sizeof *cp), *ri = malloc((size_t)n * n * sizeof *ri);
-  for (int j = 0; j <= n; j++) cp[j] = (csub_index)j * n;
-  for (int j = 0; j < n; j++)
-    for (int i = 0; i < n; i++) ri[i + n * j] = i;
-  csub_sparse *pat = NULL;
-  CHECK_OK(csub_sparse_create_csc(ctx, n, n, cp, ri, NULL, &pat));
-  csub_real *load = malloc((size_t)n * sizeof *load);
-  csub_real *work = malloc((size_t)csub_reduced_work_size(red) * sizeof *work);
-  for (int i = 0; i < n; i++) load[i] = sign * csub_reduced_load_vector(red)[i];
-  red_user ru = {red, work};
-  csub_path_problem pb = {.n = n, .force = red_force, .tangent = red_tangent, .pattern = pat,
-                          .load = load, .user = &ru};
-  csub_real *zx = malloc((size_t)n * sizeof *zx);
+  csub_reduced_path *rp = NULL;
+  csub_path_problem pb;
+  CHECK_OK(csub_reduced_path_create(ctx, red, &rp, &pb));
+  if (!rp) return 0;
+  const int m = (int)pb.n, nf = n - m;
+  csub_real *load = malloc((size_t)m * sizeof *load), *zx = malloc((size_t)m * sizeof *zx);
+  for (int i = 0; i < m; i++) load[i] = sign * pb.load[i];
+  pb.load = load;
   track t = {.zcross = zx, .lc = lc};
   double l = limit_load(&pb, step0, lmax, &t);
   if (cross_err) {
     *cross_err = NAN;
     if (qc && t.have_cross) {
       double d = 0, s = 0;
-      for (int i = 0; i < n; i++) d += (zx[i] - qc[i]) * (zx[i] - qc[i]), s += qc[i] * qc[i];
+      for (int i = 0; i < m; i++)
+        d += (zx[i] - qc[nf + i]) * (zx[i] - qc[nf + i]), s += qc[nf + i] * qc[nf + i];
       *cross_err = sqrt(d / s);
     }
   }
-  csub_sparse_free(&pat);
-  free(cp), free(ri), free(load), free(work), free(zx);
+  csub_reduced_path_free(&rp);
+  free(load), free(zx);
   return l;
 }
 
