@@ -167,8 +167,12 @@ static void compare_histories(csub_dyn *full, csub_dyn *red, const char *name)
   CHECK(d <= 1e-4 * peak); /* rtol 1e-8: the two runs differ only by rounding in Newton */
 }
 
+/* OpenBLAS threads on these tiny dense operators cost ~10× on a loaded machine */
+void openblas_set_num_threads(int n);
+
 int main(void)
 {
+  openblas_set_num_threads(1);
   csub_context *ctx = NULL;
   CHECK_OK(csub_context_create(&ctx));
   beam_data b = {2, 2.8e6, 1e6, 1.4e3, 1.2, 70e9, 0.3, 1};
