@@ -2,7 +2,8 @@
 /* Benchmark of the path study on the tube: Newton iterations and wall time per converged
  * point and the limit load, per mesh, traced to just past the first limit point.
  * Usage: bench_pathstudy [MODEL] [NCIRCxNAXIAL[@GRADING] ...] (default: models/tube.yaml,
- * the paper-like 20x40 half tube and the 4x finer 40x80). Prints `bench_pathstudy: key = value`. */
+ * the paper-like 20x40 half tube and the 4x finer 40x80). Prints `bench_pathstudy: key = value`.
+ * Environment: BENCH_PATHSTUDY_SIGN (+1/-1), BENCH_PATHSTUDY_VERBOSE, BENCH_PATHSTUDY_ARC. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,6 +41,14 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
   if (rc) {
     fprintf(stderr, "bench_pathstudy: %s\n", csub_context_last_error(ctx));
     return 1;
+  }
+  /* BENCH_PATHSTUDY_ARC="INITIAL,MAX": larger arc steps (fractions of the lambda scale) take
+   * fewer points to the limit; the limit itself is located by bisection, not by the step */
+  const char *arc = getenv("BENCH_PATHSTUDY_ARC");
+  double a0 = 0, a1 = 0;
+  if (arc && sscanf(arc, "%lf,%lf", &a0, &a1) == 2 && a0 > 0 && a1 >= a0) {
+    model->solver.path.arc_initial = a0;
+    model->solver.path.arc_max = a1;
   }
   watch w = {0};
   csub_study_path_options o = {.vtu_every = -1, .point_cb = on_point, .point_user = &w};

@@ -297,7 +297,11 @@ int csub_path_step(csub_path *P, csub_path_stop *stop)
   /* critical points inside the step: a sign change of dλ/ds is a limit point, one of
    * det K alone a bifurcation (simple eigenvalue crossing zero) */
   const csub_real tl0 = P->cur.t[n], tl1 = P->trial.t[n];
-  const int lim = !P->opt.no_limit_detection && tl0 * tl1 < 0;
+  /* a flat branch (|dλ/ds| at round-off on both sides, e.g. the neutral secondary path
+   * of a moderate-rotation strut) changes sign by noise: no limit point there. ψ t_λ is
+   * the λ share of the unit tangent (1 on a pure load path). */
+  const int lim = !P->opt.no_limit_detection && tl0 * tl1 < 0 &&
+                  P->psi * fmax(fabs(tl0), fabs(tl1)) > 1e-7;
   const int bif = !P->opt.no_bifurcation_detection && !lim &&
                   P->cur.det_sign * P->trial.det_sign < 0;
   if (lim || bif) {

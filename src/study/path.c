@@ -9,6 +9,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "corosub/model.h"
 #include "corosub/output.h"
 #include "corosub/path.h"
 #include "corosub/study.h"
@@ -51,6 +52,7 @@ typedef struct ps_run {
   const char *resume_csv;
   long lim_step[16], bif_step[16];
   int n_lim_rows, n_bif_rows;   /* critical points recovered from the old rows */
+  int branch;                   /* 1: switch onto the secondary branch at the first bifurcation */
 } ps_run;
 
 static double now(void)
@@ -413,6 +415,36 @@ static int cb_point(void *user, const csub_path_point *pt)
   return 0;
 }
 
+/* path_branch (0 primary, 1 secondary) and path_branch_side (+1/-1) from the model's
+ * parameters; absent parameters keep the primary branch. */
+static int branch_parameters(csub_context *ctx, const csub_model *model, int *branch, int *side)
+{
+  const csub_model_param *pa = NULL;
+  if (csub_model_parameter(model, "path_branch", &pa) == CSUB_OK && pa) {
+    if (pa->is_string) {
+      if (strcmp(pa->string, "primary") == 0) *branch = 0;
+      else if (strcmp(pa->string, "secondary") == 0) *branch = 1;
+      else
+        return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: path: parameter path_branch = '%s' (expected "
+                          "primary, secondary, 0 or 1)", model->path, pa->string);
+    } else if (pa->number == 0 || pa->number == 1) {
+      *branch = (int)pa->number;
+    } else {
+      return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: path: parameter path_branch = %g (expected 0: "
+                        "primary or 1: secondary)", model->path, pa->number);
+    }
+  }
+  pa = NULL;
+  if (csub_model_parameter(model, "path_branch_side", &pa) == CSUB_OK && pa) {
+    if (pa->is_string || (pa->number != 1 && pa->number != -1))
+      return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: path: parameter path_branch_side must be +1 or "
+                        "-1", model->path);
+    *side = (int)pa->number;
+  }
+  csub_context_clear_error(ctx);
+  return CSUB_OK;
+}
+
 /* Trace the path. sign: 0 keeps the load case's sign, ±1 replaces it. zc, zd receive
  * the states (zd may stay unset). */
 static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
@@ -486,6 +518,21 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
   } else if (model->solver.path.max_deflection > 0) {
     /* linear tip deflection per unit λ; sign-independent */
     if ((rc = csub_fe_solve_linear(fe, 1.0, z0))) goto done;
+    if (fabs(r.p[r.mon_dof]) == 0) {
+      /* no force at the monitored point (e.g. a pure moment): monitor its
+       * translation with the largest linear response instead */
+      csub_real best = 0;
+      for (int d = 0; d < 3; d++) {
+        csub_index k = csub_fe_dof_index(fe, r.mon_point, d);
+        if (k >= 0 && fabs(z0[k]) > best) {
+          best = fabs(z0[k]);
+          r.mon_dof = k;
+          r.mon_comp = d;
+          r.mon_sign = z0[k] > 0 ? 1 : -1;
+        }
+      }
+      if (r.ring_a == NULL && (rc = find_rings(&r))) goto done; /* rings along the new direction */
+    }
     csub_real wl = fabs(z0[r.mon_dof]);
     memset(z0, 0, (size_t)r.n * sizeof *z0);
     if (wl > 0) lambda_ref = model->solver.path.max_deflection / wl;
@@ -511,6 +558,19 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
       .point_cb = cb_point,
       .point_user = &r};
   (void)amin; /* ds_min keeps the path room's default (1e-8 of the first step) */
+  /* Branch choice (issue #4): the model parameter `path_branch` (1: at the first simple
+   * bifurcation of the primary path, switch onto the secondary branch along the critical
+   * eigenvector and follow it; 0: stay on the primary branch) and `path_branch_side`
+   * (+1/-1: which side of the null vector). Parameters, so `--set path_branch=1` works
+   * for any model that declares them. */
+  int branch = 0, side = 1;
+  if ((rc = branch_parameters(ctx, model, &branch, &side))) goto done;
+  if (branch) {
+    po.switch_branch = 1;
+    po.switch_index = 0;
+    po.branch_choice = side;
+  }
+  r.branch = branch;
   if (dir) {
     snprintf(ckpt, sizeof ckpt, "%s/path.ckpt", dir);
     po.checkpoint_file = ckpt;
@@ -594,6 +654,7 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
       csub_json_string(js, "study", "path");
       csub_json_string(js, "load_case", lc->name);
       csub_json_int(js, "load_sign", applied_sign);
+      csub_json_string(js, "branch_requested", r.branch ? "secondary" : "primary");
       csub_json_real(js, "load_ref_N", r.load_ref);
       csub_json_real(js, "lambda_ref", lambda_ref);
       csub_json_int(js, "unknowns", r.n);
