@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `corosub sweep MODEL`: the sweep's own options, the result folder, the printed summary. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,7 +13,7 @@
 /* One sweep option NAME=VALUE (NAME without its "sweep." prefix). The program's
  * argument parser (main.c) knows only the common options, so the sweep's options are
  * given as `--set sweep.NAME=VALUE`; they never reach the model. */
-static int sweep_option(csub_sweep_options *o, const char *kv)
+static int sweep_option(csub_sweep_options *o, double *dwell, const char *kv)
 {
   const char *eq = strchr(kv, '=');
   char key[64];
@@ -44,9 +45,10 @@ static int sweep_option(csub_sweep_options *o, const char *kv)
   else if (strcmp(key, "hi") == 0) o->hi = x;
   else if (strcmp(key, "tol") == 0) o->tol = x;
   else if (strcmp(key, "bound") == 0) o->bound = x;
+  else if (strcmp(key, "dwell") == 0) *dwell = x; /* tangent: the bound field holds it */
   else {
     fprintf(stderr, "corosub: unknown sweep option 'sweep.%s' (param, lo, hi, tol, criterion, "
-                    "bound, workers, per_round)\n", key);
+                    "bound, dwell, workers, per_round)\n", key);
     return CSUB_EINPUT;
   }
   return CSUB_OK;
@@ -61,11 +63,21 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
   memset(&o, 0, sizeof o);
   const char *sets[CLI_MAX_SET];
   int n_sets = 0, rc = CSUB_OK;
+  double dwell = NAN;
   for (int i = 0; i < args->n_sets && rc == CSUB_OK; i++) {
-    if (strncmp(args->sets[i], "sweep.", 6) == 0) rc = sweep_option(&o, args->sets[i] + 6);
+    if (strncmp(args->sets[i], "sweep.", 6) == 0) rc = sweep_option(&o, &dwell, args->sets[i] + 6);
     else sets[n_sets++] = args->sets[i];
   }
   if (rc) return CSUB_EXIT_INPUT;
+  /* csub_sweep_options has no dwell field: for the tangent criterion its bound is the
+   * dwell time [s] (docs/sweep.md) */
+  if (!isnan(dwell)) {
+    if (o.criterion != CSUB_SWEEP_TANGENT) {
+      fprintf(stderr, "corosub: sweep.dwell applies to sweep.criterion=tangent only\n");
+      return CSUB_EXIT_INPUT;
+    }
+    o.bound = dwell;
+  }
   if (o.lo == 0 && o.hi == 0) {
     o.lo = 1;
     o.hi = 1.5;

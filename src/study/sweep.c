@@ -346,11 +346,6 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
   if (!(o.lo < o.hi) || !(o.tol > 0) || !isfinite(o.lo) || !isfinite(o.hi))
     return CSUB_ERROR(ctx, CSUB_EINVAL, "sweep: need lo < hi and tol > 0 (lo = %g, hi = %g, "
                       "tol = %g)", o.lo, o.hi, o.tol);
-  if (o.criterion == CSUB_SWEEP_TANGENT)
-    return CSUB_ERROR(ctx, CSUB_EUNAVAIL,
-                      "sweep: criterion 'tangent' (lowest tangent eigenvalue negative for a "
-                      "dwell time) needs the tangent or an eigenvalue event from the dynamics "
-                      "room, which this version does not expose; use 'tip' or 'energy'");
   if (csub_sweep_criterion_name(o.criterion) == NULL)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "sweep: unknown criterion %d", o.criterion);
   csub_sweep_result r = {.bracket_lo = NAN, .bracket_hi = NAN, .critical_value = NAN,

@@ -10,15 +10,133 @@
 #include "corosub/output.h"
 #include "corosub/study.h"
 
+#define M_PI_VALUE 3.14159265358979323846 /* -std=c11 hides M_PI */
+
 typedef struct model_sweep {
   const char *model_path;
   int n_sets;
   const char **sets;     /* the user's overrides minus the swept parameter, + 1 slot */
   const char *param;
   int criterion;
-  csub_real bound;       /* TIP: fraction; ENERGY: J */
+  csub_real bound;       /* TIP: fraction; ENERGY: J; TANGENT: dwell time [s] */
   csub_context *ctx;
 } model_sweep;
+
+/* The lowest eigenvalue of the frozen-time linearization along the maneuver, one per
+ * snapshot of the stiffness study (MANEUVER kind): mu = sign(f) (2 pi f)^2 [rad^2/s^2]
+ * for its lowest frequency f (negative f = a real growth rate: divergence). */
+typedef struct tangent_trace {
+  int n, cap;
+  csub_real *t, *mu;
+} tangent_trace;
+
+static int tangent_cb(void *user, const csub_study_stiffness_sample *s)
+{
+  tangent_trace *tr = user;
+  if (tr->n == tr->cap) {
+    int cap = 2 * tr->cap + 64;
+    csub_real *t = realloc(tr->t, (size_t)cap * sizeof *t);
+    if (!t) return 1;
+    tr->t = t;
+    csub_real *mu = realloc(tr->mu, (size_t)cap * sizeof *mu);
+    if (!mu) return 1;
+    tr->mu = mu;
+    tr->cap = cap;
+  }
+  csub_real f = s->n > 0 ? s->freq_hz[0] : NAN, w = 2 * M_PI_VALUE * f;
+  tr->t[tr->n] = s->parameter;
+  tr->mu[tr->n] = f < 0 ? -w * w : w * w;
+  tr->n++;
+  return 0;
+}
+
+/* Time mu crosses 0 between samples k and k+1 (linear interpolation). */
+static csub_real zero_time(const tangent_trace *tr, int k)
+{
+  csub_real a = tr->mu[k], b = tr->mu[k + 1];
+  return a == b ? tr->t[k] : tr->t[k] + a / (a - b) * (tr->t[k + 1] - tr->t[k]);
+}
+
+/* Verdict of the tangent criterion: unstable when mu < 0 on an interval longer than the
+ * dwell time (intervals from the linear interpolation of mu between snapshots; a dwell of
+ * 0 needs one negative snapshot). t_inst = start of the first such interval + dwell is
+ * when the criterion is met. The indicator 1 − mu_d / mu_0 (mu_0 = |mu| of the first
+ * snapshot; mu_d = the lowest over snapshot windows of at least the dwell of the highest mu
+ * in the window) is < 1 for a sustained-stable run, > 1 for an unstable one. */
+static void tangent_verdict(tangent_trace *tr, csub_real dwell, csub_sweep_point *out)
+{
+  /* the stiffness study drops eigenvalues s ~ 0 (it takes them for the drive-work row),
+   * so a snapshot taken right where the lowest eigenvalue passes through zero reports the
+   * next mode instead: a value above both neighbours while they differ in sign is that
+   * case, replaced by the interpolation of its neighbours */
+  for (int k = 1; k + 1 < tr->n; k++) {
+    csub_real a = tr->mu[k - 1], b = tr->mu[k + 1];
+    if (a * b < 0 && tr->mu[k] > fmax(a, b))
+      tr->mu[k] = a + (b - a) * (tr->t[k] - tr->t[k - 1]) / (tr->t[k + 1] - tr->t[k - 1]);
+  }
+  out->verdict = CSUB_SWEEP_STABLE;
+  out->t_instability_s = NAN;
+  csub_real mu0 = tr->n > 0 && tr->mu[0] != 0 ? fabs(tr->mu[0]) : 1;
+  csub_real mud = INFINITY;
+  for (int i = 0; i < tr->n; i++) {
+    csub_real hi = tr->mu[i];
+    int j = i;
+    while (j + 1 < tr->n && tr->t[j] - tr->t[i] < dwell) hi = fmax(hi, tr->mu[++j]);
+    if (tr->t[j] - tr->t[i] >= dwell) mud = fmin(mud, hi);
+  }
+  if (!isfinite(mud)) mud = tr->n > 0 ? tr->mu[tr->n - 1] : 0;
+  for (int k = 0; k < tr->n; k++) {
+    if (!(tr->mu[k] < 0)) continue;
+    csub_real t0 = k > 0 ? zero_time(tr, k - 1) : tr->t[0];
+    int e = k;
+    while (e + 1 < tr->n && tr->mu[e + 1] < 0) e++;
+    csub_real t1 = e + 1 < tr->n ? zero_time(tr, e) : tr->t[e];
+    if (t1 - t0 >= dwell) {
+      out->verdict = CSUB_SWEEP_UNSTABLE;
+      out->t_instability_s = t0 + dwell;
+      break;
+    }
+    k = e;
+  }
+  out->indicator = 1 - mud / mu0;
+  if (out->verdict == CSUB_SWEEP_UNSTABLE) out->indicator = fmax(out->indicator, 1);
+  else out->indicator = fmin(out->indicator, 1 - 1e-12);
+}
+
+/* One point under the tangent criterion: the stiffness study of the maneuver (IDA as
+ * `run`, frozen-time linearization at snapshots; the model's stiffness_points, or 41) into
+ * the point's folder, judged by tangent_verdict. */
+static int eval_tangent(model_sweep *ms, csub_model *m, const char *dir, csub_sweep_point *out)
+{
+  csub_context *ctx = ms->ctx;
+  csub_study_stiffness_options so;
+  memset(&so, 0, sizeof so);
+  int rc = csub_study_stiffness_options_from_model(ctx, m, &so);
+  if (rc) return rc;
+  so.kind = CSUB_STIFFNESS_MANEUVER;
+  if (so.n_points <= 0) so.n_points = 41;
+  if (so.n_modes <= 0) so.n_modes = 2;
+  tangent_trace tr = {0};
+  so.point_cb = tangent_cb;
+  so.point_user = &tr;
+  rc = csub_study_stiffness(ctx, m, dir, &so);
+  out->steps = -1;
+  out->tip_max_m = NAN;
+  if (rc == CSUB_ECONV || rc == CSUB_ESOLVER) {
+    out->verdict = CSUB_SWEEP_FAILED;
+    out->indicator = out->t_instability_s = NAN;
+    snprintf(out->message, sizeof out->message, "%s", csub_context_last_error(ctx));
+    rc = CSUB_OK;
+  } else if (rc == CSUB_OK && tr.n < so.n_points) {
+    rc = CSUB_ERROR(ctx, CSUB_ENOMEM, "sweep: tangent: %d of %d snapshots recorded", tr.n,
+                    so.n_points);
+  } else if (rc == CSUB_OK) {
+    tangent_verdict(&tr, ms->bound, out);
+  }
+  free(tr.t);
+  free(tr.mu);
+  return rc;
+}
 
 static double wall_now(void)
 {
@@ -158,6 +276,13 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
   if (rc) return rc;
   int level = csub_context_verbosity(ctx);
   csub_context_set_verbosity(ctx, level > 1 ? level : 0); /* the runs' progress only with -v */
+  if (ms->criterion == CSUB_SWEEP_TANGENT) {
+    rc = eval_tangent(ms, m, dir, out);
+    csub_context_set_verbosity(ctx, level);
+    csub_model_free(&m);
+    out->wall_time_s = wall_now() - w0;
+    return rc;
+  }
   rc = csub_study_run(ctx, m, dir);
   csub_context_set_verbosity(ctx, level);
   if (rc == CSUB_ECONV || rc == CSUB_ESOLVER) {
@@ -222,6 +347,9 @@ int csub_study_sweep(csub_context *ctx, const char *model_path, int n_sets,
   if (o.criterion == CSUB_SWEEP_TIP && !(o.bound > 0 && o.bound <= 0.25))
     return CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: criterion tip: bound %g must be in (0, 0.25] "
                       "(a fraction of the tip distance; the run itself stops at 0.25)",
+                      o.bound);
+  if (o.criterion == CSUB_SWEEP_TANGENT && !(o.bound >= 0 && isfinite(o.bound)))
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: criterion tangent: dwell %g s must be >= 0",
                       o.bound);
   if (o.criterion == CSUB_SWEEP_ENERGY && !(o.bound > 0))
     return CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: criterion energy needs a bound > 0 [J] "

@@ -2,3 +2,4 @@
 csub_add_test(test_sweep_search SOURCES test_sweep_search.c LIBS csub_study LABELS unit TIMEOUT 60)
 csub_add_test(test_sweep_spinup SOURCES test_sweep_spinup.c LIBS csub_study LABELS verify TIMEOUT 60)
 csub_add_test(test_genalpha_order SOURCES test_genalpha_order.c LIBS csub_study LABELS verify TIMEOUT 60)
+csub_add_test(test_sweep_tangent SOURCES test_sweep_tangent.c LIBS csub_study LABELS verify TIMEOUT 60)
