@@ -12,5 +12,8 @@ configure_package_config_file(cmake/corosubConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/corosubConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/corosubConfig.cmake ${PROJECT_BINARY_DIR}/corosubConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/corosub)
+# the .pc file finds the prefix relative to its own folder (relocatable installs)
+file(RELATIVE_PATH CSUB_PC_PREFIX_REL "${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig" "${CMAKE_INSTALL_PREFIX}")
+string(REGEX REPLACE "/$" "" CSUB_PC_PREFIX_REL "${CSUB_PC_PREFIX_REL}")
 configure_file(cmake/corosub.pc.in ${PROJECT_BINARY_DIR}/corosub.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/corosub.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
