@@ -9,6 +9,42 @@
 #include "corosub/model.h"
 #include "corosub/output.h"
 #include "corosub/study.h"
+#ifdef CSUB_HAVE_MPI
+#include <mpi.h>
+#endif
+
+/* Under mpirun (Open MPI's or a PMI launcher's environment) the sweep distributes the
+ * points of each round over the ranks (src/study/sweep.c). Returns this rank. */
+static int mpi_begin(int *started)
+{
+  int rank = 0;
+  *started = 0;
+#ifdef CSUB_HAVE_MPI
+  int on = 0;
+  MPI_Initialized(&on);
+  if (!on && (getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK"))) {
+    if (MPI_Init(NULL, NULL) == MPI_SUCCESS) *started = 1;
+    on = *started;
+  }
+  if (on) MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+#else
+  /* launched by mpirun with several ranks, but no MPI here: the ranks would each run the
+   * whole sweep into the same folder */
+  const char *n = getenv("OMPI_COMM_WORLD_SIZE");
+  if (!n) n = getenv("PMI_SIZE");
+  if (n && atoi(n) > 1) return -1;
+#endif
+  return rank;
+}
+
+static void mpi_end(int started)
+{
+#ifdef CSUB_HAVE_MPI
+  if (started) MPI_Finalize();
+#else
+  (void)started;
+#endif
+}
 
 /* One sweep option NAME=VALUE (NAME without its "sweep." prefix). The program's
  * argument parser (main.c) knows only the common options, so the sweep's options are
@@ -82,6 +118,15 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
     o.lo = 1;
     o.hi = 1.5;
   }
+  int mpi_started, rank = mpi_begin(&mpi_started);
+  if (rank < 0) {
+    fprintf(stderr, "corosub: sweep: started by mpirun with several ranks, but this corosub "
+                    "was built without MPI (CSUB_HAVE_MPI); run it without mpirun (local "
+                    "workers: sweep.workers) or rebuild with Open MPI\n");
+    return CSUB_EXIT_INPUT;
+  }
+  int level = csub_context_verbosity(ctx);
+  if (rank > 0) csub_context_set_verbosity(ctx, 0); /* rank 0 reports for all */
   csub_model *model = NULL;
   char dir[4096];
   rc = csub_model_load(ctx, args->model_path, n_sets, sets, &model);
@@ -96,7 +141,9 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
     csub_sweep_result r;
     memset(&r, 0, sizeof r);
     rc = csub_study_sweep(ctx, args->model_path, n_sets, sets, &o, dir, &r);
-    if (rc == CSUB_OK) {
+    if (rank > 0) {
+      /* quiet: rank 0 prints the summary and writes the files */
+    } else if (rc == CSUB_OK) {
       printf("sweep: parameter = %s\nsweep: criterion = %s\nsweep: stop = %s\n",
              o.param[0] ? o.param : "accel_scale",
              csub_sweep_criterion_name(o.criterion), r.stop);
@@ -110,5 +157,7 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
               csub_strerror(rc), dir);
     }
   }
+  csub_context_set_verbosity(ctx, level);
+  mpi_end(mpi_started);
   return cli_exit_code(rc);
 }

@@ -17,6 +17,9 @@
 
 #include "corosub/output.h"
 #include "corosub/study.h"
+#ifdef CSUB_HAVE_MPI
+#include <mpi.h>
+#endif
 
 static const char *const criterion_names[] = {"tip", "energy", "tangent"};
 static const char *const verdict_names[] = {"stable", "unstable", "failed"};
@@ -129,6 +132,51 @@ static int collect(const worker *w, csub_sweep_point *dst, int status)
   return CSUB_OK;
 }
 
+/* MPI: when the program runs under mpirun (MPI initialized by `corosub sweep`, size > 1),
+ * point j of every round belongs to rank j mod size; each rank evaluates its points (with
+ * its own forked workers) and every point is then broadcast from its rank, so all ranks
+ * hold the same points and take the same search decisions. Only rank 0 writes sweep.csv
+ * and summary.json; points/<k>/ is written by the rank that ran the point (a shared
+ * folder is assumed). */
+static void mpi_layout(int *rank, int *size)
+{
+  *rank = 0;
+  *size = 1;
+#ifdef CSUB_HAVE_MPI
+  int on = 0, off = 0;
+  MPI_Initialized(&on);
+  MPI_Finalized(&off);
+  if (on && !off) {
+    MPI_Comm_rank(MPI_COMM_WORLD, rank);
+    MPI_Comm_size(MPI_COMM_WORLD, size);
+  }
+#endif
+}
+
+/* After a round: point k0 + j from rank j mod size to all; the fatal status of any rank
+ * to all (the lowest nonzero code wins, so all ranks return the same). */
+static int mpi_share(csub_context *ctx, csub_sweep_point *pts, int m, int fatal)
+{
+  int rank, size;
+  mpi_layout(&rank, &size);
+  if (size <= 1) return fatal;
+#ifdef CSUB_HAVE_MPI
+  for (int j = 0; j < m; j++)
+    if (MPI_Bcast(&pts[j], (int)sizeof pts[j], MPI_BYTE, j % size, MPI_COMM_WORLD) !=
+        MPI_SUCCESS)
+      return CSUB_ERROR(ctx, CSUB_EIO, "sweep: MPI_Bcast of point %d failed", j);
+  int mine = fatal ? fatal : 0, lo = 0, hi = 0;
+  MPI_Allreduce(&mine, &lo, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  MPI_Allreduce(&mine, &hi, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return lo ? lo : hi;
+#else
+  (void)ctx;
+  (void)pts;
+  (void)m;
+  return fatal;
+#endif
+}
+
 /* Evaluate the m values of one round into s (points k0 .. k0+m−1), with up to
  * `workers` processes. The points are written in value order whatever finishes first. */
 static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_real *vals,
@@ -136,11 +184,13 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
 {
   int rc = grow(s, m);
   if (rc) return rc;
-  int k0 = s->n;
+  int k0 = s->n, fatal = CSUB_OK, rank, size;
+  mpi_layout(&rank, &size);
   char pdir[4200];
   for (int j = 0; j < m; j++) {
     snprintf(pdir, sizeof pdir, "%s/points/%d", dir, k0 + j);
-    if ((rc = csub_mkdir_p(ctx, pdir))) return rc;
+    /* (no early return: under MPI every rank must reach mpi_share) */
+    if (j % size == rank && !fatal) fatal = csub_mkdir_p(ctx, pdir);
     csub_sweep_point *p = &s->pts[k0 + j];
     memset(p, 0, sizeof *p); /* as written if the sweep stops before this point runs */
     p->value = vals[j];
@@ -149,18 +199,26 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
     snprintf(p->message, sizeof p->message, "not evaluated (the sweep stopped)");
     s->round[k0 + j] = round;
   }
-  int fatal = CSUB_OK;
+  /* this rank's points of the round: j = rank, rank + size, ... (all when size = 1) */
+  int mine[64], n_mine = 0, *own = mine;
+  if (m > 64 && !(own = malloc((size_t)m * sizeof *own))) return CSUB_ENOMEM;
+  for (int j = rank; j < m && !fatal; j += size) own[n_mine++] = j;
   if (workers <= 1) {
-    for (int j = 0; j < m && !fatal; j++) {
+    for (int i = 0; i < n_mine && !fatal; i++) {
+      int j = own[i];
       snprintf(pdir, sizeof pdir, "%s/points/%d", dir, k0 + j);
       fatal = eval_here(eval, user, pdir, vals[j], &s->pts[k0 + j]);
     }
   } else {
     worker *ws = calloc((size_t)workers, sizeof *ws);
-    if (!ws) return CSUB_ENOMEM;
-    int running = 0, next = 0;
-    while (next < m || running > 0) {
-      if (next < m && running < workers && !fatal) {
+    if (!ws) {
+      if (own != mine) free(own);
+      return CSUB_ENOMEM;
+    }
+    int running = 0, nx = 0, next = 0;
+    while (nx < n_mine || running > 0) {
+      if (nx < n_mine && running < workers && !fatal) {
+        next = own[nx];
         int fds[2];
         if (pipe(fds) != 0) {
           fatal = CSUB_ERROR(ctx, CSUB_EIO, "sweep: pipe failed: %s", strerror(errno));
@@ -204,7 +262,7 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
         ws[running].fd = fds[0];
         ws[running].slot = next;
         running++;
-        next++;
+        nx++;
         continue;
       }
       if (running == 0) break; /* fatal before all points started */
@@ -232,8 +290,10 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
     }
     free(ws);
   }
+  if (own != mine) free(own);
+  fatal = mpi_share(ctx, &s->pts[k0], m, fatal);
   s->n = k0 + m;
-  for (int j = 0; j < m; j++) {
+  for (int j = 0; j < m && rank == 0; j++) {
     const csub_sweep_point *p = &s->pts[k0 + j];
     if (p->verdict == CSUB_SWEEP_FAILED)
       csub_log(ctx, 1, "sweep: point = %d, value = %.10g, verdict = failed (%s); skipped",
@@ -305,6 +365,9 @@ static int write_outputs(csub_context *ctx, const sweep_state *st, const csub_sw
   csub_json_int(js, "rounds", r->n_rounds);
   csub_json_int(js, "per_round", o->per_round);
   csub_json_int(js, "workers", o->workers);
+  int rank, size;
+  mpi_layout(&rank, &size);
+  csub_json_int(js, "mpi_ranks", size); /* 1 without MPI */
   csub_json_real(js, "wall_time_s", r->wall_time_s);
   csub_json_begin_array(js, "failed_points");
   for (int k = 0; k < st->n; k++) {
@@ -336,6 +399,9 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
   }
   if (o.tol == 0) o.tol = 0.01;
   if (o.criterion == CSUB_SWEEP_TIP && o.bound == 0) o.bound = 0.25;
+  int rank, size;
+  mpi_layout(&rank, &size);
+  if (o.workers <= 0 && size > 1) o.workers = 1; /* under MPI: one point at a time per rank */
   if (o.workers <= 0) {
     long nc = sysconf(_SC_NPROCESSORS_ONLN);
     o.workers = nc > 0 ? (int)nc : 1;
@@ -445,7 +511,7 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
   r.n_rounds = round;
   for (int k = 0; k < st.n; k++) r.n_failed += st.pts[k].verdict == CSUB_SWEEP_FAILED;
   r.wall_time_s = wall_now() - wall0;
-  int rw = write_outputs(ctx, &st, &o, &r, dir);
+  int rw = rank == 0 ? write_outputs(ctx, &st, &o, &r, dir) : CSUB_OK;
   if (rc == CSUB_OK) rc = rw;
   csub_log(ctx, 1, "sweep: stop = %s, critical_value = %.10g, bracket_lo = %.10g, "
            "bracket_hi = %.10g, points = %d, failed = %d, wall_time_s = %.2f", r.stop,

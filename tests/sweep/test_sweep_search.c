@@ -159,8 +159,8 @@ static void test_bad_options(csub_context *ctx)
   csub_sweep_options o = opts(2, 1, 0.01, 1);
   CHECK(csub_sweep_search(ctx, &o, eval_analytic, &a, "/nonexistent", NULL) == CSUB_EINVAL);
   o = opts(1, 2, 0.01, 1);
-  o.criterion = CSUB_SWEEP_TANGENT;
-  CHECK(csub_sweep_search(ctx, &o, eval_analytic, &a, "/nonexistent", NULL) == CSUB_EUNAVAIL);
+  o.criterion = CSUB_SWEEP_TANGENT + 1; /* unknown */
+  CHECK(csub_sweep_search(ctx, &o, eval_analytic, &a, "/nonexistent", NULL) == CSUB_EINVAL);
   CHECK(a.calls == 0);
   int c = -1;
   CHECK(csub_sweep_criterion_parse("energy", &c) == CSUB_OK && c == CSUB_SWEEP_ENERGY);
