@@ -8,3 +8,6 @@ set_tests_properties(verify_tube_modes PROPERTIES LABELS "verify" TIMEOUT 300)
 add_test(NAME verify_cylinder_buckling COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_cylinder_buckling.sh $<TARGET_FILE:corosub_cli>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(verify_cylinder_buckling PROPERTIES LABELS "slow" TIMEOUT 900)
+add_test(NAME verify_brazier COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_brazier.sh $<TARGET_FILE:corosub_cli>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(verify_brazier PROPERTIES LABELS "verify" TIMEOUT 900)
