@@ -10,3 +10,6 @@ loads:
     sign: 1
     items:
       - {type: nodal, node: tip, moment: [0, 0, 1]}
+solver:
+  path:
+    max_points: 14       # the limit point is near point 9; past it the path wanders
