@@ -168,6 +168,19 @@ CSUB_API int csub_fe_add_surface_traction(csub_fe_model *model, const csub_index
 CSUB_API int csub_fe_add_pressure(csub_fe_model *model, const csub_index *elems,
                                   csub_index n, csub_real p);
 
+/** Kind of element mass matrix assembled at finalize. */
+typedef enum csub_fe_mass_kind {
+  CSUB_FE_MASS_CONSISTENT = 0, /**< ∫ρ NᵀN (default) */
+  CSUB_FE_MASS_LUMPED = 1      /**< diagonal: shell row sums, beam HRZ-type (see docs/fe.md);
+                                    total mass and rigid-body inertia are those of the consistent matrix */
+} csub_fe_mass_kind;
+
+/** Choose the element mass matrix (before finalize; consistent is the default).
+ *  Point masses are added unchanged in either case.
+ *  @return CSUB_OK, CSUB_EINVAL (NULL model, after finalize, or an unknown kind);
+ *          on failure the model is unchanged. */
+CSUB_API int csub_fe_set_mass_kind(csub_fe_model *model, csub_fe_mass_kind kind);
+
 /**
  * Freeze the model: number the unknowns, compute the one sparse pattern, the
  * element scatter maps and workspaces, A_lin, the mass matrix and the load vector.
@@ -223,7 +236,8 @@ CSUB_API int csub_fe_tangent_values(csub_fe_model *model, const csub_real *z, cs
 CSUB_API int csub_fe_linear_matrix(const csub_fe_model *model, csub_sparse *K);
 /** A1(z) alone; used for linear buckling. */
 CSUB_API int csub_fe_cubic_matrix(csub_fe_model *model, const csub_real *z, csub_sparse *A1);
-/** Consistent mass matrix with point masses [kg, kg m^2]; zero rows for stress unknowns. */
+/** Mass matrix (consistent or lumped, csub_fe_set_mass_kind) with point masses
+ *  [kg, kg m^2]; zero rows for stress unknowns. */
 CSUB_API int csub_fe_mass(const csub_fe_model *model, csub_sparse *M);
 /** Strain energy W(z) = ½zᵀA_lin z + ⅙zᵀA1(z)z [J] (seed Eq. 12). */
 CSUB_API int csub_fe_energy(csub_fe_model *model, const csub_real *z, csub_real *W);

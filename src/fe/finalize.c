@@ -284,7 +284,7 @@ static int alloc_workspaces(csub_fe_model *m)
   return CSUB_OK;
 }
 
-/* Constant matrices: A_lin and the consistent mass, element by element. */
+/* Constant matrices: A_lin and the (consistent or lumped) mass, element by element. */
 static int assemble_constant(csub_fe_model *m)
 {
   for (csub_index e = 0; e < m->n_elem; e++) {
@@ -295,7 +295,7 @@ static int assemble_constant(csub_fe_model *m)
                         "or section: %s", (long long)e, m->kind->name, csub_strerror(rc));
     if (m->eslave[e]) fe_transform(m, e, 2, m->wA);
     fe_scatter_matrix(m, e, m->wA, m->Alin);
-    rc = m->kind->mass(m->wX, &m->sec, 0, m->wA, m->work);
+    rc = m->kind->mass(m->wX, &m->sec, m->lumped, m->wA, m->work);
     if (rc != CSUB_OK)
       return CSUB_ERROR(m->ctx, CSUB_EINPUT, "fe: element %lld mass: %s", (long long)e,
                         csub_strerror(rc));

@@ -181,6 +181,16 @@ int csub_fe_add_point_mass(csub_fe_model *m, csub_index point, csub_real mass,
   return CSUB_OK;
 }
 
+int csub_fe_set_mass_kind(csub_fe_model *m, csub_fe_mass_kind kind)
+{
+  int rc = check_open(m);
+  if (rc) return rc;
+  if (kind != CSUB_FE_MASS_CONSISTENT && kind != CSUB_FE_MASS_LUMPED)
+    return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: unknown mass kind %d", (int)kind);
+  m->lumped = kind == CSUB_FE_MASS_LUMPED;
+  return CSUB_OK;
+}
+
 static csub_real *point_load(csub_fe_model *m, csub_index point)
 {
   return point < m->n_nodes ? &m->nload[6 * point] : m->ref[point - m->n_nodes].load;

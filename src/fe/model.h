@@ -34,6 +34,7 @@ struct csub_fe_model {
   csub_index n_pm, cap_pm;
   csub_real *nload;   /* n_nodes x 6 nodal loads, global axes */
 
+  int lumped;         /* csub_fe_mass_kind: 1 = lumped element mass */
   int finalized;
   /* ---- after finalize */
   csub_index n;         /* unknowns */
