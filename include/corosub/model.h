@@ -158,6 +158,7 @@ typedef struct csub_model_substructure {
   csub_model_reduction reduction;
   csub_model_location loc;
   csub_model_location mesh_loc; /**< where the `mesh:` block is (for mesh-stage errors) */
+  int mass_lumped;              /**< `mass: lumped` (1) or `consistent` (0, default) */
 } csub_model_substructure;
 
 /** A system node (a pose on SE(3)); interfaces and joints refer to it. */

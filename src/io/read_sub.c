@@ -354,8 +354,9 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
 static int read_one(mreader *r, const yentry *e, csub_model_substructure *s)
 {
   static const char *const keys[] = {"mesh", "element", "material", "thickness", "section",
-                                     "boundary", "interfaces", "reduction"};
+                                     "boundary", "interfaces", "reduction", "mass"};
   static const char *const families[] = {"shell_mixed", "beam_mixed"};
+  static const char *const masses[] = {"consistent", "lumped"};
   csub_model *m = r->m;
   char path[512], p[540];
   int st;
@@ -377,6 +378,7 @@ static int read_one(mreader *r, const yentry *e, csub_model_substructure *s)
                         families[fam], generators[s->mesh.kind],
                         s->mesh.kind == CSUB_MESH_LINE ? "beam_mixed" : "shell_mixed")))
     return st;
+  if ((st = sch_enum(r, v, path, "mass", 0, 0, masses, 2, &s->mass_lumped))) return st;
   if ((st = sch_str(r, v, path, "material", 1, NULL, s->material, sizeof s->material))) return st;
   if ((st = sch_ref(r, v, path, "material", "material", m->materials, m->n_materials,
                     sizeof *m->materials, s->material, &s->material_index)))

@@ -24,6 +24,7 @@ static const bad_case cases[] = {
     {"unknown_key.yaml", "unknown_key.yaml:10:5", "substructures.tube.thicknes", "unknown key 'thicknes' (did you mean 'thickness'?)"},
     {"unknown_top.yaml", "unknown_top.yaml:1:1", "materails", "did you mean 'materials'?"},
     {"enum_value.yaml", "enum_value.yaml:8:23", "substructures.tube.mesh.generator", "'tubee' (did you mean 'tube'?)"},
+    {"mass_kind.yaml", "mass_kind.yaml:11:11", "substructures.tube.mass", "'lumpd' (did you mean 'lumped'?)"},
     /* wrong types */
     {"string_for_number.yaml", "string_for_number.yaml:2:16", "materials.alu.young", "expected a number, got the string 'seventy'"},
     {"quoted_number.yaml", "quoted_number.yaml:3:14", "materials.alu.young", "expected a number, got the string '70e9'"},

@@ -37,6 +37,7 @@ static void test_tube(csub_context *ctx)
   CHECK_CLOSE(s->mesh.grading, 1.0, 0, 0);
   CHECK_CLOSE(s->thickness, 0.5e-3, 1e-15, 0);
   CHECK(s->element == CSUB_ELEMENT_SHELL_MIXED);
+  CHECK(s->mass_lumped == 0); /* consistent mass by default */
   /* material from the included base file, located there */
   const csub_model_material *mat = &m->materials[s->material_index];
   CHECK(strcmp(mat->name, "aluminium") == 0);
@@ -216,6 +217,15 @@ static void test_hash(csub_context *ctx)
   csub_model_free(&d);
 }
 
+/* `mass: lumped` in a substructure. */
+static void test_mass_kind(csub_context *ctx)
+{
+  csub_model *m = load(ctx, "tests/io/data/lumped.yaml", 0, NULL);
+  if (m == NULL) return;
+  CHECK(m->n_substructures == 1 && m->substructures[0].mass_lumped == 1);
+  csub_model_free(&m);
+}
+
 static void test_spinup_beam(csub_context *ctx)
 {
   csub_model *m = load(ctx, "models/spinup-beam.yaml", 0, NULL);
@@ -311,6 +321,7 @@ int main(void)
   test_expressions(ctx);
   test_hash(ctx);
   test_spinup_beam(ctx);
+  test_mass_kind(ctx);
   test_motions(ctx);
   csub_context_free(&ctx);
   return csub_test_summary("test_io_model");
