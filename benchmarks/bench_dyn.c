@@ -10,6 +10,7 @@
 #include "corosub/model.h"
 #include "corosub/reduce.h"
 #include "corosub/study.h"
+#include "dyn/modal.h"
 
 static double now(void)
 {
@@ -24,7 +25,8 @@ static int law(void *user, double t, double out[3])
 }
 
 typedef struct result {
-  double setup, wall, tmax;
+  double setup, wall, tmax, f_cut, f_max;
+  int n_stiff;
   csub_dyn_stats st;
   long long n;
   int rc;
@@ -32,7 +34,7 @@ typedef struct result {
 
 /* One maneuver 0..t_end: the full model (red == NULL) or the reduced one. */
 static result run_one(csub_context *ctx, const csub_model *model, const csub_reduced *red,
-                      double t_end)
+                      double t_end, double f_cut)
 {
   result r;
   memset(&r, 0, sizeof r);
@@ -56,11 +58,16 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
     if (strcmp(model->nodes[i].name, "tip") == 0) o.tip_point = s->node_point[i];
   r.rc = red ? csub_dyn_create_reduced(ctx, red, s->fe, &fm, &o, &d)
              : csub_dyn_create(ctx, s->fe, &fm, &o, &d);
+  /* model 2: modal coordinates, the reduced frequencies above f_cut out of the error test */
+  if (r.rc == CSUB_OK && red && f_cut >= 0) {
+    r.f_cut = f_cut > 0 ? f_cut : csub_dyn_modal_auto_cutoff(red);
+    r.rc = csub_dyn_modal_filter(d, r.f_cut, &r.n_stiff, &r.f_max);
+  }
   double w1 = now();
   if (r.rc == CSUB_OK) r.rc = csub_dyn_init(d, 0, NULL, NULL);
   double tr = 0;
-  for (int k = 1; r.rc == CSUB_OK && k <= 30; k++) {
-    r.rc = csub_dyn_advance(d, t_end * k / 30, &tr, NULL);
+  for (int k = 1; r.rc == CSUB_OK && k <= 300; k++) {
+    r.rc = csub_dyn_advance(d, t_end * k / 300, &tr, NULL);
     csub_dyn_quantities q;
     if (r.rc == CSUB_OK && csub_dyn_get_quantities(d, &q) == CSUB_OK && fabs(q.tip[1]) > r.tmax)
       r.tmax = fabs(q.tip[1]);
@@ -87,9 +94,15 @@ static void print(const char *name, const result *r, csub_context *ctx)
   printf("bench_dyn: %s: klu_refactor = %ld\n", name, r->st.klu_refactor);
   printf("bench_dyn: %s: newton_iters = %ld\n", name, r->st.newton_iters);
   printf("bench_dyn: %s: tip_uy_abs_max_m = %.6g\n", name, r->tmax);
+  if (r->f_cut > 0 || r->f_max > 0)
+    printf("bench_dyn: %s: f_cut_hz = %.1f, f_max_hz = %.1f, filtered = %d\n", name, r->f_cut,
+           r->f_max, r->n_stiff);
 }
 
-/* usage: bench_dyn [t_end_s (3)] [--set name=value ...] (run from the repository root).
+/* usage: bench_dyn [t_end_s (3)] [--set name=value ...] [--cut auto|none|HZ] [--only full|model2]
+ * (run from the repository root). --cut: model 2's reduced frequencies above HZ are left
+ * out of the error test (csub_dyn_modal_filter; auto = 1.5 × the highest natural mode;
+ * none = the plain Ψ coordinates) [auto].
  * Runs the full model and model 2 of models/tube.yaml side by side at the same
  * tolerances; --set n_circ=.. --set n_axial=.. gives the cost growth with the mesh. */
 /* OpenBLAS' threads on the n ≈ 20 reduced operators cost 20× on a loaded machine */
@@ -101,8 +114,15 @@ int main(int argc, char **argv)
   double t_end = argc > 1 ? atof(argv[1]) : 3.0;
   const char *sets[17];
   int n_sets = 0;
-  for (int i = 2; i + 1 < argc && n_sets < 16; i += 2)
+  double f_cut = 0; /* 0 = auto, < 0 = none */
+  const char *only = "";
+  for (int i = 2; i + 1 < argc && n_sets < 16; i += 2) {
     if (strcmp(argv[i], "--set") == 0) sets[n_sets++] = argv[i + 1];
+    if (strcmp(argv[i], "--only") == 0) only = argv[i + 1];
+    if (strcmp(argv[i], "--cut") == 0)
+      f_cut = strcmp(argv[i + 1], "none") == 0 ? -1 : strcmp(argv[i + 1], "auto") == 0 ? 0
+                                                                                 : atof(argv[i + 1]);
+  }
   csub_context *ctx = NULL;
   csub_model *model = NULL, *model2 = NULL;
   if (csub_context_create(&ctx)) return 1;
@@ -124,10 +144,15 @@ int main(int argc, char **argv)
   }
   printf("bench_dyn: model = tube.yaml (half, n_circ x n_axial as set), t_end_s = %g\n", t_end);
   printf("bench_dyn: model2_basis_s = %.3f (build or cache load)\n", wr);
-  result r2 = run_one(ctx, model2, red, t_end);
-  print("model2", &r2, ctx);
-  result rf = run_one(ctx, model, NULL, t_end);
-  print("full", &rf, ctx);
+  result r2 = {0}, rf = {0};
+  if (strcmp(only, "full") != 0) {
+    r2 = run_one(ctx, model2, red, t_end, f_cut);
+    print("model2", &r2, ctx);
+  }
+  if (strcmp(only, "model2") != 0) {
+    rf = run_one(ctx, model, NULL, t_end, -1);
+    print("full", &rf, ctx);
+  }
   if (r2.wall > 0) printf("bench_dyn: speedup_full_over_model2 = %.1f\n", rf.wall / r2.wall);
   csub_reduced_free(&red);
   csub_model_free(&model);

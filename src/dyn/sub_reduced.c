@@ -4,6 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <lapacke.h>
+
 #include "corosub/so3.h"
 #include "corosub/sparse.h"
 #include "dyn/substructure.h"
@@ -47,6 +49,10 @@ typedef struct red_sub {
   csub_real *qf, *ff, *Kf, *work; /* ntot, ntot, ntot², ntot² */
   csub_real *a, *b, *c;           /* [n] */
   csub_real *z;                   /* [N] output expansion */
+  /* optional modal coordinates (csub_dyn_sub_reduced_modal): q = V η */
+  csub_real *V;                   /* n × n, NULL = identity (η = q) */
+  csub_real *PV;                  /* N × n: P V (owned; s->P points here then) */
+  csub_real *qv, *fv, *Kv, *Tv;   /* [n], [n], n², n² */
 } red_sub;
 
 static void matvec(int n, int m, const csub_real *A, const csub_real *x, csub_real s, csub_real *y)
@@ -113,8 +119,48 @@ static int red_pattern(const void *self, csub_index *nnz, const csub_index **col
   return CSUB_OK;
 }
 
-/* f̄_int (and K̄ if K != NULL) of the coordinates: the reduced cubic energy with q_frame = 0. */
+static int internal_psi(red_sub *s, const csub_real *q, csub_real *f, csub_real *K);
+
+/* C = Aᵀ B (n × n column-major, A n × m, B n × k): C is m × k. */
+static void mat_tn(int n, int m, int k, const csub_real *A, const csub_real *B, csub_real *C)
+{
+  for (int j = 0; j < k; j++)
+    for (int i = 0; i < m; i++) C[i + (size_t)m * j] = dot(n, A + (size_t)n * i, B + (size_t)n * j);
+}
+
+/* X ← Vᵀ X V in place (n × n), T scratch n². */
+static void congruence(int n, const csub_real *V, csub_real *X, csub_real *T)
+{
+  for (int j = 0; j < n; j++) { /* T = X V */
+    csub_real *tj = T + (size_t)n * j;
+    memset(tj, 0, (size_t)n * sizeof *tj);
+    matvec(n, n, X, V + (size_t)n * j, 1, tj);
+  }
+  mat_tn(n, n, n, V, T, X);
+}
+
+/* f̄_int (and K̄) of the coordinates; in modal coordinates f_η = Vᵀ f(Vη), K_η = Vᵀ K V. */
 static int internal(red_sub *s, const csub_real *q, csub_real *f, csub_real *K)
+{
+  if (s->V == NULL) return internal_psi(s, q, f, K);
+  int n = s->n;
+  memset(s->qv, 0, (size_t)n * sizeof *s->qv);
+  matvec(n, n, s->V, q, 1, s->qv);
+  int rc = internal_psi(s, s->qv, f ? s->fv : NULL, K ? s->Kv : NULL);
+  if (rc) return rc;
+  if (f) {
+    memset(f, 0, (size_t)n * sizeof *f);
+    matvec_t(n, n, s->V, s->fv, 1, f);
+  }
+  if (K) {
+    congruence(n, s->V, s->Kv, s->Tv);
+    memcpy(K, s->Kv, (size_t)n * n * sizeof *K);
+  }
+  return CSUB_OK;
+}
+
+/* f̄_int (and K̄ if K != NULL) of Ψ's coordinates: the reduced cubic energy with q_frame = 0. */
+static int internal_psi(red_sub *s, const csub_real *q, csub_real *f, csub_real *K)
 {
   memset(s->qf, 0, (size_t)s->nf * sizeof *s->qf);
   memcpy(s->qf + s->nf, q, (size_t)s->n * sizeof *q);
@@ -272,8 +318,9 @@ static int red_energies(void *self, const csub_dyn_frame_state *fr, const csub_r
   }
   if (kinetic) *kinetic = 0.5 * t2;
   if (strain) {
-    memset(s->qf, 0, (size_t)s->nf * sizeof *s->qf);
-    memcpy(s->qf + s->nf, q, (size_t)n * sizeof *q);
+    memset(s->qf, 0, (size_t)s->ntot * sizeof *s->qf);
+    if (s->V) matvec(n, n, s->V, q, 1, s->qf + s->nf);
+    else memcpy(s->qf + s->nf, q, (size_t)n * sizeof *q);
     return csub_reduced_energy(s->red, s->qf, strain, s->work);
   }
   return CSUB_OK;
@@ -335,6 +382,12 @@ static void red_destroy(void *self)
   free(s->b);
   free(s->c);
   free(s->z);
+  free(s->V);
+  free(s->PV);
+  free(s->qv);
+  free(s->fv);
+  free(s->Kv);
+  free(s->Tv);
   free(s);
 }
 
@@ -553,4 +606,84 @@ fail:
   }
   *self = s;
   return CSUB_OK;
+}
+
+/*
+ * Modal coordinates: the generalized eigenvectors of the reduced pencil
+ * (Ā_lin, M̄), Ā_lin φ = ω² M̄ φ, φᵀ M̄ φ = 1, become the coordinates, q = V η.
+ * The subspace and so the equations are unchanged (every constant matrix is
+ * transformed by congruence, f̄_int and its tangent on the fly); the reduced
+ * frequencies ω_i are now attached to single coordinates, so the integrator can
+ * treat the stiff ones (the static modes' 4–20 kHz on the tube) apart.
+ * omega2[n] receives ω² in ascending order [rad²/s²]. Massless coordinates
+ * (SPLIT stress columns) make M̄ singular: CSUB_EINPUT, nothing changed.
+ */
+int csub_dyn_sub_reduced_modal(csub_context *ctx, void *self, csub_real *omega2)
+{
+  red_sub *s = self;
+  int n = s->n;
+  size_t nn = (size_t)n * n;
+  if (s->V) return CSUB_EINVAL;
+  for (int i = 0; i < n; i++)
+    if (s->alg[i])
+      return CSUB_ERROR(ctx, CSUB_EINPUT, "dyn: modal coordinates need a mass on every "
+                        "coordinate (SPLIT stress columns are massless)");
+  csub_real *A = malloc(nn * sizeof *A), *B = malloc(nn * sizeof *B);
+  csub_real *PV = malloc((size_t)s->N * n * sizeof *PV);
+  s->qv = calloc((size_t)n, sizeof *s->qv);
+  s->fv = calloc((size_t)n, sizeof *s->fv);
+  s->Kv = calloc(nn, sizeof *s->Kv);
+  s->Tv = calloc(nn, sizeof *s->Tv);
+  int rc = CSUB_ENOMEM;
+  if (!A || !B || !PV || !s->qv || !s->fv || !s->Kv || !s->Tv) goto fail;
+  memset(s->a, 0, (size_t)n * sizeof *s->a);
+  if ((rc = internal_psi(s, s->a, NULL, A))) goto fail;
+  for (int j = 0; j < n; j++) /* symmetrize (the tangent of an energy, up to round-off) */
+    for (int i = 0; i < j; i++) {
+      csub_real m = 0.5 * (A[i + (size_t)n * j] + A[j + (size_t)n * i]);
+      A[i + (size_t)n * j] = A[j + (size_t)n * i] = m;
+    }
+  memcpy(B, s->Mr, nn * sizeof *B);
+  lapack_int info = LAPACKE_dsygv(LAPACK_COL_MAJOR, 1, 'V', 'U', n, A, n, B, n, omega2);
+  if (info != 0) {
+    rc = CSUB_ERROR(ctx, CSUB_ESINGULAR, "dyn: reduced pencil (A_lin, M) eigen-decomposition "
+                    "failed (LAPACK dsygv info %d)", (int)info);
+    goto fail;
+  }
+  /* A holds V. Transform the constant operators: M̄, G, GA, E by congruence; C, D by Vᵀ. */
+  congruence(n, A, s->Mr, s->Tv);
+  for (int m = 0; m < s->nb; m++) {
+    congruence(n, A, s->G[m], s->Tv);
+    congruence(n, A, s->GA[m], s->Tv);
+    for (int l = 0; l < s->nb; l++) congruence(n, A, s->E[3 * m + l], s->Tv);
+    memcpy(B, s->D[m], 6 * (size_t)n * sizeof *B);
+    mat_tn(n, n, 6, A, B, s->D[m]);
+  }
+  memcpy(B, s->C, 6 * (size_t)n * sizeof *B);
+  mat_tn(n, n, 6, A, B, s->C);
+  /* P V for the output (point values) */
+  memset(PV, 0, (size_t)s->N * n * sizeof *PV);
+  for (int j = 0; j < n; j++) matvec((int)s->N, n, s->P, A + (size_t)n * j, 1, PV + (size_t)s->N * j);
+  s->V = A;
+  s->PV = PV;
+  s->P = PV;
+  free(B);
+  return CSUB_OK;
+fail:
+  free(A);
+  free(B);
+  free(PV);
+  return rc;
+}
+
+/* Ψ's coordinates q (n) of the state's coordinates η: q = V η (a copy without modal coordinates). */
+void csub_dyn_sub_reduced_to_basis(const void *self, const csub_real *eta, csub_real *q)
+{
+  const red_sub *s = self;
+  if (s->V == NULL) {
+    memcpy(q, eta, (size_t)s->n * sizeof *q);
+    return;
+  }
+  memset(q, 0, (size_t)s->n * sizeof *q);
+  matvec(s->n, s->n, s->V, eta, 1, q);
 }

@@ -66,4 +66,11 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
                                 const csub_real origin[3], int n_axes, const csub_real axes[][3],
                                 void **self);
 
+/* Modal coordinates of the reduced kind (sub_reduced.c): η with q = V η, V the
+ * M̄-orthonormal eigenvectors of (Ā_lin, M̄); omega2[n] ← ω² ascending. Call before
+ * the system is integrated. CSUB_EINPUT with massless coordinates (unchanged). */
+int csub_dyn_sub_reduced_modal(csub_context *ctx, void *self, csub_real *omega2);
+/* q = V η (Ψ's non-frame coordinates of the state's coordinates; a copy if not modal). */
+void csub_dyn_sub_reduced_to_basis(const void *self, const csub_real *eta, csub_real *q);
+
 #endif

@@ -1,0 +1,62 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Modal coordinates of a reduced system and IDA's error test without the stiff modes. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <ida/ida.h>
+
+#include "dyn/dyn_impl.h"
+#include "dyn/modal.h"
+
+static const csub_real two_pi = 6.283185307179586;
+
+int csub_dyn_modal_filter(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_real *f_max_hz)
+{
+  if (n_stiff) *n_stiff = 0;
+  if (f_max_hz) *f_max_hz = 0;
+  if (d == NULL || d->kind != &csub_dyn_sub_reduced) return CSUB_EINVAL;
+  csub_index n = d->n;
+  csub_real *w2 = malloc((size_t)n * sizeof *w2);
+  N_Vector atol = N_VNew_Serial(d->ny, d->sun);
+  int rc = CSUB_ENOMEM;
+  if (w2 == NULL || atol == NULL) goto fail;
+  csub_real *a = N_VGetArrayPointer(atol);
+  for (csub_index i = 0; i < d->ny; i++) a[i] = d->opts.atol;
+  int ns = 0;
+  if ((rc = csub_dyn_sub_reduced_modal(d->ctx, d->sub, w2))) goto fail;
+  for (csub_index i = 0; i < n; i++) {
+    csub_real f = sqrt(fmax(w2[i], 0)) / two_pi;
+    if (f_max_hz && f > *f_max_hz) *f_max_hz = f;
+    if (f_cut_hz > 0 && f > f_cut_hz) {
+      a[i] = a[n + i] = 1e20; /* weight 1/(rtol|y| + atol) ≈ 0: out of the error test */
+      ns++;
+    }
+  }
+  if (ns > 0 && IDASVtolerances(d->ida, d->opts.rtol, atol) != IDA_SUCCESS) {
+    rc = CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDASVtolerances failed");
+    goto fail;
+  }
+  if (n_stiff) *n_stiff = ns;
+  rc = CSUB_OK;
+fail:
+  free(w2);
+  if (atol) N_VDestroy(atol);
+  return rc;
+}
+
+void csub_dyn_basis_coords(const csub_dyn *d, const csub_real *y, csub_real *q)
+{
+  if (d->kind == &csub_dyn_sub_reduced) csub_dyn_sub_reduced_to_basis(d->sub, y, q);
+  else memcpy(q, y, (size_t)d->n * sizeof *q);
+}
+
+csub_real csub_dyn_modal_auto_cutoff(const csub_reduced *red)
+{
+  csub_real fmax_nat = 0;
+  for (int i = 0; i < csub_reduced_size(red); i++) {
+    const csub_mode_info *mi = csub_reduced_mode(red, i);
+    if (mi && mi->kind == CSUB_MODE_NATURAL && mi->value > fmax_nat) fmax_nat = mi->value;
+  }
+  return 1.5 * fmax_nat;
+}

@@ -1,0 +1,38 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Private: modal coordinates of a reduced system and the error test without its stiff modes. */
+#ifndef CSUB_DYN_MODAL_H
+#define CSUB_DYN_MODAL_H
+
+#include "corosub/dyn.h"
+#include "corosub/reduce.h"
+
+/*
+ * Switch a reduced system (csub_dyn_create_reduced) to the modal coordinates of its
+ * linear pencil (Ā_lin φ = ω² M̄ φ: the same subspace, the same equations) and leave
+ * the coordinates with ω/2π > f_cut_hz out of IDA's error test (their q and v get an
+ * absolute tolerance of 1e20, so the step is no longer set by them). BDF2 with a step
+ * h ≫ 1/ω then integrates those components with strong numerical damping: they follow
+ * their quasi-static response and their own vibration is filtered out — an
+ * approximation that removes the reduced frequencies above f_cut_hz (docs/dynamics.md §4c).
+ * Call after creation, before csub_dyn_init.
+ *   f_cut_hz  cutoff frequency [Hz]; ≤ 0 or ∞: modal coordinates, nothing filtered
+ *   n_stiff   out (may be NULL): number of coordinates left out of the error test
+ *   f_max_hz  out (may be NULL): highest reduced frequency [Hz]
+ * Returns CSUB_OK; CSUB_EINVAL (not a reduced system, or already modal),
+ * CSUB_EINPUT (massless coordinates: SPLIT stresses), CSUB_ESINGULAR (pencil), CSUB_ENOMEM,
+ * CSUB_ESOLVER (IDA: then the coordinates are modal, the tolerances unchanged); on the
+ * other failures the system is unchanged.
+ */
+int csub_dyn_modal_filter(csub_dyn *dyn, csub_real f_cut_hz, int *n_stiff, csub_real *f_max_hz);
+
+/* Ψ's non-frame coordinates q [n] (csub_reduced_expand, participation factors) of the
+ * state's coordinates y[0..n−1]: q = V η after csub_dyn_modal_filter, else a copy.
+ * Full systems: a copy. */
+void csub_dyn_basis_coords(const csub_dyn *dyn, const csub_real *y, csub_real *q);
+
+/* The default cutoff [Hz]: 1.5 × the highest natural-mode frequency among the basis'
+ * columns (the static and derivative modes sit above it); 0 if there is none
+ * (nothing filtered). */
+csub_real csub_dyn_modal_auto_cutoff(const csub_reduced *red);
+
+#endif
