@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Interruption of `corosub run`: Ctrl-C (checkpoint), kill -9 after resuming, resume again;
+# the history must match an uninterrupted run. Usage: test_kill_run.sh COROSUB_EXE
+set -u
+exe=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/lib_kill.sh"
+# the spin-up beam with 40 elements: about 1-4 s of wall time, long enough to interrupt
+args=(models/spinup-beam.yaml --set n_axial=40 -q)
+
+"$exe" run "${args[@]}" -o "$tmp/ref" >"$tmp/ref.out" 2>&1 || { cat "$tmp/ref.out"; exit 1; }
+
+# 1. Ctrl-C when about a fifth of the history is written: the run checkpoints and stops
+"$exe" run "${args[@]}" -o "$tmp/int" >"$tmp/a.out" 2>&1 &
+pid=$!
+part="$tmp/int/history.csv.partial"
+wait_for $pid 50 size_gt "$part" 80000
+case $? in 1) say_fail "run ended before it could be interrupted"; exit 1;; 2) say_fail "timeout"; exit 1;; esac
+kill -INT $pid
+wait $pid
+st=$?
+[ $st -eq 0 ] || { say_fail "run stopped by SIGINT exited $st (expected 0)"; cat "$tmp/a.out"; }
+[ -s "$tmp/int/checkpoint.bin" ] || { say_fail "no checkpoint.bin after SIGINT"; exit 1; }
+check_interrupted_folder "$tmp/int" history.csv t_end_reached
+t_ck=$(json_value "$tmp/int/summary.json" stopped_at_s)
+echo "ok: SIGINT stop at t = $t_ck s, $(flines "$part") rows kept as history.csv.partial"
+
+# 2. resume, then kill -9 once the history has grown well past the checkpoint
+"$exe" run "${args[@]}" --resume -o "$tmp/int" >"$tmp/b.out" 2>&1 &
+pid=$!
+wait_for $pid 50 size_gt "$part" 250000
+case $? in 1) say_fail "resumed run ended before it could be killed"; exit 1;; 2) say_fail "timeout"; exit 1;; esac
+kill_hard $pid
+check_interrupted_folder "$tmp/int" history.csv t_end_reached
+echo "ok: kill -9 with $(flines "$part") rows in history.csv.partial, no history.csv"
+
+# 3. resume again: runs from the (SIGINT) checkpoint to the end
+if ! "$exe" run "${args[@]}" --resume -o "$tmp/int" >"$tmp/c.out" 2>&1; then
+  say_fail "second --resume failed"; cat "$tmp/c.out"; exit 1
+fi
+[ -e "$part" ] && say_fail "history.csv.partial left after a complete run"
+[ "$(json_value "$tmp/int/summary.json" t_end_reached)" = true ] || say_fail "t_end_reached != true"
+
+# the histories at common times: same times, tip and hub values to the integrator's
+# tolerance (rtol 1e-6: a restart changes IDA's step sequence, not the solution)
+nr=$(flines "$tmp/ref/history.csv"); ni=$(flines "$tmp/int/history.csv")
+[ "$nr" -eq "$ni" ] || say_fail "history rows: $ni resumed vs $nr uninterrupted"
+cmp=$(paste -d, "$tmp/ref/history.csv" "$tmp/int/history.csv" | awk -F, '
+  NR == 1 { n = NF / 2; next }
+  { if ($1 != $(1 + n)) bad++;
+    for (c = 2; c <= 11; c++) { d = $c - $(c + n); if (d < 0) d = -d;
+      a = $c < 0 ? -$c : $c; if (a > amax[c]) amax[c] = a; if (d > dmax[c]) dmax[c] = d } }
+  END { worst = 0; for (c = 2; c <= 11; c++) if (amax[c] > 0 && dmax[c] / amax[c] > worst) {
+          worst = dmax[c] / amax[c]; wc = c }
+        printf "%d %.3g %d\n", bad, worst, wc }')
+set -- $cmp
+[ "$1" -eq 0 ] || say_fail "$1 rows with different times"
+echo "largest difference / largest value over columns 2-11: $2 (column $3)"
+awk -v w="$2" 'BEGIN { exit !(w < 5e-4) }' || say_fail "resumed history differs by $2 (> 5e-4) of the column's range"
+for k in tip_displacement_max_m tip_displacement_magnitude_max_m hub_torque_max_Nm t_reached_s; do
+  a=$(json_value "$tmp/ref/summary.json" $k); b=$(json_value "$tmp/int/summary.json" $k)
+  if close_rel "$a" "$b" 1e-4 0; then echo "ok: $k $b (uninterrupted $a)"
+  else say_fail "$k: resumed $b vs uninterrupted $a"; fi
+done
+[ $fail -eq 0 ] && echo "ok: run interrupted twice gives the uninterrupted history"
+exit $fail
