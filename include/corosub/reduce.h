@@ -72,7 +72,9 @@ typedef enum csub_mode_kind {
   CSUB_MODE_STATIC = 3,     /**< static equilibrium mode (state C or D, ±P) */
   CSUB_MODE_DERIVATIVE = 4, /**< modal derivative ∂φ_a/∂η_b */
   CSUB_MODE_CUSTOM = 5,     /**< supplied by the caller */
-  CSUB_MODE_STRESS = 6      /**< stress part of internal modes alone (CSUB_STRESS_SPLIT) */
+  CSUB_MODE_STRESS = 6,     /**< stress part of internal modes alone (CSUB_STRESS_SPLIT) */
+  CSUB_MODE_CRITICAL = 7    /**< critical mode of state C: eigenvector of smallest |μ| of
+                                 K(z_C) x = μ M x, frame clamped (the buckling direction) */
 } csub_mode_kind;
 
 /** Capacity of a mode label (provenance text, e.g. "natural 3 f=41.2Hz"). */
@@ -134,6 +136,13 @@ typedef struct csub_reduce_options {
   /** how the element stress resultants enter the reduced model
    *  [CSUB_STRESS_CONDENSED]; see csub_reduce_stress and docs/reduction.md */
   csub_reduce_stress stress;
+  /** critical modes per state C (+P and −P, so 2 × critical_modes columns) [0]: the
+   *  eigenvectors of smallest |μ| of the full tangent at C, K(z_C) x = μ M x with the
+   *  frame clamped (subspace inverse iteration with KLU), interface part removed like
+   *  the static modes; the first is the null vector at the limit point, i.e. the
+   *  buckling direction that span{C, D} misses on a snapping path (docs/reduction.md,
+   *  "Critical modes"). Needs static_modes ≥ 2; 0 ≤ critical_modes ≤ 8. */
+  int critical_modes;
 } csub_reduce_options;
 
 /** Statistics and measured numbers of a build (all outputs). */
@@ -149,6 +158,10 @@ typedef struct csub_reduce_stats {
   csub_real lambda_c[2];   /**< load factor of C for +P, −P (0 if not computed) */
   csub_real deflection_c[2]; /**< deflection pᵀz/‖p‖ of C for +P, −P [m] */
   int static_provisional;  /**< 1 if the static states came from load stepping */
+  int n_critical;          /**< critical-mode columns kept */
+  /** Rayleigh quotient μ_1 = x₁ᵀK(z_C)x₁ (x₁ M-normalized) [1/s²] of the lowest
+   *  critical mode at C for +P, −P (≈ 0 at an exact limit point; 0 if not computed) */
+  csub_real critical_mu[2];
 } csub_reduce_stats;
 
 /** Norm of csub_reduced_projection_error. */

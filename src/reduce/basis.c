@@ -71,6 +71,10 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
                       "reduce: bad counts (natural %d, static %d: expected 0, 2 or 4, "
                       "derivatives %d, d_factor %g: expected > 1)",
                       o.natural_modes, o.static_modes, o.modal_derivatives, o.d_factor);
+  if (o.critical_modes < 0 || o.critical_modes > 8 ||
+      (o.critical_modes > 0 && o.static_modes < 2))
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: critical_modes %d: expected 0..8, and static "
+                      "modes (states C) to take them from", o.critical_modes);
   if (o.modal_derivatives > 0 && o.natural_modes < 1)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: modal derivatives need natural modes");
   for (int i = 0; i < n_interfaces; i++)
@@ -89,7 +93,7 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   csub_index *keep = malloc((size_t)N * sizeof *keep);
   csub_index *fixed = calloc((size_t)N, sizeof *fixed);
   const int nm = o.natural_modes, ns = o.static_modes, nd = o.modal_derivatives;
-  const int ncand_max = nm + ns + nd;
+  const int ncr = o.critical_modes, ncand_max = nm + ns + nd + 2 * ncr;
   csub_real *cand = malloc((size_t)N * (ncand_max > 0 ? ncand_max : 1) * sizeof *cand);
   csub_real *eval = malloc((size_t)(nm > 0 ? nm : 1) * sizeof *eval);
   csub_real *work = malloc((size_t)N * 2 * sizeof *work);
@@ -176,7 +180,24 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
                            cand + (size_t)N * ncand, &got, lam, &st);
     if (rc) goto fail;
     static const char *const names[4] = {"+C", "-C", "+D", "-D"};
-    for (int s = 0; s < got; s++) {
+    /* critical modes at C± (before the states lose their interface part): they follow
+     * the static states; the constraint part is removed from all of them below */
+    int ncrit = 0;
+    for (int sg = 0; sg < 2 && ncr > 0; sg++) {
+      csub_real mu[8];
+      csub_real *zc = cand + (size_t)N * (ncand + sg);
+      csub_real *dst = cand + (size_t)N * (ncand + got + ncrit);
+      if ((rc = red_critical_modes(ctx, fe, fixed, zc, ncr, dst, mu))) goto fail;
+      st.critical_mu[sg] = mu[0];
+      for (int a = 0; a < ncr; a++) {
+        csub_mode_info *ci = &cinfo[ncand + got + ncrit + a];
+        *ci = (csub_mode_info){CSUB_MODE_CRITICAL, -1, -1, lam[sg], ""};
+        snprintf(ci->label, sizeof ci->label, "critical %d at %s mu=%.4g", a + 1, names[sg],
+                 mu[a]);
+      }
+      ncrit += ncr;
+    }
+    for (int s = 0; s < got + ncrit; s++) {
       csub_real *z = cand + (size_t)N * (ncand + s);
       for (int c = 0; c < nc; c++) {
         csub_real w = z[idof[nf + c].index];
@@ -184,11 +205,12 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
         for (csub_index i = 0; i < N; i++) z[i] -= w * col[i];
       }
       for (int f = 0; f < nf; f++) z[idof[f].index] = 0;
+      if (s >= got) continue; /* critical modes: labelled above */
       cinfo[ncand + s] = (csub_mode_info){CSUB_MODE_STATIC, -1, -1, lam[s], ""};
       snprintf(cinfo[ncand + s].label, sizeof cinfo[ncand + s].label, "static %s lambda=%.6g%s",
                names[s], lam[s], st.static_provisional ? " provisional" : "");
     }
-    ncand += got;
+    ncand += got + ncrit;
   }
   st.time_static = red_now() - t2;
 
@@ -233,6 +255,7 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     }
     if (cinfo[nint].kind == CSUB_MODE_NATURAL) st.n_natural++;
     else if (cinfo[nint].kind == CSUB_MODE_STATIC) st.n_static++;
+    else if (cinfo[nint].kind == CSUB_MODE_CRITICAL) st.n_critical++;
     else st.n_derivative++;
     nint++;
   }
@@ -327,8 +350,8 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   st.n_constraint = nc;
   st.tensor_asymmetry = red->tensor_asymmetry;
   csub_log(ctx, 2, "reduce: modes = %d (frame %d, constraint %d, natural %d, static %d, "
-           "derivative %d, dropped %d)", n, nf, nc, st.n_natural, st.n_static, st.n_derivative,
-           st.n_dropped);
+           "derivative %d, critical %d, dropped %d)", n, nf, nc, st.n_natural, st.n_static,
+           st.n_derivative, st.n_critical, st.n_dropped);
   *out = red;
   red = NULL;
   rc = CSUB_OK;

@@ -70,4 +70,11 @@ int red_sub_factor(red_sub *s, const csub_sparse *full);
 int red_static_states(csub_context *ctx, csub_fe_model *fe, const csub_index *fixed, int want,
                       csub_real d_factor, csub_static_source source, csub_real *states,
                       int *n_states, csub_real *lambda, csub_reduce_stats *stats);
+
+/** Critical modes of the state zc: the k eigenvectors of smallest |μ| of
+ *  K(zc) x = μ M x with the unknowns fixed[i] != 0 held (subspace inverse iteration,
+ *  KLU), M-orthonormal, into modes (N × k, stress parts consistent: K x = μ M x);
+ *  mu (k) their Rayleigh quotients. */
+int red_critical_modes(csub_context *ctx, csub_fe_model *fe, const csub_index *fixed,
+                       const csub_real *zc, int k, csub_real *modes, csub_real *mu);
 #endif

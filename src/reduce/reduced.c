@@ -108,6 +108,7 @@ const char *csub_mode_kind_name(csub_mode_kind kind)
   case CSUB_MODE_DERIVATIVE: return "derivative";
   case CSUB_MODE_CUSTOM: return "custom";
   case CSUB_MODE_STRESS: return "stress";
+  case CSUB_MODE_CRITICAL: return "critical";
   }
   return "unknown";
 }
