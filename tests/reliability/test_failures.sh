@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Solver failures through the program: exit code 1, where and why in the message, results so
+# far kept as .partial, summary not complete. Usage: test_failures.sh COROSUB_EXE
+set -u
+exe=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/lib_kill.sh"
+# expect_words FILE WORDS...: every word (fixed string) appears in FILE
+expect_words() {
+  local f=$1; shift
+  for w in "$@"; do grep -qF -- "$w" "$f" || say_fail "message lacks '$w': $(grep -i error "$f" | head -2)"; done
+  grep -qE "Sanitizer|runtime error|Segmentation|Aborted|core dumped" "$f" && say_fail "crash report in $f"
+  return 0
+}
+
+# 1. IDA gives up: 5 steps per output interval (tests/reliability/fail/run-max-steps.yaml)
+"$exe" run tests/reliability/fail/run-max-steps.yaml -q -o "$tmp/r" >"$tmp/r.out" 2>&1
+st=$?
+[ $st -eq 1 ] || say_fail "run with max_steps 5 exited $st (expected 1)"
+expect_words "$tmp/r.out" "IDASolve failed at t = " "step size" "IDA_TOO_MUCH_WORK" \
+  "mxstep steps taken before reaching tout" "results written so far are in"
+check_interrupted_folder "$tmp/r" history.csv t_end_reached
+[ "$(flines "$tmp/r/history.csv.partial")" -ge 2 ] || say_fail "history.csv.partial has no row"
+grep -q '"error": "dyn: IDASolve failed at t = ' "$tmp/r/summary.json" ||
+  say_fail "summary.json of the failed run has no error entry"
+echo "ok: run failure: $(grep -F 'error:' "$tmp/r.out" | cut -c1-110)..."
+
+# 2. --resume where there is no checkpoint: exit 1, the message names the file
+for verb in path run; do
+  model=(models/spinup-beam.yaml); [ $verb = path ] && model=(models/tube.yaml --set n_circ=8)
+  mkdir -p "$tmp/empty-$verb"
+  "$exe" $verb "${model[@]}" --set n_axial=10 --resume -q -o "$tmp/empty-$verb" \
+    >"$tmp/e$verb.out" 2>&1
+  st=$?
+  [ $st -eq 1 ] || say_fail "$verb --resume without a checkpoint exited $st (expected 1)"
+  ck=path.ckpt; [ $verb = run ] && ck=checkpoint.bin
+  expect_words "$tmp/e$verb.out" "$ck"
+  [ -e "$tmp/empty-$verb/summary.json" ] && [ "$(json_value "$tmp/empty-$verb/summary.json" complete)" = true ] &&
+    say_fail "$verb: a summary says complete after a refused resume"
+  echo "ok: $verb --resume, no checkpoint: $(grep -F 'error:' "$tmp/e$verb.out" | head -1 | cut -c1-120)"
+done
+exit $fail
