@@ -168,6 +168,17 @@ CSUB_API int csub_fe_add_surface_traction(csub_fe_model *model, const csub_index
 CSUB_API int csub_fe_add_pressure(csub_fe_model *model, const csub_index *elems,
                                   csub_index n, csub_real p);
 
+/** Uniform FOLLOWER pressure p [N/m^2] on shell elements: it acts along the normal
+ *  n = x_ξ × x_η of the DEFORMED surface x = X + u (same sign convention as
+ *  csub_fe_add_pressure; rotations do not enter). Its reference-geometry nodal loads
+ *  are part of the reference load vector p; csub_fe_solve_static adds the change
+ *  λ(f_p(z) − f_p(0)) and its load stiffness, csub_fe_buckle the load stiffness at
+ *  the reference state. Calls accumulate per element; dead and follower pressure may
+ *  be mixed. @param elems listed elements, or NULL for all; n ignored if elems is NULL.
+ *  @return as the other loads; CSUB_EINPUT also for a non-finite p or a beam model. */
+CSUB_API int csub_fe_add_follower_pressure(csub_fe_model *model, const csub_index *elems,
+                                           csub_index n, csub_real p);
+
 /** Kind of element mass matrix assembled at finalize. */
 typedef enum csub_fe_mass_kind {
   CSUB_FE_MASS_CONSISTENT = 0, /**< ∫ρ NᵀN (default) */
@@ -239,6 +250,14 @@ CSUB_API int csub_fe_cubic_matrix(csub_fe_model *model, const csub_real *z, csub
 /** Mass matrix (consistent or lumped, csub_fe_set_mass_kind) with point masses
  *  [kg, kg m^2]; zero rows for stress unknowns. */
 CSUB_API int csub_fe_mass(const csub_fe_model *model, csub_sparse *M);
+/** Follower pressure forces f_p(z) at state z (λ = 1), n_unknowns entries [N, N m]
+ *  (zero if the model has no follower pressure). f_p(0) is their part of p. */
+CSUB_API int csub_fe_follower_force(csub_fe_model *model, const csub_real *z, csub_real *f);
+/** Load stiffness K_L = ∂f_p/∂z at z (λ = 1) into KL: NOT symmetric in general (the
+ *  antisymmetric part integrates to boundary terms of the loaded surface, so it vanishes
+ *  on a closed surface or one whose edges are held suitably). The static tangent of
+ *  R = f_int − λ(p + f_p(z) − f_p(0)) is A_lin + A1(z) − λ K_L(z). */
+CSUB_API int csub_fe_load_stiffness(csub_fe_model *model, const csub_real *z, csub_sparse *KL);
 /** Strain energy W(z) = ½zᵀA_lin z + ⅙zᵀA1(z)z [J] (seed Eq. 12). */
 CSUB_API int csub_fe_energy(csub_fe_model *model, const csub_real *z, csub_real *W);
 
@@ -289,7 +308,8 @@ typedef struct csub_fe_static_stats {
 } csub_fe_static_stats;
 
 /**
- * Nonlinear statics f_int(z) = λ p with KINSOL (exact Newton, optional line search,
+ * Nonlinear statics f_int(z) = λ (p + f_p(z) − f_p(0)) (f_p: follower pressure forces,
+ * csub_fe_follower_force; tangent A_lin + A1(z) − λK_L(z)) with KINSOL (exact Newton, optional line search,
  * sparse KLU on the tangent) in load steps from λ = 0 and the state in z; a failed
  * step is retried with half the increment. Convergence: ‖D_F R‖∞ ≤ ftol with
  * D_F = 1/(sqrt|A_lin,ii|·r0), r0 = max_i |λ p_i|/sqrt|A_lin,ii| (energy scaling that
@@ -341,9 +361,11 @@ CSUB_API int csub_fe_mode_classify(const csub_fe_model *model, const csub_real *
                                    csub_fe_mode_class *out);
 
 /**
- * Linear buckling about the linear prestress state: (A_lin + λ A1(z0)) x = 0 with
- * z0 the linear solution at the reference load (λ = 1), by shift-invert Arnoldi
- * on A_lin⁻¹A1(z0) (both matrices are symmetric and indefinite in the mixed form).
+ * Linear buckling about the linear prestress state: (A_lin + λ (A1(z0) − K_L(0))) x = 0
+ * with z0 the linear solution at the reference load (λ = 1) and K_L the load stiffness
+ * of follower pressures (zero without), by shift-invert Arnoldi on
+ * A_lin⁻¹(A1(z0) − K_L) (A_lin, A1 symmetric and indefinite in the mixed form; K_L
+ * may be non-symmetric).
  * @param n       number of load factors requested
  * @param factors output: the n real load factors of smallest magnitude, sorted by
  *                |λ| (negative = buckling under the reversed load)

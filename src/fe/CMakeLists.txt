@@ -2,7 +2,7 @@
 # The fe room: dof manager, constraints, assembly, statics, modes, buckling (docs/fe.md).
 csub_add_room(fe
   SOURCES model.c finalize.c assemble.c lu.c statics.c modes.c element_registry.c
-          model_create.c classify.c
+          model_create.c classify.c follower.c
   DEPENDS csub_core csub_la csub_mesh csub_fe_shell csub_fe_beam)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_fe.c)

@@ -76,7 +76,7 @@ void csub_fe_model_free(csub_fe_model **model)
   if (!model || !*model) return;
   csub_fe_model *m = *model;
   free(m->X); free(m->conn); free(m->ref); free(m->master); free(m->fixed);
-  free(m->pm); free(m->nload);
+  free(m->pm); free(m->nload); free(m->fpress);
   free(m->pdof); free(m->sdof); free(m->edof); free(m->eslave);
   free(m->emap);
   csub_sparse_free(&m->Alin_s);
@@ -271,4 +271,23 @@ int csub_fe_add_pressure(csub_fe_model *m, const csub_index *elems, csub_index n
 {
   if (!m) return CSUB_EINVAL;
   return surface_load(m, elems, n, NULL, p, 1);
+}
+
+/* Follower pressure: its reference-geometry loads go into p like a dead pressure's;
+ * the change with the deformation (and its load stiffness) is added by the studies. */
+int csub_fe_add_follower_pressure(csub_fe_model *m, const csub_index *elems, csub_index n,
+                                  csub_real p)
+{
+  if (!m) return CSUB_EINVAL;
+  if (!isfinite(p)) return CSUB_ERROR(m->ctx, CSUB_EINPUT, "fe: non-finite pressure");
+  int rc = check_open(m);
+  if (rc) return rc;
+  if (m->npe != 4)
+    return CSUB_ERROR(m->ctx, CSUB_EINPUT, "fe: surface loads need 4-node shell elements");
+  if (!m->fpress && !(m->fpress = calloc((size_t)m->n_elem, sizeof *m->fpress)))
+    return CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: follower pressures");
+  if ((rc = surface_load(m, elems, n, NULL, p, 1))) return rc;
+  csub_index cnt = elems ? n : m->n_elem;
+  for (csub_index i = 0; i < cnt; i++) m->fpress[elems ? elems[i] : i] += p;
+  return CSUB_OK;
 }

@@ -33,6 +33,7 @@ struct csub_fe_model {
   fe_point_mass *pm;
   csub_index n_pm, cap_pm;
   csub_real *nload;   /* n_nodes x 6 nodal loads, global axes */
+  csub_real *fpress;  /* n_elem follower pressures [Pa] (NULL: none) */
 
   int lumped;         /* csub_fe_mass_kind: 1 = lumped element mass */
   int finalized;
@@ -68,6 +69,10 @@ void fe_transform(const csub_fe_model *m, csub_index e, int mode, csub_real *x);
 void fe_scatter_matrix(const csub_fe_model *m, csub_index e, const csub_real *Ae, csub_real *V);
 /** y = A x for values A in the model's pattern (symmetric storage of both triangles). */
 void fe_matvec(const csub_fe_model *m, const csub_real *A, const csub_real *x, csub_real *y);
+/** f += alpha * follower pressure forces at state z (z NULL: reference geometry). */
+void fe_follower_force_add(csub_fe_model *m, const csub_real *z, csub_real alpha, csub_real *f);
+/** V += alpha * load stiffness ∂f_follower/∂z at z (z NULL: reference geometry). */
+void fe_load_stiffness_add(csub_fe_model *m, const csub_real *z, csub_real alpha, csub_real *V);
 /** A1(z) values into V (zeroed first). */
 int fe_cubic_values(csub_fe_model *m, const csub_real *z, csub_real *V);
 

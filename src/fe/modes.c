@@ -80,6 +80,9 @@ int csub_fe_buckle(csub_fe_model *m, int n_req, csub_real *factors, csub_real *s
       if (j >= 0) zs[j] = z0[j];
     }
   if ((rc = fe_cubic_values(m, zs, A1))) goto done;
+  /* follower pressure: tangent A_lin + λ(A1(z0) − K_L), K_L at the reference state
+   * (the classical linear buckling of pressure-loaded shells, e.g. the ring's 3EI/R³) */
+  fe_load_stiffness_add(m, NULL, -1.0, A1);
   csub_sparse A = pattern_view(m, m->Alin), B = pattern_view(m, A1);
   csub_eigen_stats st;
   rc = csub_eigen_buckling(m->ctx, &A, &B, n_req, NULL, factors, shapes, &st);

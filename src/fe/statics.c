@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Statics: linear A_lin z = λp (KLU) and nonlinear f_int(z) = λp (KINSOL + KLU) in load steps. */
+/* Statics: linear A_lin z = λp (KLU) and nonlinear f_int(z) = λp(z) (KINSOL + KLU) in load steps. */
 #include <kinsol/kinsol.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
@@ -48,6 +48,10 @@ static int kin_residual(N_Vector u, N_Vector F, void *data)
     return rc == CSUB_ERECOVERABLE ? 1 : -1;
   }
   for (csub_index i = 0; i < k->m->n; i++) f[i] -= k->lambda * k->m->p[i];
+  if (k->m->fpress) { /* follower pressure: − λ (f_p(z) − f_p(0)), f_p(0) being in p */
+    fe_follower_force_add(k->m, zu, -k->lambda, f);
+    fe_follower_force_add(k->m, NULL, k->lambda, f);
+  }
   return 0;
 }
 
@@ -66,6 +70,8 @@ static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vect
     k->last_rc = rc;
     return rc == CSUB_ERECOVERABLE ? 1 : -1;
   }
+  /* load stiffness of follower pressure (non-symmetric; KLU does not mind) */
+  fe_load_stiffness_add(k->m, N_VGetArrayPointer(u), -k->lambda, SUNSparseMatrix_Data(J));
   return 0;
 }
 

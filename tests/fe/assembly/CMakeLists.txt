@@ -5,3 +5,4 @@ csub_add_test(test_fe_obstacle SOURCES test_fe_obstacle.c LIBS csub_fe LABELS ve
 csub_add_test(test_fe_shell_verify SOURCES test_fe_shell_verify.c LIBS csub_fe LABELS verify TIMEOUT 60)
 csub_add_test(test_fe_assembly SOURCES test_fe_assembly.c LIBS csub_fe LABELS unit TIMEOUT 60)
 csub_add_test(test_fe_lumped SOURCES test_fe_lumped.c LIBS csub_fe LABELS verify TIMEOUT 60)
+csub_add_test(test_fe_follower SOURCES test_fe_follower.c LIBS csub_fe LABELS verify TIMEOUT 60)
