@@ -3,6 +3,8 @@
 #include <signal.h>
 #include <stdio.h>
 
+#include <cblas.h> /* Debian's OpenBLAS cblas.h declares openblas_set_num_threads */
+
 #include "cli/cli.h"
 #include "corosub/dyn.h"
 #include "corosub/model.h"
@@ -24,6 +26,9 @@ int cli_verb_run(csub_context *ctx, const cli_args *args)
 {
   csub_model *model = NULL;
   char dir[4096];
+  /* The dynamics work on n ≈ 20 dense blocks (reduced) or one sparse KLU (full): OpenBLAS'
+   * threads cost ×20 there on a loaded machine (docs/dynamics.md §6); the process is ours. */
+  openblas_set_num_threads(1);
   int rc = csub_model_load(ctx, args->model_path, args->n_sets, args->sets, &model);
   if (rc == CSUB_OK) {
     /* -o DIR, else the model's outputs.directory (default results/<model name>) */

@@ -32,6 +32,8 @@ int csub_dyn_modal_filter(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_re
       a[i] = a[n + i] = 1e20; /* weight 1/(rtol|y| + atol) ≈ 0: out of the error test */
       ns++;
     }
+    csub_log(d->ctx, 2, "dyn: modal = %lld, f_hz = %.6g, error_test = %s", (long long)i, f,
+             f_cut_hz > 0 && f > f_cut_hz ? "off" : "on");
   }
   if (ns > 0 && IDASVtolerances(d->ida, d->opts.rtol, atol) != IDA_SUCCESS) {
     rc = CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDASVtolerances failed");

@@ -11,6 +11,7 @@
 #include "corosub/reduce.h"
 #include "corosub/so3.h"
 #include "corosub/study.h"
+#include "dyn/modal.h"
 
 static double wall_now(void)
 {
@@ -273,6 +274,19 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     }
     csub_log(ctx, 1, "run: reduction = %s, coordinates = %lld, internal_modes = %d, basis = %s",
              red_name, (long long)csub_dyn_n_coords(d), n_eta, cached ? "cached" : "built");
+    /* the reduced frequencies above 1.5 × the highest natural mode (the static modes:
+     * kHz on the tube) out of IDA's error test, docs/dynamics.md §4c */
+    csub_real f_cut = csub_dyn_modal_auto_cutoff(red), f_max = 0;
+    int n_stiff = 0;
+    int mrc = csub_dyn_modal_filter(d, f_cut, &n_stiff, &f_max);
+    if (mrc == CSUB_EINPUT)
+      csub_log(ctx, 1, "run: warning = massless reduced coordinates: no modal filter");
+    else if (mrc) {
+      rc = mrc;
+      goto done;
+    } else
+      csub_log(ctx, 1, "run: modal_filter_hz = %.6g, filtered = %d, f_max_hz = %.6g", f_cut,
+               n_stiff, f_max);
   }
   csub_log(ctx, 1, "run: unknowns = %lld, state = %lld, t_end = %g s, tip_bound_m = %g",
            (long long)csub_dyn_n_coords(d), (long long)csub_dyn_n_state(d),
@@ -375,7 +389,9 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     memcpy(row, r0, sizeof r0);
     const csub_real *y;
     csub_dyn_state(d, &y, NULL);
-    for (int e = 0; e < n_eta; e++) row[NBASE + e] = y[eta_coord[e]];
+    if (reduced) /* Ψ's coordinates of the state (modal coordinates: q = V η) */
+      csub_dyn_basis_coords(d, y, qf + nf);
+    for (int e = 0; e < n_eta; e++) row[NBASE + e] = qf[nf + eta_coord[e]];
     if ((rc = csub_table_row(table, row))) break;
     t_reached = q.t;
     x[X_K] = (csub_real)k;
@@ -386,8 +402,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     x[X_TORQUE] = fmax(x[X_TORQUE], fabs(q.torque));
     if (pvd && q.t >= x[X_NEXTVTU] - 1e-12 * t_end) {
       const csub_real *z = y;
-      if (reduced) { /* expanded to the full field: z = Ψ [0; q] */
-        memcpy(qf + nf, y, (size_t)csub_dyn_n_coords(d) * sizeof *qf);
+      if (reduced) { /* expanded to the full field: z = Ψ [0; q], q set above */
         if ((rc = csub_reduced_expand(red, qf, zfull))) break;
         z = zfull;
       }
