@@ -2,7 +2,8 @@
 /* Follower pressure: load stiffness vs finite differences of the deformed-surface forces,
  * its symmetry on a closed ring (conservative load), and ring buckling under external
  * pressure, follower 3D/R³ vs dead 4D/R³ (Timoshenko & Gere, Theory of Elastic
- * Stability, 2nd ed., 1961, Sec. 7.5 and 7.6). */
+ * Stability, 2nd ed., 1961, Sec. 7.5 and 7.6); nonlinear statics of the slightly
+ * imperfect ring against the amplification factor 1/(1 − p/p_cr) (ibid., Sec. 1.11). */
 #include <math.h>
 #include <stdlib.h>
 
@@ -89,7 +90,7 @@ static void finite_differences(void)
  * rings on symmetry planes x = const (ux, ry, rz fixed); rigid-body motion in the y–z plane
  * removed by tangential supports at 0, 90, 180, 270 degrees, which the n = 2 mode
  * w ∝ cos 2θ does not move. External pressure p (per unit area). */
-static csub_fe_model *ring(const csub_mesh *mesh, double sign, int follower)
+static csub_fe_model *ring(const csub_mesh *mesh, double sign, int follower, double eps)
 {
   csub_fe_section s = {.young = 70e9, .poisson = 0.3, .density = 2700, .thickness = 0.01};
   csub_fe_model *m = NULL;
@@ -105,10 +106,63 @@ static csub_fe_model *ring(const csub_mesh *mesh, double sign, int follower)
       if (fabs(X[1]) < 1e-9) CHECK_OK(csub_fe_clamp(m, &e[i], 1, CSUB_FE_UY));
     }
   }
+  if (eps != 0) /* imperfection: radial nodal loads eps cos 2θ (n = 2 only) */
+    for (csub_index i = 0; i < csub_mesh_n_nodes(mesh); i++) {
+      const csub_real *X = &csub_mesh_coordinates(mesh)[3 * i];
+      const double th = atan2(X[2], X[1]), c = eps * cos(2 * th);
+      const csub_real F[6] = {0, c * cos(th), c * sin(th), 0, 0, 0};
+      CHECK_OK(csub_fe_add_nodal_load(m, i, F));
+    }
   if (follower) CHECK_OK(csub_fe_add_follower_pressure(m, NULL, 0, sign));
   else CHECK_OK(csub_fe_add_pressure(m, NULL, 0, sign));
   CHECK_OK(csub_fe_model_finalize(m));
   return m;
+}
+
+/* n = 2 amplitude (w(0) − w(90°))/2 of the radial displacement on the root ring. */
+static double n2_amplitude(const csub_fe_model *m, const csub_mesh *mesh, const csub_real *z)
+{
+  csub_index k;
+  const csub_index *e = set(mesh, "root", &k);
+  double w0 = 0, w90 = 0;
+  for (csub_index i = 0; i < k; i++) {
+    const csub_real *X = &csub_mesh_coordinates(mesh)[3 * e[i]];
+    if (fabs(X[2]) < 1e-9 && X[1] > 0) w0 = csub_fe_point_value(m, z, e[i], 1);
+    if (fabs(X[1]) < 1e-9 && X[2] > 0) w90 = csub_fe_point_value(m, z, e[i], 2);
+  }
+  return 0.5 * (w0 - w90);
+}
+
+/* Nonlinear statics (KINSOL, with the follower terms in residual and tangent) of the ring
+ * with a small n = 2 imperfection load at 60 % of the follower critical pressure: the n = 2
+ * amplitude grows by 1/(1 − p/p_cr) over the linear one, with the p_cr of the load kind
+ * (2.5 follower, 1.82 dead): a dead-load residual or a missing load stiffness fails. */
+static void imperfect(const csub_mesh *mesh, double sign)
+{
+  double amp[2];
+  for (int follower = 0; follower < 2; follower++) {
+    csub_fe_model *m = ring(mesh, sign, follower, 1e-3 * 0.0049);
+    const csub_index n = csub_fe_n_unknowns(m);
+    double lam[1];
+    CHECK_OK(csub_fe_buckle(m, 1, lam, NULL));
+    csub_real *zl = malloc((size_t)n * sizeof *zl), *z = calloc((size_t)n, sizeof *z);
+    const double load = 0.6 * 3 * 70e9 * 1e-6 / (12 * (1 - 0.09)); /* 0.6 × 3D/R³ */
+    CHECK_OK(csub_fe_solve_linear(m, load, zl));
+    csub_fe_static_stats st;
+    csub_fe_static_options o = {.n_steps = 6};
+    CHECK_OK(csub_fe_solve_static(m, load, &o, z, &st));
+    amp[follower] = n2_amplitude(m, mesh, z) / n2_amplitude(m, mesh, zl);
+    const double want = 1 / (1 - load / lam[0]);
+    printf("test_fe_follower: imperfect ring, %s pressure at %.4g Pa: n = 2 amplification %.4f, "
+           "1/(1 - p/p_cr) = %.4f (p_cr = %.6g Pa), %ld Newton iterations in %d steps\n",
+           follower ? "follower" : "dead", load, amp[follower], want, lam[0], st.newton_iters,
+           st.steps);
+    CHECK_CLOSE(amp[follower], want, 0.005, 0);
+    free(zl);
+    free(z);
+    csub_fe_model_free(&m);
+  }
+  CHECK(amp[1] > 1.2 * amp[0]);
 }
 
 static void ring_buckling(void)
@@ -120,7 +174,7 @@ static void ring_buckling(void)
   csub_mesh *mesh = NULL;
   CHECK_OK(csub_mesh_generate(ctx, &spec, &mesh));
   /* which sign of p pushes inwards: look at the load on the node at (y, z) = (R, 0) */
-  csub_fe_model *m = ring(mesh, 1.0, 1);
+  csub_fe_model *m = ring(mesh, 1.0, 1, 0);
   const csub_index n = csub_fe_n_unknowns(m);
   csub_real *p = malloc((size_t)n * sizeof *p);
   CHECK_OK(csub_fe_load_vector(m, p));
@@ -157,7 +211,7 @@ static void ring_buckling(void)
    * its direction) */
   const double want[2] = {4 * D / (R * R * R), 3 * D / (R * R * R)};
   for (int follower = 0; follower < 2; follower++) {
-    m = ring(mesh, sign, follower);
+    m = ring(mesh, sign, follower, 0);
     double lam[2];
     CHECK_OK(csub_fe_buckle(m, 2, lam, NULL));
     printf("test_fe_follower: ring %s pressure p_cr = %.6g Pa (%.4f D/R^3), classical %.6g Pa; "
@@ -166,6 +220,7 @@ static void ring_buckling(void)
     CHECK_CLOSE(lam[0], want[follower], 0.01, 0); /* 64 facets: +0.5 % */
     csub_fe_model_free(&m);
   }
+  imperfect(mesh, sign);
   csub_mesh_free(&mesh);
 }
 
