@@ -8,6 +8,7 @@
 
 #include "corosub/dyn.h"
 #include "corosub/output.h"
+#include "corosub/reduce.h"
 #include "corosub/study.h"
 #include "study/genalpha.h"
 
@@ -27,6 +28,7 @@ static int model_law(void *user, csub_real t, csub_real out[3])
  * a prescribed rotation, tip output, symmetry share. */
 typedef struct acc_setup {
   csub_study_fe *s;
+  csub_reduced *red;   /* model1/model2/custom: the cached basis of `run`; NULL if full */
   csub_dyn_frame_motion fm;
   csub_dyn_options o;
   int component;       /* tip component, -1 = magnitude */
@@ -40,10 +42,10 @@ typedef struct acc_setup {
 
 static int setup(csub_context *ctx, const csub_model *m, acc_setup *a)
 {
-  if (m->n_substructures != 1 || m->substructures[0].reduction.kind != CSUB_REDUCTION_FULL ||
-      m->substructures[0].n_interfaces < 1)
-    return CSUB_ERROR(ctx, CSUB_EUNAVAIL, "%s: accuracy: needs one full substructure with an "
+  if (m->n_substructures != 1 || m->substructures[0].n_interfaces < 1)
+    return CSUB_ERROR(ctx, CSUB_EUNAVAIL, "%s: accuracy: needs one substructure with an "
                       "interface (as `run` in this version)", m->path);
+  int reduced = m->substructures[0].reduction.kind != CSUB_REDUCTION_FULL;
   const csub_model_substructure *sub = &m->substructures[0];
   int frame = sub->interfaces[0].node_index;
   const csub_model_joint *drive = NULL;
@@ -63,7 +65,21 @@ static int setup(csub_context *ctx, const csub_model *m, acc_setup *a)
       a->component = m->outputs.quantities[i].component;
     }
   if (tip < 0) tip = sub->interfaces[sub->n_interfaces - 1].node_index;
-  int rc = csub_study_fe_build(ctx, m, 0, NULL, CSUB_SUPPORT_JOINTS_FIXED, &a->s);
+  int rc;
+  if (reduced) {
+    /* the same cache file as `run` (run.c): default path + the model hash, so the basis
+     * that `run --set reduction=model2` built is reused */
+    char cache[4200], def_path[4096];
+    rc = csub_study_reduced_path(m, 0, def_path, sizeof def_path);
+    if (rc) return CSUB_ERROR(ctx, rc, "accuracy: no cache path for the reduced basis");
+    size_t L = strlen(def_path);
+    if (L > 8 && strcmp(def_path + L - 8, ".csubred") == 0) def_path[L - 8] = 0;
+    snprintf(cache, sizeof cache, "%s-%.12s.csubred", def_path, m->hash);
+    if ((rc = csub_study_reduce(ctx, m, 0, cache, 0, &a->red, NULL, NULL))) return rc;
+    rc = csub_study_fe_build(ctx, m, 0, NULL, CSUB_SUPPORT_FREE, &a->s);
+  } else {
+    rc = csub_study_fe_build(ctx, m, 0, NULL, CSUB_SUPPORT_JOINTS_FIXED, &a->s);
+  }
   if (rc) return rc;
   memset(&a->fm, 0, sizeof a->fm);
   memcpy(a->fm.axis, mo->axis, sizeof a->fm.axis);
@@ -84,6 +100,14 @@ static int setup(csub_context *ctx, const csub_model *m, acc_setup *a)
   return CSUB_OK;
 }
 
+/* The dynamics object of the set-up: full or reduced substructure. */
+static int make_dyn(csub_context *ctx, const acc_setup *a, const csub_dyn_options *o,
+                    csub_dyn **d)
+{
+  if (a->red) return csub_dyn_create_reduced(ctx, a->red, a->s->fe, &a->fm, o, d);
+  return csub_dyn_create(ctx, a->s->fe, &a->fm, o, d);
+}
+
 static csub_real tip_of(const acc_setup *a, const csub_dyn_quantities *q)
 {
   if (a->component >= 0) return q->tip[a->component];
@@ -99,7 +123,7 @@ static int run_ida(csub_context *ctx, acc_setup *a, csub_real rtol, csub_real at
   o.rtol = rtol;
   o.atol = atol;
   double w0 = wall_now();
-  int rc = csub_dyn_create(ctx, a->s->fe, &a->fm, &o, &d);
+  int rc = make_dyn(ctx, a, &o, &d);
   if (rc == CSUB_OK) rc = csub_dyn_init(d, 0, NULL, NULL);
   csub_dyn_quantities q;
   if (rc == CSUB_OK && (rc = csub_dyn_get_quantities(d, &q)) == CSUB_OK) a->tip[0] = tip_of(a, &q);
@@ -146,7 +170,7 @@ static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho,
   csub_dyn *d = NULL;
   csub_ga *g = NULL;
   double w0 = wall_now();
-  int rc = csub_dyn_create(ctx, a->s->fe, &a->fm, &a->o, &d);
+  int rc = make_dyn(ctx, a, &a->o, &d);
   if (rc == CSUB_OK) rc = csub_dyn_init(d, 0, NULL, NULL);
   const csub_real *y0 = NULL, *yp0 = NULL;
   if (rc == CSUB_OK) rc = csub_dyn_state(d, &y0, &yp0);
@@ -302,7 +326,7 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
   if (rc) goto done;
   {
     csub_dyn *probe = NULL; /* the state size */
-    if ((rc = csub_dyn_create(ctx, a.s->fe, &a.fm, &a.o, &probe))) goto done;
+    if ((rc = make_dyn(ctx, &a, &a.o, &probe))) goto done;
     a.n = csub_dyn_n_coords(probe);
     csub_dyn_free(&probe);
   }
@@ -360,5 +384,6 @@ done:
   free(a.tip);
   free(a.q_ref);
   csub_study_fe_free(&a.s);
+  csub_reduced_free(&a.red);
   return rc;
 }
