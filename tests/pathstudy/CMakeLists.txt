@@ -7,6 +7,13 @@ if(TARGET csub_study)
                     LABELS verify TIMEOUT 60)
     endif()
   endforeach()
+  # heavier benchmarks (about a minute of CPU each, several on a loaded machine)
+  foreach(t roofthin pullout)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_pathstudy_${t}.c)
+      csub_add_test(test_pathstudy_${t} SOURCES test_pathstudy_${t}.c LIBS csub_study csub_io
+                    LABELS slow TIMEOUT 900)
+    endif()
+  endforeach()
 endif()
 
 # bench_pathstudy (benchmarks/): tube path per mesh, run by hand (docs/path-study.md)
