@@ -7,6 +7,8 @@
 # edges free. The whole roof is meshed (the model format has no quarter panel); an n x n
 # mesh of the whole roof is Sze's n/2 x n/2 quarter mesh. load_N of `corosub path` is P.
 parameters:
+  path_branch: primary  # secondary: switch at the first bifurcation (corosub path)
+  path_branch_side: 1   # +1 / -1: side of the critical mode
   thickness: 12.7
   n: 16                 # elements per side of the whole roof (even: crown and midspan nodes)
   p_max: 3000.0         # whole-roof load scale [N] (Sze: 3000, for both thicknesses)
