@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* bench_reduce: time to build model 1 and model 2 of the paper-like half tube (20 x 40,
  * models/tube.yaml) and the reduced force + tangent evaluation for n = 20 and 26
- * (condensed, quartic, and tied, cubic).
+ * (condensed, quartic, and tied, cubic), and of model 2 with the critical modes of C±.
  * Run from the repository root. Prints `bench_reduce: key = value` lines. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -56,13 +56,14 @@ int main(int argc, char **argv)
     pts[i] = s->node_point[sub->interfaces[i].node_index];
   printf("bench_reduce: unknowns = %lld\nbench_reduce: elements = %lld\n",
          (long long)csub_fe_n_unknowns(s->fe), (long long)csub_fe_n_elements(s->fe));
-  struct { const char *name; csub_reduce_options o; } cases[4] = {
+  struct { const char *name; csub_reduce_options o; } cases[5] = {
       {"model1", {.natural_modes = 14}},
       {"model2", {.natural_modes = 10, .static_modes = 4}},
+      {"model2_critical", {.natural_modes = 10, .static_modes = 4, .critical_modes = 1}},
       {"n26", {.natural_modes = 20}},
       {"n26_tied", {.natural_modes = 20, .stress = CSUB_STRESS_TIED}}};
   int rc = 0;
-  for (int c = 0; c < 4; c++) {
+  for (int c = 0; c < 5; c++) {
     csub_reduced *red = NULL;
     csub_reduce_stats st;
     double t0 = now();
@@ -81,7 +82,9 @@ int main(int argc, char **argv)
     if (c == 1)
       printf("bench_reduce: model2_lambda_c = %.6g\nbench_reduce: model2_deflection_c_m = %.6g\n",
              st.lambda_c[0], st.deflection_c[0]);
-    if (c != 1) eval_timing(red);
+    if (c == 2)
+      printf("bench_reduce: model2_critical_mu1 = %.4g\n", st.critical_mu[0]);
+    eval_timing(red);
     csub_reduced_free(&red);
   }
   csub_study_fe_free(&s);

@@ -175,6 +175,12 @@ static void built_basis(void)
   csub_reduce_options o = {.natural_modes = 6, .modal_derivatives = 3};
   csub_reduce_stats st;
   csub_reduced *red = NULL;
+  /* critical modes need the states C (static modes) and a sane count: refused, no object */
+  csub_reduce_options obad = {.natural_modes = 6, .critical_modes = 1};
+  CHECK(csub_reduce_build(ctx, fe, 2, pts, &obad, &red, NULL) == CSUB_EINPUT && red == NULL);
+  obad = (csub_reduce_options){.natural_modes = 6, .static_modes = 2, .critical_modes = 9};
+  CHECK(csub_reduce_build(ctx, fe, 2, pts, &obad, &red, NULL) == CSUB_EINPUT && red == NULL);
+  csub_context_clear_error(ctx);
   CHECK_OK(csub_reduce_build(ctx, fe, 2, pts, &o, &red, &st));
   if (red == NULL) {
     csub_fe_model_free(&fe);
