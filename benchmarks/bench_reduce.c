@@ -43,6 +43,7 @@ int main(int argc, char **argv)
   csub_context *ctx = NULL;
   csub_context_create(&ctx);
   csub_context_set_verbosity(ctx, 0);
+  setvbuf(stdout, NULL, _IOLBF, 0); /* lines appear as measured (long model 2 builds) */
   csub_model *model = NULL;
   csub_study_fe *s = NULL;
   if (csub_model_load(ctx, model_file, 0, NULL, &model) ||
@@ -58,10 +59,10 @@ int main(int argc, char **argv)
          (long long)csub_fe_n_unknowns(s->fe), (long long)csub_fe_n_elements(s->fe));
   struct { const char *name; csub_reduce_options o; } cases[5] = {
       {"model1", {.natural_modes = 14}},
-      {"model2", {.natural_modes = 10, .static_modes = 4}},
-      {"model2_critical", {.natural_modes = 10, .static_modes = 4, .critical_modes = 1}},
       {"n26", {.natural_modes = 20}},
-      {"n26_tied", {.natural_modes = 20, .stress = CSUB_STRESS_TIED}}};
+      {"n26_tied", {.natural_modes = 20, .stress = CSUB_STRESS_TIED}},
+      {"model2", {.natural_modes = 10, .static_modes = 4}},
+      {"model2_critical", {.natural_modes = 10, .static_modes = 4, .critical_modes = 1}}};
   int rc = 0;
   for (int c = 0; c < 5; c++) {
     csub_reduced *red = NULL;
@@ -79,10 +80,10 @@ int main(int argc, char **argv)
            cases[c].name, t, cases[c].name, csub_reduced_size(red), cases[c].name,
            st.time_constraint, cases[c].name, st.time_natural, cases[c].name, st.time_static,
            cases[c].name, st.time_operators);
-    if (c == 1)
-      printf("bench_reduce: model2_lambda_c = %.6g\nbench_reduce: model2_deflection_c_m = %.6g\n",
-             st.lambda_c[0], st.deflection_c[0]);
-    if (c == 2)
+    if (c >= 3)
+      printf("bench_reduce: %s_lambda_c = %.6g\nbench_reduce: %s_deflection_c_m = %.6g\n",
+             cases[c].name, st.lambda_c[0], cases[c].name, st.deflection_c[0]);
+    if (c == 4)
       printf("bench_reduce: model2_critical_mu1 = %.4g\n", st.critical_mu[0]);
     eval_timing(red);
     csub_reduced_free(&red);
