@@ -133,7 +133,8 @@ static int add_load_case(csub_context *ctx, csub_study_fe *s, const csub_model_l
       csub_index *all = malloc((size_t)ne * sizeof *all);
       if (all == NULL) return CSUB_ENOMEM;
       for (csub_index e = 0; e < ne; e++) all[e] = e;
-      rc = csub_fe_add_pressure(s->fe, all, ne, scale * it->pressure);
+      rc = it->follower ? csub_fe_add_follower_pressure(s->fe, all, ne, scale * it->pressure)
+                        : csub_fe_add_pressure(s->fe, all, ne, scale * it->pressure);
       free(all);
     }
     if (rc) return rc;
