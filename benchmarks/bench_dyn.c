@@ -34,7 +34,7 @@ typedef struct result {
 
 /* One maneuver 0..t_end: the full model (red == NULL) or the reduced one. */
 static result run_one(csub_context *ctx, const csub_model *model, const csub_reduced *red,
-                      double t_end, double f_cut)
+                      double t_end, double f_cut, double dcj)
 {
   result r;
   memset(&r, 0, sizeof r);
@@ -54,6 +54,7 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
   o.rtol = model->solver.rtol; /* the same tolerances for both */
   o.atol = model->solver.atol;
   o.share = 0.5;
+  o.dcj_lsetup = dcj;
   for (int i = 0; i < model->n_nodes; i++)
     if (strcmp(model->nodes[i].name, "tip") == 0) o.tip_point = s->node_point[i];
   r.rc = red ? csub_dyn_create_reduced(ctx, red, s->fe, &fm, &o, &d)
@@ -100,9 +101,10 @@ static void print(const char *name, const result *r, csub_context *ctx)
 }
 
 /* usage: bench_dyn [t_end_s (3)] [--set name=value ...] [--cut auto|none|HZ] [--only full|model2]
+ *        [--dcj X]
  * (run from the repository root). --cut: model 2's reduced frequencies above HZ are left
  * out of the error test (csub_dyn_modal_filter; auto = 1.5 × the highest natural mode;
- * none = the plain Ψ coordinates) [auto].
+ * none = the plain Ψ coordinates) [auto]; --dcj: IDASetDeltaCjLSetup [IDA's 0.25].
  * Runs the full model and model 2 of models/tube.yaml side by side at the same
  * tolerances; --set n_circ=.. --set n_axial=.. gives the cost growth with the mesh. */
 /* OpenBLAS' threads on the n ≈ 20 reduced operators cost 20× on a loaded machine */
@@ -116,9 +118,11 @@ int main(int argc, char **argv)
   int n_sets = 0;
   double f_cut = 0; /* 0 = auto, < 0 = none */
   const char *only = "";
+  double dcj = 0; /* IDASetDeltaCjLSetup, 0 = IDA's 0.25 */
   for (int i = 2; i + 1 < argc && n_sets < 16; i += 2) {
     if (strcmp(argv[i], "--set") == 0) sets[n_sets++] = argv[i + 1];
     if (strcmp(argv[i], "--only") == 0) only = argv[i + 1];
+    if (strcmp(argv[i], "--dcj") == 0) dcj = atof(argv[i + 1]);
     if (strcmp(argv[i], "--cut") == 0)
       f_cut = strcmp(argv[i + 1], "none") == 0 ? -1 : strcmp(argv[i + 1], "auto") == 0 ? 0
                                                                                  : atof(argv[i + 1]);
@@ -132,8 +136,9 @@ int main(int argc, char **argv)
   csub_reduced *red = NULL;
   double wr = now();
   char cache[4200], base[4096];
-  if (rc == CSUB_OK) rc = csub_study_reduced_path(model2, 0, base, sizeof base);
-  if (rc == CSUB_OK) {
+  int need_red = strcmp(only, "full") != 0;
+  if (rc == CSUB_OK && need_red) rc = csub_study_reduced_path(model2, 0, base, sizeof base);
+  if (rc == CSUB_OK && need_red) {
     snprintf(cache, sizeof cache, "%s-%.12s", base, model2->hash);
     rc = csub_study_reduce(ctx, model2, 0, cache, 0, &red, NULL, NULL);
   }
@@ -146,11 +151,11 @@ int main(int argc, char **argv)
   printf("bench_dyn: model2_basis_s = %.3f (build or cache load)\n", wr);
   result r2 = {0}, rf = {0};
   if (strcmp(only, "full") != 0) {
-    r2 = run_one(ctx, model2, red, t_end, f_cut);
+    r2 = run_one(ctx, model2, red, t_end, f_cut, dcj);
     print("model2", &r2, ctx);
   }
   if (strcmp(only, "model2") != 0) {
-    rf = run_one(ctx, model, NULL, t_end, -1);
+    rf = run_one(ctx, model, NULL, t_end, -1, dcj);
     print("full", &rf, ctx);
   }
   if (r2.wall > 0) printf("bench_dyn: speedup_full_over_model2 = %.1f\n", rf.wall / r2.wall);
