@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "corosub/dyn.h"
+#include "dyn/modal.h"
 #include "corosub/reduce.h"
 #include "dyn_fixtures.h"
 #include "testlib.h"
@@ -226,6 +227,47 @@ int main(void)
     compare_histories(full, red, "beam displacements (condensed)");
   }
   csub_dyn_free(&red);
+
+  /* 3. The same basis in the modal coordinates of (Ā_lin, M̄) (csub_dyn_modal_filter):
+   *    the same subspace, so the history equals the full model's as in 2. Then with the
+   *    reduced frequencies above 10 Hz out of the error test: the spin-up is slow (the
+   *    beam's first frequency is below 1 Hz), so the answer stays within 1 % of the
+   *    peak, in fewer steps. */
+  for (int pass = 0; pass < 2; pass++) {
+    double f_cut = pass == 0 ? 0 : 10.0, f_max = 0;
+    int n_stiff = -1;
+    CHECK_OK(csub_dyn_create_reduced(ctx, rc, fe, &mo, &opt, &red));
+    CHECK_OK(csub_dyn_modal_filter(red, f_cut, &n_stiff, &f_max));
+    CHECK(csub_dyn_modal_filter(red, f_cut, NULL, NULL) == CSUB_EINVAL); /* already modal */
+    printf("test_dyn_reduced: modal, f_cut = %g Hz: filtered = %d, f_max = %.4g Hz\n", f_cut,
+           n_stiff, f_max);
+    CHECK(f_max > 100);
+    if (pass == 0) {
+      CHECK(n_stiff == 0);
+      if (full && red) compare_histories(full, red, "beam displacements (condensed, modal)");
+    } else if (full && red) {
+      CHECK(n_stiff > 0);
+      enum { NS = 40 };
+      double a[NS], bb[NS];
+      int na = history(full, 2.0, a, NS), nb = history(red, 2.0, bb, NS);
+      CHECK(na == NS && nb == NS);
+      double peak = max_abs(a, na), dd = 0;
+      for (int k = 0; k < na && k < nb; k++) dd = fmax(dd, fabs(a[k] - bb[k]));
+      csub_dyn_stats s1, s2;
+      csub_dyn_get_stats(full, &s1);
+      csub_dyn_get_stats(red, &s2);
+      printf("test_dyn_reduced: modal filter 10 Hz: max |full − filtered| = %.2e of the peak; "
+             "steps %ld / %ld\n", dd / peak, s1.steps, s2.steps);
+      CHECK(dd <= 1e-2 * peak);
+      CHECK(s2.steps < s1.steps);
+    }
+    csub_dyn_free(&red);
+  }
+  /* the filter needs a mass on every coordinate: TIED stresses are massless */
+  CHECK_OK(csub_dyn_create_reduced(ctx, rt, fe, &mo, &opt, &red));
+  CHECK(csub_dyn_modal_filter(red, 0, NULL, NULL) == CSUB_EINPUT);
+  csub_dyn_free(&red);
+  CHECK(csub_dyn_modal_filter(full, 0, NULL, NULL) == CSUB_EINVAL);
   CHECK(red == NULL);
   /* bad input: a basis of another model */
   CHECK(csub_dyn_create_reduced(ctx, NULL, fe, &mo, &opt, &red) == CSUB_EINVAL && red == NULL);
