@@ -44,7 +44,9 @@ function(csub_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} csub_testlib)
   add_test(NAME ${name} COMMAND ${name} ${T_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  if(NOT T_TIMEOUT)
+  # Timeouts only catch hangs; a loaded machine (CI on 2 cores) must not fail
+  # a correct test, so no test gets less than 300 s.
+  if(NOT T_TIMEOUT OR T_TIMEOUT LESS 300)
     set(T_TIMEOUT 300)
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})

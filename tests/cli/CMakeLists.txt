@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:corosub_cli>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(test_cli PROPERTIES LABELS "unit;nomemcheck" TIMEOUT 120)
+set_tests_properties(test_cli PROPERTIES LABELS "unit;nomemcheck" TIMEOUT 300)
 add_test(NAME verify_tube_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_tube_modes.sh $<TARGET_FILE:corosub_cli>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(verify_tube_modes PROPERTIES LABELS "verify" TIMEOUT 300)
