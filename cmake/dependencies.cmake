@@ -14,6 +14,12 @@ find_package(GSL 2.7 REQUIRED)
 find_package(BLAS REQUIRED)
 find_package(LAPACK REQUIRED)
 
+# Optional: Open MPI for `mpirun -n N corosub sweep` (docs/sweep.md).
+option(CSUB_WITH_MPI "Build MPI support for sweeps when MPI is found" ON)
+if(CSUB_WITH_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+
 # One interface target that carries every dependency; rooms link it PRIVATE.
 add_library(csub_deps INTERFACE)
 target_include_directories(csub_deps INTERFACE ${KLU_INCLUDE_DIR})
@@ -22,6 +28,10 @@ target_link_libraries(csub_deps INTERFACE
   SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
   ${SUITESPARSE_LIBRARIES} PkgConfig::ARPACK PkgConfig::LAPACKE
   LAPACK::LAPACK BLAS::BLAS GSL::gsl PkgConfig::FYAML m)
+if(CSUB_WITH_MPI AND MPI_C_FOUND)
+  target_link_libraries(csub_deps INTERFACE MPI::MPI_C)
+  target_compile_definitions(csub_deps INTERFACE CSUB_HAVE_MPI)
+endif()
 
 # csub_add_room(<room> SOURCES ... [DEPENDS other rooms])
 function(csub_add_room room)
