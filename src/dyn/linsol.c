@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "dyn/dyn_impl.h"
+#include "la/sunls_custom.h"
 
 /* Why not SUNLinSol_KLU alone: after each klu_refactor it estimates rcond =
  * min|U_ii|/max|U_ii| and, below uround^(2/3) ≈ 4e-11, runs klu_condest and a
@@ -27,24 +28,6 @@ static void reduced_values(csub_dyn *d)
       csub_index r = d->Prow[k];
       R[k] = d->Kq[k] + ((d->alg[r] || d->alg[c]) ? 0 : d->cj * d->Dv[k]);
     }
-}
-
-static SUNLinearSolver_Type ls_type(SUNLinearSolver S)
-{
-  (void)S;
-  return SUNLINEARSOLVER_DIRECT;
-}
-
-static SUNLinearSolver_ID ls_id(SUNLinearSolver S)
-{
-  (void)S;
-  return SUNLINEARSOLVER_CUSTOM;
-}
-
-static int ls_init(SUNLinearSolver S)
-{
-  (void)S;
-  return SUNLS_SUCCESS;
 }
 
 /* The values are already in d->J (the Jacobian callback fills it). */
@@ -113,9 +96,9 @@ SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d)
 {
   SUNLinearSolver S = SUNLinSolNewEmpty(d->sun);
   if (S == NULL) return NULL;
-  S->ops->gettype = ls_type;
-  S->ops->getid = ls_id;
-  S->ops->initialize = ls_init;
+  S->ops->gettype = csub_sunls_type_direct;
+  S->ops->getid = csub_sunls_id_custom;
+  S->ops->initialize = csub_sunls_init_none;
   S->ops->setup = ls_setup;
   S->ops->solve = ls_solve;
   S->ops->lastflag = ls_lastflag;

@@ -9,6 +9,7 @@
 
 #include "corosub/so3.h"
 #include "dyn/rigid_impl.h"
+#include "la/sunls_custom.h"
 
 /* SUNDIALS contract: 0 ok, > 0 recoverable (IDA cuts the step), < 0 fatal. */
 static int to_sundials(csub_rigid *s, int rc)
@@ -47,21 +48,6 @@ static void err_fn(int code, const char *module, const char *function, char *msg
  * pivots and a fresh factorization only when the pivots degrade (csub_klu_factor);
  * SUNLinSol_KLU would re-factor from scratch whenever rcond < 4e-11, which the
  * mixed units of this DAE (masses 1e-6 kg m², multipliers, c_j) trigger often. */
-static SUNLinearSolver_Type ls_type(SUNLinearSolver S)
-{
-  (void)S;
-  return SUNLINEARSOLVER_DIRECT;
-}
-static SUNLinearSolver_ID ls_id(SUNLinearSolver S)
-{
-  (void)S;
-  return SUNLINEARSOLVER_CUSTOM;
-}
-static int ls_init(SUNLinearSolver S)
-{
-  (void)S;
-  return SUNLS_SUCCESS;
-}
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
   (void)A;
@@ -93,9 +79,9 @@ static SUNLinearSolver linsol_new(csub_rigid *s)
 {
   SUNLinearSolver S = SUNLinSolNewEmpty(s->sun);
   if (S == NULL) return NULL;
-  S->ops->gettype = ls_type;
-  S->ops->getid = ls_id;
-  S->ops->initialize = ls_init;
+  S->ops->gettype = csub_sunls_type_direct;
+  S->ops->getid = csub_sunls_id_custom;
+  S->ops->initialize = csub_sunls_init_none;
   S->ops->setup = ls_setup;
   S->ops->solve = ls_solve;
   S->ops->lastflag = ls_lastflag;

@@ -8,30 +8,13 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "path/path_internal.h"
+#include "la/sunls_custom.h"
 
 /* ---------------------------------------------- custom SUNLinearSolver
  * Why our own and not SUNLinSol_KLU: the la room's wrapper is the one KLU path of the
  * project (refactor with fallback, determinant sign, statistics), and the tangent of the
  * converged point reuses the same symbolic analysis; SUNMatrix and csub_sparse share the
  * CSC layout, so setup only wraps the SUNMatrix arrays in a csub_sparse view. */
-
-static SUNLinearSolver_Type ls_gettype(SUNLinearSolver S)
-{
-  (void)S;
-  return SUNLINEARSOLVER_DIRECT;
-}
-
-static SUNLinearSolver_ID ls_getid(SUNLinearSolver S)
-{
-  (void)S;
-  return SUNLINEARSOLVER_CUSTOM;
-}
-
-static int ls_initialize(SUNLinearSolver S)
-{
-  (void)S;
-  return SUNLS_SUCCESS;
-}
 
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
@@ -66,9 +49,9 @@ static SUNLinearSolver ls_create(csub_path *P)
   SUNLinearSolver S = SUNLinSolNewEmpty(P->sun);
   if (!S) return NULL;
   S->content = P;
-  S->ops->gettype = ls_gettype;
-  S->ops->getid = ls_getid;
-  S->ops->initialize = ls_initialize;
+  S->ops->gettype = csub_sunls_type_direct;
+  S->ops->getid = csub_sunls_id_custom;
+  S->ops->initialize = csub_sunls_init_none;
   S->ops->setup = ls_setup;
   S->ops->solve = ls_solve;
   S->ops->free = ls_free;
