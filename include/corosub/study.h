@@ -316,8 +316,11 @@ typedef enum csub_sweep_criterion {
   CSUB_SWEEP_TIP = 0,
   /** the strain energy of the whole structure exceeds bound [J] (bound required) */
   CSUB_SWEEP_ENERGY,
-  /** the tangent's lowest eigenvalue stays negative longer than a dwell time: NOT
-   *  available in this version (dyn exposes no tangent eigenvalue or event) */
+  /** the lowest eigenvalue of the frozen-time linearization along the maneuver (the
+   *  `maneuver` stiffness study at stiffness_points snapshots) stays negative longer
+   *  than a dwell time [s]; csub_sweep_options has no dwell field: for this criterion
+   *  its `bound` is the dwell (`--set sweep.dwell=S`; default 0: one negative snapshot
+   *  suffices). Full substructures only (docs/sweep.md) */
   CSUB_SWEEP_TANGENT
 } csub_sweep_criterion;
 
@@ -374,6 +377,15 @@ typedef struct csub_sweep_options {
   int per_round;
   int max_expand;        /**< bracket expansion rounds [4] */
   int max_rounds;        /**< refinement rounds [40] */
+  /** 1: continue the sweep recorded in dir/sweep.journal: its points are taken from the
+   *  journal instead of being evaluated again (the search replays the same sequence), the
+   *  rest is evaluated; the journal must have been written with the same options (all
+   *  but workers) and the same `inputs` [0: start afresh, the journal is rewritten] */
+  int resume;
+  /** what the evaluator's results depend on besides these options (csub_study_sweep: the
+   *  SHA-256 of the resolved model with its overrides); written into the journal and
+   *  compared on resume [""] */
+  char inputs[128];
 } csub_sweep_options;
 
 /** Result of a sweep. */
@@ -401,12 +413,17 @@ typedef struct csub_sweep_result {
  * Writes into dir (existing): points/<k>/ per point (k = 0, 1, ... in order of the
  * rounds, ascending values within a round), sweep.csv (point, round, value, verdict,
  * indicator, tip_max_m, t_instability_s, wall_time_s, steps; sweep.csv.partial until
- * complete) and summary.json (parameter, criterion, bound, tolerance, critical_value,
- * bracket_lo, bracket_hi, bracketed, stop, points, failed points with messages).
+ * complete, rewritten after every round) and summary.json (parameter, criterion, bound,
+ * tolerance, critical_value, bracket_lo, bracket_hi, bracketed, stop, points, failed points
+ * with messages). Every finished point is appended to sweep.journal (one text line,
+ * values in %.17g, flushed and fsync'ed) before the next one is started, so a sweep
+ * killed at any moment loses at most the points then running; opts->resume continues it.
  * @param result may be NULL
  * @return CSUB_OK (also when not bracketed or stopped by failed points: see
- *         result->stop); CSUB_EINVAL (bad options: lo ≥ hi, tol ≤ 0); CSUB_EUNAVAIL
- *         (criterion TANGENT); CSUB_EIO; an evaluator's fatal code. The files
+ *         result->stop); CSUB_EINVAL (bad options: lo ≥ hi, tol ≤ 0); CSUB_EINPUT
+ *         (resume: the journal was written for other options or inputs, or does not
+ *         follow this search; the message names the file and the difference); CSUB_EIO
+ *         (resume without a journal, I/O); an evaluator's fatal code. The files
  *         written so far stay.
  */
 CSUB_API int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts,
@@ -419,6 +436,9 @@ CSUB_API int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts
  * point's folder, so `reduction: model1/model2` use the cached reduced file). The
  * verdict is computed from the point's history.csv and summary.json by the chosen
  * criterion; an IDA failure (CSUB_ECONV, CSUB_ESOLVER) makes the point FAILED.
+ * opts->inputs is set to the SHA-256 of the model loaded with `sets` (the swept
+ * parameter's own --set removed), so a resume with another model or another override is
+ * refused.
  * @return as csub_sweep_search; CSUB_EINPUT (unknown parameter, a non-numeric one,
  *         a TIP bound above 0.25, an ENERGY criterion without bound); model codes.
  */

@@ -118,6 +118,7 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
     o.lo = 1;
     o.hi = 1.5;
   }
+  o.resume = args->resume; /* DIR/sweep.journal: the points of the interrupted sweep */
   int mpi_started, rank = mpi_begin(&mpi_started);
   if (rank < 0) {
     fprintf(stderr, "corosub: sweep: started by mpirun with several ranks, but this corosub "

@@ -47,10 +47,16 @@ const cli_verb cli_verbs[] = {
      "  --set sweep.param=NAME      parameter to vary [accel_scale]\n"
      "  --set sweep.lo=X, sweep.hi=X  initial bracket [1, 1.5], expanded if needed\n"
      "  --set sweep.tol=X           bracket width to reach [0.01]\n"
-     "  --set sweep.criterion=C     tip | energy (tangent: not available) [tip]\n"
+     "  --set sweep.criterion=C     tip | energy | tangent [tip]\n"
      "  --set sweep.bound=X         tip: fraction of the tip distance [0.25]; energy: J\n"
+     "  --set sweep.dwell=S         tangent: time the lowest eigenvalue stays < 0 [0]\n"
      "  --set sweep.workers=N       worker processes [number of cores]\n"
-     "  --set sweep.per_round=N     points per round [3]\n",
+     "  --set sweep.per_round=N     points per round [3]\n"
+     "Every finished point is appended to DIR/sweep.journal (fsync'ed); after an\n"
+     "interruption (kill -9 included) `--resume -o DIR` with the same model, --set\n"
+     "overrides and sweep options takes the recorded points and runs the rest, giving\n"
+     "the sweep.csv of an uninterrupted sweep; other inputs are refused (exit 2).\n"
+     "sweep.csv stays sweep.csv.partial (rewritten after each round) until complete.\n",
      NULL, cli_verb_sweep},
     {"stiffness", "natural frequencies about rotating, path or maneuver states",
      "Linearized natural frequencies of substructure 0 about a family of states,\n"

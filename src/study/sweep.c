@@ -2,6 +2,7 @@
 /* Instability-threshold search: bracketing and k-section rounds run by worker processes. */
 #define _POSIX_C_SOURCE 200809L /* fork, pipe, waitpid, sysconf */
 #include <errno.h>
+#include <inttypes.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -70,6 +71,250 @@ static int grow(sweep_state *s, int extra)
   s->round = r;
   s->cap = cap;
   return CSUB_OK;
+}
+
+/* ---- journal: every finished point, durably, so that a killed sweep can resume ----
+ *
+ * sweep.journal is a text file: a magic line, the options the point sequence depends on
+ * (all but workers), the evaluator's inputs (csub_study_sweep: the model hash), then one
+ * line per finished point, appended in the order the points finish and fsync'ed before
+ * the sweep goes on:
+ *   p K ROUND VALUE VERDICT INDICATOR TIP_MAX T_INST WALL STEPS MESSAGE
+ * reals in %.17g (they read back to the same double, so the replayed search takes the
+ * same decisions and writes the same sweep.csv), the message with \\, \n, \t, \r escaped.
+ * A kill -9 can only cut the last line; resume drops such a line (and truncates it off). */
+static const char journal_magic[] = "# corosub sweep journal 1";
+
+typedef struct journal {
+  FILE *f;                 /* append stream (rank 0), NULL: not written */
+  char path[4200];
+  csub_sweep_point *pts;   /* records read on resume, by point index */
+  int *round;
+  char *have;
+  int cap, n_read, n_used;
+} journal;
+
+static void journal_options(const csub_sweep_options *o, char *buf, size_t size)
+{
+  snprintf(buf, size, "param=%s lo=%.17g hi=%.17g tol=%.17g criterion=%s bound=%.17g "
+           "per_round=%d max_expand=%d max_rounds=%d", o->param, o->lo, o->hi, o->tol,
+           csub_sweep_criterion_name(o->criterion), o->bound, o->per_round, o->max_expand,
+           o->max_rounds);
+}
+
+static void journal_free(journal *J)
+{
+  if (J->f) fclose(J->f);
+  J->f = NULL;
+  free(J->pts);
+  free(J->round);
+  free(J->have);
+  J->pts = NULL;
+  J->round = NULL;
+  J->have = NULL;
+}
+
+static int journal_sync(csub_context *ctx, journal *J)
+{
+  if (fflush(J->f) != 0 || fsync(fileno(J->f)) != 0)
+    return CSUB_ERROR(ctx, CSUB_EIO, "sweep: %s: write failed: %s", J->path, strerror(errno));
+  return CSUB_OK;
+}
+
+/* Append the finished point k (no-op without a stream). */
+static int journal_append(csub_context *ctx, journal *J, int k, int round,
+                          const csub_sweep_point *p)
+{
+  if (!J || !J->f) return CSUB_OK;
+  fprintf(J->f, "p %d %d %.17g %d %.17g %.17g %.17g %.17g %ld ", k, round, p->value,
+          p->verdict, p->indicator, p->tip_max_m, p->t_instability_s, p->wall_time_s,
+          p->steps);
+  for (const char *c = p->message; *c && c < p->message + sizeof p->message; c++) {
+    switch (*c) {
+    case '\\': fputs("\\\\", J->f); break;
+    case '\n': fputs("\\n", J->f); break;
+    case '\t': fputs("\\t", J->f); break;
+    case '\r': fputs("\\r", J->f); break;
+    default: fputc(*c, J->f);
+    }
+  }
+  fputc('\n', J->f);
+  return journal_sync(ctx, J);
+}
+
+static int journal_store(journal *J, int k, int round, const csub_sweep_point *p)
+{
+  if (k >= J->cap) {
+    int cap = 2 * k + 16;
+    csub_sweep_point *np = realloc(J->pts, (size_t)cap * sizeof *np);
+    if (!np) return CSUB_ENOMEM;
+    J->pts = np;
+    int *nr = realloc(J->round, (size_t)cap * sizeof *nr);
+    if (!nr) return CSUB_ENOMEM;
+    J->round = nr;
+    char *nh = realloc(J->have, (size_t)cap);
+    if (!nh) return CSUB_ENOMEM;
+    memset(nh + J->cap, 0, (size_t)(cap - J->cap));
+    J->have = nh;
+    J->cap = cap;
+  }
+  J->pts[k] = *p;
+  J->round[k] = round;
+  J->have[k] = 1;
+  J->n_read++;
+  return CSUB_OK;
+}
+
+/* One record line (without its '\n') into *p; 0 on success. */
+static int journal_parse(char *line, int *k, int *round, csub_sweep_point *p)
+{
+  memset(p, 0, sizeof *p);
+  if (line[0] != 'p' || line[1] != ' ') return -1;
+  char *c = line + 2, *end;
+  long v[2];
+  for (int i = 0; i < 2; i++) {
+    v[i] = strtol(c, &end, 10);
+    if (end == c || *end != ' ' || v[i] < 0 || v[i] > 1000000) return -1;
+    c = end + 1;
+  }
+  *k = (int)v[0];
+  *round = (int)v[1];
+  csub_real *reals[5] = {&p->value, NULL, &p->indicator, &p->tip_max_m, &p->t_instability_s};
+  for (int i = 0; i < 5; i++) {
+    if (i == 1) {
+      long vd = strtol(c, &end, 10);
+      if (end == c || *end != ' ' || vd < CSUB_SWEEP_STABLE || vd > CSUB_SWEEP_FAILED)
+        return -1;
+      p->verdict = (int)vd;
+    } else {
+      *reals[i] = strtod(c, &end);
+      if (end == c || *end != ' ') return -1;
+    }
+    c = end + 1;
+  }
+  p->wall_time_s = strtod(c, &end);
+  if (end == c || *end != ' ') return -1;
+  c = end + 1;
+  p->steps = strtol(c, &end, 10);
+  if (end == c || *end != ' ') return -1;
+  c = end + 1;
+  size_t n = 0;
+  for (; *c && n + 1 < sizeof p->message; c++) {
+    char ch = *c;
+    if (ch == '\\') {
+      ch = *++c;
+      ch = ch == 'n' ? '\n' : ch == 't' ? '\t' : ch == 'r' ? '\r' : ch == '\\' ? '\\' : 0;
+      if (!ch) return -1;
+    }
+    p->message[n++] = ch;
+  }
+  p->message[n] = '\0';
+  return 0;
+}
+
+/* Open the journal: afresh (header written), or on resume read its records, check that
+ * they were written for the same options and inputs, cut a torn last line and append. */
+static int journal_open(csub_context *ctx, journal *J, const csub_sweep_options *o,
+                        const char *dir, int writer)
+{
+  memset(J, 0, sizeof *J);
+  snprintf(J->path, sizeof J->path, "%s/sweep.journal", dir);
+  char opt[1024];
+  journal_options(o, opt, sizeof opt);
+  if (!o->resume) {
+    if (!writer) return CSUB_OK;
+    J->f = fopen(J->path, "w");
+    if (!J->f)
+      return CSUB_ERROR(ctx, CSUB_EIO, "sweep: cannot create %s: %s", J->path, strerror(errno));
+    fprintf(J->f, "%s\noptions: %s\ninputs: %s\n", journal_magic, opt, o->inputs);
+    return journal_sync(ctx, J);
+  }
+  FILE *f = fopen(J->path, "rb");
+  if (!f)
+    return CSUB_ERROR(ctx, CSUB_EIO, "%s: --resume: no sweep journal in this folder (run "
+                      "without --resume first)", J->path);
+  char *text = NULL;
+  size_t n = 0, cap = 0;
+  for (;;) {
+    if (n + 4097 > cap) {
+      cap = 2 * cap + 8192;
+      char *nt = realloc(text, cap);
+      if (!nt) {
+        free(text);
+        fclose(f);
+        return CSUB_ENOMEM;
+      }
+      text = nt;
+    }
+    size_t r = fread(text + n, 1, 4096, f);
+    n += r;
+    if (r < 4096) break;
+  }
+  fclose(f);
+  text[n] = '\0';
+  int rc = CSUB_OK, lineno = 0;
+  size_t valid = 0; /* bytes up to the end of the last complete line */
+  char *line = text;
+  while (rc == CSUB_OK && line < text + n) {
+    char *eol = memchr(line, '\n', (size_t)(text + n - line));
+    if (!eol) break; /* torn last line of a killed sweep: dropped */
+    *eol = '\0';
+    lineno++;
+    if (lineno == 1) {
+      if (strcmp(line, journal_magic) != 0)
+        rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s:1: --resume: not a sweep journal", J->path);
+    } else if (lineno == 2) {
+      if (strncmp(line, "options: ", 9) != 0 || strcmp(line + 9, opt) != 0)
+        rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s:2: --resume: the sweep was run with other "
+                        "options (recorded '%s', now '%s'); resume with the same sweep "
+                        "options or start afresh without --resume", J->path,
+                        strncmp(line, "options: ", 9) == 0 ? line + 9 : line, opt);
+    } else if (lineno == 3) {
+      if (strncmp(line, "inputs: ", 8) != 0 || strcmp(line + 8, o->inputs) != 0)
+        rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s:3: --resume: the sweep was run with another "
+                        "model or other --set overrides (model hash recorded '%.16s', now "
+                        "'%.16s'); resume with the same inputs or start afresh without "
+                        "--resume", J->path, strncmp(line, "inputs: ", 8) == 0 ? line + 8
+                        : line, o->inputs);
+    } else {
+      int k, round;
+      csub_sweep_point p;
+      if (journal_parse(line, &k, &round, &p) != 0)
+        rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s:%d: --resume: malformed record", J->path,
+                        lineno);
+      else rc = journal_store(J, k, round, &p);
+    }
+    valid = (size_t)(eol + 1 - text);
+    line = eol + 1;
+  }
+  free(text);
+  if (rc == CSUB_OK && lineno < 3)
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s: --resume: the journal has no header (the sweep "
+                    "was killed while creating it); start afresh without --resume", J->path);
+  if (rc == CSUB_OK && writer) {
+    if (truncate(J->path, (off_t)valid) != 0 || !(J->f = fopen(J->path, "ab")))
+      rc = CSUB_ERROR(ctx, CSUB_EIO, "sweep: cannot append to %s: %s", J->path,
+                      strerror(errno));
+  }
+  if (rc) journal_free(J);
+  else csub_log(ctx, 1, "sweep: resume = %s, recorded_points = %d", J->path, J->n_read);
+  return rc;
+}
+
+/* The recorded point k if the journal holds it: 1 (copied into *p), 0 (evaluate it),
+ * < 0 a status (the record does not belong to this search). */
+static int journal_take(csub_context *ctx, journal *J, int k, int round, csub_real v,
+                        csub_sweep_point *p)
+{
+  if (!J || k >= J->cap || !J->have[k]) return 0;
+  if (J->round[k] != round || memcmp(&J->pts[k].value, &v, sizeof v) != 0)
+    return -CSUB_ERROR(ctx, CSUB_EINPUT, "%s: --resume: point %d was recorded at value %.17g "
+                      "in round %d, the search now asks for %.17g in round %d (the journal "
+                      "belongs to another search); start afresh without --resume", J->path,
+                      k, J->pts[k].value, J->round[k], v, round);
+  *p = J->pts[k];
+  J->n_used++;
+  return 1;
 }
 
 /* Run the evaluator for point k into *out, in this process. */
@@ -180,34 +425,50 @@ static int mpi_share(csub_context *ctx, csub_sweep_point *pts, int m, int fatal)
 /* Evaluate the m values of one round into s (points k0 .. k0+m−1), with up to
  * `workers` processes. The points are written in value order whatever finishes first. */
 static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_real *vals,
-                      int m, int workers, csub_sweep_eval_fn eval, void *user, const char *dir)
+                      int m, int workers, csub_sweep_eval_fn eval, void *user, const char *dir,
+                      journal *J)
 {
   int rc = grow(s, m);
   if (rc) return rc;
   int k0 = s->n, fatal = CSUB_OK, rank, size;
   mpi_layout(&rank, &size);
   char pdir[4200];
+  /* points recorded by an interrupted sweep (resume) are taken, not evaluated; every
+   * rank reads the same journal, so all ranks take the same ones */
+  char recorded[64], *rec = recorded;
+  if (m > 64 && !(rec = calloc((size_t)m, 1))) return CSUB_ENOMEM;
   for (int j = 0; j < m; j++) {
+    csub_sweep_point *p = &s->pts[k0 + j];
+    s->round[k0 + j] = round;
+    int t = fatal ? 0 : journal_take(ctx, J, k0 + j, round, vals[j], p);
+    if (t < 0) fatal = -t;
+    rec[j] = t > 0;
+    if (rec[j]) continue;
     snprintf(pdir, sizeof pdir, "%s/points/%d", dir, k0 + j);
     /* (no early return: under MPI every rank must reach mpi_share) */
     if (j % size == rank && !fatal) fatal = csub_mkdir_p(ctx, pdir);
-    csub_sweep_point *p = &s->pts[k0 + j];
     memset(p, 0, sizeof *p); /* as written if the sweep stops before this point runs */
     p->value = vals[j];
     p->verdict = CSUB_SWEEP_FAILED;
     p->indicator = p->tip_max_m = p->t_instability_s = NAN;
     snprintf(p->message, sizeof p->message, "not evaluated (the sweep stopped)");
-    s->round[k0 + j] = round;
   }
-  /* this rank's points of the round: j = rank, rank + size, ... (all when size = 1) */
+  /* this rank's points of the round: j = rank, rank + size, ... (all when size = 1);
+   * under MPI the journal is written by rank 0 after the round's points are shared */
+  journal *Jw = size > 1 ? NULL : J;
   int mine[64], n_mine = 0, *own = mine;
-  if (m > 64 && !(own = malloc((size_t)m * sizeof *own))) return CSUB_ENOMEM;
-  for (int j = rank; j < m && !fatal; j += size) own[n_mine++] = j;
+  if (m > 64 && !(own = malloc((size_t)m * sizeof *own))) {
+    if (rec != recorded) free(rec);
+    return CSUB_ENOMEM;
+  }
+  for (int j = rank; j < m && !fatal; j += size)
+    if (!rec[j]) own[n_mine++] = j;
   if (workers <= 1) {
     for (int i = 0; i < n_mine && !fatal; i++) {
       int j = own[i];
       snprintf(pdir, sizeof pdir, "%s/points/%d", dir, k0 + j);
       fatal = eval_here(eval, user, pdir, vals[j], &s->pts[k0 + j]);
+      if (!fatal) fatal = journal_append(ctx, Jw, k0 + j, round, &s->pts[k0 + j]);
     }
   } else {
     worker *ws = calloc((size_t)workers, sizeof *ws);
@@ -284,6 +545,7 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
       }
       int wrc = collect(&ws[i], &s->pts[k0 + ws[i].slot], status);
       close(ws[i].fd);
+      if (!wrc) wrc = journal_append(ctx, Jw, k0 + ws[i].slot, round, &s->pts[k0 + ws[i].slot]);
       if (wrc && !fatal) fatal = wrc;
       ws[i] = ws[running - 1];
       running--;
@@ -292,19 +554,35 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
   }
   if (own != mine) free(own);
   fatal = mpi_share(ctx, &s->pts[k0], m, fatal);
+  for (int j = 0; j < m && size > 1 && rank == 0 && !fatal; j++)
+    if (!rec[j]) fatal = journal_append(ctx, J, k0 + j, round, &s->pts[k0 + j]);
   s->n = k0 + m;
   for (int j = 0; j < m && rank == 0; j++) {
     const csub_sweep_point *p = &s->pts[k0 + j];
     if (p->verdict == CSUB_SWEEP_FAILED)
-      csub_log(ctx, 1, "sweep: point = %d, value = %.10g, verdict = failed (%s); skipped",
-               k0 + j, p->value, p->message);
+      csub_log(ctx, 1, "sweep: point = %d, value = %.10g, verdict = failed (%s); skipped%s",
+               k0 + j, p->value, p->message, rec[j] ? " (from the journal)" : "");
     else
       csub_log(ctx, 1, "sweep: point = %d, value = %.10g, verdict = %s, indicator = %.6g, "
-               "tip_max_m = %.6g, wall_time_s = %.2f", k0 + j, p->value,
+               "tip_max_m = %.6g, wall_time_s = %.2f%s", k0 + j, p->value,
                csub_sweep_verdict_name(p->verdict), p->indicator, p->tip_max_m,
-               p->wall_time_s);
+               p->wall_time_s, rec[j] ? " (from the journal)" : "");
   }
+  if (rec != recorded) free(rec);
   return fatal;
+}
+
+static int write_table(csub_context *ctx, const sweep_state *st, const char *dir, int complete);
+
+/* One round, then sweep.csv.partial with every point so far (rank 0). */
+static int run_round(csub_context *ctx, sweep_state *s, int round, const csub_real *vals,
+                     int m, int workers, csub_sweep_eval_fn eval, void *user, const char *dir,
+                     journal *J)
+{
+  int rc = eval_round(ctx, s, round, vals, m, workers, eval, user, dir, J), rank, size;
+  mpi_layout(&rank, &size);
+  if (rc == CSUB_OK && rank == 0) rc = write_table(ctx, s, dir, 0);
+  return rc;
 }
 
 /* The bracket from all points: lowest unstable u, highest stable below it s.
@@ -324,8 +602,9 @@ static int bracket(const sweep_state *st, int *iu, int *is)
   return *iu >= 0 && *is >= 0;
 }
 
-static int write_outputs(csub_context *ctx, const sweep_state *st, const csub_sweep_options *o,
-                         const csub_sweep_result *r, const char *dir)
+/* sweep.csv from the points so far: complete = 0 leaves sweep.csv.partial (rewritten
+ * after every round, so an interrupted sweep shows its points but no complete table). */
+static int write_table(csub_context *ctx, const sweep_state *st, const char *dir, int complete)
 {
   static const char *const cols[] = {"point", "round", "value", "verdict", "indicator",
                                      "tip_max_m", "t_instability_s", "wall_time_s", "steps"};
@@ -347,8 +626,15 @@ static int write_outputs(csub_context *ctx, const sweep_state *st, const csub_sw
     csub_table_put_int(t, p->steps);
     rc = csub_table_end_row(t);
   }
-  int rc2 = csub_table_close(&t, rc == CSUB_OK);
-  if (rc == CSUB_OK) rc = rc2;
+  int rc2 = csub_table_close(&t, complete && rc == CSUB_OK);
+  return rc ? rc : rc2;
+}
+
+static int write_outputs(csub_context *ctx, const sweep_state *st, const csub_sweep_options *o,
+                         const csub_sweep_result *r, int resumed, int status, const char *dir)
+{
+  char path[4200];
+  int rc = write_table(ctx, st, dir, status == CSUB_OK), rc2;
   csub_json *js = NULL;
   if (csub_json_create(&js) != CSUB_OK) return CSUB_ENOMEM;
   csub_json_string(js, "parameter", o->param);
@@ -369,6 +655,9 @@ static int write_outputs(csub_context *ctx, const sweep_state *st, const csub_sw
   mpi_layout(&rank, &size);
   csub_json_int(js, "mpi_ranks", size); /* 1 without MPI */
   csub_json_real(js, "wall_time_s", r->wall_time_s);
+  csub_json_int(js, "resumed_points", resumed); /* taken from sweep.journal */
+  csub_json_bool(js, "complete", status == CSUB_OK);
+  if (status != CSUB_OK) csub_json_string(js, "error", csub_context_last_error(ctx));
   csub_json_begin_array(js, "failed_points");
   for (int k = 0; k < st->n; k++) {
     if (st->pts[k].verdict != CSUB_SWEEP_FAILED) continue;
@@ -418,14 +707,28 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
                          .stop = "not_bracketed"};
   sweep_state st = {0};
   int m = o.per_round, round = 0, rc;
-  csub_real *vals = malloc((size_t)(m > 2 ? m : 2) * sizeof *vals);
-  if (!vals) return CSUB_ENOMEM;
   csub_log(ctx, 1, "sweep: parameter = %s, bracket = [%g, %g], tol = %g, criterion = %s, "
            "bound = %g, workers = %d, per_round = %d", o.param, o.lo, o.hi, o.tol,
            csub_sweep_criterion_name(o.criterion), o.bound, o.workers, m);
+  journal J;
+  rc = journal_open(ctx, &J, &o, dir, rank == 0); /* a refused resume changes nothing */
+  if (rc) return rc;
+  /* the tables of an earlier sweep in this folder must not look like this one's */
+  char old[4200];
+  if (rank == 0) {
+    snprintf(old, sizeof old, "%s/sweep.csv", dir);
+    remove(old);
+    snprintf(old, sizeof old, "%s/summary.json", dir);
+    remove(old);
+  }
+  csub_real *vals = malloc((size_t)(m > 2 ? m : 2) * sizeof *vals);
+  if (!vals) {
+    journal_free(&J);
+    return CSUB_ENOMEM;
+  }
   vals[0] = o.lo;
   vals[1] = o.hi;
-  rc = eval_round(ctx, &st, round++, vals, 2, o.workers, eval, user, dir);
+  rc = run_round(ctx, &st, round++, vals, 2, o.workers, eval, user, dir, &J);
   const csub_real w0 = o.hi - o.lo;
   int iu, is;
   /* expansion: beyond the end that does not bracket */
@@ -441,7 +744,7 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
         vals[m - 1 - j] = bot > 0 ? bot * ldexp(1.0, -(j + 1)) : bot - w0 * ldexp(1.0, j);
     }
     csub_log(ctx, 1, "sweep: round = %d, expand = %s", round, iu < 0 ? "up" : "down");
-    rc = eval_round(ctx, &st, round++, vals, m, o.workers, eval, user, dir);
+    rc = run_round(ctx, &st, round++, vals, m, o.workers, eval, user, dir, &J);
   }
   int refine = 0;
   while (rc == CSUB_OK && bracket(&st, &iu, &is)) {
@@ -481,7 +784,7 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
     }
     csub_log(ctx, 1, "sweep: round = %d, bracket = [%.10g, %.10g]", round, a, b);
     int n_before = st.n;
-    rc = eval_round(ctx, &st, round++, vals, m, o.workers, eval, user, dir);
+    rc = run_round(ctx, &st, round++, vals, m, o.workers, eval, user, dir, &J);
     int all_failed = 1;
     for (int k = n_before; k < st.n; k++)
       if (st.pts[k].verdict != CSUB_SWEEP_FAILED) all_failed = 0;
@@ -511,7 +814,11 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
   r.n_rounds = round;
   for (int k = 0; k < st.n; k++) r.n_failed += st.pts[k].verdict == CSUB_SWEEP_FAILED;
   r.wall_time_s = wall_now() - wall0;
-  int rw = rank == 0 ? write_outputs(ctx, &st, &o, &r, dir) : CSUB_OK;
+  if (rc == CSUB_OK && J.n_used < J.n_read)
+    csub_log(ctx, 1, "sweep: journal = %d of its %d points used (the others were not "
+             "reached by the search)", J.n_used, J.n_read);
+  int rw = rank == 0 ? write_outputs(ctx, &st, &o, &r, J.n_used, rc, dir) : CSUB_OK;
+  journal_free(&J);
   if (rc == CSUB_OK) rc = rw;
   csub_log(ctx, 1, "sweep: stop = %s, critical_value = %.10g, bracket_lo = %.10g, "
            "bracket_hi = %.10g, points = %d, failed = %d, wall_time_s = %.2f", r.stop,

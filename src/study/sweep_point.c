@@ -376,6 +376,11 @@ int csub_study_sweep(csub_context *ctx, const char *model_path, int n_sets,
     else if (m->n_substructures < 1 || m->substructures[0].n_interfaces < 1)
       rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: %s: need a substructure with an interface",
                       model_path);
+    /* what every point depends on besides the sweep options: the resolved model with
+     * the other overrides (the swept parameter's own value is not in it: replaced) */
+    char hash[65];
+    csub_model_hash(m, hash);
+    snprintf(o.inputs, sizeof o.inputs, "%s", hash);
   }
   csub_model_free(&m);
   if (rc == CSUB_OK) rc = csub_sweep_search(ctx, &o, eval_model, &ms, dir, result);

@@ -11,7 +11,7 @@ add_test(NAME test_determinism
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_determinism PROPERTIES LABELS "unit;nomemcheck" TIMEOUT 300)
 # Interruption (kill -9 / Ctrl-C, --resume) and solver-failure reporting through the program.
-foreach(t test_kill_path test_kill_run test_determinism_studies test_failures)
+foreach(t test_kill_path test_kill_run test_kill_sweep test_determinism_studies test_failures)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
     add_test(NAME ${t}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh $<TARGET_FILE:corosub_cli>
