@@ -47,6 +47,33 @@ static int usage_error(const char *fmt, const char *what)
   return CSUB_EXIT_INPUT;
 }
 
+/* --checkpoint-every N (output rows) or Ns (seconds of wall time), for `run`: handed to
+ * the verb as the override run.checkpoint_rows=N / run.checkpoint_wall=S (cli_args has
+ * no field for it; verb_run.c takes the run.* overrides out before the model sees them). */
+static int checkpoint_option(const cli_verb *verb, const char *v, cli_args *args)
+{
+  static char kv[2][80];
+  static int used = 0;
+  if (strcmp(verb->name, "run") != 0)
+    return usage_error("--checkpoint-every applies to 'run' only (%s checkpoints on its own)",
+                       verb->name);
+  if (v == NULL) return usage_error("%s needs N (output rows) or Ns (seconds)",
+                                    "--checkpoint-every");
+  char *end = NULL;
+  double x = strtod(v, &end);
+  int secs = end != v && (strcmp(end, "s") == 0 || strcmp(end, "sec") == 0);
+  if (end == v || !(secs || *end == '\0') || !(x > 0) || x > 1e12 ||
+      (!secs && x != (double)(long)x))
+    return usage_error("--checkpoint-every '%s': expected a positive whole number of output "
+                       "rows (200) or seconds of wall time (30s)", v);
+  if (used >= 2 || args->n_sets >= CLI_MAX_SET)
+    return usage_error("%s: given too often", "--checkpoint-every");
+  if (secs) snprintf(kv[used], sizeof kv[used], "run.checkpoint_wall=%.17g", x);
+  else snprintf(kv[used], sizeof kv[used], "run.checkpoint_rows=%ld", (long)x);
+  args->sets[args->n_sets++] = kv[used++];
+  return 0;
+}
+
 static void error_to_stderr(int status, const char *file, int line, const char *func,
                             const char *message, void *data)
 {
@@ -90,6 +117,10 @@ int main(int argc, char **argv)
       args.sets[args.n_sets++] = kv;
     } else if (strcmp(a, "--resume") == 0) {
       args.resume = 1;
+    } else if (strcmp(a, "--checkpoint-every") == 0 || strncmp(a, "--checkpoint-every=", 19) == 0) {
+      const char *v = a[18] == '=' ? a + 19 : (++i < argc ? argv[i] : NULL);
+      int rc = checkpoint_option(verb, v, &args);
+      if (rc) return rc;
     } else if (strcmp(a, "-q") == 0 || strcmp(a, "--quiet") == 0) {
       args.verbosity = 0;
     } else if (strcmp(a, "-v") == 0 || strcmp(a, "--verbose") == 0) {

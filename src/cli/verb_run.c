@@ -2,6 +2,8 @@
 /* The `run` verb: load the model, prepare the result folder, run the dynamics study. */
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include <cblas.h> /* Debian's OpenBLAS cblas.h declares openblas_set_num_threads */
 
@@ -22,14 +24,50 @@ static void on_sigint(int sig)
   signal(SIGINT, SIG_DFL);
 }
 
+/* The run's own options, `--set run.NAME=VALUE` (also made by main.c from
+ * --checkpoint-every): checkpoint_rows (a checkpoint every N output rows) and
+ * checkpoint_wall (every S seconds of wall time; 0: none). They never reach the model. */
+static int run_option(csub_run_options *ro, const char *kv)
+{
+  const char *eq = strchr(kv, '=');
+  const char *v = eq + 1;
+  char *end = NULL;
+  double x = strtod(v, &end);
+  int ok = end != v && *end == '\0' && x >= 0 && x <= 1e12;
+  if (ok && strncmp(kv, "checkpoint_rows=", 16) == 0 && x == (double)(long)x) {
+    ro->checkpoint_rows = (long)x;
+    return CSUB_OK;
+  }
+  if (ok && strncmp(kv, "checkpoint_wall=", 16) == 0) {
+    ro->checkpoint_wall = x;
+    return CSUB_OK;
+  }
+  if (strncmp(kv, "checkpoint_rows=", 16) && strncmp(kv, "checkpoint_wall=", 16))
+    fprintf(stderr, "corosub: unknown run option 'run.%.*s' (checkpoint_rows, "
+                    "checkpoint_wall)\n", (int)(eq - kv), kv);
+  else
+    fprintf(stderr, "corosub: run.%.*s: bad value '%s' (checkpoint_rows: a whole number "
+                    "of output rows >= 0; checkpoint_wall: seconds >= 0)\n", (int)(eq - kv),
+            kv, v);
+  return CSUB_EINPUT;
+}
+
 int cli_verb_run(csub_context *ctx, const cli_args *args)
 {
   csub_model *model = NULL;
   char dir[4096];
+  csub_run_options ro;
+  csub_run_options_default(&ro);
+  const char *sets[CLI_MAX_SET];
+  int n_sets = 0;
+  for (int i = 0; i < args->n_sets; i++) {
+    if (strncmp(args->sets[i], "run.", 4) != 0) sets[n_sets++] = args->sets[i];
+    else if (run_option(&ro, args->sets[i] + 4)) return CSUB_EXIT_INPUT;
+  }
   /* The dynamics work on n ≈ 20 dense blocks (reduced) or one sparse KLU (full): OpenBLAS'
    * threads cost ×20 there on a loaded machine (docs/dynamics.md §6); the process is ours. */
   openblas_set_num_threads(1);
-  int rc = csub_model_load(ctx, args->model_path, args->n_sets, args->sets, &model);
+  int rc = csub_model_load(ctx, args->model_path, n_sets, sets, &model);
   if (rc == CSUB_OK) {
     /* -o DIR, else the model's outputs.directory (default results/<model name>) */
     snprintf(dir, sizeof dir, "%s",
@@ -39,9 +77,10 @@ int cli_verb_run(csub_context *ctx, const cli_args *args)
     rc = csub_mkdir_p(ctx, dir);
   }
   if (rc == CSUB_OK) {
-    csub_run_options ro;
-    csub_run_options_default(&ro);
     ro.resume = args->resume;
+    if (ro.checkpoint_rows > 0 || ro.checkpoint_wall != 60)
+      csub_log(ctx, 1, "run: checkpoint_rows = %ld, checkpoint_wall_s = %g", ro.checkpoint_rows,
+               ro.checkpoint_wall);
     ro.interrupt = &interrupted;
     void (*prev)(int) = signal(SIGINT, on_sigint);
     rc = csub_study_run_ex(ctx, model, dir, &ro);

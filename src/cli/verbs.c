@@ -35,7 +35,14 @@ const cli_verb cli_verbs[] = {
      NULL, cli_verb_reduce},
     {"run", "dynamics of the maneuver with IDA",
      "Integrates the corotational equations of motion from 0 to t_end. Writes\n"
-     "history.csv, a VTU/PVD series and summary.json.\n",
+     "history.csv, a VTU/PVD series and summary.json.\n"
+     "Checkpoints (DIR/checkpoint.bin, replaced atomically) every 60 s of wall time\n"
+     "and at Ctrl-C (which then stops the run); after Ctrl-C or kill -9, --resume\n"
+     "continues from the last one. history.csv stays history.csv.partial until t_end.\n"
+     "  --checkpoint-every N        also a checkpoint every N output rows\n"
+     "  --checkpoint-every Ss       a checkpoint every S seconds of wall time instead\n"
+     "                              of 60 (e.g. 30s); same as --set run.checkpoint_rows=N\n"
+     "                              and --set run.checkpoint_wall=S (0: none)\n",
      NULL, cli_verb_run},
     {"sweep", "instability-threshold search over a parameter",
      "Brackets and bisects the critical value of a model parameter (default\n"

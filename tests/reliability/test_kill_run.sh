@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Interruption of `corosub run`: Ctrl-C (checkpoint), kill -9 after resuming, resume again;
+# Interruption of `corosub run`: Ctrl-C (checkpoint), resume with --checkpoint-every, kill -9
+# after a row checkpoint, resume again from it;
 # the history must match an uninterrupted run. Usage: test_kill_run.sh COROSUB_EXE
 set -u
 exe=$1
@@ -8,7 +9,8 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 . "$(dirname "$0")/lib_kill.sh"
 # the spin-up beam with 40 elements: about 1-4 s of wall time, long enough to interrupt
-args=(models/spinup-beam.yaml --set n_axial=40 -q)
+base=(models/spinup-beam.yaml --set n_axial=40)
+args=("${base[@]}" -q)
 
 "$exe" run "${args[@]}" -o "$tmp/ref" >"$tmp/ref.out" 2>&1 || { cat "$tmp/ref.out"; exit 1; }
 
@@ -27,19 +29,29 @@ check_interrupted_folder "$tmp/int" history.csv t_end_reached
 t_ck=$(json_value "$tmp/int/summary.json" stopped_at_s)
 echo "ok: SIGINT stop at t = $t_ck s, $(flines "$part") rows kept as history.csv.partial"
 
-# 2. resume, then kill -9 once the history has grown well past the checkpoint
-"$exe" run "${args[@]}" --resume -o "$tmp/int" >"$tmp/b.out" 2>&1 &
+# 2. resume with a checkpoint every 200 output rows (2 s of model time), then kill -9 once
+#    a checkpoint newer than the SIGINT one exists and the history has grown past it
+touch -r "$tmp/int/checkpoint.bin" "$tmp/ck.sigint"
+"$exe" run "${args[@]}" --resume --checkpoint-every 200 -o "$tmp/int" >"$tmp/b.out" 2>&1 &
 pid=$!
-wait_for $pid 50 size_gt "$part" 250000
-case $? in 1) say_fail "resumed run ended before it could be killed"; exit 1;; 2) say_fail "timeout"; exit 1;; esac
+newer_ckpt() { [ "$tmp/int/checkpoint.bin" -nt "$tmp/ck.sigint" ] && size_gt "$part" 250000; }
+wait_for $pid 50 newer_ckpt
+case $? in 1) say_fail "resumed run ended before it could be killed"; cat "$tmp/b.out"; exit 1;;
+           2) say_fail "timeout"; exit 1;; esac
 kill_hard $pid
 check_interrupted_folder "$tmp/int" history.csv t_end_reached
-echo "ok: kill -9 with $(flines "$part") rows in history.csv.partial, no history.csv"
+echo "ok: kill -9 with $(flines "$part") rows in history.csv.partial, no history.csv, a row checkpoint"
 
-# 3. resume again: runs from the (SIGINT) checkpoint to the end
-if ! "$exe" run "${args[@]}" --resume -o "$tmp/int" >"$tmp/c.out" 2>&1; then
+# 3. resume again: runs from the last row checkpoint (not the SIGINT one) to the end
+if ! "$exe" run "${base[@]}" --resume -o "$tmp/int" >"$tmp/c.out" 2>&1; then
   say_fail "second --resume failed"; cat "$tmp/c.out"; exit 1
 fi
+t_res=$(sed -n 's/^run: resume = .*, t = \([0-9.e+-]*\) s$/\1/p' "$tmp/c.out" | head -1)
+[ -n "$t_res" ] || say_fail "no 'run: resume = ..., t = ...' line"
+# checkpoints every 200 rows of 0.01 s after the SIGINT stop: t_res = t_ck + 2 s x k, k >= 1
+awk -v a="$t_res" -v b="$t_ck" 'BEGIN { k = (a - b) / 2; d = k - int(k + 0.5); if (d < 0) d = -d;
+  exit !(k > 0.5 && d < 1e-6) }' || say_fail "resumed at t = $t_res s, not t_ck + k x 2 s (t_ck = $t_ck)"
+echo "ok: resumed from the row checkpoint at t = $t_res s (SIGINT stop at $t_ck s)"
 [ -e "$part" ] && say_fail "history.csv.partial left after a complete run"
 [ "$(json_value "$tmp/int/summary.json" t_end_reached)" = true ] || say_fail "t_end_reached != true"
 
