@@ -19,3 +19,5 @@ foreach(t test_kill_path test_kill_run test_kill_sweep test_determinism_studies 
     set_tests_properties(${t} PROPERTIES LABELS "verify;nomemcheck" TIMEOUT 300)
   endif()
 endforeach()
+# A path whose residual turns NaN: recoverable cuts, then a stop below ds_min (path room).
+csub_add_test(test_path_nan SOURCES test_path_nan.c LIBS csub_path LABELS unit)

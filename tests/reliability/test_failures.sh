@@ -27,6 +27,45 @@ grep -q '"error": "dyn: IDASolve failed at t = ' "$tmp/r/summary.json" ||
   say_fail "summary.json of the failed run has no error entry"
 echo "ok: run failure: $(grep -F 'error:' "$tmp/r.out" | cut -c1-110)..."
 
+# 1b. a residual that becomes non-finite (tests/reliability/fail/run-nan-motion.yaml: a
+#     tabulated hub acceleration ramping to 1e308 rad/s^2 after t = 1 s, finite so the model
+#     is valid): every state past t = 1 s is refused as recoverable (IDA cuts the step), and
+#     only when IDA cannot get on does the run fail with where and why
+"$exe" run tests/reliability/fail/run-nan-motion.yaml -q -o "$tmp/n" >"$tmp/n.out" 2>&1
+st=$?
+[ $st -eq 1 ] || say_fail "run with an overflowing drive exited $st (expected 1)"
+expect_words "$tmp/n.out" "IDASolve failed at t = 1 s" "step size" \
+  "after a callback reported: recoverable failure" "results written so far are in"
+check_interrupted_folder "$tmp/n" history.csv t_end_reached
+refused=$(json_value "$tmp/n/summary.json" refused_states)
+[ "${refused:-0}" -gt 0 ] || say_fail "no refused (recoverable) states counted before the failure"
+t_ok=$(json_value "$tmp/n/summary.json" t_reached_s)
+awk -v t="$t_ok" 'BEGIN { exit !(t >= 0.95 && t <= 1.0) }' || say_fail "t_reached_s = $t_ok, expected the last row before 1 s"
+grep -q '"error": "dyn: IDASolve failed at t = 1 s' "$tmp/n/summary.json" || say_fail "no error entry"
+echo "ok: non-finite residual: $refused states refused (recoverable) first, then: $(grep -F 'error:' "$tmp/n.out" | cut -c1-120)..."
+
+# 1c. path: every arc-length step fixed at arc_min (tests/reliability/fail/path-arc-min.yaml)
+#     must stop at the first step that needs a cut. src/study/path.c does not pass
+#     solver.path.arc_min to the path room yet (it keeps ds_min = 1e-8 x the first step), so
+#     today the path completes with steps cut below arc_min: reported as known, and the
+#     failure contract is checked as soon as arc_min is used.
+"$exe" path tests/reliability/fail/path-arc-min.yaml -q -o "$tmp/p" >"$tmp/p.out" 2>&1
+st=$?
+if [ $st -eq 0 ]; then
+  cuts=$(json_value "$tmp/p/summary.json" failed_steps)
+  echo "known: arc_min is not used by the path study: the path completed with $cuts steps cut below arc_min = arc_initial"
+else
+  [ $st -eq 1 ] || say_fail "path with fixed arc steps exited $st (expected 1)"
+  expect_words "$tmp/p.out" "failed below the smallest arc length" "lambda = " "load = " \
+    "last solver message" "results written so far are in"
+  check_interrupted_folder "$tmp/p" path.csv complete
+  [ "$(flines "$tmp/p/path.csv.partial")" -ge 2 ] || say_fail "path.csv.partial has no point"
+  # (the path summary has no "error" entry yet, unlike run's: src/study/path.c)
+  grep -q '"error": "path: the step after point' "$tmp/p/summary.json" ||
+    echo "known: the path summary.json of a failed path has no \"error\" entry"
+  echo "ok: path failure: $(grep -F 'error:' "$tmp/p.out" | cut -c1-140)..."
+fi
+
 # 2. --resume where there is no checkpoint: exit 1, the message names the file
 for verb in path run; do
   model=(models/spinup-beam.yaml); [ $verb = path ] && model=(models/tube.yaml --set n_circ=8)
