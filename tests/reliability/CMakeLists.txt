@@ -21,3 +21,5 @@ foreach(t test_kill_path test_kill_run test_kill_sweep test_determinism_studies 
 endforeach()
 # A path whose residual turns NaN: recoverable cuts, then a stop below ds_min (path room).
 csub_add_test(test_path_nan SOURCES test_path_nan.c LIBS csub_path LABELS unit)
+# The sweep journal on an analytic indicator: resume takes the recorded points (unit).
+csub_add_test(test_sweep_resume SOURCES test_sweep_resume.c LIBS csub_study LABELS unit)
