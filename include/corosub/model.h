@@ -140,6 +140,13 @@ typedef struct csub_model_reduction {
   int load_case_index;   /**< index into csub_model.load_cases, -1 if no static modes */
   csub_real d_factor;    /**< state D at d_factor x tip deflection of C (default 1.5) [-] */
   csub_model_location loc;
+  /** `stress`: how the element stresses enter the reduced model, the values of
+   *  csub_reduce_stress (reduce.h): 0 condensed, 1 tied, 2 split, or -1 `auto` (the
+   *  model2 default: tied in static path studies, condensed in the other studies; else
+   *  default condensed; docs/reduction.md) */
+  int stress;
+  /** `critical_modes`: critical modes per state C, 0..8 (model2 default 1, else 0) */
+  int critical_modes;
 } csub_model_reduction;
 
 /** A substructure: mesh, element family, material, section, BCs, interfaces, reduction. */

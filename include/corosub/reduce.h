@@ -370,11 +370,36 @@ CSUB_API int csub_reduced_load(csub_context *ctx, const char *file, csub_reduced
 struct csub_model;
 
 /**
- * The reduced substructure `isub` of a model, cached in `file`: if the file exists
- * and holds the model's hash (model->hash) it is loaded, otherwise the basis is
- * built (fe model with ALL interfaces free: the first interface becomes the frame,
- * its rigid fields the leading columns; counts from substructure.reduction, `full`
- * taken as model 1; static states from its load case) and written atomically.
+ * Key of the reduced basis of substructure `isub`: SHA-256 (64 hex digits) of exactly
+ * what the basis depends on — the substructure's mesh spec (and the bytes of a gmsh
+ * file), element family, mass lumping, material (E, ν, ρ), thickness or beam section,
+ * boundary conditions, interfaces (node set and reference point), the point masses on
+ * the interface nodes, the resolved reduction options (counts, d_factor, stress,
+ * critical_modes; `full` as model 1) and the basis load case (sign, factor, the items
+ * acting on this substructure). NOT motions, joints, solver settings, outputs, damping,
+ * gravity or other substructures, so a sweep over accel_scale or t_end reuses one basis.
+ * @param stress  −1: the model's formulation (`auto` counts as condensed); else a
+ *                csub_reduce_stress value replacing it
+ * @param key  receives 64 lower-case hex digits and a NUL
+ * @return CSUB_OK; CSUB_EINVAL (NULL, isub or stress out of range); CSUB_EIO (gmsh file
+ *         unreadable).
+ */
+CSUB_API int csub_study_reduce_key(csub_context *ctx, const struct csub_model *model, int isub,
+                                   int stress, char key[65]);
+
+/**
+ * The reduced substructure `isub` of a model, cached by its basis key
+ * (csub_study_reduce_key, stored in the file's hash field): if `file` holds that key it
+ * is loaded, else if the shared copy results/<model name>-reduce/<substructure>.basis-
+ * <first 16 hex digits of the key>.csubred holds it, that one is loaded; otherwise the
+ * basis is built (fe model with ALL interfaces free: the first interface becomes the
+ * frame, its rigid fields the leading columns; counts, stress formulation and critical
+ * modes from substructure.reduction, `full` taken as model 1; static states from its
+ * load case) and written atomically to `file` and to the shared copy. A CONDENSED basis
+ * with static modes is derived from the TIED basis of the same columns (built and cached
+ * first if missing, or taken from its shared copy), so the costly static states are
+ * computed once for both formulations. `stress: auto` (the model2 default) is CONDENSED
+ * here; csub_study_reduce_as chooses explicitly.
  * @param file     cache file (NULL: csub_study_reduced_path)
  * @param rebuild  1: build even if the cache is valid
  * @param out      receives the object (NULL on failure)
@@ -385,6 +410,15 @@ struct csub_model;
 CSUB_API int csub_study_reduce(csub_context *ctx, const struct csub_model *model, int isub,
                                const char *file, int rebuild, csub_reduced **out,
                                csub_reduce_stats *stats, int *cached);
+/**
+ * csub_study_reduce with the stress formulation chosen by the caller: stress −1 keeps the
+ * model's (`auto`: condensed), 0..2 (csub_reduce_stress) replace it. The path study passes
+ * CSUB_STRESS_TIED for `auto` (docs/reduction.md, "Defaults").
+ * @return as csub_study_reduce; CSUB_EINVAL for stress out of range.
+ */
+CSUB_API int csub_study_reduce_as(csub_context *ctx, const struct csub_model *model, int isub,
+                                  int stress, const char *file, int rebuild,
+                                  csub_reduced **out, csub_reduce_stats *stats, int *cached);
 /** Default cache file of substructure isub: results/<model name>-reduce/<substructure>.csubred. */
 CSUB_API int csub_study_reduced_path(const struct csub_model *model, int isub, char *buf,
                                      size_t size);
@@ -397,12 +431,13 @@ CSUB_API int csub_study_reduce_run(csub_context *ctx, const struct csub_model *m
                                    const char *dir);
 
 /**
- * The reduced model of substructure isub (csub_study_reduce with the default cache
- * file) as a static path problem with its frame clamped (csub_reduced_path_create):
- * what `corosub path --set reduction=model2` traces. The load is the one of the
- * substructure's static-state load case (reduction.static_states.load_case) or none
- * for model 1 built without static states: then Ψᵀp is zero and csub_path_create
- * refuses the problem — build the fe model's load explicitly in that case.
+ * The reduced model of substructure isub (csub_study_reduce_as with the default cache
+ * file; `stress: auto` taken as TIED, like the path study) as a static path problem with
+ * its frame clamped (csub_reduced_path_create): what `corosub path --set
+ * reduction=model2` traces (csub_study_path adds outputs from the expanded states). The
+ * load is the one of the substructure's static-state load case
+ * (reduction.static_states.load_case) when the model has it (also for model 1), else
+ * none: then Ψᵀp is zero and csub_path_create refuses the problem.
  * @param red  receives the reduced model (caller frees after *rp)
  * @param rp   receives the path object (caller frees with csub_reduced_path_free)
  * @param pb   filled; valid while *rp and *red live

@@ -290,8 +290,10 @@ static int read_interfaces(mreader *r, const ynode *v, const char *path,
 
 static int read_reduction(mreader *r, const ynode *v, const char *path, csub_model_reduction *red)
 {
-  static const char *const keys[] = {"strategy", "natural_modes", "static_modes",
-                                     "modal_derivatives", "static_states"};
+  static const char *const keys[] = {"strategy",      "natural_modes", "static_modes",
+                                     "modal_derivatives", "static_states", "stress",
+                                     "critical_modes"};
+  static const char *const stresses[] = {"condensed", "tied", "split", "auto"};
   static const char *const skeys[] = {"load_case", "d_factor"};
   static const char *const strategies[] = {"full", "model1", "model2", "custom"};
   int st, kind;
@@ -314,9 +316,13 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
     if ((st = sch_enum(r, v, path, "strategy", 1, 0, strategies, 4, &kind))) return st;
   }
   red->kind = (csub_reduction_kind)kind;
-  long nat = 0, stat = 0, der = 0;
+  long nat = 0, stat = 0, der = 0, crit = 0;
+  int stress = 0; /* condensed */
   if (red->kind == CSUB_REDUCTION_MODEL1) nat = 14;
-  if (red->kind == CSUB_REDUCTION_MODEL2) nat = 10, stat = 4;
+  /* model 2 defaults to the critical mode of each state C and `auto` stresses: the seed's
+   * tied stresses in path studies (its limit load is then the full model's), condensed in
+   * dynamics (the tied model is unstable at rest); measurements in docs/reduction.md */
+  if (red->kind == CSUB_REDUCTION_MODEL2) nat = 10, stat = 4, crit = 1, stress = 3;
   if (v) {
     if ((st = sch_int(r, v, path, "natural_modes", red->kind == CSUB_REDUCTION_CUSTOM, nat, &nat)))
       return st;
@@ -330,9 +336,21 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
       return st;
     if (red->kind == CSUB_REDUCTION_FULL &&
         (ymap_get(v, "natural_modes") || ymap_get(v, "static_modes") ||
-         ymap_get(v, "modal_derivatives")))
+         ymap_get(v, "modal_derivatives") || ymap_get(v, "critical_modes")))
       return sch_require(r, v, path, "strategy", 0,
                          "mode counts given with strategy 'full' (expected model1, model2 or custom)");
+    if ((st = sch_require(r, v, path, "static_modes", stat == 0 || stat == 2 || stat == 4,
+                          "expected 0, 2 (+C, -C) or 4 (+C, -C, +D, -D), got %ld", stat)))
+      return st;
+    if ((st = sch_enum(r, v, path, "stress", 0, stress, stresses, 4, &stress))) return st;
+    if ((st = sch_int(r, v, path, "critical_modes", 0, crit, &crit))) return st;
+    if ((st = sch_require(r, v, path, "critical_modes", crit >= 0 && crit <= 8,
+                          "must lie in 0..8, got %ld", crit)))
+      return st;
+    if ((st = sch_require(r, v, path, "critical_modes", crit == 0 || stat >= 2,
+                          "critical modes are taken at the states C of the static modes "
+                          "(expected static_modes 2 or 4, or critical_modes 0)")))
+      return st;
     const ynode *ss = ymap_get(v, "static_states");
     if (ss) {
       char p[540];
@@ -348,6 +366,8 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
   red->natural_modes = (int)nat;
   red->static_modes = (int)stat;
   red->modal_derivatives = (int)der;
+  red->stress = stress == 3 ? -1 : stress; /* auto */
+  red->critical_modes = (int)crit;
   return CSUB_OK;
 }
 

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `corosub path`: the model's static equilibrium path (seed Figs. 2, 5-7) with path.csv,
- * VTU states, summary.json, the saved states C and D, checkpoints and resume. */
+ * VTU states, summary.json, the saved states C and D, checkpoints and resume; of the full
+ * fe model or, with `reduction` other than full, of the reduced substructure. */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <math.h>
 #include <stdint.h>
@@ -9,9 +10,12 @@
 #include <string.h>
 #include <time.h>
 
+#include <lapacke.h>
+
 #include "corosub/model.h"
 #include "corosub/output.h"
 #include "corosub/path.h"
+#include "corosub/reduce.h"
 #include "corosub/study.h"
 #include "study/study_impl.h"
 
@@ -53,6 +57,16 @@ typedef struct ps_run {
   long lim_step[16], bif_step[16];
   int n_lim_rows, n_bif_rows;   /* critical points recovered from the old rows */
   int branch;                   /* 1: switch onto the secondary branch at the first bifurcation */
+  /* reduced model (reduction != full): the path unknowns x are the basis coordinates
+   * without the frame's; s is the fe model the basis was built on (all interfaces free),
+   * z = Ψq its expanded state */
+  csub_reduced *red;
+  csub_reduced_path *rp;
+  csub_path_problem inner;      /* the reduced problem: force, tangent, load */
+  csub_index m;                 /* path unknowns */
+  csub_real *q, *xlast;         /* n coordinates, m: the x of the state in zx */
+  int have_xlast;
+  csub_real *zx;                /* expanded state (N) */
 } ps_run;
 
 static double now(void)
@@ -74,6 +88,38 @@ static int cb_tangent(void *user, const csub_real *z, csub_sparse *K)
   return csub_fe_tangent_values(r->s->fe, z, K->values) ? CSUB_ERECOVERABLE : 0;
 }
 
+/* Reduced model: the reduced problem's force and tangent (q_frame = 0). */
+static int cb_rforce(void *user, const csub_real *x, csub_real *f)
+{
+  ps_run *r = user;
+  return r->inner.force(r->inner.user, x, f);
+}
+
+static int cb_rtangent(void *user, const csub_real *x, csub_sparse *K)
+{
+  ps_run *r = user;
+  return r->inner.tangent(r->inner.user, x, K);
+}
+
+/* The fe state of path unknowns x: x itself (full model) or the expanded z = Ψq, with
+ * the stresses condensed element by element for a CONDENSED basis (the state that model
+ * represents); the last expansion is kept (outputs and point callback share it). NULL
+ * on failure. */
+static const csub_real *full_state(ps_run *r, const csub_real *x)
+{
+  if (r->red == NULL) return x;
+  if (r->have_xlast && memcmp(x, r->xlast, (size_t)r->m * sizeof *x) == 0) return r->zx;
+  r->have_xlast = 0;
+  if (csub_reduced_path_expand(r->rp, x, r->q)) return NULL;
+  int rc = csub_reduced_stress_kind(r->red) == CSUB_STRESS_CONDENSED
+               ? csub_reduced_expand_condensed(r->ctx, r->red, r->s->fe, r->q, r->zx)
+               : csub_reduced_expand(r->red, r->q, r->zx);
+  if (rc) return NULL;
+  memcpy(r->xlast, x, (size_t)r->m * sizeof *x);
+  r->have_xlast = 1;
+  return r->zx;
+}
+
 /* Named outputs: the monitor point's 6 values and the largest ovalization
  * ov_j = (D_j − 2R)/(2R), D_j the deformed distance of the ring's two nodes at ±R along
  * the load direction (the bending plane holds the axis and the load). Rigid motions of
@@ -82,6 +128,7 @@ static int cb_outputs(void *user, const csub_real *z, csub_real lambda, csub_rea
 {
   (void)lambda;
   ps_run *r = user;
+  if ((z = full_state(r, z)) == NULL) return CSUB_ERECOVERABLE;
   int rc = csub_fe_expand(r->s->fe, z, r->u6);
   if (rc) return CSUB_ERECOVERABLE;
   for (int k = 0; k < 6; k++) v[k] = r->u6[6 * r->mon_point + k];
@@ -144,7 +191,9 @@ static int find_monitor(ps_run *r)
   const csub_model_substructure *sub = &r->model->substructures[r->s->substructure];
   csub_fe_model *fe = r->s->fe;
   r->mon_point = -1;
-  for (int i = 0; i < sub->n_interfaces && r->mon_point < 0; i++) {
+  /* a reduced model's fe build has every interface free: its frame (interfaces[0]) is
+   * held through q_frame = 0, so it is not the monitor */
+  for (int i = r->red ? 1 : 0; i < sub->n_interfaces && r->mon_point < 0; i++) {
     csub_index pt = r->s->node_point[sub->interfaces[i].node_index];
     for (int d = 0; d < 6 && pt >= 0; d++)
       if (csub_fe_dof_index(fe, pt, d) >= 0) {
@@ -353,9 +402,14 @@ static void restore_states(ps_run *r)
   csub_context_clear_error(r->ctx);
 }
 
-static int cb_point(void *user, const csub_path_point *pt)
+static int cb_point(void *user, const csub_path_point *pt_in)
 {
   ps_run *r = user;
+  csub_path_point pt_full = *pt_in; /* reduced model: the expanded state */
+  if ((pt_full.z = full_state(r, pt_in->z)) == NULL)
+    return CSUB_ERROR(r->ctx, CSUB_ECONV, "path: expansion of the reduced state at point %ld "
+                      "failed", pt_in->step);
+  const csub_path_point *pt = &pt_full;
   csub_study_path_result *res = r->res;
   const csub_real *v = pt->outputs;
   csub_study_path_sample smp = {.step = pt->step, .type = csub_path_point_type_name(pt->type),
@@ -365,11 +419,13 @@ static int cb_point(void *user, const csub_path_point *pt)
                                 .ovalization = v[6], .ovalization_x = v[7], .z = pt->z};
   memcpy(smp.tip, v, 6 * sizeof *v);
   smp.deflection = r->mon_sign * v[r->mon_comp];
-  /* det_sign = (−1)^(n_unstable + n_stress) for the mixed saddle-point tangent */
+  /* det_sign = (−1)^(n_unstable + n_stress) for the mixed saddle-point tangent; a reduced
+   * tangent has no stress unknowns (CONDENSED, TIED) or the SPLIT stress columns */
   csub_fe_counts cnt;
   csub_fe_counts_get(r->s->fe, &cnt);
+  csub_index nst = r->red ? r->inner.n_stress : cnt.stress;
   smp.unstable_parity = pt->det_sign == 0 ? -1
-                        : (int)(((pt->det_sign < 0 ? 1 : 0) + cnt.stress) % 2);
+                        : (int)(((pt->det_sign < 0 ? 1 : 0) + nst) % 2);
   if (isfinite(v[6]) &&
       (!isfinite(res->max_ovalization) || fabs(v[6]) > fabs(res->max_ovalization))) {
     res->max_ovalization = v[6];
@@ -445,9 +501,79 @@ static int branch_parameters(csub_context *ctx, const csub_model *model, int *br
   return CSUB_OK;
 }
 
-/* Trace the path. sign: 0 keeps the load case's sign, ±1 replaces it. zc, zd receive
- * the states (zd may stay unset). */
-static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
+/* Reduced model: the basis (cached or built), its path problem and the expansion
+ * buffers; checks that the fe build s is the one the basis was made on. */
+static int reduced_setup(ps_run *r, int isub, const csub_model_load_case *lc,
+                         csub_reduce_stats *st, int *cached, double *time_s)
+{
+  const csub_model_substructure *sub = &r->model->substructures[isub];
+  if (strcmp(sub->reduction.load_case, lc->name) != 0)
+    return CSUB_ERROR(r->ctx, CSUB_EINPUT, "%s: path: the reduced substructure '%s' carries the "
+                      "load of load case '%s' (reduction.static_states.load_case), but "
+                      "solver.path.load_case is '%s' (expected the same case)", r->model->path,
+                      sub->name, sub->reduction.load_case, lc->name);
+  double t0 = now();
+  /* `stress: auto` (the model2 default) is the seed's tied formulation here: with the
+   * critical modes its limit load is the full model's (docs/reduction.md) */
+  const int stress = sub->reduction.stress < 0 ? (int)CSUB_STRESS_TIED : sub->reduction.stress;
+  int rc = csub_study_reduce_as(r->ctx, r->model, isub, stress, NULL, 0, &r->red, st, cached);
+  *time_s = now() - t0;
+  if (rc) return rc;
+  if (csub_reduced_n_full(r->red) != r->n)
+    return CSUB_ERROR(r->ctx, CSUB_EINPUT, "path: the reduced basis has %lld fe unknowns, the "
+                      "substructure %lld", (long long)csub_reduced_n_full(r->red),
+                      (long long)r->n);
+  if ((rc = csub_reduced_path_create(r->ctx, r->red, &r->rp, &r->inner))) return rc;
+  r->m = r->inner.n;
+  r->q = calloc((size_t)csub_reduced_size(r->red), sizeof *r->q);
+  r->xlast = malloc((size_t)r->m * sizeof *r->xlast);
+  r->zx = malloc((size_t)r->n * sizeof *r->zx);
+  if (!r->q || !r->xlast || !r->zx) return CSUB_ENOMEM;
+  return CSUB_OK;
+}
+
+/* Reduced model: linear response x = Ā⁻¹ Ψᵀp on the path unknowns (Ā restricted to the
+ * non-frame coordinates: the tangent at q = 0), expanded into z. */
+static int reduced_linear(ps_run *r, csub_real *z)
+{
+  const int n = csub_reduced_size(r->red), nf = csub_reduced_n_frame(r->red), m = (int)r->m;
+  const csub_real *A = csub_reduced_linear(r->red);
+  csub_real *K = malloc((size_t)m * m * sizeof *K), *x = malloc((size_t)m * sizeof *x);
+  lapack_int *piv = malloc((size_t)m * sizeof *piv);
+  int rc = CSUB_ENOMEM;
+  if (K && x && piv) {
+    for (int j = 0; j < m; j++)
+      for (int i = 0; i < m; i++) K[i + (size_t)m * j] = A[nf + i + (size_t)n * (nf + j)];
+    memcpy(x, r->inner.load, (size_t)m * sizeof *x);
+    rc = LAPACKE_dgesv(LAPACK_COL_MAJOR, m, 1, K, m, piv, x, m) ? CSUB_ESINGULAR : CSUB_OK;
+    const csub_real *zx = rc ? NULL : full_state(r, x);
+    if (rc == CSUB_OK && zx == NULL) rc = CSUB_ECONV;
+    if (zx) memcpy(z, zx, (size_t)r->n * sizeof *z);
+  }
+  free(K), free(x), free(piv);
+  if (rc == CSUB_ESINGULAR)
+    CSUB_ERROR(r->ctx, rc, "path: the reduced stiffness with the frame held is singular");
+  return rc;
+}
+
+/* Reduced model: index in x of the constraint column that is the monitor point's dof
+ * (its coordinate is that displacement exactly: internal modes vanish on interfaces);
+ * −1 if the monitor is not an interface dof. */
+static csub_index reduced_monitor(const ps_run *r)
+{
+  const int n = csub_reduced_size(r->red), nf = csub_reduced_n_frame(r->red);
+  for (int i = nf; i < n; i++) {
+    const csub_mode_info *mi = csub_reduced_mode(r->red, i);
+    if (mi->kind == CSUB_MODE_CONSTRAINT && mi->point == r->mon_point && mi->dof == r->mon_comp)
+      return i - nf;
+  }
+  return -1;
+}
+
+/* Trace the path. sign: 0 keeps the load case's sign, ±1 replaces it. reduced: trace
+ * the reduced substructure (reduction != full). zc, zd receive the states (zd may stay
+ * unset). */
+static int trace(csub_context *ctx, const csub_model *model, int isub, int sign, int reduced,
                  const char *dir, const csub_study_path_options *opts_in,
                  csub_study_path_result *res, csub_real *zc_out, csub_real *zd_out)
 {
@@ -468,12 +594,21 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
                    ? model->substructures[isub].reduction.d_factor : 1.5;
   csub_path *P = NULL;
   char file[4200], ckpt[4200];
-  int rc = csub_study_fe_build(ctx, model, isub, lc->name, CSUB_SUPPORT_JOINTS_FIXED, &r.s);
+  csub_real *z0 = NULL;
+  csub_reduce_stats bstats;
+  int bcached = 0;
+  double btime = 0;
+  csub_index mon_x = -1; /* reduced: the monitor's coordinate in x */
+  /* a reduced basis is built on the fe model with every interface free (its frame held
+   * by q_frame = 0), so the expanded states live in that model */
+  int rc = csub_study_fe_build(ctx, model, isub, lc->name,
+                               reduced ? CSUB_SUPPORT_FREE : CSUB_SUPPORT_JOINTS_FIXED, &r.s);
   if (rc) return rc;
   csub_fe_model *fe = r.s->fe;
   r.n = csub_fe_n_unknowns(fe);
   r.n_points = csub_fe_n_points(fe);
-  res->n_unknowns = r.n;
+  if (reduced && (rc = reduced_setup(&r, isub, lc, &bstats, &bcached, &btime))) goto done;
+  res->n_unknowns = reduced ? r.m : r.n;
   rc = CSUB_ENOMEM;
   r.p = malloc((size_t)r.n * sizeof *r.p);
   r.mask = calloc((size_t)r.n, 1);
@@ -482,7 +617,7 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
   r.zc = malloc((size_t)r.n * sizeof *r.zc);
   r.zd = malloc((size_t)r.n * sizeof *r.zd);
   r.zlast = malloc((size_t)r.n * sizeof *r.zlast);
-  csub_real *z0 = calloc((size_t)r.n, sizeof *z0);
+  z0 = calloc((size_t)r.n, sizeof *z0);
   if (!r.p || !r.mask || !r.u6 || !r.u3 || !r.zc || !r.zd || !r.zlast || !z0) goto done;
   if ((rc = csub_fe_load_vector(fe, r.p))) goto done;
   if (sign != 0 && sign != lc->sign)
@@ -517,7 +652,7 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
     lambda_ref = model->solver.path.max_load / r.load_ref;
   } else if (model->solver.path.max_deflection > 0) {
     /* linear tip deflection per unit λ; sign-independent */
-    if ((rc = csub_fe_solve_linear(fe, 1.0, z0))) goto done;
+    if ((rc = reduced ? reduced_linear(&r, z0) : csub_fe_solve_linear(fe, 1.0, z0))) goto done;
     if (fabs(r.p[r.mon_dof]) == 0) {
       /* no force at the monitored point (e.g. a pure moment): monitor its
        * translation with the largest linear response instead */
@@ -538,6 +673,12 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
     if (wl > 0) lambda_ref = model->solver.path.max_deflection / wl;
   }
   res->lambda_ref = lambda_ref;
+  if (reduced) {
+    mon_x = reduced_monitor(&r);
+    if (mon_x < 0)
+      csub_log(ctx, 1, "path: the monitor point is not an interface of the reduced model: no "
+               "deflection bound, limit deflections 0");
+  }
   csub_real ai = model->solver.path.arc_initial > 0 ? model->solver.path.arc_initial : 1e-2;
   csub_real amax = model->solver.path.arc_max > 0 ? model->solver.path.arc_max : 1e-1;
   csub_real amin = model->solver.path.arc_min > 0 ? model->solver.path.arc_min : 1e-6;
@@ -545,13 +686,22 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
                           .pattern = r.pattern, .load = r.p, .n_stress = cnt.stress,
                           .stress_mask = r.mask, .n_outputs = N_OUT, .output_names = out_names,
                           .outputs = cb_outputs, .user = &r};
+  if (reduced) { /* the reduced coordinates; outputs from the expanded states */
+    pb.n = r.m;
+    pb.force = cb_rforce;
+    pb.tangent = cb_rtangent;
+    pb.pattern = r.inner.pattern;
+    pb.load = r.inner.load;
+    pb.n_stress = r.inner.n_stress;
+    pb.stress_mask = r.inner.stress_mask;
+  }
   csub_path_options po = {
       .step0 = ai * lambda_ref,
       .dlambda_max = amax * lambda_ref,
       .max_points = opts->max_points > 0 ? opts->max_points
                     : model->solver.path.max_points > 0 ? model->solver.path.max_points : 200,
       .lambda_max = model->solver.path.max_load > 0 ? lambda_ref * (1 + 1e-9) : 0,
-      .monitor_dof = r.mon_dof,
+      .monitor_dof = reduced ? mon_x : r.mon_dof,
       .max_deflection = model->solver.path.max_deflection,
       .load_drop = opts->load_drop < 0 ? 0 : opts->load_drop > 0 ? opts->load_drop : 0.5,
       .eigenvalue = opts->eigenvalue,
@@ -657,7 +807,43 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
       csub_json_string(js, "branch_requested", r.branch ? "secondary" : "primary");
       csub_json_real(js, "load_ref_N", r.load_ref);
       csub_json_real(js, "lambda_ref", lambda_ref);
-      csub_json_int(js, "unknowns", r.n);
+      csub_json_int(js, "unknowns", reduced ? r.m : r.n);
+      const csub_model_reduction *rd = &model->substructures[isub].reduction;
+      static const char *const kinds[] = {"full", "model1", "model2", "custom"};
+      csub_json_string(js, "reduction", reduced && (int)rd->kind >= 0 && (int)rd->kind < 4
+                                            ? kinds[rd->kind] : "full");
+      if (reduced) {
+        static const char *const stresses[] = {"condensed", "tied", "split"};
+        const int sk = (int)csub_reduced_stress_kind(r.red);
+        int cnt_k[8] = {0};
+        const int nb = csub_reduced_size(r.red);
+        for (int i = 0; i < nb; i++) {
+          const csub_mode_info *mi = csub_reduced_mode(r.red, i);
+          if ((int)mi->kind >= 0 && (int)mi->kind < 8) cnt_k[mi->kind]++;
+        }
+        char key[65] = "";
+        csub_study_reduce_key(ctx, model, isub, (int)csub_reduced_stress_kind(r.red), key);
+        csub_json_int(js, "full_unknowns", r.n);
+        csub_json_begin_object(js, "basis");
+        csub_json_string(js, "stress", sk >= 0 && sk < 3 ? stresses[sk] : "?");
+        csub_json_int(js, "modes", nb);
+        csub_json_int(js, "frame", cnt_k[CSUB_MODE_FRAME]);
+        csub_json_int(js, "constraint", cnt_k[CSUB_MODE_CONSTRAINT]);
+        csub_json_int(js, "natural", cnt_k[CSUB_MODE_NATURAL]);
+        csub_json_int(js, "static", cnt_k[CSUB_MODE_STATIC]);
+        csub_json_int(js, "critical", cnt_k[CSUB_MODE_CRITICAL]);
+        csub_json_int(js, "derivative", cnt_k[CSUB_MODE_DERIVATIVE]);
+        csub_json_int(js, "stress_columns", cnt_k[CSUB_MODE_STRESS]);
+        csub_json_string(js, "key", key);
+        csub_json_bool(js, "cached", bcached);
+        csub_json_real(js, "time_s", btime);
+        if (!bcached)
+          csub_json_real(js, "build_time_s", bstats.time_constraint + bstats.time_natural +
+                                                 bstats.time_static + bstats.time_operators);
+        csub_json_string(js, "state_files", "expanded z of the fe model with all interfaces "
+                                            "free (the basis' fe model)");
+        csub_json_end_object(js);
+      }
       csub_json_string(js, "stop", res->stop);
       csub_json_bool(js, "complete", rc == CSUB_OK);
       csub_json_int(js, "points", res->n_points);
@@ -720,6 +906,9 @@ done:
   csub_study_fe_free(&r.s);
   free(r.p), free(r.mask), free(r.u6), free(r.u3), free(r.zc), free(r.zd), free(r.zlast);
   free(r.ring_a), free(r.ring_b), free(r.ring_x), free(z0);
+  csub_reduced_path_free(&r.rp);
+  csub_reduced_free(&r.red);
+  free(r.q), free(r.xlast), free(r.zx);
   return rc;
 }
 
@@ -730,7 +919,8 @@ int csub_study_path(csub_context *ctx, const csub_model *model, const char *dir,
   if (model->n_substructures < 1)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: path: the model has no substructure", model->path);
   csub_study_path_result local;
-  return trace(ctx, model, 0, 0, dir, opts, result ? result : &local, NULL, NULL);
+  const int reduced = model->substructures[0].reduction.kind != CSUB_REDUCTION_FULL;
+  return trace(ctx, model, 0, 0, reduced, dir, opts, result ? result : &local, NULL, NULL);
 }
 
 int csub_study_path_states(csub_context *ctx, const csub_model *model, int isub, int sign,
@@ -754,7 +944,7 @@ int csub_study_path_states(csub_context *ctx, const csub_model *model, int isub,
   if (nu != n)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "path states: n = %lld, but the substructure has %lld "
                       "unknowns", (long long)n, (long long)nu);
-  rc = trace(ctx, model, isub, sign, NULL, &o, res, z_C, z_D);
+  rc = trace(ctx, model, isub, sign, 0, NULL, &o, res, z_C, z_D);
   if (rc) return rc;
   if (!res->have_c || (z_D && !res->have_d))
     return CSUB_ERROR(ctx, CSUB_ECONV, "path states: the %cP path ended (%s) before state %s%s",

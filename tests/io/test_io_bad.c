@@ -63,6 +63,12 @@ static const bad_case cases[] = {
     {"string_param_in_expr.yaml", "string_param_in_expr.yaml:3:12", "parameters.n", "parameter 'symmetry' is a string"},
     {"dollar_in_text.yaml", "dollar_in_text.yaml:2:22", "outputs.directory", "'$' inside a text"},
     {"division_by_zero.yaml", "division_by_zero.yaml:3:10", "parameters.b", "division by zero"},
+    /* reduction keys (docs/model-format.md, `reduction`) */
+    {"reduction_stress.yaml", "reduction_stress.yaml:14:43", "substructures.tube.reduction.stress", "'tide' (did you mean 'tied'?)"},
+    {"reduction_critical_range.yaml", "reduction_critical_range.yaml:14:51", "substructures.tube.reduction.critical_modes", "must lie in 0..8, got 9"},
+    {"reduction_critical_no_static.yaml", "reduction_critical_no_static.yaml:14:70", "substructures.tube.reduction.critical_modes", "critical modes are taken at the states C"},
+    {"reduction_static_count.yaml", "reduction_static_count.yaml:14:68", "substructures.tube.reduction.static_modes", "expected 0, 2 (+C, -C) or 4 (+C, -C, +D, -D), got 3"},
+    {"reduction_critical_full.yaml", "reduction_critical_full.yaml:14:27", "substructures.tube.reduction.strategy", "mode counts given with strategy 'full'"},
 };
 
 static int n_handler_calls = 0;
