@@ -288,6 +288,17 @@ typedef struct csub_model_solver {
     int n_modes;      /**< default 20 */
     csub_real shift;  /**< shift-invert shift [rad^2/s^2] (default 0) */
   } eigen;
+  /** solver.damping: Rayleigh C = alpha M + beta K_lin on the elastic coordinates
+   *  (docs/dynamics.md); given = 1 if the key is present (then it overrides the
+   *  top-level `damping`) */
+  struct {
+    csub_real alpha;  /**< [1/s] >= 0 (default 0) */
+    csub_real beta;   /**< [s] >= 0 (default 0) */
+    int given;
+  } damping;
+  /** reduced models in `run`: modal coordinates above this frequency are quasi-static
+   *  [Hz]; 0 = automatic (docs/dynamics.md), < 0 = none (default 0) */
+  csub_real quasi_static_above_hz;
 } csub_model_solver;
 
 typedef enum csub_output_kind {

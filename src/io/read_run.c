@@ -11,8 +11,10 @@ static const ynode empty_map = {.kind = Y_MAP};
 
 int read_solver(mreader *r, const ynode *root)
 {
-  static const char *const keys[] = {"t_end",        "rtol",      "atol", "max_step",
-                                     "initial_step", "max_steps", "path", "eigen"};
+  static const char *const keys[] = {"t_end",     "rtol",    "atol",    "max_step",
+                                     "initial_step", "max_steps", "path", "eigen",
+                                     "damping",   "quasi_static_above_hz"};
+  static const char *const dkeys[] = {"alpha", "beta"};
   static const char *const pkeys[] = {"load_case",   "max_load", "max_deflection", "arc_initial",
                                       "arc_min",     "arc_max",  "max_points"};
   static const char *const ekeys[] = {"n_modes", "shift"};
@@ -88,7 +90,24 @@ int read_solver(mreader *r, const ynode *root)
   if ((st = sch_int(r, e, P, "n_modes", 0, 20, &n))) return st;
   if ((st = sch_require(r, e, P, "n_modes", n >= 1 && n <= 100000, "must be >= 1, got %ld", n))) return st;
   s->eigen.n_modes = (int)n;
-  return sch_real(r, e, P, "shift", 0, 0, &s->eigen.shift);
+  if ((st = sch_real(r, e, P, "shift", 0, 0, &s->eigen.shift))) return st;
+
+  if ((st = sch_real(r, v, "solver", "quasi_static_above_hz", 0, 0, &s->quasi_static_above_hz)))
+    return st;
+  const ynode *d = ymap_get(v, "damping");
+  s->damping.given = d != NULL;
+  if (d == NULL) d = &empty_map;
+  P = "solver.damping";
+  if ((st = sch_keys(r, d, P, dkeys, SCH_N(dkeys)))) return st;
+  if ((st = sch_real(r, d, P, "alpha", 0, 0, &s->damping.alpha))) return st;
+  if ((st = sch_require(r, d, P, "alpha", s->damping.alpha >= 0,
+                        "must be >= 0, got %g (expected a mass-proportional coefficient in 1/s)",
+                        s->damping.alpha)))
+    return st;
+  if ((st = sch_real(r, d, P, "beta", 0, 0, &s->damping.beta))) return st;
+  return sch_require(r, d, P, "beta", s->damping.beta >= 0,
+                     "must be >= 0, got %g (expected a stiffness-proportional coefficient in s)",
+                     s->damping.beta);
 }
 
 int read_outputs(mreader *r, const ynode *root)
