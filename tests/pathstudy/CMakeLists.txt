@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Verification of the path study: published nonlinear shell benchmarks and the tube.
 if(TARGET csub_study)
-  foreach(t strip roof tube branch)
+  foreach(t strip roof tube branch reduced)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_pathstudy_${t}.c)
       csub_add_test(test_pathstudy_${t} SOURCES test_pathstudy_${t}.c LIBS csub_study csub_io
                     LABELS verify TIMEOUT 60)

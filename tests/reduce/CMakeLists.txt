@@ -11,3 +11,7 @@ csub_add_test(test_reduce_path SOURCES test_reduce_path.c
 add_test(NAME test_reduce_path_heavy COMMAND test_reduce_path heavy
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_reduce_path_heavy PROPERTIES LABELS slow TIMEOUT 900)
+if(TARGET csub_study)
+  csub_add_test(test_reduce_key SOURCES test_reduce_key.c LIBS csub_study csub_io
+                LABELS unit TIMEOUT 60)
+endif()
