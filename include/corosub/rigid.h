@@ -249,6 +249,145 @@ CSUB_API int csub_rigid_residual(csub_rigid *sys, csub_real t, const csub_real *
 CSUB_API int csub_rigid_jacobian(csub_rigid *sys, csub_real t, const csub_real *y,
                                  const csub_real *yp, csub_real c_j, const csub_sparse **J);
 
+/* ====================================================================================
+ * FLEXIBLE BODIES: reduced elastic substructures on free frames (issue #6; docs/rigid.md
+ * "Flexible bodies", docs/dynamics.md "Free frames"). Implemented in src/dyn/flex_*.c.
+ *
+ * A flexible body is a body whose pose (x, R) is the FRAME (Y_0, T_0) of a reduced
+ * substructure (seed Eqs. 1–2): x = the frame origin (the frame interface's reference
+ * point, NOT the centre of mass), R = frame → global. It carries the coordinates q of
+ * the basis columns after the frame columns (constraint modes of the other interfaces,
+ * then internal modes; the frame columns are clamped, the body carries the rigid
+ * motion). With ξ = (v_0 = Rᵀẋ, Ω) the kinetic energy is the fe model's ½ wᵀ M w with the
+ * corotated total velocity w = Γ ξ + P q̇ + S(Ω) P q (seed Eqs. 17–19, 22–23), the strain
+ * energy the reduced W(q) of csub_reduced_energy. The frame equations are the
+ * Euler–Poincaré equations of that Lagrangian (seed A16), docs/dynamics.md.
+ * State per flexible body: the body's 12 entries (x, θ, v global, Ω body) plus q, q̇.
+ * Interfaces attach to joints through their pose: frame pose ∘ the interface's rigid
+ * motion u_I(q), exp(θ̃_I(q)).
+ * ==================================================================================== */
+
+/** Forward declarations (reduce.h, fe.h): a flexible body refers to them, not owned. */
+struct csub_reduced;
+struct csub_fe_model;
+
+/** A time law: writes a value, its rate and its second rate at time t [s] into out[0..2]
+ *  (an angle [rad] for drivers, a torque [N m] for torque laws: out[1], out[2] unused
+ *  there). Returns 0 or a status (treated as a fatal error of the residual). */
+typedef int (*csub_rigid_law_fn)(void *user, csub_real t, csub_real out[3]);
+
+/** A flexible body. */
+typedef struct csub_rigid_flex_desc {
+  const struct csub_reduced *reduced; /**< basis with leading frame columns (csub_reduce_build on
+                                           the fe model with the frame interface FREE); not owned,
+                                           must outlive the system */
+  struct csub_fe_model *fe;    /**< the finalized fe model it was built on (mass, points); not
+                                    owned, must outlive the system */
+  csub_real origin[3];         /**< frame origin in model coordinates: the frame interface's
+                                    reference point [m] */
+  csub_real position[3];       /**< initial frame origin, global [m] */
+  csub_real rotation[9];       /**< initial frame orientation (frame → global), row-major */
+  csub_real velocity[3];       /**< initial velocity of the frame origin, global [m/s] */
+  csub_real omega[3];          /**< initial angular velocity of the frame, frame axes [rad/s] */
+  const csub_real *q0;         /**< initial coordinates (n values; NULL = 0) [m, rad, -] */
+  const csub_real *qdot0;      /**< initial rates (n values; NULL = 0) */
+  csub_real hub_mass;          /**< extra rigid mass at the frame origin (a hub) ≥ 0 [kg] */
+  csub_real hub_inertia[9];    /**< its inertia about the origin, frame axes, symmetric
+                                    positive semi-definite [kg m²] */
+  csub_real force[3];          /**< constant force at the frame origin, global [N] */
+  csub_real torque_global[3];  /**< constant torque, global [N m] */
+  csub_real torque_body[3];    /**< constant follower torque, frame axes [N m] */
+} csub_rigid_flex_desc;
+
+/**
+ * Add a flexible body (before csub_rigid_init). It is also a body: its index serves in
+ * csub_rigid_add_joint / add_spring (attached to the frame) and csub_rigid_body_state
+ * (x = the frame origin). Gravity (csub_rigid_options.gravity) is not applied to
+ * flexible bodies in this version.
+ * @param id receives the body index (may be NULL)
+ * @return CSUB_OK; CSUB_EINPUT (no basis or fe model, N of the basis differs from the fe
+ *         model's, no frame or no elastic column, rotation not orthogonal, negative hub
+ *         mass, non-finite data); CSUB_EINVAL (initialised); CSUB_ENOMEM. Nothing added
+ *         on failure.
+ */
+CSUB_API int csub_rigid_add_flex_body(csub_rigid *sys, const csub_rigid_flex_desc *desc,
+                                      csub_index *id);
+
+/** A joint between two sides, each a body's frame or an interface of a flexible body. */
+typedef struct csub_rigid_flex_joint_desc {
+  csub_rigid_joint_kind kind; /**< CLAMP, REVOLUTE or SPHERICAL */
+  csub_index body_a;          /**< first body (not ground) */
+  csub_index point_a;         /**< fe point (interface reference node) of flexible body_a, or
+                                   −1: body_a's frame itself */
+  csub_index body_b;          /**< second body or CSUB_RIGID_GROUND */
+  csub_index point_b;         /**< as point_a for body_b (−1 for a rigid body or the ground) */
+  csub_real point[3];         /**< joint point, global, in the initial configuration [m] */
+  csub_real axis[3];          /**< joint axis, global (revolute) */
+} csub_rigid_flex_joint_desc;
+
+/**
+ * Add a joint on interfaces (before csub_rigid_init), in the initial configuration
+ * (q0 of the flexible bodies). An interface's pose is x_I = x + R (X_I − O + u_I(q)),
+ * R_I = R exp(θ̃_I(q)); its velocity is the exact time derivative, so g = 0 and G w = 0
+ * are consistent (GGL index-2 form as the rigid joints).
+ * @param id receives the joint index among the flexible joints (may be NULL)
+ * @return CSUB_OK; CSUB_EINPUT (kind, unknown body, point on a non-flexible body, point
+ *         with a slave or eliminated translation, same side twice, zero axis);
+ *         CSUB_EINVAL; CSUB_ENOMEM.
+ */
+CSUB_API int csub_rigid_add_flex_joint(csub_rigid *sys, const csub_rigid_flex_joint_desc *desc,
+                                       csub_index *id);
+
+/**
+ * Prescribe the rotation angle of `body` about a GLOBAL axis relative to its initial
+ * orientation: one rheonomic row g = sin(φ − ψ(t)) (φ the rotation angle about the axis
+ * of a body-fixed direction normal to it). Combine with a revolute joint to ground about
+ * the same axis; ψ(t0) must be 0 (the body starts at its initial orientation). The
+ * reaction torque is csub_rigid_driver_torque.
+ * @param law  ψ(t) [rad], ψ' [rad/s], ψ'' [rad/s²]
+ * @param id   receives the joint index among the flexible joints (may be NULL)
+ * @return CSUB_OK; CSUB_EINPUT (unknown body, zero axis, NULL law); CSUB_EINVAL; CSUB_ENOMEM.
+ */
+CSUB_API int csub_rigid_add_driver(csub_rigid *sys, csub_index body, const csub_real axis[3],
+                                   csub_rigid_law_fn law, void *user, csub_index *id);
+
+/**
+ * Apply the torque τ(t) a (GLOBAL axis a, τ = out[0] of the law [N m]) to `body` (any body).
+ * @return CSUB_OK; CSUB_EINPUT (unknown body, zero axis, NULL law); CSUB_EINVAL; CSUB_ENOMEM.
+ */
+CSUB_API int csub_rigid_add_torque_law(csub_rigid *sys, csub_index body, const csub_real axis[3],
+                                       csub_rigid_law_fn law, void *user);
+
+/** Number of coordinates n of flexible body `body` (0 if not flexible). */
+CSUB_API int csub_rigid_flex_size(const csub_rigid *sys, csub_index body);
+
+/**
+ * Coordinates q and rates q̇ (n values each, either may be NULL) of flexible body `body`
+ * (the initial ones before csub_rigid_init).
+ * @return CSUB_OK, CSUB_EINVAL (not a flexible body)
+ */
+CSUB_API int csub_rigid_flex_coords(const csub_rigid *sys, csub_index body, csub_real *q,
+                                    csub_real *qdot);
+
+/**
+ * Displacement [m] and small rotation [rad] of fe point `point` of flexible body `body`
+ * relative to its frame (frame axes; relative to the undeformed position in the frame),
+ * from the rows of P: u[0..5] (0 for eliminated dofs).
+ * @return CSUB_OK, CSUB_EINVAL (not a flexible body, point out of range, slave dof)
+ */
+CSUB_API int csub_rigid_flex_point(const csub_rigid *sys, csub_index body, csub_index point,
+                                   csub_real u[6]);
+
+/** Strain energy W of all flexible bodies [J] (also part of csub_rigid_energy's potential). */
+CSUB_API csub_real csub_rigid_flex_strain(const csub_rigid *sys);
+
+/**
+ * Torque about its global axis that driver `id` applies to its body [N m] (from the
+ * multiplier of the current state; the drive torque of a prescribed rotation).
+ * @return CSUB_OK, CSUB_EINVAL (not a driver, not initialised)
+ */
+CSUB_API int csub_rigid_driver_torque(const csub_rigid *sys, csub_index id, csub_real *tau);
+
 #ifdef __cplusplus
 }
 #endif

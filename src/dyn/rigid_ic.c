@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "corosub/so3.h"
+#include "dyn/flex_impl.h"
 #include "dyn/rigid_impl.h"
 
 /* The saddle-point matrix K = [W Gᵀ; G 0] over (w = (v, Ω) per body, one row per
@@ -214,7 +215,7 @@ static int velocities_and_accelerations(csub_rigid *s, ic_work *w)
 
 int csub_rigid_consistent_ic(csub_rigid *s, csub_real t0)
 {
-  (void)t0;
+  if (s->flex) return csub_flex_consistent_ic(s, t0); /* dense, with the elastic rates */
   ic_work w = {.nw = 6 * s->nb + s->nc};
   rebase_all(s);
   int rc = ic_pattern(s, &w);

@@ -66,6 +66,7 @@ struct csub_rigid {
   long acc[6];                /* IDA counters before the last re-initialisation */
   int status;
   char ida_message[256];
+  struct csub_flex *flex;     /* flexible bodies, interface joints, laws (flex_*.c); NULL if none */
 };
 
 /* ------------------------------------------------------------ dual numbers */

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "corosub/so3.h"
+#include "dyn/flex_impl.h"
 #include "dyn/rigid_impl.h"
 
 int csub_rigid_body_state(const csub_rigid *s, csub_index b, csub_real x[3], csub_real R[9],
@@ -64,6 +65,15 @@ void csub_rigid_energy(const csub_rigid *s, csub_real *kinetic, csub_real *poten
     for (csub_index b = 0; b < s->nb; b++) {
       const rigid_body *B = &s->body[b];
       const csub_real *yb = s->y + RB_N * b, *w = yb + RB_OM;
+      int fk = csub_flex_is_flex(s, b);
+      if (fk >= 0) { /* flexible body: ½wᵀMw and the strain energy (flex_inertia.c) */
+        csub_real Tf = 0, Wf = 0;
+        csub_flex_energy(s, fk, s->y, &Tf, &Wf);
+        T += Tf;
+        V += Wf;
+        for (int i = 0; i < 3; i++) V -= B->f[i] * yb[RB_X + i];
+        continue;
+      }
       for (int i = 0; i < 3; i++) {
         T += 0.5 * B->m * yb[RB_V + i] * yb[RB_V + i];
         for (int j = 0; j < 3; j++) T += 0.5 * w[i] * B->J[3 * i + j] * w[j];
@@ -99,6 +109,13 @@ void csub_rigid_momentum(const csub_rigid *s, csub_real p[3], csub_real L[3])
       const rigid_body *B = &s->body[b];
       const csub_real *yb = s->y + RB_N * b, *x = yb + RB_X, *v = yb + RB_V, *w = yb + RB_OM;
       csub_real R[9], Jw[3], h[3];
+      int fk = csub_flex_is_flex(s, b);
+      if (fk >= 0) {
+        csub_real pf[3], Lf[3];
+        csub_flex_momentum(s, fk, s->y, pf, Lf);
+        for (int i = 0; i < 3; i++) P[i] += pf[i], A[i] += Lf[i];
+        continue;
+      }
       csub_rigid_rotation(s, b, s->y, R);
       for (int i = 0; i < 3; i++)
         Jw[i] = B->J[3 * i] * w[0] + B->J[3 * i + 1] * w[1] + B->J[3 * i + 2] * w[2];
@@ -130,6 +147,16 @@ void csub_rigid_constraint_error(const csub_rigid *s, csub_real *g_max, csub_rea
                 G[12 * r + 6 + k].v * pb.v[k].v + G[12 * r + 9 + k].v * pb.w[k].v;
         gm = fmax(gm, fabs(g[r].v));
         vm = fmax(vm, fabs(gw));
+      }
+    }
+  if (s && s->initialized && s->flex)
+    for (int j = 0; j < s->flex->nfj; j++) {
+      const flex_joint *fj = &s->flex->fj[j];
+      csub_real g[RIGID_MAX_ROWS], gw[RIGID_MAX_ROWS];
+      csub_flex_joint_values(s, fj, s->t, s->y, g, gw, NULL);
+      for (int r = 0; r < fj->nrows; r++) {
+        gm = fmax(gm, fabs(g[r]));
+        vm = fmax(vm, fabs(gw[r]));
       }
     }
   if (g_max) *g_max = gm;

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "corosub/so3.h"
+#include "dyn/flex_impl.h"
 #include "dyn/rigid_impl.h"
 
 /* Largest local block: two bodies and the rows of a clamp (λ and μ). */
@@ -43,6 +44,7 @@ int csub_rigid_build_pattern(csub_rigid *s)
     int n = local_dofs(s, s->spring[k].a, s->spring[k].b, NULL, dofs);
     rc = csub_sparse_pattern_add_block(p, n, dofs);
   }
+  if (rc == CSUB_OK && s->flex) rc = csub_flex_constraints_pattern(s, p);
   if (rc == CSUB_OK) {
     csub_sparse_pattern_add_diagonal(p);
     rc = csub_sparse_pattern_finalize(p, &s->J);
@@ -96,7 +98,11 @@ int csub_rigid_residual(csub_rigid *s, csub_real t, const csub_real *y, const cs
 {
   (void)t;
   if (!s || !s->initialized) return CSUB_EINVAL;
-  for (csub_index b = 0; b < s->nb; b++) body_residual(s, b, y, yp, F);
+  for (csub_index b = 0; b < s->nb; b++) {
+    int fk = csub_flex_is_flex(s, b); /* a flexible body writes its own rows (flex_inertia.c) */
+    if (fk < 0) body_residual(s, b, y, yp, F);
+    else if (csub_flex_body_residual(s, fk, t, y, yp, F)) return CSUB_ERECOVERABLE;
+  }
   rigid_pose pa, pb;
   rdual g[RIGID_MAX_ROWS], G[12 * RIGID_MAX_ROWS];
   for (csub_index j = 0; j < s->nj; j++) {
@@ -131,6 +137,7 @@ int csub_rigid_residual(csub_rigid *s, csub_real t, const csub_real *y, const cs
       }
     }
   }
+  if (s->flex && csub_flex_constraints_residual(s, t, y, F)) return CSUB_ERECOVERABLE;
   for (csub_index i = 0; i < s->ny; i++)
     if (!isfinite(F[i])) return CSUB_ERECOVERABLE;
   return CSUB_OK;
@@ -301,6 +308,17 @@ int csub_rigid_jacobian(csub_rigid *s, csub_real t, const csub_real *y, const cs
   int rc = CSUB_OK;
   csub_sparse_zero(s->J);
   for (csub_index b = 0; b < s->nb && rc == CSUB_OK; b++) {
+    int fk = csub_flex_is_flex(s, b);
+    if (fk >= 0) { /* flexible body: block over [body 12 | q | u] (flex_inertia.c) */
+      const flex_body *fb = &s->flex->fb[fk];
+      int m = RB_N + 2 * fb->n;
+      csub_index *fd = s->flex->dofs;
+      for (int k = 0; k < RB_N; k++) fd[k] = RB_N * b + k;
+      for (int k = 0; k < 2 * fb->n; k++) fd[RB_N + k] = fb->off + k;
+      rc = csub_flex_body_block(s, fk, y, yp, c_j, s->flex->L, m);
+      if (rc == CSUB_OK) rc = csub_sparse_add_block(s->J, m, fd, s->flex->L, 1.0);
+      continue;
+    }
     for (int k = 0; k < RB_N; k++) dofs[k] = RB_N * b + k;
     body_block(s, b, y, yp, c_j, L);
     rc = csub_sparse_add_block(s->J, RB_N, dofs, L, 1.0);
@@ -317,6 +335,7 @@ int csub_rigid_jacobian(csub_rigid *s, csub_real t, const csub_real *y, const cs
     rc = spring_block(s, sp, y, L);
     if (rc == CSUB_OK) rc = csub_sparse_add_block(s->J, n, dofs, L, 1.0);
   }
+  if (rc == CSUB_OK && s->flex) rc = csub_flex_constraints_jacobian(s, t, y, c_j);
   if (rc != CSUB_OK && rc != CSUB_ERECOVERABLE) rc = CSUB_EINTERNAL;
   for (csub_index k = 0; rc == CSUB_OK && k < s->J->nnz; k++)
     if (!isfinite(s->J->values[k])) rc = CSUB_ERECOVERABLE;

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "corosub/so3.h"
+#include "dyn/flex_impl.h"
 #include "dyn/rigid_impl.h"
 
 int csub_rigid_create(csub_context *ctx, const csub_rigid_options *opts, csub_rigid **out)
@@ -35,6 +36,7 @@ void csub_rigid_free(csub_rigid **sys)
   if (!sys || !*sys) return;
   csub_rigid *s = *sys;
   csub_rigid_ida_free(s);
+  csub_flex_free(&s->flex);
   csub_sparse_free(&s->J);
   free(s->body);
   free(s->joint);
@@ -183,8 +185,14 @@ int csub_rigid_init(csub_rigid *s, csub_real t0)
     s->joint[j].row0 = s->nc;
     s->nc += s->joint[j].nrows;
   }
-  s->ny = RB_N * s->nb + 2 * s->nc;
-  s->off_lam = RB_N * s->nb;
+  csub_index nfd = 0; /* flexible bodies' q, q̇ (flex_setup.c) and their joints' rows */
+  if (s->flex) {
+    int rcf = csub_flex_layout(s);
+    if (rcf) return rcf;
+    nfd = s->flex->n_flex_dofs;
+  }
+  s->ny = RB_N * s->nb + nfd + 2 * s->nc;
+  s->off_lam = RB_N * s->nb + nfd;
   s->off_mu = s->off_lam + s->nc;
   int rc = csub_rigid_build_pattern(s);
   if (rc == CSUB_OK) rc = csub_rigid_ida_setup(s, t0); /* vectors first: y lives in them */
@@ -199,6 +207,7 @@ int csub_rigid_init(csub_rigid *s, csub_real t0)
       yb[RB_OM + i] = s->body[b].w0[i];
     }
   }
+  if (s->flex) csub_flex_initial_state(s);
   s->initialized = 1; /* the residual is usable from here */
   rc = csub_rigid_consistent_ic(s, t0);
   if (rc == CSUB_OK) rc = csub_rigid_ida_start(s, t0);

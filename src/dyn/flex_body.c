@@ -1,0 +1,386 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Flexible bodies: a reduced substructure on a body's free frame, its constant inertia operators. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "corosub/fe.h"
+#include "corosub/so3.h"
+#include "corosub/sparse.h"
+#include "dyn/flex_impl.h"
+
+/*
+ * The operators are those of the prescribed-frame reduced kind (src/dyn/sub_reduced.c,
+ * docs/dynamics.md §4a) for the three frame axes e_x, e_y, e_z, so that a frame turning
+ * about a fixed axis reproduces that kind exactly. With P the non-frame columns of Ψ,
+ * Γ the six rigid fields through the frame origin and S_m = S(e_m):
+ *   M̄ = PᵀMP, G_m = PᵀMS_mP, E_ml = PᵀS_mMS_lP, C = PᵀMΓ, D_m = PᵀS_mMΓ, RB = ΓᵀMΓ.
+ * The helpers below (point structure, S(b) x, rigid fields) follow sub_reduced.c, whose
+ * copies are private to that file.
+ */
+typedef struct fields {
+  csub_index N;
+  signed char *dkind;
+  csub_index *tr3;
+  csub_real *Xr;
+} fields;
+
+static void fields_free(fields *f)
+{
+  free(f->dkind);
+  free(f->tr3);
+  free(f->Xr);
+}
+
+static int fields_init(csub_fe_model *fe, const csub_real origin[3], fields *f)
+{
+  csub_index N = f->N = csub_fe_n_unknowns(fe);
+  f->dkind = malloc((size_t)N);
+  f->tr3 = malloc(3 * (size_t)N * sizeof *f->tr3);
+  f->Xr = calloc((size_t)N, sizeof *f->Xr);
+  if (!f->dkind || !f->tr3 || !f->Xr) return CSUB_ENOMEM;
+  memset(f->dkind, -1, (size_t)N);
+  for (csub_index i = 0; i < 3 * N; i++) f->tr3[i] = -1;
+  for (csub_index p = 0; p < csub_fe_n_points(fe); p++) {
+    csub_index idx[6];
+    csub_real X[3];
+    csub_fe_point_coords(fe, p, X);
+    for (int d = 0; d < 6; d++) {
+      idx[d] = csub_fe_dof_index(fe, p, d);
+      if (idx[d] >= 0) f->dkind[idx[d]] = (signed char)d;
+    }
+    for (int d = 0; d < 3; d++) {
+      if (idx[d] < 0) continue;
+      f->Xr[idx[d]] = X[d] - origin[d];
+      for (int c = 0; c < 3; c++) f->tr3[3 * idx[d] + c] = idx[c];
+    }
+  }
+  return CSUB_OK;
+}
+
+/* out = e_m × (displacement part of x), zero on rotations and stresses: S_m x. */
+static void s_apply(const fields *f, int m, const csub_real *x, csub_real *out)
+{
+  csub_real b[3] = {0, 0, 0};
+  b[m] = 1;
+  for (csub_index i = 0; i < f->N; i++) {
+    int k = f->dkind[i];
+    if (k < 0 || k > 2) {
+      out[i] = 0;
+      continue;
+    }
+    const csub_index *t = f->tr3 + 3 * i;
+    csub_real xp[3];
+    for (int c = 0; c < 3; c++) xp[c] = t[c] >= 0 ? x[t[c]] : 0;
+    int a = (k + 1) % 3, bb = (k + 2) % 3;
+    out[i] = b[a] * xp[bb] - b[bb] * xp[a];
+  }
+}
+
+/* Rigid field k (0..2 translation e_k, 3..5 rotation about e_{k−3} through the origin). */
+static void rigid_field(const fields *f, int k, csub_real *g)
+{
+  for (csub_index i = 0; i < f->N; i++) {
+    int d = f->dkind[i];
+    g[i] = 0;
+    if (d < 0) continue;
+    if (d >= 3) {
+      g[i] = (k >= 3 && d == k) ? 1 : 0;
+      continue;
+    }
+    if (k < 3) {
+      g[i] = d == k ? 1 : 0;
+      continue;
+    }
+    const csub_index *t = f->tr3 + 3 * i;
+    csub_real X[3], e[3] = {0, 0, 0};
+    for (int c = 0; c < 3; c++) X[c] = t[c] >= 0 ? f->Xr[t[c]] : 0;
+    e[k - 3] = 1;
+    int a = (d + 1) % 3, b = (d + 2) % 3;
+    g[i] = e[a] * X[b] - e[b] * X[a];
+  }
+}
+
+static csub_real dotn(csub_index n, const csub_real *a, const csub_real *b)
+{
+  csub_real t = 0;
+  for (csub_index i = 0; i < n; i++) t += a[i] * b[i];
+  return t;
+}
+
+static void flex_body_clear(flex_body *b)
+{
+  free(b->Mr);
+  free(b->C);
+  for (int m = 0; m < 3; m++) {
+    free(b->G[m]);
+    free(b->D[m]);
+  }
+  for (int m = 0; m < 9; m++) free(b->E[m]);
+  free(b->q0);
+  free(b->u0);
+  for (int i = 0; i < b->nifc; i++) free(b->ifc[i].Phi);
+  free(b->ifc);
+  free(b->qf);
+  free(b->ff);
+  free(b->Kf);
+  free(b->work);
+  free(b->K);
+  free(b->fint);
+  free(b->hq);
+  free(b->hu);
+  free(b->hrho);
+  free(b->hcq);
+  free(b->ha);
+  free(b->ht);
+  memset(b, 0, sizeof *b);
+}
+
+void csub_flex_free(struct csub_flex **fp)
+{
+  if (!fp || !*fp) return;
+  struct csub_flex *f = *fp;
+  for (int k = 0; k < f->nfb; k++) flex_body_clear(&f->fb[k]);
+  free(f->fb);
+  free(f->fj);
+  free(f->tl);
+  free(f->of_body);
+  free(f->L);
+  free(f->dofs);
+  free(f->col);
+  free(f);
+  *fp = NULL;
+}
+
+/* The constant operators from the fe mass (O(N n²), once). */
+static int operators(csub_context *ctx, flex_body *b)
+{
+  const csub_index N = b->N;
+  const int n = b->n;
+  const size_t nn = (size_t)n * n, Nn = (size_t)N * n;
+  fields fl = {0};
+  csub_sparse *M = NULL;
+  csub_real *MP = malloc(Nn * sizeof *MP), *SP = malloc(3 * Nn * sizeof *SP);
+  csub_real *MSP = malloc(3 * Nn * sizeof *MSP), *Gm = malloc(6 * (size_t)N * sizeof *Gm);
+  csub_real *MG = malloc(6 * (size_t)N * sizeof *MG);
+  int rc = CSUB_ENOMEM;
+  if (!MP || !SP || !MSP || !Gm || !MG) goto done;
+  if ((rc = fields_init(b->fe, b->origin, &fl))) goto done;
+  if ((rc = csub_fe_matrix_create(b->fe, &M)) || (rc = csub_fe_mass(b->fe, M))) goto done;
+  for (int j = 0; j < n; j++) csub_sparse_matvec(M, b->P + (size_t)N * j, MP + (size_t)N * j);
+  for (int m = 0; m < 3; m++)
+    for (int j = 0; j < n; j++) {
+      csub_real *sp = SP + Nn * m + (size_t)N * j;
+      s_apply(&fl, m, b->P + (size_t)N * j, sp);
+      csub_sparse_matvec(M, sp, MSP + Nn * m + (size_t)N * j);
+    }
+  for (int k = 0; k < 6; k++) {
+    rigid_field(&fl, k, Gm + (size_t)N * k);
+    csub_sparse_matvec(M, Gm + (size_t)N * k, MG + (size_t)N * k);
+  }
+  for (int k = 0; k < 6; k++)
+    for (int l = 0; l < 6; l++) b->RB[k + 6 * l] = dotn(N, Gm + (size_t)N * k, MG + (size_t)N * l);
+  for (int j = 0; j < n; j++) {
+    const csub_real *mpj = MP + (size_t)N * j;
+    for (int i = 0; i < n; i++) b->Mr[i + (size_t)n * j] = dotn(N, b->P + (size_t)N * i, mpj);
+    for (int k = 0; k < 6; k++) b->C[j + (size_t)n * k] = dotn(N, mpj, Gm + (size_t)N * k);
+  }
+  for (int m = 0; m < 3; m++) {
+    const csub_real *SPm = SP + Nn * m;
+    for (int j = 0; j < n; j++) {
+      for (int i = 0; i < n; i++)
+        b->G[m][i + (size_t)n * j] = dotn(N, MP + (size_t)N * i, SPm + (size_t)N * j);
+      for (int k = 0; k < 6; k++)
+        b->D[m][j + (size_t)n * k] = -dotn(N, SPm + (size_t)N * j, MG + (size_t)N * k);
+    }
+    for (int l = 0; l < 3; l++)
+      for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++)
+          b->E[3 * m + l][i + (size_t)n * j] =
+              -dotn(N, SPm + (size_t)N * i, MSP + Nn * l + (size_t)N * j);
+  }
+  /* every coordinate must carry mass: the flexible body has no algebraic coordinates */
+  csub_real mmax = 0;
+  for (size_t k = 0; k < nn; k++) mmax = fmax(mmax, fabs(b->Mr[k]));
+  for (int i = 0; i < n; i++)
+    if (!(b->Mr[i + (size_t)n * i] > 1e-14 * mmax)) {
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "rigid: flexible body coordinate %d has no mass (use "
+                      "CSUB_STRESS_CONDENSED bases: stress-only columns are massless)", i);
+      goto done;
+    }
+  rc = CSUB_OK;
+done:
+  csub_sparse_free(&M);
+  fields_free(&fl);
+  free(MP);
+  free(SP);
+  free(MSP);
+  free(Gm);
+  free(MG);
+  return rc;
+}
+
+static int alloc_body(flex_body *b)
+{
+  const int n = b->n, nt = b->ntot;
+  const size_t nn = (size_t)n * n;
+  b->Mr = calloc(nn, sizeof(csub_real));
+  b->C = calloc(6 * (size_t)n, sizeof(csub_real));
+  for (int m = 0; m < 3; m++) {
+    b->G[m] = calloc(nn, sizeof(csub_real));
+    b->D[m] = calloc(6 * (size_t)n, sizeof(csub_real));
+    if (!b->G[m] || !b->D[m]) return CSUB_ENOMEM;
+  }
+  for (int m = 0; m < 9; m++)
+    if (!(b->E[m] = calloc(nn, sizeof(csub_real)))) return CSUB_ENOMEM;
+  b->q0 = calloc((size_t)n, sizeof(csub_real));
+  b->u0 = calloc((size_t)n, sizeof(csub_real));
+  b->qf = calloc((size_t)nt, sizeof(csub_real));
+  b->ff = calloc((size_t)nt, sizeof(csub_real));
+  b->Kf = calloc((size_t)nt * nt, sizeof(csub_real));
+  csub_index wsz = csub_reduced_work_size(b->red);
+  if (wsz < (csub_index)nt * nt) wsz = (csub_index)nt * nt;
+  b->work = calloc((size_t)wsz, sizeof(csub_real));
+  b->K = calloc(nn, sizeof(csub_real));
+  b->fint = calloc((size_t)n, sizeof(csub_real));
+  b->hq = calloc(4 * (size_t)n, sizeof(csub_real));
+  b->hu = calloc(4 * (size_t)n, sizeof(csub_real));
+  b->hrho = calloc(4 * (size_t)n, sizeof(csub_real));
+  b->hcq = calloc(4 * (size_t)n, sizeof(csub_real));
+  b->ha = calloc(12 * (size_t)n, sizeof(csub_real));
+  b->ht = calloc(4 * (size_t)n, sizeof(csub_real));
+  if (!b->Mr || !b->C || !b->q0 || !b->u0 || !b->qf || !b->ff || !b->Kf || !b->work || !b->K ||
+      !b->fint || !b->hq || !b->hu || !b->hrho || !b->hcq || !b->ha || !b->ht)
+    return CSUB_ENOMEM;
+  return CSUB_OK;
+}
+
+static int flex_ensure(csub_rigid *s)
+{
+  if (s->flex) return CSUB_OK;
+  s->flex = calloc(1, sizeof *s->flex);
+  return s->flex ? CSUB_OK : CSUB_ENOMEM;
+}
+
+static int finite_n(const csub_real *a, int n)
+{
+  for (int i = 0; i < n; i++)
+    if (!isfinite(a[i])) return 0;
+  return 1;
+}
+
+int csub_rigid_add_flex_body(csub_rigid *s, const csub_rigid_flex_desc *d, csub_index *id)
+{
+  if (!s || !d) return CSUB_EINVAL;
+  if (s->initialized) return CSUB_ERROR(s->ctx, CSUB_EINVAL, "rigid: system already initialised");
+  if (!d->reduced || !d->fe)
+    return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: flexible body without basis or fe model");
+  const csub_reduced *red = d->reduced;
+  csub_index N = csub_fe_n_unknowns(d->fe);
+  int ntot = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
+  if (N <= 0 || csub_reduced_n_full(red) != N)
+    return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: basis has %lld rows, the fe model %lld "
+                      "unknowns", (long long)csub_reduced_n_full(red), (long long)N);
+  if (ntot - nf < 1)
+    return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: basis has no elastic column");
+  if (!finite_n(d->origin, 3) || !finite_n(d->hub_inertia, 9) || !(d->hub_mass >= 0) ||
+      !isfinite(d->hub_mass))
+    return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: flexible body data invalid");
+  /* the frame is a body: reuse the rigid checks (rotation, finiteness) with unit inertia,
+   * which the flexible rows never use */
+  csub_rigid_body_desc bd = {.mass = 1, .inertia = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  memcpy(bd.position, d->position, sizeof bd.position);
+  memcpy(bd.rotation, d->rotation, sizeof bd.rotation);
+  memcpy(bd.velocity, d->velocity, sizeof bd.velocity);
+  memcpy(bd.omega, d->omega, sizeof bd.omega);
+  memcpy(bd.force, d->force, sizeof bd.force);
+  memcpy(bd.torque_global, d->torque_global, sizeof bd.torque_global);
+  memcpy(bd.torque_body, d->torque_body, sizeof bd.torque_body);
+  if (flex_ensure(s)) return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: out of memory");
+  struct csub_flex *f = s->flex;
+  if (f->nfb == f->cap_fb) {
+    int nc = f->cap_fb ? 2 * f->cap_fb : 4;
+    flex_body *p = realloc(f->fb, (size_t)nc * sizeof *p);
+    if (!p) return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: out of memory");
+    f->fb = p;
+    f->cap_fb = nc;
+  }
+  flex_body *b = &f->fb[f->nfb];
+  memset(b, 0, sizeof *b);
+  b->red = red;
+  b->fe = d->fe;
+  b->ntot = ntot;
+  b->nf = nf;
+  b->n = ntot - nf;
+  b->N = N;
+  b->P = csub_reduced_basis(red) + (size_t)N * nf;
+  memcpy(b->origin, d->origin, sizeof b->origin);
+  int rc = alloc_body(b);
+  if (rc == CSUB_OK) rc = operators(s->ctx, b);
+  if (rc == CSUB_OK && ((d->q0 && !finite_n(d->q0, b->n)) || (d->qdot0 && !finite_n(d->qdot0, b->n))))
+    rc = CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: flexible body initial coordinates not finite");
+  csub_index bid = -1;
+  if (rc == CSUB_OK) rc = csub_rigid_add_body(s, &bd, &bid);
+  if (rc != CSUB_OK) {
+    flex_body_clear(b);
+    return rc == CSUB_ENOMEM ? CSUB_ERROR(s->ctx, rc, "rigid: out of memory") : rc;
+  }
+  b->body = bid;
+  if (d->q0) memcpy(b->q0, d->q0, (size_t)b->n * sizeof *b->q0);
+  if (d->qdot0) memcpy(b->u0, d->qdot0, (size_t)b->n * sizeof *b->u0);
+  for (int i = 0; i < 3; i++) {
+    b->RB[i + 6 * i] += d->hub_mass;
+    for (int j = 0; j < 3; j++) b->RB[(3 + i) + 6 * (3 + j)] += d->hub_inertia[3 * i + j];
+  }
+  f->nfb++;
+  if (id) *id = bid;
+  return CSUB_OK;
+}
+
+int csub_flex_is_flex(const csub_rigid *s, csub_index b)
+{
+  if (!s->flex || b < 0) return -1;
+  if (s->flex->of_body && s->initialized) return s->flex->of_body[b];
+  for (int k = 0; k < s->flex->nfb; k++)
+    if (s->flex->fb[k].body == b) return k;
+  return -1;
+}
+
+/* Interface of flexible body k at fe point p (created on first use). */
+int csub_flex_iface(csub_rigid *s, int k, csub_index p, int *out)
+{
+  flex_body *b = &s->flex->fb[k];
+  for (int i = 0; i < b->nifc; i++)
+    if (b->ifc[i].point == p) {
+      *out = i;
+      return CSUB_OK;
+    }
+  if (p < 0 || p >= csub_fe_n_points(b->fe))
+    return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: interface point %lld out of range",
+                      (long long)p);
+  for (int dof = 0; dof < 6; dof++)
+    if (csub_fe_dof_index(b->fe, p, dof) == CSUB_FE_SLAVE)
+      return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: interface point %lld follows a rigid "
+                        "section: use its reference node", (long long)p);
+  if (b->nifc == b->cap_ifc) {
+    int nc = b->cap_ifc ? 2 * b->cap_ifc : 4;
+    flex_iface *q = realloc(b->ifc, (size_t)nc * sizeof *q);
+    if (!q) return CSUB_ENOMEM;
+    b->ifc = q;
+    b->cap_ifc = nc;
+  }
+  flex_iface *I = &b->ifc[b->nifc];
+  I->point = p;
+  I->Phi = calloc(6 * (size_t)b->n, sizeof *I->Phi);
+  if (!I->Phi) return CSUB_ENOMEM;
+  csub_real X[3];
+  csub_fe_point_coords(b->fe, p, X);
+  for (int i = 0; i < 3; i++) I->X[i] = X[i] - b->origin[i];
+  for (int dof = 0; dof < 6; dof++) {
+    csub_index r = csub_fe_dof_index(b->fe, p, dof);
+    if (r < 0) continue; /* eliminated: held at zero */
+    for (int j = 0; j < b->n; j++) I->Phi[(size_t)dof * b->n + j] = b->P[r + (size_t)b->N * j];
+  }
+  *out = b->nifc++;
+  return CSUB_OK;
+}

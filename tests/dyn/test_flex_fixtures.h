@@ -1,0 +1,60 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Fixtures of the flexible-body tests: a FREE mixed beam and its reduced basis (frame = node 0). */
+#ifndef CSUB_TEST_FLEX_FIXTURES_H
+#define CSUB_TEST_FLEX_FIXTURES_H
+#include <stdlib.h>
+
+#include "corosub/fe.h"
+#include "corosub/reduce.h"
+
+/* Beam of n elements along +x from the origin, length L, no support (every node free),
+ * tip mass on node n (0 = none). Products EA, GA, EI, ρA as in the spin-up beam. */
+static inline csub_fe_model *flex_free_beam(csub_context *ctx, int n, double L, double EA,
+                                            double GA, double EI, double rhoA, double tip_mass)
+{
+  double *X = malloc(3 * (size_t)(n + 1) * sizeof *X);
+  csub_index *conn = malloc(2 * (size_t)n * sizeof *conn);
+  if (!X || !conn) {
+    free(X);
+    free(conn);
+    return NULL;
+  }
+  for (int i = 0; i <= n; i++) {
+    X[3 * i] = L * i / n;
+    X[3 * i + 1] = X[3 * i + 2] = 0;
+  }
+  for (int e = 0; e < n; e++) conn[2 * e] = e, conn[2 * e + 1] = e + 1;
+  const double E = 2.1e11, nu = 0.3, G = E / (2 * (1 + nu));
+  csub_fe_section s = {0};
+  s.young = E;
+  s.poisson = nu;
+  s.area = EA / E;
+  s.density = rhoA / s.area;
+  s.iy = s.iz = EI / E;
+  s.torsion_j = 2 * EI / E;
+  s.shear_area_y = s.shear_area_z = GA / G;
+  s.orientation[1] = 1;
+  csub_fe_model *m = NULL;
+  int rc = csub_fe_model_create_arrays(ctx, n + 1, X, n, 2, conn, "beam_mixed", &s, &m);
+  free(X);
+  free(conn);
+  if (rc) return NULL;
+  if (tip_mass > 0 && csub_fe_add_point_mass(m, n, tip_mass, NULL)) goto fail;
+  if (csub_fe_model_finalize(m)) goto fail;
+  return m;
+fail:
+  csub_fe_model_free(&m);
+  return NULL;
+}
+
+/* Basis on interfaces {node 0 (frame), node n}: 6 frame, 6 constraint, `natural` modes. */
+static inline csub_reduced *flex_beam_basis(csub_context *ctx, csub_fe_model *fe, int n,
+                                            int natural)
+{
+  csub_index pts[2] = {0, n};
+  csub_reduce_options o = {.natural_modes = natural};
+  csub_reduced *red = NULL;
+  if (csub_reduce_build(ctx, fe, 2, pts, &o, &red, NULL)) return NULL;
+  return red;
+}
+#endif
