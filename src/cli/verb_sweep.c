@@ -153,6 +153,9 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
              r.critical_value, r.bracket_lo, r.bracket_hi, r.n_points, r.n_failed,
              r.wall_time_s);
       fprintf(stderr, "sweep: results = %s/\n", dir);
+    } else if (cli_exit_code(rc) == CSUB_EXIT_INPUT) { /* e.g. a refused --resume */
+      fprintf(stderr, "sweep: stopped by %s (see above); %s/ holds what was written before "
+              "(a refused --resume changes nothing)\n", csub_strerror(rc), dir);
     } else {
       fprintf(stderr, "sweep: failed (%s); results written so far are in %s/\n",
               csub_strerror(rc), dir);
