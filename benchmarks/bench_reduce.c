@@ -2,7 +2,9 @@
 /* bench_reduce: time to build model 1 and model 2 of the paper-like half tube (20 x 40,
  * models/tube.yaml) and the reduced force + tangent evaluation for n = 20 and 26
  * (condensed, quartic, and tied, cubic), and of model 2 with the critical modes of C±.
- * Run from the repository root. Prints `bench_reduce: key = value` lines. */
+ * Run from the repository root: bench_reduce [MODEL] [--n26]; --n26 only builds the n = 26
+ * basis (tied) and times force + tangent for tied and condensed side by side (the
+ * condensed object made from the same columns). Prints `bench_reduce: key = value` lines. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,7 +22,7 @@ static double now(void)
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static void eval_timing(const csub_reduced *red)
+static double eval_timing(const csub_reduced *red)
 {
   const int n = csub_reduced_size(red);
   csub_real *q = calloc((size_t)n, sizeof *q), *f = malloc((size_t)n * sizeof *f);
@@ -35,11 +37,17 @@ static void eval_timing(const csub_reduced *red)
   printf("bench_reduce: n = %d\nbench_reduce: force_tangent_us_n%d_%s = %.3f\n", n, n, kind,
          1e6 * t);
   free(q), free(f), free(K), free(w);
+  return t;
 }
 
 int main(int argc, char **argv)
 {
-  const char *model_file = argc > 1 ? argv[1] : "models/tube.yaml";
+  const char *model_file = "models/tube.yaml";
+  int n26_only = 0;
+  for (int i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--n26") == 0) n26_only = 1;
+    else model_file = argv[i];
+  }
   csub_context *ctx = NULL;
   csub_context_create(&ctx);
   csub_context_set_verbosity(ctx, 0);
@@ -64,6 +72,33 @@ int main(int argc, char **argv)
       {"model2", {.natural_modes = 10, .static_modes = 4}},
       {"model2_critical", {.natural_modes = 10, .static_modes = 4, .critical_modes = 1}}};
   int rc = 0;
+  if (n26_only) { /* tied and condensed force + tangent for n = 26, side by side */
+    csub_reduced *tied = NULL, *cond = NULL;
+    double t0 = now();
+    rc = csub_reduce_build(ctx, s->fe, sub->n_interfaces, pts, &cases[2].o, &tied, NULL);
+    printf("bench_reduce: n26_tied_build_s = %.3f\n", now() - t0);
+    const int n = rc ? 0 : csub_reduced_size(tied);
+    csub_mode_info *info = malloc((size_t)(n > 0 ? n : 1) * sizeof *info);
+    for (int i = 0; i < n; i++) info[i] = *csub_reduced_mode(tied, i);
+    t0 = now();
+    if (rc == CSUB_OK)
+      rc = csub_reduced_create(ctx, s->fe, n, csub_reduced_basis(tied), info,
+                               csub_reduced_n_frame(tied), CSUB_STRESS_CONDENSED, &cond);
+    printf("bench_reduce: n26_condensed_operators_s = %.3f\n", now() - t0);
+    if (rc == CSUB_OK) {
+      double tt = eval_timing(tied), tc = eval_timing(cond);
+      printf("bench_reduce: force_tangent_us_n%d: tied = %.3f, condensed = %.3f (target tied "
+             "< 20: %s)\n", n, 1e6 * tt, 1e6 * tc, 1e6 * tt < 20 ? "met" : "MISSED");
+    } else {
+      fprintf(stderr, "bench_reduce: n26: %s\n", csub_context_last_error(ctx));
+    }
+    free(info);
+    csub_reduced_free(&tied), csub_reduced_free(&cond);
+    csub_study_fe_free(&s);
+    csub_model_free(&model);
+    csub_context_free(&ctx);
+    return rc ? 1 : 0;
+  }
   for (int c = 0; c < 5; c++) {
     csub_reduced *red = NULL;
     csub_reduce_stats st;

@@ -48,14 +48,23 @@ static csub_model *load(int n_sets, const char **sets, const char *reduction)
   return m;
 }
 
+static int print_points; /* --points: every point of the reduced paths */
+static int keep_going;   /* --continue: trace on after the first limit point */
+
 typedef struct first_limit { int have; csub_real lambda; } first_limit;
 static int on_point(void *u, const csub_path_point *pt)
 {
   first_limit *t = u;
+  if (pt->type == CSUB_PATH_BIFURCATION)
+    printf("bench_reduce_tube:   bifurcation at lambda %.7g\n", pt->lambda);
+  if (print_points)
+    printf("bench_reduce_tube:   point %ld lambda %.7g type %s det %d n_unstable %lld\n",
+           pt->step, pt->lambda, csub_path_point_type_name(pt->type), pt->det_sign,
+           (long long)pt->n_unstable);
   if (pt->type == CSUB_PATH_LIMIT_MAX) {
+    if (!t->have) t->lambda = pt->lambda;
     t->have = 1;
-    t->lambda = pt->lambda;
-    return 1;
+    return !keep_going;
   }
   return 0;
 }
@@ -68,9 +77,10 @@ static double reduced_limit(const csub_reduced *red, double step0, double lmax, 
   *time_s = NAN;
   if (csub_reduced_path_create(ctx, red, &rp, &pb)) return NAN;
   first_limit t = {0};
-  csub_path_options o = {.step0 = step0, .dlambda_max = step0, .max_points = 400,
-                         .lambda_max = lmax, .no_bifurcation_detection = 1,
-                         .inertia_max_n = -1, .point_cb = on_point, .point_user = &t};
+  /* as the path study: bifurcations detected (the primary path is followed through them;
+   * the tied models have spurious ones), load steps up to 10 step0 */
+  csub_path_options o = {.step0 = step0, .dlambda_max = 10 * step0, .max_points = 2000,
+                         .lambda_max = lmax, .point_cb = on_point, .point_user = &t};
   csub_path *P = NULL;
   csub_real *x0 = calloc((size_t)pb.n, sizeof *x0);
   csub_path_result r;
@@ -143,8 +153,12 @@ int main(int argc, char **argv)
 {
   const char *sets[60];
   int n_sets = 0, full = 0;
+  double step_rel = 0.05; /* load step of the reduced paths, fraction of the Brazier load */
   for (int i = 1; i < argc; i++) {
     if (strcmp(argv[i], "--full") == 0) full = 1;
+    else if (strcmp(argv[i], "--points") == 0) print_points = 1;
+    else if (strcmp(argv[i], "--continue") == 0) keep_going = 1;
+    else if (strcmp(argv[i], "--step") == 0 && i + 1 < argc) step_rel = atof(argv[++i]);
     else if (strcmp(argv[i], "--set") == 0 && i + 1 < argc && n_sets < 60) sets[n_sets++] = argv[++i];
   }
   csub_context_create(&ctx);
@@ -193,7 +207,7 @@ int main(int argc, char **argv)
     if (!red) continue;
     double eig = NAN, tp;
     int neg = negative_at_rest(red, &eig);
-    double lim = reduced_limit(red, 0.05 * Pb, 4 * Pb, &tp);
+    double lim = reduced_limit(red, step_rel * Pb, 4 * Pb, &tp);
     printf("bench_reduce_tube: %s: n = %d, limit_N = %.7g, path_s = %.3f, negative_at_rest = %d, "
            "eig_min = %.4g\n", v[i].name, csub_reduced_size(red), lim, tp, neg, eig);
     csub_reduced_free(&red);
