@@ -11,3 +11,4 @@ csub_add_test(test_rigid_motion SOURCES test_rigid_motion.c LIBS csub_dyn LABELS
 csub_add_test(test_dyn_checkpoint SOURCES test_dyn_checkpoint.c LIBS csub_study csub_dyn LABELS unit)
 csub_add_test(test_flex_free SOURCES test_flex_free.c LIBS csub_dyn csub_reduce LABELS verify)
 csub_add_test(test_flex_jacobian SOURCES test_flex_jacobian.c LIBS csub_dyn csub_reduce LABELS unit)
+csub_add_test(test_flex_hub SOURCES test_flex_hub.c LIBS csub_dyn csub_reduce LABELS verify)

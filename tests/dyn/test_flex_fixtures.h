@@ -8,9 +8,11 @@
 #include "corosub/reduce.h"
 
 /* Beam of n elements along +x from the origin, length L, no support (every node free),
- * tip mass on node n (0 = none). Products EA, GA, EI, ρA as in the spin-up beam. */
-static inline csub_fe_model *flex_free_beam(csub_context *ctx, int n, double L, double EA,
-                                            double GA, double EI, double rhoA, double tip_mass)
+ * tip mass on node n (0 = none) with rotary inertia tip_J (diagonal, NULL = none).
+ * Products EA, GA, EI, ρA as in the spin-up beam. */
+static inline csub_fe_model *flex_free_beam_j(csub_context *ctx, int n, double L, double EA,
+                                              double GA, double EI, double rhoA,
+                                              double tip_mass, const double *tip_J)
 {
   double *X = malloc(3 * (size_t)(n + 1) * sizeof *X);
   csub_index *conn = malloc(2 * (size_t)n * sizeof *conn);
@@ -39,12 +41,18 @@ static inline csub_fe_model *flex_free_beam(csub_context *ctx, int n, double L, 
   free(X);
   free(conn);
   if (rc) return NULL;
-  if (tip_mass > 0 && csub_fe_add_point_mass(m, n, tip_mass, NULL)) goto fail;
+  if (tip_mass > 0 && csub_fe_add_point_mass(m, n, tip_mass, tip_J)) goto fail;
   if (csub_fe_model_finalize(m)) goto fail;
   return m;
 fail:
   csub_fe_model_free(&m);
   return NULL;
+}
+
+static inline csub_fe_model *flex_free_beam(csub_context *ctx, int n, double L, double EA,
+                                            double GA, double EI, double rhoA, double tip_mass)
+{
+  return flex_free_beam_j(ctx, n, L, EA, GA, EI, rhoA, tip_mass, NULL);
 }
 
 /* Basis on interfaces {node 0 (frame), node n}: 6 frame, 6 constraint, `natural` modes. */
