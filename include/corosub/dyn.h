@@ -94,6 +94,19 @@ typedef struct csub_dyn_options {
   csub_real dcj_lsetup;   /**< relative change of c_j that triggers a new Jacobian and KLU
                                refactorization (IDASetDeltaCjLSetup) [IDA's 0.25]; a larger
                                value means fewer Jacobians (docs/dynamics.md §6) */
+  csub_real damping_alpha; /**< Rayleigh damping C = αM + βK_lin on the elastic coordinates
+                               (never on the frame motion): α [1/s] [0] */
+  csub_real damping_beta;  /**< β [s] [0]. Reduced kind: β Ā_lin (the condensed linear
+                               stiffness for CONDENSED bases); full mixed kind: Kelvin–Voigt
+                               form β A_lin,σu u̇ in the stress rows (its uu block, zero for
+                               the mixed elements, on the displacement rows), which after
+                               condensation is exactly β K_lin u̇ (docs/dynamics.md §4e).
+                               With α or β > 0 the state gains the dissipated energy D
+                               (y[2n+1], D' = u̇ᵀ C u̇; reduced kind exact, full kind: the
+                               α part and the uu block only). linear_solver 1 refuses β > 0. */
+  int tangent_root;       /**< 1: root function on the lowest eigenvalue λ_1 of the reduced
+                               tangent (reduced systems only, csub_dyn_tangent_eig); IDA
+                               locates its sign changes (CSUB_DYN_TANGENT_CROSSING) [0] */
 } csub_dyn_options;
 
 /** Default options (tolerances as in brackets above, tip_point = -1, share = 1). */
@@ -126,6 +139,8 @@ typedef struct csub_dyn_quantities {
   csub_real work;         /**< work of the drive ∫τψ'dt, modelled part [J] */
   csub_real tip[3];       /**< tip point's displacement in the frame (components in the
                                rotating frame, relative to the undeformed rotating axis) [m] */
+  csub_real dissipated;   /**< energy dissipated by the Rayleigh damping ∫u̇ᵀCu̇ dt, modelled
+                               part [J] (0 without damping) */
 } csub_dyn_quantities;
 
 /**
@@ -170,9 +185,10 @@ CSUB_API int csub_dyn_create_reduced(csub_context *ctx, const csub_reduced *red,
 /** Free the system and its integrator; accepts NULL and clears the pointer. */
 CSUB_API void csub_dyn_free(csub_dyn **dyn);
 
-/** Number of substructure coordinates n (the state y has 2n + 1 entries). */
+/** Number of substructure coordinates n (the state y has 2n + 1 entries, 2n + 2 with
+ *  damping: y = [q, v, w_hub, D]). */
 CSUB_API csub_index csub_dyn_n_coords(const csub_dyn *dyn);
-/** Length of the IDA state y (2n + 1). */
+/** Length of the IDA state y (2n + 1, or 2n + 2 with Rayleigh damping). */
 CSUB_API csub_index csub_dyn_n_state(const csub_dyn *dyn);
 
 /**
@@ -189,7 +205,9 @@ CSUB_API int csub_dyn_init(csub_dyn *dyn, csub_real t0, const csub_real *q0,
 /** Result of csub_dyn_advance. */
 typedef enum csub_dyn_event {
   CSUB_DYN_REACHED = 0, /**< tout reached */
-  CSUB_DYN_TIP_BOUND    /**< the tip displacement reached opts.tip_bound (root located) */
+  CSUB_DYN_TIP_BOUND,   /**< the tip displacement reached opts.tip_bound (root located) */
+  CSUB_DYN_TANGENT_CROSSING /**< λ_1 of the reduced tangent changed sign at *tret (root
+                               located; opts.tangent_root); advance again to continue */
 } csub_dyn_event;
 
 /**
@@ -238,6 +256,21 @@ CSUB_API int csub_dyn_checkpoint_write(csub_dyn *dyn, const char *path, const cs
  */
 CSUB_API int csub_dyn_checkpoint_read(csub_dyn *dyn, const char *path, csub_real *extra,
                                       int max_extra, int *n_extra);
+
+/**
+ * Stability of the tangent at the current output state (seed Fig. 9: a bifurcation is
+ * passed where it changes). Reduced systems: λ_1, the lowest eigenvalue of
+ * sym(K̄(q) + Σ ω_m ω_l E_ml) φ = λ M̄ φ [1/s²] (reduced tangent with the centrifugal
+ * softening, relative to the reduced mass; dense LAPACK dsygv), and det_sign = the sign
+ * of ∏λ. Full systems: lowest_eig = NaN (not computed) and det_sign = the sign of
+ * det(K(q) + ω̇ M S + ω² S M S) relative to its sign at rest, from a KLU factorization
+ * (the stress block of the mixed tangent is constant, so this is (−1)^(number of negative
+ * eigenvalues of the condensed tangent): a crossing shows as a sign flip, two crossings
+ * between output rows cancel). Either pointer may be NULL.
+ * @return CSUB_OK; CSUB_EINVAL (not initialized); CSUB_ESINGULAR; CSUB_EINPUT (massless
+ *         reduced coordinates); CSUB_ENOMEM. The integration state is unchanged.
+ */
+CSUB_API int csub_dyn_tangent_eig(csub_dyn *dyn, csub_real *lowest_eig, int *det_sign);
 
 /** Integration counters so far. */
 CSUB_API void csub_dyn_get_stats(const csub_dyn *dyn, csub_dyn_stats *stats);

@@ -12,3 +12,8 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_dyn.c)
   add_executable(bench_dyn ${PROJECT_SOURCE_DIR}/benchmarks/bench_dyn.c)
   target_link_libraries(bench_dyn PRIVATE csub_study csub_dyn)
 endif()
+# The maneuver benchmark: full model vs model 2 side by side, mesh growth (docs/dynamics.md §6).
+if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_maneuver.c)
+  add_executable(bench_maneuver ${PROJECT_SOURCE_DIR}/benchmarks/bench_maneuver.c)
+  target_link_libraries(bench_maneuver PRIVATE csub_study csub_dyn)
+endif()

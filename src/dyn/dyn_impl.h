@@ -26,6 +26,16 @@ struct csub_dyn {
   /* the one Jacobian pattern (ny × ny) and the scatter maps of the kind's values */
   csub_sparse *J;
   csub_index *mapTL, *mapBL, *mapBR; /* [nnzP], -1 = not stored */
+  csub_index *mapTR;         /* [nnzP] algebraic row r, massive column c: (r, n + c) with β > 0 */
+  csub_index idiss, diagD;   /* dissipated energy D = y[2n+1] (damping), else -1 */
+  int damped;
+  /* tangent stability (csub_dyn_tangent_eig, root function) */
+  csub_real *lam;            /* [n] eigenvalues (reduced) */
+  csub_sparse *Kt;           /* full: Kq at c_j = 0 in the kind's pattern */
+  csub_real *Dt;             /* [nnzP] scratch for its Dv (d->Dv is the linear solver's) */
+  csub_klu *klu_t;
+  int det0;                  /* sign of det at rest (full), 0 = not yet */
+  int nroots, root_tip, root_tangent; /* IDA root functions and their slots (-1 none) */
   csub_index *diagTL, *diagTR, *diagBR; /* [n] */
   csub_index diagW;
   /* workspaces */
@@ -59,6 +69,10 @@ int csub_dyn_external(csub_dyn *d, csub_real t, const csub_real m[3]);
 SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d);
 /* Kq, Dv of the kind at (t, y) and c_j (stored in d->cj). */
 int csub_dyn_eval_blocks(csub_dyn *d, csub_real t, const csub_real *y, csub_real c_j);
+/* Eigenvalue workspace of a reduced system's tangent (system.c); CSUB_EINPUT if massless. */
+int csub_dyn_tangent_prepare(csub_dyn *d);
+/* Re-read the kind's algebraic flags; rebuild pattern and IDA (system.c). */
+int csub_dyn_relayout(csub_dyn *d);
 int csub_dyn_fill_jacobian(csub_dyn *d, csub_real t, const csub_real *y, const csub_real *yp,
                            csub_real c_j);
 

@@ -52,16 +52,30 @@ static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vect
   return 0;
 }
 
-/* Event: bound² − |u_tip|² crosses zero when the tip displacement reaches the bound. */
+/* Events: bound² − |u_tip|² crosses zero when the tip displacement reaches the bound;
+ * λ_1 of the reduced tangent (csub_dyn_sub_reduced_tangent_eig) crosses zero where the
+ * state in the spinning frame loses (or regains) stability. */
 static int root_fn(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype *g, void *user)
 {
-  (void)t;
   (void)yp;
   csub_dyn *d = user;
-  csub_real u[6];
-  int rc = d->kind->point_value(d->sub, N_VGetArrayPointer(y), d->opts.tip_point, u);
-  if (rc) return -1;
-  g[0] = d->opts.tip_bound * d->opts.tip_bound - (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  const csub_real *yy = N_VGetArrayPointer(y);
+  if (d->root_tip >= 0) {
+    csub_real u[6];
+    int rc = d->kind->point_value(d->sub, yy, d->opts.tip_point, u);
+    if (rc) return -1;
+    g[d->root_tip] =
+        d->opts.tip_bound * d->opts.tip_bound - (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  }
+  if (d->root_tangent >= 0) {
+    csub_dyn_frame_state fr;
+    csub_real m[3];
+    if (csub_dyn_frame_at(d, t, &fr, m)) return -1;
+    int rc = csub_dyn_sub_reduced_tangent_eig(d->sub, &fr, yy, d->lam);
+    if (rc == CSUB_ERECOVERABLE) return 1;
+    if (rc) return -1;
+    g[d->root_tangent] = d->lam[0];
+  }
   return 0;
 }
 
@@ -85,6 +99,18 @@ int csub_dyn_ida_setup(csub_dyn *d)
   csub_real *id = N_VGetArrayPointer(d->id);
   for (csub_index i = 0; i < d->n; i++) id[i] = id[d->n + i] = d->alg[i] ? 0.0 : 1.0;
   id[2 * d->n] = 1.0;
+  if (d->idiss >= 0) id[d->idiss] = 1.0;
+  d->nroots = 0;
+  d->root_tip = d->root_tangent = -1;
+  if (d->opts.tip_bound > 0 && d->opts.tip_point >= 0) d->root_tip = d->nroots++;
+  if (d->opts.tangent_root) {
+    if (d->kind != &csub_dyn_sub_reduced)
+      return CSUB_ERROR(d->ctx, CSUB_EINVAL, "dyn: tangent_root needs a reduced system "
+                        "(full systems: csub_dyn_tangent_eig at output rows)");
+    int rc = csub_dyn_tangent_prepare(d);
+    if (rc) return rc;
+    d->root_tangent = d->nroots++;
+  }
   d->A = SUNSparseMatrix(d->ny, d->ny, d->J->nnz, CSC_MAT, d->sun);
   if (d->A == NULL) return CSUB_ENOMEM;
   d->LS = d->opts.linear_solver == 1 ? SUNLinSol_KLU(d->y, d->A, d->sun) : csub_dyn_linsol_klu(d);
@@ -107,8 +133,7 @@ int csub_dyn_ida_setup(csub_dyn *d)
     f = IDASetDeltaCjLSetup(d->ida, d->opts.dcj_lsetup);
   if (f == IDA_SUCCESS && d->opts.initial_step > 0)
     f = IDASetInitStep(d->ida, d->opts.initial_step);
-  if (f == IDA_SUCCESS && d->opts.tip_bound > 0 && d->opts.tip_point >= 0)
-    f = IDARootInit(d->ida, 1, root_fn);
+  if (f == IDA_SUCCESS && d->nroots > 0) f = IDARootInit(d->ida, d->nroots, root_fn);
   if (f != IDA_SUCCESS)
     return CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDA set-up failed (flag %d)", f);
   return CSUB_OK;
@@ -192,7 +217,12 @@ int csub_dyn_advance(csub_dyn *d, csub_real tout, csub_real *tret, int *event)
   }
   d->t = tr;
   if (tret) *tret = tr;
-  if (f == IDA_ROOT_RETURN && event) *event = CSUB_DYN_TIP_BOUND;
+  if (f == IDA_ROOT_RETURN && event) {
+    int found[2] = {0, 0};
+    IDAGetRootInfo(d->ida, found);
+    *event = d->root_tip >= 0 && found[d->root_tip] ? CSUB_DYN_TIP_BOUND
+                                                    : CSUB_DYN_TANGENT_CROSSING;
+  }
   return CSUB_OK;
 }
 

@@ -26,7 +26,8 @@ static void reduced_values(csub_dyn *d)
   for (csub_index c = 0; c < d->n; c++)
     for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1]; k++) {
       csub_index r = d->Prow[k];
-      R[k] = d->Kq[k] + ((d->alg[r] || d->alg[c]) ? 0 : d->cj * d->Dv[k]);
+      /* algebraic rows see Dv only under Kelvin–Voigt damping (stress rows ∝ u̇) */
+      R[k] = d->Kq[k] + ((d->alg[c] || (d->alg[r] && d->mapTR[k] < 0)) ? 0 : d->cj * d->Dv[k]);
     }
 }
 
@@ -64,7 +65,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
     if (bc == 0) continue;
     for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1]; k++) {
       csub_index r = d->Prow[k];
-      if (!d->alg[r]) xr[r] += d->Dv[k] * bc;
+      if (!d->alg[r] || (!d->alg[c] && d->mapTR[k] >= 0)) xr[r] += d->Dv[k] * bc;
     }
   }
   int rc = csub_klu_solve(d->klu, xr, 1);
@@ -76,6 +77,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
     xx[i] = xq;
   }
   xx[2 * n] = w;
+  if (d->idiss >= 0) xx[d->idiss] = bb[d->idiss] / d->cj;
   return SUNLS_SUCCESS;
 }
 

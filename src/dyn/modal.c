@@ -47,10 +47,55 @@ fail:
   return rc;
 }
 
+int csub_dyn_modal_condense(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_real *f_max_hz)
+{
+  if (n_stiff) *n_stiff = 0;
+  if (f_max_hz) *f_max_hz = 0;
+  if (d == NULL || d->kind != &csub_dyn_sub_reduced || d->initialized) return CSUB_EINVAL;
+  csub_index n = d->n;
+  csub_real *w2 = malloc((size_t)n * sizeof *w2);
+  if (w2 == NULL) return CSUB_ENOMEM;
+  int rc = csub_dyn_sub_reduced_modal(d->ctx, d->sub, w2), ns = 0;
+  if (rc == CSUB_OK && w2[0] < -1e-9 * fabs(w2[n - 1])) {
+    /* an indefinite linear pencil: the reduced model is unstable at rest (e.g. TIED static
+     * modes, whose stress parts are not the linear stresses of their displacements) */
+    rc = CSUB_ERROR(d->ctx, CSUB_EINPUT, "dyn: the reduced model is unstable at rest: its "
+                    "linear pencil has the negative eigenvalue (%.4g Hz)^2 (TIED stresses of "
+                    "static modes? use the CONDENSED form for dynamics)",
+                    sqrt(-w2[0]) / two_pi);
+  }
+  for (csub_index i = 0; rc == CSUB_OK && i < n; i++) {
+    csub_real f = sqrt(fmax(w2[i], 0)) / two_pi;
+    if (f_max_hz && f > *f_max_hz) *f_max_hz = f;
+    int qs = f_cut_hz > 0 && f > f_cut_hz;
+    if (qs) {
+      rc = csub_dyn_sub_reduced_quasistatic(d->sub, i);
+      ns++;
+    }
+    csub_log(d->ctx, 2, "dyn: modal = %lld, f_hz = %.6g, %s", (long long)i, f,
+             qs ? "quasi-static" : "dynamic");
+  }
+  free(w2);
+  if (rc == CSUB_OK && ns > 0) rc = csub_dyn_relayout(d);
+  if (rc == CSUB_OK && n_stiff) *n_stiff = ns;
+  return rc;
+}
+
 void csub_dyn_basis_coords(const csub_dyn *d, const csub_real *y, csub_real *q)
 {
   if (d->kind == &csub_dyn_sub_reduced) csub_dyn_sub_reduced_to_basis(d->sub, y, q);
   else memcpy(q, y, (size_t)d->n * sizeof *q);
+}
+
+csub_real csub_dyn_modal_auto_quasistatic(const csub_reduced *red)
+{
+  csub_real fmin = 0;
+  for (int i = 0; i < csub_reduced_size(red); i++) {
+    const csub_mode_info *mi = csub_reduced_mode(red, i);
+    if (mi && mi->kind == CSUB_MODE_NATURAL && mi->value > 0 && (fmin == 0 || mi->value < fmin))
+      fmin = mi->value;
+  }
+  return 0.9 * fmin;
 }
 
 csub_real csub_dyn_modal_auto_cutoff(const csub_reduced *red)

@@ -25,6 +25,16 @@
  */
 int csub_dyn_modal_filter(csub_dyn *dyn, csub_real f_cut_hz, int *n_stiff, csub_real *f_max_hz);
 
+/*
+ * As csub_dyn_modal_filter, but the coordinates with ω/2π > f_cut_hz become QUASI-STATIC:
+ * algebraic variables without relative inertia, whose rows (stiffness, the rigid-body,
+ * centrifugal and Coriolis loads) are solved at every step — the static-correction
+ * reading of the static modes (their 1–20 kHz vibration is removed, their quasi-static
+ * response kept exactly). Rebuilds the Jacobian pattern and IDA. Call after creation,
+ * before csub_dyn_init. Returns as csub_dyn_modal_filter (CSUB_EINVAL also after init).
+ */
+int csub_dyn_modal_condense(csub_dyn *dyn, csub_real f_cut_hz, int *n_stiff, csub_real *f_max_hz);
+
 /* Ψ's non-frame coordinates q [n] (csub_reduced_expand, participation factors) of the
  * state's coordinates y[0..n−1]: q = V η after csub_dyn_modal_filter, else a copy.
  * Full systems: a copy. */
@@ -34,5 +44,11 @@ void csub_dyn_basis_coords(const csub_dyn *dyn, const csub_real *y, csub_real *q
  * columns (the static and derivative modes sit above it); 0 if there is none
  * (nothing filtered). */
 csub_real csub_dyn_modal_auto_cutoff(const csub_reduced *red);
+
+/* The default quasi-static cutoff of `corosub run` [Hz]: 0.9 × the lowest fixed-interface
+ * natural frequency among the basis' columns, so every internal mode (natural, static,
+ * critical) responds quasi-statically and the pencil modes carried by the interface motion
+ * below it stay dynamic (docs/dynamics.md §4d); 0 if the basis has no natural mode. */
+csub_real csub_dyn_modal_auto_quasistatic(const csub_reduced *red);
 
 #endif

@@ -23,6 +23,10 @@ typedef struct full_sub {
   csub_real *SMS[9];        /* [nnz] values of S(b_m) M S(b_l), index 3m + l */
   csub_index *tpos;         /* [nnz] position of the transposed entry */
   csub_real *w, *acc, *Mw, *Macc, *tmp; /* [n] workspaces */
+  /* Rayleigh damping (full_set_damping): C = α M + β A_lin on the massive columns */
+  csub_real alpha, beta;
+  csub_real *Alin;          /* [nnz] tangent at z = 0, NULL without β */
+  csub_real *vm;            /* [n] v with the massless entries zeroed */
 } full_sub;
 
 /* out = S(Ω) x: Ω × (each point's displacement part of x), zero on other dofs. */
@@ -132,6 +136,53 @@ static int finite_all(const csub_real *x, csub_index n)
   return 1;
 }
 
+/* f += α M v̂ + β A_lin v̂, v̂ = v on the massive coordinates (0 on stresses): Rayleigh
+ * damping on the elastic coordinates; on the stress rows β A_σu u̇ is the Kelvin–Voigt
+ * form σ = H⁻¹B(u + βu̇), which condenses to β K_lin u̇ (the mixed uu block is zero). */
+static void damping_add(full_sub *s, const csub_real *v, csub_real *f)
+{
+  for (csub_index i = 0; i < s->n; i++) s->vm[i] = s->alg[i] ? 0 : v[i];
+  const csub_sparse *M = s->M;
+  for (csub_index c = 0; c < s->n; c++) {
+    csub_real vc = s->vm[c];
+    if (vc == 0) continue;
+    for (csub_index k = M->colptr[c]; k < M->colptr[c + 1]; k++)
+      f[M->rowind[k]] += (s->alpha * M->values[k] + (s->Alin ? s->beta * s->Alin[k] : 0)) * vc;
+  }
+}
+
+/* v̂ᵀ (α M + β A_lin,uu) v̂: the dissipation of the α part and of the uu block (the
+ * stress-row Kelvin–Voigt part dissipates β u̇ᵀK_lin u̇, which is not evaluated here). */
+static csub_real full_dissipation(void *self, const csub_real *v)
+{
+  full_sub *s = self;
+  const csub_sparse *M = s->M;
+  csub_real p = 0;
+  for (csub_index c = 0; c < s->n; c++) {
+    if (s->alg[c] || v[c] == 0) continue;
+    for (csub_index k = M->colptr[c]; k < M->colptr[c + 1]; k++) {
+      csub_index r = M->rowind[k];
+      if (s->alg[r]) continue;
+      p += v[r] * (s->alpha * M->values[k] + (s->Alin ? s->beta * s->Alin[k] : 0)) * v[c];
+    }
+  }
+  return p;
+}
+
+static int full_set_damping(void *self, csub_real alpha, csub_real beta)
+{
+  full_sub *s = self;
+  s->alpha = alpha;
+  s->beta = beta;
+  s->vm = calloc((size_t)s->n, sizeof *s->vm);
+  if (s->vm == NULL) return CSUB_ENOMEM;
+  if (!(beta > 0)) return CSUB_OK;
+  s->Alin = malloc((size_t)s->nnz * sizeof *s->Alin);
+  if (s->Alin == NULL) return CSUB_ENOMEM;
+  memset(s->tmp, 0, (size_t)s->n * sizeof *s->tmp);
+  return csub_fe_tangent_values(s->fe, s->tmp, s->Alin);
+}
+
 /* f = f_int(q) + M ẏ' + S(Ω) M ẏ: the Lagrange equations (seed Eq. 24) of
  * T = ½ ẏᵀMẏ (Eq. 19) with ẏ = w; ∂T/∂q = S(Ω)ᵀ M w = −S(Ω) M w. */
 static int full_forces(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
@@ -149,6 +200,7 @@ static int full_forces(void *self, const csub_dyn_frame_state *fr, const csub_re
   s_apply(s, fr->omega, s->Mw, s->tmp);
   for (csub_index i = 0; i < s->n; i++) f[i] += s->Macc[i] + s->tmp[i];
   if (Ldot) momentum(s, q, v, s->Mw, s->Macc, Ldot);
+  if (v && (s->alpha > 0 || s->Alin)) damping_add(s, v, f);
   return finite_all(f, s->n) ? CSUB_OK : CSUB_ERECOVERABLE;
 }
 
@@ -184,6 +236,12 @@ static int full_jacobian(void *self, const csub_dyn_frame_state *fr, const csub_
       for (csub_index k = 0; k < s->nnz; k++) Kq[k] += c * B[k];
     }
   }
+  if (s->alpha > 0 || s->Alin) /* ∂(C v̂)/∂v on the massive columns (c_j-free) */
+    for (csub_index c = 0; c < s->n; c++) {
+      if (s->alg[c]) continue;
+      for (csub_index k = s->M->colptr[c]; k < s->M->colptr[c + 1]; k++)
+        Dv[k] += s->alpha * M[k] + (s->Alin ? s->beta * s->Alin[k] : 0);
+    }
   return finite_all(Kq, s->nnz) ? CSUB_OK : CSUB_ERECOVERABLE;
 }
 
@@ -233,6 +291,8 @@ static void full_destroy(void *self)
   for (int m = 0; m < 3; m++) free(s->MS[m]);
   for (int m = 0; m < 9; m++) free(s->SMS[m]);
   free(s->tpos);
+  free(s->Alin);
+  free(s->vm);
   free(s->w);
   free(s->acc);
   free(s->Mw);
@@ -243,7 +303,8 @@ static void full_destroy(void *self)
 
 const csub_dyn_sub_kind csub_dyn_sub_full = {
     "full",         full_n,        full_alg,        full_pattern,     full_forces,
-    full_jacobian,  full_energies, full_body_force, full_point_value, full_destroy};
+    full_jacobian,  full_energies, full_body_force, full_point_value, full_destroy,
+    full_set_damping, full_dissipation};
 
 /* Add scale·value at (row, col) of the pattern; CSUB_EINTERNAL if it is not there. */
 static int add_at(const full_sub *s, csub_real *V, csub_index row, csub_index col, csub_real val)

@@ -53,6 +53,12 @@ typedef struct red_sub {
   csub_real *V;                   /* n × n, NULL = identity (η = q) */
   csub_real *PV;                  /* N × n: P V (owned; s->P points here then) */
   csub_real *qv, *fv, *Kv, *Tv;   /* [n], [n], n², n² */
+  /* tangent eigenvalues (csub_dyn_sub_reduced_tangent_eig): dsygv workspaces */
+  csub_real *eK, *eM, *ework;     /* n², n², elwork */
+  int elwork;
+  /* Rayleigh damping C = α M̄ + β Ā_lin (sub_reduced_damping): NULL = none */
+  csub_real *Cd;                  /* n × n */
+  int n_qs;                       /* quasi-static coordinates (alg set by ..._quasistatic) */
 } red_sub;
 
 static void matvec(int n, int m, const csub_real *A, const csub_real *x, csub_real s, csub_real *y)
@@ -210,6 +216,10 @@ static int red_forces(void *self, const csub_dyn_frame_state *fr, const csub_rea
   if (rc) return rc;
   csub_real om[3] = {0}, omd[3] = {0}, xi[6], xid[6];
   axis_rates(s, fr, om, omd, xi, xid);
+  if (vdot && s->n_qs > 0) { /* quasi-static coordinates carry no relative inertia */
+    for (int i = 0; i < n; i++) s->c[i] = s->alg[i] ? 0 : vdot[i];
+    vdot = s->c;
+  }
   if (vdot) matvec(n, n, s->Mr, vdot, 1, f);
   matvec(n, 6, s->C, xid, 1, f);
   for (int m = 0; m < s->nb; m++) {
@@ -254,7 +264,42 @@ static int red_forces(void *self, const csub_dyn_frame_state *fr, const csub_rea
       for (int k = 0; k < 3; k++) Ldot[3 + k] += Lm * s->basis[m][k];
     }
   }
+  if (v && s->Cd) { /* Rayleigh damping C̄ v̂ (massive coordinates only) */
+    for (int i = 0; i < n; i++) s->b[i] = s->alg[i] ? 0 : v[i];
+    matvec(n, n, s->Cd, s->b, 1, f);
+  }
   return finite_all(f, n) ? CSUB_OK : CSUB_ERECOVERABLE;
+}
+
+/* C̄ = α M̄ + β Ā_lin in the current coordinates (Ā_lin: the tangent at q = 0, i.e. the
+ * condensed linear stiffness for CONDENSED bases). */
+static int red_set_damping(void *self, csub_real alpha, csub_real beta)
+{
+  red_sub *s = self;
+  int n = s->n;
+  size_t nn = (size_t)n * n;
+  if (s->Cd == NULL && (s->Cd = calloc(nn, sizeof *s->Cd)) == NULL) return CSUB_ENOMEM;
+  memset(s->a, 0, (size_t)n * sizeof *s->a);
+  int rc = internal(s, s->a, NULL, s->Cd);
+  if (rc) return rc;
+  for (int j = 0; j < n; j++)
+    for (int i = 0; i <= j; i++) {
+      csub_real k = 0.5 * (s->Cd[i + (size_t)n * j] + s->Cd[j + (size_t)n * i]);
+      csub_real c = alpha * s->Mr[i + (size_t)n * j] + beta * k;
+      s->Cd[i + (size_t)n * j] = s->Cd[j + (size_t)n * i] = c;
+    }
+  return CSUB_OK;
+}
+
+static csub_real red_dissipation(void *self, const csub_real *v)
+{
+  red_sub *s = self;
+  if (s->Cd == NULL) return 0;
+  int n = s->n;
+  for (int i = 0; i < n; i++) s->b[i] = s->alg[i] ? 0 : v[i];
+  memset(s->c, 0, (size_t)n * sizeof *s->c);
+  matvec(n, n, s->Cd, s->b, 1, s->c);
+  return dot(n, s->b, s->c);
 }
 
 /* Kq = K̄(q) + Σ ω̇_m G_m + Σ ω_m ω_l E_ml;  Dv = Σ ω_m (G_m − G_mᵀ) + c_j M̄. */
@@ -281,6 +326,10 @@ static int red_jacobian(void *self, const csub_dyn_frame_state *fr, const csub_r
       for (size_t k = 0; k < nn; k++) Kq[k] += c * s->E[3 * m + l][k];
     }
   }
+  if (s->Cd) /* ∂(C̄ v̂)/∂v on the massive columns */
+    for (int j = 0; j < s->n; j++)
+      if (!s->alg[j])
+        for (int i = 0; i < s->n; i++) Dv[i + (size_t)s->n * j] += s->Cd[i + (size_t)s->n * j];
   return finite_all(Kq, (csub_index)nn) ? CSUB_OK : CSUB_ERECOVERABLE;
 }
 
@@ -388,12 +437,17 @@ static void red_destroy(void *self)
   free(s->fv);
   free(s->Kv);
   free(s->Tv);
+  free(s->eK);
+  free(s->eM);
+  free(s->ework);
+  free(s->Cd);
   free(s);
 }
 
 const csub_dyn_sub_kind csub_dyn_sub_reduced = {
     "reduced",    red_n,        red_alg,        red_pattern,     red_forces,
-    red_jacobian, red_energies, red_body_force, red_point_value, red_destroy};
+    red_jacobian, red_energies, red_body_force, red_point_value, red_destroy,
+    red_set_damping, red_dissipation};
 
 /* ----------------------------------------------------------------- set-up */
 
@@ -661,6 +715,7 @@ int csub_dyn_sub_reduced_modal(csub_context *ctx, void *self, csub_real *omega2)
   }
   memcpy(B, s->C, 6 * (size_t)n * sizeof *B);
   mat_tn(n, n, 6, A, B, s->C);
+  if (s->Cd) congruence(n, A, s->Cd, s->Tv);
   /* P V for the output (point values) */
   memset(PV, 0, (size_t)s->N * n * sizeof *PV);
   for (int j = 0; j < n; j++) matvec((int)s->N, n, s->P, A + (size_t)n * j, 1, PV + (size_t)s->N * j);
@@ -686,4 +741,77 @@ void csub_dyn_sub_reduced_to_basis(const void *self, const csub_real *eta, csub_
   }
   memset(q, 0, (size_t)s->n * sizeof *q);
   matvec(s->n, s->n, s->V, eta, 1, q);
+}
+
+/*
+ * Eigenvalues of the reduced tangent pencil at the state q, ascending [1/s²]:
+ *     sym(K̄(q) + Σ ω_m ω_l E_ml) φ = λ M̄ φ,
+ * K̄(q) the tangent of the reduced strain energy, E the centrifugal softening
+ * (Pᵀ S M S P ≤ 0), the Euler term ω̇ G (not symmetric, not a stiffness) left out.
+ * λ_1 < 0 means the instantaneous state in the spinning frame is unstable (seed
+ * Fig. 9: a bifurcation passed). dsygv on preallocated workspaces (no allocation
+ * after the first call's workspace query, which runs at creation).
+ */
+int csub_dyn_sub_reduced_tangent_eig(void *self, const csub_dyn_frame_state *fr,
+                                     const csub_real *q, csub_real *lambda)
+{
+  red_sub *s = self;
+  int n = s->n;
+  size_t nn = (size_t)n * n;
+  if (s->ework == NULL) return CSUB_EINVAL;
+  if (!finite_all(q, n)) return CSUB_ERECOVERABLE;
+  int rc = internal(s, q, NULL, s->eK);
+  if (rc) return rc;
+  csub_real om[3] = {0}, omd[3] = {0}, xi[6];
+  axis_rates(s, fr, om, omd, xi, NULL);
+  for (int m = 0; m < s->nb; m++)
+    for (int l = 0; l < s->nb; l++) {
+      csub_real c = om[m] * om[l];
+      if (c != 0)
+        for (size_t k = 0; k < nn; k++) s->eK[k] += c * s->E[3 * m + l][k];
+    }
+  for (int j = 0; j < n; j++)
+    for (int i = 0; i < j; i++) {
+      csub_real a = 0.5 * (s->eK[i + (size_t)n * j] + s->eK[j + (size_t)n * i]);
+      s->eK[i + (size_t)n * j] = s->eK[j + (size_t)n * i] = a;
+    }
+  memcpy(s->eM, s->Mr, nn * sizeof *s->eM);
+  lapack_int info = LAPACKE_dsygv_work(LAPACK_COL_MAJOR, 1, 'N', 'U', n, s->eK, n, s->eM, n,
+                                       lambda, s->ework, s->elwork);
+  return info == 0 ? CSUB_OK : CSUB_ESINGULAR;
+}
+
+/* Workspace of csub_dyn_sub_reduced_tangent_eig (LAPACK's query); CSUB_EINPUT when a
+ * coordinate is massless (M̄ singular: SPLIT stresses). */
+int csub_dyn_sub_reduced_tangent_setup(csub_context *ctx, void *self)
+{
+  red_sub *s = self;
+  int n = s->n;
+  for (int i = 0; i < n && s->V == NULL; i++) /* modal coordinates all have a mass */
+    if (s->alg[i])
+      return CSUB_ERROR(ctx, CSUB_EINPUT, "dyn: tangent eigenvalues need a mass on every "
+                        "coordinate (SPLIT stress columns are massless)");
+  if (s->ework) return CSUB_OK;
+  size_t nn = (size_t)n * n;
+  s->eK = calloc(nn, sizeof *s->eK);
+  s->eM = calloc(nn, sizeof *s->eM);
+  if (!s->eK || !s->eM) return CSUB_ENOMEM;
+  csub_real wq = 0, lam = 0;
+  lapack_int info = LAPACKE_dsygv_work(LAPACK_COL_MAJOR, 1, 'N', 'U', n, s->eK, n, s->eM, n,
+                                       &lam, &wq, -1);
+  s->elwork = info == 0 && wq >= 3 * n ? (int)wq : 3 * n + 1;
+  s->ework = malloc((size_t)s->elwork * sizeof *s->ework);
+  return s->ework ? CSUB_OK : CSUB_ENOMEM;
+}
+
+/* Make modal coordinate i quasi-static: an algebraic variable without relative inertia
+ * (its row keeps the stiffness, the rigid-body, centrifugal and Coriolis loads).
+ * Needs modal coordinates (M̄ = I, so no inertia couples it to the others). */
+int csub_dyn_sub_reduced_quasistatic(void *self, csub_index i)
+{
+  red_sub *s = self;
+  if (s->V == NULL || i < 0 || i >= s->n) return CSUB_EINVAL;
+  if (!s->alg[i]) s->n_qs++;
+  s->alg[i] = 1;
+  return CSUB_OK;
 }

@@ -47,6 +47,13 @@ typedef struct csub_dyn_sub_kind {
   /* Displacement [m] and small rotation [rad] of fe point p in the frame. */
   int (*point_value)(const void *self, const csub_real *q, csub_index point, csub_real u[6]);
   void (*destroy)(void *self);
+  /* Rayleigh damping C = α M + β K_lin on the massive coordinates (may be NULL: the kind
+   * has none). After it, forces add C v̂ and jacobian adds C to Dv (v̂ = v with the
+   * algebraic entries zeroed; rows of algebraic coordinates get the Kelvin–Voigt term
+   * β K_lin v̂). Call once, before the pattern is used. */
+  int (*set_damping)(void *self, csub_real alpha, csub_real beta);
+  /* Dissipation rate v̂ᵀ C v̂ [W] of the damping set above (0 without). */
+  csub_real (*dissipation)(void *self, const csub_real *v);
 } csub_dyn_sub_kind;
 
 /* The full finite-element kind. `axes` (n_axes = 1 or 3, orthonormal) spans the
@@ -72,5 +79,16 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
 int csub_dyn_sub_reduced_modal(csub_context *ctx, void *self, csub_real *omega2);
 /* q = V η (Ψ's non-frame coordinates of the state's coordinates; a copy if not modal). */
 void csub_dyn_sub_reduced_to_basis(const void *self, const csub_real *eta, csub_real *q);
+
+/* Modal coordinate i of the reduced kind becomes quasi-static (algebraic, no relative
+ * inertia); after csub_dyn_sub_reduced_modal only (CSUB_EINVAL otherwise). */
+int csub_dyn_sub_reduced_quasistatic(void *self, csub_index i);
+
+/* Tangent eigenvalues of the reduced kind (sub_reduced.c): lambda[n] ← ascending eigenvalues
+ * [1/s²] of sym(K̄(q) + Σ ω_m ω_l E_ml) relative to M̄ in the state's coordinates. Call
+ * csub_dyn_sub_reduced_tangent_setup once first (CSUB_EINPUT: massless coordinates). */
+int csub_dyn_sub_reduced_tangent_setup(csub_context *ctx, void *self);
+int csub_dyn_sub_reduced_tangent_eig(void *self, const csub_dyn_frame_state *fr,
+                                     const csub_real *q, csub_real *lambda);
 
 #endif

@@ -66,6 +66,11 @@ static int build_pattern(csub_dyn *d)
     }
   }
   if (rc == CSUB_OK) rc = csub_sparse_pattern_add_entry(p, 2 * n, 2 * n);
+  if (rc == CSUB_OK && d->idiss >= 0) rc = csub_sparse_pattern_add_entry(p, d->idiss, d->idiss);
+  /* Kelvin–Voigt damping: algebraic (stress) rows depend on the velocities */
+  for (csub_index c = 0; c < n && rc == CSUB_OK && d->opts.damping_beta > 0; c++)
+    for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1] && rc == CSUB_OK; k++)
+      if (d->alg[d->Prow[k]] && !d->alg[c]) rc = csub_sparse_pattern_add_entry(p, d->Prow[k], n + c);
   if (rc == CSUB_OK) rc = csub_sparse_pattern_finalize(p, &d->J);
   csub_sparse_pattern_free(&p);
   if (rc) return rc;
@@ -73,10 +78,12 @@ static int build_pattern(csub_dyn *d)
   d->mapTL = malloc(np * sizeof *d->mapTL);
   d->mapBL = malloc(np * sizeof *d->mapBL);
   d->mapBR = malloc(np * sizeof *d->mapBR);
+  d->mapTR = malloc(np * sizeof *d->mapTR);
   d->diagTL = malloc((size_t)n * sizeof *d->diagTL);
   d->diagTR = malloc((size_t)n * sizeof *d->diagTR);
   d->diagBR = malloc((size_t)n * sizeof *d->diagBR);
-  if (!d->mapTL || !d->mapBL || !d->mapBR || !d->diagTL || !d->diagTR || !d->diagBR)
+  if (!d->mapTL || !d->mapBL || !d->mapBR || !d->mapTR || !d->diagTL || !d->diagTR ||
+      !d->diagBR)
     return CSUB_ENOMEM;
   for (csub_index c = 0; c < n; c++)
     for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1]; k++) {
@@ -84,6 +91,9 @@ static int build_pattern(csub_dyn *d)
       d->mapTL[k] = d->alg[r] ? csub_sparse_find(d->J, r, c) : -1;
       d->mapBL[k] = d->alg[r] ? -1 : csub_sparse_find(d->J, n + r, c);
       d->mapBR[k] = d->alg[r] ? -1 : csub_sparse_find(d->J, n + r, n + c);
+      d->mapTR[k] = d->alg[r] && !d->alg[c] && d->opts.damping_beta > 0
+                        ? csub_sparse_find(d->J, r, n + c)
+                        : -1;
     }
   for (csub_index i = 0; i < n; i++) {
     d->diagTL[i] = d->alg[i] ? -1 : csub_sparse_find(d->J, i, i);
@@ -91,6 +101,7 @@ static int build_pattern(csub_dyn *d)
     d->diagBR[i] = d->alg[i] ? csub_sparse_find(d->J, n + i, n + i) : -1;
   }
   d->diagW = csub_sparse_find(d->J, 2 * n, 2 * n);
+  d->diagD = d->idiss >= 0 ? csub_sparse_find(d->J, d->idiss, d->idiss) : -1;
   return CSUB_OK;
 }
 
@@ -134,6 +145,7 @@ int csub_dyn_residual(csub_dyn *d, csub_real t, const csub_real *y, const csub_r
   const csub_real *a = d->motion.axis;
   csub_real tau = a[0] * Ld[3] + a[1] * Ld[4] + a[2] * Ld[5];
   F[2 * n] = yp[2 * n] - tau * m[1];
+  if (d->idiss >= 0) F[d->idiss] = yp[d->idiss] - d->kind->dissipation(d->sub, y + n);
   for (csub_index i = 0; i < d->ny; i++)
     if (!isfinite(F[i])) return CSUB_ERECOVERABLE;
   return CSUB_OK;
@@ -162,6 +174,7 @@ int csub_dyn_fill_jacobian(csub_dyn *d, csub_real t, const csub_real *y, const c
     if (d->mapTL[k] >= 0) J[d->mapTL[k]] += d->Kq[k];
     if (d->mapBL[k] >= 0) J[d->mapBL[k]] += d->Kq[k];
     if (d->mapBR[k] >= 0) J[d->mapBR[k]] += d->Dv[k];
+    if (d->mapTR[k] >= 0) J[d->mapTR[k]] += d->Dv[k];
   }
   for (csub_index i = 0; i < n; i++) {
     if (d->alg[i]) {
@@ -172,6 +185,7 @@ int csub_dyn_fill_jacobian(csub_dyn *d, csub_real t, const csub_real *y, const c
     }
   }
   J[d->diagW] = c_j;
+  if (d->diagD >= 0) J[d->diagD] = c_j; /* D's coupling left out, as w_hub's */
   return CSUB_OK;
 }
 
@@ -205,6 +219,7 @@ int csub_dyn_eval_quantities(csub_dyn *d, csub_real t, const csub_real *y, const
   rc = d->kind->energies(d->sub, &fr, y, y + n, &q->kinetic, &q->strain, NULL);
   if (rc) return rc;
   q->work = y[2 * n];
+  q->dissipated = d->idiss >= 0 ? y[d->idiss] : 0;
   if (d->opts.tip_point >= 0) {
     csub_real u[6];
     rc = d->kind->point_value(d->sub, y, d->opts.tip_point, u);
@@ -266,7 +281,25 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
   rc = make(ctx, arg, d->motion.origin, axes, &d->sub);
   if (rc) goto fail;
   d->n = d->kind->n_coords(d->sub);
-  d->ny = 2 * d->n + 1;
+  d->damped = d->opts.damping_alpha > 0 || d->opts.damping_beta > 0;
+  d->idiss = d->damped ? 2 * d->n + 1 : -1;
+  d->ny = 2 * d->n + 1 + (d->damped ? 1 : 0);
+  if (d->damped) {
+    rc = CSUB_EINVAL;
+    if (!(d->opts.damping_alpha >= 0) || !(d->opts.damping_beta >= 0) ||
+        d->kind->set_damping == NULL) {
+      rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: damping alpha = %g, beta = %g: must be >= 0 "
+                      "(and the %s kind must support it)", d->opts.damping_alpha,
+                      d->opts.damping_beta, d->kind->name);
+      goto fail;
+    }
+    if (d->opts.damping_beta > 0 && d->opts.linear_solver == 1) {
+      rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: beta damping needs linear_solver 0");
+      goto fail;
+    }
+    if ((rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, d->opts.damping_beta)))
+      goto fail;
+  }
   rc = CSUB_ENOMEM;
   d->alg = malloc((size_t)d->n);
   if (d->alg == NULL) goto fail;
@@ -286,6 +319,27 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
   return CSUB_OK;
 fail:
   csub_dyn_free(&d);
+  return rc;
+}
+
+/* The kind's algebraic flags changed (quasi-static coordinates): re-read them, rebuild the
+ * Jacobian pattern and the IDA objects. Before csub_dyn_init only. */
+int csub_dyn_relayout(csub_dyn *d)
+{
+  if (d->initialized) return CSUB_EINVAL;
+  for (csub_index i = 0; i < d->n; i++) d->alg[i] = (unsigned char)d->kind->algebraic(d->sub, i);
+  csub_sparse_free(&d->J);
+  free(d->mapTL);
+  free(d->mapBL);
+  free(d->mapBR);
+  free(d->diagTL);
+  free(d->diagTR);
+  free(d->diagBR);
+  free(d->mapTR);
+  d->mapTL = d->mapBL = d->mapBR = d->mapTR = d->diagTL = d->diagTR = d->diagBR = NULL;
+  csub_dyn_ida_free(d);
+  int rc = build_pattern(d);
+  if (rc == CSUB_OK) rc = csub_dyn_ida_setup(d);
   return rc;
 }
 
@@ -334,9 +388,14 @@ void csub_dyn_free(csub_dyn **dp)
   free(d->mapTL);
   free(d->mapBL);
   free(d->mapBR);
+  free(d->mapTR);
   free(d->diagTL);
   free(d->diagTR);
   free(d->diagBR);
+  free(d->lam);
+  csub_sparse_free(&d->Kt);
+  free(d->Dt);
+  csub_klu_free(&d->klu_t);
   free(d->f);
   free(d->fext);
   free(d->Kq);
@@ -345,4 +404,60 @@ void csub_dyn_free(csub_dyn **dp)
   free(d->F);
   free(d);
   *dp = NULL;
+}
+
+/* Tangent stability at the output state (dyn.h): reduced λ_1 by dsygv, full det sign by KLU. */
+int csub_dyn_tangent_eig(csub_dyn *d, csub_real *lowest, int *det_sign)
+{
+  if (lowest) *lowest = NAN;
+  if (det_sign) *det_sign = 0;
+  if (d == NULL || !d->initialized) return CSUB_EINVAL;
+  const csub_real *y = N_VGetArrayPointer(d->y);
+  csub_dyn_frame_state fr;
+  csub_real m[3];
+  int rc = csub_dyn_frame_at(d, d->t, &fr, m);
+  if (rc) return rc;
+  if (d->kind == &csub_dyn_sub_reduced) {
+    if ((rc = csub_dyn_tangent_prepare(d))) return rc;
+    if ((rc = csub_dyn_sub_reduced_tangent_eig(d->sub, &fr, y, d->lam))) return rc;
+    int sg = 1;
+    for (csub_index i = 0; i < d->n; i++) sg *= d->lam[i] < 0 ? -1 : 1;
+    if (lowest) *lowest = d->lam[0];
+    if (det_sign) *det_sign = sg;
+    return CSUB_OK;
+  }
+  if (d->Kt == NULL) {
+    rc = csub_sparse_create_csc(d->ctx, d->n, d->n, d->Pcol, d->Prow, NULL, &d->Kt);
+    if (rc == CSUB_OK && (d->Dt = malloc((size_t)d->nnzP * sizeof *d->Dt)) == NULL)
+      rc = CSUB_ENOMEM;
+    if (rc == CSUB_OK) rc = csub_klu_create(d->ctx, d->Kt, &d->klu_t);
+    if (rc) return rc;
+  }
+  int sg = 0;
+  double lad = 0;
+  if (d->det0 == 0) { /* the sign at rest (q = 0, no rotation) */
+    csub_dyn_frame_state f0;
+    memset(&f0, 0, sizeof f0);
+    memset(d->dq, 0, (size_t)d->ny * sizeof *d->dq);
+    rc = d->kind->jacobian(d->sub, &f0, d->dq, d->dq + d->n, 0, d->Kt->values, d->Dt);
+    if (rc == CSUB_OK) rc = csub_klu_factor(d->klu_t, d->Kt);
+    if (rc == CSUB_OK) rc = csub_klu_det_sign(d->klu_t, &d->det0, &lad);
+    if (rc) return rc;
+  }
+  rc = d->kind->jacobian(d->sub, &fr, y, y + d->n, 0, d->Kt->values, d->Dt);
+  if (rc == CSUB_OK) rc = csub_klu_factor(d->klu_t, d->Kt);
+  if (rc == CSUB_OK) rc = csub_klu_det_sign(d->klu_t, &sg, &lad);
+  if (rc == CSUB_ESINGULAR) sg = 0, rc = CSUB_OK;
+  if (rc) return rc;
+  if (det_sign) *det_sign = sg * d->det0;
+  return CSUB_OK;
+}
+
+int csub_dyn_tangent_prepare(csub_dyn *d)
+{
+  if (d->lam) return CSUB_OK;
+  int rc = csub_dyn_sub_reduced_tangent_setup(d->ctx, d->sub);
+  if (rc) return rc;
+  d->lam = malloc((size_t)d->n * sizeof *d->lam);
+  return d->lam ? CSUB_OK : CSUB_ENOMEM;
 }

@@ -181,8 +181,11 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
       "time_s",         "tip_ux_m",           "tip_uy_m",      "tip_uz_m",
       "hub_angle_rad",  "hub_rate_rad_per_s", "hub_accel_rad_per_s2",
       "hub_torque_Nm",  "kinetic_J",          "strain_J",      "work_external_J",
-      "step_s",         "order",              "newton_iters"};
-  enum { NBASE = 14, MAXETA = 64 };
+      "step_s",         "order",              "newton_iters",
+      "tangent_lowest_eig_per_s2", "tangent_det_sign", "dissipated_J"};
+  enum { NBASE = 17, MAXETA = 64, MAXCROSS = 64 };
+  csub_real crossings[MAXCROSS];
+  int n_cross = 0;
   double wall0 = wall_now();
   csub_run_options ro;
   if (ropt) ro = *ropt;
@@ -190,9 +193,6 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   run_setup rs;
   int rc = check_model(ctx, model, &rs);
   if (rc) return rc;
-  if (model->damping_alpha != 0 || model->damping_beta != 0)
-    csub_log(ctx, 1, "run: warning = Rayleigh damping is not implemented in this version; "
-                     "the run is undamped");
   const csub_model_substructure *sub = &model->substructures[0];
   int reduced = sub->reduction.kind != CSUB_REDUCTION_FULL;
   const char *red_name = sub->reduction.kind == CSUB_REDUCTION_MODEL1   ? "model1"
@@ -254,6 +254,10 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   for (int c = 0; c < 3; c++) dist += (Xt[c] - fm.origin[c]) * (Xt[c] - fm.origin[c]);
   o.tip_bound = 0.25 * sqrt(dist);
   if (model->has_gravity) memcpy(o.gravity, model->gravity, sizeof o.gravity);
+  /* Rayleigh damping: solver.damping, else the top-level damping key */
+  o.damping_alpha = model->solver.damping.given ? model->solver.damping.alpha : model->damping_alpha;
+  o.damping_beta = model->solver.damping.given ? model->solver.damping.beta : model->damping_beta;
+  o.tangent_root = reduced; /* λ_1 of the reduced tangent as a root function */
   if (reduced) rc = csub_dyn_create_reduced(ctx, red, s->fe, &fm, &o, &d);
   else rc = csub_dyn_create(ctx, s->fe, &fm, &o, &d);
   if (rc) goto done;
@@ -274,19 +278,19 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     }
     csub_log(ctx, 1, "run: reduction = %s, coordinates = %lld, internal_modes = %d, basis = %s",
              red_name, (long long)csub_dyn_n_coords(d), n_eta, cached ? "cached" : "built");
-    /* the reduced frequencies above 1.5 × the highest natural mode (the static modes:
-     * kHz on the tube) out of IDA's error test, docs/dynamics.md §4c */
-    csub_real f_cut = csub_dyn_modal_auto_cutoff(red), f_max = 0;
+    /* modal coordinates; those above the cutoff quasi-static (docs/dynamics.md §4d) */
+    csub_real qs = model->solver.quasi_static_above_hz, f_max = 0;
+    csub_real f_cut = qs > 0 ? qs : qs < 0 ? 0 : csub_dyn_modal_auto_quasistatic(red);
     int n_stiff = 0;
-    int mrc = csub_dyn_modal_filter(d, f_cut, &n_stiff, &f_max);
+    int mrc = csub_dyn_modal_condense(d, f_cut, &n_stiff, &f_max);
     if (mrc == CSUB_EINPUT)
       csub_log(ctx, 1, "run: warning = massless reduced coordinates: no modal filter");
     else if (mrc) {
       rc = mrc;
       goto done;
     } else
-      csub_log(ctx, 1, "run: modal_filter_hz = %.6g, filtered = %d, f_max_hz = %.6g", f_cut,
-               n_stiff, f_max);
+      csub_log(ctx, 1, "run: quasi_static_above_hz = %.6g, quasi_static = %d, f_max_hz = %.6g",
+               f_cut, n_stiff, f_max);
   }
   csub_log(ctx, 1, "run: unknowns = %lld, state = %lld, t_end = %g s, tip_bound_m = %g",
            (long long)csub_dyn_n_coords(d), (long long)csub_dyn_n_state(d),
@@ -375,6 +379,11 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     csub_real t = k == n_out ? t_end : (csub_real)k * dt, tr = 0;
     if (k > 0) {
       rc = csub_dyn_advance(d, t, &tr, &event);
+      while (rc == CSUB_OK && event == CSUB_DYN_TANGENT_CROSSING) { /* record, go on */
+        if (n_cross < MAXCROSS) crossings[n_cross++] = tr;
+        csub_log(ctx, 1, "run: event = tangent lowest eigenvalue crosses zero at t = %.6g s", tr);
+        rc = csub_dyn_advance(d, t, &tr, &event);
+      }
       if (rc) break;
       t = tr;
     }
@@ -385,7 +394,10 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     csub_real r0[NBASE] = {q.t, q.tip[0], q.tip[1], q.tip[2], q.psi, q.rate, q.accel,
                            q.torque, q.kinetic / rs.share, q.strain / rs.share,
                            q.work / rs.share, st.last_step, st.last_order,
-                           (csub_real)st.newton_iters};
+                           (csub_real)st.newton_iters, NAN, 0, q.dissipated / rs.share};
+    int dsign = 0;
+    if (csub_dyn_tangent_eig(d, &r0[14], &dsign) != CSUB_OK) csub_context_clear_error(ctx);
+    r0[15] = dsign;
     memcpy(row, r0, sizeof r0);
     const csub_real *y;
     csub_dyn_state(d, &y, NULL);
@@ -466,6 +478,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     if (stopped) csub_json_real(js, "stopped_at_s", t_reached);
     csub_json_bool(js, "resumed", ro.resume != 0);
     csub_json_real(js, "hub_torque_max_Nm", x[X_TORQUE]);
+    csub_json_real_array(js, "tangent_crossings", n_cross, crossings); /* this session's */
     csub_json_real(js, "wall_time_s", wall_now() - wall0);
     csub_json_real(js, "setup_s", ro.resume ? x[X_SETUP] : setup_s);
     csub_json_real(js, "integration_wall_s", integration_s);
