@@ -111,8 +111,12 @@ int main(void)
   CHECK_OK(csub_study_reduce(ctx, ms, 0, other, 0, &red, NULL, &cached));
   CHECK(cached == 1);
   csub_reduced_free(&red);
-  /* a change the basis depends on rebuilds */
+  /* a change the basis depends on rebuilds (its shared copy from an earlier run removed) */
   csub_model *mt = model_with("thickness=0.6e-3");
+  char kt[65] = "", shared[256];
+  CHECK_OK(csub_study_reduce_key(ctx, mt, 0, -1, kt));
+  snprintf(shared, sizeof shared, "results/tube-reduce-test-reduce/tube.basis-%.16s.csubred", kt);
+  remove(shared);
   CHECK_OK(csub_study_reduce(ctx, mt, 0, file, 0, &red, NULL, &cached));
   CHECK(cached == 0);
   csub_reduced_free(&red);
