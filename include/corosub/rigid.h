@@ -302,8 +302,9 @@ typedef struct csub_rigid_flex_desc {
 /**
  * Add a flexible body (before csub_rigid_init). It is also a body: its index serves in
  * csub_rigid_add_joint / add_spring (attached to the frame) and csub_rigid_body_state
- * (x = the frame origin). Gravity (csub_rigid_options.gravity) is not applied to
- * flexible bodies in this version.
+ * (x = the frame origin). Gravity (csub_rigid_options.gravity) acts through the
+ * potential −gᵀ(m x + R ν(q)), ν = the first mass moment about the frame origin (frame
+ * axes, from the fe mass: the q-force is the prescribed-frame kind's body force PᵀMΓ_t g_0).
  * @param id receives the body index (may be NULL)
  * @return CSUB_OK; CSUB_EINPUT (no basis or fe model, N of the basis differs from the fe
  *         model's, no frame or no elastic column, rotation not orthogonal, negative hub

@@ -106,6 +106,8 @@ int csub_flex_body_block(csub_rigid *s, int k, const csub_real *y, const csub_re
 int csub_flex_mass_matrix(csub_rigid *s, int k, const csub_real *y, csub_real *Mt);
 void csub_flex_energy(const csub_rigid *s, int k, const csub_real *y, csub_real *T,
                       csub_real *W);
+/* Gravity potential −gᵀ(m x + R ν(q)) of flexible body k [J]. */
+csub_real csub_flex_gravity_potential(const csub_rigid *s, int k, const csub_real *y);
 void csub_flex_momentum(const csub_rigid *s, int k, const csub_real *y, csub_real p[3],
                         csub_real L[3]);
 

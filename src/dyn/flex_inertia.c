@@ -234,6 +234,51 @@ static int internal(flex_body *b, const csub_real *q, csub_real *f, csub_real *K
   return CSUB_OK;
 }
 
+/* First mass moment about the frame origin, frame axes: ν(q) = s + C_tᵀ q, with the static
+ * moment s of the reference geometry from RB_tr = Γ_tᵀMΓ_r = −s̃. */
+static void mass_moment(const flex_body *b, const csub_real *q, csub_real nu[3])
+{
+  const csub_real *RB = b->RB;
+  nu[0] = -RB[2 + 6 * 4]; /* −RB_tr[2,1] */
+  nu[1] = -RB[0 + 6 * 5]; /* −RB_tr[0,2] */
+  nu[2] = -RB[1 + 6 * 3]; /* −RB_tr[1,0] */
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < b->n; j++) nu[i] += b->C[j + (size_t)b->n * i] * q[j];
+}
+
+/* Gravity (uniform g, global): V = −gᵀ(m x + R ν(q)), so the rows get +m g... with the
+ * residual's sign: v rows −m g, Ω rows −ν × g_0, u rows −C_t g_0 (g_0 = Rᵀg); derivatives
+ * δg_0 = g_0 × ϑ, δν = C_tᵀ δq. */
+static void gravity_rows(const csub_rigid *s, const flex_body *b, const csub_real *y,
+                         const csub_real R[9], const fdir *d, csub_real *val, csub_real *der)
+{
+  const csub_real *g = s->opts.gravity;
+  if (g[0] == 0 && g[1] == 0 && g[2] == 0) return;
+  const int n = b->n;
+  csub_real g0[3], nu[3], t[3], dg[3] = {0, 0, 0}, dnu[3] = {0, 0, 0};
+  csub_so3_rotate_t(R, g, g0);
+  mass_moment(b, y + b->off, nu);
+  if (d && d->kind == FD_TH) cross(g0, d->th, dg);
+  if (d && d->kind == FD_Q)
+    for (int i = 0; i < 3; i++) dnu[i] = d->sy * b->C[d->k + (size_t)n * i];
+  for (int i = 0; i < 3; i++) val[i] -= b->RB[0] * g[i];
+  cross(nu, g0, t);
+  for (int i = 0; i < 3; i++) val[3 + i] -= t[i];
+  csub_real t1[3], t2[3];
+  cross(dnu, g0, t1);
+  cross(nu, dg, t2);
+  for (int i = 0; i < 3; i++) der[3 + i] -= t1[i] + t2[i];
+  for (int j = 0; j < n; j++) {
+    csub_real c = 0, cd = 0;
+    for (int i = 0; i < 3; i++) {
+      c += b->C[j + (size_t)n * i] * g0[i];
+      cd += b->C[j + (size_t)n * i] * dg[i];
+    }
+    val[6 + j] -= c;
+    der[6 + j] -= cd;
+  }
+}
+
 /* Dynamic rows (v: 3 global, Ω: 3 frame, u: n) without f̄_int, value and derivative along d. */
 static void dyn_rows(const csub_rigid *s, flex_body *b, const csub_real *y, const csub_real *yp,
                      const fdir *d, csub_real *val, csub_real *der)
@@ -285,6 +330,7 @@ static void dyn_rows(const csub_rigid *s, flex_body *b, const csub_real *y, cons
     val[6 + i] = b->hrho[n + i] + b->hcq[i];
     der[6 + i] = b->hrho[3 * n + i] + b->hcq[2 * n + i];
   }
+  gravity_rows(s, b, y, R, d, val, der);
 }
 
 static int finite_n(const csub_real *a, csub_index n)
@@ -424,6 +470,18 @@ void csub_flex_energy(const csub_rigid *s, int k, const csub_real *y, csub_real 
     memcpy(b->qf + b->nf, q, (size_t)n * sizeof *q);
     if (csub_reduced_energy(b->red, b->qf, W, b->work)) *W = NAN;
   }
+}
+
+csub_real csub_flex_gravity_potential(const csub_rigid *s, int k, const csub_real *y)
+{
+  const flex_body *b = &s->flex->fb[k];
+  const csub_real *g = s->opts.gravity, *x = y + RB_N * b->body + RB_X;
+  csub_real R[9], nu[3], Rnu[3], V = 0;
+  csub_rigid_rotation(s, b->body, y, R);
+  mass_moment(b, y + b->off, nu);
+  csub_so3_rotate(R, nu, Rnu);
+  for (int i = 0; i < 3; i++) V -= g[i] * (b->RB[0] * x[i] + Rnu[i]);
+  return V;
 }
 
 void csub_flex_momentum(const csub_rigid *s, int k, const csub_real *y, csub_real p[3],

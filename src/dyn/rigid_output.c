@@ -70,7 +70,7 @@ void csub_rigid_energy(const csub_rigid *s, csub_real *kinetic, csub_real *poten
         csub_real Tf = 0, Wf = 0;
         csub_flex_energy(s, fk, s->y, &Tf, &Wf);
         T += Tf;
-        V += Wf;
+        V += Wf + csub_flex_gravity_potential(s, fk, s->y);
         for (int i = 0; i < 3; i++) V -= B->f[i] * yb[RB_X + i];
         continue;
       }

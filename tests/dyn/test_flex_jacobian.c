@@ -2,7 +2,7 @@
 /* Jacobian dF/dy + c_j dF/dy' of a system with a flexible body (free frame, hub inertia,
  * revolute joint to ground, prescribed-angle driver, torque law, a clamp between its
  * tip interface and a rigid tip body, a revolute joint between the tip interface and a
- * second rigid body) against central differences of the residual at a random state. */
+ * second rigid body, gravity) against central differences of the residual at a random state. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -48,7 +48,7 @@ int main(void)
   CHECK(red != NULL);
   if (!red) printf("test_flex_jacobian: %s\n", csub_context_last_error(ctx));
   csub_rigid *s = NULL;
-  csub_rigid_options o = {.rtol = 1e-8};
+  csub_rigid_options o = {.rtol = 1e-8, .gravity = {0.3, -9.81, 1.2}};
   CHECK_OK(csub_rigid_create(ctx, &o, &s));
   if (!red || !s) goto done;
   const int n = csub_reduced_size(red) - csub_reduced_n_frame(red);
