@@ -22,6 +22,7 @@
 #endif
 
 static csub_context *ctx;
+static double AX[3] = {0, 0, 1}; /* hub axis (global) */
 enum { NEL = 8, NAT = 4, NOUT = 100 };
 static const double L = 2.0, EA = 2.8e4, GA = 1e4, EI = 14.0, RHOA = 1.2, TEND = 2.0;
 static const double MTIP = 0.5, JTIP = 2e-3, JHUB = 0.4, RTOL = 1e-9;
@@ -91,7 +92,7 @@ static double diff_tip(const hist *a, const hist *b)
 /* The prescribed-frame reference: tip history, and the torque table every DT_TAB. */
 static int prescribed(csub_reduced *red, csub_fe_model *fe, hist *h)
 {
-  csub_dyn_frame_motion mo = {{0, 0, 1}, {0, 0, 0}, law, NULL};
+  csub_dyn_frame_motion mo = {{AX[0], AX[1], AX[2]}, {0, 0, 0}, law, NULL};
   csub_dyn_options opt;
   csub_dyn_options_default(&opt);
   opt.rtol = RTOL;
@@ -128,12 +129,13 @@ static int prescribed(csub_reduced *red, csub_fe_model *fe, hist *h)
   return rc;
 }
 
-/* Unwrapped rotation angle about z of body b (its x axis in the x-y plane). */
-static double angle_z(const csub_rigid *s, csub_index b, double prev)
+/* Unwrapped rotation angle about AX of body b (R = exp(φ ã) for a pure hub rotation). */
+static double angle_about(const csub_rigid *s, csub_index b, double prev)
 {
   double R[9];
   csub_rigid_body_state(s, b, NULL, R, NULL, NULL);
-  double a = atan2(R[3], R[0]);
+  double sn = 0.5 * ((R[7] - R[5]) * AX[0] + (R[2] - R[6]) * AX[1] + (R[3] - R[1]) * AX[2]);
+  double a = atan2(sn, 0.5 * (R[0] + R[4] + R[8] - 1));
   while (a - prev > M_PI) a -= 2 * M_PI;
   while (a - prev < -M_PI) a += 2 * M_PI;
   return a;
@@ -149,10 +151,10 @@ static int multibody(csub_reduced *red, csub_fe_model *fe, int mode, int tip_bod
   csub_rigid_flex_desc d = {.reduced = red, .fe = fe, .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
   if (mode == 1) d.hub_inertia[0] = d.hub_inertia[4] = d.hub_inertia[8] = JHUB;
   csub_index fb = -1, drv = -1;
-  const double z[3] = {0, 0, 1};
+  const double *z = AX;
   if (rc == CSUB_OK) rc = csub_rigid_add_flex_body(s, &d, &fb);
   csub_rigid_joint_desc rj = {.kind = CSUB_RIGID_REVOLUTE, .body_a = fb,
-                              .body_b = CSUB_RIGID_GROUND, .axis = {0, 0, 1}};
+                              .body_b = CSUB_RIGID_GROUND, .axis = {AX[0], AX[1], AX[2]}};
   if (rc == CSUB_OK) rc = csub_rigid_add_joint(s, &rj, NULL);
   if (rc == CSUB_OK && mode == 0) rc = csub_rigid_add_driver(s, fb, z, law, NULL, &drv);
   if (rc == CSUB_OK && mode == 1) rc = csub_rigid_add_torque_law(s, fb, z, torque_law, NULL);
@@ -173,7 +175,7 @@ static int multibody(csub_reduced *red, csub_fe_model *fe, int mode, int tip_bod
     double u[6];
     csub_rigid_flex_point(s, fb, NEL, u);
     memcpy(h->tip[k], u, 3 * sizeof *u);
-    psi = h->psi[k] = angle_z(s, fb, psi);
+    psi = h->psi[k] = angle_about(s, fb, psi);
     h->torque[k] = 0;
     if (drv >= 0) csub_rigid_driver_torque(s, drv, &h->torque[k]);
   }
@@ -190,15 +192,11 @@ static int multibody(csub_reduced *red, csub_fe_model *fe, int mode, int tip_bod
   return rc;
 }
 
-int main(void)
+/* The three comparisons for the current axis; planar = the axis is normal to the beam. */
+static void scenario(csub_fe_model *fe, csub_reduced *red, int planar)
 {
-  CHECK_OK(csub_context_create(&ctx));
   static hist ref, a, b, c, refj;
-  /* beam with the tip mass as an fe point mass, basis on it (frame: node 0) */
-  csub_fe_model *fe = flex_free_beam(ctx, NEL, L, EA, GA, EI, RHOA, MTIP);
-  csub_reduced *red = fe ? flex_beam_basis(ctx, fe, NEL, NAT) : NULL;
-  CHECK(red != NULL);
-  if (!red) goto done;
+  printf("test_flex_hub: hub axis (%.4f, %.4f, %.4f)\n", AX[0], AX[1], AX[2]);
   CHECK_OK(prescribed(red, fe, &ref));
   CHECK_OK(multibody(red, fe, 0, 0, &a));
   double peak = max_tip(&ref), d1 = diff_tip(&ref, &a), dtau = 0, tmax = 0;
@@ -224,38 +222,52 @@ int main(void)
   /* (3) rigid tip body with inertia, clamped at the tip interface, on the same basis
    * (its displacement parts) over the beam without the point mass, vs the point mass
    * with the same rotary inertia in the fe model */
-  {
-    csub_fe_model *fe0 = flex_free_beam(ctx, NEL, L, EA, GA, EI, RHOA, 0.0);
-    const double J3[3] = {JTIP, JTIP, JTIP};
-    csub_fe_model *fej = flex_free_beam_j(ctx, NEL, L, EA, GA, EI, RHOA, MTIP, J3);
-    CHECK(fe0 && fej);
-    const int nt = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
-    csub_reduced *red0 = NULL, *redj = NULL;
-    if (fe0 && fej) {
-      CHECK_OK(csub_reduced_create(ctx, fe0, nt, csub_reduced_basis(red), NULL, nf,
-                                   CSUB_STRESS_CONDENSED, &red0));
-      CHECK_OK(csub_reduced_create(ctx, fej, nt, csub_reduced_basis(red), NULL, nf,
-                                   CSUB_STRESS_CONDENSED, &redj));
-    }
-    if (red0 && redj) {
-      CHECK_OK(prescribed(redj, fej, &refj));
-      CHECK_OK(multibody(red0, fe0, 0, 1, &c));
-      double pj = max_tip(&refj), d3 = diff_tip(&refj, &c);
-      printf("test_flex_hub: (3) rigid tip body (m = %g kg, J = %g kg m^2) clamped to the tip "
-             "interface vs fe point mass: peak %.6g m, max difference %.3g m (%.2e of the peak)\n",
-             MTIP, JTIP, pj, d3, d3 / pj);
-      /* the point mass's rotary inertia sees Ω + θ̇ (seed Eq. 18), the rigid body its exact
-       * angular velocity Eᵀ Ω + T(θ)θ̇; in this planar motion (rotations about z only)
-       * the two coincide, so the clamp and the tip body's Newton–Euler rows must give the
-       * point mass's response to solver tolerance */
-      CHECK(d3 < 1e-6 * pj);
-    }
-    csub_reduced_free(&red0);
-    csub_reduced_free(&redj);
-    csub_fe_model_free(&fe0);
-    csub_fe_model_free(&fej);
+  const double J3[3] = {JTIP, JTIP, JTIP};
+  csub_fe_model *fe0 = flex_free_beam(ctx, NEL, L, EA, GA, EI, RHOA, 0.0);
+  csub_fe_model *fej = flex_free_beam_j(ctx, NEL, L, EA, GA, EI, RHOA, MTIP, J3);
+  CHECK(fe0 && fej);
+  const int nt = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
+  csub_reduced *red0 = NULL, *redj = NULL;
+  if (fe0 && fej) {
+    CHECK_OK(csub_reduced_create(ctx, fe0, nt, csub_reduced_basis(red), NULL, nf,
+                                 CSUB_STRESS_CONDENSED, &red0));
+    CHECK_OK(csub_reduced_create(ctx, fej, nt, csub_reduced_basis(red), NULL, nf,
+                                 CSUB_STRESS_CONDENSED, &redj));
   }
-done:
+  if (red0 && redj) {
+    CHECK_OK(prescribed(redj, fej, &refj));
+    CHECK_OK(multibody(red0, fe0, 0, 1, &c));
+    double pj = max_tip(&refj), d3 = diff_tip(&refj, &c);
+    printf("test_flex_hub: (3) rigid tip body (m = %g kg, J = %g kg m^2) clamped to the tip "
+           "interface vs fe point mass: peak %.6g m, max difference %.3g m (%.2e of the peak)\n",
+           MTIP, JTIP, pj, d3, d3 / pj);
+    /* the point mass's rotary inertia sees Ω + θ̇ (seed Eq. 18), the rigid body its exact
+     * angular velocity Eᵀ Ω + T(θ)θ̇; in planar motion (rotations about one axis) the two
+     * coincide, so the clamp and the tip body's Newton–Euler rows must give the point
+     * mass's response to solver tolerance; out of plane they differ at O(θ_tip) J_tip Ω² */
+    CHECK(d3 < (planar ? 1e-6 : 1e-3) * pj);
+  }
+  csub_reduced_free(&red0);
+  csub_reduced_free(&redj);
+  csub_fe_model_free(&fe0);
+  csub_fe_model_free(&fej);
+}
+
+int main(void)
+{
+  CHECK_OK(csub_context_create(&ctx));
+  /* beam with the tip mass as an fe point mass, basis on it (frame: node 0) */
+  csub_fe_model *fe = flex_free_beam(ctx, NEL, L, EA, GA, EI, RHOA, MTIP);
+  csub_reduced *red = fe ? flex_beam_basis(ctx, fe, NEL, NAT) : NULL;
+  CHECK(red != NULL);
+  if (red) {
+    scenario(fe, red, 1);
+    /* skew axis: the beam is not normal to it, so it bends out of the plane of rotation
+     * (3-D coupling terms, every component of Ω and of the tip displacement) */
+    double nrm = sqrt(0.3 * 0.3 + 0.2 * 0.2 + 1.0);
+    AX[0] = 0.3 / nrm, AX[1] = 0.2 / nrm, AX[2] = 1.0 / nrm;
+    scenario(fe, red, 0);
+  }
   csub_reduced_free(&red);
   csub_fe_model_free(&fe);
   csub_context_free(&ctx);
