@@ -148,6 +148,7 @@ void csub_flex_free(struct csub_flex **fp)
   free(f->L);
   free(f->dofs);
   free(f->col);
+  free(f->rbuf);
   free(f);
   *fp = NULL;
 }
