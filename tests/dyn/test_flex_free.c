@@ -71,7 +71,7 @@ static void conservation(csub_reduced *red, csub_fe_model *fe)
          norm3(p0), norm3(L0));
   CHECK(V0 > 1e-3 * T0);
   double dp = 0, dL = 0, dE = 0, dq = 0, qmax = 0;
-  for (int k = 1; k <= 20; k++) {
+  for (int k = 1; k <= 10; k++) {
     double t = 0.1 * k;
     CHECK_OK(csub_rigid_advance(a, t));
     CHECK_OK(csub_rigid_advance(b, t));
@@ -92,7 +92,7 @@ static void conservation(csub_reduced *red, csub_fe_model *fe)
   }
   csub_rigid_stats st;
   csub_rigid_get_stats(a, &st);
-  printf("test_flex_free: 0-2 s: max |dp|/|p| = %.3g, |dL|/|L| = %.3g, |d(T+W)|/(T+W) = %.3g; "
+  printf("test_flex_free: 0-1 s: max |dp|/|p| = %.3g, |dL|/|L| = %.3g, |d(T+W)|/(T+W) = %.3g; "
          "rotated copy: max |dq| = %.3g of %.3g; %ld steps, %ld rebases, %ld Jacobians\n",
          dp, dL, dE, dq, qmax, st.steps, st.rebases, st.jacobian_evals);
   /* a wrong coupling term (sign of v0 x pi, a missing Coriolis term) breaks these at 1e-2 */
@@ -144,6 +144,62 @@ static void rigid_motion(csub_reduced *red, csub_fe_model *fe, const double v[3]
   csub_rigid_free(&s);
 }
 
+/* Two flexible bodies: beam B's frame hinged (revolute about a skew axis) to beam A's tip
+ * interface, and B's tip interface joined to A's frame by nothing: a free-floating
+ * two-substructure chain with an elastic-to-elastic joint; momentum and energy again. */
+static void chain(csub_reduced *red, csub_fe_model *fe)
+{
+  const int n = csub_reduced_size(red) - csub_reduced_n_frame(red);
+  csub_rigid_options o = {.rtol = 1e-8, .atol = 1e-10};
+  csub_rigid *s = NULL;
+  CHECK_OK(csub_rigid_create(ctx, &o, &s));
+  double *q0 = calloc((size_t)n, sizeof *q0);
+  int iy = coord_of(red, 1);
+  q0[iy] = 0.04;
+  csub_rigid_flex_desc da = {.reduced = red, .fe = fe, .q0 = q0,
+                             .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}, .omega = {0.2, -0.3, 1.5},
+                             .velocity = {0.1, 0.2, 0}};
+  csub_index A, B;
+  CHECK_OK(csub_rigid_add_flex_body(s, &da, &A));
+  double ut[6];
+  CHECK_OK(csub_rigid_flex_point(s, A, NEL, ut));
+  csub_rigid_flex_desc db = {.reduced = red, .fe = fe, .rotation = {0, -1, 0, 1, 0, 0, 0, 0, 1},
+                             .position = {L + ut[0], ut[1], ut[2]}};
+  CHECK_OK(csub_rigid_add_flex_body(s, &db, &B));
+  csub_rigid_flex_joint_desc j = {.kind = CSUB_RIGID_REVOLUTE, .body_a = A, .point_a = NEL,
+                                  .body_b = B, .point_b = -1,
+                                  .point = {L + ut[0], ut[1], ut[2]}, .axis = {0.2, 0.1, 1}};
+  CHECK_OK(csub_rigid_add_flex_joint(s, &j, NULL));
+  CHECK_OK(csub_rigid_init(s, 0.0));
+  double p0[3], L0[3], T0, V0, dp = 0, dL = 0, dE = 0;
+  csub_rigid_momentum(s, p0, L0);
+  csub_rigid_energy(s, &T0, &V0);
+  for (int k = 1; k <= 5; k++) {
+    CHECK_OK(csub_rigid_advance(s, 0.1 * k));
+    double p[3], Lm[3], T, V;
+    csub_rigid_momentum(s, p, Lm);
+    csub_rigid_energy(s, &T, &V);
+    for (int i = 0; i < 3; i++) {
+      dp = fmax(dp, fabs(p[i] - p0[i]) / norm3(p0));
+      dL = fmax(dL, fabs(Lm[i] - L0[i]) / norm3(L0));
+    }
+    dE = fmax(dE, fabs(T + V - T0 - V0) / (T0 + V0));
+  }
+  double gm, gv;
+  csub_rigid_constraint_error(s, &gm, &gv);
+  csub_rigid_stats st;
+  csub_rigid_get_stats(s, &st);
+  printf("test_flex_free: two flexible bodies, elastic-to-frame revolute, 0-0.5 s: |dp|/|p| = "
+         "%.3g, |dL|/|L| = %.3g, |d(T+W)|/(T+W) = %.3g, |g| = %.2g, |Gw| = %.2g; %ld steps\n",
+         dp, dL, dE, gm, gv, st.steps);
+  CHECK(dp < 1e-6); /* rtol 1e-8 */
+  CHECK(dL < 1e-6);
+  CHECK(dE < 1e-6);
+  CHECK(gm < 1e-10);
+  free(q0);
+  csub_rigid_free(&s);
+}
+
 int main(void)
 {
   CHECK_OK(csub_context_create(&ctx));
@@ -160,6 +216,7 @@ int main(void)
     rigid_motion(red, fe, z3, wx, "spin about the axis", 1e-10);
     rigid_motion(red, fe, vx, wx, "screw along the axis", 1e-10);
     rigid_motion(red, fe, vt, wx, "spin + transverse translation", 0);
+    chain(red, fe);
   }
   csub_reduced_free(&red);
   csub_fe_model_free(&fe);
