@@ -19,16 +19,21 @@
 
 /*
  * usage (from the repository root):
- *   bench_maneuver [--t-end S] [--mesh CxA]... [--only full|model2] [--stress tied|condensed]
- *                  [--critical K] [--weights physical|coords] [--cut auto|none|HZ]
- *                  [--trace] [--set name=value]...
+ *   bench_maneuver [--t-end S] [--mesh CxA]... [--only full|model2] [--basis run|api]
+ *                  [--stress tied|condensed] [--critical K] [--natural N] [--static S]
+ *                  [--stiff quasistatic|filter] [--cut auto|none|HZ] [--trace]
+ *                  [--probe FILE T0 T1] [--set name=value]...
  * Every --mesh (default 8x12) runs model 2 and the full model of models/tube.yaml at the
- * model file's tolerances; the model-2 basis is built through the C API (csub_reduce_build:
- * 10 natural + 4 static modes, `--critical` critical modes per state C, `--stress` form)
- * and cached under results/bench-maneuver/. --weights: model 2's error weights from the
- * expanded physical state (csub_dyn_options.error_weights = CSUB_DYN_WEIGHTS_PHYSICAL,
- * default) or IDA's per-coordinate weights; --trace prints, every 0.05 s, the step size and
- * the coordinates that dominate IDA's weighted local error estimate.
+ * model file's tolerances, side by side. Model 2's basis: `run` (default) = the one
+ * `corosub run` uses (csub_study_reduce and its cache); `api` (implied by --stress,
+ * --critical) = csub_reduce_build with --natural (10) natural + --static (4) static modes,
+ * --critical critical modes per state C, the --stress form, cached in results/bench-maneuver/.
+ * --stiff: the modal coordinates above the cutoff are quasi-static (csub_dyn_modal_condense,
+ * default; auto cutoff = 0.9 × the lowest fixed-interface frequency) or only out of the
+ * error test (csub_dyn_modal_filter; auto = 1.5 × the highest natural frequency);
+ * --trace prints, every 0.05 s, the step size, the coordinates that dominate IDA's weighted
+ * local error estimate and the tangent's extreme frequencies; --probe writes the relative
+ * velocity field every 1e-4 s between T0 and T1 into FILE-model2.csv / FILE-full.csv.
  */
 
 static double now(void)
@@ -45,7 +50,7 @@ static int law(void *user, double t, double out[3])
 
 typedef struct bench_opts {
   double t_end;
-  int trace, critical, physical, natural, statics, qs;
+  int trace, critical, natural, statics, qs, api;
   csub_reduce_stress stress;
   double f_cut; /* 0 auto, < 0 none */
   double probe_t0, probe_t1; /* > 0: velocity field samples every 1e-4 s into probe_file */
@@ -140,7 +145,9 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
   r.rc = red ? csub_dyn_create_reduced(ctx, red, s->fe, &fm, &o, &d)
              : csub_dyn_create(ctx, s->fe, &fm, &o, &d);
   if (r.rc == CSUB_OK && red && bo->f_cut >= 0) {
-    r.f_cut = bo->f_cut > 0 ? bo->f_cut : csub_dyn_modal_auto_cutoff(red);
+    r.f_cut = bo->f_cut > 0 ? bo->f_cut
+              : bo->qs      ? csub_dyn_modal_auto_quasistatic(red)
+                            : csub_dyn_modal_auto_cutoff(red);
     r.rc = bo->qs ? csub_dyn_modal_condense(d, r.f_cut, &r.n_stiff, NULL)
                   : csub_dyn_modal_filter(d, r.f_cut, &r.n_stiff, NULL);
   }
@@ -229,6 +236,16 @@ static int build_model2(csub_context *ctx, const csub_model *model, const bench_
            bo->statics, bo->critical);
   double w0 = now();
   *red = NULL;
+  if (bo->api == 0) { /* the basis of `corosub run` (its cache file, csub_study_reduce) */
+    char cache[4200], def[4096];
+    int rc = csub_study_reduced_path(model, 0, def, sizeof def);
+    size_t L = strlen(def);
+    if (L > 8 && strcmp(def + L - 8, ".csubred") == 0) def[L - 8] = 0;
+    snprintf(cache, sizeof cache, "%s-%.12s.csubred", def, model->hash);
+    if (rc == CSUB_OK) rc = csub_study_reduce(ctx, model, 0, cache, 0, red, NULL, NULL);
+    *build_s = now() - w0;
+    return rc;
+  }
   char hash[65] = "";
   if (csub_reduced_load(ctx, file, red, hash) == CSUB_OK && strcmp(hash, model->hash) == 0) {
     *build_s = now() - w0;
@@ -263,7 +280,7 @@ void openblas_set_num_threads(int n);
 int main(int argc, char **argv)
 {
   openblas_set_num_threads(1);
-  bench_opts bo = {3.0, 0, 1, 1, 10, 4, 1, CSUB_STRESS_TIED, 0, 0, 0, NULL};
+  bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL};
   const char *meshes[8], *sets[16], *only = "";
   int n_mesh = 0, n_sets = 0;
   for (int i = 1; i < argc; i++) {
@@ -278,7 +295,8 @@ int main(int argc, char **argv)
     else if (strcmp(a, "--mesh") == 0 && n_mesh < 8) meshes[n_mesh++] = v;
     else if (strcmp(a, "--set") == 0 && n_sets < 12) sets[n_sets++] = v;
     else if (strcmp(a, "--only") == 0) only = v;
-    else if (strcmp(a, "--critical") == 0) bo.critical = atoi(v);
+    else if (strcmp(a, "--critical") == 0) bo.critical = atoi(v), bo.api = 1;
+    else if (strcmp(a, "--basis") == 0) bo.api = strcmp(v, "run") != 0;
     else if (strcmp(a, "--stiff") == 0) bo.qs = strcmp(v, "filter") != 0;
     else if (strcmp(a, "--probe") == 0 && i + 2 < argc) {
       bo.probe_file = v;
@@ -287,18 +305,15 @@ int main(int argc, char **argv)
     } else if (strcmp(a, "--natural") == 0) bo.natural = atoi(v);
     else if (strcmp(a, "--static") == 0) bo.statics = atoi(v);
     else if (strcmp(a, "--stress") == 0)
-      bo.stress = strcmp(v, "condensed") == 0 ? CSUB_STRESS_CONDENSED : CSUB_STRESS_TIED;
-    else if (strcmp(a, "--weights") == 0) bo.physical = strcmp(v, "coords") != 0;
+      bo.stress = strcmp(v, "tied") == 0 ? CSUB_STRESS_TIED : CSUB_STRESS_CONDENSED, bo.api = 1;
     else if (strcmp(a, "--cut") == 0)
       bo.f_cut = strcmp(v, "none") == 0 ? -1 : strcmp(v, "auto") == 0 ? 0 : atof(v);
   }
   if (n_mesh == 0) meshes[n_mesh++] = "8x12";
   csub_context *ctx = NULL;
   if (csub_context_create(&ctx)) return 1;
-  printf("bench_maneuver: model = models/tube.yaml (half), t_end_s = %g, stress = %s, "
-         "critical = %d, weights = %s\n",
-         bo.t_end, bo.stress == CSUB_STRESS_TIED ? "tied" : "condensed", bo.critical,
-         bo.physical ? "physical" : "coords");
+  printf("bench_maneuver: model = models/tube.yaml (half), t_end_s = %g, basis = %s, "
+         "stiff = %s\n", bo.t_end, bo.api ? "api" : "run", bo.qs ? "quasistatic" : "filter");
   int fails = 0;
   for (int m = 0; m < n_mesh; m++) {
     int nc = 0, na = 0;
