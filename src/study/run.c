@@ -9,6 +9,7 @@
 #include "corosub/dyn.h"
 #include "corosub/output.h"
 #include "corosub/reduce.h"
+#include "corosub/rigid.h"
 #include "corosub/so3.h"
 #include "corosub/study.h"
 #include "dyn/modal.h"
@@ -190,6 +191,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   csub_run_options ro;
   if (ropt) ro = *ropt;
   else csub_run_options_default(&ro);
+  if (csub_study_run_multibody_applies(model)) return csub_study_run_multibody(ctx, model, dir);
   run_setup rs;
   int rc = check_model(ctx, model, &rs);
   if (rc) return rc;

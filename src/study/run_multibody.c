@@ -1,0 +1,254 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* `corosub run` for models whose frames are free: reduced substructures as flexible bodies of csub_rigid. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "corosub/model.h"
+#include "corosub/output.h"
+#include "corosub/reduce.h"
+#include "corosub/rigid.h"
+#include "corosub/so3.h"
+#include "corosub/study.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/*
+ * Each substructure (reduced: model1, model2 or custom) becomes a flexible body whose
+ * frame is its first interface's node (docs/dynamics.md "Free frames"); a system node
+ * is then either a body's frame or an interface of a body (an fe point). Joints of the
+ * model (clamp, revolute, spherical; to ground or between nodes) become rigid joints
+ * (frame to frame/ground) or flexible joints (through an interface); a node shared by
+ * several substructures clamps them together. Gravity applies. No prescribed motion:
+ * models with a prescribed_rotation joint are run by run.c.
+ */
+
+enum { MB_MAX_SUBS = 16 };
+
+typedef struct attach {
+  csub_index body;  /* −1: not attached */
+  csub_index point; /* −1: the body's frame */
+} attach;
+
+static double wall_now(void)
+{
+  struct timespec ts; /* C11 wall clock */
+  timespec_get(&ts, TIME_UTC);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int csub_study_run_multibody_applies(const struct csub_model *model)
+{
+  if (!model || model->n_substructures < 1) return 0;
+  for (int i = 0; i < model->n_substructures; i++)
+    if (model->substructures[i].reduction.kind == CSUB_REDUCTION_FULL ||
+        model->substructures[i].n_interfaces < 1)
+      return 0;
+  for (int j = 0; j < model->n_joints; j++)
+    if (model->joints[j].kind == CSUB_JOINT_PRESCRIBED_ROTATION) return 0;
+  return 1;
+}
+
+/* Where system node nd sits: the first substructure that has it as its frame or an
+ * interface (k-th attachment: the k-th such substructure). */
+static attach node_attach(const csub_model *model, csub_study_fe *const *sfe,
+                          const csub_index *body, int nd, int k)
+{
+  attach a = {-1, -1};
+  for (int i = 0; i < model->n_substructures; i++) {
+    const csub_model_substructure *sub = &model->substructures[i];
+    for (int f = 0; f < sub->n_interfaces; f++) {
+      if (sub->interfaces[f].node_index != nd) continue;
+      if (k-- > 0) break;
+      a.body = body[i];
+      a.point = f == 0 ? -1 : sfe[i]->node_point[nd];
+      return a;
+    }
+  }
+  return a;
+}
+
+static int add_link(csub_context *ctx, csub_rigid *sys, csub_rigid_joint_kind kind, attach a,
+                    attach b, const csub_real point[3], const csub_real axis[3])
+{
+  if (a.point < 0 && b.point < 0) {
+    csub_rigid_joint_desc d = {.kind = kind, .body_a = a.body, .body_b = b.body};
+    memcpy(d.point, point, sizeof d.point);
+    memcpy(d.axis, axis, sizeof d.axis);
+    return csub_rigid_add_joint(sys, &d, NULL);
+  }
+  if (a.point < 0 && b.body >= 0) { /* the interface side first (no effect on the rows) */
+    attach t = a;
+    a = b, b = t;
+  }
+  csub_rigid_flex_joint_desc d = {.kind = kind, .body_a = a.body, .point_a = a.point,
+                                  .body_b = b.body, .point_b = b.point};
+  memcpy(d.point, point, sizeof d.point);
+  memcpy(d.axis, axis, sizeof d.axis);
+  (void)ctx;
+  return csub_rigid_add_flex_joint(sys, &d, NULL);
+}
+
+/* Unwrapped angle about axis a of a body starting at the identity. */
+static csub_real axis_angle(const csub_real R[9], const csub_real a[3], csub_real prev)
+{
+  csub_real sn = 0.5 * ((R[7] - R[5]) * a[0] + (R[2] - R[6]) * a[1] + (R[3] - R[1]) * a[2]);
+  csub_real c = 0.5 * (R[0] + R[4] + R[8] - 1), ang = atan2(sn, c);
+  while (ang - prev > M_PI) ang -= 2 * M_PI;
+  while (ang - prev < -M_PI) ang += 2 * M_PI;
+  return ang;
+}
+
+int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, const char *dir)
+{
+  static const char *const cols[] = {"time_s",      "tip_ux_m",   "tip_uy_m",  "tip_uz_m",
+                                     "frame_angle_rad", "frame_x_m", "frame_y_m", "frame_z_m",
+                                     "kinetic_J",   "potential_J", "strain_J",  "energy_error_J",
+                                     "steps"};
+  enum { NCOL = 13 };
+  const double wall0 = wall_now();
+  const int ns = model->n_substructures;
+  if (ns > MB_MAX_SUBS)
+    return CSUB_ERROR(ctx, CSUB_EUNAVAIL, "%s: run: more than %d substructures", model->path,
+                      MB_MAX_SUBS);
+  csub_reduced *red[MB_MAX_SUBS] = {0};
+  csub_study_fe *sfe[MB_MAX_SUBS] = {0};
+  csub_index body[MB_MAX_SUBS];
+  csub_rigid *sys = NULL;
+  csub_table *table = NULL;
+  csub_json *js = NULL;
+  int rc = CSUB_OK, reached = 0;
+  for (int i = 0; rc == CSUB_OK && i < ns; i++) {
+    rc = csub_study_reduce(ctx, model, i, NULL, 0, &red[i], NULL, NULL);
+    if (rc == CSUB_OK) rc = csub_study_fe_build(ctx, model, i, NULL, CSUB_SUPPORT_FREE, &sfe[i]);
+  }
+  csub_rigid_options o = {.rtol = model->solver.rtol, .atol = model->solver.atol,
+                          .max_step = model->solver.max_step};
+  if (model->solver.max_steps > 0) o.max_steps = model->solver.max_steps;
+  if (model->has_gravity) memcpy(o.gravity, model->gravity, sizeof o.gravity);
+  if (rc == CSUB_OK) rc = csub_rigid_create(ctx, &o, &sys);
+  for (int i = 0; rc == CSUB_OK && i < ns; i++) {
+    const csub_model_substructure *sub = &model->substructures[i];
+    csub_rigid_flex_desc d = {.reduced = red[i], .fe = sfe[i]->fe,
+                              .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+    const csub_real *O = model->nodes[sub->interfaces[0].node_index].position;
+    memcpy(d.origin, O, sizeof d.origin);
+    memcpy(d.position, O, sizeof d.position);
+    rc = csub_rigid_add_flex_body(sys, &d, &body[i]);
+  }
+  /* nodes shared by several substructures: clamped together */
+  for (int nd = 0; rc == CSUB_OK && nd < model->n_nodes; nd++) {
+    attach a0 = node_attach(model, sfe, body, nd, 0);
+    const csub_real z[3] = {0, 0, 1};
+    for (int k = 1; rc == CSUB_OK && a0.body >= 0; k++) {
+      attach ak = node_attach(model, sfe, body, nd, k);
+      if (ak.body < 0) break;
+      rc = add_link(ctx, sys, CSUB_RIGID_CLAMP, a0, ak, model->nodes[nd].position, z);
+    }
+  }
+  const csub_real *angle_axis = NULL;
+  csub_index angle_body = body[0];
+  for (int j = 0; rc == CSUB_OK && j < model->n_joints; j++) {
+    const csub_model_joint *mj = &model->joints[j];
+    csub_rigid_joint_kind kind = mj->kind == CSUB_JOINT_CLAMP      ? CSUB_RIGID_CLAMP
+                                 : mj->kind == CSUB_JOINT_REVOLUTE ? CSUB_RIGID_REVOLUTE
+                                                                   : CSUB_RIGID_SPHERICAL;
+    attach a = node_attach(model, sfe, body, mj->node_index, 0);
+    attach b = {CSUB_RIGID_GROUND, -1};
+    if (mj->other_index >= 0) b = node_attach(model, sfe, body, mj->other_index, 0);
+    if (a.body < 0 || (mj->other_index >= 0 && b.body < 0)) {
+      rc = csub_model_report(ctx, CSUB_EINPUT, &mj->loc, "joints",
+                             "run: joint '%s' on a node that no substructure's interface uses",
+                             mj->name);
+      break;
+    }
+    rc = add_link(ctx, sys, kind, a, b, model->nodes[mj->node_index].position, mj->axis);
+    if (rc == CSUB_OK && kind == CSUB_RIGID_REVOLUTE && !angle_axis) {
+      angle_axis = mj->axis;
+      angle_body = a.body;
+    }
+  }
+  /* tip output: the first relative_displacement output, else the last interface of sub 0 */
+  int tip_node = -1;
+  for (int i = 0; i < model->outputs.n_quantities && tip_node < 0; i++)
+    if (model->outputs.quantities[i].kind == CSUB_OUTPUT_RELATIVE_DISPLACEMENT)
+      tip_node = model->outputs.quantities[i].node_index;
+  if (tip_node < 0) {
+    const csub_model_substructure *s0 = &model->substructures[0];
+    tip_node = s0->interfaces[s0->n_interfaces - 1].node_index;
+  }
+  attach tip = node_attach(model, sfe, body, tip_node, 0);
+  if (rc == CSUB_OK) rc = csub_rigid_init(sys, 0.0);
+  char path[4200];
+  if (rc == CSUB_OK) {
+    snprintf(path, sizeof path, "%s/history.csv", dir);
+    rc = csub_table_open(ctx, path, NCOL, cols, &table);
+  }
+  const csub_real t_end = model->solver.t_end;
+  const csub_real dt = model->outputs.history_interval > 0 ? model->outputs.history_interval
+                                                           : t_end / 1000;
+  csub_real T0 = 0, V0 = 0, tipmax = 0, emax = 0, ang = 0;
+  if (rc == CSUB_OK) {
+    csub_rigid_energy(sys, &T0, &V0);
+    csub_log(ctx, 1, "run: multibody = %d flexible bodies, %lld joints, state = %lld, t_end = %g s",
+             ns, (long long)(csub_rigid_num_joints(sys)), (long long)csub_rigid_state_size(sys),
+             t_end);
+  }
+  long nout = (long)ceil(t_end / dt - 1e-9), next_log = 1;
+  for (long k = 0; rc == CSUB_OK && k <= nout; k++) {
+    csub_real t = k == nout ? t_end : k * dt;
+    if (k > 0 && (rc = csub_rigid_advance(sys, t))) break;
+    csub_real u[6] = {0}, x[3], R[9], T, V;
+    if (tip.body >= 0 && tip.point >= 0) csub_rigid_flex_point(sys, tip.body, tip.point, u);
+    csub_rigid_body_state(sys, angle_body, x, R, NULL, NULL);
+    if (angle_axis) ang = axis_angle(R, angle_axis, ang);
+    csub_rigid_energy(sys, &T, &V);
+    csub_rigid_stats st;
+    csub_rigid_get_stats(sys, &st);
+    csub_real row[NCOL] = {t,    u[0], u[1], u[2], ang, x[0], x[1], x[2], T, V,
+                           csub_rigid_flex_strain(sys), T + V - T0 - V0, (csub_real)st.steps};
+    tipmax = fmax(tipmax, sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+    emax = fmax(emax, fabs(T + V - T0 - V0));
+    rc = csub_table_row(table, row);
+    if (k * 10 >= next_log * nout) {
+      csub_log(ctx, 1, "run: t = %.6g s, steps = %ld", t, st.steps);
+      next_log++;
+    }
+    if (k == nout) reached = 1;
+  }
+  if (table) csub_table_close(&table, reached);
+  if (sys && csub_rigid_state_size(sys) > 0 && csub_json_create(&js) == CSUB_OK) {
+    csub_rigid_stats st;
+    csub_rigid_get_stats(sys, &st);
+    csub_json_real(js, "tip_displacement_max_m", tipmax);
+    csub_json_bool(js, "stable", reached);
+    csub_json_bool(js, "t_end_reached", reached);
+    csub_json_string(js, "solver", "multibody (flexible bodies on free frames)");
+    csub_json_real(js, "wall_time_s", wall_now() - wall0);
+    csub_json_real(js, "energy_error_max_J", emax);
+    csub_json_real(js, "energy_initial_J", T0 + V0);
+    csub_json_int(js, "steps", st.steps);
+    csub_json_int(js, "residual_evals", st.residual_evals);
+    csub_json_int(js, "jacobian_evals", st.jacobian_evals);
+    csub_json_int(js, "rebases", st.rebases);
+    csub_json_int(js, "klu_factorizations", st.klu_factor);
+    csub_json_int(js, "klu_refactorizations", st.klu_refactor);
+    if (rc) csub_json_string(js, "error", csub_context_last_error(ctx));
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    int wrc = csub_json_write(ctx, js, path);
+    if (rc == CSUB_OK) rc = wrc;
+    csub_json_free(&js);
+    csub_log(ctx, 1, "run: done, steps = %ld, tip_displacement_max_m = %.6g, energy_error_J = %.3g",
+             st.steps, tipmax, emax);
+  }
+  csub_rigid_free(&sys);
+  for (int i = 0; i < ns; i++) {
+    csub_study_fe_free(&sfe[i]);
+    csub_reduced_free(&red[i]);
+  }
+  return rc;
+}
