@@ -2,7 +2,8 @@
 /* The component-mode basis of seed Eq. (20): frame rigid-body fields, constraint
  * modes by static condensation, fixed-interface natural modes, static equilibrium
  * modes and modal derivatives, the internal ones M-orthonormalized; the stress
- * formulation (condensed, tied, split) decides what the columns' stress parts mean. */
+ * formulation (condensed, tied, split) decides what the columns' stress parts mean
+ * (split: src/reduce/split.c). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -260,52 +261,9 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     nint++;
   }
 
-  /* optional split: displacement parts and (separately) stress parts of the internal modes */
-  int nstr = 0;
-  csub_real *scol = NULL;
-  if (o.stress == CSUB_STRESS_SPLIT && nint > 0) {
-    scol = calloc((size_t)N * nint, sizeof *scol);
-    unsigned char *is_s = calloc((size_t)N, 1);
-    if (!scol || !is_s) {
-      free(scol), free(is_s);
-      rc = CSUB_ENOMEM;
-      goto fail;
-    }
-    for (csub_index e = 0; e < csub_fe_n_elements(fe); e++)
-      for (int k = 0; k < 64 && csub_fe_stress_index(fe, e, k) >= 0; k++)
-        is_s[csub_fe_stress_index(fe, e, k)] = 1;
-    for (int c = 0; c < nint; c++) {
-      csub_real *z = cand + (size_t)N * c, *s = scol + (size_t)N * nstr, n0 = 0, n1 = 0;
-      for (csub_index i = 0; i < N; i++) {
-        if (is_s[i]) {
-          s[i] = z[i];
-          z[i] = 0;
-          n0 += s[i] * s[i];
-        }
-      }
-      for (int pass = 0; pass < 2; pass++)
-        for (int k = 0; k < nstr; k++) {
-          const csub_real *u = scol + (size_t)N * k;
-          csub_real d = 0;
-          for (csub_index i = 0; i < N; i++) d += u[i] * s[i];
-          for (csub_index i = 0; i < N; i++) s[i] -= d * u[i];
-        }
-      for (csub_index i = 0; i < N; i++) n1 += s[i] * s[i];
-      if (n0 > 0 && n1 > 1e-16 * n0) {
-        n1 = sqrt(n1);
-        for (csub_index i = 0; i < N; i++) s[i] /= n1;
-        nstr++;
-      } else {
-        memset(s, 0, (size_t)N * sizeof *s);
-        st.n_dropped++;
-      }
-    }
-    free(is_s);
-  }
-
-  /* assemble Ψ = [frame | constraint | internal | stress parts] and the operators */
+  /* assemble Ψ = [frame | constraint | internal] and the operators */
   double t3 = red_now();
-  const int n = nf + nc + nint + nstr;
+  const int n = nf + nc + nint;
   if ((rc = red_alloc(ctx, N, n, &red))) goto fail;
   red->n_frame = nf;
   csub_real X0[3];
@@ -326,14 +284,6 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     memcpy(red->psi + (size_t)N * (nf + nc), cand, (size_t)N * nint * sizeof *cand);
     memcpy(red->info + nf + nc, cinfo, (size_t)nint * sizeof *cinfo);
   }
-  for (int k = 0; k < nstr; k++) {
-    memcpy(red->psi + (size_t)N * (nf + nc + nint + k), scol + (size_t)N * k,
-           (size_t)N * sizeof *scol);
-    red->info[nf + nc + nint + k] = (csub_mode_info){CSUB_MODE_STRESS, -1, -1, 0, ""};
-    snprintf(red->info[nf + nc + nint + k].label, CSUB_MODE_LABEL_MAX, "stress part %d", k + 1);
-  }
-  free(scol);
-  scol = NULL;
   /* how rigid the frame fields are: ‖A_lin Γ‖∞ relative to max |A_lin| */
   csub_real amax = 0;
   for (csub_index k = 0; k < A->nnz; k++) amax = fmax(amax, fabs(A->values[k]));
@@ -341,8 +291,9 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     csub_sparse_matvec(A, red->psi + (size_t)N * f, work);
     for (csub_index i = 0; i < N; i++) st.frame_residual = fmax(st.frame_residual, fabs(work[i]) / amax);
   }
-  red->stress = o.stress == CSUB_STRESS_CONDENSED ? CSUB_STRESS_CONDENSED : CSUB_STRESS_TIED;
+  red->stress = o.stress;
   if (o.stress == CSUB_STRESS_CONDENSED && (rc = red_condense_columns(red, fe))) goto fail;
+  if (o.stress == CSUB_STRESS_SPLIT && (rc = red_split(red, fe))) goto fail;
   if ((rc = red_operators(red, fe, X0))) goto fail;
   if (o.stress == CSUB_STRESS_CONDENSED && (rc = red_quartic(red, fe))) goto fail;
   st.time_operators = red_now() - t3;

@@ -27,8 +27,8 @@ csub_index *red_stress_mask(const csub_fe_model *fe)
 }
 
 /* The stress block A_σσ = −H of A_lin (block-diagonal, one block per element), factored. */
-static int stress_block(csub_context *ctx, csub_fe_model *fe, csub_sparse **A, red_sub **sub,
-                        csub_index **mask)
+int red_stress_block(csub_context *ctx, csub_fe_model *fe, csub_sparse **A, red_sub **sub,
+                     csub_index **mask)
 {
   *mask = red_stress_mask(fe);
   if (!*mask) return CSUB_ERROR(ctx, CSUB_ENOMEM, "reduce: stress mask");
@@ -49,7 +49,7 @@ int red_condense_columns(csub_reduced *red, csub_fe_model *fe)
   csub_index *mask = NULL;
   csub_real *work = malloc((size_t)N * sizeof *work);
   csub_real *rhs = NULL;
-  int rc = work ? stress_block(ctx, fe, &A, &sub, &mask) : CSUB_ENOMEM;
+  int rc = work ? red_stress_block(ctx, fe, &A, &sub, &mask) : CSUB_ENOMEM;
   if (rc) goto done;
   rhs = malloc((size_t)(sub->n > 0 ? sub->n : 1) * sizeof *rhs);
   if (!rhs) {
@@ -76,19 +76,47 @@ done:
 }
 
 /* Pair index of (i, j), i <= j, in the packed upper triangle by columns. */
-static size_t pair(int i, int j) { return (size_t)j * (j + 1) / 2 + (size_t)i; }
+size_t red_pair(int i, int j) { return (size_t)j * (j + 1) / 2 + (size_t)i; }
+
+int red_pair_strains(const csub_reduced *red, csub_fe_model *fe, const csub_index *mask,
+                     const red_sub *sub, csub_real *E)
+{
+  const csub_index N = red->N, ns = sub->n;
+  const int n = red->n;
+  csub_sparse *A1 = NULL;
+  csub_real *phi = malloc((size_t)N * sizeof *phi), *work = malloc((size_t)N * sizeof *work);
+  int rc = phi && work ? csub_fe_matrix_create(fe, &A1) : CSUB_ENOMEM;
+  for (int i = 0; i < n && rc == CSUB_OK; i++) {
+    /* A1 is linear in z and its σ-u block depends only on u: use ψ_i as stored */
+    if ((rc = csub_fe_cubic_matrix(fe, red->psi + (size_t)N * i, A1))) {
+      CSUB_ERROR(red->ctx, rc, "reduce: A1 of mode %d", i);
+      break;
+    }
+    for (int j = i; j < n; j++) {
+      memcpy(phi, red->psi + (size_t)N * j, (size_t)N * sizeof *phi);
+      for (csub_index k = 0; k < N; k++)
+        if (mask[k]) phi[k] = 0;
+      csub_sparse_matvec(A1, phi, work);
+      csub_real *e = E + (size_t)ns * red_pair(i, j);
+      for (csub_index k = 0; k < ns; k++) e[k] = work[sub->from_sub[k]];
+    }
+  }
+  if (rc == CSUB_ENOMEM) CSUB_ERROR(red->ctx, rc, "reduce: pair strain workspace");
+  csub_sparse_free(&A1);
+  free(phi), free(work);
+  return rc;
+}
 
 int red_quartic(csub_reduced *red, csub_fe_model *fe)
 {
   csub_context *ctx = red->ctx;
-  const csub_index N = red->N;
   const int n = red->n;
   const size_t P = (size_t)n * (n + 1) / 2, nn = (size_t)n * n;
-  csub_sparse *A = NULL, *A1 = NULL;
+  csub_sparse *A = NULL;
   red_sub *sub = NULL;
   csub_index *mask = NULL;
-  csub_real *E = NULL, *Y = NULL, *b = NULL, *phi = NULL, *work = NULL;
-  int rc = stress_block(ctx, fe, &A, &sub, &mask);
+  csub_real *E = NULL, *Y = NULL, *b = NULL;
+  int rc = red_stress_block(ctx, fe, &A, &sub, &mask);
   if (rc) goto done;
   const csub_index ns = sub->n;
   const size_t chunk = 64;
@@ -98,25 +126,8 @@ int red_quartic(csub_reduced *red, csub_fe_model *fe)
   E = malloc((size_t)ns * P * sizeof *E);          /* E_ij = Q(φ_i, φ_j), stress rows */
   Y = malloc((size_t)ns * chunk * sizeof *Y);      /* H⁻¹ E for a chunk of pairs */
   b = malloc(P * P * sizeof *b);                   /* b = Eᵀ H⁻¹ E */
-  phi = malloc((size_t)N * sizeof *phi);
-  work = malloc((size_t)N * sizeof *work);
-  if (!red->T4 || !E || !Y || !b || !phi || !work) goto done;
-  if ((rc = csub_fe_matrix_create(fe, &A1))) goto done;
-  for (int i = 0; i < n; i++) {
-    /* A1 is linear in z and its σ-u block depends only on u: use ψ_i as stored */
-    if ((rc = csub_fe_cubic_matrix(fe, red->psi + (size_t)N * i, A1))) {
-      CSUB_ERROR(ctx, rc, "reduce: A1 of mode %d", i);
-      goto done;
-    }
-    for (int j = i; j < n; j++) {
-      memcpy(phi, red->psi + (size_t)N * j, (size_t)N * sizeof *phi);
-      for (csub_index k = 0; k < N; k++)
-        if (mask[k]) phi[k] = 0;
-      csub_sparse_matvec(A1, phi, work);
-      csub_real *e = E + (size_t)ns * pair(i, j);
-      for (csub_index k = 0; k < ns; k++) e[k] = work[sub->from_sub[k]];
-    }
-  }
+  if (!red->T4 || !E || !Y || !b) goto done;
+  if ((rc = red_pair_strains(red, fe, mask, sub, E))) goto done;
   /* b[:, chunk] = Eᵀ H⁻¹ E[:, chunk], H = −A_σσ */
   for (size_t c0 = 0; c0 < P; c0 += chunk) {
     size_t m = P - c0 < chunk ? P - c0 : chunk;
@@ -126,7 +137,7 @@ int red_quartic(csub_reduced *red, csub_fe_model *fe)
                 (int)ns, Y, (int)ns, 0.0, b + P * c0, (int)P);
   }
   /* T4_ijkl = b_(ij)(kl) + b_(ik)(jl) + b_(il)(jk): (1/24)T4 q⁴ = ⅛ Σ b q⁴ */
-#define PB(a, c) ((a) <= (c) ? pair(a, c) : pair(c, a))
+#define PB(a, c) ((a) <= (c) ? red_pair(a, c) : red_pair(c, a))
 #define BB(a, c, d, e) b[PB(a, c) + P * PB(d, e)]
   for (int l = 0; l < n; l++)
     for (int j = 0; j < n; j++)
@@ -140,9 +151,8 @@ int red_quartic(csub_reduced *red, csub_fe_model *fe)
 done:
   if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, rc, "reduce: quartic tensor (%d modes)", n);
   csub_sparse_free(&A);
-  csub_sparse_free(&A1);
   red_sub_free(&sub);
-  free(mask), free(E), free(Y), free(b), free(phi), free(work);
+  free(mask), free(E), free(Y), free(b);
   return rc;
 }
 
@@ -158,7 +168,7 @@ int csub_reduced_expand_condensed(csub_context *ctx, const csub_reduced *red, cs
   red_sub *sub = NULL;
   csub_index *mask = NULL;
   csub_real *f = malloc((size_t)N * sizeof *f), *rhs = NULL;
-  int rc = f ? stress_block(ctx, fe, &A, &sub, &mask) : CSUB_ENOMEM;
+  int rc = f ? red_stress_block(ctx, fe, &A, &sub, &mask) : CSUB_ENOMEM;
   if (rc) goto done;
   rhs = malloc((size_t)(sub->n > 0 ? sub->n : 1) * sizeof *rhs);
   if (!rhs) {

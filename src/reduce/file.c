@@ -88,6 +88,10 @@ int csub_reduced_write(csub_context *ctx, const csub_reduced *red, const char *f
   put(&b, red->alin, n * n * 8);
   put(&b, red->T, n * n * n * 8);
   if (red->T4) put(&b, red->T4, n * n * n * n * 8);
+  if (red->stress == CSUB_STRESS_SPLIT) { /* stress space size m, then R (n × m × n) */
+    put_i64(&b, red->n_sigma);
+    put(&b, red->R, n * n * (size_t)red->n_sigma * 8);
+  }
   put(&b, red->mass, n * n * 8);
   put(&b, red->load, n * 8);
   put(&b, red->coupling, 6 * n * 8);
@@ -201,8 +205,25 @@ int csub_reduced_load(csub_context *ctx, const char *file, csub_reduced **out, c
   }
   const size_t nn = (size_t)n * (size_t)n;
   if (!get(&b, r->psi, (size_t)N * (size_t)n * 8) || !get(&b, r->alin, nn * 8) ||
-      !get(&b, r->T, nn * (size_t)n * 8) || (r->T4 && !get(&b, r->T4, nn * nn * 8)) ||
-      !get(&b, r->mass, nn * 8) ||
+      !get(&b, r->T, nn * (size_t)n * 8) || (r->T4 && !get(&b, r->T4, nn * nn * 8)))
+    goto truncated;
+  if (r->stress == CSUB_STRESS_SPLIT) {
+    int64_t m;
+    if (!get(&b, &m, 8)) goto truncated;
+    if (m < 0 || (double)m * nn * 8 > (double)size) {
+      CSUB_ERROR(ctx, rc, "reduce: '%s': inconsistent stress space size %lld", file,
+                 (long long)m);
+      goto fail;
+    }
+    r->n_sigma = (int)m;
+    r->R = malloc((size_t)(m > 0 ? m : 1) * nn * sizeof *r->R);
+    if (!r->R) {
+      rc = CSUB_ERROR(ctx, CSUB_ENOMEM, "reduce: stress space of '%s'", file);
+      goto fail;
+    }
+    if (!get(&b, r->R, (size_t)m * nn * 8)) goto truncated;
+  }
+  if (!get(&b, r->mass, nn * 8) ||
       !get(&b, r->load, (size_t)n * 8) || !get(&b, r->coupling, 6 * (size_t)n * 8) ||
       !get(&b, r->rigid_mass, 36 * 8))
     goto truncated;

@@ -125,9 +125,8 @@ int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n, const csub_
   if (N < 1) return CSUB_ERROR(ctx, CSUB_EINVAL, "reduce: fe model not finalized");
   if (n < 1 || n_frame < 0 || n_frame > n)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: %d modes with %d frame modes", n, n_frame);
-  if (stress != CSUB_STRESS_TIED && stress != CSUB_STRESS_CONDENSED)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: stress formulation %d not available for a "
-                      "caller's basis", (int)stress);
+  if ((unsigned)stress > CSUB_STRESS_SPLIT)
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: unknown stress formulation %d", (int)stress);
   csub_reduced *r = NULL;
   int rc = red_alloc(ctx, N, n, &r);
   if (rc) return rc;
@@ -138,6 +137,7 @@ int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n, const csub_
   if (n_frame > 0 && info && info[0].point >= 0) csub_fe_point_coords(fe, info[0].point, X0);
   r->stress = stress;
   if (stress == CSUB_STRESS_CONDENSED) rc = red_condense_columns(r, fe);
+  else if (stress == CSUB_STRESS_SPLIT) rc = red_split(r, fe);
   if (!rc) rc = red_operators(r, fe, X0);
   if (!rc && stress == CSUB_STRESS_CONDENSED) rc = red_quartic(r, fe);
   if (rc) {

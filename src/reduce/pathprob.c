@@ -81,7 +81,7 @@ int csub_reduced_path_create(csub_context *ctx, const csub_reduced *red, csub_re
   pb->load = p->load;
   pb->n_stress = 0;
   pb->user = p;
-  /* SPLIT objects carry massless stress coordinates: the tangent is a saddle point */
+  /* caller bases may carry massless stress-only columns: the tangent is a saddle point */
   for (int i = nf; i < n; i++) pb->n_stress += red->info[i].kind == CSUB_MODE_STRESS;
   free(cp), free(ri);
   *out = p;

@@ -17,6 +17,8 @@ struct csub_reduced {
   csub_real *T;         /* n^3, slab j = Psi^T A1(psi_j) Psi */
   csub_reduce_stress stress; /* formulation */
   csub_real *T4;        /* n^4 quartic tensor (CONDENSED only, else NULL) */
+  int n_sigma;          /* SPLIT: dimension m of the stress space Σ (else 0) */
+  csub_real *R;         /* SPLIT: n x m x n, R[i + n a + n m j] = s_a^T Q(phi_i, phi_j) */
   csub_real *mass;      /* n x n */
   csub_real *load;      /* n */
   csub_real *coupling;  /* n x 6 */
@@ -41,6 +43,22 @@ int red_condense_columns(csub_reduced *red, csub_fe_model *fe);
 /** CONDENSED formulation: allocate and fill red->T4 from the displacement parts of
  *  red->psi (after red_condense_columns). */
 int red_quartic(csub_reduced *red, csub_fe_model *fe);
+struct red_sub;
+/** SPLIT formulation: from red->psi with the columns' own stress parts, build the stress
+ *  space Σ (H⁻¹Bφ_i of every column plus the own stress parts of static, critical,
+ *  derivative and custom columns, H-orthonormal), set the stress parts of red->psi to
+ *  the linear stresses and fill red->R, red->n_sigma (before red_operators). */
+int red_split(csub_reduced *red, csub_fe_model *fe);
+/** The stress block A_σσ = −H of A_lin of fe restricted to the stress unknowns and
+ *  factored (*sub), the full matrix (*A) and the stress flags (*mask); caller frees. */
+int red_stress_block(csub_context *ctx, csub_fe_model *fe, csub_sparse **A,
+                     struct red_sub **sub, csub_index **mask);
+/** Index of the pair (i, j), i ≤ j, in the packed upper triangle by columns. */
+size_t red_pair(int i, int j);
+/** E (sub->n × n(n+1)/2): the quadratic element strains E_ij = Q(φ_i, φ_j) (stress rows
+ *  of A1(ψ_i)(φ_j, 0)) of the displacement parts of red->psi, pairs i ≤ j. */
+int red_pair_strains(const csub_reduced *red, csub_fe_model *fe, const csub_index *mask,
+                     const struct red_sub *sub, csub_real *E);
 /** 1-flags of the stress unknowns of fe (N entries, caller frees). NULL on ENOMEM. */
 csub_index *red_stress_mask(const csub_fe_model *fe);
 

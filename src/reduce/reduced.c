@@ -59,6 +59,7 @@ void csub_reduced_free(csub_reduced **red)
   free(r->alin);
   free(r->T);
   free(r->T4);
+  free(r->R);
   free(r->mass);
   free(r->load);
   free(r->coupling);
@@ -87,7 +88,9 @@ csub_index csub_reduced_work_size(const csub_reduced *red)
 {
   if (!red) return 0;
   const csub_index n = red->n;
-  return red->T4 ? n * n * n + 2 * n * n : n * n;
+  if (red->T4) return n * n * n + 2 * n * n;
+  if (red->R) return n * n + n * (csub_index)red->n_sigma + red->n_sigma;
+  return n * n;
 }
 
 void csub_reduced_rigid_coupling(const csub_reduced *red, const csub_real **C,
@@ -135,13 +138,33 @@ static void contract4(const csub_reduced *r, const csub_real *q, csub_real *X, c
   cblas_dgemv(CblasColMajor, CblasNoTrans, nn, n, 1.0, w, nn, q, 1, 0.0, X, 1);
 }
 
+/* SPLIT quartic (src/reduce/split.c): Y_a = R_a q (n × m), g = ½ Yᵀq, then
+ * f += Y g, K += Y Yᵀ + Σ_a g_a R_a, W4 = ½ gᵀg. O(m n²). */
+static csub_real split_terms(const csub_reduced *r, const csub_real *q, csub_real *f,
+                             csub_real *K, csub_real *Y)
+{
+  const int n = r->n, m = r->n_sigma;
+  if (m == 0) return 0;
+  csub_real *g = Y + (size_t)n * m;
+  cblas_dgemv(CblasColMajor, CblasNoTrans, n * m, n, 1.0, r->R, n * m, q, 1, 0.0, Y, 1);
+  cblas_dgemv(CblasColMajor, CblasTrans, n, m, 0.5, Y, n, q, 1, 0.0, g, 1);
+  if (f) cblas_dgemv(CblasColMajor, CblasNoTrans, n, m, 1.0, Y, n, g, 1, 1.0, f, 1);
+  if (K) {
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, n, n, m, 1.0, Y, n, Y, n, 1.0, K, n);
+    for (int j = 0; j < n; j++) /* column j of Σ_a g_a R_a: the n × m slice j times g */
+      cblas_dgemv(CblasColMajor, CblasNoTrans, n, m, 1.0, r->R + (size_t)n * m * j, n, g, 1,
+                  1.0, K + (size_t)n * j, 1);
+  }
+  return 0.5 * cblas_ddot(m, g, 1, g, 1);
+}
+
 /* f = Ā q + ½ B q [+ ⅙ X q],  K = Ā + B [+ ½ X]  (seed Eqs. 13, 15; quartic terms of the
  * condensed energy, docs/reduction.md). */
 int csub_reduced_force_tangent(const csub_reduced *red, const csub_real *q, csub_real *f,
                                csub_real *K, csub_real *work)
 {
   if (!red || !q || (!f && !K)) return CSUB_EINVAL;
-  if (red->T4 && !work) return CSUB_EINVAL;
+  if ((red->T4 || red->R) && !work) return CSUB_EINVAL;
   if (!finite_vector(red->n, q)) return CSUB_ERECOVERABLE;
   const int n = red->n, nn = n * n;
   csub_real *B = K ? K : work;
@@ -166,6 +189,7 @@ int csub_reduced_force_tangent(const csub_reduced *red, const csub_real *q, csub
   }
   if (K)
     for (int k = 0; k < nn; k++) K[k] += red->alin[k];
+  if (red->R) split_terms(red, q, f, K, work + nn);
   return CSUB_OK;
 }
 
@@ -203,6 +227,7 @@ int csub_reduced_energy(const csub_reduced *red, const csub_real *q, csub_real *
     }
     e += q[j] * (0.5 * s2 + s3 / 6.0 + s4 / 24.0);
   }
+  if (red->R) e += split_terms(red, q, NULL, NULL, work + nn);
   *W = e;
   return CSUB_OK;
 }

@@ -133,6 +133,9 @@ int csub_study_reduce_key(csub_context *ctx, const csub_model *model, int isub, 
   key_put(&h, "reduction %d %d %d %.17g %d %d %d", o.natural_modes, o.static_modes,
           o.modal_derivatives, o.d_factor, (int)o.stress, o.critical_modes,
           (int)o.static_source);
+  /* split 2: the mixed stress space with the linear stresses of every column (the
+   * earlier split without them is a different model); tied and condensed keys unchanged */
+  if (o.stress == CSUB_STRESS_SPLIT) key_put(&h, "split-stress 2");
   /* the load case: static states (±p) and Ψᵀp */
   const char *lcname = basis_load_case(model, sub, &o);
   for (int k = 0; lcname && k < model->n_load_cases; k++) {
@@ -196,17 +199,18 @@ static int write_basis(csub_context *ctx, const csub_reduced *red, const char *f
   return rc ? rc : csub_reduced_write(ctx, red, file, key, name);
 }
 
-/* A CONDENSED basis of the same columns as a TIED one (only the displacement parts count:
- * the same span, the same M-orthonormal columns, so the same model as a condensed build). */
-static int condensed_of(csub_context *ctx, const csub_reduced *tied, csub_fe_model *fe,
-                        csub_reduced **out)
+/* A CONDENSED or SPLIT basis of the same columns as a TIED one (the same span, the same
+ * M-orthonormal columns, so the same model as a build with that formulation: CONDENSED
+ * uses the displacement parts only, SPLIT also the columns' own stress parts). */
+static int derived_of(csub_context *ctx, const csub_reduced *tied, csub_fe_model *fe,
+                      csub_reduce_stress stress, csub_reduced **out)
 {
   const int n = csub_reduced_size(tied);
   csub_mode_info *info = malloc((size_t)(n > 0 ? n : 1) * sizeof *info);
   if (info == NULL) return CSUB_ERROR(ctx, CSUB_ENOMEM, "reduce: mode list");
   for (int i = 0; i < n; i++) info[i] = *csub_reduced_mode(tied, i);
   int rc = csub_reduced_create(ctx, fe, n, csub_reduced_basis(tied), info,
-                               csub_reduced_n_frame(tied), CSUB_STRESS_CONDENSED, out);
+                               csub_reduced_n_frame(tied), stress, out);
   free(info);
   return rc;
 }
@@ -236,9 +240,9 @@ int csub_study_reduce_as(csub_context *ctx, const csub_model *model, int isub, i
   if (rc) return rc;
   int have_store = store_path(model, isub, key, store, sizeof store) == CSUB_OK &&
                    strcmp(store, file) != 0;
-  /* a CONDENSED basis with static modes is made from the TIED one of the same columns:
-   * the static states (two full paths) are computed once for both formulations */
-  const int via_tied = o.stress == CSUB_STRESS_CONDENSED && o.static_modes > 0;
+  /* a CONDENSED or SPLIT basis with static modes is made from the TIED one of the same
+   * columns: the static states (two full paths) are computed once for all formulations */
+  const int via_tied = o.stress != CSUB_STRESS_TIED && o.static_modes > 0;
   csub_reduced *tied = NULL;
   if (via_tied) {
     if ((rc = csub_study_reduce_key(ctx, model, isub, CSUB_STRESS_TIED, tkey)) ||
@@ -258,7 +262,8 @@ int csub_study_reduce_as(csub_context *ctx, const csub_model *model, int isub, i
       return CSUB_OK;
     }
     if (via_tied && try_cache(ctx, tstore, tkey, &tied))
-      csub_log(ctx, 1, "reduce: condensed basis from the tied one in %s", tstore);
+      csub_log(ctx, 1, "reduce: %s basis from the tied one in %s",
+               o.stress == CSUB_STRESS_SPLIT ? "split" : "condensed", tstore);
     else
       csub_log(ctx, 1, "reduce: no cached basis with key %.16s: building", key);
   }
@@ -285,7 +290,7 @@ int csub_study_reduce_as(csub_context *ctx, const csub_model *model, int isub, i
     if (rc == CSUB_OK) rc = write_basis(ctx, tied, tstore, tkey, sub->name);
   }
   if (rc == CSUB_OK && via_tied) {
-    rc = condensed_of(ctx, tied, s->fe, &red);
+    rc = derived_of(ctx, tied, s->fe, o.stress, &red);
   } else if (rc == CSUB_OK) {
     csub_index pts[64];
     int ni = sub->n_interfaces < 64 ? sub->n_interfaces : 64;

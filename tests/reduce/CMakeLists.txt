@@ -15,3 +15,9 @@ if(TARGET csub_study)
   csub_add_test(test_reduce_key SOURCES test_reduce_key.c LIBS csub_study csub_io
                 LABELS unit TIMEOUT 60)
 endif()
+# measure_mixed: limit loads and stability at rest of the reduced tube in every stress
+# formulation from the cached bases (a measurement tool for docs/reduction.md, no test)
+if(TARGET csub_study)
+  add_executable(measure_mixed measure_mixed.c)
+  target_link_libraries(measure_mixed PRIVATE corosub csub_deps)
+endif()

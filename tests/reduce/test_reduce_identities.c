@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "corosub/output.h"
 #include "corosub/reduce.h"
 #include "reduce_testutil.h"
 #include "testlib.h"
@@ -116,7 +117,7 @@ static void condensed_vs_fe(void)
   csub_reduced *red = NULL;
   CHECK_OK(csub_reduced_create(ctx, fe, n, psi, NULL, 0, CSUB_STRESS_CONDENSED, &red));
   csub_reduced *bad = NULL;
-  CHECK(csub_reduced_create(ctx, fe, n, psi, NULL, 0, CSUB_STRESS_SPLIT, &bad) == CSUB_EINPUT);
+  CHECK(csub_reduced_create(ctx, fe, n, psi, NULL, 0, (csub_reduce_stress)7, &bad) == CSUB_EINPUT);
   CHECK(bad == NULL);
   if (!red) {
     free(psi);
@@ -162,6 +163,106 @@ static void condensed_vs_fe(void)
   csub_reduced_free(&tied);
   free(psi), free(q), free(z), free(f), free(fr), free(work), free(smask);
   csub_reduced_free(&red);
+  csub_fe_model_free(&fe);
+}
+
+/* SPLIT (mixed) formulation: the stress space Σ holds H⁻¹Bφ_i of every column and the
+ * columns' own stress parts. Checks: (2) Ā equals the CONDENSED Ā = ΦᵀKΦ (the linear
+ * stresses are in Σ); (4) at the same displacement field W_tied ≤ W_split ≤ W_condensed
+ * (max over σ ∈ Σ ⊇ the tied stresses, ≤ max over all σ); force and tangent vs central
+ * differences of the energy; and when Σ is the whole stress space (2 × 24 candidates on
+ * a 2 × 2 tube with fewer stress unknowns) the split model IS the condensed one. */
+static void split_identities(int nc, int na, int expect_full)
+{
+  csub_fe_model *fe = NULL;
+  csub_index pts[2];
+  CHECK_OK(rt_tube(ctx, nc, na, 1, 0.3, 0, 50.0, 0, &fe, pts));
+  if (!fe) return;
+  const csub_index N = csub_fe_n_unknowns(fe);
+  csub_fe_counts cnt;
+  csub_fe_counts_get(fe, &cnt);
+  const int n = 24;
+  unsigned seed = 5;
+  csub_real *psi = malloc((size_t)N * n * sizeof *psi);
+  for (csub_index k = 0; k < N * n; k++) psi[k] = urand(&seed);
+  csub_reduced *sp = NULL, *co = NULL, *ti = NULL;
+  CHECK_OK(csub_reduced_create(ctx, fe, n, psi, NULL, 0, CSUB_STRESS_SPLIT, &sp));
+  CHECK_OK(csub_reduced_create(ctx, fe, n, psi, NULL, 0, CSUB_STRESS_CONDENSED, &co));
+  CHECK_OK(csub_reduced_create(ctx, fe, n, psi, NULL, 0, CSUB_STRESS_TIED, &ti));
+  if (!sp || !co || !ti) goto out;
+  CHECK(csub_reduced_stress_kind(sp) == CSUB_STRESS_SPLIT && !csub_reduced_quartic(sp));
+  const size_t nn = (size_t)n * n;
+  double da = 0, asc = 0;
+  for (size_t k = 0; k < nn; k++) {
+    da = fmax(da, fabs(csub_reduced_linear(sp)[k] - csub_reduced_linear(co)[k]));
+    asc = fmax(asc, fabs(csub_reduced_linear(co)[k]));
+  }
+  CHECK(da <= 1e-12 * asc);
+  csub_index wsz = csub_reduced_work_size(co);
+  if (csub_reduced_work_size(sp) > wsz) wsz = csub_reduced_work_size(sp);
+  csub_real *work = malloc((size_t)wsz * sizeof *work), *q = malloc((size_t)n * sizeof *q);
+  csub_real *f = malloc((size_t)n * sizeof *f), *K = malloc(nn * sizeof *K);
+  csub_real *fp = malloc((size_t)n * sizeof *fp), *fm = malloc((size_t)n * sizeof *fm);
+  for (int i = 0; i < n; i++) q[i] = 0.01 * urand(&seed);
+  double Ws = 0, Wc = 0, Wt = 0;
+  CHECK_OK(csub_reduced_energy(sp, q, &Ws, work));
+  CHECK_OK(csub_reduced_energy(co, q, &Wc, work));
+  CHECK_OK(csub_reduced_energy(ti, q, &Wt, work));
+  printf("test_reduce_identities: split (%d x %d tube, %lld stress unknowns): energy tied %.10g "
+         "<= split %.10g <= condensed %.10g; |A_split - A_condensed| %.3g of %.3g\n", nc, na,
+         (long long)cnt.stress, Wt, Ws, Wc, da, asc);
+  CHECK(Wt <= Ws * (1 + 1e-12) && Ws <= Wc * (1 + 1e-12));
+  if (expect_full) CHECK_CLOSE(Ws, Wc, 1e-9, 0);
+  else CHECK(Ws < Wc * (1 - 1e-6) && Ws > Wt * (1 + 1e-6));
+  CHECK_OK(csub_reduced_force_tangent(sp, q, f, K, work));
+  double ferr = 0, fsc = 0, kerr = 0, ksc = 0;
+  for (int j = 0; j < n; j++) {
+    double h = 1e-6, qj = q[j], Wp, Wm;
+    q[j] = qj + h;
+    csub_reduced_energy(sp, q, &Wp, work);
+    csub_reduced_force(sp, q, fp, work);
+    q[j] = qj - h;
+    csub_reduced_energy(sp, q, &Wm, work);
+    csub_reduced_force(sp, q, fm, work);
+    q[j] = qj;
+    ferr = fmax(ferr, fabs((Wp - Wm) / (2 * h) - f[j]));
+    fsc = fmax(fsc, fabs(f[j]));
+    for (int i = 0; i < n; i++) {
+      kerr = fmax(kerr, fabs((fp[i] - fm[i]) / (2 * h) - K[i + n * j]));
+      ksc = fmax(ksc, fabs(K[i + n * j]));
+    }
+  }
+  printf("test_reduce_identities: split FD force %.3g of %.3g, tangent %.3g of %.3g\n", ferr,
+         fsc, kerr, ksc);
+  CHECK(ferr <= 1e-6 * fsc);
+  CHECK(kerr <= 1e-6 * ksc);
+  if (expect_full) { /* the whole stress space: force and tangent equal the condensed ones */
+    csub_real *f2 = malloc((size_t)n * sizeof *f2), *K2 = malloc(nn * sizeof *K2);
+    CHECK_OK(csub_reduced_force_tangent(co, q, f2, K2, work));
+    double e1 = 0, e2 = 0;
+    for (int i = 0; i < n; i++) e1 = fmax(e1, fabs(f2[i] - f[i]));
+    for (size_t k = 0; k < nn; k++) e2 = fmax(e2, fabs(K2[k] - K[k]));
+    CHECK(e1 <= 1e-9 * fsc && e2 <= 1e-9 * ksc);
+    free(f2), free(K2);
+  }
+  /* file round trip of a split object (stress space and R) */
+  const char *file = "results/test-reduce-identities-split.csubred";
+  csub_mkdir_p(ctx, "results");
+  csub_reduced *back = NULL;
+  CHECK_OK(csub_reduced_write(ctx, sp, file, "split", "tube"));
+  CHECK_OK(csub_reduced_load(ctx, file, &back, NULL));
+  if (back) {
+    double W2 = 0;
+    CHECK(csub_reduced_stress_kind(back) == CSUB_STRESS_SPLIT);
+    CHECK_OK(csub_reduced_energy(back, q, &W2, work));
+    CHECK(W2 == Ws);
+  }
+  remove(file);
+  csub_reduced_free(&back);
+  free(work), free(q), free(f), free(K), free(fp), free(fm);
+out:
+  free(psi);
+  csub_reduced_free(&sp), csub_reduced_free(&co), csub_reduced_free(&ti);
   csub_fe_model_free(&fe);
 }
 
@@ -361,6 +462,8 @@ int main(void)
   csub_context_create(&ctx);
   full_space();
   condensed_vs_fe();
+  split_identities(4, 4, 0);
+  split_identities(2, 1, 1);
   built_basis();
   if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);

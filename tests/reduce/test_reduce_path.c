@@ -1,11 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Static paths of a cantilever half tube under ±P at the tip section (seed Fig. 7):
- * the full fe model's path (csub_path on csub_fe_*) is the reference; model 2
- * (natural + static equilibrium modes ±C, ±D) enriched with the critical mode of C±
- * (condensed stresses) must find its limit load within 3 %, model 1 (natural modes
- * only) must be too stiff (> 3 %); the tied enriched model 2 is reported (softer).
- * Arguments: "heavy" the paper-like 20 x 40 mesh; last "all" also the plain model 2,
- * tied model 1, two critical modes and split stresses (before/after comparison). */
+ * the full fe model's path (csub_path on csub_fe_*) is the reference. model 1 (natural
+ * modes only) must be stiffer than model 2 (condensed: > 3 %); the condensed (Ritz)
+ * models never softer than full; the tied model 2 + critical passes through C.
+ * The mixed (SPLIT) model 2 + critical must find the full limit load within 3 % with a
+ * coarse and a fine step, pass through C and be positive definite at rest.
+ * Arguments: "heavy" the paper-like 20 x 40 mesh; last "all" also the plain model 2 in
+ * every formulation and the tied model 1; "prelimit" the condensed experiment. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -72,11 +73,13 @@ static int on_point(void *u, const csub_path_point *pt)
   return 0;
 }
 
+static long path_points = 300; /* max_points of the traces (the fine one needs more) */
+
 /* First limit load of f(z) = λ p; 0 if none below lambda_max. */
 static double limit_load(const csub_path_problem *pb, double step0, double lambda_max, track *t)
 {
   t->n = pb->n;
-  csub_path_options o = {.step0 = step0, .dlambda_max = step0, .max_points = 300,
+  csub_path_options o = {.step0 = step0, .dlambda_max = step0, .max_points = path_points,
                          .lambda_max = lambda_max, .no_bifurcation_detection = 1,
                          .inertia_max_n = -1, .point_cb = on_point, .point_user = t};
   csub_path *P = NULL;
@@ -196,94 +199,137 @@ int main(int argc, char **argv)
   CHECK(lf[0] > 0 && lf[1] > 0);
   CHECK_CLOSE(lf[1], lf[0], 1e-6, 0); /* mirror symmetry y -> -y of the half tube */
 
-  /* configurations: model 1; model 2 enriched with the critical mode of C± (condensed
-   * and tied); with "all" also the plain model 2 and the split stresses (before/after) */
+  /* bases: model 1 (14 natural) and model 2 + critical mode of C± (10 natural, ±C, ±D,
+   * 2 critical), each built once TIED; the other formulations and the model 2 without its
+   * critical columns are derived from the same M-orthonormal columns (as the study does) */
+  const int all = argc > 1 && (strcmp(argv[argc - 1], "all") == 0);
+  const int prelimit = argc > 1 && (strcmp(argv[argc - 1], "prelimit") == 0);
+  csub_reduced *base[2] = {NULL, NULL};
+  for (int b = 0; b < 2; b++) {
+    csub_reduce_options o = {.natural_modes = b ? 10 : 14, .static_modes = b ? 4 : 0,
+                             .critical_modes = b ? 1 : 0, .stress = CSUB_STRESS_TIED};
+    csub_reduce_stats st;
+    double t0 = now_s();
+    CHECK_OK(csub_reduce_build(ctx, fe, 2, pts, &o, &base[b], &st));
+    if (!base[b]) goto out;
+    printf("test_reduce_path: model %d basis (n = %d) built in %.2f s\n", b + 1,
+           csub_reduced_size(base[b]), now_s() - t0);
+    if (b == 0) continue;
+    printf("test_reduce_path: static states: lambda_C = %.5g, %.5g, w_C = %.4g, %.4g m\n",
+           st.lambda_c[0], st.lambda_c[1], st.deflection_c[0], st.deflection_c[1]);
+    CHECK_CLOSE(st.lambda_c[0], lf[0], 1e-3, 0); /* same path, same limit point */
+    CHECK_CLOSE(-st.lambda_c[1], lf[1], 1e-3, 0);
+    /* at a limit point the tangent is singular: μ_1 of K(z_C) x = μ M x must be tiny
+     * against the unloaded structure's lowest ω² (the first natural mode) */
+    const csub_mode_info *nat = NULL;
+    for (int i = 0; i < csub_reduced_size(base[b]) && !nat; i++)
+      if (csub_reduced_mode(base[b], i)->kind == CSUB_MODE_NATURAL) nat = csub_reduced_mode(base[b], i);
+    double w1 = 2 * M_PI * nat->value;
+    printf("test_reduce_path: critical mode at C: mu_1 = %.4g, %.4g 1/s^2 (omega_1^2 unloaded "
+           "%.4g); critical columns kept %d\n", st.critical_mu[0], st.critical_mu[1], w1 * w1,
+           st.n_critical);
+    CHECK(fabs(st.critical_mu[0]) < 1e-3 * w1 * w1);
+    CHECK(fabs(st.critical_mu[1]) < 1e-3 * w1 * w1);
+    CHECK(st.n_critical == 2);
+  }
   typedef struct config {
     const char *name;
-    int natural, statics, critical;
+    int model, critical; /* basis 1 or 2; keep the critical columns */
     csub_reduce_stress stress;
   } config;
   static const config cfg[] = {
-      {"condensed model 1", 14, 0, 0, CSUB_STRESS_CONDENSED},
-      {"condensed model 2 + critical", 10, 4, 1, CSUB_STRESS_CONDENSED},
-      {"tied model 2 + critical", 10, 4, 1, CSUB_STRESS_TIED},
-      {"condensed model 2", 10, 4, 0, CSUB_STRESS_CONDENSED},
-      {"tied model 2", 10, 4, 0, CSUB_STRESS_TIED},
-      {"tied model 1", 14, 0, 0, CSUB_STRESS_TIED},
-      {"condensed model 2 + 2 critical", 10, 4, 2, CSUB_STRESS_CONDENSED},
-      {"condensed model 2 + 4 critical", 10, 4, 4, CSUB_STRESS_CONDENSED},
-      {"split model 2 + critical", 10, 4, 1, CSUB_STRESS_SPLIT},
+      {"split model 2 + critical", 2, 1, CSUB_STRESS_SPLIT},
+      {"split model 1", 1, 0, CSUB_STRESS_SPLIT},
+      {"condensed model 1", 1, 0, CSUB_STRESS_CONDENSED},
+      {"tied model 2 + critical", 2, 1, CSUB_STRESS_TIED},
+      {"condensed model 2 + critical", 2, 1, CSUB_STRESS_CONDENSED},
+      {"split model 2", 2, 0, CSUB_STRESS_SPLIT},
+      {"tied model 2", 2, 0, CSUB_STRESS_TIED},
+      {"condensed model 2", 2, 0, CSUB_STRESS_CONDENSED},
+      {"tied model 1", 1, 0, CSUB_STRESS_TIED},
   };
-  const int all = argc > 1 && (strcmp(argv[argc - 1], "all") == 0);
-  const int prelimit = argc > 1 && (strcmp(argv[argc - 1], "prelimit") == 0);
-  const int ncfg = all ? (int)(sizeof cfg / sizeof cfg[0]) : 3;
-  for (int f = prelimit ? 1 : 0; f < (prelimit ? 2 : ncfg); f++) {
+  const int ncfg = all ? (int)(sizeof cfg / sizeof cfg[0]) : 5;
+  double lim[16] = {0};
+  for (int f = prelimit ? 4 : 0; f < (prelimit ? 5 : ncfg); f++) {
     const config *c = &cfg[f];
-    csub_reduce_options o = {.natural_modes = c->natural, .static_modes = c->statics,
-                             .critical_modes = c->critical, .stress = c->stress};
+    const csub_reduced *src = base[c->model - 1];
+    const int n0 = csub_reduced_size(src);
+    const csub_index Nf = csub_reduced_n_full(src);
+    csub_real *cols = malloc((size_t)Nf * n0 * sizeof *cols);
+    csub_mode_info *info = malloc((size_t)n0 * sizeof *info);
+    int n = 0;
+    for (int i = 0; i < n0; i++) {
+      const csub_mode_info *mi = csub_reduced_mode(src, i);
+      if (!c->critical && mi->kind == CSUB_MODE_CRITICAL) continue;
+      memcpy(cols + (size_t)Nf * n, csub_reduced_basis(src) + (size_t)Nf * i,
+             (size_t)Nf * sizeof *cols);
+      info[n++] = *mi;
+    }
     csub_reduced *m = NULL;
-    csub_reduce_stats st;
     double t0 = now_s();
-    CHECK_OK(csub_reduce_build(ctx, fe, 2, pts, &o, &m, &st));
+    CHECK_OK(csub_reduced_create(ctx, fe, n, cols, info, csub_reduced_n_frame(src), c->stress, &m));
+    free(cols), free(info);
     if (!m) continue;
-    const int n = csub_reduced_size(m);
-    if (c->statics > 0 && f == 1) {
-      printf("test_reduce_path: static states: lambda_C = %.5g, %.5g, w_C = %.4g, %.4g m\n",
-             st.lambda_c[0], st.lambda_c[1], st.deflection_c[0], st.deflection_c[1]);
-      CHECK_CLOSE(st.lambda_c[0], lf[0], 1e-3, 0); /* same path, same limit point */
-      CHECK_CLOSE(-st.lambda_c[1], lf[1], 1e-3, 0);
-    }
-    if (c->critical > 0) {
-      /* at a limit point the tangent is singular: μ_1 of K(z_C) x = μ M x must be tiny
-       * against the unloaded structure's lowest ω² (the first natural mode) */
-      const csub_mode_info *nat = NULL;
-      for (int i = 0; i < n && !nat; i++)
-        if (csub_reduced_mode(m, i)->kind == CSUB_MODE_NATURAL) nat = csub_reduced_mode(m, i);
-      double w1 = 2 * M_PI * nat->value;
-      printf("test_reduce_path: %s: critical mode at C: mu_1 = %.4g, %.4g 1/s^2 (omega_1^2 "
-             "unloaded %.4g); critical columns kept %d\n", c->name, st.critical_mu[0],
-             st.critical_mu[1], w1 * w1, st.n_critical);
-      CHECK(fabs(st.critical_mu[0]) < 1e-3 * w1 * w1);
-      CHECK(fabs(st.critical_mu[1]) < 1e-3 * w1 * w1);
-      CHECK(st.n_critical == 2 * c->critical);
-    }
+    const double tb = now_s() - t0;
+    /* stability at rest: eigenvalues of Ā on the non-frame coordinates */
+    const int nf = csub_reduced_n_frame(m), mm = n - nf;
+    csub_real *K0 = malloc((size_t)mm * mm * sizeof *K0), *ev = malloc((size_t)mm * sizeof *ev);
+    for (int j = 0; j < mm; j++)
+      for (int i = 0; i < mm; i++)
+        K0[i + (size_t)mm * j] = csub_reduced_linear(m)[nf + i + (size_t)n * (nf + j)];
+    LAPACKE_dsyev(LAPACK_COL_MAJOR, 'N', 'U', mm, K0, mm, ev);
+    int neg0 = 0;
+    for (int i = 0; i < mm; i++) neg0 += ev[i] < 0;
+    printf("test_reduce_path: %s (n = %d): at rest %d negative eigenvalues, min %.4g, next "
+           "%.4g; operators %.2f s\n", c->name, n, neg0, ev[0], ev[1], tb);
+    if (c->stress != CSUB_STRESS_TIED) CHECK(neg0 == 0); /* Ā = ΦᵀKΦ: stable at rest */
+    free(K0), free(ev);
     csub_real *qc = malloc((size_t)n * sizeof *qc);
     double res = 1, cross = NAN;
     char nm[96];
     snprintf(nm, sizeof nm, "%s (n = %d)", c->name, n);
     at_state_c(nm, m, fe, zc, zh, -lf[1], qc, &res);
-    /* C (of the -P path) is in model 2's span: an exact equilibrium there (TIED and
-     * CONDENSED; SPLIT separates its stress part from the displacement amplitude) */
-    if (c->statics > 0 && c->stress != CSUB_STRESS_SPLIT) CHECK(res < 1e-6);
-    double l = reduced_limit(m, -1.0, 0.1 * Pb, 4 * Pb, lf[1], c->statics ? qc : NULL, &cross);
+    /* C (of the -P path) is in model 2's span: an exact equilibrium there */
+    if (c->model == 2) CHECK(res < 1e-6);
+    double l = reduced_limit(m, -1.0, 0.1 * Pb, 4 * Pb, lf[1], c->model == 2 ? qc : NULL, &cross);
+    lim[f] = l;
     double t1 = now_s();
     printf("test_reduce_path: %s (n = %d): limit load full %.5g N, reduced %s%.5g N (%+.2f %%); "
-           "reduced state at lambda_C vs q_C %.3g; build + path %.2f s\n", c->name, n, lf[1],
+           "reduced state at lambda_C vs q_C %.3g; operators + path %.2f s\n", c->name, n, lf[1],
            l > 0 ? "" : "none below ", l > 0 ? l : 4 * Pb,
            100 * ((l > 0 ? l : 4 * Pb) / lf[1] - 1), cross, t1 - t0);
+    if (c->stress == CSUB_STRESS_SPLIT && c->model == 2 && c->critical) {
+      /* the mixed model 2: the 3 % criterion with a fine step (0.01 Pb: no fold jumped) */
+      path_points = 2000;
+      double lfine = reduced_limit(m, -1.0, 0.01 * Pb, 4 * Pb, lf[1], NULL, NULL);
+      path_points = 300;
+      printf("test_reduce_path: %s: fine steps: limit load %.5g N (%+.2f %%)\n", c->name,
+             lfine, 100 * (lfine / lf[1] - 1));
+      CHECK(l > 0 && lfine > 0);
+      CHECK_CLOSE(l, lf[1], 0.03, 0);
+      CHECK_CLOSE(lfine, lf[1], 0.03, 0);
+      CHECK(cross < 1e-3); /* its path passes through the full model's C */
+    }
     if (c->stress == CSUB_STRESS_CONDENSED) { /* Rayleigh–Ritz: never softer than full */
       CHECK(l == 0 || l >= lf[1] * (1 - 1e-3));
-      /* enriched: a limit now exists (none below 4 Pb without the critical mode), but
-       * the pre-limit path is not in the span: measured +12.5 % (1 mode), not within 3 % */
-      if (c->critical > 0) CHECK(l > 0);
-      if (c->statics == 0) CHECK(l == 0 || l > 1.03 * lf[1]); /* model 1 is too stiff */
+      if (c->model == 1) CHECK(l == 0 || l > 1.03 * lf[1]); /* model 1 is too stiff */
     }
-    if (c->stress == CSUB_STRESS_TIED && c->statics > 0) {
-      if (c->critical > 0) { /* the seed's formulation, enriched: the 3 % criterion */
+    if (c->stress == CSUB_STRESS_TIED && c->model == 2) {
+      if (c->critical) { /* the seed's formulation, enriched: passes through C */
         CHECK(l > 0);
         CHECK_CLOSE(l, lf[1], 0.03, 0);
-        CHECK(cross < 1e-3); /* and its path passes through the full model's C */
+        CHECK(cross < 1e-3);
       } else {
         CHECK(l > 0 && l < lf[1]); /* without the critical mode: too soft */
       }
     }
-    if ((all || prelimit) && f == 1) {
+    if (prelimit) {
       /* experiment: the same basis plus the full path's state at 0.5 λ_C (a pre-limit
        * state): does the condensed model need the pre-buckling path in its span? */
-      const csub_index Nf = csub_reduced_n_full(m);
-      csub_real *psi = malloc((size_t)Nf * (n + 1) * sizeof *psi);
-      memcpy(psi, csub_reduced_basis(m), (size_t)Nf * n * sizeof *psi);
-      memcpy(psi + (size_t)Nf * n, zh, (size_t)Nf * sizeof *psi);
+      const csub_index Nm = csub_reduced_n_full(m);
+      csub_real *psi = malloc((size_t)Nm * (n + 1) * sizeof *psi);
+      memcpy(psi, csub_reduced_basis(m), (size_t)Nm * n * sizeof *psi);
+      memcpy(psi + (size_t)Nm * n, zh, (size_t)Nm * sizeof *psi);
       csub_reduced *mx = NULL;
       CHECK_OK(csub_reduced_create(ctx, fe, n + 1, psi, NULL, csub_reduced_n_frame(m),
                                    CSUB_STRESS_CONDENSED, &mx));
@@ -299,6 +345,11 @@ int main(int argc, char **argv)
     free(qc);
     csub_reduced_free(&m);
   }
+  /* model 1 (mixed) is stiffer than model 2 (mixed), as the seed says */
+  if (!prelimit) CHECK(lim[1] == 0 || lim[1] > lim[0]);
+out:
+  csub_reduced_free(&base[0]);
+  csub_reduced_free(&base[1]);
   free(zc), free(zh);
   csub_sparse_free(&pat);
   free(p), free(pm), free(mask);
