@@ -307,7 +307,9 @@ typedef struct csub_rigid_flex_desc {
  * axes, from the fe mass: the q-force is the prescribed-frame kind's body force PᵀMΓ_t g_0).
  * @param id receives the body index (may be NULL)
  * @return CSUB_OK; CSUB_EINPUT (no basis or fe model, N of the basis differs from the fe
- *         model's, no frame or no elastic column, rotation not orthogonal, negative hub
+ *         model's, not exactly 6 frame columns (a symmetry half model cannot float), no
+ *         elastic column, a massless coordinate (TIED stress columns), rotation not
+ *         orthogonal, negative hub
  *         mass, non-finite data); CSUB_EINVAL (initialised); CSUB_ENOMEM. Nothing added
  *         on failure.
  */

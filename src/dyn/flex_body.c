@@ -284,6 +284,10 @@ int csub_rigid_add_flex_body(csub_rigid *s, const csub_rigid_flex_desc *d, csub_
                       "unknowns", (long long)csub_reduced_n_full(red), (long long)N);
   if (ntot - nf < 1)
     return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: basis has no elastic column");
+  if (nf != 6) /* the body carries all six rigid motions of the frame */
+    return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: the basis has %d frame columns; a free frame "
+                      "needs 6 (the frame interface free in every dof: no symmetry half "
+                      "model)", nf);
   if (!finite_n(d->origin, 3) || !finite_n(d->hub_inertia, 9) || !(d->hub_mass >= 0) ||
       !isfinite(d->hub_mass))
     return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: flexible body data invalid");

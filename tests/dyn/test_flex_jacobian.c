@@ -90,6 +90,20 @@ int main(void)
   bad = fj, bad.kind = CSUB_RIGID_PLANAR_REVOLUTE;
   CHECK(csub_rigid_add_flex_joint(s, &bad, NULL) == CSUB_EINPUT);
   CHECK(csub_rigid_add_driver(s, fb, z, NULL, NULL, NULL) == CSUB_EINPUT);
+  { /* a basis without its frame columns cannot float: refused, nothing added */
+    const int nt = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
+    csub_reduced *r0 = NULL;
+    CHECK_OK(csub_reduced_create(ctx, fe, nt - nf, csub_reduced_basis(red) +
+                                 (size_t)csub_reduced_n_full(red) * nf, NULL, 0,
+                                 CSUB_STRESS_CONDENSED, &r0));
+    csub_rigid_flex_desc d0 = d;
+    d0.reduced = r0;
+    d0.q0 = NULL;
+    csub_index nb0 = csub_rigid_num_bodies(s);
+    CHECK(csub_rigid_add_flex_body(s, &d0, NULL) == CSUB_EINPUT);
+    CHECK(csub_rigid_num_bodies(s) == nb0);
+    csub_reduced_free(&r0);
+  }
   csub_context_clear_error(ctx);
   CHECK_OK(csub_rigid_init(s, 0.0));
   const csub_index ny = csub_rigid_state_size(s);
