@@ -28,6 +28,10 @@ parameters:
   n_axial: 40           # elements along the tube
   grading: 1.0          # tip/root element length ratio (1 uniform, > 1 finer at the root)
   reduction: full       # full | model1 | model2 (seed: 14 natural modes; 10 natural + 4 static)
+  reduction_stress: auto # how the shell stresses enter a reduced model (docs/reduction.md):
+                        # auto (= split, the mixed reduced model: right limit load, stable at
+                        # rest) | split | condensed (displacement-only Ritz: locks, too stiff) |
+                        # tied (the seed's Eq. 21 literally: too soft, unstable at rest)
   load_sign: -1         # sign of the static tip force of the `path` load case: -1 pushes along -y
   max_deflection: 0.3   # the static path stops at this tip deflection [m]
 
@@ -52,6 +56,10 @@ substructures:
       tip: {set: tip, node: tip}
     reduction:
       strategy: $reduction
+      stress: $reduction_stress
+      # critical_modes (model2 default 1: the buckling mode of each state C as an extra
+      # column) is not a parameter here: the model reader refuses the key with
+      # `strategy: full`, so one default cannot serve every strategy (docs/reduction.md)
       static_states:      # model2's static modes: states C (limit point) and D of the
         load_case: path   # lowest equilibrium path of this load case (seed Fig. 6)
         d_factor: 1.5     # D at 1.5 times C's tip deflection

@@ -72,10 +72,26 @@ int csub_study_modes(csub_context *ctx, const csub_model *model, const char *dir
       /* reduced substructure: Ā_lin x = ω² M̄ x, frame clamped (docs/reduction.md) */
       csub_real fr[64];
       int n = n_req < 64 ? n_req : 64;
-      csub_real *grown = realloc(all, (size_t)(n_all + n) * sizeof *all);
-      if (!grown) { rc = CSUB_ENOMEM; break; }
+      csub_reduced *red = NULL;
+      rc = csub_study_reduce(ctx, model, isub, NULL, 0, &red, NULL, NULL);
+      if (rc) break;
+      /* the reduced model has n − n_frame coordinates: ask for no more (say so) */
+      const int have = csub_reduced_size(red) - csub_reduced_n_frame(red);
+      if (n > have) {
+        fprintf(stderr, "modes: substructure %s: solver.eigen.n_modes = %d, but the reduced "
+                "model has %d coordinates besides its frame: computing %d modes\n",
+                model->substructures[isub].name, n_req, have, have);
+        n = have;
+      }
+      csub_real *grown = realloc(all, (size_t)(n_all + (n > 0 ? n : 1)) * sizeof *all);
+      if (!grown) {
+        csub_reduced_free(&red);
+        rc = CSUB_ENOMEM;
+        break;
+      }
       all = grown;
-      rc = csub_study_reduced_modes(ctx, model, isub, n, fr);
+      rc = csub_reduced_modes(ctx, red, n, fr, NULL);
+      csub_reduced_free(&red);
       for (int m = 0; m < n && rc == CSUB_OK; m++) {
         csub_table_put_text(table, model->substructures[isub].name);
         csub_table_put_int(table, m + 1);

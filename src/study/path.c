@@ -103,7 +103,8 @@ static int cb_rtangent(void *user, const csub_real *x, csub_sparse *K)
 
 /* The fe state of path unknowns x: x itself (full model) or the expanded z = Ψq, with
  * the stresses condensed element by element for a CONDENSED basis (the state that model
- * represents); the last expansion is kept (outputs and point callback share it). NULL
+ * represents) and for a SPLIT basis (stresses recovered from the displacements; the
+ * model's own stresses are their projection on its stress space); the last expansion is kept (outputs and point callback share it). NULL
  * on failure. */
 static const csub_real *full_state(ps_run *r, const csub_real *x)
 {
@@ -111,7 +112,7 @@ static const csub_real *full_state(ps_run *r, const csub_real *x)
   if (r->have_xlast && memcmp(x, r->xlast, (size_t)r->m * sizeof *x) == 0) return r->zx;
   r->have_xlast = 0;
   if (csub_reduced_path_expand(r->rp, x, r->q)) return NULL;
-  int rc = csub_reduced_stress_kind(r->red) == CSUB_STRESS_CONDENSED
+  int rc = csub_reduced_stress_kind(r->red) != CSUB_STRESS_TIED
                ? csub_reduced_expand_condensed(r->ctx, r->red, r->s->fe, r->q, r->zx)
                : csub_reduced_expand(r->red, r->q, r->zx);
   if (rc) return NULL;
@@ -513,10 +514,9 @@ static int reduced_setup(ps_run *r, int isub, const csub_model_load_case *lc,
                       "solver.path.load_case is '%s' (expected the same case)", r->model->path,
                       sub->name, sub->reduction.load_case, lc->name);
   double t0 = now();
-  /* `stress: auto` (the model2 default) is the seed's tied formulation here: with the
-   * critical modes its limit load is the full model's (docs/reduction.md) */
-  const int stress = sub->reduction.stress < 0 ? (int)CSUB_STRESS_TIED : sub->reduction.stress;
-  int rc = csub_study_reduce_as(r->ctx, r->model, isub, stress, NULL, 0, &r->red, st, cached);
+  /* the model's formulation; `stress: auto` (the model2 default) is the mixed (split)
+   * reduced model, as in every study (docs/reduction.md, "Defaults") */
+  int rc = csub_study_reduce_as(r->ctx, r->model, isub, -1, NULL, 0, &r->red, st, cached);
   *time_s = now() - t0;
   if (rc) return rc;
   if (csub_reduced_n_full(r->red) != r->n)
@@ -704,10 +704,10 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
       .monitor_dof = reduced ? mon_x : r.mon_dof,
       .max_deflection = model->solver.path.max_deflection,
       .load_drop = opts->load_drop < 0 ? 0 : opts->load_drop > 0 ? opts->load_drop : 0.5,
+      .ds_min = amin * lambda_ref, /* solver.path.arc_min: no step below it */
       .eigenvalue = opts->eigenvalue,
       .point_cb = cb_point,
       .point_user = &r};
-  (void)amin; /* ds_min keeps the path room's default (1e-8 of the first step) */
   /* Branch choice (issue #4): the model parameter `path_branch` (1: at the first simple
    * bifurcation of the primary path, switch onto the secondary branch along the critical
    * eigenvector and follow it; 0: stay on the primary branch) and `path_branch_side`
@@ -846,6 +846,7 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
       }
       csub_json_string(js, "stop", res->stop);
       csub_json_bool(js, "complete", rc == CSUB_OK);
+      if (rc != CSUB_OK) csub_json_string(js, "error", csub_context_last_error(ctx));
       csub_json_int(js, "points", res->n_points);
       csub_json_real(js, "max_load", res->max_load);
       csub_json_begin_array(js, "limit_points");

@@ -20,7 +20,7 @@ int csub_study_reduced_path(const csub_model *model, int isub, char *buf, size_t
 }
 
 /* Build options of a model's reduction block; stress ≥ 0 replaces the model's formulation,
- * −1 keeps it (`auto` is condensed). */
+ * −1 keeps it (`auto` is split: the mixed reduced model, docs/reduction.md "Defaults"). */
 static void options_of(const csub_model_reduction *r, int stress, csub_reduce_options *o)
 {
   memset(o, 0, sizeof *o);
@@ -28,13 +28,15 @@ static void options_of(const csub_model_reduction *r, int stress, csub_reduce_op
   o->static_modes = r->static_modes;
   o->modal_derivatives = r->modal_derivatives;
   o->d_factor = r->d_factor > 0 ? r->d_factor : 1.5;
-  o->stress = (csub_reduce_stress)(stress >= 0 ? stress : r->stress >= 0 ? r->stress : 0);
+  o->stress = (csub_reduce_stress)(stress >= 0     ? stress
+                                   : r->stress >= 0 ? r->stress
+                                                    : CSUB_STRESS_SPLIT);
   o->critical_modes = r->critical_modes;
   if (r->kind == CSUB_REDUCTION_FULL) { /* `reduce` on a full model: build model 1 */
     o->natural_modes = 14;
     o->static_modes = 0;
     o->modal_derivatives = 0;
-    o->stress = stress >= 0 ? (csub_reduce_stress)stress : CSUB_STRESS_CONDENSED;
+    o->stress = stress >= 0 ? (csub_reduce_stress)stress : CSUB_STRESS_SPLIT;
     o->critical_modes = 0;
   }
 }
@@ -415,10 +417,8 @@ int csub_study_reduced_path_problem(csub_context *ctx, const csub_model *model, 
   *red = NULL;
   *rp = NULL;
   if (!model || isub < 0 || isub >= model->n_substructures) return CSUB_EINVAL;
-  /* as the path study: `stress: auto` is tied for static paths */
-  const int st = model->substructures[isub].reduction.stress;
-  int rc = csub_study_reduce_as(ctx, model, isub, st < 0 ? (int)CSUB_STRESS_TIED : st, NULL, 0,
-                                red, NULL, NULL);
+  /* the model's formulation (`auto`: split, as in every study) */
+  int rc = csub_study_reduce_as(ctx, model, isub, -1, NULL, 0, red, NULL, NULL);
   if (rc) return rc;
   rc = csub_reduced_path_create(ctx, *red, rp, pb);
   if (rc) csub_reduced_free(red);

@@ -45,26 +45,19 @@ grep -q '"error": "dyn: IDASolve failed at t = 1 s' "$tmp/n/summary.json" || say
 echo "ok: non-finite residual: $refused states refused (recoverable) first, then: $(grep -F 'error:' "$tmp/n.out" | cut -c1-120)..."
 
 # 1c. path: every arc-length step fixed at arc_min (tests/reliability/fail/path-arc-min.yaml)
-#     must stop at the first step that needs a cut. src/study/path.c does not pass
-#     solver.path.arc_min to the path room yet (it keeps ds_min = 1e-8 x the first step), so
-#     today the path completes with steps cut below arc_min: reported as known, and the
-#     failure contract is checked as soon as arc_min is used.
+#     must stop at the first step that needs a cut (src/study/path.c passes
+#     solver.path.arc_min to the path room as ds_min = arc_min x lambda_ref), exit 1 with
+#     where and why, the points so far kept and the reason in summary.json's "error"
 "$exe" path tests/reliability/fail/path-arc-min.yaml -q -o "$tmp/p" >"$tmp/p.out" 2>&1
 st=$?
-if [ $st -eq 0 ]; then
-  cuts=$(json_value "$tmp/p/summary.json" failed_steps)
-  echo "known: arc_min is not used by the path study: the path completed with $cuts steps cut below arc_min = arc_initial"
-else
-  [ $st -eq 1 ] || say_fail "path with fixed arc steps exited $st (expected 1)"
-  expect_words "$tmp/p.out" "failed below the smallest arc length" "lambda = " "load = " \
-    "last solver message" "results written so far are in"
-  check_interrupted_folder "$tmp/p" path.csv complete
-  [ "$(flines "$tmp/p/path.csv.partial")" -ge 2 ] || say_fail "path.csv.partial has no point"
-  # (the path summary has no "error" entry yet, unlike run's: src/study/path.c)
-  grep -q '"error": "path: the step after point' "$tmp/p/summary.json" ||
-    echo "known: the path summary.json of a failed path has no \"error\" entry"
-  echo "ok: path failure: $(grep -F 'error:' "$tmp/p.out" | cut -c1-140)..."
-fi
+[ $st -eq 1 ] || say_fail "path with fixed arc steps exited $st (expected 1)"
+expect_words "$tmp/p.out" "failed below the smallest arc length" "lambda = " "load = " \
+  "last solver message" "results written so far are in"
+check_interrupted_folder "$tmp/p" path.csv complete
+[ "$(flines "$tmp/p/path.csv.partial")" -ge 2 ] || say_fail "path.csv.partial has no point"
+grep -q '"error": "path: the step after point' "$tmp/p/summary.json" ||
+  say_fail "the path summary.json of a failed path has no error entry"
+echo "ok: path failure: $(grep -F 'error:' "$tmp/p.out" | cut -c1-140)..."
 
 # 2. --resume where there is no checkpoint: exit 1, the message names the file
 for verb in path run; do
