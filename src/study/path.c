@@ -57,6 +57,7 @@ typedef struct ps_run {
   long lim_step[16], bif_step[16];
   int n_lim_rows, n_bif_rows;   /* critical points recovered from the old rows */
   int branch;                   /* 1: switch onto the secondary branch at the first bifurcation */
+  csub_real first_ds;           /* arc length of the first step (the path room's units) */
   /* reduced model (reduction != full): the path unknowns x are the basis coordinates
    * without the frame's; s is the fe model the basis was built on (all interfaces free),
    * z = Ψq its expanded state */
@@ -406,6 +407,7 @@ static void restore_states(ps_run *r)
 static int cb_point(void *user, const csub_path_point *pt_in)
 {
   ps_run *r = user;
+  if (pt_in->step == 1 && !(r->first_ds > 0)) r->first_ds = pt_in->ds;
   csub_path_point pt_full = *pt_in; /* reduced model: the expanded state */
   if ((pt_full.z = full_state(r, pt_in->z)) == NULL)
     return CSUB_ERROR(r->ctx, CSUB_ECONV, "path: expansion of the reduced state at point %ld "
@@ -704,7 +706,6 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
       .monitor_dof = reduced ? mon_x : r.mon_dof,
       .max_deflection = model->solver.path.max_deflection,
       .load_drop = opts->load_drop < 0 ? 0 : opts->load_drop > 0 ? opts->load_drop : 0.5,
-      .ds_min = amin * lambda_ref, /* solver.path.arc_min: no step below it */
       .eigenvalue = opts->eigenvalue,
       .point_cb = cb_point,
       .point_user = &r};
@@ -752,6 +753,15 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
                                 r.last_step, r.last_lambda);
   } else {
     rc = csub_path_start(P, z0, 0.0);
+    /* solver.path.arc_min: no step below arc_min / arc_initial times the first step. The
+     * path room measures steps in its own weighted arc length, known after the first step
+     * (arc_initial · λ_ref as a load step); its ds_min is set from that step's length. */
+    csub_path_stop st1 = CSUB_PATH_RUNNING;
+    if (rc == CSUB_OK) rc = csub_path_step(P, &st1);
+    if (rc == CSUB_OK && st1 == CSUB_PATH_RUNNING && r.first_ds > 0) {
+      po.ds_min = amin / ai * r.first_ds;
+      rc = csub_path_set_options(P, &po);
+    }
   }
   csub_path_result pr;
   memset(&pr, 0, sizeof pr);

@@ -1,18 +1,16 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `corosub path` on a reduced tube (reduction != full) against the full model's path of
  * the same mesh (half tube 4 x 6, L = 0.6 m, tip force −P):
- *  - Galerkin exactness: a TIED basis that contains the full limit state z_C and the null
- *    vector of the full tangent there (static modes ±C + the critical mode of C) has q_C as
- *    an equilibrium with a singular reduced tangent, so its limit load IS the full one
- *    (1e-6; measured 2e-11) — this is model 2 as `corosub path` traces it by default
- *    (stress: auto = tied, critical_modes: 1), and also the basis that matters for "within
- *    3 %"; the tip deflection at the limit agrees too (1e-5);
+ *  - Galerkin exactness: a mixed (SPLIT) basis that contains the full limit state
+ *    z_C = (u_C, σ_C) and the null vector of the full tangent there (static modes ±C + the
+ *    critical mode of C, their stresses in the stress space) has q_C as an equilibrium with
+ *    a singular reduced tangent, so its limit load IS the full one (1e-6) — this is model 2
+ *    as `corosub path` traces it by default (stress: auto = split, critical_modes: 1); the
+ *    tip deflection at the limit agrees too (1e-5);
  *  - model 1 (the seed's 12 + 14 modes; on the half model 3 frame + 3 constraint + 14
- *    natural columns, condensed) is stiffer: no limit point and a load above 1.03 × the full limit
- *    when the path stops at the deflection bound (measured 29561 N at 0.08 m against the
- *    full limit 5385.8 N, i.e. +449 %);
- *  - the paper's literal model 2 (tied, critical_modes 0) is reported (5390.7 N, +0.09 % on
- *    this coarse mesh; −33 % on 8 x 12, docs/reduction.md);
+ *    natural columns, split) is stiffer: no limit point below 1.03 × the full limit and a
+ *    load above it when the path stops at the deflection bound;
+ *  - the paper's literal model 2 (critical_modes 0), split and tied, is reported;
  *  - the result files: path.csv, summary.json with "reduction" and the basis counts, and
  *    the tip deflection of the expanded state (csv) equal to the interface coordinate
  *    (limit point) to 1e-9. */
@@ -103,7 +101,7 @@ int main(void)
   o.point_user = &a2;
   CHECK_OK(csub_study_path(ctx, m2, dir, &o, &res));
   const double P2 = res.n_limit > 0 ? res.limit_load[0] : NAN;
-  printf("test_pathstudy_reduced: model 2 (tied + critical, %lld coordinates): limit %.9g N "
+  printf("test_pathstudy_reduced: model 2 (split + critical, %lld coordinates): limit %.9g N "
          "(%+.2e rel.) at %.6g m\n", (long long)res.n_unknowns, P2, (P2 - Pf) / Pf,
          res.limit_deflection[0]);
   CHECK(res.n_unknowns == 19); /* 3 constraint + 10 natural + 4 static + 2 critical */
@@ -116,7 +114,7 @@ int main(void)
   CHECK_CLOSE(a2.deflection, res.limit_deflection[0], 1e-9, 0);
   char *js = slurp(dir, "summary.json"), *csv = slurp(dir, "path.csv");
   CHECK(js && strstr(js, "\"reduction\": \"model2\""));
-  CHECK(js && strstr(js, "\"stress\": \"tied\""));
+  CHECK(js && strstr(js, "\"stress\": \"split\""));
   CHECK(js && strstr(js, "\"critical\": 2"));
   CHECK(js && strstr(js, "\"static\": 4"));
   CHECK(csv && strncmp(csv, "step,branch,load_factor,load_N", 30) == 0);
@@ -131,22 +129,25 @@ int main(void)
   at_limit a1 = {0};
   o.point_user = &a1;
   CHECK_OK(csub_study_path(ctx, m1, NULL, &o, &res));
-  printf("test_pathstudy_reduced: model 1 (condensed, %lld coordinates): %d limit points, "
+  printf("test_pathstudy_reduced: model 1 (split, %lld coordinates): %d limit points, "
          "max load %.6g N (%+.1f %% of the full limit), stop %s\n", (long long)res.n_unknowns,
          res.n_limit, res.max_load, 100 * (res.max_load - Pf) / Pf, res.stop);
   CHECK(res.n_limit == 0 || res.limit_load[0] > 1.03 * Pf);
   CHECK(res.max_load > 1.03 * Pf);
   csub_model_free(&m1);
 
-  /* the paper's literal model 2: tied, no critical modes (reported) */
-  const char *lit_sets[] = {"critical_modes=0"};
-  csub_model *ml = load("tests/pathstudy/tube_reduced.yaml", 1, lit_sets);
-  CHECK_OK(csub_study_path(ctx, ml, NULL, &o, &res));
-  printf("test_pathstudy_reduced: model 2 literal (tied, critical_modes 0, %lld coordinates): "
-         "limit %.7g N (%+.2f %%)\n", (long long)res.n_unknowns,
-         res.n_limit ? res.limit_load[0] : NAN, res.n_limit ? 100 * (res.limit_load[0] - Pf) / Pf : NAN);
-  CHECK(res.n_unknowns == 17);
-  csub_model_free(&ml);
+  /* the paper's literal model 2: no critical modes, split and tied (reported) */
+  for (int k = 0; k < 2; k++) {
+    const char *lit_sets[] = {"critical_modes=0", k ? "stress=tied" : "stress=split"};
+    csub_model *ml = load("tests/pathstudy/tube_reduced.yaml", 2, lit_sets);
+    CHECK_OK(csub_study_path(ctx, ml, NULL, &o, &res));
+    printf("test_pathstudy_reduced: model 2 literal (%s, critical_modes 0, %lld coordinates): "
+           "limit %.7g N (%+.2f %%)\n", k ? "tied" : "split", (long long)res.n_unknowns,
+           res.n_limit ? res.limit_load[0] : NAN,
+           res.n_limit ? 100 * (res.limit_load[0] - Pf) / Pf : NAN);
+    CHECK(res.n_unknowns == 17);
+    csub_model_free(&ml);
+  }
 
   csub_context_free(&ctx);
   return csub_test_summary("test_pathstudy_reduced");
