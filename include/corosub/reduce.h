@@ -72,7 +72,8 @@ typedef enum csub_mode_kind {
   CSUB_MODE_STATIC = 3,     /**< static equilibrium mode (state C or D, ±P) */
   CSUB_MODE_DERIVATIVE = 4, /**< modal derivative ∂φ_a/∂η_b */
   CSUB_MODE_CUSTOM = 5,     /**< supplied by the caller */
-  CSUB_MODE_STRESS = 6,     /**< stress part of internal modes alone (CSUB_STRESS_SPLIT) */
+  CSUB_MODE_STRESS = 6,     /**< stress-only column (a caller's basis; no longer made by
+                                 CSUB_STRESS_SPLIT, whose stress space is eliminated) */
   CSUB_MODE_CRITICAL = 7    /**< critical mode of state C: eigenvector of smallest |μ| of
                                  K(z_C) x = μ M x, frame clamped (the buckling direction) */
 } csub_mode_kind;
@@ -114,8 +115,16 @@ typedef enum csub_static_source {
  *   carried at the amplitude of its displacement part; cubic energy, O(n³). The
  *   stresses are confined to the span of the modes' stress parts and the functional is
  *   a maximum in the stresses, so the model is SOFTER than the full one (measured).
- * SPLIT: as TIED, but the stress parts of the internal modes get their own massless
- *   coordinates (CSUB_MODE_STRESS columns, Euclidean-orthonormalized). Cubic, O(n³).
+ * SPLIT (the mixed reduced model, the `auto` default of the studies): displacement
+ *   columns Φ and a stress space Σ of their own: H⁻¹Bφ_i of every column plus the columns'
+ *   own stress parts for static, critical, derivative and custom columns (the states'
+ *   nonlinear stresses σ_C, σ_D), H-orthonormalized. In (q, p) the energy is cubic; the
+ *   massless stress coordinates enter quadratically and are eliminated exactly,
+ *   p*(q) = Σᵀε(Φq), so the object has the same n coordinates as Ψ:
+ *     W = ½qᵀĀq + ⅙T(q,q,q) + ½Σ_a g_a(q)²,  g_a = ½qᵀR_a q,  R_a,ij = s_aᵀQ(φ_i,φ_j),
+ *   force and tangent O(m n²) (m = dim Σ). Ā = ΦᵀKΦ (positive definite at rest) and T
+ *   equal the CONDENSED ones; z_C ∈ span ⇒ q_C is an exact equilibrium; energy between
+ *   TIED and CONDENSED. Ψ's stress parts are the linear stresses (as CONDENSED).
  */
 typedef enum csub_reduce_stress {
   CSUB_STRESS_CONDENSED = 0,
@@ -204,8 +213,10 @@ CSUB_API int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_inter
  * @param stress  CSUB_STRESS_TIED: the columns are used as given (stress parts
  *               included, cubic energy); CSUB_STRESS_CONDENSED: only their displacement
  *               parts count, the stresses are condensed (quartic energy; the stored
- *               columns get the linear stresses H⁻¹Bφ). CSUB_STRESS_SPLIT is refused
- *               here (CSUB_EINPUT): split the columns yourself and pass them TIED.
+ *               columns get the linear stresses H⁻¹Bφ); CSUB_STRESS_SPLIT: the mixed
+ *               model, its stress space from the linear stresses of all columns and the
+ *               given stress parts of the non-frame/constraint/natural ones (e.g. a TIED
+ *               basis' static and critical columns). Other values: CSUB_EINPUT.
  * Other arguments and returns as csub_reduce_build.
  */
 CSUB_API int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n,
@@ -259,14 +270,14 @@ CSUB_API void csub_reduced_rigid_coupling(const csub_reduced *red, const csub_re
  * (1/24)T4(q,q,q,q) in the energy are added to the formulas below). Return CSUB_OK,
  * CSUB_EINVAL (NULL), CSUB_ERECOVERABLE (non-finite q; outputs unspecified). */
 
-/** Minimal workspace length (reals) of the evaluation functions: n² (TIED, SPLIT) or
- *  n³ + 2n² (CONDENSED). */
+/** Minimal workspace length (reals) of the evaluation functions: n² (TIED), n² + mn + m
+ *  (SPLIT, m = dim of its stress space) or n³ + 2n² (CONDENSED). */
 CSUB_API csub_index csub_reduced_work_size(const csub_reduced *red);
 /** f̄(q) = Ā_lin q + ½ B(q) q, B(q) = Σ_j q_j T_·j· (seed Eqs. 13, 21). */
 CSUB_API int csub_reduced_force(const csub_reduced *red, const csub_real *q, csub_real *f,
                                 csub_real *work);
 /** K̄(q) = Ā_lin + B(q) into K (n × n column-major); the tangent of f̄ (Eq. 15).
- *  work: csub_reduced_work_size() reals for CONDENSED objects, may be NULL otherwise. */
+ *  work: csub_reduced_work_size() reals for CONDENSED and SPLIT objects, may be NULL for TIED. */
 CSUB_API int csub_reduced_tangent(const csub_reduced *red, const csub_real *q, csub_real *K,
                                   csub_real *work);
 /** Force and tangent together (one tensor contraction); f or K may be NULL. */
@@ -378,7 +389,7 @@ struct csub_model;
  * critical_modes; `full` as model 1) and the basis load case (sign, factor, the items
  * acting on this substructure). NOT motions, joints, solver settings, outputs, damping,
  * gravity or other substructures, so a sweep over accel_scale or t_end reuses one basis.
- * @param stress  −1: the model's formulation (`auto` counts as condensed); else a
+ * @param stress  −1: the model's formulation (`auto` counts as split); else a
  *                csub_reduce_stress value replacing it
  * @param key  receives 64 lower-case hex digits and a NUL
  * @return CSUB_OK; CSUB_EINVAL (NULL, isub or stress out of range); CSUB_EIO (gmsh file
@@ -395,11 +406,11 @@ CSUB_API int csub_study_reduce_key(csub_context *ctx, const struct csub_model *m
  * basis is built (fe model with ALL interfaces free: the first interface becomes the
  * frame, its rigid fields the leading columns; counts, stress formulation and critical
  * modes from substructure.reduction, `full` taken as model 1; static states from its
- * load case) and written atomically to `file` and to the shared copy. A CONDENSED basis
- * with static modes is derived from the TIED basis of the same columns (built and cached
- * first if missing, or taken from its shared copy), so the costly static states are
- * computed once for both formulations. `stress: auto` (the model2 default) is CONDENSED
- * here; csub_study_reduce_as chooses explicitly.
+ * load case) and written atomically to `file` and to the shared copy. A CONDENSED or
+ * SPLIT basis with static modes is derived from the TIED basis of the same columns (built
+ * and cached first if missing, or taken from its shared copy), so the costly static states
+ * are computed once for all formulations. `stress: auto` (the model2 default) is SPLIT;
+ * csub_study_reduce_as chooses explicitly.
  * @param file     cache file (NULL: csub_study_reduced_path)
  * @param rebuild  1: build even if the cache is valid
  * @param out      receives the object (NULL on failure)
@@ -412,8 +423,8 @@ CSUB_API int csub_study_reduce(csub_context *ctx, const struct csub_model *model
                                csub_reduce_stats *stats, int *cached);
 /**
  * csub_study_reduce with the stress formulation chosen by the caller: stress −1 keeps the
- * model's (`auto`: condensed), 0..2 (csub_reduce_stress) replace it. The path study passes
- * CSUB_STRESS_TIED for `auto` (docs/reduction.md, "Defaults").
+ * model's (`auto`: split, in every study), 0..2 (csub_reduce_stress) replace it
+ * (docs/reduction.md, "Defaults").
  * @return as csub_study_reduce; CSUB_EINVAL for stress out of range.
  */
 CSUB_API int csub_study_reduce_as(csub_context *ctx, const struct csub_model *model, int isub,
@@ -432,7 +443,7 @@ CSUB_API int csub_study_reduce_run(csub_context *ctx, const struct csub_model *m
 
 /**
  * The reduced model of substructure isub (csub_study_reduce_as with the default cache
- * file; `stress: auto` taken as TIED, like the path study) as a static path problem with
+ * file; the model's formulation, `stress: auto` = SPLIT) as a static path problem with
  * its frame clamped (csub_reduced_path_create): what `corosub path --set
  * reduction=model2` traces (csub_study_path adds outputs from the expanded states). The
  * load is the one of the substructure's static-state load case

@@ -129,7 +129,9 @@ typedef struct csub_study_path_options {
 
 /** Summary of a path study. Loads in N are λ times the reference load magnitude. */
 typedef struct csub_study_path_result {
-  csub_index n_unknowns;   /**< length of z (of the CSUB_SUPPORT_JOINTS_FIXED build) */
+  csub_index n_unknowns;   /**< path unknowns: the length of z (of the CSUB_SUPPORT_JOINTS_FIXED
+                                build) for a full model; for a reduced one the reduced
+                                coordinates besides the frame (n − n_frame) */
   csub_real load_ref;      /**< reference load magnitude [N per unit λ] */
   csub_real lambda_ref;    /**< load-factor scale of the steps */
   long n_points;           /**< points written (start and located points included) */
