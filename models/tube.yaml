@@ -22,7 +22,7 @@ parameters:
   thickness: 0.5e-3     # wall thickness t [m]
   length: 2.0           # tube length L [m], from the hub (x = 0) to the tip (x = L)
   tip_mass: 55.0        # point mass at the tip cross-section's centre [kg]
-  accel_scale: 1.0      # factor s on the hub acceleration of seed Eq. (25); 1.5 is unstable
+  accel_scale: 1.0      # factor s on the hub acceleration of seed Eq. (25) (the seed reports 1.5 unstable)
   symmetry: half        # half: model z >= 0 with a symmetry plane z = 0; full: whole tube
   n_circ: 20            # elements around the modelled circumference (the half if symmetry: half)
   n_axial: 40           # elements along the tube
@@ -32,6 +32,8 @@ parameters:
                         # auto (= split, the mixed reduced model: right limit load, stable at
                         # rest) | split | condensed (displacement-only Ritz: locks, too stiff) |
                         # tied (the seed's Eq. 21 literally: too soft, unstable at rest)
+  critical_modes: auto  # extra columns per state C: the buckling mode(s) of the tangent at C;
+                        # auto = 1 for model2, 0 otherwise; 0 gives the paper's literal model 2
   load_sign: -1         # sign of the static tip force of the `path` load case: -1 pushes along -y
   max_deflection: 0.3   # the static path stops at this tip deflection [m]
 
@@ -57,9 +59,7 @@ substructures:
     reduction:
       strategy: $reduction
       stress: $reduction_stress
-      # critical_modes (model2 default 1: the buckling mode of each state C as an extra
-      # column) is not a parameter here: the model reader refuses the key with
-      # `strategy: full`, so one default cannot serve every strategy (docs/reduction.md)
+      critical_modes: $critical_modes
       static_states:      # model2's static modes: states C (limit point) and D of the
         load_case: path   # lowest equilibrium path of this load case (seed Fig. 6)
         d_factor: 1.5     # D at 1.5 times C's tip deflection

@@ -318,11 +318,13 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
   red->kind = (csub_reduction_kind)kind;
   long nat = 0, stat = 0, der = 0, crit = 0;
   int stress = 0; /* condensed */
-  if (red->kind == CSUB_REDUCTION_MODEL1) nat = 14;
-  /* model 2 defaults to the critical mode of each state C and `auto` stresses: the seed's
-   * tied stresses in path studies (its limit load is then the full model's), condensed in
-   * dynamics (the tied model is unstable at rest); measurements in docs/reduction.md */
+  /* `auto` stresses = the mixed reduced model (split: linear stresses of every column plus
+   * the states' own stresses), the one that is neither locked (condensed) nor indefinite
+   * at rest (tied); model 2 also takes the critical mode of each state C by default.
+   * Measurements in docs/reduction.md. */
+  if (red->kind == CSUB_REDUCTION_MODEL1) nat = 14, stress = 3;
   if (red->kind == CSUB_REDUCTION_MODEL2) nat = 10, stat = 4, crit = 1, stress = 3;
+  if (red->kind == CSUB_REDUCTION_CUSTOM) stress = 3;
   if (v) {
     if ((st = sch_int(r, v, path, "natural_modes", red->kind == CSUB_REDUCTION_CUSTOM, nat, &nat)))
       return st;
@@ -334,16 +336,21 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
       return st;
     if ((st = sch_require(r, v, path, "modal_derivatives", der >= 0, "must be >= 0, got %ld", der)))
       return st;
+    /* `critical_modes: auto` (the strategy's default) lets one model file carry the key
+     * for every strategy, `full` included (models/tube.yaml) */
+    const ynode *cm = ymap_get(v, "critical_modes");
+    int crit_auto = cm && cm->kind == Y_SCALAR && !cm->is_num && !strcmp(cm->text, "auto");
+    int crit_none = cm && cm->kind == Y_SCALAR && cm->is_num && cm->num == 0;
     if (red->kind == CSUB_REDUCTION_FULL &&
         (ymap_get(v, "natural_modes") || ymap_get(v, "static_modes") ||
-         ymap_get(v, "modal_derivatives") || ymap_get(v, "critical_modes")))
+         ymap_get(v, "modal_derivatives") || (cm && !crit_auto && !crit_none)))
       return sch_require(r, v, path, "strategy", 0,
                          "mode counts given with strategy 'full' (expected model1, model2 or custom)");
     if ((st = sch_require(r, v, path, "static_modes", stat == 0 || stat == 2 || stat == 4,
                           "expected 0, 2 (+C, -C) or 4 (+C, -C, +D, -D), got %ld", stat)))
       return st;
     if ((st = sch_enum(r, v, path, "stress", 0, stress, stresses, 4, &stress))) return st;
-    if ((st = sch_int(r, v, path, "critical_modes", 0, crit, &crit))) return st;
+    if (!crit_auto && (st = sch_int(r, v, path, "critical_modes", 0, crit, &crit))) return st;
     if ((st = sch_require(r, v, path, "critical_modes", crit >= 0 && crit <= 8,
                           "must lie in 0..8, got %ld", crit)))
       return st;

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Valid models: tube values, --set overrides, includes, expressions, hash, motion laws. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "corosub/model.h"
@@ -21,6 +22,21 @@ static int ends_with(const char *s, const char *tail)
 {
   size_t a = strlen(s), b = strlen(tail);
   return a >= b && strcmp(s + a - b, tail) == 0;
+}
+
+/* 1-based number of the first line of `file` that starts with `prefix`, 0 if none */
+static int line_of(const char *file, const char *prefix)
+{
+  FILE *f = fopen(file, "r");
+  char buf[512];
+  int line = 0, found = 0;
+  if (!f) return 0;
+  while (!found && fgets(buf, sizeof buf, f)) {
+    line++;
+    found = strncmp(buf, prefix, strlen(prefix)) == 0;
+  }
+  fclose(f);
+  return found ? line : 0;
 }
 
 static void test_tube(csub_context *ctx)
@@ -92,11 +108,16 @@ static void test_tube(csub_context *ctx)
   /* locations for later stages */
   char where[256];
   csub_model_location_format(&s->loc, where, sizeof where);
-  CHECK(strcmp(where, "models/tube.yaml:38:3") == 0);
+  /* the expected lines are found in the file itself (the model's comments change) */
+  int tube_line = line_of("models/tube.yaml", "  tube:");
+  char want[256];
+  snprintf(want, sizeof want, "models/tube.yaml:%d:3", tube_line);
+  CHECK(tube_line > 0 && strcmp(where, want) == 0);
   CHECK(csub_model_report(ctx, CSUB_EINPUT, &s->mesh_loc, "substructures.tube.mesh",
                           "no node set '%s'", "x") == CSUB_EINPUT);
-  CHECK(strcmp(csub_context_last_error(ctx),
-               "models/tube.yaml:39:5: substructures.tube.mesh: no node set 'x'") == 0);
+  snprintf(want, sizeof want, "models/tube.yaml:%d:5: substructures.tube.mesh: no node set 'x'",
+           tube_line + 1);
+  CHECK(strcmp(csub_context_last_error(ctx), want) == 0);
   char h1[65], h2[65];
   csub_model_hash(m, h1);
   CHECK(strlen(h1) == 64 && strspn(h1, "0123456789abcdef") == 64);
