@@ -5,6 +5,7 @@
 #include <stdlib.h>
 
 #include "corosub/fe.h"
+#include "corosub/mesh.h"
 #include "corosub/reduce.h"
 
 /* Beam of n elements along +x from the origin, length L, no support (every node free),
@@ -64,5 +65,42 @@ static inline csub_reduced *flex_beam_basis(csub_context *ctx, csub_fe_model *fe
   csub_reduced *red = NULL;
   if (csub_reduce_build(ctx, fe, 2, pts, &o, &red, NULL)) return NULL;
   return red;
+}
+
+/* Short aluminium tube (full circumference, radius 0.05 m, length 0.4 m, 1 mm wall)
+ * along +x from the origin with rigid end sections, NOT supported; tip mass on the tip
+ * reference point. *rp, *tp: the reference points (interfaces). */
+static inline csub_fe_model *flex_free_tube(csub_context *ctx, int n_circ, int n_axial,
+                                            double tip_mass, csub_mesh **mesh, csub_index *rp,
+                                            csub_index *tp)
+{
+  csub_mesh_spec spec = {0};
+  spec.kind = CSUB_MESH_TUBE;
+  spec.radius = 0.05;
+  spec.length = 0.4;
+  spec.n_circ = n_circ;
+  spec.n_axial = n_axial;
+  spec.grading = 1;
+  if (csub_mesh_generate(ctx, &spec, mesh)) return NULL;
+  csub_fe_section s = {0};
+  s.young = 70e9;
+  s.poisson = 0.3;
+  s.density = 2700;
+  s.thickness = 1e-3;
+  csub_fe_model *m = NULL;
+  if (csub_fe_model_create(ctx, *mesh, "shell_mixed", &s, &m)) return NULL;
+  csub_index n;
+  const csub_index *idx;
+  double x0[3] = {0, 0, 0}, x1[3] = {spec.length, 0, 0};
+  if (csub_mesh_node_set(*mesh, "root", &n, &idx) || csub_fe_add_rigid_section(m, idx, n, x0, rp))
+    goto fail;
+  if (csub_mesh_node_set(*mesh, "tip", &n, &idx) || csub_fe_add_rigid_section(m, idx, n, x1, tp))
+    goto fail;
+  if (tip_mass > 0 && csub_fe_add_point_mass(m, *tp, tip_mass, NULL)) goto fail;
+  if (csub_fe_model_finalize(m)) goto fail;
+  return m;
+fail:
+  csub_fe_model_free(&m);
+  return NULL;
 }
 #endif

@@ -200,8 +200,12 @@ static void chain(csub_reduced *red, csub_fe_model *fe)
   csub_rigid_free(&s);
 }
 
+/* OpenBLAS threads on these tiny dense operators cost ~10x on a loaded machine */
+void openblas_set_num_threads(int n);
+
 int main(void)
 {
+  openblas_set_num_threads(1);
   CHECK_OK(csub_context_create(&ctx));
   csub_fe_model *fe = flex_free_beam(ctx, NEL, L, EA, GA, EI, RHOA, 0.0);
   CHECK(fe != NULL);

@@ -253,8 +253,12 @@ static void scenario(csub_fe_model *fe, csub_reduced *red, int planar)
   csub_fe_model_free(&fej);
 }
 
+/* OpenBLAS threads on these tiny dense operators cost ~10x on a loaded machine */
+void openblas_set_num_threads(int n);
+
 int main(void)
 {
+  openblas_set_num_threads(1);
   CHECK_OK(csub_context_create(&ctx));
   /* beam with the tip mass as an fe point mass, basis on it (frame: node 0) */
   csub_fe_model *fe = flex_free_beam(ctx, NEL, L, EA, GA, EI, RHOA, MTIP);

@@ -40,8 +40,12 @@ static double urand(unsigned *s)
   return ((*s >> 8) & 0xffff) / 65535.0 - 0.5;
 }
 
+/* OpenBLAS threads on these tiny dense operators cost ~10x on a loaded machine */
+void openblas_set_num_threads(int n);
+
 int main(void)
 {
+  openblas_set_num_threads(1);
   CHECK_OK(csub_context_create(&ctx));
   csub_fe_model *fe = flex_free_beam(ctx, NEL, 1.5, 2.8e4, 1e4, 14.0, 1.2, 0.0);
   csub_reduced *red = fe ? flex_beam_basis(ctx, fe, NEL, 2) : NULL;

@@ -29,8 +29,12 @@ static double ellip_k(double k)
   return M_PI / (2 * a);
 }
 
+/* OpenBLAS threads on these tiny dense operators cost ~10x on a loaded machine */
+void openblas_set_num_threads(int n);
+
 int main(void)
 {
+  openblas_set_num_threads(1);
   csub_context *ctx = NULL;
   CHECK_OK(csub_context_create(&ctx));
   const char *sets[] = {"EI=1400", "EA=2.8e6", "GA=1e6"};
