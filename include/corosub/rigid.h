@@ -297,6 +297,10 @@ typedef struct csub_rigid_flex_desc {
   csub_real force[3];          /**< constant force at the frame origin, global [N] */
   csub_real torque_global[3];  /**< constant torque, global [N m] */
   csub_real torque_body[3];    /**< constant follower torque, frame axes [N m] */
+  csub_real damping_alpha;     /**< Rayleigh damping of the elastic coordinates: the force
+                                    (α M̄ + β Ā_lin) q̇ on the q rows, α ≥ 0 [1/s] (0: none) */
+  csub_real damping_beta;      /**< β ≥ 0 [s]; Ā_lin = the reduced linear stiffness (frame
+                                    clamped). Relative motion only: rigid motion is undamped */
 } csub_rigid_flex_desc;
 
 /**
@@ -404,7 +408,8 @@ CSUB_API int csub_study_run_multibody_applies(const struct csub_model *model);
  * `corosub run` of a multibody model: each substructure a flexible body whose frame is
  * its first interface's node (basis from the reduce cache, csub_study_reduce), the
  * model's clamp/revolute/spherical joints (to ground or between nodes; a node shared by
- * several substructures clamps them), gravity; 0 ≤ t ≤ solver.t_end. Writes into dir:
+ * several substructures clamps them), gravity, Rayleigh damping of the elastic coordinates
+ * (solver.damping or the top-level damping key); 0 ≤ t ≤ solver.t_end. Writes into dir:
  * history.csv (time_s, tip_ux_m, tip_uy_m, tip_uz_m: the first relative_displacement
  * output node's displacement in its substructure's frame; frame_angle_rad: rotation of
  * the body of the first revolute joint about its axis; frame_x/y/z_m: that body's frame

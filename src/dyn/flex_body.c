@@ -111,6 +111,7 @@ static csub_real dotn(csub_index n, const csub_real *a, const csub_real *b)
 static void flex_body_clear(flex_body *b)
 {
   free(b->Mr);
+  free(b->Cd);
   free(b->C);
   for (int m = 0; m < 3; m++) {
     free(b->G[m]);
@@ -289,7 +290,8 @@ int csub_rigid_add_flex_body(csub_rigid *s, const csub_rigid_flex_desc *d, csub_
                       "needs 6 (the frame interface free in every dof: no symmetry half "
                       "model)", nf);
   if (!finite_n(d->origin, 3) || !finite_n(d->hub_inertia, 9) || !(d->hub_mass >= 0) ||
-      !isfinite(d->hub_mass))
+      !isfinite(d->hub_mass) || !(d->damping_alpha >= 0) || !(d->damping_beta >= 0) ||
+      !isfinite(d->damping_alpha) || !isfinite(d->damping_beta))
     return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: flexible body data invalid");
   /* the frame is a body: reuse the rigid checks (rotation, finiteness) with unit inertia,
    * which the flexible rows never use */
@@ -324,6 +326,15 @@ int csub_rigid_add_flex_body(csub_rigid *s, const csub_rigid_flex_desc *d, csub_
   if (rc == CSUB_OK) rc = operators(s->ctx, b);
   if (rc == CSUB_OK && ((d->q0 && !finite_n(d->q0, b->n)) || (d->qdot0 && !finite_n(d->qdot0, b->n))))
     rc = CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: flexible body initial coordinates not finite");
+  if (rc == CSUB_OK && (d->damping_alpha > 0 || d->damping_beta > 0)) {
+    const int n = b->n;
+    const csub_real *A = csub_reduced_linear(red);
+    if ((b->Cd = malloc((size_t)n * n * sizeof *b->Cd)) == NULL) rc = CSUB_ENOMEM;
+    for (int j = 0; b->Cd && j < n; j++)
+      for (int i = 0; i < n; i++)
+        b->Cd[i + (size_t)n * j] = d->damping_alpha * b->Mr[i + (size_t)n * j] +
+                                   d->damping_beta * A[(nf + i) + (size_t)ntot * (nf + j)];
+  }
   csub_index bid = -1;
   if (rc == CSUB_OK) rc = csub_rigid_add_body(s, &bd, &bid);
   if (rc != CSUB_OK) {

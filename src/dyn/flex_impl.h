@@ -35,6 +35,7 @@ typedef struct flex_body {
   csub_real origin[3];      /* frame origin, model coordinates [m] */
   csub_real *Mr, *G[3], *E[9], *C, *D[3]; /* M̄, PᵀMS_mP, PᵀS_mMS_lP (n²), PᵀMΓ, PᵀS_mMΓ (n × 6) */
   csub_real RB[36];         /* ΓᵀMΓ + hub mass/inertia at the origin (6 × 6, column-major) */
+  csub_real *Cd;            /* Rayleigh damping α M̄ + β Ā_lin (n²), NULL = none */
   csub_real *q0, *u0;       /* initial coordinates and rates */
   csub_index off;           /* state offset of q (u follows at off + n) */
   flex_iface *ifc;

@@ -331,6 +331,15 @@ static void dyn_rows(const csub_rigid *s, flex_body *b, const csub_real *y, cons
     der[6 + i] = b->hrho[3 * n + i] + b->hcq[2 * n + i];
   }
   gravity_rows(s, b, y, R, d, val, der);
+  if (b->Cd) { /* Rayleigh damping of the elastic coordinates: + C_d u */
+    const csub_real *u = y + b->off + n;
+    for (int j = 0; j < n; j++) {
+      const csub_real *col = b->Cd + (size_t)n * j;
+      for (int i = 0; i < n; i++) val[6 + i] += col[i] * u[j];
+    }
+    if (d && d->kind == FD_U)
+      for (int i = 0; i < n; i++) der[6 + i] += d->sy * b->Cd[i + (size_t)n * d->k];
+  }
 }
 
 static int finite_n(const csub_real *a, csub_index n)

@@ -23,7 +23,8 @@
  * is then either a body's frame or an interface of a body (an fe point). Joints of the
  * model (clamp, revolute, spherical; to ground or between nodes) become rigid joints
  * (frame to frame/ground) or flexible joints (through an interface); a node shared by
- * several substructures clamps them together. Gravity applies. No prescribed motion:
+ * several substructures clamps them together. Gravity and Rayleigh damping (of the
+ * elastic coordinates) apply. No prescribed motion:
  * models with a prescribed_rotation joint are run by run.c.
  */
 
@@ -135,6 +136,11 @@ int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, 
     const csub_model_substructure *sub = &model->substructures[i];
     csub_rigid_flex_desc d = {.reduced = red[i], .fe = sfe[i]->fe,
                               .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+    /* Rayleigh damping as run.c: solver.damping, else the top-level damping key */
+    d.damping_alpha = model->solver.damping.given ? model->solver.damping.alpha
+                                                  : model->damping_alpha;
+    d.damping_beta = model->solver.damping.given ? model->solver.damping.beta
+                                                 : model->damping_beta;
     const csub_real *O = model->nodes[sub->interfaces[0].node_index].position;
     memcpy(d.origin, O, sizeof d.origin);
     memcpy(d.position, O, sizeof d.position);

@@ -17,3 +17,4 @@ csub_add_test(test_dyn_damping SOURCES test_dyn_damping.c LIBS csub_dyn csub_red
 csub_add_test(test_flex_run SOURCES test_flex_run.c LIBS csub_study csub_dyn LABELS verify)
 csub_add_test(test_dyn_tangent SOURCES test_dyn_tangent.c LIBS csub_dyn csub_reduce LABELS verify)
 csub_add_test(test_flex_tube SOURCES test_flex_tube.c LIBS csub_dyn csub_reduce csub_mesh LABELS verify)
+csub_add_test(test_flex_damping SOURCES test_flex_damping.c LIBS csub_dyn csub_reduce LABELS verify)

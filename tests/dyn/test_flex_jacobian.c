@@ -2,7 +2,7 @@
 /* Jacobian dF/dy + c_j dF/dy' of a system with a flexible body (free frame, hub inertia,
  * revolute joint to ground, prescribed-angle driver, torque law, a clamp between its
  * tip interface and a rigid tip body, a revolute joint between the tip interface and a
- * second rigid body, gravity) against central differences of the residual at a random state. */
+ * second rigid body, gravity, Rayleigh damping) against central differences of the residual at a random state. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -61,7 +61,8 @@ int main(void)
   for (int i = 0; i < n; i++) q0[i] = 0.02 * urand(&seed);
   csub_rigid_flex_desc d = {.reduced = red, .fe = fe, .q0 = q0, .hub_mass = 0.5,
                             .hub_inertia = {0.1, 0, 0, 0, 0.2, 0, 0, 0, 0.3},
-                            .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}, .omega = {0, 0, 0.7}};
+                            .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}, .omega = {0, 0, 0.7},
+                            .damping_alpha = 0.3, .damping_beta = 1e-3};
   csub_index fb, tip, b2;
   CHECK_OK(csub_rigid_add_flex_body(s, &d, &fb));
   double utip[6];
