@@ -377,6 +377,8 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   csub_real next_log = 0.1 * t_end;
   double wall_log = wall_now(), wall_ckpt = wall_now(), wall_int0 = wall_now();
   long rows_since_ckpt = 0;
+  csub_real lam_last = NAN, det_next = 0;
+  int dsign_last = 0;
   for (long k = k_start; k <= n_out; k++) {
     csub_real t = k == n_out ? t_end : (csub_real)k * dt, tr = 0;
     if (k > 0) {
@@ -397,9 +399,15 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
                            q.torque, q.kinetic / rs.share, q.strain / rs.share,
                            q.work / rs.share, st.last_step, st.last_order,
                            (csub_real)st.newton_iters, NAN, 0, q.dissipated / rs.share};
-    int dsign = 0;
-    if (csub_dyn_tangent_eig(d, &r0[14], &dsign) != CSUB_OK) csub_context_clear_error(ctx);
-    r0[15] = dsign;
+    /* full systems: a KLU factorization per evaluation, so at most 200 per run (the sign
+     * is repeated in between); reduced: every row (dense n × n) */
+    if (reduced || q.t >= det_next - 1e-12 * t_end) {
+      if (csub_dyn_tangent_eig(d, &lam_last, &dsign_last) != CSUB_OK)
+        csub_context_clear_error(ctx);
+      det_next = q.t + t_end / 200;
+    }
+    r0[14] = lam_last;
+    r0[15] = dsign_last;
     memcpy(row, r0, sizeof r0);
     const csub_real *y;
     csub_dyn_state(d, &y, NULL);
