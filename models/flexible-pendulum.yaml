@@ -65,5 +65,6 @@ solver:
 
 outputs:
   history_interval: 0.01
+  vtu_interval: 0.05
   quantities:
     tip_v: {type: relative_displacement, node: tip, frame: pivot, component: y}

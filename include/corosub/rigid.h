@@ -416,7 +416,10 @@ CSUB_API int csub_study_run_multibody_applies(const struct csub_model *model);
  * origin; kinetic_J, potential_J (strain + gravity), strain_J, energy_error_J = T + V −
  * (T + V)(0); steps) every outputs.history_interval (t_end/1000 if 0), and summary.json
  * (tip_displacement_max_m, stable = t_end reached, wall_time_s, energy_error_max_J, step
- * statistics). No checkpoints, no VTU output in this version.
+ * statistics); every outputs.vtu_interval (none if 0) vtu/state_NNNNN.vtu and run.pvd
+ * (several substructures: vtu/<name>_NNNNN.vtu, run_<name>.pvd): the deformed mesh in
+ * inertial axes (displacement Y − X) with the field deformation_in_frame_m. No
+ * checkpoints in this version.
  * @return CSUB_OK; CSUB_EINPUT (a joint on an unattached node); the codes of
  *         csub_study_reduce, csub_study_fe_build, csub_rigid_init / advance, CSUB_EIO.
  */

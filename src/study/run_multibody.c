@@ -6,6 +6,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "corosub/fe.h"
+#include "corosub/mesh.h"
 #include "corosub/model.h"
 #include "corosub/output.h"
 #include "corosub/reduce.h"
@@ -104,6 +106,73 @@ static csub_real axis_angle(const csub_real R[9], const csub_real a[3], csub_rea
   return ang;
 }
 
+/* VTU series of one substructure: the deformed mesh in inertial axes,
+ * Y = x + R (X − O + u) with u from z = Ψ q (frame columns 0), and u itself. */
+typedef struct vtu_series {
+  csub_pvd *pvd;
+  csub_real *qf, *z, *work6, *disp, *def;
+  char stem[80];
+} vtu_series;
+
+static void vtu_free(csub_context *ctx, vtu_series *v)
+{
+  if (v->pvd) csub_pvd_close(ctx, &v->pvd);
+  free(v->qf), free(v->z), free(v->work6), free(v->disp), free(v->def);
+  memset(v, 0, sizeof *v);
+}
+
+static int vtu_open(csub_context *ctx, const char *dir, const csub_model *model, int isub,
+                    const csub_study_fe *sf, const csub_reduced *red, vtu_series *v)
+{
+  char path[4200];
+  const char *name = model->substructures[isub].name;
+  snprintf(v->stem, sizeof v->stem, "%s", model->n_substructures == 1 ? "state" : name);
+  if (model->n_substructures == 1) snprintf(path, sizeof path, "%s/run.pvd", dir);
+  else snprintf(path, sizeof path, "%s/run_%s.pvd", dir, name);
+  int rc = csub_pvd_open(ctx, path, &v->pvd);
+  if (rc) return rc;
+  csub_index nn = csub_mesh_n_nodes(sf->mesh);
+  v->qf = calloc((size_t)csub_reduced_size(red), sizeof *v->qf);
+  v->z = malloc((size_t)csub_reduced_n_full(red) * sizeof *v->z);
+  v->work6 = malloc((size_t)csub_fe_n_points(sf->fe) * 6 * sizeof *v->work6);
+  v->disp = malloc((size_t)nn * 3 * sizeof *v->disp);
+  v->def = malloc((size_t)nn * 3 * sizeof *v->def);
+  if (!v->qf || !v->z || !v->work6 || !v->disp || !v->def)
+    return CSUB_ERROR(ctx, CSUB_ENOMEM, "run: out of memory");
+  return CSUB_OK;
+}
+
+static int vtu_snapshot(csub_context *ctx, const char *dir, const csub_rigid *sys,
+                        csub_index body, const csub_study_fe *sf, const csub_reduced *red,
+                        const csub_real O[3], int k, csub_real t, vtu_series *v)
+{
+  const int nf = csub_reduced_n_frame(red);
+  int rc = csub_rigid_flex_coords(sys, body, v->qf + nf, NULL);
+  if (rc == CSUB_OK) rc = csub_reduced_expand(red, v->qf, v->z);
+  if (rc == CSUB_OK) rc = csub_fe_expand(sf->fe, v->z, v->work6);
+  if (rc) return rc;
+  csub_real x[3], R[9];
+  csub_rigid_body_state(sys, body, x, R, NULL, NULL);
+  const csub_real *X = csub_mesh_coordinates(sf->mesh);
+  csub_index nn = csub_mesh_n_nodes(sf->mesh);
+  for (csub_index i = 0; i < nn; i++) {
+    csub_real r[3], g[3];
+    for (int c = 0; c < 3; c++) {
+      v->def[3 * i + c] = v->work6[6 * i + c];
+      r[c] = X[3 * i + c] - O[c] + v->work6[6 * i + c];
+    }
+    csub_so3_rotate(R, r, g);
+    for (int c = 0; c < 3; c++) v->disp[3 * i + c] = x[c] + g[c] - X[3 * i + c];
+  }
+  char rel[128], path[4400];
+  snprintf(rel, sizeof rel, "vtu/%s_%05d.vtu", v->stem, k);
+  snprintf(path, sizeof path, "%s/%s", dir, rel);
+  csub_vtu_field f = {"deformation_in_frame_m", 3, v->def};
+  rc = csub_vtu_write(ctx, path, sf->mesh, v->disp, 1, &f, 0, NULL);
+  if (rc == CSUB_OK) rc = csub_pvd_add(ctx, v->pvd, t, rel);
+  return rc;
+}
+
 int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, const char *dir)
 {
   static const char *const cols[] = {"time_s",      "tip_ux_m",   "tip_uy_m",  "tip_uz_m",
@@ -122,7 +191,9 @@ int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, 
   csub_rigid *sys = NULL;
   csub_table *table = NULL;
   csub_json *js = NULL;
-  int rc = CSUB_OK, reached = 0;
+  vtu_series vs[MB_MAX_SUBS];
+  memset(vs, 0, sizeof vs);
+  int rc = CSUB_OK, reached = 0, nvtu = 0;
   for (int i = 0; rc == CSUB_OK && i < ns; i++) {
     rc = csub_study_reduce(ctx, model, i, NULL, 0, &red[i], NULL, NULL);
     if (rc == CSUB_OK) rc = csub_study_fe_build(ctx, model, i, NULL, CSUB_SUPPORT_FREE, &sfe[i]);
@@ -204,6 +275,14 @@ int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, 
              ns, (long long)(csub_rigid_num_joints(sys)), (long long)csub_rigid_state_size(sys),
              t_end);
   }
+  const csub_real vtu_dt = model->outputs.vtu_interval;
+  csub_real next_vtu = 0;
+  if (rc == CSUB_OK && vtu_dt > 0) {
+    snprintf(path, sizeof path, "%s/vtu", dir);
+    rc = csub_mkdir_p(ctx, path);
+    for (int i = 0; rc == CSUB_OK && i < ns; i++)
+      rc = vtu_open(ctx, dir, model, i, sfe[i], red[i], &vs[i]);
+  }
   long nout = (long)ceil(t_end / dt - 1e-9), next_log = 1;
   for (long k = 0; rc == CSUB_OK && k <= nout; k++) {
     csub_real t = k == nout ? t_end : k * dt;
@@ -220,6 +299,14 @@ int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, 
     tipmax = fmax(tipmax, sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
     emax = fmax(emax, fabs(T + V - T0 - V0));
     rc = csub_table_row(table, row);
+    if (rc == CSUB_OK && vtu_dt > 0 && t >= next_vtu - 1e-12 * t_end) {
+      for (int i = 0; rc == CSUB_OK && i < ns; i++)
+        rc = vtu_snapshot(ctx, dir, sys, body[i], sfe[i], red[i],
+                          model->nodes[model->substructures[i].interfaces[0].node_index].position,
+                          nvtu, t, &vs[i]);
+      nvtu++;
+      next_vtu += vtu_dt;
+    }
     if (k * 10 >= next_log * nout) {
       csub_log(ctx, 1, "run: t = %.6g s, steps = %ld", t, st.steps);
       next_log++;
@@ -243,6 +330,7 @@ int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, 
     csub_json_int(js, "rebases", st.rebases);
     csub_json_int(js, "klu_factorizations", st.klu_factor);
     csub_json_int(js, "klu_refactorizations", st.klu_refactor);
+    csub_json_int(js, "vtu_snapshots", nvtu);
     if (rc) csub_json_string(js, "error", csub_context_last_error(ctx));
     snprintf(path, sizeof path, "%s/summary.json", dir);
     int wrc = csub_json_write(ctx, js, path);
@@ -252,6 +340,7 @@ int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, 
              st.steps, tipmax, emax);
   }
   csub_rigid_free(&sys);
+  for (int i = 0; i < ns; i++) vtu_free(ctx, &vs[i]);
   for (int i = 0; i < ns; i++) {
     csub_study_fe_free(&sfe[i]);
     csub_reduced_free(&red[i]);
