@@ -42,7 +42,7 @@ static int body_nv(const csub_rigid *s, csub_index b)
 }
 
 /* G, g, G s + g_t and (rates = 1) γ of all rows at the current state. */
-static void constraints(const csub_rigid *s, ic *w, csub_real t, int rates)
+static int constraints(const csub_rigid *s, ic *w, csub_real t, int rates)
 {
   memset(w->G, 0, sizeof(csub_real) * (size_t)w->nc * w->nv);
   rigid_pose pa, pb;
@@ -79,7 +79,7 @@ static void constraints(const csub_rigid *s, ic *w, csub_real t, int rates)
     const flex_joint *fj = &f->fj[j];
     int na = csub_flex_side_nvel(s, &fj->a), nb = csub_flex_side_nvel(s, &fj->b);
     csub_real *ga = malloc(sizeof(csub_real) * (size_t)fj->nrows * (na + nb + 1));
-    if (!ga) continue; /* reported by the caller's singular matrix; never in practice */
+    if (!ga) return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: out of memory");
     csub_flex_joint_G(s, fj, t, s->y, ga, ga + (size_t)fj->nrows * na);
     csub_real gg[RIGID_MAX_ROWS], gw[RIGID_MAX_ROWS], gd[RIGID_MAX_ROWS];
     csub_flex_joint_values(s, fj, t, s->y, gg, gw, rates ? gd : NULL);
@@ -97,17 +97,18 @@ static void constraints(const csub_rigid *s, ic *w, csub_real t, int rates)
     }
     free(ga);
   }
+  return CSUB_OK;
 }
 
 /* Mass matrix in the generalized velocities. */
-static void mass(csub_rigid *s, ic *w)
+static int mass(csub_rigid *s, ic *w)
 {
   memset(w->M, 0, sizeof(csub_real) * (size_t)w->nv * w->nv);
   for (csub_index b = 0; b < s->nb; b++) {
     int k = csub_flex_is_flex(s, b), o = w->vo[b], m = body_nv(s, b);
     if (k >= 0) {
       csub_real *Mt = malloc(sizeof(csub_real) * (size_t)m * m);
-      if (!Mt) continue;
+      if (!Mt) return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: out of memory");
       csub_flex_mass_matrix(s, k, s->y, Mt);
       for (int j = 0; j < m; j++)
         for (int i = 0; i < m; i++) w->M[(o + i) + (size_t)w->nv * (o + j)] = Mt[i + (size_t)m * j];
@@ -120,6 +121,7 @@ static void mass(csub_rigid *s, ic *w)
       for (int j = 0; j < 3; j++) w->M[(o + 3 + i) + (size_t)w->nv * (o + 3 + j)] = B->J[3 * i + j];
     }
   }
+  return CSUB_OK;
 }
 
 /* Solve [W Gᵀ; G 0] x = rhs in place (W = M or the identity). */
@@ -153,13 +155,14 @@ static csub_real max_abs(const csub_real *x, int n)
 static int positions(csub_rigid *s, ic *w, csub_real t0)
 {
   for (int it = 0; it < 30; it++) {
-    constraints(s, w, t0, 0);
+    int rc = constraints(s, w, t0, 0);
+    if (rc) return rc;
     csub_real gmax = max_abs(w->g, w->nc);
     if (gmax <= s->opts.ic_tol) return CSUB_OK;
     if (!isfinite(gmax)) break;
     memset(w->rhs, 0, sizeof(csub_real) * (size_t)(w->nv + w->nc));
     for (int r = 0; r < w->nc; r++) w->rhs[w->nv + r] = -w->g[r];
-    int rc = saddle(s, w, 0);
+    rc = saddle(s, w, 0);
     if (rc) return rc;
     s->ic_iters++;
     for (csub_index b = 0; b < s->nb; b++) { /* x += Δx, R ← R exp(Δϑ), q += Δq */
@@ -183,12 +186,13 @@ static int positions(csub_rigid *s, ic *w, csub_real t0)
 static int velocities_and_accelerations(csub_rigid *s, ic *w, csub_real t0)
 {
   const int n = w->nv + w->nc;
-  mass(s, w);
-  constraints(s, w, t0, 0);
+  int rc = mass(s, w);
+  if (rc == CSUB_OK) rc = constraints(s, w, t0, 0);
+  if (rc) return rc;
   if (max_abs(w->gw, w->nc) > 0) {
     memset(w->rhs, 0, sizeof(csub_real) * (size_t)n);
     for (int r = 0; r < w->nc; r++) w->rhs[w->nv + r] = -w->gw[r];
-    int rc = saddle(s, w, 1);
+    rc = saddle(s, w, 1);
     if (rc) return rc;
     for (csub_index b = 0; b < s->nb; b++)
       for (int j = 0; j < body_nv(s, b); j++) s->y[vel_index(s, b, j)] += w->rhs[w->vo[b] + j];
@@ -208,18 +212,20 @@ static int velocities_and_accelerations(csub_rigid *s, ic *w, csub_real t0)
     }
   }
   csub_real *F = malloc(sizeof(csub_real) * (size_t)s->ny);
-  if (!F) return CSUB_ENOMEM;
-  int rc = csub_rigid_residual(s, t0, s->y, s->yp, F);
+  if (!F) return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: out of memory");
+  rc = csub_rigid_residual(s, t0, s->y, s->yp, F);
   if (rc == CSUB_OK) {
-    mass(s, w);
-    constraints(s, w, t0, 1);
+    rc = mass(s, w);
+    if (rc == CSUB_OK) rc = constraints(s, w, t0, 1);
+  } else {
+    rc = CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: initial state is degenerate");
+  }
+  if (rc == CSUB_OK) {
     memset(w->rhs, 0, sizeof(csub_real) * (size_t)n);
     for (csub_index b = 0; b < s->nb; b++)
       for (int j = 0; j < body_nv(s, b); j++) w->rhs[w->vo[b] + j] = -F[vel_index(s, b, j)];
     for (int r = 0; r < w->nc; r++) w->rhs[w->nv + r] = -w->gd[r];
     rc = saddle(s, w, 1);
-  } else {
-    rc = CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: initial state is degenerate");
   }
   free(F);
   if (rc) return rc;
