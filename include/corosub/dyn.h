@@ -323,16 +323,25 @@ struct csub_model;
  *    to the undeformed rotating axis), hub_angle_rad, hub_rate_rad_per_s,
  *    hub_accel_rad_per_s2, hub_torque_Nm, kinetic_J, strain_J, work_external_J
  *    (whole structure: a half model by symmetry is doubled), step_s, order,
- *    newton_iters, and for a reduced model eta_1, eta_2, ... (participation factors
- *    of the internal modes, in the order of Ψ's internal columns, seed Fig. 9) —
- *    every outputs.history_interval (t_end/1000 if 0);
+ *    newton_iters, tangent_lowest_eig_per_s2 (λ_1 of the reduced tangent, NaN for a
+ *    full model), tangent_det_sign (±1: sign of det of the tangent relative to rest; full
+ *    models: at most 200 evaluations per run, repeated in between), dissipated_J (Rayleigh
+ *    damping, whole structure), and for a reduced model eta_1, eta_2, ... (participation
+ *    factors of the internal modes, in the order of Ψ's internal columns, seed Fig. 9) —
+ *    every outputs.history_interval (t_end/1000 if 0). Reduced models run in the modal
+ *    coordinates of their pencil with the coordinates above solver.quasi_static_above_hz
+ *    (0: 0.9 × the lowest fixed-interface natural frequency; < 0: none) quasi-static, and
+ *    are refused (CSUB_EINPUT) when their linear pencil is indefinite (unstable at rest);
+ *    Rayleigh damping from solver.damping (else the top-level damping key);
  *  - vtu/state_NNNNN.vtu and run.pvd every outputs.vtu_interval (none if 0); a
  *    reduced model is expanded to the full field (csub_reduced_expand);
  *  - checkpoint.bin (csub_dyn_checkpoint_write: state and the run's counters);
  *  - summary.json: tip_displacement_max_m (largest |component| of the first
  *    relative_displacement output, or the magnitude if it has no component),
  *    stable, t_end_reached, wall_time_s, setup_s, integration_wall_s, reduction,
- *    step statistics (steps, residual and Jacobian evaluations, KLU factorizations).
+ *    tangent_crossings (times [s] at which λ_1 of a reduced model's tangent changed
+ *    sign, located by a root function; [] for full models), step statistics (steps,
+ *    residual and Jacobian evaluations, KLU factorizations).
  * Stability criterion (documented in docs/dynamics.md): stable = the run reached
  * t_end and |u_tip| stayed below 0.25 × the distance from the frame origin to the
  * tip reference point (a root function stops the run at that bound).
