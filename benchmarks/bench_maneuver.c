@@ -280,6 +280,7 @@ void openblas_set_num_threads(int n);
 int main(int argc, char **argv)
 {
   openblas_set_num_threads(1);
+  setvbuf(stdout, NULL, _IOLBF, 0); /* progress lines while the long full runs go on */
   bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL};
   const char *meshes[8], *sets[16], *only = "";
   int n_mesh = 0, n_sets = 0;
