@@ -186,7 +186,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
       "tangent_lowest_eig_per_s2", "tangent_det_sign", "dissipated_J"};
   enum { NBASE = 17, MAXETA = 64, MAXCROSS = 64 };
   csub_real crossings[MAXCROSS];
-  int n_cross = 0;
+  int n_cross = 0, n_qs = 0;
   double wall0 = wall_now();
   csub_run_options ro;
   if (ropt) ro = *ropt;
@@ -285,6 +285,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     csub_real f_cut = qs > 0 ? qs : qs < 0 ? 0 : csub_dyn_modal_auto_quasistatic(red);
     int n_stiff = 0;
     int mrc = csub_dyn_modal_condense(d, f_cut, &n_stiff, &f_max);
+    n_qs = n_stiff;
     if (mrc == CSUB_EINPUT)
       csub_log(ctx, 1, "run: warning = massless reduced coordinates: no modal filter");
     else if (mrc) {
@@ -386,6 +387,10 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
       while (rc == CSUB_OK && event == CSUB_DYN_TANGENT_CROSSING) { /* record, go on */
         if (n_cross < MAXCROSS) crossings[n_cross++] = tr;
         csub_log(ctx, 1, "run: event = tangent lowest eigenvalue crosses zero at t = %.6g s", tr);
+        if (n_cross == 1 && n_qs > 0) /* docs/dynamics.md §4d: an impasse of the DAE */
+          csub_log(ctx, 1, "run: warning = %d quasi-static coordinates: if the unstable "
+                   "direction lies among them the integration stops shortly after; "
+                   "solver.quasi_static_above_hz: -1 integrates through the bifurcation", n_qs);
         rc = csub_dyn_advance(d, t, &tr, &event);
       }
       if (rc) break;
