@@ -18,6 +18,7 @@
 
 #include "corosub/output.h"
 #include "corosub/study.h"
+#include "study/sweep_tangent.h"
 #ifdef CSUB_HAVE_MPI
 #include <mpi.h>
 #endif
@@ -564,9 +565,10 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
                k0 + j, p->value, p->message, rec[j] ? " (from the journal)" : "");
     else
       csub_log(ctx, 1, "sweep: point = %d, value = %.10g, verdict = %s, indicator = %.6g, "
-               "tip_max_m = %.6g, wall_time_s = %.2f%s", k0 + j, p->value,
-               csub_sweep_verdict_name(p->verdict), p->indicator, p->tip_max_m,
-               p->wall_time_s, rec[j] ? " (from the journal)" : "");
+               "tip_max_m = %.6g, t_instability_s = %.6g, wall_time_s = %.2f%s%s%s", k0 + j,
+               p->value, csub_sweep_verdict_name(p->verdict), p->indicator, p->tip_max_m,
+               p->t_instability_s, p->wall_time_s, p->message[0] ? "; " : "", p->message,
+               rec[j] ? " (from the journal)" : "");
   }
   if (rec != recorded) free(rec);
   return fatal;
@@ -607,11 +609,12 @@ static int bracket(const sweep_state *st, int *iu, int *is)
 static int write_table(csub_context *ctx, const sweep_state *st, const char *dir, int complete)
 {
   static const char *const cols[] = {"point", "round", "value", "verdict", "indicator",
-                                     "tip_max_m", "t_instability_s", "wall_time_s", "steps"};
+                                     "tip_max_m", "t_instability_s", "wall_time_s", "steps",
+                                     "failure_after_s"};
   char path[4200];
   snprintf(path, sizeof path, "%s/sweep.csv", dir);
   csub_table *t = NULL;
-  int rc = csub_table_open(ctx, path, 9, cols, &t);
+  int rc = csub_table_open(ctx, path, 10, cols, &t);
   if (rc) return rc;
   for (int k = 0; k < st->n && !rc; k++) {
     const csub_sweep_point *p = &st->pts[k];
@@ -624,6 +627,9 @@ static int write_table(csub_context *ctx, const sweep_state *st, const char *dir
     csub_table_put_real(t, p->t_instability_s);
     csub_table_put_real(t, p->wall_time_s);
     csub_table_put_int(t, p->steps);
+    /* an unstable point whose run failed later: how long after the instability (the
+     * failure is reported, the criterion decided); NaN otherwise */
+    csub_table_put_real(t, csub_sweep_failure_after(p));
     rc = csub_table_end_row(t);
   }
   int rc2 = csub_table_close(&t, complete && rc == CSUB_OK);
@@ -664,6 +670,20 @@ static int write_outputs(csub_context *ctx, const sweep_state *st, const csub_sw
     csub_json_begin_object(js, NULL);
     csub_json_int(js, "point", k);
     csub_json_real(js, "value", st->pts[k].value);
+    csub_json_string(js, "message", st->pts[k].message);
+    csub_json_end_object(js);
+  }
+  csub_json_end_array(js);
+  /* unstable points whose runs failed after the criterion was met (not failed points) */
+  csub_json_begin_array(js, "failed_after_instability");
+  for (int k = 0; k < st->n; k++) {
+    csub_real fa = csub_sweep_failure_after(&st->pts[k]);
+    if (isnan(fa)) continue;
+    csub_json_begin_object(js, NULL);
+    csub_json_int(js, "point", k);
+    csub_json_real(js, "value", st->pts[k].value);
+    csub_json_real(js, "t_instability_s", st->pts[k].t_instability_s);
+    csub_json_real(js, "failure_after_s", fa);
     csub_json_string(js, "message", st->pts[k].message);
     csub_json_end_object(js);
   }
