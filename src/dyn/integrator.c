@@ -256,8 +256,8 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
   if (d->klu) {
     csub_klu_stats ks;
     csub_klu_get_stats(d->klu, &ks);
-    s->klu_factor = ks.n_factor;
-    s->klu_refactor = ks.n_refactor;
+    s->klu_factor = ks.n_factor + (d->base.klu_factor > 0 ? d->base.klu_factor : 0);
+    s->klu_refactor = ks.n_refactor + (d->base.klu_refactor > 0 ? d->base.klu_refactor : 0);
   } else {
     s->klu_factor = -1; /* SUNLinSol_KLU: not counted separately */
     s->klu_refactor = -1;

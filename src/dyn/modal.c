@@ -81,6 +81,38 @@ int csub_dyn_modal_condense(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_
   return rc;
 }
 
+int csub_dyn_modal_dynamic(csub_dyn *d, int *n_changed)
+{
+  if (n_changed) *n_changed = 0;
+  if (d == NULL || d->kind != &csub_dyn_sub_reduced || !d->initialized) return CSUB_EINVAL;
+  csub_index n = d->n, ny = d->ny;
+  csub_real *buf = malloc(2 * (size_t)ny * sizeof *buf);
+  if (buf == NULL) return CSUB_ENOMEM;
+  csub_real *y = buf, *yp = buf + ny, t = d->t;
+  memcpy(y, N_VGetArrayPointer(d->y), (size_t)ny * sizeof *y);
+  memcpy(yp, N_VGetArrayPointer(d->yp), (size_t)ny * sizeof *yp);
+  for (csub_index i = 0; i < n; i++) /* the rates of the quasi-static coordinates */
+    if (d->alg[i]) y[n + i] = yp[i];
+  csub_dyn_stats st;
+  csub_dyn_get_stats(d, &st);
+  int k = csub_dyn_sub_reduced_all_dynamic(d->sub), rc = CSUB_OK;
+  if (k > 0) {
+    d->initialized = 0;
+    rc = csub_dyn_relayout(d);
+    if (rc == CSUB_OK) rc = csub_dyn_init(d, t, y, y + n); /* IDACalcIC: the accelerations */
+    if (rc == CSUB_OK) { /* keep the drive work, the dissipation and the counters */
+      csub_real *yy = N_VGetArrayPointer(d->y);
+      yy[2 * n] = y[2 * n];
+      if (d->idiss >= 0) yy[d->idiss] = y[d->idiss];
+      if (IDAReInit(d->ida, t, d->y, d->yp) != IDA_SUCCESS) rc = CSUB_ESOLVER;
+      d->base = st; /* the new KLU object counts afresh on top of these */
+    }
+  }
+  free(buf);
+  if (rc == CSUB_OK && n_changed) *n_changed = k;
+  return rc;
+}
+
 void csub_dyn_basis_coords(const csub_dyn *d, const csub_real *y, csub_real *q)
 {
   if (d->kind == &csub_dyn_sub_reduced) csub_dyn_sub_reduced_to_basis(d->sub, y, q);

@@ -35,6 +35,17 @@ int csub_dyn_modal_filter(csub_dyn *dyn, csub_real f_cut_hz, int *n_stiff, csub_
  */
 int csub_dyn_modal_condense(csub_dyn *dyn, csub_real f_cut_hz, int *n_stiff, csub_real *f_max_hz);
 
+/*
+ * Make the quasi-static coordinates of csub_dyn_modal_condense dynamic again at the
+ * current output state (e.g. at a tangent crossing, where the quasi-static equations
+ * become singular): their velocities are set to their current rates, IDA is rebuilt and
+ * re-initialized there (IDACalcIC for the accelerations); drive work, dissipation and
+ * the step counters continue. n_changed (may be NULL) receives their number (0: none,
+ * nothing done). Returns CSUB_OK; CSUB_EINVAL (not a reduced system, not initialized);
+ * the codes of csub_dyn_init (then the system must be initialized again).
+ */
+int csub_dyn_modal_dynamic(csub_dyn *dyn, int *n_changed);
+
 /* Ψ's non-frame coordinates q [n] (csub_reduced_expand, participation factors) of the
  * state's coordinates y[0..n−1]: q = V η after csub_dyn_modal_filter, else a copy.
  * Full systems: a copy. */

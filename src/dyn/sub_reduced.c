@@ -815,3 +815,14 @@ int csub_dyn_sub_reduced_quasistatic(void *self, csub_index i)
   s->alg[i] = 1;
   return CSUB_OK;
 }
+
+/* All quasi-static coordinates dynamic again (csub_dyn_modal_dynamic); returns how many. */
+int csub_dyn_sub_reduced_all_dynamic(void *self)
+{
+  red_sub *s = self;
+  int k = s->n_qs;
+  if (k == 0) return 0;
+  for (int i = 0; i < s->n; i++) s->alg[i] = 0; /* modal: no massless coordinates */
+  s->n_qs = 0;
+  return k;
+}

@@ -83,6 +83,8 @@ void csub_dyn_sub_reduced_to_basis(const void *self, const csub_real *eta, csub_
 /* Modal coordinate i of the reduced kind becomes quasi-static (algebraic, no relative
  * inertia); after csub_dyn_sub_reduced_modal only (CSUB_EINVAL otherwise). */
 int csub_dyn_sub_reduced_quasistatic(void *self, csub_index i);
+/* Undo it for every coordinate; returns their number (0: nothing changed). */
+int csub_dyn_sub_reduced_all_dynamic(void *self);
 
 /* Tangent eigenvalues of the reduced kind (sub_reduced.c): lambda[n] ← ascending eigenvalues
  * [1/s²] of sym(K̄(q) + Σ ω_m ω_l E_ml) relative to M̄ in the state's coordinates. Call

@@ -387,10 +387,14 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
       while (rc == CSUB_OK && event == CSUB_DYN_TANGENT_CROSSING) { /* record, go on */
         if (n_cross < MAXCROSS) crossings[n_cross++] = tr;
         csub_log(ctx, 1, "run: event = tangent lowest eigenvalue crosses zero at t = %.6g s", tr);
-        if (n_cross == 1 && n_qs > 0) /* docs/dynamics.md §4d: an impasse of the DAE */
-          csub_log(ctx, 1, "run: warning = %d quasi-static coordinates: if the unstable "
-                   "direction lies among them the integration stops shortly after; "
-                   "solver.quasi_static_above_hz: -1 integrates through the bifurcation", n_qs);
+        if (n_qs > 0) { /* the quasi-static equations turn singular there (§4d): go dynamic */
+          int nd = 0;
+          rc = csub_dyn_modal_dynamic(d, &nd);
+          csub_log(ctx, 1, "run: quasi_static = 0 (%d coordinates dynamic from t = %.6g s)", nd,
+                   tr);
+          n_qs = 0;
+          if (rc) break;
+        }
         rc = csub_dyn_advance(d, t, &tr, &event);
       }
       if (rc) break;
