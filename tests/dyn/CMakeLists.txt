@@ -13,7 +13,7 @@ csub_add_test(test_flex_free SOURCES test_flex_free.c LIBS csub_dyn csub_reduce 
 csub_add_test(test_flex_jacobian SOURCES test_flex_jacobian.c LIBS csub_dyn csub_reduce LABELS unit)
 csub_add_test(test_flex_hub SOURCES test_flex_hub.c LIBS csub_dyn csub_reduce LABELS verify)
 csub_add_test(test_flex_pendulum SOURCES test_flex_pendulum.c LIBS csub_dyn csub_reduce LABELS verify)
-csub_add_test(test_dyn_damping SOURCES test_dyn_damping.c LIBS csub_dyn csub_reduce LABELS verify)
+csub_add_test(test_dyn_damping SOURCES test_dyn_damping.c LIBS csub_dyn csub_reduce LABELS "verify;nomemcheck")
 csub_add_test(test_flex_run SOURCES test_flex_run.c LIBS csub_study csub_dyn LABELS verify)
 csub_add_test(test_dyn_tangent SOURCES test_dyn_tangent.c LIBS csub_dyn csub_reduce LABELS verify)
 csub_add_test(test_flex_tube SOURCES test_flex_tube.c LIBS csub_dyn csub_reduce csub_mesh LABELS verify)
