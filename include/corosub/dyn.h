@@ -368,6 +368,13 @@ typedef struct csub_run_options {
   volatile sig_atomic_t *interrupt; /**< if set (e.g. by a SIGINT handler): checkpoint and
                                    stop at the next output row, as stop_time [NULL] */
   csub_real dcj_lsetup;       /**< csub_dyn_options.dcj_lsetup for the run [IDA's 0.25] */
+  /** 1: end the run once the tangent has been unstable for `instability_dwell` seconds
+   *  (reduced: λ_1 < 0 at the output rows since the last located crossing; full: det sign
+   *  −1 at the sampled rows), at the first output row after that: the table is complete,
+   *  summary.json says "stopped_unstable_at_s". What a threshold search needs: the
+   *  verdict is decided and the post-buckling motion (µs steps) is not wanted [0] */
+  int stop_on_instability;
+  csub_real instability_dwell; /**< [s] ≥ 0, with stop_on_instability [0] */
 } csub_run_options;
 
 /** Default run options: no resume, no stop, a checkpoint every 60 s of wall time. */

@@ -86,8 +86,8 @@ static int token_is(const char *tok, size_t n, const char *word)
 
 static int field_int(reader *r, long long *value, const char *expected)
 {
-  const char *tok;
-  size_t n;
+  const char *tok = "";
+  size_t n = 0;
   int status = field(r, &tok, &n, expected);
   if (status) return status;
   char copy[64], *end = NULL;
@@ -121,8 +121,8 @@ static int field_count(reader *r, long long minimum, long long maximum, long lon
 
 static int field_real(reader *r, csub_real *value, const char *expected)
 {
-  const char *tok;
-  size_t n;
+  const char *tok = "";
+  size_t n = 0;
   int status = field(r, &tok, &n, expected);
   if (status) return status;
   char copy[64], *end = NULL;

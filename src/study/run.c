@@ -379,7 +379,8 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   double wall_log = wall_now(), wall_ckpt = wall_now(), wall_int0 = wall_now();
   long rows_since_ckpt = 0;
   csub_real lam_last = NAN, det_next = 0;
-  int dsign_last = 0;
+  int dsign_last = 0, stopped_unstable = 0;
+  csub_real t_unstable_since = NAN;
   for (long k = k_start; k <= n_out; k++) {
     csub_real t = k == n_out ? t_end : (csub_real)k * dt, tr = 0;
     if (k > 0) {
@@ -417,6 +418,12 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     }
     r0[14] = lam_last;
     r0[15] = dsign_last;
+    /* time since when the tangent is unstable (stop_on_instability) */
+    int unstable_now = reduced ? (isfinite(lam_last) && lam_last < 0) : dsign_last < 0;
+    if (!unstable_now)
+      t_unstable_since = NAN;
+    else if (!isfinite(t_unstable_since))
+      t_unstable_since = reduced && n_cross > 0 ? crossings[n_cross - 1] : q.t;
     memcpy(row, r0, sizeof r0);
     const csub_real *y;
     csub_dyn_state(d, &y, NULL);
@@ -450,6 +457,13 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
       wall_log = wall_now();
     }
     if (event != CSUB_DYN_REACHED) break;
+    if (ro.stop_on_instability && isfinite(t_unstable_since) &&
+        q.t - t_unstable_since >= fmax(ro.instability_dwell, 0) && k < n_out) {
+      stopped_unstable = 1;
+      csub_log(ctx, 1, "run: stopped = unstable tangent since t = %.6g s (dwell %g s), at t = %.6g s",
+               t_unstable_since, fmax(ro.instability_dwell, 0), q.t);
+      break;
+    }
     rows_since_ckpt++;
     int stop_now = (ro.stop_time > 0 && q.t >= ro.stop_time * (1 - 1e-12) && k < n_out) ||
                    (ro.interrupt && *ro.interrupt);
@@ -495,6 +509,10 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     csub_json_bool(js, "t_end_reached", reached);
     csub_json_real(js, "t_reached_s", t_reached);
     if (stopped) csub_json_real(js, "stopped_at_s", t_reached);
+    if (stopped_unstable) {
+      csub_json_real(js, "stopped_unstable_at_s", t_reached);
+      csub_json_real(js, "unstable_since_s", t_unstable_since);
+    }
     csub_json_bool(js, "resumed", ro.resume != 0);
     csub_json_real(js, "hub_torque_max_Nm", x[X_TORQUE]);
     csub_json_real_array(js, "tangent_crossings", n_cross, crossings); /* this session's */

@@ -569,7 +569,16 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
     out->wall_time_s = wall_now() - w0;
     return rc;
   }
-  rc = csub_study_run(ctx, m, dir);
+  /* tangent criterion: the run ends as soon as the verdict is decided (the tangent unstable
+   * for the dwell), so an unstable point does not integrate the post-buckling motion, whose
+   * µs steps would cost minutes per point (docs/sweep.md) */
+  csub_run_options ro;
+  csub_run_options_default(&ro);
+  if (ms->criterion == CSUB_SWEEP_TANGENT) {
+    ro.stop_on_instability = 1;
+    ro.instability_dwell = ms->bound;
+  }
+  rc = csub_study_run_ex(ctx, m, dir, &ro);
   csub_context_set_verbosity(ctx, level);
   int run_failed = rc == CSUB_ECONV || rc == CSUB_ESOLVER;
   char fail_msg[sizeof out->message] = "";

@@ -84,7 +84,7 @@ int main(void)
     bt_line(m, P0, P1, 10, &sec);
     int fixed[6 * 11 + 10] = {0};
     for (int i = 0; i < 6; i++) fixed[i] = 1;
-    double w2[12];
+    double w2[12] = {0};
     for (int lumped = 0; lumped < 2; lumped++) {
       CHECK_OK(frequencies(m, fixed, NULL, lumped, 12, w2));
       for (int plane = 0; plane < 2; plane++) {
@@ -122,7 +122,7 @@ int main(void)
     double prev = 0.0;
     for (int r = 0; r < 5; r++) {
       const double N = ratios[r] * NE_;
-      double F[6 * 11 + 10] = {0}, w2[1];
+      double F[6 * 11 + 10] = {0}, w2[1] = {0};
       F[6 * 10] = N;
       CHECK_OK(frequencies(m, fixed, F, 0, 1, w2));
       const double ref = (k2 * k2 * E * sec.iz + k2 * N) / (rho * sec.area);
