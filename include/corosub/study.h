@@ -318,11 +318,14 @@ typedef enum csub_sweep_criterion {
   CSUB_SWEEP_TIP = 0,
   /** the strain energy of the whole structure exceeds bound [J] (bound required) */
   CSUB_SWEEP_ENERGY,
-  /** the lowest eigenvalue of the frozen-time linearization along the maneuver (the
-   *  `maneuver` stiffness study at stiffness_points snapshots) stays negative longer
-   *  than a dwell time [s]; csub_sweep_options has no dwell field: for this criterion
-   *  its `bound` is the dwell (`--set sweep.dwell=S`; default 0: one negative snapshot
-   *  suffices). Full substructures only (docs/sweep.md) */
+  /** the instantaneous state loses stability for longer than a dwell time [s]: from the
+   *  run's own tangent information (reduced: λ_1 of the reduced tangent, an IDA root
+   *  function; full: the det sign of the tangent at sampled output rows), or, for a full
+   *  model that declares `stiffness_points`, the `maneuver` stiffness study's frozen-time
+   *  linearization. csub_sweep_options has no dwell field: for this criterion its
+   *  `bound` is the dwell (`--set sweep.dwell=S`; default 0: the first crossing). The
+   *  point's run ends once the verdict is decided (csub_run_options.stop_on_instability).
+   *  Unstable also when the run fails after the criterion was met (docs/sweep.md) */
   CSUB_SWEEP_TANGENT
 } csub_sweep_criterion;
 
