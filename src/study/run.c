@@ -380,7 +380,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   long rows_since_ckpt = 0;
   csub_real lam_last = NAN, det_next = 0;
   int dsign_last = 0, stopped_unstable = 0;
-  csub_real t_unstable_since = NAN;
+  csub_real t_unstable_since = NAN, t_prev_row = 0;
   for (long k = k_start; k <= n_out; k++) {
     csub_real t = k == n_out ? t_end : (csub_real)k * dt, tr = 0;
     if (k > 0) {
@@ -422,8 +422,11 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     int unstable_now = reduced ? (isfinite(lam_last) && lam_last < 0) : dsign_last < 0;
     if (!unstable_now)
       t_unstable_since = NAN;
-    else if (!isfinite(t_unstable_since))
-      t_unstable_since = reduced && n_cross > 0 ? crossings[n_cross - 1] : q.t;
+    else if (!isfinite(t_unstable_since)) /* since the located crossing after the last
+                                               stable row (the list may be full), else that row */
+      t_unstable_since = reduced && n_cross > 0 && crossings[n_cross - 1] > t_prev_row
+                             ? crossings[n_cross - 1] : t_prev_row;
+    t_prev_row = q.t;
     memcpy(row, r0, sizeof r0);
     const csub_real *y;
     csub_dyn_state(d, &y, NULL);
