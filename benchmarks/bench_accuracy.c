@@ -3,7 +3,9 @@
  * generalized-alpha against IDA at 1e-10, on the spin-up beam (0-30 s) and a coarse tube
  * maneuver (short window). Writes benchmarks/out/accuracy-<case>/accuracy.csv and
  * summary.json; prints `bench_accuracy: key = value` lines.
- * Usage: bench_accuracy [MODEL T_END [--set NAME=VALUE ...]]  (default: both cases) */
+ * Usage: bench_accuracy [MODEL T_END [--set NAME=VALUE ...] [--rtol R1,R2,...]
+ *        [--ref-rtol R] [--max-steps N] [--ga-steps N1,N2,...] [--rho RHO] [--samples N] [--label L]]
+ * (default: both cases) */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,15 +15,22 @@
 #include "corosub/study.h"
 
 static int bench(csub_context *ctx, const char *label, const char *path, double t_end,
-                 int n_samples, int n_sets, const char **sets)
+                 int n_samples, int n_sets, const char **sets, const csub_accuracy_options *base,
+                 long max_steps)
 {
   csub_model *m = NULL;
   int rc = csub_model_load(ctx, path, n_sets, sets, &m);
   if (rc) return rc;
+  /* IDA's step limit per output interval (solver.max_steps, at most 100000 in a model
+   * file): a tight reference through the buckle needs ~1e-8 s steps */
+  if (max_steps > 0) m->solver.max_steps = max_steps;
   char dir[512];
   snprintf(dir, sizeof dir, "benchmarks/out/accuracy-%s", label);
   rc = csub_mkdir_p(ctx, dir);
-  csub_accuracy_options o = {.t_end = t_end, .n_samples = n_samples};
+  csub_accuracy_options o = {0};
+  if (base) o = *base;
+  o.t_end = t_end;
+  o.n_samples = n_samples;
   csub_accuracy_result r;
   if (rc == CSUB_OK) rc = csub_study_accuracy(ctx, m, &o, dir, &r);
   if (rc == CSUB_OK) {
@@ -49,6 +58,22 @@ static int bench(csub_context *ctx, const char *label, const char *path, double 
   return rc;
 }
 
+/* Comma-separated list into reals (r) or longs (l); returns the count (at most max). */
+static int parse_list(const char *s, csub_real *r, long *l, int max)
+{
+  int n = 0;
+  while (*s && n < max) {
+    char *end;
+    double v = strtod(s, &end);
+    if (end == s) break;
+    if (r) r[n] = v;
+    if (l) l[n] = (long)v;
+    n++;
+    s = *end == ',' ? end + 1 : end;
+  }
+  return n;
+}
+
 int main(int argc, char **argv)
 {
   csub_context *ctx = NULL;
@@ -56,17 +81,35 @@ int main(int argc, char **argv)
   csub_context_set_verbosity(ctx, 1);
   int rc;
   if (argc >= 3) {
-    const char *sets[64];
-    int n = 0;
-    for (int i = 3; i + 1 < argc && n < 64; i += 2)
-      if (strcmp(argv[i], "--set") == 0) sets[n++] = argv[i + 1];
-    rc = bench(ctx, "model", argv[1], atof(argv[2]), 100, n, sets);
+    const char *sets[64], *label = "model";
+    int n = 0, ns = 100;
+    long max_steps = 0;
+    csub_real rtol[16];
+    long ga[16];
+    csub_accuracy_options o = {0};
+    for (int i = 3; i + 1 < argc; i += 2) {
+      const char *k = argv[i], *v = argv[i + 1];
+      if (strcmp(k, "--set") == 0 && n < 64) sets[n++] = v;
+      else if (strcmp(k, "--rtol") == 0) o.n_rtol = parse_list(v, rtol, NULL, 16), o.rtol = rtol;
+      else if (strcmp(k, "--ga-steps") == 0) o.n_ga = parse_list(v, NULL, ga, 16), o.ga_steps = ga;
+      else if (strcmp(k, "--ref-rtol") == 0) o.ref_rtol = atof(v);
+      else if (strcmp(k, "--rho") == 0) o.rho_inf = atof(v);
+      else if (strcmp(k, "--samples") == 0) ns = atoi(v);
+      else if (strcmp(k, "--label") == 0) label = v;
+      else if (strcmp(k, "--max-steps") == 0) max_steps = atol(v);
+      else {
+        fprintf(stderr, "bench_accuracy: unknown option %s\n", k);
+        csub_context_free(&ctx);
+        return 2;
+      }
+    }
+    rc = bench(ctx, label, argv[1], atof(argv[2]), ns, n, sets, &o, max_steps);
   } else {
-    rc = bench(ctx, "spinup", "models/spinup-beam.yaml", 30.0, 300, 0, NULL);
+    rc = bench(ctx, "spinup", "models/spinup-beam.yaml", 30.0, 300, 0, NULL, NULL, 0);
     /* the paper-like tube (20 x 40 half) takes minutes per 0.01 s with IDA in this
      * version: a coarse tube over the first 0.1 s shows the trend */
     const char *tube[] = {"n_circ=8", "n_axial=10"};
-    if (rc == CSUB_OK) rc = bench(ctx, "tube8x10", "models/tube.yaml", 0.1, 50, 2, tube);
+    if (rc == CSUB_OK) rc = bench(ctx, "tube8x10", "models/tube.yaml", 0.1, 50, 2, tube, NULL, 0);
   }
   if (rc) fprintf(stderr, "bench_accuracy: failed: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
