@@ -140,6 +140,7 @@ typedef struct series {
   double xs, ys;         /* scale factors */
   const char *filter_col_name; /* NULL, or keep rows whose text in this column ... */
   const char *filter;    /* ... contains this substring */
+  int filter_exact;      /* 1: ... equals it ("stable" must not match "unstable") */
   char title[160];
   const char *style;     /* "lines", "points", "linespoints", "impulses" */
 } series;
@@ -176,7 +177,8 @@ static int row_kept(const series *s, long r)
   if (s->filter_col_name == NULL) return 1;
   int c = csv_col(s->t, s->filter_col_name);
   if (c < 0) return 0;
-  return strstr(s->t->text[r * s->t->ncols + c], s->filter) != NULL;
+  const char *text = s->t->text[r * s->t->ncols + c];
+  return s->filter_exact ? strcmp(text, s->filter) == 0 : strstr(text, s->filter) != NULL;
 }
 
 /* Draw one figure into out_dir/<name>.png; the data travel inline as datablocks. */
@@ -396,6 +398,7 @@ static void fig_sweep(plotter *pl, folder *fd, int nd)
       if (s) {
         s->filter_col_name = "verdict";
         s->filter = verdicts[v];
+        s->filter_exact = 1;
       }
     }
   }
