@@ -8,6 +8,7 @@
 #include "corosub/so3.h"
 #include "corosub/sparse.h"
 #include "dyn/flex_impl.h"
+#include "dyn/point_fields.h"
 
 /*
  * The operators are those of the prescribed-frame reduced kind (src/dyn/sub_reduced.c,
@@ -15,90 +16,17 @@
  * about a fixed axis reproduces that kind exactly. With P the non-frame columns of Ψ,
  * Γ the six rigid fields through the frame origin and S_m = S(e_m):
  *   M̄ = PᵀMP, G_m = PᵀMS_mP, E_ml = PᵀS_mMS_lP, C = PᵀMΓ, D_m = PᵀS_mMΓ, RB = ΓᵀMΓ.
- * The helpers below (point structure, S(b) x, rigid fields) follow sub_reduced.c, whose
- * copies are private to that file.
+ * The point structure, S(b) x and the rigid fields come from dyn/point_fields.h (shared
+ * with sub_reduced.c).
  */
-typedef struct fields {
-  csub_index N;
-  signed char *dkind;
-  csub_index *tr3;
-  csub_real *Xr;
-} fields;
-
-static void fields_free(fields *f)
-{
-  free(f->dkind);
-  free(f->tr3);
-  free(f->Xr);
-}
-
-static int fields_init(csub_fe_model *fe, const csub_real origin[3], fields *f)
-{
-  csub_index N = f->N = csub_fe_n_unknowns(fe);
-  f->dkind = malloc((size_t)N);
-  f->tr3 = malloc(3 * (size_t)N * sizeof *f->tr3);
-  f->Xr = calloc((size_t)N, sizeof *f->Xr);
-  if (!f->dkind || !f->tr3 || !f->Xr) return CSUB_ENOMEM;
-  memset(f->dkind, -1, (size_t)N);
-  for (csub_index i = 0; i < 3 * N; i++) f->tr3[i] = -1;
-  for (csub_index p = 0; p < csub_fe_n_points(fe); p++) {
-    csub_index idx[6];
-    csub_real X[3];
-    csub_fe_point_coords(fe, p, X);
-    for (int d = 0; d < 6; d++) {
-      idx[d] = csub_fe_dof_index(fe, p, d);
-      if (idx[d] >= 0) f->dkind[idx[d]] = (signed char)d;
-    }
-    for (int d = 0; d < 3; d++) {
-      if (idx[d] < 0) continue;
-      f->Xr[idx[d]] = X[d] - origin[d];
-      for (int c = 0; c < 3; c++) f->tr3[3 * idx[d] + c] = idx[c];
-    }
-  }
-  return CSUB_OK;
-}
+typedef csub_point_fields fields;
 
 /* out = e_m × (displacement part of x), zero on rotations and stresses: S_m x. */
 static void s_apply(const fields *f, int m, const csub_real *x, csub_real *out)
 {
   csub_real b[3] = {0, 0, 0};
   b[m] = 1;
-  for (csub_index i = 0; i < f->N; i++) {
-    int k = f->dkind[i];
-    if (k < 0 || k > 2) {
-      out[i] = 0;
-      continue;
-    }
-    const csub_index *t = f->tr3 + 3 * i;
-    csub_real xp[3];
-    for (int c = 0; c < 3; c++) xp[c] = t[c] >= 0 ? x[t[c]] : 0;
-    int a = (k + 1) % 3, bb = (k + 2) % 3;
-    out[i] = b[a] * xp[bb] - b[bb] * xp[a];
-  }
-}
-
-/* Rigid field k (0..2 translation e_k, 3..5 rotation about e_{k−3} through the origin). */
-static void rigid_field(const fields *f, int k, csub_real *g)
-{
-  for (csub_index i = 0; i < f->N; i++) {
-    int d = f->dkind[i];
-    g[i] = 0;
-    if (d < 0) continue;
-    if (d >= 3) {
-      g[i] = (k >= 3 && d == k) ? 1 : 0;
-      continue;
-    }
-    if (k < 3) {
-      g[i] = d == k ? 1 : 0;
-      continue;
-    }
-    const csub_index *t = f->tr3 + 3 * i;
-    csub_real X[3], e[3] = {0, 0, 0};
-    for (int c = 0; c < 3; c++) X[c] = t[c] >= 0 ? f->Xr[t[c]] : 0;
-    e[k - 3] = 1;
-    int a = (d + 1) % 3, b = (d + 2) % 3;
-    g[i] = e[a] * X[b] - e[b] * X[a];
-  }
+  csub_point_fields_cross(f, b, x, out);
 }
 
 static csub_real dotn(csub_index n, const csub_real *a, const csub_real *b)
@@ -167,7 +95,7 @@ static int operators(csub_context *ctx, flex_body *b)
   csub_real *MG = malloc(6 * (size_t)N * sizeof *MG);
   int rc = CSUB_ENOMEM;
   if (!MP || !SP || !MSP || !Gm || !MG) goto done;
-  if ((rc = fields_init(b->fe, b->origin, &fl))) goto done;
+  if ((rc = csub_point_fields_init(b->fe, b->origin, &fl))) goto done;
   if ((rc = csub_fe_matrix_create(b->fe, &M)) || (rc = csub_fe_mass(b->fe, M))) goto done;
   for (int j = 0; j < n; j++) csub_sparse_matvec(M, b->P + (size_t)N * j, MP + (size_t)N * j);
   for (int m = 0; m < 3; m++)
@@ -177,7 +105,7 @@ static int operators(csub_context *ctx, flex_body *b)
       csub_sparse_matvec(M, sp, MSP + Nn * m + (size_t)N * j);
     }
   for (int k = 0; k < 6; k++) {
-    rigid_field(&fl, k, Gm + (size_t)N * k);
+    csub_point_fields_rigid(&fl, k, Gm + (size_t)N * k);
     csub_sparse_matvec(M, Gm + (size_t)N * k, MG + (size_t)N * k);
   }
   for (int k = 0; k < 6; k++)
@@ -213,7 +141,7 @@ static int operators(csub_context *ctx, flex_body *b)
   rc = CSUB_OK;
 done:
   csub_sparse_free(&M);
-  fields_free(&fl);
+  csub_point_fields_free(&fl);
   free(MP);
   free(SP);
   free(MSP);

@@ -8,6 +8,7 @@
 
 #include "corosub/so3.h"
 #include "corosub/sparse.h"
+#include "dyn/point_fields.h"
 #include "dyn/substructure.h"
 
 /*
@@ -451,88 +452,8 @@ const csub_dyn_sub_kind csub_dyn_sub_reduced = {
 
 /* ----------------------------------------------------------------- set-up */
 
-/* Point structure of the fe unknowns (as in sub_full.c): kind of each dof and its
- * point's x, y, z dofs; reference coordinates relative to the origin. */
-typedef struct fields {
-  csub_index N;
-  signed char *dkind;
-  csub_index *tr3;
-  csub_real *Xr;
-} fields;
-
-static void fields_free(fields *f)
-{
-  free(f->dkind);
-  free(f->tr3);
-  free(f->Xr);
-}
-
-static int fields_init(csub_fe_model *fe, const csub_real origin[3], fields *f)
-{
-  csub_index N = f->N = csub_fe_n_unknowns(fe);
-  f->dkind = malloc((size_t)N);
-  f->tr3 = malloc(3 * (size_t)N * sizeof *f->tr3);
-  f->Xr = calloc((size_t)N, sizeof *f->Xr);
-  if (!f->dkind || !f->tr3 || !f->Xr) return CSUB_ENOMEM;
-  memset(f->dkind, -1, (size_t)N);
-  for (csub_index i = 0; i < 3 * N; i++) f->tr3[i] = -1;
-  for (csub_index p = 0; p < csub_fe_n_points(fe); p++) {
-    csub_index idx[6];
-    csub_real X[3];
-    csub_fe_point_coords(fe, p, X);
-    for (int d = 0; d < 6; d++) {
-      idx[d] = csub_fe_dof_index(fe, p, d);
-      if (idx[d] >= 0) f->dkind[idx[d]] = (signed char)d;
-    }
-    for (int d = 0; d < 3; d++) {
-      if (idx[d] < 0) continue;
-      f->Xr[idx[d]] = X[d] - origin[d];
-      for (int c = 0; c < 3; c++) f->tr3[3 * idx[d] + c] = idx[c];
-    }
-  }
-  return CSUB_OK;
-}
-
-/* out = b × (displacement part of x), zero on other dofs: S(b) x. */
-static void s_apply(const fields *f, const csub_real b[3], const csub_real *x, csub_real *out)
-{
-  for (csub_index i = 0; i < f->N; i++) {
-    int k = f->dkind[i];
-    if (k < 0 || k > 2) {
-      out[i] = 0;
-      continue;
-    }
-    const csub_index *t = f->tr3 + 3 * i;
-    csub_real xp[3];
-    for (int c = 0; c < 3; c++) xp[c] = t[c] >= 0 ? x[t[c]] : 0;
-    int a = (k + 1) % 3, bb = (k + 2) % 3;
-    out[i] = b[a] * xp[bb] - b[bb] * xp[a];
-  }
-}
-
-/* Rigid field k (0..2 translation e_k, 3..5 rotation e_{k−3} through the origin). */
-static void rigid_field(const fields *f, int k, csub_real *g)
-{
-  for (csub_index i = 0; i < f->N; i++) {
-    int d = f->dkind[i];
-    g[i] = 0;
-    if (d < 0) continue;
-    if (d >= 3) {
-      g[i] = (k >= 3 && d == k) ? 1 : 0;
-      continue;
-    }
-    if (k < 3) {
-      g[i] = d == k ? 1 : 0;
-      continue;
-    }
-    const csub_index *t = f->tr3 + 3 * i;
-    csub_real X[3], e[3] = {0, 0, 0};
-    for (int c = 0; c < 3; c++) X[c] = t[c] >= 0 ? f->Xr[t[c]] : 0;
-    e[k - 3] = 1;
-    int a = (d + 1) % 3, b = (d + 2) % 3;
-    g[i] = e[a] * X[b] - e[b] * X[a];
-  }
-}
+/* Point structure of the fe unknowns: dyn/point_fields.h (shared with flex_body.c). */
+typedef csub_point_fields fields;
 
 int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub_fe_model *fe,
                                 const csub_real origin[3], int n_axes, const csub_real axes[][3],
@@ -597,18 +518,18 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   }
   for (int j = 0; j <= n; j++) s->colptr[j] = (csub_index)j * n;
   for (size_t k = 0; k < nn; k++) s->rowind[k] = (csub_index)(k % (size_t)n);
-  if ((rc = fields_init(fe, origin, &fl))) goto fail;
+  if ((rc = csub_point_fields_init(fe, origin, &fl))) goto fail;
   if ((rc = csub_fe_matrix_create(fe, &M)) || (rc = csub_fe_mass(fe, M))) goto fail;
   /* M P, S_m P, M S_m P, Γ, M Γ */
   for (int j = 0; j < n; j++) csub_sparse_matvec(M, s->P + (size_t)N * j, MP + (size_t)N * j);
   for (int m = 0; m < n_axes; m++)
     for (int j = 0; j < n; j++) {
       csub_real *sp = SP + Nn * m + (size_t)N * j;
-      s_apply(&fl, axes[m], s->P + (size_t)N * j, sp);
+      csub_point_fields_cross(&fl, axes[m], s->P + (size_t)N * j, sp);
       csub_sparse_matvec(M, sp, MSP + Nn * m + (size_t)N * j);
     }
   for (int k = 0; k < 6; k++) {
-    rigid_field(&fl, k, Gm + (size_t)N * k);
+    csub_point_fields_rigid(&fl, k, Gm + (size_t)N * k);
     csub_sparse_matvec(M, Gm + (size_t)N * k, MG + (size_t)N * k);
   }
   for (int k = 0; k < 6; k++)
@@ -648,7 +569,7 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   rc = CSUB_OK;
 fail:
   csub_sparse_free(&M);
-  fields_free(&fl);
+  csub_point_fields_free(&fl);
   free(MP);
   free(SP);
   free(MSP);
