@@ -212,7 +212,7 @@ static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho,
 
 /* Errors of the run just made against the reference. */
 static void errors(const acc_setup *a, const csub_real *q, csub_accuracy_row *row,
-                   csub_real tip_ref_max)
+                   csub_real tip_ref_max, csub_real *err_tip_end)
 {
   csub_real et = 0, eq = 0, nq = 0;
   for (int k = 0; k <= a->ns; k++) et = fmax(et, fabs(a->tip[k] - a->tip_ref[k]));
@@ -221,19 +221,22 @@ static void errors(const acc_setup *a, const csub_real *q, csub_accuracy_row *ro
     nq = fmax(nq, fabs(a->q_ref[i]));
   }
   row->err_tip = et / tip_ref_max;
+  *err_tip_end = fabs(a->tip[a->ns] - a->tip_ref[a->ns]) / tip_ref_max;
   row->err_final = eq / nq;
 }
 
 static int write_files(csub_context *ctx, const csub_accuracy_result *r, const char *dir,
-                       const csub_accuracy_options *o, const csub_model *m)
+                       const csub_accuracy_options *o, const csub_model *m,
+                       const csub_real *err_tip_end)
 {
   static const char *const cols[] = {"method", "rtol", "step_s", "err_tip_rel",
                                      "err_final_rel", "wall_time_s", "steps",
-                                     "residual_evals", "jacobian_evals", "newton_iters"};
+                                     "residual_evals", "jacobian_evals", "newton_iters",
+                                     "err_tip_end_rel"};
   char path[4200];
   snprintf(path, sizeof path, "%s/accuracy.csv", dir);
   csub_table *t = NULL;
-  int rc = csub_table_open(ctx, path, 10, cols, &t);
+  int rc = csub_table_open(ctx, path, 11, cols, &t);
   if (rc) return rc;
   for (int i = 0; i < r->n_rows && !rc; i++) {
     const csub_accuracy_row *w = &r->rows[i];
@@ -247,6 +250,7 @@ static int write_files(csub_context *ctx, const csub_accuracy_result *r, const c
     csub_table_put_int(t, w->residual_evals);
     csub_table_put_int(t, w->jacobian_evals);
     csub_table_put_int(t, w->newton_iters);
+    csub_table_put_real(t, err_tip_end[i]);
     rc = csub_table_end_row(t);
   }
   int rc2 = csub_table_close(&t, rc == CSUB_OK);
@@ -276,6 +280,7 @@ static int write_files(csub_context *ctx, const csub_accuracy_result *r, const c
     csub_json_int(js, "residual_evals", w->residual_evals);
     csub_json_int(js, "jacobian_evals", w->jacobian_evals);
     csub_json_int(js, "newton_iters", w->newton_iters);
+    csub_json_real(js, "err_tip_end_rel", err_tip_end[i]);
     csub_json_bool(js, "failed", w->failed);
     csub_json_end_object(js);
   }
@@ -322,6 +327,8 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
   csub_accuracy_result r;
   memset(&r, 0, sizeof r);
   csub_real *q = NULL;
+  csub_real err_tip_end[32]; /* |u_tip − u_tip,ref| at t_end / max |u_tip,ref| per row */
+  for (int i = 0; i < 32; i++) err_tip_end[i] = NAN;
   int rc = setup(ctx, model, &a);
   if (rc) goto done;
   {
@@ -370,13 +377,14 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
       rc = rr;
       goto done;
     }
-    errors(&a, q, w, tip_scale);
+    errors(&a, q, w, tip_scale, &err_tip_end[r.n_rows - 1]);
     csub_log(ctx, 1, "accuracy: method = %s, rtol = %g, step_s = %.4g, err_tip_rel = %.3e, "
-             "err_final_rel = %.3e, wall_time_s = %.3f, steps = %ld, residual_evals = %ld, "
-             "jacobian_evals = %ld", w->method, w->rtol, w->step, w->err_tip, w->err_final,
+             "err_tip_end_rel = %.3e, err_final_rel = %.3e, wall_time_s = %.3f, steps = %ld, residual_evals = %ld, "
+             "jacobian_evals = %ld", w->method, w->rtol, w->step, w->err_tip,
+             err_tip_end[r.n_rows - 1], w->err_final,
              w->wall_time_s, w->steps, w->residual_evals, w->jacobian_evals);
   }
-  if (dir) rc = write_files(ctx, &r, dir, &o, model);
+  if (dir) rc = write_files(ctx, &r, dir, &o, model, err_tip_end);
 done:
   if (result) *result = r;
   free(q);
