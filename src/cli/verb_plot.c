@@ -488,7 +488,7 @@ static void fig_work_precision(plotter *pl, folder *fd, int nd)
         snprintf(f.xlabel, sizeof f.xlabel, "steps [-]");
       }
       for (int c = 0; c < t->ncols && y < 0; c++)
-        if (strstr(t->names[c], "error")) y = c;
+        if (strstr(t->names[c], "error") || strncmp(t->names[c], "err_", 4) == 0) y = c;
       if (x < 0 || y < 0) continue;
       snprintf(f.ylabel, sizeof f.ylabel, "%s", t->names[y]);
       int g = csv_col(t, "integrator");
