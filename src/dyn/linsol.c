@@ -87,24 +87,8 @@ static sunindextype ls_lastflag(SUNLinearSolver S)
   return 0;
 }
 
-static int ls_free(SUNLinearSolver S)
-{
-  SUNLinSolFreeEmpty(S);
-  return SUNLS_SUCCESS;
-}
-
 SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d);
 SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d)
 {
-  SUNLinearSolver S = SUNLinSolNewEmpty(d->sun);
-  if (S == NULL) return NULL;
-  S->ops->gettype = csub_sunls_type_direct;
-  S->ops->getid = csub_sunls_id_custom;
-  S->ops->initialize = csub_sunls_init_none;
-  S->ops->setup = ls_setup;
-  S->ops->solve = ls_solve;
-  S->ops->lastflag = ls_lastflag;
-  S->ops->free = ls_free;
-  S->content = d;
-  return S;
+  return csub_sunls_new(d->sun, ls_setup, ls_solve, ls_lastflag, d);
 }

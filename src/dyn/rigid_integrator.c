@@ -69,25 +69,9 @@ static sunindextype ls_lastflag(SUNLinearSolver S)
   (void)S;
   return 0;
 }
-static int ls_free(SUNLinearSolver S)
-{
-  SUNLinSolFreeEmpty(S);
-  return SUNLS_SUCCESS;
-}
-
 static SUNLinearSolver linsol_new(csub_rigid *s)
 {
-  SUNLinearSolver S = SUNLinSolNewEmpty(s->sun);
-  if (S == NULL) return NULL;
-  S->ops->gettype = csub_sunls_type_direct;
-  S->ops->getid = csub_sunls_id_custom;
-  S->ops->initialize = csub_sunls_init_none;
-  S->ops->setup = ls_setup;
-  S->ops->solve = ls_solve;
-  S->ops->lastflag = ls_lastflag;
-  S->ops->free = ls_free;
-  S->content = s;
-  return S;
+  return csub_sunls_new(s->sun, ls_setup, ls_solve, ls_lastflag, s);
 }
 
 int csub_rigid_ida_setup(csub_rigid *s, csub_real t0)

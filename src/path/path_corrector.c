@@ -38,24 +38,9 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, real
                                                           : SUNLS_SUCCESS;
 }
 
-static int ls_free(SUNLinearSolver S)
-{
-  if (S) SUNLinSolFreeEmpty(S); /* the content is the path object: not ours to free */
-  return SUNLS_SUCCESS;
-}
-
 static SUNLinearSolver ls_create(csub_path *P)
 {
-  SUNLinearSolver S = SUNLinSolNewEmpty(P->sun);
-  if (!S) return NULL;
-  S->content = P;
-  S->ops->gettype = csub_sunls_type_direct;
-  S->ops->getid = csub_sunls_id_custom;
-  S->ops->initialize = csub_sunls_init_none;
-  S->ops->setup = ls_setup;
-  S->ops->solve = ls_solve;
-  S->ops->free = ls_free;
-  return S;
+  return csub_sunls_new(P->sun, ls_setup, ls_solve, NULL, P);
 }
 
 /* ---------------------------------------------------------- callbacks */
