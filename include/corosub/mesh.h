@@ -104,6 +104,12 @@ typedef struct csub_mesh_spec {
   int half;             /**< tube: 1 for the half model (symmetry about z = 0) */
   char path[1024];      /**< gmsh: path of the .msh file, already resolved */
   int quarter;          /**< panel: 1 for the quarter model (0 <= x <= length/2, p >= 0) */
+  /** placement (model key `substructures.<name>.placement`): every generated (or read)
+   *  node x is mapped to place_origin + place_rotation x by csub_mesh_generate, before
+   *  anything else sees the mesh; 0 (a zeroed spec): no placement */
+  int placed;
+  csub_real place_origin[3];   /**< [m] */
+  csub_real place_rotation[9]; /**< row-major, orthonormal with det +1 (checked: CSUB_EINPUT) */
 } csub_mesh_spec;
 
 /** Element type of a mesh; the value is the number of nodes per element. */
@@ -151,9 +157,11 @@ CSUB_API int csub_mesh_add_element_set(csub_context *ctx, csub_mesh *mesh, const
 
 /**
  * Generate a mesh from a model file's description (see the conventions above;
- * CSUB_MESH_GMSH reads spec->path with csub_mesh_read_gmsh).
+ * CSUB_MESH_GMSH reads spec->path with csub_mesh_read_gmsh), then placed when
+ * spec->placed (x -> place_origin + place_rotation x, every node).
  * @return CSUB_OK; CSUB_EINPUT for an invalid spec (non-positive size or
- *         count, angle out of range, ...; the message names the field and the
+ *         count, angle out of range, a placement rotation that is not a proper
+ *         rotation or non-finite, ...; the message names the field and the
  *         kind); CSUB_EINVAL for NULL arguments; CSUB_ENOMEM; the reader's
  *         codes for gmsh. On failure *out is NULL.
  */

@@ -165,6 +165,59 @@ static int read_mesh(mreader *r, const ynode *v, const char *path, csub_mesh_spe
   return CSUB_OK;
 }
 
+/* `placement: {origin: [x, y, z], rotation: {axis: [..], angle: rad}}`: the generated mesh
+ * is moved rigidly, x -> origin + R x (R = exp(angle * axis~), Rodrigues), in
+ * csub_mesh_generate, so interfaces, sets, loads and outputs all see placed coordinates. */
+static int read_placement(mreader *r, const ynode *v, const char *path, csub_mesh_spec *s)
+{
+  static const char *const keys[] = {"origin", "rotation"};
+  static const char *const rkeys[] = {"axis", "angle"};
+  static const double zero[3] = {0, 0, 0};
+  int st;
+  if ((st = sch_keys(r, v, path, keys, SCH_N(keys)))) return st;
+  if ((st = sch_vec3(r, v, path, "origin", 0, zero, s->place_origin))) return st;
+  double *R = s->place_rotation;
+  for (int i = 0; i < 9; i++) R[i] = i % 4 == 0;
+  s->placed = 1;
+  const ynode *rot = ymap_get(v, "rotation");
+  if (rot == NULL) return CSUB_OK;
+  char p[540];
+  sch_field(p, sizeof p, path, "rotation");
+  if ((st = sch_keys(r, rot, p, rkeys, SCH_N(rkeys)))) return st;
+  double a[3], phi;
+  if ((st = sch_vec3(r, rot, p, "axis", 1, NULL, a))) return st;
+  if ((st = sch_unit(r, rot, p, "axis", a))) return st;
+  if ((st = sch_real(r, rot, p, "angle", 1, 0, &phi))) return st;
+  const double c = cos(phi), sn = sin(phi), k = 1 - c;
+  R[0] = c + k * a[0] * a[0], R[1] = k * a[0] * a[1] - sn * a[2], R[2] = k * a[0] * a[2] + sn * a[1];
+  R[3] = k * a[1] * a[0] + sn * a[2], R[4] = c + k * a[1] * a[1], R[5] = k * a[1] * a[2] - sn * a[0];
+  R[6] = k * a[2] * a[0] - sn * a[1], R[7] = k * a[2] * a[1] + sn * a[0], R[8] = c + k * a[2] * a[2];
+  return CSUB_OK;
+}
+
+/* A symmetry plane (normal along a global axis n, through the origin) survives a placement
+ * only if the placement maps it onto itself: R e_n = ±e_n and origin_n = 0. */
+static int check_placement_symmetry(mreader *r, const ynode *v, const char *path,
+                                    const csub_model_substructure *s)
+{
+  static const char *const axes[] = {"x", "y", "z"};
+  const csub_mesh_spec *m = &s->mesh;
+  for (int i = 0; m->placed && i < s->n_bcs; i++) {
+    const csub_model_bc *bc = &s->bcs[i];
+    if (bc->kind != CSUB_BC_SYMMETRY) continue;
+    const int n = bc->normal_axis;
+    const double rn = m->place_rotation[3 * n + n];
+    int ok = fabs(fabs(rn) - 1) < 1e-12 && fabs(m->place_origin[n]) == 0;
+    int st = sch_require(r, v, path, "placement", ok,
+                         "moves the symmetry plane of set '%s' (normal %s) (expected a "
+                         "placement that keeps the plane %s = 0: rotation about the %s axis "
+                         "or by pi, origin_%s = 0)",
+                         bc->set, axes[n], axes[n], axes[n], axes[n]);
+    if (st) return st;
+  }
+  return CSUB_OK;
+}
+
 static int read_section(mreader *r, const ynode *v, const char *path, csub_model_beam_section *b)
 {
   static const char *const keys[] = {"area", "iy", "iz", "torsion_j", "shear_area_y",
@@ -381,7 +434,8 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
 static int read_one(mreader *r, const yentry *e, csub_model_substructure *s)
 {
   static const char *const keys[] = {"mesh", "element", "material", "thickness", "section",
-                                     "boundary", "interfaces", "reduction", "mass"};
+                                     "boundary", "interfaces", "reduction", "mass",
+                                     "placement"};
   static const char *const families[] = {"shell_mixed", "beam_mixed"};
   static const char *const masses[] = {"consistent", "lumped"};
   csub_model *m = r->m;
@@ -393,6 +447,9 @@ static int read_one(mreader *r, const yentry *e, csub_model_substructure *s)
   if ((st = sch_node(r, v, path, "mesh", 1, "a mesh block", &x))) return st;
   s->mesh_loc = x->kloc;
   if ((st = read_mesh(r, x, sch_field(p, sizeof p, path, "mesh"), &s->mesh))) return st;
+  if ((x = ymap_get(v, "placement")) != NULL &&
+      (st = read_placement(r, x, sch_field(p, sizeof p, path, "placement"), &s->mesh)))
+    return st;
   int fam;
   int def = s->mesh.kind == CSUB_MESH_LINE ? CSUB_ELEMENT_BEAM_MIXED : CSUB_ELEMENT_SHELL_MIXED;
   if ((st = sch_enum(r, v, path, "element", 0, def, families, 2, &fam))) return st;
@@ -425,6 +482,12 @@ static int read_one(mreader *r, const yentry *e, csub_model_substructure *s)
     if (s->mesh.kind == CSUB_MESH_LINE && fabs(s->section.orientation[0]) > 1 - 1e-12)
       return sch_require(r, x, p, "orientation", 0,
                          "parallel to the beam axis x (expected a direction across the beam)");
+    if (s->mesh.placed) { /* given in the mesh's own axes: it turns with the placement */
+      const double *R = s->mesh.place_rotation, *o = s->section.orientation;
+      double w[3];
+      for (int i = 0; i < 3; i++) w[i] = R[3 * i] * o[0] + R[3 * i + 1] * o[1] + R[3 * i + 2] * o[2];
+      for (int i = 0; i < 3; i++) s->section.orientation[i] = w[i];
+    }
   }
   if ((x = ymap_get(v, "boundary")) != NULL)
     if ((st = read_bcs(r, x, sch_field(p, sizeof p, path, "boundary"), s))) return st;
@@ -444,6 +507,7 @@ static int read_one(mreader *r, const yentry *e, csub_model_substructure *s)
       bc->loc = sch_loc(ymap_get(v, "mesh"), "symmetry");
     }
   }
+  if ((st = check_placement_symmetry(r, v, path, s))) return st;
   if ((x = ymap_get(v, "interfaces")) != NULL)
     if ((st = read_interfaces(r, x, sch_field(p, sizeof p, path, "interfaces"), s))) return st;
   if ((x = ymap_get(v, "reduction")) != NULL) {

@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "mesh/generator.h"
+#include "mesh/placement.h"
 
 static int generate_gmsh(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh **out)
 {
@@ -44,7 +45,12 @@ int csub_mesh_generate(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh 
   if (g == NULL)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh: unknown kind %d (expected tube, plate, strip, "
                       "panel, hemisphere, line or gmsh)", (int)spec->kind);
-  return g->generate(ctx, spec, out);
+  int rc = g->generate(ctx, spec, out);
+  if (rc == CSUB_OK && spec->placed) { /* before any caller sees the coordinates */
+    rc = csub_mesh_place(ctx, *out, spec->place_origin, spec->place_rotation);
+    if (rc) csub_mesh_free(out);
+  }
+  return rc;
 }
 
 int csub_mesh_spec_positive(csub_context *ctx, const char *kind, const char *field,
