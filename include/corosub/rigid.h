@@ -249,6 +249,29 @@ CSUB_API int csub_rigid_residual(csub_rigid *sys, csub_real t, const csub_real *
 CSUB_API int csub_rigid_jacobian(csub_rigid *sys, csub_real t, const csub_real *y,
                                  const csub_real *yp, csub_real c_j, const csub_sparse **J);
 
+/**
+ * Write the integration state to `path` atomically (a temporary file in the same folder,
+ * renamed when complete): t, y, y', the chart bases of every body, IDA's running counters
+ * and n_extra caller values (e.g. output bookkeeping). Native binary, same machine kind.
+ * @return CSUB_OK; CSUB_EINVAL (NULL, not initialised); CSUB_EIO (the message names the
+ *         file; an earlier checkpoint at `path` is left intact); CSUB_ENOMEM.
+ */
+CSUB_API int csub_rigid_checkpoint_write(csub_rigid *sys, const char *path,
+                                         const csub_real *extra, int n_extra);
+
+/**
+ * Continue from a checkpoint of the SAME system (built the same way, then csub_rigid_init):
+ * restores t, y, y', chart bases and counters and re-initialises IDA there (IDAReInit:
+ * order 1 with a quarter of the last step, so the continuation agrees with an
+ * uninterrupted run to the tolerance, not bit for bit). Up to max_extra caller values go
+ * to extra, their number to *n_extra (may be NULL).
+ * @return CSUB_OK; CSUB_EINVAL (not initialised, NULL); CSUB_EIO (cannot open);
+ *         CSUB_EINPUT (not a multibody checkpoint, another state size or body count, more
+ *         than max_extra values, truncated): the system is unchanged; CSUB_ESOLVER.
+ */
+CSUB_API int csub_rigid_checkpoint_read(csub_rigid *sys, const char *path, csub_real *extra,
+                                        int max_extra, int *n_extra);
+
 /* ====================================================================================
  * FLEXIBLE BODIES: reduced elastic substructures on free frames (issue #6; docs/rigid.md
  * "Flexible bodies", docs/dynamics.md "Free frames"). Implemented in src/dyn/flex_*.c.
@@ -418,13 +441,29 @@ CSUB_API int csub_study_run_multibody_applies(const struct csub_model *model);
  * (tip_displacement_max_m, stable = t_end reached, wall_time_s, energy_error_max_J, step
  * statistics); every outputs.vtu_interval (none if 0) vtu/state_NNNNN.vtu and run.pvd
  * (several substructures: vtu/<name>_NNNNN.vtu, run_<name>.pvd): the deformed mesh in
- * inertial axes (displacement Y − X) with the field deformation_in_frame_m. No
- * checkpoints in this version.
+ * inertial axes (displacement Y − X) with the field deformation_in_frame_m. After
+ * `steps`, one column angle_<substructure>_rad per substructure: the unwrapped rotation of
+ * its frame about the axis of the first revolute joint on it (else the first revolute
+ * joint's axis, else z). Checkpoints as csub_study_run (every 60 s of wall time; see
+ * csub_study_run_multibody_ex).
  * @return CSUB_OK; CSUB_EINPUT (a joint on an unattached node); the codes of
  *         csub_study_reduce, csub_study_fe_build, csub_rigid_init / advance, CSUB_EIO.
  */
 CSUB_API int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model,
                                       const char *dir);
+
+struct csub_run_options;
+/**
+ * csub_study_run_multibody with the run options of csub_study_run_ex (dyn.h): resume from
+ * dir/checkpoint.bin (csub_rigid_checkpoint_read after the same set-up; history.csv keeps
+ * the earlier rows up to the checkpoint, the earlier file stays as
+ * history.resumed-from.csv), stop_time / interrupt (checkpoint, history.csv.partial,
+ * summary.json "stopped_at_s"), checkpoint_rows / checkpoint_wall. NULL = defaults.
+ * @return as csub_study_run_multibody; with resume also CSUB_EIO / CSUB_EINPUT (no or
+ *         another system's checkpoint). A stopped run returns CSUB_OK.
+ */
+CSUB_API int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *model,
+                                         const char *dir, const struct csub_run_options *opts);
 
 #ifdef __cplusplus
 }

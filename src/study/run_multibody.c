@@ -6,6 +6,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "corosub/dyn.h"
 #include "corosub/fe.h"
 #include "corosub/mesh.h"
 #include "corosub/model.h"
@@ -173,14 +174,102 @@ static int vtu_snapshot(csub_context *ctx, const char *dir, const csub_rigid *sy
   return rc;
 }
 
+/* Rows of the earlier history (moved to `old`) with time ≤ t_stop, copied into the new
+ * table on resume (as run.c). Stops at the first row that does not parse. */
+static int copy_history(csub_context *ctx, const char *old, int ncol, csub_real t_stop,
+                        csub_table *table, csub_real *row)
+{
+  FILE *f = fopen(old, "r");
+  if (f == NULL) {
+    csub_log(ctx, 1, "run: warning = no earlier history: the resumed history.csv starts at "
+                     "the checkpoint");
+    return CSUB_OK;
+  }
+  char *line = malloc(65536);
+  if (line == NULL) {
+    fclose(f);
+    return CSUB_ERROR(ctx, CSUB_ENOMEM, "run: out of memory");
+  }
+  int rc = CSUB_OK;
+  long rows = 0;
+  if (fgets(line, 65536, f) != NULL) /* header */
+    while (rc == CSUB_OK && fgets(line, 65536, f) != NULL) {
+      char *p = line, *e = NULL;
+      int c = 0;
+      for (; c < ncol; c++) {
+        row[c] = strtod(p, &e);
+        if (e == p) break;
+        p = e;
+        while (*p == ',' || *p == ' ') p++;
+      }
+      if (c < ncol || row[0] > t_stop * (1 + 1e-12) + 1e-15) break;
+      rc = csub_table_row(table, row);
+      rows++;
+    }
+  free(line);
+  fclose(f);
+  csub_log(ctx, 1, "run: resumed_history_rows = %ld (from %s)", rows, old);
+  return rc;
+}
+
+/* Move history.csv(.partial) of the interrupted run aside before the new table opens. */
+static int move_history(csub_context *ctx, const char *dir, const char *moved)
+{
+  char src[4200];
+  remove(moved);
+  snprintf(src, sizeof src, "%s/history.csv.partial", dir);
+  FILE *f = fopen(src, "r");
+  if (f == NULL) {
+    snprintf(src, sizeof src, "%s/history.csv", dir);
+    f = fopen(src, "r");
+  }
+  if (f == NULL) return CSUB_OK;
+  fclose(f);
+  if (rename(src, moved) != 0) return CSUB_ERROR(ctx, CSUB_EIO, "run: cannot rename %s", src);
+  return CSUB_OK;
+}
+
+/* Axis of the first revolute joint on substructure i's frame or interfaces (else the first
+ * revolute joint's, else z): the angle column of that body. */
+static const csub_real *body_axis(const csub_model *model, int isub)
+{
+  static const csub_real z[3] = {0, 0, 1};
+  const csub_real *first = NULL;
+  const csub_model_substructure *sub = &model->substructures[isub];
+  for (int j = 0; j < model->n_joints; j++) {
+    const csub_model_joint *mj = &model->joints[j];
+    if (mj->kind != CSUB_JOINT_REVOLUTE) continue;
+    if (!first) first = mj->axis;
+    for (int f = 0; f < sub->n_interfaces; f++)
+      if (sub->interfaces[f].node_index == mj->node_index ||
+          sub->interfaces[f].node_index == mj->other_index)
+        return mj->axis;
+  }
+  return first ? first : z;
+}
+
+/* Values a checkpoint carries for the run besides the integration state; the unwrapped
+ * angles of the bodies follow (X_ANG + i). */
+enum { X_K, X_T, X_TIPMAX, X_EMAX, X_ANG0, X_NVTU, X_NEXTVTU, X_WALL, X_ANG, NX_BASE = X_ANG };
+
 int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, const char *dir)
 {
-  static const char *const cols[] = {"time_s",      "tip_ux_m",   "tip_uy_m",  "tip_uz_m",
-                                     "frame_angle_rad", "frame_x_m", "frame_y_m", "frame_z_m",
-                                     "kinetic_J",   "potential_J", "strain_J",  "energy_error_J",
-                                     "steps"};
-  enum { NCOL = 13 };
+  return csub_study_run_multibody_ex(ctx, model, dir, NULL);
+}
+
+int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *model,
+                                const char *dir, const struct csub_run_options *ropt)
+{
+  static const char *const base_cols[] = {
+      "time_s",    "tip_ux_m",    "tip_uy_m", "tip_uz_m",       "frame_angle_rad",
+      "frame_x_m", "frame_y_m",   "frame_z_m", "kinetic_J",     "potential_J",
+      "strain_J",  "energy_error_J", "steps"};
+  enum { NBASE = 13, NCOL_MAX = NBASE + MB_MAX_SUBS, NX = NX_BASE + MB_MAX_SUBS };
   const double wall0 = wall_now();
+  if (!model || !dir) return CSUB_EINVAL;
+  csub_run_options ro;
+  if (ropt) ro = *ropt;
+  else csub_run_options_default(&ro);
   const int ns = model->n_substructures;
   if (ns > MB_MAX_SUBS)
     return CSUB_ERROR(ctx, CSUB_EUNAVAIL, "%s: run: more than %d substructures", model->path,
@@ -188,12 +277,23 @@ int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, 
   csub_reduced *red[MB_MAX_SUBS] = {0};
   csub_study_fe *sfe[MB_MAX_SUBS] = {0};
   csub_index body[MB_MAX_SUBS];
+  const csub_real *axis_of[MB_MAX_SUBS];
+  char col_names[MB_MAX_SUBS][96];
+  const char *cols[NCOL_MAX];
+  int ncol = NBASE;
+  for (int c = 0; c < NBASE; c++) cols[c] = base_cols[c];
+  for (int i = 0; i < ns; i++) {
+    snprintf(col_names[i], sizeof col_names[i], "angle_%s_rad", model->substructures[i].name);
+    cols[ncol++] = col_names[i];
+    axis_of[i] = body_axis(model, i);
+  }
   csub_rigid *sys = NULL;
   csub_table *table = NULL;
   csub_json *js = NULL;
   vtu_series vs[MB_MAX_SUBS];
   memset(vs, 0, sizeof vs);
-  int rc = CSUB_OK, reached = 0, nvtu = 0;
+  csub_real x[NX] = {0};
+  int rc = CSUB_OK, reached = 0, stopped = 0;
   for (int i = 0; rc == CSUB_OK && i < ns; i++) {
     rc = csub_study_reduce(ctx, model, i, NULL, 0, &red[i], NULL, NULL);
     if (rc == CSUB_OK) rc = csub_study_fe_build(ctx, model, i, NULL, CSUB_SUPPORT_FREE, &sfe[i]);
@@ -212,6 +312,7 @@ int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, 
                                                   : model->damping_alpha;
     d.damping_beta = model->solver.damping.given ? model->solver.damping.beta
                                                  : model->damping_beta;
+    /* the fe model is in placed (global) coordinates: the frame starts at the identity */
     const csub_real *O = model->nodes[sub->interfaces[0].node_index].position;
     memcpy(d.origin, O, sizeof d.origin);
     memcpy(d.position, O, sizeof d.position);
@@ -228,7 +329,7 @@ int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, 
     }
   }
   const csub_real *angle_axis = NULL;
-  csub_index angle_body = body[0];
+  csub_index angle_body = ns > 0 ? body[0] : 0;
   for (int j = 0; rc == CSUB_OK && j < model->n_joints; j++) {
     const csub_model_joint *mj = &model->joints[j];
     csub_rigid_joint_kind kind = mj->kind == CSUB_JOINT_CLAMP      ? CSUB_RIGID_CLAMP
@@ -254,90 +355,160 @@ int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, 
   for (int i = 0; i < model->outputs.n_quantities && tip_node < 0; i++)
     if (model->outputs.quantities[i].kind == CSUB_OUTPUT_RELATIVE_DISPLACEMENT)
       tip_node = model->outputs.quantities[i].node_index;
-  if (tip_node < 0) {
+  if (tip_node < 0 && ns > 0) {
     const csub_model_substructure *s0 = &model->substructures[0];
     tip_node = s0->interfaces[s0->n_interfaces - 1].node_index;
   }
   attach tip = node_attach(model, sfe, body, tip_node, 0);
   if (rc == CSUB_OK) rc = csub_rigid_init(sys, 0.0);
-  char path[4200];
-  if (rc == CSUB_OK) {
-    snprintf(path, sizeof path, "%s/history.csv", dir);
-    rc = csub_table_open(ctx, path, NCOL, cols, &table);
-  }
   const csub_real t_end = model->solver.t_end;
   const csub_real dt = model->outputs.history_interval > 0 ? model->outputs.history_interval
                                                            : t_end / 1000;
-  csub_real T0 = 0, V0 = 0, tipmax = 0, emax = 0, ang = 0;
+  /* the energy reference of the consistent state at t = 0 (recomputed on resume: the same
+   * set-up gives the same value) */
+  csub_real T0 = 0, V0 = 0;
   if (rc == CSUB_OK) {
     csub_rigid_energy(sys, &T0, &V0);
     csub_log(ctx, 1, "run: multibody = %d flexible bodies, %lld joints, state = %lld, t_end = %g s",
              ns, (long long)(csub_rigid_num_joints(sys)), (long long)csub_rigid_state_size(sys),
              t_end);
   }
+  char path[4200], ckpt[4200], moved[4200];
+  snprintf(ckpt, sizeof ckpt, "%s/checkpoint.bin", dir);
+  snprintf(moved, sizeof moved, "%s/history.resumed-from.csv", dir);
+  const double setup_s = wall_now() - wall0;
+  long k_start = 0;
+  if (rc == CSUB_OK && ro.resume) {
+    int nx = 0;
+    rc = csub_rigid_checkpoint_read(sys, ckpt, x, NX, &nx);
+    if (rc == CSUB_OK && nx != NX_BASE + ns)
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "run: checkpoint %s is not a multibody run checkpoint "
+                      "of this model", ckpt);
+    if (rc == CSUB_OK) {
+      k_start = (long)x[X_K] + 1;
+      csub_log(ctx, 1, "run: resume = %s, t = %.9g s", ckpt, x[X_T]);
+      rc = move_history(ctx, dir, moved);
+    }
+  }
+  csub_real row[NCOL_MAX];
+  if (rc == CSUB_OK) {
+    snprintf(path, sizeof path, "%s/history.csv", dir);
+    rc = csub_table_open(ctx, path, ncol, cols, &table);
+  }
+  if (rc == CSUB_OK && ro.resume) rc = copy_history(ctx, moved, ncol, x[X_T], table, row);
   const csub_real vtu_dt = model->outputs.vtu_interval;
-  csub_real next_vtu = 0;
   if (rc == CSUB_OK && vtu_dt > 0) {
     snprintf(path, sizeof path, "%s/vtu", dir);
     rc = csub_mkdir_p(ctx, path);
-    for (int i = 0; rc == CSUB_OK && i < ns; i++)
+    for (int i = 0; rc == CSUB_OK && i < ns; i++) {
       rc = vtu_open(ctx, dir, model, i, sfe[i], red[i], &vs[i]);
+      for (int k = 0; rc == CSUB_OK && k < (int)x[X_NVTU]; k++) { /* before a resume */
+        char rel[128];
+        snprintf(rel, sizeof rel, "vtu/%s_%05d.vtu", vs[i].stem, k);
+        rc = csub_pvd_add(ctx, vs[i].pvd, k * vtu_dt, rel);
+      }
+    }
   }
-  long nout = (long)ceil(t_end / dt - 1e-9), next_log = 1;
-  for (long k = 0; rc == CSUB_OK && k <= nout; k++) {
+  long nout = (long)ceil(t_end / dt - 1e-9), next_log = 1, rows_since_ckpt = 0;
+  double wall_ckpt = wall_now(), wall_int0 = wall_now();
+  csub_real t_reached = ro.resume ? x[X_T] : 0;
+  for (long k = k_start; rc == CSUB_OK && k <= nout; k++) {
     csub_real t = k == nout ? t_end : k * dt;
     if (k > 0 && (rc = csub_rigid_advance(sys, t))) break;
-    csub_real u[6] = {0}, x[3], R[9], T, V;
+    csub_real u[6] = {0}, xo[3], R[9], T, V;
     if (tip.body >= 0 && tip.point >= 0) csub_rigid_flex_point(sys, tip.body, tip.point, u);
-    csub_rigid_body_state(sys, angle_body, x, R, NULL, NULL);
-    if (angle_axis) ang = axis_angle(R, angle_axis, ang);
+    csub_rigid_body_state(sys, angle_body, xo, R, NULL, NULL);
+    if (angle_axis) x[X_ANG0] = axis_angle(R, angle_axis, x[X_ANG0]);
     csub_rigid_energy(sys, &T, &V);
     csub_rigid_stats st;
     csub_rigid_get_stats(sys, &st);
-    csub_real row[NCOL] = {t,    u[0], u[1], u[2], ang, x[0], x[1], x[2], T, V,
+    csub_real r0[NBASE] = {t,    u[0], u[1], u[2], x[X_ANG0], xo[0], xo[1], xo[2], T, V,
                            csub_rigid_flex_strain(sys), T + V - T0 - V0, (csub_real)st.steps};
-    tipmax = fmax(tipmax, sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
-    emax = fmax(emax, fabs(T + V - T0 - V0));
+    memcpy(row, r0, sizeof r0);
+    for (int i = 0; i < ns; i++) {
+      csub_real Ri[9];
+      csub_rigid_body_state(sys, body[i], NULL, Ri, NULL, NULL);
+      x[X_ANG + i] = axis_angle(Ri, axis_of[i], x[X_ANG + i]);
+      row[NBASE + i] = x[X_ANG + i];
+    }
+    x[X_TIPMAX] = fmax(x[X_TIPMAX], sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+    x[X_EMAX] = fmax(x[X_EMAX], fabs(T + V - T0 - V0));
     rc = csub_table_row(table, row);
-    if (rc == CSUB_OK && vtu_dt > 0 && t >= next_vtu - 1e-12 * t_end) {
+    if (rc == CSUB_OK && vtu_dt > 0 && t >= x[X_NEXTVTU] - 1e-12 * t_end) {
       for (int i = 0; rc == CSUB_OK && i < ns; i++)
         rc = vtu_snapshot(ctx, dir, sys, body[i], sfe[i], red[i],
                           model->nodes[model->substructures[i].interfaces[0].node_index].position,
-                          nvtu, t, &vs[i]);
-      nvtu++;
-      next_vtu += vtu_dt;
+                          (int)x[X_NVTU], t, &vs[i]);
+      x[X_NVTU] += 1;
+      x[X_NEXTVTU] += vtu_dt;
     }
+    if (rc) break;
+    t_reached = t;
+    x[X_K] = (csub_real)k;
+    x[X_T] = t;
     if (k * 10 >= next_log * nout) {
       csub_log(ctx, 1, "run: t = %.6g s, steps = %ld", t, st.steps);
-      next_log++;
+      next_log = k * 10 / (nout > 0 ? nout : 1) + 1;
     }
-    if (k == nout) reached = 1;
+    if (k == nout) {
+      reached = 1;
+      break;
+    }
+    /* checkpoints and stops as run.c: at output rows, the state after this row */
+    rows_since_ckpt++;
+    int stop_now = (ro.stop_time > 0 && t >= ro.stop_time * (1 - 1e-12)) ||
+                   (ro.interrupt && *ro.interrupt);
+    int due = (ro.checkpoint_rows > 0 && rows_since_ckpt >= ro.checkpoint_rows) ||
+              (ro.checkpoint_wall > 0 && wall_now() - wall_ckpt > ro.checkpoint_wall);
+    if (stop_now || due) {
+      x[X_WALL] += wall_now() - wall_int0;
+      wall_int0 = wall_now();
+      if ((rc = csub_rigid_checkpoint_write(sys, ckpt, x, NX_BASE + ns))) break;
+      csub_log(ctx, 2, "run: checkpoint = %s, t = %.9g s", ckpt, t);
+      wall_ckpt = wall_now();
+      rows_since_ckpt = 0;
+    }
+    if (stop_now) {
+      stopped = 1;
+      csub_log(ctx, 1, "run: stopped = t %.9g s, checkpoint %s (continue with --resume)", t,
+               ckpt);
+      break;
+    }
   }
-  if (table) csub_table_close(&table, reached);
+  if (table) {
+    int rcc = csub_table_close(&table, rc == CSUB_OK && reached);
+    if (rc == CSUB_OK) rc = rcc;
+  }
   if (sys && csub_rigid_state_size(sys) > 0 && csub_json_create(&js) == CSUB_OK) {
     csub_rigid_stats st;
     csub_rigid_get_stats(sys, &st);
-    csub_json_real(js, "tip_displacement_max_m", tipmax);
+    csub_json_real(js, "tip_displacement_max_m", x[X_TIPMAX]);
     csub_json_bool(js, "stable", reached);
     csub_json_bool(js, "t_end_reached", reached);
+    csub_json_real(js, "t_reached_s", t_reached);
+    if (stopped) csub_json_real(js, "stopped_at_s", t_reached);
+    csub_json_bool(js, "resumed", ro.resume != 0);
     csub_json_string(js, "solver", "multibody (flexible bodies on free frames)");
     csub_json_real(js, "wall_time_s", wall_now() - wall0);
-    csub_json_real(js, "energy_error_max_J", emax);
+    csub_json_real(js, "setup_s", setup_s);
+    csub_json_real(js, "integration_wall_s", x[X_WALL] + (wall_now() - wall_int0));
+    csub_json_real(js, "energy_error_max_J", x[X_EMAX]);
     csub_json_real(js, "energy_initial_J", T0 + V0);
+    csub_json_int(js, "flexible_bodies", ns);
     csub_json_int(js, "steps", st.steps);
     csub_json_int(js, "residual_evals", st.residual_evals);
     csub_json_int(js, "jacobian_evals", st.jacobian_evals);
     csub_json_int(js, "rebases", st.rebases);
     csub_json_int(js, "klu_factorizations", st.klu_factor);
     csub_json_int(js, "klu_refactorizations", st.klu_refactor);
-    csub_json_int(js, "vtu_snapshots", nvtu);
+    csub_json_int(js, "vtu_snapshots", (long long)x[X_NVTU]);
     if (rc) csub_json_string(js, "error", csub_context_last_error(ctx));
     snprintf(path, sizeof path, "%s/summary.json", dir);
     int wrc = csub_json_write(ctx, js, path);
     if (rc == CSUB_OK) rc = wrc;
     csub_json_free(&js);
     csub_log(ctx, 1, "run: done, steps = %ld, tip_displacement_max_m = %.6g, energy_error_J = %.3g",
-             st.steps, tipmax, emax);
+             st.steps, x[X_TIPMAX], x[X_EMAX]);
   }
   csub_rigid_free(&sys);
   for (int i = 0; i < ns; i++) vtu_free(ctx, &vs[i]);
