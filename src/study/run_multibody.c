@@ -359,7 +359,8 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     const csub_model_substructure *s0 = &model->substructures[0];
     tip_node = s0->interfaces[s0->n_interfaces - 1].node_index;
   }
-  attach tip = node_attach(model, sfe, body, tip_node, 0);
+  attach tip = {-1, -1};
+  if (rc == CSUB_OK) tip = node_attach(model, sfe, body, tip_node, 0); /* sfe all built */
   if (rc == CSUB_OK) rc = csub_rigid_init(sys, 0.0);
   const csub_real t_end = model->solver.t_end;
   const csub_real dt = model->outputs.history_interval > 0 ? model->outputs.history_interval
