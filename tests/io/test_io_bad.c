@@ -69,6 +69,11 @@ static const bad_case cases[] = {
     {"reduction_critical_no_static.yaml", "reduction_critical_no_static.yaml:14:70", "substructures.tube.reduction.critical_modes", "critical modes are taken at the states C"},
     {"reduction_static_count.yaml", "reduction_static_count.yaml:14:68", "substructures.tube.reduction.static_modes", "expected 0, 2 (+C, -C) or 4 (+C, -C, +D, -D), got 3"},
     {"reduction_critical_full.yaml", "reduction_critical_full.yaml:14:27", "substructures.tube.reduction.strategy", "mode counts given with strategy 'full'"},
+    /* placement of a substructure's mesh (docs/model-format.md, `placement`) */
+    {"placement_zero_axis.yaml", "placement_zero_axis.yaml:8:53", "substructures.arm.placement.rotation.axis", "zero vector (expected a non-zero direction)"},
+    {"placement_not_number.yaml", "placement_not_number.yaml:9:19", "substructures.arm.placement.origin[1]", "expected a number, got the string 'zero'"},
+    {"placement_unknown_key.yaml", "placement_unknown_key.yaml:10:35", "substructures.arm.placement.rotation.angel", "unknown key 'angel' (did you mean 'angle'?)"},
+    {"placement_symmetry.yaml", "placement_symmetry.yaml:8:16", "substructures.tube.placement", "moves the symmetry plane of set 'symmetry' (normal z)"},
 };
 
 static int n_handler_calls = 0;
