@@ -5,9 +5,12 @@
 # beam 1 horizontal along +x, beam 2 placed at the end of beam 1 and turned by `angle2`
 # about z (the `placement` key: its line mesh is generated along +x and then moved).
 #   corosub run models/double-pendulum.yaml
-# Why soft: with EI = 50 N m^2 the first bending mode of a beam (~3.6 Hz clamped-free)
-# is only ~5 times the pendulum's own frequency, so the elastic motion visibly changes the
-# swing (tip deflections of a few cm) while the moderate-rotation beam model stays valid.
+# Why soft: with EI = 10 N m^2 the beams' first bending modes (~1.6 Hz clamped-free) are
+# close to the pendulum's own frequencies, so the elastic motion visibly changes the swing
+# (in-plane tip deflection of beam 2 in its frame ~1.6 cm over 2 s) while the moderate-
+# rotation beam model stays valid. Known defect (docs/rigid.md): beam 2 also shows an
+# out-of-plane tip displacement of ~3 mm that a planar problem should not have (0.14 mm
+# with EI = 50; 2e-11 m for the one-beam flexible pendulum at the origin).
 # The rigid double pendulum is recovered with stiff beams: tests/study/test_double_pendulum.c
 # runs this file with --set EI=1e5 EA=1e8 GA=4e7 and compares both hinge angles with the
 # classical compound double pendulum (GSL odeiv2) and checks energy conservation.

@@ -293,7 +293,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
   vtu_series vs[MB_MAX_SUBS];
   memset(vs, 0, sizeof vs);
   csub_real x[NX] = {0};
-  int rc = CSUB_OK, reached = 0, stopped = 0;
+  int rc = CSUB_OK, reached = 0, stopped = 0, no_summary = 0;
   for (int i = 0; rc == CSUB_OK && i < ns; i++) {
     rc = csub_study_reduce(ctx, model, i, NULL, 0, &red[i], NULL, NULL);
     if (rc == CSUB_OK) rc = csub_study_fe_build(ctx, model, i, NULL, CSUB_SUPPORT_FREE, &sfe[i]);
@@ -385,6 +385,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     if (rc == CSUB_OK && nx != NX_BASE + ns)
       rc = CSUB_ERROR(ctx, CSUB_EINPUT, "run: checkpoint %s is not a multibody run checkpoint "
                       "of this model", ckpt);
+    no_summary = rc != CSUB_OK; /* keep the folder of the earlier run as it is */
     if (rc == CSUB_OK) {
       k_start = (long)x[X_K] + 1;
       csub_log(ctx, 1, "run: resume = %s, t = %.9g s", ckpt, x[X_T]);
@@ -480,7 +481,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     int rcc = csub_table_close(&table, rc == CSUB_OK && reached);
     if (rc == CSUB_OK) rc = rcc;
   }
-  if (sys && csub_rigid_state_size(sys) > 0 && csub_json_create(&js) == CSUB_OK) {
+  if (sys && !no_summary && csub_rigid_state_size(sys) > 0 && csub_json_create(&js) == CSUB_OK) {
     csub_rigid_stats st;
     csub_rigid_get_stats(sys, &st);
     csub_json_real(js, "tip_displacement_max_m", x[X_TIPMAX]);

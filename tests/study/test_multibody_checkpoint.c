@@ -1,0 +1,119 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Checkpoint/restart of a multibody (free-frame) run: models/double-pendulum.yaml (two soft
+ * flexible beams) run uninterrupted to 0.6 s, and run again, stopped at 0.25 s (stop_time:
+ * checkpoint.bin written atomically, history.csv.partial left) and resumed (resume = 1) to
+ * 0.6 s. The resumed history must equal the uninterrupted one: IDA is restarted at the
+ * checkpoint with order 1 (IDAReInit), so the two step sequences differ after 0.25 s and
+ * the histories agree to the integration tolerance (rtol 1e-10), not bit for bit; every
+ * column is compared relative to its peak (at least 1e-6 in its unit; the energy error
+ * relative to the peak kinetic energy), to 1e-7. Also: no checkpoint
+ * → CSUB_EIO; another system's checkpoint → CSUB_EINPUT. */
+#include <math.h>
+#include <stdio.h>
+
+#include "corosub/dyn.h"
+#include "corosub/model.h"
+#include "corosub/output.h"
+#include "corosub/rigid.h"
+#include "history_read.h"
+#include "testlib.h"
+
+void openblas_set_num_threads(int n);
+
+static csub_model *load(csub_context *ctx, const char *file, double t_end)
+{
+  csub_model *m = NULL;
+  if (csub_model_load(ctx, file, 0, NULL, &m)) return NULL;
+  m->solver.t_end = t_end;
+  m->solver.rtol = 1e-10;
+  m->solver.atol = 1e-12;
+  m->outputs.history_interval = 0.01;
+  m->outputs.vtu_interval = 0.1;
+  return m;
+}
+
+static int file_exists(const char *dir, const char *name)
+{
+  char p[512];
+  snprintf(p, sizeof p, "%s/%s", dir, name);
+  FILE *f = fopen(p, "r");
+  if (f) fclose(f);
+  return f != NULL;
+}
+
+int main(void)
+{
+  openblas_set_num_threads(1);
+  csub_context *ctx = NULL;
+  CHECK_OK(csub_context_create(&ctx));
+  const char *ref = "results/test-mb-checkpoint/ref", *cut = "results/test-mb-checkpoint/cut";
+  csub_model *m = load(ctx, "models/double-pendulum.yaml", 0.6);
+  CHECK(m != NULL);
+  if (!m) return csub_test_summary("test_multibody_checkpoint");
+  CHECK_OK(csub_mkdir_p(ctx, ref));
+  CHECK_OK(csub_mkdir_p(ctx, cut));
+  remove("results/test-mb-checkpoint/cut/checkpoint.bin");
+  remove("results/test-mb-checkpoint/cut/history.csv");
+  csub_run_options ro;
+  csub_run_options_default(&ro);
+  ro.checkpoint_wall = 0;
+  CHECK_OK(csub_study_run_multibody_ex(ctx, m, ref, &ro));
+  /* no checkpoint yet: resume refused, nothing run */
+  ro.resume = 1;
+  CHECK(csub_study_run_multibody_ex(ctx, m, cut, &ro) == CSUB_EIO);
+  /* interrupted at the first output row ≥ 0.25 s */
+  ro.resume = 0;
+  ro.stop_time = 0.25;
+  CHECK_OK(csub_study_run_multibody_ex(ctx, m, cut, &ro));
+  CHECK(file_exists(cut, "checkpoint.bin") && file_exists(cut, "history.csv.partial") &&
+        !file_exists(cut, "history.csv"));
+  /* resumed with the same set-up */
+  ro.stop_time = 0;
+  ro.resume = 1;
+  CHECK_OK(csub_study_run_multibody_ex(ctx, m, cut, &ro));
+  CHECK(file_exists(cut, "history.csv") && file_exists(cut, "history.resumed-from.csv") &&
+        !file_exists(cut, "history.csv.partial"));
+  history a, b;
+  CHECK(history_read("results/test-mb-checkpoint/ref/history.csv", &a) == 0);
+  CHECK(history_read("results/test-mb-checkpoint/cut/history.csv", &b) == 0);
+  CHECK(a.nrow == 61 && a.nrow == b.nrow && a.ncol == b.ncol);
+  double worst = 0, worst_before = 0;
+  int wc = -1;
+  const int csteps = history_col(&a, "steps"), cerr = history_col(&a, "energy_error_J");
+  double kmax = 0;
+  for (int r = 0; r < a.nrow; r++) kmax = fmax(kmax, history_at(&a, r, history_col(&a, "kinetic_J")));
+  for (int c = 1; c < a.ncol && a.nrow == b.nrow; c++) {
+    if (c == csteps) continue; /* a restart changes the step sequence */
+    double peak = 0, d = 0, d0 = 0;
+    for (int r = 0; r < a.nrow; r++) {
+      peak = fmax(peak, fabs(history_at(&a, r, c)));
+      double e = fabs(history_at(&a, r, c) - history_at(&b, r, c));
+      d = fmax(d, e);
+      if (history_at(&a, r, 0) <= 0.25 + 1e-12) d0 = fmax(d0, e);
+    }
+    peak = fmax(peak, 1e-6); /* columns that stay ~0 (the pivot's frame origin) */
+    if (c == cerr) peak = kmax; /* the energy error: on the energy scale */
+    if (d / peak > worst) worst = d / peak, wc = c;
+    worst_before = fmax(worst_before, d0 / peak);
+  }
+  for (int r = 0; r < a.nrow && a.nrow == b.nrow; r++)
+    CHECK(history_at(&a, r, 0) == history_at(&b, r, 0));
+  printf("test_multibody_checkpoint: %d rows; largest difference resumed vs uninterrupted = "
+         "%.3g of the column's peak (column %s); rows before the stop: %.3g (copied)\n",
+         a.nrow, worst, wc >= 0 ? a.names[wc] : "-", worst_before);
+  CHECK(worst_before == 0);
+  CHECK(worst < 1e-7);
+  history_free(&a), history_free(&b);
+  /* another system's checkpoint (the one-beam pendulum) is refused */
+  csub_model *p = load(ctx, "models/flexible-pendulum.yaml", 0.6);
+  CHECK(p != NULL);
+  if (p) {
+    ro.resume = 1;
+    CHECK(csub_study_run_multibody_ex(ctx, p, cut, &ro) == CSUB_EINPUT);
+    printf("test_multibody_checkpoint: refused: %s\n", csub_context_last_error(ctx));
+  }
+  csub_model_free(&p);
+  csub_model_free(&m);
+  csub_context_free(&ctx);
+  return csub_test_summary("test_multibody_checkpoint");
+}
