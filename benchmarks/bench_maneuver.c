@@ -22,7 +22,7 @@
  *   bench_maneuver [--t-end S] [--mesh CxA]... [--only full|model2] [--basis run|api]
  *                  [--stress tied|condensed] [--critical K] [--natural N] [--static S]
  *                  [--stiff quasistatic|filter] [--cut auto|none|HZ] [--trace]
- *                  [--probe FILE T0 T1] [--set name=value]...
+ *                  [--probe FILE T0 T1] [--set name=value]... [--compare-uncondensed]
  * Every --mesh (default 8x12) runs model 2 and the full model of models/tube.yaml at the
  * model file's tolerances, side by side. Model 2's basis: `run` (default) = the one
  * `corosub run` uses (csub_study_reduce and its cache); `api` (implied by --stress,
@@ -33,7 +33,9 @@
  * error test (csub_dyn_modal_filter; auto = 1.5 × the highest natural frequency);
  * --trace prints, every 0.05 s, the step size, the coordinates that dominate IDA's weighted
  * local error estimate and the tangent's extreme frequencies; --probe writes the relative
- * velocity field every 1e-4 s between T0 and T1 into FILE-model2.csv / FILE-full.csv.
+ * velocity field every 1e-4 s between T0 and T1 into FILE-model2.csv / FILE-full.csv;
+ * --compare-uncondensed runs the full model a second time with the element stresses left
+ * in the KLU matrix (csub_dyn_options.linear_solver 2) and prints the speed ratio.
  */
 
 static double now(void)
@@ -55,6 +57,8 @@ typedef struct bench_opts {
   double f_cut; /* 0 auto, < 0 none */
   double probe_t0, probe_t1; /* > 0: velocity field samples every 1e-4 s into probe_file */
   const char *probe_file;
+  int linear_solver; /* csub_dyn_options.linear_solver of the full model */
+  int compare_ls;    /* --compare-uncondensed: the full model with linear_solver 2 as well */
 } bench_opts;
 
 enum { N_OUT = 600 };
@@ -139,6 +143,7 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
   o.rtol = model->solver.rtol; /* the same tolerances for both */
   o.atol = model->solver.atol;
   o.share = 0.5;
+  if (red == NULL) o.linear_solver = bo->linear_solver;
 
   for (int i = 0; i < model->n_nodes; i++)
     if (strcmp(model->nodes[i].name, "tip") == 0) o.tip_point = s->node_point[i];
@@ -281,13 +286,17 @@ int main(int argc, char **argv)
 {
   openblas_set_num_threads(1);
   setvbuf(stdout, NULL, _IOLBF, 0); /* progress lines while the long full runs go on */
-  bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL};
+  bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL, 0, 0};
   const char *meshes[8], *sets[16], *only = "";
   int n_mesh = 0, n_sets = 0;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
     if (strcmp(a, "--trace") == 0) {
       bo.trace = 1;
+      continue;
+    }
+    if (strcmp(a, "--compare-uncondensed") == 0) {
+      bo.compare_ls = 1;
       continue;
     }
     if (v == NULL) break;
@@ -346,6 +355,18 @@ int main(int argc, char **argv)
     if (rc == CSUB_OK && strcmp(only, "model2") != 0) {
       rf = run_one(ctx, model, NULL, &bo);
       print(meshes[m], "full", &rf, ctx);
+    }
+    if (rc == CSUB_OK && bo.compare_ls && strcmp(only, "model2") != 0) {
+      /* the same full model with the stresses left in the KLU matrix (linear_solver 2) */
+      double wall_c = rf.wall, peak_c = rf.tmax;
+      bench_opts bu = bo;
+      bu.linear_solver = 2;
+      result ru = run_one(ctx, model, NULL, &bu);
+      print(meshes[m], "full-uncondensed", &ru, ctx);
+      if (ru.rc == CSUB_OK && rf.rc == CSUB_OK)
+        printf("bench_maneuver: %s: speedup_condensed_over_uncondensed = %.2f (peak %+.2e rel)\n",
+               meshes[m], ru.wall / wall_c, (ru.tmax - peak_c) / peak_c);
+      fails += ru.rc != CSUB_OK;
     }
     if (rc) printf("bench_maneuver: %s: error = %s\n", meshes[m], csub_context_last_error(ctx));
     if (r2.wall > 0 && rf.wall > 0) {

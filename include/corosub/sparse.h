@@ -238,13 +238,27 @@ typedef struct csub_klu_stats {
 } csub_klu_stats;
 
 /**
- * Symbolic analysis (ordering AMD + BTF) of the square matrix A's pattern,
+ * Symbolic analysis (ordering COLAMD + BTF) of the square matrix A's pattern,
  * done once. The values of A are not used here.
  * @param ctx  context for errors (may be NULL); must outlive the object
  * @param out  receives the object (NULL on failure)
  * @return CSUB_OK, CSUB_EINPUT (A not square or invalid), CSUB_ENOMEM, CSUB_ESOLVER
  */
 CSUB_API int csub_klu_create(csub_context *ctx, const csub_sparse *A, csub_klu **out);
+
+/** Fill-reducing orderings of csub_klu_create_ordered. */
+typedef enum csub_klu_ordering {
+  CSUB_KLU_ORDERING_AMD = 0,   /**< AMD on A + Aᵀ: for structurally symmetric matrices */
+  CSUB_KLU_ORDERING_COLAMD = 1 /**< COLAMD on A: for unsymmetric patterns (the default) */
+} csub_klu_ordering;
+
+/**
+ * As csub_klu_create with a chosen ordering. On the condensed dynamic matrix of the
+ * 20×40 half tube (4 683 unknowns) AMD gives 0.90 M entries in L+U and 0.11 Gflop per
+ * factorization, COLAMD 2.34 M and 0.62 Gflop (docs/la.md).
+ */
+CSUB_API int csub_klu_create_ordered(csub_context *ctx, const csub_sparse *A,
+                                     csub_klu_ordering ordering, csub_klu **out);
 
 /** Free and set *k to NULL; accepts NULL. */
 CSUB_API void csub_klu_free(csub_klu **k);
@@ -291,6 +305,68 @@ CSUB_API int csub_klu_rcond(csub_klu *k, double *rcond);
 
 /** Counters since creation. */
 CSUB_API void csub_klu_get_stats(const csub_klu *k, csub_klu_stats *stats);
+
+/* ------------------------------------------------- KLU on a Schur complement */
+
+/**
+ * Opaque solver for A x = b that condenses small LOCAL blocks before KLU: the
+ * local unknowns L (e.g. the stress parameters of mixed elements, each block
+ * coupled only to its element's other unknowns) are eliminated block by block,
+ * S = A_KK − A_KL A_LL⁻¹ A_LK is factored by csub_klu (one symbolic analysis),
+ * and the local unknowns are recovered after the solve. The blocks are the
+ * connected components of A_LL's pattern; A_LL must be nonsingular.
+ */
+typedef struct csub_klu_schur csub_klu_schur;
+
+/**
+ * Size of the largest local block (connected component of A_LL's pattern) and
+ * their number, without building anything (to decide whether condensing pays).
+ * @param local  [n] 1 = local unknown
+ * @return CSUB_OK, CSUB_EINVAL, CSUB_ENOMEM
+ */
+CSUB_API int csub_klu_schur_largest_block(const csub_sparse *A, const unsigned char *local,
+                                          csub_index *largest, csub_index *n_blocks);
+
+/**
+ * Analyse A's pattern: groups, S's pattern (A_KK ∪ the U_g × V_g couplings of
+ * every block), scatter maps, and KLU's symbolic analysis of S. Values unused.
+ * @param local      [n] 1 = local unknown (at least one unknown must be kept)
+ * @param max_block  largest allowed block (dense LU per block, O(m³))
+ * @return CSUB_OK; CSUB_EINPUT (not square, all local, a block > max_block);
+ *         CSUB_ENOMEM; CSUB_ESOLVER (KLU analysis)
+ */
+CSUB_API int csub_klu_schur_create(csub_context *ctx, const csub_sparse *A,
+                                   const unsigned char *local, csub_index max_block,
+                                   csub_klu_schur **out);
+
+/** Free and set *s to NULL; accepts NULL. */
+CSUB_API void csub_klu_schur_free(csub_klu_schur **s);
+
+/** Number of kept unknowns (the order of S); 0 for NULL. */
+CSUB_API csub_index csub_klu_schur_size(const csub_klu_schur *s);
+
+/**
+ * Factor: LU of every local block (LAPACK dgetrf), the Schur update of S, and
+ * csub_klu_factor(S) (refactorization with the old pivots where possible).
+ * @return CSUB_OK; CSUB_ESINGULAR (a local block or S singular; no factorization
+ *         then); CSUB_EINPUT (pattern differs); CSUB_ENOMEM; CSUB_ESOLVER
+ */
+CSUB_API int csub_klu_schur_factor(csub_klu_schur *s, const csub_sparse *A);
+
+/**
+ * Solve A x = b in place (b has n entries, A's numbering).
+ * @return CSUB_OK; CSUB_EINVAL (no factorization); CSUB_ESOLVER
+ */
+CSUB_API int csub_klu_schur_solve(csub_klu_schur *s, csub_real *b);
+
+/**
+ * Sign and ln|det A| of the factored A: det A = det A_LL · det S (block elimination).
+ * @return CSUB_OK; CSUB_EINVAL (no factorization)
+ */
+CSUB_API int csub_klu_schur_det_sign(const csub_klu_schur *s, int *sign, double *log_abs_det);
+
+/** Counters of the KLU factorization of S (csub_klu_get_stats). */
+CSUB_API void csub_klu_schur_get_stats(const csub_klu_schur *s, csub_klu_stats *stats);
 
 #ifdef __cplusplus
 }

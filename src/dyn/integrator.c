@@ -39,7 +39,7 @@ static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vect
   (void)t2;
   (void)t3;
   csub_dyn *d = user;
-  if (d->opts.linear_solver == 0) /* the reduced solver needs only the blocks */
+  if (d->opts.linear_solver != 1) /* our solvers need only the blocks */
     return to_sundials(d, csub_dyn_eval_blocks(d, t, N_VGetArrayPointer(y), cj));
   int rc = csub_dyn_fill_jacobian(d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), cj);
   if (rc) return to_sundials(d, rc);
@@ -149,6 +149,7 @@ void csub_dyn_ida_free(csub_dyn *d)
   if (d->id) N_VDestroy(d->id);
   if (d->sun) SUNContext_Free(&d->sun);
   csub_klu_free(&d->klu);
+  csub_klu_schur_free(&d->schur);
   csub_sparse_free(&d->R);
   free(d->xr);
   d->xr = NULL;
@@ -253,9 +254,10 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
   s->newton_fails += d->base.newton_fails;
   s->error_test_fails += d->base.error_test_fails;
   s->bad_states += d->base.bad_states;
-  if (d->klu) {
+  if (d->klu || d->schur) {
     csub_klu_stats ks;
-    csub_klu_get_stats(d->klu, &ks);
+    if (d->klu) csub_klu_get_stats(d->klu, &ks);
+    else csub_klu_schur_get_stats(d->schur, &ks);
     s->klu_factor = ks.n_factor + (d->base.klu_factor > 0 ? d->base.klu_factor : 0);
     s->klu_refactor = ks.n_refactor + (d->base.klu_refactor > 0 ? d->base.klu_refactor : 0);
   } else {

@@ -31,6 +31,25 @@ static void reduced_values(csub_dyn *d)
     }
 }
 
+/* Element stress blocks are condensed before KLU (csub_klu_schur) when the algebraic
+ * unknowns form at least two separate blocks of at most this many unknowns: the full
+ * mixed fe kinds (5 membrane stresses per shell element, 1 axial force per beam
+ * element). On the 20×40 half tube: 4683 instead of 8683 KLU unknowns (docs/la.md). */
+#define SCHUR_MAX_BLOCK 32
+
+/* KLU on R or on R with its local algebraic blocks condensed (linear_solver 0 / 2). */
+static int create_factorization(csub_dyn *d)
+{
+  csub_index largest = 0, blocks = 0;
+  int rc = CSUB_OK;
+  if (d->opts.linear_solver == 0)
+    rc = csub_klu_schur_largest_block(d->R, d->alg, &largest, &blocks);
+  if (rc) return rc;
+  if (blocks >= 2 && largest <= SCHUR_MAX_BLOCK)
+    return csub_klu_schur_create(d->ctx, d->R, d->alg, SCHUR_MAX_BLOCK, &d->schur);
+  return csub_klu_create(d->ctx, d->R, &d->klu);
+}
+
 /* The values are already in d->J (the Jacobian callback fills it). */
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
@@ -41,11 +60,11 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
     rc = csub_sparse_create_csc(d->ctx, d->n, d->n, d->Pcol, d->Prow, NULL, &d->R);
     d->xr = rc == CSUB_OK ? malloc((size_t)d->n * sizeof *d->xr) : NULL;
     if (rc == CSUB_OK && d->xr == NULL) rc = CSUB_ENOMEM;
-    if (rc == CSUB_OK) rc = csub_klu_create(d->ctx, d->R, &d->klu);
+    if (rc == CSUB_OK) rc = create_factorization(d);
     if (rc) return SUNLS_MEM_FAIL;
   }
   reduced_values(d);
-  rc = csub_klu_factor(d->klu, d->R);
+  rc = d->schur ? csub_klu_schur_factor(d->schur, d->R) : csub_klu_factor(d->klu, d->R);
   if (rc == CSUB_ESINGULAR) return SUNLS_PACKAGE_FAIL_REC; /* IDA cuts the step */
   return rc == CSUB_OK ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_UNREC;
 }
@@ -68,7 +87,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
       if (!d->alg[r] || (!d->alg[c] && d->mapTR[k] >= 0)) xr[r] += d->Dv[k] * bc;
     }
   }
-  int rc = csub_klu_solve(d->klu, xr, 1);
+  int rc = d->schur ? csub_klu_schur_solve(d->schur, xr) : csub_klu_solve(d->klu, xr, 1);
   if (rc) return SUNLS_PACKAGE_FAIL_UNREC;
   csub_real w = bb[2 * n] / d->cj;
   for (csub_index i = 0; i < n; i++) {

@@ -66,6 +66,12 @@ void csub_klu_free(csub_klu **kp)
 
 int csub_klu_create(csub_context *ctx, const csub_sparse *A, csub_klu **out)
 {
+  return csub_klu_create_ordered(ctx, A, CSUB_KLU_ORDERING_COLAMD, out);
+}
+
+int csub_klu_create_ordered(csub_context *ctx, const csub_sparse *A, csub_klu_ordering ordering,
+                            csub_klu **out)
+{
   if (out == NULL || A == NULL) return CSUB_ERROR(ctx, CSUB_EINVAL, "klu_create: NULL argument");
   *out = NULL;
   if (A->nrows != A->ncols || A->nrows < 1)
@@ -84,11 +90,12 @@ int csub_klu_create(csub_context *ctx, const csub_sparse *A, csub_klu **out)
   memcpy(k->colptr, A->colptr, ((size_t)k->n + 1) * sizeof *k->colptr);
   memcpy(k->rowind, A->rowind, (size_t)k->nnz * sizeof *k->rowind);
   klu_l_defaults(&k->common);
-  /* COLAMD instead of KLU's default AMD: on the mixed shell systems (29x29
-   * element blocks, stress unknowns with zero diagonal) the factorization is
-   * twice as fast with the same fill (measured on the 20x40 half tube:
-   * 0.31 s vs 0.67 s, 2.60M vs 2.67M nonzeros in L+U). docs/la.md. */
-  k->common.ordering = 1;
+  /* COLAMD by default: on the bordered static systems of the mixed shells (29x29
+   * element blocks, stress unknowns with zero diagonal) the factorization was
+   * twice as fast with the same fill (20x40 half tube: 0.31 s vs 0.67 s, 2.60M vs
+   * 2.67M nonzeros in L+U). On structurally symmetric matrices such as the
+   * condensed dynamic iteration matrix AMD is far better (docs/la.md). */
+  k->common.ordering = ordering == CSUB_KLU_ORDERING_AMD ? 0 : 1;
   k->sym = klu_l_analyze(k->n, (SuiteSparse_long *)k->colptr, (SuiteSparse_long *)k->rowind,
                          &k->common);
   k->stats.n_analyze++;
