@@ -21,7 +21,7 @@
  */
 typedef csub_point_fields fields;
 
-/* out = e_m × (displacement part of x), zero on rotations and stresses: S_m x. */
+/* out = S_m x: e_m × every point's translation and rotation triplet, zero on stresses. */
 static void s_apply(const fields *f, int m, const csub_real *x, csub_real *out)
 {
   csub_real b[3] = {0, 0, 0};

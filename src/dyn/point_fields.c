@@ -32,10 +32,11 @@ int csub_point_fields_init(csub_fe_model *fe, const csub_real origin[3], csub_po
       idx[d] = csub_fe_dof_index(fe, p, d);
       if (idx[d] >= 0) f->dkind[idx[d]] = (signed char)d;
     }
-    for (int d = 0; d < 3; d++) {
+    for (int d = 0; d < 6; d++) {
       if (idx[d] < 0) continue;
-      f->Xr[idx[d]] = X[d] - origin[d];
-      for (int c = 0; c < 3; c++) f->tr3[3 * idx[d] + c] = idx[c];
+      if (d < 3) f->Xr[idx[d]] = X[d] - origin[d];
+      int t0 = d < 3 ? 0 : 3; /* the translation or the rotation triplet */
+      for (int c = 0; c < 3; c++) f->tr3[3 * idx[d] + c] = idx[t0 + c];
     }
   }
   return CSUB_OK;
@@ -46,14 +47,14 @@ void csub_point_fields_cross(const csub_point_fields *f, const csub_real b[3], c
 {
   for (csub_index i = 0; i < f->N; i++) {
     int k = f->dkind[i];
-    if (k < 0 || k > 2) {
+    if (k < 0) {
       out[i] = 0;
       continue;
     }
     const csub_index *t = f->tr3 + 3 * i;
     csub_real xp[3];
     for (int c = 0; c < 3; c++) xp[c] = t[c] >= 0 ? x[t[c]] : 0;
-    int a = (k + 1) % 3, bb = (k + 2) % 3;
+    int a = (k + 1) % 3, bb = (k + 2) % 3; /* component k mod 3 of b × triplet */
     out[i] = b[a] * xp[bb] - b[bb] * xp[a];
   }
 }

@@ -6,9 +6,10 @@
 
 #include "corosub/fe.h"
 
-/* Kind of each unknown (0..5 = ux..rz, −1 stress), its point's x, y, z unknowns
- * (tr3[3i + c], −1 if absent) and the reference coordinates relative to an origin
- * (Xr on the translation unknowns, 0 elsewhere). */
+/* Kind of each unknown (0..5 = ux..rz, −1 stress), the x, y, z unknowns of the same
+ * triplet of its point (tr3[3i + c]: the translation triplet for ux..uz, the rotation
+ * triplet for rx..rz; negative if absent) and the reference coordinates relative to an
+ * origin (Xr on the translation unknowns, 0 elsewhere). */
 typedef struct csub_point_fields {
   csub_index N;
   signed char *dkind;
@@ -21,8 +22,10 @@ typedef struct csub_point_fields {
 int csub_point_fields_init(csub_fe_model *fe, const csub_real origin[3], csub_point_fields *f);
 /* Free the arrays (not f itself). */
 void csub_point_fields_free(csub_point_fields *f);
-/* out = b × (displacement part of x), zero on rotation and stress unknowns: S(b) x
- * (seed Eq. 19's S(Ω) q acting point by point). x and out have f->N entries. */
+/* out = S(b) x: b × each point's translation triplet AND b × its rotation triplet,
+ * zero on stress unknowns (seed Eq. 17's S(Ω) q acting point by point; the small
+ * rotations are frame vectors like the displacements, docs/theory.md §2a).
+ * x and out have f->N entries. */
 void csub_point_fields_cross(const csub_point_fields *f, const csub_real b[3], const csub_real *x,
                              csub_real *out);
 /* Rigid field k (0..2: translation along e_k; 3..5: rotation about e_{k−3} through the

@@ -15,7 +15,8 @@ typedef struct full_sub {
   csub_sparse *M;           /* fe mass in the fe pattern (owned) */
   signed char *dkind;       /* [n] 0..2 translation x,y,z; 3..5 rotation; -1 other */
   unsigned char *alg;       /* [n] 1 = massless (algebraic) */
-  csub_index *tr3;          /* [3n] for a translational dof: the point's x, y, z dofs (-1 none) */
+  csub_index *tr3;          /* [3n] the point's x, y, z dofs of the same triplet (translation
+                               or rotation) as dof i (-1 none) */
   csub_real *Xr;            /* [n] reference coordinate relative to the origin (translations) */
   int nb;                   /* number of precomputed angular-velocity directions */
   csub_real basis[3][3];
@@ -27,14 +28,24 @@ typedef struct full_sub {
   csub_real alpha, beta;
   csub_real *Alin;          /* [nnz] tangent at z = 0, NULL without β */
   csub_real *vm;            /* [n] v with the massless entries zeroed */
+  /* Kelvin–Voigt part of the β dissipation (kv_setup): the stress unknowns in blocks
+   * coupled by A_σσ (one per element), each block's (−A_σσ)⁻¹ dense */
+  csub_index nkv;           /* stress unknowns in the blocks */
+  csub_index *kv_idx;       /* [nkv] their indices, block by block */
+  csub_index *kv_start;     /* [nblk + 1] block b = kv_idx[kv_start[b] .. kv_start[b+1]) */
+  csub_index nblk;
+  csub_index *kv_inv_off;   /* [nblk] offset of block b's inverse in kv_inv */
+  csub_real *kv_inv;        /* Σ size² values, column-major */
+  csub_real *kv_r;          /* [n] r = A_σu u̇ on the stress rows */
 } full_sub;
 
-/* out = S(Ω) x: Ω × (each point's displacement part of x), zero on other dofs. */
+/* out = S(Ω) x: Ω × each point's translation triplet and Ω × its rotation triplet
+ * (both are frame vectors: docs/theory.md §2a), zero on stress unknowns. */
 static void s_apply(const full_sub *s, const csub_real om[3], const csub_real *x, csub_real *out)
 {
   for (csub_index i = 0; i < s->n; i++) {
     int k = s->dkind[i];
-    if (k < 0 || k > 2) {
+    if (k < 0) {
       out[i] = 0;
       continue;
     }
@@ -95,8 +106,9 @@ static void velocities(full_sub *s, const csub_dyn_frame_state *fr, const csub_r
 }
 
 /* Momentum (about the origin, frame components) of the momentum density p = M w:
- * P = Σ p_trans, L = Σ x_p × p_p + Σ p_rot with x_p = X_p + q_p. With `pd` =
- * d/dt p and v = q̇ the same sums give the rates (ẋ_p × p_p added). */
+ * P = Σ p_trans, L = ∂T/∂Ω = Σ x_p × p_p + Σ (p_rot + θ_p × p_rot) with x_p = X_p + q_p
+ * (the θ × p_rot part from S(Ω) acting on the rotation triplets). With `pd` = d/dt p
+ * and v = q̇ the same sums give the rates (ẋ_p × p_p and θ̇_p × p_rot added). */
 static void momentum(const full_sub *s, const csub_real *q, const csub_real *v,
                      const csub_real *p, const csub_real *pd, csub_real out[6])
 {
@@ -105,15 +117,12 @@ static void momentum(const full_sub *s, const csub_real *q, const csub_real *v,
   for (csub_index i = 0; i < s->n; i++) {
     int k = s->dkind[i];
     if (k < 0) continue;
-    if (k >= 3) {
-      out[k] += src[i];
-      continue;
-    }
     out[k] += src[i];
+    const int kk = k % 3;
     const csub_index *t = s->tr3 + 3 * i;
     csub_real x[3], e[3] = {0, 0, 0};
-    for (int c = 0; c < 3; c++) x[c] = t[c] >= 0 ? s->Xr[t[c]] + q[t[c]] : 0;
-    e[k] = src[i];
+    for (int c = 0; c < 3; c++) x[c] = t[c] >= 0 ? (k < 3 ? s->Xr[t[c]] : 0) + q[t[c]] : 0;
+    e[kk] = src[i];
     /* x × e, e along axis k */
     out[3] += x[1] * e[2] - x[2] * e[1];
     out[4] += x[2] * e[0] - x[0] * e[2];
@@ -121,7 +130,7 @@ static void momentum(const full_sub *s, const csub_real *q, const csub_real *v,
     if (pd && v) {
       csub_real xd[3], f[3] = {0, 0, 0};
       for (int c = 0; c < 3; c++) xd[c] = t[c] >= 0 ? v[t[c]] : 0;
-      f[k] = p[i];
+      f[kk] = p[i];
       out[3] += xd[1] * f[2] - xd[2] * f[1];
       out[4] += xd[2] * f[0] - xd[0] * f[2];
       out[5] += xd[0] * f[1] - xd[1] * f[0];
@@ -151,8 +160,35 @@ static void damping_add(full_sub *s, const csub_real *v, csub_real *f)
   }
 }
 
-/* v̂ᵀ (α M + β A_lin,uu) v̂: the dissipation of the α part and of the uu block (the
- * stress-row Kelvin–Voigt part dissipates β u̇ᵀK_lin u̇, which is not evaluated here). */
+/* β rᵀ(−A_σσ)⁻¹ r with r = A_σu v̂: β u̇ᵀ K_σ u̇, the condensed (Kelvin–Voigt) part of
+ * β u̇ᵀ K_lin u̇ (K_σ = A_uσ(−A_σσ)⁻¹A_σu, the membrane/axial part of K_lin). */
+static csub_real kv_quadratic(full_sub *s, const csub_real *v)
+{
+  if (s->nblk == 0) return 0;
+  const csub_sparse *M = s->M;
+  csub_real *r = s->kv_r;
+  for (csub_index i = 0; i < s->nkv; i++) r[s->kv_idx[i]] = 0;
+  for (csub_index c = 0; c < s->n; c++) {
+    if (s->alg[c] || v[c] == 0) continue;
+    for (csub_index k = M->colptr[c]; k < M->colptr[c + 1]; k++)
+      if (s->dkind[M->rowind[k]] < 0 && s->alg[M->rowind[k]]) r[M->rowind[k]] += s->Alin[k] * v[c];
+  }
+  csub_real p = 0;
+  for (csub_index b = 0; b < s->nblk; b++) {
+    const csub_index *id = s->kv_idx + s->kv_start[b];
+    const csub_index m = s->kv_start[b + 1] - s->kv_start[b];
+    const csub_real *Hi = s->kv_inv + s->kv_inv_off[b];
+    for (csub_index j = 0; j < m; j++) {
+      csub_real t = 0;
+      for (csub_index i = 0; i < m; i++) t += Hi[i + m * j] * r[id[i]];
+      p += r[id[j]] * t;
+    }
+  }
+  return p;
+}
+
+/* v̂ᵀ (α M + β A_lin,uu) v̂ + β u̇ᵀK_σu̇: the complete Rayleigh dissipation rate v̂ᵀCv̂ of
+ * C = αM + βK_lin, K_lin = A_uu + K_σ the condensed linear stiffness (docs/dynamics.md §4e). */
 static csub_real full_dissipation(void *self, const csub_real *v)
 {
   full_sub *s = self;
@@ -166,7 +202,121 @@ static csub_real full_dissipation(void *self, const csub_real *v)
       p += v[r] * (s->alpha * M->values[k] + (s->Alin ? s->beta * s->Alin[k] : 0)) * v[c];
     }
   }
+  if (s->Alin) p += s->beta * kv_quadratic(s, v);
   return p;
+}
+
+/* Invert the m × m matrix A (column-major) in place: LU with partial pivoting in W
+ * (m² values, row swaps in piv[m]), then A⁻¹ column by column; CSUB_ESINGULAR on a zero
+ * pivot. m is small (one element's stress resultants). */
+static int small_inverse(csub_index m, csub_real *A, csub_real *W, csub_index *piv)
+{
+  for (csub_index i = 0; i < m * m; i++) W[i] = A[i];
+  for (csub_index k = 0; k < m; k++) {
+    csub_index p = k;
+    for (csub_index i = k + 1; i < m; i++)
+      if (fabs(W[i + m * k]) > fabs(W[p + m * k])) p = i;
+    if (W[p + m * k] == 0) return CSUB_ESINGULAR;
+    piv[k] = p;
+    if (p != k)
+      for (csub_index j = 0; j < m; j++) {
+        csub_real t = W[k + m * j];
+        W[k + m * j] = W[p + m * j];
+        W[p + m * j] = t;
+      }
+    for (csub_index i = k + 1; i < m; i++) {
+      W[i + m * k] /= W[k + m * k];
+      for (csub_index j = k + 1; j < m; j++) W[i + m * j] -= W[i + m * k] * W[k + m * j];
+    }
+  }
+  for (csub_index c = 0; c < m; c++) { /* column c of A⁻¹: LU x = P e_c */
+    csub_real *x = A + m * c;
+    for (csub_index i = 0; i < m; i++) x[i] = i == c;
+    for (csub_index k = 0; k < m; k++)
+      if (piv[k] != k) {
+        csub_real t = x[k];
+        x[k] = x[piv[k]];
+        x[piv[k]] = t;
+      }
+    for (csub_index i = 0; i < m; i++)
+      for (csub_index k = 0; k < i; k++) x[i] -= W[i + m * k] * x[k];
+    for (csub_index i = m - 1; i >= 0; i--) {
+      for (csub_index k = i + 1; k < m; k++) x[i] -= W[i + m * k] * x[k];
+      x[i] /= W[i + m * i];
+    }
+  }
+  return CSUB_OK;
+}
+
+/* Blocks of the stress unknowns coupled by A_σσ (connected components of its nonzeros:
+ * one element's resultants) and their (−A_σσ)⁻¹, for kv_quadratic. Set-up only. */
+static int kv_setup(full_sub *s)
+{
+  enum { KV_MAX = 64 };
+  const csub_sparse *M = s->M;
+  const csub_index n = s->n;
+  csub_index *blk = malloc((size_t)n * sizeof *blk), *stack = malloc((size_t)n * sizeof *stack);
+  csub_real *W = malloc(KV_MAX * KV_MAX * sizeof *W);
+  csub_index piv[KV_MAX];
+  s->kv_r = calloc((size_t)n, sizeof *s->kv_r);
+  s->kv_idx = malloc((size_t)n * sizeof *s->kv_idx);
+  s->kv_start = malloc(((size_t)n + 1) * sizeof *s->kv_start);
+  s->kv_inv_off = malloc(((size_t)n + 1) * sizeof *s->kv_inv_off);
+  int rc = CSUB_ENOMEM;
+  if (!blk || !stack || !W || !s->kv_r || !s->kv_idx || !s->kv_start || !s->kv_inv_off) goto done;
+  for (csub_index i = 0; i < n; i++) blk[i] = -1;
+  size_t ninv = 0;
+  s->nkv = s->nblk = 0;
+  s->kv_start[0] = 0;
+  for (csub_index i0 = 0; i0 < n; i0++) {
+    if (blk[i0] >= 0 || !s->alg[i0] || s->dkind[i0] >= 0) continue;
+    csub_index top = 0, b = s->nblk;
+    stack[top++] = i0;
+    blk[i0] = b;
+    while (top > 0) { /* depth-first over the σσ nonzeros */
+      csub_index c = stack[--top];
+      s->kv_idx[s->nkv++] = c;
+      for (csub_index k = M->colptr[c]; k < M->colptr[c + 1]; k++) {
+        csub_index r = M->rowind[k];
+        if (blk[r] >= 0 || !s->alg[r] || s->dkind[r] >= 0 || s->Alin[k] == 0) continue;
+        blk[r] = b;
+        stack[top++] = r;
+      }
+    }
+    s->nblk++;
+    s->kv_start[s->nblk] = s->nkv;
+    csub_index m = s->kv_start[b + 1] - s->kv_start[b];
+    if (m > KV_MAX) {
+      rc = CSUB_ERROR(s->ctx, CSUB_EINPUT, "dyn: %lld stress unknowns coupled in one block "
+                      "(at most %d for the Kelvin-Voigt dissipation)", (long long)m, KV_MAX);
+      goto done;
+    }
+    s->kv_inv_off[b] = (csub_index)ninv;
+    ninv += (size_t)(m * m);
+  }
+  s->kv_inv = malloc((ninv ? ninv : 1) * sizeof *s->kv_inv);
+  if (s->kv_inv == NULL) goto done;
+  for (csub_index b = 0; b < s->nblk; b++) {
+    const csub_index *id = s->kv_idx + s->kv_start[b];
+    const csub_index m = s->kv_start[b + 1] - s->kv_start[b];
+    csub_real *A = s->kv_inv + s->kv_inv_off[b];
+    for (csub_index j = 0; j < m; j++)
+      for (csub_index i = 0; i < m; i++) {
+        csub_index pos = csub_sparse_find(M, id[i], id[j]);
+        A[i + m * j] = pos >= 0 ? -s->Alin[pos] : 0;
+      }
+    if (small_inverse(m, A, W, piv)) {
+      rc = CSUB_ERROR(s->ctx, CSUB_ESINGULAR, "dyn: singular stress block A_σσ (Kelvin-Voigt "
+                      "dissipation)");
+      goto done;
+    }
+  }
+  rc = CSUB_OK;
+done:
+  free(blk);
+  free(stack);
+  free(W);
+  return rc;
 }
 
 static int full_set_damping(void *self, csub_real alpha, csub_real beta)
@@ -180,7 +330,8 @@ static int full_set_damping(void *self, csub_real alpha, csub_real beta)
   s->Alin = malloc((size_t)s->nnz * sizeof *s->Alin);
   if (s->Alin == NULL) return CSUB_ENOMEM;
   memset(s->tmp, 0, (size_t)s->n * sizeof *s->tmp);
-  return csub_fe_tangent_values(s->fe, s->tmp, s->Alin);
+  int rc = csub_fe_tangent_values(s->fe, s->tmp, s->Alin);
+  return rc ? rc : kv_setup(s);
 }
 
 /* f = f_int(q) + M ẏ' + S(Ω) M ẏ: the Lagrange equations (seed Eq. 24) of
@@ -258,7 +409,14 @@ static int full_energies(void *self, const csub_dyn_frame_state *fr, const csub_
     *kinetic = 0.5 * t;
   }
   if (L) momentum(s, q, NULL, s->Mw, NULL, L);
-  if (strain) return csub_fe_energy(s->fe, q, strain);
+  if (strain) {
+    int rc = csub_fe_energy(s->fe, q, strain);
+    /* With the Kelvin–Voigt stresses σ = σ_el + τ, τ = βH⁻¹Bu̇, the mixed functional is
+     * W(u, σ) = W(u, σ_el) − ½τᵀHτ exactly (quadratic in σ); the stored energy is
+     * W(u, σ_el) = W(u, σ) + ½β² u̇ᵀK_σu̇ (docs/dynamics.md §4e). */
+    if (rc == CSUB_OK && v && s->Alin) *strain += 0.5 * s->beta * s->beta * kv_quadratic(s, v);
+    return rc;
+  }
   return CSUB_OK;
 }
 
@@ -293,6 +451,11 @@ static void full_destroy(void *self)
   free(s->tpos);
   free(s->Alin);
   free(s->vm);
+  free(s->kv_idx);
+  free(s->kv_start);
+  free(s->kv_inv_off);
+  free(s->kv_inv);
+  free(s->kv_r);
   free(s->w);
   free(s->acc);
   free(s->Mw);
@@ -315,13 +478,15 @@ static int add_at(const full_sub *s, csub_real *V, csub_index row, csub_index co
   return CSUB_OK;
 }
 
-/* MS = M S(b): column tr(p,c) of MS gathers b̃_kc × column tr(p,k) of M. */
+/* MS = M S(b): column tr(p,c) of MS gathers b̃_kc × column tr(p,k) of M (translation
+ * and rotation triplets alike, k taken mod 3). */
 static int build_ms(const full_sub *s, const csub_real bh[9], csub_real *MS)
 {
   const csub_sparse *M = s->M;
   for (csub_index l = 0; l < s->n; l++) {
     int k = s->dkind[l];
-    if (k < 0 || k > 2) continue;
+    if (k < 0) continue;
+    k %= 3;
     for (csub_index pos = M->colptr[l]; pos < M->colptr[l + 1]; pos++) {
       csub_real m = M->values[pos];
       if (m == 0) continue;
@@ -335,7 +500,7 @@ static int build_ms(const full_sub *s, const csub_real bh[9], csub_real *MS)
   return CSUB_OK;
 }
 
-/* SB = S(b) B: row tr(p,k) of SB gathers b̃_kc × row tr(p,c) of B. */
+/* SB = S(b) B: row tr(p,k) of SB gathers b̃_kc × row tr(p,c) of B (both triplets). */
 static int build_sb(const full_sub *s, const csub_real bh[9], const csub_real *B, csub_real *SB)
 {
   const csub_sparse *M = s->M;
@@ -343,7 +508,8 @@ static int build_sb(const full_sub *s, const csub_real bh[9], const csub_real *B
     for (csub_index pos = M->colptr[j]; pos < M->colptr[j + 1]; pos++) {
       csub_index r = M->rowind[pos];
       int c = s->dkind[r];
-      if (c < 0 || c > 2 || B[pos] == 0) continue;
+      if (c < 0 || B[pos] == 0) continue;
+      c %= 3;
       for (int k = 0; k < 3; k++) {
         csub_index i = s->tr3[3 * r + k];
         if (i < 0 || bh[3 * k + c] == 0) continue;
@@ -399,10 +565,11 @@ int csub_dyn_sub_full_create(csub_context *ctx, csub_fe_model *fe, const csub_re
       idx[d] = csub_fe_dof_index(fe, p, d);
       if (idx[d] >= 0) s->dkind[idx[d]] = (signed char)d;
     }
-    for (int d = 0; d < 3; d++) {
+    for (int d = 0; d < 6; d++) {
       if (idx[d] < 0) continue;
-      s->Xr[idx[d]] = X[d] - origin[d];
-      for (int c = 0; c < 3; c++) s->tr3[3 * idx[d] + c] = idx[c] >= 0 ? idx[c] : -1;
+      if (d < 3) s->Xr[idx[d]] = X[d] - origin[d];
+      int t0 = d < 3 ? 0 : 3; /* the translation or the rotation triplet */
+      for (int c = 0; c < 3; c++) s->tr3[3 * idx[d] + c] = idx[t0 + c] >= 0 ? idx[t0 + c] : -1;
     }
   }
   /* massless coordinates: an all-zero column (M is symmetric) */
