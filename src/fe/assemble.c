@@ -26,7 +26,7 @@ static int cubic_loop(csub_fe_model *m, const csub_real *z, csub_real *K, csub_r
   for (csub_index e = 0; e < m->n_elem; e++) {
     fe_element_coords(m, e, m->wX);
     fe_gather(m, e, z, m->wz);
-    int rc = m->kind->cubic(m->wX, &m->sec, m->wz, m->wA, f ? m->wf : NULL, m->work);
+    int rc = m->kind->cubic(m->wX, &m->sec, m->wz, K ? m->wA : NULL, f ? m->wf : NULL, m->work);
     if (rc != CSUB_OK)
       return CSUB_ERROR(m->ctx, CSUB_ERECOVERABLE, "fe: element %lld refused the state (%s)",
                         (long long)e, csub_strerror(rc));
@@ -50,7 +50,7 @@ int csub_fe_internal_force(csub_fe_model *m, const csub_real *z, csub_real *f)
   if (rc) return rc;
   if (!z || !f) return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: NULL vector");
   if (!all_finite(z, m->n)) return CSUB_ERROR(m->ctx, CSUB_ERECOVERABLE, "fe: non-finite state");
-  fe_matvec(m, m->Alin, z, f);
+  fe_matvec_lin(m, z, f);
   return cubic_loop(m, z, NULL, f);
 }
 
@@ -124,7 +124,7 @@ int csub_fe_energy(csub_fe_model *m, const csub_real *z, csub_real *W)
   if (rc) return rc;
   if (!z || !W) return CSUB_EINVAL;
   csub_real *y = m->wtmp;
-  fe_matvec(m, m->Alin, z, y);
+  fe_matvec_lin(m, z, y);
   csub_real w2 = 0, w3 = 0;
   for (csub_index i = 0; i < m->n; i++) w2 += z[i] * y[i];
   memset(y, 0, (size_t)m->n * sizeof *y);

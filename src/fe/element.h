@@ -51,7 +51,9 @@ typedef struct csub_element_kind {
   int (*linear)(const csub_real *X, const csub_element_section *sec,
                 csub_real *A_lin, csub_real *work);
 
-  /** A1(z_e) (ne x ne, linear in z_e) and, if f3 != NULL, the cubic force ½ A1(z_e) z_e. */
+  /** A1(z_e) (ne x ne, linear in z_e) and, if f3 != NULL, the cubic force ½ A1(z_e) z_e.
+   *  A1 may be NULL when f3 is not: the force alone (residual evaluations skip the
+   *  element matrix and its transformation, about a third of a residual on shells). */
   int (*cubic)(const csub_real *X, const csub_element_section *sec, const csub_real *z_e,
                csub_real *A1, csub_real *f3, csub_real *work);
 

@@ -81,6 +81,7 @@ void csub_fe_model_free(csub_fe_model **model)
   free(m->emap);
   csub_sparse_free(&m->Alin_s);
   csub_sparse_free(&m->M_s);
+  csub_sparse_free(&m->Alin_nz);
   free(m->p);
   free(m->wX); free(m->wz); free(m->wA); free(m->wf); free(m->wT); free(m->wtmp);
   free(m->work);

@@ -49,6 +49,8 @@ struct csub_fe_model {
   int *emap;            /* n_elem x ne x ne positions in values (-1 skipped), column-major */
   csub_sparse *Alin_s, *M_s; /* own the pattern (colptr/rowind point into Alin_s) */
   csub_real *Alin, *M;  /* their values */
+  csub_sparse *Alin_nz; /* A_lin's nonzeros only, for products: the mixed pattern holds the
+                           membrane uu and stress-stress blocks A_lin leaves empty */
   csub_real *p;         /* n load vector */
   /* workspaces (sized at finalize) */
   csub_real *wX, *wz, *wA, *wf, *wT, *wtmp, *work;
@@ -67,6 +69,8 @@ void fe_element_coords(const csub_fe_model *m, csub_index e, csub_real *Xe);
 void fe_transform(const csub_fe_model *m, csub_index e, int mode, csub_real *x);
 /** Add a (transformed) element matrix into pattern values V. */
 void fe_scatter_matrix(const csub_fe_model *m, csub_index e, const csub_real *Ae, csub_real *V);
+/** y = A_lin x (its nonzeros only). */
+void fe_matvec_lin(const csub_fe_model *m, const csub_real *x, csub_real *y);
 /** y = A x for values A in the model's pattern (symmetric storage of both triangles). */
 void fe_matvec(const csub_fe_model *m, const csub_real *A, const csub_real *x, csub_real *y);
 /** f += alpha * follower pressure forces at state z (z NULL: reference geometry). */

@@ -14,7 +14,7 @@
 int csub_beam_cubic(const csub_real *X, const csub_element_section *sec, const csub_real *z_e,
                     csub_real *A1, csub_real *f3, csub_real *work)
 {
-  if (!z_e || !A1 || !work) return CSUB_EINVAL;
+  if (!z_e || (!A1 && !f3) || !work) return CSUB_EINVAL;
   csub_beam_geom g;
   int rc = csub_beam_geometry(X, sec, 0, &g);
   if (rc != CSUB_OK) return rc;
@@ -55,7 +55,7 @@ int csub_beam_cubic(const csub_real *X, const csub_element_section *sec, const c
   }
   fl[iN] = 0.5 * qgq;
 
-  csub_beam_matrix_to_global(g.rot, Al, A1, work + CSUB_BEAM_W_TMP);
+  if (A1) csub_beam_matrix_to_global(g.rot, Al, A1, work + CSUB_BEAM_W_TMP);
   if (f3) csub_beam_vector_to_global(g.rot, fl, f3);
   return CSUB_OK;
 }

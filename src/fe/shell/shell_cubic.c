@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Cubic (moderate-rotation) membrane term: A1(z) and f3 = ½ A1(z) z in the element frame. */
+/* Cubic (moderate-rotation) membrane term: A1(z) and f3 = ½ A1(z) z in the element frame
+ * (A1 may be NULL: f3 alone). */
 #include <string.h>
 
 #include "fe/shell/shell_internal.h"
@@ -24,7 +25,7 @@
 void shell_cubic_local(const shell_geom *g, const csub_real *z, csub_real *A1, csub_real *f3)
 {
   const int ld = SHELL_NE;
-  memset(A1, 0, sizeof(csub_real) * SHELL_NE * SHELL_NE);
+  if (A1) memset(A1, 0, sizeof(csub_real) * SHELL_NE * SHELL_NE);
   if (f3) memset(f3, 0, sizeof(csub_real) * SHELL_NE);
   const csub_real *beta = z + SHELL_NU;
   for (int q = 0; q < SHELL_NGP; q++) {
@@ -42,7 +43,7 @@ void shell_cubic_local(const shell_geom *g, const csub_real *z, csub_real *A1, c
         p1 += Gx[i] * z[6 * i + c];
         p2 += Gy[i] * z[6 * i + c];
       }
-      for (int a = 0; a < 4; a++)
+      for (int a = 0; A1 && a < 4; a++)
         for (int b = 0; b < 4; b++) {
           const csub_real kab = (Gx[a] * (n[0] * Gx[b] + n[2] * Gy[b]) +
                                  Gy[a] * (n[2] * Gx[b] + n[1] * Gy[b])) * dA;
@@ -52,7 +53,7 @@ void shell_cubic_local(const shell_geom *g, const csub_real *z, csub_real *A1, c
         const csub_real m1 = (P[0][k] * p1 + P[2][k] * p2) * dA; /* (N_k ∇u_c)_1 dA */
         const csub_real m2 = (P[2][k] * p1 + P[1][k] * p2) * dA; /* (N_k ∇u_c)_2 dA */
         const int s = SHELL_NU + k;
-        for (int a = 0; a < 4; a++) {
+        for (int a = 0; A1 && a < 4; a++) {
           const csub_real v = Gx[a] * m1 + Gy[a] * m2;
           A1[(6 * a + c) + s * ld] += v;
           A1[s + (6 * a + c) * ld] += v;

@@ -34,7 +34,7 @@ static int shell_linear(const csub_real *X, const csub_element_section *sec, csu
 static int shell_cubic(const csub_real *X, const csub_element_section *sec, const csub_real *z_e,
                        csub_real *A1, csub_real *f3, csub_real *work)
 {
-  if (!X || !z_e || !A1 || !work) return CSUB_EINVAL;
+  if (!X || !z_e || (!A1 && !f3) || !work) return CSUB_EINVAL;
   int rc = shell_section_check(sec);
   if (rc) return rc;
   shell_geom g;
@@ -45,7 +45,7 @@ static int shell_cubic(const csub_real *X, const csub_element_section *sec, cons
   csub_real *zl = work, *fl = work + SHELL_NE;
   shell_to_local(&g, z_e, zl);
   shell_cubic_local(&g, zl, A1, f3 ? fl : NULL);
-  shell_mat_to_global(&g, A1);
+  if (A1) shell_mat_to_global(&g, A1);
   if (f3) shell_vec_to_global(&g, fl, f3);
   return CSUB_OK;
 }
