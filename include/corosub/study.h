@@ -356,7 +356,19 @@ typedef struct csub_sweep_point {
   csub_real wall_time_s;     /**< wall time of the run [s] */
   long steps;                /**< integrator steps */
   char message[256];         /**< why the point failed ("" otherwise) */
+  /** UNSTABLE points whose run failed after the criterion was met (tangent criterion,
+   *  docs/sweep.md "Verdict rule with failures"): seconds from t_instability_s to the
+   *  run's failure [s] (sweep.csv column failure_after_s); NaN otherwise. An evaluator may
+   *  leave it NaN (csub_sweep_search sets NaN before calling it) and say it in `message`
+   *  instead ("run failed D s after the instability ..."): the search then takes D from
+   *  the message (csub_sweep_point_failure_after) */
+  csub_real failure_after_s;
 } csub_sweep_point;
+
+/** The point's failure_after_s if it is a number, else the seconds parsed from an
+ *  UNSTABLE point's message "run failed D s after the instability ..." (points read
+ *  from a journal written before the field existed), else NaN. p must not be NULL. */
+CSUB_API csub_real csub_sweep_point_failure_after(const csub_sweep_point *p);
 
 /**
  * Evaluates one point: fills *out (verdict FAILED for a numerical failure, with
@@ -417,7 +429,8 @@ typedef struct csub_sweep_result {
  * over pipes); the sequence and all results are identical for any worker count.
  * Writes into dir (existing): points/<k>/ per point (k = 0, 1, ... in order of the
  * rounds, ascending values within a round), sweep.csv (point, round, value, verdict,
- * indicator, tip_max_m, t_instability_s, wall_time_s, steps; sweep.csv.partial until
+ * indicator, tip_max_m, t_instability_s, wall_time_s, steps, failure_after_s;
+ * sweep.csv.partial until
  * complete, rewritten after every round) and summary.json (parameter, criterion, bound,
  * tolerance, critical_value, bracket_lo, bracket_hi, bracketed, stop, points, failed points
  * with messages). Every finished point is appended to sweep.journal (one text line,

@@ -8,13 +8,20 @@
 
 #include "dyn/dyn_impl.h"
 
-/* Layout (native doubles / int64, written and read on the same machine kind):
- * "CSUBDCK1", int64 ny, int64 n_extra, int64 counters[8], double t, double h_last,
- * y[ny], y'[ny], extra[n_extra], "CSUBEND\0". IDA's history (order, older steps) is
- * not stored: IDAReInit restarts at order 1 with the last step size as the first, which
- * is why a resumed run agrees with an uninterrupted one to the tolerance, not bit for
- * bit. */
-static const char MAGIC[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '1'};
+/* Layout (native doubles / int64, written and read on the same machine kind), format 2:
+ * "CSUBDCK2", int64 ny, int64 n_extra, int64 n, int64 counters[8], double t, double h_last,
+ * unsigned char algebraic[n], y[ny], y'[ny], extra[n_extra], "CSUBEND\0".
+ * `algebraic` is the layout of the coordinates (d->alg: stress unknowns, massless or
+ * quasi-static modal coordinates, docs/dynamics.md §4d) when the file was written: a run
+ * whose quasi-static coordinates turned dynamic at a tangent crossing
+ * (csub_dyn_modal_dynamic) must resume dynamic, not quasi-static as its set-up makes it.
+ * Format 1 ("CSUBDCK1": the same without n and algebraic) is still read, except for a
+ * reduced system with algebraic coordinates, where it cannot tell the layout (refused).
+ * IDA's history (order, older steps) is not stored: IDAReInit restarts at order 1 with
+ * the last step size as the first, which is why a resumed run agrees with an
+ * uninterrupted one to the tolerance, not bit for bit. */
+static const char MAGIC[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '2'};
+static const char MAGIC1[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '1'};
 static const char END[8] = {'C', 'S', 'U', 'B', 'E', 'N', 'D', 0};
 
 static void counters_of(const csub_dyn *d, int64_t c[8])
@@ -45,14 +52,15 @@ int csub_dyn_checkpoint_write(csub_dyn *d, const char *path, const csub_real *ex
     free(tmp);
     return CSUB_ERROR(d->ctx, CSUB_EIO, "dyn: cannot write checkpoint %s", path);
   }
-  int64_t hdr[2] = {d->ny, n_extra}, c[8];
+  int64_t hdr[3] = {d->ny, n_extra, d->n}, c[8];
   counters_of(d, c);
   sunrealtype h = 0;
   IDAGetLastStep(d->ida, &h);
   csub_real hl = h;
-  int ok = fwrite(MAGIC, 1, 8, f) == 8 && fwrite(hdr, sizeof *hdr, 2, f) == 2 &&
+  int ok = fwrite(MAGIC, 1, 8, f) == 8 && fwrite(hdr, sizeof *hdr, 3, f) == 3 &&
            fwrite(c, sizeof *c, 8, f) == 8 && fwrite(&d->t, sizeof d->t, 1, f) == 1 &&
            fwrite(&hl, sizeof hl, 1, f) == 1 &&
+           fwrite(d->alg, 1, (size_t)d->n, f) == (size_t)d->n &&
            fwrite(N_VGetArrayPointer(d->y), sizeof(csub_real), (size_t)d->ny, f) == (size_t)d->ny &&
            fwrite(N_VGetArrayPointer(d->yp), sizeof(csub_real), (size_t)d->ny, f) ==
                (size_t)d->ny &&
@@ -66,6 +74,36 @@ int csub_dyn_checkpoint_write(csub_dyn *d, const char *path, const csub_real *ex
   return ok ? CSUB_OK : CSUB_ERROR(d->ctx, CSUB_EIO, "dyn: writing checkpoint %s failed", path);
 }
 
+/* Bring the coordinates' layout to the one stored in a checkpoint (alg[n]). The one
+ * change a run makes after its set-up is csub_dyn_modal_dynamic (quasi-static coordinates
+ * dynamic at a tangent crossing), so that is the one restored; any other difference is
+ * refused. Leaves dyn uninitialized when it relayouts (IDA is rebuilt). */
+static int restore_layout(csub_dyn *d, const char *path, const unsigned char *alg)
+{
+  csub_index first = -1;
+  int fewer = 1; /* the file has the same or fewer algebraic coordinates */
+  for (csub_index i = 0; i < d->n; i++) {
+    if ((alg[i] != 0) != (d->alg[i] != 0) && first < 0) first = i;
+    if (alg[i] && !d->alg[i]) fewer = 0;
+  }
+  if (first < 0) return CSUB_OK;
+  if (fewer && d->kind == &csub_dyn_sub_reduced && csub_dyn_sub_reduced_all_dynamic(d->sub) > 0) {
+    d->initialized = 0;
+    int rc = csub_dyn_relayout(d);
+    if (rc) return rc;
+    csub_log(d->ctx, 1, "dyn: checkpoint %s: the quasi-static coordinates had turned dynamic "
+             "(field algebraic): resumed dynamic", path);
+    first = -1;
+    for (csub_index i = 0; i < d->n && first < 0; i++)
+      if ((alg[i] != 0) != (d->alg[i] != 0)) first = i;
+    if (first < 0) return CSUB_OK;
+  }
+  return CSUB_ERROR(d->ctx, CSUB_EINPUT, "dyn: checkpoint %s: field algebraic: coordinate %lld "
+                    "is %s there and %s in this system (another model or solver set-up?)",
+                    path, (long long)first, alg[first] ? "algebraic" : "differential",
+                    d->alg[first] ? "algebraic" : "differential");
+}
+
 int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, int max_extra,
                              int *n_extra)
 {
@@ -74,19 +112,25 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
   FILE *f = fopen(path, "rb");
   if (f == NULL) return CSUB_ERROR(d->ctx, CSUB_EIO, "dyn: cannot read checkpoint %s", path);
   char magic[8], end[8];
-  int64_t hdr[2], c[8];
+  int64_t hdr[3] = {0, 0, 0}, c[8];
   csub_real t = 0, hl = 0;
   csub_real *y = d->dq, *yp = d->F; /* workspaces of ny values */
-  int rc = CSUB_OK;
-  if (fread(magic, 1, 8, f) != 8 || memcmp(magic, MAGIC, 8) != 0 ||
-      fread(hdr, sizeof *hdr, 2, f) != 2) {
+  unsigned char *alg = NULL;
+  int rc = CSUB_OK, version = 0;
+  if (fread(magic, 1, 8, f) == 8)
+    version = memcmp(magic, MAGIC, 8) == 0 ? 2 : memcmp(magic, MAGIC1, 8) == 0 ? 1 : 0;
+  if (version == 0 || fread(hdr, sizeof *hdr, (size_t)version + 1, f) != (size_t)version + 1) {
     rc = CSUB_ERROR(d->ctx, CSUB_EINPUT, "dyn: %s is not a dyn checkpoint", path);
-  } else if (hdr[0] != d->ny || hdr[1] < 0 || hdr[1] > max_extra) {
+  } else if (hdr[0] != d->ny || hdr[1] < 0 || hdr[1] > max_extra ||
+             (version == 2 && hdr[2] != d->n)) {
     rc = CSUB_ERROR(d->ctx, CSUB_EINPUT,
                     "dyn: checkpoint %s holds %lld state values (%lld extra), the system %lld",
                     path, (long long)hdr[0], (long long)hdr[1], (long long)d->ny);
+  } else if ((alg = calloc((size_t)d->n + 1, 1)) == NULL) {
+    rc = CSUB_ENOMEM;
   } else if (fread(c, sizeof *c, 8, f) != 8 || fread(&t, sizeof t, 1, f) != 1 ||
              fread(&hl, sizeof hl, 1, f) != 1 ||
+             (version == 2 && fread(alg, 1, (size_t)d->n, f) != (size_t)d->n) ||
              fread(y, sizeof *y, (size_t)d->ny, f) != (size_t)d->ny ||
              fread(yp, sizeof *yp, (size_t)d->ny, f) != (size_t)d->ny ||
              (hdr[1] > 0 && fread(extra, sizeof *extra, (size_t)hdr[1], f) != (size_t)hdr[1]) ||
@@ -94,6 +138,19 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
     rc = CSUB_ERROR(d->ctx, CSUB_EINPUT, "dyn: checkpoint %s is truncated or damaged", path);
   }
   fclose(f);
+  if (rc == CSUB_OK && version == 1) {
+    int has_alg = 0;
+    for (csub_index i = 0; i < d->n; i++) has_alg |= d->alg[i];
+    if (d->kind == &csub_dyn_sub_reduced && has_alg)
+      rc = CSUB_ERROR(d->ctx, CSUB_EINPUT, "dyn: checkpoint %s is of format 1 (CSUBDCK1), "
+                      "which has no field algebraic: it cannot tell whether the quasi-static "
+                      "coordinates had turned dynamic at a tangent crossing; run again without "
+                      "--resume", path);
+  } else if (rc == CSUB_OK) {
+    /* y, yp live in workspaces that a relayout keeps (they are sized by ny) */
+    rc = restore_layout(d, path, alg);
+  }
+  free(alg);
   if (rc) return rc;
   memcpy(N_VGetArrayPointer(d->y), y, (size_t)d->ny * sizeof *y);
   memcpy(N_VGetArrayPointer(d->yp), yp, (size_t)d->ny * sizeof *yp);

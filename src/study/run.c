@@ -165,8 +165,18 @@ void csub_run_options_default(csub_run_options *o)
   o->checkpoint_wall = 60;
 }
 
-/* Values a checkpoint carries for the run besides the IDA state. */
-enum { X_K, X_T, X_TIPMAX, X_TIPMAG, X_TORQUE, X_NVTU, X_NEXTVTU, X_SETUP, X_WALL, NX };
+/* Values a checkpoint carries for the run besides the IDA state: up to X_WALL the first
+ * layout (NX_V1 values, still read); then the tangent bookkeeping a resumed run needs to
+ * continue as the uninterrupted one: quasi-static coordinates left (0 after the switch at
+ * the first crossing; the dyn checkpoint restores the layout itself), the crossings so far
+ * (summary.json lists the whole run's), the last λ_1 and det sign, the next det-sign time
+ * of a full model, the start of the current unstable interval, the last row's time, the
+ * time of the dynamic switch (NaN: none) and the det-sign rows added at step collapses. */
+enum {
+  X_K, X_T, X_TIPMAX, X_TIPMAG, X_TORQUE, X_NVTU, X_NEXTVTU, X_SETUP, X_WALL, NX_V1,
+  X_NQS = NX_V1, X_NCROSS, X_LAM, X_DSIGN, X_DETNEXT, X_UNSTABLE, X_TPREV, X_TSWITCH,
+  X_NCOLLAPSE, X_CROSS, NX = X_CROSS + 64 /* MAXCROSS */
+};
 
 int csub_study_run(csub_context *ctx, const struct csub_model *model, const char *dir)
 {
@@ -308,14 +318,42 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   snprintf(ckpt, sizeof ckpt, "%s/checkpoint.bin", dir);
   double setup_s = wall_now() - wall0;
   long k_start = 0;
+  /* tangent bookkeeping (stop_on_instability, summary.json), carried by checkpoints */
+  csub_real lam_last = NAN, det_next = 0, t_switch = NAN;
+  int dsign_last = 0, stopped_unstable = 0;
+  long n_collapse_checks = 0;
+  csub_real t_unstable_since = NAN, t_prev_row = 0;
   if (ro.resume) {
     int nx = 0;
     rc = csub_dyn_checkpoint_read(d, ckpt, x, NX, &nx);
-    if (rc == CSUB_OK && nx != NX)
-      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "run: checkpoint %s is not a run checkpoint", ckpt);
+    if (rc == CSUB_OK && nx != NX && nx != NX_V1)
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "run: checkpoint %s is not a run checkpoint (%d "
+                      "values, expected %d)", ckpt, nx, (int)NX);
     if (rc) goto done;
     k_start = (long)x[X_K] + 1;
+    t_prev_row = x[X_T];
+    if (nx == NX) { /* continue the tangent bookkeeping where it stopped */
+      /* the dyn checkpoint restored the coordinates' layout (dynamic after the switch) */
+      n_qs = (int)x[X_NQS];
+      n_cross = (int)fmin(fmax(x[X_NCROSS], 0), MAXCROSS);
+      for (int i = 0; i < n_cross; i++) crossings[i] = x[X_CROSS + i];
+      lam_last = x[X_LAM];
+      dsign_last = (int)x[X_DSIGN];
+      det_next = x[X_DETNEXT];
+      t_unstable_since = x[X_UNSTABLE];
+      t_prev_row = x[X_TPREV];
+      t_switch = x[X_TSWITCH];
+      n_collapse_checks = (long)x[X_NCOLLAPSE];
+    } else { /* first layout: no tangent bookkeeping (the dyn checkpoint refuses such a
+                file for a run with quasi-static coordinates); a det sign at the next row */
+      for (int i = NX_V1; i < NX; i++) x[i] = 0;
+      det_next = x[X_T];
+      csub_log(ctx, 1, "run: warning = checkpoint %s has no tangent fields (an older run): "
+               "tangent_crossings start afresh", ckpt);
+    }
     csub_log(ctx, 1, "run: resume = %s, t = %.9g s", ckpt, x[X_T]);
+    csub_log(ctx, 1, "run: resumed_quasi_static = %d, resumed_tangent_crossings = %d", n_qs,
+             n_cross);
   }
   char moved[4200];
   snprintf(moved, sizeof moved, "%s/history.resumed-from.csv", dir);
@@ -378,9 +416,6 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   csub_real next_log = 0.1 * t_end;
   double wall_log = wall_now(), wall_ckpt = wall_now(), wall_int0 = wall_now();
   long rows_since_ckpt = 0;
-  csub_real lam_last = NAN, det_next = 0;
-  int dsign_last = 0, stopped_unstable = 0;
-  csub_real t_unstable_since = NAN, t_prev_row = 0;
   for (long k = k_start; k <= n_out; k++) {
     csub_real t = k == n_out ? t_end : (csub_real)k * dt, tr = 0;
     if (k > 0) {
@@ -394,6 +429,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
           csub_log(ctx, 1, "run: quasi_static = 0 (%d coordinates dynamic from t = %.6g s)", nd,
                    tr);
           n_qs = 0;
+          t_switch = tr;
           if (rc) break;
         }
         rc = csub_dyn_advance(d, t, &tr, &event);
@@ -474,6 +510,16 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
               (ro.checkpoint_wall > 0 && wall_now() - wall_ckpt > ro.checkpoint_wall);
     if (stop_now || (due && k < n_out)) {
       x[X_SETUP] = setup_s;
+      x[X_NQS] = n_qs;
+      x[X_NCROSS] = n_cross;
+      for (int i = 0; i < n_cross; i++) x[X_CROSS + i] = crossings[i];
+      x[X_LAM] = lam_last;
+      x[X_DSIGN] = dsign_last;
+      x[X_DETNEXT] = det_next;
+      x[X_UNSTABLE] = t_unstable_since;
+      x[X_TPREV] = t_prev_row;
+      x[X_TSWITCH] = t_switch;
+      x[X_NCOLLAPSE] = (csub_real)n_collapse_checks;
       x[X_WALL] += wall_now() - wall_int0;
       wall_int0 = wall_now();
       if ((rc = csub_dyn_checkpoint_write(d, ckpt, x, NX))) break;
@@ -518,7 +564,11 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     }
     csub_json_bool(js, "resumed", ro.resume != 0);
     csub_json_real(js, "hub_torque_max_Nm", x[X_TORQUE]);
-    csub_json_real_array(js, "tangent_crossings", n_cross, crossings); /* this session's */
+    csub_json_real_array(js, "tangent_crossings", n_cross, crossings); /* the whole run's */
+    if (reduced) { /* quasi-static coordinates left at the end, and when they turned dynamic */
+      csub_json_int(js, "quasi_static_coordinates", n_qs);
+      csub_json_real(js, "dynamic_switch_s", t_switch);
+    }
     csub_json_real(js, "wall_time_s", wall_now() - wall0);
     csub_json_real(js, "setup_s", ro.resume ? x[X_SETUP] : setup_s);
     csub_json_real(js, "integration_wall_s", integration_s);

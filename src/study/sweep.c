@@ -210,6 +210,9 @@ static int journal_parse(char *line, int *k, int *round, csub_sweep_point *p)
     p->message[n++] = ch;
   }
   p->message[n] = '\0';
+  /* not journaled: the message of an unstable point that failed later carries it */
+  p->failure_after_s = NAN;
+  p->failure_after_s = csub_sweep_point_failure_after(p);
   return 0;
 }
 
@@ -327,8 +330,10 @@ static int eval_here(csub_sweep_eval_fn eval, void *user, const char *pdir, csub
   out->indicator = NAN;
   out->t_instability_s = NAN;
   out->tip_max_m = NAN;
+  out->failure_after_s = NAN;
   int rc = eval(user, v, pdir, out);
   out->value = v;
+  out->failure_after_s = csub_sweep_point_failure_after(out); /* also from the message */
   return rc;
 }
 
@@ -368,7 +373,7 @@ static int collect(const worker *w, csub_sweep_point *dst, int status)
   memset(dst, 0, sizeof *dst);
   dst->value = v;
   dst->verdict = CSUB_SWEEP_FAILED;
-  dst->indicator = dst->tip_max_m = dst->t_instability_s = NAN;
+  dst->indicator = dst->tip_max_m = dst->t_instability_s = dst->failure_after_s = NAN;
   if (WIFSIGNALED(status))
     snprintf(dst->message, sizeof dst->message, "worker process killed by signal %d",
              WTERMSIG(status));
@@ -451,7 +456,7 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
     memset(p, 0, sizeof *p); /* as written if the sweep stops before this point runs */
     p->value = vals[j];
     p->verdict = CSUB_SWEEP_FAILED;
-    p->indicator = p->tip_max_m = p->t_instability_s = NAN;
+    p->indicator = p->tip_max_m = p->t_instability_s = p->failure_after_s = NAN;
     snprintf(p->message, sizeof p->message, "not evaluated (the sweep stopped)");
   }
   /* this rank's points of the round: j = rank, rank + size, ... (all when size = 1);
@@ -629,7 +634,7 @@ static int write_table(csub_context *ctx, const sweep_state *st, const char *dir
     csub_table_put_int(t, p->steps);
     /* an unstable point whose run failed later: how long after the instability (the
      * failure is reported, the criterion decided); NaN otherwise */
-    csub_table_put_real(t, csub_sweep_failure_after(p));
+    csub_table_put_real(t, p->failure_after_s);
     rc = csub_table_end_row(t);
   }
   int rc2 = csub_table_close(&t, complete && rc == CSUB_OK);
@@ -677,7 +682,7 @@ static int write_outputs(csub_context *ctx, const sweep_state *st, const csub_sw
   /* unstable points whose runs failed after the criterion was met (not failed points) */
   csub_json_begin_array(js, "failed_after_instability");
   for (int k = 0; k < st->n; k++) {
-    csub_real fa = csub_sweep_failure_after(&st->pts[k]);
+    csub_real fa = st->pts[k].failure_after_s;
     if (isnan(fa)) continue;
     csub_json_begin_object(js, NULL);
     csub_json_int(js, "point", k);

@@ -271,13 +271,18 @@ static int scan_history(const char *dir, int criterion, int component, csub_real
 
 #define FAIL_AFTER_FMT "run failed %.6g s after the instability (at t = %.9g s): %s"
 
-csub_real csub_sweep_failure_after(const csub_sweep_point *p)
+csub_real csub_sweep_point_failure_after(const csub_sweep_point *p)
 {
   double d;
-  if (p->verdict != CSUB_SWEEP_UNSTABLE ||
-      sscanf(p->message, "run failed %lf s after the instability", &d) != 1)
-    return NAN;
+  if (p->verdict != CSUB_SWEEP_UNSTABLE) return NAN;
+  if (isfinite(p->failure_after_s)) return p->failure_after_s;
+  if (sscanf(p->message, "run failed %lf s after the instability", &d) != 1) return NAN;
   return d;
+}
+
+csub_real csub_sweep_failure_after(const csub_sweep_point *p)
+{
+  return csub_sweep_point_failure_after(p);
 }
 
 /* The numbers of the JSON array "key": [a, b, ...] of our own summary.json (malloc'ed,
@@ -522,11 +527,14 @@ int csub_sweep_tangent_from_run(csub_context *ctx, const char *dir, int run_fail
     out->t_instability_s = t_inst;
     out->indicator = fmax(ind, 1);
     out->message[0] = '\0';
-    if (run_failed) /* the criterion decided first; the failure is reported, not judged */
-      snprintf(out->message, sizeof out->message, FAIL_AFTER_FMT,
-               (isnan(t_fail) ? t_stop : t_fail) - t_inst, isnan(t_fail) ? t_stop : t_fail,
-               msg);
+    out->failure_after_s = NAN;
+    if (run_failed) { /* the criterion decided first; the failure is reported, not judged */
+      csub_real tf = isnan(t_fail) ? t_stop : t_fail;
+      out->failure_after_s = tf - t_inst;
+      snprintf(out->message, sizeof out->message, FAIL_AFTER_FMT, tf - t_inst, tf, msg);
+    }
   } else if (run_failed) {
+    out->failure_after_s = NAN;
     out->verdict = CSUB_SWEEP_FAILED;
     out->t_instability_s = out->indicator = NAN;
     if (longest > 0 || neg)
@@ -537,6 +545,7 @@ int csub_sweep_tangent_from_run(csub_context *ctx, const char *dir, int run_fail
   } else {
     out->verdict = CSUB_SWEEP_STABLE;
     out->t_instability_s = NAN;
+    out->failure_after_s = NAN;
     out->indicator = fmin(ind, 1 - 1e-12);
   }
   return CSUB_OK;

@@ -18,5 +18,6 @@ csub_add_test(test_flex_run SOURCES test_flex_run.c LIBS csub_study csub_dyn LAB
 csub_add_test(test_dyn_tangent SOURCES test_dyn_tangent.c LIBS csub_dyn csub_reduce LABELS verify)
 csub_add_test(test_flex_tube SOURCES test_flex_tube.c LIBS csub_dyn csub_reduce csub_mesh LABELS verify)
 csub_add_test(test_flex_damping SOURCES test_flex_damping.c LIBS csub_dyn csub_reduce LABELS verify)
+csub_add_test(test_dyn_resume_switch SOURCES test_dyn_resume_switch.c LIBS csub_study csub_dyn LABELS verify)
 csub_add_test(test_placement SOURCES test_placement.c LIBS csub_study csub_dyn LABELS verify)
 csub_add_test(test_rigid_motion_exact SOURCES test_rigid_motion_exact.c LIBS csub_dyn csub_reduce LABELS verify)
