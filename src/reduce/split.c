@@ -43,6 +43,32 @@ static csub_real h_dot(const red_sub *sub, const csub_real *a, const csub_real *
   return s;
 }
 
+/* Negligible stress part: H-norm below this fraction of its column's energy norm. */
+#define NEGLIGIBLE 1e-8
+
+/* e[k] = φ_kᵀ K_uu φ_k, the displacement part of column k in A_lin with its stress
+ * rows zeroed (the energy scale against which its stress part is judged). */
+static int column_energies(const csub_reduced *red, const csub_sparse *A, const csub_index *mask,
+                           csub_real *e)
+{
+  const csub_index N = red->N;
+  csub_real *u = malloc((size_t)N * sizeof *u), *Au = malloc((size_t)N * sizeof *Au);
+  if (!u || !Au) {
+    free(u), free(Au);
+    return CSUB_ENOMEM;
+  }
+  for (int k = 0; k < red->n; k++) {
+    const csub_real *psi = red->psi + (size_t)N * k;
+    for (csub_index i = 0; i < N; i++) u[i] = mask[i] ? 0 : psi[i];
+    csub_sparse_matvec(A, u, Au);
+    csub_real s = 0;
+    for (csub_index i = 0; i < N; i++) s += u[i] * Au[i];
+    e[k] = s;
+  }
+  free(u), free(Au);
+  return CSUB_OK;
+}
+
 int red_split(csub_reduced *red, csub_fe_model *fe)
 {
   csub_context *ctx = red->ctx;
@@ -52,20 +78,24 @@ int red_split(csub_reduced *red, csub_fe_model *fe)
   csub_sparse *A = NULL;
   red_sub *sub = NULL;
   csub_index *mask = NULL;
-  csub_real *S = NULL, *w = NULL, *E = NULL, *Rp = NULL;
-  int rc = red_stress_block(ctx, fe, &A, &sub, &mask);
+  csub_real *S = NULL, *w = NULL, *E = NULL, *Rp = NULL, *eu = NULL;
+  csub_real *ce = malloc((size_t)n * sizeof *ce); /* φ_uᵀK_uuφ_u of every column */
+  int rc = ce ? red_stress_block(ctx, fe, &A, &sub, &mask) : CSUB_ENOMEM;
   if (rc) goto done;
   const csub_index ns = sub->n;
   rc = CSUB_ENOMEM;
   S = malloc((size_t)ns * 2 * n * sizeof *S); /* candidates, then Σ in place */
   w = malloc((size_t)ns * sizeof *w);
-  if (!S || !w) goto done;
+  eu = malloc((size_t)2 * n * sizeof *eu);
+  if (!S || !w || !eu || (rc = column_energies(red, A, mask, ce))) goto done;
+  rc = CSUB_ENOMEM;
   /* the columns' own stress parts (nonlinear for the static states) go after the linear
    * stresses of all columns */
   int nown = 0;
   for (int k = 0; k < n; k++) {
     if (!brings_stress(red->info[k].kind)) continue;
     const csub_real *psi = red->psi + (size_t)N * k;
+    eu[n + nown] = ce[k];
     csub_real *s = S + (size_t)ns * (n + nown++);
     for (csub_index i = 0; i < ns; i++) s[i] = psi[sub->from_sub[i]];
   }
@@ -74,18 +104,24 @@ int red_split(csub_reduced *red, csub_fe_model *fe)
   for (int k = 0; k < n; k++) {
     if (red->info[k].kind == CSUB_MODE_FRAME) continue;
     const csub_real *psi = red->psi + (size_t)N * k;
+    eu[nlin] = ce[k];
     csub_real *s = S + (size_t)ns * nlin++;
     for (csub_index i = 0; i < ns; i++) s[i] = psi[sub->from_sub[i]];
   }
-  if (nlin < n) /* close the gap between the linear and the own stress parts */
+  if (nlin < n) { /* close the gap between the linear and the own stress parts */
     memmove(S + (size_t)ns * nlin, S + (size_t)ns * n, (size_t)ns * nown * sizeof *S);
+    memmove(eu + nlin, eu + n, (size_t)nown * sizeof *eu);
+  }
   /* H-orthonormal Σ: modified Gram–Schmidt twice; a candidate whose H-norm drops below
    * 1e-8 of its own is dependent (e.g. a static state's stress already spanned) */
   int m = 0, dropped = 0;
   for (int c = 0; c < nlin + nown; c++) {
     csub_real *s = S + (size_t)ns * c;
     csub_real n0 = sqrt(fabs(h_dot(sub, s, s, w)));
-    if (!(n0 > 0) || !isfinite(n0)) {
+    /* a stress part that is round-off of its column's energy (the axial stress of a
+     * straight beam's bending mode: 1e-14 against 1e2) carries no direction: normalized,
+     * it would put an arbitrary, build-dependent direction into Σ */
+    if (!(n0 > 0) || !isfinite(n0) || !(n0 > NEGLIGIBLE * sqrt(fabs(eu[c]) + n0 * n0))) {
       dropped++;
       continue;
     }
@@ -123,12 +159,12 @@ int red_split(csub_reduced *red, csub_fe_model *fe)
   red->n_sigma = m;
   red->stress = CSUB_STRESS_SPLIT;
   csub_log(ctx, 2, "reduce: split stress space m = %d (linear stresses of %d columns, own "
-           "stress parts of %d, %d dependent dropped)", m, nlin, nown, dropped);
+           "stress parts of %d, %d negligible or dependent dropped)", m, nlin, nown, dropped);
   rc = CSUB_OK;
 done:
   if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, rc, "reduce: split stress space (%d modes)", n);
   csub_sparse_free(&A);
   red_sub_free(&sub);
-  free(mask), free(S), free(w), free(E), free(Rp);
+  free(mask), free(S), free(w), free(E), free(Rp), free(eu), free(ce);
   return rc;
 }

@@ -6,11 +6,10 @@
  * Rotational and translational invariance of the physics: the tip displacement in the
  * frame is u' = R u and the hinge/hub angle and the energies are the same, to the solver
  * tolerance. Asserted on models/spinup-beam.yaml (full beam, prescribed-frame run, 0-4 s
- * of the spin-up). Measured, not asserted, on models/flexible-pendulum.yaml (reduced beam,
- * free frame, multibody run): there the reduced energy W(q) of csub_study_reduce depends
- * on the absolute position of the mesh (its cubic part: 0.5 % at q ~ 1e-2 for a pure
- * translation, while the fe model's energy and internal force agree to 1e-15), a defect of
- * the reduce room reported in docs/rigid.md; the test prints the difference. */
+ * of the spin-up) and on models/flexible-pendulum.yaml (reduced beam, free frame,
+ * multibody run, 0-0.6 s): the reduced model of the placed mesh is the same model (its
+ * split stress space once took round-off directions from the bending modes, and the
+ * placed pendulum's tip response differed by 35 %; docs/rigid.md section 6). */
 #include <math.h>
 #include <stdio.h>
 
@@ -173,10 +172,12 @@ int main(void)
     CHECK(e[2] < 1e-7);
     CHECK(e[3] < 1e-6);
   }
-  if (compare(ctx, &pend, o, axis, ang, e) == 0)
-    printf("test_placement: pendulum (reduced, multibody) NOT asserted: relative differences "
-           "u %.2g, angle %.2g, kinetic %.2g, strain %.2g (position-dependent reduced energy, "
-           "see the file comment)\n", e[0], e[1], e[2], e[3]);
+  if (compare(ctx, &pend, o, axis, ang, e) == 0) {
+    CHECK(e[0] < 1e-7); /* tip displacement in the frame (measured 2.7e-9; was 0.35) */
+    CHECK(e[1] < 1e-8); /* hinge angle (measured 5e-10; was 2.7e-3) */
+    CHECK(e[2] < 1e-8); /* kinetic energy */
+    CHECK(e[3] < 1e-7); /* strain energy (measured 3e-10; was 0.42) */
+  }
   csub_context_free(&ctx);
   return csub_test_summary("test_placement");
 }
