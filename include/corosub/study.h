@@ -477,6 +477,14 @@ typedef struct csub_accuracy_options {
   csub_real rho_inf;       /**< generalized-α spectral radius at infinity [0.9] */
   csub_real t_end;         /**< end time [s] [the model's solver.t_end] */
   int n_samples;           /**< sample times t_end k / n_samples of the tip history [200] */
+  /** start every run (reference, IDA, generalized-α) from this checkpoint.bin written by
+   *  `corosub run --checkpoint-every` (csub_study_run_ex) of the same model and reduction,
+   *  at its time t0 < t_end, instead of from rest at 0: the samples are then
+   *  t0 + (t_end − t0) k / n_samples and ga_steps count steps over [t0, t_end]. A reduced
+   *  model's state is read in the run's modal coordinates and every coordinate is made
+   *  dynamic there. NULL: the model parameter `accuracy_start_checkpoint` (a string path)
+   *  if the model declares one, else from rest [NULL] */
+  const char *start_checkpoint;
 } csub_accuracy_options;
 
 /** One row of the work-precision table. */
@@ -500,6 +508,7 @@ typedef struct csub_accuracy_result {
   csub_real ref_wall_time_s; /**< wall time of the reference run [s] */
   long ref_steps;
   csub_real tip_ref_max_m;   /**< max |u_tip,ref| over the samples [m] */
+  csub_real t_start_s;       /**< start time of every run [s]: 0, or the checkpoint's t0 */
 } csub_accuracy_result;
 
 /**
@@ -511,11 +520,16 @@ typedef struct csub_accuracy_result {
  * first relative_displacement output (its component).
  * Writes into dir (existing; NULL: no files) accuracy.csv (method, rtol, step_s,
  * err_tip_rel, err_final_rel, wall_time_s, steps, residual_evals, jacobian_evals,
- * newton_iters) and summary.json (the same rows, the reference's statistics).
+ * newton_iters, err_tip_end_rel), reference.csv (time_s, tip_ref_m: the reference's tip
+ * samples) and summary.json (the same rows, the reference's statistics, t_start_s and
+ * start_checkpoint). With opts->start_checkpoint (or the model parameter
+ * accuracy_start_checkpoint) every run starts from that checkpoint's state and time.
  * @param result may be NULL
  * @return CSUB_OK (a failed run is a row with failed = 1); CSUB_ECONV (the reference
  *         failed); CSUB_EUNAVAIL (a model `run` cannot run); CSUB_EINVAL (more than 32
- *         rows, a step count not a multiple of n_samples); CSUB_EIO; build codes.
+ *         rows, a step count not a multiple of n_samples, a checkpoint at or after t_end);
+ *         CSUB_EIO (checkpoint unreadable); CSUB_EINPUT (not a checkpoint of this model's
+ *         run set-up: the message names the file); build codes.
  */
 CSUB_API int csub_study_accuracy(csub_context *ctx, const csub_model *model,
                                  const csub_accuracy_options *opts, const char *dir,

@@ -10,6 +10,7 @@
 #include "corosub/output.h"
 #include "corosub/reduce.h"
 #include "corosub/study.h"
+#include "dyn/modal.h"
 #include "study/genalpha.h"
 
 static double wall_now(void)
@@ -38,6 +39,9 @@ typedef struct acc_setup {
   csub_real *q_ref;    /* [n] final state of the reference */
   csub_real *tip;      /* [ns + 1] scratch */
   csub_index n;
+  const char *ckpt;    /* start checkpoint (NULL: from rest at 0) */
+  csub_real t0;        /* start time of every run [s] */
+  csub_real f_qs;      /* reduced + ckpt: the run's quasi-static cutoff [Hz] (its layout) */
 } acc_setup;
 
 static int setup(csub_context *ctx, const csub_model *m, acc_setup *a)
@@ -108,6 +112,29 @@ static int make_dyn(csub_context *ctx, const acc_setup *a, const csub_dyn_option
   return csub_dyn_create(ctx, a->s->fe, &a->fm, o, d);
 }
 
+/* The initial state of every run: rest at t = 0 (csub_dyn_init), or the start checkpoint
+ * of a `corosub run` (csub_dyn_checkpoint_read at its t0). A reduced run's checkpoint is in
+ * the run's modal coordinates with its quasi-static layout (docs/dynamics.md §4b, §4d), so
+ * the same modal condensation is applied first; then every coordinate is made dynamic
+ * there (csub_dyn_modal_dynamic), as this study integrates all of them. */
+static int start(csub_context *ctx, const acc_setup *a, csub_dyn *d)
+{
+  if (!a->ckpt) return csub_dyn_init(d, 0, NULL, NULL);
+  int rc = CSUB_OK;
+  if (a->red) {
+    rc = csub_dyn_modal_condense(d, a->f_qs, NULL, NULL);
+    if (rc == CSUB_EINPUT) { /* massless coordinates: the run had no modal coordinates */
+      csub_context_clear_error(ctx);
+      rc = CSUB_OK;
+    }
+    if (rc) return rc;
+  }
+  csub_real extra[1024]; /* the run's own values (NX of run.c): not needed here */
+  rc = csub_dyn_checkpoint_read(d, a->ckpt, extra, 1024, NULL);
+  if (rc == CSUB_OK && a->red) rc = csub_dyn_modal_dynamic(d, NULL);
+  return rc;
+}
+
 static csub_real tip_of(const acc_setup *a, const csub_dyn_quantities *q)
 {
   if (a->component >= 0) return q->tip[a->component];
@@ -124,13 +151,16 @@ static int run_ida(csub_context *ctx, acc_setup *a, csub_real rtol, csub_real at
   o.atol = atol;
   double w0 = wall_now();
   int rc = make_dyn(ctx, a, &o, &d);
-  if (rc == CSUB_OK) rc = csub_dyn_init(d, 0, NULL, NULL);
+  if (rc == CSUB_OK) rc = start(ctx, a, d);
+  csub_dyn_stats s0; /* a checkpoint carries the run's counters: count from here */
+  memset(&s0, 0, sizeof s0);
+  if (rc == CSUB_OK) csub_dyn_get_stats(d, &s0);
   csub_dyn_quantities q;
   if (rc == CSUB_OK && (rc = csub_dyn_get_quantities(d, &q)) == CSUB_OK) a->tip[0] = tip_of(a, &q);
   for (int k = 1; k <= a->ns && rc == CSUB_OK; k++) {
     csub_real tr;
     int ev;
-    rc = csub_dyn_advance(d, a->t_end * k / a->ns, &tr, &ev);
+    rc = csub_dyn_advance(d, a->t0 + (a->t_end - a->t0) * k / a->ns, &tr, &ev);
     if (rc == CSUB_OK) rc = csub_dyn_get_quantities(d, &q);
     if (rc == CSUB_OK) a->tip[k] = tip_of(a, &q);
   }
@@ -143,10 +173,10 @@ static int run_ida(csub_context *ctx, acc_setup *a, csub_real rtol, csub_real at
   if (d) {
     csub_dyn_stats st;
     csub_dyn_get_stats(d, &st);
-    row->steps = st.steps;
-    row->residual_evals = st.residual_evals;
-    row->jacobian_evals = st.jacobian_evals;
-    row->newton_iters = st.newton_iters;
+    row->steps = st.steps - s0.steps;
+    row->residual_evals = st.residual_evals - s0.residual_evals;
+    row->jacobian_evals = st.jacobian_evals - s0.jacobian_evals;
+    row->newton_iters = st.newton_iters - s0.newton_iters;
   }
   csub_dyn_free(&d);
   return rc;
@@ -171,18 +201,18 @@ static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho,
   csub_ga *g = NULL;
   double w0 = wall_now();
   int rc = make_dyn(ctx, a, &a->o, &d);
-  if (rc == CSUB_OK) rc = csub_dyn_init(d, 0, NULL, NULL);
+  if (rc == CSUB_OK) rc = start(ctx, a, d);
   const csub_real *y0 = NULL, *yp0 = NULL;
   if (rc == CSUB_OK) rc = csub_dyn_state(d, &y0, &yp0);
   if (rc == CSUB_OK)
     rc = csub_ga_create(ctx, csub_dyn_n_state(d), rho, 1e-10, 1e-14, ga_res, ga_jac, d, &g);
-  if (rc == CSUB_OK) rc = csub_ga_init(g, 0, y0, yp0);
+  if (rc == CSUB_OK) rc = csub_ga_init(g, a->t0, y0, yp0);
   csub_dyn_quantities q;
   const csub_real *y, *yp;
   csub_real t;
   if (rc == CSUB_OK && (rc = csub_dyn_get_quantities(d, &q)) == CSUB_OK) a->tip[0] = tip_of(a, &q);
   long per = nsteps / a->ns;
-  csub_real h = a->t_end / (csub_real)nsteps;
+  csub_real h = (a->t_end - a->t0) / (csub_real)nsteps;
   for (long s = 1; s <= nsteps && rc == CSUB_OK; s++) {
     rc = csub_ga_step(g, h);
     if (rc == CSUB_OK && s % per == 0) {
@@ -227,7 +257,7 @@ static void errors(const acc_setup *a, const csub_real *q, csub_accuracy_row *ro
 
 static int write_files(csub_context *ctx, const csub_accuracy_result *r, const char *dir,
                        const csub_accuracy_options *o, const csub_model *m,
-                       const csub_real *err_tip_end)
+                       const csub_real *err_tip_end, const acc_setup *a)
 {
   static const char *const cols[] = {"method", "rtol", "step_s", "err_tip_rel",
                                      "err_final_rel", "wall_time_s", "steps",
@@ -256,9 +286,21 @@ static int write_files(csub_context *ctx, const csub_accuracy_result *r, const c
   int rc2 = csub_table_close(&t, rc == CSUB_OK);
   if (rc) return rc;
   if (rc2) return rc2;
+  static const char *const rcols[] = {"time_s", "tip_ref_m"};
+  snprintf(path, sizeof path, "%s/reference.csv", dir);
+  if ((rc = csub_table_open(ctx, path, 2, rcols, &t))) return rc;
+  for (int k = 0; k <= a->ns && !rc; k++) {
+    csub_real row[2] = {a->t0 + (a->t_end - a->t0) * k / a->ns, a->tip_ref[k]};
+    rc = csub_table_row(t, row);
+  }
+  rc2 = csub_table_close(&t, rc == CSUB_OK);
+  if (rc) return rc;
+  if (rc2) return rc2;
   csub_json *js = NULL;
   if (csub_json_create(&js)) return CSUB_ENOMEM;
   csub_json_string(js, "model", m->name);
+  csub_json_real(js, "t_start_s", a->t0);
+  if (a->ckpt) csub_json_string(js, "start_checkpoint", a->ckpt);
   csub_json_real(js, "t_end_s", o->t_end);
   csub_json_int(js, "samples", o->n_samples);
   csub_json_real(js, "rho_inf", o->rho_inf);
@@ -331,12 +373,40 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
   for (int i = 0; i < 32; i++) err_tip_end[i] = NAN;
   int rc = setup(ctx, model, &a);
   if (rc) goto done;
+  /* the start checkpoint: the option, else the model's parameter accuracy_start_checkpoint */
+  a.ckpt = o.start_checkpoint && o.start_checkpoint[0] ? o.start_checkpoint : NULL;
+  const csub_model_param *pc = NULL;
+  if (!a.ckpt && csub_model_parameter(model, "accuracy_start_checkpoint", &pc) == CSUB_OK && pc) {
+    if (!pc->is_string) {
+      rc = csub_model_report(ctx, CSUB_EINPUT, &pc->loc, "parameters.accuracy_start_checkpoint",
+                             "expected the path of a checkpoint.bin of `corosub run`");
+      goto done;
+    }
+    if (pc->string[0]) a.ckpt = pc->string;
+  }
   {
-    csub_dyn *probe = NULL; /* the state size */
+    csub_real qs = model->solver.quasi_static_above_hz; /* the run's rule (run.c) */
+    a.f_qs = !a.red ? 0 : qs > 0 ? qs : qs < 0 ? 0 : csub_dyn_modal_auto_quasistatic(a.red);
+  }
+  {
+    csub_dyn *probe = NULL; /* the state size; the start time of a checkpoint */
     if ((rc = make_dyn(ctx, &a, &a.o, &probe))) goto done;
     a.n = csub_dyn_n_coords(probe);
+    if (a.ckpt) {
+      csub_dyn_quantities q0;
+      rc = start(ctx, &a, probe);
+      if (rc == CSUB_OK) rc = csub_dyn_get_quantities(probe, &q0);
+      if (rc == CSUB_OK) a.t0 = q0.t;
+      if (rc == CSUB_OK && !(a.t0 < a.t_end))
+        rc = CSUB_ERROR(ctx, CSUB_EINVAL, "accuracy: checkpoint %s is at t = %g s, not before "
+                        "t_end = %g s", a.ckpt, a.t0, a.t_end);
+      if (rc == CSUB_OK)
+        csub_log(ctx, 1, "accuracy: start_checkpoint = %s, t_start_s = %.9g", a.ckpt, a.t0);
+    }
     csub_dyn_free(&probe);
+    if (rc) goto done;
   }
+  r.t_start_s = a.t0;
   a.tip_ref = malloc((size_t)(a.ns + 1) * sizeof *a.tip_ref);
   a.tip = malloc((size_t)(a.ns + 1) * sizeof *a.tip);
   a.q_ref = malloc((size_t)a.n * sizeof *a.q_ref);
@@ -366,7 +436,7 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
     w->rtol = is_ida ? o.rtol[i] : NAN;
     if (is_ida) rr = run_ida(ctx, &a, o.rtol[i], 1e-2 * o.rtol[i], q, w);
     else rr = run_ga(ctx, &a, o.ga_steps[i - o.n_rtol], o.rho_inf, q, w);
-    if (is_ida && w->steps > 0) w->step = a.t_end / (csub_real)w->steps;
+    if (is_ida && w->steps > 0) w->step = (a.t_end - a.t0) / (csub_real)w->steps;
     if (rr == CSUB_ECONV || rr == CSUB_ESOLVER || rr == CSUB_ESINGULAR) {
       w->failed = 1;
       w->err_tip = w->err_final = NAN;
@@ -384,7 +454,7 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
              err_tip_end[r.n_rows - 1], w->err_final,
              w->wall_time_s, w->steps, w->residual_evals, w->jacobian_evals);
   }
-  if (dir) rc = write_files(ctx, &r, dir, &o, model, err_tip_end);
+  if (dir) rc = write_files(ctx, &r, dir, &o, model, err_tip_end, &a);
 done:
   if (result) *result = r;
   free(q);
