@@ -319,7 +319,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   double setup_s = wall_now() - wall0;
   long k_start = 0;
   /* tangent bookkeeping (stop_on_instability, summary.json), carried by checkpoints */
-  csub_real lam_last = NAN, det_next = 0, t_switch = NAN;
+  csub_real lam_last = NAN, det_next = 0, t_switch = NAN, t_stable_check = NAN;
   int dsign_last = 0, stopped_unstable = 0;
   long n_collapse_checks = 0;
   csub_real t_unstable_since = NAN, t_prev_row = 0;
@@ -416,23 +416,67 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   csub_real next_log = 0.1 * t_end;
   double wall_log = wall_now(), wall_ckpt = wall_now(), wall_int0 = wall_now();
   long rows_since_ckpt = 0;
+  /* Full models: the det sign of the tangent also where the step collapses (docs/sweep.md,
+   * "Det sign at step collapses"). The grid of t_end/200 is too coarse once the structure
+   * has lost stability: the steps fall to ~1e-7 s and a stop_on_instability run would
+   * spend minutes until the next grid row. While the last step is below COLLAPSE × the
+   * median of the steps at the last HMED rows, the row interval is advanced in chunks of
+   * CHUNK_STEPS steps (IDA interpolates at the chunk ends; its own steps are unchanged)
+   * and the sign is evaluated at every chunk end; a change of sign there ends the interval
+   * early with an extra history row at that time. */
+  enum { HMED = 31, HMED_MIN = 8, CHUNK_STEPS = 100 };
+  const csub_real COLLAPSE = 1e-3;
+  csub_real hrow[HMED], hmed = 0, t_now = ro.resume ? x[X_T] : 0;
+  int n_hrow = 0;
   for (long k = k_start; k <= n_out; k++) {
     csub_real t = k == n_out ? t_end : (csub_real)k * dt, tr = 0;
+    int early = 0; /* this row comes before the grid time: the det sign changed */
     if (k > 0) {
-      rc = csub_dyn_advance(d, t, &tr, &event);
-      while (rc == CSUB_OK && event == CSUB_DYN_TANGENT_CROSSING) { /* record, go on */
-        if (n_cross < MAXCROSS) crossings[n_cross++] = tr;
-        csub_log(ctx, 1, "run: event = tangent lowest eigenvalue crosses zero at t = %.6g s", tr);
-        if (n_qs > 0) { /* the quasi-static equations turn singular there (§4d): go dynamic */
-          int nd = 0;
-          rc = csub_dyn_modal_dynamic(d, &nd);
-          csub_log(ctx, 1, "run: quasi_static = 0 (%d coordinates dynamic from t = %.6g s)", nd,
+      for (;;) {
+        csub_real tgo = t;
+        csub_dyn_stats sc;
+        csub_dyn_get_stats(d, &sc);
+        int collapsed = !reduced && hmed > 0 && sc.last_step > 0 &&
+                        sc.last_step < COLLAPSE * hmed;
+        if (collapsed && t_now + CHUNK_STEPS * sc.last_step < t)
+          tgo = t_now + CHUNK_STEPS * sc.last_step;
+        rc = csub_dyn_advance(d, tgo, &tr, &event);
+        while (rc == CSUB_OK && event == CSUB_DYN_TANGENT_CROSSING) { /* record, go on */
+          if (n_cross < MAXCROSS) crossings[n_cross++] = tr;
+          csub_log(ctx, 1, "run: event = tangent lowest eigenvalue crosses zero at t = %.6g s",
                    tr);
-          n_qs = 0;
-          t_switch = tr;
-          if (rc) break;
+          if (n_qs > 0) { /* the quasi-static equations turn singular there (§4d): go dynamic */
+            int nd = 0;
+            rc = csub_dyn_modal_dynamic(d, &nd);
+            csub_log(ctx, 1, "run: quasi_static = 0 (%d coordinates dynamic from t = %.6g s)",
+                     nd, tr);
+            n_qs = 0;
+            t_switch = tr;
+            if (rc) break;
+          }
+          rc = csub_dyn_advance(d, tgo, &tr, &event);
         }
-        rc = csub_dyn_advance(d, t, &tr, &event);
+        if (rc) break;
+        t_now = tr;
+        if (tgo >= t || event != CSUB_DYN_REACHED) break;
+        /* a chunk end inside the row interval: the det sign here */
+        csub_real lm = NAN;
+        int sg = 0;
+        if (csub_dyn_tangent_eig(d, &lm, &sg) != CSUB_OK) {
+          csub_context_clear_error(ctx);
+          continue;
+        }
+        n_collapse_checks++;
+        if (sg > 0) t_stable_check = tr;
+        if (sg != 0 && sg != dsign_last) {
+          csub_log(ctx, 1, "run: event = tangent det sign %+d at t = %.9g s (step %.3g s, "
+                   "collapsed below %g x the median %.3g s)", sg, tr, sc.last_step, COLLAPSE,
+                   hmed);
+          lam_last = lm;
+          dsign_last = sg;
+          early = 1;
+          break;
+        }
       }
       if (rc) break;
       t = tr;
@@ -447,10 +491,28 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
                            (csub_real)st.newton_iters, NAN, 0, q.dissipated / rs.share};
     /* full systems: a KLU factorization per evaluation, so at most 200 per run (the sign
      * is repeated in between); reduced: every row (dense n × n) */
-    if (reduced || q.t >= det_next - 1e-12 * t_end) {
+    int collapsed_row = !reduced && hmed > 0 && st.last_step < COLLAPSE * hmed;
+    if (!early && (reduced || collapsed_row || q.t >= det_next - 1e-12 * t_end)) {
       if (csub_dyn_tangent_eig(d, &lam_last, &dsign_last) != CSUB_OK)
         csub_context_clear_error(ctx);
-      det_next = q.t + t_end / 200;
+      if (!reduced && dsign_last > 0) t_stable_check = q.t;
+      if (!collapsed_row) det_next = q.t + t_end / 200;
+    }
+    if (!early && st.last_step > 0) { /* running median of the step at the grid rows */
+      hrow[n_hrow % HMED] = st.last_step;
+      n_hrow++;
+      int m = n_hrow < HMED ? n_hrow : HMED;
+      if (m >= HMED_MIN) {
+        csub_real srt[HMED];
+        memcpy(srt, hrow, (size_t)m * sizeof *srt);
+        for (int i = 1; i < m; i++) /* insertion sort of ≤ 31 values */
+          for (int j = i; j > 0 && srt[j - 1] > srt[j]; j--) {
+            csub_real tmp = srt[j];
+            srt[j] = srt[j - 1];
+            srt[j - 1] = tmp;
+          }
+        hmed = srt[m / 2];
+      }
     }
     r0[14] = lam_last;
     r0[15] = dsign_last;
@@ -461,7 +523,9 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     else if (!isfinite(t_unstable_since)) /* since the located crossing after the last
                                                stable row (the list may be full), else that row */
       t_unstable_since = reduced && n_cross > 0 && crossings[n_cross - 1] > t_prev_row
-                             ? crossings[n_cross - 1] : t_prev_row;
+                             ? crossings[n_cross - 1]
+                         : !reduced && isfinite(t_stable_check) ? fmax(t_prev_row, t_stable_check)
+                                                                 : t_prev_row;
     t_prev_row = q.t;
     memcpy(row, r0, sizeof r0);
     const csub_real *y;
@@ -471,7 +535,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     for (int e = 0; e < n_eta; e++) row[NBASE + e] = qf[nf + eta_coord[e]];
     if ((rc = csub_table_row(table, row))) break;
     t_reached = q.t;
-    x[X_K] = (csub_real)k;
+    x[X_K] = (csub_real)(early ? k - 1 : k);
     x[X_T] = q.t;
     x[X_TIPMAX] = fmax(x[X_TIPMAX], tip_measure(&rs, q.tip));
     x[X_TIPMAG] = fmax(x[X_TIPMAG], sqrt(q.tip[0] * q.tip[0] + q.tip[1] * q.tip[1] +
@@ -533,6 +597,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
                ckpt);
       break;
     }
+    if (early) k--; /* the grid row k is still to come */
   }
   double integration_s = x[X_WALL] + (wall_now() - wall_int0);
   int reached = rc == CSUB_OK && event == CSUB_DYN_REACHED && !stopped &&
@@ -565,6 +630,8 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     csub_json_bool(js, "resumed", ro.resume != 0);
     csub_json_real(js, "hub_torque_max_Nm", x[X_TORQUE]);
     csub_json_real_array(js, "tangent_crossings", n_cross, crossings); /* the whole run's */
+    if (!reduced) /* det-sign evaluations inside row intervals at step collapses */
+      csub_json_int(js, "det_sign_collapse_checks", n_collapse_checks);
     if (reduced) { /* quasi-static coordinates left at the end, and when they turned dynamic */
       csub_json_int(js, "quasi_static_coordinates", n_qs);
       csub_json_real(js, "dynamic_switch_s", t_switch);
