@@ -25,8 +25,10 @@ static void on_sigint(int sig)
 }
 
 /* The run's own options, `--set run.NAME=VALUE` (also made by main.c from
- * --checkpoint-every): checkpoint_rows (a checkpoint every N output rows) and
- * checkpoint_wall (every S seconds of wall time; 0: none). They never reach the model. */
+ * --checkpoint-every): checkpoint_rows (a checkpoint every N output rows),
+ * checkpoint_wall (every S seconds of wall time; 0: none), stop_on_instability (0/1: end
+ * the run once the tangent has been unstable for instability_dwell seconds, as a sweep
+ * point does) and instability_dwell [s]. They never reach the model. */
 static int run_option(csub_run_options *ro, const char *kv)
 {
   const char *eq = strchr(kv, '=');
@@ -42,13 +44,23 @@ static int run_option(csub_run_options *ro, const char *kv)
     ro->checkpoint_wall = x;
     return CSUB_OK;
   }
-  if (strncmp(kv, "checkpoint_rows=", 16) && strncmp(kv, "checkpoint_wall=", 16))
+  if (ok && strncmp(kv, "stop_on_instability=", 20) == 0 && (x == 0 || x == 1)) {
+    ro->stop_on_instability = (int)x;
+    return CSUB_OK;
+  }
+  if (ok && strncmp(kv, "instability_dwell=", 18) == 0) {
+    ro->instability_dwell = x;
+    return CSUB_OK;
+  }
+  if (strncmp(kv, "checkpoint_rows=", 16) && strncmp(kv, "checkpoint_wall=", 16) &&
+      strncmp(kv, "stop_on_instability=", 20) && strncmp(kv, "instability_dwell=", 18))
     fprintf(stderr, "corosub: unknown run option 'run.%.*s' (checkpoint_rows, "
-                    "checkpoint_wall)\n", (int)(eq - kv), kv);
+                    "checkpoint_wall, stop_on_instability, instability_dwell)\n",
+            (int)(eq - kv), kv);
   else
     fprintf(stderr, "corosub: run.%.*s: bad value '%s' (checkpoint_rows: a whole number "
-                    "of output rows >= 0; checkpoint_wall: seconds >= 0)\n", (int)(eq - kv),
-            kv, v);
+                    "of output rows >= 0; checkpoint_wall, instability_dwell: seconds >= 0; "
+                    "stop_on_instability: 0 or 1)\n", (int)(eq - kv), kv, v);
   return CSUB_EINPUT;
 }
 
