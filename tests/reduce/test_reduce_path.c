@@ -94,9 +94,24 @@ static double limit_load(const csub_path_problem *pb, double step0, double lambd
 }
 
 /* Reduced path of red under sign·p̄; *cross_err: ‖q(λ_C) − q_C‖/‖q_C‖ of the first reduced
- * point with λ >= λ_C (NAN if none; qc NULL: not computed). */
+ * point with λ >= λ_C (NAN if none; qc NULL: not computed); *lim_err: ‖q_lim − q_C‖/‖q_C‖
+ * of the state at the reduced path's first limit point (NAN if none).
+ * Why both: a reduced model that reproduces the full limit point C exactly (C and the
+ * critical direction in its span) reaches λ_C only AT its limit point, so whether any of
+ * its points has λ >= λ_C is decided by the rounding of the located maximum (measured on
+ * the 20 x 40 tube: 336.373345492 vs λ_C = 336.373345494 N, cross_err = NaN). The state at
+ * the reduced limit point is the quantity that says "its path passes through C". */
+static double reduced_limit_at(const csub_reduced *red, double sign, double step0, double lmax,
+                               double lc, const csub_real *qc, double *cross_err,
+                               double *lim_err);
 static double reduced_limit(const csub_reduced *red, double sign, double step0, double lmax,
                             double lc, const csub_real *qc, double *cross_err)
+{
+  return reduced_limit_at(red, sign, step0, lmax, lc, qc, cross_err, NULL);
+}
+static double reduced_limit_at(const csub_reduced *red, double sign, double step0, double lmax,
+                               double lc, const csub_real *qc, double *cross_err,
+                               double *lim_err)
 {
   const int n = csub_reduced_size(red);
   csub_reduced_path *rp = NULL;
@@ -105,10 +120,20 @@ static double reduced_limit(const csub_reduced *red, double sign, double step0, 
   if (!rp) return 0;
   const int m = (int)pb.n, nf = n - m;
   csub_real *load = malloc((size_t)m * sizeof *load), *zx = malloc((size_t)m * sizeof *zx);
+  csub_real *zl = malloc((size_t)m * sizeof *zl);
   for (int i = 0; i < m; i++) load[i] = sign * pb.load[i];
   pb.load = load;
-  track t = {.zcross = zx, .lc = lc};
+  track t = {.zcross = zx, .lc = lc, .zc = zl};
   double l = limit_load(&pb, step0, lmax, &t);
+  if (lim_err) {
+    *lim_err = NAN;
+    if (qc && t.have) {
+      double d = 0, s = 0;
+      for (int i = 0; i < m; i++)
+        d += (zl[i] - qc[nf + i]) * (zl[i] - qc[nf + i]), s += qc[nf + i] * qc[nf + i];
+      *lim_err = sqrt(d / s);
+    }
+  }
   if (cross_err) {
     *cross_err = NAN;
     if (qc && t.have_cross) {
@@ -119,7 +144,7 @@ static double reduced_limit(const csub_reduced *red, double sign, double step0, 
     }
   }
   csub_reduced_path_free(&rp);
-  free(load), free(zx);
+  free(load), free(zx), free(zl);
   return l;
 }
 
@@ -127,7 +152,7 @@ static double reduced_limit(const csub_reduced *red, double sign, double step0, 
  * reduced equilibrium residual and the extreme eigenvalues of the reduced tangent. */
 static void at_state_c(const char *name, const csub_reduced *red, csub_fe_model *fe,
                        const csub_real *zc, const csub_real *zh, double lc, csub_real *qc,
-                       double *resid)
+                       double *resid, double *sing)
 {
   const int n = csub_reduced_size(red);
   double eh = NAN, ec = NAN, em = NAN;
@@ -148,11 +173,17 @@ static void at_state_c(const char *name, const csub_reduced *red, csub_fe_model 
     for (int i = 0; i < m; i++) K[i + m * j] = K[(nf + i) + (size_t)n * (nf + j)];
   LAPACKE_dsyev(LAPACK_COL_MAJOR, 'N', 'U', m, K, m, ev);
   int nneg = 0;
-  for (int i = 0; i < m; i++) nneg += ev[i] < 0;
+  double amin = INFINITY, amax = 0;
+  for (int i = 0; i < m; i++) {
+    nneg += ev[i] < 0;
+    amin = fmin(amin, fabs(ev[i]));
+    amax = fmax(amax, fabs(ev[i]));
+  }
+  *sing = amin / amax; /* ~0: q_C is a singular equilibrium (a limit point) of the model */
   printf("test_reduce_path: %s at C: projection error (energy) %.3g at 0.5 lambda_C, %.3g at C "
          "(mass %.3g); residual |f(q_C) - lambda_C p|/|lambda_C p| = %.3g; tangent eig min "
-         "%.4g, max %.4g, negative %d of %d\n", name, eh, ec, em, *resid, ev[0], ev[m - 1],
-         nneg, m);
+         "%.4g, max %.4g, negative %d of %d, min |eig| / max |eig| %.3g\n", name, eh, ec, em,
+         *resid, ev[0], ev[m - 1], nneg, m, *sing);
   free(f), free(K), free(w), free(ev);
 }
 
@@ -285,19 +316,23 @@ int main(int argc, char **argv)
     if (c->stress != CSUB_STRESS_TIED) CHECK(neg0 == 0); /* Ā = ΦᵀKΦ: stable at rest */
     free(K0), free(ev);
     csub_real *qc = malloc((size_t)n * sizeof *qc);
-    double res = 1, cross = NAN;
+    double res = 1, cross = NAN, at_lim = NAN, sing = NAN;
     char nm[96];
     snprintf(nm, sizeof nm, "%s (n = %d)", c->name, n);
-    at_state_c(nm, m, fe, zc, zh, -lf[1], qc, &res);
+    at_state_c(nm, m, fe, zc, zh, -lf[1], qc, &res, &sing);
     /* C (of the -P path) is in model 2's span: an exact equilibrium there */
     if (c->model == 2) CHECK(res < 1e-6);
-    double l = reduced_limit(m, -1.0, 0.1 * Pb, 4 * Pb, lf[1], c->model == 2 ? qc : NULL, &cross);
+    /* with the critical direction in the span too, a singular one (Galerkin: the reduced
+     * tangent is the projection of the singular full tangent at C) */
+    if (c->model == 2 && c->critical) CHECK(sing < 1e-9);
+    double l = reduced_limit_at(m, -1.0, 0.1 * Pb, 4 * Pb, lf[1], c->model == 2 ? qc : NULL,
+                                &cross, &at_lim);
     lim[f] = l;
     double t1 = now_s();
     printf("test_reduce_path: %s (n = %d): limit load full %.5g N, reduced %s%.5g N (%+.2f %%); "
-           "reduced state at lambda_C vs q_C %.3g; operators + path %.2f s\n", c->name, n, lf[1],
-           l > 0 ? "" : "none below ", l > 0 ? l : 4 * Pb,
-           100 * ((l > 0 ? l : 4 * Pb) / lf[1] - 1), cross, t1 - t0);
+           "reduced state at lambda_C vs q_C %.3g, at its limit point vs q_C %.3g; operators + "
+           "path %.2f s\n", c->name, n, lf[1], l > 0 ? "" : "none below ", l > 0 ? l : 4 * Pb,
+           100 * ((l > 0 ? l : 4 * Pb) / lf[1] - 1), cross, at_lim, t1 - t0);
     if (c->stress == CSUB_STRESS_SPLIT && c->model == 2 && c->critical) {
       /* the mixed model 2: the 3 % criterion with a fine step (0.01 Pb: no fold jumped) */
       path_points = 2000;
@@ -308,17 +343,24 @@ int main(int argc, char **argv)
       CHECK(l > 0 && lfine > 0);
       CHECK_CLOSE(l, lf[1], 0.03, 0);
       CHECK_CLOSE(lfine, lf[1], 0.03, 0);
-      CHECK(cross < 1e-3); /* its path passes through the full model's C */
+      CHECK(at_lim < 1e-3); /* its path passes through the full model's C: its limit is C */
     }
     if (c->stress == CSUB_STRESS_CONDENSED) { /* Rayleigh–Ritz: never softer than full */
       CHECK(l == 0 || l >= lf[1] * (1 - 1e-3));
       if (c->model == 1) CHECK(l == 0 || l > 1.03 * lf[1]); /* model 1 is too stiff */
     }
     if (c->stress == CSUB_STRESS_TIED && c->model == 2) {
-      if (c->critical) { /* the seed's formulation, enriched: passes through C */
+      if (c->critical && !heavy) { /* the seed's formulation, enriched: passes through C */
         CHECK(l > 0);
         CHECK_CLOSE(l, lf[1], 0.03, 0);
-        CHECK(cross < 1e-3);
+        CHECK(at_lim < 1e-3);
+      } else if (c->critical) {
+        /* the paper-like 20 x 40 mesh: the tied model (indefinite at rest) has its own fold
+         * on the primary path BELOW C (docs/reduction.md: 492.71 N whole tube, -26.8 %, with
+         * steps that do not jump it), so its first limit is either that fold or, when a coarse
+         * step jumps it, C itself; never above C, and a limit near λ_C is C's state */
+        CHECK(l > 0 && l <= lf[1] * (1 + 1e-6));
+        if (fabs(l / lf[1] - 1) < 0.03) CHECK(at_lim < 1e-3);
       } else {
         CHECK(l > 0 && l < lf[1]); /* without the critical mode: too soft */
       }
