@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "corosub/eigen.h"
+#include "reduce/placed.h"
 #include "reduce/reduce_internal.h"
 
 #ifndef M_PI
@@ -54,6 +55,13 @@ static int m_orthonormalize(const csub_sparse *M, csub_real *U, int m, csub_real
 int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
                       const csub_index *interfaces, const csub_reduce_options *opts,
                       csub_reduced **out, csub_reduce_stats *stats)
+{
+  return red_build_placed(ctx, fe, n_interfaces, interfaces, opts, NULL, out, stats);
+}
+
+int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
+                     const csub_index *interfaces, const csub_reduce_options *opts,
+                     const csub_real body[9], csub_reduced **out, csub_reduce_stats *stats)
 {
   if (out == NULL) return CSUB_EINVAL;
   *out = NULL;
@@ -162,6 +170,7 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   if (nm > 0) {
     csub_eigen_stats es;
     rc = csub_eigen_shift_invert(ctx, A, M, 0.0, nm, keep, eval, cand, &es);
+    if (rc == CSUB_OK) rc = red_canonical_modes(ctx, fe, body, nm, eval, cand);
     if (rc) goto fail;
     for (int k = 0; k < nm; k++) {
       csub_real f = eval[k] >= 0 ? sqrt(eval[k]) / (2 * M_PI) : -sqrt(-eval[k]) / (2 * M_PI);
@@ -188,7 +197,9 @@ int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
       csub_real mu[8];
       csub_real *zc = cand + (size_t)N * (ncand + sg);
       csub_real *dst = cand + (size_t)N * (ncand + got + ncrit);
-      if ((rc = red_critical_modes(ctx, fe, fixed, zc, ncr, dst, mu))) goto fail;
+      if ((rc = red_critical_modes(ctx, fe, fixed, zc, ncr, dst, mu)) ||
+          (rc = red_canonical_modes(ctx, fe, body, ncr, mu, dst)))
+        goto fail;
       st.critical_mu[sg] = mu[0];
       for (int a = 0; a < ncr; a++) {
         csub_mode_info *ci = &cinfo[ncand + got + ncrit + a];

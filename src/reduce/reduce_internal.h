@@ -62,6 +62,14 @@ int red_pair_strains(const csub_reduced *red, csub_fe_model *fe, const csub_inde
 /** 1-flags of the stress unknowns of fe (N entries, caller frees). NULL on ENOMEM. */
 csub_index *red_stress_mask(const csub_fe_model *fe);
 
+/** Canonical orientation of k computed eigenvectors (modes, N × k, eigenvalues eval
+ *  ascending): the sign of each and the basis of each cluster of repeated eigenvalues
+ *  fixed from their components in the body axes (body: row-major rotation body → global,
+ *  NULL identity), so a rigidly placed copy of the mesh gets the placed vectors
+ *  (src/reduce/canon.c). CSUB_OK or CSUB_ENOMEM. */
+int red_canonical_modes(csub_context *ctx, const csub_fe_model *fe, const csub_real body[9],
+                        int k, const csub_real *eval, csub_real *modes);
+
 /** Wall-clock seconds (monotonic). */
 double red_now(void);
 

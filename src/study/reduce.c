@@ -10,6 +10,7 @@
 #include "corosub/reduce.h"
 #include "corosub/study.h"
 #include "io/sha256.h" /* the io room's SHA-256 (one copy in the code base) */
+#include "reduce/placed.h" /* the basis build in the mesh's body axes */
 
 int csub_study_reduced_path(const csub_model *model, int isub, char *buf, size_t size)
 {
@@ -108,6 +109,16 @@ int csub_study_reduce_key(csub_context *ctx, const csub_model *model, int isub, 
     int rc = key_file(ctx, &h, m->path);
     if (rc) return rc;
   }
+  /* the placement x -> o + R x: a rotation about an axis through every interface node
+   * keeps the interfaces' positions below but turns the mesh, and R orients the
+   * canonical natural modes (red_build_placed) */
+  const csub_real *po = m->place_origin, *pr = m->place_rotation;
+  if (m->placed)
+    key_put(&h, "placement %.17g %.17g %.17g | %.17g %.17g %.17g %.17g %.17g %.17g %.17g "
+            "%.17g %.17g", po[0], po[1], po[2], pr[0], pr[1], pr[2], pr[3], pr[4], pr[5], pr[6],
+            pr[7], pr[8]);
+  else
+    key_put(&h, "placement none");
   key_put(&h, "element %d mass_lumped %d", (int)sub->element, sub->mass_lumped);
   const csub_model_material *mat = &model->materials[sub->material_index];
   key_put(&h, "material %.17g %.17g %.17g", mat->young, mat->poisson, mat->density);
@@ -282,13 +293,15 @@ int csub_study_reduce_as(csub_context *ctx, const csub_model *model, int isub, i
     return rc;
   }
   csub_reduced *red = NULL;
+  /* the mesh's body axes orient the computed eigenvectors (a placed copy: the same q) */
+  const csub_real *body = sub->mesh.placed ? sub->mesh.place_rotation : NULL;
   if (via_tied && tied == NULL) { /* build the tied basis first and keep it */
     csub_index pts[64];
     int ni = sub->n_interfaces < 64 ? sub->n_interfaces : 64;
     for (int i = 0; i < ni; i++) pts[i] = s->node_point[sub->interfaces[i].node_index];
     csub_reduce_options ot = o;
     ot.stress = CSUB_STRESS_TIED;
-    rc = csub_reduce_build(ctx, s->fe, ni, pts, &ot, &tied, stats);
+    rc = red_build_placed(ctx, s->fe, ni, pts, &ot, body, &tied, stats);
     if (rc == CSUB_OK) rc = write_basis(ctx, tied, tstore, tkey, sub->name);
   }
   if (rc == CSUB_OK && via_tied) {
@@ -297,7 +310,7 @@ int csub_study_reduce_as(csub_context *ctx, const csub_model *model, int isub, i
     csub_index pts[64];
     int ni = sub->n_interfaces < 64 ? sub->n_interfaces : 64;
     for (int i = 0; i < ni; i++) pts[i] = s->node_point[sub->interfaces[i].node_index];
-    rc = csub_reduce_build(ctx, s->fe, ni, pts, &o, &red, stats);
+    rc = red_build_placed(ctx, s->fe, ni, pts, &o, body, &red, stats);
   }
   csub_reduced_free(&tied);
   csub_study_fe_free(&s);
