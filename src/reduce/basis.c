@@ -231,18 +231,49 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   if (nd > 0) {
     rc = csub_fe_matrix_create(fe, &A1);
     if (rc) goto fail;
+    /* ℓ √m: bounding-box diagonal of the points times the square root of the mass */
+    csub_real lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (csub_index p = 0; p < np; p++) {
+      csub_real X[3];
+      csub_fe_point_coords(fe, p, X);
+      for (int c = 0; c < 3; c++) lo[c] = fmin(lo[c], X[c]), hi[c] = fmax(hi[c], X[c]);
+    }
+    csub_real X0[3] = {0, 0, 0}, ell = 0, mass = 0;
+    for (int c = 0; c < 3; c++) ell += (hi[c] - lo[c]) * (hi[c] - lo[c]);
+    for (int c = 0; c < 3; c++) { /* rigid translation mass, largest over the directions */
+      red_rigid_field(fe, X0, c, work);
+      memcpy(work + N, work, (size_t)N * sizeof *work);
+      mass = fmax(mass, m_dot(M, work + N, work + N, work, N));
+    }
+    const csub_real dscale = sqrt(ell) * sqrt(fabs(mass));
     int made = 0;
     for (int b = 0; b < nm && made < nd; b++) {
       rc = csub_fe_cubic_matrix(fe, cand + (size_t)N * b, A1);
       if (rc) goto fail;
       for (int a = 0; a <= b && made < nd; a++) {
-        csub_sparse_matvec(A1, cand + (size_t)N * a, work);
+        const csub_real *pa = cand + (size_t)N * a;
+        csub_sparse_matvec(A1, pa, work);
         csub_real *r = rhs;
         for (csub_index i = 0; i < sub->n; i++) r[i] = -work[sub->from_sub[i]];
         if ((rc = csub_klu_solve(sub->klu, r, 1))) goto fail;
         csub_real *z = cand + (size_t)N * (ncand + made);
         memset(z, 0, (size_t)N * sizeof *z);
         for (csub_index i = 0; i < sub->n; i++) z[sub->from_sub[i]] = r[i];
+        /* a response that is round-off has no direction (the cross pair of a repeated
+         * eigenvalue: A1(φ_2)φ_1 = 0 for the two bending planes of a beam, measured
+         * 1e-10 of a real one): normalized, it would be an arbitrary, build-dependent
+         * column. Dimensionless size: ‖x‖_M ℓ √m / (‖φ_a‖_M ‖φ_b‖_M), ℓ the size of the
+         * structure, m its mass (x ~ φ²/ℓ); O(1) for a real derivative */
+        csub_real xm = sqrt(fabs(m_dot(M, z, z, work + N, N)));
+        csub_real size = xm * dscale / sqrt(fabs(m_dot(M, pa, pa, work + N, N)) *
+                                            fabs(m_dot(M, cand + (size_t)N * b,
+                                                       cand + (size_t)N * b, work + N, N)));
+        if (!(size > 1e-6)) {
+          st.n_dropped++;
+          csub_log(ctx, 2, "reduce: derivative d(phi%d)/d(eta%d) vanishes (size %.3g): "
+                   "skipped", a + 1, b + 1, size);
+          continue;
+        }
         cinfo[ncand + made] = (csub_mode_info){CSUB_MODE_DERIVATIVE, -1, -1, 0, ""};
         snprintf(cinfo[ncand + made].label, sizeof cinfo[ncand + made].label,
                  "derivative d(phi%d)/d(eta%d)", a + 1, b + 1);

@@ -6,6 +6,8 @@ csub_add_test(test_reduce_identities SOURCES test_reduce_identities.c
               LIBS csub_reduce csub_reduce_testutil LABELS unit TIMEOUT 60)
 csub_add_test(test_reduce_modes SOURCES test_reduce_modes.c
               LIBS csub_reduce csub_reduce_testutil LABELS verify TIMEOUT 60)
+csub_add_test(test_reduce_placement SOURCES test_reduce_placement.c
+              LIBS csub_reduce csub_mesh LABELS verify TIMEOUT 60)
 csub_add_test(test_reduce_path SOURCES test_reduce_path.c
               LIBS csub_reduce csub_path csub_reduce_testutil LABELS slow TIMEOUT 600)
 add_test(NAME test_reduce_path_heavy COMMAND test_reduce_path heavy
