@@ -101,10 +101,16 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   iface_dof *idof = malloc((size_t)6 * n_interfaces * sizeof *idof);
   csub_index *keep = malloc((size_t)N * sizeof *keep);
   csub_index *fixed = calloc((size_t)N, sizeof *fixed);
-  const int nm = o.natural_modes, ns = o.static_modes, nd = o.modal_derivatives;
-  const int ncr = o.critical_modes, ncand_max = nm + ns + nd + 2 * ncr;
+  /* natural modes: NM_EXTRA more are computed, so a repeated eigenvalue at the cutoff is
+   * kept whole (nm grows by up to NM_EXTRA): one vector of a 2-D eigenspace (a beam with
+   * iy = iz and an odd count) is an arbitrary mix of the two planes, out of plane in a
+   * planar problem and different for a placed copy */
+  enum { NM_EXTRA = 2 };
+  int nm = o.natural_modes;
+  const int ns = o.static_modes, nd = o.modal_derivatives;
+  const int ncr = o.critical_modes, ncand_max = nm + NM_EXTRA + ns + nd + 2 * ncr;
   csub_real *cand = malloc((size_t)N * (ncand_max > 0 ? ncand_max : 1) * sizeof *cand);
-  csub_real *eval = malloc((size_t)(nm > 0 ? nm : 1) * sizeof *eval);
+  csub_real *eval = malloc((size_t)(nm + NM_EXTRA) * sizeof *eval);
   csub_real *work = malloc((size_t)N * 2 * sizeof *work);
   csub_real *cons = NULL, *rhs = NULL;
   csub_mode_info *cinfo = calloc((size_t)(ncand_max > 0 ? ncand_max : 1), sizeof *cinfo);
@@ -169,8 +175,18 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   int ncand = 0;
   if (nm > 0) {
     csub_eigen_stats es;
-    rc = csub_eigen_shift_invert(ctx, A, M, 0.0, nm, keep, eval, cand, &es);
-    if (rc == CSUB_OK) rc = red_canonical_modes(ctx, fe, body, nm, eval, cand);
+    const int nask = nm + NM_EXTRA < sub->n - 1 ? nm + NM_EXTRA : nm;
+    rc = csub_eigen_shift_invert(ctx, A, M, 0.0, nask, keep, eval, cand, &es);
+    if (rc) goto fail;
+    int nkeep = nm; /* the cluster of eval[nm-1] extended (same tolerance as canon.c) */
+    while (nkeep < nask && fabs(eval[nkeep] - eval[nkeep - 1]) <=
+                               1e-6 * fmax(fabs(eval[nkeep]), fabs(eval[nkeep - 1])))
+      nkeep++;
+    if (nkeep > nm)
+      csub_log(ctx, 1, "reduce: natural modes = %d (%d requested: the eigenvalue of mode %d "
+               "is repeated, the eigenspace kept whole)", nkeep, nm, nm);
+    nm = nkeep;
+    rc = red_canonical_modes(ctx, fe, body, nm, eval, cand);
     if (rc) goto fail;
     for (int k = 0; k < nm; k++) {
       csub_real f = eval[k] >= 0 ? sqrt(eval[k]) / (2 * M_PI) : -sqrt(-eval[k]) / (2 * M_PI);

@@ -99,7 +99,7 @@ int csub_study_reduce_key(csub_context *ctx, const csub_model *model, int isub, 
   sha256_init(&h);
   /* version of the basis construction: bump when a change of the reduce room alters
    * the basis of the same inputs, so old cache files are rebuilt */
-  key_put(&h, "corosub-basis-key 2");
+  key_put(&h, "corosub-basis-key 3");
   const csub_mesh_spec *m = &sub->mesh;
   key_put(&h, "mesh %d %.17g %.17g %.17g %.17g %.17g %.17g %d %d %d %d %d %d", (int)m->kind,
           m->radius, m->length, m->width, m->angle, m->hole_angle,
