@@ -16,6 +16,8 @@ set_tests_properties(test_reduce_path_heavy PROPERTIES LABELS slow TIMEOUT 900)
 if(TARGET csub_study)
   csub_add_test(test_reduce_key SOURCES test_reduce_key.c LIBS csub_study csub_io
                 LABELS unit TIMEOUT 60)
+  csub_add_test(test_reduce_key_placement SOURCES test_reduce_key_placement.c
+                LIBS csub_study csub_io LABELS unit TIMEOUT 60)
 endif()
 # measure_mixed: limit loads and stability at rest of the reduced tube in every stress
 # formulation from the cached bases (a measurement tool for docs/reduction.md, no test)
