@@ -7,10 +7,10 @@
 #   corosub run models/double-pendulum.yaml
 # Why soft: with EI = 10 N m^2 the beams' first bending modes (~1.6 Hz clamped-free) are
 # close to the pendulum's own frequencies, so the elastic motion visibly changes the swing
-# (in-plane tip deflection of beam 2 in its frame ~1.6 cm over 2 s) while the moderate-
-# rotation beam model stays valid. Known defect (docs/rigid.md): beam 2 also shows an
-# out-of-plane tip displacement of ~3 mm that a planar problem should not have (0.14 mm
-# with EI = 50; 2e-11 m for the one-beam flexible pendulum at the origin).
+# (in-plane tip deflection of beam 2 in its frame ~1.65 cm over 2 s) while the moderate-
+# rotation beam model stays valid. The motion stays planar: out-of-plane tip displacement
+# 2.9e-13 m (docs/rigid.md section 6; it was 3.3 mm before the reduce room kept the
+# repeated bending pair at the mode cutoff whole: natural_modes 3 gives 4 modes, logged).
 # The rigid double pendulum is recovered with stiff beams: tests/study/test_double_pendulum.c
 # runs this file with --set EI=1e5 EA=1e8 GA=4e7 and compares both hinge angles with the
 # classical compound double pendulum (GSL odeiv2) and checks energy conservation.
