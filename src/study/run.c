@@ -424,10 +424,14 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
    * CHUNK_STEPS steps (IDA interpolates at the chunk ends; its own steps are unchanged)
    * and the sign is evaluated at every chunk end; a change of sign there ends the interval
    * early with an extra history row at that time. */
-  enum { HMED = 31, HMED_MIN = 8, CHUNK_STEPS = 100 };
+  /* the median over ALL grid rows so far (a log-spaced histogram, 20 bins per decade from
+   * 1e-12 s): a window of recent rows would follow a gradual collapse down (measured on the
+   * 12 x 24 tube: the step falls from 4e-4 to 2e-7 s over ~30 rows and a 31-row median
+   * never saw it) */
+  enum { HBINS = 280, HMED_MIN = 8, CHUNK_STEPS = 100 };
   const csub_real COLLAPSE = 1e-3;
-  csub_real hrow[HMED], hmed = 0, t_now = ro.resume ? x[X_T] : 0;
-  int n_hrow = 0;
+  long hbin[HBINS] = {0}, n_hrow = 0;
+  csub_real hmed = 0, t_now = ro.resume ? x[X_T] : 0;
   for (long k = k_start; k <= n_out; k++) {
     csub_real t = k == n_out ? t_end : (csub_real)k * dt, tr = 0;
     int early = 0; /* this row comes before the grid time: the det sign changed */
@@ -498,20 +502,14 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
       if (!reduced && dsign_last > 0) t_stable_check = q.t;
       if (!collapsed_row) det_next = q.t + t_end / 200;
     }
-    if (!early && st.last_step > 0) { /* running median of the step at the grid rows */
-      hrow[n_hrow % HMED] = st.last_step;
-      n_hrow++;
-      int m = n_hrow < HMED ? n_hrow : HMED;
-      if (m >= HMED_MIN) {
-        csub_real srt[HMED];
-        memcpy(srt, hrow, (size_t)m * sizeof *srt);
-        for (int i = 1; i < m; i++) /* insertion sort of ≤ 31 values */
-          for (int j = i; j > 0 && srt[j - 1] > srt[j]; j--) {
-            csub_real tmp = srt[j];
-            srt[j] = srt[j - 1];
-            srt[j - 1] = tmp;
-          }
-        hmed = srt[m / 2];
+    if (!early && !reduced && st.last_step > 0) { /* running median of the row steps */
+      int b = (int)floor(20 * (log10(st.last_step) + 12));
+      hbin[b < 0 ? 0 : b >= HBINS ? HBINS - 1 : b]++;
+      if (++n_hrow >= HMED_MIN) {
+        long c = 0;
+        int m = 0;
+        while (m < HBINS - 1 && (c += hbin[m]) * 2 < n_hrow) m++;
+        hmed = pow(10, (m + 0.5) / 20 - 12); /* the bin's centre: ±6 % */
       }
     }
     r0[14] = lam_last;
