@@ -13,6 +13,8 @@ typedef struct full_sub {
   csub_fe_model *fe;        /* not owned */
   csub_index n, nnz;
   csub_sparse *M;           /* fe mass in the fe pattern (owned) */
+  csub_sparse *Mnz;         /* its nonzeros only, for the products of every residual (the
+                               mixed pattern's stress rows and columns hold no mass) */
   signed char *dkind;       /* [n] 0..2 translation x,y,z; 3..5 rotation; -1 other */
   unsigned char *alg;       /* [n] 1 = massless (algebraic) */
   csub_index *tr3;          /* [3n] the point's x, y, z dofs of the same triplet (translation
@@ -73,6 +75,32 @@ static void h_add(const full_sub *s, const csub_real vel[3], const csub_real om[
     int a = (k + 1) % 3, b = (k + 2) % 3;
     out[i] += vel[k] + om[a] * X[b] - om[b] * X[a];
   }
+}
+
+/* The nonzero entries of A as a matrix of their own (set-up only). */
+static int nonzeros_copy(csub_context *ctx, const csub_sparse *A, csub_sparse **out)
+{
+  csub_index n = A->ncols, nz = 0;
+  csub_index *cp = malloc(((size_t)n + 1) * sizeof *cp);
+  csub_index *ri = malloc(((size_t)A->nnz + 1) * sizeof *ri);
+  csub_real *va = malloc(((size_t)A->nnz + 1) * sizeof *va);
+  int rc = cp && ri && va ? CSUB_OK : CSUB_ERROR(ctx, CSUB_ENOMEM, "dyn: mass copy");
+  for (csub_index c = 0; rc == CSUB_OK && c < n; c++) {
+    cp[c] = nz;
+    for (csub_index k = A->colptr[c]; k < A->colptr[c + 1]; k++)
+      if (A->values[k] != 0) {
+        ri[nz] = A->rowind[k];
+        va[nz++] = A->values[k];
+      }
+  }
+  if (rc == CSUB_OK) {
+    cp[n] = nz;
+    rc = csub_sparse_create_csc(ctx, A->nrows, n, cp, ri, va, out);
+  }
+  free(cp);
+  free(ri);
+  free(va);
+  return rc;
 }
 
 static csub_index full_n(const void *self) { return ((const full_sub *)self)->n; }
@@ -346,8 +374,8 @@ static int full_forces(void *self, const csub_dyn_frame_state *fr, const csub_re
   int rc = csub_fe_internal_force(s->fe, q, f);
   if (rc) return rc;
   velocities(s, fr, q, v, vdot);
-  csub_sparse_matvec(s->M, s->w, s->Mw);
-  csub_sparse_matvec(s->M, s->acc, s->Macc);
+  csub_sparse_matvec(s->Mnz, s->w, s->Mw);
+  csub_sparse_matvec(s->Mnz, s->acc, s->Macc);
   s_apply(s, fr->omega, s->Mw, s->tmp);
   for (csub_index i = 0; i < s->n; i++) f[i] += s->Macc[i] + s->tmp[i];
   if (Ldot) momentum(s, q, v, s->Mw, s->Macc, Ldot);
@@ -402,7 +430,7 @@ static int full_energies(void *self, const csub_dyn_frame_state *fr, const csub_
 {
   full_sub *s = self;
   velocities(s, fr, q, v, NULL);
-  csub_sparse_matvec(s->M, s->w, s->Mw);
+  csub_sparse_matvec(s->Mnz, s->w, s->Mw);
   if (kinetic) {
     csub_real t = 0;
     for (csub_index i = 0; i < s->n; i++) t += s->w[i] * s->Mw[i];
@@ -424,7 +452,7 @@ static int full_body_force(void *self, const csub_real g[3], csub_real *f)
 {
   full_sub *s = self;
   for (csub_index i = 0; i < s->n; i++) s->tmp[i] = (s->dkind[i] >= 0 && s->dkind[i] < 3) ? g[s->dkind[i]] : 0;
-  csub_sparse_matvec(s->M, s->tmp, f);
+  csub_sparse_matvec(s->Mnz, s->tmp, f);
   return CSUB_OK;
 }
 
@@ -442,6 +470,7 @@ static void full_destroy(void *self)
   full_sub *s = self;
   if (s == NULL) return;
   csub_sparse_free(&s->M);
+  csub_sparse_free(&s->Mnz);
   free(s->dkind);
   free(s->alg);
   free(s->tr3);
@@ -537,6 +566,7 @@ int csub_dyn_sub_full_create(csub_context *ctx, csub_fe_model *fe, const csub_re
   rc = csub_fe_matrix_create(fe, &s->M);
   if (rc) goto fail;
   rc = csub_fe_mass(fe, s->M);
+  if (rc == CSUB_OK) rc = nonzeros_copy(ctx, s->M, &s->Mnz);
   if (rc) goto fail;
   rc = CSUB_ENOMEM;
   s->nnz = s->M->nnz;
