@@ -201,7 +201,8 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   csub_run_options ro;
   if (ropt) ro = *ropt;
   else csub_run_options_default(&ro);
-  if (csub_study_run_multibody_applies(model)) return csub_study_run_multibody(ctx, model, dir);
+  if (csub_study_run_multibody_applies(model))
+    return csub_study_run_multibody_ex(ctx, model, dir, &ro);
   run_setup rs;
   int rc = check_model(ctx, model, &rs);
   if (rc) return rc;
