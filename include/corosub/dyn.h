@@ -105,8 +105,9 @@ typedef struct csub_dyn_options {
                                the mixed elements, on the displacement rows), which after
                                condensation is exactly β K_lin u̇ (docs/dynamics.md §4e).
                                With α or β > 0 the state gains the dissipated energy D
-                               (y[2n+1], D' = u̇ᵀ C u̇; reduced kind exact, full kind: the
-                               α part and the uu block only). linear_solver 1 refuses β > 0. */
+                               (y[2n+1], D' = u̇ᵀ C u̇ including, for the full kind, the
+                               stress-row Kelvin–Voigt part β u̇ᵀK_σu̇). linear_solver 1
+                               refuses β > 0. */
   int tangent_root;       /**< 1: root function on the lowest eigenvalue λ_1 of the reduced
                                tangent (reduced systems only, csub_dyn_tangent_eig); IDA
                                locates its sign changes (CSUB_DYN_TANGENT_CROSSING) [0] */
@@ -249,7 +250,9 @@ CSUB_API int csub_dyn_checkpoint_write(csub_dyn *dyn, const char *path, const cs
  * Restart from a checkpoint written by csub_dyn_checkpoint_write for a system of the
  * same size: sets (t, y, y') and re-initializes IDA there (IDAReInit, no new consistent
  * initial condition: the stored state already is one); the counters continue from the
- * stored ones.
+ * stored ones. Format 2 files also restore which coordinates are algebraic, so a run
+ * checkpointed after its switch to all-dynamic coordinates resumes dynamic
+ * (docs/dynamics.md §4b).
  * @param extra     receives the caller values (up to max_extra)
  * @param n_extra   receives their number (may be NULL)
  * @return CSUB_OK; CSUB_EIO (unreadable); CSUB_EINPUT (not a checkpoint, another size,

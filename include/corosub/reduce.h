@@ -384,7 +384,8 @@ struct csub_model;
  * Key of the reduced basis of substructure `isub`: SHA-256 (64 hex digits) of exactly
  * what the basis depends on — the substructure's mesh spec (and the bytes of a gmsh
  * file), element family, mass lumping, material (E, ν, ρ), thickness or beam section,
- * boundary conditions, interfaces (node set and reference point), the point masses on
+ * boundary conditions, the mesh placement (origin and rotation, so a rotated copy is
+ * never mistaken for the original), interfaces (node set and reference point), the point masses on
  * the interface nodes, the resolved reduction options (counts, d_factor, stress,
  * critical_modes; `full` as model 1) and the basis load case (sign, factor, the items
  * acting on this substructure). NOT motions, joints, solver settings, outputs, damping,
