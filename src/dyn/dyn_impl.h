@@ -34,6 +34,7 @@ struct csub_dyn {
   csub_sparse *Kt;           /* full: Kq at c_j = 0 in the kind's pattern */
   csub_real *Dt;             /* [nnzP] scratch for its Dv (d->Dv is the linear solver's) */
   csub_klu *klu_t;
+  csub_klu_schur *schur_t;   /* instead of klu_t when the stresses form element blocks */
   int det0;                  /* sign of det at rest (full), 0 = not yet */
   int nroots, root_tip, root_tangent; /* IDA root functions and their slots (-1 none) */
   csub_index *diagTL, *diagTR, *diagBR; /* [n] */

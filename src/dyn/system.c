@@ -396,6 +396,7 @@ void csub_dyn_free(csub_dyn **dp)
   csub_sparse_free(&d->Kt);
   free(d->Dt);
   csub_klu_free(&d->klu_t);
+  csub_klu_schur_free(&d->schur_t);
   free(d->f);
   free(d->fext);
   free(d->Kq);
@@ -404,6 +405,17 @@ void csub_dyn_free(csub_dyn **dp)
   free(d->F);
   free(d);
   *dp = NULL;
+}
+
+/* Factor the full tangent in d->Kt and take its determinant's sign. */
+static int tangent_det(csub_dyn *d, int *sign, double *lad)
+{
+  if (d->schur_t) {
+    int rc = csub_klu_schur_factor(d->schur_t, d->Kt);
+    return rc ? rc : csub_klu_schur_det_sign(d->schur_t, sign, lad);
+  }
+  int rc = csub_klu_factor(d->klu_t, d->Kt);
+  return rc ? rc : csub_klu_det_sign(d->klu_t, sign, lad);
 }
 
 /* Tangent stability at the output state (dyn.h): reduced λ_1 by dsygv, full det sign by KLU. */
@@ -430,7 +442,14 @@ int csub_dyn_tangent_eig(csub_dyn *d, csub_real *lowest, int *det_sign)
     rc = csub_sparse_create_csc(d->ctx, d->n, d->n, d->Pcol, d->Prow, NULL, &d->Kt);
     if (rc == CSUB_OK && (d->Dt = malloc((size_t)d->nnzP * sizeof *d->Dt)) == NULL)
       rc = CSUB_ENOMEM;
-    if (rc == CSUB_OK) rc = csub_klu_create(d->ctx, d->Kt, &d->klu_t);
+    /* the mixed tangent is a saddle-point matrix: with its element stress blocks
+     * condensed (det K = det A_σσ · det S) the factorization is several times cheaper */
+    csub_index largest = 0, blocks = 0;
+    if (rc == CSUB_OK) rc = csub_klu_schur_largest_block(d->Kt, d->alg, &largest, &blocks);
+    if (rc == CSUB_OK && blocks >= 2 && largest <= 32)
+      rc = csub_klu_schur_create(d->ctx, d->Kt, d->alg, 32, &d->schur_t);
+    else if (rc == CSUB_OK)
+      rc = csub_klu_create(d->ctx, d->Kt, &d->klu_t);
     if (rc) return rc;
   }
   int sg = 0;
@@ -440,13 +459,11 @@ int csub_dyn_tangent_eig(csub_dyn *d, csub_real *lowest, int *det_sign)
     memset(&f0, 0, sizeof f0);
     memset(d->dq, 0, (size_t)d->ny * sizeof *d->dq);
     rc = d->kind->jacobian(d->sub, &f0, d->dq, d->dq + d->n, 0, d->Kt->values, d->Dt);
-    if (rc == CSUB_OK) rc = csub_klu_factor(d->klu_t, d->Kt);
-    if (rc == CSUB_OK) rc = csub_klu_det_sign(d->klu_t, &d->det0, &lad);
+    if (rc == CSUB_OK) rc = tangent_det(d, &d->det0, &lad);
     if (rc) return rc;
   }
   rc = d->kind->jacobian(d->sub, &fr, y, y + d->n, 0, d->Kt->values, d->Dt);
-  if (rc == CSUB_OK) rc = csub_klu_factor(d->klu_t, d->Kt);
-  if (rc == CSUB_OK) rc = csub_klu_det_sign(d->klu_t, &sg, &lad);
+  if (rc == CSUB_OK) rc = tangent_det(d, &sg, &lad);
   if (rc == CSUB_ESINGULAR) sg = 0, rc = CSUB_OK;
   if (rc) return rc;
   if (det_sign) *det_sign = sg * d->det0;
