@@ -23,6 +23,7 @@
  *                  [--stress tied|condensed] [--critical K] [--natural N] [--static S]
  *                  [--stiff quasistatic|filter] [--cut auto|none|HZ] [--trace]
  *                  [--probe FILE T0 T1] [--set name=value]... [--compare-uncondensed]
+ *                  [--linear-solver 0|1|2]
  * Every --mesh (default 8x12) runs model 2 and the full model of models/tube.yaml at the
  * model file's tolerances, side by side. Model 2's basis: `run` (default) = the one
  * `corosub run` uses (csub_study_reduce and its cache); `api` (implied by --stress,
@@ -305,6 +306,7 @@ int main(int argc, char **argv)
     else if (strcmp(a, "--mesh") == 0 && n_mesh < 8) meshes[n_mesh++] = v;
     else if (strcmp(a, "--set") == 0 && n_sets < 12) sets[n_sets++] = v;
     else if (strcmp(a, "--only") == 0) only = v;
+    else if (strcmp(a, "--linear-solver") == 0) bo.linear_solver = atoi(v);
     else if (strcmp(a, "--critical") == 0) bo.critical = atoi(v), bo.api = 1;
     else if (strcmp(a, "--basis") == 0) bo.api = strcmp(v, "run") != 0;
     else if (strcmp(a, "--stiff") == 0) bo.qs = strcmp(v, "filter") != 0;

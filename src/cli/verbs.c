@@ -7,6 +7,7 @@
 
 int cli_verb_run(csub_context *ctx, const cli_args *args); /* verb_run.c (dyn room) */
 int cli_verb_stiffness(csub_context *ctx, const cli_args *args); /* verb_stiffness.c */
+int cli_verb_accuracy(csub_context *ctx, const cli_args *args);  /* verb_accuracy.c */
 int cli_verb_plot(csub_context *ctx, const cli_args *args);      /* verb_plot.c */
 
 const cli_verb cli_verbs[] = {
@@ -73,6 +74,16 @@ const cli_verb cli_verbs[] = {
      "stiffness_modes, stiffness_rate_max [rad/s], stiffness_method (auto, gyroscopic,\n"
      "symmetric). Writes stiffness_<kind>.csv and summary.json (docs/stiffness.md).\n",
      NULL, cli_verb_stiffness},
+    {"accuracy", "adaptive-step accuracy benchmark (IDA vs generalized-alpha)",
+     "Work-precision study of the model's maneuver (docs/accuracy.md): IDA at relative\n"
+     "tolerances 1e-2 ... 1e-8 and fixed-step generalized-alpha (rho_inf 0.9) with\n"
+     "1, 2, 4, 8 steps per sample against a tight IDA reference (rtol 1e-10). Errors of\n"
+     "the tip history and of the final state vs wall time, steps, residual and Jacobian\n"
+     "evaluations. Writes accuracy.csv, reference.csv and summary.json; `corosub plot\n"
+     "DIR` draws work_precision.png. To start every run from a saved state (e.g. just\n"
+     "before a bifurcation), declare the model parameter accuracy_start_checkpoint\n"
+     "(the path of a checkpoint.bin written by `corosub run --checkpoint-every`).\n",
+     NULL, cli_verb_accuracy},
     {"plot", "PNG figures of result folders (gnuplot)",
      "Draws DIR/<figure>.png from the tables DIR holds: path.png (load vs tip\n"
      "deflection), history.png, energy.png, participation.png (eta_* columns),\n"

@@ -44,6 +44,10 @@ contains err "bad.yaml:4:" "error names file and line"
 [ -e "$tmp/res" ] && { echo "FAIL: output written for bad input"; fail=1; } || echo "ok: nothing written for bad input"
 expect 2 "unknown parameter in --set" -- "$exe" check models/tube.yaml --set n_cric=4
 contains err "n_circ" "did-you-mean for --set"
+expect 0 "accuracy verb help" -- "$exe" accuracy --help
+contains out "generalized-alpha" "accuracy help names the reference integrator"
+expect 2 "accuracy on a bad file" -- "$exe" accuracy "$tmp/bad.yaml" -o "$tmp/acc"
+[ -e "$tmp/acc" ] && { echo "FAIL: accuracy wrote output for bad input"; fail=1; } || echo "ok: accuracy wrote nothing for bad input"
 expect 2 "missing file" -- "$exe" check "$tmp/none.yaml"
 contains err "none.yaml" "missing file named"
 exit $fail
