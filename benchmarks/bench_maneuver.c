@@ -22,7 +22,7 @@
  *   bench_maneuver [--t-end S] [--mesh CxA]... [--only full|model2] [--basis run|api]
  *                  [--stress tied|condensed] [--critical K] [--natural N] [--static S]
  *                  [--stiff quasistatic|filter] [--cut auto|none|HZ] [--trace]
- *                  [--probe FILE T0 T1] [--set name=value]... [--compare-uncondensed]
+ *                  [--probe FILE T0 T1] [--set name=value]... [--compare-solvers]
  *                  [--linear-solver 0|1|2]
  * Every --mesh (default 8x12) runs model 2 and the full model of models/tube.yaml at the
  * model file's tolerances, side by side. Model 2's basis: `run` (default) = the one
@@ -35,8 +35,8 @@
  * --trace prints, every 0.05 s, the step size, the coordinates that dominate IDA's weighted
  * local error estimate and the tangent's extreme frequencies; --probe writes the relative
  * velocity field every 1e-4 s between T0 and T1 into FILE-model2.csv / FILE-full.csv;
- * --compare-uncondensed runs the full model a second time with the element stresses left
- * in the KLU matrix (csub_dyn_options.linear_solver 2) and prints the speed ratio.
+ * --compare-solvers runs the full model again with linear_solver 3 (COLAMD, the earlier
+ * default) and 2 (element stresses condensed) and prints the wall-time ratios.
  */
 
 static double now(void)
@@ -59,7 +59,8 @@ typedef struct bench_opts {
   double probe_t0, probe_t1; /* > 0: velocity field samples every 1e-4 s into probe_file */
   const char *probe_file;
   int linear_solver; /* csub_dyn_options.linear_solver of the full model */
-  int compare_ls;    /* --compare-uncondensed: the full model with linear_solver 2 as well */
+  int compare_ls;    /* --compare-solvers: the full model with linear_solver 3 (COLAMD) and 2
+                        (stresses condensed) as well */
 } bench_opts;
 
 enum { N_OUT = 600 };
@@ -296,7 +297,7 @@ int main(int argc, char **argv)
       bo.trace = 1;
       continue;
     }
-    if (strcmp(a, "--compare-uncondensed") == 0) {
+    if (strcmp(a, "--compare-solvers") == 0) {
       bo.compare_ls = 1;
       continue;
     }
@@ -359,16 +360,20 @@ int main(int argc, char **argv)
       print(meshes[m], "full", &rf, ctx);
     }
     if (rc == CSUB_OK && bo.compare_ls && strcmp(only, "model2") != 0) {
-      /* the same full model with the stresses left in the KLU matrix (linear_solver 2) */
-      double wall_c = rf.wall, peak_c = rf.tmax;
-      bench_opts bu = bo;
-      bu.linear_solver = 2;
-      result ru = run_one(ctx, model, NULL, &bu);
-      print(meshes[m], "full-uncondensed", &ru, ctx);
-      if (ru.rc == CSUB_OK && rf.rc == CSUB_OK)
-        printf("bench_maneuver: %s: speedup_condensed_over_uncondensed = %.2f (peak %+.2e rel)\n",
-               meshes[m], ru.wall / wall_c, (ru.tmax - peak_c) / peak_c);
-      fails += ru.rc != CSUB_OK;
+      /* the same full model with the other orderings / condensation of csub_dyn_options */
+      static const int other[2] = {3, 2};
+      static const char *const name[2] = {"full-colamd", "full-condensed"};
+      double wall_0 = rf.wall, peak_0 = rf.tmax;
+      for (int s = 0; s < 2; s++) {
+        bench_opts bu = bo;
+        bu.linear_solver = other[s];
+        result ru = run_one(ctx, model, NULL, &bu);
+        print(meshes[m], name[s], &ru, ctx);
+        if (ru.rc == CSUB_OK && rf.rc == CSUB_OK)
+          printf("bench_maneuver: %s: wall_%s_over_default = %.2f (peak %+.2e rel)\n", meshes[m],
+                 name[s], ru.wall / wall_0, (ru.tmax - peak_0) / peak_0);
+        fails += ru.rc != CSUB_OK;
+      }
     }
     if (rc) printf("bench_maneuver: %s: error = %s\n", meshes[m], csub_context_last_error(ctx));
     if (r2.wall > 0 && rf.wall > 0) {

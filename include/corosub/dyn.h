@@ -86,11 +86,13 @@ typedef struct csub_dyn_options {
   csub_real gravity[3];   /**< gravity, global axes [m/s²] (zeros: none) */
   int linear_solver;      /**< 0: csub_klu as a SUNDIALS linear solver (symbolic analysis
                                once, klu_refactor, fresh factorization only when the pivots
-                               degrade; default), with the element-local algebraic blocks
+                               degrade; AMD ordering; default); 1: SUNLinSol_KLU, which
+                               re-factors from scratch whenever rcond < 4e-11 (every setup
+                               on shells); 2: as 0 with the element-local algebraic blocks
                                (mixed element stresses) condensed before KLU
-                               (csub_klu_schur) when there are such blocks; 1: SUNLinSol_KLU,
-                               which re-factors from scratch whenever rcond < 4e-11 (every
-                               setup on shells); 2: as 0 without the condensation */
+                               (csub_klu_schur): cheaper factorizations, but ill-conditioned
+                               on thin shells (IDA's error test may stall, docs/dynamics.md);
+                               3: as 0 with COLAMD (the ordering of earlier versions) */
   csub_real share;        /**< modelled fraction of the structure (½ for a half model by
                                symmetry); torque and work are divided by it [1] */
   csub_real min_step;     /**< smallest step [s] (IDASetMinStep), 0 = none */

@@ -49,9 +49,9 @@ struct csub_dyn {
   N_Vector y, yp, id;
   SUNMatrix A;
   SUNLinearSolver LS;
-  csub_klu *klu;             /* our KLU on the reduced matrix (linear_solver 2, or 0 without
-                                local algebraic blocks) */
-  csub_klu_schur *schur;     /* linear_solver 0 with element-local algebraic blocks: KLU on
+  csub_klu *klu;             /* our KLU on the reduced matrix (linear_solver 0 and 3; 2
+                                without local algebraic blocks) */
+  csub_klu_schur *schur;     /* linear_solver 2 with element-local algebraic blocks: KLU on
                                 the matrix with those blocks condensed (linsol.c) */
   csub_sparse *R;            /* reduced n × n iteration matrix Kq + c_j Dv (kind's pattern) */
   csub_real *xr;             /* [n] reduced right-hand side */

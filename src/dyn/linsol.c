@@ -31,23 +31,32 @@ static void reduced_values(csub_dyn *d)
     }
 }
 
-/* Element stress blocks are condensed before KLU (csub_klu_schur) when the algebraic
- * unknowns form at least two separate blocks of at most this many unknowns: the full
- * mixed fe kinds (5 membrane stresses per shell element, 1 axial force per beam
- * element). On the 20×40 half tube: 4683 instead of 8683 KLU unknowns (docs/la.md). */
+/* linear_solver 2 condenses the element stress blocks before KLU (csub_klu_schur) when
+ * the algebraic unknowns form at least two separate blocks of at most this many unknowns
+ * (5 membrane stresses per shell element, 1 axial force per beam element). */
 #define SCHUR_MAX_BLOCK 32
 
-/* KLU on R or on R with its local algebraic blocks condensed (linear_solver 0 / 2). */
+/* KLU on R with AMD (linear_solver 0, the default) or COLAMD (3), or on R with its local
+ * algebraic blocks condensed (2). Why AMD and the stresses kept: on the 20×40 half tube
+ * AMD gives 1.12 M entries in L+U and 0.12 Gflop per factorization against COLAMD's
+ * 2.59 M and 0.41 Gflop, and the 0–3 s maneuver runs in 88 s (6 395 steps). Condensing
+ * the stresses cuts that to 0.90 M / 0.11 Gflop, but the displacement-only Schur
+ * complement of a thin shell is ill-conditioned (membrane stiffness ≫ bending + c_j M):
+ * on the same run IDA's error test then failed on every second step after 2.15 s
+ * (12 878 steps, 870 s). docs/dynamics.md. */
 static int create_factorization(csub_dyn *d)
 {
   csub_index largest = 0, blocks = 0;
   int rc = CSUB_OK;
-  if (d->opts.linear_solver == 0)
+  if (d->opts.linear_solver == 2)
     rc = csub_klu_schur_largest_block(d->R, d->alg, &largest, &blocks);
   if (rc) return rc;
   if (blocks >= 2 && largest <= SCHUR_MAX_BLOCK)
     return csub_klu_schur_create(d->ctx, d->R, d->alg, SCHUR_MAX_BLOCK, &d->schur);
-  return csub_klu_create(d->ctx, d->R, &d->klu);
+  return csub_klu_create_ordered(d->ctx, d->R,
+                                 d->opts.linear_solver == 3 ? CSUB_KLU_ORDERING_COLAMD
+                                                            : CSUB_KLU_ORDERING_AMD,
+                                 &d->klu);
 }
 
 /* The values are already in d->J (the Jacobian callback fills it). */

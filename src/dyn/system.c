@@ -294,7 +294,7 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
       goto fail;
     }
     if (d->opts.damping_beta > 0 && d->opts.linear_solver == 1) {
-      rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: beta damping needs linear_solver 0 or 2");
+      rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: beta damping needs linear_solver 0, 2 or 3");
       goto fail;
     }
     if ((rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, d->opts.damping_beta)))
