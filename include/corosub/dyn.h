@@ -96,6 +96,13 @@ typedef struct csub_dyn_options {
   csub_real share;        /**< modelled fraction of the structure (½ for a half model by
                                symmetry); torque and work are divided by it [1] */
   csub_real min_step;     /**< smallest step [s] (IDASetMinStep), 0 = none */
+  csub_real nonlin_conv_coef; /**< Newton convergence test: the iteration error must fall
+                               below this × the local error tolerance (IDASetNonlinConvCoef)
+                               [0.05; IDA's own default 0.33]. With 0.33 the full tube
+                               models stalled after the hub reached constant rate (14×24:
+                               step 1e-5 s at t = 2.15 s, error-test failures on every
+                               second step, the unconverged Newton noise seen by the error
+                               estimate); 0.05: 0–3 s in 6 265 steps (docs/dynamics.md) */
   csub_real dcj_lsetup;   /**< relative change of c_j that triggers a new Jacobian and KLU
                                refactorization (IDASetDeltaCjLSetup) [IDA's 0.25]; a larger
                                value means fewer Jacobians (docs/dynamics.md §6) */

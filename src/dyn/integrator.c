@@ -127,6 +127,8 @@ int csub_dyn_ida_setup(csub_dyn *d)
   if (f == IDA_SUCCESS) f = IDASetSuppressAlg(d->ida, SUNTRUE);
   if (f == IDA_SUCCESS) f = IDASetMaxNumSteps(d->ida, d->opts.max_steps);
   if (f == IDA_SUCCESS) f = IDASetMaxOrd(d->ida, d->opts.max_order);
+  if (f == IDA_SUCCESS && d->opts.nonlin_conv_coef > 0)
+    f = IDASetNonlinConvCoef(d->ida, d->opts.nonlin_conv_coef);
   if (f == IDA_SUCCESS && d->opts.max_step > 0) f = IDASetMaxStep(d->ida, d->opts.max_step);
   if (f == IDA_SUCCESS && d->opts.min_step > 0) f = IDASetMinStep(d->ida, d->opts.min_step);
   if (f == IDA_SUCCESS && d->opts.dcj_lsetup > 0)

@@ -16,6 +16,7 @@ void csub_dyn_options_default(csub_dyn_options *o)
   o->tip_point = -1;
   o->share = 1;
   o->max_order = 2;
+  o->nonlin_conv_coef = 0.05;
 }
 
 csub_index csub_dyn_n_coords(const csub_dyn *d) { return d ? d->n : 0; }
