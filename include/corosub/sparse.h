@@ -116,6 +116,15 @@ CSUB_API int csub_sparse_create_csc(csub_context *ctx, csub_index nrows, csub_in
                                     const csub_index *colptr, const csub_index *rowind,
                                     const csub_real *values, csub_sparse **out);
 
+/**
+ * New matrix holding only A's nonzero entries (pattern and values copied): for the
+ * products of a matrix whose assembly pattern is much wider than its values (e.g. the
+ * mass or linear stiffness of a mixed model in the pattern of its tangent).
+ * @return CSUB_OK, CSUB_EINVAL, CSUB_ENOMEM
+ */
+CSUB_API int csub_sparse_create_nonzeros(csub_context *ctx, const csub_sparse *A,
+                                         csub_sparse **out);
+
 /** New matrix with A's pattern (copied) and zero values. Returns CSUB_OK, CSUB_EINVAL, CSUB_ENOMEM. */
 CSUB_API int csub_sparse_create_like(csub_context *ctx, const csub_sparse *A, csub_sparse **out);
 

@@ -77,32 +77,6 @@ static void h_add(const full_sub *s, const csub_real vel[3], const csub_real om[
   }
 }
 
-/* The nonzero entries of A as a matrix of their own (set-up only). */
-static int nonzeros_copy(csub_context *ctx, const csub_sparse *A, csub_sparse **out)
-{
-  csub_index n = A->ncols, nz = 0;
-  csub_index *cp = malloc(((size_t)n + 1) * sizeof *cp);
-  csub_index *ri = malloc(((size_t)A->nnz + 1) * sizeof *ri);
-  csub_real *va = malloc(((size_t)A->nnz + 1) * sizeof *va);
-  int rc = cp && ri && va ? CSUB_OK : CSUB_ERROR(ctx, CSUB_ENOMEM, "dyn: mass copy");
-  for (csub_index c = 0; rc == CSUB_OK && c < n; c++) {
-    cp[c] = nz;
-    for (csub_index k = A->colptr[c]; k < A->colptr[c + 1]; k++)
-      if (A->values[k] != 0) {
-        ri[nz] = A->rowind[k];
-        va[nz++] = A->values[k];
-      }
-  }
-  if (rc == CSUB_OK) {
-    cp[n] = nz;
-    rc = csub_sparse_create_csc(ctx, A->nrows, n, cp, ri, va, out);
-  }
-  free(cp);
-  free(ri);
-  free(va);
-  return rc;
-}
-
 static csub_index full_n(const void *self) { return ((const full_sub *)self)->n; }
 static int full_alg(const void *self, csub_index i) { return ((const full_sub *)self)->alg[i]; }
 
@@ -566,7 +540,7 @@ int csub_dyn_sub_full_create(csub_context *ctx, csub_fe_model *fe, const csub_re
   rc = csub_fe_matrix_create(fe, &s->M);
   if (rc) goto fail;
   rc = csub_fe_mass(fe, s->M);
-  if (rc == CSUB_OK) rc = nonzeros_copy(ctx, s->M, &s->Mnz);
+  if (rc == CSUB_OK) rc = csub_sparse_create_nonzeros(ctx, s->M, &s->Mnz);
   if (rc) goto fail;
   rc = CSUB_ENOMEM;
   s->nnz = s->M->nnz;

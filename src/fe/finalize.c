@@ -106,32 +106,6 @@ void fe_matvec_lin(const csub_fe_model *m, const csub_real *x, csub_real *y)
   else fe_matvec(m, m->Alin, x, y);
 }
 
-/* A_lin's nonzeros as their own CSC matrix (built once, after assembly). */
-static int compress_linear(csub_fe_model *m)
-{
-  csub_index *cp = malloc(((size_t)m->n + 1) * sizeof *cp), nz = 0;
-  if (cp == NULL) return CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: compressed A_lin");
-  cp[0] = 0;
-  for (csub_index c = 0; c < m->n; c++) {
-    for (csub_index k = m->colptr[c]; k < m->colptr[c + 1]; k++) nz += m->Alin[k] != 0.0;
-    cp[c + 1] = nz;
-  }
-  csub_index *ri = malloc(((size_t)nz + 1) * sizeof *ri);
-  csub_real *va = malloc(((size_t)nz + 1) * sizeof *va);
-  int rc = ri && va ? CSUB_OK : CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: compressed A_lin");
-  for (csub_index c = 0, q = 0; rc == CSUB_OK && c < m->n; c++)
-    for (csub_index k = m->colptr[c]; k < m->colptr[c + 1]; k++)
-      if (m->Alin[k] != 0.0) {
-        ri[q] = m->rowind[k];
-        va[q++] = m->Alin[k];
-      }
-  if (rc == CSUB_OK) rc = csub_sparse_create_csc(m->ctx, m->n, m->n, cp, ri, va, &m->Alin_nz);
-  free(cp);
-  free(ri);
-  free(va);
-  return rc;
-}
-
 /* Add an element matrix (already transformed) into values V through the scatter map. */
 void fe_scatter_matrix(const csub_fe_model *m, csub_index e, const csub_real *Ae, csub_real *V)
 {
@@ -408,7 +382,8 @@ int csub_fe_model_finalize(csub_fe_model *m)
   if ((rc = build_element_maps(m)) || (rc = alloc_workspaces(m)) || (rc = assemble_constant(m)))
     return rc;
   assemble_points(m);
-  if ((rc = compress_linear(m))) return rc;
+  /* A_lin's nonzeros as their own matrix for the products of every residual */
+  if ((rc = csub_sparse_create_nonzeros(m->ctx, m->Alin_s, &m->Alin_nz))) return rc;
   m->finalized = 1;
   csub_log(m->ctx, 2, "fe: unknowns = %lld, nnz = %lld, elements = %lld, rigid_sections = %lld",
            (long long)m->n, (long long)m->nnz, (long long)m->n_elem, (long long)m->n_ref);

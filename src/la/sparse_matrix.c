@@ -62,6 +62,32 @@ int csub_sparse_create_csc(csub_context *ctx, csub_index nrows, csub_index ncols
   return CSUB_OK;
 }
 
+int csub_sparse_create_nonzeros(csub_context *ctx, const csub_sparse *A, csub_sparse **out)
+{
+  if (A == NULL || out == NULL) return CSUB_ERROR(ctx, CSUB_EINVAL, "sparse: NULL argument");
+  csub_index n = A->ncols, nz = 0;
+  csub_index *cp = malloc(((size_t)n + 1) * sizeof *cp);
+  csub_index *ri = malloc(((size_t)A->nnz + 1) * sizeof *ri);
+  csub_real *va = malloc(((size_t)A->nnz + 1) * sizeof *va);
+  int rc = cp && ri && va ? CSUB_OK : CSUB_ERROR(ctx, CSUB_ENOMEM, "sparse: nonzero copy");
+  for (csub_index c = 0; rc == CSUB_OK && c < n; c++) {
+    cp[c] = nz;
+    for (csub_index k = A->colptr[c]; k < A->colptr[c + 1]; k++)
+      if (A->values[k] != 0) {
+        ri[nz] = A->rowind[k];
+        va[nz++] = A->values[k];
+      }
+  }
+  if (rc == CSUB_OK) {
+    cp[n] = nz;
+    rc = csub_sparse_create_csc(ctx, A->nrows, n, cp, ri, va, out);
+  }
+  free(cp);
+  free(ri);
+  free(va);
+  return rc;
+}
+
 int csub_sparse_create_like(csub_context *ctx, const csub_sparse *A, csub_sparse **out)
 {
   if (out == NULL || A == NULL)

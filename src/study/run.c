@@ -11,6 +11,7 @@
 #include "corosub/reduce.h"
 #include "corosub/rigid.h"
 #include "corosub/so3.h"
+#include "study/study_impl.h"
 #include "corosub/study.h"
 #include "dyn/modal.h"
 
@@ -124,39 +125,6 @@ static csub_real tip_measure(const run_setup *rs, const csub_real u[3])
 {
   if (rs->component >= 0 && rs->component < 3) return fabs(u[rs->component]);
   return sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-}
-
-/* Rows of the earlier history (moved to `old`) with time ≤ t_stop, copied into the new
- * table on resume. Stops at the first row that does not parse. */
-static int copy_history(csub_context *ctx, const char *old, int ncol, csub_real t_stop,
-                        csub_table *table, csub_real *row)
-{
-  FILE *f = fopen(old, "r");
-  if (f == NULL) {
-    csub_log(ctx, 1, "run: warning = no earlier history: the resumed history.csv starts at "
-                     "the checkpoint");
-    return CSUB_OK;
-  }
-  static char line[65536];
-  int rc = CSUB_OK;
-  long rows = 0;
-  if (fgets(line, sizeof line, f) != NULL) /* header */
-    while (rc == CSUB_OK && fgets(line, sizeof line, f) != NULL) {
-      char *p = line, *e = NULL;
-      int c = 0;
-      for (; c < ncol; c++) {
-        row[c] = strtod(p, &e);
-        if (e == p) break;
-        p = e;
-        while (*p == ',' || *p == ' ') p++;
-      }
-      if (c < ncol || row[0] > t_stop * (1 + 1e-12) + 1e-15) break;
-      rc = csub_table_row(table, row);
-      rows++;
-    }
-  fclose(f);
-  csub_log(ctx, 1, "run: resumed_history_rows = %ld (from %s)", rows, old);
-  return rc;
 }
 
 void csub_run_options_default(csub_run_options *o)
@@ -358,27 +326,12 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   }
   char moved[4200];
   snprintf(moved, sizeof moved, "%s/history.resumed-from.csv", dir);
-  if (ro.resume) { /* move the earlier history aside before the new table opens */
-    char src[4200];
-    remove(moved);
-    snprintf(src, sizeof src, "%s/history.csv.partial", dir);
-    FILE *f = fopen(src, "r");
-    if (f == NULL) {
-      snprintf(src, sizeof src, "%s/history.csv", dir);
-      f = fopen(src, "r");
-    }
-    if (f) {
-      fclose(f);
-      if (rename(src, moved) != 0) {
-        rc = CSUB_ERROR(ctx, CSUB_EIO, "run: cannot rename %s", src);
-        goto done;
-      }
-    }
-  }
+  if (ro.resume && (rc = csub_study_history_move_aside(ctx, dir, moved))) goto done;
   snprintf(path, sizeof path, "%s/history.csv", dir);
   rc = csub_table_open(ctx, path, ncol, cols, &table);
   if (rc) goto done;
-  if (ro.resume && (rc = copy_history(ctx, moved, ncol, x[X_T], table, row))) goto done;
+  if (ro.resume && (rc = csub_study_history_copy(ctx, moved, ncol, x[X_T], table, row)))
+    goto done;
   csub_real vtu_dt = model->outputs.vtu_interval;
   csub_index nn = csub_mesh_n_nodes(s->mesh);
   if (vtu_dt > 0) {

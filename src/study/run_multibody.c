@@ -15,6 +15,7 @@
 #include "corosub/rigid.h"
 #include "corosub/so3.h"
 #include "corosub/study.h"
+#include "study/study_impl.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -172,61 +173,6 @@ static int vtu_snapshot(csub_context *ctx, const char *dir, const csub_rigid *sy
   rc = csub_vtu_write(ctx, path, sf->mesh, v->disp, 1, &f, 0, NULL);
   if (rc == CSUB_OK) rc = csub_pvd_add(ctx, v->pvd, t, rel);
   return rc;
-}
-
-/* Rows of the earlier history (moved to `old`) with time ≤ t_stop, copied into the new
- * table on resume (as run.c). Stops at the first row that does not parse. */
-static int copy_history(csub_context *ctx, const char *old, int ncol, csub_real t_stop,
-                        csub_table *table, csub_real *row)
-{
-  FILE *f = fopen(old, "r");
-  if (f == NULL) {
-    csub_log(ctx, 1, "run: warning = no earlier history: the resumed history.csv starts at "
-                     "the checkpoint");
-    return CSUB_OK;
-  }
-  char *line = malloc(65536);
-  if (line == NULL) {
-    fclose(f);
-    return CSUB_ERROR(ctx, CSUB_ENOMEM, "run: out of memory");
-  }
-  int rc = CSUB_OK;
-  long rows = 0;
-  if (fgets(line, 65536, f) != NULL) /* header */
-    while (rc == CSUB_OK && fgets(line, 65536, f) != NULL) {
-      char *p = line, *e = NULL;
-      int c = 0;
-      for (; c < ncol; c++) {
-        row[c] = strtod(p, &e);
-        if (e == p) break;
-        p = e;
-        while (*p == ',' || *p == ' ') p++;
-      }
-      if (c < ncol || row[0] > t_stop * (1 + 1e-12) + 1e-15) break;
-      rc = csub_table_row(table, row);
-      rows++;
-    }
-  free(line);
-  fclose(f);
-  csub_log(ctx, 1, "run: resumed_history_rows = %ld (from %s)", rows, old);
-  return rc;
-}
-
-/* Move history.csv(.partial) of the interrupted run aside before the new table opens. */
-static int move_history(csub_context *ctx, const char *dir, const char *moved)
-{
-  char src[4200];
-  remove(moved);
-  snprintf(src, sizeof src, "%s/history.csv.partial", dir);
-  FILE *f = fopen(src, "r");
-  if (f == NULL) {
-    snprintf(src, sizeof src, "%s/history.csv", dir);
-    f = fopen(src, "r");
-  }
-  if (f == NULL) return CSUB_OK;
-  fclose(f);
-  if (rename(src, moved) != 0) return CSUB_ERROR(ctx, CSUB_EIO, "run: cannot rename %s", src);
-  return CSUB_OK;
 }
 
 /* Axis of the first revolute joint on substructure i's frame or interfaces (else the first
@@ -389,7 +335,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     if (rc == CSUB_OK) {
       k_start = (long)x[X_K] + 1;
       csub_log(ctx, 1, "run: resume = %s, t = %.9g s", ckpt, x[X_T]);
-      rc = move_history(ctx, dir, moved);
+      rc = csub_study_history_move_aside(ctx, dir, moved);
     }
   }
   csub_real row[NCOL_MAX];
@@ -397,7 +343,8 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     snprintf(path, sizeof path, "%s/history.csv", dir);
     rc = csub_table_open(ctx, path, ncol, cols, &table);
   }
-  if (rc == CSUB_OK && ro.resume) rc = copy_history(ctx, moved, ncol, x[X_T], table, row);
+  if (rc == CSUB_OK && ro.resume)
+    rc = csub_study_history_copy(ctx, moved, ncol, x[X_T], table, row);
   const csub_real vtu_dt = model->outputs.vtu_interval;
   if (rc == CSUB_OK && vtu_dt > 0) {
     snprintf(path, sizeof path, "%s/vtu", dir);

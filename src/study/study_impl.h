@@ -6,6 +6,16 @@
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
+
+struct csub_table;
+/** On resume: move DIR/history.csv.partial (else history.csv) to `moved` (removed first);
+ *  nothing to move is not an error. Returns CSUB_OK or CSUB_EIO (rename failed). */
+int csub_study_history_move_aside(csub_context *ctx, const char *dir, const char *moved);
+/** Copy the rows of the earlier history `old` with time ≤ t_stop into `table` (ncol
+ *  columns, `row` workspace); stops at the first row that does not parse; a missing file
+ *  only logs a warning. Returns CSUB_OK, CSUB_ENOMEM or the table's write status. */
+int csub_study_history_copy(csub_context *ctx, const char *old, int ncol, csub_real t_stop,
+                            struct csub_table *table, csub_real *row);
 #endif
 
 /** Unknown-vector shape -> mesh-node displacements (n_nodes x 3); work6 holds n_points x 6. */
@@ -14,4 +24,14 @@ int csub_study_shape_to_nodes(const csub_study_fe *s, const csub_real *shape, cs
 /** Write n shapes (columns of n_unknowns) as <dir>/<prefix>_<k>.vtu, scaled for viewing. */
 int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const char *dir,
                             const char *prefix, int n, const csub_real *shapes);
+
+struct csub_table;
+/** On resume: move DIR/history.csv.partial (else history.csv) to `moved` (removed first);
+ *  nothing to move is not an error. Returns CSUB_OK or CSUB_EIO (rename failed). */
+int csub_study_history_move_aside(csub_context *ctx, const char *dir, const char *moved);
+/** Copy the rows of the earlier history `old` with time ≤ t_stop into `table` (ncol
+ *  columns, `row` workspace); stops at the first row that does not parse; a missing file
+ *  only logs a warning. Returns CSUB_OK, CSUB_ENOMEM or the table's write status. */
+int csub_study_history_copy(csub_context *ctx, const char *old, int ncol, csub_real t_stop,
+                            struct csub_table *table, csub_real *row);
 #endif

@@ -196,11 +196,8 @@ static char *read_text(const char *path)
   return buf;
 }
 
-/* Scan history.csv (or its .partial): peak measure and the first time the criterion
- * holds (linear interpolation between samples). */
-static int scan_history(const char *dir, int criterion, int component, csub_real bound_abs,
-                        csub_real *peak, csub_real *peak_tip, csub_real *t_cross,
-                        csub_real *t_last)
+/* The text of dir/history.csv, else of its .partial (NULL if neither is readable). */
+static char *read_history(const char *dir)
 {
   char path[4200];
   snprintf(path, sizeof path, "%s/history.csv", dir);
@@ -209,23 +206,42 @@ static int scan_history(const char *dir, int criterion, int component, csub_real
     snprintf(path, sizeof path, "%s/history.csv.partial", dir);
     text = read_text(path);
   }
+  return text;
+}
+
+/* Cut the header line off `text` (NUL at its end; *eol = that position or NULL) and find
+ * the columns named want[0..n-1] in it; col[i] = −1 for a missing one. */
+static void header_columns(char *text, char **eol, int n, const char *const *want, int *col)
+{
+  for (int i = 0; i < n; i++) col[i] = -1;
+  *eol = strchr(text, '\n');
+  if (*eol) **eol = '\0';
+  int c = 0;
+  for (char *tok = text; tok; c++) {
+    char *comma = strchr(tok, ',');
+    if (comma) *comma = '\0';
+    for (int i = 0; i < n; i++)
+      if (strcmp(tok, want[i]) == 0) col[i] = c;
+    tok = comma ? comma + 1 : NULL;
+  }
+}
+
+/* Scan history.csv (or its .partial): peak measure and the first time the criterion
+ * holds (linear interpolation between samples). */
+static int scan_history(const char *dir, int criterion, int component, csub_real bound_abs,
+                        csub_real *peak, csub_real *peak_tip, csub_real *t_cross,
+                        csub_real *t_last)
+{
+  char *text = read_history(dir);
   *peak = *peak_tip = 0;
   *t_cross = NAN;
   *t_last = 0;
   if (!text) return CSUB_EIO;
   /* columns of run.c's history.csv */
-  const char *want[5] = {"time_s", "tip_ux_m", "tip_uy_m", "tip_uz_m", "strain_J"};
-  int col[5] = {-1, -1, -1, -1, -1};
-  char *line = text, *eol = strchr(line, '\n');
-  if (eol) *eol = '\0';
-  int c = 0;
-  for (char *tok = line; tok; c++) {
-    char *comma = strchr(tok, ',');
-    if (comma) *comma = '\0';
-    for (int i = 0; i < 5; i++)
-      if (strcmp(tok, want[i]) == 0) col[i] = c;
-    tok = comma ? comma + 1 : NULL;
-  }
+  static const char *const want[5] = {"time_s", "tip_ux_m", "tip_uy_m", "tip_uz_m", "strain_J"};
+  int col[5];
+  char *line, *eol;
+  header_columns(text, &eol, 5, want, col);
   for (int i = 0; i < 5; i++)
     if (col[i] < 0) {
       free(text);
@@ -362,25 +378,13 @@ static int rows_push(tangent_rows *r, csub_real t, csub_real lam, csub_real det)
 /* time_s, tangent_lowest_eig_per_s2, tangent_det_sign of dir/history.csv(.partial). */
 static int read_tangent_rows(const char *dir, tangent_rows *r)
 {
-  char path[4200];
-  snprintf(path, sizeof path, "%s/history.csv", dir);
-  char *text = read_text(path);
-  if (!text) {
-    snprintf(path, sizeof path, "%s/history.csv.partial", dir);
-    text = read_text(path);
-  }
+  char *text = read_history(dir);
   if (!text) return CSUB_EIO;
-  const char *want[3] = {"time_s", "tangent_lowest_eig_per_s2", "tangent_det_sign"};
-  int col[3] = {-1, -1, -1}, c = 0, rc = CSUB_OK;
-  char *line = text, *eol = strchr(line, '\n');
-  if (eol) *eol = '\0';
-  for (char *tok = line; tok; c++) {
-    char *comma = strchr(tok, ',');
-    if (comma) *comma = '\0';
-    for (int i = 0; i < 3; i++)
-      if (strcmp(tok, want[i]) == 0) col[i] = c;
-    tok = comma ? comma + 1 : NULL;
-  }
+  static const char *const want[3] = {"time_s", "tangent_lowest_eig_per_s2",
+                                      "tangent_det_sign"};
+  int col[3], rc = CSUB_OK;
+  char *line, *eol;
+  header_columns(text, &eol, 3, want, col);
   int maxc = 0;
   for (int i = 0; i < 3; i++) {
     if (col[i] < 0) rc = CSUB_EIO;
