@@ -61,6 +61,10 @@ typedef struct bench_opts {
   int linear_solver; /* csub_dyn_options.linear_solver of the full model */
   int compare_ls;    /* --compare-solvers: the full model with linear_solver 3 (COLAMD) and 2
                         (stresses condensed) as well */
+  double conv_coef;  /* --conv-coef: csub_dyn_options.nonlin_conv_coef of both runs (0: default) */
+  double dcj;        /* --dcj: csub_dyn_options.dcj_lsetup of both runs (0: IDA's 0.25) */
+  int max_order;     /* --max-order: csub_dyn_options.max_order of both runs (0: default) */
+  int threads;       /* --threads: csub_dyn_options.threads of the full model (0: default) */
 } bench_opts;
 
 enum { N_OUT = 600 };
@@ -146,6 +150,10 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
   o.atol = model->solver.atol;
   o.share = 0.5;
   if (red == NULL) o.linear_solver = bo->linear_solver;
+  if (bo->conv_coef > 0) o.nonlin_conv_coef = bo->conv_coef;
+  if (bo->dcj > 0) o.dcj_lsetup = bo->dcj;
+  if (bo->max_order > 0) o.max_order = bo->max_order;
+  if (red == NULL && bo->threads > 0) o.threads = bo->threads;
 
   for (int i = 0; i < model->n_nodes; i++)
     if (strcmp(model->nodes[i].name, "tip") == 0) o.tip_point = s->node_point[i];
@@ -288,7 +296,7 @@ int main(int argc, char **argv)
 {
   openblas_set_num_threads(1);
   setvbuf(stdout, NULL, _IOLBF, 0); /* progress lines while the long full runs go on */
-  bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL, 0, 0};
+  bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL, 0, 0, 0, 0, 0, 0};
   const char *meshes[8], *sets[16], *only = "";
   int n_mesh = 0, n_sets = 0;
   for (int i = 1; i < argc; i++) {
@@ -308,6 +316,10 @@ int main(int argc, char **argv)
     else if (strcmp(a, "--set") == 0 && n_sets < 12) sets[n_sets++] = v;
     else if (strcmp(a, "--only") == 0) only = v;
     else if (strcmp(a, "--linear-solver") == 0) bo.linear_solver = atoi(v);
+    else if (strcmp(a, "--conv-coef") == 0) bo.conv_coef = atof(v);
+    else if (strcmp(a, "--dcj") == 0) bo.dcj = atof(v);
+    else if (strcmp(a, "--max-order") == 0) bo.max_order = atoi(v);
+    else if (strcmp(a, "--threads") == 0) bo.threads = atoi(v);
     else if (strcmp(a, "--critical") == 0) bo.critical = atoi(v), bo.api = 1;
     else if (strcmp(a, "--basis") == 0) bo.api = strcmp(v, "run") != 0;
     else if (strcmp(a, "--stiff") == 0) bo.qs = strcmp(v, "filter") != 0;

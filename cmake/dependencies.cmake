@@ -13,6 +13,7 @@ pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 find_package(GSL 2.7 REQUIRED)
 find_package(BLAS REQUIRED)
 find_package(LAPACK REQUIRED)
+find_package(Threads REQUIRED) # the worker of the two-substructure KLU (src/la/klu_dd.c)
 
 # Optional: Open MPI for `mpirun -n N corosub sweep` (docs/sweep.md).
 option(CSUB_WITH_MPI "Build MPI support for sweeps when MPI is found" ON)
@@ -27,7 +28,7 @@ target_link_libraries(csub_deps INTERFACE
   SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial
   SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
   ${SUITESPARSE_LIBRARIES} PkgConfig::ARPACK PkgConfig::LAPACKE
-  LAPACK::LAPACK BLAS::BLAS GSL::gsl PkgConfig::FYAML m)
+  LAPACK::LAPACK BLAS::BLAS GSL::gsl PkgConfig::FYAML Threads::Threads m)
 if(CSUB_WITH_MPI AND MPI_C_FOUND)
   target_link_libraries(csub_deps INTERFACE MPI::MPI_C)
   target_compile_definitions(csub_deps INTERFACE CSUB_HAVE_MPI)

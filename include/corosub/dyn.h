@@ -117,6 +117,10 @@ typedef struct csub_dyn_options {
                                (y[2n+1], D' = u̇ᵀ C u̇ including, for the full kind, the
                                stress-row Kelvin–Voigt part β u̇ᵀK_σu̇). linear_solver 1
                                refuses β > 0. */
+  int threads;            /**< threads of linear_solver 0 [2]: with 2, a large iteration
+                               matrix (n ≥ 2000) that a thin separator splits in two is
+                               factored and solved as two KLU substructures at once
+                               (csub_klu_dd, docs/la.md); 1 = one KLU on one thread */
   int tangent_root;       /**< 1: root function on the lowest eigenvalue λ_1 of the reduced
                                tangent (reduced systems only, csub_dyn_tangent_eig); IDA
                                locates its sign changes (CSUB_DYN_TANGENT_CROSSING) [0] */

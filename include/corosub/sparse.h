@@ -258,7 +258,10 @@ CSUB_API int csub_klu_create(csub_context *ctx, const csub_sparse *A, csub_klu *
 /** Fill-reducing orderings of csub_klu_create_ordered. */
 typedef enum csub_klu_ordering {
   CSUB_KLU_ORDERING_AMD = 0,   /**< AMD on A + Aᵀ: for structurally symmetric matrices */
-  CSUB_KLU_ORDERING_COLAMD = 1 /**< COLAMD on A: for unsymmetric patterns (the default) */
+  CSUB_KLU_ORDERING_COLAMD = 1, /**< COLAMD on A: for unsymmetric patterns (the default) */
+  CSUB_KLU_ORDERING_GIVEN = 2   /**< A's own order, no BTF: the caller has ordered A (the
+                                     bordered blocks of csub_klu_dd, whose last rows and
+                                     columns must stay last) */
 } csub_klu_ordering;
 
 /**
@@ -314,6 +317,68 @@ CSUB_API int csub_klu_rcond(csub_klu *k, double *rcond);
 
 /** Counters since creation. */
 CSUB_API void csub_klu_get_stats(const csub_klu *k, csub_klu_stats *stats);
+
+/**
+ * Schur complement T = A_tt − A_tl A_ll⁻¹ A_lt of the factored A on its last m rows and
+ * columns (t), read off the trailing blocks of the LU factors: T = R_t P_tᵀ L_tt U_tt,
+ * with KLU's row scaling R and pivot rows P. Needs CSUB_KLU_ORDERING_GIVEN (no column
+ * permutation) and a factorization whose pivot rows for the last m columns are the last
+ * m rows of A (partial pivoting did not cross the border).
+ * @param T     m × m, column-major, receives the complement
+ * @param work  m scratch values
+ * @return CSUB_OK; CSUB_EINVAL (no factorization, not GIVEN, m out of range);
+ *         CSUB_ESOLVER (the pivots crossed the border: T is not available)
+ */
+CSUB_API int csub_klu_trailing_schur(const csub_klu *k, csub_index m, csub_real *T,
+                                     csub_real *work);
+
+/* ------------------------------------------------- KLU on two substructures */
+
+/**
+ * Opaque two-substructure KLU: A's unknowns split by a vertex separator Γ (one
+ * breadth-first level of A's pattern, thinned) into two parts with no entry between
+ * them; each part is factored by KLU bordered by Γ, the two on two threads, and Γ's
+ * dense Schur complement by LAPACK (docs/la.md "Two-substructure KLU"). For the large
+ * structurally symmetric iteration matrices of full shell models on 2 cores.
+ */
+typedef struct csub_klu_dd csub_klu_dd;
+
+/**
+ * Find the separator, order each part by AMD and analyze both bordered blocks (once).
+ * A must be structurally symmetric (checked: no entry may join the two parts).
+ * @param threads   2: the second part on a worker thread; 1: both in turn (same results)
+ * @param min_size  below this n no split is tried
+ * @param out       receives the object, or NULL (with CSUB_OK) when A has no useful
+ *                  split: n < min_size, a separator above n/8 or a part below n/4
+ * @return CSUB_OK, CSUB_EINPUT (not square), CSUB_EINVAL, CSUB_ENOMEM, CSUB_ESOLVER
+ */
+CSUB_API int csub_klu_dd_create(csub_context *ctx, const csub_sparse *A, int threads,
+                                csub_index min_size, csub_klu_dd **out);
+
+/** Free and set *dd to NULL (joins the worker thread); accepts NULL. */
+CSUB_API void csub_klu_dd_free(csub_klu_dd **dd);
+
+/** Number of separator unknowns (0 for NULL). */
+CSUB_API csub_index csub_klu_dd_separator_size(const csub_klu_dd *dd);
+
+/**
+ * Factor A (the pattern given at creation): both bordered blocks (csub_klu_factor:
+ * refactorization with the old pivots where possible), their trailing Schur
+ * complements and the LU of Γ's complement. No allocation.
+ * @return CSUB_OK; CSUB_ESINGULAR; CSUB_ESOLVER (a block's pivots crossed its border:
+ *         use a plain csub_klu instead); CSUB_EINPUT (pattern differs)
+ */
+CSUB_API int csub_klu_dd_factor(csub_klu_dd *dd, const csub_sparse *A);
+
+/**
+ * Solve A x = b in place (one right-hand side): a forward and a backward sweep through
+ * each block, the two blocks in parallel. No allocation.
+ * @return CSUB_OK; CSUB_EINVAL; CSUB_ESOLVER
+ */
+CSUB_API int csub_klu_dd_solve(csub_klu_dd *dd, csub_real *b);
+
+/** Counters of the first block's KLU (the blocks are factored and solved together). */
+CSUB_API void csub_klu_dd_get_stats(const csub_klu_dd *dd, csub_klu_stats *stats);
 
 /* ------------------------------------------------- KLU on a Schur complement */
 

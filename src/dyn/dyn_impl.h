@@ -53,8 +53,13 @@ struct csub_dyn {
                                 without local algebraic blocks) */
   csub_klu_schur *schur;     /* linear_solver 2 with element-local algebraic blocks: KLU on
                                 the matrix with those blocks condensed (linsol.c) */
+  csub_klu_dd *dd;           /* linear_solver 0 with threads ≥ 2 on a separable R: two KLU
+                                substructures at once (linsol.c) */
   csub_sparse *R;            /* reduced n × n iteration matrix Kq + c_j Dv (kind's pattern) */
   csub_real *xr;             /* [n] reduced right-hand side */
+  csub_index *ve_row, *ve_col; /* [nnzP] the nonzero couplings of the velocity elimination */
+  csub_real *ve_val;         /* (rows, columns, ±Dv) gathered at each set-up (linsol.c) */
+  csub_index ve_n;           /* their number */
   csub_real cj;              /* c_j of the blocks in Kq, Dv */
   int initialized;
   csub_real t;               /* time of the output state in y, yp */

@@ -151,10 +151,16 @@ void csub_dyn_ida_free(csub_dyn *d)
   if (d->id) N_VDestroy(d->id);
   if (d->sun) SUNContext_Free(&d->sun);
   csub_klu_free(&d->klu);
+  csub_klu_dd_free(&d->dd);
   csub_klu_schur_free(&d->schur);
   csub_sparse_free(&d->R);
   free(d->xr);
+  free(d->ve_row);
+  free(d->ve_col);
+  free(d->ve_val);
   d->xr = NULL;
+  d->ve_row = d->ve_col = NULL;
+  d->ve_val = NULL;
   d->LS = NULL;
   d->A = NULL;
 }
@@ -256,9 +262,10 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
   s->newton_fails += d->base.newton_fails;
   s->error_test_fails += d->base.error_test_fails;
   s->bad_states += d->base.bad_states;
-  if (d->klu || d->schur) {
+  if (d->klu || d->schur || d->dd) {
     csub_klu_stats ks;
     if (d->klu) csub_klu_get_stats(d->klu, &ks);
+    else if (d->dd) csub_klu_dd_get_stats(d->dd, &ks);
     else csub_klu_schur_get_stats(d->schur, &ks);
     s->klu_factor = ks.n_factor + (d->base.klu_factor > 0 ? d->base.klu_factor : 0);
     s->klu_refactor = ks.n_refactor + (d->base.klu_refactor > 0 ? d->base.klu_refactor : 0);

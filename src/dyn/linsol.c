@@ -31,12 +31,34 @@ static void reduced_values(csub_dyn *d)
     }
 }
 
+/* The couplings b̂_r += ±Dv_rc b_c of the velocity elimination (ls_solve), gathered once
+ * per set-up: Dv is fixed between set-ups, and it is nonzero on the mass pattern only, a
+ * fraction of the kind's pattern that ls_solve would otherwise scan on every Newton
+ * iteration. Sign −1 for algebraic columns, whose b̂ term is −b_{n+c}. */
+static void gather_velocity_couplings(csub_dyn *d)
+{
+  csub_index m = 0;
+  for (csub_index c = 0; c < d->n; c++)
+    for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1]; k++) {
+      csub_index r = d->Prow[k];
+      if (d->Dv[k] == 0 || !(!d->alg[r] || (!d->alg[c] && d->mapTR[k] >= 0))) continue;
+      d->ve_row[m] = r;
+      d->ve_col[m] = c;
+      d->ve_val[m++] = d->alg[c] ? -d->Dv[k] : d->Dv[k];
+    }
+  d->ve_n = m;
+}
+
 /* linear_solver 2 condenses the element stress blocks before KLU (csub_klu_schur) when
  * the algebraic unknowns form at least two separate blocks of at most this many unknowns
  * (5 membrane stresses per shell element, 1 axial force per beam element). */
 #define SCHUR_MAX_BLOCK 32
 
-/* KLU on R with AMD (linear_solver 0, the default) or COLAMD (3), or on R with its local
+/* Below this size one KLU is fast enough that a second thread would not pay. */
+#define DD_MIN_SIZE 2000
+
+/* KLU on R with AMD (linear_solver 0, the default; on two threads as two substructures
+ * when R is large and a thin separator splits it: csub_klu_dd, docs/la.md) or COLAMD (3), or on R with its local
  * algebraic blocks condensed (2). Why AMD and the stresses kept: on the 20×40 half tube
  * AMD gives 1.12 M entries in L+U and 0.12 Gflop per factorization against COLAMD's
  * 2.59 M and 0.41 Gflop, and the 0–3 s maneuver runs in 88 s (6 395 steps). Condensing
@@ -53,6 +75,10 @@ static int create_factorization(csub_dyn *d)
   if (rc) return rc;
   if (blocks >= 2 && largest <= SCHUR_MAX_BLOCK)
     return csub_klu_schur_create(d->ctx, d->R, d->alg, SCHUR_MAX_BLOCK, &d->schur);
+  if (d->opts.linear_solver == 0 && d->opts.threads >= 2) {
+    rc = csub_klu_dd_create(d->ctx, d->R, d->opts.threads, DD_MIN_SIZE, &d->dd);
+    if (rc || d->dd) return rc; /* else: no useful split, one KLU */
+  }
   return csub_klu_create_ordered(d->ctx, d->R,
                                  d->opts.linear_solver == 3 ? CSUB_KLU_ORDERING_COLAMD
                                                             : CSUB_KLU_ORDERING_AMD,
@@ -67,13 +93,27 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
   int rc = CSUB_OK;
   if (d->R == NULL) {
     rc = csub_sparse_create_csc(d->ctx, d->n, d->n, d->Pcol, d->Prow, NULL, &d->R);
+    size_t nnz = (size_t)d->nnzP;
     d->xr = rc == CSUB_OK ? malloc((size_t)d->n * sizeof *d->xr) : NULL;
-    if (rc == CSUB_OK && d->xr == NULL) rc = CSUB_ENOMEM;
+    d->ve_row = rc == CSUB_OK ? malloc(nnz * sizeof *d->ve_row) : NULL;
+    d->ve_col = rc == CSUB_OK ? malloc(nnz * sizeof *d->ve_col) : NULL;
+    d->ve_val = rc == CSUB_OK ? malloc(nnz * sizeof *d->ve_val) : NULL;
+    if (rc == CSUB_OK && (!d->xr || !d->ve_row || !d->ve_col || !d->ve_val)) rc = CSUB_ENOMEM;
     if (rc == CSUB_OK) rc = create_factorization(d);
     if (rc) return SUNLS_MEM_FAIL;
   }
   reduced_values(d);
-  rc = d->schur ? csub_klu_schur_factor(d->schur, d->R) : csub_klu_factor(d->klu, d->R);
+  gather_velocity_couplings(d);
+  if (d->dd) {
+    rc = csub_klu_dd_factor(d->dd, d->R);
+    if (rc == CSUB_ESOLVER) { /* a block's pivots crossed its border: one KLU from now on */
+      csub_klu_dd_free(&d->dd);
+      rc = csub_klu_create_ordered(d->ctx, d->R, CSUB_KLU_ORDERING_AMD, &d->klu);
+      if (rc) return SUNLS_MEM_FAIL;
+    }
+  }
+  if (!d->dd)
+    rc = d->schur ? csub_klu_schur_factor(d->schur, d->R) : csub_klu_factor(d->klu, d->R);
   if (rc == CSUB_ESINGULAR) return SUNLS_PACKAGE_FAIL_REC; /* IDA cuts the step */
   return rc == CSUB_OK ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_UNREC;
 }
@@ -88,15 +128,13 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
   csub_real *xx = N_VGetArrayPointer(x), *xr = d->xr;
   /* b̂: algebraic rows b_i; massive rows b_{n+i} + Σ_dyn Dv_ij b_j − Σ_alg Dv_ij b_{n+j} */
   for (csub_index i = 0; i < n; i++) xr[i] = d->alg[i] ? bb[i] : bb[n + i];
-  for (csub_index c = 0; c < n; c++) {
-    csub_real bc = d->alg[c] ? -bb[n + c] : bb[c];
-    if (bc == 0) continue;
-    for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1]; k++) {
-      csub_index r = d->Prow[k];
-      if (!d->alg[r] || (!d->alg[c] && d->mapTR[k] >= 0)) xr[r] += d->Dv[k] * bc;
-    }
+  for (csub_index m = 0; m < d->ve_n; m++) {
+    csub_index c = d->ve_col[m];
+    xr[d->ve_row[m]] += d->ve_val[m] * (d->alg[c] ? bb[n + c] : bb[c]);
   }
-  int rc = d->schur ? csub_klu_schur_solve(d->schur, xr) : csub_klu_solve(d->klu, xr, 1);
+  int rc = d->dd      ? csub_klu_dd_solve(d->dd, xr)
+           : d->schur ? csub_klu_schur_solve(d->schur, xr)
+                      : csub_klu_solve(d->klu, xr, 1);
   if (rc) return SUNLS_PACKAGE_FAIL_UNREC;
   csub_real w = bb[2 * n] / d->cj;
   for (csub_index i = 0; i < n; i++) {

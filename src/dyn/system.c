@@ -17,6 +17,7 @@ void csub_dyn_options_default(csub_dyn_options *o)
   o->share = 1;
   o->max_order = 2;
   o->nonlin_conv_coef = 0.05;
+  o->threads = 2;
 }
 
 csub_index csub_dyn_n_coords(const csub_dyn *d) { return d ? d->n : 0; }
