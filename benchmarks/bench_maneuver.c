@@ -222,6 +222,14 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
   return r;
 }
 
+enum { MODEL2_REPEATS = 5 };
+
+static int cmp_double(const void *a, const void *b)
+{
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
 static void print(const char *mesh, const char *name, const result *r, csub_context *ctx)
 {
   printf("bench_maneuver: %s %s: status = %s\n", mesh, name,
@@ -361,8 +369,20 @@ int main(int argc, char **argv)
       double bs = 0;
       rc = build_model2(ctx, model2, &bo, &red, &bs);
       printf("bench_maneuver: %s model2: basis_s = %.3f (build or cache)\n", meshes[m], bs);
-      if (rc == CSUB_OK) {
+      /* model 2 runs in tens of milliseconds, where a page fault or a context switch
+       * is a percent: the median of MODEL2_REPEATS runs (the full model runs once) */
+      double walls[MODEL2_REPEATS];
+      int reps = 0;
+      for (; rc == CSUB_OK && reps < MODEL2_REPEATS; reps++) {
         r2 = run_one(ctx, model2, red, &bo);
+        walls[reps] = r2.wall;
+        if (r2.rc) break;
+      }
+      if (rc == CSUB_OK) {
+        qsort(walls, (size_t)reps, sizeof *walls, cmp_double);
+        printf("bench_maneuver: %s model2: wall_s of %d runs: min %.4f, median %.4f, max %.4f\n",
+               meshes[m], reps, walls[0], walls[reps / 2], walls[reps - 1]);
+        r2.wall = walls[reps / 2];
         print(meshes[m], "model2", &r2, ctx);
       }
       csub_reduced_free(&red);

@@ -49,7 +49,8 @@ typedef struct red_sub {
   /* workspaces */
   csub_real *qf, *ff, *Kf, *work; /* ntot, ntot, ntot², ntot² */
   csub_real *a, *b, *c;           /* [n] */
-  csub_real *z;                   /* [N] output expansion */
+  csub_real *W;                   /* 6 × n: u_point = W q for point wpoint (red_point_value) */
+  csub_index wpoint;              /* -1: W not built */
   /* optional modal coordinates (csub_dyn_sub_reduced_modal): q = V η */
   csub_real *V;                   /* n × n, NULL = identity (η = q) */
   csub_real *PV;                  /* N × n: P V (owned; s->P points here then) */
@@ -386,26 +387,23 @@ static int red_body_force(void *self, const csub_real g[3], csub_real *f)
 }
 
 /* u of point p from z = P q: an unknown dof is one row of P (O(n)); otherwise expand. */
+/* u_point = W q, W (6 × n) = the point's six values of each basis column: the point
+ * value is linear in the fe unknowns and reads a few of them (a rigid cross-section's
+ * slave reads its reference node), so W costs 6 n point reads once per point instead of
+ * an N × n expansion per call (the tip is read at every output and root evaluation). */
 static int red_point_value(const void *self, const csub_real *q, csub_index point, csub_real u[6])
 {
-  red_sub *s = (red_sub *)self; /* the expansion workspace is scratch */
+  red_sub *s = (red_sub *)self; /* W is a cache of the basis */
   if (point < 0 || point >= csub_fe_n_points(s->fe)) return CSUB_EINVAL;
-  int expanded = 0;
-  for (int d = 0; d < 6; d++) {
-    csub_index i = csub_fe_dof_index(s->fe, point, d);
-    if (i >= 0) {
-      csub_real t = 0;
-      for (int j = 0; j < s->n; j++) t += s->P[i + (size_t)s->N * j] * q[j];
-      u[d] = t;
-      continue;
-    }
-    if (!expanded) {
-      memset(s->z, 0, (size_t)s->N * sizeof *s->z);
-      matvec((int)s->N, s->n, s->P, q, 1, s->z);
-      expanded = 1;
-    }
-    u[d] = csub_fe_point_value(s->fe, s->z, point, d);
+  if (s->wpoint != point) {
+    for (int j = 0; j < s->n; j++)
+      for (int d = 0; d < 6; d++)
+        s->W[d + 6 * j] = csub_fe_point_value(s->fe, s->P + (size_t)s->N * j, point, d);
+    s->wpoint = point;
   }
+  for (int d = 0; d < 6; d++) u[d] = 0;
+  for (int j = 0; j < s->n; j++)
+    for (int d = 0; d < 6; d++) u[d] += s->W[d + 6 * j] * q[j];
   return CSUB_OK;
 }
 
@@ -431,7 +429,7 @@ static void red_destroy(void *self)
   free(s->a);
   free(s->b);
   free(s->c);
-  free(s->z);
+  free(s->W);
   free(s->V);
   free(s->PV);
   free(s->qv);
@@ -499,14 +497,15 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   s->a = calloc((size_t)n, sizeof *s->a);
   s->b = calloc((size_t)n, sizeof *s->b);
   s->c = calloc((size_t)n, sizeof *s->c);
-  s->z = calloc((size_t)N, sizeof *s->z);
+  s->W = calloc((size_t)6 * (size_t)n + 1, sizeof *s->W);
+  s->wpoint = -1;
   MP = malloc(Nn * sizeof *MP);
   SP = malloc(Nn * (size_t)n_axes * sizeof *SP);
   MSP = malloc(Nn * (size_t)n_axes * sizeof *MSP);
   Gm = malloc(6 * (size_t)N * sizeof *Gm);
   MG = malloc(6 * (size_t)N * sizeof *MG);
   if (!s->Mr || !s->C || !s->alg || !s->colptr || !s->rowind || !s->qf || !s->ff || !s->Kf ||
-      !s->work || !s->a || !s->b || !s->c || !s->z || !MP || !SP || !MSP || !Gm || !MG)
+      !s->work || !s->a || !s->b || !s->c || !s->W || !MP || !SP || !MSP || !Gm || !MG)
     goto fail;
   for (int m = 0; m < n_axes; m++) {
     s->G[m] = calloc(nn, sizeof(csub_real));
@@ -643,6 +642,7 @@ int csub_dyn_sub_reduced_modal(csub_context *ctx, void *self, csub_real *omega2)
   s->V = A;
   s->PV = PV;
   s->P = PV;
+  s->wpoint = -1; /* W was built on the old columns */
   free(B);
   return CSUB_OK;
 fail:

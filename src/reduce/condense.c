@@ -107,6 +107,25 @@ int red_pair_strains(const csub_reduced *red, csub_fe_model *fe, const csub_inde
   return rc;
 }
 
+int red_quartic_pairs(csub_reduced *red)
+{
+  free(red->T4p);
+  red->T4p = NULL;
+  if (red->T4 == NULL) return CSUB_OK;
+  const int n = red->n;
+  const size_t P = (size_t)n * (n + 1) / 2, nn = (size_t)n * n;
+  red->T4p = malloc(P * P * sizeof *red->T4p);
+  if (red->T4p == NULL) return CSUB_ERROR(red->ctx, CSUB_ENOMEM, "reduce: pair form of T4");
+  /* T4 is fully symmetric (a sum over the three pairings of a symmetric b) */
+  for (int l = 0; l < n; l++)
+    for (int k = 0; k <= l; k++)
+      for (int j = 0; j < n; j++)
+        for (int i = 0; i <= j; i++)
+          red->T4p[red_pair(i, j) + P * red_pair(k, l)] =
+              red->T4[i + (size_t)n * j + nn * k + nn * n * l] / 3.0;
+  return CSUB_OK;
+}
+
 int red_quartic(csub_reduced *red, csub_fe_model *fe)
 {
   csub_context *ctx = red->ctx;
@@ -147,7 +166,7 @@ int red_quartic(csub_reduced *red, csub_fe_model *fe)
               BB(i, j, k, l) + BB(i, k, j, l) + BB(i, l, j, k);
 #undef BB
 #undef PB
-  rc = CSUB_OK;
+  rc = red_quartic_pairs(red);
 done:
   if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, rc, "reduce: quartic tensor (%d modes)", n);
   csub_sparse_free(&A);

@@ -239,6 +239,7 @@ int csub_reduced_load(csub_context *ctx, const char *file, csub_reduced **out, c
   }
   if (hash_out) memcpy(hash_out, hash, 65);
   free(data);
+  if ((rc = red_quartic_pairs(r)) != CSUB_OK) goto fail;
   *out = r;
   return CSUB_OK;
 truncated:

@@ -17,6 +17,8 @@ struct csub_reduced {
   csub_real *T;         /* n^3, slab j = Psi^T A1(psi_j) Psi */
   csub_reduce_stress stress; /* formulation */
   csub_real *T4;        /* n^4 quartic tensor (CONDENSED only, else NULL) */
+  csub_real *T4p;       /* P × P, P = n(n+1)/2: T4/3 on unordered pairs (red_quartic_pairs),
+                           for forces and energies; NULL: use T4 */
   int n_sigma;          /* SPLIT: dimension m of the stress space Σ (else 0) */
   csub_real *R;         /* SPLIT: n x m x n, R[i + n a + n m j] = s_a^T Q(phi_i, phi_j) */
   csub_real *mass;      /* n x n */
@@ -43,6 +45,11 @@ int red_condense_columns(csub_reduced *red, csub_fe_model *fe);
 /** CONDENSED formulation: allocate and fill red->T4 from the displacement parts of
  *  red->psi (after red_condense_columns). */
 int red_quartic(csub_reduced *red, csub_fe_model *fe);
+/** The pair form red->T4p of red->T4 (after T4 is filled or read): b_(ij)(kl) =
+ *  T4_ijkl / 3, so that W4 = ⅛ p̃ᵀ b p̃ and f4 = ½ Ŝ q with p̃_(ab) = w_ab q_a q_b (w = 1 on
+ *  the diagonal, 2 off it) and Ŝ the symmetric matrix of s = b p̃: O(n⁴/4) instead of n⁴
+ *  (docs/reduction.md). CSUB_OK also without T4. */
+int red_quartic_pairs(csub_reduced *red);
 struct red_sub;
 /** SPLIT formulation: from red->psi with the columns' own stress parts, build the stress
  *  space Σ (H⁻¹Bφ_i of every column plus the own stress parts of static, critical,

@@ -59,6 +59,7 @@ void csub_reduced_free(csub_reduced **red)
   free(r->alin);
   free(r->T);
   free(r->T4);
+  free(r->T4p);
   free(r->R);
   free(r->mass);
   free(r->load);
@@ -138,6 +139,26 @@ static void contract4(const csub_reduced *r, const csub_real *q, csub_real *X, c
   cblas_dgemv(CblasColMajor, CblasNoTrans, nn, n, 1.0, w, nn, q, 1, 0.0, X, 1);
 }
 
+/* Quartic force and energy from the pair form (red_quartic_pairs): p̃_(ab) = w_ab q_a q_b,
+ * s = T4p p̃ (work: P + P reals); f += ½ Ŝ q; returns W4 = ⅛ p̃ᵀ s. */
+static csub_real quartic_pairs(const csub_reduced *r, const csub_real *q, csub_real *f,
+                               csub_real *work)
+{
+  const int n = r->n, P = n * (n + 1) / 2;
+  csub_real *pt = work, *s = work + P;
+  for (int b = 0; b < n; b++)
+    for (int a = 0; a <= b; a++) pt[red_pair(a, b)] = (a == b ? 1.0 : 2.0) * q[a] * q[b];
+  cblas_dsymv(CblasColMajor, CblasUpper, P, 1.0, r->T4p, P, pt, 1, 0.0, s, 1);
+  if (f)
+    for (int b = 0; b < n; b++)
+      for (int a = 0; a <= b; a++) {
+        csub_real sab = 0.5 * s[red_pair(a, b)];
+        f[a] += sab * q[b];
+        if (a != b) f[b] += sab * q[a];
+      }
+  return 0.125 * cblas_ddot(P, pt, 1, s, 1);
+}
+
 /* SPLIT quartic (src/reduce/split.c): Y_a = R_a q (n × m), g = ½ Yᵀq, then
  * f += Y g, K += Y Yᵀ + Σ_a g_a R_a, W4 = ½ gᵀg. O(m n²). */
 static csub_real split_terms(const csub_reduced *r, const csub_real *q, csub_real *f,
@@ -169,6 +190,13 @@ int csub_reduced_force_tangent(const csub_reduced *red, const csub_real *q, csub
   const int n = red->n, nn = n * n;
   csub_real *B = K ? K : work;
   if (B == NULL) return CSUB_EINVAL;
+  if (red->T4p && !K) { /* force only: the pair form, a quarter of T4's products */
+    contract(red, q, B);
+    cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 0.5, B, n, q, 1, 0.0, f, 1);
+    cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 1.0, red->alin, n, q, 1, 1.0, f, 1);
+    quartic_pairs(red, q, f, work + nn);
+    return CSUB_OK;
+  }
   if (red->T4) {
     csub_real *X = work + (size_t)nn * n, *Bf = X + nn;
     contract4(red, q, X, work);
@@ -214,7 +242,7 @@ int csub_reduced_energy(const csub_reduced *red, const csub_real *q, csub_real *
   if (!red || !q || !W || !work) return CSUB_EINVAL;
   if (!finite_vector(red->n, q)) return CSUB_ERECOVERABLE;
   const int n = red->n, nn = n * n;
-  csub_real *X = red->T4 ? work + (size_t)nn * n : NULL, *Bq = X ? X + nn : work;
+  csub_real *X = red->T4 && !red->T4p ? work + (size_t)nn * n : NULL, *Bq = X ? X + nn : work;
   if (X) contract4(red, q, X, work);
   contract(red, q, Bq); /* B(q) */
   csub_real e = 0;
@@ -228,6 +256,7 @@ int csub_reduced_energy(const csub_reduced *red, const csub_real *q, csub_real *
     e += q[j] * (0.5 * s2 + s3 / 6.0 + s4 / 24.0);
   }
   if (red->R) e += split_terms(red, q, NULL, NULL, work + nn);
+  if (red->T4p) e += quartic_pairs(red, q, NULL, work + nn);
   *W = e;
   return CSUB_OK;
 }
