@@ -36,7 +36,11 @@
  * local error estimate and the tangent's extreme frequencies; --probe writes the relative
  * velocity field every 1e-4 s between T0 and T1 into FILE-model2.csv / FILE-full.csv;
  * --compare-solvers runs the full model again with linear_solver 3 (COLAMD, the earlier
- * default) and 2 (element stresses condensed) and prints the wall-time ratios.
+ * default) and 2 (element stresses condensed) and prints the wall-time ratios;
+ * --compare-threads runs it again on one thread (one KLU instead of the two-substructure
+ * csub_klu_dd) and prints the ratio; --threads N, --conv-coef X, --dcj X, --max-order N
+ * set csub_dyn_options fields (threads of the full model only, the others for both);
+ * model 2's wall time is the median of 5 runs.
  */
 
 static double now(void)
@@ -65,6 +69,7 @@ typedef struct bench_opts {
   double dcj;        /* --dcj: csub_dyn_options.dcj_lsetup of both runs (0: IDA's 0.25) */
   int max_order;     /* --max-order: csub_dyn_options.max_order of both runs (0: default) */
   int threads;       /* --threads: csub_dyn_options.threads of the full model (0: default) */
+  int compare_threads; /* --compare-threads: the full model again with threads = 1 */
 } bench_opts;
 
 enum { N_OUT = 600 };
@@ -304,7 +309,7 @@ int main(int argc, char **argv)
 {
   openblas_set_num_threads(1);
   setvbuf(stdout, NULL, _IOLBF, 0); /* progress lines while the long full runs go on */
-  bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL, 0, 0, 0, 0, 0, 0};
+  bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL, 0, 0, 0, 0, 0, 0, 0};
   const char *meshes[8], *sets[16], *only = "";
   int n_mesh = 0, n_sets = 0;
   for (int i = 1; i < argc; i++) {
@@ -315,6 +320,10 @@ int main(int argc, char **argv)
     }
     if (strcmp(a, "--compare-solvers") == 0) {
       bo.compare_ls = 1;
+      continue;
+    }
+    if (strcmp(a, "--compare-threads") == 0) {
+      bo.compare_threads = 1;
       continue;
     }
     if (v == NULL) break;
@@ -406,6 +415,17 @@ int main(int argc, char **argv)
                  name[s], ru.wall / wall_0, (ru.tmax - peak_0) / peak_0);
         fails += ru.rc != CSUB_OK;
       }
+    }
+    if (rc == CSUB_OK && bo.compare_threads && strcmp(only, "model2") != 0) {
+      /* the same full model on one thread: one KLU instead of two substructures */
+      bench_opts bu = bo;
+      bu.threads = 1;
+      result ru = run_one(ctx, model, NULL, &bu);
+      print(meshes[m], "full-1thread", &ru, ctx);
+      if (ru.rc == CSUB_OK && rf.rc == CSUB_OK)
+        printf("bench_maneuver: %s: wall_1thread_over_default = %.2f (peak %+.2e rel)\n",
+               meshes[m], ru.wall / rf.wall, (ru.tmax - rf.tmax) / rf.tmax);
+      fails += ru.rc != CSUB_OK;
     }
     if (rc) printf("bench_maneuver: %s: error = %s\n", meshes[m], csub_context_last_error(ctx));
     if (r2.wall > 0 && rf.wall > 0) {

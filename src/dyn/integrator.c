@@ -111,7 +111,11 @@ int csub_dyn_ida_setup(csub_dyn *d)
     if (rc) return rc;
     d->root_tangent = d->nroots++;
   }
-  d->A = SUNSparseMatrix(d->ny, d->ny, d->J->nnz, CSC_MAT, d->sun);
+  /* IDA zeroes its matrix before every Jacobian call; our solvers (linear_solver ≠ 1) take
+   * the blocks from d->Kq, d->Dv and never read it, so they get one with room for a
+   * single entry (the full pattern cost 1.4 % of the 20×40 tube's run in SUNMatZero). */
+  d->A = SUNSparseMatrix(d->ny, d->ny, d->opts.linear_solver == 1 ? d->J->nnz : 1, CSC_MAT,
+                         d->sun);
   if (d->A == NULL) return CSUB_ENOMEM;
   d->LS = d->opts.linear_solver == 1 ? SUNLinSol_KLU(d->y, d->A, d->sun) : csub_dyn_linsol_klu(d);
   if (d->LS == NULL) return CSUB_ESOLVER;
