@@ -245,6 +245,9 @@ static void print(const char *mesh, const char *name, const result *r, csub_cont
          "klu_factor = %ld, klu_refactor = %ld, newton_iters = %ld, error_test_fails = %ld\n",
          mesh, name, r->st.steps, r->st.residual_evals, r->st.jacobian_evals, r->st.klu_factor,
          r->st.klu_refactor, r->st.newton_iters, r->st.error_test_fails);
+  if (r->st.klu_separator > 0)
+    printf("bench_maneuver: %s %s: klu_separator = %ld (two KLU substructures)\n", mesh, name,
+           r->st.klu_separator);
   printf("bench_maneuver: %s %s: tip_uy_abs_max_m = %.6g at t = %.4f s\n", mesh, name, r->tmax,
          r->t_peak);
   if (r->f_cut > 0)

@@ -141,6 +141,8 @@ typedef struct csub_dyn_stats {
   long bad_states;         /**< residual/Jacobian calls refused as a bad state (+1 to IDA) */
   long klu_factor;         /**< fresh KLU factorizations (-1: SUNLinSol_KLU, not counted) */
   long klu_refactor;       /**< KLU refactorizations with the old pivots (-1 as above) */
+  long klu_separator;      /**< separator unknowns of the two-substructure KLU (threads ≥ 2,
+                                csub_klu_dd); 0 = one KLU */
   int last_order;          /**< order of the last step */
   csub_real last_step;     /**< size of the last step [s] */
   csub_real time;          /**< current internal time of IDA [s] */

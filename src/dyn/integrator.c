@@ -273,6 +273,7 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
     else csub_klu_schur_get_stats(d->schur, &ks);
     s->klu_factor = ks.n_factor + (d->base.klu_factor > 0 ? d->base.klu_factor : 0);
     s->klu_refactor = ks.n_refactor + (d->base.klu_refactor > 0 ? d->base.klu_refactor : 0);
+    s->klu_separator = (long)csub_klu_dd_separator_size(d->dd);
   } else {
     s->klu_factor = -1; /* SUNLinSol_KLU: not counted separately */
     s->klu_refactor = -1;

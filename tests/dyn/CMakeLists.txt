@@ -21,3 +21,4 @@ csub_add_test(test_flex_damping SOURCES test_flex_damping.c LIBS csub_dyn csub_r
 csub_add_test(test_dyn_resume_switch SOURCES test_dyn_resume_switch.c LIBS csub_study csub_dyn LABELS verify)
 csub_add_test(test_placement SOURCES test_placement.c LIBS csub_study csub_dyn LABELS verify)
 csub_add_test(test_rigid_motion_exact SOURCES test_rigid_motion_exact.c LIBS csub_dyn csub_reduce LABELS verify)
+csub_add_test(test_dyn_threads SOURCES test_dyn_threads.c LIBS csub_dyn csub_mesh LABELS verify)

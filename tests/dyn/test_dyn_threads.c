@@ -1,0 +1,102 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The two-substructure KLU in the dynamics: a full mixed-shell tube large enough for
+ * csub_klu_dd (n ≥ 2000) on a frame turning about a skew axis, run with threads = 2 and
+ * with one KLU (threads = 1): each closes its energy balance T + W = ∫τψ'dt (no damping)
+ * to the integration tolerance, the two give the same tip history within a few local
+ * error tolerances, and only the first uses a separator. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "corosub/dyn.h"
+#include "dyn_fixtures.h"
+#include "testlib.h"
+
+enum { NOUT = 20 };
+static const double TEND = 0.03;
+
+/* The seed's spin-up law (Eq. 25 form) to ω_s = 20 rad/s in T_s = 0.1 s: ψ'' starts at 0,
+ * so the shell's membrane modes are not kicked (a jump in ψ'' made IDA follow them at
+ * 1e-7 s steps). */
+static int law(void *user, double t, double out[3])
+{
+  (void)user;
+  const double ws = 20, Ts = 0.1, pi = 3.14159265358979323846, c = Ts / (2 * pi);
+  out[0] = ws / Ts * (t * t / 2 + c * c * (cos(2 * pi * t / Ts) - 1));
+  out[1] = ws / Ts * (t - c * sin(2 * pi * t / Ts));
+  out[2] = ws / Ts * (1 - cos(2 * pi * t / Ts));
+  return 0;
+}
+
+typedef struct run {
+  double tip[NOUT + 1][3];
+  double balance, work_max, peak;
+  long separator, steps;
+} run;
+
+static int simulate(csub_context *ctx, csub_fe_model *fe, csub_index tip, int threads, run *r)
+{
+  csub_dyn_frame_motion mo = {{0.3, -0.4, 0.866}, {0, 0, 0}, law, NULL};
+  csub_dyn_options opt;
+  csub_dyn_options_default(&opt);
+  opt.threads = threads;
+  opt.tip_point = tip;
+  csub_dyn *d = NULL;
+  int rc = csub_dyn_create(ctx, fe, &mo, &opt, &d);
+  if (rc == CSUB_OK) rc = csub_dyn_init(d, 0, NULL, NULL);
+  r->balance = r->work_max = r->peak = 0;
+  for (int k = 1; rc == CSUB_OK && k <= NOUT; k++) {
+    double tr = 0;
+    rc = csub_dyn_advance(d, TEND * k / NOUT, &tr, NULL);
+    csub_dyn_quantities q;
+    if (rc == CSUB_OK) rc = csub_dyn_get_quantities(d, &q);
+    if (rc) break;
+    for (int c = 0; c < 3; c++) r->tip[k][c] = q.tip[c];
+    r->balance = fmax(r->balance, fabs(q.kinetic + q.strain - q.work));
+    r->work_max = fmax(r->work_max, fabs(q.work));
+    r->peak = fmax(r->peak, sqrt(q.tip[0] * q.tip[0] + q.tip[1] * q.tip[1] + q.tip[2] * q.tip[2]));
+  }
+  csub_dyn_stats st;
+  csub_dyn_get_stats(d, &st);
+  r->separator = st.klu_separator;
+  r->steps = st.steps;
+  if (rc == CSUB_OK)
+    printf("test_dyn_threads: threads = %d: n = %lld, separator %ld, steps %ld, peak tip %.6e m, "
+           "|T + W - work| %.2e of work %.3e J\n",
+           threads, (long long)csub_dyn_n_coords(d), r->separator, r->steps, r->peak, r->balance,
+           r->work_max);
+  csub_dyn_free(&d);
+  return rc;
+}
+
+int main(void)
+{
+  csub_context *ctx = NULL;
+  CHECK_OK(csub_context_create(&ctx));
+  csub_mesh *mesh = NULL;
+  csub_index tip = -1;
+  csub_fe_model *fe = fixture_tube(ctx, 12, 24, 0.5, &mesh, &tip);
+  CHECK(fe != NULL);
+  if (fe == NULL) return csub_test_summary("test_dyn_threads");
+  CHECK(csub_fe_n_unknowns(fe) >= 2000); /* csub_klu_dd's threshold in the dynamics */
+  run *r2 = calloc(1, sizeof *r2), *r1 = calloc(1, sizeof *r1);
+  CHECK_OK(simulate(ctx, fe, tip, 2, r2));
+  CHECK_OK(simulate(ctx, fe, tip, 1, r1));
+  CHECK(r2->separator > 0 && r2->separator < csub_fe_n_unknowns(fe) / 8);
+  CHECK(r1->separator == 0);
+  CHECK(r2->peak > 1e-5); /* the tube does deform */
+  /* energy balance: a conservation law neither run is tuned to */
+  CHECK(r2->balance <= 1e-4 * r2->work_max);
+  CHECK(r1->balance <= 1e-4 * r1->work_max);
+  double dev = 0;
+  for (int k = 1; k <= NOUT; k++)
+    for (int c = 0; c < 3; c++) dev = fmax(dev, fabs(r2->tip[k][c] - r1->tip[k][c]));
+  printf("test_dyn_threads: tip histories differ by %.2e of the peak\n", dev / r1->peak);
+  CHECK(dev <= 1e-4 * r1->peak);
+  free(r1);
+  free(r2);
+  csub_fe_model_free(&fe);
+  csub_mesh_free(&mesh);
+  csub_context_free(&ctx);
+  return csub_test_summary("test_dyn_threads");
+}
