@@ -389,6 +389,9 @@ typedef struct csub_run_options {
   volatile sig_atomic_t *interrupt; /**< if set (e.g. by a SIGINT handler): checkpoint and
                                    stop at the next output row, as stop_time [NULL] */
   csub_real dcj_lsetup;       /**< csub_dyn_options.dcj_lsetup for the run [IDA's 0.25] */
+  int threads;                /**< csub_dyn_options.threads for the run [2]; sweeps with
+                                   several worker processes give each point 1, so that the
+                                   points do not compete for the cores with their threads */
   /** 1: end the run once the tangent has been unstable for `instability_dwell` seconds
    *  (reduced: λ_1 < 0 at the output rows since the last located crossing; full: det sign
    *  −1 at the sampled rows), at the first output row after that: the table is complete,

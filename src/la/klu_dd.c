@@ -1,13 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* KLU on two substructures at once: a vertex separator, two bordered KLU factors on two
  * threads, and the dense Schur complement of the separator. */
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <amd.h>
 #include <lapacke.h>
 
+#include "core/worker.h"
 #include "corosub/sparse.h"
 #include "la/klu_border.h"
 
@@ -29,7 +29,7 @@
  * thread the same operations run in turn, so the results do not depend on the threads.
  */
 
-enum { DD_IDLE, DD_FACTOR, DD_SWEEP1, DD_SWEEP2, DD_QUIT };
+enum { DD_FACTOR, DD_SWEEP1, DD_SWEEP2 };
 
 typedef struct dd_part {
   csub_index ni, nb;      /* interior unknowns, ni + m */
@@ -42,7 +42,6 @@ typedef struct dd_part {
   csub_real *p;           /* [nb] b_i in B's order (the border part unused), then x_i */
   csub_real *tr;          /* [m] g_i = A_Γi A_ii⁻¹ b_i */
   csub_real *work;        /* [m] */
-  int status;             /* of the last job */
 } dd_part;
 
 struct csub_klu_dd {
@@ -57,11 +56,8 @@ struct csub_klu_dd {
   csub_real *xg;          /* [m] */
   const csub_sparse *A;   /* the matrix of the current factorization job */
   csub_real *b;           /* the vector of the current solve job */
-  int threads;
-  pthread_t worker;
-  pthread_mutex_t lock;
-  pthread_cond_t go, done;
-  int job, job_seq, done_seq;
+  csub_worker *worker;    /* runs part 2 (NULL: both parts in turn) */
+  int job;                /* the job of run_both */
 };
 
 /* ------------------------------------------------------------------ separator */
@@ -279,44 +275,20 @@ static int run_job(csub_klu_dd *dd, int job, int p)
   }
 }
 
-static void *worker_main(void *arg)
+static int part2_job(void *arg)
 {
   csub_klu_dd *dd = arg;
-  int seen = 0;
-  for (;;) {
-    pthread_mutex_lock(&dd->lock);
-    while (dd->job_seq == seen) pthread_cond_wait(&dd->go, &dd->lock);
-    seen = dd->job_seq;
-    int job = dd->job;
-    pthread_mutex_unlock(&dd->lock);
-    if (job == DD_QUIT) return NULL;
-    int st = run_job(dd, job, 1);
-    pthread_mutex_lock(&dd->lock);
-    dd->part[1].status = st;
-    dd->done_seq = seen;
-    pthread_cond_signal(&dd->done);
-    pthread_mutex_unlock(&dd->lock);
-  }
+  return run_job(dd, dd->job, 1);
 }
 
-/* Part 1 on the worker (or in turn), part 0 here; the first failure wins. */
+/* Part 2 on the worker (or in turn), part 1 here; the first failure wins. */
 static int run_both(csub_klu_dd *dd, int job)
 {
-  if (dd->threads < 2) {
-    int rc = run_job(dd, job, 0);
-    return rc ? rc : run_job(dd, job, 1);
-  }
-  pthread_mutex_lock(&dd->lock);
   dd->job = job;
-  int seq = ++dd->job_seq;
-  pthread_cond_signal(&dd->go);
-  pthread_mutex_unlock(&dd->lock);
+  csub_worker_start(dd->worker, part2_job, dd);
   int rc = run_job(dd, job, 0);
-  pthread_mutex_lock(&dd->lock);
-  while (dd->done_seq != seq) pthread_cond_wait(&dd->done, &dd->lock);
-  int rc1 = dd->part[1].status;
-  pthread_mutex_unlock(&dd->lock);
-  return rc ? rc : rc1;
+  int rc2 = csub_worker_wait(dd->worker);
+  return rc ? rc : rc2;
 }
 
 /* ------------------------------------------------------------------ public */
@@ -325,17 +297,7 @@ void csub_klu_dd_free(csub_klu_dd **ddp)
 {
   if (ddp == NULL || *ddp == NULL) return;
   csub_klu_dd *dd = *ddp;
-  if (dd->threads >= 2) {
-    pthread_mutex_lock(&dd->lock);
-    dd->job = DD_QUIT;
-    dd->job_seq++;
-    pthread_cond_signal(&dd->go);
-    pthread_mutex_unlock(&dd->lock);
-    pthread_join(dd->worker, NULL);
-    pthread_mutex_destroy(&dd->lock);
-    pthread_cond_destroy(&dd->go);
-    pthread_cond_destroy(&dd->done);
-  }
+  csub_worker_free(&dd->worker);
   for (int p = 0; p < 2; p++) {
     dd_part *P = &dd->part[p];
     free(P->glob);
@@ -385,7 +347,6 @@ int csub_klu_dd_create(csub_context *ctx, const csub_sparse *A, int threads,
   dd->n = n;
   dd->m = m;
   dd->nnz = A->nnz;
-  dd->threads = threads;
   dd->gam = malloc((size_t)m * sizeof *dd->gam);
   dd->diag = malloc((size_t)m * sizeof *dd->diag);
   dd->S = malloc((size_t)m * (size_t)m * sizeof *dd->S);
@@ -424,21 +385,16 @@ int csub_klu_dd_create(csub_context *ctx, const csub_sparse *A, int threads,
     rc = csub_klu_create_ordered(ctx, P->B, CSUB_KLU_ORDERING_GIVEN, &P->klu);
     if (rc) goto done;
   }
-  if (threads >= 2) {
-    if (pthread_mutex_init(&dd->lock, NULL) || pthread_cond_init(&dd->go, NULL) ||
-        pthread_cond_init(&dd->done, NULL) || pthread_create(&dd->worker, NULL, worker_main, dd)) {
-      dd->threads = 1; /* run in turn; nothing to join */
-    }
-  }
+  if (threads >= 2 && csub_worker_create(&dd->worker) == CSUB_ENOMEM) {
+    rc = CSUB_ENOMEM;
+    goto done;
+  } /* no thread: both parts in turn */
   *out = dd;
   dd = NULL;
   rc = CSUB_OK;
 done:
   if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, rc, "klu_dd_create: out of memory");
-  if (dd) {
-    dd->threads = 1; /* no worker was started */
-    csub_klu_dd_free(&dd);
-  }
+  csub_klu_dd_free(&dd);
   free(part);
   free(level);
   free(queue);
