@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Corrector: KINSOL Newton on [f(z) − λp ; aᵀy − c] = 0 with our KLU as a custom SUNLinearSolver. */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -140,7 +141,15 @@ void path_kinsol_free(csub_path *P)
 
 /* Residual scaling: force rows by the energy-consistent 1/(d_i r0) of the start
  * tangent times 1/Λ (the load level), the constraint row by 1/|its increment|, so
- * ftol is a relative tolerance on both (docs/path.md). */
+ * ftol is a relative tolerance on both (docs/path.md).
+ * The constraint's increment is floored at its round-off over ftol: aᵀy − c can only be
+ * met to about eps·(Σ|a_i y_i| + |c|) (y is stored absolutely), so for a step h below
+ * about eps |y| / ftol a tolerance ftol·h is unreachable and Newton wanders at the
+ * round-off until max_iters. Measured on the tied 20 x 40 tube (test_reduce_path heavy):
+ * near its sharp fold at 246.356 N the steps reach 1e-9 and the residual norm stalled at
+ * 4e-18 / h (4e-10 ... 7e-9 for h = 8e-9 ... 6e-10 > ftol 1e-10): the path stopped
+ * below ds_min just before the limit point. With the floor the step length is enforced as
+ * well as it can be represented (a relative error eps |y| / h of a step, harmless). */
 static void set_scales(csub_path *P, const csub_real *y, csub_real cref)
 {
   const csub_index n = P->n;
@@ -152,7 +161,9 @@ static void set_scales(csub_path *P, const csub_real *y, csub_real cref)
     fs[i] = P->fscale_base[i] / Lam;
     us[i] = 1.0 / (zmax > 0 ? zmax : 1.0);
   }
-  cref = fabs(cref);
+  csub_real ay = fabs(P->c);
+  for (csub_index i = 0; i < P->N; i++) ay += fabs(P->a[i] * y[i]);
+  cref = fmax(fabs(cref), 4 * DBL_EPSILON * ay / P->opt.ftol);
   fs[n] = 1.0 / (cref > 0 ? cref : 1.0);
   us[n] = 1.0 / Lam;
 }

@@ -358,7 +358,13 @@ int main(int argc, char **argv)
         /* the paper-like 20 x 40 mesh: the tied model (indefinite at rest) has its own fold
          * on the primary path BELOW C (docs/reduction.md: 492.71 N whole tube, -26.8 %, with
          * steps that do not jump it), so its first limit is either that fold or, when a coarse
-         * step jumps it, C itself; never above C, and a limit near λ_C is C's state */
+         * step jumps it, C itself; never above C, and a limit near λ_C is C's state.
+         * The fold is a real one of the tied model but very sharp (measured 2026-12-13: the
+         * 4th negative eigenvalue of the tied tangent, −9.7e6 at rest, reaches 0 there at
+         * 246.35615 N half tube; the path turns within ~1e-8 of arc length 0.172), so the
+         * steps fall to ~1e-9 before it. Before the corrector's constraint row had a
+         * round-off floor (path_corrector.c) such steps could not converge (residual norm
+         * 4e-18 / h > ftol) and the path stopped just below the fold with no limit at all */
         CHECK(l > 0 && l <= lf[1] * (1 + 1e-6));
         if (fabs(l / lf[1] - 1) < 0.03) CHECK(at_lim < 1e-3);
       } else {
