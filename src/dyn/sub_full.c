@@ -6,7 +6,6 @@
 
 #include "corosub/so3.h"
 #include "corosub/sparse.h"
-#include "core/worker.h"
 #include "dyn/substructure.h"
 
 typedef struct full_sub {
@@ -27,8 +26,6 @@ typedef struct full_sub {
   csub_real *SMS[9];        /* [nnz] values of S(b_m) M S(b_l), index 3m + l */
   csub_index *tpos;         /* [nnz] position of the transposed entry */
   csub_real *w, *acc, *Mw, *Macc, *tmp; /* [n] workspaces */
-  csub_worker *worker;      /* full_set_threads: the mass products beside the element forces */
-  const csub_dyn_frame_state *job_fr; /* the frame of the worker's job */
   /* Rayleigh damping (full_set_damping): C = α M + β A_lin on the massive columns */
   csub_real alpha, beta;
   csub_real *Alin;          /* [nnz] tangent at z = 0, NULL without β */
@@ -341,24 +338,6 @@ static int full_set_damping(void *self, csub_real alpha, csub_real beta)
 
 /* f = f_int(q) + M ẏ' + S(Ω) M ẏ: the Lagrange equations (seed Eq. 24) of
  * T = ½ ẏᵀMẏ (Eq. 19) with ẏ = w; ∂T/∂q = S(Ω)ᵀ M w = −S(Ω) M w. */
-/* M w, M a and S(Ω) M w (the inertia force M a + S M w of seed Eq. 24), a worker job. */
-static int inertia_products(void *arg)
-{
-  full_sub *s = arg;
-  csub_sparse_matvec(s->Mnz, s->w, s->Mw);
-  csub_sparse_matvec(s->Mnz, s->acc, s->Macc);
-  s_apply(s, s->job_fr->omega, s->Mw, s->tmp);
-  return CSUB_OK;
-}
-
-static int full_set_threads(void *self, int threads)
-{
-  full_sub *s = self;
-  if (threads < 2 || s->worker) return CSUB_OK;
-  int rc = csub_worker_create(&s->worker);
-  return rc == CSUB_ENOMEM ? rc : CSUB_OK; /* no thread: the products in turn */
-}
-
 static int full_forces(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
                        const csub_real *v, const csub_real *vdot, csub_real *f,
                        csub_real Ldot[6])
@@ -366,14 +345,12 @@ static int full_forces(void *self, const csub_dyn_frame_state *fr, const csub_re
   full_sub *s = self;
   if (!finite_all(q, s->n) || (v && !finite_all(v, s->n)) || (vdot && !finite_all(vdot, s->n)))
     return CSUB_ERECOVERABLE;
-  velocities(s, fr, q, v, vdot);
-  /* the inertia products on the worker (if any) while this thread does the elements:
-   * they share no memory (s->w, s->acc → s->Mw, s->Macc, s->tmp; q → f) */
-  s->job_fr = fr;
-  csub_worker_start(s->worker, inertia_products, s);
   int rc = csub_fe_internal_force(s->fe, q, f);
-  int rc_w = csub_worker_wait(s->worker);
-  if (rc || (rc = rc_w)) return rc;
+  if (rc) return rc;
+  velocities(s, fr, q, v, vdot);
+  csub_sparse_matvec(s->Mnz, s->w, s->Mw);
+  csub_sparse_matvec(s->Mnz, s->acc, s->Macc);
+  s_apply(s, fr->omega, s->Mw, s->tmp);
   for (csub_index i = 0; i < s->n; i++) f[i] += s->Macc[i] + s->tmp[i];
   if (Ldot) momentum(s, q, v, s->Mw, s->Macc, Ldot);
   if (v && (s->alpha > 0 || s->Alin)) damping_add(s, v, f);
@@ -487,14 +464,13 @@ static void full_destroy(void *self)
   free(s->Mw);
   free(s->Macc);
   free(s->tmp);
-  csub_worker_free(&s->worker);
   free(s);
 }
 
 const csub_dyn_sub_kind csub_dyn_sub_full = {
     "full",         full_n,        full_alg,        full_pattern,     full_forces,
     full_jacobian,  full_energies, full_body_force, full_point_value, full_destroy,
-    full_set_damping, full_dissipation, full_set_threads};
+    full_set_damping, full_dissipation};
 
 /* Add scale·value at (row, col) of the pattern; CSUB_EINTERNAL if it is not there. */
 static int add_at(const full_sub *s, csub_real *V, csub_index row, csub_index col, csub_real val)

@@ -446,7 +446,7 @@ static void red_destroy(void *self)
 const csub_dyn_sub_kind csub_dyn_sub_reduced = {
     "reduced",    red_n,        red_alg,        red_pattern,     red_forces,
     red_jacobian, red_energies, red_body_force, red_point_value, red_destroy,
-    red_set_damping, red_dissipation, NULL};
+    red_set_damping, red_dissipation};
 
 /* ----------------------------------------------------------------- set-up */
 

@@ -54,9 +54,6 @@ typedef struct csub_dyn_sub_kind {
   int (*set_damping)(void *self, csub_real alpha, csub_real beta);
   /* Dissipation rate v̂ᵀ C v̂ [W] of the damping set above (0 without). */
   csub_real (*dissipation)(void *self, const csub_real *v);
-  /* Use a second thread for part of the force evaluation (may be NULL: the kind has
-   * none; threads < 2: none). Call once, at creation. */
-  int (*set_threads)(void *self, int threads);
 } csub_dyn_sub_kind;
 
 /* The full finite-element kind. `axes` (n_axes = 1 or 3, orthonormal) spans the

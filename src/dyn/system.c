@@ -302,9 +302,6 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
     if ((rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, d->opts.damping_beta)))
       goto fail;
   }
-  if (d->opts.threads >= 2 && d->kind->set_threads &&
-      (rc = d->kind->set_threads(d->sub, d->opts.threads)))
-    goto fail;
   rc = CSUB_ENOMEM;
   d->alg = malloc((size_t)d->n);
   if (d->alg == NULL) goto fail;
