@@ -274,6 +274,8 @@ typedef struct csub_model_solver {
   csub_real max_step;     /**< largest time step [s], 0 = unlimited (default) */
   csub_real initial_step; /**< first step [s], 0 = chosen by IDA (default) */
   long max_steps;         /**< steps per run (default 100000) */
+  int threads;            /**< threads of a full model's linear solver, 1–64 (default 2;
+                               csub_dyn_options.threads, docs/dynamics.md) */
   struct {
     char load_case[CSUB_MODEL_NAME_MAX]; /**< default "path" */
     int load_case_index;                 /**< -1 if no such load case */

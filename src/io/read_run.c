@@ -13,7 +13,7 @@ int read_solver(mreader *r, const ynode *root)
 {
   static const char *const keys[] = {"t_end",     "rtol",    "atol",    "max_step",
                                      "initial_step", "max_steps", "path", "eigen",
-                                     "damping",   "quasi_static_above_hz"};
+                                     "damping",   "quasi_static_above_hz", "threads"};
   static const char *const dkeys[] = {"alpha", "beta"};
   static const char *const pkeys[] = {"load_case",   "max_load", "max_deflection", "arc_initial",
                                       "arc_min",     "arc_max",  "max_points"};
@@ -45,6 +45,11 @@ int read_solver(mreader *r, const ynode *root)
   if ((st = sch_int(r, v, P, "max_steps", 0, 100000, &n))) return st;
   if ((st = sch_require(r, v, P, "max_steps", n >= 1, "must be >= 1, got %ld", n))) return st;
   s->max_steps = n;
+  if ((st = sch_int(r, v, P, "threads", 0, 2, &n))) return st;
+  if ((st = sch_require(r, v, P, "threads", n >= 1 && n <= 64,
+                        "must be an int in [1, 64], got %ld (expected a thread count)", n)))
+    return st;
+  s->threads = (int)n;
 
   const ynode *p = ymap_get(v, "path");
   if (p == NULL) p = &empty_map;

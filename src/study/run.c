@@ -224,6 +224,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   o.max_steps = model->solver.max_steps;
   o.share = rs.share;
   o.dcj_lsetup = ro.dcj_lsetup;
+  if (model->solver.threads > 0) o.threads = model->solver.threads;
   if (ro.threads > 0) o.threads = ro.threads;
   o.tip_point = s->node_point[rs.tip_node];
   if (o.tip_point < 0) {
