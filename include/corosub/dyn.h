@@ -120,7 +120,9 @@ typedef struct csub_dyn_options {
   int threads;            /**< threads of linear_solver 0 [2]: with 2, a large iteration
                                matrix (n ≥ 2000) that a thin separator splits in two is
                                factored and solved as two KLU substructures at once
-                               (csub_klu_dd, docs/la.md); 1 = one KLU on one thread */
+                               (csub_klu_dd, docs/la.md), and csub_dyn_create splits the
+                               fe model's element loop over two threads
+                               (csub_fe_set_threads); 1 = one KLU on one thread */
   int tangent_root;       /**< 1: root function on the lowest eigenvalue λ_1 of the reduced
                                tangent (reduced systems only, csub_dyn_tangent_eig); IDA
                                locates its sign changes (CSUB_DYN_TANGENT_CROSSING) [0] */

@@ -239,6 +239,17 @@ CSUB_API int csub_fe_matrix_create(const csub_fe_model *model, csub_sparse **out
 /** f = f_int(z) = A_lin z + ½A1(z) z (seed Eq. 13). Units: N, N m, and for the
  *  stress rows the conjugate strain measures. */
 CSUB_API int csub_fe_internal_force(csub_fe_model *model, const csub_real *z, csub_real *f);
+
+/**
+ * Split the element loop of forces and tangents over two threads (threads ≥ 2): the
+ * second half of the elements runs on a worker thread with its own workspaces and
+ * outputs, added afterwards (results independent of timing; they differ from one
+ * thread's only by the order of the additions). Call after finalize, once; threads < 2
+ * leaves the model as it is. The model must then be used from one thread at a time.
+ * @return CSUB_OK (also when no thread could be started: the loop stays serial);
+ *         CSUB_EINVAL (not finalized); CSUB_ENOMEM
+ */
+CSUB_API int csub_fe_set_threads(csub_fe_model *model, int threads);
 /** K = A_lin + A1(z) (seed Eq. 15). */
 CSUB_API int csub_fe_tangent(csub_fe_model *model, const csub_real *z, csub_sparse *K);
 /** As csub_fe_tangent, into nnz values in pattern order (e.g. SUNSparseMatrix data). */

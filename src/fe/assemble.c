@@ -1,8 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Assembly of f_int = A_lin z + ½A1(z)z, K = A_lin + A1(z), W(z) (seed Eqs. 12–15), accessors. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "core/worker.h"
 #include "fe/model.h"
 
 static int check_ready(const csub_fe_model *m)
@@ -19,29 +21,91 @@ static int all_finite(const csub_real *x, csub_index n)
   return 1;
 }
 
-/* Loop over elements: A1(z_e) into K (if K) and ½A1(z_e)z_e into f (if f). */
-static int cubic_loop(csub_fe_model *m, const csub_real *z, csub_real *K, csub_real *f)
+/* Elements [e0, e1) with one set of workspaces: A1(z_e) into K (if K) and ½A1(z_e)z_e into
+ * f (if f). A refused element is reported by the caller (*bad, rc). */
+typedef struct cubic_range {
+  csub_fe_model *m;
+  const csub_real *z;
+  csub_real *K, *f;
+  csub_index e0, e1, bad;
+  csub_real *wX, *wz, *wA, *wf, *work;
+} cubic_range;
+
+static int cubic_range_run(void *arg)
 {
+  cubic_range *c = arg;
+  csub_fe_model *m = c->m;
   const int ne = m->ne;
-  for (csub_index e = 0; e < m->n_elem; e++) {
-    fe_element_coords(m, e, m->wX);
-    fe_gather(m, e, z, m->wz);
-    int rc = m->kind->cubic(m->wX, &m->sec, m->wz, K ? m->wA : NULL, f ? m->wf : NULL, m->work);
-    if (rc != CSUB_OK)
-      return CSUB_ERROR(m->ctx, CSUB_ERECOVERABLE, "fe: element %lld refused the state (%s)",
-                        (long long)e, csub_strerror(rc));
-    if (K) {
-      if (m->eslave[e]) fe_transform(m, e, 2, m->wA);
-      fe_scatter_matrix(m, e, m->wA, K);
+  for (csub_index e = c->e0; e < c->e1; e++) {
+    fe_element_coords(m, e, c->wX);
+    fe_gather(m, e, c->z, c->wz);
+    int rc = m->kind->cubic(c->wX, &m->sec, c->wz, c->K ? c->wA : NULL, c->f ? c->wf : NULL,
+                            c->work);
+    if (rc != CSUB_OK) {
+      c->bad = e;
+      return rc;
     }
-    if (f) {
-      if (m->eslave[e]) fe_transform(m, e, 1, m->wf);
+    if (c->K) {
+      if (m->eslave[e]) fe_transform(m, e, 2, c->wA);
+      fe_scatter_matrix(m, e, c->wA, c->K);
+    }
+    if (c->f) {
+      if (m->eslave[e]) fe_transform(m, e, 1, c->wf);
       const csub_index *ed = &m->edof[(size_t)ne * e];
       for (int a = 0; a < ne; a++)
-        if (ed[a] >= 0) f[ed[a]] += m->wf[a];
+        if (ed[a] >= 0) c->f[ed[a]] += c->wf[a];
     }
   }
   return CSUB_OK;
+}
+
+/* Loop over elements (seed Eqs. 13, 15). With a worker (csub_fe_set_threads) the second
+ * half of the elements goes to it, into K2/f2, which are then added: the sum does not
+ * depend on the timing. */
+static int cubic_loop(csub_fe_model *m, const csub_real *z, csub_real *K, csub_real *f)
+{
+  csub_index half = m->worker ? m->n_elem / 2 : m->n_elem;
+  cubic_range a = {m, z, K, f, 0, half, -1, m->wX, m->wz, m->wA, m->wf, m->work};
+  cubic_range b = {m, z, K ? m->K2 : NULL, f ? m->f2 : NULL, half, m->n_elem, -1,
+                   m->w2X, m->w2z, m->w2A, m->w2f, m->w2work};
+  if (m->worker) {
+    if (K) memset(m->K2, 0, (size_t)m->nnz * sizeof *m->K2);
+    if (f) memset(m->f2, 0, (size_t)m->n * sizeof *m->f2);
+    csub_worker_start(m->worker, cubic_range_run, &b);
+  }
+  int rc = cubic_range_run(&a);
+  int rc_b = m->worker ? csub_worker_wait(m->worker) : CSUB_OK;
+  csub_index bad = a.bad;
+  if (rc == CSUB_OK && rc_b != CSUB_OK) rc = rc_b, bad = b.bad;
+  if (rc != CSUB_OK)
+    return CSUB_ERROR(m->ctx, CSUB_ERECOVERABLE, "fe: element %lld refused the state (%s)",
+                      (long long)bad, csub_strerror(rc));
+  if (m->worker) {
+    if (K)
+      for (csub_index k = 0; k < m->nnz; k++) K[k] += m->K2[k];
+    if (f)
+      for (csub_index i = 0; i < m->n; i++) f[i] += m->f2[i];
+  }
+  return CSUB_OK;
+}
+
+int csub_fe_set_threads(csub_fe_model *m, int threads)
+{
+  int rc = check_ready(m);
+  if (rc) return rc;
+  if (threads < 2 || m->worker || m->n_elem < 2) return CSUB_OK;
+  const size_t ne = (size_t)m->ne;
+  m->w2X = malloc(3 * (size_t)m->npe * sizeof *m->w2X);
+  m->w2z = malloc(ne * sizeof *m->w2z);
+  m->w2f = malloc(ne * sizeof *m->w2f);
+  m->w2A = malloc(ne * ne * sizeof *m->w2A);
+  m->w2work = malloc(((size_t)m->kind->work_size + 1) * sizeof *m->w2work);
+  m->K2 = malloc(((size_t)m->nnz + 1) * sizeof *m->K2);
+  m->f2 = malloc(((size_t)m->n + 1) * sizeof *m->f2);
+  if (!m->w2X || !m->w2z || !m->w2f || !m->w2A || !m->w2work || !m->K2 || !m->f2)
+    return CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: second element-loop workspaces");
+  rc = csub_worker_create(&m->worker);
+  return rc == CSUB_ENOMEM ? CSUB_ERROR(m->ctx, rc, "fe: worker thread") : CSUB_OK;
 }
 
 int csub_fe_internal_force(csub_fe_model *m, const csub_real *z, csub_real *f)

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/worker.h"
 #include "fe/model.h"
 
 static void section_copy(csub_element_section *dst, const csub_fe_section *src)
@@ -85,6 +86,9 @@ void csub_fe_model_free(csub_fe_model **model)
   free(m->p);
   free(m->wX); free(m->wz); free(m->wA); free(m->wf); free(m->wT); free(m->wtmp);
   free(m->work);
+  csub_worker_free(&m->worker);
+  free(m->w2X); free(m->w2z); free(m->w2A); free(m->w2f); free(m->w2work);
+  free(m->K2); free(m->f2);
   free(m);
   *model = NULL;
 }

@@ -54,6 +54,10 @@ struct csub_fe_model {
   csub_real *p;         /* n load vector */
   /* workspaces (sized at finalize) */
   csub_real *wX, *wz, *wA, *wf, *wT, *wtmp, *work;
+  /* csub_fe_set_threads: the second half of the element loop on a worker, with its own
+   * workspaces and outputs (K2: nnz values, f2: n), added after the join */
+  struct csub_worker *worker;
+  csub_real *w2X, *w2z, *w2A, *w2f, *w2work, *K2, *f2;
 };
 
 /** Create with an element family given by pointer (tests loop over kinds this way). */

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The two-substructure KLU in the dynamics: a full mixed-shell tube large enough for
- * csub_klu_dd (n ≥ 2000) on a frame turning about a skew axis, run with threads = 2 and
- * with one KLU (threads = 1): each closes its energy balance T + W = ∫τψ'dt (no damping)
+/* Two threads in the dynamics: a full mixed-shell tube large enough for csub_klu_dd and
+ * the split element loop (n ≥ 2000) on a frame turning about a skew axis, run with
+ * threads = 2 and with one thread (one KLU, serial elements): each closes its energy balance T + W = ∫τψ'dt (no damping)
  * to the integration tolerance, the two give the same tip history within a few local
  * error tolerances, and only the first uses a separator. */
 #include <math.h>
@@ -73,15 +73,18 @@ int main(void)
 {
   csub_context *ctx = NULL;
   CHECK_OK(csub_context_create(&ctx));
-  csub_mesh *mesh = NULL;
-  csub_index tip = -1;
+  /* two copies of the model: threads = 2 also splits the fe model's element loop
+   * (csub_fe_set_threads, kept by the model), so the one-thread run gets its own */
+  csub_mesh *mesh = NULL, *mesh1 = NULL;
+  csub_index tip = -1, tip1 = -1;
   csub_fe_model *fe = fixture_tube(ctx, 12, 24, 0.5, &mesh, &tip);
-  CHECK(fe != NULL);
-  if (fe == NULL) return csub_test_summary("test_dyn_threads");
+  csub_fe_model *fe1 = fixture_tube(ctx, 12, 24, 0.5, &mesh1, &tip1);
+  CHECK(fe != NULL && fe1 != NULL);
+  if (fe == NULL || fe1 == NULL) return csub_test_summary("test_dyn_threads");
   CHECK(csub_fe_n_unknowns(fe) >= 2000); /* csub_klu_dd's threshold in the dynamics */
   run *r2 = calloc(1, sizeof *r2), *r1 = calloc(1, sizeof *r1);
   CHECK_OK(simulate(ctx, fe, tip, 2, r2));
-  CHECK_OK(simulate(ctx, fe, tip, 1, r1));
+  CHECK_OK(simulate(ctx, fe1, tip1, 1, r1));
   CHECK(r2->separator > 0 && r2->separator < csub_fe_n_unknowns(fe) / 8);
   CHECK(r1->separator == 0);
   CHECK(r2->peak > 1e-5); /* the tube does deform */
@@ -96,7 +99,9 @@ int main(void)
   free(r1);
   free(r2);
   csub_fe_model_free(&fe);
+  csub_fe_model_free(&fe1);
   csub_mesh_free(&mesh);
+  csub_mesh_free(&mesh1);
   csub_context_free(&ctx);
   return csub_test_summary("test_dyn_threads");
 }
