@@ -58,6 +58,7 @@ struct csub_klu_dd {
   csub_real *b;           /* the vector of the current solve job */
   csub_worker *worker;    /* runs part 2 (NULL: both parts in turn) */
   int job;                /* the job of run_both */
+  int rc2;                /* the second part's status in the last run_both */
 };
 
 /* ------------------------------------------------------------------ separator */
@@ -288,6 +289,7 @@ static int run_both(csub_klu_dd *dd, int job)
   csub_worker_start(dd->worker, part2_job, dd);
   int rc = run_job(dd, job, 0);
   int rc2 = csub_worker_wait(dd->worker);
+  dd->rc2 = rc2;
   return rc ? rc : rc2;
 }
 
@@ -382,7 +384,9 @@ int csub_klu_dd_create(csub_context *ctx, const csub_sparse *A, int threads,
       goto done;
     }
     if ((rc = build_bordered(dd, A, p, level, gpos)) != CSUB_OK) goto done;
-    rc = csub_klu_create_ordered(ctx, P->B, CSUB_KLU_ORDERING_GIVEN, &P->klu);
+    /* the second block runs on the worker: its KLU reports nothing itself (one context,
+     * one message buffer); csub_klu_dd_factor reports its failures from this thread */
+    rc = csub_klu_create_ordered(p == 0 ? ctx : NULL, P->B, CSUB_KLU_ORDERING_GIVEN, &P->klu);
     if (rc) goto done;
   }
   if (threads >= 2 && csub_worker_create(&dd->worker) == CSUB_ENOMEM) {
@@ -418,6 +422,12 @@ int csub_klu_dd_factor(csub_klu_dd *dd, const csub_sparse *A)
   dd->A = A;
   int rc = run_both(dd, DD_FACTOR);
   dd->A = NULL;
+  if (rc && rc == dd->rc2)
+    return CSUB_ERROR(dd->ctx, rc, "klu_dd_factor: the second block (%lld of %lld unknowns) %s",
+                      (long long)dd->part[1].ni, (long long)dd->n,
+                      rc == CSUB_ESINGULAR ? "is singular"
+                      : rc == CSUB_ESOLVER ? "had its pivots cross the border"
+                                           : csub_strerror(rc));
   if (rc) return rc;
   csub_index m = dd->m;
   size_t mm = (size_t)m * (size_t)m;
