@@ -57,9 +57,9 @@ static void gather_velocity_couplings(csub_dyn *d)
 /* Below this size one KLU is fast enough that a second thread would not pay. */
 #define DD_MIN_SIZE 2000
 
-/* KLU on R with AMD (linear_solver 0, the default; on two threads as two substructures
- * when R is large and a thin separator splits it: csub_klu_dd, docs/la.md) or COLAMD (3), or on R with its local
- * algebraic blocks condensed (2). Why AMD and the stresses kept: on the 20×40 half tube
+/* KLU on R with AMD (linear_solver 0, the default; with threads ≥ 2 as two substructures
+ * on two threads when R is large and a thin separator splits it: csub_klu_dd, docs/la.md),
+ * COLAMD (3), or on R with its local algebraic blocks condensed (2). Why AMD and the stresses kept: on the 20×40 half tube
  * AMD gives 1.12 M entries in L+U and 0.12 Gflop per factorization against COLAMD's
  * 2.59 M and 0.41 Gflop, and the 0–3 s maneuver runs in 88 s (6 395 steps). Condensing
  * the stresses cuts that to 0.90 M / 0.11 Gflop, but the displacement-only Schur

@@ -386,7 +386,6 @@ static int red_body_force(void *self, const csub_real g[3], csub_real *f)
   return CSUB_OK;
 }
 
-/* u of point p from z = P q: an unknown dof is one row of P (O(n)); otherwise expand. */
 /* u_point = W q, W (6 × n) = the point's six values of each basis column: the point
  * value is linear in the fe unknowns and reads a few of them (a rigid cross-section's
  * slave reads its reference node), so W costs 6 n point reads once per point instead of

@@ -39,8 +39,8 @@ typedef struct dd_part {
   csub_klu *klu;
   csub_real *T;           /* [m·m] trailing Schur complement of B */
   csub_real *w;           /* [nb] the forward sweep, kept for the backward one */
-  csub_real *p;           /* [nb] b_i in B's order (the border part unused), then x_i */
-  csub_real *tr;          /* [m] g_i = A_Γi A_ii⁻¹ b_i */
+  csub_real *p;           /* [ni] b_i in B's order, then x_i */
+  csub_real *g;           /* [m] g_i = A_Γi A_ii⁻¹ b_i */
   csub_real *work;        /* [m] */
 } dd_part;
 
@@ -253,7 +253,7 @@ static int part_sweep1(csub_klu_dd *dd, int p)
   dd_part *P = &dd->part[p];
   csub_index ni = P->ni;
   for (csub_index i = 0; i < ni; i++) P->p[i] = dd->b[P->glob[i]];
-  return csub_klu_border_forward(P->klu, dd->m, P->p, P->w, P->tr);
+  return csub_klu_border_forward(P->klu, dd->m, P->p, P->w, P->g);
 }
 
 /* Backward sweep of B_i with the border at x_Γ: x_i = A_ii⁻¹ (b_i − A_iΓ x_Γ). */
@@ -309,7 +309,7 @@ void csub_klu_dd_free(csub_klu_dd **ddp)
     free(P->T);
     free(P->w);
     free(P->p);
-    free(P->tr);
+    free(P->g);
     free(P->work);
   }
   free(dd->gam);
@@ -374,10 +374,10 @@ int csub_klu_dd_create(csub_context *ctx, const csub_sparse *A, int threads,
     P->glob = malloc(((size_t)P->ni + 1) * sizeof *P->glob);
     P->T = malloc((size_t)m * (size_t)m * sizeof *P->T);
     P->w = malloc((size_t)P->nb * sizeof *P->w);
-    P->p = malloc((size_t)P->nb * sizeof *P->p);
-    P->tr = malloc((size_t)m * sizeof *P->tr);
+    P->p = malloc(((size_t)P->ni + 1) * sizeof *P->p);
+    P->g = malloc((size_t)m * sizeof *P->g);
     P->work = malloc((size_t)m * sizeof *P->work);
-    if (!P->glob || !P->T || !P->w || !P->p || !P->tr || !P->work) goto done;
+    if (!P->glob || !P->T || !P->w || !P->p || !P->g || !P->work) goto done;
     /* level doubles as the interior's local index */
     if ((rc = order_interior(A, part, p, P->ni, level, P->glob)) != CSUB_OK) {
       if (rc == CSUB_ESOLVER) CSUB_ERROR(ctx, rc, "klu_dd_create: AMD ordering failed");
@@ -450,7 +450,7 @@ int csub_klu_dd_solve(csub_klu_dd *dd, csub_real *b)
   if (rc == CSUB_OK) {
     csub_index m = dd->m;
     for (csub_index a = 0; a < m; a++)
-      dd->xg[a] = b[dd->gam[a]] - dd->part[0].tr[a] - dd->part[1].tr[a];
+      dd->xg[a] = b[dd->gam[a]] - dd->part[0].g[a] - dd->part[1].g[a];
     lapack_int info = LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)m, 1, dd->S,
                                           (lapack_int)m, dd->piv, dd->xg, (lapack_int)m);
     rc = info == 0 ? CSUB_OK : CSUB_ESOLVER;

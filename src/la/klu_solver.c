@@ -262,18 +262,28 @@ static void klu_column(const klu_numeric *num, const int *Xip, const int *Xlen, 
   *Xx = base + ((size_t)*len * sizeof(int) + sizeof(double) - 1) / sizeof(double);
 }
 
+/* What the border operations need (trailing Schur complement, sweeps): GIVEN order, one
+ * block, and the pivot rows of the last m columns among the last m rows. Returns −2 if the
+ * factor is not of that kind, −1 if it is, else the first column whose pivot row crossed. */
+static csub_index border_check(const csub_klu *k, csub_index m)
+{
+  if (k == NULL || k->num == NULL || !k->given || m < 1 || m > k->n || k->num->nblocks != 1)
+    return -2;
+  for (csub_index a = k->n - m; a < k->n; a++)
+    if (k->num->Pnum[a] < k->n - m) return a;
+  return -1;
+}
+
 int csub_klu_trailing_schur(const csub_klu *k, csub_index m, csub_real *T, csub_real *work)
 {
-  if (k == NULL || T == NULL || work == NULL || k->num == NULL || !k->given || m < 1 || m > k->n ||
-      k->num->nblocks != 1)
-    return CSUB_EINVAL;
+  csub_index cross = border_check(k, m);
+  if (T == NULL || work == NULL || cross == -2) return CSUB_EINVAL;
   const klu_numeric *num = k->num;
   int n = (int)k->n, nl = (int)(n - m);
-  for (int a = nl; a < n; a++)
-    if (num->Pnum[a] < nl)
-      return CSUB_ERROR(k->ctx, CSUB_ESOLVER,
-                        "klu: pivot row %d of column %d lies before the border at %d", num->Pnum[a],
-                        a, nl);
+  if (cross >= 0)
+    return CSUB_ERROR(k->ctx, CSUB_ESOLVER,
+                      "klu: pivot row %d of column %lld lies before the border at %d",
+                      num->Pnum[cross], (long long)cross, nl);
   /* T_pos = L_tt U_tt (positions), column by column: T(:,j) = Σ_i U(i,j) L(:,i) */
   const double *ud = (const double *)num->Udiag;
   size_t mm = (size_t)m;
@@ -307,16 +317,7 @@ int csub_klu_trailing_schur(const csub_klu *k, csub_index m, csub_real *T, csub_
   return CSUB_OK;
 }
 
-/* The border sweeps below need what csub_klu_trailing_schur checks: GIVEN order, one
- * block, and pivot rows of the last m columns among the last m rows. */
-static int border_ready(const csub_klu *k, csub_index m)
-{
-  if (k == NULL || k->num == NULL || !k->given || m < 1 || m > k->n || k->num->nblocks != 1)
-    return 0;
-  for (csub_index a = k->n - m; a < k->n; a++)
-    if (k->num->Pnum[a] < k->n - m) return 0;
-  return 1;
-}
+static int border_ready(const csub_klu *k, csub_index m) { return border_check(k, m) == -1; }
 
 int csub_klu_border_forward(const csub_klu *k, csub_index m, const csub_real *b, csub_real *w,
                             csub_real *g)

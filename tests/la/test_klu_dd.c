@@ -193,6 +193,32 @@ static void test_no_split(void)
   free(pat);
 }
 
+/* Largest |T − T_ref| and |T_ref| with the dense reference T_ref = A_tt − A_tl A_ll⁻¹ A_lt
+ * (LAPACK dgesv) of the n × n column-major matrix a, border of size m. */
+static void dense_schur_error(int n, int m, const double *a, const double *T, double *err,
+                              double *nrm)
+{
+  int nl = n - m;
+  double *all = malloc((size_t)nl * nl * sizeof *all), *alt = malloc((size_t)nl * m * sizeof *alt);
+  lapack_int *piv = malloc((size_t)nl * sizeof *piv);
+  for (int j = 0; j < nl; j++)
+    for (int i = 0; i < nl; i++) all[i + (size_t)nl * j] = a[i + (size_t)n * j];
+  for (int j = 0; j < m; j++)
+    for (int i = 0; i < nl; i++) alt[i + (size_t)nl * j] = a[i + (size_t)n * (nl + j)];
+  CHECK(LAPACKE_dgesv(LAPACK_COL_MAJOR, nl, m, all, nl, piv, alt, nl) == 0);
+  *err = *nrm = 0;
+  for (int j = 0; j < m; j++)
+    for (int i = 0; i < m; i++) {
+      double t = a[(nl + i) + (size_t)n * (nl + j)];
+      for (int q = 0; q < nl; q++) t -= a[(nl + i) + (size_t)n * q] * alt[q + (size_t)nl * j];
+      *nrm = fmax(*nrm, fabs(t));
+      *err = fmax(*err, fabs(T[i + m * j] - t));
+    }
+  free(all);
+  free(alt);
+  free(piv);
+}
+
 /* csub_klu_trailing_schur on a matrix whose rows need pivoting and scaling. */
 static void test_trailing_schur(void)
 {
@@ -212,27 +238,14 @@ static void test_trailing_schur(void)
   csub_klu *k = NULL;
   CHECK_OK(csub_klu_create_ordered(NULL, A, CSUB_KLU_ORDERING_GIVEN, &k));
   CHECK_OK(csub_klu_factor(k, A));
-  double T[16], work[4];
+  double T[16], work[4], err = 0, nrm = 1;
   int rc = csub_klu_trailing_schur(k, m, T, work);
-  /* dense: T = A_tt − A_tl A_ll⁻¹ A_lt */
-  double *all = malloc((size_t)nl * nl * sizeof *all), *alt = malloc((size_t)nl * m * sizeof *alt);
-  for (int j = 0; j < nl; j++)
-    for (int i = 0; i < nl; i++) all[i + (size_t)nl * j] = a[i + (size_t)n * j];
-  for (int j = 0; j < m; j++)
-    for (int i = 0; i < nl; i++) alt[i + (size_t)nl * j] = a[i + (size_t)n * (nl + j)];
-  lapack_int piv[8];
-  CHECK(LAPACKE_dgesv(LAPACK_COL_MAJOR, nl, m, all, nl, piv, alt, nl) == 0);
-  double err = 0, nrm = 0;
-  for (int j = 0; j < m; j++)
-    for (int i = 0; i < m; i++) {
-      double t = a[(nl + i) + (size_t)n * (nl + j)];
-      for (int q = 0; q < nl; q++) t -= a[(nl + i) + (size_t)n * q] * alt[q + (size_t)nl * j];
-      nrm = fmax(nrm, fabs(t));
-      if (rc == CSUB_OK) err = fmax(err, fabs(T[i + m * j] - t));
-    }
   /* the pivots may cross the border on such a matrix; then T is refused, not wrong */
   CHECK(rc == CSUB_OK || rc == CSUB_ESOLVER);
-  if (rc == CSUB_OK) CHECK(err <= 1e-9 * nrm);
+  if (rc == CSUB_OK) {
+    dense_schur_error(n, m, a, T, &err, &nrm);
+    CHECK(err <= 1e-9 * nrm);
+  }
   printf("test_klu_dd: pivoted bordered matrix: %s (error %.1e)\n",
          rc == CSUB_OK ? "complement read" : "pivots crossed the border", err / nrm);
   /* a diagonally dominant leading block keeps its pivots: T must be available */
@@ -241,19 +254,7 @@ static void test_trailing_schur(void)
   A = to_sparse(n, a, pat);
   CHECK_OK(csub_klu_factor(k, A));
   CHECK_OK(csub_klu_trailing_schur(k, m, T, work));
-  for (int j = 0; j < nl; j++)
-    for (int i = 0; i < nl; i++) all[i + (size_t)nl * j] = a[i + (size_t)n * j];
-  for (int j = 0; j < m; j++)
-    for (int i = 0; i < nl; i++) alt[i + (size_t)nl * j] = a[i + (size_t)n * (nl + j)];
-  CHECK(LAPACKE_dgesv(LAPACK_COL_MAJOR, nl, m, all, nl, piv, alt, nl) == 0);
-  err = nrm = 0;
-  for (int j = 0; j < m; j++)
-    for (int i = 0; i < m; i++) {
-      double t = a[(nl + i) + (size_t)n * (nl + j)];
-      for (int q = 0; q < nl; q++) t -= a[(nl + i) + (size_t)n * q] * alt[q + (size_t)nl * j];
-      nrm = fmax(nrm, fabs(t));
-      err = fmax(err, fabs(T[i + m * j] - t));
-    }
+  dense_schur_error(n, m, a, T, &err, &nrm);
   CHECK(err <= 1e-11 * nrm);
   /* refused for an ordering other than GIVEN */
   csub_klu *k2 = NULL;
@@ -265,8 +266,6 @@ static void test_trailing_schur(void)
   csub_sparse_free(&A);
   free(a);
   free(pat);
-  free(all);
-  free(alt);
 }
 
 int main(void)
