@@ -242,9 +242,10 @@ static void print(const char *mesh, const char *name, const result *r, csub_cont
   printf("bench_maneuver: %s %s: unknowns = %lld, setup_s = %.3f, wall_s = %.4f\n", mesh, name,
          r->n, r->setup, r->wall);
   printf("bench_maneuver: %s %s: steps = %ld, residual_evals = %ld, jacobian_evals = %ld, "
-         "klu_factor = %ld, klu_refactor = %ld, newton_iters = %ld, error_test_fails = %ld\n",
+         "klu_factor = %ld, klu_refactor = %ld, newton_iters = %ld, newton_fails = %ld, "
+         "error_test_fails = %ld\n",
          mesh, name, r->st.steps, r->st.residual_evals, r->st.jacobian_evals, r->st.klu_factor,
-         r->st.klu_refactor, r->st.newton_iters, r->st.error_test_fails);
+         r->st.klu_refactor, r->st.newton_iters, r->st.newton_fails, r->st.error_test_fails);
   if (r->st.klu_separator > 0)
     printf("bench_maneuver: %s %s: klu_separator = %ld (two KLU substructures)\n", mesh, name,
            r->st.klu_separator);

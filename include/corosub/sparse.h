@@ -194,6 +194,11 @@ CSUB_API void csub_sparse_add_block_mapped(csub_sparse *A, int n, const csub_ind
 /** y = A x (x has ncols entries, y nrows; x and y must not overlap). */
 CSUB_API void csub_sparse_matvec(const csub_sparse *A, const csub_real *x, csub_real *y);
 
+/** y1 = A x1 and y2 = A x2 in one pass over A (the same values as two csub_sparse_matvec
+ *  calls, with A read once; no vector may overlap another). */
+CSUB_API void csub_sparse_matvec2(const csub_sparse *A, const csub_real *x1, const csub_real *x2,
+                                  csub_real *y1, csub_real *y2);
+
 /** y += alpha A x (x and y must not overlap). */
 CSUB_API void csub_sparse_matvec_add(const csub_sparse *A, csub_real alpha, const csub_real *x,
                                      csub_real *y);

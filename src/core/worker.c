@@ -1,20 +1,27 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* One worker thread (pthreads): jobs handed over by sequence number, a short spin before
- * blocking on a condition variable. */
+/* One worker thread (pthreads): jobs handed over by sequence number, a spin before
+ * blocking on a condition variable; shared by reference count. */
+#define _POSIX_C_SOURCE 200809L
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdlib.h>
+#include <time.h>
 
 #include "core/worker.h"
 #include "corosub/core.h"
 
 /* Why spin: a solve hands the worker two jobs a few microseconds apart, and a residual
  * one more, so a Newton iteration of the full tube waits on the worker three times in
- * about 4 ms. Waking a thread blocked in the kernel takes tens of microseconds on a
- * virtual machine. Both sides first poll for this many rounds (about 20–50 µs) and only
- * then block. That bounds the waste when the other side is slow, or when the machine
- * is loaded and the other thread is not running. */
+ * about 2 ms. Waking a thread blocked in the kernel took 60–90 µs per hand-over on this
+ * project's 2-core virtual machines (measured on the 20×40 tube), 5–10 % of a Newton
+ * iteration. The caller polls for WORKER_SPIN rounds (about 20–50 µs) before it blocks.
+ * The idle worker polls for up to WORKER_IDLE_NS, longer than the serial gaps between
+ * the jobs of one Newton iteration, and only then blocks: it is the only other thread of
+ * a run (the element loop and the two-substructure KLU share it, csub_worker_share), so
+ * the polling takes no core from the caller; a run that stops handing over jobs costs
+ * at most that much polling once. */
 #define WORKER_SPIN 20000
+#define WORKER_IDLE_NS 2000000L
 
 struct csub_worker {
   pthread_t thread;
@@ -24,14 +31,31 @@ struct csub_worker {
   void *arg;
   atomic_long posted, finished; /* sequence numbers of the jobs */
   atomic_int status;            /* of the last finished job */
+  atomic_int refs;              /* owners (csub_worker_share) */
 };
+
+static long elapsed_ns(const struct timespec *t0)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (long)(t.tv_sec - t0->tv_sec) * 1000000000L + (t.tv_nsec - t0->tv_nsec);
+}
+
+/* Poll until a job is posted after `seen`, for at most WORKER_IDLE_NS. */
+static void idle_poll(csub_worker *w, long seen)
+{
+  struct timespec t0;
+  clock_gettime(CLOCK_MONOTONIC, &t0);
+  for (unsigned k = 1; atomic_load(&w->posted) == seen; k++)
+    if ((k & 255u) == 0 && elapsed_ns(&t0) > WORKER_IDLE_NS) return;
+}
 
 static void *worker_main(void *p)
 {
   csub_worker *w = p;
   long seen = 0;
   for (;;) {
-    for (int k = 0; k < WORKER_SPIN && atomic_load(&w->posted) == seen; k++) continue;
+    idle_poll(w, seen);
     pthread_mutex_lock(&w->lock);
     while (atomic_load(&w->posted) == seen) pthread_cond_wait(&w->go, &w->lock);
     seen = atomic_load(&w->posted);
@@ -55,6 +79,7 @@ int csub_worker_create(csub_worker **out)
   atomic_init(&w->posted, 0);
   atomic_init(&w->finished, 0);
   atomic_init(&w->status, CSUB_OK);
+  atomic_init(&w->refs, 1);
   if (pthread_mutex_init(&w->lock, NULL)) goto fail_mutex;
   if (pthread_cond_init(&w->go, NULL)) goto fail_go;
   if (pthread_cond_init(&w->done, NULL)) goto fail_done;
@@ -82,17 +107,24 @@ static void post(csub_worker *w, csub_worker_fn fn, void *arg)
   pthread_mutex_unlock(&w->lock);
 }
 
+csub_worker *csub_worker_share(csub_worker *w)
+{
+  if (w) atomic_fetch_add(&w->refs, 1);
+  return w;
+}
+
 void csub_worker_free(csub_worker **wp)
 {
   if (wp == NULL || *wp == NULL) return;
   csub_worker *w = *wp;
+  *wp = NULL;
+  if (atomic_fetch_sub(&w->refs, 1) > 1) return; /* another owner keeps it */
   post(w, NULL, NULL);
   pthread_join(w->thread, NULL);
   pthread_cond_destroy(&w->done);
   pthread_cond_destroy(&w->go);
   pthread_mutex_destroy(&w->lock);
   free(w);
-  *wp = NULL;
 }
 
 /* A job run in the caller's thread (no worker) keeps its status here until the wait. */

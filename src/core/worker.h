@@ -13,7 +13,13 @@ typedef int (*csub_worker_fn)(void *arg);
  * *out is NULL, run the jobs in turn instead). */
 int csub_worker_create(csub_worker **out);
 
-/* Stop and join the thread; accepts NULL, clears the pointer. */
+/* One more owner of w (returned; NULL stays NULL). Owners must not hand over jobs at
+ * the same time: they take turns in one thread of control (the element loop and the
+ * two-substructure KLU of one run). */
+csub_worker *csub_worker_share(csub_worker *w);
+
+/* Drop the caller's ownership and clear the pointer; the last owner stops and joins the
+ * thread. Accepts NULL. */
 void csub_worker_free(csub_worker **w);
 
 /* Hand fn(arg) to the thread and return at once; the caller must csub_worker_wait

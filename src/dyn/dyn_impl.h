@@ -55,6 +55,7 @@ struct csub_dyn {
                                 the matrix with those blocks condensed (linsol.c) */
   csub_klu_dd *dd;           /* linear_solver 0 with threads ≥ 2 on a separable R: two KLU
                                 substructures at once (linsol.c) */
+  struct csub_worker *worker; /* the full kind's fe worker, shared with dd (one thread) */
   csub_sparse *R;            /* reduced n × n iteration matrix Kq + c_j Dv (kind's pattern) */
   csub_real *xr;             /* [n] reduced right-hand side */
   csub_index *ve_row, *ve_col; /* [nnzP] the nonzero couplings of the velocity elimination */

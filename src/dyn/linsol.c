@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "dyn/dyn_impl.h"
+#include "la/klu_dd_worker.h"
 #include "la/sunls_custom.h"
 
 /* Why not SUNLinSol_KLU alone: after each klu_refactor it estimates rcond =
@@ -76,7 +77,9 @@ static int create_factorization(csub_dyn *d)
   if (blocks >= 2 && largest <= SCHUR_MAX_BLOCK)
     return csub_klu_schur_create(d->ctx, d->R, d->alg, SCHUR_MAX_BLOCK, &d->schur);
   if (d->opts.linear_solver == 0 && d->opts.threads >= 2) {
-    rc = csub_klu_dd_create(d->ctx, d->R, d->opts.threads, DD_MIN_SIZE, &d->dd);
+    /* on the element loop's worker when there is one (one thread per run) */
+    rc = csub_klu_dd_create(d->ctx, d->R, d->worker ? 1 : d->opts.threads, DD_MIN_SIZE, &d->dd);
+    if (rc == CSUB_OK && d->dd && d->worker) csub_klu_dd_set_worker(d->dd, d->worker);
     if (rc || d->dd) return rc; /* else: no useful split, one KLU */
   }
   return csub_klu_create_ordered(d->ctx, d->R,

@@ -348,8 +348,7 @@ static int full_forces(void *self, const csub_dyn_frame_state *fr, const csub_re
   int rc = csub_fe_internal_force(s->fe, q, f);
   if (rc) return rc;
   velocities(s, fr, q, v, vdot);
-  csub_sparse_matvec(s->Mnz, s->w, s->Mw);
-  csub_sparse_matvec(s->Mnz, s->acc, s->Macc);
+  csub_sparse_matvec2(s->Mnz, s->w, s->acc, s->Mw, s->Macc);
   s_apply(s, fr->omega, s->Mw, s->tmp);
   for (csub_index i = 0; i < s->n; i++) f[i] += s->Macc[i] + s->tmp[i];
   if (Ldot) momentum(s, q, v, s->Mw, s->Macc, Ldot);

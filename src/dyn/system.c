@@ -5,7 +5,9 @@
 #include <string.h>
 
 #include "corosub/so3.h"
+#include "core/worker.h"
 #include "dyn/dyn_impl.h"
+#include "fe/fe_worker.h"
 
 void csub_dyn_options_default(csub_dyn_options *o)
 {
@@ -366,7 +368,11 @@ int csub_dyn_create(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_m
     int rc = csub_fe_set_threads(fe, o.threads);
     if (rc) return rc;
   }
-  return create_kind(ctx, &csub_dyn_sub_full, make_full, fe, motion, opts, out);
+  int rc = create_kind(ctx, &csub_dyn_sub_full, make_full, fe, motion, opts, out);
+  /* the two-substructure KLU takes the element loop's thread (linsol.c): one worker per
+   * run, so that its idle polling never competes with a second one */
+  if (rc == CSUB_OK) (*out)->worker = csub_worker_share(csub_fe_worker(fe));
+  return rc;
 }
 
 typedef struct reduced_arg {
@@ -396,6 +402,7 @@ void csub_dyn_free(csub_dyn **dp)
   if (dp == NULL || *dp == NULL) return;
   csub_dyn *d = *dp;
   csub_dyn_ida_free(d);
+  csub_worker_free(&d->worker);
   if (d->kind && d->sub) d->kind->destroy(d->sub);
   free(d->alg);
   csub_sparse_free(&d->J);

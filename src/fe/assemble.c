@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "core/worker.h"
+#include "fe/fe_worker.h"
 #include "fe/model.h"
 
 static int check_ready(const csub_fe_model *m)
@@ -88,6 +89,8 @@ static int cubic_loop(csub_fe_model *m, const csub_real *z, csub_real *K, csub_r
   }
   return CSUB_OK;
 }
+
+struct csub_worker *csub_fe_worker(const csub_fe_model *m) { return m ? m->worker : NULL; }
 
 int csub_fe_set_threads(csub_fe_model *m, int threads)
 {

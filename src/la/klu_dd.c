@@ -10,6 +10,7 @@
 #include "core/worker.h"
 #include "corosub/sparse.h"
 #include "la/klu_border.h"
+#include "la/klu_dd_worker.h"
 
 /*
  * The unknowns are split into two parts 1, 2 and a separator Γ that no entry of A
@@ -465,4 +466,11 @@ int csub_klu_dd_solve(csub_klu_dd *dd, csub_real *b)
 void csub_klu_dd_get_stats(const csub_klu_dd *dd, csub_klu_stats *stats)
 {
   if (dd && stats) csub_klu_get_stats(dd->part[0].klu, stats);
+}
+
+void csub_klu_dd_set_worker(csub_klu_dd *dd, struct csub_worker *w)
+{
+  if (dd == NULL) return;
+  csub_worker_free(&dd->worker);
+  dd->worker = csub_worker_share(w);
 }

@@ -297,6 +297,23 @@ void csub_sparse_matvec(const csub_sparse *A, const csub_real *x, csub_real *y)
   csub_sparse_matvec_add(A, 1.0, x, y);
 }
 
+/* Skips a column only when both x entries are zero: adding v·0 leaves y unchanged, so the
+ * results are those of two csub_sparse_matvec calls. */
+void csub_sparse_matvec2(const csub_sparse *A, const csub_real *x1, const csub_real *x2,
+                         csub_real *y1, csub_real *y2)
+{
+  for (csub_index i = 0; i < A->nrows; ++i) y1[i] = y2[i] = 0.0;
+  for (csub_index j = 0; j < A->ncols; ++j) {
+    csub_real a = x1[j], b = x2[j];
+    if (a == 0.0 && b == 0.0) continue;
+    for (csub_index q = A->colptr[j]; q < A->colptr[j + 1]; ++q) {
+      csub_index r = A->rowind[q];
+      y1[r] += A->values[q] * a;
+      y2[r] += A->values[q] * b;
+    }
+  }
+}
+
 void csub_sparse_matvec_add(const csub_sparse *A, csub_real alpha, const csub_real *x,
                             csub_real *y)
 {
