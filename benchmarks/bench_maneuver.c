@@ -39,7 +39,10 @@
  * default) and 2 (element stresses condensed) and prints the wall-time ratios;
  * --compare-threads runs it again on one thread (one KLU instead of the two-substructure
  * csub_klu_dd) and prints the ratio; --threads N, --conv-coef X, --dcj X, --max-order N
- * set csub_dyn_options fields (threads of the full model only, the others for both);
+ * and --atol-v X (atol_velocity) set csub_dyn_options fields (threads of the full model
+ * only, the others for both); --compare-atol-v X runs both models again with
+ * atol_velocity = X and prints the full model's wall ratio and history change and the
+ * speedup at that tolerance;
  * model 2's wall time is the median of 5 runs.
  */
 
@@ -70,6 +73,8 @@ typedef struct bench_opts {
   int max_order;     /* --max-order: csub_dyn_options.max_order of both runs (0: default) */
   int threads;       /* --threads: csub_dyn_options.threads of the full model (0: default) */
   int compare_threads; /* --compare-threads: the full model again with threads = 1 */
+  double atol_v;     /* --atol-v: csub_dyn_options.atol_velocity of both runs (0: the model's) */
+  double compare_atol_v; /* --compare-atol-v: both models again with atol_velocity = this */
 } bench_opts;
 
 enum { N_OUT = 600 };
@@ -153,6 +158,7 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
   csub_dyn_options_default(&o);
   o.rtol = model->solver.rtol; /* the same tolerances for both */
   o.atol = model->solver.atol;
+  o.atol_velocity = bo->atol_v > 0 ? bo->atol_v : model->solver.atol_velocity;
   o.share = 0.5;
   if (red == NULL) o.linear_solver = bo->linear_solver;
   if (bo->conv_coef > 0) o.nonlin_conv_coef = bo->conv_coef;
@@ -313,7 +319,7 @@ int main(int argc, char **argv)
 {
   openblas_set_num_threads(1);
   setvbuf(stdout, NULL, _IOLBF, 0); /* progress lines while the long full runs go on */
-  bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL, 0, 0, 0, 0, 0, 0, 0};
+  bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL, 0, 0, 0, 0, 0, 0, 0, 0, 0};
   const char *meshes[8], *sets[16], *only = "";
   int n_mesh = 0, n_sets = 0;
   for (int i = 1; i < argc; i++) {
@@ -341,6 +347,8 @@ int main(int argc, char **argv)
     else if (strcmp(a, "--dcj") == 0) bo.dcj = atof(v);
     else if (strcmp(a, "--max-order") == 0) bo.max_order = atoi(v);
     else if (strcmp(a, "--threads") == 0) bo.threads = atoi(v);
+    else if (strcmp(a, "--atol-v") == 0) bo.atol_v = atof(v);
+    else if (strcmp(a, "--compare-atol-v") == 0) bo.compare_atol_v = atof(v);
     else if (strcmp(a, "--critical") == 0) bo.critical = atoi(v), bo.api = 1;
     else if (strcmp(a, "--basis") == 0) bo.api = strcmp(v, "run") != 0;
     else if (strcmp(a, "--stiff") == 0) bo.qs = strcmp(v, "filter") != 0;
@@ -376,7 +384,9 @@ int main(int argc, char **argv)
     int rc = csub_model_load(ctx, "models/tube.yaml", k, all, &model);
     all[k] = "reduction=model2";
     if (rc == CSUB_OK) rc = csub_model_load(ctx, "models/tube.yaml", k + 1, all, &model2);
-    result r2 = {0}, rf = {0};
+    result r2 = {0}, rf = {0}, r2v = {0};
+    bench_opts bv = bo; /* --compare-atol-v: both models again with this velocity tolerance */
+    bv.atol_v = bo.compare_atol_v;
     if (rc == CSUB_OK && strcmp(only, "full") != 0) {
       csub_reduced *red = NULL;
       double bs = 0;
@@ -397,6 +407,19 @@ int main(int argc, char **argv)
                meshes[m], reps, walls[0], walls[reps / 2], walls[reps - 1]);
         r2.wall = walls[reps / 2];
         print(meshes[m], "model2", &r2, ctx);
+      }
+      if (rc == CSUB_OK && bo.compare_atol_v > 0) {
+        for (reps = 0; reps < MODEL2_REPEATS; reps++) {
+          r2v = run_one(ctx, model2, red, &bv);
+          walls[reps] = r2v.wall;
+          if (r2v.rc) break;
+        }
+        if (r2v.rc == CSUB_OK) {
+          qsort(walls, (size_t)reps, sizeof *walls, cmp_double);
+          r2v.wall = walls[reps / 2];
+        }
+        print(meshes[m], "model2-atol-v", &r2v, ctx);
+        fails += r2v.rc != CSUB_OK;
       }
       csub_reduced_free(&red);
     }
@@ -430,6 +453,27 @@ int main(int argc, char **argv)
         printf("bench_maneuver: %s: wall_1thread_over_default = %.2f (peak %+.2e rel)\n",
                meshes[m], ru.wall / rf.wall, (ru.tmax - rf.tmax) / rf.tmax);
       fails += ru.rc != CSUB_OK;
+    }
+    if (rc == CSUB_OK && bo.compare_atol_v > 0 && strcmp(only, "model2") != 0) {
+      /* the full model with velocities held to atol_velocity: how much of its cost and of
+       * its answer the uniform atol's velocity resolution is (docs/dynamics.md) */
+      result rv = run_one(ctx, model, NULL, &bv);
+      print(meshes[m], "full-atol-v", &rv, ctx);
+      if (rv.rc == CSUB_OK && rf.rc == CSUB_OK) {
+        double dev = 0;
+        for (int k = 0; k <= N_OUT; k++) dev = fmax(dev, fabs(rv.hist[k] - rf.hist[k]));
+        printf("bench_maneuver: %s: atol_velocity = %g: full wall_over_default = %.3f, "
+               "history_deviation_from_default = %.2e (max |u - u_default| / peak)\n",
+               meshes[m], bo.compare_atol_v, rv.wall / rf.wall, dev / rf.tmax);
+        if (r2v.rc == CSUB_OK && r2v.wall > 0) {
+          double d2 = 0;
+          for (int k = 0; k <= N_OUT; k++) d2 = fmax(d2, fabs(r2v.hist[k] - rv.hist[k]));
+          printf("bench_maneuver: %s: atol_velocity = %g: speedup_full_over_model2 = %.1f "
+                 "(steps %.2f), model2_history_deviation = %.4f\n", meshes[m], bo.compare_atol_v,
+                 rv.wall / r2v.wall, (double)rv.st.steps / (double)r2v.st.steps, d2 / rv.tmax);
+        }
+      }
+      fails += rv.rc != CSUB_OK;
     }
     if (rc) printf("bench_maneuver: %s: error = %s\n", meshes[m], csub_context_last_error(ctx));
     if (r2.wall > 0 && rf.wall > 0) {

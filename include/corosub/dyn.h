@@ -72,6 +72,12 @@ typedef struct csub_dyn_frame_motion {
 typedef struct csub_dyn_options {
   csub_real rtol;         /**< IDA relative tolerance [1e-6] */
   csub_real atol;         /**< IDA absolute tolerance (m, rad, m/s, J) [1e-8] */
+  csub_real atol_velocity; /**< absolute tolerance of the velocity coordinates v alone
+                               (m/s, rad/s; modal rates for reduced systems) [0: atol].
+                               One atol for q and v = q̇ holds a mode of frequency ω to a
+                               displacement error atol/ω in v: on a fine shell mesh the
+                               error test then resolves its highest modes (docs/dynamics.md
+                               "Velocity tolerance") */
   csub_real max_step;     /**< largest step [s], 0 = unlimited */
   csub_real initial_step; /**< first step [s], 0 = IDA's choice */
   long max_steps;         /**< steps per csub_dyn_advance call [100000] */

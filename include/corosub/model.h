@@ -271,6 +271,7 @@ typedef struct csub_model_solver {
   csub_real t_end;        /**< end time of dynamics [s] (default 1) */
   csub_real rtol;         /**< relative tolerance in (0, 1) (default 1e-6) */
   csub_real atol;         /**< absolute tolerance > 0 (default 1e-8) */
+  csub_real atol_velocity; /**< absolute tolerance of the velocities, 0 = atol (default) */
   csub_real max_step;     /**< largest time step [s], 0 = unlimited (default) */
   csub_real initial_step; /**< first step [s], 0 = chosen by IDA (default) */
   long max_steps;         /**< steps per run (default 100000) */

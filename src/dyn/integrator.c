@@ -87,6 +87,21 @@ static void err_fn(int code, const char *module, const char *function, char *msg
   csub_log(d->ctx, 2, "dyn: ida = %s", d->ida_message);
 }
 
+/* One absolute tolerance, or atol_velocity on the velocity block v of y = [q, v, w]. */
+static int set_tolerances(csub_dyn *d)
+{
+  const csub_real av = d->opts.atol_velocity;
+  if (!(av > 0) || av == d->opts.atol) return IDASStolerances(d->ida, d->opts.rtol, d->opts.atol);
+  N_Vector a = N_VClone(d->y);
+  if (a == NULL) return IDA_MEM_FAIL;
+  N_VConst(d->opts.atol, a);
+  csub_real *x = N_VGetArrayPointer(a);
+  for (csub_index i = 0; i < d->n; i++) x[d->n + i] = av;
+  int f = IDASVtolerances(d->ida, d->opts.rtol, a); /* IDA keeps its own copy */
+  N_VDestroy(a);
+  return f;
+}
+
 int csub_dyn_ida_setup(csub_dyn *d)
 {
   if (SUNContext_Create(NULL, &d->sun)) return CSUB_ESOLVER;
@@ -124,7 +139,7 @@ int csub_dyn_ida_setup(csub_dyn *d)
   int f = IDAInit(d->ida, res_fn, 0.0, d->y, d->yp);
   if (f == IDA_SUCCESS) f = IDASetUserData(d->ida, d);
   if (f == IDA_SUCCESS) f = IDASetErrHandlerFn(d->ida, err_fn, d);
-  if (f == IDA_SUCCESS) f = IDASStolerances(d->ida, d->opts.rtol, d->opts.atol);
+  if (f == IDA_SUCCESS) f = set_tolerances(d);
   if (f == IDA_SUCCESS) f = IDASetLinearSolver(d->ida, d->LS, d->A);
   if (f == IDA_SUCCESS) f = IDASetJacFn(d->ida, jac_fn);
   if (f == IDA_SUCCESS) f = IDASetId(d->ida, d->id);

@@ -11,8 +11,8 @@ static const ynode empty_map = {.kind = Y_MAP};
 
 int read_solver(mreader *r, const ynode *root)
 {
-  static const char *const keys[] = {"t_end",     "rtol",    "atol",    "max_step",
-                                     "initial_step", "max_steps", "path", "eigen",
+  static const char *const keys[] = {"t_end",     "rtol",    "atol",    "atol_velocity",
+                                     "max_step",  "initial_step", "max_steps", "path", "eigen",
                                      "damping",   "quasi_static_above_hz", "threads"};
   static const char *const dkeys[] = {"alpha", "beta"};
   static const char *const pkeys[] = {"load_case",   "max_load", "max_deflection", "arc_initial",
@@ -34,6 +34,11 @@ int read_solver(mreader *r, const ynode *root)
     return st;
   if ((st = sch_real(r, v, P, "atol", 0, 1e-8, &s->atol))) return st;
   if ((st = sch_require(r, v, P, "atol", s->atol > 0, "must be > 0, got %g (expected an absolute tolerance)", s->atol)))
+    return st;
+  if ((st = sch_real(r, v, P, "atol_velocity", 0, 0, &s->atol_velocity))) return st;
+  if ((st = sch_require(r, v, P, "atol_velocity", s->atol_velocity >= 0,
+                        "must be >= 0 (0 = atol), got %g (expected an absolute tolerance in m/s)",
+                        s->atol_velocity)))
     return st;
   if ((st = sch_real(r, v, P, "max_step", 0, 0, &s->max_step))) return st;
   if ((st = sch_require(r, v, P, "max_step", s->max_step >= 0, "must be >= 0 (0 = unlimited), got %g", s->max_step)))

@@ -219,6 +219,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   csub_dyn_options_default(&o);
   o.rtol = model->solver.rtol;
   o.atol = model->solver.atol;
+  o.atol_velocity = model->solver.atol_velocity;
   o.max_step = model->solver.max_step;
   o.initial_step = model->solver.initial_step;
   o.max_steps = model->solver.max_steps;

@@ -559,6 +559,7 @@ static int make_dyn(stiff *st, const csub_model_motion *mot, int node, spin_law 
   csub_dyn_options_default(&o);
   o.rtol = m->solver.rtol;
   o.atol = m->solver.atol;
+  o.atol_velocity = m->solver.atol_velocity;
   o.max_step = m->solver.max_step;
   o.initial_step = m->solver.initial_step;
   o.max_steps = m->solver.max_steps;

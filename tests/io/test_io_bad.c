@@ -42,6 +42,8 @@ static const bad_case cases[] = {
     {"mass_negative.yaml", "mass_negative.yaml:7:24", "point_masses.m.mass", "must be >= 0, got -55"},
     {"rtol_range.yaml", "rtol_range.yaml:3:9", "solver.rtol", "must lie in (0, 1), got 1.5"},
     {"threads_range.yaml", "threads_range.yaml:3:12", "solver.threads", "must be an int in [1, 64], got 0"},
+    {"atol_velocity_negative.yaml", "atol_velocity_negative.yaml:2:18", "solver.atol_velocity",
+     "must be >= 0 (0 = atol), got -1"},
     /* files */
     {"missing_mesh_file.yaml", "missing_mesh_file.yaml:10:13", "substructures.part.mesh.file", "cannot read the mesh file"},
     {"include_missing.yaml", "include_missing.yaml:2:5", "include[0]", "cannot read 'tests/io/bad/base/does-not-exist.yaml'"},

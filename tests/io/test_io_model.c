@@ -91,6 +91,7 @@ static void test_tube(csub_context *ctx)
   CHECK_CLOSE(m->solver.rtol, 1e-6, 0, 0);
   CHECK(m->solver.max_steps == 100000 && m->solver.eigen.n_modes == 20);
   CHECK(m->solver.threads == 2);
+  CHECK(m->solver.atol_velocity == 0); /* not given: atol for the velocities too */
   CHECK(strcmp(m->outputs.directory, "results/tube-20x40") == 0);
   CHECK(m->outputs.n_quantities == 3);
   const csub_model_output *q = &m->outputs.quantities[0];

@@ -1,0 +1,2 @@
+solver:
+  atol_velocity: -1
