@@ -36,6 +36,10 @@ parameters:
                         # auto = 1 for model2, 0 otherwise; 0 gives the paper's literal model 2
   load_sign: -1         # sign of the static tip force of the `path` load case: -1 pushes along -y
   max_deflection: 0.3   # the static path stops at this tip deflection [m]
+  velocity_tolerance: 0 # solver.atol_velocity [m/s]; 0 = atol for the velocities too. The
+                        # uniform atol makes a full model resolve its shell's highest modes:
+                        # 1.0e-6 runs the full 20x40 maneuver 5x faster, its tip history
+                        # within 4.4e-4 of the peak (docs/dynamics.md "Velocity tolerance")
 
 # The tube is one substructure of shell elements (mixed Hellinger-Reissner
 # form, seed Eqs. 12-15). Its two end cross-sections are rigid: each follows
@@ -93,6 +97,7 @@ solver:
   t_end: 3.0              # dynamics from 0 to 3 s [s]
   rtol: 1.0e-6
   atol: 1.0e-8
+  atol_velocity: $velocity_tolerance
   path:
     load_case: path
     max_deflection: $max_deflection
