@@ -372,6 +372,8 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   int event = CSUB_DYN_REACHED, stopped = 0;
   csub_real next_log = 0.1 * t_end;
   double wall_log = wall_now(), wall_ckpt = wall_now(), wall_int0 = wall_now();
+  long log_steps = 0, log_fails = 0; /* counters at the last progress line */
+  int warned_fails = 0;
   long rows_since_ckpt = 0;
   /* Full models: the det sign of the tangent also where the step collapses (docs/sweep.md,
    * "Det sign at step collapses"). The grid of t_end/200 is too coarse once the structure
@@ -511,6 +513,18 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     if (q.t >= next_log || wall_now() - wall_log > 10 || event != CSUB_DYN_REACHED) {
       csub_log(ctx, 1, "run: t = %.6g s, steps = %ld, h = %.3g s, order = %d, tip_m = %.6g",
                q.t, st.steps, st.last_step, st.last_order, tip_measure(&rs, q.tip));
+      /* IDA caught at small steps, failing its error test on every other one: on full
+       * shell models the trap of docs/dynamics.md "Velocity tolerance" (once per run) */
+      long ds = st.steps - log_steps, df = st.error_test_fails - log_fails;
+      if (!warned_fails && ds >= 200 && df > ds / 4) {
+        csub_log(ctx, 1, "run: warning = %ld of the last %ld steps failed the error test (h = "
+                 "%.3g s, order %d); fast vibrations held to atol in the velocities? "
+                 "solver.atol_velocity sets their own tolerance (docs/dynamics.md, "
+                 "\"Velocity tolerance\")", df, ds, st.last_step, st.last_order);
+        warned_fails = 1;
+      }
+      log_steps = st.steps;
+      log_fails = st.error_test_fails;
       next_log = q.t + 0.1 * t_end;
       wall_log = wall_now();
     }
