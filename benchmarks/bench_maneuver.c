@@ -241,6 +241,37 @@ static int cmp_double(const void *a, const void *b)
   return (x > y) - (x < y);
 }
 
+/* Model 2 runs in tens of milliseconds, where a page fault or a context switch is a
+ * percent: MODEL2_REPEATS runs, the result of the last with the median wall time (*min,
+ * *max: the extremes; the full model runs once). */
+static result run_model2(csub_context *ctx, const csub_model *model2, const csub_reduced *red,
+                         const bench_opts *bo, int *reps, double *min, double *max)
+{
+  double walls[MODEL2_REPEATS];
+  result r = {0};
+  *reps = 0;
+  for (; *reps < MODEL2_REPEATS; ++*reps) {
+    r = run_one(ctx, model2, red, bo);
+    walls[*reps] = r.wall;
+    if (r.rc) break;
+  }
+  if (r.rc == CSUB_OK) {
+    qsort(walls, (size_t)*reps, sizeof *walls, cmp_double);
+    *min = walls[0];
+    *max = walls[*reps - 1];
+    r.wall = walls[*reps / 2];
+  }
+  return r;
+}
+
+/* max_k |a_k − b_k| over the output rows of two tip histories */
+static double history_deviation(const result *a, const result *b)
+{
+  double dev = 0;
+  for (int k = 0; k <= N_OUT; k++) dev = fmax(dev, fabs(a->hist[k] - b->hist[k]));
+  return dev;
+}
+
 static void print(const char *mesh, const char *name, const result *r, csub_context *ctx)
 {
   printf("bench_maneuver: %s %s: status = %s\n", mesh, name,
@@ -392,32 +423,17 @@ int main(int argc, char **argv)
       double bs = 0;
       rc = build_model2(ctx, model2, &bo, &red, &bs);
       printf("bench_maneuver: %s model2: basis_s = %.3f (build or cache)\n", meshes[m], bs);
-      /* model 2 runs in tens of milliseconds, where a page fault or a context switch
-       * is a percent: the median of MODEL2_REPEATS runs (the full model runs once) */
-      double walls[MODEL2_REPEATS];
       int reps = 0;
-      for (; rc == CSUB_OK && reps < MODEL2_REPEATS; reps++) {
-        r2 = run_one(ctx, model2, red, &bo);
-        walls[reps] = r2.wall;
-        if (r2.rc) break;
-      }
+      double wmin = 0, wmax = 0;
       if (rc == CSUB_OK) {
-        qsort(walls, (size_t)reps, sizeof *walls, cmp_double);
-        printf("bench_maneuver: %s model2: wall_s of %d runs: min %.4f, median %.4f, max %.4f\n",
-               meshes[m], reps, walls[0], walls[reps / 2], walls[reps - 1]);
-        r2.wall = walls[reps / 2];
+        r2 = run_model2(ctx, model2, red, &bo, &reps, &wmin, &wmax);
+        if (r2.rc == CSUB_OK)
+          printf("bench_maneuver: %s model2: wall_s of %d runs: min %.4f, median %.4f, max %.4f\n",
+                 meshes[m], reps, wmin, r2.wall, wmax);
         print(meshes[m], "model2", &r2, ctx);
       }
       if (rc == CSUB_OK && bo.compare_atol_v > 0) {
-        for (reps = 0; reps < MODEL2_REPEATS; reps++) {
-          r2v = run_one(ctx, model2, red, &bv);
-          walls[reps] = r2v.wall;
-          if (r2v.rc) break;
-        }
-        if (r2v.rc == CSUB_OK) {
-          qsort(walls, (size_t)reps, sizeof *walls, cmp_double);
-          r2v.wall = walls[reps / 2];
-        }
+        r2v = run_model2(ctx, model2, red, &bv, &reps, &wmin, &wmax);
         print(meshes[m], "model2-atol-v", &r2v, ctx);
         fails += r2v.rc != CSUB_OK;
       }
@@ -460,27 +476,22 @@ int main(int argc, char **argv)
       result rv = run_one(ctx, model, NULL, &bv);
       print(meshes[m], "full-atol-v", &rv, ctx);
       if (rv.rc == CSUB_OK && rf.rc == CSUB_OK) {
-        double dev = 0;
-        for (int k = 0; k <= N_OUT; k++) dev = fmax(dev, fabs(rv.hist[k] - rf.hist[k]));
         printf("bench_maneuver: %s: atol_velocity = %g: full wall_over_default = %.3f, "
                "history_deviation_from_default = %.2e (max |u - u_default| / peak)\n",
-               meshes[m], bo.compare_atol_v, rv.wall / rf.wall, dev / rf.tmax);
-        if (r2v.rc == CSUB_OK && r2v.wall > 0) {
-          double d2 = 0;
-          for (int k = 0; k <= N_OUT; k++) d2 = fmax(d2, fabs(r2v.hist[k] - rv.hist[k]));
+               meshes[m], bo.compare_atol_v, rv.wall / rf.wall,
+               history_deviation(&rv, &rf) / rf.tmax);
+        if (r2v.rc == CSUB_OK && r2v.wall > 0)
           printf("bench_maneuver: %s: atol_velocity = %g: speedup_full_over_model2 = %.1f "
                  "(steps %.2f), model2_history_deviation = %.4f\n", meshes[m], bo.compare_atol_v,
-                 rv.wall / r2v.wall, (double)rv.st.steps / (double)r2v.st.steps, d2 / rv.tmax);
-        }
+                 rv.wall / r2v.wall, (double)rv.st.steps / (double)r2v.st.steps,
+                 history_deviation(&r2v, &rv) / rv.tmax);
       }
       fails += rv.rc != CSUB_OK;
     }
     if (rc) printf("bench_maneuver: %s: error = %s\n", meshes[m], csub_context_last_error(ctx));
     if (r2.wall > 0 && rf.wall > 0) {
-      double dev = 0;
-      for (int k = 0; k <= N_OUT; k++) dev = fmax(dev, fabs(r2.hist[k] - rf.hist[k]));
       printf("bench_maneuver: %s: model2_history_deviation = %.4f (max |u2 - u_full| / peak)\n",
-             meshes[m], dev / rf.tmax);
+             meshes[m], history_deviation(&r2, &rf) / rf.tmax);
       printf("bench_maneuver: %s: speedup_full_over_model2 = %.1f (steps %.2f)\n", meshes[m],
              rf.wall / r2.wall, (double)rf.st.steps / (double)r2.st.steps);
       printf("bench_maneuver: %s: model2_peak_deviation = %+.2f %%\n", meshes[m],

@@ -11,6 +11,10 @@
 #include "corosub/dyn.h"
 #include "dyn/substructure.h"
 
+/* Below this many unknowns one thread is fast enough: neither the two-substructure KLU of
+ * the iteration matrix (linsol.c) nor the split element loop (csub_dyn_create) pays. */
+#define CSUB_DYN_THREADS_MIN_SIZE 2000
+
 struct csub_dyn {
   csub_context *ctx;
   csub_dyn_frame_motion motion;

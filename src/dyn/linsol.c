@@ -55,8 +55,6 @@ static void gather_velocity_couplings(csub_dyn *d)
  * (5 membrane stresses per shell element, 1 axial force per beam element). */
 #define SCHUR_MAX_BLOCK 32
 
-/* Below this size one KLU is fast enough that a second thread would not pay. */
-#define DD_MIN_SIZE 2000
 
 /* KLU on R with AMD (linear_solver 0, the default; with threads ≥ 2 as two substructures
  * on two threads when R is large and a thin separator splits it: csub_klu_dd, docs/la.md),
@@ -78,7 +76,8 @@ static int create_factorization(csub_dyn *d)
     return csub_klu_schur_create(d->ctx, d->R, d->alg, SCHUR_MAX_BLOCK, &d->schur);
   if (d->opts.linear_solver == 0 && d->opts.threads >= 2) {
     /* on the element loop's worker when there is one (one thread per run) */
-    rc = csub_klu_dd_create(d->ctx, d->R, d->worker ? 1 : d->opts.threads, DD_MIN_SIZE, &d->dd);
+    rc = csub_klu_dd_create(d->ctx, d->R, d->worker ? 1 : d->opts.threads,
+                            CSUB_DYN_THREADS_MIN_SIZE, &d->dd);
     if (rc == CSUB_OK && d->dd && d->worker) csub_klu_dd_set_worker(d->dd, d->worker);
     if (rc || d->dd) return rc; /* else: no useful split, one KLU */
   }

@@ -353,10 +353,6 @@ static int make_full(csub_context *ctx, void *arg, const csub_real origin[3],
   return csub_dyn_sub_full_create(ctx, arg, origin, 1, axes, sub);
 }
 
-/* Below this many unknowns one thread is fast enough (as the two-substructure KLU's
- * DD_MIN_SIZE in linsol.c). */
-#define FULL_THREADS_MIN 2000
-
 int csub_dyn_create(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_motion *motion,
                     const csub_dyn_options *opts, csub_dyn **out)
 {
@@ -364,7 +360,7 @@ int csub_dyn_create(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_m
   if (opts) o = *opts;
   else csub_dyn_options_default(&o);
   /* the element loop on two threads too (the fe model keeps its worker) */
-  if (fe && o.threads >= 2 && csub_fe_n_unknowns(fe) >= FULL_THREADS_MIN) {
+  if (fe && o.threads >= 2 && csub_fe_n_unknowns(fe) >= CSUB_DYN_THREADS_MIN_SIZE) {
     int rc = csub_fe_set_threads(fe, o.threads);
     if (rc) return rc;
   }

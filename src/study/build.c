@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "corosub/study.h"
+#include "study/study_impl.h"
 #include "study/validate.h"
 
 static int node_set(csub_context *ctx, const csub_study_fe *s, const char *name,
@@ -286,4 +287,16 @@ void csub_study_fe_free(csub_study_fe **sub)
   free((*sub)->node_point);
   free(*sub);
   *sub = NULL;
+}
+
+void csub_study_dyn_options(const csub_model *m, csub_dyn_options *o)
+{
+  csub_dyn_options_default(o);
+  o->rtol = m->solver.rtol;
+  o->atol = m->solver.atol;
+  o->atol_velocity = m->solver.atol_velocity;
+  o->max_step = m->solver.max_step;
+  o->initial_step = m->solver.initial_step;
+  o->max_steps = m->solver.max_steps;
+  if (m->has_gravity) memcpy(o->gravity, m->gravity, sizeof o->gravity);
 }

@@ -216,13 +216,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   fm.eval = model_law;
   fm.user = (void *)rs.motion;
   csub_dyn_options o;
-  csub_dyn_options_default(&o);
-  o.rtol = model->solver.rtol;
-  o.atol = model->solver.atol;
-  o.atol_velocity = model->solver.atol_velocity;
-  o.max_step = model->solver.max_step;
-  o.initial_step = model->solver.initial_step;
-  o.max_steps = model->solver.max_steps;
+  csub_study_dyn_options(model, &o);
   o.share = rs.share;
   o.dcj_lsetup = ro.dcj_lsetup;
   if (model->solver.threads > 0) o.threads = model->solver.threads;
@@ -237,7 +231,6 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   csub_fe_point_coords(s->fe, o.tip_point, Xt);
   for (int c = 0; c < 3; c++) dist += (Xt[c] - fm.origin[c]) * (Xt[c] - fm.origin[c]);
   o.tip_bound = 0.25 * sqrt(dist);
-  if (model->has_gravity) memcpy(o.gravity, model->gravity, sizeof o.gravity);
   /* Rayleigh damping: solver.damping, else the top-level damping key */
   o.damping_alpha = model->solver.damping.given ? model->solver.damping.alpha : model->damping_alpha;
   o.damping_beta = model->solver.damping.given ? model->solver.damping.beta : model->damping_beta;

@@ -556,14 +556,7 @@ static int make_dyn(stiff *st, const csub_model_motion *mot, int node, spin_law 
   fm.eval = spin ? spin_eval : model_law;
   fm.user = spin ? (void *)spin : (void *)mot;
   csub_dyn_options o;
-  csub_dyn_options_default(&o);
-  o.rtol = m->solver.rtol;
-  o.atol = m->solver.atol;
-  o.atol_velocity = m->solver.atol_velocity;
-  o.max_step = m->solver.max_step;
-  o.initial_step = m->solver.initial_step;
-  o.max_steps = m->solver.max_steps;
-  if (m->has_gravity) memcpy(o.gravity, m->gravity, sizeof o.gravity);
+  csub_study_dyn_options(m, &o);
   if ((rc = csub_dyn_create(st->ctx, st->s->fe, &fm, &o, &st->d))) return rc;
   set_geometry(st, fm.axis, fm.origin);
   return CSUB_OK;

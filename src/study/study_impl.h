@@ -2,21 +2,17 @@
 /* Private helpers shared by the studies (not installed). */
 #ifndef CSUB_STUDY_IMPL_H
 #define CSUB_STUDY_IMPL_H
+#include "corosub/dyn.h"
 #include "corosub/study.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
-
-struct csub_table;
-/** On resume: move DIR/history.csv.partial (else history.csv) to `moved` (removed first);
- *  nothing to move is not an error. Returns CSUB_OK or CSUB_EIO (rename failed). */
-int csub_study_history_move_aside(csub_context *ctx, const char *dir, const char *moved);
-/** Copy the rows of the earlier history `old` with time ≤ t_stop into `table` (ncol
- *  columns, `row` workspace); stops at the first row that does not parse; a missing file
- *  only logs a warning. Returns CSUB_OK, CSUB_ENOMEM or the table's write status. */
-int csub_study_history_copy(csub_context *ctx, const char *old, int ncol, csub_real t_stop,
-                            struct csub_table *table, csub_real *row);
 #endif
+
+/** csub_dyn_options_default with what the model's `solver` section and gravity set (rtol,
+ *  atol, atol_velocity, max_step, initial_step, max_steps, gravity); the callers add their
+ *  own fields (threads, share, tip, ...). */
+void csub_study_dyn_options(const csub_model *m, csub_dyn_options *o);
 
 /** Unknown-vector shape -> mesh-node displacements (n_nodes x 3); work6 holds n_points x 6. */
 int csub_study_shape_to_nodes(const csub_study_fe *s, const csub_real *shape, csub_real *work6,
