@@ -223,6 +223,20 @@ CSUB_API int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n,
                                  const csub_real *psi, const csub_mode_info *info, int n_frame,
                                  csub_reduce_stress stress, csub_reduced **out);
 
+/**
+ * The same reduced substructure in new coordinates q' with q = E Φ q': E places the
+ * n − first trailing columns (the leading `first`, e.g. the frame columns, stay zero) and
+ * Φ (n − first) × k column-major (NULL: the identity, k = n − first) maps q' to them.
+ * Every operator is transformed once (Ψ' = Ψ_e Φ, Ā' = ΦᵀĀ_eeΦ, T' = T ×₁Φ ×₂Φ ×₃Φ,
+ * T4 and the split tensor alike, M̄, Ψᵀp, C), so W'(q') = W(EΦq') exactly and an
+ * evaluation costs O(k³) (dyn's reduced kind: the internal forces without the frame
+ * columns and the modal transformation). The result has no frame columns; its mode
+ * descriptions are copied (Φ = NULL) or CSUB_MODE_CUSTOM.
+ * @return CSUB_OK, CSUB_EINVAL (NULL, first or k out of range), CSUB_ENOMEM.
+ */
+CSUB_API int csub_reduced_transform(csub_context *ctx, const csub_reduced *red, int first, int k,
+                                    const csub_real *Phi, csub_reduced **out);
+
 /** Free and set *red to NULL; accepts NULL and *red == NULL. */
 CSUB_API void csub_reduced_free(csub_reduced **red);
 

@@ -35,6 +35,8 @@
  */
 typedef struct red_sub {
   const csub_reduced *red; /* not owned */
+  csub_reduced *rint;      /* red in the coordinates (frame columns dropped, modal V
+                              applied): the internal forces at O(n³) (owned) */
   csub_fe_model *fe;       /* not owned: points for output */
   int ntot, nf, n;         /* columns of Ψ, frame columns, coordinates n = ntot − nf */
   csub_index N;
@@ -47,14 +49,14 @@ typedef struct red_sub {
   unsigned char *alg;      /* [n] */
   csub_index *colptr, *rowind; /* dense pattern */
   /* workspaces */
-  csub_real *qf, *ff, *Kf, *work; /* ntot, ntot, ntot², ntot² */
+  csub_real *work;                /* csub_reduced_work_size of red (≥ that of rint) */
   csub_real *a, *b, *c;           /* [n] */
   csub_real *W;                   /* 6 × n: u_point = W q for point wpoint (red_point_value) */
   csub_index wpoint;              /* -1: W not built */
   /* optional modal coordinates (csub_dyn_sub_reduced_modal): q = V η */
   csub_real *V;                   /* n × n, NULL = identity (η = q) */
   csub_real *PV;                  /* N × n: P V (owned; s->P points here then) */
-  csub_real *qv, *fv, *Kv, *Tv;   /* [n], [n], n², n² */
+  csub_real *Tv;                  /* n² */
   /* tangent eigenvalues (csub_dyn_sub_reduced_tangent_eig): dsygv workspaces */
   csub_real *eK, *eM, *ework;     /* n², n², elwork */
   int elwork;
@@ -127,7 +129,6 @@ static int red_pattern(const void *self, csub_index *nnz, const csub_index **col
   return CSUB_OK;
 }
 
-static int internal_psi(red_sub *s, const csub_real *q, csub_real *f, csub_real *K);
 
 /* C = Aᵀ B (n × n column-major, A n × m, B n × k): C is m × k. */
 static void mat_tn(int n, int m, int k, const csub_real *A, const csub_real *B, csub_real *C)
@@ -147,39 +148,11 @@ static void congruence(int n, const csub_real *V, csub_real *X, csub_real *T)
   mat_tn(n, n, n, V, T, X);
 }
 
-/* f̄_int (and K̄) of the coordinates; in modal coordinates f_η = Vᵀ f(Vη), K_η = Vᵀ K V. */
+/* f̄_int (and K̄) of the coordinates: the reduced energy transformed to them once
+ * (csub_reduced_transform), f_η = Vᵀ f(Vη), K_η = Vᵀ K V with q_frame = 0. */
 static int internal(red_sub *s, const csub_real *q, csub_real *f, csub_real *K)
 {
-  if (s->V == NULL) return internal_psi(s, q, f, K);
-  int n = s->n;
-  memset(s->qv, 0, (size_t)n * sizeof *s->qv);
-  matvec(n, n, s->V, q, 1, s->qv);
-  int rc = internal_psi(s, s->qv, f ? s->fv : NULL, K ? s->Kv : NULL);
-  if (rc) return rc;
-  if (f) {
-    memset(f, 0, (size_t)n * sizeof *f);
-    matvec_t(n, n, s->V, s->fv, 1, f);
-  }
-  if (K) {
-    congruence(n, s->V, s->Kv, s->Tv);
-    memcpy(K, s->Kv, (size_t)n * n * sizeof *K);
-  }
-  return CSUB_OK;
-}
-
-/* f̄_int (and K̄ if K != NULL) of Ψ's coordinates: the reduced cubic energy with q_frame = 0. */
-static int internal_psi(red_sub *s, const csub_real *q, csub_real *f, csub_real *K)
-{
-  memset(s->qf, 0, (size_t)s->nf * sizeof *s->qf);
-  memcpy(s->qf + s->nf, q, (size_t)s->n * sizeof *q);
-  int rc = csub_reduced_force_tangent(s->red, s->qf, f ? s->ff : NULL, K ? s->Kf : NULL, s->work);
-  if (rc) return rc;
-  if (f) memcpy(f, s->ff + s->nf, (size_t)s->n * sizeof *f);
-  if (K)
-    for (int j = 0; j < s->n; j++)
-      memcpy(K + (size_t)s->n * j, s->Kf + (size_t)s->ntot * (s->nf + j) + s->nf,
-             (size_t)s->n * sizeof *K);
-  return CSUB_OK;
+  return csub_reduced_force_tangent(s->rint, q, f, K, s->work);
 }
 
 /* a = Pᵀ S_m M w = −G_mᵀ v + D_m ξ + Σ_l ω_l E_ml q (v may be NULL). */
@@ -368,12 +341,7 @@ static int red_energies(void *self, const csub_dyn_frame_state *fr, const csub_r
     }
   }
   if (kinetic) *kinetic = 0.5 * t2;
-  if (strain) {
-    memset(s->qf, 0, (size_t)s->ntot * sizeof *s->qf);
-    if (s->V) matvec(n, n, s->V, q, 1, s->qf + s->nf);
-    else memcpy(s->qf + s->nf, q, (size_t)n * sizeof *q);
-    return csub_reduced_energy(s->red, s->qf, strain, s->work);
-  }
+  if (strain) return csub_reduced_energy(s->rint, q, strain, s->work);
   return CSUB_OK;
 }
 
@@ -421,9 +389,7 @@ static void red_destroy(void *self)
   free(s->alg);
   free(s->colptr);
   free(s->rowind);
-  free(s->qf);
-  free(s->ff);
-  free(s->Kf);
+  csub_reduced_free(&s->rint);
   free(s->work);
   free(s->a);
   free(s->b);
@@ -431,9 +397,6 @@ static void red_destroy(void *self)
   free(s->W);
   free(s->V);
   free(s->PV);
-  free(s->qv);
-  free(s->fv);
-  free(s->Kv);
   free(s->Tv);
   free(s->eK);
   free(s->eM);
@@ -487,9 +450,6 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   s->alg = calloc((size_t)n, 1);
   s->colptr = malloc(((size_t)n + 1) * sizeof *s->colptr);
   s->rowind = malloc(nn * sizeof *s->rowind);
-  s->qf = calloc((size_t)ntot, sizeof *s->qf);
-  s->ff = calloc((size_t)ntot, sizeof *s->ff);
-  s->Kf = calloc((size_t)ntot * ntot, sizeof *s->Kf);
   csub_index wsz = csub_reduced_work_size(red);
   s->work = calloc((size_t)(wsz > (csub_index)ntot * ntot ? wsz : (csub_index)ntot * ntot),
                    sizeof *s->work);
@@ -503,9 +463,11 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   MSP = malloc(Nn * (size_t)n_axes * sizeof *MSP);
   Gm = malloc(6 * (size_t)N * sizeof *Gm);
   MG = malloc(6 * (size_t)N * sizeof *MG);
-  if (!s->Mr || !s->C || !s->alg || !s->colptr || !s->rowind || !s->qf || !s->ff || !s->Kf ||
-      !s->work || !s->a || !s->b || !s->c || !s->W || !MP || !SP || !MSP || !Gm || !MG)
+  if (!s->Mr || !s->C || !s->alg || !s->colptr || !s->rowind || !s->work || !s->a || !s->b ||
+      !s->c || !s->W || !MP || !SP || !MSP || !Gm || !MG)
     goto fail;
+  if ((rc = csub_reduced_transform(ctx, red, nf, 0, NULL, &s->rint))) goto fail;
+  rc = CSUB_ENOMEM;
   for (int m = 0; m < n_axes; m++) {
     s->G[m] = calloc(nn, sizeof(csub_real));
     s->GA[m] = calloc(nn, sizeof(csub_real));
@@ -585,7 +547,7 @@ fail:
  * Modal coordinates: the generalized eigenvectors of the reduced pencil
  * (Ā_lin, M̄), Ā_lin φ = ω² M̄ φ, φᵀ M̄ φ = 1, become the coordinates, q = V η.
  * The subspace and so the equations are unchanged (every constant matrix is
- * transformed by congruence, f̄_int and its tangent on the fly); the reduced
+ * transformed by congruence, the energy tensors once by csub_reduced_transform); the reduced
  * frequencies ω_i are now attached to single coordinates, so the integrator can
  * treat the stiff ones (the static modes' 4–20 kHz on the tube) apart.
  * omega2[n] receives ω² in ascending order [rad²/s²]. Massless coordinates
@@ -603,14 +565,12 @@ int csub_dyn_sub_reduced_modal(csub_context *ctx, void *self, csub_real *omega2)
                         "coordinate (SPLIT stress columns are massless)");
   csub_real *A = malloc(nn * sizeof *A), *B = malloc(nn * sizeof *B);
   csub_real *PV = malloc((size_t)s->N * n * sizeof *PV);
-  s->qv = calloc((size_t)n, sizeof *s->qv);
-  s->fv = calloc((size_t)n, sizeof *s->fv);
-  s->Kv = calloc(nn, sizeof *s->Kv);
   s->Tv = calloc(nn, sizeof *s->Tv);
+  csub_reduced *rv = NULL;
   int rc = CSUB_ENOMEM;
-  if (!A || !B || !PV || !s->qv || !s->fv || !s->Kv || !s->Tv) goto fail;
+  if (!A || !B || !PV || !s->Tv) goto fail;
   memset(s->a, 0, (size_t)n * sizeof *s->a);
-  if ((rc = internal_psi(s, s->a, NULL, A))) goto fail;
+  if ((rc = internal(s, s->a, NULL, A))) goto fail;
   for (int j = 0; j < n; j++) /* symmetrize (the tangent of an energy, up to round-off) */
     for (int i = 0; i < j; i++) {
       csub_real m = 0.5 * (A[i + (size_t)n * j] + A[j + (size_t)n * i]);
@@ -623,7 +583,11 @@ int csub_dyn_sub_reduced_modal(csub_context *ctx, void *self, csub_real *omega2)
                     "failed (LAPACK dsygv info %d)", (int)info);
     goto fail;
   }
-  /* A holds V. Transform the constant operators: M̄, G, GA, E by congruence; C, D by Vᵀ. */
+  /* A holds V. Transform the energy (rv), and the constant operators: M̄, G, GA, E by
+   * congruence; C, D by Vᵀ. */
+  if ((rc = csub_reduced_transform(ctx, s->red, s->nf, n, A, &rv))) goto fail;
+  csub_reduced_free(&s->rint);
+  s->rint = rv;
   congruence(n, A, s->Mr, s->Tv);
   for (int m = 0; m < s->nb; m++) {
     congruence(n, A, s->G[m], s->Tv);

@@ -4,6 +4,8 @@ add_library(csub_reduce_testutil STATIC reduce_testutil.c)
 target_link_libraries(csub_reduce_testutil PUBLIC csub_fe csub_mesh)
 csub_add_test(test_reduce_identities SOURCES test_reduce_identities.c
               LIBS csub_reduce csub_reduce_testutil LABELS unit TIMEOUT 60)
+csub_add_test(test_reduce_transform SOURCES test_reduce_transform.c
+              LIBS csub_reduce csub_reduce_testutil LABELS unit TIMEOUT 60)
 csub_add_test(test_reduce_modes SOURCES test_reduce_modes.c
               LIBS csub_reduce csub_reduce_testutil LABELS verify TIMEOUT 60)
 csub_add_test(test_reduce_placement SOURCES test_reduce_placement.c
