@@ -385,6 +385,13 @@ CSUB_API int csub_klu_dd_solve(csub_klu_dd *dd, csub_real *b);
 /** Counters of the first block's KLU (the blocks are factored and solved together). */
 CSUB_API void csub_klu_dd_get_stats(const csub_klu_dd *dd, csub_klu_stats *stats);
 
+/**
+ * Sign and ln|det A| of the factored A: det A_11 · det A_22 · det S_Γ (each block's
+ * leading pivots stay in its rows, so its factor holds det A_ii; S_Γ from LAPACK's LU).
+ * @return CSUB_OK; CSUB_EINVAL (NULL, or the last factorization failed)
+ */
+CSUB_API int csub_klu_dd_det_sign(const csub_klu_dd *dd, int *sign, double *log_abs_det);
+
 /* ------------------------------------------------- KLU on a Schur complement */
 
 /**
@@ -446,6 +453,18 @@ CSUB_API int csub_klu_schur_det_sign(const csub_klu_schur *s, int *sign, double 
 
 /** Counters of the KLU factorization of S (csub_klu_get_stats). */
 CSUB_API void csub_klu_schur_get_stats(const csub_klu_schur *s, csub_klu_stats *stats);
+
+/**
+ * Factor and solve S from now on as two KLU substructures (csub_klu_dd, threads and
+ * min_size as csub_klu_dd_create) when S splits usefully; otherwise, and after a
+ * factorization whose pivots crossed a border, one KLU as before (same results up to
+ * round-off, det sign included). Call before the first factorization or between two.
+ * @return CSUB_OK (also without a split); CSUB_EINVAL; CSUB_ENOMEM; CSUB_ESOLVER
+ */
+CSUB_API int csub_klu_schur_split(csub_klu_schur *s, int threads, csub_index min_size);
+
+/** Separator size of the split S (0: one KLU). */
+CSUB_API csub_index csub_klu_schur_separator_size(const csub_klu_schur *s);
 
 #ifdef __cplusplus
 }

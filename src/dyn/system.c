@@ -7,6 +7,7 @@
 #include "corosub/so3.h"
 #include "core/worker.h"
 #include "dyn/dyn_impl.h"
+#include "la/klu_dd_worker.h"
 #include "fe/fe_worker.h"
 
 void csub_dyn_options_default(csub_dyn_options *o)
@@ -463,8 +464,15 @@ int csub_dyn_tangent_eig(csub_dyn *d, csub_real *lowest, int *det_sign)
      * condensed (det K = det A_σσ · det S) the factorization is several times cheaper */
     csub_index largest = 0, blocks = 0;
     if (rc == CSUB_OK) rc = csub_klu_schur_largest_block(d->Kt, d->alg, &largest, &blocks);
-    if (rc == CSUB_OK && blocks >= 2 && largest <= 32)
+    if (rc == CSUB_OK && blocks >= 2 && largest <= 32) {
       rc = csub_klu_schur_create(d->ctx, d->Kt, d->alg, 32, &d->schur_t);
+      /* the condensed displacement stiffness as two KLU substructures on the run's worker
+       * (its diagonal pivots hold while the tangent is definite; else one KLU again) */
+      if (rc == CSUB_OK && d->opts.threads >= 2 && d->opts.linear_solver == 0)
+        rc = csub_klu_schur_split(d->schur_t, d->worker ? 1 : d->opts.threads,
+                                  CSUB_DYN_THREADS_MIN_SIZE);
+      if (rc == CSUB_OK && d->worker) csub_klu_schur_set_worker(d->schur_t, d->worker);
+    }
     else if (rc == CSUB_OK)
       rc = csub_klu_create(d->ctx, d->Kt, &d->klu_t);
     if (rc) return rc;

@@ -17,4 +17,8 @@ int csub_klu_border_forward(const csub_klu *k, csub_index m, const csub_real *b,
 int csub_klu_border_backward(const csub_klu *k, csub_index m, csub_real *w, const csub_real *xt,
                              csub_real *xl);
 
+/* Sign and ln|det A_ll| of the leading block: the pivots of its columns stay in its rows,
+ * so P R⁻¹ A_ll = L_ll U_ll on their own. CSUB_EINVAL when the factor is not bordered. */
+int csub_klu_border_det_sign(const csub_klu *k, csub_index m, int *sign, double *log_abs_det);
+
 #endif

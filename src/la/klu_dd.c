@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* KLU on two substructures at once: a vertex separator, two bordered KLU factors on two
  * threads, and the dense Schur complement of the separator. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -60,6 +61,7 @@ struct csub_klu_dd {
   csub_worker *worker;    /* runs part 2 (NULL: both parts in turn) */
   int job;                /* the job of run_both */
   int rc2;                /* the second part's status in the last run_both */
+  int factored;           /* the last csub_klu_dd_factor succeeded */
 };
 
 /* ------------------------------------------------------------------ separator */
@@ -420,6 +422,7 @@ int csub_klu_dd_factor(csub_klu_dd *dd, const csub_sparse *A)
     if (v > cmax) cmax = v;
   }
   dd->c = cmax > 0 ? -cmax : -1.0;
+  dd->factored = 0;
   dd->A = A;
   int rc = run_both(dd, DD_FACTOR);
   dd->A = NULL;
@@ -440,6 +443,33 @@ int csub_klu_dd_factor(csub_klu_dd *dd, const csub_sparse *A)
     return CSUB_ERROR(dd->ctx, CSUB_ESINGULAR,
                       "klu_dd_factor: the separator's Schur complement is singular (pivot %d of %lld)",
                       (int)info, (long long)m);
+  dd->factored = 1;
+  return CSUB_OK;
+}
+
+/* det A = det A_11 · det A_22 · det S_Γ (A symmetrically permuted to [part 1, part 2, Γ]:
+ * the sign is unchanged); det A_ii from the leading block of B_i's factor. */
+int csub_klu_dd_det_sign(const csub_klu_dd *dd, int *sign, double *log_abs_det)
+{
+  if (dd == NULL || sign == NULL || !dd->factored) return CSUB_EINVAL;
+  int s = 1;
+  double lad = 0;
+  for (int p = 0; p < 2; p++) {
+    int sp = 0;
+    double lp = 0;
+    int rc = csub_klu_border_det_sign(dd->part[p].klu, dd->m, &sp, &lp);
+    if (rc) return rc;
+    s *= sp;
+    lad += lp;
+  }
+  const csub_index m = dd->m;
+  for (csub_index a = 0; a < m; a++) { /* LAPACK's LU: ∏ U_aa · (−1)^(row swaps) */
+    csub_real u = dd->S[(size_t)a * (size_t)m + (size_t)a];
+    if ((u < 0) != (dd->piv[a] != (lapack_int)a + 1)) s = -s;
+    lad += log(fabs(u));
+  }
+  *sign = s;
+  if (log_abs_det) *log_abs_det = lad;
   return CSUB_OK;
 }
 

@@ -12,4 +12,7 @@ struct csub_worker;
  * thread of control. w NULL: both parts in turn. */
 void csub_klu_dd_set_worker(csub_klu_dd *dd, struct csub_worker *w);
 
+/* The same for the split S of a csub_klu_schur (csub_klu_schur_split; no-op without). */
+void csub_klu_schur_set_worker(csub_klu_schur *s, struct csub_worker *w);
+
 #endif

@@ -7,6 +7,7 @@
 #include <lapacke.h>
 
 #include "corosub/sparse.h"
+#include "la/klu_dd_worker.h"
 
 /*
  * A mixed finite-element matrix with element-local unknowns L (the stress
@@ -41,6 +42,7 @@ struct csub_klu_schur {
   csub_index *amap;        /* [nnz] ≥ 0: position in S; ≤ −2: −2 − index in dense */
   csub_sparse *S;
   csub_klu *klu;
+  csub_klu_dd *dd;         /* S as two KLU substructures (csub_klu_schur_split), or NULL */
   csub_real *work;         /* [nk] */
   int factored;
   int sign_local;          /* sign of det A_LL of the last factorization */
@@ -128,6 +130,7 @@ void csub_klu_schur_free(csub_klu_schur **sp)
   free(s->work);
   csub_sparse_free(&s->S);
   csub_klu_free(&s->klu);
+  csub_klu_dd_free(&s->dd);
   free(s);
   *sp = NULL;
 }
@@ -399,7 +402,10 @@ int csub_klu_schur_factor(csub_klu_schur *s, const csub_sparse *A)
   }
   s->sign_local = sign;
   s->lad_local = lad;
-  int rc = csub_klu_factor(s->klu, s->S);
+  int rc = CSUB_ESOLVER;
+  if (s->dd && (rc = csub_klu_dd_factor(s->dd, s->S)) == CSUB_ESOLVER)
+    csub_klu_dd_free(&s->dd); /* a block's pivots crossed its border: one KLU from now on */
+  if (s->dd == NULL) rc = csub_klu_factor(s->klu, s->S);
   if (rc == CSUB_OK) s->factored = 1;
   return rc;
 }
@@ -423,7 +429,7 @@ int csub_klu_schur_solve(csub_klu_schur *s, csub_real *b)
     }
   }
   for (csub_index i = 0; i < s->nk; i++) s->work[i] = b[s->kept_of[i]];
-  int rc = csub_klu_solve(s->klu, s->work, 1);
+  int rc = s->dd ? csub_klu_dd_solve(s->dd, s->work) : csub_klu_solve(s->klu, s->work, 1);
   if (rc) return rc;
   /* x_g = y_g − X x_V */
   for (csub_index g = 0; g < s->ng; g++) {
@@ -445,7 +451,8 @@ int csub_klu_schur_det_sign(const csub_klu_schur *s, int *sign, double *log_abs_
 {
   if (s == NULL || sign == NULL || !s->factored) return CSUB_EINVAL;
   int sg = 0;
-  int rc = csub_klu_det_sign(s->klu, &sg, log_abs_det);
+  int rc = s->dd ? csub_klu_dd_det_sign(s->dd, &sg, log_abs_det)
+                 : csub_klu_det_sign(s->klu, &sg, log_abs_det);
   if (rc) return rc;
   *sign = sg * s->sign_local;
   if (log_abs_det) *log_abs_det += s->lad_local;
@@ -454,5 +461,25 @@ int csub_klu_schur_det_sign(const csub_klu_schur *s, int *sign, double *log_abs_
 
 void csub_klu_schur_get_stats(const csub_klu_schur *s, csub_klu_stats *stats)
 {
-  if (s && stats) csub_klu_get_stats(s->klu, stats);
+  if (s && stats) {
+    if (s->dd) csub_klu_dd_get_stats(s->dd, stats);
+    else csub_klu_get_stats(s->klu, stats);
+  }
+}
+
+int csub_klu_schur_split(csub_klu_schur *s, int threads, csub_index min_size)
+{
+  if (s == NULL) return CSUB_EINVAL;
+  if (s->dd) return CSUB_OK;
+  return csub_klu_dd_create(s->ctx, s->S, threads, min_size, &s->dd);
+}
+
+csub_index csub_klu_schur_separator_size(const csub_klu_schur *s)
+{
+  return s ? csub_klu_dd_separator_size(s->dd) : 0;
+}
+
+void csub_klu_schur_set_worker(csub_klu_schur *s, struct csub_worker *w)
+{
+  if (s) csub_klu_dd_set_worker(s->dd, w);
 }

@@ -346,6 +346,27 @@ int csub_klu_border_forward(const csub_klu *k, csub_index m, const csub_real *b,
   return CSUB_OK;
 }
 
+int csub_klu_border_det_sign(const csub_klu *k, csub_index m, int *sign, double *log_abs_det)
+{
+  if (!border_ready(k, m) || sign == NULL) return CSUB_EINVAL;
+  const klu_numeric *num = k->num;
+  const int *Q = k->sym->Q;
+  csub_index nl = k->n - m;
+  for (csub_index a = 0; a < nl; a++) /* GIVEN order: Q keeps the leading block (identity) */
+    if (Q && Q[a] >= nl) return CSUB_EINVAL;
+  int s = perm_sign(num->Pnum, nl, k->seen) * (Q ? perm_sign(Q, nl, k->seen) : 1);
+  const double *ud = (const double *)num->Udiag;
+  double lad = 0.0;
+  for (csub_index i = 0; i < nl; ++i) {
+    if (ud[i] < 0.0) s = -s;
+    lad += log(fabs(ud[i]));
+    if (num->Rs) lad += log(num->Rs[i]);
+  }
+  *sign = s;
+  if (log_abs_det) *log_abs_det = lad;
+  return CSUB_OK;
+}
+
 int csub_klu_border_backward(const csub_klu *k, csub_index m, csub_real *w, const csub_real *xt,
                              csub_real *xl)
 {

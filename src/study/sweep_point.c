@@ -21,7 +21,7 @@ typedef struct model_sweep {
   int criterion;
   csub_real bound;       /* TIP: fraction; ENERGY: J; TANGENT: dwell time [s] */
   csub_context *ctx;
-  int threads;           /* csub_run_options.threads of each point */
+  int threads;           /* csub_run_options.threads of each point (0: the model's) */
 } model_sweep;
 
 /* The lowest eigenvalue of the frozen-time linearization along the maneuver, one per
@@ -669,9 +669,10 @@ int csub_study_sweep(csub_context *ctx, const char *model_path, int n_sets,
   if (o.criterion == CSUB_SWEEP_ENERGY && !(o.bound > 0))
     return CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: criterion energy needs a bound > 0 [J] "
                       "(--bound)");
-  /* one thread per point when several worker processes share the cores */
+  /* one thread per point when several worker processes share the cores; with one worker
+   * the model file's solver.threads (0 = leave it) */
   model_sweep ms = {.model_path = model_path, .param = o.param, .criterion = o.criterion,
-                    .bound = o.bound, .ctx = ctx, .threads = o.workers == 1 ? 2 : 1};
+                    .bound = o.bound, .ctx = ctx, .threads = o.workers == 1 ? 0 : 1};
   ms.sets = malloc((size_t)(n_sets + 1) * sizeof *ms.sets);
   if (!ms.sets) return CSUB_ENOMEM;
   size_t plen = strlen(o.param);

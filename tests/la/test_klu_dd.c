@@ -107,6 +107,45 @@ static void dense_solve(int n, const double *a, const double *b, double *x)
   free(piv);
 }
 
+/* sign and ln|det| of the dense matrix (LAPACK LU) */
+static void dense_det(int n, const double *a, int *sign, double *lad)
+{
+  double *lu = malloc((size_t)n * n * sizeof *lu);
+  lapack_int *piv = malloc((size_t)n * sizeof *piv);
+  memcpy(lu, a, (size_t)n * n * sizeof *lu);
+  CHECK(LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, lu, n, piv) == 0);
+  int s = 1;
+  double l = 0;
+  for (int i = 0; i < n; i++) {
+    if ((lu[i + (size_t)n * i] < 0) != (piv[i] != i + 1)) s = -s;
+    l += log(fabs(lu[i + (size_t)n * i]));
+  }
+  *sign = s;
+  *lad = l;
+  free(lu);
+  free(piv);
+}
+
+/* the factored dd's det sign and ln|det| against LAPACK's on the same values */
+static int check_det(csub_klu_dd *dd, const strip *s)
+{
+  int sd = 0, sr = 0;
+  double ld = 0, lr = 0;
+  CHECK_OK(csub_klu_dd_det_sign(dd, &sd, &ld));
+  dense_det(s->n, s->a, &sr, &lr);
+  CHECK(sd == sr);
+  CHECK_CLOSE(ld, lr, 1e-11, 1e-9);
+  return sd;
+}
+
+/* row r of A (and of the dense copy) times −1: det changes sign, the pivots do not move */
+static void negate_row(strip *s, csub_sparse *A, int r)
+{
+  for (int j = 0; j < s->n; j++) s->a[r + (size_t)s->n * j] = -s->a[r + (size_t)s->n * j];
+  for (csub_index q = 0; q < A->nnz; q++)
+    if (A->rowind[q] == r) A->values[q] = -A->values[q];
+}
+
 static double solve_error(csub_klu_dd *dd, const strip *s, const csub_sparse *A, unsigned seed,
                           double *x_out)
 {
@@ -152,6 +191,21 @@ static void test_strip(void)
     for (csub_index q = A->colptr[j]; q < A->colptr[j + 1]; q++)
       s.a[A->rowind[q] + (size_t)s.n * j] = A->values[q];
   CHECK(solve_error(d2, &s, A, 9u, x2) < 1e-11);
+  /* the determinant: its sign follows one negated row (a stress, a node unknown), then
+   * every row negated (Γ's included): (−1)^n */
+  int s0 = check_det(d2, &s), sk = 0;
+  negate_row(&s, A, 0);
+  CHECK(solve_error(d2, &s, A, 10u, x2) < 1e-11);
+  CHECK((sk = check_det(d2, &s)) == -s0);
+  negate_row(&s, A, s.n - 1);
+  CHECK(solve_error(d2, &s, A, 11u, x2) < 1e-11);
+  CHECK((sk = check_det(d2, &s)) == s0);
+  for (int r = 0; r < s.n; r++) negate_row(&s, A, r);
+  CHECK(solve_error(d2, &s, A, 12u, x2) < 1e-11);
+  CHECK((sk = check_det(d2, &s)) == (s.n % 2 ? -s0 : s0));
+  printf("test_klu_dd: det sign %+d, after the negated rows %+d (n = %d)\n", s0, sk, s.n);
+  int sd = 0;
+  CHECK(csub_klu_dd_det_sign(NULL, &sd, NULL) == CSUB_EINVAL);
   /* a singular matrix: a zero column of a node unknown */
   csub_index v = A->ncols - 1;
   for (csub_index q = A->colptr[v]; q < A->colptr[v + 1]; q++) A->values[q] = 0;

@@ -187,6 +187,44 @@ static void test_solve_and_det(void)
   mixed_free(&m);
 }
 
+/* S split into two KLU substructures (csub_klu_schur_split): a longer chain, the same
+ * solutions and determinants as LAPACK, the sign flip of a local block included. */
+static void test_split(void)
+{
+  mixed m;
+  mixed_build(&m, 40, 5u);
+  csub_sparse *A = to_sparse(&m);
+  csub_klu_schur *ks = NULL;
+  CHECK_OK(csub_klu_schur_create(NULL, A, m.loc, 8, &ks));
+  if (ks == NULL) goto out;
+  CHECK(csub_klu_schur_separator_size(ks) == 0);
+  CHECK_OK(csub_klu_schur_split(ks, 2, 16));
+  csub_index sep = csub_klu_schur_separator_size(ks);
+  printf("test_klu_schur: split S of %lld unknowns, separator %lld\n",
+         (long long)csub_klu_schur_size(ks), (long long)sep);
+  CHECK(sep >= 1 && sep <= csub_klu_schur_size(ks) / 8);
+  check_against_dense(&m, ks, A, 21u);
+  unsigned s = 77u;
+  for (int j = 0; j < m.n * m.n; j++)
+    if (m.pat[j]) m.a[j] *= 1.0 + 0.2 * urand(&s);
+  for (int j = 0; j < m.n; j++)
+    for (csub_index q = A->colptr[j]; q < A->colptr[j + 1]; q++)
+      A->values[q] = m.a[A->rowind[q] + (size_t)m.n * j];
+  check_against_dense(&m, ks, A, 22u);
+  m.a[(m.n - 1) + (size_t)m.n * (m.n - 1)] *= -1; /* the lone local block */
+  A->values[csub_sparse_find(A, m.n - 1, m.n - 1)] *= -1;
+  check_against_dense(&m, ks, A, 23u);
+  CHECK(csub_klu_schur_separator_size(ks) == sep); /* still split: no pivot crossed */
+  csub_klu_stats st;
+  csub_klu_schur_get_stats(ks, &st);
+  CHECK(st.n_factor + st.n_refactor == 3);
+  CHECK(csub_klu_schur_split(NULL, 2, 16) == CSUB_EINVAL);
+out:
+  csub_klu_schur_free(&ks);
+  csub_sparse_free(&A);
+  mixed_free(&m);
+}
+
 static void test_errors(void)
 {
   mixed m;
@@ -213,6 +251,7 @@ static void test_errors(void)
 int main(void)
 {
   test_solve_and_det();
+  test_split();
   test_errors();
   return csub_test_summary("test_klu_schur");
 }
