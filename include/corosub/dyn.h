@@ -151,6 +151,9 @@ typedef struct csub_dyn_stats {
   long klu_refactor;       /**< KLU refactorizations with the old pivots (-1 as above) */
   long klu_separator;      /**< separator unknowns of the two-substructure KLU (threads ≥ 2,
                                 csub_klu_dd); 0 = one KLU */
+  long tangent_separator;  /**< the same for the det-sign factorizations of a full system's
+                                condensed tangent (csub_dyn_tangent_eig, csub_klu_schur_split);
+                                0 = one KLU or none yet */
   int last_order;          /**< order of the last step */
   csub_real last_step;     /**< size of the last step [s] */
   csub_real time;          /**< current internal time of IDA [s] */

@@ -293,4 +293,5 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
     s->klu_factor = -1; /* SUNLinSol_KLU: not counted separately */
     s->klu_refactor = -1;
   }
+  s->tangent_separator = (long)csub_klu_schur_separator_size(d->schur_t);
 }

@@ -152,11 +152,17 @@ int main(void)
   }
   csub_dyn_free(&d);
 
-  /* full kind: the sign of det of the tangent at output rows flips at t_1 and back at t_2 */
+  /* full kind: the sign of det of the tangent at output rows flips at t_1 and back at t_2;
+   * again on 340 elements (2 380 unknowns, 2 040 in the condensed tangent), whose condensed tangent is factored as two KLU
+   * substructures on two threads (csub_klu_schur_split) */
   o.tangent_root = 0;
   o.rtol = 1e-4; /* the beam stays straight; only the sign of det at q ≈ 0 matters here */
   o.atol = 1e-6;
-  CHECK_OK(csub_dyn_create(ctx, fe, &mo, &o, &d));
+  csub_fe_model *fe_fine = beam_z(ctx, 340, &tip);
+  CHECK(fe_fine != NULL);
+  for (int pass = 0; pass < 2; pass++) {
+  if (pass) o.rtol = 1e-3, o.atol = 1e-5; /* q ≈ 0 still; the fine beam's stiff axial modes */
+  CHECK_OK(csub_dyn_create(ctx, pass ? fe_fine : fe, &mo, &o, &d));
   if (d) {
     CHECK_OK(csub_dyn_init(d, 0, NULL, NULL));
     double tr = 0, first_neg = -1, first_pos_after = -1, lam = 0;
@@ -168,15 +174,21 @@ int main(void)
       if (sg < 0 && first_neg < 0) first_neg = tr;
       if (sg > 0 && first_neg > 0 && first_pos_after < 0) first_pos_after = tr;
     }
-    printf("test_dyn_tangent: full: det sign -1 from t = %.2f s (t_1 = %.4f s), +1 again from "
-           "t = %.2f s (t_2 = %.4f s); lowest_eig = %g (not computed for full systems)\n",
-           first_neg, t1, first_pos_after, t2, lam);
+    csub_dyn_stats st;
+    csub_dyn_get_stats(d, &st);
+    printf("test_dyn_tangent: full, %d elements: det sign -1 from t = %.2f s (t_1 = %.4f s), "
+           "+1 again from t = %.2f s (t_2 = %.4f s); lowest_eig = %g (not computed for full "
+           "systems); det-sign separator %ld\n", pass ? 340 : 8, first_neg, t1,
+           first_pos_after, t2, lam, st.tangent_separator);
     /* the first output row after each crossing, to the discretization (3e-3) */
     CHECK(first_neg > t1 * (1 - 3e-3) && first_neg <= t1 * (1 + 3e-3) + 0.02);
     CHECK(first_pos_after > t2 * (1 - 3e-3) && first_pos_after <= t2 * (1 + 3e-3) + 0.02);
     CHECK(isnan(lam));
+    CHECK(pass ? st.tangent_separator == 6 : st.tangent_separator == 0); /* one node: 6 */
   }
   csub_dyn_free(&d);
+  }
+  csub_fe_model_free(&fe_fine);
   /* contract: a full system has no tangent root function */
   o.tangent_root = 1;
   CHECK(csub_dyn_create(ctx, fe, &mo, &o, &d) == CSUB_EINVAL && d == NULL);
