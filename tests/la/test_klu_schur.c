@@ -219,6 +219,21 @@ static void test_split(void)
   csub_klu_schur_get_stats(ks, &st);
   CHECK(st.n_factor + st.n_refactor == 3);
   CHECK(csub_klu_schur_split(NULL, 2, 16) == CSUB_EINVAL);
+  /* ill-scaled rows next to the separator (the chain's middle): tiny diagonals of A_KK on
+   * six nodes, refactored with the old pivots or factored afresh, split or not: every
+   * solution and det still equals LAPACK's */
+  for (int off = 0; off < 3; off++)
+    for (int side = -1; side <= 1; side += 2) {
+      int node = 20 + side * off;
+      for (int u = 0; u < 2; u++) {
+        int v = 5 * node + u;
+        m.a[v + (size_t)m.n * v] = 1e-9;
+        A->values[csub_sparse_find(A, v, v)] = 1e-9;
+      }
+      check_against_dense(&m, ks, A, 30u + (unsigned)(off + 3 * (side + 1)));
+    }
+  printf("test_klu_schur: tiny diagonals near the separator: separator now %lld\n",
+         (long long)csub_klu_schur_separator_size(ks));
 out:
   csub_klu_schur_free(&ks);
   csub_sparse_free(&A);
