@@ -267,6 +267,43 @@ static int yb_attach(ybuild *b, ynode *v)
   return st;
 }
 
+/* The text of a quoted scalar, read chunk by chunk with libfyaml's token iterator into our
+ * own buffer (malloc'd, NUL-terminated; NULL if out of memory or the iterator fails).
+ * fy_token_get_text would allocate the unescaped text inside the token, and libfyaml
+ * 0.7.12 (Debian 12) leaks that buffer for some escaped scalars (consecutive '' escapes:
+ * 512 B–4 KB per scalar, found by fuzz_model; docs/reliability.md). The text is the same:
+ * checked on every scalar of the repository's model files. */
+static char *quoted_text(struct fy_token *t)
+{
+  struct fy_token_iter *it = fy_token_iter_create(t);
+  if (it == NULL) return NULL;
+  size_t cap = 64, n = 0;
+  char *buf = malloc(cap);
+  const struct fy_iter_chunk *c = NULL;
+  int err = 0;
+  while (buf && (c = fy_token_iter_chunk_next(it, c, &err)) != NULL) {
+    if (n + c->len + 1 > cap) {
+      while (n + c->len + 1 > cap) cap *= 2;
+      char *nb = realloc(buf, cap);
+      if (nb == NULL) {
+        free(buf);
+        buf = NULL;
+        break;
+      }
+      buf = nb;
+    }
+    memcpy(buf + n, c->str, c->len);
+    n += c->len;
+  }
+  fy_token_iter_destroy(it);
+  if (buf == NULL || err) {
+    free(buf);
+    return NULL;
+  }
+  buf[n] = '\0';
+  return buf;
+}
+
 static int yb_scalar_or_alias(ybuild *b, struct fy_event *ev)
 {
   ynode *v = NULL;
@@ -283,17 +320,21 @@ static int yb_scalar_or_alias(ybuild *b, struct fy_event *ev)
     if (v == NULL)
       return io_fail(b->ctx, &loc, yb_field(b), "unknown alias '*%.*s'", (int)len, s);
   } else {
-    size_t len;
     struct fy_token *t = ev->scalar.value;
-    const char *s = fy_token_get_text(t, &len);
     v = ynode_new(Y_SCALAR, &loc);
     if (v == NULL) return CSUB_ENOMEM;
-    v->text = strndup(s ? s : "", s ? len : 0);
+    v->quoted = fy_token_scalar_style(t) != FYSS_PLAIN;
+    if (v->quoted) {
+      v->text = quoted_text(t);
+    } else { /* plain: a pointer into the input, nothing allocated by libfyaml */
+      size_t len;
+      const char *s = fy_token_get_text(t, &len);
+      v->text = strndup(s ? s : "", s ? len : 0);
+    }
     if (v->text == NULL) {
       ynode_free(v);
       return CSUB_ENOMEM;
     }
-    v->quoted = fy_token_scalar_style(t) != FYSS_PLAIN;
     if (v->quoted && (fy_token_scalar_style(t) == FYSS_SINGLE_QUOTED ||
                       fy_token_scalar_style(t) == FYSS_DOUBLE_QUOTED))
       v->loc.col += 1; /* columns inside the text start after the quote */
