@@ -38,7 +38,7 @@ typedef struct red_sub {
   csub_reduced *rint;      /* red in the coordinates (frame columns dropped, modal V
                               applied): the internal forces at O(n³) (owned) */
   csub_fe_model *fe;       /* not owned: points for output */
-  int ntot, nf, n;         /* columns of Ψ, frame columns, coordinates n = ntot − nf */
+  int nf, n;               /* frame columns of Ψ, coordinates n (the other columns) */
   csub_index N;
   const csub_real *P;      /* N × n: Ψ's non-frame columns (view) */
   int nb;
@@ -49,7 +49,7 @@ typedef struct red_sub {
   unsigned char *alg;      /* [n] */
   csub_index *colptr, *rowind; /* dense pattern */
   /* workspaces */
-  csub_real *work;                /* csub_reduced_work_size of red (≥ that of rint) */
+  csub_real *work;                /* csub_reduced_work_size of rint */
   csub_real *a, *b, *c;           /* [n] */
   csub_real *W;                   /* 6 × n: u_point = W q for point wpoint (red_point_value) */
   csub_index wpoint;              /* -1: W not built */
@@ -436,7 +436,6 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   int rc = CSUB_ENOMEM;
   s->red = red;
   s->fe = fe;
-  s->ntot = ntot;
   s->nf = nf;
   s->n = ntot - nf;
   s->N = N;
@@ -450,9 +449,9 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   s->alg = calloc((size_t)n, 1);
   s->colptr = malloc(((size_t)n + 1) * sizeof *s->colptr);
   s->rowind = malloc(nn * sizeof *s->rowind);
-  csub_index wsz = csub_reduced_work_size(red);
-  s->work = calloc((size_t)(wsz > (csub_index)ntot * ntot ? wsz : (csub_index)ntot * ntot),
-                   sizeof *s->work);
+  if ((rc = csub_reduced_transform(ctx, red, nf, 0, NULL, &s->rint))) goto fail;
+  rc = CSUB_ENOMEM;
+  s->work = calloc((size_t)csub_reduced_work_size(s->rint), sizeof *s->work);
   s->a = calloc((size_t)n, sizeof *s->a);
   s->b = calloc((size_t)n, sizeof *s->b);
   s->c = calloc((size_t)n, sizeof *s->c);
@@ -466,8 +465,6 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   if (!s->Mr || !s->C || !s->alg || !s->colptr || !s->rowind || !s->work || !s->a || !s->b ||
       !s->c || !s->W || !MP || !SP || !MSP || !Gm || !MG)
     goto fail;
-  if ((rc = csub_reduced_transform(ctx, red, nf, 0, NULL, &s->rint))) goto fail;
-  rc = CSUB_ENOMEM;
   for (int m = 0; m < n_axes; m++) {
     s->G[m] = calloc(nn, sizeof(csub_real));
     s->GA[m] = calloc(nn, sizeof(csub_real));

@@ -1,7 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* KLU on two substructures at once: a vertex separator, two bordered KLU factors on two
  * threads, and the dense Schur complement of the separator. */
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -12,6 +11,7 @@
 #include "corosub/sparse.h"
 #include "la/klu_border.h"
 #include "la/klu_dd_worker.h"
+#include "la/lu_det.h"
 
 /*
  * The unknowns are split into two parts 1, 2 and a separator Γ that no entry of A
@@ -462,12 +462,7 @@ int csub_klu_dd_det_sign(const csub_klu_dd *dd, int *sign, double *log_abs_det)
     s *= sp;
     lad += lp;
   }
-  const csub_index m = dd->m;
-  for (csub_index a = 0; a < m; a++) { /* LAPACK's LU: ∏ U_aa · (−1)^(row swaps) */
-    csub_real u = dd->S[(size_t)a * (size_t)m + (size_t)a];
-    if ((u < 0) != (dd->piv[a] != (lapack_int)a + 1)) s = -s;
-    lad += log(fabs(u));
-  }
+  csub_lu_det_update((lapack_int)dd->m, dd->S, dd->piv, &s, &lad);
   *sign = s;
   if (log_abs_det) *log_abs_det = lad;
   return CSUB_OK;

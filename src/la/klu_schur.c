@@ -8,6 +8,7 @@
 
 #include "corosub/sparse.h"
 #include "la/klu_dd_worker.h"
+#include "la/lu_det.h"
 
 /*
  * A mixed finite-element matrix with element-local unknowns L (the stress
@@ -386,10 +387,7 @@ int csub_klu_schur_factor(csub_klu_schur *s, const csub_sparse *A)
       return CSUB_ERROR(s->ctx, CSUB_ESINGULAR,
                         "klu_schur_factor: local block %lld (unknown %lld, %d unknowns) is singular",
                         (long long)g, (long long)s->gmem[s->gstart[g]], (int)m);
-    for (lapack_int i = 0; i < m; i++) { /* det = ∏ U_ii · (−1)^(row swaps) */
-      if ((Agg[i + (size_t)m * i] < 0) != (piv[i] != i + 1)) sign = -sign;
-      lad += log(fabs(Agg[i + (size_t)m * i]));
-    }
+    csub_lu_det_update(m, Agg, piv, &sign, &lad);
     if (qv > 0) LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', m, qv, Agg, m, piv, X, m);
     /* S_{U V} −= B1 X */
     const csub_index *map = s->smap + s->sstart[g];

@@ -205,6 +205,7 @@ int csub_klu_solve_transpose(csub_klu *k, csub_real *b, int nrhs)
 /* Parity of a permutation: (−1)^(n − number of cycles). */
 static int perm_sign(const int *p, csub_index n, unsigned char *seen)
 {
+  if (n <= 0) return 1;
   memset(seen, 0, (size_t)n);
   int sign = 1;
   for (csub_index i = 0; i < n; ++i) {
@@ -219,20 +220,29 @@ static int perm_sign(const int *p, csub_index n, unsigned char *seen)
   return sign;
 }
 
-int csub_klu_det_sign(const csub_klu *k, int *sign, double *log_abs_det)
+/* Sign and ln|det| of the leading nl × nl block of KLU's P (R⁻¹ A) Q = L U (unit-diagonal
+ * L, R = diag(Rs) > 0), for a factor whose P and Q keep that block to itself (nl = n:
+ * the whole matrix). */
+static void leading_det(const csub_klu *k, csub_index nl, int *sign, double *log_abs_det)
 {
-  if (k == NULL || sign == NULL || k->num == NULL) return CSUB_EINVAL;
-  /* KLU factors P (R⁻¹ A) Q = L U with unit-diagonal L and R = diag(Rs) > 0. */
-  int s = perm_sign(k->num->Pnum, k->n, k->seen) * perm_sign(k->sym->Q, k->n, k->seen);
-  const double *ud = (const double *)k->num->Udiag;
+  const klu_numeric *num = k->num;
+  const int *Q = k->sym->Q;
+  int s = perm_sign(num->Pnum, nl, k->seen) * (Q ? perm_sign(Q, nl, k->seen) : 1);
+  const double *ud = (const double *)num->Udiag;
   double lad = 0.0;
-  for (csub_index i = 0; i < k->n; ++i) {
+  for (csub_index i = 0; i < nl; ++i) {
     if (ud[i] < 0.0) s = -s;
     lad += log(fabs(ud[i]));
-    if (k->num->Rs) lad += log(k->num->Rs[i]);
+    if (num->Rs) lad += log(num->Rs[i]);
   }
   *sign = s;
   if (log_abs_det) *log_abs_det = lad;
+}
+
+int csub_klu_det_sign(const csub_klu *k, int *sign, double *log_abs_det)
+{
+  if (k == NULL || sign == NULL || k->num == NULL) return CSUB_EINVAL;
+  leading_det(k, k->n, sign, log_abs_det);
   return CSUB_OK;
 }
 
@@ -349,21 +359,11 @@ int csub_klu_border_forward(const csub_klu *k, csub_index m, const csub_real *b,
 int csub_klu_border_det_sign(const csub_klu *k, csub_index m, int *sign, double *log_abs_det)
 {
   if (!border_ready(k, m) || sign == NULL) return CSUB_EINVAL;
-  const klu_numeric *num = k->num;
   const int *Q = k->sym->Q;
   csub_index nl = k->n - m;
   for (csub_index a = 0; a < nl; a++) /* GIVEN order: Q keeps the leading block (identity) */
     if (Q && Q[a] >= nl) return CSUB_EINVAL;
-  int s = perm_sign(num->Pnum, nl, k->seen) * (Q ? perm_sign(Q, nl, k->seen) : 1);
-  const double *ud = (const double *)num->Udiag;
-  double lad = 0.0;
-  for (csub_index i = 0; i < nl; ++i) {
-    if (ud[i] < 0.0) s = -s;
-    lad += log(fabs(ud[i]));
-    if (num->Rs) lad += log(num->Rs[i]);
-  }
-  *sign = s;
-  if (log_abs_det) *log_abs_det = lad;
+  leading_det(k, nl, sign, log_abs_det);
   return CSUB_OK;
 }
 

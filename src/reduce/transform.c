@@ -55,6 +55,10 @@ static void transform_tensor(const csub_real *X, int n0, int rank, unsigned skip
     }
     t1[e] = X[src];
   }
+  if (Phi == NULL) { /* the restriction is the result */
+    memcpy(Y, t1, total * sizeof *Y);
+    return;
+  }
   /* one mode product per transformed mode: lengths n → k */
   const csub_real *in = t1;
   csub_real *out = t2;
