@@ -409,10 +409,67 @@ typedef struct csub_run_options {
    *  summary.json says "stopped_unstable_at_s". What a threshold search needs: the
    *  verdict is decided and the post-buckling motion (µs steps) is not wanted [0] */
   int stop_on_instability;
-  csub_real instability_dwell; /**< [s] ≥ 0, with stop_on_instability [0] */
+  /** [s] ≥ 0: how long the tangent must stay unstable before the verdict is "unstable"
+   *  (csub_run_options_default: CSUB_RUN_DWELL_DEFAULT; 0: the first unstable row) */
+  csub_real instability_dwell;
+  int stability;              /**< csub_run_stability: the verdict's criterion [TANGENT] */
+  /** 1: a reduced model's quasi-static coordinates, made dynamic at the first crossing,
+   *  enter IDA's error test (every vibration resolved to rtol: a tight reference); 0: they
+   *  stay out of it, the step controller of docs/dynamics.md §4h [0] */
+  int keep_error_test;
+  /** TIP: fraction of the distance frame origin–tip (0 < bound ≤ 0.25) [0.25];
+   *  ENERGY: strain energy [J], required */
+  csub_real stability_bound;
 } csub_run_options;
 
-/** Default run options: no resume, no stop, a checkpoint every 60 s of wall time. */
+/** The criterion of a run's `stable` (summary.json, csub_run_result; docs/dynamics.md §4g). */
+typedef enum csub_run_stability {
+  /** stable unless the instantaneous state loses stability for longer than the dwell:
+   *  λ_1 of the reduced tangent in the spinning frame below 0 (full models: the det sign
+   *  of the tangent −1) for instability_dwell seconds */
+  CSUB_RUN_STABILITY_TANGENT = 0,
+  /** stable when t_end is reached and |tip displacement| < bound × distance origin–tip */
+  CSUB_RUN_STABILITY_TIP,
+  /** stable when t_end is reached and the strain energy stays below bound [J] */
+  CSUB_RUN_STABILITY_ENERGY
+} csub_run_stability;
+
+/** Default dwell of the tangent criterion [s] (docs/dynamics.md §4g). */
+#define CSUB_RUN_DWELL_DEFAULT 0.001
+
+/** What a run found, returned to the caller (a sweep point judges by it). */
+typedef struct csub_run_result {
+  int stable;                 /**< the verdict by the options' criterion */
+  int stability;              /**< the criterion used (csub_run_stability) */
+  int t_end_reached;          /**< 1: the run went to t_end */
+  int failed;                 /**< 1: the integration failed (message in the context) */
+  int stopped_unstable;       /**< 1: stopped at the verdict (stop_on_instability) */
+  csub_real t_reached_s;      /**< time of the last output row [s] */
+  csub_real t_integrator_s;   /**< the integrator's time at the end (a failure's time) [s] */
+  /** tangent: start of the unstable interval that lasted the dwell (the located crossing)
+   *  [s]; tip/energy: the first row over the bound; NaN when stable */
+  csub_real t_instability_s;
+  csub_real t_first_crossing_s; /**< first located zero of λ_1 (reduced) or det-sign flip [s]; NaN */
+  csub_real tip_max_m;        /**< peak tip measure (the output's component) [m] */
+  csub_real tip_magnitude_max_m; /**< peak |tip displacement| [m] */
+  csub_real tip_bound_m;      /**< the TIP criterion's bound [m] */
+  csub_real strain_max_J;     /**< peak strain energy of the whole structure [J] */
+  csub_real unstable_longest_s; /**< longest unstable interval of the tangent [s] */
+  /** tangent criterion's indicator (< 1 stable, ≥ 1 unstable): reduced 1 − min λ_1 /
+   *  |λ_1(0)|; full the longest unstable interval / dwell, or 1 + time past the verdict /
+   *  t_end (what a threshold search interpolates) */
+  csub_real indicator;
+  long n_crossings;           /**< located zeros of λ_1 (reduced models) */
+  long steps;                 /**< integrator steps */
+} csub_run_result;
+
+/** Name of a csub_run_stability ("tangent", "tip", "energy"), NULL if unknown. */
+CSUB_API const char *csub_run_stability_name(int stability);
+/** Criterion by name; CSUB_OK or CSUB_EINPUT (unknown name, *out untouched). */
+CSUB_API int csub_run_stability_parse(const char *name, int *out);
+
+/** Default run options: no resume, no stop, a checkpoint every 60 s of wall time, the
+ *  tangent criterion with the dwell CSUB_RUN_DWELL_DEFAULT. */
 CSUB_API void csub_run_options_default(csub_run_options *opts);
 
 /**
@@ -422,6 +479,16 @@ CSUB_API void csub_run_options_default(csub_run_options *opts);
  */
 CSUB_API int csub_study_run_ex(csub_context *ctx, const struct csub_model *model,
                                const char *dir, const csub_run_options *opts);
+
+/**
+ * csub_study_run_ex that also returns what the run found (verdict, crossing time, peaks).
+ * @param result filled also when the integration failed (failed = 1; then the return
+ *        value is that failure's status); may be NULL
+ * @return as csub_study_run_ex
+ */
+CSUB_API int csub_study_run_result(csub_context *ctx, const struct csub_model *model,
+                                   const char *dir, const csub_run_options *opts,
+                                   csub_run_result *result);
 
 #ifdef __cplusplus
 }

@@ -28,11 +28,18 @@ static void on_sigint(int sig)
  * --checkpoint-every): checkpoint_rows (a checkpoint every N output rows),
  * checkpoint_wall (every S seconds of wall time; 0: none), stop_on_instability (0/1: end
  * the run once the tangent has been unstable for instability_dwell seconds, as a sweep
- * point does) and instability_dwell [s]. They never reach the model. */
+ * point does), instability_dwell [s] (the tangent criterion's dwell), stability (the
+ * criterion of `stable`: tangent, tip or energy) and stability_bound (tip: fraction of the
+ * tip distance; energy: J). They never reach the model. */
 static int run_option(csub_run_options *ro, const char *kv)
 {
   const char *eq = strchr(kv, '=');
   const char *v = eq + 1;
+  if (strncmp(kv, "stability=", 10) == 0) {
+    if (csub_run_stability_parse(v, &ro->stability) == CSUB_OK) return CSUB_OK;
+    fprintf(stderr, "corosub: run.stability '%s': expected tangent, tip or energy\n", v);
+    return CSUB_EINPUT;
+  }
   char *end = NULL;
   double x = strtod(v, &end);
   int ok = end != v && *end == '\0' && x >= 0 && x <= 1e12;
@@ -52,15 +59,26 @@ static int run_option(csub_run_options *ro, const char *kv)
     ro->instability_dwell = x;
     return CSUB_OK;
   }
+  if (ok && strncmp(kv, "keep_error_test=", 16) == 0 && (x == 0 || x == 1)) {
+    ro->keep_error_test = (int)x;
+    return CSUB_OK;
+  }
+  if (ok && strncmp(kv, "stability_bound=", 16) == 0) {
+    ro->stability_bound = x;
+    return CSUB_OK;
+  }
   if (strncmp(kv, "checkpoint_rows=", 16) && strncmp(kv, "checkpoint_wall=", 16) &&
-      strncmp(kv, "stop_on_instability=", 20) && strncmp(kv, "instability_dwell=", 18))
+      strncmp(kv, "stop_on_instability=", 20) && strncmp(kv, "instability_dwell=", 18) &&
+      strncmp(kv, "stability_bound=", 16) && strncmp(kv, "keep_error_test=", 16))
     fprintf(stderr, "corosub: unknown run option 'run.%.*s' (checkpoint_rows, "
-                    "checkpoint_wall, stop_on_instability, instability_dwell)\n",
+                    "checkpoint_wall, stop_on_instability, instability_dwell, stability, "
+                    "stability_bound, keep_error_test)\n",
             (int)(eq - kv), kv);
   else
     fprintf(stderr, "corosub: run.%.*s: bad value '%s' (checkpoint_rows: a whole number "
                     "of output rows >= 0; checkpoint_wall, instability_dwell: seconds >= 0; "
-                    "stop_on_instability: 0 or 1)\n", (int)(eq - kv), kv, v);
+                    "stop_on_instability, keep_error_test: 0 or 1; stability_bound >= 0)\n", (int)(eq - kv),
+            kv, v);
   return CSUB_EINPUT;
 }
 

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "corosub/dyn.h"
 #include "corosub/model.h"
 #include "corosub/output.h"
 #include "corosub/study.h"
@@ -97,6 +98,8 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
 {
   csub_sweep_options o;
   memset(&o, 0, sizeof o);
+  o.criterion = CSUB_SWEEP_TANGENT; /* the run's own verdict (docs/sweep.md) */
+  o.bound = NAN;
   const char *sets[CLI_MAX_SET];
   int n_sets = 0, rc = CSUB_OK;
   double dwell = NAN;
@@ -114,6 +117,8 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
     }
     o.bound = dwell;
   }
+  if (isnan(o.bound)) /* not given: the tip criterion's 0.25, the run's default dwell */
+    o.bound = o.criterion == CSUB_SWEEP_TANGENT ? CSUB_RUN_DWELL_DEFAULT : 0;
   if (o.lo == 0 && o.hi == 0) {
     o.lo = 1;
     o.hi = 1.5;

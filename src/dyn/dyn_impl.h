@@ -41,6 +41,11 @@ struct csub_dyn {
   csub_klu_schur *schur_t;   /* instead of klu_t when the stresses form element blocks */
   int det0;                  /* sign of det at rest (full), 0 = not yet */
   int nroots, root_tip, root_tangent; /* IDA root functions and their slots (-1 none) */
+  int root_tangent_hold;     /* ≠ 0: λ_1's root function frozen at this sign (csub_dyn_
+                                tangent_root_hold: the verdict is decided) */
+  /* the step controller through an instability (modal.c, docs/dynamics.md §4h) */
+  csub_real *modal_f;        /* [n] pencil frequencies [Hz] of modal coordinates, else NULL */
+  csub_real error_cut_hz;    /* > 0: modal coordinates above it out of the error test */
   csub_index *diagTL, *diagTR, *diagBR; /* [n] */
   csub_index diagW;
   /* workspaces */
@@ -85,6 +90,8 @@ SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d);
 int csub_dyn_eval_blocks(csub_dyn *d, csub_real t, const csub_real *y, csub_real c_j);
 /* Eigenvalue workspace of a reduced system's tangent (system.c); CSUB_EINPUT if massless. */
 int csub_dyn_tangent_prepare(csub_dyn *d);
+/* IDA's tolerances again from the options and the error-test cut (integrator.c). */
+int csub_dyn_ida_tolerances(csub_dyn *d);
 /* Re-read the kind's algebraic flags; rebuild pattern and IDA (system.c). */
 int csub_dyn_relayout(csub_dyn *d);
 int csub_dyn_fill_jacobian(csub_dyn *d, csub_real t, const csub_real *y, const csub_real *yp,

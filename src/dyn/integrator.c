@@ -67,7 +67,9 @@ static int root_fn(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype *g, void 
     g[d->root_tip] =
         d->opts.tip_bound * d->opts.tip_bound - (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
   }
-  if (d->root_tangent >= 0) {
+  if (d->root_tangent >= 0 && d->root_tangent_hold) /* no more zeros wanted: no chatter */
+    g[d->root_tangent] = d->root_tangent_hold;
+  else if (d->root_tangent >= 0) {
     csub_dyn_frame_state fr;
     csub_real m[3];
     if (csub_dyn_frame_at(d, t, &fr, m)) return -1;
@@ -87,19 +89,31 @@ static void err_fn(int code, const char *module, const char *function, char *msg
   csub_log(d->ctx, 2, "dyn: ida = %s", d->ida_message);
 }
 
-/* One absolute tolerance, or atol_velocity on the velocity block v of y = [q, v, w]. */
+/* One absolute tolerance, or atol_velocity on the velocity block v of y = [q, v, w]; the
+ * modal coordinates above error_cut_hz out of the error test (csub_dyn_modal_error_cut). */
 static int set_tolerances(csub_dyn *d)
 {
   const csub_real av = d->opts.atol_velocity;
-  if (!(av > 0) || av == d->opts.atol) return IDASStolerances(d->ida, d->opts.rtol, d->opts.atol);
+  int cut = d->error_cut_hz > 0 && d->modal_f != NULL;
+  if (!cut && (!(av > 0) || av == d->opts.atol))
+    return IDASStolerances(d->ida, d->opts.rtol, d->opts.atol);
   N_Vector a = N_VClone(d->y);
   if (a == NULL) return IDA_MEM_FAIL;
   N_VConst(d->opts.atol, a);
   csub_real *x = N_VGetArrayPointer(a);
-  for (csub_index i = 0; i < d->n; i++) x[d->n + i] = av;
+  for (csub_index i = 0; i < d->n; i++) x[d->n + i] = av > 0 ? av : d->opts.atol;
+  for (csub_index i = 0; cut && i < d->n; i++)
+    if (d->modal_f[i] > d->error_cut_hz) x[i] = x[d->n + i] = 1e20; /* weight ≈ 0 */
   int f = IDASVtolerances(d->ida, d->opts.rtol, a); /* IDA keeps its own copy */
   N_VDestroy(a);
   return f;
+}
+
+int csub_dyn_ida_tolerances(csub_dyn *d)
+{
+  int f = set_tolerances(d);
+  return f == IDA_SUCCESS ? CSUB_OK
+                          : CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDA tolerances failed (flag %d)", f);
 }
 
 int csub_dyn_ida_setup(csub_dyn *d)

@@ -66,6 +66,7 @@ int csub_dyn_modal_condense(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_
   }
   for (csub_index i = 0; rc == CSUB_OK && i < n; i++) {
     csub_real f = sqrt(fmax(w2[i], 0)) / two_pi;
+    w2[i] = f; /* kept: the step controller after a crossing (csub_dyn_modal_error_cut) */
     if (f_max_hz && f > *f_max_hz) *f_max_hz = f;
     int qs = f_cut_hz > 0 && f > f_cut_hz;
     if (qs) {
@@ -75,7 +76,8 @@ int csub_dyn_modal_condense(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_
     csub_log(d->ctx, 2, "dyn: modal = %lld, f_hz = %.6g, %s", (long long)i, f,
              qs ? "quasi-static" : "dynamic");
   }
-  free(w2);
+  free(d->modal_f);
+  d->modal_f = w2;
   if (rc == CSUB_OK && ns > 0) rc = csub_dyn_relayout(d);
   if (rc == CSUB_OK && n_stiff) *n_stiff = ns;
   return rc;
@@ -138,4 +140,24 @@ csub_real csub_dyn_modal_auto_cutoff(const csub_reduced *red)
     if (mi && mi->kind == CSUB_MODE_NATURAL && mi->value > fmax_nat) fmax_nat = mi->value;
   }
   return 1.5 * fmax_nat;
+}
+
+int csub_dyn_modal_error_cut(csub_dyn *d, csub_real f_cut_hz)
+{
+  if (d == NULL || d->kind != &csub_dyn_sub_reduced || d->modal_f == NULL || !(f_cut_hz >= 0))
+    return CSUB_EINVAL;
+  d->error_cut_hz = f_cut_hz;
+  if (d->ida == NULL) return CSUB_OK; /* applied when IDA is set up */
+  int n_out = 0;
+  for (csub_index i = 0; i < d->n; i++) n_out += d->modal_f[i] > f_cut_hz;
+  csub_log(d->ctx, 2, "dyn: error_test_cut_hz = %g, coordinates out of the error test = %d",
+           f_cut_hz, n_out);
+  return csub_dyn_ida_tolerances(d);
+}
+
+int csub_dyn_tangent_root_hold(csub_dyn *d, int sign)
+{
+  if (d == NULL || (sign != 0 && sign != 1 && sign != -1)) return CSUB_EINVAL;
+  d->root_tangent_hold = sign;
+  return CSUB_OK;
 }

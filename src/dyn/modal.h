@@ -62,4 +62,23 @@ csub_real csub_dyn_modal_auto_cutoff(const csub_reduced *red);
  * below it stay dynamic (docs/dynamics.md §4d); 0 if the basis has no natural mode. */
 csub_real csub_dyn_modal_auto_quasistatic(const csub_reduced *red);
 
+/**
+ * The step controller through an instability (docs/dynamics.md §4h): the modal coordinates
+ * whose linear-pencil frequency is above f_cut_hz leave IDA's error test (displacements and
+ * velocities), as the algebraic quasi-static coordinates of csub_dyn_modal_condense are out
+ * of it; they keep their inertia, so the DAE stays regular where their static equations
+ * turn singular, and BDF2's damping at ωh ≫ 1 filters their vibration. Persists through
+ * csub_dyn_relayout and checkpoints' restarts; 0 = none. Needs csub_dyn_modal_condense
+ * (the frequencies) before. Returns CSUB_OK, CSUB_EINVAL (no modal coordinates).
+ */
+int csub_dyn_modal_error_cut(csub_dyn *dyn, csub_real f_cut_hz);
+
+/**
+ * Freeze λ_1's root function (csub_dyn_options.tangent_root) at the sign `sign` (±1) once
+ * no more zeros are wanted (the run's verdict is decided): the buckled state's tangent
+ * changes sign at kHz rates and every located zero costs a stop; 0 unfreezes.
+ * Returns CSUB_OK or CSUB_EINVAL.
+ */
+int csub_dyn_tangent_root_hold(csub_dyn *dyn, int sign);
+
 #endif

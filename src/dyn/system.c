@@ -411,6 +411,7 @@ void csub_dyn_free(csub_dyn **dp)
   free(d->diagTR);
   free(d->diagBR);
   free(d->lam);
+  free(d->modal_f);
   csub_sparse_free(&d->Kt);
   free(d->Dt);
   csub_klu_free(&d->klu_t);

@@ -14,6 +14,7 @@
 #include "study/study_impl.h"
 #include "corosub/study.h"
 #include "dyn/modal.h"
+#include "study/stability.h"
 
 static double wall_now(void)
 {
@@ -131,6 +132,24 @@ void csub_run_options_default(csub_run_options *o)
 {
   memset(o, 0, sizeof *o);
   o->checkpoint_wall = 60;
+  o->instability_dwell = CSUB_RUN_DWELL_DEFAULT;
+}
+
+static const char *const stability_names[] = {"tangent", "tip", "energy"};
+
+const char *csub_run_stability_name(int c)
+{
+  return c >= 0 && c <= CSUB_RUN_STABILITY_ENERGY ? stability_names[c] : NULL;
+}
+
+int csub_run_stability_parse(const char *name, int *out)
+{
+  for (int c = 0; name && c <= CSUB_RUN_STABILITY_ENERGY; c++)
+    if (strcmp(name, stability_names[c]) == 0) {
+      *out = c;
+      return CSUB_OK;
+    }
+  return CSUB_EINPUT;
 }
 
 /* Values a checkpoint carries for the run besides the IDA state: up to X_WALL the first
@@ -143,7 +162,8 @@ void csub_run_options_default(csub_run_options *o)
 enum {
   X_K, X_T, X_TIPMAX, X_TIPMAG, X_TORQUE, X_NVTU, X_NEXTVTU, X_SETUP, X_WALL, NX_V1,
   X_NQS = NX_V1, X_NCROSS, X_LAM, X_DSIGN, X_DETNEXT, X_UNSTABLE, X_TPREV, X_TSWITCH,
-  X_NCOLLAPSE, X_CROSS, NX = X_CROSS + 64 /* MAXCROSS */
+  X_NCOLLAPSE, X_CROSS, NX_V2 = X_CROSS + 64 /* MAXCROSS */,
+  X_LOSS = NX_V2, X_LONGEST, X_NCROSS_ALL, NX /* the monitor's verdict (third layout) */
 };
 
 int csub_study_run(csub_context *ctx, const struct csub_model *model, const char *dir)
@@ -156,19 +176,40 @@ int csub_study_run(csub_context *ctx, const struct csub_model *model, const char
 int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const char *dir,
                       const csub_run_options *ropt)
 {
+  return csub_study_run_result(ctx, model, dir, ropt, NULL);
+}
+
+int csub_study_run_result(csub_context *ctx, const struct csub_model *model, const char *dir,
+                          const csub_run_options *ropt, csub_run_result *result)
+{
   static const char *const base_cols[] = {
       "time_s",         "tip_ux_m",           "tip_uy_m",      "tip_uz_m",
       "hub_angle_rad",  "hub_rate_rad_per_s", "hub_accel_rad_per_s2",
       "hub_torque_Nm",  "kinetic_J",          "strain_J",      "work_external_J",
       "step_s",         "order",              "newton_iters",
       "tangent_lowest_eig_per_s2", "tangent_det_sign", "dissipated_J"};
-  enum { NBASE = 17, MAXETA = 64, MAXCROSS = 64 };
-  csub_real crossings[MAXCROSS];
-  int n_cross = 0, n_qs = 0;
+  enum { NBASE = 17, MAXETA = 64 };
+  int n_qs = 0;
   double wall0 = wall_now();
   csub_run_options ro;
   if (ropt) ro = *ropt;
   else csub_run_options_default(&ro);
+  if (result) {
+    memset(result, 0, sizeof *result);
+    result->t_instability_s = result->t_first_crossing_s = NAN;
+  }
+  if (csub_run_stability_name(ro.stability) == NULL)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "run: unknown stability criterion %d", ro.stability);
+  if (!(ro.instability_dwell >= 0 && isfinite(ro.instability_dwell)))
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "run: instability_dwell %g s: expected a time >= 0",
+                      ro.instability_dwell);
+  if (ro.stability == CSUB_RUN_STABILITY_TIP && ro.stability_bound == 0) ro.stability_bound = 0.25;
+  if (ro.stability == CSUB_RUN_STABILITY_TIP && !(ro.stability_bound > 0 && ro.stability_bound <= 0.25))
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "run: stability tip: bound %g must be in (0, 0.25] (a "
+                      "fraction of the tip distance; the run itself stops at 0.25)",
+                      ro.stability_bound);
+  if (ro.stability == CSUB_RUN_STABILITY_ENERGY && !(ro.stability_bound > 0))
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "run: stability energy needs a bound > 0 [J]");
   if (csub_study_run_multibody_applies(model))
     return csub_study_run_multibody_ex(ctx, model, dir, &ro);
   run_setup rs;
@@ -188,6 +229,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   csub_reduced *red = NULL;
   csub_real *work6 = NULL, *disp = NULL, *def = NULL, *zfull = NULL, *qf = NULL, *row = NULL;
   int eta_coord[MAXETA], n_eta = 0, cached = 0, nf = 0;
+  csub_real f_cut_qs = 0; /* the quasi-static cut-off: the error-test cut after the switch */
   char eta_names[MAXETA][16];
   const char *cols[NBASE + MAXETA];
   if (reduced) {
@@ -258,6 +300,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     /* modal coordinates; those above the cutoff quasi-static (docs/dynamics.md §4d) */
     csub_real qs = model->solver.quasi_static_above_hz, f_max = 0;
     csub_real f_cut = qs > 0 ? qs : qs < 0 ? 0 : csub_dyn_modal_auto_quasistatic(red);
+    f_cut_qs = f_cut;
     int n_stiff = 0;
     int mrc = csub_dyn_modal_condense(d, f_cut, &n_stiff, &f_max);
     n_qs = n_stiff;
@@ -279,36 +322,43 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     goto done;
   }
   csub_real x[NX] = {0};
+  csub_stability mon; /* the tangent criterion's state (stop_on_instability, verdict) */
+  csub_stability_init(&mon, reduced, ro.instability_dwell);
+  csub_real strain_max = 0, t_over = NAN; /* energy / tip criteria */
   char path[4200], ckpt[4200];
   snprintf(ckpt, sizeof ckpt, "%s/checkpoint.bin", dir);
   double setup_s = wall_now() - wall0;
   long k_start = 0;
-  /* tangent bookkeeping (stop_on_instability, summary.json), carried by checkpoints */
-  csub_real lam_last = NAN, det_next = 0, t_switch = NAN, t_stable_check = NAN;
-  int dsign_last = 0, stopped_unstable = 0;
+  /* det-sign schedule and the switch, carried by checkpoints with the monitor */
+  csub_real det_next = 0, t_switch = NAN;
+  int stopped_unstable = 0;
   long n_collapse_checks = 0;
-  csub_real t_unstable_since = NAN, t_prev_row = 0;
   if (ro.resume) {
     int nx = 0;
     rc = csub_dyn_checkpoint_read(d, ckpt, x, NX, &nx);
-    if (rc == CSUB_OK && nx != NX && nx != NX_V1)
+    if (rc == CSUB_OK && nx != NX && nx != NX_V2 && nx != NX_V1)
       rc = CSUB_ERROR(ctx, CSUB_EINPUT, "run: checkpoint %s is not a run checkpoint (%d "
                       "values, expected %d)", ckpt, nx, (int)NX);
     if (rc) goto done;
     k_start = (long)x[X_K] + 1;
-    t_prev_row = x[X_T];
-    if (nx == NX) { /* continue the tangent bookkeeping where it stopped */
+    mon.t_prev_row = x[X_T];
+    if (nx == NX || nx == NX_V2) { /* continue the tangent bookkeeping where it stopped */
       /* the dyn checkpoint restored the coordinates' layout (dynamic after the switch) */
       n_qs = (int)x[X_NQS];
-      n_cross = (int)fmin(fmax(x[X_NCROSS], 0), MAXCROSS);
-      for (int i = 0; i < n_cross; i++) crossings[i] = x[X_CROSS + i];
-      lam_last = x[X_LAM];
-      dsign_last = (int)x[X_DSIGN];
+      int nc = (int)fmin(fmax(x[X_NCROSS], 0), CSUB_STABILITY_MAXCROSS);
+      for (int i = 0; i < nc; i++) csub_stability_crossing(&mon, x[X_CROSS + i]);
+      mon.lam = x[X_LAM];
+      mon.det_sign = (int)x[X_DSIGN];
       det_next = x[X_DETNEXT];
-      t_unstable_since = x[X_UNSTABLE];
-      t_prev_row = x[X_TPREV];
+      mon.t_since = x[X_UNSTABLE];
+      mon.t_prev_row = x[X_TPREV];
       t_switch = x[X_TSWITCH];
       n_collapse_checks = (long)x[X_NCOLLAPSE];
+      if (nx == NX) { /* the verdict so far (second layout: found again from the state) */
+        mon.t_loss = x[X_LOSS];
+        mon.longest = x[X_LONGEST];
+        mon.n_cross_total = (long)x[X_NCROSS_ALL];
+      }
     } else { /* first layout: no tangent bookkeeping (the dyn checkpoint refuses such a
                 file for a run with quasi-static coordinates); a det sign at the next row */
       for (int i = NX_V1; i < NX; i++) x[i] = 0;
@@ -316,9 +366,15 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
       csub_log(ctx, 1, "run: warning = checkpoint %s has no tangent fields (an older run): "
                "tangent_crossings start afresh", ckpt);
     }
+    if (isfinite(t_switch) && !ro.keep_error_test && f_cut_qs > 0 &&
+        (rc = csub_dyn_modal_error_cut(d, f_cut_qs)))
+      goto done;
+    if (csub_stability_lost(&mon) && reduced &&
+        (rc = csub_dyn_tangent_root_hold(d, mon.lam < 0 ? -1 : 1)))
+      goto done;
     csub_log(ctx, 1, "run: resume = %s, t = %.9g s", ckpt, x[X_T]);
     csub_log(ctx, 1, "run: resumed_quasi_static = %d, resumed_tangent_crossings = %d", n_qs,
-             n_cross);
+             mon.n_cross);
   }
   char moved[4200];
   snprintf(moved, sizeof moved, "%s/history.resumed-from.csv", dir);
@@ -398,7 +454,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
           tgo = t_now + CHUNK_STEPS * sc.last_step;
         rc = csub_dyn_advance(d, tgo, &tr, &event);
         while (rc == CSUB_OK && event == CSUB_DYN_TANGENT_CROSSING) { /* record, go on */
-          if (n_cross < MAXCROSS) crossings[n_cross++] = tr;
+          csub_stability_crossing(&mon, tr);
           csub_log(ctx, 1, "run: event = tangent lowest eigenvalue crosses zero at t = %.6g s",
                    tr);
           if (n_qs > 0) { /* the quasi-static equations turn singular there (§4d): go dynamic */
@@ -406,6 +462,13 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
             rc = csub_dyn_modal_dynamic(d, &nd);
             csub_log(ctx, 1, "run: quasi_static = 0 (%d coordinates dynamic from t = %.6g s)",
                      nd, tr);
+            /* the step controller through the instability (§4h): those coordinates stay
+             * out of the error test, as they were while quasi-static */
+            if (rc == CSUB_OK && !ro.keep_error_test && f_cut_qs > 0) {
+              rc = csub_dyn_modal_error_cut(d, f_cut_qs);
+              csub_log(ctx, 1, "run: error_test_above_hz = %.6g (the %d coordinates keep their "
+                       "inertia, out of the error test)", f_cut_qs, nd);
+            }
             n_qs = 0;
             t_switch = tr;
             if (rc) break;
@@ -423,13 +486,13 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
           continue;
         }
         n_collapse_checks++;
-        if (sg > 0) t_stable_check = tr;
-        if (sg != 0 && sg != dsign_last) {
+        if (sg > 0) csub_stability_stable_seen(&mon, tr);
+        if (sg != 0 && sg != mon.det_sign) {
           csub_log(ctx, 1, "run: event = tangent det sign %+d at t = %.9g s (step %.3g s, "
                    "collapsed below %g x the median %.3g s)", sg, tr, sc.last_step, COLLAPSE,
                    hmed);
-          lam_last = lm;
-          dsign_last = sg;
+          mon.lam = lm;
+          mon.det_sign = sg;
           early = 1;
           break;
         }
@@ -448,10 +511,11 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     /* full systems: a KLU factorization per evaluation, so at most 200 per run (the sign
      * is repeated in between); reduced: every row (dense n × n) */
     int collapsed_row = !reduced && hmed > 0 && st.last_step < COLLAPSE * hmed;
+    csub_real lam_row = mon.lam;
+    int dsign_row = mon.det_sign;
     if (!early && (reduced || collapsed_row || q.t >= det_next - 1e-12 * t_end)) {
-      if (csub_dyn_tangent_eig(d, &lam_last, &dsign_last) != CSUB_OK)
+      if (csub_dyn_tangent_eig(d, &lam_row, &dsign_row) != CSUB_OK)
         csub_context_clear_error(ctx);
-      if (!reduced && dsign_last > 0) t_stable_check = q.t;
       if (!collapsed_row) det_next = q.t + t_end / 200;
     }
     if (!early && !reduced && st.last_step > 0) { /* running median of the row steps */
@@ -464,19 +528,16 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
         hmed = pow(10, (m + 0.5) / 20 - 12); /* the bin's centre: ±6 % */
       }
     }
-    r0[14] = lam_last;
-    r0[15] = dsign_last;
-    /* time since when the tangent is unstable (stop_on_instability) */
-    int unstable_now = reduced ? (isfinite(lam_last) && lam_last < 0) : dsign_last < 0;
-    if (!unstable_now)
-      t_unstable_since = NAN;
-    else if (!isfinite(t_unstable_since)) /* since the located crossing after the last
-                                               stable row (the list may be full), else that row */
-      t_unstable_since = reduced && n_cross > 0 && crossings[n_cross - 1] > t_prev_row
-                             ? crossings[n_cross - 1]
-                         : !reduced && isfinite(t_stable_check) ? fmax(t_prev_row, t_stable_check)
-                                                                 : t_prev_row;
-    t_prev_row = q.t;
+    r0[14] = lam_row;
+    r0[15] = dsign_row;
+    if (csub_stability_row(&mon, q.t, lam_row, dsign_row)) { /* the verdict's moment */
+      csub_log(ctx, 1, "run: event = loss of stability: the tangent unstable since t = %.6g s "
+               "for the dwell %g s (at t = %.6g s)", mon.t_loss, mon.dwell, q.t);
+      /* decided: λ_1's zeros are no longer located (the ringing buckle's tangent changes
+       * sign at kHz rates); the rows still record λ_1 */
+      if (reduced && (rc = csub_dyn_tangent_root_hold(d, lam_row < 0 ? -1 : 1))) break;
+    }
+    strain_max = fmax(strain_max, q.strain / rs.share);
     memcpy(row, r0, sizeof r0);
     const csub_real *y;
     csub_dyn_state(d, &y, NULL);
@@ -491,6 +552,11 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     x[X_TIPMAG] = fmax(x[X_TIPMAG], sqrt(q.tip[0] * q.tip[0] + q.tip[1] * q.tip[1] +
                                          q.tip[2] * q.tip[2]));
     x[X_TORQUE] = fmax(x[X_TORQUE], fabs(q.torque));
+    if (isnan(t_over) && ((ro.stability == CSUB_RUN_STABILITY_TIP &&
+                           x[X_TIPMAG] >= ro.stability_bound / 0.25 * o.tip_bound) ||
+                          (ro.stability == CSUB_RUN_STABILITY_ENERGY &&
+                           strain_max >= ro.stability_bound)))
+      t_over = q.t;
     if (pvd && q.t >= x[X_NEXTVTU] - 1e-12 * t_end) {
       const csub_real *z = y;
       if (reduced) { /* expanded to the full field: z = Ψ [0; q], q set above */
@@ -522,11 +588,11 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
       wall_log = wall_now();
     }
     if (event != CSUB_DYN_REACHED) break;
-    if (ro.stop_on_instability && isfinite(t_unstable_since) &&
-        q.t - t_unstable_since >= fmax(ro.instability_dwell, 0) && k < n_out) {
+    if (ro.stop_on_instability && ro.stability == CSUB_RUN_STABILITY_TANGENT &&
+        csub_stability_lost(&mon) && k < n_out) {
       stopped_unstable = 1;
       csub_log(ctx, 1, "run: stopped = unstable tangent since t = %.6g s (dwell %g s), at t = %.6g s",
-               t_unstable_since, fmax(ro.instability_dwell, 0), q.t);
+               mon.t_loss, mon.dwell, q.t);
       break;
     }
     rows_since_ckpt++;
@@ -537,13 +603,16 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     if (stop_now || (due && k < n_out)) {
       x[X_SETUP] = setup_s;
       x[X_NQS] = n_qs;
-      x[X_NCROSS] = n_cross;
-      for (int i = 0; i < n_cross; i++) x[X_CROSS + i] = crossings[i];
-      x[X_LAM] = lam_last;
-      x[X_DSIGN] = dsign_last;
+      x[X_NCROSS] = mon.n_cross;
+      for (int i = 0; i < mon.n_cross; i++) x[X_CROSS + i] = mon.cross[i];
+      x[X_LAM] = mon.lam;
+      x[X_DSIGN] = mon.det_sign;
       x[X_DETNEXT] = det_next;
-      x[X_UNSTABLE] = t_unstable_since;
-      x[X_TPREV] = t_prev_row;
+      x[X_UNSTABLE] = mon.t_since;
+      x[X_TPREV] = mon.t_prev_row;
+      x[X_LOSS] = mon.t_loss;
+      x[X_LONGEST] = mon.longest;
+      x[X_NCROSS_ALL] = (csub_real)mon.n_cross_total;
       x[X_TSWITCH] = t_switch;
       x[X_NCOLLAPSE] = (csub_real)n_collapse_checks;
       x[X_WALL] += wall_now() - wall_int0;
@@ -564,7 +633,14 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   double integration_s = x[X_WALL] + (wall_now() - wall_int0);
   int reached = rc == CSUB_OK && event == CSUB_DYN_REACHED && !stopped &&
                 t_reached >= t_end * (1 - 1e-12);
-  int stable = reached && x[X_TIPMAG] < o.tip_bound;
+  /* the verdict (docs/dynamics.md §4g): the tangent criterion decides without reaching
+   * t_end (a failure after the loss of stability does not undo it); the tip and energy
+   * criteria need the run to reach t_end below their bound */
+  int stable = ro.stability == CSUB_RUN_STABILITY_TANGENT
+                   ? !csub_stability_lost(&mon) && reached
+                   : reached && isnan(t_over);
+  csub_real t_inst = ro.stability == CSUB_RUN_STABILITY_TANGENT ? mon.t_loss : t_over;
+  if (stable) t_inst = NAN;
   if (event == CSUB_DYN_TIP_BOUND)
     csub_log(ctx, 1, "run: event = tip displacement reached the bound %g m at t = %.6g s",
              o.tip_bound, t_reached);
@@ -579,19 +655,32 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     csub_json_real(js, "tip_displacement_max_m", x[X_TIPMAX]);
     csub_json_real(js, "tip_displacement_magnitude_max_m", x[X_TIPMAG]);
     csub_json_bool(js, "stable", stable);
-    csub_json_string(js, "stable_criterion",
-                     "reached t_end and |tip displacement| < 0.25 x distance frame origin-tip");
+    csub_json_string(js, "stable_criterion", csub_run_stability_name(ro.stability));
+    csub_json_string(js, "stable_meaning",
+                     ro.stability == CSUB_RUN_STABILITY_TANGENT ? csub_stability_wording
+                     : ro.stability == CSUB_RUN_STABILITY_TIP
+                         ? "reached t_end and |tip displacement| < bound x distance frame origin-tip"
+                         : "reached t_end and the strain energy < bound");
+    if (ro.stability == CSUB_RUN_STABILITY_TANGENT)
+      csub_json_real(js, "instability_dwell_s", mon.dwell);
+    else
+      csub_json_real(js, "stability_bound", ro.stability_bound);
+    csub_json_real(js, "instability_s", t_inst);
+    csub_json_real(js, "tangent_unstable_longest_s", mon.longest);
+    csub_json_bool(js, "tip_within_bound", x[X_TIPMAG] < o.tip_bound);
     csub_json_real(js, "tip_bound_m", o.tip_bound);
+    csub_json_real(js, "strain_energy_max_J", strain_max);
     csub_json_bool(js, "t_end_reached", reached);
     csub_json_real(js, "t_reached_s", t_reached);
     if (stopped) csub_json_real(js, "stopped_at_s", t_reached);
     if (stopped_unstable) {
       csub_json_real(js, "stopped_unstable_at_s", t_reached);
-      csub_json_real(js, "unstable_since_s", t_unstable_since);
+      csub_json_real(js, "unstable_since_s", mon.t_loss);
     }
     csub_json_bool(js, "resumed", ro.resume != 0);
     csub_json_real(js, "hub_torque_max_Nm", x[X_TORQUE]);
-    csub_json_real_array(js, "tangent_crossings", n_cross, crossings); /* the whole run's */
+    csub_json_real_array(js, "tangent_crossings", mon.n_cross, mon.cross); /* the first 64 */
+    if (reduced) csub_json_int(js, "tangent_crossings_total", mon.n_cross_total);
     if (!reduced) /* det-sign evaluations inside row intervals at step collapses */
       csub_json_int(js, "det_sign_collapse_checks", n_collapse_checks);
     if (reduced) { /* quasi-static coordinates left at the end, and when they turned dynamic */
@@ -627,6 +716,28 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
            "stable = %s",
            st.steps, st.residual_evals, st.jacobian_evals, st.newton_iters, wall_now() - wall0,
            integration_s, x[X_TIPMAX], stable ? "true" : "false");
+  if (!stable && isfinite(t_inst))
+    csub_log(ctx, 1, "run: stable = false (%s criterion): instability at t = %.6g s",
+             csub_run_stability_name(ro.stability), t_inst);
+  if (result) {
+    result->stable = stable;
+    result->stability = ro.stability;
+    result->t_end_reached = reached;
+    result->failed = rc == CSUB_ECONV || rc == CSUB_ESOLVER;
+    result->stopped_unstable = stopped_unstable;
+    result->t_reached_s = t_reached;
+    result->t_integrator_s = st.time > t_reached ? st.time : t_reached;
+    result->t_instability_s = t_inst;
+    result->t_first_crossing_s = mon.n_cross > 0 ? mon.cross[0] : NAN;
+    result->tip_max_m = x[X_TIPMAX];
+    result->tip_magnitude_max_m = x[X_TIPMAG];
+    result->tip_bound_m = o.tip_bound;
+    result->strain_max_J = strain_max;
+    result->unstable_longest_s = mon.longest;
+    result->indicator = csub_stability_indicator(&mon, t_reached, t_end);
+    result->n_crossings = mon.n_cross_total;
+    result->steps = st.steps;
+  }
 done:
   if (table) csub_table_close(&table, 0);
   if (pvd) {

@@ -428,6 +428,22 @@ static int mpi_share(csub_context *ctx, csub_sweep_point *pts, int m, int fatal)
 #endif
 }
 
+/* One line per point as it ends (value, verdict, wall time), so that a long sweep shows
+ * its progress point by point. */
+static void log_point(csub_context *ctx, int k, const csub_sweep_point *p, int from_journal)
+{
+  if (p->verdict == CSUB_SWEEP_FAILED)
+    csub_log(ctx, 1, "sweep: point = %d, value = %.10g, verdict = failed (%s); skipped, "
+             "wall_time_s = %.2f%s", k, p->value, p->message, p->wall_time_s,
+             from_journal ? " (from the journal)" : "");
+  else
+    csub_log(ctx, 1, "sweep: point = %d, value = %.10g, verdict = %s, indicator = %.6g, "
+             "tip_max_m = %.6g, t_instability_s = %.6g, wall_time_s = %.2f%s%s%s", k,
+             p->value, csub_sweep_verdict_name(p->verdict), p->indicator, p->tip_max_m,
+             p->t_instability_s, p->wall_time_s, p->message[0] ? "; " : "", p->message,
+             from_journal ? " (from the journal)" : "");
+}
+
 /* Evaluate the m values of one round into s (points k0 .. k0+m−1), with up to
  * `workers` processes. The points are written in value order whatever finishes first. */
 static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_real *vals,
@@ -473,7 +489,9 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
     for (int i = 0; i < n_mine && !fatal; i++) {
       int j = own[i];
       snprintf(pdir, sizeof pdir, "%s/points/%d", dir, k0 + j);
+      csub_log(ctx, 1, "sweep: point = %d, value = %.10g, started", k0 + j, vals[j]);
       fatal = eval_here(eval, user, pdir, vals[j], &s->pts[k0 + j]);
+      if (!fatal) log_point(ctx, k0 + j, &s->pts[k0 + j], 0);
       if (!fatal) fatal = journal_append(ctx, Jw, k0 + j, round, &s->pts[k0 + j]);
     }
   } else {
@@ -486,6 +504,7 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
     while (nx < n_mine || running > 0) {
       if (nx < n_mine && running < workers && !fatal) {
         next = own[nx];
+        csub_log(ctx, 1, "sweep: point = %d, value = %.10g, started", k0 + next, vals[next]);
         int fds[2];
         if (pipe(fds) != 0) {
           fatal = CSUB_ERROR(ctx, CSUB_EIO, "sweep: pipe failed: %s", strerror(errno));
@@ -551,6 +570,7 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
       }
       int wrc = collect(&ws[i], &s->pts[k0 + ws[i].slot], status);
       close(ws[i].fd);
+      if (size == 1) log_point(ctx, k0 + ws[i].slot, &s->pts[k0 + ws[i].slot], 0);
       if (!wrc) wrc = journal_append(ctx, Jw, k0 + ws[i].slot, round, &s->pts[k0 + ws[i].slot]);
       if (wrc && !fatal) fatal = wrc;
       ws[i] = ws[running - 1];
@@ -563,18 +583,8 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
   for (int j = 0; j < m && size > 1 && rank == 0 && !fatal; j++)
     if (!rec[j]) fatal = journal_append(ctx, J, k0 + j, round, &s->pts[k0 + j]);
   s->n = k0 + m;
-  for (int j = 0; j < m && rank == 0; j++) {
-    const csub_sweep_point *p = &s->pts[k0 + j];
-    if (p->verdict == CSUB_SWEEP_FAILED)
-      csub_log(ctx, 1, "sweep: point = %d, value = %.10g, verdict = failed (%s); skipped%s",
-               k0 + j, p->value, p->message, rec[j] ? " (from the journal)" : "");
-    else
-      csub_log(ctx, 1, "sweep: point = %d, value = %.10g, verdict = %s, indicator = %.6g, "
-               "tip_max_m = %.6g, t_instability_s = %.6g, wall_time_s = %.2f%s%s%s", k0 + j,
-               p->value, csub_sweep_verdict_name(p->verdict), p->indicator, p->tip_max_m,
-               p->t_instability_s, p->wall_time_s, p->message[0] ? "; " : "", p->message,
-               rec[j] ? " (from the journal)" : "");
-  }
+  for (int j = 0; j < m && rank == 0; j++) /* recorded and other ranks' points */
+    if (rec[j] || size > 1) log_point(ctx, k0 + j, &s->pts[k0 + j], rec[j]);
   if (rec != recorded) free(rec);
   return fatal;
 }
@@ -768,7 +778,10 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
       for (int j = 0; j < m; j++)
         vals[m - 1 - j] = bot > 0 ? bot * ldexp(1.0, -(j + 1)) : bot - w0 * ldexp(1.0, j);
     }
-    csub_log(ctx, 1, "sweep: round = %d, expand = %s", round, iu < 0 ? "up" : "down");
+    csub_log(ctx, 1, "sweep: round = %d, expand = %s (%s), values = %.6g ... %.6g (%d points, "
+             "expansion %d of at most %d)", round, iu < 0 ? "up" : "down",
+             iu < 0 ? "no unstable point yet" : "no stable point below the lowest unstable one",
+             vals[0], vals[m - 1], m, e + 1, o.max_expand);
     rc = run_round(ctx, &st, round++, vals, m, o.workers, eval, user, dir, &J);
   }
   int refine = 0;

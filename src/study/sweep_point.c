@@ -166,15 +166,6 @@ static void tip_setup(const csub_model *m, int *component, csub_real *dist)
                (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-/* An integer value "key": N from our own summary.json (-1 if absent). */
-static long json_int(const char *text, const char *key)
-{
-  char pat[80];
-  snprintf(pat, sizeof pat, "\"%s\": ", key);
-  const char *p = text ? strstr(text, pat) : NULL;
-  return p ? strtol(p + strlen(pat), NULL, 10) : -1;
-}
-
 static char *read_text(const char *path)
 {
   FILE *f = fopen(path, "rb");
@@ -556,6 +547,41 @@ int csub_sweep_tangent_from_run(csub_context *ctx, const char *dir, int run_fail
   return CSUB_OK;
 }
 
+/* A point under the tangent criterion judged by the run's stability monitor: unstable when
+ * the tangent stayed unstable for the dwell (also when the run failed later: the failure
+ * is reported, not judged), failed when the run failed before, else stable.
+ * t_instability_s = start of that interval + the dwell (when the criterion is met). */
+static void tangent_from_result(const csub_run_result *res, csub_real dwell, int run_failed,
+                                const char *fail_msg, csub_sweep_point *out)
+{
+  out->tip_max_m = res->tip_max_m;
+  out->failure_after_s = NAN;
+  out->message[0] = '\0';
+  const char *msg = fail_msg && *fail_msg ? fail_msg : "integration failure";
+  if (isfinite(res->t_instability_s)) {
+    out->verdict = CSUB_SWEEP_UNSTABLE;
+    out->t_instability_s = res->t_instability_s + dwell;
+    out->indicator = res->indicator;
+    if (run_failed) {
+      out->failure_after_s = res->t_integrator_s - out->t_instability_s;
+      snprintf(out->message, sizeof out->message, FAIL_AFTER_FMT, out->failure_after_s,
+               res->t_integrator_s, msg);
+    }
+  } else if (run_failed) {
+    out->verdict = CSUB_SWEEP_FAILED;
+    out->t_instability_s = out->indicator = NAN;
+    if (res->unstable_longest_s > 0)
+      snprintf(out->message, sizeof out->message, "%s (tangent negative for %.3g s only, "
+               "dwell %g s)", msg, res->unstable_longest_s, dwell);
+    else
+      snprintf(out->message, sizeof out->message, "%s", msg);
+  } else {
+    out->verdict = CSUB_SWEEP_STABLE;
+    out->t_instability_s = NAN;
+    out->indicator = res->indicator;
+  }
+}
+
 static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_point *out)
 {
   model_sweep *ms = user;
@@ -584,8 +610,8 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
     return rc;
   }
   /* tangent criterion: the run ends as soon as the verdict is decided (the tangent unstable
-   * for the dwell), so an unstable point does not integrate the post-buckling motion, whose
-   * µs steps would cost minutes per point (docs/sweep.md) */
+   * for the dwell), so an unstable point does not integrate the post-buckling motion
+   * (docs/sweep.md); the run's stability monitor judges it (csub_run_result) */
   csub_run_options ro;
   csub_run_options_default(&ro);
   ro.threads = ms->threads;
@@ -593,7 +619,8 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
     ro.stop_on_instability = 1;
     ro.instability_dwell = ms->bound;
   }
-  rc = csub_study_run_ex(ctx, m, dir, &ro);
+  csub_run_result res;
+  rc = csub_study_run_result(ctx, m, dir, &ro, &res);
   csub_context_set_verbosity(ctx, level);
   int run_failed = rc == CSUB_ECONV || rc == CSUB_ESOLVER;
   char fail_msg[sizeof out->message] = "";
@@ -606,6 +633,13 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
     csub_model_free(&m);
     return rc;
   }
+  out->steps = res.steps;
+  if (ms->criterion == CSUB_SWEEP_TANGENT) {
+    csub_model_free(&m);
+    tangent_from_result(&res, ms->bound, run_failed, fail_msg, out);
+    out->wall_time_s = wall_now() - w0;
+    return CSUB_OK;
+  }
   int component;
   csub_real dist, peak, peak_tip, t_cross, t_last;
   tip_setup(m, &component, &dist);
@@ -614,15 +648,8 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
   csub_model_free(&m);
   int rs = scan_history(dir, ms->criterion, component, bound_abs, &peak, &peak_tip, &t_cross,
                         &t_last);
-  char spath[4200];
-  snprintf(spath, sizeof spath, "%s/summary.json", dir);
-  char *summary = read_text(spath);
-  out->steps = json_int(summary, "steps");
-  free(summary);
   out->tip_max_m = peak_tip;
   out->wall_time_s = wall_now() - w0;
-  if (ms->criterion == CSUB_SWEEP_TANGENT)
-    return csub_sweep_tangent_from_run(ctx, dir, run_failed, fail_msg, ms->bound, t_end, out);
   if (out->verdict == CSUB_SWEEP_FAILED) {
     out->indicator = NAN;
     out->t_instability_s = NAN;

@@ -11,3 +11,6 @@ set_tests_properties(verify_cylinder_buckling PROPERTIES LABELS "slow" TIMEOUT 9
 add_test(NAME verify_brazier COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_brazier.sh $<TARGET_FILE:corosub_cli>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(verify_brazier PROPERTIES LABELS "verify" TIMEOUT 900)
+add_test(NAME test_cli_stability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_stability.sh $<TARGET_FILE:corosub_cli>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_cli_stability PROPERTIES LABELS "unit;nomemcheck" TIMEOUT 600)

@@ -27,7 +27,7 @@ done
 for run in a b; do
   w=1; [ $run = b ] && w=2
   "$exe" sweep tests/sweep/spinup-short.yaml --set sweep.param=omega_s --set sweep.lo=2 \
-    --set sweep.hi=10 --set sweep.bound=0.04 --set sweep.tol=0.25 --set sweep.workers=$w -q \
+    --set sweep.hi=10 --set sweep.criterion=tip --set sweep.bound=0.04 --set sweep.tol=0.25 --set sweep.workers=$w -q \
     -o "$tmp/sweep-$run" >"$tmp/s$run.out" 2>&1 || { echo "FAIL: sweep $run"; cat "$tmp/s$run.out"; exit 1; }
   cut -d, -f1-7,9 "$tmp/sweep-$run/sweep.csv" >"$tmp/sweep-$run/sweep-nowall.csv" # 8: wall_time_s
 done

@@ -11,7 +11,7 @@ trap 'rm -rf "$tmp"' EXIT
 # the spin-up beam over its spin-up phase (tests/sweep): omega_s in [2, 10], tip bound
 # 0.04 x 10 m; 14 points in 5 rounds, about 2 s with 2 workers
 args=(sweep tests/sweep/spinup-short.yaml --set sweep.param=omega_s --set sweep.lo=2
-      --set sweep.hi=10 --set sweep.bound=0.04 --set sweep.tol=0.1 --set sweep.workers=2 -q)
+      --set sweep.hi=10 --set sweep.criterion=tip --set sweep.bound=0.04 --set sweep.tol=0.1 --set sweep.workers=2 -q)
 # records of a journal (lines "p K ...")
 records() { if [ -f "$1" ]; then grep -c '^p ' "$1"; else echo 0; fi; }
 records_ge() { [ "$(records "$1")" -ge "$2" ]; }

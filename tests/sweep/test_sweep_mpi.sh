@@ -12,7 +12,7 @@ fi
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/csub_sweep_mpi_XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 args=(sweep tests/sweep/spinup-short.yaml --set sweep.param=omega_s --set sweep.lo=2
-      --set sweep.hi=10 --set sweep.tol=0.5 --set sweep.bound=0.04)
+      --set sweep.hi=10 --set sweep.tol=0.5 --set sweep.criterion=tip --set sweep.bound=0.04)
 "$cli" "${args[@]}" --set sweep.workers=1 -o "$tmp/serial" > "$tmp/serial.log" 2>&1 ||
   { echo "FAIL: serial sweep"; cat "$tmp/serial.log"; exit 1; }
 mpirun --allow-run-as-root --oversubscribe -n 2 "$cli" "${args[@]}" -o "$tmp/mpi" \
