@@ -55,13 +55,21 @@ typedef struct csub_study_fe {
 CSUB_API int csub_study_fe_build(csub_context *ctx, const csub_model *model, int isub,
                                  const char *load_case, csub_study_support support,
                                  csub_study_fe **out);
+/**
+ * Check every load case of the model against built substructure s without adding it:
+ * the node sets its set loads name exist in s's mesh (what csub_study_fe_build with
+ * that load case would refuse). Nodal loads are checked by csub_study_validate_model.
+ * @return CSUB_OK or CSUB_EINPUT (file:line:col of the load item).
+ */
+CSUB_API int csub_study_fe_check_loads(csub_context *ctx, csub_study_fe *s);
 /** Free a built substructure (accepts NULL; clears the pointer). */
 CSUB_API void csub_study_fe_free(csub_study_fe **sub);
 
 /**
  * Validate a loaded model as the studies will use it: at least one
  * substructure, and every substructure builds (mesh, checks, constraints,
- * interfaces, joints per `support`). Verbs call it before they create their
+ * interfaces, joints per `support`), and every load case's items name node sets of
+ * their substructure's mesh and nodes that an interface attaches. Verbs call it before they create their
  * output folder, so bad input writes nothing.
  * @return CSUB_OK, or the first error (CSUB_EINPUT with file:line:col).
  */

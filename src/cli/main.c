@@ -9,15 +9,22 @@
 
 static const char *const common_options =
     "Options:\n"
-    "  -o, --output DIR     write results into DIR (default results/<model>-<verb>/)\n"
+    "  -o, --output DIR     write results into DIR (default <outputs.directory>-<verb>/,\n"
+    "                       that is results/<model>-<verb>/ unless the model file sets\n"
+    "                       outputs.directory); a DIR holding earlier results is refused\n"
+    "  --force              replace the earlier results in DIR (only what corosub wrote\n"
+    "                       there, listed in DIR/.corosub-manifest)\n"
     "  --set NAME=VALUE     override the model parameter NAME (repeatable)\n"
-    "  --resume             continue an interrupted study from its last checkpoint\n"
+    "  --set SECTION.KEY=VALUE  set a key of the model file, e.g. solver.rtol=1e-8\n"
+    "  --resume             continue an interrupted study (run, path, sweep) from its\n"
+    "                       last checkpoint in DIR\n"
     "  -q, --quiet          no progress on stderr\n"
     "  -v, --verbose        more detail on stderr\n"
     "  -h, --help           this text\n"
     "\n"
     "Exit codes: 0 success, 1 solver failure (results so far are kept),\n"
-    "            2 bad input or usage (nothing is written).\n";
+    "            2 bad input, usage, or an unwritable output (nothing is run; the\n"
+    "              path is named), 130 interrupted by Ctrl-C (a checkpoint is kept).\n";
 
 static void print_usage(FILE *out)
 {
@@ -117,6 +124,8 @@ int main(int argc, char **argv)
       args.sets[args.n_sets++] = kv;
     } else if (strcmp(a, "--resume") == 0) {
       args.resume = 1;
+    } else if (strcmp(a, "--force") == 0) {
+      args.force = 1;
     } else if (strcmp(a, "--checkpoint-every") == 0 || strncmp(a, "--checkpoint-every=", 19) == 0) {
       const char *v = a[18] == '=' ? a + 19 : (++i < argc ? argv[i] : NULL);
       int rc = checkpoint_option(verb, v, &args);
@@ -140,6 +149,14 @@ int main(int argc, char **argv)
     return CSUB_EXIT_INPUT;
   }
   if (args.model_path == NULL) return usage_error("'%s' needs a model file", verb->name);
+  args.verb_resumes = !strcmp(verb->name, "run") || !strcmp(verb->name, "path") ||
+                      !strcmp(verb->name, "sweep");
+  if (args.resume && !args.verb_resumes)
+    return usage_error("--resume: '%s' has no checkpoints (run, path and sweep have); add "
+                       "--force to replace the results in its folder", verb->name);
+  if (args.resume && args.force)
+    return usage_error("%s: --resume continues the results in the folder, --force replaces "
+                       "them: give one", verb->name);
 
   csub_context *ctx = NULL;
   if (csub_context_create(&ctx) != CSUB_OK) {
@@ -158,6 +175,7 @@ int cli_exit_code(int status)
   switch (status) {
   case CSUB_OK: return CSUB_EXIT_OK;
   case CSUB_EINPUT: case CSUB_EINVAL: case CSUB_ENOTFOUND: case CSUB_ERANGE: case CSUB_EUNAVAIL:
+  case CSUB_EIO: /* an unwritable output path or a failed write, named in the message */
     return CSUB_EXIT_INPUT;
   default: return CSUB_EXIT_SOLVER;
   }

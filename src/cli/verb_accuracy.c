@@ -15,12 +15,12 @@ int cli_verb_accuracy(csub_context *ctx, const cli_args *args)
                                     model parameter accuracy_start_checkpoint, if declared */
   int rc = csub_model_load(ctx, args->model_path, args->n_sets, args->sets, &model);
   if (rc == CSUB_OK) {
-    if (args->output_dir) snprintf(dir, sizeof dir, "%s", args->output_dir);
-    else snprintf(dir, sizeof dir, "results/%s-accuracy", model->name);
-    rc = csub_mkdir_p(ctx, dir);
+    cli_result_dir_name(args, model, dir, sizeof dir);
+    rc = cli_result_dir_open(ctx, args, dir);
   }
   if (rc == CSUB_OK) {
     rc = csub_study_accuracy(ctx, model, &o, dir, NULL);
+    cli_result_dir_close(ctx, dir);
     if (rc == CSUB_OK) {
       /* csub_study_accuracy prints the work-precision rows on stderr as it goes */
       fprintf(stderr, "accuracy: results = %s/\n", dir);

@@ -7,36 +7,45 @@
 #include "corosub/output.h"
 #include "corosub/study.h"
 
+/* The summary on stdout (only for a path that has points). */
+static void print_summary(const csub_study_path_result *rp)
+{
+  const csub_study_path_result r = *rp;
+  printf("path: unknowns = %lld\npath: points = %ld\npath: stop = %s\n"
+         "path: max_load_N = %.6g\n", (long long)r.n_unknowns, r.n_points, r.stop,
+         r.max_load);
+  for (int i = 0; i < r.n_limit; i++)
+    printf("path: limit_%s_N = %.6g, tip_m = %.6g\n", r.limit_is_max[i] ? "max" : "min",
+           r.limit_load[i], r.limit_deflection[i]);
+  for (int i = 0; i < r.n_bifurcation; i++)
+    printf("path: bifurcation_N = %.6g, tip_m = %.6g\n", r.bifurcation_load[i],
+           r.bifurcation_deflection[i]);
+  printf("path: max_ovalization = %.4g, x_m = %.4g\n", r.max_ovalization,
+         r.max_ovalization_x);
+  printf("path: newton_iters = %ld\npath: time_s = %.2f\n", r.newton_iters, r.time_s);
+}
+
 int cli_verb_path(csub_context *ctx, const cli_args *args)
 {
   csub_model *model = NULL;
   char dir[4096];
+  csub_study_path_result r = {.stop = "none"};
   int rc = csub_model_load(ctx, args->model_path, args->n_sets, args->sets, &model);
+  /* everything the study would refuse (a load on a missing node set, ...) before the
+   * folder exists */
+  if (rc == CSUB_OK) rc = csub_study_validate_model(ctx, model, CSUB_SUPPORT_JOINTS_FIXED);
   if (rc == CSUB_OK) {
-    /* -o DIR, else results/<model name>-path/ */
-    if (args->output_dir) snprintf(dir, sizeof dir, "%s", args->output_dir);
-    else snprintf(dir, sizeof dir, "results/%s-path", model->name);
-    rc = csub_mkdir_p(ctx, dir);
-  }
-  if (rc == CSUB_OK) {
-    csub_study_path_options o = {.resume = args->resume};
-    csub_study_path_result r = {.stop = "none"};
-    rc = csub_study_path(ctx, model, dir, &o, &r);
-    printf("path: unknowns = %lld\npath: points = %ld\npath: stop = %s\n"
-           "path: max_load_N = %.6g\n", (long long)r.n_unknowns, r.n_points, r.stop,
-           r.max_load);
-    for (int i = 0; i < r.n_limit; i++)
-      printf("path: limit_%s_N = %.6g, tip_m = %.6g\n", r.limit_is_max[i] ? "max" : "min",
-             r.limit_load[i], r.limit_deflection[i]);
-    for (int i = 0; i < r.n_bifurcation; i++)
-      printf("path: bifurcation_N = %.6g, tip_m = %.6g\n", r.bifurcation_load[i],
-             r.bifurcation_deflection[i]);
-    printf("path: max_ovalization = %.4g, x_m = %.4g\n", r.max_ovalization,
-           r.max_ovalization_x);
-    printf("path: newton_iters = %ld\npath: time_s = %.2f\n", r.newton_iters, r.time_s);
-    if (rc == CSUB_OK) fprintf(stderr, "path: results = %s/\n", dir);
-    else fprintf(stderr, "path: failed (%s); results written so far are in %s/\n",
-                 csub_strerror(rc), dir);
+    cli_result_dir_name(args, model, dir, sizeof dir);
+    rc = cli_result_dir_open(ctx, args, dir);
+    if (rc == CSUB_OK) {
+      csub_study_path_options o = {.resume = cli_resume_point(args, dir, "path.ckpt")};
+      rc = csub_study_path(ctx, model, dir, &o, &r);
+      cli_result_dir_close(ctx, dir);
+      if (rc == CSUB_OK || r.n_points > 0) print_summary(&r);
+      if (rc == CSUB_OK) fprintf(stderr, "path: results = %s/\n", dir);
+      else fprintf(stderr, "path: failed (%s); results written so far are in %s/\n",
+                   csub_strerror(rc), dir);
+    }
   }
   csub_model_free(&model);
   return cli_exit_code(rc);

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 
 #include "cli/cli.h"
+#include "corosub/model.h"
 
 enum { MAX_DIRS = 8, MAX_SERIES = 64, PATH_LEN = 4200 };
 
@@ -578,24 +579,12 @@ static void free_folder(folder *f)
   for (int k = 0; k < f->n_extra; k++) csv_free(&f->extra[k]);
 }
 
-int cli_verb_plot(csub_context *ctx, const cli_args *args)
+/* Figures of the folders in `spec` (comma-separated) into out_dir (NULL: the first). */
+static int plot_folders(const char *spec, const char *out_dir, const char *term)
 {
-  (void)ctx;
-  const char *term = NULL;
-  int g = gnuplot_terminal(&term);
-  if (g < 0) {
-    fprintf(stderr, "corosub: error: plot needs gnuplot, which was not found on PATH: "
-                    "install the Debian package gnuplot-nox (apt-get install gnuplot-nox)\n");
-    return CSUB_EXIT_INPUT;
-  }
-  if (g > 0) {
-    fprintf(stderr, "corosub: error: this gnuplot has no png terminal: install the Debian "
-                    "package gnuplot-nox\n");
-    return CSUB_EXIT_INPUT;
-  }
   /* DIR may list several folders separated by commas (reduced vs full paths) */
   char list[PATH_LEN];
-  snprintf(list, sizeof list, "%s", args->model_path);
+  snprintf(list, sizeof list, "%s", spec);
   static folder fd[MAX_DIRS];
   int nd = 0;
   for (char *save = NULL, *tok = strtok_r(list, ",", &save); tok && nd < MAX_DIRS;
@@ -619,8 +608,8 @@ int cli_verb_plot(csub_context *ctx, const cli_args *args)
     fprintf(stderr, "corosub: error: plot needs a result folder\n");
     return CSUB_EXIT_INPUT;
   }
-  plotter pl = {args->output_dir ? args->output_dir : fd[0].dir, term, 0, 0};
-  if (args->output_dir) mkdir(args->output_dir, 0777);
+  plotter pl = {out_dir ? out_dir : fd[0].dir, term, 0, 0};
+  if (out_dir) mkdir(out_dir, 0777);
   fig_paths(&pl, fd, nd);
   fig_history(&pl, fd, nd);
   fig_participation(&pl, fd, nd);
@@ -632,9 +621,74 @@ int cli_verb_plot(csub_context *ctx, const cli_args *args)
   if (pl.n_written == 0 && !pl.failed) {
     fprintf(stderr, "corosub: error: %s: no result table to plot (path.csv, history.csv, "
                     "sweep.csv, stiffness_*.csv, modes.csv, buckling.csv, accuracy*.csv)\n",
-            args->model_path);
+            spec);
     return CSUB_EXIT_INPUT;
   }
   fprintf(stderr, "plot: figures = %d, folder = %s\n", pl.n_written, pl.out_dir);
   return pl.failed ? CSUB_EXIT_SOLVER : CSUB_EXIT_OK;
+}
+
+/* `corosub plot MODEL`: the folders the verbs wrote for MODEL (same --set: the folder
+ * rule of cli_result_dir_name), each plotted into itself (or all into -o DIR). */
+static int plot_model(csub_context *ctx, const cli_args *args, const char *term)
+{
+  static const char *const verbs[] = {"modes", "buckle", "path", "run", "sweep",
+                                      "stiffness", "accuracy"};
+  csub_model *model = NULL;
+  int rc = csub_model_load(ctx, args->model_path, args->n_sets, args->sets, &model);
+  if (rc) return cli_exit_code(rc);
+  char list[PATH_LEN] = "", dir[PATH_LEN];
+  int found = 0, code = CSUB_EXIT_OK;
+  for (size_t k = 0; k < sizeof verbs / sizeof verbs[0]; k++) {
+    cli_args a = *args;
+    a.verb = verbs[k];
+    a.output_dir = NULL;
+    cli_result_dir_name(&a, model, dir, sizeof dir);
+    struct stat sb;
+    if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode)) continue;
+    found++;
+    if (args->output_dir) {
+      size_t len = strlen(list);
+      if (len + strlen(dir) + 2 < sizeof list && found <= MAX_DIRS)
+        snprintf(list + len, sizeof list - len, "%s%s", len ? "," : "", dir);
+    } else {
+      int c = plot_folders(dir, NULL, term);
+      if (c > code) code = c;
+    }
+  }
+  if (found == 0) {
+    cli_args a = *args;
+    a.verb = "VERB";
+    a.output_dir = NULL;
+    cli_result_dir_name(&a, model, dir, sizeof dir);
+    fprintf(stderr, "corosub: error: %s: no result folder yet (looked for %s with VERB one of "
+            "modes, buckle, path, run, sweep, stiffness, accuracy; run a verb first, or "
+            "give the folder: corosub plot DIR)\n", args->model_path, dir);
+    code = CSUB_EXIT_INPUT;
+  } else if (args->output_dir) {
+    code = plot_folders(list, args->output_dir, term);
+  }
+  csub_model_free(&model);
+  return code;
+}
+
+int cli_verb_plot(csub_context *ctx, const cli_args *args)
+{
+  const char *term = NULL;
+  int g = gnuplot_terminal(&term);
+  if (g < 0) {
+    fprintf(stderr, "corosub: error: plot needs gnuplot, which was not found on PATH: "
+                    "install the Debian package gnuplot-nox (apt-get install gnuplot-nox)\n");
+    return CSUB_EXIT_INPUT;
+  }
+  if (g > 0) {
+    fprintf(stderr, "corosub: error: this gnuplot has no png terminal: install the Debian "
+                    "package gnuplot-nox\n");
+    return CSUB_EXIT_INPUT;
+  }
+  struct stat sb;
+  if (strchr(args->model_path, ',') == NULL && stat(args->model_path, &sb) == 0 &&
+      S_ISREG(sb.st_mode))
+    return plot_model(ctx, args, term);
+  return plot_folders(args->model_path, args->output_dir, term);
 }

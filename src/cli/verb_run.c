@@ -11,6 +11,7 @@
 #include "corosub/dyn.h"
 #include "corosub/model.h"
 #include "corosub/output.h"
+#include "corosub/study.h"
 
 int cli_verb_run(csub_context *ctx, const cli_args *args);
 
@@ -80,16 +81,15 @@ int cli_verb_run(csub_context *ctx, const cli_args *args)
    * threads cost ×20 there on a loaded machine (docs/dynamics.md §6); the process is ours. */
   openblas_set_num_threads(1);
   int rc = csub_model_load(ctx, args->model_path, n_sets, sets, &model);
+  /* what the study would refuse, before the folder exists */
+  if (rc == CSUB_OK && model->n_substructures > 0)
+    rc = csub_study_validate_model(ctx, model, CSUB_SUPPORT_FREE);
   if (rc == CSUB_OK) {
-    /* -o DIR, else the model's outputs.directory (default results/<model name>) */
-    snprintf(dir, sizeof dir, "%s",
-             args->output_dir ? args->output_dir
-                              : (model->outputs.directory[0] ? model->outputs.directory
-                                                              : "results/run"));
-    rc = csub_mkdir_p(ctx, dir);
+    cli_result_dir_name(args, model, dir, sizeof dir);
+    rc = cli_result_dir_open(ctx, args, dir);
   }
   if (rc == CSUB_OK) {
-    ro.resume = args->resume;
+    ro.resume = cli_resume_point(args, dir, "checkpoint.bin");
     if (ro.checkpoint_rows > 0 || ro.checkpoint_wall != 60)
       csub_log(ctx, 1, "run: checkpoint_rows = %ld, checkpoint_wall_s = %g", ro.checkpoint_rows,
                ro.checkpoint_wall);
@@ -97,6 +97,14 @@ int cli_verb_run(csub_context *ctx, const cli_args *args)
     void (*prev)(int) = signal(SIGINT, on_sigint);
     rc = csub_study_run_ex(ctx, model, dir, &ro);
     signal(SIGINT, prev == SIG_ERR ? SIG_DFL : prev);
+    cli_result_dir_close(ctx, dir);
+    if (rc == CSUB_OK && interrupted) {
+      /* stopped by Ctrl-C at a checkpoint: not a finished run */
+      fprintf(stderr, "run: interrupted; results so far and the checkpoint are in %s/ "
+              "(continue with --resume -o %s)\n", dir, dir);
+      csub_model_free(&model);
+      return CSUB_EXIT_INTERRUPTED;
+    }
     if (rc == CSUB_OK) fprintf(stderr, "run: results = %s/\n", dir);
     else fprintf(stderr, "run: failed (%s); results written so far are in %s/\n",
                  csub_strerror(rc), dir);

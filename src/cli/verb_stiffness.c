@@ -15,12 +15,11 @@ int cli_verb_stiffness(csub_context *ctx, const cli_args *args)
   int rc = csub_model_load(ctx, args->model_path, args->n_sets, args->sets, &model);
   if (rc == CSUB_OK) rc = csub_study_stiffness_options_from_model(ctx, model, &o);
   if (rc == CSUB_OK) {
-    /* -o DIR, else results/<model name>-stiffness/ */
-    if (args->output_dir) snprintf(dir, sizeof dir, "%s", args->output_dir);
-    else snprintf(dir, sizeof dir, "results/%s-stiffness", model->name);
-    rc = csub_mkdir_p(ctx, dir);
+    cli_result_dir_name(args, model, dir, sizeof dir);
+    rc = cli_result_dir_open(ctx, args, dir);
     if (rc == CSUB_OK) {
       rc = csub_study_stiffness(ctx, model, dir, &o);
+      cli_result_dir_close(ctx, dir);
       if (rc == CSUB_OK) fprintf(stderr, "stiffness: results = %s/\n", dir);
       else fprintf(stderr, "stiffness: failed (%s); results written so far are in %s/\n",
                    csub_strerror(rc), dir);

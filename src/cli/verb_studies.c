@@ -13,15 +13,6 @@ static int load_model(csub_context *ctx, const cli_args *args, csub_model **mode
   return csub_model_load(ctx, args->model_path, args->n_sets, args->sets, model);
 }
 
-/* -o DIR, else results/<model name>-<verb>/; created only once the model is valid. */
-static int prepare_output_dir(csub_context *ctx, const cli_args *args, const csub_model *model,
-                              char *dir, size_t size)
-{
-  if (args->output_dir) snprintf(dir, size, "%s", args->output_dir);
-  else snprintf(dir, size, "results/%s-%s", model->name, args->verb);
-  return csub_mkdir_p(ctx, dir);
-}
-
 int cli_verb_check(csub_context *ctx, const cli_args *args)
 {
   csub_model *model = NULL;
@@ -39,12 +30,16 @@ static int run_study(csub_context *ctx, const cli_args *args,
   char dir[4096];
   int rc = load_model(ctx, args, &model);
   if (rc == CSUB_OK) rc = csub_study_validate_model(ctx, model, CSUB_SUPPORT_JOINTS_FIXED);
-  if (rc == CSUB_OK) rc = prepare_output_dir(ctx, args, model, dir, sizeof dir);
   if (rc == CSUB_OK) {
-    rc = study(ctx, model, dir);
-    if (rc == CSUB_OK) fprintf(stderr, "%s: results = %s/\n", args->verb, dir);
-    else fprintf(stderr, "%s: failed (%s); results written so far are in %s/\n", args->verb,
-                 csub_strerror(rc), dir);
+    cli_result_dir_name(args, model, dir, sizeof dir);
+    rc = cli_result_dir_open(ctx, args, dir);
+    if (rc == CSUB_OK) {
+      rc = study(ctx, model, dir);
+      cli_result_dir_close(ctx, dir);
+      if (rc == CSUB_OK) fprintf(stderr, "%s: results = %s/\n", args->verb, dir);
+      else fprintf(stderr, "%s: failed (%s); results written so far are in %s/\n", args->verb,
+                   csub_strerror(rc), dir);
+    }
   }
   csub_model_free(&model);
   return cli_exit_code(rc);

@@ -118,7 +118,6 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
     o.lo = 1;
     o.hi = 1.5;
   }
-  o.resume = args->resume; /* DIR/sweep.journal: the points of the interrupted sweep */
   int mpi_started, rank = mpi_begin(&mpi_started);
   if (rank < 0) {
     fprintf(stderr, "corosub: sweep: started by mpirun with several ranks, but this corosub "
@@ -132,16 +131,37 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
   char dir[4096];
   rc = csub_model_load(ctx, args->model_path, n_sets, sets, &model);
   if (rc == CSUB_OK) rc = csub_study_validate_model(ctx, model, CSUB_SUPPORT_JOINTS_FIXED);
+  const csub_model_param *param = NULL;
+  const char *pname = o.param[0] ? o.param : "accel_scale";
+  if (rc == CSUB_OK && csub_model_parameter(model, pname, &param) != CSUB_OK) {
+    char known[512] = "";
+    for (int i = 0; i < model->n_parameters; i++) {
+      size_t len = strlen(known);
+      if (len + CSUB_MODEL_NAME_MAX + 4 > sizeof known) break;
+      snprintf(known + len, sizeof known - len, "%s%s", i ? ", " : "", model->parameters[i].name);
+    }
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep.param: '%s' is not a parameter of %s (expected "
+                    "one of its `parameters:`: %s)", pname, args->model_path, known);
+  } else if (rc == CSUB_OK && param->is_string) {
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep.param: parameter '%s' of %s is a string (expected "
+                    "a number to vary)", pname, args->model_path);
+  }
+  if (rc == CSUB_OK && !(o.lo < o.hi && isfinite(o.lo) && isfinite(o.hi)))
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep.lo = %g, sweep.hi = %g: expected lo < hi", o.lo,
+                    o.hi);
+  if (rc == CSUB_OK && o.tol < 0)
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep.tol = %g: expected a width > 0", o.tol);
   if (rc == CSUB_OK) {
-    if (args->output_dir) snprintf(dir, sizeof dir, "%s", args->output_dir);
-    else snprintf(dir, sizeof dir, "results/%s-sweep", model->name);
-    rc = csub_mkdir_p(ctx, dir);
+    cli_result_dir_name(args, model, dir, sizeof dir);
+    rc = rank == 0 ? cli_result_dir_open(ctx, args, dir) : CSUB_OK;
+    o.resume = cli_resume_point(args, dir, "sweep.journal");
   }
   csub_model_free(&model);
   if (rc == CSUB_OK) {
     csub_sweep_result r;
     memset(&r, 0, sizeof r);
     rc = csub_study_sweep(ctx, args->model_path, n_sets, sets, &o, dir, &r);
+    if (rank == 0) cli_result_dir_close(ctx, dir);
     if (rank > 0) {
       /* quiet: rank 0 prints the summary and writes the files */
     } else if (rc == CSUB_OK) {

@@ -32,7 +32,9 @@ const cli_verb cli_verbs[] = {
      NULL, cli_verb_path},
     {"reduce", "build the reduced substructure (component mode synthesis)",
      "Constraint modes, fixed-interface natural modes and static equilibrium modes;\n"
-     "writes the reduced-substructure file used by path, modes and run.\n",
+     "writes the reduced-substructure file used by path, modes and run. Its folder is\n"
+     "the shared cache results/<model>-reduce/ the other verbs read (files keyed by\n"
+     "what the basis depends on, so it is reused, never refused).\n",
      NULL, cli_verb_reduce},
     {"run", "dynamics of the maneuver with IDA",
      "Integrates the corotational equations of motion from 0 to t_end. Writes\n"
@@ -85,7 +87,9 @@ const cli_verb cli_verbs[] = {
      "(the path of a checkpoint.bin written by `corosub run --checkpoint-every`).\n",
      NULL, cli_verb_accuracy},
     {"plot", "PNG figures of result folders (gnuplot)",
-     "Draws DIR/<figure>.png from the tables DIR holds: path.png (load vs tip\n"
+     "corosub plot MODEL [--set ...] finds the folders the verbs wrote for MODEL (the\n"
+     "same folder rule and --set overrides) and draws each one's figures into it.\n"
+     "corosub plot DIR draws DIR/<figure>.png from the tables DIR holds: path.png (load vs tip\n"
      "deflection), history.png, energy.png, participation.png (eta_* columns),\n"
      "sweep.png, stiffness_<kind>.png, modes.png, buckling.png, work_precision.png.\n"
      "DIR may be a comma-separated list of folders (e.g. full and reduced paths):\n"

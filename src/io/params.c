@@ -210,8 +210,90 @@ static int substitute(csub_context *ctx, ynode *n, char *path, size_t plen, size
 static const char *const reserved[] = {"pi",  "sqrt", "sin", "cos", "tan",
                                        "exp", "log",  "abs", "min", "max"};
 
-static int apply_override(csub_context *ctx, ynode *pmap, int index, const char *text,
-                          yfiles *files)
+/* The value of an override as a scalar node at `loc` (quotes make it a string). */
+static ynode *override_value(const char *value, const csub_model_location *loc)
+{
+  size_t vlen = strlen(value);
+  ynode *v = ynode_new(Y_SCALAR, loc);
+  if (v == NULL) return NULL;
+  if (vlen >= 2 && (value[0] == '"' || value[0] == '\'') && value[vlen - 1] == value[0]) {
+    v->quoted = 1;
+    v->loc.col += 1;
+    v->text = strndup(value + 1, vlen - 2);
+  } else {
+    v->text = strdup(value);
+  }
+  if (v->text == NULL) {
+    ynode_free(v);
+    return NULL;
+  }
+  return v;
+}
+
+/* `--set solver.rtol=1e-8`: a key of the model file itself (a dotted path of mapping
+ * keys from the top, e.g. solver.path.max_points, outputs.vtu_interval), set before the
+ * parameters are substituted, so the value may be `${expr}`. Missing mappings on the way
+ * are created; the schema then checks the key and its value like any other, reported at
+ * --set:N. */
+static int apply_key_override(csub_context *ctx, ynode *root, const char *name,
+                              const char *value, const csub_model_location *loc)
+{
+  ynode *m = root;
+  char key[CSUB_MODEL_NAME_MAX];
+  if (root == NULL || root->kind != Y_MAP)
+    return io_fail(ctx, loc, name, "the model file has no mapping at its top to set a key in");
+  for (const char *p = name;;) {
+    const char *dot = strchr(p, '.');
+    size_t len = dot ? (size_t)(dot - p) : strlen(p);
+    if (len == 0 || len >= sizeof key)
+      return io_fail(ctx, loc, name, "malformed key path in --set (expected NAME=VALUE for a "
+                     "parameter or SECTION.KEY=VALUE for a model-file key, e.g. "
+                     "solver.rtol=1e-8)");
+    memcpy(key, p, len);
+    key[len] = '\0';
+    yentry *e = ymap_entry(m, key);
+    if (dot == NULL) {
+      ynode *v = override_value(value, loc);
+      if (v == NULL) return CSUB_ENOMEM;
+      v->loc.col = (int)strlen(name) + 2;
+      if (e) {
+        if (e->val->kind != Y_SCALAR) {
+          ynode_free(v);
+          return io_fail(ctx, loc, name, "--set gives a value to a key that holds %s in the "
+                         "model file (expected a key with a single value)",
+                         ynode_kind_name(e->val));
+        }
+        v->kloc = e->val->kloc;
+        ynode_free(e->val);
+        e->val = v;
+        return CSUB_OK;
+      }
+      v->kloc = *loc;
+      if (ynode_append(m, key, loc, v) != CSUB_OK) {
+        ynode_free(v);
+        return CSUB_ENOMEM;
+      }
+      return CSUB_OK;
+    }
+    if (e && e->val->kind != Y_MAP)
+      return io_fail(ctx, loc, name, "'%s' is %s in the model file, not a mapping (expected "
+                     "SECTION.KEY=VALUE through mappings, e.g. solver.rtol=1e-8)", key,
+                     ynode_kind_name(e->val));
+    if (e == NULL) {
+      ynode *sub = ynode_new(Y_MAP, loc);
+      if (sub == NULL || ynode_append(m, key, loc, sub) != CSUB_OK) {
+        ynode_free(sub);
+        return CSUB_ENOMEM;
+      }
+      e = &m->e[m->n - 1];
+    }
+    m = e->val;
+    p = dot + 1;
+  }
+}
+
+static int apply_override(csub_context *ctx, ynode *root, ynode *pmap, int index,
+                          const char *text, yfiles *files)
 {
   const char *file = yfiles_add(files, "--set");
   if (file == NULL) return CSUB_ENOMEM;
@@ -222,6 +304,11 @@ static int apply_override(csub_context *ctx, ynode *pmap, int index, const char 
   size_t nlen = (size_t)(eq - text);
   char name[CSUB_MODEL_NAME_MAX];
   snprintf(name, sizeof name, "%.*s", (int)(nlen < sizeof name - 1 ? nlen : sizeof name - 1), text);
+  if (memchr(text, '.', nlen)) {
+    if (nlen >= sizeof name)
+      return io_fail(ctx, &loc, "parameters", "override key '%.*s' too long", (int)nlen, text);
+    return apply_key_override(ctx, root, name, eq + 1, &loc);
+  }
   yentry *e = pmap ? ymap_entry(pmap, name) : NULL;
   if (e == NULL || nlen >= sizeof name) {
     const char *cand[256];
@@ -229,25 +316,14 @@ static int apply_override(csub_context *ctx, ynode *pmap, int index, const char 
     for (size_t i = 0; pmap && i < pmap->n && nc < 256; i++) cand[nc++] = pmap->e[i].key;
     char sugg[128];
     io_suggestion(sugg, sizeof sugg, name, cand, nc);
-    return io_fail(ctx, &loc, "parameters", "unknown parameter '%s' in --set%s", name, sugg);
+    return io_fail(ctx, &loc, "parameters", "unknown parameter '%s' in --set%s (a key of "
+                   "the model file is set as SECTION.KEY=VALUE, e.g. solver.rtol=1e-8)", name,
+                   sugg);
   }
-  const char *value = eq + 1;
-  size_t vlen = strlen(value);
   csub_model_location vloc = loc;
   vloc.col = (int)nlen + 2;
-  ynode *v = ynode_new(Y_SCALAR, &vloc);
+  ynode *v = override_value(eq + 1, &vloc);
   if (v == NULL) return CSUB_ENOMEM;
-  if (vlen >= 2 && (value[0] == '"' || value[0] == '\'') && value[vlen - 1] == value[0]) {
-    v->quoted = 1;
-    v->loc.col += 1;
-    v->text = strndup(value + 1, vlen - 2);
-  } else {
-    v->text = strdup(value);
-  }
-  if (v->text == NULL) {
-    ynode_free(v);
-    return CSUB_ENOMEM;
-  }
   v->kloc = e->val->kloc;
   ynode_free(e->val);
   e->val = v;
@@ -263,7 +339,7 @@ int params_apply(csub_context *ctx, ynode *root, int n_over, const char *const *
     return io_fail(ctx, &pmap->loc, "parameters", "expected a mapping of name: value, got %s",
                    ynode_kind_name(pmap));
   for (int i = 0; i < n_over; i++) {
-    int st = apply_override(ctx, pmap, i, over[i], files);
+    int st = apply_override(ctx, root, pmap, i, over[i], files);
     if (st) return st;
   }
   plookup L = {m, 0, pmap};

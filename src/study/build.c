@@ -98,14 +98,19 @@ static int joint_fixed_dofs(csub_context *ctx, const csub_model_joint *j, unsign
   return CSUB_EINTERNAL;
 }
 
-static int add_load_case(csub_context *ctx, csub_study_fe *s, const csub_model_load_case *lc)
+/* Add load case lc to s; with apply = 0 only check it (the node sets it names exist in
+ * this substructure's mesh; a nodal load's node is checked by csub_study_check_loads). */
+static int add_load_case(csub_context *ctx, csub_study_fe *s, const csub_model_load_case *lc,
+                         int apply)
 {
   const csub_model *model = s->model;
   csub_real scale = lc->sign * lc->factor;
   for (int i = 0; i < lc->n_items; i++) {
     const csub_model_load_item *it = &lc->items[i];
     int rc = CSUB_OK;
-    if (it->kind == CSUB_LOAD_NODAL) {
+    if (it->kind == CSUB_LOAD_NODAL && !apply) {
+      continue;
+    } else if (it->kind == CSUB_LOAD_NODAL) {
       csub_index point = s->node_point[it->node_index];
       if (point < 0)
         return csub_model_report(ctx, CSUB_EINPUT, &it->loc, "loads.node",
@@ -126,10 +131,11 @@ static int add_load_case(csub_context *ctx, csub_study_fe *s, const csub_model_l
       const csub_index *idx;
       rc = node_set(ctx, s, it->set, &it->loc, "loads.set", &n, &idx);
       if (rc) return rc;
+      if (!apply) continue;
       csub_real per_node[6] = {0};
       for (int k = 0; k < 3; k++) per_node[k] = scale * it->force[k] / (csub_real)n;
       rc = csub_fe_add_node_set_load(s->fe, idx, n, per_node);
-    } else if (it->kind == CSUB_LOAD_PRESSURE) {
+    } else if (it->kind == CSUB_LOAD_PRESSURE && apply) {
       csub_index ne = csub_mesh_n_elements(s->mesh);
       csub_index *all = malloc((size_t)ne * sizeof *all);
       if (all == NULL) return CSUB_ENOMEM;
@@ -259,7 +265,7 @@ int csub_study_fe_build(csub_context *ctx, const csub_model *model, int isub,
                       "`loads:`)", model->path, load_case);
       goto fail;
     }
-    rc = add_load_case(ctx, s, lc);
+    rc = add_load_case(ctx, s, lc, 1);
     if (rc) goto fail;
   }
   rc = csub_fe_model_finalize(s->fe);
@@ -277,6 +283,16 @@ fail:
   free(filtered);
   csub_study_fe_free(&s);
   return rc;
+}
+
+int csub_study_fe_check_loads(csub_context *ctx, csub_study_fe *s)
+{
+  const csub_model *model = s->model;
+  for (int i = 0; i < model->n_load_cases; i++) {
+    int rc = add_load_case(ctx, s, &model->load_cases[i], 0);
+    if (rc) return rc;
+  }
+  return CSUB_OK;
 }
 
 void csub_study_fe_free(csub_study_fe **sub)

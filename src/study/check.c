@@ -14,8 +14,25 @@ int csub_study_validate_model(csub_context *ctx, const csub_model *model,
   for (int i = 0; i < model->n_substructures; i++) {
     csub_study_fe *s = NULL;
     int rc = csub_study_fe_build(ctx, model, i, NULL, support, &s);
+    if (rc == CSUB_OK) rc = csub_study_fe_check_loads(ctx, s);
     csub_study_fe_free(&s);
     if (rc) return rc;
+  }
+  /* a nodal load acts on a system node some substructure's interface attaches */
+  for (int c = 0; c < model->n_load_cases; c++) {
+    const csub_model_load_case *lc = &model->load_cases[c];
+    for (int k = 0; k < lc->n_items; k++) {
+      const csub_model_load_item *it = &lc->items[k];
+      if (it->kind != CSUB_LOAD_NODAL) continue;
+      int attached = 0;
+      for (int i = 0; i < model->n_substructures && !attached; i++)
+        for (int j = 0; j < model->substructures[i].n_interfaces; j++)
+          attached |= model->substructures[i].interfaces[j].node_index == it->node_index;
+      if (!attached)
+        return csub_model_report(ctx, CSUB_EINPUT, &it->loc, "loads.node",
+                                 "load case '%s': node '%s' is not attached to a substructure "
+                                 "(expected a node named by an interface)", lc->name, it->node);
+    }
   }
   return CSUB_OK;
 }

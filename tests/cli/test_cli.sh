@@ -50,4 +50,74 @@ expect 2 "accuracy on a bad file" -- "$exe" accuracy "$tmp/bad.yaml" -o "$tmp/ac
 [ -e "$tmp/acc" ] && { echo "FAIL: accuracy wrote output for bad input"; fail=1; } || echo "ok: accuracy wrote nothing for bad input"
 expect 2 "missing file" -- "$exe" check "$tmp/none.yaml"
 contains err "none.yaml" "missing file named"
+
+# One folder rule; a folder holding results is never mixed (refused, --force, --resume).
+S="--set n_circ=4 --set n_axial=4"
+mkdir -p "$tmp/cwd" && cp -r models "$tmp/cwd/"
+( cd "$tmp/cwd" && "$exe" modes models/tube.yaml $S >/dev/null 2>&1 ); echo $? > "$tmp/rc"
+[ "$(cat "$tmp/rc")" = 0 ] && [ -f "$tmp/cwd/results/tube-4x4-modes/modes.csv" ] &&
+  echo "ok: modes writes <outputs.directory>-modes/" || { echo "FAIL: default modes folder"; ls -R "$tmp/cwd/results"; fail=1; }
+( cd "$tmp/cwd" && "$exe" run models/tube.yaml $S --set solver.t_end=0.02 >/dev/null 2>&1 )
+[ -f "$tmp/cwd/results/tube-4x4-run/history.csv" ] &&
+  echo "ok: run follows the same rule (<outputs.directory>-run/)" || { echo "FAIL: default run folder"; ls -R "$tmp/cwd/results"; fail=1; }
+if command -v gnuplot >/dev/null; then
+  ( cd "$tmp/cwd" && "$exe" plot models/tube.yaml $S >/dev/null 2>"$tmp/plot.err" )
+  [ -f "$tmp/cwd/results/tube-4x4-modes/modes.png" ] && [ -f "$tmp/cwd/results/tube-4x4-run/history.png" ] &&
+    echo "ok: plot MODEL finds the folders the verbs wrote" || { echo "FAIL: plot MODEL"; cat "$tmp/plot.err"; fail=1; }
+else
+  echo "skip: plot MODEL (gnuplot not installed)"
+fi
+expect 0 "modes into a new folder" -- "$exe" modes models/tube.yaml $S -o "$tmp/m"
+contains err "modes: results" "modes reports its folder"
+touch "$tmp/m/notes.txt"
+expect 2 "a folder with earlier results is refused" -- "$exe" modes models/tube.yaml $S -o "$tmp/m"
+contains err "holds earlier results" "refusal says why"
+contains err "modes.csv" "refusal names what is there"
+contains err "--force" "refusal says how to replace"
+expect 2 "--resume for a verb without checkpoints" -- "$exe" modes models/tube.yaml $S -o "$tmp/m" --resume
+expect 2 "--resume with --force" -- "$exe" path models/tube.yaml $S -o "$tmp/m" --resume --force
+expect 0 "--force replaces" -- "$exe" modes models/tube.yaml $S -o "$tmp/m" --force
+[ -f "$tmp/m/notes.txt" ] && echo "ok: --force keeps what corosub did not write" || { echo "FAIL: --force removed notes.txt"; fail=1; }
+[ -f "$tmp/m/modes.csv" ] && grep -q "^wrote modes.csv" "$tmp/m/.corosub-manifest" &&
+  echo "ok: manifest lists what corosub wrote" || { echo "FAIL: manifest"; cat "$tmp/m/.corosub-manifest"; fail=1; }
+mkdir -p "$tmp/old" && echo x > "$tmp/old/summary.json"
+expect 2 "--force without a manifest" -- "$exe" modes models/tube.yaml $S -o "$tmp/old" --force
+contains err "manifest" "--force without a manifest explains"
+[ -f "$tmp/old/summary.json" ] && echo "ok: foreign results untouched" || { echo "FAIL: removed foreign results"; fail=1; }
+
+# A study refused for bad input creates no folder and prints no summary; check refuses it too.
+expect 2 "check: load on a missing node set (Gmsh mesh)" -- "$exe" check tests/cli/data/plate-missing-set.yaml
+contains err "plate-missing-set.yaml:18:" "check names file:line of the load"
+contains err "loaded edge" "check lists the node sets"
+expect 2 "path: load on a missing node set" -- "$exe" path tests/cli/data/plate-missing-set.yaml -o "$tmp/p1"
+[ -e "$tmp/p1" ] && { echo "FAIL: path created a folder for bad input"; fail=1; } || echo "ok: path created no folder"
+grep -q "path:" "$tmp/out" && { echo "FAIL: path printed a summary for bad input"; cat "$tmp/out"; fail=1; } || echo "ok: no junk summary"
+expect 2 "sweep: unknown sweep.param" -- "$exe" sweep models/tube.yaml $S --set sweep.param=acel_scale -o "$tmp/s1"
+contains err "acel_scale" "sweep names the unknown parameter"
+[ -e "$tmp/s1" ] && { echo "FAIL: sweep created a folder for bad input"; fail=1; } || echo "ok: sweep created no folder"
+expect 2 "sweep: lo >= hi" -- "$exe" sweep models/tube.yaml $S --set sweep.lo=2 --set sweep.hi=1 -o "$tmp/s2"
+[ -e "$tmp/s2" ] && { echo "FAIL: sweep created a folder for lo >= hi"; fail=1; } || echo "ok: no folder for lo >= hi"
+
+# --set reaches the model file's keys.
+expect 0 "--set solver.rtol" -- "$exe" check models/tube.yaml --set solver.rtol=1e-8
+h1=$(grep "check: hash" "$tmp/out")
+"$exe" check models/tube.yaml > "$tmp/out0"
+grep -qF "$h1" "$tmp/out0" && { echo "FAIL: solver.rtol did not change the model"; fail=1; } || echo "ok: solver.rtol changes the model"
+expect 2 "--set solver.rtl (typo)" -- "$exe" check models/tube.yaml --set solver.rtl=1e-8
+contains err "did you mean 'rtol'" "did-you-mean for a model-file key"
+expect 2 "--set rtol (not a parameter)" -- "$exe" check models/tube.yaml --set rtol=1e-8
+contains err "solver.rtol=1e-8" "the error says how to set solver keys"
+
+# Exit codes: unwritable output (2, path named); Ctrl-C (130, resumable); resume without checkpoint.
+echo file > "$tmp/afile"
+expect 2 "output path is a file" -- "$exe" modes models/tube.yaml $S -o "$tmp/afile/sub"
+contains err "afile" "unwritable path named"
+expect 0 "--resume before any checkpoint starts afresh" -- "$exe" run models/tube.yaml $S --set solver.t_end=0.02 -o "$tmp/r0" --resume
+contains err "starting from the beginning" "notice for a missing checkpoint"
+"$exe" run models/tube.yaml --set n_circ=8 --set n_axial=16 -o "$tmp/r1" >"$tmp/out" 2>"$tmp/err" &
+pid=$!
+for _ in $(seq 100); do grep -q "run: t = " "$tmp/err" && break; sleep 0.1; done
+kill -INT $pid; wait $pid; got=$?
+[ $got = 130 ] && echo "ok: Ctrl-C exits 130" || { echo "FAIL: Ctrl-C exit $got"; cat "$tmp/err"; fail=1; }
+[ -f "$tmp/r1/checkpoint.bin" ] && echo "ok: Ctrl-C leaves a checkpoint" || { echo "FAIL: no checkpoint after Ctrl-C"; fail=1; }
 exit $fail

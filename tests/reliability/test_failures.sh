@@ -59,18 +59,20 @@ grep -q '"error": "path: the step after point' "$tmp/p/summary.json" ||
   say_fail "the path summary.json of a failed path has no error entry"
 echo "ok: path failure: $(grep -F 'error:' "$tmp/p.out" | cut -c1-140)..."
 
-# 2. --resume where there is no checkpoint: exit 1, the message names the file
+# 2. --resume where there is no checkpoint yet (stopped before the first one): the study
+#    starts from the beginning, with a notice naming the file, and completes
 for verb in path run; do
-  model=(models/spinup-beam.yaml); [ $verb = path ] && model=(models/tube.yaml --set n_circ=8)
+  model=(models/spinup-beam.yaml --set n_axial=10 --set solver.t_end=0.5)
+  [ $verb = path ] && model=(models/tube.yaml --set n_circ=8 --set n_axial=10 --set max_deflection=0.02)
   mkdir -p "$tmp/empty-$verb"
-  "$exe" $verb "${model[@]}" --set n_axial=10 --resume -q -o "$tmp/empty-$verb" \
-    >"$tmp/e$verb.out" 2>&1
+  "$exe" $verb "${model[@]}" --resume -o "$tmp/empty-$verb" >"$tmp/e$verb.out" 2>&1
   st=$?
-  [ $st -eq 1 ] || say_fail "$verb --resume without a checkpoint exited $st (expected 1)"
+  [ $st -eq 0 ] || say_fail "$verb --resume without a checkpoint exited $st (expected 0)"
   ck=path.ckpt; [ $verb = run ] && ck=checkpoint.bin
-  expect_words "$tmp/e$verb.out" "$ck"
-  [ -e "$tmp/empty-$verb/summary.json" ] && [ "$(json_value "$tmp/empty-$verb/summary.json" complete)" = true ] &&
-    say_fail "$verb: a summary says complete after a refused resume"
-  echo "ok: $verb --resume, no checkpoint: $(grep -F 'error:' "$tmp/e$verb.out" | head -1 | cut -c1-120)"
+  expect_words "$tmp/e$verb.out" "$ck" "starting from the beginning"
+  done_key=complete; [ $verb = run ] && done_key=t_end_reached
+  [ "$(json_value "$tmp/empty-$verb/summary.json" $done_key)" = true ] ||
+    say_fail "$verb: the study resumed without a checkpoint did not complete"
+  echo "ok: $verb --resume, no checkpoint: $(grep -F 'notice' "$tmp/e$verb.out" | head -1 | cut -c1-120)"
 done
 exit $fail

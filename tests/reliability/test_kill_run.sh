@@ -23,7 +23,7 @@ case $? in 1) say_fail "run ended before it could be interrupted"; exit 1;; 2) s
 kill -INT $pid
 wait $pid
 st=$?
-[ $st -eq 0 ] || { say_fail "run stopped by SIGINT exited $st (expected 0)"; cat "$tmp/a.out"; }
+[ $st -eq 130 ] || { say_fail "run stopped by SIGINT exited $st (expected 130)"; cat "$tmp/a.out"; }
 [ -s "$tmp/int/checkpoint.bin" ] || { say_fail "no checkpoint.bin after SIGINT"; exit 1; }
 check_interrupted_folder "$tmp/int" history.csv t_end_reached
 t_ck=$(json_value "$tmp/int/summary.json" stopped_at_s)

@@ -77,11 +77,15 @@ awk -v c="$(json_value "$tmp/int/summary.json" critical_value)" 'BEGIN { exit !(
 [ "$(json_value "$tmp/int/summary.json" resumed_points)" = "$nref" ] || say_fail "complete sweep re-evaluated points"
 cmp -s <(strip_wall "$tmp/ref/sweep.csv") <(strip_wall "$tmp/int/sweep.csv") || say_fail "second resume changed sweep.csv"
 
-# 5. --resume into a folder without a journal: exit 1, the file named
+# 5. --resume into a folder without a journal (stopped before its first point): the
+#    sweep starts from the beginning with a notice naming the journal, and gives the
+#    uninterrupted result
 mkdir -p "$tmp/empty"
 "$exe" "${args[@]}" --resume -o "$tmp/empty" >"$tmp/e.out" 2>&1
 st=$?
-[ $st -eq 1 ] || say_fail "--resume without a journal exited $st (expected 1)"
+[ $st -eq 0 ] || say_fail "--resume without a journal exited $st (expected 0)"
 grep -qF "sweep.journal" "$tmp/e.out" || say_fail "no journal named: $(cat "$tmp/e.out")"
+cmp -s <(strip_wall "$tmp/ref/sweep.csv") <(strip_wall "$tmp/empty/sweep.csv") ||
+  say_fail "a sweep resumed without a journal differs from the uninterrupted one"
 [ $fail -eq 0 ] && echo "ok: sweep killed with kill -9 resumes to the uninterrupted result"
 exit $fail
