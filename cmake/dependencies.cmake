@@ -13,6 +13,13 @@ pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 find_package(GSL 2.7 REQUIRED)
 find_package(BLAS REQUIRED)
 find_package(LAPACK REQUIRED)
+# MUMPS, sequential (libmumps-seq-dev; its MPI stubs in mpiseq_seq): Debian ships no CMake
+# config or .pc file for it (docs/la.md "The factorization object").
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED) # not mumps_seq/: its mpi.h stub would hide Open MPI's
+foreach(lib dmumps_seq mumps_common_seq mpiseq_seq pord_seq)
+  find_library(MUMPS_${lib}_LIBRARY ${lib} REQUIRED)
+  list(APPEND MUMPS_LIBRARIES ${MUMPS_${lib}_LIBRARY})
+endforeach()
 find_package(Threads REQUIRED) # the worker of the two-substructure KLU (src/la/klu_dd.c)
 
 # Optional: Open MPI for `mpirun -n N corosub sweep` (docs/sweep.md).
@@ -23,7 +30,7 @@ endif()
 
 # One interface target that carries every dependency; rooms link it PRIVATE.
 add_library(csub_deps INTERFACE)
-target_include_directories(csub_deps INTERFACE ${KLU_INCLUDE_DIR})
+target_include_directories(csub_deps INTERFACE ${KLU_INCLUDE_DIR} ${MUMPS_INCLUDE_DIR})
 target_link_libraries(csub_deps INTERFACE
   SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial
   SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
@@ -33,6 +40,10 @@ if(CSUB_WITH_MPI AND MPI_C_FOUND)
   target_link_libraries(csub_deps INTERFACE MPI::MPI_C)
   target_compile_definitions(csub_deps INTERFACE CSUB_HAVE_MPI)
 endif()
+# After Open MPI: mpiseq_seq also defines MPI_Init, MPI_Comm_rank, MPI_Finalize and
+# MPI_Wtime (C stubs for sequential MUMPS); the first library in the link order wins, and
+# the sweep's MPI calls must reach Open MPI (MUMPS calls only mpiseq's Fortran stubs).
+target_link_libraries(csub_deps INTERFACE ${MUMPS_LIBRARIES})
 
 # csub_add_room(<room> SOURCES ... [DEPENDS other rooms])
 function(csub_add_room room)

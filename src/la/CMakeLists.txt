@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Sources of the la room: SO(3), sparse CSC assembly, KLU, ARPACK eigensolvers.
+# Sources of the la room: SO(3), sparse CSC assembly, KLU, the factorization object
+# (csub_factor: KLU and MUMPS backends), ARPACK eigensolvers.
 csub_add_room(la SOURCES so3.c sparse_pattern.c sparse_matrix.c klu_solver.c klu_schur.c klu_dd.c inertia.c
+              factor.c factor_klu.c factor_mumps.c
               eigen_common.c eigen_arpack.c eigen_buckling.c
               DEPENDS csub_core)
 

@@ -9,6 +9,7 @@
 #include <lapacke.h>
 
 #include "corosub/eigen.h"
+#include "la_testutil.h"
 #include "testlib.h"
 
 #define PI 3.14159265358979323846
@@ -21,18 +22,7 @@ static double urand(unsigned *s)
 
 static csub_sparse *from_dense(int n, const double *a)
 {
-  csub_sparse_pattern *p = NULL;
-  csub_sparse *A = NULL;
-  csub_sparse_pattern_create(NULL, n, n, &p);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-      if (a[i + n * j] != 0.0) csub_sparse_pattern_add_entry(p, i, j);
-  csub_sparse_pattern_finalize(p, &A);
-  csub_sparse_pattern_free(&p);
-  for (int j = 0; j < n; ++j)
-    for (csub_index q = A->colptr[j]; q < A->colptr[j + 1]; ++q)
-      A->values[q] = a[A->rowind[q] + n * j];
-  return A;
+  return la_test_from_dense(n, a, NULL, 1);
 }
 
 /* Second-difference matrix S = tridiag(−1, 2, −1) of order n, dense column-major. */

@@ -9,6 +9,7 @@
 #include <lapacke.h>
 
 #include "corosub/sparse.h"
+#include "la_testutil.h"
 #include "testlib.h"
 
 static double urand(unsigned *s)
@@ -17,21 +18,9 @@ static double urand(unsigned *s)
   return (double)(*s >> 8) / 16777216.0;
 }
 
-/* Dense column-major → csub_sparse keeping entries with keep[i+n*j] (pattern) */
 static csub_sparse *from_dense(int n, const double *a, const char *pat)
 {
-  csub_sparse_pattern *p = NULL;
-  csub_sparse *A = NULL;
-  csub_sparse_pattern_create(NULL, n, n, &p);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-      if (pat == NULL || pat[i + n * j]) csub_sparse_pattern_add_entry(p, i, j);
-  csub_sparse_pattern_finalize(p, &A);
-  csub_sparse_pattern_free(&p);
-  for (int j = 0; j < n; ++j)
-    for (csub_index q = A->colptr[j]; q < A->colptr[j + 1]; ++q)
-      A->values[q] = a[A->rowind[q] + n * j];
-  return A;
+  return la_test_from_dense(n, a, pat, 0);
 }
 
 static void test_known_solution(void)

@@ -6,3 +6,4 @@ csub_add_test(test_fe_shell_verify SOURCES test_fe_shell_verify.c LIBS csub_fe L
 csub_add_test(test_fe_assembly SOURCES test_fe_assembly.c LIBS csub_fe LABELS unit TIMEOUT 60)
 csub_add_test(test_fe_lumped SOURCES test_fe_lumped.c LIBS csub_fe LABELS verify TIMEOUT 60)
 csub_add_test(test_fe_follower SOURCES test_fe_follower.c LIBS csub_fe LABELS verify TIMEOUT 60)
+csub_add_test(test_fe_factor SOURCES test_fe_factor.c LIBS csub_fe LABELS unit TIMEOUT 60)
