@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /**
  * @file core.h
- * @brief Basic types, status codes, the context object and error reporting.
+ * @brief Basic types, status codes, the context object, error reporting and logs.
  *
  * Every public function of corosub returns an `int` status: CSUB_OK (0) on
  * success, a positive CSUB_E* code on failure. Callbacks handed to SUNDIALS
@@ -98,9 +98,22 @@ CSUB_API int csub_error_report(csub_context *ctx, int status, const char *file, 
 #define CSUB_ERROR(ctx, status, ...) \
   csub_error_report((ctx), (status), __FILE__, __LINE__, __func__, __VA_ARGS__)
 
-/** Log a line on stderr if ctx's verbosity is at least `level`; format `label: key = value`. */
+/** Log a line on stderr (or to the log handler) if ctx's verbosity is at least `level`;
+ *  format `label: key = value`. */
 CSUB_API void csub_log(const csub_context *ctx, int level, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/**
+ * Log handler: receives each line csub_log would print (formatted, without the newline,
+ * at most 1023 bytes) and its level, instead of stderr. A progress hook for scripting
+ * front ends (the Python package, docs/python.md); it may be called from any thread that
+ * logs. It is called only in the process that installed it: in a child made by fork()
+ * (the sweep's worker processes) the lines go to stderr as without a handler.
+ */
+typedef void (*csub_log_handler)(int level, const char *line, void *user_data);
+/** Install a log handler (NULL restores stderr). Verbosity still filters the lines. */
+CSUB_API void csub_context_set_log_handler(csub_context *ctx, csub_log_handler handler,
+                                           void *user_data);
 
 #ifdef __cplusplus
 }

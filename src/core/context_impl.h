@@ -10,5 +10,8 @@ struct csub_context {
   csub_error_handler handler;
   void *handler_data;
   int verbosity;
+  csub_log_handler log_handler; /* NULL: stderr */
+  void *log_data;
+  long log_pid;                 /* process that installed log_handler */
 };
 #endif

@@ -30,14 +30,3 @@ int csub_error_report(csub_context *ctx, int status, const char *file, int line,
   if (ctx->handler) ctx->handler(status, file, line, func, ctx->message, ctx->handler_data);
   return status;
 }
-
-void csub_log(const csub_context *ctx, int level, const char *fmt, ...)
-{
-  int verbosity = ctx ? ctx->verbosity : 1;
-  if (verbosity < level) return;
-  va_list ap;
-  va_start(ap, fmt);
-  vfprintf(stderr, fmt, ap);
-  va_end(ap);
-  fputc('\n', stderr);
-}

@@ -1,6 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Context, status messages and error reporting. */
+/* Context, status messages, error reporting and the log handler. */
+#define _POSIX_C_SOURCE 200809L
 #include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "corosub/core.h"
 #include "testlib.h"
@@ -12,6 +15,40 @@ static void count_handler(int status, const char *file, int line, const char *fu
   (void)file; (void)line; (void)func; (void)message;
   *(int *)data = status;
   handler_calls++;
+}
+
+static char logged[64];
+static int logged_level = -1, log_calls = 0;
+static void log_handler(int level, const char *line, void *data)
+{
+  (void)data;
+  snprintf(logged, sizeof logged, "%s", line);
+  logged_level = level;
+  log_calls++;
+}
+
+/* Lines go to the handler, filtered by verbosity; a forked child logs to stderr. */
+static void test_log_handler(csub_context *ctx)
+{
+  csub_context_set_log_handler(ctx, log_handler, NULL);
+  csub_log(ctx, 1, "run: t = %g, steps = %d", 0.5, 12);
+  CHECK(log_calls == 1 && logged_level == 1 && strcmp(logged, "run: t = 0.5, steps = 12") == 0);
+  csub_log(ctx, 2, "debug: hidden");
+  CHECK(log_calls == 1); /* verbosity 1 */
+  csub_context_set_verbosity(ctx, 2);
+  csub_log(ctx, 2, "debug: shown");
+  CHECK(log_calls == 2 && logged_level == 2 && strcmp(logged, "debug: shown") == 0);
+  pid_t pid = fork();
+  if (pid == 0) {
+    csub_log(ctx, 1, "child: line = on stderr");
+    _exit(log_calls == 2 ? 0 : 1);
+  }
+  int st = -1;
+  CHECK(pid > 0 && waitpid(pid, &st, 0) == pid && WIFEXITED(st) && WEXITSTATUS(st) == 0);
+  csub_context_set_log_handler(ctx, NULL, NULL);
+  csub_log(ctx, 1, "core: handler = none");
+  CHECK(log_calls == 2);
+  csub_context_set_verbosity(ctx, 1);
 }
 
 int main(void)
@@ -35,6 +72,8 @@ int main(void)
   csub_context_clear_error(ctx);
   CHECK(csub_context_last_status(ctx) == CSUB_OK);
   CHECK(CSUB_ERROR(NULL, CSUB_ECONV, "no ctx") == CSUB_ECONV);
+
+  test_log_handler(ctx);
 
   csub_context_free(&ctx);
   CHECK(ctx == NULL);
