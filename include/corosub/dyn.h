@@ -68,7 +68,8 @@ typedef struct csub_dyn_frame_motion {
   void *user;              /**< passed to eval */
 } csub_dyn_frame_motion;
 
-/** Integrator options (zero fields take the value in brackets). */
+/** Integrator options (zero fields take the value in brackets; csub_dyn_create refuses
+ *  negative or out-of-range values with CSUB_EINVAL instead of replacing them). */
 typedef struct csub_dyn_options {
   csub_real rtol;         /**< IDA relative tolerance [1e-6] */
   csub_real atol;         /**< IDA absolute tolerance (m, rad, m/s, J) [1e-8] */

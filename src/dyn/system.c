@@ -274,11 +274,24 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
   for (int k = 0; k < 3; k++) d->motion.axis[k] /= an;
   if (opts) d->opts = *opts;
   else csub_dyn_options_default(&d->opts);
-  if (!(d->opts.share > 0)) d->opts.share = 1;
-  if (!(d->opts.rtol > 0)) d->opts.rtol = 1e-6;
-  if (!(d->opts.atol > 0)) d->opts.atol = 1e-8;
-  if (d->opts.max_steps <= 0) d->opts.max_steps = 100000;
-  if (d->opts.max_order < 1 || d->opts.max_order > 5) d->opts.max_order = 2;
+  /* 0 means "the default" (as in csub_rigid_options); anything else out of range is
+   * refused rather than silently replaced */
+  const csub_dyn_options *o = &d->opts;
+  if (!(o->share >= 0 && o->share <= 1) || !(o->rtol >= 0) || !(o->atol >= 0) ||
+      o->max_steps < 0 || o->max_order < 0 || o->max_order > 5) {
+    int rc = CSUB_ERROR(ctx, CSUB_EINVAL,
+                        "dyn: options out of range: share = %g (expected 0..1, 0 = 1), "
+                        "rtol = %g, atol = %g (expected >= 0, 0 = default), max_steps = %ld "
+                        "(>= 0), max_order = %d (expected 0..5, 0 = 2)",
+                        o->share, o->rtol, o->atol, o->max_steps, o->max_order);
+    free(d);
+    return rc;
+  }
+  if (d->opts.share == 0) d->opts.share = 1;
+  if (d->opts.rtol == 0) d->opts.rtol = 1e-6;
+  if (d->opts.atol == 0) d->opts.atol = 1e-8;
+  if (d->opts.max_steps == 0) d->opts.max_steps = 100000;
+  if (d->opts.max_order == 0) d->opts.max_order = 2;
   d->have_gravity = d->opts.gravity[0] != 0 || d->opts.gravity[1] != 0 || d->opts.gravity[2] != 0;
   int rc;
   const csub_real axes[1][3] = {{d->motion.axis[0], d->motion.axis[1], d->motion.axis[2]}};

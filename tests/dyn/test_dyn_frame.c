@@ -40,6 +40,15 @@ static void steady_spin(csub_context *ctx)
   csub_dyn_options_default(&op);
   op.tip_point = tip;
   csub_dyn *d = NULL;
+  /* options out of range are refused, not replaced (0 keeps meaning "the default") */
+  const csub_dyn_options good = op;
+  op.max_order = 7;
+  CHECK(csub_dyn_create(ctx, fe, &mo, &op, &d) == CSUB_EINVAL && d == NULL);
+  op = good;
+  op.rtol = -1e-6;
+  CHECK(csub_dyn_create(ctx, fe, &mo, &op, &d) == CSUB_EINVAL && d == NULL);
+  CHECK(strstr(csub_context_last_error(ctx), "rtol = -1e-06") != NULL);
+  op = good;
   CHECK_OK(csub_dyn_create(ctx, fe, &mo, &op, &d));
   csub_index n = csub_dyn_n_coords(d);
   double *q = calloc(n, sizeof *q);
