@@ -418,6 +418,11 @@ typedef struct csub_run_options {
    *  enter IDA's error test (every vibration resolved to rtol: a tight reference); 0: they
    *  stay out of it, the step controller of docs/dynamics.md §4h [0] */
   int keep_error_test;
+  /** modal damping ratio of the quasi-static coordinates once they are dynamic (after the
+   *  first crossing; docs/dynamics.md §4h): ζ = 1, critical, returns them to their
+   *  quasi-static response fastest without ringing; 0 = none (csub_run_options_default: 1;
+   *  not with keep_error_test) */
+  csub_real post_critical_damping;
   /** TIP: fraction of the distance frame origin–tip (0 < bound ≤ 0.25) [0.25];
    *  ENERGY: strain energy [J], required */
   csub_real stability_bound;

@@ -64,21 +64,26 @@ static int run_option(csub_run_options *ro, const char *kv)
     ro->keep_error_test = (int)x;
     return CSUB_OK;
   }
+  if (ok && strncmp(kv, "post_critical_damping=", 22) == 0) {
+    ro->post_critical_damping = x;
+    return CSUB_OK;
+  }
   if (ok && strncmp(kv, "stability_bound=", 16) == 0) {
     ro->stability_bound = x;
     return CSUB_OK;
   }
   if (strncmp(kv, "checkpoint_rows=", 16) && strncmp(kv, "checkpoint_wall=", 16) &&
       strncmp(kv, "stop_on_instability=", 20) && strncmp(kv, "instability_dwell=", 18) &&
-      strncmp(kv, "stability_bound=", 16) && strncmp(kv, "keep_error_test=", 16))
+      strncmp(kv, "stability_bound=", 16) && strncmp(kv, "keep_error_test=", 16) &&
+      strncmp(kv, "post_critical_damping=", 22))
     fprintf(stderr, "corosub: unknown run option 'run.%.*s' (checkpoint_rows, "
                     "checkpoint_wall, stop_on_instability, instability_dwell, stability, "
-                    "stability_bound, keep_error_test)\n",
+                    "stability_bound, keep_error_test, post_critical_damping)\n",
             (int)(eq - kv), kv);
   else
     fprintf(stderr, "corosub: run.%.*s: bad value '%s' (checkpoint_rows: a whole number "
                     "of output rows >= 0; checkpoint_wall, instability_dwell: seconds >= 0; "
-                    "stop_on_instability, keep_error_test: 0 or 1; stability_bound >= 0)\n", (int)(eq - kv),
+                    "stop_on_instability, keep_error_test: 0 or 1; stability_bound, post_critical_damping >= 0)\n", (int)(eq - kv),
             kv, v);
   return CSUB_EINPUT;
 }

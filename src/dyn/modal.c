@@ -161,3 +161,32 @@ int csub_dyn_tangent_root_hold(csub_dyn *d, int sign)
   d->root_tangent_hold = sign;
   return CSUB_OK;
 }
+
+int csub_dyn_modal_damp_above(csub_dyn *d, csub_real f_cut_hz, csub_real zeta, int *n_damped)
+{
+  if (n_damped) *n_damped = 0;
+  if (d == NULL || d->kind != &csub_dyn_sub_reduced || d->modal_f == NULL || d->initialized ||
+      !(f_cut_hz > 0) || !(zeta > 0))
+    return CSUB_EINVAL;
+  int k = 0, rc = CSUB_OK;
+  for (csub_index i = 0; i < d->n && rc == CSUB_OK; i++)
+    if (d->modal_f[i] > f_cut_hz) {
+      rc = csub_dyn_sub_reduced_modal_damping(d->sub, i, 2 * zeta * two_pi * d->modal_f[i]);
+      k++;
+    }
+  if (rc || k == 0) return rc;
+  if (!d->damped) { /* the dissipated energy becomes a state: y[2n+1] */
+    csub_index ny = 2 * d->n + 2;
+    csub_real *dq = realloc(d->dq, (size_t)ny * sizeof *dq);
+    if (dq) d->dq = dq;
+    csub_real *F = dq ? realloc(d->F, (size_t)ny * sizeof *F) : NULL;
+    if (F) d->F = F;
+    if (!dq || !F) return CSUB_ENOMEM;
+    d->damped = 1;
+    d->idiss = 2 * d->n + 1;
+    d->ny = ny;
+  }
+  rc = csub_dyn_relayout(d);
+  if (rc == CSUB_OK && n_damped) *n_damped = k;
+  return rc;
+}

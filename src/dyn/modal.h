@@ -81,4 +81,14 @@ int csub_dyn_modal_error_cut(csub_dyn *dyn, csub_real f_cut_hz);
  */
 int csub_dyn_tangent_root_hold(csub_dyn *dyn, int sign);
 
+/**
+ * Modal damping ratio `zeta` on the modal coordinates whose linear-pencil frequency is above
+ * f_cut_hz (docs/dynamics.md §4h): c_i = 2 ζ ω_i on the diagonal of the reduced damping
+ * (M̄ = I), added to a Rayleigh damping if there is one; the dissipated energy is a state
+ * (csub_dyn_quantities.dissipated). It acts only while those coordinates are dynamic
+ * (quasi-static coordinates carry no velocity), i.e. after csub_dyn_modal_dynamic. Before
+ * csub_dyn_init, after csub_dyn_modal_condense. Returns CSUB_OK, CSUB_EINVAL, CSUB_ENOMEM.
+ */
+int csub_dyn_modal_damp_above(csub_dyn *dyn, csub_real f_cut_hz, csub_real zeta, int *n_damped);
+
 #endif

@@ -697,6 +697,18 @@ int csub_dyn_sub_reduced_quasistatic(void *self, csub_index i)
   return CSUB_OK;
 }
 
+/* Add c [1/s] to the damping matrix's diagonal entry of modal coordinate i (M̄ = I: a
+ * modal damping ratio c / 2ω_i); the matrix is created (zero) if there is none. */
+int csub_dyn_sub_reduced_modal_damping(void *self, csub_index i, csub_real c)
+{
+  red_sub *s = self;
+  int n = s->n;
+  if (s->V == NULL || i < 0 || i >= n || !(c >= 0)) return CSUB_EINVAL;
+  if (s->Cd == NULL && (s->Cd = calloc((size_t)n * n, sizeof *s->Cd)) == NULL) return CSUB_ENOMEM;
+  s->Cd[i + (size_t)n * i] += c;
+  return CSUB_OK;
+}
+
 /* All quasi-static coordinates dynamic again (csub_dyn_modal_dynamic); returns how many. */
 int csub_dyn_sub_reduced_all_dynamic(void *self)
 {

@@ -85,6 +85,8 @@ void csub_dyn_sub_reduced_to_basis(const void *self, const csub_real *eta, csub_
 int csub_dyn_sub_reduced_quasistatic(void *self, csub_index i);
 /* Undo it for every coordinate; returns their number (0: nothing changed). */
 int csub_dyn_sub_reduced_all_dynamic(void *self);
+/* Add c [1/s] to the modal damping of coordinate i (after csub_dyn_sub_reduced_modal). */
+int csub_dyn_sub_reduced_modal_damping(void *self, csub_index i, csub_real c);
 
 /* Tangent eigenvalues of the reduced kind (sub_reduced.c): lambda[n] ← ascending eigenvalues
  * [1/s²] of sym(K̄(q) + Σ ω_m ω_l E_ml) relative to M̄ in the state's coordinates. Call

@@ -133,6 +133,7 @@ void csub_run_options_default(csub_run_options *o)
   memset(o, 0, sizeof *o);
   o->checkpoint_wall = 60;
   o->instability_dwell = CSUB_RUN_DWELL_DEFAULT;
+  o->post_critical_damping = 1;
 }
 
 static const char *const stability_names[] = {"tangent", "tip", "energy"};
@@ -200,6 +201,9 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   }
   if (csub_run_stability_name(ro.stability) == NULL)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "run: unknown stability criterion %d", ro.stability);
+  if (!(ro.post_critical_damping >= 0 && isfinite(ro.post_critical_damping)))
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "run: post_critical_damping %g: expected a damping "
+                      "ratio >= 0", ro.post_critical_damping);
   if (!(ro.instability_dwell >= 0 && isfinite(ro.instability_dwell)))
     return CSUB_ERROR(ctx, CSUB_EINPUT, "run: instability_dwell %g s: expected a time >= 0",
                       ro.instability_dwell);
@@ -312,6 +316,14 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     } else
       csub_log(ctx, 1, "run: quasi_static_above_hz = %.6g, quasi_static = %d, f_max_hz = %.6g",
                f_cut, n_stiff, f_max);
+    /* the step controller after a crossing (§4h): those coordinates damped once dynamic */
+    csub_real zeta = ro.post_critical_damping;
+    if (mrc == CSUB_OK && n_stiff > 0 && !ro.keep_error_test && zeta > 0) {
+      int nd = 0;
+      if ((rc = csub_dyn_modal_damp_above(d, f_cut, zeta, &nd))) goto done;
+      csub_log(ctx, 1, "run: post_critical_damping_ratio = %g (%d coordinates, once dynamic)",
+               zeta, nd);
+    }
   }
   csub_log(ctx, 1, "run: unknowns = %lld, state = %lld, t_end = %g s, tip_bound_m = %g",
            (long long)csub_dyn_n_coords(d), (long long)csub_dyn_n_state(d),
