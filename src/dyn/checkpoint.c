@@ -7,6 +7,7 @@
 #include <ida/ida.h>
 
 #include "dyn/dyn_impl.h"
+#include "dyn/ida_history.h"
 
 /* Layout (native doubles / int64, written and read on the same machine kind), format 2:
  * "CSUBDCK2", int64 ny, int64 n_extra, int64 n, int64 counters[8], double t, double h_last,
@@ -17,10 +18,12 @@
  * (csub_dyn_modal_dynamic) must resume dynamic, not quasi-static as its set-up makes it.
  * Format 1 ("CSUBDCK1": the same without n and algebraic) is still read, except for a
  * reduced system with algebraic coordinates, where it cannot tell the layout (refused).
- * IDA's history (order, older steps) is not stored: IDAReInit restarts at order 1 with
- * the last step size as the first, which is why a resumed run agrees with an
- * uninterrupted one to the tolerance, not bit for bit. */
-static const char MAGIC[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '2'};
+ * Format 3 ("CSUBDCK3", written) appends IDA's step history after extra
+ * (dyn/ida_history.c: order, step sizes, divided differences), so the resumed run takes
+ * the steps the uninterrupted one would have; format 2 (still read) has none, and IDAReInit
+ * restarts at order 1 with a quarter of the last step as the first. */
+static const char MAGIC[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '3'};
+static const char MAGIC2[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '2'};
 static const char MAGIC1[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '1'};
 static const char END[8] = {'C', 'S', 'U', 'B', 'E', 'N', 'D', 0};
 
@@ -65,7 +68,7 @@ int csub_dyn_checkpoint_write(csub_dyn *d, const char *path, const csub_real *ex
            fwrite(N_VGetArrayPointer(d->yp), sizeof(csub_real), (size_t)d->ny, f) ==
                (size_t)d->ny &&
            (n_extra == 0 || fwrite(extra, sizeof *extra, (size_t)n_extra, f) == (size_t)n_extra) &&
-           fwrite(END, 1, 8, f) == 8;
+           csub_dyn_history_write(d->ida, d->ny, d->cj_pivots, f) == 0 && fwrite(END, 1, 8, f) == 8;
   ok = (fflush(f) == 0) && ok;
   ok = (fclose(f) == 0) && ok;
   if (ok) ok = rename(tmp, path) == 0; /* same folder: atomic */
@@ -116,13 +119,18 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
   csub_real t = 0, hl = 0;
   csub_real *y = d->dq, *yp = d->F; /* workspaces of ny values */
   unsigned char *alg = NULL;
+  csub_dyn_history *hist = NULL;
   int rc = CSUB_OK, version = 0;
   if (fread(magic, 1, 8, f) == 8)
-    version = memcmp(magic, MAGIC, 8) == 0 ? 2 : memcmp(magic, MAGIC1, 8) == 0 ? 1 : 0;
-  if (version == 0 || fread(hdr, sizeof *hdr, (size_t)version + 1, f) != (size_t)version + 1) {
+    version = memcmp(magic, MAGIC, 8) == 0    ? 3
+              : memcmp(magic, MAGIC2, 8) == 0 ? 2
+              : memcmp(magic, MAGIC1, 8) == 0 ? 1
+                                              : 0;
+  size_t nhdr = version >= 2 ? 3 : 2;
+  if (version == 0 || fread(hdr, sizeof *hdr, nhdr, f) != nhdr) {
     rc = CSUB_ERROR(d->ctx, CSUB_EINPUT, "dyn: %s is not a dyn checkpoint", path);
   } else if (hdr[0] != d->ny || hdr[1] < 0 || hdr[1] > max_extra ||
-             (version == 2 && hdr[2] != d->n)) {
+             (version >= 2 && hdr[2] != d->n)) {
     rc = CSUB_ERROR(d->ctx, CSUB_EINPUT,
                     "dyn: checkpoint %s holds %lld state values (%lld extra), the system %lld",
                     path, (long long)hdr[0], (long long)hdr[1], (long long)d->ny);
@@ -130,10 +138,11 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
     rc = CSUB_ENOMEM;
   } else if (fread(c, sizeof *c, 8, f) != 8 || fread(&t, sizeof t, 1, f) != 1 ||
              fread(&hl, sizeof hl, 1, f) != 1 ||
-             (version == 2 && fread(alg, 1, (size_t)d->n, f) != (size_t)d->n) ||
+             (version >= 2 && fread(alg, 1, (size_t)d->n, f) != (size_t)d->n) ||
              fread(y, sizeof *y, (size_t)d->ny, f) != (size_t)d->ny ||
              fread(yp, sizeof *yp, (size_t)d->ny, f) != (size_t)d->ny ||
              (hdr[1] > 0 && fread(extra, sizeof *extra, (size_t)hdr[1], f) != (size_t)hdr[1]) ||
+             (version == 3 && csub_dyn_history_read(f, d->ny, &hist) != 0) ||
              fread(end, 1, 8, f) != 8 || memcmp(end, END, 8) != 0) {
     rc = CSUB_ERROR(d->ctx, CSUB_EINPUT, "dyn: checkpoint %s is truncated or damaged", path);
   }
@@ -151,7 +160,10 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
     rc = restore_layout(d, path, alg);
   }
   free(alg);
-  if (rc) return rc;
+  if (rc) {
+    csub_dyn_history_free(&hist);
+    return rc;
+  }
   memcpy(N_VGetArrayPointer(d->y), y, (size_t)d->ny * sizeof *y);
   memcpy(N_VGetArrayPointer(d->yp), yp, (size_t)d->ny * sizeof *yp);
   d->ida_message[0] = 0;
@@ -159,13 +171,26 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
   int fl = IDAReInit(d->ida, t, d->y, d->yp);
   /* first step of order 1: a quarter of the last step keeps its local error in scale */
   if (fl == IDA_SUCCESS && hl > 0) fl = IDASetInitStep(d->ida, 0.25 * hl);
-  if (fl != IDA_SUCCESS) return CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDAReInit flag %d", fl);
+  if (fl != IDA_SUCCESS) {
+    csub_dyn_history_free(&hist);
+    return CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDAReInit flag %d", fl);
+  }
+  int restored = hist ? csub_dyn_history_restore(d->ida, hist, y, yp) : 0;
+  if (restored > 0) d->cj_pivots_pending = csub_dyn_history_cj_pivots(hist);
+  csub_dyn_history_free(&hist);
+  if (restored < 0)
+    return CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: checkpoint %s: IDA's step history could not "
+                      "be restored (set-up or root function failed)", path);
+  if (restored == 0)
+    csub_log(d->ctx, 2, "dyn: checkpoint %s: no IDA step history (format %d): IDA restarts "
+             "at order 1", path, version);
   d->t = t;
   d->initialized = 1;
   long *base[8] = {&d->base.steps,          &d->base.residual_evals, &d->base.jacobian_evals,
                    &d->base.linsolv_setups, &d->base.newton_iters,   &d->base.newton_fails,
                    &d->base.error_test_fails, &d->base.bad_states};
   for (int k = 0; k < 8; k++) *base[k] = (long)c[k];
+  if (restored > 0) d->base.steps -= 1; /* the restored history counts as IDA's one step */
   d->bad_states = 0;
   if (n_extra) *n_extra = (int)hdr[1];
   return CSUB_OK;

@@ -66,6 +66,11 @@ struct csub_dyn {
   csub_real *ve_val;         /* (rows, columns, ±Dv) gathered at each set-up (linsol.c) */
   csub_index ve_n;           /* their number */
   csub_real cj;              /* c_j of the blocks in Kq, Dv */
+  /* KLU keeps the pivot sequence of its first fresh factorization (refactorizations reuse
+   * it), whose fill depends on the values: c_j of that first one (checkpointed), and on
+   * the first set-up after a resume the c_j to factor at first, so the resumed process
+   * gets the same pivots and fill as the run it continues (0: none) */
+  csub_real cj_pivots, cj_pivots_pending;
   int initialized;
   csub_real t;               /* time of the output state in y, yp */
   long bad_states;

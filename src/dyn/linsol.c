@@ -93,6 +93,7 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
   (void)A;
   csub_dyn *d = S->content;
   int rc = CSUB_OK;
+  int first = d->R == NULL;
   if (d->R == NULL) {
     rc = csub_sparse_create_csc(d->ctx, d->n, d->n, d->Pcol, d->Prow, NULL, &d->R);
     size_t nnz = (size_t)d->nnzP;
@@ -104,6 +105,21 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
     if (rc == CSUB_OK) rc = create_factorization(d);
     if (rc) return SUNLS_MEM_FAIL;
   }
+  if (first && d->cj_pivots_pending > 0 && !d->dd) {
+    /* a resumed run: the pivots of the interrupted run's first factorization (at its c_j)
+     * first, then the refactorization below at this step's (measured: the pivots chosen at
+     * the resume's own c_j made each refactorization 4x dearer on the 4 x 6 tube) */
+    csub_real cj = d->cj;
+    d->cj = d->cj_pivots_pending;
+    reduced_values(d);
+    rc = d->schur ? csub_klu_schur_factor(d->schur, d->R) : csub_klu_factor(d->klu, d->R);
+    d->cj = cj;
+    d->cj_pivots = d->cj_pivots_pending;
+    if (rc) return rc == CSUB_ESINGULAR ? SUNLS_PACKAGE_FAIL_REC : SUNLS_PACKAGE_FAIL_UNREC;
+  } else if (first) {
+    d->cj_pivots = d->cj;
+  }
+  d->cj_pivots_pending = 0;
   reduced_values(d);
   gather_velocity_couplings(d);
   if (d->dd) {

@@ -68,6 +68,7 @@ typedef struct ps_run {
   csub_real *q, *xlast;         /* n coordinates, m: the x of the state in zx */
   int have_xlast;
   csub_real *zx;                /* expanded state (N) */
+  double wall0;                 /* progress: the start of the tracing */
 } ps_run;
 
 static double now(void)
@@ -435,9 +436,16 @@ static int cb_point(void *user, const csub_path_point *pt_in)
     res->max_ovalization_x = v[7];
   }
   res->n_points++;
+  /* progress by deflection (the path stops at max_deflection) or by points */
+  const double max_pts = r->model->solver.path.max_points,
+               max_defl = r->model->solver.path.max_deflection;
+  double frac = max_pts > 0 ? (double)pt->step / max_pts : 0;
+  if (max_defl > 0 && fabs(smp.deflection) / max_defl > frac)
+    frac = fabs(smp.deflection) / max_defl;
+  char eta[96];
   csub_log(r->ctx, 1, "path: point = %ld, lambda = %.6g, load_N = %.6g, tip = %.6g, "
-           "type = %s, iters = %d", pt->step, pt->lambda, smp.load, smp.deflection, smp.type,
-           pt->newton_iters);
+           "type = %s, iters = %d%s", pt->step, pt->lambda, smp.load, smp.deflection, smp.type,
+           pt->newton_iters, csub_study_progress(eta, sizeof eta, r->wall0, frac));
   int rc = CSUB_OK;
   if (r->resume_csv && pt->type == CSUB_PATH_START) {
     rc = resume_rows(r, r->resume_csv, pt->step - 1);
@@ -590,7 +598,8 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
                       "case of the model (expected a key of `loads:`)", model->path,
                       model->solver.path.load_case);
   const csub_model_load_case *lc = &model->load_cases[lci];
-  ps_run r = {.ctx = ctx, .model = model, .dir = dir, .opts = opts, .res = res};
+  ps_run r = {.ctx = ctx, .model = model, .dir = dir, .opts = opts, .res = res,
+              .wall0 = csub_study_wall()};
   r.vtu_every = opts->vtu_every == 0 ? 10 : opts->vtu_every;
   r.d_factor = model->substructures[isub].reduction.d_factor > 0
                    ? model->substructures[isub].reduction.d_factor : 1.5;

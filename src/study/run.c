@@ -384,6 +384,9 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
   const csub_real COLLAPSE = 1e-3;
   long hbin[HBINS] = {0}, n_hrow = 0;
   csub_real hmed = 0, t_now = ro.resume ? x[X_T] : 0;
+  const double wall_prog0 = csub_study_wall(); /* progress: by simulated time from here */
+  const csub_real t_int0 = t_now;
+  char eta[96];
   for (long k = k_start; k <= n_out; k++) {
     csub_real t = k == n_out ? t_end : (csub_real)k * dt, tr = 0;
     int early = 0; /* this row comes before the grid time: the det sign changed */
@@ -504,8 +507,10 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
       x[X_NEXTVTU] += vtu_dt;
     }
     if (q.t >= next_log || wall_now() - wall_log > 10 || event != CSUB_DYN_REACHED) {
-      csub_log(ctx, 1, "run: t = %.6g s, steps = %ld, h = %.3g s, order = %d, tip_m = %.6g",
-               q.t, st.steps, st.last_step, st.last_order, tip_measure(&rs, q.tip));
+      csub_log(ctx, 1, "run: t = %.6g s, steps = %ld, h = %.3g s, order = %d, tip_m = %.6g%s",
+               q.t, st.steps, st.last_step, st.last_order, tip_measure(&rs, q.tip),
+               csub_study_progress(eta, sizeof eta, wall_prog0,
+                                   (q.t - t_int0) / (t_end - t_int0)));
       /* IDA caught at small steps, failing its error test on every other one: on full
        * shell models the trap of docs/dynamics.md "Velocity tolerance" (once per run) */
       long ds = st.steps - log_steps, df = st.error_test_fails - log_fails;

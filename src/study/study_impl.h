@@ -21,6 +21,14 @@ int csub_study_shape_to_nodes(const csub_study_fe *s, const csub_real *shape, cs
 int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const char *dir,
                             const char *prefix, int n, const csub_real *shapes);
 
+/** Wall clock [s] (timespec_get, as the studies' own timings). */
+double csub_study_wall(void);
+/** ", elapsed_s = E, left_s = about L" for a progress line: E since wall_start, L the
+ *  time left if the rest (1 - fraction of the study's measure: simulated time,
+ *  deflection, decades of bracket width, stages) goes at the rate so far; no estimate
+ *  before any progress. Writes into buf (64 bytes suffice) and returns it. */
+const char *csub_study_progress(char *buf, size_t size, double wall_start, double fraction);
+
 struct csub_table;
 /** On resume: move DIR/history.csv.partial (else history.csv) to `moved` (removed first);
  *  nothing to move is not an error. Returns CSUB_OK or CSUB_EIO (rename failed). */

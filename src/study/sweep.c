@@ -18,6 +18,7 @@
 
 #include "corosub/output.h"
 #include "corosub/study.h"
+#include "study/study_impl.h"
 #include "study/sweep_tangent.h"
 #ifdef CSUB_HAVE_MPI
 #include <mpi.h>
@@ -807,7 +808,11 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
       for (int j = 0; j < m_lo; j++) vals[j] = a + (f_lo - a) * (j + 1) / (m_lo + 1);
       for (int j = 0; j < m_hi; j++) vals[m_lo + j] = f_hi + (b - f_hi) * (j + 1) / (m_hi + 1);
     }
-    csub_log(ctx, 1, "sweep: round = %d, bracket = [%.10g, %.10g]", round, a, b);
+    /* progress by the bracket's width, in decades from the first to tol */
+    char eta[96];
+    double frac = w0 > o.tol && b - a > 0 ? log(w0 / (b - a)) / log(w0 / o.tol) : 0;
+    csub_log(ctx, 1, "sweep: round = %d, bracket = [%.10g, %.10g], points = %d%s", round, a, b,
+             st.n, csub_study_progress(eta, sizeof eta, wall0, frac));
     int n_before = st.n;
     rc = run_round(ctx, &st, round++, vals, m, o.workers, eval, user, dir, &J);
     int all_failed = 1;

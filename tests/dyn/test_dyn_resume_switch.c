@@ -200,7 +200,11 @@ int main(void)
       fwrite("CSUBDCK1", 1, 8, f);
       fwrite(ck + 8, 1, 16, f);                      /* ny, n_extra */
       fwrite(ck + 32, 1, 8 * 8 + 16, f);             /* counters, t, h */
-      fwrite(ck + 32 + 80 + n, 1, (size_t)(clen - (32 + 80 + n)), f); /* y, y', extra, end */
+      /* y, y', extra, then the end mark (format 3's IDA history after extra dropped) */
+      long ny = (long)((const int64_t *)(ck + 8))[0], nx = (long)((const int64_t *)(ck + 8))[1];
+      long body = 8 * (2 * ny + nx);
+      if (32 + 80 + n + body <= clen) fwrite(ck + 32 + 80 + n, 1, (size_t)body, f);
+      fwrite("CSUBEND", 1, 8, f);
       fclose(f);
     }
     CHECK(csub_study_run_ex(ctx, model, db, &ro) == CSUB_EINPUT);
