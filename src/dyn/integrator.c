@@ -102,8 +102,10 @@ static int set_tolerances(csub_dyn *d)
   N_VConst(d->opts.atol, a);
   csub_real *x = N_VGetArrayPointer(a);
   for (csub_index i = 0; i < d->n; i++) x[d->n + i] = av > 0 ? av : d->opts.atol;
+  /* dynamic coordinates only: an algebraic (quasi-static) one is out of the error test
+   * anyway (IDASetSuppressAlg), but its weight still scales Newton's convergence test */
   for (csub_index i = 0; cut && i < d->n; i++)
-    if (d->modal_f[i] > d->error_cut_hz) x[i] = x[d->n + i] = 1e20; /* weight ≈ 0 */
+    if (!d->alg[i] && d->modal_f[i] > d->error_cut_hz) x[i] = x[d->n + i] = 1e20; /* w ≈ 0 */
   int f = IDASVtolerances(d->ida, d->opts.rtol, a); /* IDA keeps its own copy */
   N_VDestroy(a);
   return f;

@@ -144,7 +144,10 @@ csub_real csub_dyn_modal_auto_cutoff(const csub_reduced *red)
 
 int csub_dyn_modal_error_cut(csub_dyn *d, csub_real f_cut_hz)
 {
-  if (d == NULL || d->kind != &csub_dyn_sub_reduced || d->modal_f == NULL || !(f_cut_hz >= 0))
+  /* before csub_dyn_init only: IDA's tolerances set after its initial set-up (IDACalcIC,
+   * or a checkpoint's restored history) would lose the error weights' data pointer */
+  if (d == NULL || d->kind != &csub_dyn_sub_reduced || d->modal_f == NULL || d->initialized ||
+      !(f_cut_hz >= 0))
     return CSUB_EINVAL;
   d->error_cut_hz = f_cut_hz;
   if (d->ida == NULL) return CSUB_OK; /* applied when IDA is set up */

@@ -63,13 +63,14 @@ csub_real csub_dyn_modal_auto_cutoff(const csub_reduced *red);
 csub_real csub_dyn_modal_auto_quasistatic(const csub_reduced *red);
 
 /**
- * The step controller through an instability (docs/dynamics.md §4h): the modal coordinates
- * whose linear-pencil frequency is above f_cut_hz leave IDA's error test (displacements and
- * velocities), as the algebraic quasi-static coordinates of csub_dyn_modal_condense are out
- * of it; they keep their inertia, so the DAE stays regular where their static equations
- * turn singular, and BDF2's damping at ωh ≫ 1 filters their vibration. Persists through
- * csub_dyn_relayout and checkpoints' restarts; 0 = none. Needs csub_dyn_modal_condense
- * (the frequencies) before. Returns CSUB_OK, CSUB_EINVAL (no modal coordinates).
+ * The step controller through an instability (docs/dynamics.md §4h): the DYNAMIC modal
+ * coordinates whose linear-pencil frequency is above f_cut_hz leave IDA's error test
+ * (displacements and velocities), as the algebraic quasi-static coordinates of
+ * csub_dyn_modal_condense are out of it; set at set-up, it acts once csub_dyn_modal_dynamic
+ * (or a checkpoint's layout) has made them dynamic: they keep their inertia, so the DAE
+ * stays regular where their static equations turn singular. Persists through
+ * csub_dyn_relayout; 0 = none. After csub_dyn_modal_condense (the frequencies), before
+ * csub_dyn_init. Returns CSUB_OK, CSUB_EINVAL (no modal coordinates, or initialized).
  */
 int csub_dyn_modal_error_cut(csub_dyn *dyn, csub_real f_cut_hz);
 

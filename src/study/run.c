@@ -233,7 +233,6 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   csub_reduced *red = NULL;
   csub_real *work6 = NULL, *disp = NULL, *def = NULL, *zfull = NULL, *qf = NULL, *row = NULL;
   int eta_coord[MAXETA], n_eta = 0, cached = 0, nf = 0;
-  csub_real f_cut_qs = 0; /* the quasi-static cut-off: the error-test cut after the switch */
   char eta_names[MAXETA][16];
   const char *cols[NBASE + MAXETA];
   if (reduced) {
@@ -304,7 +303,6 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     /* modal coordinates; those above the cutoff quasi-static (docs/dynamics.md §4d) */
     csub_real qs = model->solver.quasi_static_above_hz, f_max = 0;
     csub_real f_cut = qs > 0 ? qs : qs < 0 ? 0 : csub_dyn_modal_auto_quasistatic(red);
-    f_cut_qs = f_cut;
     int n_stiff = 0;
     int mrc = csub_dyn_modal_condense(d, f_cut, &n_stiff, &f_max);
     n_qs = n_stiff;
@@ -317,12 +315,16 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
       csub_log(ctx, 1, "run: quasi_static_above_hz = %.6g, quasi_static = %d, f_max_hz = %.6g",
                f_cut, n_stiff, f_max);
     /* the step controller after a crossing (§4h): those coordinates damped once dynamic */
+    /* the step controller through the instability (§4h): once the quasi-static coordinates
+     * turn dynamic at the first crossing they stay out of the error test, as they were
+     * while quasi-static, and are damped */
     csub_real zeta = ro.post_critical_damping;
-    if (mrc == CSUB_OK && n_stiff > 0 && !ro.keep_error_test && zeta > 0) {
+    if (mrc == CSUB_OK && n_stiff > 0 && !ro.keep_error_test) {
       int nd = 0;
-      if ((rc = csub_dyn_modal_damp_above(d, f_cut, zeta, &nd))) goto done;
-      csub_log(ctx, 1, "run: post_critical_damping_ratio = %g (%d coordinates, once dynamic)",
-               zeta, nd);
+      if ((rc = csub_dyn_modal_error_cut(d, f_cut))) goto done;
+      if (zeta > 0 && (rc = csub_dyn_modal_damp_above(d, f_cut, zeta, &nd))) goto done;
+      csub_log(ctx, 1, "run: post_critical = error test off above %.6g Hz, damping ratio %g "
+               "(%d coordinates, once dynamic)", f_cut, zeta, n_stiff);
     }
   }
   csub_log(ctx, 1, "run: unknowns = %lld, state = %lld, t_end = %g s, tip_bound_m = %g",
@@ -378,9 +380,6 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
       csub_log(ctx, 1, "run: warning = checkpoint %s has no tangent fields (an older run): "
                "tangent_crossings start afresh", ckpt);
     }
-    if (isfinite(t_switch) && !ro.keep_error_test && f_cut_qs > 0 &&
-        (rc = csub_dyn_modal_error_cut(d, f_cut_qs)))
-      goto done;
     if (csub_stability_lost(&mon) && reduced &&
         (rc = csub_dyn_tangent_root_hold(d, mon.lam < 0 ? -1 : 1)))
       goto done;
@@ -477,13 +476,7 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
             rc = csub_dyn_modal_dynamic(d, &nd);
             csub_log(ctx, 1, "run: quasi_static = 0 (%d coordinates dynamic from t = %.6g s)",
                      nd, tr);
-            /* the step controller through the instability (§4h): those coordinates stay
-             * out of the error test, as they were while quasi-static */
-            if (rc == CSUB_OK && !ro.keep_error_test && f_cut_qs > 0) {
-              rc = csub_dyn_modal_error_cut(d, f_cut_qs);
-              csub_log(ctx, 1, "run: error_test_above_hz = %.6g (the %d coordinates keep their "
-                       "inertia, out of the error test)", f_cut_qs, nd);
-            }
+
             n_qs = 0;
             t_switch = tr;
             if (rc) break;
