@@ -34,6 +34,9 @@ parameters:
                         # tied (the seed's Eq. 21 literally: too soft, unstable at rest)
   critical_modes: auto  # extra columns per state C: the buckling mode(s) of the tangent at C;
                         # auto = 1 for model2, 0 otherwise; 0 gives the paper's literal model 2
+  stress_pairs: auto    # split stress space: the second-order stresses of pairs of columns;
+                        # auto = the constraint columns' pairs (never softer than the full
+                        # model, docs/reduction.md) | none (without) | k (also k natural modes)
   load_sign: -1         # sign of the static tip force of the `path` load case: -1 pushes along -y
   max_deflection: 0.3   # the static path stops at this tip deflection [m]
   velocity_tolerance: 0 # solver.atol_velocity [m/s]; 0 = atol for the velocities too. The
@@ -64,6 +67,7 @@ substructures:
       strategy: $reduction
       stress: $reduction_stress
       critical_modes: $critical_modes
+      stress_pairs: $stress_pairs
       static_states:      # model2's static modes: states C (limit point) and D of the
         load_case: path   # lowest equilibrium path of this load case (seed Fig. 6)
         d_factor: 1.5     # D at 1.5 times C's tip deflection

@@ -152,6 +152,14 @@ typedef struct csub_reduce_options {
    *  buckling direction that span{C, D} misses on a snapping path (docs/reduction.md,
    *  "Critical modes"). Needs static_modes ≥ 2; 0 ≤ critical_modes ≤ 8. */
   int critical_modes;
+  /** SPLIT only: the pairs of columns whose second-order stresses σ(θ_ab) join the stress
+   *  space Σ (θ_ab the static derivative A_II θ_ab = −[A1(ψ_a)ψ_b]_I with the interfaces
+   *  held): 0 = the pairs of the constraint columns [default]; k > 0: of the constraint
+   *  columns and the first k natural modes; −1: none (the stress space of issue 5). With
+   *  them the full model's stress under interface displacements c is in Σ to O(c²), which
+   *  makes the mixed model an upper bound of the full one to O(c⁶) (docs/reduction.md,
+   *  "Never softer than the full model"). */
+  int stress_pairs;
 } csub_reduce_options;
 
 /** Statistics and measured numbers of a build (all outputs). */
@@ -222,6 +230,19 @@ CSUB_API int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_inter
 CSUB_API int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n,
                                  const csub_real *psi, const csub_mode_info *info, int n_frame,
                                  csub_reduce_stress stress, csub_reduced **out);
+
+/**
+ * csub_reduced_create with the formulation and the SPLIT enrichment of opts (opts->stress,
+ * opts->stress_pairs; the other fields are not used; NULL: CONDENSED, default pairs). The
+ * pairs need the columns' kinds (info with the frame and constraint columns' point and dof).
+ */
+CSUB_API int csub_reduced_create_with(csub_context *ctx, csub_fe_model *fe, int n,
+                                      const csub_real *psi, const csub_mode_info *info,
+                                      int n_frame, const csub_reduce_options *opts,
+                                      csub_reduced **out);
+
+/** Dimension m of a SPLIT object's stress space Σ (0 for other formulations and NULL). */
+CSUB_API int csub_reduced_stress_dim(const csub_reduced *red);
 
 /**
  * The same reduced substructure in new coordinates q' with q = E Φ q': E places the

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Component mode synthesis with static equilibrium modes (seed Eqs. 20-23).
 csub_add_room(reduce SOURCES reduced.c operators.c sub.c basis.c statics.c file.c project.c
-              condense.c split.c pathprob.c rmodes.c critical.c canon.c transform.c
+              condense.c split.c pairs.c pathprob.c rmodes.c critical.c canon.c transform.c
               DEPENDS csub_core csub_la csub_fe csub_output csub_path)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_reduce.c)

@@ -118,6 +118,17 @@ int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n, const csub_
                         const csub_mode_info *info, int n_frame, csub_reduce_stress stress,
                         csub_reduced **out)
 {
+  csub_reduce_options o = {0};
+  o.stress = stress;
+  return csub_reduced_create_with(ctx, fe, n, psi, info, n_frame, &o, out);
+}
+
+int csub_reduced_create_with(csub_context *ctx, csub_fe_model *fe, int n, const csub_real *psi,
+                             const csub_mode_info *info, int n_frame,
+                             const csub_reduce_options *opts, csub_reduced **out)
+{
+  const csub_reduce_stress stress = opts ? opts->stress : CSUB_STRESS_CONDENSED;
+  const int stress_pairs = opts ? opts->stress_pairs : 0;
   if (out == NULL) return CSUB_EINVAL;
   *out = NULL;
   if (!fe || !psi) return CSUB_ERROR(ctx, CSUB_EINVAL, "reduce: NULL argument");
@@ -137,7 +148,7 @@ int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n, const csub_
   if (n_frame > 0 && info && info[0].point >= 0) csub_fe_point_coords(fe, info[0].point, X0);
   r->stress = stress;
   if (stress == CSUB_STRESS_CONDENSED) rc = red_condense_columns(r, fe);
-  else if (stress == CSUB_STRESS_SPLIT) rc = red_split(r, fe);
+  else if (stress == CSUB_STRESS_SPLIT) rc = red_split(r, fe, stress_pairs);
   if (!rc) rc = red_operators(r, fe, X0);
   if (!rc && stress == CSUB_STRESS_CONDENSED) rc = red_quartic(r, fe);
   if (rc) {

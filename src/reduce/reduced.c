@@ -83,6 +83,10 @@ csub_reduce_stress csub_reduced_stress_kind(const csub_reduced *red)
 {
   return red ? red->stress : CSUB_STRESS_TIED;
 }
+int csub_reduced_stress_dim(const csub_reduced *red)
+{
+  return red && red->stress == CSUB_STRESS_SPLIT ? red->n_sigma : 0;
+}
 const csub_real *csub_reduced_mass(const csub_reduced *red) { return red ? red->mass : NULL; }
 const csub_real *csub_reduced_load_vector(const csub_reduced *red) { return red ? red->load : NULL; }
 csub_index csub_reduced_work_size(const csub_reduced *red)

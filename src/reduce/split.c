@@ -18,7 +18,10 @@
  * a rank-m quartic whose force and tangent cost O(m n²). Σ further holds the stress
  * parts of the static, critical, derivative and caller's columns (the nonlinear stresses
  * σ_C, σ_D of the states and the linearized stresses of the critical modes), so a full
- * state z_C = (u_C, σ_C) of the span stays an exact equilibrium of the reduced model. */
+ * state z_C = (u_C, σ_C) of the span stays an exact equilibrium of the reduced model, and
+ * the second-order stresses of the pairs of constraint columns (src/reduce/pairs.c), so the
+ * full model's stress under interface displacements c is in Σ to O(c²) and the reduced
+ * model is not softer than the full one (docs/reduction.md, "Never softer"). */
 #include <cblas.h>
 #include <math.h>
 #include <stdlib.h>
@@ -69,7 +72,7 @@ static int column_energies(const csub_reduced *red, const csub_sparse *A, const 
   return CSUB_OK;
 }
 
-int red_split(csub_reduced *red, csub_fe_model *fe)
+int red_split(csub_reduced *red, csub_fe_model *fe, int stress_pairs)
 {
   csub_context *ctx = red->ctx;
   const csub_index N = red->N;
@@ -78,13 +81,14 @@ int red_split(csub_reduced *red, csub_fe_model *fe)
   csub_sparse *A = NULL;
   red_sub *sub = NULL;
   csub_index *mask = NULL;
-  csub_real *S = NULL, *w = NULL, *E = NULL, *Rp = NULL, *eu = NULL;
+  csub_real *S = NULL, *w = NULL, *E = NULL, *Rp = NULL, *eu = NULL, *Y = NULL;
   csub_real *ce = malloc((size_t)n * sizeof *ce); /* φ_uᵀK_uuφ_u of every column */
   int rc = ce ? red_stress_block(ctx, fe, &A, &sub, &mask) : CSUB_ENOMEM;
   if (rc) goto done;
   const csub_index ns = sub->n;
+  const int npair = red_pair_count(red, stress_pairs);
   rc = CSUB_ENOMEM;
-  S = malloc((size_t)ns * 2 * n * sizeof *S); /* candidates, then Σ in place */
+  S = malloc((size_t)ns * (2 * n + npair) * sizeof *S); /* candidates, then Σ in place */
   w = malloc((size_t)ns * sizeof *w);
   eu = malloc((size_t)2 * n * sizeof *eu);
   if (!S || !w || !eu || (rc = column_energies(red, A, mask, ce))) goto done;
@@ -114,7 +118,7 @@ int red_split(csub_reduced *red, csub_fe_model *fe)
   }
   /* H-orthonormal Σ: modified Gram–Schmidt twice; a candidate whose H-norm drops below
    * 1e-8 of its own is dependent (e.g. a static state's stress already spanned) */
-  int m = 0, dropped = 0;
+  int m = 0, dropped = 0, mpair = 0;
   for (int c = 0; c < nlin + nown; c++) {
     csub_real *s = S + (size_t)ns * c;
     csub_real n0 = sqrt(fabs(h_dot(sub, s, s, w)));
@@ -139,6 +143,19 @@ int red_split(csub_reduced *red, csub_fe_model *fe)
     csub_real *dst = S + (size_t)ns * m++;
     for (csub_index i = 0; i < ns; i++) dst[i] = s[i] / n1;
   }
+  /* then the second-order stresses of pairs of columns (the constraint columns by default:
+   * the full model's stress under interface displacements c to O(c²), src/reduce/pairs.c),
+   * the principal directions of their parts outside the Σ so far */
+  int npk = 0;
+  if (npair > 0) {
+    Y = malloc((size_t)ns * npair * sizeof *Y);
+    rc = Y ? red_pair_stresses(red, fe, A, sub, stress_pairs, Y, &npk) : CSUB_ENOMEM;
+    if (!rc) rc = red_pair_space(sub, S, m, Y, npk, S + (size_t)ns * m, &mpair);
+    if (rc == CSUB_ESOLVER) CSUB_ERROR(ctx, rc, "reduce: dsyev failed on the pair stresses");
+    if (rc) goto done;
+    m += mpair;
+    dropped += npk - mpair;
+  }
   /* R_a,(ij) = s_aᵀ Q(φ_i, φ_j) over the pairs i ≤ j, then unpacked to R[i + n a + n m j] */
   E = malloc((size_t)ns * P * sizeof *E);
   Rp = malloc((size_t)(m > 0 ? m : 1) * P * sizeof *Rp);
@@ -159,12 +176,13 @@ int red_split(csub_reduced *red, csub_fe_model *fe)
   red->n_sigma = m;
   red->stress = CSUB_STRESS_SPLIT;
   csub_log(ctx, 2, "reduce: split stress space m = %d (linear stresses of %d columns, own "
-           "stress parts of %d, %d negligible or dependent dropped)", m, nlin, nown, dropped);
+           "stress parts of %d, second-order stresses of %d pairs, %d negligible or "
+           "dependent dropped)", m, nlin, nown, mpair, dropped);
   rc = CSUB_OK;
 done:
   if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, rc, "reduce: split stress space (%d modes)", n);
   csub_sparse_free(&A);
   red_sub_free(&sub);
-  free(mask), free(S), free(w), free(E), free(Rp), free(eu), free(ce);
+  free(mask), free(S), free(w), free(E), free(Rp), free(eu), free(ce), free(Y);
   return rc;
 }

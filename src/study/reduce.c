@@ -33,12 +33,14 @@ static void options_of(const csub_model_reduction *r, int stress, csub_reduce_op
                                    : r->stress >= 0 ? r->stress
                                                     : CSUB_STRESS_SPLIT);
   o->critical_modes = r->critical_modes;
+  o->stress_pairs = r->stress_pairs;
   if (r->kind == CSUB_REDUCTION_FULL) { /* `reduce` on a full model: build model 1 */
     o->natural_modes = 14;
     o->static_modes = 0;
     o->modal_derivatives = 0;
     o->stress = stress >= 0 ? (csub_reduce_stress)stress : CSUB_STRESS_SPLIT;
     o->critical_modes = 0;
+    o->stress_pairs = 0;
   }
 }
 
@@ -148,7 +150,9 @@ int csub_study_reduce_key(csub_context *ctx, const csub_model *model, int isub, 
           (int)o.static_source);
   /* split 2: the mixed stress space with the linear stresses of every column (the
    * earlier split without them is a different model); tied and condensed keys unchanged */
-  if (o.stress == CSUB_STRESS_SPLIT) key_put(&h, "split-stress 2");
+  /* split 3: the stress space with the second-order stresses of pairs of columns (issue
+   * 21); `split-stress 2` files (no pairs) are a different model */
+  if (o.stress == CSUB_STRESS_SPLIT) key_put(&h, "split-stress 3 pairs %d", o.stress_pairs);
   /* the load case: static states (±p) and Ψᵀp */
   const char *lcname = basis_load_case(model, sub, &o);
   for (int k = 0; lcname && k < model->n_load_cases; k++) {
@@ -214,16 +218,17 @@ static int write_basis(csub_context *ctx, const csub_reduced *red, const char *f
 
 /* A CONDENSED or SPLIT basis of the same columns as a TIED one (the same span, the same
  * M-orthonormal columns, so the same model as a build with that formulation: CONDENSED
- * uses the displacement parts only, SPLIT also the columns' own stress parts). */
+ * uses the displacement parts only, SPLIT also the columns' own stress parts and the pair
+ * stresses of o->stress_pairs). */
 static int derived_of(csub_context *ctx, const csub_reduced *tied, csub_fe_model *fe,
-                      csub_reduce_stress stress, csub_reduced **out)
+                      const csub_reduce_options *o, csub_reduced **out)
 {
   const int n = csub_reduced_size(tied);
   csub_mode_info *info = malloc((size_t)(n > 0 ? n : 1) * sizeof *info);
   if (info == NULL) return CSUB_ERROR(ctx, CSUB_ENOMEM, "reduce: mode list");
   for (int i = 0; i < n; i++) info[i] = *csub_reduced_mode(tied, i);
-  int rc = csub_reduced_create(ctx, fe, n, csub_reduced_basis(tied), info,
-                               csub_reduced_n_frame(tied), stress, out);
+  int rc = csub_reduced_create_with(ctx, fe, n, csub_reduced_basis(tied), info,
+                                    csub_reduced_n_frame(tied), o, out);
   free(info);
   return rc;
 }
@@ -305,7 +310,7 @@ int csub_study_reduce_as(csub_context *ctx, const csub_model *model, int isub, i
     if (rc == CSUB_OK) rc = write_basis(ctx, tied, tstore, tkey, sub->name);
   }
   if (rc == CSUB_OK && via_tied) {
-    rc = derived_of(ctx, tied, s->fe, o.stress, &red);
+    rc = derived_of(ctx, tied, s->fe, &o, &red);
   } else if (rc == CSUB_OK) {
     csub_index pts[64];
     int ni = sub->n_interfaces < 64 ? sub->n_interfaces : 64;
@@ -373,9 +378,10 @@ int csub_study_reduce_run(csub_context *ctx, const csub_model *model, const char
            "reduce: cached = %s\nreduce: stress = %s\n"
            "reduce: modes = %d\nreduce: frame = %d\nreduce: constraint = %d\n"
            "reduce: natural = %d\nreduce: static = %d\nreduce: critical = %d\n"
-           "reduce: derivative = %d\n",
+           "reduce: derivative = %d\nreduce: stress_columns = %d\n",
            name, path, key, cached ? "true" : "false", sk >= 0 && sk < 3 ? stress_names[sk] : "?",
-           n, count[0], count[1], count[2], count[3], count[CSUB_MODE_CRITICAL], count[4]);
+           n, count[0], count[1], count[2], count[3], count[CSUB_MODE_CRITICAL], count[4],
+           csub_reduced_stress_dim(red));
     if (!cached)
       printf("reduce: time_constraint_s = %.3f\nreduce: time_natural_s = %.3f\n"
              "reduce: time_static_s = %.3f\nreduce: time_operators_s = %.3f\n"
@@ -399,6 +405,8 @@ int csub_study_reduce_run(csub_context *ctx, const csub_model *model, const char
     csub_json_int(js, "static", count[3]);
     csub_json_int(js, "critical", count[CSUB_MODE_CRITICAL]);
     csub_json_int(js, "derivative", count[4]);
+    csub_json_int(js, "stress_columns", csub_reduced_stress_dim(red));
+    csub_json_int(js, "stress_pairs", model->substructures[isub].reduction.stress_pairs);
     if (!cached) {
       csub_json_real(js, "time_s", st.time_constraint + st.time_natural + st.time_static +
                                        st.time_operators);

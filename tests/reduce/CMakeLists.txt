@@ -10,6 +10,10 @@ csub_add_test(test_reduce_modes SOURCES test_reduce_modes.c
               LIBS csub_reduce csub_reduce_testutil LABELS verify TIMEOUT 60)
 csub_add_test(test_reduce_placement SOURCES test_reduce_placement.c
               LIBS csub_reduce csub_mesh LABELS verify TIMEOUT 60)
+csub_add_test(test_reduce_softer SOURCES test_reduce_softer.c
+              LIBS csub_reduce csub_path csub_reduce_testutil LABELS verify TIMEOUT 120)
+add_test(NAME test_reduce_softer_model2 COMMAND test_reduce_softer model2)
+set_tests_properties(test_reduce_softer_model2 PROPERTIES LABELS slow TIMEOUT 900)
 csub_add_test(test_reduce_path SOURCES test_reduce_path.c
               LIBS csub_reduce csub_path csub_reduce_testutil LABELS slow TIMEOUT 600)
 add_test(NAME test_reduce_path_heavy COMMAND test_reduce_path heavy
@@ -22,7 +26,8 @@ if(TARGET csub_study)
                 LIBS csub_study csub_io LABELS unit TIMEOUT 60)
 endif()
 # measure_mixed: limit loads and stability at rest of the reduced tube in every stress
-# formulation from the cached bases (a measurement tool for docs/reduction.md, no test)
+# formulation from the cached bases; `softer`: the −P path P(v) against a full path.csv
+# (a measurement tool for docs/reduction.md, no test)
 if(TARGET csub_study)
   add_executable(measure_mixed measure_mixed.c)
   target_link_libraries(measure_mixed PRIVATE corosub csub_deps)

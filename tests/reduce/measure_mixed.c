@@ -6,7 +6,11 @@
  * Each reduced path is traced from 0 with a coarse step (0.05 × the Brazier scale, load
  * steps up to 10 ×, as the path study) and a fine one (0.01 × Brazier, |Δλ| ≤ the step, so
  * no fold is jumped over). A measurement tool, not a test (no checks).
- * Usage (repository root): measure_mixed [--set NAME=VALUE ...] (models/tube.yaml). */
+ * Usage (repository root): measure_mixed [--set NAME=VALUE ...] (models/tube.yaml).
+ * `measure_mixed softer FULL_PATH_CSV [model1|model2|both] [--set ...]`: the −P path P(v) of
+ * model 1 and model 2 (split without and with the pair stresses, docs/reduction.md "Never
+ * softer than the full model") against the full model's path.csv of `corosub path` with the
+ * same --set, with the at-rest stiffness, the lowest frequencies and the evaluation cost. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -118,15 +122,200 @@ static csub_reduced *variant(const csub_reduced *red, csub_fe_model *fe, int dro
   return v;
 }
 
+/* ---- softer: P(v) of the −P path against the full model's path.csv (issue 21) ---- */
+
+enum { MAXP = 20000 };
+typedef struct curve { int n; double v[MAXP], P[MAXP]; double lim, vlim; } curve;
+
+/* Load at deflection v on the rising part of a curve (before its first maximum), quadratic
+ * through the three points around v; NAN outside. */
+static double at(const curve *c, double v)
+{
+  for (int i = 1; i < c->n; i++) {
+    if (c->v[i] < v) continue;
+    if (c->v[i - 1] > v) return NAN;
+    int k = i + 1 < c->n ? i - 1 : i - 2;
+    if (k < 0) k = 0;
+    const double *x = c->v + k, *y = c->P + k;
+    double l0 = (v - x[1]) * (v - x[2]) / ((x[0] - x[1]) * (x[0] - x[2]));
+    double l1 = (v - x[0]) * (v - x[2]) / ((x[1] - x[0]) * (x[1] - x[2]));
+    double l2 = (v - x[0]) * (v - x[1]) / ((x[2] - x[0]) * (x[2] - x[1]));
+    return l0 * y[0] + l1 * y[1] + l2 * y[2];
+  }
+  return NAN;
+}
+
+static int read_full(const char *file, curve *c)
+{
+  FILE *f = fopen(file, "r");
+  if (!f) return 1;
+  char line[8192];
+  int iP = -1, iv = -1;
+  if (!fgets(line, sizeof line, f)) return fclose(f), 1;
+  int col = 0;
+  for (char *t = strtok(line, ",\n"); t; t = strtok(NULL, ",\n"), col++) {
+    if (strcmp(t, "load_N") == 0) iP = col;
+    if (strcmp(t, "deflection_m") == 0) iv = col;
+  }
+  c->n = 0;
+  c->lim = 0;
+  while (fgets(line, sizeof line, f) && c->n < MAXP) {
+    double P = NAN, v = NAN;
+    col = 0;
+    for (char *t = strtok(line, ",\n"); t; t = strtok(NULL, ",\n"), col++) {
+      if (col == iP) P = atof(t);
+      if (col == iv) v = atof(t);
+    }
+    if (c->n > 0 && P < c->P[c->n - 1]) break; /* past the first maximum */
+    c->v[c->n] = v, c->P[c->n++] = P;
+    if (P > c->lim) c->lim = P, c->vlim = v;
+  }
+  fclose(f);
+  return iP < 0 || iv < 0 || c->n < 3;
+}
+
+typedef struct trace { curve *c; int iv, nf; double sign; } trace;
+static int on_curve_point(void *u, const csub_path_point *pt)
+{
+  trace *t = u;
+  curve *c = t->c;
+  double v = t->sign * pt->z[t->iv - t->nf];
+  if (c->n > 0 && pt->lambda < c->P[c->n - 1]) return 1; /* past the first maximum */
+  if (c->n < MAXP) c->v[c->n] = v, c->P[c->n++] = pt->lambda;
+  if (pt->lambda > c->lim) c->lim = pt->lambda, c->vlim = v;
+  return pt->type == CSUB_PATH_LIMIT_MAX;
+}
+
+/* The reduced path under −p (the full path's load_sign −1 is in p already: both follow the
+ * model's load case), v the tip's constraint coordinate along the load. */
+static int reduced_curve(const csub_reduced *red, double dl, double lmax, curve *c)
+{
+  const int n = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
+  int iv = -1;
+  for (int i = 0; i < n; i++) {
+    const csub_mode_info *mi = csub_reduced_mode(red, i);
+    if (mi->kind == CSUB_MODE_CONSTRAINT && mi->dof == 1) iv = i;
+  }
+  csub_reduced_path *rp = NULL;
+  csub_path_problem pb;
+  if (iv < 0 || csub_reduced_path_create(ctx, red, &rp, &pb)) return 1;
+  trace t = {c, iv, nf, csub_reduced_load_vector(red)[iv] < 0 ? -1.0 : 1.0};
+  c->n = 0;
+  c->lim = 0;
+  csub_path_options o = {.step0 = dl, .dlambda_max = dl, .max_points = MAXP - 1,
+                         .lambda_max = lmax, .no_bifurcation_detection = 1,
+                         .inertia_max_n = -1, .point_cb = on_curve_point, .point_user = &t};
+  csub_path *P = NULL;
+  csub_real *x0 = calloc((size_t)pb.n, sizeof *x0);
+  csub_path_result r;
+  int rc = csub_path_create(ctx, &pb, &o, &P);
+  if (!rc) rc = csub_path_start(P, x0, 0.0);
+  if (!rc) rc = csub_path_run(P, &r);
+  csub_path_free(&P);
+  csub_reduced_path_free(&rp);
+  free(x0);
+  return rc;
+}
+
+/* Wall time of one force + tangent evaluation [µs] at a state of the path. */
+static double eval_cost(const csub_reduced *red)
+{
+  const int n = csub_reduced_size(red);
+  csub_real *q = calloc((size_t)n, sizeof *q), *f = malloc((size_t)n * sizeof *f);
+  csub_real *K = malloc((size_t)n * n * sizeof *K);
+  csub_real *w = malloc((size_t)csub_reduced_work_size(red) * sizeof *w);
+  for (int i = csub_reduced_n_frame(red); i < n; i++) q[i] = 1e-3 * (1 + i % 3);
+  const int reps = 4000;
+  double t0 = now();
+  for (int k = 0; k < reps; k++) csub_reduced_force_tangent(red, q, f, K, w);
+  double t = (now() - t0) / reps * 1e6;
+  free(q), free(f), free(K), free(w);
+  return t;
+}
+
+static void one_model(const char *which, int n_sets, const char **sets, const curve *full)
+{
+  static const double vs[] = {0.01, 0.05, 0.10, 0.125};
+  csub_model *m = load(n_sets, sets, which);
+  csub_reduced *tied = NULL;
+  csub_study_fe *s = NULL;
+  int cached = 0;
+  double t0 = now();
+  if (!m || csub_study_reduce_as(ctx, m, 0, CSUB_STRESS_TIED, NULL, 0, &tied, NULL, &cached) ||
+      csub_study_fe_build(ctx, m, 0, m->substructures[0].reduction.load_case, CSUB_SUPPORT_FREE,
+                          &s)) {
+    fprintf(stderr, "measure_softer: %s\n", csub_context_last_error(ctx));
+    goto done;
+  }
+  printf("measure_softer: %s tied basis %.2f s (cached %d), n = %d\n", which, now() - t0, cached,
+         csub_reduced_size(tied));
+  const int n = csub_reduced_size(tied);
+  csub_mode_info *info = malloc((size_t)n * sizeof *info);
+  for (int i = 0; i < n; i++) info[i] = *csub_reduced_mode(tied, i);
+  static const int pairs[] = {-1, 0, 2, 6};
+  for (size_t k = 0; k < sizeof pairs / sizeof pairs[0]; k++) {
+    csub_reduce_options o = {.stress = CSUB_STRESS_SPLIT, .stress_pairs = pairs[k]};
+    csub_reduced *red = NULL;
+    t0 = now();
+    if (csub_reduced_create_with(ctx, s->fe, n, csub_reduced_basis(tied), info,
+                                 csub_reduced_n_frame(tied), &o, &red)) {
+      fprintf(stderr, "measure_softer: %s\n", csub_context_last_error(ctx));
+      continue;
+    }
+    double tb = now() - t0, emin = NAN, fr[6] = {0};
+    int neg = at_rest(red, &emin);
+    csub_reduced_modes(ctx, red, 6, fr, NULL);
+    static curve c;
+    double tp = now();
+    int prc = reduced_curve(red, 0.002 * full->lim, 3 * full->lim, &c);
+    tp = now() - tp;
+    printf("measure_softer: %s split pairs %2d: m = %d, derived %.2f s, force+tangent %.1f us, "
+           "at rest negative %d, eig_min %.6g, f1..f6 %.6g %.6g %.6g %.6g %.6g %.6g Hz\n", which,
+           pairs[k], csub_reduced_stress_dim(red), tb, eval_cost(red), neg, emin, fr[0], fr[1],
+           fr[2], fr[3], fr[4], fr[5]);
+    for (size_t j = 0; j < sizeof vs / sizeof vs[0]; j++) {
+      double pf = at(full, vs[j]), pr = at(&c, vs[j]);
+      printf("measure_softer:   v = %.3f m: full %.6g N, reduced %.6g N (%+.3f %%)\n", vs[j], pf,
+             pr, 100 * (pr / pf - 1));
+    }
+    printf("measure_softer:   limit: full %.7g N at %.5g m, reduced %.7g N at %.5g m (%+.3f %%)"
+           "%s; path %.2f s, %d points\n", full->lim, full->vlim, c.lim, c.vlim,
+           100 * (c.lim / full->lim - 1), prc ? " (path failed)" : "", tp, c.n);
+    csub_reduced_free(&red);
+  }
+  free(info);
+done:
+  csub_study_fe_free(&s);
+  csub_reduced_free(&tied);
+  csub_model_free(&m);
+}
+
 int main(int argc, char **argv)
 {
-  const char *sets[60];
+  const char *sets[60], *which = "both", *csv = NULL;
   int n_sets = 0;
-  for (int i = 1; i < argc; i++)
+  for (int i = 1; i < argc; i++) {
     if (strcmp(argv[i], "--set") == 0 && i + 1 < argc && n_sets < 60) sets[n_sets++] = argv[++i];
+    else if (strcmp(argv[i], "softer") == 0 && i + 1 < argc) csv = argv[++i];
+    else if (csv) which = argv[i];
+  }
   csub_context_create(&ctx);
   csub_context_set_verbosity(ctx, 0);
   setvbuf(stdout, NULL, _IOLBF, 0);
+  if (csv) {
+    static curve full;
+    if (read_full(csv, &full)) {
+      fprintf(stderr, "measure_softer: %s: no load_N / deflection_m path\n", csv);
+      csub_context_free(&ctx);
+      return 1;
+    }
+    printf("measure_softer: full path %d points to its first maximum %.7g N at %.5g m\n",
+           full.n, full.lim, full.vlim);
+    if (strcmp(which, "model2") != 0) one_model("model1", n_sets, sets, &full);
+    if (strcmp(which, "model1") != 0) one_model("model2", n_sets, sets, &full);
+    csub_context_free(&ctx);
+    return 0;
+  }
   int rc = 1, cached = 0;
   csub_model *m1 = load(n_sets, sets, "model1"), *m2 = load(n_sets, sets, "model2");
   csub_reduced *r1 = NULL, *r2 = NULL;

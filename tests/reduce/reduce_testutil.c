@@ -1,6 +1,40 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Small tube models for the reduce tests. */
+#include <stdlib.h>
+
 #include "reduce_testutil.h"
+
+static int fe_force(void *u, const csub_real *z, csub_real *f)
+{
+  return csub_fe_internal_force(u, z, f) ? CSUB_ERECOVERABLE : 0;
+}
+static int fe_tangent(void *u, const csub_real *z, csub_sparse *K)
+{
+  return csub_fe_tangent(u, z, K) ? CSUB_ERECOVERABLE : 0;
+}
+
+int rt_fe_path_problem(csub_context *ctx, csub_fe_model *fe, csub_path_problem *pb,
+                       csub_sparse **pat, csub_real **load, unsigned char **mask)
+{
+  const csub_index N = csub_fe_n_unknowns(fe);
+  csub_index nnz;
+  const csub_index *cp, *ri;
+  csub_fe_pattern(fe, &nnz, &cp, &ri);
+  *load = malloc((size_t)N * sizeof **load);
+  *mask = calloc((size_t)N, 1);
+  int rc = *load && *mask ? csub_sparse_create_csc(ctx, N, N, cp, ri, NULL, pat) : CSUB_ENOMEM;
+  if (rc) return rc;
+  csub_fe_load_vector(fe, *load);
+  csub_fe_counts cnt;
+  csub_fe_counts_get(fe, &cnt);
+  for (csub_index e = 0; e < csub_fe_n_elements(fe); e++)
+    for (int k = 0; k < 64 && csub_fe_stress_index(fe, e, k) >= 0; k++)
+      (*mask)[csub_fe_stress_index(fe, e, k)] = 1;
+  *pb = (csub_path_problem){.n = N, .force = fe_force, .tangent = fe_tangent, .pattern = *pat,
+                            .load = *load, .n_stress = cnt.stress, .stress_mask = *mask,
+                            .user = fe};
+  return CSUB_OK;
+}
 
 int rt_tube(csub_context *ctx, int n_circ, int n_axial, int half, double L, int clamp_root,
             double tip_force, double tip_mass, csub_fe_model **out, csub_index points[2])

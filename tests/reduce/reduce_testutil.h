@@ -5,6 +5,7 @@
 
 #include "corosub/fe.h"
 #include "corosub/mesh.h"
+#include "corosub/path.h"
 
 #define TUBE_R 0.05
 #define TUBE_T 0.5e-3
@@ -19,4 +20,10 @@
  *  reference points of root and tip. */
 int rt_tube(csub_context *ctx, int n_circ, int n_axial, int half, double L, int clamp_root,
             double tip_force, double tip_mass, csub_fe_model **out, csub_index points[2]);
+
+/** The fe model's static path problem f_int(z) = λ p (the callbacks use fe as user data):
+ *  its pattern, a copy of the load vector p and the stress flags are allocated into *pat,
+ *  *load, *mask (caller frees: csub_sparse_free, free, free). */
+int rt_fe_path_problem(csub_context *ctx, csub_fe_model *fe, csub_path_problem *pb,
+                       csub_sparse **pat, csub_real **load, unsigned char **mask);
 #endif

@@ -33,16 +33,6 @@ static double now_s(void)
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-typedef struct fe_user { csub_fe_model *fe; } fe_user;
-static int fe_force(void *u, const csub_real *z, csub_real *f)
-{
-  return csub_fe_internal_force(((fe_user *)u)->fe, z, f) ? CSUB_ERECOVERABLE : 0;
-}
-static int fe_tangent(void *u, const csub_real *z, csub_sparse *K)
-{
-  return csub_fe_tangent(((fe_user *)u)->fe, z, K) ? CSUB_ERECOVERABLE : 0;
-}
-
 typedef struct track {
   int have;
   csub_real lambda;
@@ -198,23 +188,12 @@ int main(int argc, char **argv)
   csub_index pts[2];
   CHECK_OK(rt_tube(ctx, nc, na, 1, L, 1, 1.0, 0, &fe, pts));
   const csub_index N = csub_fe_n_unknowns(fe);
-  csub_index nnz;
-  const csub_index *cp, *ri;
-  csub_fe_pattern(fe, &nnz, &cp, &ri);
   csub_sparse *pat = NULL;
-  CHECK_OK(csub_sparse_create_csc(ctx, N, N, cp, ri, NULL, &pat));
-  csub_real *p = malloc((size_t)N * sizeof *p), *pm = malloc((size_t)N * sizeof *pm);
-  unsigned char *mask = calloc((size_t)N, 1);
-  csub_fe_load_vector(fe, p);
-  csub_fe_counts cnt;
-  csub_fe_counts_get(fe, &cnt);
-  for (csub_index e = 0; e < csub_fe_n_elements(fe); e++)
-    for (int k = 0; k < 64 && csub_fe_stress_index(fe, e, k) >= 0; k++)
-      mask[csub_fe_stress_index(fe, e, k)] = 1;
+  csub_real *p = NULL, *pm = malloc((size_t)N * sizeof *pm);
+  unsigned char *mask = NULL;
+  csub_path_problem pb;
+  CHECK_OK(rt_fe_path_problem(ctx, fe, &pb, &pat, &p, &mask));
   for (csub_index i = 0; i < N; i++) pm[i] = -p[i];
-  fe_user fu = {fe};
-  csub_path_problem pb = {.n = N, .force = fe_force, .tangent = fe_tangent, .pattern = pat,
-                          .load = p, .n_stress = cnt.stress, .stress_mask = mask, .user = &fu};
   /* Brazier's collapse moment of the whole tube, 0.99 E R t²/sqrt(1-ν²), as the scale */
   const double Pb = 0.5 * 0.99 * TUBE_E * TUBE_R * TUBE_T * TUBE_T / sqrt(1 - TUBE_NU * TUBE_NU) / L;
   double lf[2];
