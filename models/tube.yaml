@@ -34,9 +34,9 @@ parameters:
                         # tied (the seed's Eq. 21 literally: too soft, unstable at rest)
   critical_modes: auto  # extra columns per state C: the buckling mode(s) of the tangent at C;
                         # auto = 1 for model2, 0 otherwise; 0 gives the paper's literal model 2
-  stress_pairs: auto    # split stress space: the second-order stresses of pairs of columns;
-                        # auto = the constraint columns' pairs (never softer than the full
-                        # model, docs/reduction.md) | none (without) | k (also k natural modes)
+  stress_pairs: auto    # split stress space: the second-order stresses of pairs of constraint
+                        # columns; auto = them for model1 (never softer than the full model),
+                        # not for model2 (docs/reduction.md) | none | constraint
   load_sign: -1         # sign of the static tip force of the `path` load case: -1 pushes along -y
   max_deflection: 0.3   # the static path stops at this tip deflection [m]
   velocity_tolerance: 0 # solver.atol_velocity [m/s]; 0 = atol for the velocities too. The

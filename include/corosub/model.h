@@ -147,9 +147,9 @@ typedef struct csub_model_reduction {
   int stress;
   /** `critical_modes`: critical modes per state C, 0..8 (model2 default 1, else 0) */
   int critical_modes;
-  /** `stress_pairs`: the pair stresses of a split stress space (csub_reduce_options):
-   *  0 = `auto`, the pairs of the constraint columns (default); k > 0 also the first k
-   *  natural modes; -1 = `none` */
+  /** `stress_pairs`: the pair stresses of a split stress space, the values of
+   *  csub_stress_pairs (reduce.h): 0 `auto` (default: the constraint columns' pairs without
+   *  static modes, none with them), 1 `none`, 2 `constraint` */
   int stress_pairs;
 } csub_model_reduction;
 

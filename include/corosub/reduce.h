@@ -132,6 +132,21 @@ typedef enum csub_reduce_stress {
   CSUB_STRESS_SPLIT = 2
 } csub_reduce_stress;
 
+/**
+ * The pair stresses of a SPLIT stress space (docs/reduction.md, "Never softer than the full
+ * model"). With the second-order stresses of the pairs of constraint columns in Σ the full
+ * model's stress under interface displacements c is in Σ to O(c²), so the mixed model is not
+ * softer than the full one (model 1: measured never below it; without them −1.9 % at
+ * v = 0.125 m on the 20×40 tube). With static modes the states' own stresses σ_C, σ_D are in
+ * Σ already and the pairs make model 2 worse (+0.86 %, −0.72 % on 20×40, against +0.16 %,
+ * −0.33 % without), so AUTO leaves them out there.
+ */
+typedef enum csub_stress_pairs {
+  CSUB_PAIRS_AUTO = 0,      /**< CONSTRAINT without static modes, NONE with static modes */
+  CSUB_PAIRS_NONE = 1,      /**< no pair stresses (the stress space of issue 5) */
+  CSUB_PAIRS_CONSTRAINT = 2 /**< the pairs of the constraint columns (6 on the half tube) */
+} csub_stress_pairs;
+
 /** Options of csub_reduce_build (zero fields take the defaults in brackets). */
 typedef struct csub_reduce_options {
   int natural_modes;     /**< fixed-interface natural modes [0] */
@@ -152,14 +167,14 @@ typedef struct csub_reduce_options {
    *  buckling direction that span{C, D} misses on a snapping path (docs/reduction.md,
    *  "Critical modes"). Needs static_modes ≥ 2; 0 ≤ critical_modes ≤ 8. */
   int critical_modes;
-  /** SPLIT only: the pairs of columns whose second-order stresses σ(θ_ab) join the stress
-   *  space Σ (θ_ab the static derivative A_II θ_ab = −[A1(ψ_a)ψ_b]_I with the interfaces
-   *  held): 0 = the pairs of the constraint columns [default]; k > 0: of the constraint
-   *  columns and the first k natural modes; −1: none (the stress space of issue 5). With
-   *  them the full model's stress under interface displacements c is in Σ to O(c²), which
-   *  makes the mixed model an upper bound of the full one to O(c⁶) (docs/reduction.md,
-   *  "Never softer than the full model"). */
-  int stress_pairs;
+  /** SPLIT only: which pairs of columns bring their second-order stresses σ(θ_ab) into the
+   *  stress space Σ (θ_ab the static derivative A_II θ_ab = −[A1(ψ_a)ψ_b]_I with the
+   *  interfaces held; docs/reduction.md, "Never softer than the full model")
+   *  [CSUB_PAIRS_AUTO]; see csub_stress_pairs */
+  csub_stress_pairs stress_pairs;
+  /** with CSUB_PAIRS_CONSTRAINT: the first this many natural modes join the constraint
+   *  columns in the pairs [0] (an experiment: more pairs, stiffer; docs/reduction.md) */
+  int stress_pair_natural;
 } csub_reduce_options;
 
 /** Statistics and measured numbers of a build (all outputs). */
@@ -232,14 +247,18 @@ CSUB_API int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n,
                                  csub_reduce_stress stress, csub_reduced **out);
 
 /**
- * csub_reduced_create with the formulation and the SPLIT enrichment of opts (opts->stress,
- * opts->stress_pairs; the other fields are not used; NULL: CONDENSED, default pairs). The
- * pairs need the columns' kinds (info with the frame and constraint columns' point and dof).
+ * csub_reduced_create with the formulation and the SPLIT pair stresses of opts (opts->stress,
+ * opts->stress_pairs, opts->stress_pair_natural; the other fields are not used; NULL:
+ * CONDENSED). The pairs need the columns' kinds (info with the frame and constraint columns'
+ * point and dof; AUTO looks for CSUB_MODE_STATIC columns).
  */
 CSUB_API int csub_reduced_create_with(csub_context *ctx, csub_fe_model *fe, int n,
                                       const csub_real *psi, const csub_mode_info *info,
                                       int n_frame, const csub_reduce_options *opts,
                                       csub_reduced **out);
+
+/** Name of a csub_stress_pairs value ("auto", "none", "constraint"; "?" out of range). */
+CSUB_API const char *csub_stress_pairs_name(int pairs);
 
 /** Dimension m of a SPLIT object's stress space Σ (0 for other formulations and NULL). */
 CSUB_API int csub_reduced_stress_dim(const csub_reduced *red);

@@ -347,6 +347,7 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
                                      "modal_derivatives", "static_states", "stress",
                                      "critical_modes", "stress_pairs"};
   static const char *const stresses[] = {"condensed", "tied", "split", "auto"};
+  static const char *const pair_kinds[] = {"auto", "none", "constraint"}; /* csub_stress_pairs */
   static const char *const skeys[] = {"load_case", "d_factor"};
   static const char *const strategies[] = {"full", "model1", "model2", "custom"};
   int st, kind;
@@ -369,8 +370,8 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
     if ((st = sch_enum(r, v, path, "strategy", 1, 0, strategies, 4, &kind))) return st;
   }
   red->kind = (csub_reduction_kind)kind;
-  long nat = 0, stat = 0, der = 0, crit = 0, pairs = 0;
-  int stress = 0; /* condensed */
+  long nat = 0, stat = 0, der = 0, crit = 0;
+  int stress = 0, pairs = 0; /* condensed, auto */
   /* `auto` stresses = the mixed reduced model (split: linear stresses of every column plus
    * the states' own stresses), the one that is neither locked (condensed) nor indefinite
    * at rest (tied); model 2 also takes the critical mode of each state C by default.
@@ -412,27 +413,12 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
                           "(expected static_modes 2 or 4, or critical_modes 0)")))
       return st;
     /* `stress_pairs`: the split stress space's pair stresses (docs/reduction.md "Never
-     * softer"): auto (= 0: the pairs of the constraint columns), none, or k >= 0 natural
-     * modes whose pairs join the constraint columns' */
-    const ynode *sp = ymap_get(v, "stress_pairs");
-    if (sp && sp->kind == Y_SCALAR && !sp->is_num) {
-      int none = !strcmp(sp->text, "none");
-      if ((st = sch_require(r, v, path, "stress_pairs", none || !strcmp(sp->text, "auto"),
-                            "expected auto, none or a number of natural modes >= 0, got '%s'",
-                            sp->text)))
-        return st;
-      pairs = none ? -1 : 0;
-    } else if (sp) {
-      if ((st = sch_int(r, v, path, "stress_pairs", 0, 0, &pairs))) return st;
-      if ((st = sch_require(r, v, path, "stress_pairs", pairs >= 0 && pairs <= nat,
-                            "expected auto, none or a number of natural modes 0..%ld, got %ld",
-                            nat, pairs)))
-        return st;
-    }
-    if (red->kind == CSUB_REDUCTION_FULL && sp && !(sp->kind == Y_SCALAR && !sp->is_num &&
-                                                    !strcmp(sp->text, "auto")))
-      return sch_require(r, v, path, "stress_pairs", 0,
-                         "stress pairs given with strategy 'full' (expected auto)");
+     * softer"): auto (constraint pairs without static modes), none, constraint */
+    if ((st = sch_enum(r, v, path, "stress_pairs", 0, 0, pair_kinds, 3, &pairs))) return st;
+    if ((st = sch_require(r, v, path, "stress_pairs",
+                          red->kind != CSUB_REDUCTION_FULL || pairs == 0,
+                          "stress pairs given with strategy 'full' (expected auto)")))
+      return st;
     const ynode *ss = ymap_get(v, "static_states");
     if (ss) {
       char p[540];

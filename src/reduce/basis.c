@@ -351,7 +351,9 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   }
   red->stress = o.stress;
   if (o.stress == CSUB_STRESS_CONDENSED && (rc = red_condense_columns(red, fe))) goto fail;
-  if (o.stress == CSUB_STRESS_SPLIT && (rc = red_split(red, fe, o.stress_pairs))) goto fail;
+  if (o.stress == CSUB_STRESS_SPLIT &&
+      (rc = red_split(red, fe, o.stress_pairs, o.stress_pair_natural)))
+    goto fail;
   if ((rc = red_operators(red, fe, X0))) goto fail;
   if (o.stress == CSUB_STRESS_CONDENSED && (rc = red_quartic(red, fe))) goto fail;
   st.time_operators = red_now() - t3;

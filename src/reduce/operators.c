@@ -128,7 +128,8 @@ int csub_reduced_create_with(csub_context *ctx, csub_fe_model *fe, int n, const 
                              const csub_reduce_options *opts, csub_reduced **out)
 {
   const csub_reduce_stress stress = opts ? opts->stress : CSUB_STRESS_CONDENSED;
-  const int stress_pairs = opts ? opts->stress_pairs : 0;
+  const csub_stress_pairs pairs = opts ? opts->stress_pairs : CSUB_PAIRS_AUTO;
+  const int natural = opts ? opts->stress_pair_natural : 0;
   if (out == NULL) return CSUB_EINVAL;
   *out = NULL;
   if (!fe || !psi) return CSUB_ERROR(ctx, CSUB_EINVAL, "reduce: NULL argument");
@@ -148,7 +149,7 @@ int csub_reduced_create_with(csub_context *ctx, csub_fe_model *fe, int n, const 
   if (n_frame > 0 && info && info[0].point >= 0) csub_fe_point_coords(fe, info[0].point, X0);
   r->stress = stress;
   if (stress == CSUB_STRESS_CONDENSED) rc = red_condense_columns(r, fe);
-  else if (stress == CSUB_STRESS_SPLIT) rc = red_split(r, fe, stress_pairs);
+  else if (stress == CSUB_STRESS_SPLIT) rc = red_split(r, fe, pairs, natural);
   if (!rc) rc = red_operators(r, fe, X0);
   if (!rc && stress == CSUB_STRESS_CONDENSED) rc = red_quartic(r, fe);
   if (rc) {

@@ -21,17 +21,24 @@
 #include "reduce/reduce_internal.h"
 
 /* Principal pair directions kept: singular value above this fraction of the largest pair
- * stress, i.e. only the numerically dependent ones are dropped. Not larger: the pair set
- * must be complete for the bound (measured on the 8 x 16 tube's model 1: keeping the
- * directions above 1e-2 only, 2 of 6, leaves it 0.7 % softer than the full model at
- * v = 0.05 m; above 1e-3, 4 of 6: +2.1 %; all: +4.7 %). The principal directions depend
- * on the span only, so a placed copy gets the same Σ (test_reduce_placement: 4e-12). */
-#define PAIR_RANK 1e-6
+ * stress. Measured on the 8 x 16 tube's model 1 (P vs the full model at v = 0.05 m): above
+ * 1e-2 only (2 of 6 directions) it is still 0.7 % softer than the full model, above 1e-3
+ * (4 of 6) +2.1 %, all six (1e-4 and below) +4.7 %: the directions between 1e-3 and 1e-2 hold
+ * the bound; those below 1e-3 only stiffen, and their subspace carries the basis' round-off
+ * amplified by > 1e3 (a placed copy of a full tube: W off by 2.5e-10 with them, 4e-12 without,
+ * test_reduce_placement). The principal directions depend on the span only, so a placed copy
+ * gets the same Σ. */
+#define PAIR_RANK 1e-3
 
-/* Columns whose pairs enrich Σ: the constraint columns, then the first k natural ones. */
-static int pair_columns(const csub_reduced *red, int k, int *cols)
+/* Columns whose pairs enrich Σ: the constraint columns, then the first k natural ones;
+ * none for NONE and for AUTO on a basis with static modes (their own stresses σ_C, σ_D hold
+ * the second-order stress along the path already). */
+static int pair_columns(const csub_reduced *red, csub_stress_pairs pairs, int k, int *cols)
 {
-  int nc = 0;
+  int nc = 0, statics = 0;
+  for (int i = 0; i < red->n; i++) statics += red->info[i].kind == CSUB_MODE_STATIC;
+  if (pairs == CSUB_PAIRS_NONE || (pairs == CSUB_PAIRS_AUTO && statics > 0)) return 0;
+  if (pairs == CSUB_PAIRS_AUTO) k = 0;
   for (int i = 0; i < red->n; i++)
     if (red->info[i].kind == CSUB_MODE_CONSTRAINT) cols[nc++] = i;
   for (int i = 0, got = 0; i < red->n && got < k; i++)
@@ -39,12 +46,12 @@ static int pair_columns(const csub_reduced *red, int k, int *cols)
   return nc;
 }
 
-int red_pair_count(const csub_reduced *red, int stress_pairs)
+int red_pair_count(const csub_reduced *red, csub_stress_pairs pairs, int natural)
 {
-  if (stress_pairs < 0 || red == NULL) return 0;
+  if (red == NULL) return 0;
   int *cols = malloc((size_t)(red->n > 0 ? red->n : 1) * sizeof *cols);
   if (cols == NULL) return 0;
-  int nc = pair_columns(red, stress_pairs, cols);
+  int nc = pair_columns(red, pairs, natural, cols);
   free(cols);
   return nc * (nc + 1) / 2;
 }
@@ -90,16 +97,16 @@ static void column_weights(const csub_reduced *red, const csub_sparse *A, const 
 }
 
 int red_pair_stresses(csub_reduced *red, csub_fe_model *fe, const csub_sparse *A,
-                      const red_sub *ssub, int stress_pairs, csub_real *Y, int *count)
+                      const red_sub *ssub, csub_stress_pairs pairs, int natural,
+                      csub_real *Y, int *count)
 {
   csub_context *ctx = red->ctx;
   const csub_index N = red->N, ns = ssub->n;
   const int n = red->n;
   *count = 0;
-  if (stress_pairs < 0) return CSUB_OK;
   int *cols = malloc((size_t)(n > 0 ? n : 1) * sizeof *cols);
   if (cols == NULL) return CSUB_ERROR(ctx, CSUB_ENOMEM, "reduce: pair columns");
-  const int nc = pair_columns(red, stress_pairs, cols);
+  const int nc = pair_columns(red, pairs, natural, cols);
   if (nc == 0) {
     free(cols);
     return CSUB_OK;

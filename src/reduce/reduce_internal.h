@@ -55,19 +55,20 @@ struct red_sub;
  *  space Σ (H⁻¹Bφ_i of every column plus the own stress parts of static, critical,
  *  derivative and custom columns, H-orthonormal), set the stress parts of red->psi to
  *  the linear stresses and fill red->R, red->n_sigma (before red_operators). */
-int red_split(csub_reduced *red, csub_fe_model *fe, int stress_pairs);
-/** Number of pairs whose second-order stresses red_pair_stresses makes for stress_pairs
- *  (csub_reduce_options): p(p+1)/2 for p = constraint columns + stress_pairs natural ones
- *  (0 if stress_pairs < 0). */
-int red_pair_count(const csub_reduced *red, int stress_pairs);
+int red_split(csub_reduced *red, csub_fe_model *fe, csub_stress_pairs pairs, int natural);
+/** Number of pairs whose second-order stresses red_pair_stresses makes (csub_reduce_options
+ *  stress_pairs, stress_pair_natural): p(p+1)/2 for p = constraint columns + natural ones,
+ *  0 for NONE and for AUTO with static columns. */
+int red_pair_count(const csub_reduced *red, csub_stress_pairs pairs, int natural);
 /** The SPLIT enrichment (src/reduce/pairs.c): the stress parts σ(θ_ab) of the static
  *  derivatives A_II θ_ab = −[A1(ψ_a)ψ_b]_I (interfaces held) of the pairs a ≤ b of the
- *  constraint columns and the first stress_pairs natural columns of red->psi (which carry
+ *  constraint columns and the first `natural` natural columns of red->psi (which carry
  *  their linear stresses), weighted to common units, into Y (ssub->n × red_pair_count,
  *  stress rows in the order of ssub); *count made. A: A_lin of fe, ssub: its factored stress
  *  block (red_stress_block). */
 int red_pair_stresses(csub_reduced *red, csub_fe_model *fe, const csub_sparse *A,
-                      const struct red_sub *ssub, int stress_pairs, csub_real *Y, int *count);
+                      const struct red_sub *ssub, csub_stress_pairs pairs, int natural,
+                      csub_real *Y, int *count);
 /** The directions the np pair stresses Y add to the H-orthonormal Σ₀ = S (m0 columns): the
  *  principal directions of their parts outside Σ₀ above a relative rank threshold,
  *  H-orthonormal and H-orthogonal to Σ₀, into out (*added columns); Y is overwritten.

@@ -83,6 +83,12 @@ csub_reduce_stress csub_reduced_stress_kind(const csub_reduced *red)
 {
   return red ? red->stress : CSUB_STRESS_TIED;
 }
+const char *csub_stress_pairs_name(int pairs)
+{
+  static const char *const names[] = {"auto", "none", "constraint"};
+  return pairs >= 0 && pairs < 3 ? names[pairs] : "?";
+}
+
 int csub_reduced_stress_dim(const csub_reduced *red)
 {
   return red && red->stress == CSUB_STRESS_SPLIT ? red->n_sigma : 0;

@@ -19,9 +19,10 @@
  * parts of the static, critical, derivative and caller's columns (the nonlinear stresses
  * σ_C, σ_D of the states and the linearized stresses of the critical modes), so a full
  * state z_C = (u_C, σ_C) of the span stays an exact equilibrium of the reduced model, and
- * the second-order stresses of the pairs of constraint columns (src/reduce/pairs.c), so the
- * full model's stress under interface displacements c is in Σ to O(c²) and the reduced
- * model is not softer than the full one (docs/reduction.md, "Never softer"). */
+ * (without static modes, csub_stress_pairs) the second-order stresses of the pairs of
+ * constraint columns (src/reduce/pairs.c), so the full model's stress under interface
+ * displacements c is in Σ to O(c²) and model 1 is not softer than the full one
+ * (docs/reduction.md, "Never softer"). */
 #include <cblas.h>
 #include <math.h>
 #include <stdlib.h>
@@ -72,7 +73,7 @@ static int column_energies(const csub_reduced *red, const csub_sparse *A, const 
   return CSUB_OK;
 }
 
-int red_split(csub_reduced *red, csub_fe_model *fe, int stress_pairs)
+int red_split(csub_reduced *red, csub_fe_model *fe, csub_stress_pairs pairs, int natural)
 {
   csub_context *ctx = red->ctx;
   const csub_index N = red->N;
@@ -86,7 +87,7 @@ int red_split(csub_reduced *red, csub_fe_model *fe, int stress_pairs)
   int rc = ce ? red_stress_block(ctx, fe, &A, &sub, &mask) : CSUB_ENOMEM;
   if (rc) goto done;
   const csub_index ns = sub->n;
-  const int npair = red_pair_count(red, stress_pairs);
+  const int npair = red_pair_count(red, pairs, natural);
   rc = CSUB_ENOMEM;
   S = malloc((size_t)ns * (2 * n + npair) * sizeof *S); /* candidates, then Σ in place */
   w = malloc((size_t)ns * sizeof *w);
@@ -149,7 +150,7 @@ int red_split(csub_reduced *red, csub_fe_model *fe, int stress_pairs)
   int npk = 0;
   if (npair > 0) {
     Y = malloc((size_t)ns * npair * sizeof *Y);
-    rc = Y ? red_pair_stresses(red, fe, A, sub, stress_pairs, Y, &npk) : CSUB_ENOMEM;
+    rc = Y ? red_pair_stresses(red, fe, A, sub, pairs, natural, Y, &npk) : CSUB_ENOMEM;
     if (!rc) rc = red_pair_space(sub, S, m, Y, npk, S + (size_t)ns * m, &mpair);
     if (rc == CSUB_ESOLVER) CSUB_ERROR(ctx, rc, "reduce: dsyev failed on the pair stresses");
     if (rc) goto done;

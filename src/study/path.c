@@ -846,7 +846,7 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
         /* the split model's stress space Σ (m columns; a caller's stress-only columns) */
         csub_json_int(js, "stress_columns",
                       csub_reduced_stress_dim(r.red) + cnt_k[CSUB_MODE_STRESS]);
-        csub_json_int(js, "stress_pairs", rd->stress_pairs);
+        csub_json_string(js, "stress_pairs", csub_stress_pairs_name(rd->stress_pairs));
         csub_json_string(js, "key", key);
         csub_json_bool(js, "cached", bcached);
         csub_json_real(js, "time_s", btime);

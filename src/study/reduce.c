@@ -33,14 +33,14 @@ static void options_of(const csub_model_reduction *r, int stress, csub_reduce_op
                                    : r->stress >= 0 ? r->stress
                                                     : CSUB_STRESS_SPLIT);
   o->critical_modes = r->critical_modes;
-  o->stress_pairs = r->stress_pairs;
+  o->stress_pairs = (csub_stress_pairs)r->stress_pairs;
   if (r->kind == CSUB_REDUCTION_FULL) { /* `reduce` on a full model: build model 1 */
     o->natural_modes = 14;
     o->static_modes = 0;
     o->modal_derivatives = 0;
     o->stress = stress >= 0 ? (csub_reduce_stress)stress : CSUB_STRESS_SPLIT;
     o->critical_modes = 0;
-    o->stress_pairs = 0;
+    o->stress_pairs = CSUB_PAIRS_AUTO;
   }
 }
 
@@ -152,7 +152,8 @@ int csub_study_reduce_key(csub_context *ctx, const csub_model *model, int isub, 
    * earlier split without them is a different model); tied and condensed keys unchanged */
   /* split 3: the stress space with the second-order stresses of pairs of columns (issue
    * 21); `split-stress 2` files (no pairs) are a different model */
-  if (o.stress == CSUB_STRESS_SPLIT) key_put(&h, "split-stress 3 pairs %d", o.stress_pairs);
+  if (o.stress == CSUB_STRESS_SPLIT)
+    key_put(&h, "split-stress 3 pairs %d %d", (int)o.stress_pairs, o.stress_pair_natural);
   /* the load case: static states (±p) and Ψᵀp */
   const char *lcname = basis_load_case(model, sub, &o);
   for (int k = 0; lcname && k < model->n_load_cases; k++) {
@@ -406,7 +407,8 @@ int csub_study_reduce_run(csub_context *ctx, const csub_model *model, const char
     csub_json_int(js, "critical", count[CSUB_MODE_CRITICAL]);
     csub_json_int(js, "derivative", count[4]);
     csub_json_int(js, "stress_columns", csub_reduced_stress_dim(red));
-    csub_json_int(js, "stress_pairs", model->substructures[isub].reduction.stress_pairs);
+    csub_json_string(js, "stress_pairs",
+                     csub_stress_pairs_name(model->substructures[isub].reduction.stress_pairs));
     if (!cached) {
       csub_json_real(js, "time_s", st.time_constraint + st.time_natural + st.time_static +
                                        st.time_operators);

@@ -607,7 +607,7 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
     csub_json_int(js, "internal_modes", n_eta);
     if (reduced) { /* the split model's stress space Σ (0 for the other formulations) */
       csub_json_int(js, "stress_columns", csub_reduced_stress_dim(red));
-      csub_json_int(js, "stress_pairs", sub->reduction.stress_pairs);
+      csub_json_string(js, "stress_pairs", csub_stress_pairs_name(sub->reduction.stress_pairs));
     }
     csub_json_begin_object(js, "statistics");
     csub_json_int(js, "steps", st.steps);

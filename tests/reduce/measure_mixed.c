@@ -252,9 +252,12 @@ static void one_model(const char *which, int n_sets, const char **sets, const cu
   const int n = csub_reduced_size(tied);
   csub_mode_info *info = malloc((size_t)n * sizeof *info);
   for (int i = 0; i < n; i++) info[i] = *csub_reduced_mode(tied, i);
-  static const int pairs[] = {-1, 0, 2, 6};
+  static const struct { csub_stress_pairs p; int nat; } pairs[] = {
+      {CSUB_PAIRS_NONE, 0}, {CSUB_PAIRS_AUTO, 0}, {CSUB_PAIRS_CONSTRAINT, 0},
+      {CSUB_PAIRS_CONSTRAINT, 2}, {CSUB_PAIRS_CONSTRAINT, 6}};
   for (size_t k = 0; k < sizeof pairs / sizeof pairs[0]; k++) {
-    csub_reduce_options o = {.stress = CSUB_STRESS_SPLIT, .stress_pairs = pairs[k]};
+    csub_reduce_options o = {.stress = CSUB_STRESS_SPLIT, .stress_pairs = pairs[k].p,
+                             .stress_pair_natural = pairs[k].nat};
     csub_reduced *red = NULL;
     t0 = now();
     if (csub_reduced_create_with(ctx, s->fe, n, csub_reduced_basis(tied), info,
@@ -269,10 +272,11 @@ static void one_model(const char *which, int n_sets, const char **sets, const cu
     double tp = now();
     int prc = reduced_curve(red, 0.002 * full->lim, 3 * full->lim, &c);
     tp = now() - tp;
-    printf("measure_softer: %s split pairs %2d: m = %d, derived %.2f s, force+tangent %.1f us, "
-           "at rest negative %d, eig_min %.6g, f1..f6 %.6g %.6g %.6g %.6g %.6g %.6g Hz\n", which,
-           pairs[k], csub_reduced_stress_dim(red), tb, eval_cost(red), neg, emin, fr[0], fr[1],
-           fr[2], fr[3], fr[4], fr[5]);
+    printf("measure_softer: %s split pairs %s + %d natural: m = %d, derived %.2f s, "
+           "force+tangent %.1f us, at rest negative %d, eig_min %.6g, f1..f6 %.6g %.6g %.6g "
+           "%.6g %.6g %.6g Hz\n", which, csub_stress_pairs_name(pairs[k].p), pairs[k].nat,
+           csub_reduced_stress_dim(red), tb, eval_cost(red), neg, emin, fr[0], fr[1], fr[2],
+           fr[3], fr[4], fr[5]);
     for (size_t j = 0; j < sizeof vs / sizeof vs[0]; j++) {
       double pf = at(full, vs[j]), pr = at(&c, vs[j]);
       printf("measure_softer:   v = %.3f m: full %.6g N, reduced %.6g N (%+.3f %%)\n", vs[j], pf,

@@ -12,8 +12,9 @@
  *  - the pair stresses leave the stiffness at rest and the frequencies unchanged (both
  *    Ā = ΦᵀKΦ) and the model positive definite at rest; the reduced frequencies are upper
  *    bounds of the full model's (ARPACK on the fe model, root clamped, tip free).
- * Argument "model2" (label slow): model 2 + critical modes, split with the pair stresses,
- * within 0.5 % of the full model up to and at its limit load. */
+ * Argument "model2" (label slow): model 2 + critical modes, split with its default (no pair
+ * stresses: the states' own stresses are in Σ), within 0.5 % of the full model up to and at
+ * its limit load; the constraint pairs reported (they make model 2 worse: measured 0.54 %). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -104,7 +105,7 @@ static void reduced_trace(const csub_reduced *red, double dv, double vmax, doubl
 
 /* A variant of the TIED basis: formulation and pair stresses. */
 static csub_reduced *variant(const csub_reduced *tied, csub_fe_model *fe, csub_reduce_stress s,
-                             int pairs)
+                             csub_stress_pairs pairs)
 {
   const int n = csub_reduced_size(tied);
   csub_mode_info *info = malloc((size_t)n * sizeof *info);
@@ -162,10 +163,10 @@ int main(int argc, char **argv)
     CHECK_OK(csub_reduce_build(ctx, fe, 2, pts, &o, &tied, NULL));
     if (!tied) goto out;
     const int n = csub_reduced_size(tied);
-    struct { const char *name; csub_reduce_stress s; int pairs; } cfg[] = {
-        {"split model 1 (pair stresses, default)", CSUB_STRESS_SPLIT, 0},
-        {"split model 1, stress_pairs none", CSUB_STRESS_SPLIT, -1},
-        {"condensed model 1 (Ritz)", CSUB_STRESS_CONDENSED, 0}};
+    struct { const char *name; csub_reduce_stress s; csub_stress_pairs pairs; } cfg[] = {
+        {"split model 1 (pair stresses, default)", CSUB_STRESS_SPLIT, CSUB_PAIRS_AUTO},
+        {"split model 1, stress_pairs none", CSUB_STRESS_SPLIT, CSUB_PAIRS_NONE},
+        {"condensed model 1 (Ritz)", CSUB_STRESS_CONDENSED, CSUB_PAIRS_AUTO}};
     double f[3][4] = {{0}};
     for (int k = 0; k < 3; k++) {
       csub_reduced *r = variant(tied, fe, cfg[k].s, cfg[k].pairs);
@@ -229,19 +230,28 @@ int main(int argc, char **argv)
     CHECK_OK(csub_reduce_build(ctx, fe, 2, pts, &o, &tied, NULL));
     if (!tied) goto out;
     for (int k = 0; k < 2; k++) {
-      csub_reduced *r = variant(tied, fe, CSUB_STRESS_SPLIT, k ? -1 : 0);
+      csub_reduced *r =
+          variant(tied, fe, CSUB_STRESS_SPLIT, k ? CSUB_PAIRS_CONSTRAINT : CSUB_PAIRS_AUTO);
       if (!r) continue;
       double emin = NAN;
       int neg = at_rest(r, &emin);
       reduced_trace(r, 0, 0.3, 1.0, &red);
-      double dmax = 0;
+      double dmax = 0, vmax = 0;
       for (int j = 0; j < 40; j++) { /* v up to 0.95 of the full limit's deflection */
-        double v = 0.95 * full.vlim * (j + 1) / 40.0;
-        dmax = fmax(dmax, fabs(at(&red, v) / at(&full, v) - 1));
+        double v = 0.95 * full.vlim * (j + 1) / 40.0, d = fabs(at(&red, v) / at(&full, v) - 1);
+        if (d > dmax) dmax = d, vmax = v;
       }
+      printf("test_reduce_softer: P/P_full - 1 at v/v_lim = 0.25, 0.5, 0.75, 0.9, 0.95: %+.3f "
+             "%+.3f %+.3f %+.3f %+.3f %% (largest at v = %.4g m, v_lim %.4g m)\n",
+             100 * (at(&red, 0.25 * full.vlim) / at(&full, 0.25 * full.vlim) - 1),
+             100 * (at(&red, 0.5 * full.vlim) / at(&full, 0.5 * full.vlim) - 1),
+             100 * (at(&red, 0.75 * full.vlim) / at(&full, 0.75 * full.vlim) - 1),
+             100 * (at(&red, 0.9 * full.vlim) / at(&full, 0.9 * full.vlim) - 1),
+             100 * (at(&red, 0.95 * full.vlim) / at(&full, 0.95 * full.vlim) - 1), vmax,
+             full.vlim);
       printf("test_reduce_softer: split model 2 + critical, pairs %s (stress space %d): at rest "
              "negative %d, lowest %.6g; max |P/P_full - 1| up to the limit %.3f %%; limit "
-             "%.7g N (%+.3f %%)\n", k ? "none" : "default", csub_reduced_stress_dim(r), neg, emin,
+             "%.7g N (%+.3f %%)\n", k ? "constraint" : "auto (none)", csub_reduced_stress_dim(r), neg, emin,
              100 * dmax, red.lim, 100 * (red.lim / full.lim - 1));
       CHECK(neg == 0);
       if (k == 0) {

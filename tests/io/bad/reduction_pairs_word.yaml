@@ -11,4 +11,4 @@ substructures:
     interfaces:
       root: {set: root, node: hub}
       tip: {set: tip, node: tip}
-    reduction: {strategy: model1, stress_pairs: all}
+    reduction: {strategy: model1, stress_pairs: constrain}
