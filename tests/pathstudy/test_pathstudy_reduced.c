@@ -117,6 +117,10 @@ int main(void)
   CHECK(js && strstr(js, "\"stress\": \"split\""));
   CHECK(js && strstr(js, "\"critical\": 2"));
   CHECK(js && strstr(js, "\"static\": 4"));
+  /* the split stress space's size and its pair stresses (none for model 2: docs/reduction.md
+   * "Never softer") */
+  CHECK(js && strstr(js, "\"stress_columns\": ") && !strstr(js, "\"stress_columns\": 0,"));
+  CHECK(js && strstr(js, "\"stress_pairs\": \"auto\""));
   CHECK(csv && strncmp(csv, "step,branch,load_factor,load_N", 30) == 0);
   CHECK(csv && strstr(csv, "limit_max"));
   free(js), free(csv);
