@@ -345,8 +345,9 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
 {
   static const char *const keys[] = {"strategy",      "natural_modes", "static_modes",
                                      "modal_derivatives", "static_states", "stress",
-                                     "critical_modes"};
+                                     "critical_modes", "stress_pairs"};
   static const char *const stresses[] = {"condensed", "tied", "split", "auto"};
+  static const char *const pair_kinds[] = {"auto", "none", "constraint"}; /* csub_stress_pairs */
   static const char *const skeys[] = {"load_case", "d_factor"};
   static const char *const strategies[] = {"full", "model1", "model2", "custom"};
   int st, kind;
@@ -370,7 +371,7 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
   }
   red->kind = (csub_reduction_kind)kind;
   long nat = 0, stat = 0, der = 0, crit = 0;
-  int stress = 0; /* condensed */
+  int stress = 0, pairs = 0; /* condensed, auto */
   /* `auto` stresses = the mixed reduced model (split: linear stresses of every column plus
    * the states' own stresses), the one that is neither locked (condensed) nor indefinite
    * at rest (tied); model 2 also takes the critical mode of each state C by default.
@@ -411,6 +412,13 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
                           "critical modes are taken at the states C of the static modes "
                           "(expected static_modes 2 or 4, or critical_modes 0)")))
       return st;
+    /* `stress_pairs`: the split stress space's pair stresses (docs/reduction.md "Never
+     * softer"): auto (constraint pairs without static modes), none, constraint */
+    if ((st = sch_enum(r, v, path, "stress_pairs", 0, 0, pair_kinds, 3, &pairs))) return st;
+    if ((st = sch_require(r, v, path, "stress_pairs",
+                          red->kind != CSUB_REDUCTION_FULL || pairs == 0,
+                          "stress pairs given with strategy 'full' (expected auto)")))
+      return st;
     const ynode *ss = ymap_get(v, "static_states");
     if (ss) {
       char p[540];
@@ -428,6 +436,7 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
   red->modal_derivatives = (int)der;
   red->stress = stress == 3 ? -1 : stress; /* auto */
   red->critical_modes = (int)crit;
+  red->stress_pairs = (int)pairs;
   return CSUB_OK;
 }
 
