@@ -3,22 +3,28 @@
  * point and the limit load, per mesh, traced to just past the first limit point.
  * Usage: bench_pathstudy [MODEL] [NCIRCxNAXIAL[@GRADING] ...] (default: models/tube.yaml,
  * the paper-like 20x40 half tube and the 4x finer 40x80). Prints `bench_pathstudy: key = value`.
- * Environment: BENCH_PATHSTUDY_SIGN (+1/-1), BENCH_PATHSTUDY_VERBOSE, BENCH_PATHSTUDY_ARC. */
+ * Environment: BENCH_PATHSTUDY_SIGN (+1/-1), BENCH_PATHSTUDY_VERBOSE, BENCH_PATHSTUDY_ARC,
+ * BENCH_PATHSTUDY_FACTORIZATION (auto | klu | mumps: solver.factorization),
+ * BENCH_PATHSTUDY_FULL (1: do not stop past the first limit; the model's own bounds). */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "corosub/model.h"
 #include "corosub/study.h"
 
 typedef struct watch {
   int after_limit; /* points after the first limit maximum */
+  int full;        /* 1: trace the whole path */
 } watch;
 
 static int on_point(void *user, const csub_study_path_sample *s)
 {
   watch *w = user;
   if (w->after_limit > 0 || strcmp(s->type, "limit_max") == 0) w->after_limit++;
+  if (w->full) return 0;
   return w->after_limit > 2; /* stop two points past the limit */
 }
 
@@ -50,10 +56,25 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
     model->solver.path.arc_initial = a0;
     model->solver.path.arc_max = a1;
   }
+  const char *fac = getenv("BENCH_PATHSTUDY_FACTORIZATION");
+  if (fac) {
+    csub_factor_backend b = CSUB_FACTOR_AUTO;
+    if (csub_factor_backend_parse(fac, &b)) {
+      fprintf(stderr, "bench_pathstudy: BENCH_PATHSTUDY_FACTORIZATION '%s' is not auto, klu or "
+              "mumps\n", fac);
+      csub_model_free(&model);
+      return 1;
+    }
+    model->solver.factorization = b;
+  }
   watch w = {0};
+  w.full = getenv("BENCH_PATHSTUDY_FULL") && atoi(getenv("BENCH_PATHSTUDY_FULL"));
+  struct timespec c0, c1;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
   csub_study_path_options o = {.vtu_every = -1, .point_cb = on_point, .point_user = &w};
   csub_study_path_result r;
   rc = csub_study_path(ctx, model, NULL, &o, &r);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
   char label[96];
   snprintf(label, sizeof label, "%dx%d_g%g_%s", nc, na, g, sign > 0 ? "plus" : "minus");
   if (rc) fprintf(stderr, "bench_pathstudy: %s failed: %s\n", label, csub_context_last_error(ctx));
@@ -63,6 +84,10 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
   printf("bench_pathstudy: %s_newton_per_point = %.2f\n", label, (double)r.newton_iters / pts);
   printf("bench_pathstudy: %s_s_per_point = %.3f\n", label, r.time_s / pts);
   printf("bench_pathstudy: %s_time_s = %.2f\n", label, r.time_s);
+  printf("bench_pathstudy: %s_cpu_s = %.2f\n", label,
+         (double)(c1.tv_sec - c0.tv_sec) + 1e-9 * (double)(c1.tv_nsec - c0.tv_nsec));
+  printf("bench_pathstudy: %s_factorization = %s\n", label,
+         fac ? fac : "auto");
   printf("bench_pathstudy: %s_limit_N = %.6g\n", label, r.n_limit ? r.limit_load[0] : 0.0);
   printf("bench_pathstudy: %s_limit_tip_m = %.6g\n", label, r.n_limit ? r.limit_deflection[0] : 0.0);
   printf("bench_pathstudy: %s_ovalization = %.4g\n", label, r.max_ovalization);

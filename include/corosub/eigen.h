@@ -1,12 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /**
  * @file eigen.h
- * @brief Sparse eigenproblems with ARPACK and KLU: natural modes by
+ * @brief Sparse eigenproblems with ARPACK and csub_factor: natural modes by
  *        shift-invert (K x = λ M x) and linear buckling ((A + λ B) x = 0).
  *
- * Both solvers factor one shifted matrix with KLU (see sparse.h) and let
- * ARPACK (reverse communication, `dsaupd`/`dseupd` for the symmetric problem,
- * `dnaupd`/`dneupd` for buckling) iterate on it. Matrices are csub_sparse (CSC,
+ * Both solvers factor one shifted matrix with csub_factor (factor.h; AUTO: MUMPS LDLᵀ
+ * from 1 000 unknowns, KLU below) and let ARPACK (reverse communication,
+ * `dsaupd`/`dseupd` for the symmetric problem, `dnaupd`/`dneupd` for buckling) iterate
+ * on it. Matrices are csub_sparse (CSC,
  * square, same size). All workspace is allocated inside each call and freed
  * before it returns; nothing is kept between calls.
  *
@@ -23,6 +24,7 @@
 
 #include "corosub/core.h"
 #include "corosub/sparse.h"
+#include "corosub/factor.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -74,6 +76,14 @@ CSUB_API int csub_eigen_shift_invert(csub_context *ctx, const csub_sparse *K,
                                      const csub_index *free_mask, csub_real *eigenvalues,
                                      csub_real *eigenvectors, csub_eigen_stats *stats);
 
+/** As csub_eigen_shift_invert with K − σM factored on `backend` (symmetric-indefinite
+ *  kind; csub_eigen_shift_invert uses CSUB_FACTOR_AUTO). */
+CSUB_API int csub_eigen_shift_invert_on(csub_context *ctx, csub_factor_backend backend,
+                                        const csub_sparse *K, const csub_sparse *M,
+                                        csub_real sigma, int nev, const csub_index *free_mask,
+                                        csub_real *eigenvalues, csub_real *eigenvectors,
+                                        csub_eigen_stats *stats);
+
 /**
  * Linear buckling: load factors λ with (A + λ B) x = 0, for A symmetric and
  * nonsingular but possibly INDEFINITE (mixed saddle-point tangent with
@@ -81,7 +91,7 @@ CSUB_API int csub_eigen_shift_invert(csub_context *ctx, const csub_sparse *K,
  * geometric part; zero rows for stress unknowns allowed).
  *
  * Method: ARPACK's nonsymmetric driver (dnaupd/dneupd, mode 1) on
- * OP = −A⁻¹ B (one KLU factorization of A), whose eigenvalues are ν = 1/λ;
+ * OP = −A⁻¹ B (one factorization of A: csub_factor, MUMPS LDLᵀ above 1 000 unknowns), whose eigenvalues are ν = 1/λ;
  * the k = max(2 nev, nev + 2) eigenvalues of largest |ν| (smallest |λ|) are
  * computed. Complex ν (possible for an indefinite pencil) and ν = 0 (λ = ∞)
  * are discarded.
@@ -108,6 +118,13 @@ CSUB_API int csub_eigen_shift_invert(csub_context *ctx, const csub_sparse *K,
 CSUB_API int csub_eigen_buckling(csub_context *ctx, const csub_sparse *A, const csub_sparse *B,
                                  int nev, const csub_index *free_mask, csub_real *load_factors,
                                  csub_real *modes, csub_eigen_stats *stats);
+
+/** As csub_eigen_buckling with A factored on `backend` (symmetric-indefinite kind;
+ *  csub_eigen_buckling uses CSUB_FACTOR_AUTO). */
+CSUB_API int csub_eigen_buckling_on(csub_context *ctx, csub_factor_backend backend,
+                                    const csub_sparse *A, const csub_sparse *B, int nev,
+                                    const csub_index *free_mask, csub_real *load_factors,
+                                    csub_real *modes, csub_eigen_stats *stats);
 
 #ifdef __cplusplus
 }

@@ -36,6 +36,7 @@
 #define COROSUB_FE_H
 
 #include "corosub/core.h"
+#include "corosub/factor.h"
 #include "corosub/sparse.h"
 
 #ifdef __cplusplus
@@ -191,6 +192,13 @@ typedef enum csub_fe_mass_kind {
  *  @return CSUB_OK, CSUB_EINVAL (NULL model, after finalize, or an unknown kind);
  *          on failure the model is unchanged. */
 CSUB_API int csub_fe_set_mass_kind(csub_fe_model *model, csub_fe_mass_kind kind);
+
+/** Backend of the model's sparse factorizations (linear statics, modes, buckling, and the
+ *  studies built on the model: path, reduce, stiffness) [CSUB_FACTOR_AUTO, factor.h].
+ *  May be set at any time. @return CSUB_OK, CSUB_EINVAL (NULL model, unknown backend) */
+CSUB_API int csub_fe_set_factorization(csub_fe_model *model, csub_factor_backend backend);
+/** The backend set by csub_fe_set_factorization (AUTO for NULL). */
+CSUB_API csub_factor_backend csub_fe_factorization(const csub_fe_model *model);
 
 /**
  * Freeze the model: number the unknowns, compute the one sparse pattern, the

@@ -25,6 +25,7 @@
 #define COROSUB_MODEL_H
 
 #include "corosub/core.h"
+#include "corosub/factor.h"
 #include "corosub/mesh.h"
 
 #ifdef __cplusplus
@@ -277,6 +278,10 @@ typedef struct csub_model_solver {
   long max_steps;         /**< steps per run (default 100000) */
   int threads;            /**< threads of a full model's linear solver, 1–64 (default 2;
                                csub_dyn_options.threads, docs/dynamics.md) */
+  /** solver.factorization: backend of the static studies' sparse factorizations (path,
+   *  buckle, modes, reduce, stiffness, the run's full-model stability rows) [AUTO:
+   *  csub_factor_choose, docs/la.md] */
+  csub_factor_backend factorization;
   struct {
     char load_case[CSUB_MODEL_NAME_MAX]; /**< default "path" */
     int load_case_index;                 /**< -1 if no such load case */

@@ -42,6 +42,7 @@
 #define COROSUB_PATH_H
 
 #include "corosub/core.h"
+#include "corosub/factor.h"
 #include "corosub/sparse.h"
 
 #ifdef __cplusplus
@@ -80,6 +81,10 @@ typedef struct csub_path_problem {
   const char *const *output_names;   /**< [n_outputs] names with units, or NULL */
   csub_path_output_fn outputs;       /**< output callback, or NULL if n_outputs == 0 */
   void *user;                        /**< passed to every callback */
+  /** 1: K(z) is symmetric at every z (conservative loads, no follower terms): the path
+   *  may then factor K by LDLᵀ (MUMPS) and count its negative eigenvalues at every
+   *  point. 0 (default): K is treated as unsymmetric (KLU on the bordered matrix). */
+  int symmetric;
 } csub_path_problem;
 
 /** Step control: what the constraint row of the corrector prescribes. */
@@ -121,8 +126,9 @@ typedef struct csub_path_point {
   int newton_iters;           /**< corrector iterations of that step */
   int det_sign;               /**< sign of det K: +1, −1, or 0 if K is singular */
   csub_real log_abs_det;      /**< ln|det K| (−inf if singular) */
-  /** number of unstable directions n_neg(K) − n_stress, or −1 if not computed
-   *  (n > options.inertia_max_n) */
+  /** number of unstable directions n_neg(K) − n_stress (Sylvester: the negative pivots
+   *  of an LDLᵀ of K, or a dense count up to options.inertia_max_n), or −1 if not
+   *  computed (an unsymmetric or KLU-factored K above inertia_max_n) */
   csub_index n_unstable;
   /** eigenvalue nearest zero of the displacement problem K x = μ M x (units of K),
    *  if options.eigenvalue; NaN otherwise */
@@ -170,6 +176,10 @@ typedef struct csub_path_options {
   csub_real ds_switch;         /**< first step along the null vector [ds of the last step] */
   const char *checkpoint_file; /**< write the last converged point here (atomic) [NULL] */
   int checkpoint_every;        /**< every this many points [1] */
+  /** backend of the linear solves, read at creation [CSUB_FACTOR_AUTO: MUMPS LDLᵀ of K for a
+   *  symmetric problem of n ≥ 1 000 (csub_factor_choose) or n > inertia_max_n (so that
+   *  n_unstable is counted at every size), else KLU on the bordered matrix] */
+  csub_factor_backend factorization;
   csub_path_point_fn point_cb; /**< per-point callback [NULL] */
   void *point_user;            /**< passed to point_cb */
 } csub_path_options;
@@ -197,8 +207,10 @@ typedef struct csub_path_result {
   long newton_iters;          /**< corrector iterations, all steps and locations */
   long corrector_calls;       /**< KINSol calls */
   long failed_steps;          /**< steps cut (non-convergence or excessive turn) */
-  long factorizations;        /**< numeric KLU factorizations of the bordered matrix */
-  long n_analyze;             /**< KLU symbolic analyses (1 for the whole path) */
+  long factorizations;        /**< numeric factorizations of the bordered matrix (or of K) */
+  long n_analyze;             /**< symbolic analyses (1 for the whole path) */
+  csub_factor_backend backend; /**< the backend used: KLU or MUMPS */
+  int inertia;                /**< 1: n_unstable counted by the factorization at every point */
 } csub_path_result;
 
 /** Opaque continuation object. */

@@ -1,12 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Sparse LU of matrices in the model's pattern through the la room's KLU wrapper. */
+/* Sparse factorization of symmetric matrices in the model's pattern (csub_factor on the
+ * model's backend: MUMPS LDLᵀ or KLU). */
 #include <stdlib.h>
 
 #include "fe/lu.h"
 
 struct fe_lu {
   csub_fe_model *m;
-  csub_klu *klu;
+  csub_factor *fac;
   csub_sparse view; /* the model's pattern with caller-supplied values (not owned) */
 };
 
@@ -17,7 +18,11 @@ int fe_lu_create(csub_fe_model *m, fe_lu **out)
   if (!lu) return CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: LU");
   lu->m = m;
   lu->view = *m->Alin_s;
-  int rc = csub_klu_create(m->ctx, &lu->view, &lu->klu);
+  csub_factor_options o;
+  csub_factor_options_default(&o);
+  o.backend = m->factorization;
+  o.kind = CSUB_FACTOR_SYMMETRIC_INDEFINITE; /* A_lin and the tangents: energy Hessians */
+  int rc = csub_factor_create(m->ctx, &lu->view, &o, &lu->fac);
   if (rc) {
     free(lu);
     return rc;
@@ -28,20 +33,20 @@ int fe_lu_create(csub_fe_model *m, fe_lu **out)
 
 int fe_lu_factor(fe_lu *lu, const csub_real *A)
 {
-  lu->view.values = (csub_real *)A; /* csub_klu_factor reads the values only */
-  int rc = csub_klu_factor(lu->klu, &lu->view);
+  lu->view.values = (csub_real *)A; /* csub_factor_factor reads the values only */
+  int rc = csub_factor_factor(lu->fac, &lu->view);
   if (rc == CSUB_ESINGULAR)
     return CSUB_ERROR(lu->m->ctx, rc, "fe: singular matrix (missing supports or a mechanism): %s",
                       csub_context_last_error(lu->m->ctx));
   return rc;
 }
 
-int fe_lu_solve(fe_lu *lu, csub_real *b, int nrhs) { return csub_klu_solve(lu->klu, b, nrhs); }
+int fe_lu_solve(fe_lu *lu, csub_real *b, int nrhs) { return csub_factor_solve(lu->fac, b, nrhs); }
 
 void fe_lu_free(fe_lu **plu)
 {
   if (!plu || !*plu) return;
-  csub_klu_free(&(*plu)->klu);
+  csub_factor_free(&(*plu)->fac);
   free(*plu);
   *plu = NULL;
 }

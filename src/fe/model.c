@@ -196,6 +196,20 @@ int csub_fe_set_mass_kind(csub_fe_model *m, csub_fe_mass_kind kind)
   return CSUB_OK;
 }
 
+int csub_fe_set_factorization(csub_fe_model *m, csub_factor_backend backend)
+{
+  if (!m) return CSUB_EINVAL;
+  if ((int)backend < 0 || csub_factor_backend_name(backend) == NULL)
+    return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: unknown factorization backend %d", (int)backend);
+  m->factorization = backend;
+  return CSUB_OK;
+}
+
+csub_factor_backend csub_fe_factorization(const csub_fe_model *m)
+{
+  return m ? m->factorization : CSUB_FACTOR_AUTO;
+}
+
 static csub_real *point_load(csub_fe_model *m, csub_index point)
 {
   return point < m->n_nodes ? &m->nload[6 * point] : m->ref[point - m->n_nodes].load;

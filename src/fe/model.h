@@ -36,6 +36,7 @@ struct csub_fe_model {
   csub_real *fpress;  /* n_elem follower pressures [Pa] (NULL: none) */
 
   int lumped;         /* csub_fe_mass_kind: 1 = lumped element mass */
+  csub_factor_backend factorization; /* of static solves, modes, buckling [AUTO] */
   int finalized;
   /* ---- after finalize */
   csub_index n;         /* unknowns */

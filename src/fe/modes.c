@@ -34,7 +34,7 @@ int csub_fe_modes(csub_fe_model *m, int n_modes, csub_real shift_hz, csub_real *
   if (!w2) return CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: modes workspace");
   csub_sparse K = pattern_view(m, m->Alin), M = pattern_view(m, m->M);
   csub_eigen_stats st;
-  int rc = csub_eigen_shift_invert(m->ctx, &K, &M, sigma, n_modes, NULL, w2, shapes, &st);
+  int rc = csub_eigen_shift_invert_on(m->ctx, m->factorization, &K, &M, sigma, n_modes, NULL, w2, shapes, &st);
   if (rc == CSUB_OK) {
     for (int i = 0; i < n_modes; i++)
       freq_hz[i] = (w2[i] < 0 ? -1 : 1) * sqrt(fabs(w2[i])) / (2 * M_PI);
@@ -85,7 +85,7 @@ int csub_fe_buckle(csub_fe_model *m, int n_req, csub_real *factors, csub_real *s
   fe_load_stiffness_add(m, NULL, -1.0, A1);
   csub_sparse A = pattern_view(m, m->Alin), B = pattern_view(m, A1);
   csub_eigen_stats st;
-  rc = csub_eigen_buckling(m->ctx, &A, &B, n_req, NULL, factors, shapes, &st);
+  rc = csub_eigen_buckling_on(m->ctx, m->factorization, &A, &B, n_req, NULL, factors, shapes, &st);
 done:
   fe_lu_free(&lu);
   free(A1);

@@ -13,7 +13,8 @@ int read_solver(mreader *r, const ynode *root)
 {
   static const char *const keys[] = {"t_end",     "rtol",    "atol",    "atol_velocity",
                                      "max_step",  "initial_step", "max_steps", "path", "eigen",
-                                     "damping",   "quasi_static_above_hz", "threads"};
+                                     "damping",   "quasi_static_above_hz", "threads",
+                                     "factorization"};
   static const char *const dkeys[] = {"alpha", "beta"};
   static const char *const pkeys[] = {"load_case",   "max_load", "max_deflection", "arc_initial",
                                       "arc_min",     "arc_max",  "max_points"};
@@ -55,6 +56,11 @@ int read_solver(mreader *r, const ynode *root)
                         "must be an int in [1, 64], got %ld (expected a thread count)", n)))
     return st;
   s->threads = (int)n;
+  /* in the order of csub_factor_backend (the io room does not link la's name table) */
+  static const char *const fnames[] = {"auto", "klu", "mumps"};
+  int fb = CSUB_FACTOR_AUTO;
+  if ((st = sch_enum(r, v, P, "factorization", 0, CSUB_FACTOR_AUTO, fnames, 3, &fb))) return st;
+  s->factorization = (csub_factor_backend)fb;
 
   const ynode *p = ymap_get(v, "path");
   if (p == NULL) p = &empty_map;

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Symmetric generalized eigenproblem K x = λ M x by ARPACK shift-invert (mode 3) with KLU. */
+/* Symmetric generalized eigenproblem K x = λ M x by ARPACK shift-invert (mode 3) with csub_factor. */
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
@@ -52,6 +52,16 @@ int csub_eigen_shift_invert(csub_context *ctx, const csub_sparse *K, const csub_
                             csub_real *eigenvalues, csub_real *eigenvectors,
                             csub_eigen_stats *stats)
 {
+  return csub_eigen_shift_invert_on(ctx, CSUB_FACTOR_AUTO, K, M, sigma, nev, free_mask,
+                                    eigenvalues, eigenvectors, stats);
+}
+
+int csub_eigen_shift_invert_on(csub_context *ctx, csub_factor_backend backend,
+                               const csub_sparse *K, const csub_sparse *M,
+                            csub_real sigma, int nev, const csub_index *free_mask,
+                            csub_real *eigenvalues, csub_real *eigenvectors,
+                            csub_eigen_stats *stats)
+{
   if (K == NULL || eigenvalues == NULL || nev < 1)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "eigen_shift_invert: invalid arguments (nev = %d)", nev);
   if (K->nrows != K->ncols || (M && (M->nrows != K->nrows || M->ncols != K->ncols)))
@@ -72,7 +82,7 @@ int csub_eigen_shift_invert(csub_context *ctx, const csub_sparse *K, const csub_
 
   int status = CSUB_OK;
   csub_sparse *Kf = NULL, *Mf = NULL, *C = NULL;
-  csub_klu *klu = NULL;
+  csub_factor *fac = NULL;
   double *resid = NULL, *v = NULL, *workd = NULL, *workl = NULL, *d = NULL, *z = NULL;
   double *Kx = NULL, *Mx = NULL;
   a_int *select = NULL;
@@ -82,9 +92,9 @@ int csub_eigen_shift_invert(csub_context *ctx, const csub_sparse *K, const csub_
   if (status == CSUB_OK)
     status = M ? csub_eigen_restrict(ctx, M, free_mask, &Mf) : identity_matrix(ctx, n, &Mf);
   if (status == CSUB_OK) status = csub_sparse_create_sum(ctx, 1.0, Kf, -sigma, Mf, &C);
-  if (status == CSUB_OK) status = csub_klu_create(ctx, C, &klu);
+  if (status == CSUB_OK) status = csub_eigen_factor_create(ctx, backend, C, &fac);
   if (status != CSUB_OK) goto done;
-  status = csub_klu_factor(klu, C);
+  status = csub_factor_factor(fac, C);
   if (status == CSUB_ESINGULAR) {
     CSUB_ERROR(ctx, status, "eigen_shift_invert: K - sigma M is singular for sigma = %g "
                "(sigma is an eigenvalue or K has an unconstrained null space): move the shift",
@@ -131,7 +141,7 @@ int csub_eigen_shift_invert(csub_context *ctx, const csub_sparse *K, const csub_
     } else {
       break;
     }
-    status = csub_klu_solve(klu, y, 1);
+    status = csub_factor_solve(fac, y, 1);
     if (status != CSUB_OK) goto done;
   }
   if (info < 0 || info == 3) {
@@ -204,7 +214,7 @@ done:
   free(Mx);
   free(select);
   free(perm);
-  csub_klu_free(&klu);
+  csub_factor_free(&fac);
   csub_sparse_free(&C);
   csub_sparse_free(&Kf);
   csub_sparse_free(&Mf);

@@ -66,6 +66,15 @@ int csub_eigen_buckling(csub_context *ctx, const csub_sparse *A, const csub_spar
                         const csub_index *free_mask, csub_real *load_factors, csub_real *modes,
                         csub_eigen_stats *stats)
 {
+  return csub_eigen_buckling_on(ctx, CSUB_FACTOR_AUTO, A, B, nev, free_mask, load_factors,
+                                modes, stats);
+}
+
+int csub_eigen_buckling_on(csub_context *ctx, csub_factor_backend backend,
+                           const csub_sparse *A, const csub_sparse *B, int nev,
+                        const csub_index *free_mask, csub_real *load_factors, csub_real *modes,
+                        csub_eigen_stats *stats)
+{
   if (A == NULL || B == NULL || load_factors == NULL || nev < 1)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "eigen_buckling: invalid arguments (nev = %d)", nev);
   if (A->nrows != A->ncols || B->nrows != A->nrows || B->ncols != A->ncols)
@@ -85,7 +94,7 @@ int csub_eigen_buckling(csub_context *ctx, const csub_sparse *A, const csub_spar
   int status = CSUB_OK, n_complex = 0;
   a_int iparam[11] = {0}, ipntr[14] = {0};
   csub_sparse *Af = NULL, *Bf = NULL;
-  csub_klu *klu = NULL;
+  csub_factor *fac = NULL;
   double *nr = NULL, *ni = NULL, *z = NULL, *work = NULL, *resid = NULL, *v = NULL;
   double *workd = NULL, *workl = NULL, *workev = NULL, *Ax = NULL, *Bx = NULL;
   a_int *select = NULL;
@@ -93,8 +102,8 @@ int csub_eigen_buckling(csub_context *ctx, const csub_sparse *A, const csub_spar
 
   status = csub_eigen_restrict(ctx, A, free_mask, &Af);
   if (status == CSUB_OK) status = csub_eigen_restrict(ctx, B, free_mask, &Bf);
-  if (status == CSUB_OK) status = csub_klu_create(ctx, Af, &klu);
-  if (status == CSUB_OK) status = csub_klu_factor(klu, Af);
+  if (status == CSUB_OK) status = csub_eigen_factor_create(ctx, backend, Af, &fac);
+  if (status == CSUB_OK) status = csub_factor_factor(fac, Af);
   if (status != CSUB_OK) goto done;
 
   nr = calloc((size_t)m + 1, sizeof *nr);
@@ -111,7 +120,7 @@ int csub_eigen_buckling(csub_context *ctx, const csub_sparse *A, const csub_spar
     if (!work) goto nomem;
     csub_sparse_to_dense(Bf, work, n);
     for (size_t k = 0; k < (size_t)n * n; ++k) work[k] = -work[k];
-    if ((status = csub_klu_solve(klu, work, n)) != CSUB_OK) goto done;
+    if ((status = csub_factor_solve(fac, work, n)) != CSUB_OK) goto done;
     lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', n, work, n, nr, ni, NULL, 1, z, n);
     if (info != 0) {
       status = CSUB_ERROR(ctx, CSUB_ESOLVER, "eigen_buckling: LAPACK dgeev info = %d", (int)info);
@@ -137,7 +146,7 @@ int csub_eigen_buckling(csub_context *ctx, const csub_sparse *A, const csub_spar
       double *x = workd + ipntr[0] - 1, *y = workd + ipntr[1] - 1; /* 1-based */
       csub_sparse_matvec(Bf, x, y);
       for (int i = 0; i < n; ++i) y[i] = -y[i];
-      if ((status = csub_klu_solve(klu, y, 1)) != CSUB_OK) goto done;
+      if ((status = csub_factor_solve(fac, y, 1)) != CSUB_OK) goto done;
     }
     if (info < 0 || info == 3 || info == 1) {
       status = CSUB_ERROR(ctx, info < 0 ? CSUB_ESOLVER : CSUB_ECONV,
@@ -218,7 +227,7 @@ done:
   free(cand);
   free(Ax);
   free(Bx);
-  csub_klu_free(&klu);
+  csub_factor_free(&fac);
   csub_sparse_free(&Af);
   csub_sparse_free(&Bf);
   return status;

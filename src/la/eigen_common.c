@@ -60,3 +60,13 @@ void csub_eigen_scatter(csub_index n, const csub_index *mask, const double *xr, 
   csub_index k = 0;
   for (csub_index i = 0; i < n; ++i) x[i] = (mask == NULL || mask[i]) ? xr[k++] : 0.0;
 }
+
+int csub_eigen_factor_create(csub_context *ctx, csub_factor_backend backend, const csub_sparse *A,
+                             csub_factor **out)
+{
+  csub_factor_options o;
+  csub_factor_options_default(&o);
+  o.backend = backend;
+  o.kind = CSUB_FACTOR_SYMMETRIC_INDEFINITE;
+  return csub_factor_create(ctx, A, &o, out);
+}

@@ -2,7 +2,7 @@
 # The path room: arc-length continuation on KINSOL, stability, critical points (docs/path.md).
 csub_add_room(path
   SOURCES path_create.c path_corrector.c path_tangent.c path_step.c path_locate.c
-          path_checkpoint.c
+          path_checkpoint.c path_linear.c
   DEPENDS csub_core csub_la)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_path.c AND TARGET csub_fe)

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Corrector: KINSOL Newton on [f(z) − λp ; aᵀy − c] = 0 with our KLU as a custom SUNLinearSolver. */
+/* Corrector: KINSOL Newton on [f(z) − λp ; aᵀy − c] = 0 with our bordered solver
+ * (path_linear.c) as a custom SUNLinearSolver. */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -12,10 +13,11 @@
 #include "la/sunls_custom.h"
 
 /* ---------------------------------------------- custom SUNLinearSolver
- * Why our own and not SUNLinSol_KLU: the la room's wrapper is the one KLU path of the
- * project (refactor with fallback, determinant sign, statistics), and the tangent of the
- * converged point reuses the same symbolic analysis; SUNMatrix and csub_sparse share the
- * CSC layout, so setup only wraps the SUNMatrix arrays in a csub_sparse view. */
+ * Why our own and not SUNLinSol_KLU: the path's solver is csub_factor (KLU on B, or
+ * MUMPS' LDLᵀ of K with the border eliminated), and the tangent of the converged point
+ * reuses the same symbolic analysis; SUNMatrix and csub_sparse share the CSC layout, so
+ * setup only wraps the SUNMatrix arrays in a csub_sparse view. kin_jacobian has put K's
+ * values into P->K just before. */
 
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
@@ -24,7 +26,7 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
                       .nnz = P->B->nnz, .colptr = SUNSparseMatrix_IndexPointers(A),
                       .rowind = SUNSparseMatrix_IndexValues(A),
                       .values = SUNSparseMatrix_Data(A)};
-  int rc = csub_klu_factor(P->klu, &view);
+  int rc = path_linear_factor(P, &view, P->a);
   if (rc == CSUB_ESINGULAR) return SUNLS_PACKAGE_FAIL_REC; /* KINSOL gives up: step is cut */
   return rc ? SUNLS_PACKAGE_FAIL_UNREC : SUNLS_SUCCESS;
 }
@@ -35,8 +37,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, real
   (void)tol;
   csub_path *P = S->content;
   memcpy(N_VGetArrayPointer(x), N_VGetArrayPointer(b), (size_t)P->N * sizeof(csub_real));
-  return csub_klu_solve(P->klu, N_VGetArrayPointer(x), 1) ? SUNLS_PACKAGE_FAIL_UNREC
-                                                          : SUNLS_SUCCESS;
+  return path_linear_solve(P, N_VGetArrayPointer(x)) ? SUNLS_PACKAGE_FAIL_UNREC : SUNLS_SUCCESS;
 }
 
 static SUNLinearSolver ls_create(csub_path *P)
@@ -79,7 +80,7 @@ static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vect
   (void)t1;
   (void)t2;
   csub_path *P = data;
-  int rc = P->tangent(P->user, N_VGetArrayPointer(u), P->K);
+  int rc = path_eval_tangent(P, N_VGetArrayPointer(u));
   if (rc) return cb_code(P, rc);
   /* KINSOL calls SUNMatZero(J) before this callback, and SUNMatZero_Sparse zeroes the
    * index arrays too (measured with SUNDIALS 6.4): restore the pattern every time */

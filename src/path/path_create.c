@@ -54,8 +54,7 @@ void csub_path_free(csub_path **pp)
   if (pp == NULL || *pp == NULL) return;
   csub_path *P = *pp;
   path_kinsol_free(P);
-  csub_klu_free(&P->klu);
-  csub_klu_free(&P->kluK);
+  path_linear_free(P);
   csub_sparse_free(&P->K);
   csub_sparse_free(&P->B);
   free(P->mapK);
@@ -85,7 +84,8 @@ void csub_path_free(csub_path **pp)
 }
 
 /* B's pattern: K's entries, the whole last row and column (the border a is dense for
- * arc length; −p may fill any row), and the diagonal. Built and analyzed once. */
+ * arc length; −p may fill any row), and the diagonal. Built once; its solver (or K's)
+ * analyzed once (path_linear_create). */
 static int build_bordered(csub_path *P)
 {
   const csub_index n = P->n, N = P->N;
@@ -113,7 +113,7 @@ static int build_bordered(csub_path *P)
       P->mapK[q] = csub_sparse_find(P->B, K->rowind[q], j);
   for (csub_index j = 0; j < N; j++) P->pos_row[j] = csub_sparse_find(P->B, n, j);
   for (csub_index i = 0; i < n; i++) P->pos_col[i] = csub_sparse_find(P->B, i, n);
-  return csub_klu_create(P->ctx, P->B, &P->klu);
+  return path_linear_create(P);
 }
 
 int csub_path_create(csub_context *ctx, const csub_path_problem *prob,
@@ -160,6 +160,7 @@ int csub_path_create(csub_context *ctx, const csub_path_problem *prob,
   P->user = prob->user;
   P->n_outputs = prob->n_outputs;
   P->n_stress = prob->n_stress;
+  P->symmetric = prob->symmetric != 0;
   P->opt = o;
   const size_t sn = (size_t)n, sN = (size_t)n + 1;
   P->p = malloc(sn * sizeof *P->p);

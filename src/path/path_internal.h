@@ -42,8 +42,22 @@ struct csub_path {
   csub_index *mapK;    /* [nnz K] position in B of each entry of K */
   csub_index *pos_row; /* [N] position of (n, j) in B */
   csub_index *pos_col; /* [n] position of (i, n) in B */
-  csub_klu *klu;       /* on B: symbolic analysis once */
-  csub_klu *kluK;      /* on K for inverse iteration (created on first use) */
+  int symmetric;       /* K(z) symmetric for every z (the problem says so) */
+
+  /* linear algebra (path_linear.c): fac on B, or on K with B solved by bordering */
+  csub_factor *fac;    /* one symbolic analysis for the whole path */
+  csub_factor *facB;   /* KLU on B where K is singular (on_K only), created on first use */
+  csub_factor *facK;   /* K alone for inverse iteration / inertia when fac does not hold it */
+  int on_K;            /* 1: fac is the LDLᵀ of K (MUMPS), B by block elimination */
+  int lin_ok;          /* the last path_linear_factor succeeded */
+  int lin_on_B;        /* ... and fell back to facB */
+  long K_gen;          /* tangent evaluations into P->K (path_eval_tangent) */
+  long lin_gen, facK_gen; /* K_gen of the last factorization of fac, facK */
+  csub_index lin_neg;  /* negative pivots of that factorization of K, −1 unknown */
+  csub_real lin_den;   /* c_λ + cᵀ K⁻¹p of the bordering */
+  csub_real *lin_v;    /* [n] K⁻¹p */
+  csub_real *lin_c;    /* [N] the border row of the factorization */
+  csub_real *lin_b, *lin_r; /* [N] right-hand side and refinement residual */
 
   /* KINSOL corrector */
   SUNContext sun;
@@ -92,13 +106,33 @@ struct csub_path {
 /* path_create.c */
 int path_apply_defaults(csub_context *ctx, const csub_path_options *in, csub_path_options *out);
 
-/* path_corrector.c: KINSOL with the bordered KLU solver */
+/* path_corrector.c: KINSOL with the bordered solver of path_linear.c */
 int path_kinsol_setup(csub_path *P);
 void path_kinsol_free(csub_path *P);
 /* Converge y (in: predictor, out: solution) under the constraint P->a, P->c; cref is
  * the size of the constraint's increment (scales its residual row).
  * Returns CSUB_OK, CSUB_ECONV (recoverable) or a fatal callback code. */
 int path_correct(csub_path *P, csub_real *y, csub_real cref, int *iters);
+
+/* path_linear.c: B x = b for B = [K −p; cᵀ] on the chosen backend */
+int path_linear_create(csub_path *P);
+void path_linear_free(csub_path *P);
+/* K(y) into P->K (the problem's tangent callback), counting the evaluations. */
+int path_eval_tangent(csub_path *P, const csub_real *y);
+/* Factor B (its values; P->K must hold K's) with border row c [N]. CSUB_ESINGULAR if B is. */
+int path_linear_factor(csub_path *P, const csub_sparse *B, const csub_real *c);
+/* x ← B⁻¹ x, x [N]. */
+int path_linear_solve(csub_path *P, csub_real *x);
+/* Sign and ln|det B| of the last factorization. */
+int path_linear_det(const csub_path *P, int *sign, double *log_abs_det);
+/* A factorization of the current P->K (NULL with *rc on failure; *rc = CSUB_ESINGULAR with
+ * the object when K is singular). */
+csub_factor *path_linear_factor_K(csub_path *P, int *rc);
+/* Negative eigenvalues of the current P->K from an LDLᵀ; CSUB_EUNAVAIL without one. */
+int path_linear_inertia(csub_path *P, csub_index *n_neg);
+csub_factor_backend path_linear_backend(const csub_path *P);
+/* Numeric factorizations of B (or K for it) and symbolic analyses of the path's solver. */
+void path_linear_stats(const csub_path *P, long *n_factor, long *n_analyze);
 
 /* path_tangent.c */
 csub_real path_dot(const csub_path *P, const csub_real *u, const csub_real *v);

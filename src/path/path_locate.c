@@ -32,6 +32,55 @@ static void record(csub_path *P, const path_state *s, csub_path_point_type type,
   }
 }
 
+/* Number of unstable directions at the point just reached by path_try (its tangent
+ * factorization), −1 if not countable. */
+static csub_index count_at(csub_path *P, path_state *s)
+{
+  csub_index neg = 0;
+  if (path_linear_inertia(P, &neg) == CSUB_OK) return neg - P->n_stress;
+  if (path_stability(P, s) != CSUB_OK) return -1;
+  return s->n_unstable;
+}
+
+/* A bifurcation seen only by the count (det K keeps its sign: an even number of
+ * eigenvalues crosses zero): bisection on "the count is still that of the step's start".
+ * The crossing of the first eigenvalue is found; two distinct crossings within one step
+ * give the first of them. */
+static int locate_count(csub_path *P, csub_real h_step, csub_real *pa, csub_real *pb)
+{
+  csub_real a = 0, b = h_step;
+  const csub_index n0 = P->cur.n_unstable;
+  path_state_copy(P, &P->lo, &P->cur);
+  path_state_copy(P, &P->hi, &P->trial);
+  const csub_real tol = P->opt.locate_tol * h_step;
+  for (int it = 0; it < 200 && b - a > tol; it++) {
+    const csub_real m = 0.5 * (a + b);
+    int rc = path_try(P, &P->cur, m, &P->loc);
+    if (rc == CSUB_ECONV) break; /* keep the bracket we have */
+    if (rc == CSUB_ESINGULAR) { /* onto the singular point: the root itself */
+      memcpy(P->loc.t, P->cur.t, (size_t)P->N * sizeof *P->loc.t);
+      P->loc.det_sign = 0;
+      P->loc.log_abs_det = -INFINITY;
+      path_state_copy(P, &P->hi, &P->loc);
+      b = m;
+      break;
+    }
+    if (rc) return rc;
+    const csub_index nm = count_at(P, &P->loc);
+    if (nm < 0) break;
+    if (nm == n0) {
+      a = m;
+      path_state_copy(P, &P->lo, &P->loc);
+    } else {
+      b = m;
+      path_state_copy(P, &P->hi, &P->loc);
+    }
+  }
+  *pa = a;
+  *pb = b;
+  return CSUB_OK;
+}
+
 /* Illinois regula falsi on the step parameter h ∈ [0, h_step], each evaluation a
  * corrector solve from the step's start on the same constraint family. Converges
  * superlinearly for the simple roots met here; bisection guards the iterate. */
@@ -41,11 +90,18 @@ int path_locate(csub_path *P, csub_real h_step, int bifurcation)
   csub_real ga = test_value(P, &P->cur, bifurcation);
   csub_real gb = test_value(P, &P->trial, bifurcation);
   csub_real fa = ga, fb = gb; /* Illinois-weighted values */
+  const int by_count = bifurcation && P->cur.det_sign * P->trial.det_sign > 0;
   path_state_copy(P, &P->lo, &P->cur);
   path_state_copy(P, &P->hi, &P->trial);
   const csub_real tol = P->opt.locate_tol * h_step;
   int side = 0;
-  for (int it = 0; it < 200 && b - a > tol && ga != 0 && gb != 0; it++) {
+  if (by_count) {
+    int rc = locate_count(P, h_step, &a, &b);
+    if (rc) return rc;
+    ga = 1; /* deliver hi, the first point with the new count */
+    gb = 0;
+  }
+  for (int it = 0; !by_count && it < 200 && b - a > tol && ga != 0 && gb != 0; it++) {
     csub_real m = b - fb * (b - a) / (fb - fa);
     if (!(m > a + 0.001 * (b - a) && m < b - 0.001 * (b - a))) m = 0.5 * (a + b);
     int rc = path_try(P, &P->cur, m, &P->loc);
@@ -128,7 +184,7 @@ static int null_vector(csub_path *P, const path_state *b, csub_real *phi)
   for (int attempt = 0; attempt < 3; attempt++) {
     const csub_real shift = attempt == 0 ? 0 : 1e-6 * (attempt == 1 ? 1 : 1e3) * P->ds_last;
     for (csub_index i = 0; i < P->N; i++) P->x[i] = b->y[i] + shift * b->t[i];
-    int rc = P->tangent(P->user, P->x, P->K);
+    int rc = path_eval_tangent(P, P->x);
     if (rc) return rc == CSUB_ERECOVERABLE ? CSUB_ECONV : rc;
     csub_real mu = 0;
     rc = path_inverse_iteration(P, 20, &mu);

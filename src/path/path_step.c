@@ -161,7 +161,7 @@ void path_after_point(csub_path *P, csub_path_stop *stop)
 static int start_scales(csub_path *P, const csub_real *z)
 {
   const csub_index n = P->n;
-  int rc = P->tangent(P->user, z, P->K);
+  int rc = path_eval_tangent(P, z);
   if (rc) return CSUB_ERROR(P->ctx, rc, "path: tangent callback failed at the start");
   csub_real dmax = 0;
   for (csub_index i = 0; i < n; i++) {
@@ -295,15 +295,22 @@ int csub_path_step(csub_path *P, csub_path_stop *stop)
   if (rc) return rc;
 
   /* critical points inside the step: a sign change of dλ/ds is a limit point, one of
-   * det K alone a bifurcation (simple eigenvalue crossing zero) */
+   * det K alone a bifurcation (simple eigenvalue crossing zero), a change of the count of
+   * unstable directions without either a bifurcation of even multiplicity */
   const csub_real tl0 = P->cur.t[n], tl1 = P->trial.t[n];
   /* a flat branch (|dλ/ds| at round-off on both sides, e.g. the neutral secondary path
    * of a moderate-rotation strut) changes sign by noise: no limit point there. ψ t_λ is
    * the λ share of the unit tangent (1 on a pure load path). */
   const int lim = !P->opt.no_limit_detection && tl0 * tl1 < 0 &&
                   P->psi * fmax(fabs(tl0), fabs(tl1)) > 1e-7;
+  /* with exact counts, also where the number of unstable directions changes while det K
+   * keeps its sign: an even number of eigenvalues crossing zero in the step (a double
+   * root of a symmetric structure, or two crossings within one step), which the det
+   * sign cannot see */
+  const int count_change = P->cur.n_unstable >= 0 && P->trial.n_unstable >= 0 &&
+                           P->cur.n_unstable != P->trial.n_unstable;
   const int bif = !P->opt.no_bifurcation_detection && !lim &&
-                  P->cur.det_sign * P->trial.det_sign < 0;
+                  (P->cur.det_sign * P->trial.det_sign < 0 || count_change);
   if (lim || bif) {
     rc = path_locate(P, h, bif);
     if (rc) return rc;
@@ -353,10 +360,9 @@ void csub_path_get_result(const csub_path *P, csub_path_result *r)
 {
   if (!P || !r) return;
   *r = P->res;
-  csub_klu_stats ks;
-  csub_klu_get_stats(P->klu, &ks);
-  r->factorizations = ks.n_factor + ks.n_refactor;
-  r->n_analyze = ks.n_analyze;
+  path_linear_stats(P, &r->factorizations, &r->n_analyze);
+  r->backend = path_linear_backend(P);
+  r->inertia = P->on_K;
 }
 
 int csub_path_get_state(const csub_path *P, csub_real *z, csub_real *lambda)

@@ -32,17 +32,17 @@ void path_fill_bordered(csub_path *P, csub_real *values, const csub_real *a)
  * and stays defined where K itself is singular (limit points, neutral branches). */
 int path_tangent_solve(csub_path *P, const csub_real *y, const csub_real *a, path_state *s)
 {
-  int rc = P->tangent(P->user, y, P->K);
+  int rc = path_eval_tangent(P, y);
   if (rc) return rc == CSUB_ERECOVERABLE ? CSUB_ECONV : rc;
   path_fill_bordered(P, P->B->values, a);
-  rc = csub_klu_factor(P->klu, P->B);
+  rc = path_linear_factor(P, P->B, a);
   if (rc) return rc;
   int sB = 0;
   double logB = 0;
-  csub_klu_det_sign(P->klu, &sB, &logB);
+  path_linear_det(P, &sB, &logB);
   memset(P->x, 0, (size_t)P->N * sizeof *P->x);
   P->x[P->n] = 1;
-  rc = csub_klu_solve(P->klu, P->x, 1);
+  rc = path_linear_solve(P, P->x);
   if (rc) return rc;
   for (csub_index i = 0; i < P->N; i++)
     if (!isfinite(P->x[i])) return CSUB_ECONV;
@@ -60,11 +60,7 @@ int path_inverse_iteration(csub_path *P, int max_iter, csub_real *mu)
 {
   const csub_index n = P->n;
   int rc = CSUB_OK;
-  if (!P->kluK) {
-    rc = csub_klu_create(P->ctx, P->K, &P->kluK);
-    if (rc) return rc;
-  }
-  rc = csub_klu_factor(P->kluK, P->K);
+  csub_factor *F = path_linear_factor_K(P, &rc);
   if (rc == CSUB_ESINGULAR) {
     *mu = 0;
     return rc;
@@ -82,7 +78,7 @@ int path_inverse_iteration(csub_path *P, int max_iter, csub_real *mu)
   for (int it = 0; it < max_iter; it++) {
     for (csub_index i = 0; i < n; i++) v[i] = (all || !P->stress[i]) ? x[i] : 0.0;
     memcpy(P->vec2, v, (size_t)n * sizeof *v);
-    rc = csub_klu_solve(P->kluK, P->vec2, 1);
+    rc = csub_factor_solve(F, P->vec2, 1);
     if (rc) return rc;
     csub_real yMx = 0, yMy = 0;
     for (csub_index i = 0; i < n; i++)
@@ -108,7 +104,13 @@ int path_stability(csub_path *P, path_state *s)
   /* P->K holds K(z) of this point (set by path_tangent_solve) */
   s->n_unstable = -1;
   s->eig_min = NAN;
-  if (P->opt.inertia_max_n > 0 && P->n <= P->opt.inertia_max_n) {
+  csub_index n_neg = 0;
+  int rc_in = path_linear_inertia(P, &n_neg);
+  if (rc_in == CSUB_OK) {
+    s->n_unstable = n_neg - P->n_stress;
+  } else if (rc_in != CSUB_EUNAVAIL) {
+    return rc_in;
+  } else if (P->opt.inertia_max_n > 0 && P->n <= P->opt.inertia_max_n) {
     csub_index neg = 0, zero = 0, pos = 0;
     /* ctx NULL: a non-symmetric model simply gets no count, not an error */
     if (csub_sparse_inertia_dense(NULL, P->K, &neg, &zero, &pos) == CSUB_OK)

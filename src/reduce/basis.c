@@ -141,7 +141,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   }
 
   /* constraint modes: A_II x_I = −A_Ib e_b, interfaces held (static condensation) */
-  rc = red_sub_create(ctx, A, keep, &sub);
+  rc = red_sub_create(ctx, A, keep, csub_fe_factorization(fe), &sub);
   if (rc) goto fail;
   rc = red_sub_factor(sub, A);
   if (rc) {
@@ -162,7 +162,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
       if (i >= 0) r[i] = -A->values[k];
     }
   }
-  if (nc > 0 && (rc = csub_klu_solve(sub->klu, rhs, nc))) goto fail;
+  if (nc > 0 && (rc = csub_factor_solve(sub->fac, rhs, nc))) goto fail;
   for (int c = 0; c < nc; c++) {
     csub_real *col = cons + (size_t)N * c;
     for (csub_index i = 0; i < sub->n; i++) col[sub->from_sub[i]] = rhs[(size_t)sub->n * c + i];
@@ -271,7 +271,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
         csub_sparse_matvec(A1, pa, work);
         csub_real *r = rhs;
         for (csub_index i = 0; i < sub->n; i++) r[i] = -work[sub->from_sub[i]];
-        if ((rc = csub_klu_solve(sub->klu, r, 1))) goto fail;
+        if ((rc = csub_factor_solve(sub->fac, r, 1))) goto fail;
         csub_real *z = cand + (size_t)N * (ncand + made);
         memset(z, 0, (size_t)N * sizeof *z);
         for (csub_index i = 0; i < sub->n; i++) z[sub->from_sub[i]] = r[i];

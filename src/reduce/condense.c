@@ -34,7 +34,7 @@ int red_stress_block(csub_context *ctx, csub_fe_model *fe, csub_sparse **A, red_
   if (!*mask) return CSUB_ERROR(ctx, CSUB_ENOMEM, "reduce: stress mask");
   int rc = csub_fe_matrix_create(fe, A);
   if (!rc) rc = csub_fe_linear_matrix(fe, *A);
-  if (!rc) rc = red_sub_create(ctx, *A, *mask, sub);
+  if (!rc) rc = red_sub_create(ctx, *A, *mask, csub_fe_factorization(fe), sub);
   if (!rc) rc = red_sub_factor(*sub, *A);
   if (rc) CSUB_ERROR(ctx, rc, "reduce: stress block of A_lin (%s)", csub_strerror(rc));
   return rc;
@@ -63,7 +63,7 @@ int red_condense_columns(csub_reduced *red, csub_fe_model *fe)
     /* σ rows of A_lin (φ, σ): Bφ − Hσ = 0  ⇒  A_σσ σ = −Bφ */
     csub_sparse_matvec(A, psi, work);
     for (csub_index i = 0; i < sub->n; i++) rhs[i] = -work[sub->from_sub[i]];
-    if ((rc = csub_klu_solve(sub->klu, rhs, 1))) goto done;
+    if ((rc = csub_factor_solve(sub->fac, rhs, 1))) goto done;
     for (csub_index i = 0; i < sub->n; i++) psi[sub->from_sub[i]] = rhs[i];
   }
   rc = CSUB_OK;
@@ -151,7 +151,7 @@ int red_quartic(csub_reduced *red, csub_fe_model *fe)
   for (size_t c0 = 0; c0 < P; c0 += chunk) {
     size_t m = P - c0 < chunk ? P - c0 : chunk;
     for (size_t k = 0; k < (size_t)ns * m; k++) Y[k] = -E[(size_t)ns * c0 + k];
-    if ((rc = csub_klu_solve(sub->klu, Y, (csub_index)m))) goto done;
+    if ((rc = csub_factor_solve(sub->fac, Y, (csub_index)m))) goto done;
     cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)P, (int)m, (int)ns, 1.0, E,
                 (int)ns, Y, (int)ns, 0.0, b + P * c0, (int)P);
   }
@@ -201,7 +201,7 @@ int csub_reduced_expand_condensed(csub_context *ctx, const csub_reduced *red, cs
   /* σ rows of f_int((u, 0)) are ε(u) = Bu + ½Q(u,u); then A_σσ σ = −ε(u) */
   if ((rc = csub_fe_internal_force(fe, z, f))) goto done;
   for (csub_index i = 0; i < sub->n; i++) rhs[i] = -f[sub->from_sub[i]];
-  if ((rc = csub_klu_solve(sub->klu, rhs, 1))) goto done;
+  if ((rc = csub_factor_solve(sub->fac, rhs, 1))) goto done;
   for (csub_index i = 0; i < sub->n; i++) z[sub->from_sub[i]] = rhs[i];
   rc = CSUB_OK;
 done:

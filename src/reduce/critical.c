@@ -55,7 +55,7 @@ int red_critical_modes(csub_context *ctx, csub_fe_model *fe, const csub_index *f
   for (csub_index i = 0; i < N; i++) keep[i] = !fixed[i];
   if ((rc = csub_fe_matrix_create(fe, &K)) || (rc = csub_fe_matrix_create(fe, &M))) goto done;
   if ((rc = csub_fe_tangent(fe, zc, K)) || (rc = csub_fe_mass(fe, M))) goto done;
-  if ((rc = red_sub_create(ctx, K, keep, &sub))) goto done;
+  if ((rc = red_sub_create(ctx, K, keep, csub_fe_factorization(fe), &sub))) goto done;
   const csub_index n = sub->n;
   rc = CSUB_ENOMEM;
   X = malloc((size_t)n * k * sizeof *X);
@@ -97,7 +97,7 @@ int red_critical_modes(csub_context *ctx, csub_fe_model *fe, const csub_index *f
       csub_sparse_matvec(M, zf, mf);
       for (csub_index i = 0; i < n; i++) x[i] = mf[sub->from_sub[i]];
     }
-    if ((rc = csub_klu_solve(sub->klu, X, k))) goto done;
+    if ((rc = csub_factor_solve(sub->fac, X, k))) goto done;
     if (!sub_m_orthonormalize(sub, M, X, k, zf, mf)) {
       rc = CSUB_ERROR(ctx, CSUB_ECONV, "reduce: critical modes: subspace collapsed");
       goto done;

@@ -18,7 +18,7 @@ static int condense(const red_sub *s, const csub_sparse *A, csub_real *x, csub_r
     if (s->keep[i]) x[i] = 0;
   csub_sparse_matvec(A, x, work);
   for (csub_index i = 0; i < s->n; i++) rs[i] = -work[s->from_sub[i]];
-  int rc = csub_klu_solve(s->klu, rs, 1);
+  int rc = csub_factor_solve(s->fac, rs, 1);
   for (csub_index i = 0; i < s->n; i++) x[s->from_sub[i]] = rs[i];
   return rc;
 }
@@ -51,7 +51,7 @@ int csub_reduced_projection_error(csub_context *ctx, const csub_reduced *red, cs
     for (csub_index e = 0; e < csub_fe_n_elements(fe); e++)
       for (int k = 0; k < 64 && csub_fe_stress_index(fe, e, k) >= 0; k++)
         smask[csub_fe_stress_index(fe, e, k)] = 1;
-    if ((rc = red_sub_create(ctx, W, smask, &sub)) || (rc = red_sub_factor(sub, W))) goto done;
+    if ((rc = red_sub_create(ctx, W, smask, csub_fe_factorization(fe), &sub)) || (rc = red_sub_factor(sub, W))) goto done;
     for (int k = 0; k <= n; k++)
       if ((rc = condense(sub, W, V + (size_t)N * k, work, rs))) goto done;
   } else if ((rc = csub_fe_mass(fe, W))) {

@@ -89,11 +89,12 @@ typedef struct red_sub {
   csub_index *from_sub; /* n: full index */
   csub_sparse *A;       /* restricted matrix */
   csub_index *pos;      /* A->nnz: position in the full pattern */
-  csub_klu *klu;
+  csub_factor *fac;     /* symmetric-indefinite: the restricted A_lin, tangents, −H */
 } red_sub;
 
+/** backend: csub_factor's (the fe model's csub_fe_factorization); analysis once. */
 int red_sub_create(csub_context *ctx, const csub_sparse *full, const csub_index *keep,
-                   red_sub **out);
+                   csub_factor_backend backend, red_sub **out);
 void red_sub_free(red_sub **s);
 /** Copy the restricted values of a full matrix (same pattern as at creation) and factor. */
 int red_sub_factor(red_sub *s, const csub_sparse *full);

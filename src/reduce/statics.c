@@ -37,7 +37,7 @@ static int newton(stepper *s, csub_real lambda, csub_real *z)
     }
     if ((rc = csub_fe_tangent(s->fe, z, s->K))) return CSUB_ECONV;
     if ((rc = red_sub_factor(s->sub, s->K))) return CSUB_ECONV;
-    if ((rc = csub_klu_solve(s->sub->klu, s->r, 1))) return rc;
+    if ((rc = csub_factor_solve(s->sub->fac, s->r, 1))) return rc;
     csub_real dmax = 0, zmax = 0;
     for (csub_index i = 0; i < n; i++) {
       csub_index k = s->sub->from_sub[i];
@@ -193,10 +193,12 @@ static int trace_path(stepper *s, csub_real lam_est, csub_real sign, csub_real d
   }
   csub_path_problem pb = {.n = n, .force = path_force, .tangent = path_tangent,
                           .pattern = s->sub->A, .load = load, .n_stress = n_stress,
-                          .stress_mask = mask, .user = &u};
+                          .stress_mask = mask, .user = &u,
+                          .symmetric = 1}; /* dead load: K is the energy's Hessian */
   csub_path_options o = {.step0 = 0.1 * lam_est, .dlambda_max = 0.1 * lam_est,
                          .max_points = 300, .lambda_max = 3 * lam_est, .monitor_dof = monitor,
                          .no_bifurcation_detection = 1, .inertia_max_n = -1,
+                         .factorization = csub_fe_factorization(s->fe),
                          .point_cb = path_point, .point_user = &u};
   if ((rc = csub_path_create(ctx, &pb, &o, &P))) goto done;
   if ((rc = csub_path_start(P, z0, 0.0))) goto done;
@@ -253,11 +255,11 @@ int red_static_states(csub_context *ctx, csub_fe_model *fe, const csub_index *fi
       (rc = csub_fe_matrix_create(fe, &A1)))
     goto done;
   if ((rc = csub_fe_linear_matrix(fe, A))) goto done;
-  if ((rc = red_sub_create(ctx, A, keep, &s.sub))) goto done;
+  if ((rc = red_sub_create(ctx, A, keep, csub_fe_factorization(fe), &s.sub))) goto done;
   /* linear buckling estimate about the linear state z0 = A_lin⁻¹ p (frame clamped) */
   if ((rc = red_sub_factor(s.sub, A))) goto done;
   for (csub_index i = 0; i < s.sub->n; i++) s.r[i] = s.p[s.sub->from_sub[i]];
-  if ((rc = csub_klu_solve(s.sub->klu, s.r, 1))) goto done;
+  if ((rc = csub_factor_solve(s.sub->fac, s.r, 1))) goto done;
   memset(zprev, 0, (size_t)N * sizeof *zprev);
   for (csub_index i = 0; i < s.sub->n; i++) zprev[s.sub->from_sub[i]] = s.r[i];
   if ((rc = csub_fe_cubic_matrix(fe, zprev, A1))) goto done;
@@ -300,7 +302,7 @@ int red_static_states(csub_context *ctx, csub_fe_model *fe, const csub_index *fi
       csub_real *zd = states + (size_t)N * (2 + sg);
       if ((rc = csub_fe_tangent(fe, zc, s.K)) || (rc = red_sub_factor(s.sub, s.K))) goto done;
       for (csub_index i = 0; i < s.sub->n; i++) s.r[i] = s.p[s.sub->from_sub[i]];
-      if ((rc = csub_klu_solve(s.sub->klu, s.r, 1))) goto done;
+      if ((rc = csub_factor_solve(s.sub->fac, s.r, 1))) goto done;
       memset(trial, 0, (size_t)N * sizeof *trial);
       for (csub_index i = 0; i < s.sub->n; i++) trial[s.sub->from_sub[i]] = s.r[i];
       csub_real wc = deflection(&s, zc, pnorm), wt = deflection(&s, trial, pnorm);

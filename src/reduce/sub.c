@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A matrix restricted to a subset of the unknowns (interfaces held, frame clamped),
  * with a position map so its values are refreshed from the full pattern without
- * search or allocation; KLU symbolic analysis done once. */
+ * search or allocation; one symbolic analysis (csub_factor, symmetric-indefinite). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -15,13 +15,13 @@ void red_sub_free(red_sub **s)
   free((*s)->from_sub);
   free((*s)->pos);
   csub_sparse_free(&(*s)->A);
-  csub_klu_free(&(*s)->klu);
+  csub_factor_free(&(*s)->fac);
   free(*s);
   *s = NULL;
 }
 
 int red_sub_create(csub_context *ctx, const csub_sparse *full, const csub_index *keep,
-                   red_sub **out)
+                   csub_factor_backend backend, red_sub **out)
 {
   *out = NULL;
   red_sub *s = calloc(1, sizeof *s);
@@ -54,7 +54,11 @@ int red_sub_create(csub_context *ctx, const csub_sparse *full, const csub_index 
     rc = CSUB_ERROR(ctx, CSUB_EINTERNAL, "reduce: restricted pattern mismatch");
     goto fail;
   }
-  if ((rc = csub_klu_create(ctx, s->A, &s->klu))) goto fail;
+  csub_factor_options o;
+  csub_factor_options_default(&o);
+  o.backend = backend;
+  o.kind = CSUB_FACTOR_SYMMETRIC_INDEFINITE;
+  if ((rc = csub_factor_create(ctx, s->A, &o, &s->fac))) goto fail;
   *out = s;
   return CSUB_OK;
 fail:
@@ -66,5 +70,5 @@ fail:
 int red_sub_factor(red_sub *s, const csub_sparse *full)
 {
   for (csub_index k = 0; k < s->A->nnz; k++) s->A->values[k] = full->values[s->pos[k]];
-  return csub_klu_factor(s->klu, s->A);
+  return csub_factor_factor(s->fac, s->A);
 }

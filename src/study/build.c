@@ -177,6 +177,7 @@ int csub_study_fe_build(csub_context *ctx, const csub_model *model, int isub,
     goto fail;
   }
   if (sub->mass_lumped && (rc = csub_fe_set_mass_kind(s->fe, CSUB_FE_MASS_LUMPED))) goto fail;
+  if ((rc = csub_fe_set_factorization(s->fe, model->solver.factorization))) goto fail;
 
   /* Interfaces first: their nodes become slaves of a reference node. */
   csub_index n_mesh = csub_mesh_n_nodes(s->mesh);

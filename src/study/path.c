@@ -687,7 +687,8 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
   csub_path_problem pb = {.n = r.n, .force = cb_force, .tangent = cb_tangent,
                           .pattern = r.pattern, .load = r.p, .n_stress = cnt.stress,
                           .stress_mask = r.mask, .n_outputs = N_OUT, .output_names = out_names,
-                          .outputs = cb_outputs, .user = &r};
+                          .outputs = cb_outputs, .user = &r,
+                          .symmetric = 1}; /* dead loads: K is the Hessian of the energy */
   if (reduced) { /* the reduced coordinates; outputs from the expanded states */
     pb.n = r.m;
     pb.force = cb_rforce;
@@ -696,6 +697,7 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
     pb.load = r.inner.load;
     pb.n_stress = r.inner.n_stress;
     pb.stress_mask = r.inner.stress_mask;
+    pb.symmetric = 0; /* small and dense: KLU with the dense count (inertia_max_n) */
   }
   csub_path_options po = {
       .step0 = ai * lambda_ref,
@@ -707,6 +709,7 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
       .max_deflection = model->solver.path.max_deflection,
       .load_drop = opts->load_drop < 0 ? 0 : opts->load_drop > 0 ? opts->load_drop : 0.5,
       .eigenvalue = opts->eigenvalue,
+      .factorization = model->solver.factorization,
       .point_cb = cb_point,
       .point_user = &r};
   /* Branch choice (issue #4): the model parameter `path_branch` (1: at the first simple
@@ -900,6 +903,8 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
       csub_json_int(js, "newton_iters", pr.newton_iters);
       csub_json_int(js, "failed_steps", pr.failed_steps);
       csub_json_int(js, "factorizations", pr.factorizations);
+      csub_json_string(js, "factorization", csub_factor_backend_name(pr.backend));
+      csub_json_bool(js, "unstable_count_exact", pr.inertia);
       csub_json_real(js, "time_s", res->time_s);
       snprintf(file, sizeof file, "%s/summary.json", dir);
       jrc = csub_json_write(ctx, js, file);

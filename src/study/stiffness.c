@@ -319,7 +319,8 @@ static int solve_symmetric_km(stiff *st, int *found)
     }
   int nev = st->nm;
   csub_real sigma = st->model->solver.eigen.shift != 0 ? st->model->solver.eigen.shift : -1.0;
-  int rc = csub_eigen_shift_invert(st->ctx, K, st->M, sigma, nev, NULL, st->eval, st->evec, NULL);
+  int rc = csub_eigen_shift_invert_on(st->ctx, st->model->solver.factorization, K, st->M, sigma,
+                                      nev, NULL, st->eval, st->evec, NULL);
   if (rc) return rc;
   for (int i = 0; i < nev; i++) {
     csub_real l = st->eval[i];

@@ -42,6 +42,8 @@ static const bad_case cases[] = {
     {"mass_negative.yaml", "mass_negative.yaml:7:24", "point_masses.m.mass", "must be >= 0, got -55"},
     {"rtol_range.yaml", "rtol_range.yaml:3:9", "solver.rtol", "must lie in (0, 1), got 1.5"},
     {"threads_range.yaml", "threads_range.yaml:3:12", "solver.threads", "must be an int in [1, 64], got 0"},
+    {"factorization_name.yaml", "factorization_name.yaml:3:18", "solver.factorization",
+     "'mumsp' (did you mean 'mumps'?)"},
     {"atol_velocity_negative.yaml", "atol_velocity_negative.yaml:2:18", "solver.atol_velocity",
      "must be >= 0 (0 = atol), got -1"},
     /* files */

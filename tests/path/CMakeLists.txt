@@ -6,3 +6,7 @@ if(TARGET csub_fe)
   csub_add_test(test_path_euler SOURCES test_path_euler.c LIBS csub_path csub_fe LABELS verify
                 TIMEOUT 60)
 endif()
+if(TARGET csub_fe)
+  csub_add_test(test_path_factor SOURCES test_path_factor.c LIBS csub_path csub_fe LABELS unit
+                TIMEOUT 60)
+endif()

@@ -1,0 +1,3 @@
+solver:
+  t_end: 3
+  factorization: mumsp
