@@ -305,6 +305,21 @@ CSUB_API int csub_dyn_checkpoint_read(csub_dyn *dyn, const char *path, csub_real
  */
 CSUB_API int csub_dyn_tangent_eig(csub_dyn *dyn, csub_real *lowest_eig, int *det_sign);
 
+/**
+ * Number of unstable directions of the system's tangent at the output state: the
+ * negative eigenvalues of sym K_t = (K_t + K_tᵀ)/2 (K_t = ∂f/∂q, as in
+ * csub_dyn_tangent_eig) less those at rest (the stress unknowns of the mixed form),
+ * counted by Sylvester's law from the negative pivots of a MUMPS LDLᵀ, exact at any size.
+ * For a full shell system the skew part ω̇ M S drops out, so this counts the negative
+ * eigenvalues of K(q) + ω² S M S, the full-model counterpart of the reduced tangent's
+ * λ_1 < 0 (also defined for a reduced system, on its coordinates). The first call also factors the tangent
+ * at rest; one symbolic analysis per system.
+ * @param n_unstable  receives the count (−1 on failure)
+ * @return CSUB_OK; CSUB_EUNAVAIL (a structurally unsymmetric pattern); CSUB_EINVAL (not
+ *         initialized); CSUB_ENOMEM; CSUB_ESOLVER. The integration state is unchanged.
+ */
+CSUB_API int csub_dyn_tangent_unstable(csub_dyn *dyn, csub_index *n_unstable);
+
 /** Integration counters so far. */
 CSUB_API void csub_dyn_get_stats(const csub_dyn *dyn, csub_dyn_stats *stats);
 

@@ -40,6 +40,13 @@ struct csub_dyn {
   csub_klu *klu_t;
   csub_klu_schur *schur_t;   /* instead of klu_t when the stresses form element blocks */
   int det0;                  /* sign of det at rest (full), 0 = not yet */
+  /* csub_dyn_tangent_unstable (tangent_count.c): LDLᵀ of sym Kq of a full system */
+  csub_sparse *Ks;           /* the kind's pattern; values (Kq + Kqᵀ)/2 */
+  csub_real *Ds;             /* [nnzP] scratch for the jacobian's Dv */
+  csub_index *tmap_s;        /* [nnzP] position of the transposed entry */
+  csub_factor *fac_s;        /* MUMPS, symmetric-indefinite: its inertia */
+  csub_index neg0_s;         /* negative pivots at rest */
+  int have_neg0_s;           /* neg0_s computed */
   int nroots, root_tip, root_tangent; /* IDA root functions and their slots (-1 none) */
   csub_index *diagTL, *diagTR, *diagBR; /* [n] */
   csub_index diagW;

@@ -428,6 +428,10 @@ void csub_dyn_free(csub_dyn **dp)
   free(d->Dt);
   csub_klu_free(&d->klu_t);
   csub_klu_schur_free(&d->schur_t);
+  csub_sparse_free(&d->Ks);
+  free(d->Ds);
+  free(d->tmap_s);
+  csub_factor_free(&d->fac_s);
   free(d->f);
   free(d->fext);
   free(d->Kq);

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The tangent-stability event: a cantilever along the spin axis loses lateral stability when
- * the spin rate reaches its first bending frequency (centrifugal softening), vs Euler–Bernoulli. */
+ * the spin rate reaches its first bending frequency (centrifugal softening), vs Euler–Bernoulli;
+ * the full kind's count of unstable directions (csub_dyn_tangent_unstable) 0 → 1 → 2. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -166,6 +167,8 @@ int main(void)
   if (d) {
     CHECK_OK(csub_dyn_init(d, 0, NULL, NULL));
     double tr = 0, first_neg = -1, first_pos_after = -1, lam = 0;
+    double first_one = -1, first_two = -1; /* the count of unstable directions: 0 → 1 → 2 */
+    int count_parity_ok = 1;
     for (int k = 1; k <= 100; k++) {
       double tout = 0.02 * k;
       CHECK_OK(csub_dyn_advance(d, tout, &tr, NULL));
@@ -173,7 +176,17 @@ int main(void)
       CHECK_OK(csub_dyn_tangent_eig(d, &lam, &sg));
       if (sg < 0 && first_neg < 0) first_neg = tr;
       if (sg > 0 && first_neg > 0 && first_pos_after < 0) first_pos_after = tr;
+      csub_index nu = -1;
+      CHECK_OK(csub_dyn_tangent_unstable(d, &nu));
+      if (nu >= 1 && first_one < 0) first_one = tr;
+      if (nu >= 2 && first_two < 0) first_two = tr;
+      if (nu < 0 || nu > 2 || (nu % 2 ? -1 : 1) != sg) count_parity_ok = 0;
     }
+    printf("test_dyn_tangent: full, %d elements: n_unstable 1 from t = %.2f s, 2 from t = "
+           "%.2f s (det sign +1 again)\n", pass ? 340 : 8, first_one, first_two);
+    /* the count rises at both crossings (the second one restores the det sign) */
+    CHECK(first_one == first_neg && first_two == first_pos_after);
+    CHECK(count_parity_ok); /* (−1)^n_unstable = the det sign at every row */
     csub_dyn_stats st;
     csub_dyn_get_stats(d, &st);
     printf("test_dyn_tangent: full, %d elements: det sign -1 from t = %.2f s (t_1 = %.4f s), "

@@ -1,0 +1,70 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The number of unstable directions of a system's tangent at the output state, by an
+ * LDLᵀ (MUMPS) of its symmetric part (dyn.h csub_dyn_tangent_unstable). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "dyn/dyn_impl.h"
+
+/* The symmetric part's pattern (the kind's, which must be structurally symmetric), the
+ * transpose map and the factorization, once. CSUB_EUNAVAIL for an unsymmetric pattern. */
+static int count_setup(csub_dyn *d)
+{
+  if (d->fac_s) return CSUB_OK;
+  int rc = csub_sparse_create_csc(d->ctx, d->n, d->n, d->Pcol, d->Prow, NULL, &d->Ks);
+  if (rc) return rc;
+  d->Ds = malloc(((size_t)d->nnzP + 1) * sizeof *d->Ds);
+  d->tmap_s = malloc(((size_t)d->nnzP + 1) * sizeof *d->tmap_s);
+  if (!d->Ds || !d->tmap_s) return CSUB_ERROR(d->ctx, CSUB_ENOMEM, "dyn: tangent count");
+  for (csub_index j = 0; j < d->n; j++)
+    for (csub_index q = d->Ks->colptr[j]; q < d->Ks->colptr[j + 1]; q++) {
+      d->tmap_s[q] = csub_sparse_find(d->Ks, j, d->Ks->rowind[q]);
+      if (d->tmap_s[q] < 0) return CSUB_EUNAVAIL;
+    }
+  csub_factor_options o;
+  csub_factor_options_default(&o);
+  o.backend = CSUB_FACTOR_MUMPS; /* the backend that counts, at every size */
+  o.kind = CSUB_FACTOR_SYMMETRIC_INDEFINITE;
+  return csub_factor_create(d->ctx, d->Ks, &o, &d->fac_s);
+}
+
+/* Negative eigenvalues of sym K_q(q, v) in the frame state fr. */
+static int count_at(csub_dyn *d, const csub_dyn_frame_state *fr, const csub_real *q,
+                    const csub_real *v, csub_index *neg)
+{
+  csub_real *K = d->Ks->values;
+  int rc = d->kind->jacobian(d->sub, fr, q, v, 0, K, d->Ds);
+  if (rc) return rc;
+  for (csub_index k = 0; k < d->nnzP; k++) { /* (K + Kᵀ)/2, pairs visited once */
+    const csub_index t = d->tmap_s[k];
+    if (t <= k) continue;
+    const csub_real s = 0.5 * (K[k] + K[t]);
+    K[k] = K[t] = s;
+  }
+  rc = csub_factor_factor(d->fac_s, d->Ks);
+  if (rc && rc != CSUB_ESINGULAR) return rc;
+  return csub_factor_inertia(d->fac_s, neg, NULL, NULL);
+}
+
+int csub_dyn_tangent_unstable(csub_dyn *d, csub_index *n_unstable)
+{
+  if (n_unstable) *n_unstable = -1;
+  if (d == NULL || n_unstable == NULL || !d->initialized) return CSUB_EINVAL;
+  int rc = count_setup(d);
+  if (rc) return rc;
+  if (!d->have_neg0_s) { /* at rest (q = 0, no motion): the stress unknowns' pivots */
+    csub_dyn_frame_state f0;
+    memset(&f0, 0, sizeof f0);
+    memset(d->dq, 0, (size_t)d->ny * sizeof *d->dq);
+    if ((rc = count_at(d, &f0, d->dq, d->dq + d->n, &d->neg0_s))) return rc;
+    d->have_neg0_s = 1;
+  }
+  csub_dyn_frame_state fr;
+  csub_real m[3];
+  if ((rc = csub_dyn_frame_at(d, d->t, &fr, m))) return rc;
+  const csub_real *y = N_VGetArrayPointer(d->y);
+  csub_index neg = 0;
+  if ((rc = count_at(d, &fr, y, y + d->n, &neg))) return rc;
+  *n_unstable = neg - d->neg0_s;
+  return CSUB_OK;
+}
