@@ -128,7 +128,7 @@ int red_pair_stresses(csub_reduced *red, csub_fe_model *fe, const csub_sparse *A
     csub_index k = csub_fe_dof_index(fe, mi->point, mi->dof);
     if (k >= 0) keep[k] = 0;
   }
-  if ((rc = red_sub_create(ctx, A, keep, &isub)) || (rc = red_sub_factor(isub, A))) {
+  if ((rc = red_sub_create(ctx, A, keep, csub_fe_factorization(fe), &isub)) || (rc = red_sub_factor(isub, A))) {
     CSUB_ERROR(ctx, rc, "reduce: the substructure with its interfaces held (pair stresses)");
     goto done;
   }
@@ -147,7 +147,7 @@ int red_pair_stresses(csub_reduced *red, csub_fe_model *fe, const csub_sparse *A
       csub_real *r = rhs + (size_t)isub->n * (ib - ia);
       for (csub_index i = 0; i < isub->n; i++) r[i] = -w[isub->from_sub[i]];
     }
-    if ((rc = csub_klu_solve(isub->klu, rhs, nb))) goto done;
+    if ((rc = csub_factor_solve(isub->fac, rhs, nb))) goto done;
     /* weighted: w_a w_b, and √2 off the diagonal (the pairs are the packed entries of a
      * symmetric tensor, so the Frobenius inner product is the Euclidean one of these) */
     for (int ib = ia; ib < nc; ib++) {
