@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Runs python/examples/ on their small default meshes (ctest test_python_examples) in a
-temporary folder and checks what they claim: the figures are PNG files, model 2's
+temporary folder, with coarser sweep tolerances (0.05) and two tip masses (70, 85 kg:
+thresholds inside the initial bracket) to keep CI short, and checks what they claim: the figures are PNG files, model 2's
 maneuver follows the full model's (the seed's Fig. 8: within 2 % of the peak; measured
 -0.10 % on 8 x 10, -0.45 % on 20 x 40 in the README), the sweep's critical value lies in
 its bracket, and a heavier tip mass lowers the critical acceleration scale (the inertia
@@ -33,7 +34,7 @@ def main():
 
     with tempfile.TemporaryDirectory(prefix="corosub-examples-") as tmp:
         os.chdir(tmp)
-        r = tube_study.main(["--out", "tube"])
+        r = tube_study.main(["--out", "tube", "--sweep-tol", "0.05"])
         for fig in ("modes.png", "path.png", "maneuver.png", "sweep.png"):
             check(png(os.path.join("tube", fig)), f"tube_study {fig}")
         f = r["frequencies_hz"]
@@ -42,7 +43,7 @@ def main():
         check(rel < 0.02, f"tube_study model 2 peak within 2 % of full ({100 * rel:.2f} %)")
         lo, hi = r["bracket"]
         check(lo < r["critical"] <= hi, "tube_study critical value in its bracket")
-        rows = tip_mass_study.main(["--out", "tip"])
+        rows = tip_mass_study.main(["--out", "tip", "--masses", "70", "85"])
         check(png(os.path.join("tip", "critical_accel_scale.png")), "tip_mass_study figure")
         crit = [row[1] for row in rows]
         check(all(a > b for a, b in zip(crit, crit[1:])),
