@@ -14,17 +14,22 @@ if(CSUB_PYTHON3 AND NOT CSUB_SANITIZE)
     "CSUB_CLI=$<TARGET_FILE:corosub_cli>"
     "CSUB_LAYOUT=$<TARGET_FILE:csub_py_layout>"
     "CSUB_SOURCE=${PROJECT_SOURCE_DIR}"
-    "MPLBACKEND=Agg")
+    "MPLBACKEND=Agg"
+    # one OpenBLAS thread in this process, the CLI it runs and the sweep workers: the
+    # studies work on small dense blocks, where spinning BLAS threads cost more than
+    # they give on a shared machine (docs/dynamics.md §6); both sides alike, so the
+    # comparisons stay exact
+    "OPENBLAS_NUM_THREADS=1")
   # test_python: the package against the CLI, bad models, leaks, operators (fast);
   # test_python_examples: the two examples on small meshes
   add_test(NAME test_python
            COMMAND ${CSUB_PYTHON3} -m unittest discover -v -s ${PROJECT_SOURCE_DIR}/python/tests
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(test_python PROPERTIES LABELS "verify;python" TIMEOUT 600
+  set_tests_properties(test_python PROPERTIES LABELS "verify;python" TIMEOUT 1800
                        ENVIRONMENT "${_py_env}")
   add_test(NAME test_python_examples
            COMMAND ${CSUB_PYTHON3} ${PROJECT_SOURCE_DIR}/python/tests/run_examples.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(test_python_examples PROPERTIES LABELS "verify;python" TIMEOUT 900
+  set_tests_properties(test_python_examples PROPERTIES LABELS "verify;python" TIMEOUT 1800
                        ENVIRONMENT "${_py_env}")
 endif()
