@@ -5,6 +5,7 @@ tests/python/layout.c prints the C layouts and the tests compare them)."""
 import ctypes
 import ctypes.util
 import os
+import subprocess
 
 c_real = ctypes.c_double
 c_index = ctypes.c_int64
@@ -23,7 +24,15 @@ def _candidates():
     # a source checkout: python/corosub/ next to build/ (scripts/common.sh builds there)
     build = os.environ.get("CSUB_BUILD") or os.path.join(_HERE, "..", "..", "build")
     yield os.path.join(build, "libcorosub.so")
-    # an installed library (cmake --install: lib dir on the loader's path)
+    # an installed library: its pkg-config file (cmake --install --prefix P, with
+    # PKG_CONFIG_PATH=P/lib/pkgconfig), else the loader's path
+    try:
+        libdir = subprocess.run(["pkg-config", "--variable=libdir", "corosub"],
+                                capture_output=True, text=True, timeout=10).stdout.strip()
+        if libdir:
+            yield os.path.join(libdir, "libcorosub.so")
+    except (OSError, subprocess.SubprocessError):
+        pass
     found = ctypes.util.find_library("corosub")
     if found:
         yield found
