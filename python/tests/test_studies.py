@@ -122,6 +122,15 @@ class TestStudies(InTempDir):
         np.testing.assert_allclose(r.samples[0]["freq_hz"][0], r.table["f01_hz"][0],
                                    rtol=1e-9)
 
+    def test_accuracy(self):
+        # the work-precision benchmark on the short spin-up beam (1.5 s of CPU)
+        model = os.path.join(SOURCE, "tests", "sweep", "spinup-short.yaml")
+        cli("accuracy", model, self.out("cli-accuracy"))
+        r = corosub.Model(model).accuracy(out=self.out("py-accuracy"))
+        self.assertSameResults(self.out("cli-accuracy"), r)
+        self.assertEqual(sorted(set(r.table["method"].tolist())), ["genalpha", "ida"])
+        self.assertGreater(len(r.reference["time_s"]), 10)
+
 
 def tearDownModule():
     from common import report_round_off
