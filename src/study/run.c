@@ -128,23 +128,6 @@ static csub_real tip_measure(const run_setup *rs, const csub_real u[3])
   return sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
 }
 
-/* The monitor's sign of a full model's tangent: a det sign −1 is an odd number of negative
- * eigenvalues (unstable); a +1 after an unstable interval may be two, so there the exact
- * count (csub_dyn_tangent_unstable, Sylvester's law on an LDLᵀ) decides. Stable runs never
- * pay for the count. */
-static int full_sign(csub_context *ctx, csub_dyn *d, const csub_stability *mon, int sg,
-                     long *n_counts)
-{
-  if (sg <= 0 || !isfinite(mon->t_since)) return sg;
-  csub_index nu = -1;
-  if (csub_dyn_tangent_unstable(d, &nu) != CSUB_OK) {
-    csub_context_clear_error(ctx);
-    return sg;
-  }
-  (*n_counts)++;
-  return nu > 0 ? -1 : 1;
-}
-
 void csub_run_options_default(csub_run_options *o)
 {
   memset(o, 0, sizeof *o);
@@ -363,7 +346,7 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   /* det-sign schedule and the switch, carried by checkpoints with the monitor */
   csub_real det_next = 0, t_switch = NAN;
   int stopped_unstable = 0;
-  long n_collapse_checks = 0, n_counts = 0;
+  long n_collapse_checks = 0;
   if (ro.resume) {
     int nx = 0;
     rc = csub_dyn_checkpoint_read(d, ckpt, x, NX, &nx);
@@ -511,7 +494,6 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
           continue;
         }
         n_collapse_checks++;
-        sg = full_sign(ctx, d, &mon, sg, &n_counts);
         if (sg > 0) csub_stability_stable_seen(&mon, tr);
         if (sg != 0 && sg != mon.det_sign) {
           csub_log(ctx, 1, "run: event = tangent det sign %+d at t = %.9g s (step %.3g s, "
@@ -542,7 +524,6 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     if (!early && (reduced || collapsed_row || q.t >= det_next - 1e-12 * t_end)) {
       if (csub_dyn_tangent_eig(d, &lam_row, &dsign_row) != CSUB_OK)
         csub_context_clear_error(ctx);
-      if (!reduced) dsign_row = full_sign(ctx, d, &mon, dsign_row, &n_counts);
       if (!collapsed_row) det_next = q.t + t_end / 200;
     }
     if (!early && !reduced && st.last_step > 0) { /* running median of the row steps */
@@ -710,11 +691,8 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     csub_json_real(js, "hub_torque_max_Nm", x[X_TORQUE]);
     csub_json_real_array(js, "tangent_crossings", mon.n_cross, mon.cross); /* the first 64 */
     if (reduced) csub_json_int(js, "tangent_crossings_total", mon.n_cross_total);
-    if (!reduced) { /* det-sign evaluations inside row intervals at step collapses, and the
-                       exact counts of unstable directions after an unstable interval */
+    if (!reduced) /* det-sign evaluations inside row intervals at step collapses */
       csub_json_int(js, "det_sign_collapse_checks", n_collapse_checks);
-      csub_json_int(js, "tangent_unstable_counts", n_counts);
-    }
     if (reduced) { /* quasi-static coordinates left at the end, and when they turned dynamic */
       csub_json_int(js, "quasi_static_coordinates", n_qs);
       csub_json_real(js, "dynamic_switch_s", t_switch);

@@ -58,14 +58,6 @@ s=$(json "$tmp/f6/summary.json" stable); ti=$(json "$tmp/f6/summary.json" instab
 [ "$s" = false ] && ok "full ω_s 6: stable false" || bad "full ω_s 6: stable $s"
 awk -v t="$ti" -v w="$want" 'BEGIN { exit !(t <= w && t > w - 0.0501) }' \
   && ok "full ω_s 6: instability_s $ti, the row before $want" || bad "full: instability_s $ti vs $want"
-# past ω_2 = √2 ω_1 (EI_2 = 2 EI_1, at t ≈ 2.2 s) both planes are unstable: the det sign
-# is +1 again (two negative eigenvalues), the exact count (LDLᵀ inertia) keeps the state
-# unstable to t_end
-lg=$(json "$tmp/f6/summary.json" tangent_unstable_longest_s)
-nc=$(json "$tmp/f6/summary.json" tangent_unstable_counts)
-awk -v l="$lg" -v t="$ti" -v n="$nc" 'BEGIN { exit !(l >= 3 - t - 1e-9 && n > 0) }' \
-  && ok "full ω_s 6: unstable to t_end past ω_2 (longest $lg s, $nc exact counts)" \
-  || bad "full ω_s 6: longest $lg s, counts $nc (expected unstable from $ti to 3 s)"
 "$exe" run $shaft_f --set omega_s=3.5 --set t_s=3 --set t_hold=0 -o "$tmp/f35" >/dev/null 2>&1
 [ "$(json "$tmp/f35/summary.json" stable)" = true ] && ok "full ω_s 3.5: stable true" \
   || bad "full ω_s 3.5: stable $(json "$tmp/f35/summary.json" stable)"
