@@ -134,7 +134,9 @@ class RunOptions(ctypes.Structure):  # csub_run_options (dyn.h; sig_atomic_t is 
                 ("checkpoint_rows", ctypes.c_long),
                 ("interrupt", ctypes.POINTER(ctypes.c_int)), ("dcj_lsetup", c_real),
                 ("threads", ctypes.c_int), ("stop_on_instability", ctypes.c_int),
-                ("instability_dwell", c_real)]
+                ("instability_dwell", c_real), ("stability", ctypes.c_int),
+                ("keep_error_test", ctypes.c_int), ("post_critical_damping", c_real),
+                ("stability_bound", c_real)]
 
 
 class SweepOptions(ctypes.Structure):  # csub_sweep_options (study.h)

@@ -270,7 +270,7 @@ class Model(_lib.Owner):
         return R.PathResult(d, points)
 
     def run(self, out=None, progress=None, resume=False, stop_time=0.0, checkpoint_wall=60.0,
-            checkpoint_rows=0, stop_on_instability=False, instability_dwell=0.0, threads=0):
+            checkpoint_rows=0, stop_on_instability=False, instability_dwell=None, threads=0):
         """`corosub run`: the maneuver with IDA (full or reduced: reduction=model1/model2
         uses the cached basis). Options as csub_run_options (the CLI's --set run.NAME).
         Ctrl-C writes a checkpoint at the next output row and raises corosub.Interrupted
@@ -284,7 +284,8 @@ class Model(_lib.Owner):
         o.resume, o.stop_time = int(resume), float(stop_time)
         o.checkpoint_wall, o.checkpoint_rows = float(checkpoint_wall), int(checkpoint_rows)
         o.stop_on_instability = int(stop_on_instability)
-        o.instability_dwell = float(instability_dwell)
+        if instability_dwell is not None:  # else the library's default (1 ms)
+            o.instability_dwell = float(instability_dwell)
         if threads:
             o.threads = int(threads)
         o.interrupt = ctypes.pointer(flag)
@@ -370,6 +371,8 @@ class Model(_lib.Owner):
                 raise errors.InputError(errors.EINPUT, "invalid input",
                                         "dwell applies to criterion='tangent' only", "sweep")
             o.bound = float(dwell)
+        elif criterion == "tangent" and bound == 0.0:
+            o.bound = 0.001  # the CLI's and the run's default dwell (CSUB_RUN_DWELL_DEFAULT)
         self._validate()
         d = self._dir(out, "sweep")
         sets = (ctypes.c_char_p * max(1, len(self.sets)))(*[s.encode() for s in self.sets])

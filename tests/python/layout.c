@@ -61,7 +61,9 @@ int main(void)
   F(csub_run_options, checkpoint_wall); F(csub_run_options, checkpoint_rows);
   F(csub_run_options, interrupt); F(csub_run_options, dcj_lsetup);
   F(csub_run_options, threads); F(csub_run_options, stop_on_instability);
-  F(csub_run_options, instability_dwell);
+  F(csub_run_options, instability_dwell); F(csub_run_options, stability);
+  F(csub_run_options, keep_error_test); F(csub_run_options, post_critical_damping);
+  F(csub_run_options, stability_bound);
   S(csub_sweep_options);
   F(csub_sweep_options, param); F(csub_sweep_options, lo); F(csub_sweep_options, hi);
   F(csub_sweep_options, tol); F(csub_sweep_options, criterion); F(csub_sweep_options, bound);
