@@ -8,7 +8,8 @@ CSUB_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 CSUB_BUILD=${CSUB_BUILD:-$CSUB_ROOT/build}
 CSUB_PACKAGES=(build-essential cmake pkg-config libsundials-dev libsuitesparse-dev
                liblapacke-dev libopenblas-dev libgsl-dev libarpack2-dev libfyaml-dev
-               gnuplot-nox libopenmpi-dev openmpi-bin libmumps-seq-dev)
+               gnuplot-nox libopenmpi-dev openmpi-bin libmumps-seq-dev
+               python3-vtk9 python3-numpy)
 
 csub_missing_packages() {
   local missing=()

@@ -300,12 +300,19 @@ typedef struct csub_vtu_field {
   const csub_real *data;  /**< n_nodes (or n_elements) x n_components, row per node/cell */
 } csub_vtu_field;
 
+/** One value of a VTU file's FieldData (the whole dataset's: time, load factor, ...). */
+typedef struct csub_vtu_value {
+  const char *name;       /**< e.g. "TimeValue" (ParaView's time), "load_factor" */
+  csub_real value;
+} csub_vtu_value;
+
 /**
  * Write the mesh as a ParaView XML UnstructuredGrid (.vtu, ASCII), atomically
  * (a temporary file in the same folder, renamed onto path when complete).
- * @param displacement  NULL, or n_nodes x 3 displacements [m]: the points are
- *                      then written at x + u and u is added as point field
- *                      "displacement"
+ * The points are the undeformed mesh (ParaView's Warp By Vector on
+ * "displacement" shows the deformed one).
+ * @param displacement  NULL, or n_nodes x 3 displacements [m], written as the
+ *                      point field "displacement"
  * @param n_point_fields, point_fields  per-node fields
  * @param n_cell_fields, cell_fields    per-element fields
  * A node set or element set is not written (use fields).
@@ -319,6 +326,16 @@ CSUB_API int csub_vtu_write(csub_context *ctx, const char *path, const csub_mesh
                             const csub_real *displacement, int n_point_fields,
                             const csub_vtu_field *point_fields, int n_cell_fields,
                             const csub_vtu_field *cell_fields);
+/**
+ * csub_vtu_write with n_values FieldData values (one number each, for the whole
+ * dataset: e.g. TimeValue, load_factor, frequency_hz, mode). Same returns; a
+ * NULL or empty name or a non-finite value is CSUB_EINVAL / CSUB_EINPUT.
+ */
+CSUB_API int csub_vtu_write_ex(csub_context *ctx, const char *path, const csub_mesh *mesh,
+                               const csub_real *displacement, int n_point_fields,
+                               const csub_vtu_field *point_fields, int n_cell_fields,
+                               const csub_vtu_field *cell_fields, int n_values,
+                               const csub_vtu_value *values);
 
 /**
  * A ParaView time series (.pvd). Every csub_pvd_add rewrites the whole small

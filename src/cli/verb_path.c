@@ -22,6 +22,17 @@ static void print_summary(const csub_study_path_result *rp)
            r.bifurcation_deflection[i]);
   printf("path: max_ovalization = %.4g, x_m = %.4g\n", r.max_ovalization,
          r.max_ovalization_x);
+  /* the critical points as a table (CalculiX .dat style) */
+  printf("\n     C R I T I C A L   P O I N T S   O F   T H E   P A T H\n\n"
+         "  %-14s %16s %16s\n\n", "kind", "load_N", "tip_m");
+  for (int i = 0; i < r.n_limit; i++)
+    printf("  %-14s %16.6g %16.6g\n", r.limit_is_max[i] ? "limit_max" : "limit_min",
+           r.limit_load[i], r.limit_deflection[i]);
+  for (int i = 0; i < r.n_bifurcation; i++)
+    printf("  %-14s %16.6g %16.6g\n", "bifurcation", r.bifurcation_load[i],
+           r.bifurcation_deflection[i]);
+  if (r.n_limit + r.n_bifurcation == 0) printf("  (none up to the end of the path)\n");
+  printf("\n");
   printf("path: newton_iters = %ld\npath: time_s = %.2f\n", r.newton_iters, r.time_s);
 }
 

@@ -14,7 +14,8 @@ const cli_verb cli_verbs[] = {
     {"check", "validate a model and print its size",
      "Reads MODEL (with its includes and --set overrides), builds its meshes and\n"
      "prints elements, nodes and unknowns by kind. Exit 0 for a valid model, 2 with\n"
-     "file:line:col: field: message for an invalid one. Writes nothing.\n",
+     "file:line:col: field: message for an invalid one. Writes nothing. With -v also\n"
+     "the node sets of every mesh (Gmsh physical groups) and their sizes.\n",
      NULL, cli_verb_check},
     {"modes", "natural frequencies and mode shapes",
      "Lowest natural frequencies of each substructure (ARPACK shift-invert with KLU).\n"

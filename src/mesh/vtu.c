@@ -47,6 +47,16 @@ int csub_vtu_write(csub_context *ctx, const char *path, const csub_mesh *mesh,
                    const csub_vtu_field *point_fields, int n_cell_fields,
                    const csub_vtu_field *cell_fields)
 {
+  return csub_vtu_write_ex(ctx, path, mesh, displacement, n_point_fields, point_fields,
+                           n_cell_fields, cell_fields, 0, NULL);
+}
+
+int csub_vtu_write_ex(csub_context *ctx, const char *path, const csub_mesh *mesh,
+                      const csub_real *displacement, int n_point_fields,
+                      const csub_vtu_field *point_fields, int n_cell_fields,
+                      const csub_vtu_field *cell_fields, int n_values,
+                      const csub_vtu_value *values)
+{
   if (path == NULL || mesh == NULL)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "vtu: NULL path or mesh");
   if (n_point_fields < 0 || n_cell_fields < 0 || (n_point_fields > 0 && point_fields == NULL) ||
@@ -64,10 +74,30 @@ int csub_vtu_write(csub_context *ctx, const char *path, const csub_mesh *mesh,
     if ((status = check_field(ctx, "cell", &cell_fields[i], mesh->n_elements))) return status;
 
   csub_atomic_file af;
+  if (n_values < 0 || (n_values > 0 && values == NULL))
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "vtu: bad field-data count or NULL values");
+  for (int i = 0; i < n_values; i++) {
+    if (values[i].name == NULL || values[i].name[0] == '\0')
+      return CSUB_ERROR(ctx, CSUB_EINVAL, "vtu: field-data value %d has no name", i);
+    if (!isfinite(values[i].value))
+      return CSUB_ERROR(ctx, CSUB_EINPUT, "vtu: field-data value '%s' is not finite",
+                        values[i].name);
+  }
+
   if ((status = csub_atomic_file_open(ctx, path, &af))) return status;
   FILE *out = af.f;
   fputs("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
         "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n", out);
+  if (n_values > 0) {
+    fputs("    <FieldData>\n", out);
+    for (int i = 0; i < n_values; i++) {
+      fputs("      <DataArray type=\"Float64\" Name=\"", out);
+      csub_xml_escape(out, values[i].name);
+      fprintf(out, "\" NumberOfTuples=\"1\" format=\"ascii\">\n        " VTU_REAL_FMT
+              "\n      </DataArray>\n", values[i].value);
+    }
+    fputs("    </FieldData>\n", out);
+  }
   fprintf(out, "    <Piece NumberOfPoints=\"%lld\" NumberOfCells=\"%lld\">\n",
           (long long)mesh->n_nodes, (long long)mesh->n_elements);
   if (displacement || n_point_fields > 0) {
@@ -85,14 +115,14 @@ int csub_vtu_write(csub_context *ctx, const char *path, const csub_mesh *mesh,
                   mesh->n_elements);
     fputs("      </CellData>\n", out);
   }
-  /* Points at the current configuration x + u, so ParaView shows the motion directly. */
+  /* Points at the undeformed position: ParaView's Warp By Vector on "displacement" gives
+   * the deformed shape (points at x + u would have it apply u twice). */
   fputs("      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
         "format=\"ascii\">\n", out);
   for (csub_index v = 0; v < mesh->n_nodes; v++) {
     const csub_real *x = mesh->xyz + 3 * v;
-    const csub_real *u = displacement ? displacement + 3 * v : NULL;
-    fprintf(out, "          " VTU_REAL_FMT " " VTU_REAL_FMT " " VTU_REAL_FMT "\n",
-            x[0] + (u ? u[0] : 0), x[1] + (u ? u[1] : 0), x[2] + (u ? u[2] : 0));
+    fprintf(out, "          " VTU_REAL_FMT " " VTU_REAL_FMT " " VTU_REAL_FMT "\n", x[0], x[1],
+            x[2]);
   }
   fputs("        </DataArray>\n      </Points>\n      <Cells>\n"
         "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n", out);

@@ -22,10 +22,12 @@ int csub_study_shape_to_nodes(const csub_study_fe *s, const csub_real *shape, cs
   return CSUB_OK;
 }
 
-/* Write shapes (n_unknowns x n) as <prefix>_<k>.vtu, scaled so the largest
- * nodal displacement is 10 % of the mesh size (a picture, not a result). */
+/* Write shapes (n_unknowns x n) as <prefix>_<k>.vtu, scaled so the largest nodal
+ * displacement is 10 % of the structure's smallest dimension (a picture, not a result:
+ * the scale is in the file's FieldData), and their collection <prefix>.pvd. */
 int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const char *dir,
-                            const char *prefix, int n, const csub_real *shapes)
+                            const char *prefix, int n, const csub_real *shapes,
+                            const char *value_name, const csub_real *values)
 {
   csub_index nu = csub_fe_n_unknowns(s->fe), nn = csub_mesh_n_nodes(s->mesh);
   csub_real *work6 = malloc((size_t)csub_fe_n_points(s->fe) * 6 * sizeof *work6);
@@ -33,8 +35,11 @@ int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const cha
   int rc = (work6 && u3) ? CSUB_OK : CSUB_ENOMEM;
   csub_real lo[3], hi[3];
   csub_mesh_bounding_box(s->mesh, lo, hi);
-  csub_real size = 0;
-  for (int k = 0; k < 3; k++) size = hi[k] - lo[k] > size ? hi[k] - lo[k] : size;
+  /* the smallest extent that is not zero (a flat plate has none across it) */
+  csub_real size = 0, big = 0;
+  for (int k = 0; k < 3; k++) big = hi[k] - lo[k] > big ? hi[k] - lo[k] : big;
+  for (int k = 0; k < 3; k++)
+    if (hi[k] - lo[k] > 1e-9 * big && (size == 0 || hi[k] - lo[k] < size)) size = hi[k] - lo[k];
   for (int m = 0; m < n && rc == CSUB_OK; m++) {
     rc = csub_study_shape_to_nodes(s, shapes + (size_t)m * nu, work6, u3);
     if (rc) break;
@@ -44,7 +49,14 @@ int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const cha
     for (csub_index i = 0; i < 3 * nn; i++) u3[i] *= scale;
     char path[4200];
     snprintf(path, sizeof path, "%s/%s_%02d.vtu", dir, prefix, m + 1);
-    rc = csub_vtu_write(ctx, path, s->mesh, u3, 0, NULL, 0, NULL);
+    csub_vtu_value fd[4] = {{"mode", m + 1}, {value_name, values[m]}, {"shape_scale", scale},
+                            {"max_displacement_m", amax * scale}};
+    rc = csub_vtu_write_ex(ctx, path, s->mesh, u3, 0, NULL, 0, NULL, 4, fd);
+  }
+  if (rc == CSUB_OK) {
+    char pvd[64];
+    snprintf(pvd, sizeof pvd, "%s.pvd", prefix);
+    rc = csub_study_vtu_series(ctx, dir, prefix, pvd);
   }
   free(work6);
   free(u3);
@@ -135,7 +147,8 @@ int csub_study_modes(csub_context *ctx, const csub_model *model, const char *dir
       rc = csub_table_end_row(table);
       all[n_all++] = freq[m];
     }
-    if (rc == CSUB_OK) rc = csub_study_write_shapes(ctx, s, dir, "mode", n < 6 ? n : 6, shapes);
+    if (rc == CSUB_OK) rc = csub_study_write_shapes(ctx, s, dir, "mode", n < 6 ? n : 6, shapes,
+                                                       "frequency_hz", freq);
     free(freq); freq = NULL;
     free(shapes); shapes = NULL;
     csub_study_fe_free(&s);

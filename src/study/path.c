@@ -290,14 +290,20 @@ int csub_study_path_state_read(csub_context *ctx, const char *file, csub_index n
   return rc;
 }
 
-static int write_vtu(ps_run *r, long step, const csub_real *z)
+/* state_<point>.vtu (FieldData: point, load factor, load, tip deflection) and path.pvd
+ * of every state in the folder, the point number as its time. */
+static int write_vtu(ps_run *r, long step, const csub_real *z, csub_real lambda, csub_real load,
+                     csub_real deflection)
 {
   if (r->dir == NULL || r->vtu_every < 0) return CSUB_OK;
   int rc = csub_study_shape_to_nodes(r->s, z, r->u6, r->u3);
   if (rc) return rc;
   char path[4200];
   snprintf(path, sizeof path, "%s/state_%04ld.vtu", r->dir, step);
-  return csub_vtu_write(r->ctx, path, r->s->mesh, r->u3, 0, NULL, 0, NULL);
+  csub_vtu_value fd[4] = {{"point", (csub_real)step}, {"load_factor", lambda},
+                          {"load_N", load}, {"tip_deflection_m", deflection}};
+  rc = csub_vtu_write_ex(r->ctx, path, r->s->mesh, r->u3, 0, NULL, 0, NULL, 4, fd);
+  return rc ? rc : csub_study_vtu_series(r->ctx, r->dir, "state", "path.pvd");
 }
 
 /* C = the first limit maximum of branch 0; D = the first later point with
@@ -473,7 +479,7 @@ static int cb_point(void *user, const csub_path_point *pt_in)
   int critical = pt->type == CSUB_PATH_LIMIT_MAX || pt->type == CSUB_PATH_LIMIT_MIN ||
                  pt->type == CSUB_PATH_BIFURCATION;
   if (rc == CSUB_OK && (critical || (r->vtu_every > 0 && pt->step % r->vtu_every == 0)))
-    rc = write_vtu(r, pt->step, pt->z);
+    rc = write_vtu(r, pt->step, pt->z, pt->lambda, smp.load, smp.deflection);
   if (rc == CSUB_OK) rc = capture_states(r, pt, smp.deflection);
   r->last_step = pt->step;
   r->last_lambda = pt->lambda;

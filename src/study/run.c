@@ -116,7 +116,8 @@ static int write_vtu(csub_context *ctx, const csub_study_fe *s, const csub_real 
   snprintf(rel, sizeof rel, "vtu/state_%05d.vtu", k);
   snprintf(path, sizeof path, "%s/%s", dir, rel);
   csub_vtu_field f = {"deformation_in_frame_m", 3, def};
-  rc = csub_vtu_write(ctx, path, s->mesh, disp, 1, &f, 0, NULL);
+  csub_vtu_value fd[2] = {{"TimeValue", t}, {"hub_angle_rad", psi}};
+  rc = csub_vtu_write_ex(ctx, path, s->mesh, disp, 1, &f, 0, NULL, 2, fd);
   if (rc == CSUB_OK) rc = csub_pvd_add(ctx, pvd, t, rel);
   return rc;
 }

@@ -170,7 +170,8 @@ static int vtu_snapshot(csub_context *ctx, const char *dir, const csub_rigid *sy
   snprintf(rel, sizeof rel, "vtu/%s_%05d.vtu", v->stem, k);
   snprintf(path, sizeof path, "%s/%s", dir, rel);
   csub_vtu_field f = {"deformation_in_frame_m", 3, v->def};
-  rc = csub_vtu_write(ctx, path, sf->mesh, v->disp, 1, &f, 0, NULL);
+  csub_vtu_value fd[1] = {{"TimeValue", t}};
+  rc = csub_vtu_write_ex(ctx, path, sf->mesh, v->disp, 1, &f, 0, NULL, 1, fd);
   if (rc == CSUB_OK) rc = csub_pvd_add(ctx, v->pvd, t, rel);
   return rc;
 }

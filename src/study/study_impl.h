@@ -17,9 +17,16 @@ void csub_study_dyn_options(const csub_model *m, csub_dyn_options *o);
 /** Unknown-vector shape -> mesh-node displacements (n_nodes x 3); work6 holds n_points x 6. */
 int csub_study_shape_to_nodes(const csub_study_fe *s, const csub_real *shape, csub_real *work6,
                               csub_real *u3);
-/** Write n shapes (columns of n_unknowns) as <dir>/<prefix>_<k>.vtu, scaled for viewing. */
+/** Write n shapes (columns of n_unknowns) as <dir>/<prefix>_<k>.vtu and <prefix>.pvd
+ *  (the mode number as its time), each scaled so its largest nodal displacement is 10 %
+ *  of the structure's smallest (nonzero) bounding-box dimension; FieldData: mode,
+ *  value_name = values[k] (frequency_hz, load_factor), shape_scale, max_displacement_m. */
 int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const char *dir,
-                            const char *prefix, int n, const csub_real *shapes);
+                            const char *prefix, int n, const csub_real *shapes,
+                            const char *value_name, const csub_real *values);
+/** DIR/pvd_name listing DIR/<prefix>_<number>.vtu by number (the number as the time). */
+int csub_study_vtu_series(csub_context *ctx, const char *dir, const char *prefix,
+                          const char *pvd_name);
 
 /** Wall clock [s] (timespec_get, as the studies' own timings). */
 double csub_study_wall(void);

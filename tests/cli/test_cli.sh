@@ -69,6 +69,9 @@ else
 fi
 expect 0 "modes into a new folder" -- "$exe" modes models/tube.yaml $S -o "$tmp/m"
 contains err "modes: results" "modes reports its folder"
+contains out "E I G E N V A L U E   O U T P U T" "modes prints its frequency table"
+f1=$(awk -F, 'NR == 2 { print $3 }' "$tmp/m/modes.csv")
+contains out "$f1" "the table shows modes.csv's first frequency"
 touch "$tmp/m/notes.txt"
 expect 2 "a folder with earlier results is refused" -- "$exe" modes models/tube.yaml $S -o "$tmp/m"
 contains err "holds earlier results" "refusal says why"
@@ -97,6 +100,9 @@ contains err "acel_scale" "sweep names the unknown parameter"
 [ -e "$tmp/s1" ] && { echo "FAIL: sweep created a folder for bad input"; fail=1; } || echo "ok: sweep created no folder"
 expect 2 "sweep: lo >= hi" -- "$exe" sweep models/tube.yaml $S --set sweep.lo=2 --set sweep.hi=1 -o "$tmp/s2"
 [ -e "$tmp/s2" ] && { echo "FAIL: sweep created a folder for lo >= hi"; fail=1; } || echo "ok: no folder for lo >= hi"
+
+expect 0 "check -v lists the node sets" -- "$exe" check models/tube.yaml -v
+contains out "check: tube.node_set = 'root', nodes = 21" "check -v: the root ring's 21 nodes"
 
 # --set reaches the model file's keys.
 expect 0 "--set solver.rtol" -- "$exe" check models/tube.yaml --set solver.rtol=1e-8

@@ -132,13 +132,25 @@ static void test_vtu(void)
   int nt = array_values(s, "Name=\"types\"", buf, 64), all_quads = nt == 8;
   for (int i = 0; i < nt && i < 64; i++) all_quads = all_quads && buf[i] == 9;
   CHECK(all_quads);
-  /* Points are x + u (the deformed configuration). */
+  /* Points are the undeformed x (ParaView's Warp By Vector adds "displacement"). */
   const char *pts = strstr(s, "<Points>");
   CHECK(pts && array_values(pts, "<DataArray", buf, 64) == 45);
   csub_real worst = 0;
-  for (int i = 0; i < 45; i++) worst = fmax(worst, fabs(buf[i] - (x[i] + u[i])));
+  for (int i = 0; i < 45; i++) worst = fmax(worst, fabs(buf[i] - x[i]));
   CHECK_CLOSE(worst, 0, 0, 1e-9);
   free(s);
+
+  /* FieldData: one value per name, for the whole dataset */
+  const csub_vtu_value fd[2] = {{"TimeValue", 0.25}, {"load_factor", -3.5}};
+  CHECK_OK(csub_vtu_write_ex(ctx, path, m, u, 0, NULL, 0, NULL, 2, fd));
+  s = slurp(path);
+  CHECK(s && xml_well_formed(s));
+  CHECK(s && strstr(s, "<FieldData>") != NULL);
+  CHECK(s && array_values(s, "Name=\"TimeValue\"", buf, 64) == 1 && buf[0] == 0.25);
+  CHECK(s && array_values(s, "Name=\"load_factor\"", buf, 64) == 1 && buf[0] == -3.5);
+  free(s);
+  const csub_vtu_value nanfd = {"TimeValue", NAN};
+  CHECK(csub_vtu_write_ex(ctx, path, m, u, 0, NULL, 0, NULL, 1, &nanfd) == CSUB_EINPUT);
 
   /* Refusals leave the existing file untouched and no temporary behind. */
   char *before = slurp(path);
