@@ -147,6 +147,10 @@ typedef struct csub_model_reduction {
   int stress;
   /** `critical_modes`: critical modes per state C, 0..8 (model2 default 1, else 0) */
   int critical_modes;
+  /** `stress_pairs`: the pair stresses of a split stress space, the values of
+   *  csub_stress_pairs (reduce.h): 0 `auto` (default: the constraint columns' pairs without
+   *  static modes, none with them), 1 `none`, 2 `constraint` */
+  int stress_pairs;
 } csub_model_reduction;
 
 /** A substructure: mesh, element family, material, section, BCs, interfaces, reduction. */
