@@ -9,7 +9,7 @@ CSUB_BUILD=${CSUB_BUILD:-$CSUB_ROOT/build}
 CSUB_PACKAGES=(build-essential cmake pkg-config libsundials-dev libsuitesparse-dev
                liblapacke-dev libopenblas-dev libgsl-dev libarpack2-dev libfyaml-dev
                gnuplot-nox libopenmpi-dev openmpi-bin libmumps-seq-dev
-               python3-vtk9 python3-numpy)
+               python3 python3-numpy python3-scipy python3-matplotlib python3-vtk9)
 
 csub_missing_packages() {
   local missing=()
