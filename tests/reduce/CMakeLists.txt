@@ -14,6 +14,9 @@ csub_add_test(test_reduce_softer SOURCES test_reduce_softer.c
               LIBS csub_reduce csub_path csub_reduce_testutil LABELS verify TIMEOUT 120)
 add_test(NAME test_reduce_softer_model2 COMMAND test_reduce_softer model2)
 set_tests_properties(test_reduce_softer_model2 PROPERTIES LABELS slow TIMEOUT 900)
+add_test(NAME test_reduce_softer_heavy COMMAND test_reduce_softer heavy
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_reduce_softer_heavy PROPERTIES LABELS slow TIMEOUT 900)
 csub_add_test(test_reduce_path SOURCES test_reduce_path.c
               LIBS csub_reduce csub_path csub_reduce_testutil LABELS slow TIMEOUT 600)
 add_test(NAME test_reduce_path_heavy COMMAND test_reduce_path heavy
