@@ -73,6 +73,17 @@ int csub_dyn_history_write(void *ida, csub_index ny, double cj_pivots, FILE *f)
   return ok ? 0 : -1;
 }
 
+void csub_dyn_history_define(void *ida)
+{
+#if HAVE_HISTORY
+  IDAMem m = (IDAMem)ida;
+  for (int j = 2; j < MXORDP1; j++)
+    if (m->ida_phi[j] != NULL) N_VConst(0.0, m->ida_phi[j]);
+#else
+  (void)ida;
+#endif
+}
+
 int csub_dyn_history_read(FILE *f, csub_index ny, csub_dyn_history **out)
 {
   *out = NULL;

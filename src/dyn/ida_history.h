@@ -24,6 +24,12 @@ int csub_dyn_history_read(FILE *f, csub_index ny, csub_dyn_history **out);
 
 void csub_dyn_history_free(csub_dyn_history **h);
 
+/** Zero the divided differences phi[2..] that IDAInit allocates but leaves unset (IDA
+ *  writes each before it reads it, as the order grows), so that a checkpoint taken at a
+ *  low order writes defined bytes. No effect on the integration; nothing without the
+ *  history (another SUNDIALS). */
+void csub_dyn_history_define(void *ida);
+
 /**
  * Put the history into an IDA memory just re-initialized (IDAReInit) at the checkpoint's
  * output time with its y, y' (needed for the root functions' values there), so the next

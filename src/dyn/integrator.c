@@ -8,6 +8,7 @@
 #include <ida/ida.h>
 
 #include "dyn/dyn_impl.h"
+#include "dyn/ida_history.h"
 
 int csub_dyn_ida_setup(csub_dyn *d);
 void csub_dyn_ida_free(csub_dyn *d);
@@ -153,6 +154,7 @@ int csub_dyn_ida_setup(csub_dyn *d)
   d->ida = IDACreate(d->sun);
   if (d->ida == NULL) return CSUB_ENOMEM;
   int f = IDAInit(d->ida, res_fn, 0.0, d->y, d->yp);
+  if (f == IDA_SUCCESS) csub_dyn_history_define(d->ida);
   if (f == IDA_SUCCESS) f = IDASetUserData(d->ida, d);
   if (f == IDA_SUCCESS) f = IDASetErrHandlerFn(d->ida, err_fn, d);
   if (f == IDA_SUCCESS) f = set_tolerances(d);
