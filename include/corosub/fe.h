@@ -294,6 +294,10 @@ CSUB_API const char *csub_fe_output_name(const csub_fe_model *model, int i);
 /** Element output fields (membrane forces, moments...) from z: n_elements x
  *  n_outputs, row per element. CSUB_EUNAVAIL if the family has none. */
 CSUB_API int csub_fe_element_output(csub_fe_model *model, const csub_real *z, csub_real *out);
+/** The axes element e's outputs refer to (rows e1, e2, e3 in global components; for
+ *  shells e3 is the normal and e1 the bisector of the diagonals, for a rectangle the
+ *  direction of its first edge). CSUB_EUNAVAIL for a family without (beams). */
+CSUB_API int csub_fe_element_axes(const csub_fe_model *model, csub_index e, csub_real axes[9]);
 
 /* -------------------------------------------------------------- studies */
 

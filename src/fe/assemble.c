@@ -256,6 +256,16 @@ int csub_fe_element_output(csub_fe_model *m, const csub_real *z, csub_real *out)
   return CSUB_OK;
 }
 
+int csub_fe_element_axes(const csub_fe_model *m, csub_index e, csub_real axes[9])
+{
+  if (!m || !axes || e < 0 || e >= m->n_elem) return CSUB_EINVAL;
+  if (!m->kind->axes) return CSUB_EUNAVAIL;
+  csub_real X[3 * 8];
+  if (m->kind->n_nodes > 8) return CSUB_EUNAVAIL;
+  fe_element_coords(m, e, X);
+  return m->kind->axes(X, axes);
+}
+
 /* ------------------------------------------------------------ accessors */
 
 csub_index csub_fe_n_nodes(const csub_fe_model *m) { return m ? m->n_nodes : 0; }

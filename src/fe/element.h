@@ -67,6 +67,9 @@ typedef struct csub_element_kind {
   int (*output)(const csub_real *X, const csub_element_section *sec, const csub_real *z_e,
                 csub_real *out, csub_real *work);
   const char *const *output_names; /**< n_output names with units, e.g. "Nxx_N_per_m" */
+  /** Optional: the axes the outputs refer to at reference coordinates X, rows e1, e2, e3
+   *  (global components; shells: e3 the normal). */
+  int (*axes)(const csub_real *X, csub_real R[9]);
 } csub_element_kind;
 
 /** Registered element kinds, NULL-terminated (defined in element_registry.c). */

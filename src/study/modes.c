@@ -51,7 +51,16 @@ int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const cha
     snprintf(path, sizeof path, "%s/%s_%02d.vtu", dir, prefix, m + 1);
     csub_vtu_value fd[4] = {{"mode", m + 1}, {value_name, values[m]}, {"shape_scale", scale},
                             {"max_displacement_m", amax * scale}};
-    rc = csub_vtu_write_ex(ctx, path, s->mesh, u3, 0, NULL, 0, NULL, 4, fd);
+    /* the resultants of the scaled shape (linear: those of the mode times shape_scale) */
+    csub_real *zs = malloc((size_t)nu * sizeof *zs);
+    csub_study_cells c = {0};
+    rc = zs ? CSUB_OK : CSUB_ENOMEM;
+    for (csub_index i = 0; rc == CSUB_OK && i < nu; i++) zs[i] = scale * shapes[(size_t)m * nu + i];
+    if (rc == CSUB_OK) rc = csub_study_cells_fill(ctx, s, zs, &c);
+    if (rc == CSUB_OK)
+      rc = csub_vtu_write_ex(ctx, path, s->mesh, u3, c.n_point, c.point, c.n_cell, c.cell, 4, fd);
+    csub_study_cells_free(&c);
+    free(zs);
   }
   if (rc == CSUB_OK) {
     char pvd[64];

@@ -302,7 +302,12 @@ static int write_vtu(ps_run *r, long step, const csub_real *z, csub_real lambda,
   snprintf(path, sizeof path, "%s/state_%04ld.vtu", r->dir, step);
   csub_vtu_value fd[4] = {{"point", (csub_real)step}, {"load_factor", lambda},
                           {"load_N", load}, {"tip_deflection_m", deflection}};
-  rc = csub_vtu_write_ex(r->ctx, path, r->s->mesh, r->u3, 0, NULL, 0, NULL, 4, fd);
+  csub_study_cells c;
+  rc = csub_study_cells_fill(r->ctx, r->s, z, &c);
+  if (rc == CSUB_OK)
+    rc = csub_vtu_write_ex(r->ctx, path, r->s->mesh, r->u3, c.n_point, c.point, c.n_cell,
+                           c.cell, 4, fd);
+  csub_study_cells_free(&c);
   return rc ? rc : csub_study_vtu_series(r->ctx, r->dir, "state", "path.pvd");
 }
 

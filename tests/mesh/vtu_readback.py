@@ -4,7 +4,9 @@
 (python3-vtk9), and check the ParaView conventions of docs/mesh.md:
   - each file parses without a VTK error and has points and cells;
   - the points are the undeformed mesh: the same in every file of the folder;
-  - "displacement" is a 3-vector point field;
+  - "displacement" is a 3-vector point field; the shell's resultants, surface stresses,
+    von Mises values and axes are cell fields, von Mises averaged at the nodes a point
+    field;
   - FieldData carries the values of the folder's kind (run: TimeValue; path: point,
     load_factor; modes: mode, frequency_hz; buckle: mode, load_factor), and
     mode shapes their scale: max |displacement| = max_displacement_m = 10 % of the
@@ -69,6 +71,14 @@ for p in vtus:
         fails.append(f"{p}: no 3-component point field 'displacement'")
         continue
     u = vtk_to_numpy(d)
+    # the shell's stress resultants and surface stresses as cell data (element_fields.c)
+    for name, nc in (("N_N_per_m", 3), ("M_N", 3), ("sigma_top_Pa", 3), ("sigma_bottom_Pa", 3),
+                     ("von_mises_top_Pa", 1), ("axis_e1", 3), ("axis_e3", 3)):
+        a = g.GetCellData().GetArray(name)
+        if a is None or a.GetNumberOfComponents() != nc or a.GetNumberOfTuples() != g.GetNumberOfCells():
+            fails.append(f"{p}: no cell field '{name}' of {nc} components")
+    if g.GetPointData().GetArray("von_mises_top_Pa") is None:
+        fails.append(f"{p}: no node-averaged point field 'von_mises_top_Pa'")
     fd = g.GetFieldData()
     got = {}
     for name in need:

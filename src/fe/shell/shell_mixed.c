@@ -50,6 +50,18 @@ static int shell_cubic(const csub_real *X, const csub_element_section *sec, cons
   return CSUB_OK;
 }
 
+/* The element frame of shell_geometry: e1 along the bisector of the diagonals (for a
+ * rectangle, the edge from node 0 to node 1), e3 the normal of the diagonals. */
+static int shell_axes(const csub_real *X, csub_real R[9])
+{
+  shell_geom g;
+  int rc = shell_geometry(X, &g);
+  if (rc) return rc;
+  for (int r = 0; r < 3; r++)
+    for (int k = 0; k < 3; k++) R[3 * r + k] = g.R[r][k];
+  return CSUB_OK;
+}
+
 static const char *const shell_output_names[] = {
     "Nxx_N_per_m", "Nyy_N_per_m", "Nxy_N_per_m", "Mxx_N", "Myy_N", "Mxy_N"};
 
@@ -64,4 +76,5 @@ const csub_element_kind csub_element_shell_mixed = {
     .n_output = 6,
     .output = shell_output,
     .output_names = shell_output_names,
+    .axes = shell_axes,
 };
