@@ -62,4 +62,34 @@ csub_real csub_dyn_modal_auto_cutoff(const csub_reduced *red);
  * below it stay dynamic (docs/dynamics.md §4d); 0 if the basis has no natural mode. */
 csub_real csub_dyn_modal_auto_quasistatic(const csub_reduced *red);
 
+/**
+ * The step controller through an instability (docs/dynamics.md §4h): the DYNAMIC modal
+ * coordinates whose linear-pencil frequency is above f_cut_hz leave IDA's error test
+ * (displacements and velocities), as the algebraic quasi-static coordinates of
+ * csub_dyn_modal_condense are out of it; set at set-up, it acts once csub_dyn_modal_dynamic
+ * (or a checkpoint's layout) has made them dynamic: they keep their inertia, so the DAE
+ * stays regular where their static equations turn singular. Persists through
+ * csub_dyn_relayout; 0 = none. After csub_dyn_modal_condense (the frequencies), before
+ * csub_dyn_init. Returns CSUB_OK, CSUB_EINVAL (no modal coordinates, or initialized).
+ */
+int csub_dyn_modal_error_cut(csub_dyn *dyn, csub_real f_cut_hz);
+
+/**
+ * Freeze λ_1's root function (csub_dyn_options.tangent_root) at the sign `sign` (±1) once
+ * no more zeros are wanted (the run's verdict is decided): the buckled state's tangent
+ * changes sign at kHz rates and every located zero costs a stop; 0 unfreezes.
+ * Returns CSUB_OK or CSUB_EINVAL.
+ */
+int csub_dyn_tangent_root_hold(csub_dyn *dyn, int sign);
+
+/**
+ * Modal damping ratio `zeta` on the modal coordinates whose linear-pencil frequency is above
+ * f_cut_hz (docs/dynamics.md §4h): c_i = 2 ζ ω_i on the diagonal of the reduced damping
+ * (M̄ = I), added to a Rayleigh damping if there is one; the dissipated energy is a state
+ * (csub_dyn_quantities.dissipated). It acts only while those coordinates are dynamic
+ * (quasi-static coordinates carry no velocity), i.e. after csub_dyn_modal_dynamic. Before
+ * csub_dyn_init, after csub_dyn_modal_condense. Returns CSUB_OK, CSUB_EINVAL, CSUB_ENOMEM.
+ */
+int csub_dyn_modal_damp_above(csub_dyn *dyn, csub_real f_cut_hz, csub_real zeta, int *n_damped);
+
 #endif
