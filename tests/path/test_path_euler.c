@@ -8,6 +8,7 @@
 
 #include "corosub/fe.h"
 #include "corosub/path.h"
+#include "fe/straight_beam.h"
 #include "testlib.h"
 
 #ifndef M_PI
@@ -94,20 +95,10 @@ int main(void)
   csub_context *ctx = NULL;
   CHECK_OK(csub_context_create(&ctx));
   if (getenv("CSUB_TEST_VERBOSE")) csub_context_set_verbosity(ctx, 2);
-  csub_real X[3 * (NEL + 1)];
-  csub_index conn[2 * NEL];
-  for (int i = 0; i <= NEL; i++) {
-    X[3 * i] = L * i / NEL;
-    X[3 * i + 1] = X[3 * i + 2] = 0;
-  }
-  for (int e = 0; e < NEL; e++) {
-    conn[2 * e] = e;
-    conn[2 * e + 1] = e + 1;
-  }
   csub_fe_section s = {.young = E, .poisson = NU, .density = RHO, .area = A, .iy = IY,
                        .iz = IZ, .torsion_j = J, .orientation = {0, 1, 0}};
   csub_fe_model *m = NULL;
-  CHECK_OK(csub_fe_model_create_arrays(ctx, NEL + 1, X, NEL, 2, conn, "beam_mixed", &s, &m));
+  CHECK_OK(fixture_straight_beam(ctx, NEL, L, &s, &m));
   const csub_index root = 0;
   CHECK_OK(csub_fe_clamp(m, &root, 1, CSUB_FE_ALL));
   const csub_real P1[6] = {-1.0, 0, 0, 0, 0, 0};

@@ -12,6 +12,7 @@
 
 #include "corosub/fe.h"
 #include "corosub/path.h"
+#include "fe/straight_beam.h"
 #include "testlib.h"
 
 #ifndef M_PI
@@ -73,19 +74,9 @@ typedef struct strut {
 
 static void strut_create(csub_context *ctx, double iy, double iz, strut *s)
 {
-  csub_real X[3 * (NEL + 1)];
-  csub_index conn[2 * NEL];
-  for (int i = 0; i <= NEL; i++) {
-    X[3 * i] = L * i / NEL;
-    X[3 * i + 1] = X[3 * i + 2] = 0;
-  }
-  for (int e = 0; e < NEL; e++) {
-    conn[2 * e] = e;
-    conn[2 * e + 1] = e + 1;
-  }
   csub_fe_section sec = {.young = E, .poisson = NU, .density = RHO, .area = A, .iy = iy,
                          .iz = iz, .torsion_j = J, .orientation = {0, 1, 0}};
-  CHECK_OK(csub_fe_model_create_arrays(ctx, NEL + 1, X, NEL, 2, conn, "beam_mixed", &sec, &s->m));
+  CHECK_OK(fixture_straight_beam(ctx, NEL, L, &sec, &s->m));
   const csub_index root = 0;
   CHECK_OK(csub_fe_clamp(s->m, &root, 1, CSUB_FE_ALL));
   const csub_real P1[6] = {-1.0, 0, 0, 0, 0, 0};

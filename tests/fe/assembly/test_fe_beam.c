@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "corosub/fe.h"
+#include "fe/straight_beam.h"
 #include "testlib.h"
 
 #ifndef M_PI
@@ -18,20 +19,10 @@ static const double L = 1.0, E = 2.1e11, NU = 0.3, RHO = 7850, A = 1e-3, IZ = 1e
 
 static csub_fe_model *make_beam(csub_context *ctx, int clamp_root)
 {
-  csub_real X[3 * (NEL + 1)];
-  csub_index conn[2 * NEL];
-  for (int i = 0; i <= NEL; i++) {
-    X[3 * i] = L * i / NEL;
-    X[3 * i + 1] = X[3 * i + 2] = 0;
-  }
-  for (int e = 0; e < NEL; e++) {
-    conn[2 * e] = e;
-    conn[2 * e + 1] = e + 1;
-  }
   csub_fe_section s = {.young = E, .poisson = NU, .density = RHO, .area = A, .iy = IY,
                        .iz = IZ, .torsion_j = J, .orientation = {0, 1, 0}};
   csub_fe_model *m = NULL;
-  if (csub_fe_model_create_arrays(ctx, NEL + 1, X, NEL, 2, conn, "beam_mixed", &s, &m))
+  if (fixture_straight_beam(ctx, NEL, L, &s, &m))
     return NULL;
   if (clamp_root) {
     csub_index root = 0;
