@@ -40,8 +40,10 @@ static int bench(csub_context *ctx, const char *label, const char *path, double 
     for (int i = 0; i < r.n_rows; i++) {
       const csub_accuracy_row *w = &r.rows[i];
       char key[96];
-      if (strcmp(w->method, "ida") == 0) snprintf(key, sizeof key, "%s.ida_rtol_%.0e", label, w->rtol);
-      else snprintf(key, sizeof key, "%s.genalpha_h_%.3g", label, w->step);
+      if (strcmp(w->method, "ida") == 0)
+        snprintf(key, sizeof key, "%s.ida_rtol_%.0e", label, w->rtol);
+      else
+        snprintf(key, sizeof key, "%s.genalpha_h_%.3g", label, w->step);
       if (w->failed) {
         printf("bench_accuracy: %s.failed = 1\n", key);
         continue;
@@ -89,14 +91,22 @@ int main(int argc, char **argv)
     csub_accuracy_options o = {0};
     for (int i = 3; i + 1 < argc; i += 2) {
       const char *k = argv[i], *v = argv[i + 1];
-      if (strcmp(k, "--set") == 0 && n < 64) sets[n++] = v;
-      else if (strcmp(k, "--rtol") == 0) o.n_rtol = parse_list(v, rtol, NULL, 16), o.rtol = rtol;
-      else if (strcmp(k, "--ga-steps") == 0) o.n_ga = parse_list(v, NULL, ga, 16), o.ga_steps = ga;
-      else if (strcmp(k, "--ref-rtol") == 0) o.ref_rtol = atof(v);
-      else if (strcmp(k, "--rho") == 0) o.rho_inf = atof(v);
-      else if (strcmp(k, "--samples") == 0) ns = atoi(v);
-      else if (strcmp(k, "--label") == 0) label = v;
-      else if (strcmp(k, "--max-steps") == 0) max_steps = atol(v);
+      if (strcmp(k, "--set") == 0 && n < 64)
+        sets[n++] = v;
+      else if (strcmp(k, "--rtol") == 0)
+        o.n_rtol = parse_list(v, rtol, NULL, 16), o.rtol = rtol;
+      else if (strcmp(k, "--ga-steps") == 0)
+        o.n_ga = parse_list(v, NULL, ga, 16), o.ga_steps = ga;
+      else if (strcmp(k, "--ref-rtol") == 0)
+        o.ref_rtol = atof(v);
+      else if (strcmp(k, "--rho") == 0)
+        o.rho_inf = atof(v);
+      else if (strcmp(k, "--samples") == 0)
+        ns = atoi(v);
+      else if (strcmp(k, "--label") == 0)
+        label = v;
+      else if (strcmp(k, "--max-steps") == 0)
+        max_steps = atol(v);
       else {
         fprintf(stderr, "bench_accuracy: unknown option %s\n", k);
         csub_context_free(&ctx);

@@ -124,8 +124,9 @@ int main(int argc, char **argv)
     if (strcmp(argv[i], "--only") == 0) only = argv[i + 1];
     if (strcmp(argv[i], "--dcj") == 0) dcj = atof(argv[i + 1]);
     if (strcmp(argv[i], "--cut") == 0)
-      f_cut = strcmp(argv[i + 1], "none") == 0 ? -1 : strcmp(argv[i + 1], "auto") == 0 ? 0
-                                                                                 : atof(argv[i + 1]);
+      f_cut = strcmp(argv[i + 1], "none") == 0   ? -1
+              : strcmp(argv[i + 1], "auto") == 0 ? 0
+                                                 : atof(argv[i + 1]);
   }
   csub_context *ctx = NULL;
   csub_model *model = NULL, *model2 = NULL;

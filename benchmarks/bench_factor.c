@@ -58,16 +58,22 @@ static void time_backend(const char *name, csub_factor_backend b, csub_factor_or
   csub_factor_get_stats(f, &st);
   printf("bench_factor: n = %lld, backend = %s, status = %d, first_s = %.4f, first_cpu_s = %.4f, "
          "factor_s = %.4f, factor_cpu_s = %.4f, solve_s = %.4f, n_neg = %lld, nnz_factors = %.0f, "
-         "delayed = %ld\n", (long long)K->nrows, name, rc, t_first, c_first, t_min, c_min,
-         t_solve, (long long)neg, st.nnz_factors, st.n_delayed);
+         "delayed = %ld\n",
+         (long long)K->nrows, name, rc, t_first, c_first, t_min, c_min, t_solve, (long long)neg,
+         st.nnz_factors, st.n_delayed);
   fflush(stdout);
   csub_factor_free(&f);
 }
 
 static int run(csub_context *ctx, int nc, int na)
 {
-  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE, .radius = 0.05, .length = 2.0, .n_circ = nc,
-                         .n_axial = na, .half = 1, .grading = 1};
+  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE,
+                         .radius = 0.05,
+                         .length = 2.0,
+                         .n_circ = nc,
+                         .n_axial = na,
+                         .half = 1,
+                         .grading = 1};
   csub_fe_section s = {.young = 70e9, .poisson = 0.3, .density = 2700, .thickness = 0.5e-3};
   csub_mesh *mesh = NULL;
   csub_fe_model *m = NULL;

@@ -18,8 +18,13 @@ static double now(void)
 
 static int run(csub_context *ctx, int nc, int na)
 {
-  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE, .radius = 0.05, .length = 2.0, .n_circ = nc,
-                         .n_axial = na, .half = 1, .grading = 1};
+  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE,
+                         .radius = 0.05,
+                         .length = 2.0,
+                         .n_circ = nc,
+                         .n_axial = na,
+                         .half = 1,
+                         .grading = 1};
   csub_fe_section s = {.young = 70e9, .poisson = 0.3, .density = 2700, .thickness = 0.5e-3};
   csub_mesh *mesh = NULL;
   csub_fe_model *m = NULL;

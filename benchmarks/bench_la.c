@@ -38,7 +38,8 @@ static int run(int nx, int do_klu)
       int e = ey * nx + ex, base = ey * (nx + 1) + ex;
       int nodes[4] = {base, base + 1, base + nx + 2, base + nx + 1};
       for (int a = 0; a < 4; ++a)
-        for (int d = 0; d < NDPN; ++d) edofs[(size_t)e * NB + a * NDPN + d] = dofmap[nodes[a] * NDPN + d];
+        for (int d = 0; d < NDPN; ++d)
+          edofs[(size_t)e * NB + a * NDPN + d] = dofmap[nodes[a] * NDPN + d];
     }
   /* element matrix: bilinear-quad Laplacian (unit square) ⊗ C, C = I + 0.1·11ᵀ (SPD) */
   static const double k4[16] = {4, -1, -2, -1, -1, 4, -1, -2, -2, -1, 4, -1, -1, -2, -1, 4};
@@ -69,7 +70,8 @@ static int run(int nx, int do_klu)
   double t_maps = now() - t0;
   t0 = now();
   csub_sparse_zero(A);
-  for (int e = 0; e < nel; ++e) csub_sparse_add_block_mapped(A, NB, maps + (size_t)e * NB * NB, ke, 1.0);
+  for (int e = 0; e < nel; ++e)
+    csub_sparse_add_block_mapped(A, NB, maps + (size_t)e * NB * NB, ke, 1.0);
   double t_asm_mapped = now() - t0;
 
   const char *tag = do_klu ? "klu_" : "";
@@ -98,7 +100,8 @@ static int run(int nx, int do_klu)
   t0 = now();
   if (csub_klu_factor(k, A) != CSUB_OK) return 1;
   double t_factor = now() - t0;
-  for (csub_index q = 0; q < A->nnz; ++q) A->values[q] *= 1.0 + 1e-3 * (double)(q % 7); /* new values */
+  for (csub_index q = 0; q < A->nnz; ++q)
+    A->values[q] *= 1.0 + 1e-3 * (double)(q % 7); /* new values */
   t0 = now();
   if (csub_klu_factor(k, A) != CSUB_OK) return 1;
   double t_refactor = now() - t0;

@@ -62,7 +62,7 @@ typedef struct bench_opts {
   double t_end;
   int trace, critical, natural, statics, qs, api;
   csub_reduce_stress stress;
-  double f_cut; /* 0 auto, < 0 none */
+  double f_cut;              /* 0 auto, < 0 none */
   double probe_t0, probe_t1; /* > 0: velocity field samples every 1e-4 s into probe_file */
   const char *probe_file;
   int linear_solver; /* csub_dyn_options.linear_solver of the full model */
@@ -73,7 +73,7 @@ typedef struct bench_opts {
   int max_order;     /* --max-order: csub_dyn_options.max_order of both runs (0: default) */
   int threads;       /* --threads: csub_dyn_options.threads of the full model (0: default) */
   int compare_threads; /* --compare-threads: the full model again with threads = 1 */
-  double atol_v;     /* --atol-v: csub_dyn_options.atol_velocity of both runs (0: the model's) */
+  double atol_v;       /* --atol-v: csub_dyn_options.atol_velocity of both runs (0: the model's) */
   double compare_atol_v; /* --compare-atol-v: both models again with atol_velocity = this */
 } bench_opts;
 
@@ -300,9 +300,9 @@ static int build_model2(csub_context *ctx, const csub_model *model, const bench_
 {
   const csub_model_substructure *sub = &model->substructures[0];
   char file[512];
-  snprintf(file, sizeof file, "results/bench-maneuver/tube-%.12s-%s-n%ds%dc%d.csubred",
-           model->hash, bo->stress == CSUB_STRESS_TIED ? "tied" : "condensed", bo->natural,
-           bo->statics, bo->critical);
+  snprintf(file, sizeof file, "results/bench-maneuver/tube-%.12s-%s-n%ds%dc%d.csubred", model->hash,
+           bo->stress == CSUB_STRESS_TIED ? "tied" : "condensed", bo->natural, bo->statics,
+           bo->critical);
   double w0 = now();
   *red = NULL;
   if (bo->api == 0) { /* the basis of `corosub run` (its cache file, csub_study_reduce) */
@@ -350,7 +350,8 @@ int main(int argc, char **argv)
 {
   openblas_set_num_threads(1);
   setvbuf(stdout, NULL, _IOLBF, 0); /* progress lines while the long full runs go on */
-  bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  bench_opts bo = {3.0, 0, 1, 10, 4, 1, 0, CSUB_STRESS_CONDENSED, 0, 0, 0, NULL, 0, 0,
+                   0,   0, 0, 0,  0, 0, 0};
   const char *meshes[8], *sets[16], *only = "";
   int n_mesh = 0, n_sets = 0;
   for (int i = 1; i < argc; i++) {
@@ -369,26 +370,42 @@ int main(int argc, char **argv)
     }
     if (v == NULL) break;
     i++;
-    if (strcmp(a, "--t-end") == 0) bo.t_end = atof(v);
-    else if (strcmp(a, "--mesh") == 0 && n_mesh < 8) meshes[n_mesh++] = v;
-    else if (strcmp(a, "--set") == 0 && n_sets < 12) sets[n_sets++] = v;
-    else if (strcmp(a, "--only") == 0) only = v;
-    else if (strcmp(a, "--linear-solver") == 0) bo.linear_solver = atoi(v);
-    else if (strcmp(a, "--conv-coef") == 0) bo.conv_coef = atof(v);
-    else if (strcmp(a, "--dcj") == 0) bo.dcj = atof(v);
-    else if (strcmp(a, "--max-order") == 0) bo.max_order = atoi(v);
-    else if (strcmp(a, "--threads") == 0) bo.threads = atoi(v);
-    else if (strcmp(a, "--atol-v") == 0) bo.atol_v = atof(v);
-    else if (strcmp(a, "--compare-atol-v") == 0) bo.compare_atol_v = atof(v);
-    else if (strcmp(a, "--critical") == 0) bo.critical = atoi(v), bo.api = 1;
-    else if (strcmp(a, "--basis") == 0) bo.api = strcmp(v, "run") != 0;
-    else if (strcmp(a, "--stiff") == 0) bo.qs = strcmp(v, "filter") != 0;
+    if (strcmp(a, "--t-end") == 0)
+      bo.t_end = atof(v);
+    else if (strcmp(a, "--mesh") == 0 && n_mesh < 8)
+      meshes[n_mesh++] = v;
+    else if (strcmp(a, "--set") == 0 && n_sets < 12)
+      sets[n_sets++] = v;
+    else if (strcmp(a, "--only") == 0)
+      only = v;
+    else if (strcmp(a, "--linear-solver") == 0)
+      bo.linear_solver = atoi(v);
+    else if (strcmp(a, "--conv-coef") == 0)
+      bo.conv_coef = atof(v);
+    else if (strcmp(a, "--dcj") == 0)
+      bo.dcj = atof(v);
+    else if (strcmp(a, "--max-order") == 0)
+      bo.max_order = atoi(v);
+    else if (strcmp(a, "--threads") == 0)
+      bo.threads = atoi(v);
+    else if (strcmp(a, "--atol-v") == 0)
+      bo.atol_v = atof(v);
+    else if (strcmp(a, "--compare-atol-v") == 0)
+      bo.compare_atol_v = atof(v);
+    else if (strcmp(a, "--critical") == 0)
+      bo.critical = atoi(v), bo.api = 1;
+    else if (strcmp(a, "--basis") == 0)
+      bo.api = strcmp(v, "run") != 0;
+    else if (strcmp(a, "--stiff") == 0)
+      bo.qs = strcmp(v, "filter") != 0;
     else if (strcmp(a, "--probe") == 0 && i + 2 < argc) {
       bo.probe_file = v;
       bo.probe_t0 = atof(argv[++i]);
       bo.probe_t1 = atof(argv[++i]);
-    } else if (strcmp(a, "--natural") == 0) bo.natural = atoi(v);
-    else if (strcmp(a, "--static") == 0) bo.statics = atoi(v);
+    } else if (strcmp(a, "--natural") == 0)
+      bo.natural = atoi(v);
+    else if (strcmp(a, "--static") == 0)
+      bo.statics = atoi(v);
     else if (strcmp(a, "--stress") == 0)
       bo.stress = strcmp(v, "tied") == 0 ? CSUB_STRESS_TIED : CSUB_STRESS_CONDENSED, bo.api = 1;
     else if (strcmp(a, "--cut") == 0)
@@ -398,7 +415,8 @@ int main(int argc, char **argv)
   csub_context *ctx = NULL;
   if (csub_context_create(&ctx)) return 1;
   printf("bench_maneuver: model = models/tube.yaml (half), t_end_s = %g, basis = %s, "
-         "stiff = %s\n", bo.t_end, bo.api ? "api" : "run", bo.qs ? "quasistatic" : "filter");
+         "stiff = %s\n",
+         bo.t_end, bo.api ? "api" : "run", bo.qs ? "quasistatic" : "filter");
   int fails = 0;
   for (int m = 0; m < n_mesh; m++) {
     int nc = 0, na = 0;
@@ -466,8 +484,8 @@ int main(int argc, char **argv)
       result ru = run_one(ctx, model, NULL, &bu);
       print(meshes[m], "full-1thread", &ru, ctx);
       if (ru.rc == CSUB_OK && rf.rc == CSUB_OK)
-        printf("bench_maneuver: %s: wall_1thread_over_default = %.2f (peak %+.2e rel)\n",
-               meshes[m], ru.wall / rf.wall, (ru.tmax - rf.tmax) / rf.tmax);
+        printf("bench_maneuver: %s: wall_1thread_over_default = %.2f (peak %+.2e rel)\n", meshes[m],
+               ru.wall / rf.wall, (ru.tmax - rf.tmax) / rf.tmax);
       fails += ru.rc != CSUB_OK;
     }
     if (rc == CSUB_OK && bo.compare_atol_v > 0 && strcmp(only, "model2") != 0) {
@@ -482,8 +500,9 @@ int main(int argc, char **argv)
                history_deviation(&rv, &rf) / rf.tmax);
         if (r2v.rc == CSUB_OK && r2v.wall > 0)
           printf("bench_maneuver: %s: atol_velocity = %g: speedup_full_over_model2 = %.1f "
-                 "(steps %.2f), model2_history_deviation = %.4f\n", meshes[m], bo.compare_atol_v,
-                 rv.wall / r2v.wall, (double)rv.st.steps / (double)r2v.st.steps,
+                 "(steps %.2f), model2_history_deviation = %.4f\n",
+                 meshes[m], bo.compare_atol_v, rv.wall / r2v.wall,
+                 (double)rv.st.steps / (double)r2v.st.steps,
                  history_deviation(&r2v, &rv) / rv.tmax);
       }
       fails += rv.rc != CSUB_OK;

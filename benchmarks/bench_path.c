@@ -17,10 +17,7 @@ static double now(void)
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
-static int fe_force(void *u, const double *z, double *f)
-{
-  return csub_fe_internal_force(u, z, f);
-}
+static int fe_force(void *u, const double *z, double *f) { return csub_fe_internal_force(u, z, f); }
 
 static int fe_tangent(void *u, const double *z, csub_sparse *K)
 {
@@ -50,10 +47,19 @@ static int trace(csub_context *ctx, csub_fe_model *m, const char *label, double 
       csub_index i = csub_fe_stress_index(m, e, k);
       if (i >= 0) mask[i] = 1;
     }
-  csub_path_problem pb = {.n = n, .force = fe_force, .tangent = fe_tangent, .pattern = pat,
-                          .load = p, .n_stress = c.stress, .stress_mask = mask, .user = m};
-  csub_path_options o = {.step0 = step0, .max_points = max_points, .inertia_max_n = -1,
-                         .monitor_dof = monitor, .max_deflection = max_deflection};
+  csub_path_problem pb = {.n = n,
+                          .force = fe_force,
+                          .tangent = fe_tangent,
+                          .pattern = pat,
+                          .load = p,
+                          .n_stress = c.stress,
+                          .stress_mask = mask,
+                          .user = m};
+  csub_path_options o = {.step0 = step0,
+                         .max_points = max_points,
+                         .inertia_max_n = -1,
+                         .monitor_dof = monitor,
+                         .max_deflection = max_deflection};
   rc = csub_path_create(ctx, &pb, &o, &P);
   if (rc) goto done;
   double t0 = now();
@@ -97,8 +103,14 @@ static int beam(csub_context *ctx)
     conn[2 * e] = e;
     conn[2 * e + 1] = e + 1;
   }
-  csub_fe_section s = {.young = 2.1e11, .poisson = 0.3, .density = 7850, .area = 1e-3,
-                       .iy = 4e-9, .iz = 1e-9, .torsion_j = 2e-9, .orientation = {0, 1, 0}};
+  csub_fe_section s = {.young = 2.1e11,
+                       .poisson = 0.3,
+                       .density = 7850,
+                       .area = 1e-3,
+                       .iy = 4e-9,
+                       .iz = 1e-9,
+                       .torsion_j = 2e-9,
+                       .orientation = {0, 1, 0}};
   csub_fe_model *m = NULL;
   int rc = csub_fe_model_create_arrays(ctx, NEL + 1, X, NEL, 2, conn, "beam_mixed", &s, &m);
   const csub_index root = 0;
@@ -116,8 +128,13 @@ static int beam(csub_context *ctx)
  * a transverse force along y (seed Fig. 5 load case). */
 static int tube(csub_context *ctx)
 {
-  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE, .radius = 0.05, .length = 2.0, .n_circ = 20,
-                         .n_axial = 40, .half = 1, .grading = 1};
+  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE,
+                         .radius = 0.05,
+                         .length = 2.0,
+                         .n_circ = 20,
+                         .n_axial = 40,
+                         .half = 1,
+                         .grading = 1};
   csub_fe_section s = {.young = 70e9, .poisson = 0.3, .density = 2700, .thickness = 0.5e-3};
   csub_mesh *mesh = NULL;
   csub_fe_model *m = NULL;

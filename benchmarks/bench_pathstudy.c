@@ -60,8 +60,10 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
   if (fac) {
     csub_factor_backend b = CSUB_FACTOR_AUTO;
     if (csub_factor_backend_parse(fac, &b)) {
-      fprintf(stderr, "bench_pathstudy: BENCH_PATHSTUDY_FACTORIZATION '%s' is not auto, klu or "
-              "mumps\n", fac);
+      fprintf(stderr,
+              "bench_pathstudy: BENCH_PATHSTUDY_FACTORIZATION '%s' is not auto, klu or "
+              "mumps\n",
+              fac);
       csub_model_free(&model);
       return 1;
     }
@@ -86,10 +88,10 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
   printf("bench_pathstudy: %s_time_s = %.2f\n", label, r.time_s);
   printf("bench_pathstudy: %s_cpu_s = %.2f\n", label,
          (double)(c1.tv_sec - c0.tv_sec) + 1e-9 * (double)(c1.tv_nsec - c0.tv_nsec));
-  printf("bench_pathstudy: %s_factorization = %s\n", label,
-         fac ? fac : "auto");
+  printf("bench_pathstudy: %s_factorization = %s\n", label, fac ? fac : "auto");
   printf("bench_pathstudy: %s_limit_N = %.6g\n", label, r.n_limit ? r.limit_load[0] : 0.0);
-  printf("bench_pathstudy: %s_limit_tip_m = %.6g\n", label, r.n_limit ? r.limit_deflection[0] : 0.0);
+  printf("bench_pathstudy: %s_limit_tip_m = %.6g\n", label,
+         r.n_limit ? r.limit_deflection[0] : 0.0);
   printf("bench_pathstudy: %s_ovalization = %.4g\n", label, r.max_ovalization);
   printf("bench_pathstudy: %s_ovalization_x_m = %.4g\n", label, r.max_ovalization_x);
   fflush(stdout);

@@ -45,8 +45,10 @@ int main(int argc, char **argv)
   const char *model_file = "models/tube.yaml";
   int n26_only = 0;
   for (int i = 1; i < argc; i++) {
-    if (strcmp(argv[i], "--n26") == 0) n26_only = 1;
-    else model_file = argv[i];
+    if (strcmp(argv[i], "--n26") == 0)
+      n26_only = 1;
+    else
+      model_file = argv[i];
   }
   csub_context *ctx = NULL;
   csub_context_create(&ctx);
@@ -65,12 +67,14 @@ int main(int argc, char **argv)
     pts[i] = s->node_point[sub->interfaces[i].node_index];
   printf("bench_reduce: unknowns = %lld\nbench_reduce: elements = %lld\n",
          (long long)csub_fe_n_unknowns(s->fe), (long long)csub_fe_n_elements(s->fe));
-  struct { const char *name; csub_reduce_options o; } cases[5] = {
-      {"model1", {.natural_modes = 14}},
-      {"n26", {.natural_modes = 20}},
-      {"n26_tied", {.natural_modes = 20, .stress = CSUB_STRESS_TIED}},
-      {"model2", {.natural_modes = 10, .static_modes = 4}},
-      {"model2_critical", {.natural_modes = 10, .static_modes = 4, .critical_modes = 1}}};
+  struct {
+    const char *name;
+    csub_reduce_options o;
+  } cases[5] = {{"model1", {.natural_modes = 14}},
+                {"n26", {.natural_modes = 20}},
+                {"n26_tied", {.natural_modes = 20, .stress = CSUB_STRESS_TIED}},
+                {"model2", {.natural_modes = 10, .static_modes = 4}},
+                {"model2_critical", {.natural_modes = 10, .static_modes = 4, .critical_modes = 1}}};
   int rc = 0;
   if (n26_only) { /* tied and condensed force + tangent for n = 26, side by side */
     csub_reduced *tied = NULL, *cond = NULL;
@@ -88,7 +92,8 @@ int main(int argc, char **argv)
     if (rc == CSUB_OK) {
       double tt = eval_timing(tied), tc = eval_timing(cond);
       printf("bench_reduce: force_tangent_us_n%d: tied = %.3f, condensed = %.3f (target tied "
-             "< 20: %s)\n", n, 1e6 * tt, 1e6 * tc, 1e6 * tt < 20 ? "met" : "MISSED");
+             "< 20: %s)\n",
+             n, 1e6 * tt, 1e6 * tc, 1e6 * tt < 20 ? "met" : "MISSED");
     } else {
       fprintf(stderr, "bench_reduce: n26: %s\n", csub_context_last_error(ctx));
     }
@@ -118,8 +123,7 @@ int main(int argc, char **argv)
     if (c >= 3)
       printf("bench_reduce: %s_lambda_c = %.6g\nbench_reduce: %s_deflection_c_m = %.6g\n",
              cases[c].name, st.lambda_c[0], cases[c].name, st.deflection_c[0]);
-    if (c == 4)
-      printf("bench_reduce: model2_critical_mu1 = %.4g\n", st.critical_mu[0]);
+    if (c == 4) printf("bench_reduce: model2_critical_mu1 = %.4g\n", st.critical_mu[0]);
     eval_timing(red);
     csub_reduced_free(&red);
   }

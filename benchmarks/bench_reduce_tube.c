@@ -51,15 +51,18 @@ static csub_model *load(int n_sets, const char **sets, const char *reduction)
 static int print_points; /* --points: every point of the reduced paths */
 static int keep_going;   /* --continue: trace on after the first limit point */
 
-typedef struct first_limit { int have; csub_real lambda; } first_limit;
+typedef struct first_limit {
+  int have;
+  csub_real lambda;
+} first_limit;
 static int on_point(void *u, const csub_path_point *pt)
 {
   first_limit *t = u;
   if (pt->type == CSUB_PATH_BIFURCATION)
     printf("bench_reduce_tube:   bifurcation at lambda %.7g\n", pt->lambda);
   if (print_points)
-    printf("bench_reduce_tube:   point %ld lambda %.7g type %s det %d n_unstable %lld\n",
-           pt->step, pt->lambda, csub_path_point_type_name(pt->type), pt->det_sign,
+    printf("bench_reduce_tube:   point %ld lambda %.7g type %s det %d n_unstable %lld\n", pt->step,
+           pt->lambda, csub_path_point_type_name(pt->type), pt->det_sign,
            (long long)pt->n_unstable);
   if (pt->type == CSUB_PATH_LIMIT_MAX) {
     if (!t->have) t->lambda = pt->lambda;
@@ -79,8 +82,12 @@ static double reduced_limit(const csub_reduced *red, double step0, double lmax, 
   first_limit t = {0};
   /* as the path study: bifurcations detected (the primary path is followed through them;
    * the tied models have spurious ones), load steps up to 10 step0 */
-  csub_path_options o = {.step0 = step0, .dlambda_max = 10 * step0, .max_points = 2000,
-                         .lambda_max = lmax, .point_cb = on_point, .point_user = &t};
+  csub_path_options o = {.step0 = step0,
+                         .dlambda_max = 10 * step0,
+                         .max_points = 2000,
+                         .lambda_max = lmax,
+                         .point_cb = on_point,
+                         .point_user = &t};
   csub_path *P = NULL;
   csub_real *x0 = calloc((size_t)pb.n, sizeof *x0);
   csub_path_result r;
@@ -137,7 +144,10 @@ static csub_reduced *variant(const csub_reduced *red, csub_fe_model *fe, int dro
   return v;
 }
 
-typedef struct full_stop { int have; csub_real load; } full_stop;
+typedef struct full_stop {
+  int have;
+  csub_real load;
+} full_stop;
 static int full_point(void *u, const csub_study_path_sample *s)
 {
   full_stop *f = u;
@@ -155,11 +165,16 @@ int main(int argc, char **argv)
   int n_sets = 0, full = 0;
   double step_rel = 0.05; /* load step of the reduced paths, fraction of the Brazier load */
   for (int i = 1; i < argc; i++) {
-    if (strcmp(argv[i], "--full") == 0) full = 1;
-    else if (strcmp(argv[i], "--points") == 0) print_points = 1;
-    else if (strcmp(argv[i], "--continue") == 0) keep_going = 1;
-    else if (strcmp(argv[i], "--step") == 0 && i + 1 < argc) step_rel = atof(argv[++i]);
-    else if (strcmp(argv[i], "--set") == 0 && i + 1 < argc && n_sets < 60) sets[n_sets++] = argv[++i];
+    if (strcmp(argv[i], "--full") == 0)
+      full = 1;
+    else if (strcmp(argv[i], "--points") == 0)
+      print_points = 1;
+    else if (strcmp(argv[i], "--continue") == 0)
+      keep_going = 1;
+    else if (strcmp(argv[i], "--step") == 0 && i + 1 < argc)
+      step_rel = atof(argv[++i]);
+    else if (strcmp(argv[i], "--set") == 0 && i + 1 < argc && n_sets < 60)
+      sets[n_sets++] = argv[++i];
   }
   csub_context_create(&ctx);
   csub_context_set_verbosity(ctx, 0);
@@ -182,9 +197,10 @@ int main(int argc, char **argv)
          now() - t0, cached);
   if (!cached)
     printf("bench_reduce_tube: model2_time_static_s = %.3f\nbench_reduce_tube: lambda_c = %.9g, "
-           "%.9g\n", st.time_static, st.lambda_c[0], st.lambda_c[1]);
-  if (csub_study_fe_build(ctx, m2, 0, m2->substructures[0].reduction.load_case,
-                          CSUB_SUPPORT_FREE, &s))
+           "%.9g\n",
+           st.time_static, st.lambda_c[0], st.lambda_c[1]);
+  if (csub_study_fe_build(ctx, m2, 0, m2->substructures[0].reduction.load_case, CSUB_SUPPORT_FREE,
+                          &s))
     goto fail;
   printf("bench_reduce_tube: unknowns = %lld\n", (long long)csub_fe_n_unknowns(s->fe));
   /* the Brazier collapse load 0.99 E R t² / (sqrt(1 − ν²) L) of the whole tube as the scale */
@@ -193,13 +209,17 @@ int main(int argc, char **argv)
   const double Pb = 0.99 * mat->young * sub->mesh.radius * sub->thickness * sub->thickness /
                     sqrt(1 - mat->poisson * mat->poisson) / sub->mesh.length;
   printf("bench_reduce_tube: brazier_scale_N = %.6g\n", Pb);
-  struct { const char *name; const csub_reduced *src; int drop; csub_reduce_stress stress; } v[] = {
-      {"model1_condensed", NULL, 0, CSUB_STRESS_CONDENSED},
-      {"model1_tied", NULL, 0, CSUB_STRESS_TIED},
-      {"model2_tied_critical", NULL, 0, CSUB_STRESS_TIED},
-      {"model2_tied", NULL, 1, CSUB_STRESS_TIED},
-      {"model2_condensed_critical", NULL, 0, CSUB_STRESS_CONDENSED},
-      {"model2_condensed", NULL, 1, CSUB_STRESS_CONDENSED}};
+  struct {
+    const char *name;
+    const csub_reduced *src;
+    int drop;
+    csub_reduce_stress stress;
+  } v[] = {{"model1_condensed", NULL, 0, CSUB_STRESS_CONDENSED},
+           {"model1_tied", NULL, 0, CSUB_STRESS_TIED},
+           {"model2_tied_critical", NULL, 0, CSUB_STRESS_TIED},
+           {"model2_tied", NULL, 1, CSUB_STRESS_TIED},
+           {"model2_condensed_critical", NULL, 0, CSUB_STRESS_CONDENSED},
+           {"model2_condensed", NULL, 1, CSUB_STRESS_CONDENSED}};
   const int nv = (int)(sizeof v / sizeof v[0]);
   for (int i = 0; i < nv; i++) {
     v[i].src = i < 2 ? r1 : r2;
@@ -209,7 +229,8 @@ int main(int argc, char **argv)
     int neg = negative_at_rest(red, &eig);
     double lim = reduced_limit(red, step_rel * Pb, 4 * Pb, &tp);
     printf("bench_reduce_tube: %s: n = %d, limit_N = %.7g, path_s = %.3f, negative_at_rest = %d, "
-           "eig_min = %.4g\n", v[i].name, csub_reduced_size(red), lim, tp, neg, eig);
+           "eig_min = %.4g\n",
+           v[i].name, csub_reduced_size(red), lim, tp, neg, eig);
     csub_reduced_free(&red);
   }
   /* the study's reduced path (reduction: model2 defaults, cached basis) */
@@ -219,7 +240,8 @@ int main(int argc, char **argv)
     csub_study_path_result res;
     if (csub_study_path(ctx, m2, NULL, &o, &res) == CSUB_OK || f.have)
       printf("bench_reduce_tube: study_model2_limit_N = %.7g\nbench_reduce_tube: "
-             "study_model2_path_s = %.3f\n", f.load, res.time_s);
+             "study_model2_path_s = %.3f\n",
+             f.load, res.time_s);
   }
   if (full) {
     csub_model *mf = load(n_sets, sets, "full");
@@ -228,8 +250,8 @@ int main(int argc, char **argv)
     csub_study_path_result res;
     if (mf && (csub_study_path(ctx, mf, NULL, &o, &res) == CSUB_OK || f.have))
       printf("bench_reduce_tube: full_limit_N = %.7g\nbench_reduce_tube: full_path_s = %.3f\n"
-             "bench_reduce_tube: full_unknowns = %lld\n", f.load, res.time_s,
-             (long long)res.n_unknowns);
+             "bench_reduce_tube: full_unknowns = %lld\n",
+             f.load, res.time_s, (long long)res.n_unknowns);
     csub_model_free(&mf);
   }
   rc = 0;

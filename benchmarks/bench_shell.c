@@ -20,11 +20,11 @@ int main(int argc, char **argv)
   const csub_element_kind *k = &csub_element_shell_mixed;
   /* the paper's tube (DESIGN.md): R = 0.05 m, t = 0.5 mm, aluminium; half model with
    * n_circ = 20, n_axial = 40: a facet spans 9 degrees and 50 mm */
-  const csub_element_section sec = {.young = 70e9, .poisson = 0.3, .density = 2700.0,
-                                    .thickness = 0.5e-3};
+  const csub_element_section sec = {
+      .young = 70e9, .poisson = 0.3, .density = 2700.0, .thickness = 0.5e-3};
   const double R = 0.05, dphi = 3.14159265358979323846 / 20.0, dx = 0.05;
-  const double X[12] = {0.0, R, 0.0, dx, R, 0.0, dx, R * cos(dphi), R * sin(dphi),
-                        0.0, R * cos(dphi), R * sin(dphi)};
+  const double X[12] = {0.0,           R,   0.0,           dx,           R, 0.0, dx, R * cos(dphi),
+                        R * sin(dphi), 0.0, R * cos(dphi), R * sin(dphi)};
   double *A = malloc(sizeof(double) * 29 * 29), *A1 = malloc(sizeof(double) * 29 * 29);
   double *work = malloc(sizeof(double) * (size_t)k->work_size), z[29], f3[29];
   if (!A || !A1 || !work) return 1;

@@ -14,10 +14,13 @@
 
 /* Every library error arrives here with its status and message (file:line:col for
  * model files); the calls also return the status. */
-static void on_error(int status, const char *file, int line, const char *func,
-                     const char *message, void *data)
+static void on_error(int status, const char *file, int line, const char *func, const char *message,
+                     void *data)
 {
-  (void)file; (void)line; (void)func; (void)data;
+  (void)file;
+  (void)line;
+  (void)func;
+  (void)data;
   fprintf(stderr, "modes_example: %s (%s)\n", message, csub_strerror(status));
 }
 
@@ -36,7 +39,7 @@ int main(int argc, char **argv)
   int rc = csub_model_load(ctx, argv[1], argc - 3, (const char *const *)argv + 3, &model);
   if (rc == CSUB_OK) rc = csub_study_check(ctx, model, stdout); /* sizes, as `corosub check` */
   if (rc == CSUB_OK) rc = csub_mkdir_p(ctx, argv[2]);
-  if (rc == CSUB_OK) rc = csub_study_modes(ctx, model, argv[2]);  /* modes.csv, VTU, JSON */
+  if (rc == CSUB_OK) rc = csub_study_modes(ctx, model, argv[2]); /* modes.csv, VTU, JSON */
   if (rc == CSUB_OK) {
     /* the study's table: mode, frequency_hz, classification */
     char path[4096], line[512];

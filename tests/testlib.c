@@ -14,16 +14,16 @@ int csub_test_check(int ok, const char *file, int line, const char *what)
   return ok;
 }
 
-int csub_test_close(double got, double want, double tol_rel, double tol_abs,
-                    const char *file, int line, const char *what)
+int csub_test_close(double got, double want, double tol_rel, double tol_abs, const char *file,
+                    int line, const char *what)
 {
   double err = fabs(got - want);
   int ok = isfinite(got) && err <= tol_abs + tol_rel * fabs(want);
   csub_test_checks++;
   if (!ok) {
     csub_test_failures++;
-    fprintf(stderr, "%s:%d: %s = %.12g, expected %.12g (error %.3g, tol rel %.3g abs %.3g)\n",
-            file, line, what, got, want, err, tol_rel, tol_abs);
+    fprintf(stderr, "%s:%d: %s = %.12g, expected %.12g (error %.3g, tol rel %.3g abs %.3g)\n", file,
+            line, what, got, want, err, tol_rel, tol_abs);
   }
   return ok;
 }

@@ -11,13 +11,13 @@ extern int csub_test_checks;
 /** Record one check; prints file:line and the expression on failure. */
 int csub_test_check(int ok, const char *file, int line, const char *what);
 /** |got - want| <= tol_abs + tol_rel*|want|; prints both values on failure. */
-int csub_test_close(double got, double want, double tol_rel, double tol_abs,
-                    const char *file, int line, const char *what);
+int csub_test_close(double got, double want, double tol_rel, double tol_abs, const char *file,
+                    int line, const char *what);
 /** Print a summary and return the process exit code (0 if all passed). */
 int csub_test_summary(const char *name);
 
 #define CHECK(expr) csub_test_check(!!(expr), __FILE__, __LINE__, #expr)
-#define CHECK_CLOSE(got, want, rel, abs_) \
+#define CHECK_CLOSE(got, want, rel, abs_)                                                          \
   csub_test_close((got), (want), (rel), (abs_), __FILE__, __LINE__, #got)
 #define CHECK_OK(expr) csub_test_check((expr) == 0, __FILE__, __LINE__, #expr " == CSUB_OK")
 #endif

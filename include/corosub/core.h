@@ -34,19 +34,19 @@ typedef int64_t csub_index;
 #define CSUB_REAL_FMT "%.17g"
 
 /* X-macro: status code, value, message. Keep values stable (they are API). */
-#define CSUB_STATUS_LIST(X)                                                   \
-  X(CSUB_OK, 0, "success")                                                    \
-  X(CSUB_ENOMEM, 1, "out of memory")                                          \
-  X(CSUB_EINVAL, 2, "invalid argument")                                       \
-  X(CSUB_EINPUT, 3, "invalid input")                                          \
-  X(CSUB_EIO, 4, "input/output error")                                        \
-  X(CSUB_ESINGULAR, 5, "singular matrix")                                     \
-  X(CSUB_ECONV, 6, "no convergence")                                          \
-  X(CSUB_ESOLVER, 7, "solver failure")                                        \
-  X(CSUB_ERECOVERABLE, 8, "recoverable failure (step should be cut)")         \
-  X(CSUB_EUNAVAIL, 9, "not available in this version")                        \
-  X(CSUB_ERANGE, 10, "value out of range")                                    \
-  X(CSUB_ENOTFOUND, 11, "not found")                                          \
+#define CSUB_STATUS_LIST(X)                                                                        \
+  X(CSUB_OK, 0, "success")                                                                         \
+  X(CSUB_ENOMEM, 1, "out of memory")                                                               \
+  X(CSUB_EINVAL, 2, "invalid argument")                                                            \
+  X(CSUB_EINPUT, 3, "invalid input")                                                               \
+  X(CSUB_EIO, 4, "input/output error")                                                             \
+  X(CSUB_ESINGULAR, 5, "singular matrix")                                                          \
+  X(CSUB_ECONV, 6, "no convergence")                                                               \
+  X(CSUB_ESOLVER, 7, "solver failure")                                                             \
+  X(CSUB_ERECOVERABLE, 8, "recoverable failure (step should be cut)")                              \
+  X(CSUB_EUNAVAIL, 9, "not available in this version")                                             \
+  X(CSUB_ERANGE, 10, "value out of range")                                                         \
+  X(CSUB_ENOTFOUND, 11, "not found")                                                               \
   X(CSUB_EINTERNAL, 12, "internal error")
 
 enum csub_status {
@@ -65,9 +65,8 @@ typedef struct csub_context csub_context;
  * Error handler: called for every reported error with the status, the
  * location in corosub's source (file, line, function) and the message.
  */
-typedef void (*csub_error_handler)(int status, const char *file, int line,
-                                   const char *func, const char *message,
-                                   void *user_data);
+typedef void (*csub_error_handler)(int status, const char *file, int line, const char *func,
+                                   const char *message, void *user_data);
 
 /** Create a context. Writes the new context to *ctx; returns CSUB_OK or CSUB_ENOMEM. */
 CSUB_API int csub_context_create(csub_context **ctx);
@@ -95,7 +94,7 @@ CSUB_API int csub_error_report(csub_context *ctx, int status, const char *file, 
                                const char *func, const char *fmt, ...)
     __attribute__((format(printf, 6, 7)));
 
-#define CSUB_ERROR(ctx, status, ...) \
+#define CSUB_ERROR(ctx, status, ...)                                                               \
   csub_error_report((ctx), (status), __FILE__, __LINE__, __func__, __VA_ARGS__)
 
 /** Log a line on stderr (or to the log handler) if ctx's verbosity is at least `level`;

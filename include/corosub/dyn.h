@@ -71,27 +71,27 @@ typedef struct csub_dyn_frame_motion {
 /** Integrator options (zero fields take the value in brackets; csub_dyn_create refuses
  *  negative or out-of-range values with CSUB_EINVAL instead of replacing them). */
 typedef struct csub_dyn_options {
-  csub_real rtol;         /**< IDA relative tolerance [1e-6] */
-  csub_real atol;         /**< IDA absolute tolerance (m, rad, m/s, J) [1e-8] */
-  csub_real atol_velocity; /**< absolute tolerance of the velocity coordinates v alone
+  csub_real rtol;             /**< IDA relative tolerance [1e-6] */
+  csub_real atol;             /**< IDA absolute tolerance (m, rad, m/s, J) [1e-8] */
+  csub_real atol_velocity;    /**< absolute tolerance of the velocity coordinates v alone
                                (m/s, rad/s; modal rates for reduced systems) [0: atol].
                                One atol for q and v = q̇ holds a mode of frequency ω to a
                                displacement error atol/ω in v: on a fine shell mesh the
                                error test then resolves its highest modes (docs/dynamics.md
                                "Velocity tolerance") */
-  csub_real max_step;     /**< largest step [s], 0 = unlimited */
-  csub_real initial_step; /**< first step [s], 0 = IDA's choice */
-  long max_steps;         /**< steps per csub_dyn_advance call [100000] */
-  int max_order;          /**< largest BDF order [2]. BDF1–2 are A-stable; orders 3–5 are
+  csub_real max_step;         /**< largest step [s], 0 = unlimited */
+  csub_real initial_step;     /**< first step [s], 0 = IDA's choice */
+  long max_steps;             /**< steps per csub_dyn_advance call [100000] */
+  int max_order;              /**< largest BDF order [2]. BDF1–2 are A-stable; orders 3–5 are
                                not, and the undamped stiff modes of a structure (axial,
                                shear, rotary: |λ| ~ 1e5 rad/s for the spin-up beam) sit
                                on the imaginary axis where they are unstable: with order 5
                                IDA took 70 times more steps on the spin-up beam. */
-  csub_index tip_point;   /**< fe point whose displacement is reported, -1 = none (the
+  csub_index tip_point;       /**< fe point whose displacement is reported, -1 = none (the
                                default of csub_dyn_options_default; 0 is a valid point) */
-  csub_real tip_bound;    /**< root function: stop when |u_tip| reaches this [m]; 0 = none */
-  csub_real gravity[3];   /**< gravity, global axes [m/s²] (zeros: none) */
-  int linear_solver;      /**< 0: csub_klu as a SUNDIALS linear solver (symbolic analysis
+  csub_real tip_bound;        /**< root function: stop when |u_tip| reaches this [m]; 0 = none */
+  csub_real gravity[3];       /**< gravity, global axes [m/s²] (zeros: none) */
+  int linear_solver;          /**< 0: csub_klu as a SUNDIALS linear solver (symbolic analysis
                                once, klu_refactor, fresh factorization only when the pivots
                                degrade; AMD ordering; default); 1: SUNLinSol_KLU, which
                                re-factors from scratch whenever rcond < 4e-11 (every setup
@@ -100,9 +100,9 @@ typedef struct csub_dyn_options {
                                (csub_klu_schur): cheaper factorizations, but ill-conditioned
                                on thin shells (IDA's error test may stall, docs/dynamics.md);
                                3: as 0 with COLAMD (the ordering of earlier versions) */
-  csub_real share;        /**< modelled fraction of the structure (½ for a half model by
+  csub_real share;            /**< modelled fraction of the structure (½ for a half model by
                                symmetry); torque and work are divided by it [1] */
-  csub_real min_step;     /**< smallest step [s] (IDASetMinStep), 0 = none */
+  csub_real min_step;         /**< smallest step [s] (IDASetMinStep), 0 = none */
   csub_real nonlin_conv_coef; /**< Newton convergence test: the iteration error must fall
                                below this × the local error tolerance (IDASetNonlinConvCoef)
                                [0.05; IDA's own default 0.33]. With 0.33 the full tube
@@ -110,12 +110,12 @@ typedef struct csub_dyn_options {
                                step 1e-5 s at t = 2.15 s, error-test failures on every
                                second step, the unconverged Newton noise seen by the error
                                estimate); 0.05: 0–3 s in 6 265 steps (docs/dynamics.md) */
-  csub_real dcj_lsetup;   /**< relative change of c_j that triggers a new Jacobian and KLU
+  csub_real dcj_lsetup;       /**< relative change of c_j that triggers a new Jacobian and KLU
                                refactorization (IDASetDeltaCjLSetup) [IDA's 0.25]; a larger
                                value means fewer Jacobians (docs/dynamics.md §6) */
-  csub_real damping_alpha; /**< Rayleigh damping C = αM + βK_lin on the elastic coordinates
+  csub_real damping_alpha;    /**< Rayleigh damping C = αM + βK_lin on the elastic coordinates
                                (never on the frame motion): α [1/s] [0] */
-  csub_real damping_beta;  /**< β [s] [0]. Reduced kind: β Ā_lin (the condensed linear
+  csub_real damping_beta;     /**< β [s] [0]. Reduced kind: β Ā_lin (the condensed linear
                                stiffness for CONDENSED bases); full mixed kind: Kelvin–Voigt
                                form β A_lin,σu u̇ in the stress rows (its uu block, zero for
                                the mixed elements, on the displacement rows), which after
@@ -124,13 +124,13 @@ typedef struct csub_dyn_options {
                                (y[2n+1], D' = u̇ᵀ C u̇ including, for the full kind, the
                                stress-row Kelvin–Voigt part β u̇ᵀK_σu̇). linear_solver 1
                                refuses β > 0. */
-  int threads;            /**< threads of linear_solver 0 [2]: with 2, a large iteration
+  int threads;                /**< threads of linear_solver 0 [2]: with 2, a large iteration
                                matrix (n ≥ 2000) that a thin separator splits in two is
                                factored and solved as two KLU substructures at once
                                (csub_klu_dd, docs/la.md), and csub_dyn_create splits the
                                fe model's element loop over two threads
                                (csub_fe_set_threads); 1 = one KLU on one thread */
-  int tangent_root;       /**< 1: root function on the lowest eigenvalue λ_1 of the reduced
+  int tangent_root;           /**< 1: root function on the lowest eigenvalue λ_1 of the reduced
                                tangent (reduced systems only, csub_dyn_tangent_eig); IDA
                                locates its sign changes (CSUB_DYN_TANGENT_CROSSING) [0] */
 } csub_dyn_options;
@@ -140,37 +140,37 @@ CSUB_API void csub_dyn_options_default(csub_dyn_options *opts);
 
 /** Counters of the integration so far (IDA's counters, KLU's through IDA). */
 typedef struct csub_dyn_stats {
-  long steps;              /**< time steps taken */
-  long residual_evals;     /**< residual evaluations (IDA's own, not FD) */
-  long jacobian_evals;     /**< Jacobian evaluations = KLU numeric (re)factorizations */
-  long linsolv_setups;     /**< linear solver setups */
-  long newton_iters;       /**< nonlinear (Newton) iterations */
-  long newton_fails;       /**< nonlinear convergence failures */
-  long error_test_fails;   /**< local error test failures */
-  long bad_states;         /**< residual/Jacobian calls refused as a bad state (+1 to IDA) */
-  long klu_factor;         /**< fresh KLU factorizations (-1: SUNLinSol_KLU, not counted) */
-  long klu_refactor;       /**< KLU refactorizations with the old pivots (-1 as above) */
-  long klu_separator;      /**< separator unknowns of the two-substructure KLU (threads ≥ 2,
+  long steps;             /**< time steps taken */
+  long residual_evals;    /**< residual evaluations (IDA's own, not FD) */
+  long jacobian_evals;    /**< Jacobian evaluations = KLU numeric (re)factorizations */
+  long linsolv_setups;    /**< linear solver setups */
+  long newton_iters;      /**< nonlinear (Newton) iterations */
+  long newton_fails;      /**< nonlinear convergence failures */
+  long error_test_fails;  /**< local error test failures */
+  long bad_states;        /**< residual/Jacobian calls refused as a bad state (+1 to IDA) */
+  long klu_factor;        /**< fresh KLU factorizations (-1: SUNLinSol_KLU, not counted) */
+  long klu_refactor;      /**< KLU refactorizations with the old pivots (-1 as above) */
+  long klu_separator;     /**< separator unknowns of the two-substructure KLU (threads ≥ 2,
                                 csub_klu_dd); 0 = one KLU */
-  long tangent_separator;  /**< the same for the det-sign factorizations of a full system's
+  long tangent_separator; /**< the same for the det-sign factorizations of a full system's
                                 condensed tangent (csub_dyn_tangent_eig, csub_klu_schur_split);
                                 0 = one KLU or none yet */
-  int last_order;          /**< order of the last step */
-  csub_real last_step;     /**< size of the last step [s] */
-  csub_real time;          /**< current internal time of IDA [s] */
+  int last_order;         /**< order of the last step */
+  csub_real last_step;    /**< size of the last step [s] */
+  csub_real time;         /**< current internal time of IDA [s] */
 } csub_dyn_stats;
 
 /** Quantities of the current output state. */
 typedef struct csub_dyn_quantities {
-  csub_real t;            /**< time [s] */
+  csub_real t;                /**< time [s] */
   csub_real psi, rate, accel; /**< drive angle [rad], rate [rad/s], acceleration [rad/s²] */
-  csub_real torque;       /**< drive torque about the axis, whole structure [N m] */
-  csub_real kinetic;      /**< kinetic energy T, modelled part [J] */
-  csub_real strain;       /**< strain energy W, modelled part [J] */
-  csub_real work;         /**< work of the drive ∫τψ'dt, modelled part [J] */
-  csub_real tip[3];       /**< tip point's displacement in the frame (components in the
+  csub_real torque;           /**< drive torque about the axis, whole structure [N m] */
+  csub_real kinetic;          /**< kinetic energy T, modelled part [J] */
+  csub_real strain;           /**< strain energy W, modelled part [J] */
+  csub_real work;             /**< work of the drive ∫τψ'dt, modelled part [J] */
+  csub_real tip[3];           /**< tip point's displacement in the frame (components in the
                                rotating frame, relative to the undeformed rotating axis) [m] */
-  csub_real dissipated;   /**< energy dissipated by the Rayleigh damping ∫u̇ᵀCu̇ dt, modelled
+  csub_real dissipated; /**< energy dissipated by the Rayleigh damping ∫u̇ᵀCu̇ dt, modelled
                                part [J] (0 without damping) */
 } csub_dyn_quantities;
 
@@ -209,8 +209,8 @@ CSUB_API int csub_dyn_create(csub_context *ctx, csub_fe_model *fe,
  * Other arguments and returns as csub_dyn_create; in addition CSUB_EINPUT (N of red
  * differs from fe's, or Ψ has no non-frame column).
  */
-CSUB_API int csub_dyn_create_reduced(csub_context *ctx, const csub_reduced *red,
-                                     csub_fe_model *fe, const csub_dyn_frame_motion *motion,
+CSUB_API int csub_dyn_create_reduced(csub_context *ctx, const csub_reduced *red, csub_fe_model *fe,
+                                     const csub_dyn_frame_motion *motion,
                                      const csub_dyn_options *opts, csub_dyn **out);
 
 /** Free the system and its integrator; accepts NULL and clears the pointer. */
@@ -235,8 +235,8 @@ CSUB_API int csub_dyn_init(csub_dyn *dyn, csub_real t0, const csub_real *q0,
 
 /** Result of csub_dyn_advance. */
 typedef enum csub_dyn_event {
-  CSUB_DYN_REACHED = 0, /**< tout reached */
-  CSUB_DYN_TIP_BOUND,   /**< the tip displacement reached opts.tip_bound (root located) */
+  CSUB_DYN_REACHED = 0,     /**< tout reached */
+  CSUB_DYN_TIP_BOUND,       /**< the tip displacement reached opts.tip_bound (root located) */
   CSUB_DYN_TANGENT_CROSSING /**< λ_1 of the reduced tangent changed sign at *tret (root
                                located; opts.tangent_root); advance again to continue */
 } csub_dyn_event;
@@ -327,8 +327,8 @@ CSUB_API void csub_dyn_get_stats(const csub_dyn *dyn, csub_dyn_stats *stats);
  * The residual F(t, y, y') (2n + 1 values) exactly as IDA sees it.
  * @return CSUB_OK; CSUB_ERECOVERABLE (bad state); CSUB_EINVAL
  */
-CSUB_API int csub_dyn_residual(csub_dyn *dyn, csub_real t, const csub_real *y,
-                               const csub_real *yp, csub_real *F);
+CSUB_API int csub_dyn_residual(csub_dyn *dyn, csub_real t, const csub_real *y, const csub_real *yp,
+                               csub_real *F);
 
 /**
  * The iteration matrix J = dF/dy + c_j dF/dy' at (t, y, y') in the system's fixed
@@ -338,8 +338,8 @@ CSUB_API int csub_dyn_residual(csub_dyn *dyn, csub_real t, const csub_real *y,
  * out: an inexact Newton step for a variable that feeds back into nothing).
  * @return CSUB_OK; CSUB_ERECOVERABLE (bad state); CSUB_EINVAL
  */
-CSUB_API int csub_dyn_jacobian(csub_dyn *dyn, csub_real t, const csub_real *y,
-                               const csub_real *yp, csub_real c_j, const csub_sparse **J);
+CSUB_API int csub_dyn_jacobian(csub_dyn *dyn, csub_real t, const csub_real *y, const csub_real *yp,
+                               csub_real c_j, const csub_sparse **J);
 
 /**
  * Relative equilibrium in the frame spinning at the constant rate ψ'(t) of the
@@ -404,19 +404,19 @@ CSUB_API int csub_study_run(csub_context *ctx, const struct csub_model *model, c
 
 /** Options of csub_study_run_ex (zero fields take the values in brackets). */
 typedef struct csub_run_options {
-  int resume;                 /**< 1: continue from dir/checkpoint.bin (IDAReInit at its
+  int resume;                       /**< 1: continue from dir/checkpoint.bin (IDAReInit at its
                                    state); history.csv continues the earlier rows (the
                                    earlier file is kept as history.resumed-from.csv) [0] */
-  csub_real stop_time;        /**< > 0: stop at the first output time ≥ stop_time, with a
+  csub_real stop_time;              /**< > 0: stop at the first output time ≥ stop_time, with a
                                    checkpoint, history.csv.partial and summary.json
                                    "stopped_at_s" (an interruption; resume later) [0] */
-  csub_real checkpoint_wall;  /**< wall-clock seconds between checkpoints; ≤ 0 none
+  csub_real checkpoint_wall;        /**< wall-clock seconds between checkpoints; ≤ 0 none
                                    (csub_run_options_default: 60) */
-  long checkpoint_rows;       /**< also a checkpoint every this many output rows [0: none] */
+  long checkpoint_rows;             /**< also a checkpoint every this many output rows [0: none] */
   volatile sig_atomic_t *interrupt; /**< if set (e.g. by a SIGINT handler): checkpoint and
                                    stop at the next output row, as stop_time [NULL] */
-  csub_real dcj_lsetup;       /**< csub_dyn_options.dcj_lsetup for the run [IDA's 0.25] */
-  int threads;                /**< csub_dyn_options.threads for the run [2]; sweeps with
+  csub_real dcj_lsetup;             /**< csub_dyn_options.dcj_lsetup for the run [IDA's 0.25] */
+  int threads;                      /**< csub_dyn_options.threads for the run [2]; sweeps with
                                    several worker processes give each point 1, so that the
                                    points do not compete for the cores with their threads */
   /** 1: end the run once the tangent has been unstable for `instability_dwell` seconds
@@ -428,7 +428,7 @@ typedef struct csub_run_options {
   /** [s] ≥ 0: how long the tangent must stay unstable before the verdict is "unstable"
    *  (csub_run_options_default: CSUB_RUN_DWELL_DEFAULT; 0: the first unstable row) */
   csub_real instability_dwell;
-  int stability;              /**< csub_run_stability: the verdict's criterion [TANGENT] */
+  int stability; /**< csub_run_stability: the verdict's criterion [TANGENT] */
   /** 1: a reduced model's quasi-static coordinates, made dynamic at the first crossing,
    *  enter IDA's error test (every vibration resolved to rtol: a tight reference); 0: they
    *  stay out of it, the step controller of docs/dynamics.md §4h [0] */
@@ -460,28 +460,29 @@ typedef enum csub_run_stability {
 
 /** What a run found, returned to the caller (a sweep point judges by it). */
 typedef struct csub_run_result {
-  int stable;                 /**< the verdict by the options' criterion */
-  int stability;              /**< the criterion used (csub_run_stability) */
-  int t_end_reached;          /**< 1: the run went to t_end */
-  int failed;                 /**< 1: the integration failed (message in the context) */
-  int stopped_unstable;       /**< 1: stopped at the verdict (stop_on_instability) */
-  csub_real t_reached_s;      /**< time of the last output row [s] */
-  csub_real t_integrator_s;   /**< the integrator's time at the end (a failure's time) [s] */
+  int stable;               /**< the verdict by the options' criterion */
+  int stability;            /**< the criterion used (csub_run_stability) */
+  int t_end_reached;        /**< 1: the run went to t_end */
+  int failed;               /**< 1: the integration failed (message in the context) */
+  int stopped_unstable;     /**< 1: stopped at the verdict (stop_on_instability) */
+  csub_real t_reached_s;    /**< time of the last output row [s] */
+  csub_real t_integrator_s; /**< the integrator's time at the end (a failure's time) [s] */
   /** tangent: start of the unstable interval that lasted the dwell (the located crossing)
    *  [s]; tip/energy: the first row over the bound; NaN when stable */
   csub_real t_instability_s;
-  csub_real t_first_crossing_s; /**< first located zero of λ_1 (reduced) or det-sign flip [s]; NaN */
-  csub_real tip_max_m;        /**< peak tip measure (the output's component) [m] */
+  csub_real
+      t_first_crossing_s; /**< first located zero of λ_1 (reduced) or det-sign flip [s]; NaN */
+  csub_real tip_max_m;    /**< peak tip measure (the output's component) [m] */
   csub_real tip_magnitude_max_m; /**< peak |tip displacement| [m] */
-  csub_real tip_bound_m;      /**< the TIP criterion's bound [m] */
-  csub_real strain_max_J;     /**< peak strain energy of the whole structure [J] */
-  csub_real unstable_longest_s; /**< longest unstable interval of the tangent [s] */
+  csub_real tip_bound_m;         /**< the TIP criterion's bound [m] */
+  csub_real strain_max_J;        /**< peak strain energy of the whole structure [J] */
+  csub_real unstable_longest_s;  /**< longest unstable interval of the tangent [s] */
   /** tangent criterion's indicator (< 1 stable, ≥ 1 unstable): reduced 1 − min λ_1 /
    *  |λ_1(0)|; full the longest unstable interval / dwell, or 1 + time past the verdict /
    *  t_end (what a threshold search interpolates) */
   csub_real indicator;
-  long n_crossings;           /**< located zeros of λ_1 (reduced models) */
-  long steps;                 /**< integrator steps */
+  long n_crossings; /**< located zeros of λ_1 (reduced models) */
+  long steps;       /**< integrator steps */
 } csub_run_result;
 
 /** Name of a csub_run_stability ("tangent", "tip", "energy"), NULL if unknown. */
@@ -498,8 +499,8 @@ CSUB_API void csub_run_options_default(csub_run_options *opts);
  * @return as csub_study_run; with resume also CSUB_EIO / CSUB_EINPUT (no or another
  *         model's checkpoint: the message names the file). A stopped run returns CSUB_OK.
  */
-CSUB_API int csub_study_run_ex(csub_context *ctx, const struct csub_model *model,
-                               const char *dir, const csub_run_options *opts);
+CSUB_API int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const char *dir,
+                               const csub_run_options *opts);
 
 /**
  * csub_study_run_ex that also returns what the run found (verdict, crossing time, peaks).

@@ -32,15 +32,15 @@ extern "C" {
 
 /** Statistics of one eigen solve (all outputs). */
 typedef struct csub_eigen_stats {
-  int n_requested;          /**< eigenpairs asked from ARPACK */
-  int n_converged;          /**< Ritz values converged (ARPACK iparam[4]) */
-  int n_found;              /**< eigenpairs written to the outputs */
-  int n_restarts;           /**< implicit restarts (ARPACK iparam[2]) */
-  int n_op;                 /**< applications of OP, i.e. KLU solves (iparam[8]) */
-  int ncv;                  /**< Lanczos/Arnoldi basis size used */
-  int n_complex;            /**< buckling: complex pairs met and discarded */
-  int dense_fallback;       /**< buckling: 1 if the problem was too small for ARPACK */
-  double max_rel_residual;  /**< max over returned pairs of ‖K x − λ M x‖ / (‖K x‖ + |λ| ‖M x‖) */
+  int n_requested;    /**< eigenpairs asked from ARPACK */
+  int n_converged;    /**< Ritz values converged (ARPACK iparam[4]) */
+  int n_found;        /**< eigenpairs written to the outputs */
+  int n_restarts;     /**< implicit restarts (ARPACK iparam[2]) */
+  int n_op;           /**< applications of OP, i.e. KLU solves (iparam[8]) */
+  int ncv;            /**< Lanczos/Arnoldi basis size used */
+  int n_complex;      /**< buckling: complex pairs met and discarded */
+  int dense_fallback; /**< buckling: 1 if the problem was too small for ARPACK */
+  double max_rel_residual; /**< max over returned pairs of ‖K x − λ M x‖ / (‖K x‖ + |λ| ‖M x‖) */
 } csub_eigen_stats;
 
 /**
@@ -71,16 +71,16 @@ typedef struct csub_eigen_stats {
  *         than nev converged; outputs untouched); CSUB_ESOLVER (ARPACK error,
  *         message recorded); CSUB_ENOMEM.
  */
-CSUB_API int csub_eigen_shift_invert(csub_context *ctx, const csub_sparse *K,
-                                     const csub_sparse *M, csub_real sigma, int nev,
-                                     const csub_index *free_mask, csub_real *eigenvalues,
-                                     csub_real *eigenvectors, csub_eigen_stats *stats);
+CSUB_API int csub_eigen_shift_invert(csub_context *ctx, const csub_sparse *K, const csub_sparse *M,
+                                     csub_real sigma, int nev, const csub_index *free_mask,
+                                     csub_real *eigenvalues, csub_real *eigenvectors,
+                                     csub_eigen_stats *stats);
 
 /** As csub_eigen_shift_invert with K − σM factored on `backend` (symmetric-indefinite
  *  kind; csub_eigen_shift_invert uses CSUB_FACTOR_AUTO). */
 CSUB_API int csub_eigen_shift_invert_on(csub_context *ctx, csub_factor_backend backend,
-                                        const csub_sparse *K, const csub_sparse *M,
-                                        csub_real sigma, int nev, const csub_index *free_mask,
+                                        const csub_sparse *K, const csub_sparse *M, csub_real sigma,
+                                        int nev, const csub_index *free_mask,
                                         csub_real *eigenvalues, csub_real *eigenvectors,
                                         csub_eigen_stats *stats);
 

@@ -42,15 +42,15 @@ typedef enum csub_factor_backend {
 
 /** What the caller promises about A's values. */
 typedef enum csub_factor_kind {
-  CSUB_FACTOR_UNSYMMETRIC = 0,        /**< general square A */
+  CSUB_FACTOR_UNSYMMETRIC = 0,         /**< general square A */
   CSUB_FACTOR_SYMMETRIC_INDEFINITE = 1 /**< A = Aᵀ (values), any inertia; backends may read
                                             only the lower triangle */
 } csub_factor_kind;
 
 /** Fill-reducing ordering. A backend refuses one it does not have (CSUB_EUNAVAIL). */
 typedef enum csub_factor_ordering {
-  CSUB_FACTOR_ORDERING_AUTO = 0, /**< the backend's default: KLU COLAMD, MUMPS AMD */
-  CSUB_FACTOR_ORDERING_AMD = 1,  /**< AMD on A + Aᵀ (KLU, MUMPS) */
+  CSUB_FACTOR_ORDERING_AUTO = 0,   /**< the backend's default: KLU COLAMD, MUMPS AMD */
+  CSUB_FACTOR_ORDERING_AMD = 1,    /**< AMD on A + Aᵀ (KLU, MUMPS) */
   CSUB_FACTOR_ORDERING_COLAMD = 2, /**< COLAMD on A (KLU only) */
   CSUB_FACTOR_ORDERING_SCOTCH = 3, /**< SCOTCH nested dissection (MUMPS only) */
   CSUB_FACTOR_ORDERING_PORD = 4    /**< PORD (MUMPS only) */
@@ -77,13 +77,13 @@ typedef struct csub_factor_options {
 
 /** Counters and sizes of a factorization (−1 where the backend does not report one). */
 typedef struct csub_factor_stats {
-  long n_analyze;      /**< symbolic analyses */
-  long n_factor;       /**< numeric factorizations */
-  long n_solve;        /**< csub_factor_solve calls */
-  double nnz_factors;  /**< entries in the factors (L+U, or L for LDLᵀ) after the last factor */
-  long n_delayed;      /**< pivots delayed by numerical pivoting in the last factor */
-  long n_null_pivots;  /**< null pivots found by the last factor (MUMPS ICNTL(24)) */
-  double mem_mb;       /**< memory of the last factorization, MB */
+  long n_analyze;     /**< symbolic analyses */
+  long n_factor;      /**< numeric factorizations */
+  long n_solve;       /**< csub_factor_solve calls */
+  double nnz_factors; /**< entries in the factors (L+U, or L for LDLᵀ) after the last factor */
+  long n_delayed;     /**< pivots delayed by numerical pivoting in the last factor */
+  long n_null_pivots; /**< null pivots found by the last factor (MUMPS ICNTL(24)) */
+  double mem_mb;      /**< memory of the last factorization, MB */
 } csub_factor_stats;
 
 /** Opaque factorization. */

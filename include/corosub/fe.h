@@ -57,13 +57,17 @@ typedef struct csub_fe_section {
   csub_real iy, iz;       /**< beam: second moments about local y, z [m^4] */
   csub_real torsion_j;    /**< beam: torsion constant [m^4] */
   csub_real shear_area_y, shear_area_z; /**< beam: 0 = Euler–Bernoulli */
-  csub_real orientation[3]; /**< beam: vector in the local x-y plane (global axes) */
+  csub_real orientation[3];             /**< beam: vector in the local x-y plane (global axes) */
 } csub_fe_section;
 
 /** Dof bits for constraints (node dofs in global axes). */
 enum csub_fe_dof_bits {
-  CSUB_FE_UX = 1, CSUB_FE_UY = 2, CSUB_FE_UZ = 4,
-  CSUB_FE_RX = 8, CSUB_FE_RY = 16, CSUB_FE_RZ = 32,
+  CSUB_FE_UX = 1,
+  CSUB_FE_UY = 2,
+  CSUB_FE_UZ = 4,
+  CSUB_FE_RX = 8,
+  CSUB_FE_RY = 16,
+  CSUB_FE_RZ = 32,
   CSUB_FE_ALL = 63
 };
 
@@ -94,9 +98,8 @@ typedef struct csub_fe_counts {
  * @return CSUB_OK, CSUB_EINVAL (NULL argument), CSUB_ENOTFOUND (unknown kind),
  *         CSUB_EINPUT (mesh element size does not match the family), CSUB_ENOMEM.
  */
-CSUB_API int csub_fe_model_create(csub_context *ctx, const struct csub_mesh *mesh,
-                                  const char *kind, const csub_fe_section *section,
-                                  csub_fe_model **out);
+CSUB_API int csub_fe_model_create(csub_context *ctx, const struct csub_mesh *mesh, const char *kind,
+                                  const csub_fe_section *section, csub_fe_model **out);
 
 /**
  * Create a model from plain arrays (copied).
@@ -104,11 +107,10 @@ CSUB_API int csub_fe_model_create(csub_context *ctx, const struct csub_mesh *mes
  * @param conn  element connectivity, n_elem x nodes_per_elem, 0-based node numbers
  * Other arguments and returns as csub_fe_model_create().
  */
-CSUB_API int csub_fe_model_create_arrays(csub_context *ctx, csub_index n_nodes,
-                                         const csub_real *X, csub_index n_elem,
-                                         int nodes_per_elem, const csub_index *conn,
-                                         const char *kind, const csub_fe_section *section,
-                                         csub_fe_model **out);
+CSUB_API int csub_fe_model_create_arrays(csub_context *ctx, csub_index n_nodes, const csub_real *X,
+                                         csub_index n_elem, int nodes_per_elem,
+                                         const csub_index *conn, const char *kind,
+                                         const csub_fe_section *section, csub_fe_model **out);
 
 /** Free a model and set *model to NULL; accepts NULL and *model == NULL. */
 CSUB_API void csub_fe_model_free(csub_fe_model **model);
@@ -126,9 +128,8 @@ CSUB_API void csub_fe_model_free(csub_fe_model **model);
  * @param X_ref   reference point [m] (e.g. the centre of the cross-section)
  * @param point   receives the reference node's point number (n_nodes + k)
  */
-CSUB_API int csub_fe_add_rigid_section(csub_fe_model *model, const csub_index *nodes,
-                                       csub_index n, const csub_real X_ref[3],
-                                       csub_index *point);
+CSUB_API int csub_fe_add_rigid_section(csub_fe_model *model, const csub_index *nodes, csub_index n,
+                                       const csub_real X_ref[3], csub_index *point);
 
 /** Clamp the dofs in `dofs` (csub_fe_dof_bits) of each listed point (node or
  *  reference node). A clamp on a slave of a rigid section is applied to its
@@ -139,8 +140,8 @@ CSUB_API int csub_fe_clamp(csub_fe_model *model, const csub_index *points, csub_
 /** Symmetry plane with normal along global axis `normal_axis` (0 x, 1 y, 2 z):
  *  fixes the normal displacement and the two rotations about the in-plane axes
  *  (z = 0: uz, rx, ry). */
-CSUB_API int csub_fe_symmetry_plane(csub_fe_model *model, const csub_index *points,
-                                    csub_index n, int normal_axis);
+CSUB_API int csub_fe_symmetry_plane(csub_fe_model *model, const csub_index *points, csub_index n,
+                                    int normal_axis);
 
 /** Point mass [kg] with optional rotary inertia (diagonal, global axes) [kg m^2]
  *  on a point; `inertia` may be NULL. A mass on a slave node acts through its
@@ -154,8 +155,8 @@ CSUB_API int csub_fe_add_nodal_load(csub_fe_model *model, csub_index point,
 
 /** Force distributed over a node set: `per_node[0..5]` (force [N], moment [N m])
  *  is added at every listed point. */
-CSUB_API int csub_fe_add_node_set_load(csub_fe_model *model, const csub_index *points,
-                                       csub_index n, const csub_real per_node[6]);
+CSUB_API int csub_fe_add_node_set_load(csub_fe_model *model, const csub_index *points, csub_index n,
+                                       const csub_real per_node[6]);
 
 /** Uniform traction q [N/m^2] in global axes on shell elements (e.g. a weight
  *  per unit area), consistent nodal loads ∫ N_i q dA over the bilinear surface.
@@ -166,8 +167,8 @@ CSUB_API int csub_fe_add_surface_traction(csub_fe_model *model, const csub_index
 /** Uniform pressure p [N/m^2] on shell elements along the element normal
  *  n = ∂x/∂ξ × ∂x/∂η (node order 0-1-2-3 counter-clockwise about n); consistent
  *  nodal loads on the reference geometry (no follower terms). */
-CSUB_API int csub_fe_add_pressure(csub_fe_model *model, const csub_index *elems,
-                                  csub_index n, csub_real p);
+CSUB_API int csub_fe_add_pressure(csub_fe_model *model, const csub_index *elems, csub_index n,
+                                  csub_real p);
 
 /** Uniform FOLLOWER pressure p [N/m^2] on shell elements: it acts along the normal
  *  n = x_ξ × x_η of the DEFORMED surface x = X + u (same sign convention as
@@ -230,8 +231,8 @@ CSUB_API int csub_fe_load_vector(const csub_fe_model *model, csub_real *p);
 
 /** The CSC pattern (n_unknowns columns): *colptr has n+1 entries, *rowind nnz
  *  entries, rows sorted in each column. Pointers valid for the model's life. */
-CSUB_API int csub_fe_pattern(const csub_fe_model *model, csub_index *nnz,
-                             const csub_index **colptr, const csub_index **rowind);
+CSUB_API int csub_fe_pattern(const csub_fe_model *model, csub_index *nnz, const csub_index **colptr,
+                             const csub_index **rowind);
 
 /* ------------------------------------------------------------- assembly
  * z, f have n_unknowns entries; matrices must come from csub_fe_matrix_create
@@ -311,23 +312,23 @@ CSUB_API int csub_fe_solve_linear(csub_fe_model *model, csub_real lambda, csub_r
 
 /** Options of csub_fe_solve_static (zero fields take the default in brackets). */
 typedef struct csub_fe_static_options {
-  int n_steps;          /**< equal load steps from the start state to λ [10] */
-  int max_iters;        /**< Newton iterations per step [50] */
-  csub_real ftol;       /**< scaled residual tolerance ‖R‖∞/(‖λp‖∞ + 1e-300) [1e-9] */
-  int line_search;      /**< 1: KINSOL line search (KIN_LINESEARCH); 0: full Newton steps,
+  int n_steps;      /**< equal load steps from the start state to λ [10] */
+  int max_iters;    /**< Newton iterations per step [50] */
+  csub_real ftol;   /**< scaled residual tolerance ‖R‖∞/(‖λp‖∞ + 1e-300) [1e-9] */
+  int line_search;  /**< 1: KINSOL line search (KIN_LINESEARCH); 0: full Newton steps,
                              a failed step is cut instead [0]. The line search took many
                              short steps on the mixed problem in our tests, hence the default. */
-  int max_halvings;     /**< a failed step is retried with half the increment this often [6] */
+  int max_halvings; /**< a failed step is retried with half the increment this often [6] */
 } csub_fe_static_options;
 
 /** Statistics of csub_fe_solve_static. */
 typedef struct csub_fe_static_stats {
-  int steps;            /**< load steps completed (including retried halves) */
-  long newton_iters;    /**< total nonlinear iterations */
-  long residual_evals;  /**< total residual evaluations */
-  csub_real lambda;     /**< load factor reached */
-  csub_real fnorm;      /**< final scaled residual norm (KINSOL's) */
-  int kinsol_flag;      /**< last KINSOL return flag */
+  int steps;           /**< load steps completed (including retried halves) */
+  long newton_iters;   /**< total nonlinear iterations */
+  long residual_evals; /**< total residual evaluations */
+  csub_real lambda;    /**< load factor reached */
+  csub_real fnorm;     /**< final scaled residual norm (KINSOL's) */
+  int kinsol_flag;     /**< last KINSOL return flag */
 } csub_fe_static_stats;
 
 /**
@@ -372,9 +373,9 @@ typedef enum csub_fe_mode_kind {
 
 typedef struct csub_fe_mode_class {
   csub_fe_mode_kind kind;
-  int wave_number;   /**< dominant circumferential wave number n (0 breathing, 1 beam-like, 2 ovalization...) */
-  csub_real share;   /**< fraction (0..1) of the shape's squared amplitude in the chosen class */
-  char label[32];    /**< e.g. "bending_xy", "torsion", "section_n2_ovalization" */
+  int wave_number; /**< dominant circumferential wave number n (0 breathing, 1 beam-like, 2 ovalization...) */
+  csub_real share; /**< fraction (0..1) of the shape's squared amplitude in the chosen class */
+  char label[32];  /**< e.g. "bending_xy", "torsion", "section_n2_ovalization" */
 } csub_fe_mode_class;
 
 /** Classify a mode shape (n_unknowns) of a tube-like mesh from the circumferential
@@ -395,8 +396,7 @@ CSUB_API int csub_fe_mode_classify(const csub_fe_model *model, const csub_real *
  * @param shapes  output or NULL: n_unknowns x n, column per mode
  * @return CSUB_OK, CSUB_ESINGULAR, CSUB_ECONV, CSUB_ENOMEM.
  */
-CSUB_API int csub_fe_buckle(csub_fe_model *model, int n, csub_real *factors,
-                            csub_real *shapes);
+CSUB_API int csub_fe_buckle(csub_fe_model *model, int n, csub_real *factors, csub_real *shapes);
 
 #ifdef __cplusplus
 }

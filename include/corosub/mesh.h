@@ -96,14 +96,14 @@ typedef struct csub_mesh_spec {
   csub_real width;      /**< plate, strip [m] */
   csub_real angle;      /**< panel opening angle [rad] */
   csub_real hole_angle; /**< hemisphere: polar angle of the hole's edge from the pole [rad] */
-  csub_real grading;    /**< tube, line: tip/root element length ratio (1 uniform; 0 is read as 1) */
-  int n_circ;           /**< tube, panel: elements around (tube: >= 3 full, >= 2 half) */
-  int n_axial;          /**< tube, panel, line: elements along */
-  int n1, n2;           /**< plate, strip: along x, along y; hemisphere: meridian, azimuth;
+  csub_real grading; /**< tube, line: tip/root element length ratio (1 uniform; 0 is read as 1) */
+  int n_circ;        /**< tube, panel: elements around (tube: >= 3 full, >= 2 half) */
+  int n_axial;       /**< tube, panel, line: elements along */
+  int n1, n2;        /**< plate, strip: along x, along y; hemisphere: meridian, azimuth;
                              line: n1 is used when n_axial is 0 */
-  int half;             /**< tube: 1 for the half model (symmetry about z = 0) */
-  char path[1024];      /**< gmsh: path of the .msh file, already resolved */
-  int quarter;          /**< panel: 1 for the quarter model (0 <= x <= length/2, p >= 0) */
+  int half;          /**< tube: 1 for the half model (symmetry about z = 0) */
+  char path[1024];   /**< gmsh: path of the .msh file, already resolved */
+  int quarter;       /**< panel: 1 for the quarter model (0 <= x <= length/2, p >= 0) */
   /** placement (model key `substructures.<name>.placement`): every generated (or read)
    *  node x is mapped to place_origin + place_rotation x by csub_mesh_generate, before
    *  anything else sees the mesh; 0 (a zeroed spec): no placement */
@@ -137,8 +137,8 @@ typedef struct csub_mesh csub_mesh;
  *         message names the element / node); CSUB_ENOMEM. On failure *out is NULL.
  */
 CSUB_API int csub_mesh_create(csub_context *ctx, csub_element_type type, csub_index n_nodes,
-                              const csub_real *xyz, csub_index n_elements,
-                              const csub_index *conn, csub_mesh **out);
+                              const csub_real *xyz, csub_index n_elements, const csub_index *conn,
+                              csub_mesh **out);
 
 /** Free a mesh and set *mesh to NULL; accepts NULL and *mesh == NULL. */
 CSUB_API void csub_mesh_free(csub_mesh **mesh);
@@ -269,7 +269,7 @@ typedef struct csub_mesh_check_report {
   csub_index n_unused_nodes; /**< nodes used by no element */
   csub_index first_bad_element; /**< -1 if none */
   csub_real min_area, max_area; /**< element areas [m^2] (lengths for lines) */
-  csub_real max_warp_angle;  /**< largest warp angle found [rad] */
+  csub_real max_warp_angle;     /**< largest warp angle found [rad] */
 } csub_mesh_check_report;
 
 /** Fill *opts with the defaults documented in csub_mesh_check_options. */
@@ -288,21 +288,20 @@ CSUB_API void csub_mesh_check_options_default(csub_mesh_check_options *opts);
  *         node; CSUB_EINVAL for a NULL mesh.
  */
 CSUB_API int csub_mesh_check(csub_context *ctx, const csub_mesh *mesh,
-                             const csub_mesh_check_options *opts,
-                             csub_mesh_check_report *report);
+                             const csub_mesh_check_options *opts, csub_mesh_check_report *report);
 
 /* ---- VTU / PVD output ---------------------------------------------------- */
 
 /** One data field written to a VTU file. */
 typedef struct csub_vtu_field {
-  const char *name;       /**< field name (XML-escaped on output), e.g. "velocity_m_per_s" */
-  int n_components;       /**< values per node or cell (1 scalar, 3 vector, ...; 1..9) */
-  const csub_real *data;  /**< n_nodes (or n_elements) x n_components, row per node/cell */
+  const char *name;      /**< field name (XML-escaped on output), e.g. "velocity_m_per_s" */
+  int n_components;      /**< values per node or cell (1 scalar, 3 vector, ...; 1..9) */
+  const csub_real *data; /**< n_nodes (or n_elements) x n_components, row per node/cell */
 } csub_vtu_field;
 
 /** One value of a VTU file's FieldData (the whole dataset's: time, load factor, ...). */
 typedef struct csub_vtu_value {
-  const char *name;       /**< e.g. "TimeValue" (ParaView's time), "load_factor" */
+  const char *name; /**< e.g. "TimeValue" (ParaView's time), "load_factor" */
   csub_real value;
 } csub_vtu_value;
 

@@ -52,9 +52,9 @@ typedef struct csub_model_location {
 /** A parameter of the `parameters:` block, after overrides and evaluation. */
 typedef struct csub_model_param {
   char name[CSUB_MODEL_NAME_MAX];
-  int is_string;     /**< 1: `string` holds the value; 0: `number` does */
-  csub_real number;  /**< numeric value (units as used in the file) */
-  char *string;      /**< string value, NULL for numbers */
+  int is_string;           /**< 1: `string` holds the value; 0: `number` does */
+  csub_real number;        /**< numeric value (units as used in the file) */
+  char *string;            /**< string value, NULL for numbers */
   csub_model_location loc; /**< where the final value was written */
 } csub_model_param;
 
@@ -75,10 +75,10 @@ typedef enum csub_element_family {
 
 /** Beam cross-section (beam_mixed only). */
 typedef struct csub_model_beam_section {
-  csub_real area;           /**< A > 0 [m^2] */
-  csub_real iy, iz;         /**< second moments about the section axes y, z > 0 [m^4] */
-  csub_real torsion_j;      /**< torsion constant J > 0 [m^4] */
-  csub_real shear_area_y;   /**< shear areas [m^2]; default = area (no shear correction) */
+  csub_real area;         /**< A > 0 [m^2] */
+  csub_real iy, iz;       /**< second moments about the section axes y, z > 0 [m^4] */
+  csub_real torsion_j;    /**< torsion constant J > 0 [m^4] */
+  csub_real shear_area_y; /**< shear areas [m^2]; default = area (no shear correction) */
   csub_real shear_area_z;
   csub_real orientation[3]; /**< vector fixing the section's local y axis (global frame) */
 } csub_model_beam_section;
@@ -103,9 +103,9 @@ typedef enum csub_bc_kind {
 typedef struct csub_model_bc {
   csub_bc_kind kind;
   char set[CSUB_MODEL_NAME_MAX]; /**< node set of the mesh */
-  unsigned dofs;     /**< CSUB_DOF_* mask; for a symmetry plane, the dofs it fixes */
-  int normal_axis;   /**< symmetry: 0 = x, 1 = y, 2 = z; -1 for clamps */
-  int implied;       /**< 1 if added by `symmetry: half` of the tube generator */
+  unsigned dofs;                 /**< CSUB_DOF_* mask; for a symmetry plane, the dofs it fixes */
+  int normal_axis;               /**< symmetry: 0 = x, 1 = y, 2 = z; -1 for clamps */
+  int implied;                   /**< 1 if added by `symmetry: half` of the tube generator */
   csub_model_location loc;
 } csub_model_bc;
 
@@ -138,8 +138,8 @@ typedef struct csub_model_reduction {
   int static_modes;      /**< static equilibrium modes (model2 default 4) */
   int modal_derivatives; /**< modal derivatives (default 0) */
   char load_case[CSUB_MODEL_NAME_MAX]; /**< load case of the static states (default "path") */
-  int load_case_index;   /**< index into csub_model.load_cases, -1 if no static modes */
-  csub_real d_factor;    /**< state D at d_factor x tip deflection of C (default 1.5) [-] */
+  int load_case_index; /**< index into csub_model.load_cases, -1 if no static modes */
+  csub_real d_factor;  /**< state D at d_factor x tip deflection of C (default 1.5) [-] */
   csub_model_location loc;
   /** `stress`: how the element stresses enter the reduced model, the values of
    *  csub_reduce_stress (reduce.h): 0 condensed, 1 tied, 2 split, or -1 `auto` (the
@@ -181,10 +181,10 @@ typedef struct csub_model_node {
 } csub_model_node;
 
 typedef enum csub_joint_kind {
-  CSUB_JOINT_CLAMP = 0,           /**< node fixed (6 DOF) */
-  CSUB_JOINT_REVOLUTE,            /**< rotation about `axis` free */
-  CSUB_JOINT_SPHERICAL,           /**< rotations free, position fixed */
-  CSUB_JOINT_PRESCRIBED_ROTATION  /**< rotation about the motion's axis driven by `motion` */
+  CSUB_JOINT_CLAMP = 0,          /**< node fixed (6 DOF) */
+  CSUB_JOINT_REVOLUTE,           /**< rotation about `axis` free */
+  CSUB_JOINT_SPHERICAL,          /**< rotations free, position fixed */
+  CSUB_JOINT_PRESCRIBED_ROTATION /**< rotation about the motion's axis driven by `motion` */
 } csub_joint_kind;
 
 /** A joint between system node `node` and `other` (-1 = ground). */
@@ -193,11 +193,11 @@ typedef struct csub_model_joint {
   csub_joint_kind kind;
   char node[CSUB_MODEL_NAME_MAX];
   int node_index;
-  char other[CSUB_MODEL_NAME_MAX]; /**< "" for ground */
-  int other_index;                 /**< -1 for ground */
-  csub_real axis[3];               /**< unit axis (revolute, prescribed rotation) [-] */
-  char motion[CSUB_MODEL_NAME_MAX];/**< prescribed rotation only */
-  int motion_index;                /**< index into csub_model.motions, -1 if none */
+  char other[CSUB_MODEL_NAME_MAX];  /**< "" for ground */
+  int other_index;                  /**< -1 for ground */
+  csub_real axis[3];                /**< unit axis (revolute, prescribed rotation) [-] */
+  char motion[CSUB_MODEL_NAME_MAX]; /**< prescribed rotation only */
+  int motion_index;                 /**< index into csub_model.motions, -1 if none */
   csub_model_location loc;
 } csub_model_joint;
 
@@ -216,14 +216,14 @@ typedef enum csub_table_quantity {
 typedef struct csub_model_motion {
   char name[CSUB_MODEL_NAME_MAX];
   csub_motion_law law;
-  csub_real axis[3];  /**< unit rotation axis (default +z) [-] */
-  csub_real scale;    /**< hub_eq25: factor s on Eq. (25) (default 1) [-] */
-  csub_real omega_s;  /**< spinup: final angular rate [rad/s] */
-  csub_real t_s;      /**< spinup: spin-up time > 0 [s] */
+  csub_real axis[3];            /**< unit rotation axis (default +z) [-] */
+  csub_real scale;              /**< hub_eq25: factor s on Eq. (25) (default 1) [-] */
+  csub_real omega_s;            /**< spinup: final angular rate [rad/s] */
+  csub_real t_s;                /**< spinup: spin-up time > 0 [s] */
   csub_table_quantity quantity; /**< table only */
-  int n_table;        /**< table: number of points (>= 2, strictly increasing time) */
-  csub_real *time;    /**< table: times [s] */
-  csub_real *value;   /**< table: angle [rad] or acceleration [rad/s^2] */
+  int n_table;                  /**< table: number of points (>= 2, strictly increasing time) */
+  csub_real *time;              /**< table: times [s] */
+  csub_real *value;             /**< table: angle [rad] or acceleration [rad/s^2] */
   csub_model_location loc;
 } csub_model_motion;
 
@@ -273,14 +273,14 @@ typedef struct csub_model_load_case {
 
 /** Solver settings (see docs/model-format.md for the defaults). */
 typedef struct csub_model_solver {
-  csub_real t_end;        /**< end time of dynamics [s] (default 1) */
-  csub_real rtol;         /**< relative tolerance in (0, 1) (default 1e-6) */
-  csub_real atol;         /**< absolute tolerance > 0 (default 1e-8) */
+  csub_real t_end;         /**< end time of dynamics [s] (default 1) */
+  csub_real rtol;          /**< relative tolerance in (0, 1) (default 1e-6) */
+  csub_real atol;          /**< absolute tolerance > 0 (default 1e-8) */
   csub_real atol_velocity; /**< absolute tolerance of the velocities, 0 = atol (default) */
-  csub_real max_step;     /**< largest time step [s], 0 = unlimited (default) */
-  csub_real initial_step; /**< first step [s], 0 = chosen by IDA (default) */
-  long max_steps;         /**< steps per run (default 100000) */
-  int threads;            /**< threads of a full model's linear solver, 1–64 (default 2;
+  csub_real max_step;      /**< largest time step [s], 0 = unlimited (default) */
+  csub_real initial_step;  /**< first step [s], 0 = chosen by IDA (default) */
+  long max_steps;          /**< steps per run (default 100000) */
+  int threads;             /**< threads of a full model's linear solver, 1–64 (default 2;
                                csub_dyn_options.threads, docs/dynamics.md) */
   /** solver.factorization: backend of the static studies' sparse factorizations (path,
    *  buckle, modes, reduce, stiffness, the run's full-model stability rows) [AUTO:
@@ -289,23 +289,23 @@ typedef struct csub_model_solver {
   struct {
     char load_case[CSUB_MODEL_NAME_MAX]; /**< default "path" */
     int load_case_index;                 /**< -1 if no such load case */
-    csub_real max_load;       /**< stop at |lambda * factor| >= max_load [N], 0 = none */
-    csub_real max_deflection; /**< stop at this tip deflection [m], 0 = none */
-    csub_real arc_initial;    /**< arc-length steps in the solver's scaled norm [-] */
+    csub_real max_load;                  /**< stop at |lambda * factor| >= max_load [N], 0 = none */
+    csub_real max_deflection;            /**< stop at this tip deflection [m], 0 = none */
+    csub_real arc_initial;               /**< arc-length steps in the solver's scaled norm [-] */
     csub_real arc_min;
     csub_real arc_max;
-    int max_points;           /**< default 200 */
+    int max_points; /**< default 200 */
   } path;
   struct {
-    int n_modes;      /**< default 20 */
-    csub_real shift;  /**< shift-invert shift [rad^2/s^2] (default 0) */
+    int n_modes;     /**< default 20 */
+    csub_real shift; /**< shift-invert shift [rad^2/s^2] (default 0) */
   } eigen;
   /** solver.damping: Rayleigh C = alpha M + beta K_lin on the elastic coordinates
    *  (docs/dynamics.md); given = 1 if the key is present (then it overrides the
    *  top-level `damping`) */
   struct {
-    csub_real alpha;  /**< [1/s] >= 0 (default 0) */
-    csub_real beta;   /**< [s] >= 0 (default 0) */
+    csub_real alpha; /**< [1/s] >= 0 (default 0) */
+    csub_real beta;  /**< [s] >= 0 (default 0) */
     int given;
   } damping;
   /** reduced models in `run`: modal coordinates above this frequency are quasi-static
@@ -326,10 +326,13 @@ typedef enum csub_output_kind {
 typedef struct csub_model_output {
   char name[CSUB_MODEL_NAME_MAX];
   csub_output_kind kind;
-  char node[CSUB_MODEL_NAME_MAX];  int node_index;  /**< displacement, rotation */
-  char frame[CSUB_MODEL_NAME_MAX]; int frame_index; /**< relative displacement */
-  char joint[CSUB_MODEL_NAME_MAX]; int joint_index; /**< joint reaction */
-  int component; /**< 0, 1, 2 for x, y, z; -1 = all (default) */
+  char node[CSUB_MODEL_NAME_MAX];
+  int node_index; /**< displacement, rotation */
+  char frame[CSUB_MODEL_NAME_MAX];
+  int frame_index; /**< relative displacement */
+  char joint[CSUB_MODEL_NAME_MAX];
+  int joint_index; /**< joint reaction */
+  int component;   /**< 0, 1, 2 for x, y, z; -1 = all (default) */
   csub_model_location loc;
 } csub_model_output;
 
@@ -346,20 +349,29 @@ typedef struct csub_model_outputs {
 typedef struct csub_model {
   char name[CSUB_MODEL_NAME_MAX]; /**< key `name`, default the file's stem */
   char *path;                     /**< the model file as given to csub_model_load */
-  int n_parameters;   csub_model_param *parameters;
-  int n_materials;    csub_model_material *materials;
-  int n_substructures; csub_model_substructure *substructures;
-  int n_nodes;        csub_model_node *nodes;
-  int n_joints;       csub_model_joint *joints;
-  int n_motions;      csub_model_motion *motions;
-  int n_point_masses; csub_model_point_mass *point_masses;
-  int n_load_cases;   csub_model_load_case *load_cases;
-  int has_gravity;    csub_real gravity[3]; /**< [m/s^2] */
+  int n_parameters;
+  csub_model_param *parameters;
+  int n_materials;
+  csub_model_material *materials;
+  int n_substructures;
+  csub_model_substructure *substructures;
+  int n_nodes;
+  csub_model_node *nodes;
+  int n_joints;
+  csub_model_joint *joints;
+  int n_motions;
+  csub_model_motion *motions;
+  int n_point_masses;
+  csub_model_point_mass *point_masses;
+  int n_load_cases;
+  csub_model_load_case *load_cases;
+  int has_gravity;
+  csub_real gravity[3];    /**< [m/s^2] */
   csub_real damping_alpha; /**< Rayleigh mass-proportional coefficient [1/s] (default 0) */
   csub_real damping_beta;  /**< Rayleigh stiffness-proportional coefficient [s] (default 0) */
   csub_model_solver solver;
   csub_model_outputs outputs;
-  char hash[65];      /**< SHA-256 of the resolved content, see csub_model_hash */
+  char hash[65]; /**< SHA-256 of the resolved content, see csub_model_hash */
   /* storage of file names referred to by the locations (private) */
   int n_files_;
   char **files_;
@@ -435,8 +447,8 @@ CSUB_API int csub_model_report(csub_context *ctx, int status, const csub_model_l
  * last point, with psi(0) = psi'(0) = 0 at the first time).
  * @return CSUB_OK or CSUB_EINVAL (NULL motion).
  */
-CSUB_API int csub_model_motion_eval(const csub_model_motion *motion, csub_real t,
-                                    csub_real *psi, csub_real *rate, csub_real *accel);
+CSUB_API int csub_model_motion_eval(const csub_model_motion *motion, csub_real t, csub_real *psi,
+                                    csub_real *rate, csub_real *accel);
 
 #ifdef __cplusplus
 }

@@ -76,7 +76,8 @@ CSUB_API const char *csub_json_text(const csub_json *json);
 /** Create a directory and its parents (like mkdir -p). CSUB_EIO on failure. */
 CSUB_API int csub_mkdir_p(csub_context *ctx, const char *path);
 /** Write a whole buffer to path atomically (temporary file in the same folder + rename). */
-CSUB_API int csub_write_file_atomic(csub_context *ctx, const char *path, const char *data, size_t size);
+CSUB_API int csub_write_file_atomic(csub_context *ctx, const char *path, const char *data,
+                                    size_t size);
 
 #ifdef __cplusplus
 }

@@ -77,10 +77,10 @@ typedef struct csub_path_problem {
   const unsigned char *stress_mask;
   /** optional [n] arc-length weights w_i ≥ 0 (NULL: 1, or 0 on marked stress unknowns) */
   const csub_real *weights;
-  int n_outputs;                     /**< number of named outputs (0: none) */
-  const char *const *output_names;   /**< [n_outputs] names with units, or NULL */
-  csub_path_output_fn outputs;       /**< output callback, or NULL if n_outputs == 0 */
-  void *user;                        /**< passed to every callback */
+  int n_outputs;                   /**< number of named outputs (0: none) */
+  const char *const *output_names; /**< [n_outputs] names with units, or NULL */
+  csub_path_output_fn outputs;     /**< output callback, or NULL if n_outputs == 0 */
+  void *user;                      /**< passed to every callback */
   /** 1: K(z) is symmetric at every z (conservative loads, no follower terms): the path
    *  may then factor K by LDLᵀ (MUMPS) and count its negative eigenvalues at every
    *  point. 0 (default): K is treated as unsymmetric (KLU on the bordered matrix). */
@@ -117,15 +117,15 @@ typedef enum csub_path_stop {
 
 /** One point of the path, handed to the point callback (pointers valid during the call). */
 typedef struct csub_path_point {
-  long step;                  /**< index of the point (0 = start), located points included */
-  int branch;                 /**< 0 = starting branch, incremented by each branch switch */
+  long step;  /**< index of the point (0 = start), located points included */
+  int branch; /**< 0 = starting branch, incremented by each branch switch */
   csub_path_point_type type;
-  csub_real lambda;           /**< load factor λ */
-  csub_real arc;              /**< arc length s from the start (weighted norm) */
-  csub_real ds;               /**< arc length of the step that reached this point */
-  int newton_iters;           /**< corrector iterations of that step */
-  int det_sign;               /**< sign of det K: +1, −1, or 0 if K is singular */
-  csub_real log_abs_det;      /**< ln|det K| (−inf if singular) */
+  csub_real lambda;      /**< load factor λ */
+  csub_real arc;         /**< arc length s from the start (weighted norm) */
+  csub_real ds;          /**< arc length of the step that reached this point */
+  int newton_iters;      /**< corrector iterations of that step */
+  int det_sign;          /**< sign of det K: +1, −1, or 0 if K is singular */
+  csub_real log_abs_det; /**< ln|det K| (−inf if singular) */
   /** number of unstable directions n_neg(K) − n_stress (Sylvester: the negative pivots
    *  of an LDLᵀ of K, or a dense count up to options.inertia_max_n), or −1 if not
    *  computed (an unsymmetric or KLU-factored K above inertia_max_n) */
@@ -133,9 +133,9 @@ typedef struct csub_path_point {
   /** eigenvalue nearest zero of the displacement problem K x = μ M x (units of K),
    *  if options.eigenvalue; NaN otherwise */
   csub_real eig_min;
-  const csub_real *z;         /**< [n] state */
-  const csub_real *tangent;   /**< [n+1] unit tangent (t_z, t_λ) in the weighted norm */
-  const csub_real *outputs;   /**< [n_outputs] named outputs, or NULL */
+  const csub_real *z;       /**< [n] state */
+  const csub_real *tangent; /**< [n+1] unit tangent (t_z, t_λ) in the weighted norm */
+  const csub_real *outputs; /**< [n_outputs] named outputs, or NULL */
 } csub_path_point;
 
 /** Point callback: return 0 to continue, nonzero to stop the run (CSUB_PATH_USER). */
@@ -143,37 +143,37 @@ typedef int (*csub_path_point_fn)(void *user, const csub_path_point *point);
 
 /** Options (zero fields take the defaults in brackets). */
 typedef struct csub_path_options {
-  csub_path_control control;   /**< [CSUB_PATH_ARCLENGTH] */
-  csub_index control_dof;      /**< unknown prescribed under displacement control */
+  csub_path_control control; /**< [CSUB_PATH_ARCLENGTH] */
+  csub_index control_dof;    /**< unknown prescribed under displacement control */
   /** first step: load increment Δλ (arc length and load control) or increment of
    *  z[control_dof] (displacement control); its sign sets the direction [required, ≠ 0] */
   csub_real step0;
   /** largest step, in units of the control (arc length: the weighted norm)
    *  [100 × the first step converted to those units] */
   csub_real ds_max;
-  csub_real ds_min;            /**< smallest step before giving up [1e-8 × the first step] */
-  csub_real dlambda_max;       /**< largest |Δλ| of a predictor [unbounded] */
-  csub_real psi;               /**< λ weight ψ of the arc length [‖w∘x_z‖/|x_λ| of the first
+  csub_real ds_min;         /**< smallest step before giving up [1e-8 × the first step] */
+  csub_real dlambda_max;    /**< largest |Δλ| of a predictor [unbounded] */
+  csub_real psi;            /**< λ weight ψ of the arc length [‖w∘x_z‖/|x_λ| of the first
                                     tangent: z and λ parts equal at the start] */
-  int opt_iters;               /**< target corrector iterations: steps grow below, shrink above [4] */
-  int max_iters;               /**< corrector iterations before a step is cut [12] */
-  csub_real ftol;              /**< KINSOL's scaled residual tolerance [1e-10] (see docs/path.md) */
-  int line_search;             /**< 1: KINSOL line search; 0: plain Newton [0] */
-  csub_real max_turn;          /**< largest angle between successive tangents [0.5 rad] */
-  long max_points;             /**< converged points after the start [100] */
-  csub_real lambda_max;        /**< stop when |λ| ≥ this [0: no bound] */
-  csub_index monitor_dof;      /**< unknown of the deflection bound [-1: none] */
-  csub_real max_deflection;    /**< stop when |z[monitor_dof]| ≥ this [0: none] */
-  csub_real load_drop;         /**< stop when λ < load_drop · max λ after a maximum [0: off] */
-  int no_limit_detection;      /**< 1: do not locate limit points */
-  int no_bifurcation_detection;/**< 1: do not locate bifurcation points */
-  csub_real locate_tol;        /**< location tolerance, relative to the step's arc length [1e-10] */
-  csub_index inertia_max_n;    /**< count negative eigenvalues densely up to this n [400; <0: never] */
-  int eigenvalue;              /**< 1: eig_min by inverse iteration at each point [0] */
-  int switch_branch;           /**< 1: switch at bifurcation number switch_index (run only) */
-  int switch_index;            /**< 0-based index of the bifurcation to switch at [0] */
-  int branch_choice;           /**< +1 / −1: side of the null vector to follow [+1] */
-  csub_real ds_switch;         /**< first step along the null vector [ds of the last step] */
+  int opt_iters;            /**< target corrector iterations: steps grow below, shrink above [4] */
+  int max_iters;            /**< corrector iterations before a step is cut [12] */
+  csub_real ftol;           /**< KINSOL's scaled residual tolerance [1e-10] (see docs/path.md) */
+  int line_search;          /**< 1: KINSOL line search; 0: plain Newton [0] */
+  csub_real max_turn;       /**< largest angle between successive tangents [0.5 rad] */
+  long max_points;          /**< converged points after the start [100] */
+  csub_real lambda_max;     /**< stop when |λ| ≥ this [0: no bound] */
+  csub_index monitor_dof;   /**< unknown of the deflection bound [-1: none] */
+  csub_real max_deflection; /**< stop when |z[monitor_dof]| ≥ this [0: none] */
+  csub_real load_drop;      /**< stop when λ < load_drop · max λ after a maximum [0: off] */
+  int no_limit_detection;   /**< 1: do not locate limit points */
+  int no_bifurcation_detection; /**< 1: do not locate bifurcation points */
+  csub_real locate_tol;     /**< location tolerance, relative to the step's arc length [1e-10] */
+  csub_index inertia_max_n; /**< count negative eigenvalues densely up to this n [400; <0: never] */
+  int eigenvalue;           /**< 1: eig_min by inverse iteration at each point [0] */
+  int switch_branch;        /**< 1: switch at bifurcation number switch_index (run only) */
+  int switch_index;         /**< 0-based index of the bifurcation to switch at [0] */
+  int branch_choice;        /**< +1 / −1: side of the null vector to follow [+1] */
+  csub_real ds_switch;      /**< first step along the null vector [ds of the last step] */
   const char *checkpoint_file; /**< write the last converged point here (atomic) [NULL] */
   int checkpoint_every;        /**< every this many points [1] */
   /** backend of the linear solves, read at creation [CSUB_FACTOR_AUTO: MUMPS LDLᵀ of K for a
@@ -204,13 +204,13 @@ typedef struct csub_path_result {
   int n_limit, n_bifurcation; /**< critical points found (arrays keep the first 16) */
   csub_path_critical limit_points[CSUB_PATH_MAX_CRITICAL];
   csub_path_critical bifurcation_points[CSUB_PATH_MAX_CRITICAL];
-  long newton_iters;          /**< corrector iterations, all steps and locations */
-  long corrector_calls;       /**< KINSol calls */
-  long failed_steps;          /**< steps cut (non-convergence or excessive turn) */
-  long factorizations;        /**< numeric factorizations of the bordered matrix (or of K) */
-  long n_analyze;             /**< symbolic analyses (1 for the whole path) */
+  long newton_iters;           /**< corrector iterations, all steps and locations */
+  long corrector_calls;        /**< KINSol calls */
+  long failed_steps;           /**< steps cut (non-convergence or excessive turn) */
+  long factorizations;         /**< numeric factorizations of the bordered matrix (or of K) */
+  long n_analyze;              /**< symbolic analyses (1 for the whole path) */
   csub_factor_backend backend; /**< the backend used: KLU or MUMPS */
-  int inertia;                /**< 1: n_unstable counted by the factorization at every point */
+  int inertia;                 /**< 1: n_unstable counted by the factorization at every point */
 } csub_path_result;
 
 /** Opaque continuation object. */

@@ -84,9 +84,9 @@ typedef enum csub_mode_kind {
 /** One column of Ψ. */
 typedef struct csub_mode_info {
   csub_mode_kind kind;
-  csub_index point;   /**< frame/constraint: fe point of the interface; else -1 */
-  int dof;            /**< frame/constraint: 0..5 = ux..rz; else -1 */
-  csub_real value;    /**< natural: frequency [Hz]; static: load factor λ; else 0 */
+  csub_index point;                /**< frame/constraint: fe point of the interface; else -1 */
+  int dof;                         /**< frame/constraint: 0..5 = ux..rz; else -1 */
+  csub_real value;                 /**< natural: frequency [Hz]; static: load factor λ; else 0 */
   char label[CSUB_MODE_LABEL_MAX]; /**< provenance */
 } csub_mode_info;
 
@@ -149,14 +149,14 @@ typedef enum csub_stress_pairs {
 
 /** Options of csub_reduce_build (zero fields take the defaults in brackets). */
 typedef struct csub_reduce_options {
-  int natural_modes;     /**< fixed-interface natural modes [0] */
+  int natural_modes; /**< fixed-interface natural modes [0] */
   /** static equilibrium modes: 0, 2 (±C) or 4 (±C, ±D) [0]; they need the fe
    *  model's reference load p (the tip force P, seed Fig. 5) */
   int static_modes;
-  int modal_derivatives; /**< modal derivatives of the lowest natural modes [0] */
-  csub_real d_factor;    /**< state D at d_factor × C's deflection [1.5] */
+  int modal_derivatives;            /**< modal derivatives of the lowest natural modes [0] */
+  csub_real d_factor;               /**< state D at d_factor × C's deflection [1.5] */
   csub_static_source static_source; /**< [CSUB_STATIC_AUTO] */
-  int no_orthonormalize; /**< 1: keep internal modes as computed (tests) [0] */
+  int no_orthonormalize;            /**< 1: keep internal modes as computed (tests) [0] */
   /** how the element stress resultants enter the reduced model
    *  [CSUB_STRESS_CONDENSED]; see csub_reduce_stress and docs/reduction.md */
   csub_reduce_stress stress;
@@ -189,8 +189,8 @@ typedef struct csub_reduce_stats {
   double tensor_asymmetry; /**< max |T_ijk − T_kji|, |T_ijk − T_jik| / max |T| */
   csub_real lambda_c[2];   /**< load factor of C for +P, −P (0 if not computed) */
   csub_real deflection_c[2]; /**< deflection pᵀz/‖p‖ of C for +P, −P [m] */
-  int static_provisional;  /**< 1 if the static states came from load stepping */
-  int n_critical;          /**< critical-mode columns kept */
+  int static_provisional;    /**< 1 if the static states came from load stepping */
+  int n_critical;            /**< critical-mode columns kept */
   /** Rayleigh quotient μ_1 = x₁ᵀK(z_C)x₁ (x₁ M-normalized) [1/s²] of the lowest
    *  critical mode at C for +P, −P (≈ 0 at an exact limit point; 0 if not computed) */
   csub_real critical_mu[2];
@@ -242,9 +242,9 @@ CSUB_API int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_inter
  *               basis' static and critical columns). Other values: CSUB_EINPUT.
  * Other arguments and returns as csub_reduce_build.
  */
-CSUB_API int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n,
-                                 const csub_real *psi, const csub_mode_info *info, int n_frame,
-                                 csub_reduce_stress stress, csub_reduced **out);
+CSUB_API int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n, const csub_real *psi,
+                                 const csub_mode_info *info, int n_frame, csub_reduce_stress stress,
+                                 csub_reduced **out);
 
 /**
  * csub_reduced_create with the formulation and the SPLIT pair stresses of opts (opts->stress,
@@ -253,9 +253,8 @@ CSUB_API int csub_reduced_create(csub_context *ctx, csub_fe_model *fe, int n,
  * point and dof; AUTO looks for CSUB_MODE_STATIC columns).
  */
 CSUB_API int csub_reduced_create_with(csub_context *ctx, csub_fe_model *fe, int n,
-                                      const csub_real *psi, const csub_mode_info *info,
-                                      int n_frame, const csub_reduce_options *opts,
-                                      csub_reduced **out);
+                                      const csub_real *psi, const csub_mode_info *info, int n_frame,
+                                      const csub_reduce_options *opts, csub_reduced **out);
 
 /** Name of a csub_stress_pairs value ("auto", "none", "constraint"; "?" out of range). */
 CSUB_API const char *csub_stress_pairs_name(int pairs);
@@ -335,8 +334,8 @@ CSUB_API int csub_reduced_force(const csub_reduced *red, const csub_real *q, csu
 CSUB_API int csub_reduced_tangent(const csub_reduced *red, const csub_real *q, csub_real *K,
                                   csub_real *work);
 /** Force and tangent together (one tensor contraction); f or K may be NULL. */
-CSUB_API int csub_reduced_force_tangent(const csub_reduced *red, const csub_real *q,
-                                        csub_real *f, csub_real *K, csub_real *work);
+CSUB_API int csub_reduced_force_tangent(const csub_reduced *red, const csub_real *q, csub_real *f,
+                                        csub_real *K, csub_real *work);
 /** W(q) = ½ qᵀĀ_lin q + ⅙ qᵀB(q)q [J] (Eq. 21). */
 CSUB_API int csub_reduced_energy(const csub_reduced *red, const csub_real *q, csub_real *W,
                                  csub_real *work);
@@ -354,8 +353,7 @@ CSUB_API int csub_reduced_expand(const csub_reduced *red, const csub_real *q, cs
  * @return CSUB_OK; CSUB_EINPUT (N differs); CSUB_ENOMEM; the fe/KLU codes.
  */
 CSUB_API int csub_reduced_expand_condensed(csub_context *ctx, const csub_reduced *red,
-                                           csub_fe_model *fe, const csub_real *q,
-                                           csub_real *z);
+                                           csub_fe_model *fe, const csub_real *q, csub_real *z);
 
 /**
  * How well the basis represents a full state z* (e.g. a state of the full
@@ -405,8 +403,7 @@ CSUB_API int csub_reduced_path_create(csub_context *ctx, const csub_reduced *red
 /** Free and clear; accepts NULL. */
 CSUB_API void csub_reduced_path_free(csub_reduced_path **p);
 /** q (n) ← path unknowns x (m) with q_frame = 0. */
-CSUB_API int csub_reduced_path_expand(const csub_reduced_path *p, const csub_real *x,
-                                      csub_real *q);
+CSUB_API int csub_reduced_path_expand(const csub_reduced_path *p, const csub_real *x, csub_real *q);
 
 /* ------------------------------------------------------------------ files
  * Format in docs/reduction.md: little-endian binary, magic "CSUBRED\0",
@@ -483,8 +480,8 @@ CSUB_API int csub_study_reduce(csub_context *ctx, const struct csub_model *model
  * @return as csub_study_reduce; CSUB_EINVAL for stress out of range.
  */
 CSUB_API int csub_study_reduce_as(csub_context *ctx, const struct csub_model *model, int isub,
-                                  int stress, const char *file, int rebuild,
-                                  csub_reduced **out, csub_reduce_stats *stats, int *cached);
+                                  int stress, const char *file, int rebuild, csub_reduced **out,
+                                  csub_reduce_stats *stats, int *cached);
 /** Default cache file of substructure isub: results/<model name>-reduce/<substructure>.csubred. */
 CSUB_API int csub_study_reduced_path(const struct csub_model *model, int isub, char *buf,
                                      size_t size);
@@ -511,14 +508,14 @@ CSUB_API int csub_study_reduce_run(csub_context *ctx, const struct csub_model *m
  *         *red and *rp are NULL.
  */
 CSUB_API int csub_study_reduced_path_problem(csub_context *ctx, const struct csub_model *model,
-                                             int isub, csub_reduced **red,
-                                             csub_reduced_path **rp, csub_path_problem *pb);
+                                             int isub, csub_reduced **red, csub_reduced_path **rp,
+                                             csub_path_problem *pb);
 /**
  * `corosub modes` on a reduced substructure: the lowest n_modes frequencies [Hz] of
  * the reduced model (csub_study_reduce, then csub_reduced_modes).
  */
-CSUB_API int csub_study_reduced_modes(csub_context *ctx, const struct csub_model *model,
-                                      int isub, int n_modes, csub_real *freq_hz);
+CSUB_API int csub_study_reduced_modes(csub_context *ctx, const struct csub_model *model, int isub,
+                                      int n_modes, csub_real *freq_hz);
 
 #ifdef __cplusplus
 }

@@ -84,13 +84,13 @@ typedef struct csub_rigid_joint_desc {
  * point and a ground point): force magnitude k (L − L0) + c L̇, L the distance.
  */
 typedef struct csub_rigid_spring_desc {
-  csub_index body_a;      /**< first body (not ground) */
-  csub_index body_b;      /**< second body or CSUB_RIGID_GROUND */
-  csub_real point_a[3];   /**< attachment on body_a, global, at the current pose [m] */
-  csub_real point_b[3];   /**< attachment on body_b (or the ground point), global [m] */
-  csub_real stiffness;    /**< k ≥ 0 [N/m] */
-  csub_real rest_length;  /**< L0 [m]; negative = the current distance */
-  csub_real damping;      /**< c ≥ 0 [N s/m] */
+  csub_index body_a;     /**< first body (not ground) */
+  csub_index body_b;     /**< second body or CSUB_RIGID_GROUND */
+  csub_real point_a[3];  /**< attachment on body_a, global, at the current pose [m] */
+  csub_real point_b[3];  /**< attachment on body_b (or the ground point), global [m] */
+  csub_real stiffness;   /**< k ≥ 0 [N/m] */
+  csub_real rest_length; /**< L0 [m]; negative = the current distance */
+  csub_real damping;     /**< c ≥ 0 [N s/m] */
 } csub_rigid_spring_desc;
 
 /** Options (zero fields take the value in brackets). */
@@ -108,9 +108,9 @@ typedef struct csub_rigid_options {
 /** Counters of a run (since csub_rigid_init). */
 typedef struct csub_rigid_stats {
   long steps, residual_evals, jacobian_evals, newton_iters, error_test_fails, newton_fails;
-  long rebases;     /**< chart re-basings (IDA re-initialisations) */
-  long klu_factor;  /**< fresh KLU factorizations */
-  long klu_refactor;/**< KLU refactorizations with the old pivots */
+  long rebases;             /**< chart re-basings (IDA re-initialisations) */
+  long klu_factor;          /**< fresh KLU factorizations */
+  long klu_refactor;        /**< KLU refactorizations with the old pivots */
   long ic_projection_iters; /**< Gauss–Newton iterations of the initial position projection */
 } csub_rigid_stats;
 
@@ -121,8 +121,7 @@ typedef struct csub_rigid_stats {
  * @param out   receives the system (NULL on failure)
  * @return CSUB_OK, CSUB_EINVAL (out NULL, negative tolerances), CSUB_ENOMEM
  */
-CSUB_API int csub_rigid_create(csub_context *ctx, const csub_rigid_options *opts,
-                               csub_rigid **out);
+CSUB_API int csub_rigid_create(csub_context *ctx, const csub_rigid_options *opts, csub_rigid **out);
 
 /** Free the system (IDA, KLU, all arrays) and set *sys to NULL; accepts NULL. */
 CSUB_API void csub_rigid_free(csub_rigid **sys);
@@ -134,8 +133,7 @@ CSUB_API void csub_rigid_free(csub_rigid **sys);
  *         rotation not orthogonal to 1e-6, non-finite data); CSUB_EINVAL (already
  *         initialised); CSUB_ENOMEM. Nothing is added on failure.
  */
-CSUB_API int csub_rigid_add_body(csub_rigid *sys, const csub_rigid_body_desc *desc,
-                                 csub_index *id);
+CSUB_API int csub_rigid_add_body(csub_rigid *sys, const csub_rigid_body_desc *desc, csub_index *id);
 
 /**
  * Add a joint (before csub_rigid_init), in the bodies' current poses.
@@ -206,8 +204,7 @@ CSUB_API int csub_rigid_joint_reaction(const csub_rigid *sys, csub_index j, csub
  * Energies: kinetic T = Σ ½ m v² + ½ Ωᵀ J Ω and potential V (springs ½k(L−L0)²,
  * gravity −m g·x, constant global forces −f·x) [J]. Either output may be NULL.
  */
-CSUB_API void csub_rigid_energy(const csub_rigid *sys, csub_real *kinetic,
-                                csub_real *potential);
+CSUB_API void csub_rigid_energy(const csub_rigid *sys, csub_real *kinetic, csub_real *potential);
 
 /**
  * Total linear momentum p = Σ m v and angular momentum about the global origin
@@ -256,8 +253,8 @@ CSUB_API int csub_rigid_jacobian(csub_rigid *sys, csub_real t, const csub_real *
  * @return CSUB_OK; CSUB_EINVAL (NULL, not initialised); CSUB_EIO (the message names the
  *         file; an earlier checkpoint at `path` is left intact); CSUB_ENOMEM.
  */
-CSUB_API int csub_rigid_checkpoint_write(csub_rigid *sys, const char *path,
-                                         const csub_real *extra, int n_extra);
+CSUB_API int csub_rigid_checkpoint_write(csub_rigid *sys, const char *path, const csub_real *extra,
+                                         int n_extra);
 
 /**
  * Continue from a checkpoint of the SAME system (built the same way, then csub_rigid_init):
@@ -304,25 +301,25 @@ typedef struct csub_rigid_flex_desc {
   const struct csub_reduced *reduced; /**< basis with leading frame columns (csub_reduce_build on
                                            the fe model with the frame interface FREE); not owned,
                                            must outlive the system */
-  struct csub_fe_model *fe;    /**< the finalized fe model it was built on (mass, points); not
+  struct csub_fe_model *fe;   /**< the finalized fe model it was built on (mass, points); not
                                     owned, must outlive the system */
-  csub_real origin[3];         /**< frame origin in model coordinates: the frame interface's
+  csub_real origin[3];        /**< frame origin in model coordinates: the frame interface's
                                     reference point [m] */
-  csub_real position[3];       /**< initial frame origin, global [m] */
-  csub_real rotation[9];       /**< initial frame orientation (frame → global), row-major */
-  csub_real velocity[3];       /**< initial velocity of the frame origin, global [m/s] */
-  csub_real omega[3];          /**< initial angular velocity of the frame, frame axes [rad/s] */
-  const csub_real *q0;         /**< initial coordinates (n values; NULL = 0) [m, rad, -] */
-  const csub_real *qdot0;      /**< initial rates (n values; NULL = 0) */
-  csub_real hub_mass;          /**< extra rigid mass at the frame origin (a hub) ≥ 0 [kg] */
-  csub_real hub_inertia[9];    /**< its inertia about the origin, frame axes, symmetric
+  csub_real position[3];      /**< initial frame origin, global [m] */
+  csub_real rotation[9];      /**< initial frame orientation (frame → global), row-major */
+  csub_real velocity[3];      /**< initial velocity of the frame origin, global [m/s] */
+  csub_real omega[3];         /**< initial angular velocity of the frame, frame axes [rad/s] */
+  const csub_real *q0;        /**< initial coordinates (n values; NULL = 0) [m, rad, -] */
+  const csub_real *qdot0;     /**< initial rates (n values; NULL = 0) */
+  csub_real hub_mass;         /**< extra rigid mass at the frame origin (a hub) ≥ 0 [kg] */
+  csub_real hub_inertia[9];   /**< its inertia about the origin, frame axes, symmetric
                                     positive semi-definite [kg m²] */
-  csub_real force[3];          /**< constant force at the frame origin, global [N] */
-  csub_real torque_global[3];  /**< constant torque, global [N m] */
-  csub_real torque_body[3];    /**< constant follower torque, frame axes [N m] */
-  csub_real damping_alpha;     /**< Rayleigh damping of the elastic coordinates: the force
+  csub_real force[3];         /**< constant force at the frame origin, global [N] */
+  csub_real torque_global[3]; /**< constant torque, global [N m] */
+  csub_real torque_body[3];   /**< constant follower torque, frame axes [N m] */
+  csub_real damping_alpha;    /**< Rayleigh damping of the elastic coordinates: the force
                                     (α M̄ + β Ā_lin) q̇ on the q rows, α ≥ 0 [1/s] (0: none) */
-  csub_real damping_beta;      /**< β ≥ 0 [s]; Ā_lin = the reduced linear stiffness (frame
+  csub_real damping_beta;     /**< β ≥ 0 [s]; Ā_lin = the reduced linear stiffness (frame
                                     clamped). Relative motion only: rigid motion is undamped */
 } csub_rigid_flex_desc;
 

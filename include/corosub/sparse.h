@@ -90,8 +90,7 @@ CSUB_API int csub_sparse_pattern_add_block_rect(csub_sparse_pattern *p, int nr,
                                                 const csub_index *cols);
 
 /** Add one entry (row, col); skipped if either is negative. Returns as add_block. */
-CSUB_API int csub_sparse_pattern_add_entry(csub_sparse_pattern *p, csub_index row,
-                                           csub_index col);
+CSUB_API int csub_sparse_pattern_add_entry(csub_sparse_pattern *p, csub_index row, csub_index col);
 
 /** Make the finalized pattern contain the whole main diagonal (i, i), i < min(nrows, ncols). */
 CSUB_API void csub_sparse_pattern_add_diagonal(csub_sparse_pattern *p);
@@ -142,8 +141,8 @@ CSUB_API int csub_sparse_create_sum(csub_context *ctx, csub_real a, const csub_s
  * renumbered in order. Used to remove fixed dofs.
  * @return CSUB_OK, CSUB_EINPUT (A not square), CSUB_EINVAL, CSUB_ENOMEM
  */
-CSUB_API int csub_sparse_submatrix(csub_context *ctx, const csub_sparse *A,
-                                   const csub_index *keep, csub_sparse **out);
+CSUB_API int csub_sparse_submatrix(csub_context *ctx, const csub_sparse *A, const csub_index *keep,
+                                   csub_sparse **out);
 
 /** Free a matrix and set *A to NULL; accepts NULL and *A == NULL. */
 CSUB_API void csub_sparse_free(csub_sparse **A);
@@ -233,9 +232,8 @@ CSUB_API void csub_sparse_to_dense(const csub_sparse *A, csub_real *dense, csub_
  * @return CSUB_OK; CSUB_EINPUT (A not square or not symmetric); CSUB_ENOMEM;
  *         CSUB_ESOLVER (LAPACK failure). Outputs untouched on failure.
  */
-CSUB_API int csub_sparse_inertia_dense(csub_context *ctx, const csub_sparse *A,
-                                       csub_index *n_neg, csub_index *n_zero,
-                                       csub_index *n_pos);
+CSUB_API int csub_sparse_inertia_dense(csub_context *ctx, const csub_sparse *A, csub_index *n_neg,
+                                       csub_index *n_zero, csub_index *n_pos);
 
 /* ------------------------------------------------------------------ KLU */
 
@@ -262,7 +260,7 @@ CSUB_API int csub_klu_create(csub_context *ctx, const csub_sparse *A, csub_klu *
 
 /** Fill-reducing orderings of csub_klu_create_ordered. */
 typedef enum csub_klu_ordering {
-  CSUB_KLU_ORDERING_AMD = 0,   /**< AMD on A + Aᵀ: for structurally symmetric matrices */
+  CSUB_KLU_ORDERING_AMD = 0,    /**< AMD on A + Aᵀ: for structurally symmetric matrices */
   CSUB_KLU_ORDERING_COLAMD = 1, /**< COLAMD on A: for unsymmetric patterns (the default) */
   CSUB_KLU_ORDERING_GIVEN = 2   /**< A's own order, no BTF: the caller has ordered A (the
                                      bordered blocks of csub_klu_dd, whose last rows and

@@ -34,11 +34,11 @@ typedef enum csub_study_support {
 
 /** A substructure of a model built as a full finite-element model. */
 typedef struct csub_study_fe {
-  const csub_model *model;   /**< not owned */
-  int substructure;          /**< index into model->substructures */
-  csub_mesh *mesh;           /**< owned */
-  csub_fe_model *fe;         /**< owned, finalized */
-  csub_index *node_point;    /**< model node index -> fe point, -1 if not attached (owned) */
+  const csub_model *model; /**< not owned */
+  int substructure;        /**< index into model->substructures */
+  csub_mesh *mesh;         /**< owned */
+  csub_fe_model *fe;       /**< owned, finalized */
+  csub_index *node_point;  /**< model node index -> fe point, -1 if not attached (owned) */
 } csub_study_fe;
 
 /**
@@ -121,14 +121,14 @@ typedef struct csub_study_path_sample {
 
 /** Options of csub_study_path (zero fields take the defaults in brackets). */
 typedef struct csub_study_path_options {
-  int resume;            /**< 1: continue from DIR/path.ckpt (the last converged point) */
-  int vtu_every;         /**< write a VTU state every this many points, besides the
+  int resume;    /**< 1: continue from DIR/path.ckpt (the last converged point) */
+  int vtu_every; /**< write a VTU state every this many points, besides the
                               limit and bifurcation points [10; < 0: none at all] */
   /** stop when λ falls below this fraction of the maximum after a limit maximum
    *  [0.5; < 0: never] */
   csub_real load_drop;
-  int eigenvalue;        /**< 1: lowest eigenvalue of the tangent at each point (costly) [0] */
-  long max_points;       /**< overrides solver.path.max_points if > 0 */
+  int eigenvalue;  /**< 1: lowest eigenvalue of the tangent at each point (costly) [0] */
+  long max_points; /**< overrides solver.path.max_points if > 0 */
   /** per-point callback for tests and benchmarks (NULL: none); a nonzero return stops
    *  the path (stop "user") */
   int (*point_cb)(void *user, const csub_study_path_sample *sample);
@@ -137,27 +137,27 @@ typedef struct csub_study_path_options {
 
 /** Summary of a path study. Loads in N are λ times the reference load magnitude. */
 typedef struct csub_study_path_result {
-  csub_index n_unknowns;   /**< path unknowns: the length of z (of the CSUB_SUPPORT_JOINTS_FIXED
+  csub_index n_unknowns;      /**< path unknowns: the length of z (of the CSUB_SUPPORT_JOINTS_FIXED
                                 build) for a full model; for a reduced one the reduced
                                 coordinates besides the frame (n − n_frame) */
-  csub_real load_ref;      /**< reference load magnitude [N per unit λ] */
-  csub_real lambda_ref;    /**< load-factor scale of the steps */
-  long n_points;           /**< points written (start and located points included) */
-  const char *stop;        /**< why the path ended (csub_path_stop_name) */
-  csub_real max_load;      /**< largest load magnitude reached [N] */
-  int n_limit, n_bifurcation;      /**< critical points (the first 16 kept) */
-  csub_real limit_load[16];        /**< [N] */
-  csub_real limit_deflection[16];  /**< tip deflection along the load [m] */
-  int limit_is_max[16];            /**< 1 for a load maximum, 0 for a minimum */
-  csub_real bifurcation_load[16];  /**< [N] */
+  csub_real load_ref;         /**< reference load magnitude [N per unit λ] */
+  csub_real lambda_ref;       /**< load-factor scale of the steps */
+  long n_points;              /**< points written (start and located points included) */
+  const char *stop;           /**< why the path ended (csub_path_stop_name) */
+  csub_real max_load;         /**< largest load magnitude reached [N] */
+  int n_limit, n_bifurcation; /**< critical points (the first 16 kept) */
+  csub_real limit_load[16];   /**< [N] */
+  csub_real limit_deflection[16];       /**< tip deflection along the load [m] */
+  int limit_is_max[16];                 /**< 1 for a load maximum, 0 for a minimum */
+  csub_real bifurcation_load[16];       /**< [N] */
   csub_real bifurcation_deflection[16]; /**< [m] */
-  int have_c, have_d;      /**< state C (first limit maximum) / D found */
+  int have_c, have_d;                   /**< state C (first limit maximum) / D found */
   csub_real lambda_c, deflection_c, lambda_d, deflection_d; /**< their λ and tip deflection [m] */
   csub_real max_ovalization;   /**< ovalization of largest magnitude along the path (signed) */
   csub_real max_ovalization_x; /**< its ring's x [m] */
-  long newton_iters;       /**< corrector iterations (all steps and locations) */
-  long failed_steps;       /**< steps cut */
-  csub_real time_s;        /**< wall time of the tracing [s] */
+  long newton_iters;           /**< corrector iterations (all steps and locations) */
+  long failed_steps;           /**< steps cut */
+  csub_real time_s;            /**< wall time of the tracing [s] */
 } csub_study_path_result;
 
 /**
@@ -190,8 +190,7 @@ typedef struct csub_study_path_result {
  *         CSUB_EIO; build and path codes.
  */
 CSUB_API int csub_study_path(csub_context *ctx, const csub_model *model, const char *dir,
-                             const csub_study_path_options *opts,
-                             csub_study_path_result *result);
+                             const csub_study_path_options *opts, csub_study_path_result *result);
 
 /**
  * States C and D of the lowest path of the model's path load case for the load
@@ -207,8 +206,8 @@ CSUB_API int csub_study_path(csub_context *ctx, const csub_model *model, const c
  *         message gives the expected n); CSUB_ECONV (the path ended before C or
  *         D: message says why); as csub_study_path. z_C, z_D unspecified on failure.
  */
-CSUB_API int csub_study_path_states(csub_context *ctx, const csub_model *model, int isub,
-                                    int sign, csub_index n, csub_real *z_C, csub_real *z_D,
+CSUB_API int csub_study_path_states(csub_context *ctx, const csub_model *model, int isub, int sign,
+                                    csub_index n, csub_real *z_C, csub_real *z_D,
                                     csub_study_path_result *result);
 
 /**
@@ -252,30 +251,30 @@ typedef enum csub_study_stiffness_method {
 /** One linearization, handed to point_cb. */
 typedef struct csub_study_stiffness_sample {
   csub_study_stiffness_kind kind;
-  long index;                /**< sample number (0 = first) */
-  csub_real parameter;       /**< rotating: hub rate [rad/s]; path: load [N]; maneuver: time [s] */
-  csub_real rate;            /**< hub rate of the state [rad/s] (0 on a static path) */
-  int n;                     /**< frequencies in freq_hz */
-  const csub_real *freq_hz;  /**< [n] ascending; a negative value −σ/2π marks a divergence
+  long index;               /**< sample number (0 = first) */
+  csub_real parameter;      /**< rotating: hub rate [rad/s]; path: load [N]; maneuver: time [s] */
+  csub_real rate;           /**< hub rate of the state [rad/s] (0 on a static path) */
+  int n;                    /**< frequencies in freq_hz */
+  const csub_real *freq_hz; /**< [n] ascending; a negative value −σ/2π marks a divergence
                                   (real growth rate σ [1/s]: the state is unstable) */
-  const char *const *label;  /**< [n] "flapwise" (along the drive axis), "chordwise" (in the
+  const char *const *label; /**< [n] "flapwise" (along the drive axis), "chordwise" (in the
                                   rotation plane, across the span), "axial", "torsion", or the
                                   tube class of csub_fe_mode_classify on static paths */
-  const char *point_type;    /**< path: the point's type ("start", "regular", "limit_max",
+  const char *point_type;   /**< path: the point's type ("start", "regular", "limit_max",
                                   "limit_min", "bifurcation"); NULL for the other kinds */
-  csub_real deflection;      /**< path: tip deflection along the load [m]; else 0 */
+  csub_real deflection;     /**< path: tip deflection along the load [m]; else 0 */
 } csub_study_stiffness_sample;
 
 /** Options of csub_study_stiffness (zero fields take the defaults in brackets). */
 typedef struct csub_study_stiffness_options {
-  csub_study_stiffness_kind kind; /**< [CSUB_STIFFNESS_ROTATING] */
+  csub_study_stiffness_kind kind;     /**< [CSUB_STIFFNESS_ROTATING] */
   csub_study_stiffness_method method; /**< [CSUB_STIFFNESS_AUTO] */
-  int n_modes;          /**< frequencies per state [6] */
-  int n_points;         /**< rotating: rates 0, rate_max/(n−1), ..., rate_max [11];
+  int n_modes;                        /**< frequencies per state [6] */
+  int n_points;                       /**< rotating: rates 0, rate_max/(n−1), ..., rate_max [11];
                              maneuver: snapshots at t_end k/(n−1) [21] */
-  csub_real rate_max;   /**< rotating: largest hub rate [rad/s]; 0: the largest |ψ'| of the
+  csub_real rate_max; /**< rotating: largest hub rate [rad/s]; 0: the largest |ψ'| of the
                              drive law sampled on [0, t_end] */
-  int path_every;       /**< path: linearize at every k-th point (critical points always) [1] */
+  int path_every;     /**< path: linearize at every k-th point (critical points always) [1] */
   /** per-sample callback (tests); nonzero return stops the study with CSUB_OK */
   int (*point_cb)(void *user, const csub_study_stiffness_sample *sample);
   void *point_user;
@@ -341,7 +340,7 @@ typedef enum csub_sweep_criterion {
 typedef enum csub_sweep_verdict {
   CSUB_SWEEP_STABLE = 0,
   CSUB_SWEEP_UNSTABLE,
-  CSUB_SWEEP_FAILED   /**< the run did not converge (IDA failure): no verdict on stability */
+  CSUB_SWEEP_FAILED /**< the run did not converge (IDA failure): no verdict on stability */
 } csub_sweep_verdict;
 
 /** Criterion name ("tip", "energy", "tangent") or NULL for an unknown value. */
@@ -353,8 +352,8 @@ CSUB_API const char *csub_sweep_verdict_name(int verdict);
 
 /** The outcome of one point (one dynamics run). */
 typedef struct csub_sweep_point {
-  csub_real value;           /**< parameter value */
-  int verdict;               /**< csub_sweep_verdict */
+  csub_real value; /**< parameter value */
+  int verdict;     /**< csub_sweep_verdict */
   /** instability indicator (< 1 stable, ≥ 1 unstable; NaN if failed): for model runs
    *  the peak measure / bound, plus (t_end − t_stop) / t_end when the run stopped at its
    *  own tip bound before t_end (its peak is capped there) */
@@ -390,18 +389,18 @@ typedef int (*csub_sweep_eval_fn)(void *user, csub_real value, const char *point
 /** Options of a sweep (zero fields take the value in brackets). */
 typedef struct csub_sweep_options {
   char param[CSUB_MODEL_NAME_MAX]; /**< parameter to vary ["accel_scale"] */
-  csub_real lo, hi;      /**< initial bracket [1, 1.5]; expanded if it does not bracket */
-  csub_real tol;         /**< stop when bracket_hi − bracket_lo ≤ tol (parameter units) [0.01] */
-  int criterion;         /**< csub_sweep_criterion [CSUB_SWEEP_TIP] */
-  csub_real bound;       /**< criterion bound: TIP fraction of the tip distance [0.25];
+  csub_real lo, hi;                /**< initial bracket [1, 1.5]; expanded if it does not bracket */
+  csub_real tol;   /**< stop when bracket_hi − bracket_lo ≤ tol (parameter units) [0.01] */
+  int criterion;   /**< csub_sweep_criterion [CSUB_SWEEP_TIP] */
+  csub_real bound; /**< criterion bound: TIP fraction of the tip distance [0.25];
                               ENERGY [J] (required) */
-  int workers;           /**< worker processes [number of online cores]; 1 = serial, in
+  int workers;     /**< worker processes [number of online cores]; 1 = serial, in
                               this process */
   /** interior points per refinement round [3]: a round is a (per_round+1)-section of
    *  the bracket. The sequence of points depends on this, never on workers or timing */
   int per_round;
-  int max_expand;        /**< bracket expansion rounds [4] */
-  int max_rounds;        /**< refinement rounds [40] */
+  int max_expand; /**< bracket expansion rounds [4] */
+  int max_rounds; /**< refinement rounds [40] */
   /** 1: continue the sweep recorded in dir/sweep.journal: its points are taken from the
    *  journal instead of being evaluated again (the search replays the same sequence), the
    *  rest is evaluated; the journal must have been written with the same options (all
@@ -415,14 +414,14 @@ typedef struct csub_sweep_options {
 
 /** Result of a sweep. */
 typedef struct csub_sweep_result {
-  int bracketed;          /**< 1 if a stable point lies below an unstable one */
-  csub_real bracket_lo;   /**< highest stable value below bracket_hi (NaN if none) */
-  csub_real bracket_hi;   /**< lowest unstable value (NaN if none) */
+  int bracketed;        /**< 1 if a stable point lies below an unstable one */
+  csub_real bracket_lo; /**< highest stable value below bracket_hi (NaN if none) */
+  csub_real bracket_hi; /**< lowest unstable value (NaN if none) */
   /** critical value: where the indicator, interpolated linearly between the bracket
    *  ends, reaches 1 (inside the bracket); NaN if not bracketed */
   csub_real critical_value;
   int n_points, n_failed, n_rounds;
-  const char *stop;       /**< "converged", "not_bracketed", "failed_points", "max_rounds" */
+  const char *stop; /**< "converged", "not_bracketed", "failed_points", "max_rounds" */
   csub_real wall_time_s;
 } csub_sweep_result;
 
@@ -477,14 +476,14 @@ CSUB_API int csub_study_sweep(csub_context *ctx, const char *model_path, int n_s
 
 /** Options of csub_study_accuracy (zero fields take the defaults in brackets). */
 typedef struct csub_accuracy_options {
-  int n_rtol;              /**< IDA relative tolerances in rtol [7] */
-  const csub_real *rtol;   /**< [n_rtol]; NULL: 1e-2, 1e-3, ..., 1e-8. atol = 1e-2 rtol */
-  csub_real ref_rtol;      /**< reference IDA run [1e-10, atol 1e-12] */
-  int n_ga;                /**< generalized-α runs [4] */
-  const long *ga_steps;    /**< [n_ga] steps over [0, t_end]; NULL: 1, 2, 4, 8 × the samples */
-  csub_real rho_inf;       /**< generalized-α spectral radius at infinity [0.9] */
-  csub_real t_end;         /**< end time [s] [the model's solver.t_end] */
-  int n_samples;           /**< sample times t_end k / n_samples of the tip history [200] */
+  int n_rtol;            /**< IDA relative tolerances in rtol [7] */
+  const csub_real *rtol; /**< [n_rtol]; NULL: 1e-2, 1e-3, ..., 1e-8. atol = 1e-2 rtol */
+  csub_real ref_rtol;    /**< reference IDA run [1e-10, atol 1e-12] */
+  int n_ga;              /**< generalized-α runs [4] */
+  const long *ga_steps;  /**< [n_ga] steps over [0, t_end]; NULL: 1, 2, 4, 8 × the samples */
+  csub_real rho_inf;     /**< generalized-α spectral radius at infinity [0.9] */
+  csub_real t_end;       /**< end time [s] [the model's solver.t_end] */
+  int n_samples;         /**< sample times t_end k / n_samples of the tip history [200] */
   /** start every run (reference, IDA, generalized-α) from this checkpoint.bin written by
    *  `corosub run --checkpoint-every` (csub_study_run_ex) of the same model and reduction,
    *  at its time t0 < t_end, instead of from rest at 0: the samples are then
@@ -497,16 +496,16 @@ typedef struct csub_accuracy_options {
 
 /** One row of the work-precision table. */
 typedef struct csub_accuracy_row {
-  const char *method;      /**< "ida" or "genalpha" */
-  csub_real rtol;          /**< IDA: relative tolerance; genalpha: NaN */
-  csub_real step;          /**< genalpha: step [s]; IDA: mean step t_end / steps */
+  const char *method; /**< "ida" or "genalpha" */
+  csub_real rtol;     /**< IDA: relative tolerance; genalpha: NaN */
+  csub_real step;     /**< genalpha: step [s]; IDA: mean step t_end / steps */
   /** max over the sample times of |u_tip − u_tip,ref|, relative to max |u_tip,ref| */
   csub_real err_tip;
   /** ‖q(t_end) − q_ref(t_end)‖∞ / ‖q_ref(t_end)‖∞ over the fe unknowns q */
   csub_real err_final;
   csub_real wall_time_s;
   long steps, residual_evals, jacobian_evals, newton_iters;
-  int failed;              /**< 1 if the run did not reach t_end (errors are NaN) */
+  int failed; /**< 1 if the run did not reach t_end (errors are NaN) */
 } csub_accuracy_row;
 
 /** Result of csub_study_accuracy: rows of IDA runs first, then generalized-α. */
@@ -515,8 +514,8 @@ typedef struct csub_accuracy_result {
   csub_accuracy_row rows[32];
   csub_real ref_wall_time_s; /**< wall time of the reference run [s] */
   long ref_steps;
-  csub_real tip_ref_max_m;   /**< max |u_tip,ref| over the samples [m] */
-  csub_real t_start_s;       /**< start time of every run [s]: 0, or the checkpoint's t0 */
+  csub_real tip_ref_max_m; /**< max |u_tip,ref| over the samples [m] */
+  csub_real t_start_s;     /**< start time of every run [s]: 0, or the checkpoint's t0 */
 } csub_accuracy_result;
 
 /**

@@ -15,21 +15,21 @@ enum { CLI_MAX_SET = 256 };
 
 typedef struct cli_args {
   const char *verb;
-  const char *model_path;   /* MODEL (or DIR for plot) */
-  const char *output_dir;   /* -o DIR, NULL = default results/<model>-<verb>/ */
+  const char *model_path;        /* MODEL (or DIR for plot) */
+  const char *output_dir;        /* -o DIR, NULL = default results/<model>-<verb>/ */
   const char *sets[CLI_MAX_SET]; /* --set name=value, in order */
   int n_sets;
-  int verbosity;            /* -q 0, default 1, -v 2 */
-  int resume;               /* --resume */
-  int force;                /* --force: replace the earlier results in the folder */
-  int verb_resumes;         /* the verb has checkpoints (--resume is meaningful) */
+  int verbosity;    /* -q 0, default 1, -v 2 */
+  int resume;       /* --resume */
+  int force;        /* --force: replace the earlier results in the folder */
+  int verb_resumes; /* the verb has checkpoints (--resume is meaningful) */
 } cli_args;
 
 typedef struct cli_verb {
   const char *name;
-  const char *summary;      /* one line for `corosub --help` */
-  const char *help;         /* full text for `corosub VERB --help` */
-  const char *pending_issue;/* non-NULL: not implemented in this version */
+  const char *summary;       /* one line for `corosub --help` */
+  const char *help;          /* full text for `corosub VERB --help` */
+  const char *pending_issue; /* non-NULL: not implemented in this version */
   int (*run)(csub_context *ctx, const cli_args *args);
 } cli_verb;
 

@@ -35,7 +35,8 @@ static void print_usage(FILE *out)
           "Verbs:\n",
           CSUB_VERSION_STRING);
   for (const cli_verb *v = cli_verbs; v->name; v++)
-    fprintf(out, "  %-8s %s%s\n", v->name, v->summary, v->pending_issue ? " [not yet available]" : "");
+    fprintf(out, "  %-8s %s%s\n", v->name, v->summary,
+            v->pending_issue ? " [not yet available]" : "");
   fprintf(out, "\n%s", common_options);
 }
 
@@ -64,19 +65,22 @@ static int checkpoint_option(const cli_verb *verb, const char *v, cli_args *args
   if (strcmp(verb->name, "run") != 0)
     return usage_error("--checkpoint-every applies to 'run' only (%s checkpoints on its own)",
                        verb->name);
-  if (v == NULL) return usage_error("%s needs N (output rows) or Ns (seconds)",
-                                    "--checkpoint-every");
+  if (v == NULL)
+    return usage_error("%s needs N (output rows) or Ns (seconds)", "--checkpoint-every");
   char *end = NULL;
   double x = strtod(v, &end);
   int secs = end != v && (strcmp(end, "s") == 0 || strcmp(end, "sec") == 0);
   if (end == v || !(secs || *end == '\0') || !(x > 0) || x > 1e12 ||
       (!secs && x != (double)(long)x))
     return usage_error("--checkpoint-every '%s': expected a positive whole number of output "
-                       "rows (200) or seconds of wall time (30s)", v);
+                       "rows (200) or seconds of wall time (30s)",
+                       v);
   if (used >= 2 || args->n_sets >= CLI_MAX_SET)
     return usage_error("%s: given too often", "--checkpoint-every");
-  if (secs) snprintf(kv[used], sizeof kv[used], "run.checkpoint_wall=%.17g", x);
-  else snprintf(kv[used], sizeof kv[used], "run.checkpoint_rows=%ld", (long)x);
+  if (secs)
+    snprintf(kv[used], sizeof kv[used], "run.checkpoint_wall=%.17g", x);
+  else
+    snprintf(kv[used], sizeof kv[used], "run.checkpoint_rows=%ld", (long)x);
   args->sets[args->n_sets++] = kv[used++];
   return 0;
 }
@@ -84,7 +88,11 @@ static int checkpoint_option(const cli_verb *verb, const char *v, cli_args *args
 static void error_to_stderr(int status, const char *file, int line, const char *func,
                             const char *message, void *data)
 {
-  (void)file; (void)line; (void)func; (void)data; (void)status;
+  (void)file;
+  (void)line;
+  (void)func;
+  (void)data;
+  (void)status;
   fprintf(stderr, "corosub: error: %s\n", message);
 }
 
@@ -149,14 +157,16 @@ int main(int argc, char **argv)
     return CSUB_EXIT_INPUT;
   }
   if (args.model_path == NULL) return usage_error("'%s' needs a model file", verb->name);
-  args.verb_resumes = !strcmp(verb->name, "run") || !strcmp(verb->name, "path") ||
-                      !strcmp(verb->name, "sweep");
+  args.verb_resumes =
+      !strcmp(verb->name, "run") || !strcmp(verb->name, "path") || !strcmp(verb->name, "sweep");
   if (args.resume && !args.verb_resumes)
     return usage_error("--resume: '%s' has no checkpoints (run, path and sweep have); add "
-                       "--force to replace the results in its folder", verb->name);
+                       "--force to replace the results in its folder",
+                       verb->name);
   if (args.resume && args.force)
     return usage_error("%s: --resume continues the results in the folder, --force replaces "
-                       "them: give one", verb->name);
+                       "them: give one",
+                       verb->name);
 
   csub_context *ctx = NULL;
   if (csub_context_create(&ctx) != CSUB_OK) {
@@ -173,10 +183,16 @@ int main(int argc, char **argv)
 int cli_exit_code(int status)
 {
   switch (status) {
-  case CSUB_OK: return CSUB_EXIT_OK;
-  case CSUB_EINPUT: case CSUB_EINVAL: case CSUB_ENOTFOUND: case CSUB_ERANGE: case CSUB_EUNAVAIL:
+  case CSUB_OK:
+    return CSUB_EXIT_OK;
+  case CSUB_EINPUT:
+  case CSUB_EINVAL:
+  case CSUB_ENOTFOUND:
+  case CSUB_ERANGE:
+  case CSUB_EUNAVAIL:
   case CSUB_EIO: /* an unwritable output path or a failed write, named in the message */
     return CSUB_EXIT_INPUT;
-  default: return CSUB_EXIT_SOLVER;
+  default:
+    return CSUB_EXIT_SOLVER;
   }
 }

@@ -71,8 +71,10 @@ static int read_manifest(const char *dir, listing *l)
     int keep = strncmp(line, "keep ", 5) == 0, w = strncmp(line, "wrote ", 6) == 0;
     for (int i = 0; i < l->n && (keep || w); i++)
       if (strcmp(l->name[i], line + (keep ? 5 : 6)) == 0) {
-        if (keep) l->keep[i] = 1;
-        else if (wrote) wrote[i] = 1;
+        if (keep)
+          l->keep[i] = 1;
+        else if (wrote)
+          wrote[i] = 1;
       }
   }
   fclose(f);
@@ -86,8 +88,8 @@ static int read_manifest(const char *dir, listing *l)
  * The files every verb writes. */
 static int looks_like_results(const char *name)
 {
-  static const char *const ends[] = {".csv", ".csv.partial", ".vtu", ".pvd", ".json",
-                                     ".journal", "checkpoint.bin", ".png"};
+  static const char *const ends[] = {".csv",  ".csv.partial", ".vtu",           ".pvd",
+                                     ".json", ".journal",     "checkpoint.bin", ".png"};
   size_t n = strlen(name);
   for (size_t k = 0; k < sizeof ends / sizeof ends[0]; k++) {
     size_t m = strlen(ends[k]);
@@ -104,8 +106,9 @@ static int write_manifest(csub_context *ctx, const char *dir, const listing *l, 
   for (int i = 0; i < l->n; i++) cap += strlen(l->name[i]) + 8;
   char *text = malloc(cap);
   if (text == NULL) return CSUB_ENOMEM;
-  size_t len = (size_t)snprintf(text, cap, "# corosub result folder: what corosub wrote here "
-                                           "(--force clears those entries, never the kept)\n");
+  size_t len = (size_t)snprintf(text, cap,
+                                "# corosub result folder: what corosub wrote here "
+                                "(--force clears those entries, never the kept)\n");
   for (int i = 0; i < l->n; i++)
     len += (size_t)snprintf(text + len, cap - len, "%s %s\n", l->keep[i] ? "keep" : "wrote",
                             l->name[i]);
@@ -117,7 +120,9 @@ static int write_manifest(csub_context *ctx, const char *dir, const listing *l, 
 
 static int remove_one(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
 {
-  (void)sb; (void)flag; (void)ftw;
+  (void)sb;
+  (void)flag;
+  (void)ftw;
   return remove(path);
 }
 
@@ -127,8 +132,10 @@ void cli_result_dir_name(const cli_args *args, const csub_model *model, char *di
     snprintf(dir, size, "%s", args->output_dir);
   } else {
     const char *base = model->outputs.directory;
-    if (base[0]) snprintf(dir, size, "%s-%s", base, args->verb);
-    else snprintf(dir, size, "results/%s-%s", model->name, args->verb);
+    if (base[0])
+      snprintf(dir, size, "%s-%s", base, args->verb);
+    else
+      snprintf(dir, size, "results/%s-%s", model->name, args->verb);
   }
   size_t n = strlen(dir);
   while (n > 1 && dir[n - 1] == '/') dir[--n] = '\0';
@@ -139,8 +146,10 @@ int cli_result_dir_open(csub_context *ctx, const cli_args *args, const char *dir
   listing l;
   struct stat sb;
   if (stat(dir, &sb) == 0 && !S_ISDIR(sb.st_mode))
-    return CSUB_ERROR(ctx, CSUB_EIO, "%s: exists and is not a folder (expected a result "
-                      "folder for -o)", dir);
+    return CSUB_ERROR(ctx, CSUB_EIO,
+                      "%s: exists and is not a folder (expected a result "
+                      "folder for -o)",
+                      dir);
   if (list_dir(dir, &l) != 0) {
     if (errno != ENOENT)
       return CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot read the folder: %s", dir, strerror(errno));
@@ -174,14 +183,17 @@ int cli_result_dir_open(csub_context *ctx, const cli_args *args, const char *dir
       size_t len = strlen(names);
       snprintf(names + len, sizeof names - len, "%s%d .vtu", len ? ", " : "", n_vtu);
     }
-    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s/ holds earlier results (%d entr%s: %s); nothing was "
-                    "run: choose another -o DIR, or add --force to replace them%s", dir,
-                    n_results, n_results == 1 ? "y" : "ies", names,
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                    "%s/ holds earlier results (%d entr%s: %s); nothing was "
+                    "run: choose another -o DIR, or add --force to replace them%s",
+                    dir, n_results, n_results == 1 ? "y" : "ies", names,
                     args->verb_resumes ? " or --resume to continue the interrupted study" : "");
   } else if (n_results > 0 && args->force && !has_manifest) {
-    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s/ holds results without a %s (an older corosub's or "
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                    "%s/ holds results without a %s (an older corosub's or "
                     "another program's): --force clears only what corosub recorded there; "
-                    "remove them yourself or choose another -o DIR", dir, MANIFEST);
+                    "remove them yourself or choose another -o DIR",
+                    dir, MANIFEST);
   } else if (n_results > 0 && args->force) {
     for (int i = 0; i < l.n && rc == CSUB_OK; i++) {
       if (l.keep[i]) continue;
@@ -217,8 +229,10 @@ int cli_resume_point(const cli_args *args, const char *dir, const char *file)
   snprintf(path, sizeof path, "%s/%s", dir, file);
   struct stat sb;
   if (stat(path, &sb) == 0) return 1;
-  fprintf(stderr, "%s: notice = --resume: no %s in %s/ yet (stopped before the first "
-          "one): starting from the beginning\n", args->verb, file, dir);
+  fprintf(stderr,
+          "%s: notice = --resume: no %s in %s/ yet (stopped before the first "
+          "one): starting from the beginning\n",
+          args->verb, file, dir);
   return 0;
 }
 

@@ -12,19 +12,19 @@ static void print_summary(const csub_study_path_result *rp)
 {
   const csub_study_path_result r = *rp;
   printf("path: unknowns = %lld\npath: points = %ld\npath: stop = %s\n"
-         "path: max_load_N = %.6g\n", (long long)r.n_unknowns, r.n_points, r.stop,
-         r.max_load);
+         "path: max_load_N = %.6g\n",
+         (long long)r.n_unknowns, r.n_points, r.stop, r.max_load);
   for (int i = 0; i < r.n_limit; i++)
     printf("path: limit_%s_N = %.6g, tip_m = %.6g\n", r.limit_is_max[i] ? "max" : "min",
            r.limit_load[i], r.limit_deflection[i]);
   for (int i = 0; i < r.n_bifurcation; i++)
     printf("path: bifurcation_N = %.6g, tip_m = %.6g\n", r.bifurcation_load[i],
            r.bifurcation_deflection[i]);
-  printf("path: max_ovalization = %.4g, x_m = %.4g\n", r.max_ovalization,
-         r.max_ovalization_x);
+  printf("path: max_ovalization = %.4g, x_m = %.4g\n", r.max_ovalization, r.max_ovalization_x);
   /* the critical points as a table (CalculiX .dat style) */
   printf("\n     C R I T I C A L   P O I N T S   O F   T H E   P A T H\n\n"
-         "  %-14s %16s %16s\n\n", "kind", "load_N", "tip_m");
+         "  %-14s %16s %16s\n\n",
+         "kind", "load_N", "tip_m");
   for (int i = 0; i < r.n_limit; i++)
     printf("  %-14s %16.6g %16.6g\n", r.limit_is_max[i] ? "limit_max" : "limit_min",
            r.limit_load[i], r.limit_deflection[i]);
@@ -53,9 +53,11 @@ int cli_verb_path(csub_context *ctx, const cli_args *args)
       rc = csub_study_path(ctx, model, dir, &o, &r);
       cli_result_dir_close(ctx, dir);
       if (rc == CSUB_OK || r.n_points > 0) print_summary(&r);
-      if (rc == CSUB_OK) fprintf(stderr, "path: results = %s/\n", dir);
-      else fprintf(stderr, "path: failed (%s); results written so far are in %s/\n",
-                   csub_strerror(rc), dir);
+      if (rc == CSUB_OK)
+        fprintf(stderr, "path: results = %s/\n", dir);
+      else
+        fprintf(stderr, "path: failed (%s); results written so far are in %s/\n", csub_strerror(rc),
+                dir);
     }
   }
   csub_model_free(&model);

@@ -21,12 +21,12 @@ enum { MAX_DIRS = 8, MAX_SERIES = 64, PATH_LEN = 4200 };
  * with "" escapes, numbers or nan). Cells are kept as text and as numbers (NaN
  * for text). */
 typedef struct csv {
-  char *buf;           /* the file, cells cut in place */
+  char *buf; /* the file, cells cut in place */
   int ncols;
   long nrows;
-  char **names;        /* [ncols] */
-  char **text;         /* [nrows * ncols] */
-  double *num;         /* [nrows * ncols] */
+  char **names; /* [ncols] */
+  char **text;  /* [nrows * ncols] */
+  double *num;  /* [nrows * ncols] */
 } csv;
 
 static void csv_free(csv *t)
@@ -137,17 +137,17 @@ static int csv_col(const csv *t, const char *name)
 
 typedef struct series {
   const csv *t;
-  int x, y;              /* columns */
-  double xs, ys;         /* scale factors */
+  int x, y;                    /* columns */
+  double xs, ys;               /* scale factors */
   const char *filter_col_name; /* NULL, or keep rows whose text in this column ... */
-  const char *filter;    /* ... contains this substring */
-  int filter_exact;      /* 1: ... equals it ("stable" must not match "unstable") */
+  const char *filter;          /* ... contains this substring */
+  int filter_exact;            /* 1: ... equals it ("stable" must not match "unstable") */
   char title[160];
-  const char *style;     /* "lines", "points", "linespoints", "impulses" */
+  const char *style; /* "lines", "points", "linespoints", "impulses" */
 } series;
 
 typedef struct figure {
-  char name[64];         /* file stem */
+  char name[64]; /* file stem */
   char title[160];
   char xlabel[96], ylabel[96];
   int logx, logy;
@@ -157,7 +157,7 @@ typedef struct figure {
 
 typedef struct plotter {
   const char *out_dir;
-  const char *terminal;  /* pngcairo or png */
+  const char *terminal; /* pngcairo or png */
   int n_written;
   int failed;
 } plotter;
@@ -217,8 +217,10 @@ static void draw(plotter *pl, const figure *fig)
       double x = s->t->num[r * s->t->ncols + s->x] * s->xs;
       double y = s->t->num[r * s->t->ncols + s->y] * s->ys;
       if ((fig->logx && !(x > 0)) || (fig->logy && !(y > 0))) continue;
-      if (isfinite(x) && isfinite(y)) fprintf(g, "%.10g %.10g\n", x, y);
-      else fprintf(g, "NaN NaN\n");
+      if (isfinite(x) && isfinite(y))
+        fprintf(g, "%.10g %.10g\n", x, y);
+      else
+        fprintf(g, "NaN NaN\n");
       rows++;
     }
     if (rows == 0) fprintf(g, "NaN NaN\n");
@@ -258,8 +260,7 @@ static series *add_series(figure *f, const csv *t, int x, int y, const char *tit
   return s;
 }
 
-static void fig_init(figure *f, const char *name, const char *title, const char *xl,
-                     const char *yl)
+static void fig_init(figure *f, const char *name, const char *title, const char *xl, const char *yl)
 {
   memset(f, 0, sizeof *f);
   snprintf(f->name, sizeof f->name, "%s", name);
@@ -272,10 +273,10 @@ static void fig_init(figure *f, const char *name, const char *title, const char 
 
 typedef struct folder {
   const char *dir;
-  const char *label;   /* last path component */
+  const char *label; /* last path component */
   csv path, history, sweep, modes, buckling;
   csv stiff[3];
-  csv extra[16];       /* accuracy*.csv and any other table with eta_* columns */
+  csv extra[16]; /* accuracy*.csv and any other table with eta_* columns */
   char extra_name[16][256];
   int n_extra;
 } folder;
@@ -315,8 +316,8 @@ static void fig_history(plotter *pl, folder *fd, int nd)
 {
   static const char *const comp[3] = {"tip_ux_m", "tip_uy_m", "tip_uz_m"};
   figure f, e;
-  fig_init(&f, "history", "Tip displacement relative to the rotating undeformed axis",
-           "time [s]", "tip displacement [m]");
+  fig_init(&f, "history", "Tip displacement relative to the rotating undeformed axis", "time [s]",
+           "tip displacement [m]");
   fig_init(&e, "energy", "Energies", "time [s]", "energy [J]");
   for (int i = 0; i < nd; i++) {
     const csv *t = &fd[i].history;
@@ -336,8 +337,7 @@ static void fig_history(plotter *pl, folder *fd, int nd)
     static const char *const en[3] = {"kinetic_J", "strain_J", "work_external_J"};
     for (int c = 0; c < 3; c++) {
       char title[160];
-      snprintf(title, sizeof title, "%s%s%s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "",
-               en[c]);
+      snprintf(title, sizeof title, "%s%s%s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "", en[c]);
       add_series(&e, t, x, csv_col(t, en[c]), title, "lines");
     }
   }
@@ -453,10 +453,8 @@ static void fig_stiffness(plotter *pl, folder *fd, int nd)
 static void fig_modes(plotter *pl, folder *fd, int nd)
 {
   figure f, b;
-  fig_init(&f, "modes", "Natural frequencies (joints fixed)", "mode number [-]",
-           "frequency [Hz]");
-  fig_init(&b, "buckling", "Linear buckling load factors", "mode number [-]",
-           "load factor [-]");
+  fig_init(&f, "modes", "Natural frequencies (joints fixed)", "mode number [-]", "frequency [Hz]");
+  fig_init(&b, "buckling", "Linear buckling load factors", "mode number [-]", "load factor [-]");
   for (int i = 0; i < nd; i++) {
     if (fd[i].modes.buf)
       add_series(&f, &fd[i].modes, csv_col(&fd[i].modes, "mode"),
@@ -527,8 +525,10 @@ static int gnuplot_terminal(const char **term)
   while (fgets(line, sizeof line, p)) {
     char *s = line;
     while (*s == ' ') s++;
-    if (strncmp(s, "pngcairo ", 9) == 0) cairo = 1;
-    else if (strncmp(s, "png ", 4) == 0) png = 1;
+    if (strncmp(s, "pngcairo ", 9) == 0)
+      cairo = 1;
+    else if (strncmp(s, "png ", 4) == 0)
+      png = 1;
   }
   int st = pclose(p);
   if (st == -1 || !WIFEXITED(st) || WEXITSTATUS(st) != 0) return -1;
@@ -619,8 +619,9 @@ static int plot_folders(const char *spec, const char *out_dir, const char *term)
   fig_work_precision(&pl, fd, nd);
   for (int i = 0; i < nd; i++) free_folder(&fd[i]);
   if (pl.n_written == 0 && !pl.failed) {
-    fprintf(stderr, "corosub: error: %s: no result table to plot (path.csv, history.csv, "
-                    "sweep.csv, stiffness_*.csv, modes.csv, buckling.csv, accuracy*.csv)\n",
+    fprintf(stderr,
+            "corosub: error: %s: no result table to plot (path.csv, history.csv, "
+            "sweep.csv, stiffness_*.csv, modes.csv, buckling.csv, accuracy*.csv)\n",
             spec);
     return CSUB_EXIT_INPUT;
   }
@@ -632,8 +633,8 @@ static int plot_folders(const char *spec, const char *out_dir, const char *term)
  * rule of cli_result_dir_name), each plotted into itself (or all into -o DIR). */
 static int plot_model(csub_context *ctx, const cli_args *args, const char *term)
 {
-  static const char *const verbs[] = {"modes", "buckle", "path", "run", "sweep",
-                                      "stiffness", "accuracy"};
+  static const char *const verbs[] = {"modes", "buckle",    "path",    "run",
+                                      "sweep", "stiffness", "accuracy"};
   csub_model *model = NULL;
   int rc = csub_model_load(ctx, args->model_path, args->n_sets, args->sets, &model);
   if (rc) return cli_exit_code(rc);
@@ -661,9 +662,11 @@ static int plot_model(csub_context *ctx, const cli_args *args, const char *term)
     a.verb = "VERB";
     a.output_dir = NULL;
     cli_result_dir_name(&a, model, dir, sizeof dir);
-    fprintf(stderr, "corosub: error: %s: no result folder yet (looked for %s with VERB one of "
+    fprintf(stderr,
+            "corosub: error: %s: no result folder yet (looked for %s with VERB one of "
             "modes, buckle, path, run, sweep, stiffness, accuracy; run a verb first, or "
-            "give the folder: corosub plot DIR)\n", args->model_path, dir);
+            "give the folder: corosub plot DIR)\n",
+            args->model_path, dir);
     code = CSUB_EXIT_INPUT;
   } else if (args->output_dir) {
     code = plot_folders(list, args->output_dir, term);

@@ -16,14 +16,18 @@ int cli_verb_reduce(csub_context *ctx, const cli_args *args)
   if (rc == CSUB_OK) rc = csub_study_validate_model(ctx, model, CSUB_SUPPORT_FREE);
   if (rc == CSUB_OK) {
     /* -o DIR, else the default cache folder results/<model name>-reduce/ */
-    if (args->output_dir) snprintf(dir, sizeof dir, "%s", args->output_dir);
-    else snprintf(dir, sizeof dir, "results/%s-reduce", model->name);
+    if (args->output_dir)
+      snprintf(dir, sizeof dir, "%s", args->output_dir);
+    else
+      snprintf(dir, sizeof dir, "results/%s-reduce", model->name);
     rc = csub_mkdir_p(ctx, dir);
   }
   if (rc == CSUB_OK) {
     rc = csub_study_reduce_run(ctx, model, dir);
-    if (rc == CSUB_OK) fprintf(stderr, "reduce: results = %s/\n", dir);
-    else fprintf(stderr, "reduce: failed (%s)\n", csub_strerror(rc));
+    if (rc == CSUB_OK)
+      fprintf(stderr, "reduce: results = %s/\n", dir);
+    else
+      fprintf(stderr, "reduce: failed (%s)\n", csub_strerror(rc));
   }
   csub_model_free(&model);
   return cli_exit_code(rc);

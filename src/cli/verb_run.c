@@ -76,15 +76,18 @@ static int run_option(csub_run_options *ro, const char *kv)
       strncmp(kv, "stop_on_instability=", 20) && strncmp(kv, "instability_dwell=", 18) &&
       strncmp(kv, "stability_bound=", 16) && strncmp(kv, "keep_error_test=", 16) &&
       strncmp(kv, "post_critical_damping=", 22))
-    fprintf(stderr, "corosub: unknown run option 'run.%.*s' (checkpoint_rows, "
-                    "checkpoint_wall, stop_on_instability, instability_dwell, stability, "
-                    "stability_bound, keep_error_test, post_critical_damping)\n",
+    fprintf(stderr,
+            "corosub: unknown run option 'run.%.*s' (checkpoint_rows, "
+            "checkpoint_wall, stop_on_instability, instability_dwell, stability, "
+            "stability_bound, keep_error_test, post_critical_damping)\n",
             (int)(eq - kv), kv);
   else
-    fprintf(stderr, "corosub: run.%.*s: bad value '%s' (checkpoint_rows: a whole number "
-                    "of output rows >= 0; checkpoint_wall, instability_dwell: seconds >= 0; "
-                    "stop_on_instability, keep_error_test: 0 or 1; stability_bound, post_critical_damping >= 0)\n", (int)(eq - kv),
-            kv, v);
+    fprintf(stderr,
+            "corosub: run.%.*s: bad value '%s' (checkpoint_rows: a whole number "
+            "of output rows >= 0; checkpoint_wall, instability_dwell: seconds >= 0; "
+            "stop_on_instability, keep_error_test: 0 or 1; stability_bound, post_critical_damping "
+            ">= 0)\n",
+            (int)(eq - kv), kv, v);
   return CSUB_EINPUT;
 }
 
@@ -97,8 +100,10 @@ int cli_verb_run(csub_context *ctx, const cli_args *args)
   const char *sets[CLI_MAX_SET];
   int n_sets = 0;
   for (int i = 0; i < args->n_sets; i++) {
-    if (strncmp(args->sets[i], "run.", 4) != 0) sets[n_sets++] = args->sets[i];
-    else if (run_option(&ro, args->sets[i] + 4)) return CSUB_EXIT_INPUT;
+    if (strncmp(args->sets[i], "run.", 4) != 0)
+      sets[n_sets++] = args->sets[i];
+    else if (run_option(&ro, args->sets[i] + 4))
+      return CSUB_EXIT_INPUT;
   }
   /* The dynamics work on n ≈ 20 dense blocks (reduced) or one sparse KLU (full): OpenBLAS'
    * threads cost ×20 there on a loaded machine (docs/dynamics.md §6); the process is ours. */
@@ -123,14 +128,18 @@ int cli_verb_run(csub_context *ctx, const cli_args *args)
     cli_result_dir_close(ctx, dir);
     if (rc == CSUB_OK && interrupted) {
       /* stopped by Ctrl-C at a checkpoint: not a finished run */
-      fprintf(stderr, "run: interrupted; results so far and the checkpoint are in %s/ "
-              "(continue with --resume -o %s)\n", dir, dir);
+      fprintf(stderr,
+              "run: interrupted; results so far and the checkpoint are in %s/ "
+              "(continue with --resume -o %s)\n",
+              dir, dir);
       csub_model_free(&model);
       return CSUB_EXIT_INTERRUPTED;
     }
-    if (rc == CSUB_OK) fprintf(stderr, "run: results = %s/\n", dir);
-    else fprintf(stderr, "run: failed (%s); results written so far are in %s/\n",
-                 csub_strerror(rc), dir);
+    if (rc == CSUB_OK)
+      fprintf(stderr, "run: results = %s/\n", dir);
+    else
+      fprintf(stderr, "run: failed (%s); results written so far are in %s/\n", csub_strerror(rc),
+              dir);
   }
   csub_model_free(&model);
   return cli_exit_code(rc);

@@ -20,9 +20,11 @@ int cli_verb_stiffness(csub_context *ctx, const cli_args *args)
     if (rc == CSUB_OK) {
       rc = csub_study_stiffness(ctx, model, dir, &o);
       cli_result_dir_close(ctx, dir);
-      if (rc == CSUB_OK) fprintf(stderr, "stiffness: results = %s/\n", dir);
-      else fprintf(stderr, "stiffness: failed (%s); results written so far are in %s/\n",
-                   csub_strerror(rc), dir);
+      if (rc == CSUB_OK)
+        fprintf(stderr, "stiffness: results = %s/\n", dir);
+      else
+        fprintf(stderr, "stiffness: failed (%s); results written so far are in %s/\n",
+                csub_strerror(rc), dir);
     }
   }
   csub_model_free(&model);

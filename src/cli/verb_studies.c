@@ -49,7 +49,8 @@ static int list_node_sets(csub_context *ctx, const csub_model *model)
     printf("check: %s.node_sets = %d\n", name, ns);
     if (ns == 0)
       printf("check: %s.note = the mesh has no node sets (a Gmsh file without physical "
-             "groups): loads, interfaces and boundary conditions cannot name any\n", name);
+             "groups): loads, interfaces and boundary conditions cannot name any\n",
+             name);
     for (int k = 0; k < ns; k++) {
       csub_index n = 0;
       const csub_index *idx = NULL;
@@ -89,16 +90,25 @@ static int run_study(csub_context *ctx, const cli_args *args,
       if (rc == CSUB_OK && study == csub_study_modes)
         print_table(dir, "modes.csv", "E I G E N V A L U E   O U T P U T   (natural frequencies)");
       if (rc == CSUB_OK && study == csub_study_buckle)
-        print_table(dir, "buckling.csv", "B U C K L I N G   F A C T O R   O U T P U T   (load "
+        print_table(dir, "buckling.csv",
+                    "B U C K L I N G   F A C T O R   O U T P U T   (load "
                     "factors of the load case)");
-      if (rc == CSUB_OK) fprintf(stderr, "%s: results = %s/\n", args->verb, dir);
-      else fprintf(stderr, "%s: failed (%s); results written so far are in %s/\n", args->verb,
-                   csub_strerror(rc), dir);
+      if (rc == CSUB_OK)
+        fprintf(stderr, "%s: results = %s/\n", args->verb, dir);
+      else
+        fprintf(stderr, "%s: failed (%s); results written so far are in %s/\n", args->verb,
+                csub_strerror(rc), dir);
     }
   }
   csub_model_free(&model);
   return cli_exit_code(rc);
 }
 
-int cli_verb_modes(csub_context *ctx, const cli_args *args) { return run_study(ctx, args, csub_study_modes); }
-int cli_verb_buckle(csub_context *ctx, const cli_args *args) { return run_study(ctx, args, csub_study_buckle); }
+int cli_verb_modes(csub_context *ctx, const cli_args *args)
+{
+  return run_study(ctx, args, csub_study_modes);
+}
+int cli_verb_buckle(csub_context *ctx, const cli_args *args)
+{
+  return run_study(ctx, args, csub_study_buckle);
+}

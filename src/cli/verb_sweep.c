@@ -66,26 +66,37 @@ static int sweep_option(csub_sweep_options *o, double *dwell, const char *kv)
     return CSUB_OK;
   }
   if (strcmp(key, "criterion") == 0)
-    return csub_sweep_criterion_parse(v, &o->criterion) ? (fprintf(stderr,
-           "corosub: sweep.criterion '%s': expected tip, energy or tangent\n", v), CSUB_EINPUT)
-                                                        : CSUB_OK;
+    return csub_sweep_criterion_parse(v, &o->criterion)
+               ? (fprintf(stderr,
+                          "corosub: sweep.criterion '%s': expected tip, energy or tangent\n", v),
+                  CSUB_EINPUT)
+               : CSUB_OK;
   if (strcmp(key, "workers") == 0 || strcmp(key, "per_round") == 0) {
     long n = strtol(v, &end, 10);
     if (end == v || *end || n < 1 || n > 4096) goto bad;
-    if (key[0] == 'w') o->workers = (int)n;
-    else o->per_round = (int)n;
+    if (key[0] == 'w')
+      o->workers = (int)n;
+    else
+      o->per_round = (int)n;
     return CSUB_OK;
   }
   double x = strtod(v, &end);
   if (end == v || *end) goto bad;
-  if (strcmp(key, "lo") == 0) o->lo = x;
-  else if (strcmp(key, "hi") == 0) o->hi = x;
-  else if (strcmp(key, "tol") == 0) o->tol = x;
-  else if (strcmp(key, "bound") == 0) o->bound = x;
-  else if (strcmp(key, "dwell") == 0) *dwell = x; /* tangent: the bound field holds it */
+  if (strcmp(key, "lo") == 0)
+    o->lo = x;
+  else if (strcmp(key, "hi") == 0)
+    o->hi = x;
+  else if (strcmp(key, "tol") == 0)
+    o->tol = x;
+  else if (strcmp(key, "bound") == 0)
+    o->bound = x;
+  else if (strcmp(key, "dwell") == 0)
+    *dwell = x; /* tangent: the bound field holds it */
   else {
-    fprintf(stderr, "corosub: unknown sweep option 'sweep.%s' (param, lo, hi, tol, criterion, "
-                    "bound, dwell, workers, per_round)\n", key);
+    fprintf(stderr,
+            "corosub: unknown sweep option 'sweep.%s' (param, lo, hi, tol, criterion, "
+            "bound, dwell, workers, per_round)\n",
+            key);
     return CSUB_EINPUT;
   }
   return CSUB_OK;
@@ -104,8 +115,10 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
   int n_sets = 0, rc = CSUB_OK;
   double dwell = NAN;
   for (int i = 0; i < args->n_sets && rc == CSUB_OK; i++) {
-    if (strncmp(args->sets[i], "sweep.", 6) == 0) rc = sweep_option(&o, &dwell, args->sets[i] + 6);
-    else sets[n_sets++] = args->sets[i];
+    if (strncmp(args->sets[i], "sweep.", 6) == 0)
+      rc = sweep_option(&o, &dwell, args->sets[i] + 6);
+    else
+      sets[n_sets++] = args->sets[i];
   }
   if (rc) return CSUB_EXIT_INPUT;
   /* csub_sweep_options has no dwell field: for the tangent criterion its bound is the
@@ -145,15 +158,18 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
       if (len + CSUB_MODEL_NAME_MAX + 4 > sizeof known) break;
       snprintf(known + len, sizeof known - len, "%s%s", i ? ", " : "", model->parameters[i].name);
     }
-    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep.param: '%s' is not a parameter of %s (expected "
-                    "one of its `parameters:`: %s)", pname, args->model_path, known);
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                    "sweep.param: '%s' is not a parameter of %s (expected "
+                    "one of its `parameters:`: %s)",
+                    pname, args->model_path, known);
   } else if (rc == CSUB_OK && param->is_string) {
-    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep.param: parameter '%s' of %s is a string (expected "
-                    "a number to vary)", pname, args->model_path);
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                    "sweep.param: parameter '%s' of %s is a string (expected "
+                    "a number to vary)",
+                    pname, args->model_path);
   }
   if (rc == CSUB_OK && !(o.lo < o.hi && isfinite(o.lo) && isfinite(o.hi)))
-    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep.lo = %g, sweep.hi = %g: expected lo < hi", o.lo,
-                    o.hi);
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep.lo = %g, sweep.hi = %g: expected lo < hi", o.lo, o.hi);
   if (rc == CSUB_OK && o.tol < 0)
     rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep.tol = %g: expected a width > 0", o.tol);
   if (rc == CSUB_OK) {
@@ -171,19 +187,19 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
       /* quiet: rank 0 prints the summary and writes the files */
     } else if (rc == CSUB_OK) {
       printf("sweep: parameter = %s\nsweep: criterion = %s\nsweep: stop = %s\n",
-             o.param[0] ? o.param : "accel_scale",
-             csub_sweep_criterion_name(o.criterion), r.stop);
+             o.param[0] ? o.param : "accel_scale", csub_sweep_criterion_name(o.criterion), r.stop);
       printf("sweep: critical_value = %.6g\nsweep: bracket_lo = %.6g\nsweep: bracket_hi = %.6g\n"
              "sweep: points = %d\nsweep: failed = %d\nsweep: wall_time_s = %.2f\n",
-             r.critical_value, r.bracket_lo, r.bracket_hi, r.n_points, r.n_failed,
-             r.wall_time_s);
+             r.critical_value, r.bracket_lo, r.bracket_hi, r.n_points, r.n_failed, r.wall_time_s);
       fprintf(stderr, "sweep: results = %s/\n", dir);
     } else if (cli_exit_code(rc) == CSUB_EXIT_INPUT) { /* e.g. a refused --resume */
-      fprintf(stderr, "sweep: stopped by %s (see above); %s/ holds what was written before "
-              "(a refused --resume changes nothing)\n", csub_strerror(rc), dir);
-    } else {
-      fprintf(stderr, "sweep: failed (%s); results written so far are in %s/\n",
+      fprintf(stderr,
+              "sweep: stopped by %s (see above); %s/ holds what was written before "
+              "(a refused --resume changes nothing)\n",
               csub_strerror(rc), dir);
+    } else {
+      fprintf(stderr, "sweep: failed (%s); results written so far are in %s/\n", csub_strerror(rc),
+              dir);
     }
   }
   csub_context_set_verbosity(ctx, level);

@@ -4,8 +4,7 @@
 
 #include "cli/cli.h"
 
-
-int cli_verb_run(csub_context *ctx, const cli_args *args); /* verb_run.c (dyn room) */
+int cli_verb_run(csub_context *ctx, const cli_args *args);       /* verb_run.c (dyn room) */
 int cli_verb_stiffness(csub_context *ctx, const cli_args *args); /* verb_stiffness.c */
 int cli_verb_accuracy(csub_context *ctx, const cli_args *args);  /* verb_accuracy.c */
 int cli_verb_plot(csub_context *ctx, const cli_args *args);      /* verb_plot.c */

@@ -5,13 +5,13 @@
 #include "corosub/core.h"
 
 struct csub_context {
-  int status;              /* last error status, CSUB_OK if none */
-  char message[1024];      /* last error message */
+  int status;         /* last error status, CSUB_OK if none */
+  char message[1024]; /* last error message */
   csub_error_handler handler;
   void *handler_data;
   int verbosity;
   csub_log_handler log_handler; /* NULL: stderr */
   void *log_data;
-  long log_pid;                 /* process that installed log_handler */
+  long log_pid; /* process that installed log_handler */
 };
 #endif

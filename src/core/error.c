@@ -8,8 +8,8 @@
 const char *csub_strerror(int status)
 {
   switch (status) {
-#define CSUB_STATUS_CASE(name, value, text) \
-  case value:                               \
+#define CSUB_STATUS_CASE(name, value, text)                                                        \
+  case value:                                                                                      \
     return text;
     CSUB_STATUS_LIST(CSUB_STATUS_CASE)
 #undef CSUB_STATUS_CASE
@@ -18,8 +18,8 @@ const char *csub_strerror(int status)
   }
 }
 
-int csub_error_report(csub_context *ctx, int status, const char *file, int line,
-                      const char *func, const char *fmt, ...)
+int csub_error_report(csub_context *ctx, int status, const char *file, int line, const char *func,
+                      const char *fmt, ...)
 {
   if (ctx == NULL) return status;
   va_list ap;

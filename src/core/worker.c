@@ -132,8 +132,10 @@ static _Thread_local int inline_status;
 
 void csub_worker_start(csub_worker *w, csub_worker_fn fn, void *arg)
 {
-  if (w == NULL) inline_status = fn(arg);
-  else post(w, fn, arg);
+  if (w == NULL)
+    inline_status = fn(arg);
+  else
+    post(w, fn, arg);
 }
 
 int csub_worker_wait(csub_worker *w)

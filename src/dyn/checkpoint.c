@@ -60,15 +60,14 @@ int csub_dyn_checkpoint_write(csub_dyn *d, const char *path, const csub_real *ex
   sunrealtype h = 0;
   IDAGetLastStep(d->ida, &h);
   csub_real hl = h;
-  int ok = fwrite(MAGIC, 1, 8, f) == 8 && fwrite(hdr, sizeof *hdr, 3, f) == 3 &&
-           fwrite(c, sizeof *c, 8, f) == 8 && fwrite(&d->t, sizeof d->t, 1, f) == 1 &&
-           fwrite(&hl, sizeof hl, 1, f) == 1 &&
-           fwrite(d->alg, 1, (size_t)d->n, f) == (size_t)d->n &&
-           fwrite(N_VGetArrayPointer(d->y), sizeof(csub_real), (size_t)d->ny, f) == (size_t)d->ny &&
-           fwrite(N_VGetArrayPointer(d->yp), sizeof(csub_real), (size_t)d->ny, f) ==
-               (size_t)d->ny &&
-           (n_extra == 0 || fwrite(extra, sizeof *extra, (size_t)n_extra, f) == (size_t)n_extra) &&
-           csub_dyn_history_write(d->ida, d->ny, d->cj_pivots, f) == 0 && fwrite(END, 1, 8, f) == 8;
+  int ok =
+      fwrite(MAGIC, 1, 8, f) == 8 && fwrite(hdr, sizeof *hdr, 3, f) == 3 &&
+      fwrite(c, sizeof *c, 8, f) == 8 && fwrite(&d->t, sizeof d->t, 1, f) == 1 &&
+      fwrite(&hl, sizeof hl, 1, f) == 1 && fwrite(d->alg, 1, (size_t)d->n, f) == (size_t)d->n &&
+      fwrite(N_VGetArrayPointer(d->y), sizeof(csub_real), (size_t)d->ny, f) == (size_t)d->ny &&
+      fwrite(N_VGetArrayPointer(d->yp), sizeof(csub_real), (size_t)d->ny, f) == (size_t)d->ny &&
+      (n_extra == 0 || fwrite(extra, sizeof *extra, (size_t)n_extra, f) == (size_t)n_extra) &&
+      csub_dyn_history_write(d->ida, d->ny, d->cj_pivots, f) == 0 && fwrite(END, 1, 8, f) == 8;
   ok = (fflush(f) == 0) && ok;
   ok = (fclose(f) == 0) && ok;
   if (ok) ok = rename(tmp, path) == 0; /* same folder: atomic */
@@ -94,14 +93,17 @@ static int restore_layout(csub_dyn *d, const char *path, const unsigned char *al
     d->initialized = 0;
     int rc = csub_dyn_relayout(d);
     if (rc) return rc;
-    csub_log(d->ctx, 1, "dyn: checkpoint %s: the quasi-static coordinates had turned dynamic "
-             "(field algebraic): resumed dynamic", path);
+    csub_log(d->ctx, 1,
+             "dyn: checkpoint %s: the quasi-static coordinates had turned dynamic "
+             "(field algebraic): resumed dynamic",
+             path);
     first = -1;
     for (csub_index i = 0; i < d->n && first < 0; i++)
       if ((alg[i] != 0) != (d->alg[i] != 0)) first = i;
     if (first < 0) return CSUB_OK;
   }
-  return CSUB_ERROR(d->ctx, CSUB_EINPUT, "dyn: checkpoint %s: field algebraic: coordinate %lld "
+  return CSUB_ERROR(d->ctx, CSUB_EINPUT,
+                    "dyn: checkpoint %s: field algebraic: coordinate %lld "
                     "is %s there and %s in this system (another model or solver set-up?)",
                     path, (long long)first, alg[first] ? "algebraic" : "differential",
                     d->alg[first] ? "algebraic" : "differential");
@@ -151,10 +153,12 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
     int has_alg = 0;
     for (csub_index i = 0; i < d->n; i++) has_alg |= d->alg[i];
     if (d->kind == &csub_dyn_sub_reduced && has_alg)
-      rc = CSUB_ERROR(d->ctx, CSUB_EINPUT, "dyn: checkpoint %s is of format 1 (CSUBDCK1), "
+      rc = CSUB_ERROR(d->ctx, CSUB_EINPUT,
+                      "dyn: checkpoint %s is of format 1 (CSUBDCK1), "
                       "which has no field algebraic: it cannot tell whether the quasi-static "
                       "coordinates had turned dynamic at a tangent crossing; run again without "
-                      "--resume", path);
+                      "--resume",
+                      path);
   } else if (rc == CSUB_OK) {
     /* y, yp live in workspaces that a relayout keeps (they are sized by ny) */
     rc = restore_layout(d, path, alg);
@@ -179,16 +183,25 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
   if (restored > 0) d->cj_pivots_pending = csub_dyn_history_cj_pivots(hist);
   csub_dyn_history_free(&hist);
   if (restored < 0)
-    return CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: checkpoint %s: IDA's step history could not "
-                      "be restored (set-up or root function failed)", path);
+    return CSUB_ERROR(d->ctx, CSUB_ESOLVER,
+                      "dyn: checkpoint %s: IDA's step history could not "
+                      "be restored (set-up or root function failed)",
+                      path);
   if (restored == 0)
-    csub_log(d->ctx, 2, "dyn: checkpoint %s: no IDA step history (format %d): IDA restarts "
-             "at order 1", path, version);
+    csub_log(d->ctx, 2,
+             "dyn: checkpoint %s: no IDA step history (format %d): IDA restarts "
+             "at order 1",
+             path, version);
   d->t = t;
   d->initialized = 1;
-  long *base[8] = {&d->base.steps,          &d->base.residual_evals, &d->base.jacobian_evals,
-                   &d->base.linsolv_setups, &d->base.newton_iters,   &d->base.newton_fails,
-                   &d->base.error_test_fails, &d->base.bad_states};
+  long *base[8] = {&d->base.steps,
+                   &d->base.residual_evals,
+                   &d->base.jacobian_evals,
+                   &d->base.linsolv_setups,
+                   &d->base.newton_iters,
+                   &d->base.newton_fails,
+                   &d->base.error_test_fails,
+                   &d->base.bad_states};
   for (int k = 0; k < 8; k++) *base[k] = (long)c[k];
   if (restored > 0) d->base.steps -= 1; /* the restored history counts as IDA's one step */
   d->bad_states = 0;

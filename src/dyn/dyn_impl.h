@@ -22,37 +22,37 @@ struct csub_dyn {
   /* the substructure */
   const csub_dyn_sub_kind *kind;
   void *sub;
-  csub_index n;              /* coordinates; state y = [q (n), v (n), w_hub] */
-  csub_index ny;             /* 2n + 1 */
-  unsigned char *alg;        /* [n] */
-  csub_index nnzP;           /* kind's pattern */
+  csub_index n;       /* coordinates; state y = [q (n), v (n), w_hub] */
+  csub_index ny;      /* 2n + 1 */
+  unsigned char *alg; /* [n] */
+  csub_index nnzP;    /* kind's pattern */
   const csub_index *Pcol, *Prow;
   /* the one Jacobian pattern (ny × ny) and the scatter maps of the kind's values */
   csub_sparse *J;
   csub_index *mapTL, *mapBL, *mapBR; /* [nnzP], -1 = not stored */
-  csub_index *mapTR;         /* [nnzP] algebraic row r, massive column c: (r, n + c) with β > 0 */
-  csub_index idiss, diagD;   /* dissipated energy D = y[2n+1] (damping), else -1 */
+  csub_index *mapTR;       /* [nnzP] algebraic row r, massive column c: (r, n + c) with β > 0 */
+  csub_index idiss, diagD; /* dissipated energy D = y[2n+1] (damping), else -1 */
   int damped;
   /* tangent stability (csub_dyn_tangent_eig, root function) */
-  csub_real *lam;            /* [n] eigenvalues (reduced) */
-  csub_sparse *Kt;           /* full: Kq at c_j = 0 in the kind's pattern */
-  csub_real *Dt;             /* [nnzP] scratch for its Dv (d->Dv is the linear solver's) */
+  csub_real *lam;  /* [n] eigenvalues (reduced) */
+  csub_sparse *Kt; /* full: Kq at c_j = 0 in the kind's pattern */
+  csub_real *Dt;   /* [nnzP] scratch for its Dv (d->Dv is the linear solver's) */
   csub_klu *klu_t;
-  csub_klu_schur *schur_t;   /* instead of klu_t when the stresses form element blocks */
-  int det0;                  /* sign of det at rest (full), 0 = not yet */
+  csub_klu_schur *schur_t; /* instead of klu_t when the stresses form element blocks */
+  int det0;                /* sign of det at rest (full), 0 = not yet */
   /* csub_dyn_tangent_unstable (tangent_count.c): LDLᵀ of sym Kq of a full system */
-  csub_sparse *Ks;           /* the kind's pattern; values (Kq + Kqᵀ)/2 */
-  csub_real *Ds;             /* [nnzP] scratch for the jacobian's Dv */
-  csub_index *tmap_s;        /* [nnzP] position of the transposed entry */
-  csub_factor *fac_s;        /* MUMPS, symmetric-indefinite: its inertia */
-  csub_index neg0_s;         /* negative pivots at rest */
-  int have_neg0_s;           /* neg0_s computed */
+  csub_sparse *Ks;                    /* the kind's pattern; values (Kq + Kqᵀ)/2 */
+  csub_real *Ds;                      /* [nnzP] scratch for the jacobian's Dv */
+  csub_index *tmap_s;                 /* [nnzP] position of the transposed entry */
+  csub_factor *fac_s;                 /* MUMPS, symmetric-indefinite: its inertia */
+  csub_index neg0_s;                  /* negative pivots at rest */
+  int have_neg0_s;                    /* neg0_s computed */
   int nroots, root_tip, root_tangent; /* IDA root functions and their slots (-1 none) */
-  int root_tangent_hold;     /* ≠ 0: λ_1's root function frozen at this sign (csub_dyn_
+  int root_tangent_hold;              /* ≠ 0: λ_1's root function frozen at this sign (csub_dyn_
                                 tangent_root_hold: the verdict is decided) */
   /* the step controller through an instability (modal.c, docs/dynamics.md §4h) */
-  csub_real *modal_f;        /* [n] pencil frequencies [Hz] of modal coordinates, else NULL */
-  csub_real error_cut_hz;    /* > 0: modal coordinates above it out of the error test */
+  csub_real *modal_f;     /* [n] pencil frequencies [Hz] of modal coordinates, else NULL */
+  csub_real error_cut_hz; /* > 0: modal coordinates above it out of the error test */
   csub_index *diagTL, *diagTR, *diagBR; /* [n] */
   csub_index diagW;
   /* workspaces */
@@ -65,30 +65,30 @@ struct csub_dyn {
   N_Vector y, yp, id;
   SUNMatrix A;
   SUNLinearSolver LS;
-  csub_klu *klu;             /* our KLU on the reduced matrix (linear_solver 0 and 3; 2
+  csub_klu *klu;               /* our KLU on the reduced matrix (linear_solver 0 and 3; 2
                                 without local algebraic blocks) */
-  csub_klu_schur *schur;     /* linear_solver 2 with element-local algebraic blocks: KLU on
+  csub_klu_schur *schur;       /* linear_solver 2 with element-local algebraic blocks: KLU on
                                 the matrix with those blocks condensed (linsol.c) */
-  csub_klu_dd *dd;           /* linear_solver 0 with threads ≥ 2 on a separable R: two KLU
+  csub_klu_dd *dd;             /* linear_solver 0 with threads ≥ 2 on a separable R: two KLU
                                 substructures at once (linsol.c) */
-  struct csub_worker *worker; /* the full kind's fe worker, shared with dd (one thread) */
-  csub_sparse *R;            /* reduced n × n iteration matrix Kq + c_j Dv (kind's pattern) */
-  csub_real *xr;             /* [n] reduced right-hand side */
+  struct csub_worker *worker;  /* the full kind's fe worker, shared with dd (one thread) */
+  csub_sparse *R;              /* reduced n × n iteration matrix Kq + c_j Dv (kind's pattern) */
+  csub_real *xr;               /* [n] reduced right-hand side */
   csub_index *ve_row, *ve_col; /* [nnzP] the nonzero couplings of the velocity elimination */
-  csub_real *ve_val;         /* (rows, columns, ±Dv) gathered at each set-up (linsol.c) */
-  csub_index ve_n;           /* their number */
-  csub_real cj;              /* c_j of the blocks in Kq, Dv */
+  csub_real *ve_val;           /* (rows, columns, ±Dv) gathered at each set-up (linsol.c) */
+  csub_index ve_n;             /* their number */
+  csub_real cj;                /* c_j of the blocks in Kq, Dv */
   /* KLU keeps the pivot sequence of its first fresh factorization (refactorizations reuse
    * it), whose fill depends on the values: c_j of that first one (checkpointed), and on
    * the first set-up after a resume the c_j to factor at first, so the resumed process
    * gets the same pivots and fill as the run it continues (0: none) */
   csub_real cj_pivots, cj_pivots_pending;
   int initialized;
-  csub_real t;               /* time of the output state in y, yp */
+  csub_real t; /* time of the output state in y, yp */
   long bad_states;
-  csub_dyn_stats base;       /* counters of the runs before a restart from a checkpoint */
-  int status;                /* last status of a callback (for messages) */
-  char ida_message[512];     /* IDA's last error message */
+  csub_dyn_stats base;   /* counters of the runs before a restart from a checkpoint */
+  int status;            /* last status of a callback (for messages) */
+  char ida_message[512]; /* IDA's last error message */
 };
 
 /* Frame state at time t from the prescribed motion; motion values into m[3]. */

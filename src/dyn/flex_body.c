@@ -134,8 +134,10 @@ static int operators(csub_context *ctx, flex_body *b)
   for (size_t k = 0; k < nn; k++) mmax = fmax(mmax, fabs(b->Mr[k]));
   for (int i = 0; i < n; i++)
     if (!(b->Mr[i + (size_t)n * i] > 1e-14 * mmax)) {
-      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "rigid: flexible body coordinate %d has no mass (use "
-                      "CSUB_STRESS_CONDENSED bases: stress-only columns are massless)", i);
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "rigid: flexible body coordinate %d has no mass (use "
+                      "CSUB_STRESS_CONDENSED bases: stress-only columns are massless)",
+                      i);
       goto done;
     }
   rc = CSUB_OK;
@@ -209,14 +211,17 @@ int csub_rigid_add_flex_body(csub_rigid *s, const csub_rigid_flex_desc *d, csub_
   csub_index N = csub_fe_n_unknowns(d->fe);
   int ntot = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
   if (N <= 0 || csub_reduced_n_full(red) != N)
-    return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: basis has %lld rows, the fe model %lld "
-                      "unknowns", (long long)csub_reduced_n_full(red), (long long)N);
-  if (ntot - nf < 1)
-    return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: basis has no elastic column");
+    return CSUB_ERROR(s->ctx, CSUB_EINPUT,
+                      "rigid: basis has %lld rows, the fe model %lld "
+                      "unknowns",
+                      (long long)csub_reduced_n_full(red), (long long)N);
+  if (ntot - nf < 1) return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: basis has no elastic column");
   if (nf != 6) /* the body carries all six rigid motions of the frame */
-    return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: the basis has %d frame columns; a free frame "
+    return CSUB_ERROR(s->ctx, CSUB_EINPUT,
+                      "rigid: the basis has %d frame columns; a free frame "
                       "needs 6 (the frame interface free in every dof: no symmetry half "
-                      "model)", nf);
+                      "model)",
+                      nf);
   if (!finite_n(d->origin, 3) || !finite_n(d->hub_inertia, 9) || !(d->hub_mass >= 0) ||
       !isfinite(d->hub_mass) || !(d->damping_alpha >= 0) || !(d->damping_beta >= 0) ||
       !isfinite(d->damping_alpha) || !isfinite(d->damping_beta))
@@ -252,7 +257,8 @@ int csub_rigid_add_flex_body(csub_rigid *s, const csub_rigid_flex_desc *d, csub_
   memcpy(b->origin, d->origin, sizeof b->origin);
   int rc = alloc_body(b);
   if (rc == CSUB_OK) rc = operators(s->ctx, b);
-  if (rc == CSUB_OK && ((d->q0 && !finite_n(d->q0, b->n)) || (d->qdot0 && !finite_n(d->qdot0, b->n))))
+  if (rc == CSUB_OK &&
+      ((d->q0 && !finite_n(d->q0, b->n)) || (d->qdot0 && !finite_n(d->qdot0, b->n))))
     rc = CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: flexible body initial coordinates not finite");
   if (rc == CSUB_OK && (d->damping_alpha > 0 || d->damping_beta > 0)) {
     const int n = b->n;
@@ -304,8 +310,10 @@ int csub_flex_iface(csub_rigid *s, int k, csub_index p, int *out)
                       (long long)p);
   for (int dof = 0; dof < 6; dof++)
     if (csub_fe_dof_index(b->fe, p, dof) == CSUB_FE_SLAVE)
-      return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: interface point %lld follows a rigid "
-                        "section: use its reference node", (long long)p);
+      return CSUB_ERROR(s->ctx, CSUB_EINPUT,
+                        "rigid: interface point %lld follows a rigid "
+                        "section: use its reference node",
+                        (long long)p);
   if (b->nifc == b->cap_ifc) {
     int nc = b->cap_ifc ? 2 * b->cap_ifc : 4;
     flex_iface *q = realloc(b->ifc, (size_t)nc * sizeof *q);

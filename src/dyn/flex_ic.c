@@ -20,11 +20,11 @@
  */
 typedef struct ic {
   int nv, nc;
-  int *vo;            /* [nb] first velocity index of each body */
-  csub_real *G;       /* nc × nv, column-major */
+  int *vo;                /* [nb] first velocity index of each body */
+  csub_real *G;           /* nc × nv, column-major */
   csub_real *g, *gw, *gd; /* [nc] */
-  csub_real *M;       /* nv × nv */
-  csub_real *K, *rhs; /* (nv + nc)², nv + nc */
+  csub_real *M;           /* nv × nv */
+  csub_real *K, *rhs;     /* (nv + nc)², nv + nc */
   lapack_int *piv;
 } ic;
 
@@ -50,10 +50,10 @@ static int constraints(const csub_rigid *s, ic *w, csub_real t, int rates)
   for (csub_index j = 0; j < s->nj; j++) {
     const rigid_joint *jt = &s->joint[j];
     const csub_real *ya = s->y + RB_N * jt->a, *yb = jt->b >= 0 ? s->y + RB_N * jt->b : NULL;
-    csub_rigid_pose(s, jt->a, s->y, rates ? ya + RB_V : NULL, rates ? ya + RB_OM : NULL, NULL,
-                    NULL, &pa);
-    csub_rigid_pose(s, jt->b, s->y, rates && yb ? yb + RB_V : NULL,
-                    rates && yb ? yb + RB_OM : NULL, NULL, NULL, &pb);
+    csub_rigid_pose(s, jt->a, s->y, rates ? ya + RB_V : NULL, rates ? ya + RB_OM : NULL, NULL, NULL,
+                    &pa);
+    csub_rigid_pose(s, jt->b, s->y, rates && yb ? yb + RB_V : NULL, rates && yb ? yb + RB_OM : NULL,
+                    NULL, NULL, &pb);
     csub_rigid_joint_rows(jt, &pa, &pb, g, G);
     for (int r = 0; r < jt->nrows; r++) {
       int row = (int)(jt->row0 + r);
@@ -140,8 +140,10 @@ static int saddle(csub_rigid *s, ic *w, int use_mass)
   }
   lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, n, 1, w->K, n, w->piv, w->rhs, n);
   if (info != 0)
-    return CSUB_ERROR(s->ctx, CSUB_ESINGULAR, "rigid: initial saddle-point matrix singular "
-                      "(redundant joints?), LAPACK info %d", (int)info);
+    return CSUB_ERROR(s->ctx, CSUB_ESINGULAR,
+                      "rigid: initial saddle-point matrix singular "
+                      "(redundant joints?), LAPACK info %d",
+                      (int)info);
   return CSUB_OK;
 }
 
@@ -179,8 +181,10 @@ static int positions(csub_rigid *s, ic *w, csub_real t0)
         for (int i = 0; i < s->flex->fb[k].n; i++) s->y[s->flex->fb[k].off + i] += d[6 + i];
     }
   }
-  return CSUB_ERROR(s->ctx, CSUB_ECONV, "rigid: initial position projection did not reach "
-                    "|g| <= %g", s->opts.ic_tol);
+  return CSUB_ERROR(s->ctx, CSUB_ECONV,
+                    "rigid: initial position projection did not reach "
+                    "|g| <= %g",
+                    s->opts.ic_tol);
 }
 
 static int velocities_and_accelerations(csub_rigid *s, ic *w, csub_real t0)

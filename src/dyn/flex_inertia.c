@@ -439,9 +439,12 @@ int csub_flex_mass_matrix(csub_rigid *s, int k, const csub_real *y, csub_real *M
   csub_real *val = s->flex->col, *der = s->flex->col + 6 + n;
   for (int c = 0; c < m; c++) {
     fdir d = {.sy = 0, .syp = 1};
-    if (c < 3) d.kind = FD_V, d.k = c;
-    else if (c < 6) d.kind = FD_OM, d.k = c - 3;
-    else d.kind = FD_U, d.k = c - 6;
+    if (c < 3)
+      d.kind = FD_V, d.k = c;
+    else if (c < 6)
+      d.kind = FD_OM, d.k = c - 3;
+    else
+      d.kind = FD_U, d.k = c - 6;
     dyn_rows(s, b, y, y, &d, val, der); /* y' does not enter the derivative */
     memcpy(Mt + (size_t)m * c, der, (size_t)m * sizeof *Mt);
   }

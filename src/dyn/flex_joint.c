@@ -18,13 +18,13 @@
  */
 
 typedef struct side_kin {
-  int flex;                 /* 1: an interface (virtual body), 0: a body frame or the ground */
+  int flex; /* 1: an interface (virtual body), 0: a body frame or the ground */
   int n;
-  const csub_real *Phi;     /* 6 × n */
-  csub_real R[9], dR[9];    /* frame rotation and its derivative R ϑ̃ */
+  const csub_real *Phi;  /* 6 × n */
+  csub_real R[9], dR[9]; /* frame rotation and its derivative R ϑ̃ */
   csub_real r[3], dr[3];
   csub_real E[9], dE[9], T[9], dT[9];
-  rigid_pose pose;          /* pose and velocity (v_I, Ω_I) of the side, duals */
+  rigid_pose pose; /* pose and velocity (v_I, Ω_I) of the side, duals */
 } side_kin;
 
 static void cross(const csub_real a[3], const csub_real b[3], csub_real o[3])
@@ -70,8 +70,7 @@ static void mtv(const csub_real A[9], const csub_real dA[9], const rdual x[3], r
 /* Kinematics of side sd at y along the position direction (dx, dth, dq) of this side
  * (any may be NULL). */
 static void side_eval(const csub_rigid *s, const flex_side *sd, const csub_real *y,
-                      const csub_real *dx, const csub_real *dth, const csub_real *dq,
-                      side_kin *k)
+                      const csub_real *dx, const csub_real *dth, const csub_real *dq, side_kin *k)
 {
   memset(k, 0, sizeof *k);
   if (sd->body < 0 || sd->iface < 0) {
@@ -219,8 +218,7 @@ static int joint_rows(const flex_joint *fj, const side_kin *ka, const side_kin *
   csub_real psi[3];
   if (fj->law(fj->user, t, psi)) return CSUB_ERECOVERABLE;
   csub_real R[9], w[3], aw[3], aaw[3];
-  csub_so3_exp((csub_real[3]){psi[0] * fj->axis[0], psi[0] * fj->axis[1], psi[0] * fj->axis[2]},
-               R);
+  csub_so3_exp((csub_real[3]){psi[0] * fj->axis[0], psi[0] * fj->axis[1], psi[0] * fj->axis[2]}, R);
   csub_so3_rotate(R, fj->w0, w);
   cross(fj->axis, w, aw);
   cross(fj->axis, aw, aaw);
@@ -429,8 +427,8 @@ int csub_flex_constraints_pattern(csub_rigid *s, csub_sparse_pattern *p)
 }
 
 /* Local block of joint fj (m × m, column-major into L). */
-static int joint_block(csub_rigid *s, const flex_joint *fj, csub_real t, const csub_real *y,
-                       int m, const int base[4], csub_real *L)
+static int joint_block(csub_rigid *s, const flex_joint *fj, csub_real t, const csub_real *y, int m,
+                       const int base[4], csub_real *L)
 {
   memset(L, 0, sizeof(csub_real) * (size_t)m * m);
   const int nr = fj->nrows;
@@ -467,8 +465,10 @@ static int joint_block(csub_rigid *s, const flex_joint *fj, csub_real t, const c
       csub_real e3[3] = {0, 0, 0};
       const csub_real *dx = NULL, *dth = NULL, *dq = NULL;
       csub_real *eq = s->flex->col + 3 * (size_t)m; /* unit vector of q (nq ≤ scratch) */
-      if (p < 3) e3[p] = 1, dx = e3;
-      else if (p < 6) e3[p - 3] = 1, dth = e3;
+      if (p < 3)
+        e3[p] = 1, dx = e3;
+      else if (p < 6)
+        e3[p - 3] = 1, dth = e3;
       else {
         memset(eq, 0, (size_t)nq * sizeof *eq);
         eq[p - 6] = 1;
@@ -476,8 +476,10 @@ static int joint_block(csub_rigid *s, const flex_joint *fj, csub_real t, const c
       }
       side_kin kk[2];
       for (int w = 0; w < 2; w++) {
-        if (w == q) side_eval(s, sd[w], y, dx, dth, dq, &kk[w]);
-        else kk[w] = k0[w];
+        if (w == q)
+          side_eval(s, sd[w], y, dx, dth, dq, &kk[w]);
+        else
+          kk[w] = k0[w];
       }
       joint_rows(fj, &kk[0], &kk[1], t, 0, g, G, gt);
       rows_gw(fj, &kk[0], &kk[1], G, gt, gw);

@@ -27,13 +27,13 @@ int IDAInitialSetup(IDAMem IDA_mem); /* exported by libsundials_ida 6, not decla
 enum { NI = 6, NR = 18, NA = 5 * MXORDP1 };
 
 struct csub_dyn_history {
-  int64_t iv[NI];       /* kk, kused, knew, phase, ns, nphi */
-  double rv[NR];        /* tn, hh, hused, eta, cj, cjlast, cjold, cjratio, ss, oldnrm,
+  int64_t iv[NI]; /* kk, kused, knew, phase, ns, nphi */
+  double rv[NR];  /* tn, hh, hused, eta, cj, cjlast, cjold, cjratio, ss, oldnrm,
                            epsNewt, toldel, h0u, tretlast, c_j of the first KLU
                            factorization, rest unused */
-  double arr[NA];       /* psi, alpha, beta, sigma, gamma */
+  double arr[NA]; /* psi, alpha, beta, sigma, gamma */
   csub_index ny;
-  double *phi;          /* [nphi * ny] */
+  double *phi; /* [nphi * ny] */
 };
 
 int csub_dyn_history_write(void *ida, csub_index ny, double cj_pivots, FILE *f)
@@ -45,9 +45,9 @@ int csub_dyn_history_write(void *ida, csub_index ny, double cj_pivots, FILE *f)
   int nphi = (m->ida_maxord_alloc > 3 ? m->ida_maxord_alloc : 3) + 1;
   if (m->ida_nst == 0) nphi = 0; /* nothing to continue: the reader restarts */
   int64_t iv0[NI] = {m->ida_kk, m->ida_kused, m->ida_knew, m->ida_phase, m->ida_ns, nphi};
-  double rv0[NR] = {m->ida_tn,     m->ida_hh,     m->ida_hused,   m->ida_eta,   m->ida_cj,
-                    m->ida_cjlast, m->ida_cjold,  m->ida_cjratio, m->ida_ss,    m->ida_oldnrm,
-                    m->ida_epsNewt, m->ida_toldel, m->ida_h0u,    m->ida_tretlast};
+  double rv0[NR] = {m->ida_tn,      m->ida_hh,     m->ida_hused,   m->ida_eta,     m->ida_cj,
+                    m->ida_cjlast,  m->ida_cjold,  m->ida_cjratio, m->ida_ss,      m->ida_oldnrm,
+                    m->ida_epsNewt, m->ida_toldel, m->ida_h0u,     m->ida_tretlast};
   memcpy(iv, iv0, sizeof iv);
   memcpy(rv, rv0, sizeof rv);
   rv[14] = cj_pivots;
@@ -94,8 +94,8 @@ int csub_dyn_history_read(FILE *f, csub_index ny, csub_dyn_history **out)
            fread(h->arr, sizeof *h->arr, NA, f) == NA && h->iv[5] >= 0 && h->iv[5] <= MXORDP1;
   if (ok && h->iv[5] > 0) {
     h->phi = malloc((size_t)h->iv[5] * (size_t)ny * sizeof *h->phi);
-    ok = h->phi && fread(h->phi, sizeof *h->phi, (size_t)(h->iv[5] * ny), f) ==
-                       (size_t)(h->iv[5] * ny);
+    ok = h->phi &&
+         fread(h->phi, sizeof *h->phi, (size_t)(h->iv[5] * ny), f) == (size_t)(h->iv[5] * ny);
   }
   if (!ok) {
     csub_dyn_history_free(&h);
@@ -181,7 +181,10 @@ int csub_dyn_history_restore(void *ida, const csub_dyn_history *h, const double 
   }
   return 1;
 #else
-  (void)ida; (void)h; (void)y; (void)yp;
+  (void)ida;
+  (void)h;
+  (void)y;
+  (void)yp;
   return 0;
 #endif
 }

@@ -32,8 +32,8 @@ static int res_fn(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void *user
                                           N_VGetArrayPointer(r)));
 }
 
-static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector r,
-                  SUNMatrix A, void *user, N_Vector t1, N_Vector t2, N_Vector t3)
+static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix A,
+                  void *user, N_Vector t1, N_Vector t2, N_Vector t3)
 {
   (void)r;
   (void)t1;
@@ -85,8 +85,7 @@ static int root_fn(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype *g, void 
 static void err_fn(int code, const char *module, const char *function, char *msg, void *user)
 {
   csub_dyn *d = user;
-  snprintf(d->ida_message, sizeof d->ida_message, "%s/%s (%d): %s", module, function, code,
-           msg);
+  snprintf(d->ida_message, sizeof d->ida_message, "%s/%s (%d): %s", module, function, code, msg);
   csub_log(d->ctx, 2, "dyn: ida = %s", d->ida_message);
 }
 
@@ -115,8 +114,9 @@ static int set_tolerances(csub_dyn *d)
 int csub_dyn_ida_tolerances(csub_dyn *d)
 {
   int f = set_tolerances(d);
-  return f == IDA_SUCCESS ? CSUB_OK
-                          : CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDA tolerances failed (flag %d)", f);
+  return f == IDA_SUCCESS
+             ? CSUB_OK
+             : CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDA tolerances failed (flag %d)", f);
 }
 
 int csub_dyn_ida_setup(csub_dyn *d)
@@ -137,7 +137,8 @@ int csub_dyn_ida_setup(csub_dyn *d)
   if (d->opts.tip_bound > 0 && d->opts.tip_point >= 0) d->root_tip = d->nroots++;
   if (d->opts.tangent_root) {
     if (d->kind != &csub_dyn_sub_reduced)
-      return CSUB_ERROR(d->ctx, CSUB_EINVAL, "dyn: tangent_root needs a reduced system "
+      return CSUB_ERROR(d->ctx, CSUB_EINVAL,
+                        "dyn: tangent_root needs a reduced system "
                         "(full systems: csub_dyn_tangent_eig at output rows)");
     int rc = csub_dyn_tangent_prepare(d);
     if (rc) return rc;
@@ -146,8 +147,7 @@ int csub_dyn_ida_setup(csub_dyn *d)
   /* IDA zeroes its matrix before every Jacobian call; our solvers (linear_solver ≠ 1) take
    * the blocks from d->Kq, d->Dv and never read it, so they get one with room for a
    * single entry (the full pattern cost 1.4 % of the 20×40 tube's run in SUNMatZero). */
-  d->A = SUNSparseMatrix(d->ny, d->ny, d->opts.linear_solver == 1 ? d->J->nnz : 1, CSC_MAT,
-                         d->sun);
+  d->A = SUNSparseMatrix(d->ny, d->ny, d->opts.linear_solver == 1 ? d->J->nnz : 1, CSC_MAT, d->sun);
   if (d->A == NULL) return CSUB_ENOMEM;
   d->LS = d->opts.linear_solver == 1 ? SUNLinSol_KLU(d->y, d->A, d->sun) : csub_dyn_linsol_klu(d);
   if (d->LS == NULL) return CSUB_ESOLVER;
@@ -208,12 +208,11 @@ static int flag_error(csub_dyn *d, int status, const char *what, int flag)
   IDAGetCurrentTime(d->ida, &tcur);
   IDAGetCurrentStep(d->ida, &h);
   char *name = IDAGetReturnFlagName(flag);
-  int rc = CSUB_ERROR(d->ctx, status,
-                      "dyn: %s failed at t = %.9g s (step size %.3g s): %s%s%s%s%s", what, tcur,
-                      h, name ? name : "IDA error",
+  int rc = CSUB_ERROR(d->ctx, status, "dyn: %s failed at t = %.9g s (step size %.3g s): %s%s%s%s%s",
+                      what, tcur, h, name ? name : "IDA error",
                       d->status ? " after a callback reported: " : "",
-                      d->status ? csub_strerror(d->status) : "",
-                      d->ida_message[0] ? "; IDA: " : "", d->ida_message);
+                      d->status ? csub_strerror(d->status) : "", d->ida_message[0] ? "; IDA: " : "",
+                      d->ida_message);
   free(name);
   return rc;
 }
@@ -266,8 +265,8 @@ int csub_dyn_advance(csub_dyn *d, csub_real tout, csub_real *tret, int *event)
   if (f == IDA_ROOT_RETURN && event) {
     int found[2] = {0, 0};
     IDAGetRootInfo(d->ida, found);
-    *event = d->root_tip >= 0 && found[d->root_tip] ? CSUB_DYN_TIP_BOUND
-                                                    : CSUB_DYN_TANGENT_CROSSING;
+    *event =
+        d->root_tip >= 0 && found[d->root_tip] ? CSUB_DYN_TIP_BOUND : CSUB_DYN_TANGENT_CROSSING;
   }
   return CSUB_OK;
 }
@@ -301,9 +300,12 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
   s->bad_states += d->base.bad_states;
   if (d->klu || d->schur || d->dd) {
     csub_klu_stats ks;
-    if (d->klu) csub_klu_get_stats(d->klu, &ks);
-    else if (d->dd) csub_klu_dd_get_stats(d->dd, &ks);
-    else csub_klu_schur_get_stats(d->schur, &ks);
+    if (d->klu)
+      csub_klu_get_stats(d->klu, &ks);
+    else if (d->dd)
+      csub_klu_dd_get_stats(d->dd, &ks);
+    else
+      csub_klu_schur_get_stats(d->schur, &ks);
     s->klu_factor = ks.n_factor + (d->base.klu_factor > 0 ? d->base.klu_factor : 0);
     s->klu_refactor = ks.n_refactor + (d->base.klu_refactor > 0 ? d->base.klu_refactor : 0);
     s->klu_separator = (long)csub_klu_dd_separator_size(d->dd);

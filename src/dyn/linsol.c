@@ -55,7 +55,6 @@ static void gather_velocity_couplings(csub_dyn *d)
  * (5 membrane stresses per shell element, 1 axial force per beam element). */
 #define SCHUR_MAX_BLOCK 32
 
-
 /* KLU on R with AMD (linear_solver 0, the default; with threads ≥ 2 as two substructures
  * on two threads when R is large and a thin separator splits it: csub_klu_dd, docs/la.md),
  * COLAMD (3), or on R with its local algebraic blocks condensed (2). Why AMD and the stresses kept: on the 20×40 half tube
@@ -81,10 +80,9 @@ static int create_factorization(csub_dyn *d)
     if (rc == CSUB_OK && d->dd && d->worker) csub_klu_dd_set_worker(d->dd, d->worker);
     if (rc || d->dd) return rc; /* else: no useful split, one KLU */
   }
-  return csub_klu_create_ordered(d->ctx, d->R,
-                                 d->opts.linear_solver == 3 ? CSUB_KLU_ORDERING_COLAMD
-                                                            : CSUB_KLU_ORDERING_AMD,
-                                 &d->klu);
+  return csub_klu_create_ordered(
+      d->ctx, d->R, d->opts.linear_solver == 3 ? CSUB_KLU_ORDERING_COLAMD : CSUB_KLU_ORDERING_AMD,
+      &d->klu);
 }
 
 /* The values are already in d->J (the Jacobian callback fills it). */
@@ -130,8 +128,7 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
       if (rc) return SUNLS_MEM_FAIL;
     }
   }
-  if (!d->dd)
-    rc = d->schur ? csub_klu_schur_factor(d->schur, d->R) : csub_klu_factor(d->klu, d->R);
+  if (!d->dd) rc = d->schur ? csub_klu_schur_factor(d->schur, d->R) : csub_klu_factor(d->klu, d->R);
   if (rc == CSUB_ESINGULAR) return SUNLS_PACKAGE_FAIL_REC; /* IDA cuts the step */
   return rc == CSUB_OK ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_UNREC;
 }

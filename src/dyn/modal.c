@@ -59,7 +59,8 @@ int csub_dyn_modal_condense(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_
   if (rc == CSUB_OK && w2[0] < -1e-9 * fabs(w2[n - 1])) {
     /* an indefinite linear pencil: the reduced model is unstable at rest (e.g. TIED static
      * modes, whose stress parts are not the linear stresses of their displacements) */
-    rc = CSUB_ERROR(d->ctx, CSUB_EINPUT, "dyn: the reduced model is unstable at rest: its "
+    rc = CSUB_ERROR(d->ctx, CSUB_EINPUT,
+                    "dyn: the reduced model is unstable at rest: its "
                     "linear pencil has the negative eigenvalue (%.4g Hz)^2 (TIED stresses of "
                     "static modes? use the CONDENSED form for dynamics)",
                     sqrt(-w2[0]) / two_pi);
@@ -117,8 +118,10 @@ int csub_dyn_modal_dynamic(csub_dyn *d, int *n_changed)
 
 void csub_dyn_basis_coords(const csub_dyn *d, const csub_real *y, csub_real *q)
 {
-  if (d->kind == &csub_dyn_sub_reduced) csub_dyn_sub_reduced_to_basis(d->sub, y, q);
-  else memcpy(q, y, (size_t)d->n * sizeof *q);
+  if (d->kind == &csub_dyn_sub_reduced)
+    csub_dyn_sub_reduced_to_basis(d->sub, y, q);
+  else
+    memcpy(q, y, (size_t)d->n * sizeof *q);
 }
 
 csub_real csub_dyn_modal_auto_quasistatic(const csub_reduced *red)

@@ -45,8 +45,8 @@ int csub_rigid_checkpoint_write(csub_rigid *s, const char *path, const csub_real
            fwrite(s->yp, sizeof *s->yp, ny, af.f) == ny;
   for (csub_index b = 0; ok && b < s->nb; b++)
     ok = fwrite(s->body[b].Rref, sizeof(csub_real), 9, af.f) == 9;
-  ok = ok && (n_extra == 0 || fwrite(extra, sizeof *extra, (size_t)n_extra, af.f) ==
-                                  (size_t)n_extra) &&
+  ok = ok &&
+       (n_extra == 0 || fwrite(extra, sizeof *extra, (size_t)n_extra, af.f) == (size_t)n_extra) &&
        fwrite(END, 1, 8, af.f) == 8;
   if (!ok) {
     csub_atomic_file_abort(&af);
@@ -84,8 +84,8 @@ int csub_rigid_checkpoint_read(csub_rigid *s, const char *path, csub_real *extra
     rc = CSUB_ERROR(s->ctx, CSUB_EINPUT,
                     "rigid: checkpoint %s holds %lld state values of %lld bodies (%lld extra), "
                     "the system %lld of %lld (another model?)",
-                    path, (long long)hdr[0], (long long)hdr[1], (long long)hdr[2],
-                    (long long)s->ny, (long long)s->nb);
+                    path, (long long)hdr[0], (long long)hdr[1], (long long)hdr[2], (long long)s->ny,
+                    (long long)s->nb);
   } else if (fread(c, sizeof *c, 8, f) != 8 || fread(th, sizeof *th, 2, f) != 2 ||
              fread(y, sizeof *y, ny, f) != ny || fread(yp, sizeof *yp, ny, f) != ny ||
              fread(Rr, sizeof *Rr, 9 * nb, f) != 9 * nb ||

@@ -11,10 +11,10 @@
 /* The saddle-point matrix K = [W Gᵀ; G 0] over (w = (v, Ω) per body, one row per
  * constraint), W = I (position projection) or the mass matrix M. */
 typedef struct ic_work {
-  csub_index nw;     /* 6 nb + nc */
+  csub_index nw; /* 6 nb + nc */
   csub_sparse *K;
   csub_klu *klu;
-  csub_real *rhs;    /* [nw] */
+  csub_real *rhs; /* [nw] */
 } ic_work;
 
 static int ic_dofs(const csub_rigid *s, const rigid_joint *jt, csub_index *dofs)
@@ -157,8 +157,10 @@ static int positions(csub_rigid *s, ic_work *w)
       }
     }
   }
-  return CSUB_ERROR(s->ctx, CSUB_ECONV, "rigid: initial position projection did not reach "
-                    "|g| <= %g", tol);
+  return CSUB_ERROR(s->ctx, CSUB_ECONV,
+                    "rigid: initial position projection did not reach "
+                    "|g| <= %g",
+                    tol);
 }
 
 static int velocities_and_accelerations(csub_rigid *s, ic_work *w)

@@ -19,19 +19,19 @@ enum { RIGID_MAX_ROWS = 6 };
 
 typedef struct rigid_body {
   csub_real m, J[9];
-  csub_real Rref[9];          /* chart base */
+  csub_real Rref[9];                    /* chart base */
   csub_real x0[3], R0[9], v0[3], w0[3]; /* state at add / init */
   csub_real f[3], tg[3], tb[3];
 } rigid_body;
 
 typedef struct rigid_joint {
   csub_rigid_joint_kind kind;
-  csub_index a, b;            /* b < 0: ground */
+  csub_index a, b; /* b < 0: ground */
   int nrows;
-  csub_index row0;            /* first constraint row */
-  csub_real sa[3], sb[3];     /* joint point in body a / body b frames (b: global if ground) */
-  csub_real ua[3][3];         /* body-a vectors of the dot rows / planar directions */
-  csub_real wb[3][3];         /* body-b vectors of the dot rows (global if ground) */
+  csub_index row0;        /* first constraint row */
+  csub_real sa[3], sb[3]; /* joint point in body a / body b frames (b: global if ground) */
+  csub_real ua[3][3];     /* body-a vectors of the dot rows / planar directions */
+  csub_real wb[3][3];     /* body-b vectors of the dot rows (global if ground) */
 } rigid_joint;
 
 typedef struct rigid_spring {
@@ -63,10 +63,10 @@ struct csub_rigid {
   SUNLinearSolver LS;
   csub_klu *klu;
   long rebases, ic_iters;
-  long acc[6];                /* IDA counters before the last re-initialisation */
+  long acc[6]; /* IDA counters before the last re-initialisation */
   int status;
   char ida_message[256];
-  struct csub_flex *flex;     /* flexible bodies, interface joints, laws (flex_*.c); NULL if none */
+  struct csub_flex *flex; /* flexible bodies, interface joints, laws (flex_*.c); NULL if none */
 };
 
 /* ------------------------------------------------------------ dual numbers */
@@ -124,8 +124,7 @@ typedef struct rigid_pose {
 /* Pose of body b of y with derivative direction (dx, dth (body increment ϑ),
  * dv, dw); any direction pointer may be NULL (zero). Ground: b < 0 gives x = 0, R = I. */
 void csub_rigid_pose(const csub_rigid *s, csub_index b, const csub_real *y, const csub_real *dx,
-                     const csub_real *dth, const csub_real *dv, const csub_real *dw,
-                     rigid_pose *p);
+                     const csub_real *dth, const csub_real *dv, const csub_real *dw, rigid_pose *p);
 
 /* Rows of joint j: g (nrows) and G (nrows × 12, row-major: [v_a Ω_a v_b Ω_b]) as duals. */
 void csub_rigid_joint_rows(const rigid_joint *jt, const rigid_pose *pa, const rigid_pose *pb,

@@ -27,13 +27,13 @@ static int res_fn(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void *user
 }
 
 /* The values go to s->J only: our linear solver factors s->J, not the SUNMatrix. */
-static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector r,
-                  SUNMatrix A, void *user, N_Vector t1, N_Vector t2, N_Vector t3)
+static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix A,
+                  void *user, N_Vector t1, N_Vector t2, N_Vector t3)
 {
   (void)r, (void)A, (void)t1, (void)t2, (void)t3;
   csub_rigid *s = user;
-  return to_sundials(s, csub_rigid_jacobian(s, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
-                                            cj, NULL));
+  return to_sundials(
+      s, csub_rigid_jacobian(s, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), cj, NULL));
 }
 
 static void err_fn(int code, const char *module, const char *function, char *msg, void *user)
@@ -77,7 +77,8 @@ static SUNLinearSolver linsol_new(csub_rigid *s)
 int csub_rigid_ida_setup(csub_rigid *s, csub_real t0)
 {
   (void)t0;
-  if (SUNContext_Create(NULL, &s->sun)) return CSUB_ERROR(s->ctx, CSUB_ESOLVER, "rigid: SUNContext");
+  if (SUNContext_Create(NULL, &s->sun))
+    return CSUB_ERROR(s->ctx, CSUB_ESOLVER, "rigid: SUNContext");
   s->ny_y = N_VNew_Serial(s->ny, s->sun);
   s->ny_yp = N_VNew_Serial(s->ny, s->sun);
   s->ny_id = N_VNew_Serial(s->ny, s->sun);
@@ -180,9 +181,9 @@ static int flag_error(csub_rigid *s, int flag)
                 flag == IDA_TOO_MUCH_ACC)
                    ? CSUB_ECONV
                    : CSUB_ESOLVER;
-  int rc = CSUB_ERROR(s->ctx, status, "rigid: IDASolve failed at t = %.9g s (step %.3g s): %s%s%s",
-                      tcur, h, name ? name : "IDA error", s->ida_message[0] ? "; IDA: " : "",
-                      s->ida_message);
+  int rc =
+      CSUB_ERROR(s->ctx, status, "rigid: IDASolve failed at t = %.9g s (step %.3g s): %s%s%s", tcur,
+                 h, name ? name : "IDA error", s->ida_message[0] ? "; IDA: " : "", s->ida_message);
   free(name);
   return rc;
 }
@@ -190,7 +191,8 @@ static int flag_error(csub_rigid *s, int flag)
 int csub_rigid_advance(csub_rigid *s, csub_real tout)
 {
   if (!s || !s->initialized) return CSUB_EINVAL;
-  if (!(tout > s->t)) return CSUB_ERROR(s->ctx, CSUB_EINVAL, "rigid: tout %g not after t %g", tout, s->t);
+  if (!(tout > s->t))
+    return CSUB_ERROR(s->ctx, CSUB_EINVAL, "rigid: tout %g not after t %g", tout, s->t);
   int f = IDASetStopTime(s->ida, tout);
   if (f != IDA_SUCCESS) return CSUB_ERROR(s->ctx, CSUB_ESOLVER, "rigid: IDASetStopTime %d", f);
   for (long n = 0;; n++) {

@@ -14,8 +14,7 @@ void csub_rigid_rotation(const csub_rigid *s, csub_index b, const csub_real *y, 
 /* Pose of body b with the directional derivative: δx = dx, δR = R hat(dth) (the
  * left-invariant increment ϑ: R exp(ϑ̃) to first order), δv = dv, δΩ = dw. */
 void csub_rigid_pose(const csub_rigid *s, csub_index b, const csub_real *y, const csub_real *dx,
-                     const csub_real *dth, const csub_real *dv, const csub_real *dw,
-                     rigid_pose *p)
+                     const csub_real *dth, const csub_real *dv, const csub_real *dw, rigid_pose *p)
 {
   if (b < 0) { /* the ground: fixed identity pose */
     for (int i = 0; i < 3; i++) p->x[i] = p->v[i] = p->w[i] = rd_c(0);
@@ -44,8 +43,8 @@ static void rd_const3(const csub_real a[3], rdual o[3])
 
 /* Three point-coincidence rows d = x_a + R_a s_a − x_b − R_b s_b (global):
  * ḋ = v_a − R_a s̃_a Ω_a − v_b + R_b s̃_b Ω_b. */
-static void point_rows(const rigid_joint *jt, const rigid_pose *pa, const rigid_pose *pb,
-                       rdual *g, rdual *G)
+static void point_rows(const rigid_joint *jt, const rigid_pose *pa, const rigid_pose *pb, rdual *g,
+                       rdual *G)
 {
   rdual ra[3], rb[3];
   rd_rot(pa->R, jt->sa, ra);

@@ -100,8 +100,10 @@ int csub_rigid_residual(csub_rigid *s, csub_real t, const csub_real *y, const cs
   if (!s || !s->initialized) return CSUB_EINVAL;
   for (csub_index b = 0; b < s->nb; b++) {
     int fk = csub_flex_is_flex(s, b); /* a flexible body writes its own rows (flex_inertia.c) */
-    if (fk < 0) body_residual(s, b, y, yp, F);
-    else if (csub_flex_body_residual(s, fk, t, y, yp, F)) return CSUB_ERECOVERABLE;
+    if (fk < 0)
+      body_residual(s, b, y, yp, F);
+    else if (csub_flex_body_residual(s, fk, t, y, yp, F))
+      return CSUB_ERECOVERABLE;
   }
   rigid_pose pa, pb;
   rdual g[RIGID_MAX_ROWS], G[12 * RIGID_MAX_ROWS];
@@ -183,8 +185,7 @@ static void body_block(const csub_rigid *s, csub_index b, const csub_real *y, co
 }
 
 /* Convert the 6 position columns (x, ϑ) of one body in ϑ-form to (x, θ): col_θj = Σ_i col_ϑi T_ij. */
-static void theta_columns(const csub_real T[9], const csub_real *colth, int n, csub_real *L,
-                          int c0)
+static void theta_columns(const csub_real T[9], const csub_real *colth, int n, csub_real *L, int c0)
 {
   for (int j = 0; j < 3; j++) {
     csub_real *dst = L + (size_t)n * (c0 + RB_TH + j);
@@ -220,7 +221,7 @@ static void joint_block(const csub_rigid *s, const rigid_joint *jt, const csub_r
         L[(cm + r) + n * (o + RB_OM + i)] = Gw; /* ∂(Gw)/∂Ω */
         L[(o + RB_V + i) + n * (cl + r)] = Gv;  /* ∂(Gᵀλ)/∂λ */
         L[(o + RB_OM + i) + n * (cl + r)] = Gw;
-        L[(o + RB_X + i) + n * (cm + r)] = Gv;  /* ∂(Gᵀμ)/∂μ */
+        L[(o + RB_X + i) + n * (cm + r)] = Gv; /* ∂(Gᵀμ)/∂μ */
         L[(o + RB_TH + i) + n * (cm + r)] = Gw;
       }
   }
@@ -231,13 +232,11 @@ static void joint_block(const csub_rigid *s, const rigid_joint *jt, const csub_r
       csub_real e[3] = {0, 0, 0};
       e[dir % 3] = 1;
       const csub_real *dx = dir < 3 ? e : NULL, *dth = dir < 3 ? NULL : e;
-      csub_rigid_pose(s, jt->a, y, side == 0 ? dx : NULL, side == 0 ? dth : NULL, NULL, NULL,
-                      &pa);
-      csub_rigid_pose(s, jt->b, y, side == 1 ? dx : NULL, side == 1 ? dth : NULL, NULL, NULL,
-                      &pb);
+      csub_rigid_pose(s, jt->a, y, side == 0 ? dx : NULL, side == 0 ? dth : NULL, NULL, NULL, &pa);
+      csub_rigid_pose(s, jt->b, y, side == 1 ? dx : NULL, side == 1 ? dth : NULL, NULL, NULL, &pb);
       csub_rigid_joint_rows(jt, &pa, &pb, g, G);
-      csub_real *col = dir < 3 ? L + (size_t)n * (RB_N * side + RB_X + dir)
-                               : colth + (size_t)n * (dir - 3);
+      csub_real *col =
+          dir < 3 ? L + (size_t)n * (RB_N * side + RB_X + dir) : colth + (size_t)n * (dir - 3);
       if (dir >= 3) memset(col, 0, sizeof(csub_real) * (size_t)n);
       for (int r = 0; r < nr; r++) {
         csub_real dgw = 0;

@@ -85,8 +85,8 @@ int csub_rigid_add_body(csub_rigid *s, const csub_rigid_body_desc *d, csub_index
 {
   if (!s || !d) return CSUB_EINVAL;
   if (s->initialized) return CSUB_ERROR(s->ctx, CSUB_EINVAL, "rigid: system already initialised");
-  const csub_real *arrs[] = {d->inertia, d->position, d->rotation, d->velocity, d->omega,
-                             d->force, d->torque_global, d->torque_body};
+  const csub_real *arrs[] = {d->inertia, d->position, d->rotation,      d->velocity,
+                             d->omega,   d->force,    d->torque_global, d->torque_body};
   const int lens[] = {9, 3, 9, 3, 3, 3, 3, 3};
   for (int k = 0; k < 8; k++)
     if (!all_finite(arrs[k], lens[k]))
@@ -165,8 +165,7 @@ int csub_rigid_add_spring(csub_rigid *s, const csub_rigid_spring_desc *d, csub_i
     memcpy(sp.sb, d->point_b, sizeof sp.sb);
   }
   sp.L0 = d->rest_length >= 0 ? d->rest_length : sqrt(L2);
-  if (!(L2 > 0))
-    return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: spring end points coincide");
+  if (!(L2 > 0)) return CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: spring end points coincide");
   if (grow((void **)&s->spring, &s->cap_s, s->ns, sizeof *s->spring))
     return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: out of memory");
   s->spring[s->ns] = sp;

@@ -10,35 +10,35 @@
 
 typedef struct full_sub {
   csub_context *ctx;
-  csub_fe_model *fe;        /* not owned */
+  csub_fe_model *fe; /* not owned */
   csub_index n, nnz;
-  csub_sparse *M;           /* fe mass in the fe pattern (owned) */
-  csub_sparse *Mnz;         /* its nonzeros only, for the products of every residual (the
+  csub_sparse *M;     /* fe mass in the fe pattern (owned) */
+  csub_sparse *Mnz;   /* its nonzeros only, for the products of every residual (the
                                mixed pattern's stress rows and columns hold no mass) */
-  signed char *dkind;       /* [n] 0..2 translation x,y,z; 3..5 rotation; -1 other */
-  unsigned char *alg;       /* [n] 1 = massless (algebraic) */
-  csub_index *tr3;          /* [3n] the point's x, y, z dofs of the same triplet (translation
+  signed char *dkind; /* [n] 0..2 translation x,y,z; 3..5 rotation; -1 other */
+  unsigned char *alg; /* [n] 1 = massless (algebraic) */
+  csub_index *tr3;    /* [3n] the point's x, y, z dofs of the same triplet (translation
                                or rotation) as dof i (-1 none) */
-  csub_real *Xr;            /* [n] reference coordinate relative to the origin (translations) */
-  int nb;                   /* number of precomputed angular-velocity directions */
+  csub_real *Xr;      /* [n] reference coordinate relative to the origin (translations) */
+  int nb;             /* number of precomputed angular-velocity directions */
   csub_real basis[3][3];
-  csub_real *MS[3];         /* [nnz] values of M S(b_m) */
-  csub_real *SMS[9];        /* [nnz] values of S(b_m) M S(b_l), index 3m + l */
-  csub_index *tpos;         /* [nnz] position of the transposed entry */
+  csub_real *MS[3];                     /* [nnz] values of M S(b_m) */
+  csub_real *SMS[9];                    /* [nnz] values of S(b_m) M S(b_l), index 3m + l */
+  csub_index *tpos;                     /* [nnz] position of the transposed entry */
   csub_real *w, *acc, *Mw, *Macc, *tmp; /* [n] workspaces */
   /* Rayleigh damping (full_set_damping): C = α M + β A_lin on the massive columns */
   csub_real alpha, beta;
-  csub_real *Alin;          /* [nnz] tangent at z = 0, NULL without β */
-  csub_real *vm;            /* [n] v with the massless entries zeroed */
+  csub_real *Alin; /* [nnz] tangent at z = 0, NULL without β */
+  csub_real *vm;   /* [n] v with the massless entries zeroed */
   /* Kelvin–Voigt part of the β dissipation (kv_setup): the stress unknowns in blocks
    * coupled by A_σσ (one per element), each block's (−A_σσ)⁻¹ dense */
-  csub_index nkv;           /* stress unknowns in the blocks */
-  csub_index *kv_idx;       /* [nkv] their indices, block by block */
-  csub_index *kv_start;     /* [nblk + 1] block b = kv_idx[kv_start[b] .. kv_start[b+1]) */
+  csub_index nkv;       /* stress unknowns in the blocks */
+  csub_index *kv_idx;   /* [nkv] their indices, block by block */
+  csub_index *kv_start; /* [nblk + 1] block b = kv_idx[kv_start[b] .. kv_start[b+1]) */
   csub_index nblk;
-  csub_index *kv_inv_off;   /* [nblk] offset of block b's inverse in kv_inv */
-  csub_real *kv_inv;        /* Σ size² values, column-major */
-  csub_real *kv_r;          /* [n] r = A_σu u̇ on the stress rows */
+  csub_index *kv_inv_off; /* [nblk] offset of block b's inverse in kv_inv */
+  csub_real *kv_inv;      /* Σ size² values, column-major */
+  csub_real *kv_r;        /* [n] r = A_σu u̇ on the stress rows */
 } full_sub;
 
 /* out = S(Ω) x: Ω × each point's translation triplet and Ω × its rotation triplet
@@ -111,8 +111,8 @@ static void velocities(full_sub *s, const csub_dyn_frame_state *fr, const csub_r
  * P = Σ p_trans, L = ∂T/∂Ω = Σ x_p × p_p + Σ (p_rot + θ_p × p_rot) with x_p = X_p + q_p
  * (the θ × p_rot part from S(Ω) acting on the rotation triplets). With `pd` = d/dt p
  * and v = q̇ the same sums give the rates (ẋ_p × p_p and θ̇_p × p_rot added). */
-static void momentum(const full_sub *s, const csub_real *q, const csub_real *v,
-                     const csub_real *p, const csub_real *pd, csub_real out[6])
+static void momentum(const full_sub *s, const csub_real *q, const csub_real *v, const csub_real *p,
+                     const csub_real *pd, csub_real out[6])
 {
   memset(out, 0, 6 * sizeof *out);
   const csub_real *src = pd ? pd : p;
@@ -289,8 +289,10 @@ static int kv_setup(full_sub *s)
     s->kv_start[s->nblk] = s->nkv;
     csub_index m = s->kv_start[b + 1] - s->kv_start[b];
     if (m > KV_MAX) {
-      rc = CSUB_ERROR(s->ctx, CSUB_EINPUT, "dyn: %lld stress unknowns coupled in one block "
-                      "(at most %d for the Kelvin-Voigt dissipation)", (long long)m, KV_MAX);
+      rc = CSUB_ERROR(s->ctx, CSUB_EINPUT,
+                      "dyn: %lld stress unknowns coupled in one block "
+                      "(at most %d for the Kelvin-Voigt dissipation)",
+                      (long long)m, KV_MAX);
       goto done;
     }
     s->kv_inv_off[b] = (csub_index)ninv;
@@ -308,7 +310,8 @@ static int kv_setup(full_sub *s)
         A[i + m * j] = pos >= 0 ? -s->Alin[pos] : 0;
       }
     if (small_inverse(m, A, W, piv)) {
-      rc = CSUB_ERROR(s->ctx, CSUB_ESINGULAR, "dyn: singular stress block A_σσ (Kelvin-Voigt "
+      rc = CSUB_ERROR(s->ctx, CSUB_ESINGULAR,
+                      "dyn: singular stress block A_σσ (Kelvin-Voigt "
                       "dissipation)");
       goto done;
     }
@@ -339,8 +342,7 @@ static int full_set_damping(void *self, csub_real alpha, csub_real beta)
 /* f = f_int(q) + M ẏ' + S(Ω) M ẏ: the Lagrange equations (seed Eq. 24) of
  * T = ½ ẏᵀMẏ (Eq. 19) with ẏ = w; ∂T/∂q = S(Ω)ᵀ M w = −S(Ω) M w. */
 static int full_forces(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
-                       const csub_real *v, const csub_real *vdot, csub_real *f,
-                       csub_real Ldot[6])
+                       const csub_real *v, const csub_real *vdot, csub_real *f, csub_real Ldot[6])
 {
   full_sub *s = self;
   if (!finite_all(q, s->n) || (v && !finite_all(v, s->n)) || (vdot && !finite_all(vdot, s->n)))
@@ -398,8 +400,7 @@ static int full_jacobian(void *self, const csub_dyn_frame_state *fr, const csub_
 }
 
 static int full_energies(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
-                         const csub_real *v, csub_real *kinetic, csub_real *strain,
-                         csub_real L[6])
+                         const csub_real *v, csub_real *kinetic, csub_real *strain, csub_real L[6])
 {
   full_sub *s = self;
   velocities(s, fr, q, v, NULL);
@@ -424,13 +425,13 @@ static int full_energies(void *self, const csub_dyn_frame_state *fr, const csub_
 static int full_body_force(void *self, const csub_real g[3], csub_real *f)
 {
   full_sub *s = self;
-  for (csub_index i = 0; i < s->n; i++) s->tmp[i] = (s->dkind[i] >= 0 && s->dkind[i] < 3) ? g[s->dkind[i]] : 0;
+  for (csub_index i = 0; i < s->n; i++)
+    s->tmp[i] = (s->dkind[i] >= 0 && s->dkind[i] < 3) ? g[s->dkind[i]] : 0;
   csub_sparse_matvec(s->Mnz, s->tmp, f);
   return CSUB_OK;
 }
 
-static int full_point_value(const void *self, const csub_real *q, csub_index point,
-                            csub_real u[6])
+static int full_point_value(const void *self, const csub_real *q, csub_index point, csub_real u[6])
 {
   const full_sub *s = self;
   if (point < 0 || point >= csub_fe_n_points(s->fe)) return CSUB_EINVAL;
@@ -466,10 +467,10 @@ static void full_destroy(void *self)
   free(s);
 }
 
-const csub_dyn_sub_kind csub_dyn_sub_full = {
-    "full",         full_n,        full_alg,        full_pattern,     full_forces,
-    full_jacobian,  full_energies, full_body_force, full_point_value, full_destroy,
-    full_set_damping, full_dissipation};
+const csub_dyn_sub_kind csub_dyn_sub_full = {"full",        full_n,           full_alg,
+                                             full_pattern,  full_forces,      full_jacobian,
+                                             full_energies, full_body_force,  full_point_value,
+                                             full_destroy,  full_set_damping, full_dissipation};
 
 /* Add scale·value at (row, col) of the pattern; CSUB_EINTERNAL if it is not there. */
 static int add_at(const full_sub *s, csub_real *V, csub_index row, csub_index col, csub_real val)

@@ -40,29 +40,29 @@ typedef struct red_sub {
   csub_fe_model *fe;       /* not owned: points for output */
   int nf, n;               /* frame columns of Ψ, coordinates n (the other columns) */
   csub_index N;
-  const csub_real *P;      /* N × n: Ψ's non-frame columns (view) */
+  const csub_real *P; /* N × n: Ψ's non-frame columns (view) */
   int nb;
   csub_real basis[3][3];
   csub_real *Mr, *G[3], *GA[3], *E[9]; /* n × n column-major */
-  csub_real *C, *D[3];     /* n × 6 */
-  csub_real RB[36];        /* Γᵀ M Γ */
-  unsigned char *alg;      /* [n] */
-  csub_index *colptr, *rowind; /* dense pattern */
+  csub_real *C, *D[3];                 /* n × 6 */
+  csub_real RB[36];                    /* Γᵀ M Γ */
+  unsigned char *alg;                  /* [n] */
+  csub_index *colptr, *rowind;         /* dense pattern */
   /* workspaces */
-  csub_real *work;                /* csub_reduced_work_size of rint */
-  csub_real *a, *b, *c;           /* [n] */
-  csub_real *W;                   /* 6 × n: u_point = W q for point wpoint (red_point_value) */
-  csub_index wpoint;              /* -1: W not built */
+  csub_real *work;      /* csub_reduced_work_size of rint */
+  csub_real *a, *b, *c; /* [n] */
+  csub_real *W;         /* 6 × n: u_point = W q for point wpoint (red_point_value) */
+  csub_index wpoint;    /* -1: W not built */
   /* optional modal coordinates (csub_dyn_sub_reduced_modal): q = V η */
-  csub_real *V;                   /* n × n, NULL = identity (η = q) */
-  csub_real *PV;                  /* N × n: P V (owned; s->P points here then) */
-  csub_real *Tv;                  /* n² */
+  csub_real *V;  /* n × n, NULL = identity (η = q) */
+  csub_real *PV; /* N × n: P V (owned; s->P points here then) */
+  csub_real *Tv; /* n² */
   /* tangent eigenvalues (csub_dyn_sub_reduced_tangent_eig): dsygv workspaces */
-  csub_real *eK, *eM, *ework;     /* n², n², elwork */
+  csub_real *eK, *eM, *ework; /* n², n², elwork */
   int elwork;
   /* Rayleigh damping C = α M̄ + β Ā_lin (sub_reduced_damping): NULL = none */
-  csub_real *Cd;                  /* n × n */
-  int n_qs;                       /* quasi-static coordinates (alg set by ..._quasistatic) */
+  csub_real *Cd; /* n × n */
+  int n_qs;      /* quasi-static coordinates (alg set by ..._quasistatic) */
 } red_sub;
 
 static void matvec(int n, int m, const csub_real *A, const csub_real *x, csub_real s, csub_real *y)
@@ -75,7 +75,8 @@ static void matvec(int n, int m, const csub_real *A, const csub_real *x, csub_re
   }
 }
 
-static void matvec_t(int n, int m, const csub_real *A, const csub_real *x, csub_real s, csub_real *y)
+static void matvec_t(int n, int m, const csub_real *A, const csub_real *x, csub_real s,
+                     csub_real *y)
 { /* y += s Aᵀ x, A n × m column-major, y has m entries */
   for (int j = 0; j < m; j++) {
     const csub_real *col = A + (size_t)n * j;
@@ -128,7 +129,6 @@ static int red_pattern(const void *self, csub_index *nnz, const csub_index **col
   *rowind = s->rowind;
   return CSUB_OK;
 }
-
 
 /* C = Aᵀ B (n × n column-major, A n × m, B n × k): C is m × k. */
 static void mat_tn(int n, int m, int k, const csub_real *A, const csub_real *B, csub_real *C)
@@ -406,9 +406,8 @@ static void red_destroy(void *self)
 }
 
 const csub_dyn_sub_kind csub_dyn_sub_reduced = {
-    "reduced",    red_n,        red_alg,        red_pattern,     red_forces,
-    red_jacobian, red_energies, red_body_force, red_point_value, red_destroy,
-    red_set_damping, red_dissipation};
+    "reduced",    red_n,          red_alg,         red_pattern, red_forces,      red_jacobian,
+    red_energies, red_body_force, red_point_value, red_destroy, red_set_damping, red_dissipation};
 
 /* ----------------------------------------------------------------- set-up */
 
@@ -427,7 +426,8 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
                       "dyn: reduced basis has %lld rows, the fe model %lld unknowns",
                       (long long)csub_reduced_n_full(red), (long long)N);
   int ntot = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
-  if (ntot - nf < 1) return CSUB_ERROR(ctx, CSUB_EINPUT, "dyn: reduced basis has no elastic columns");
+  if (ntot - nf < 1)
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "dyn: reduced basis has no elastic columns");
   red_sub *s = calloc(1, sizeof *s);
   if (s == NULL) return CSUB_ENOMEM;
   fields fl = {0};
@@ -558,7 +558,8 @@ int csub_dyn_sub_reduced_modal(csub_context *ctx, void *self, csub_real *omega2)
   if (s->V) return CSUB_EINVAL;
   for (int i = 0; i < n; i++)
     if (s->alg[i])
-      return CSUB_ERROR(ctx, CSUB_EINPUT, "dyn: modal coordinates need a mass on every "
+      return CSUB_ERROR(ctx, CSUB_EINPUT,
+                        "dyn: modal coordinates need a mass on every "
                         "coordinate (SPLIT stress columns are massless)");
   csub_real *A = malloc(nn * sizeof *A), *B = malloc(nn * sizeof *B);
   csub_real *PV = malloc((size_t)s->N * n * sizeof *PV);
@@ -576,8 +577,10 @@ int csub_dyn_sub_reduced_modal(csub_context *ctx, void *self, csub_real *omega2)
   memcpy(B, s->Mr, nn * sizeof *B);
   lapack_int info = LAPACKE_dsygv(LAPACK_COL_MAJOR, 1, 'V', 'U', n, A, n, B, n, omega2);
   if (info != 0) {
-    rc = CSUB_ERROR(ctx, CSUB_ESINGULAR, "dyn: reduced pencil (A_lin, M) eigen-decomposition "
-                    "failed (LAPACK dsygv info %d)", (int)info);
+    rc = CSUB_ERROR(ctx, CSUB_ESINGULAR,
+                    "dyn: reduced pencil (A_lin, M) eigen-decomposition "
+                    "failed (LAPACK dsygv info %d)",
+                    (int)info);
     goto fail;
   }
   /* A holds V. Transform the energy (rv), and the constant operators: M̄, G, GA, E by
@@ -598,7 +601,8 @@ int csub_dyn_sub_reduced_modal(csub_context *ctx, void *self, csub_real *omega2)
   if (s->Cd) congruence(n, A, s->Cd, s->Tv);
   /* P V for the output (point values) */
   memset(PV, 0, (size_t)s->N * n * sizeof *PV);
-  for (int j = 0; j < n; j++) matvec((int)s->N, n, s->P, A + (size_t)n * j, 1, PV + (size_t)s->N * j);
+  for (int j = 0; j < n; j++)
+    matvec((int)s->N, n, s->P, A + (size_t)n * j, 1, PV + (size_t)s->N * j);
   s->V = A;
   s->PV = PV;
   s->P = PV;
@@ -633,8 +637,8 @@ void csub_dyn_sub_reduced_to_basis(const void *self, const csub_real *eta, csub_
  * Fig. 9: a bifurcation passed). dsygv on preallocated workspaces (no allocation
  * after the first call's workspace query, which runs at creation).
  */
-int csub_dyn_sub_reduced_tangent_eig(void *self, const csub_dyn_frame_state *fr,
-                                     const csub_real *q, csub_real *lambda)
+int csub_dyn_sub_reduced_tangent_eig(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                                     csub_real *lambda)
 {
   red_sub *s = self;
   int n = s->n;
@@ -657,8 +661,8 @@ int csub_dyn_sub_reduced_tangent_eig(void *self, const csub_dyn_frame_state *fr,
       s->eK[i + (size_t)n * j] = s->eK[j + (size_t)n * i] = a;
     }
   memcpy(s->eM, s->Mr, nn * sizeof *s->eM);
-  lapack_int info = LAPACKE_dsygv_work(LAPACK_COL_MAJOR, 1, 'N', 'U', n, s->eK, n, s->eM, n,
-                                       lambda, s->ework, s->elwork);
+  lapack_int info = LAPACKE_dsygv_work(LAPACK_COL_MAJOR, 1, 'N', 'U', n, s->eK, n, s->eM, n, lambda,
+                                       s->ework, s->elwork);
   return info == 0 ? CSUB_OK : CSUB_ESINGULAR;
 }
 
@@ -670,7 +674,8 @@ int csub_dyn_sub_reduced_tangent_setup(csub_context *ctx, void *self)
   int n = s->n;
   for (int i = 0; i < n && s->V == NULL; i++) /* modal coordinates all have a mass */
     if (s->alg[i])
-      return CSUB_ERROR(ctx, CSUB_EINPUT, "dyn: tangent eigenvalues need a mass on every "
+      return CSUB_ERROR(ctx, CSUB_EINPUT,
+                        "dyn: tangent eigenvalues need a mass on every "
                         "coordinate (SPLIT stress columns are massless)");
   if (s->ework) return CSUB_OK;
   size_t nn = (size_t)n * n;
@@ -678,8 +683,8 @@ int csub_dyn_sub_reduced_tangent_setup(csub_context *ctx, void *self)
   s->eM = calloc(nn, sizeof *s->eM);
   if (!s->eK || !s->eM) return CSUB_ENOMEM;
   csub_real wq = 0, lam = 0;
-  lapack_int info = LAPACKE_dsygv_work(LAPACK_COL_MAJOR, 1, 'N', 'U', n, s->eK, n, s->eM, n,
-                                       &lam, &wq, -1);
+  lapack_int info =
+      LAPACKE_dsygv_work(LAPACK_COL_MAJOR, 1, 'N', 'U', n, s->eK, n, s->eM, n, &lam, &wq, -1);
   s->elwork = info == 0 && wq >= 3 * n ? (int)wq : 3 * n + 1;
   s->ework = malloc((size_t)s->elwork * sizeof *s->ework);
   return s->ework ? CSUB_OK : CSUB_ENOMEM;

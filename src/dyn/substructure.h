@@ -34,8 +34,8 @@ typedef struct csub_dyn_sub_kind {
    * coordinates; Ldot (may be NULL) receives the time derivative of the
    * components of the linear and angular momentum (about the frame origin,
    * frame components) [6]. Returns CSUB_OK or CSUB_ERECOVERABLE. */
-  int (*forces)(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
-                const csub_real *v, const csub_real *vdot, csub_real *f, csub_real Ldot[6]);
+  int (*forces)(void *self, const csub_dyn_frame_state *fr, const csub_real *q, const csub_real *v,
+                const csub_real *vdot, csub_real *f, csub_real Ldot[6]);
   /* Kq = ∂f/∂q, Dv = ∂f/∂v + c_j ∂f/∂v̇ (values in the kind's pattern). */
   int (*jacobian)(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
                   const csub_real *v, csub_real c_j, csub_real *Kq, csub_real *Dv);
@@ -92,7 +92,7 @@ int csub_dyn_sub_reduced_modal_damping(void *self, csub_index i, csub_real c);
  * [1/s²] of sym(K̄(q) + Σ ω_m ω_l E_ml) relative to M̄ in the state's coordinates. Call
  * csub_dyn_sub_reduced_tangent_setup once first (CSUB_EINPUT: massless coordinates). */
 int csub_dyn_sub_reduced_tangent_setup(csub_context *ctx, void *self);
-int csub_dyn_sub_reduced_tangent_eig(void *self, const csub_dyn_frame_state *fr,
-                                     const csub_real *q, csub_real *lambda);
+int csub_dyn_sub_reduced_tangent_eig(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                                     csub_real *lambda);
 
 #endif

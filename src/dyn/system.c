@@ -75,7 +75,8 @@ static int build_pattern(csub_dyn *d)
   /* Kelvin–Voigt damping: algebraic (stress) rows depend on the velocities */
   for (csub_index c = 0; c < n && rc == CSUB_OK && d->opts.damping_beta > 0; c++)
     for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1] && rc == CSUB_OK; k++)
-      if (d->alg[d->Prow[k]] && !d->alg[c]) rc = csub_sparse_pattern_add_entry(p, d->Prow[k], n + c);
+      if (d->alg[d->Prow[k]] && !d->alg[c])
+        rc = csub_sparse_pattern_add_entry(p, d->Prow[k], n + c);
   if (rc == CSUB_OK) rc = csub_sparse_pattern_finalize(p, &d->J);
   csub_sparse_pattern_free(&p);
   if (rc) return rc;
@@ -87,8 +88,7 @@ static int build_pattern(csub_dyn *d)
   d->diagTL = malloc((size_t)n * sizeof *d->diagTL);
   d->diagTR = malloc((size_t)n * sizeof *d->diagTR);
   d->diagBR = malloc((size_t)n * sizeof *d->diagBR);
-  if (!d->mapTL || !d->mapBL || !d->mapBR || !d->mapTR || !d->diagTL || !d->diagTR ||
-      !d->diagBR)
+  if (!d->mapTL || !d->mapBL || !d->mapBR || !d->mapTR || !d->diagTL || !d->diagTR || !d->diagBR)
     return CSUB_ENOMEM;
   for (csub_index c = 0; c < n; c++)
     for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1]; k++) {
@@ -237,8 +237,7 @@ int csub_dyn_eval_quantities(csub_dyn *d, csub_real t, const csub_real *y, const
 int csub_dyn_get_quantities(csub_dyn *d, csub_dyn_quantities *q)
 {
   if (d == NULL || !d->initialized) return CSUB_EINVAL;
-  return csub_dyn_eval_quantities(d, d->t, N_VGetArrayPointer(d->y), N_VGetArrayPointer(d->yp),
-                                  q);
+  return csub_dyn_eval_quantities(d, d->t, N_VGetArrayPointer(d->y), N_VGetArrayPointer(d->yp), q);
 }
 
 int csub_dyn_state(const csub_dyn *d, const csub_real **y, const csub_real **yp)
@@ -257,9 +256,9 @@ void csub_dyn_ida_free(csub_dyn *d);
 typedef int (*make_fn)(csub_context *ctx, void *arg, const csub_real origin[3],
                        const csub_real axes[][3], void **sub);
 
-static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn make,
-                       void *arg, const csub_dyn_frame_motion *motion,
-                       const csub_dyn_options *opts, csub_dyn **out)
+static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn make, void *arg,
+                       const csub_dyn_frame_motion *motion, const csub_dyn_options *opts,
+                       csub_dyn **out)
 {
   if (out == NULL) return CSUB_EINVAL;
   *out = NULL;
@@ -272,13 +271,15 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
   d->ctx = ctx;
   d->motion = *motion;
   for (int k = 0; k < 3; k++) d->motion.axis[k] /= an;
-  if (opts) d->opts = *opts;
-  else csub_dyn_options_default(&d->opts);
+  if (opts)
+    d->opts = *opts;
+  else
+    csub_dyn_options_default(&d->opts);
   /* 0 means "the default" (as in csub_rigid_options); anything else out of range is
    * refused rather than silently replaced */
   const csub_dyn_options *o = &d->opts;
-  if (!(o->share >= 0 && o->share <= 1) || !(o->rtol >= 0) || !(o->atol >= 0) ||
-      o->max_steps < 0 || o->max_order < 0 || o->max_order > 5) {
+  if (!(o->share >= 0 && o->share <= 1) || !(o->rtol >= 0) || !(o->atol >= 0) || o->max_steps < 0 ||
+      o->max_order < 0 || o->max_order > 5) {
     int rc = CSUB_ERROR(ctx, CSUB_EINVAL,
                         "dyn: options out of range: share = %g (expected 0..1, 0 = 1), "
                         "rtol = %g, atol = %g (expected >= 0, 0 = default), max_steps = %ld "
@@ -306,17 +307,17 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
     rc = CSUB_EINVAL;
     if (!(d->opts.damping_alpha >= 0) || !(d->opts.damping_beta >= 0) ||
         d->kind->set_damping == NULL) {
-      rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: damping alpha = %g, beta = %g: must be >= 0 "
-                      "(and the %s kind must support it)", d->opts.damping_alpha,
-                      d->opts.damping_beta, d->kind->name);
+      rc = CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: damping alpha = %g, beta = %g: must be >= 0 "
+                      "(and the %s kind must support it)",
+                      d->opts.damping_alpha, d->opts.damping_beta, d->kind->name);
       goto fail;
     }
     if (d->opts.damping_beta > 0 && d->opts.linear_solver == 1) {
       rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: beta damping needs linear_solver 0, 2 or 3");
       goto fail;
     }
-    if ((rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, d->opts.damping_beta)))
-      goto fail;
+    if ((rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, d->opts.damping_beta))) goto fail;
   }
   rc = CSUB_ENOMEM;
   d->alg = malloc((size_t)d->n);
@@ -371,8 +372,10 @@ int csub_dyn_create(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_m
                     const csub_dyn_options *opts, csub_dyn **out)
 {
   csub_dyn_options o;
-  if (opts) o = *opts;
-  else csub_dyn_options_default(&o);
+  if (opts)
+    o = *opts;
+  else
+    csub_dyn_options_default(&o);
   /* the element loop on two threads too (the fe model keeps its worker) */
   if (fe && o.threads >= 2 && csub_fe_n_unknowns(fe) >= CSUB_DYN_THREADS_MIN_SIZE) {
     int rc = csub_fe_set_threads(fe, o.threads);
@@ -490,8 +493,7 @@ int csub_dyn_tangent_eig(csub_dyn *d, csub_real *lowest, int *det_sign)
         rc = csub_klu_schur_split(d->schur_t, d->worker ? 1 : d->opts.threads,
                                   CSUB_DYN_THREADS_MIN_SIZE);
       if (rc == CSUB_OK && d->worker) csub_klu_schur_set_worker(d->schur_t, d->worker);
-    }
-    else if (rc == CSUB_OK)
+    } else if (rc == CSUB_OK)
       rc = csub_klu_create(d->ctx, d->Kt, &d->klu_t);
     if (rc) return rc;
   }

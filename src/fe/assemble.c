@@ -40,8 +40,8 @@ static int cubic_range_run(void *arg)
   for (csub_index e = c->e0; e < c->e1; e++) {
     fe_element_coords(m, e, c->wX);
     fe_gather(m, e, c->z, c->wz);
-    int rc = m->kind->cubic(c->wX, &m->sec, c->wz, c->K ? c->wA : NULL, c->f ? c->wf : NULL,
-                            c->work);
+    int rc =
+        m->kind->cubic(c->wX, &m->sec, c->wz, c->K ? c->wA : NULL, c->f ? c->wf : NULL, c->work);
     if (rc != CSUB_OK) {
       c->bad = e;
       return rc;
@@ -67,8 +67,8 @@ static int cubic_loop(csub_fe_model *m, const csub_real *z, csub_real *K, csub_r
 {
   csub_index half = m->worker ? m->n_elem / 2 : m->n_elem;
   cubic_range a = {m, z, K, f, 0, half, -1, m->wX, m->wz, m->wA, m->wf, m->work};
-  cubic_range b = {m, z, K ? m->K2 : NULL, f ? m->f2 : NULL, half, m->n_elem, -1,
-                   m->w2X, m->w2z, m->w2A, m->w2f, m->w2work};
+  cubic_range b = {m,  z,      K ? m->K2 : NULL, f ? m->f2 : NULL, half,   m->n_elem,
+                   -1, m->w2X, m->w2z,           m->w2A,           m->w2f, m->w2work};
   if (m->worker) {
     if (K) memset(m->K2, 0, (size_t)m->nnz * sizeof *m->K2);
     if (f) memset(m->f2, 0, (size_t)m->n * sizeof *m->f2);
@@ -125,7 +125,8 @@ static int check_matrix(const csub_fe_model *m, const csub_sparse *A)
 {
   if (!A) return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: NULL matrix");
   if (A->ncols != m->n || A->nnz != m->nnz)
-    return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: matrix does not have the model's pattern "
+    return CSUB_ERROR(m->ctx, CSUB_EINVAL,
+                      "fe: matrix does not have the model's pattern "
                       "(make it with csub_fe_matrix_create)");
   return CSUB_OK;
 }
@@ -201,8 +202,7 @@ int csub_fe_energy(csub_fe_model *m, const csub_real *z, csub_real *W)
   return CSUB_OK;
 }
 
-csub_real csub_fe_point_value(const csub_fe_model *m, const csub_real *z, csub_index point,
-                              int dof)
+csub_real csub_fe_point_value(const csub_fe_model *m, const csub_real *z, csub_index point, int dof)
 {
   if (!m || !m->finalized || !z || point < 0 || point >= m->n_nodes + m->n_ref || dof < 0 ||
       dof > 5)
@@ -298,8 +298,7 @@ csub_index csub_fe_stress_index(const csub_fe_model *m, csub_index e, int k)
 int csub_fe_point_coords(const csub_fe_model *m, csub_index point, csub_real X[3])
 {
   if (!m || !X || point < 0 || point >= m->n_nodes + m->n_ref) return CSUB_EINVAL;
-  memcpy(X, point < m->n_nodes ? &m->X[3 * point] : m->ref[point - m->n_nodes].X,
-         3 * sizeof *X);
+  memcpy(X, point < m->n_nodes ? &m->X[3 * point] : m->ref[point - m->n_nodes].X, 3 * sizeof *X);
   return CSUB_OK;
 }
 

@@ -10,7 +10,10 @@
 
 enum { NMAX = 8 };
 
-typedef struct node_x { csub_real x; csub_index i; } node_x;
+typedef struct node_x {
+  csub_real x;
+  csub_index i;
+} node_x;
 
 static int cmp_x(const void *a, const void *b)
 {
@@ -81,26 +84,38 @@ int csub_fe_mode_classify(const csub_fe_model *m, const csub_real *shape, csub_f
   csub_real best = -1;
   csub_fe_mode_kind kind = CSUB_FE_MODE_SECTION;
   int wave = 0;
-  const csub_real cls[4] = {
-      E[0][1][0] + E[1][1][0] + E[2][1][1], /* bending x–y: ux ∝ y, w ∝ cos a, v ∝ sin a */
-      E[0][1][1] + E[1][1][1] + E[2][1][0], /* bending x–z */
-      E[2][0][0],                            /* torsion: uniform tangential */
-      E[0][0][0]};                           /* axial: uniform axial */
+  const csub_real cls[4] = {E[0][1][0] + E[1][1][0] +
+                                E[2][1][1], /* bending x–y: ux ∝ y, w ∝ cos a, v ∝ sin a */
+                            E[0][1][1] + E[1][1][1] + E[2][1][0], /* bending x–z */
+                            E[2][0][0],                           /* torsion: uniform tangential */
+                            E[0][0][0]};                          /* axial: uniform axial */
   for (int k = 0; k < 4; k++)
-    if (cls[k] > best) { best = cls[k]; kind = (csub_fe_mode_kind)k; wave = k < 2 ? 1 : 0; }
+    if (cls[k] > best) {
+      best = cls[k];
+      kind = (csub_fe_mode_kind)k;
+      wave = k < 2 ? 1 : 0;
+    }
   for (int n = 0; n <= NMAX; n++) {
     csub_real en = n == 0 ? E[1][0][0] : 0; /* n = 0 breathing is radial only */
     if (n >= 2)
       for (int c = 0; c < 3; c++) en += E[c][n][0] + E[c][n][1];
-    if (en > best) { best = en; kind = CSUB_FE_MODE_SECTION; wave = n; }
+    if (en > best) {
+      best = en;
+      kind = CSUB_FE_MODE_SECTION;
+      wave = n;
+    }
   }
   out->kind = kind;
   out->wave_number = wave;
   out->share = best / total;
   static const char *const names[4] = {"bending_xy", "bending_xz", "torsion", "axial"};
-  if (kind != CSUB_FE_MODE_SECTION) snprintf(out->label, sizeof out->label, "%s", names[kind]);
-  else if (wave == 0) snprintf(out->label, sizeof out->label, "section_n0_breathing");
-  else if (wave == 2) snprintf(out->label, sizeof out->label, "section_n2_ovalization");
-  else snprintf(out->label, sizeof out->label, "section_n%d", wave);
+  if (kind != CSUB_FE_MODE_SECTION)
+    snprintf(out->label, sizeof out->label, "%s", names[kind]);
+  else if (wave == 0)
+    snprintf(out->label, sizeof out->label, "section_n0_breathing");
+  else if (wave == 2)
+    snprintf(out->label, sizeof out->label, "section_n2_ovalization");
+  else
+    snprintf(out->label, sizeof out->label, "section_n%d", wave);
   return CSUB_OK;
 }

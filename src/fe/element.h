@@ -26,30 +26,30 @@
 /** Material and section data an element needs (SI units). */
 typedef struct csub_element_section {
   /* isotropic material */
-  csub_real young;     /**< E [Pa] */
-  csub_real poisson;   /**< nu [-] */
-  csub_real density;   /**< rho [kg/m^3] */
+  csub_real young;   /**< E [Pa] */
+  csub_real poisson; /**< nu [-] */
+  csub_real density; /**< rho [kg/m^3] */
   /* shell */
-  csub_real thickness; /**< t [m] */
+  csub_real thickness;    /**< t [m] */
   csub_real drill_factor; /**< drilling stabilisation factor (dimensionless, e.g. 1e-3..1) */
   /* beam (2-node elements); local axes: x along the element, y from `orientation` */
-  csub_real area;      /**< A [m^2] */
-  csub_real iy, iz;    /**< second moments about local y and z [m^4] */
-  csub_real torsion_j; /**< torsion constant J [m^4] */
+  csub_real area;                       /**< A [m^2] */
+  csub_real iy, iz;                     /**< second moments about local y and z [m^4] */
+  csub_real torsion_j;                  /**< torsion constant J [m^4] */
   csub_real shear_area_y, shear_area_z; /**< 0 = Euler–Bernoulli (no shear flexibility) */
-  csub_real orientation[3]; /**< a vector in the local x-y plane (beam), global axes */
+  csub_real orientation[3];             /**< a vector in the local x-y plane (beam), global axes */
 } csub_element_section;
 
 typedef struct csub_element_kind {
-  const char *name;   /**< model-file name, e.g. "shell_mixed" */
-  int n_nodes;        /**< nodes per element (4 shell, 2 beam) */
-  int n_stress;       /**< stress-resultant unknowns per element */
-  int work_size;      /**< doubles of scratch each kernel call may use */
+  const char *name; /**< model-file name, e.g. "shell_mixed" */
+  int n_nodes;      /**< nodes per element (4 shell, 2 beam) */
+  int n_stress;     /**< stress-resultant unknowns per element */
+  int work_size;    /**< doubles of scratch each kernel call may use */
 
   /** Constant part A_lin (ne x ne) at reference coordinates X (n_nodes x 3, row per node).
    *  Returns CSUB_OK, or CSUB_ERECOVERABLE/CSUB_EINPUT for a degenerate element. */
-  int (*linear)(const csub_real *X, const csub_element_section *sec,
-                csub_real *A_lin, csub_real *work);
+  int (*linear)(const csub_real *X, const csub_element_section *sec, csub_real *A_lin,
+                csub_real *work);
 
   /** A1(z_e) (ne x ne, linear in z_e) and, if f3 != NULL, the cubic force ½ A1(z_e) z_e.
    *  A1 may be NULL when f3 is not: the force alone (residual evaluations skip the
@@ -58,8 +58,8 @@ typedef struct csub_element_kind {
                csub_real *A1, csub_real *f3, csub_real *work);
 
   /** Mass matrix (ne x ne; zero rows/columns for stress unknowns); lumped if `lumped`. */
-  int (*mass)(const csub_real *X, const csub_element_section *sec, int lumped,
-              csub_real *M, csub_real *work);
+  int (*mass)(const csub_real *X, const csub_element_section *sec, int lumped, csub_real *M,
+              csub_real *work);
 
   /** Optional (may be NULL): element output fields from z_e, e.g. membrane forces,
    *  moments; writes n_output values into out. */

@@ -25,8 +25,10 @@ static csub_index pattern_find(const csub_fe_model *m, csub_index r, csub_index 
   while (lo <= hi) {
     csub_index mid = lo + (hi - lo) / 2;
     if (m->rowind[mid] == r) return mid;
-    if (m->rowind[mid] < r) lo = mid + 1;
-    else hi = mid - 1;
+    if (m->rowind[mid] < r)
+      lo = mid + 1;
+    else
+      hi = mid - 1;
   }
   return -1;
 }
@@ -40,9 +42,15 @@ static void slave_S(const csub_fe_model *m, csub_index node, csub_real S[3][3])
   const csub_real *Xr = m->ref[m->master[node]].X, *Xi = &m->X[3 * node];
   csub_real d[3] = {Xi[0] - Xr[0], Xi[1] - Xr[1], Xi[2] - Xr[2]};
   /* S θ = θ × d = -d × θ */
-  S[0][0] = 0;     S[0][1] = d[2];  S[0][2] = -d[1];
-  S[1][0] = -d[2]; S[1][1] = 0;     S[1][2] = d[0];
-  S[2][0] = d[1];  S[2][1] = -d[0]; S[2][2] = 0;
+  S[0][0] = 0;
+  S[0][1] = d[2];
+  S[0][2] = -d[1];
+  S[1][0] = -d[2];
+  S[1][1] = 0;
+  S[1][2] = d[0];
+  S[2][0] = d[1];
+  S[2][1] = -d[0];
+  S[2][2] = 0;
 }
 
 void fe_transform(const csub_fe_model *m, csub_index e, int mode, csub_real *x)
@@ -102,8 +110,10 @@ void fe_matvec(const csub_fe_model *m, const csub_real *A, const csub_real *x, c
 
 void fe_matvec_lin(const csub_fe_model *m, const csub_real *x, csub_real *y)
 {
-  if (m->Alin_nz) csub_sparse_matvec(m->Alin_nz, x, y);
-  else fe_matvec(m, m->Alin, x, y);
+  if (m->Alin_nz)
+    csub_sparse_matvec(m->Alin_nz, x, y);
+  else
+    fe_matvec(m, m->Alin, x, y);
 }
 
 /* Add an element matrix (already transformed) into values V through the scatter map. */
@@ -133,12 +143,18 @@ static int number_unknowns(csub_fe_model *m)
     unsigned fixed = slave ? 0u : p < m->n_nodes ? m->fixed[p] : m->ref[p - m->n_nodes].fixed;
     for (int k = 0; k < 6; k++) {
       csub_index *d = &m->pdof[6 * p + k];
-      if (slave) { *d = CSUB_FE_SLAVE; m->counts.slave++; }
-      else if (fixed & (1u << k)) { *d = CSUB_FE_ELIMINATED; m->counts.eliminated++; }
-      else {
+      if (slave) {
+        *d = CSUB_FE_SLAVE;
+        m->counts.slave++;
+      } else if (fixed & (1u << k)) {
+        *d = CSUB_FE_ELIMINATED;
+        m->counts.eliminated++;
+      } else {
         *d = n++;
-        if (k < 3) m->counts.displacement++;
-        else m->counts.rotation++;
+        if (k < 3)
+          m->counts.displacement++;
+        else
+          m->counts.rotation++;
       }
     }
   }
@@ -234,7 +250,10 @@ fail:
     free(m->rowind);
     m->colptr = m->rowind = NULL;
   }
-  free(pairs); free(adjptr); free(gfirst); free(gcnt);
+  free(pairs);
+  free(adjptr);
+  free(gfirst);
+  free(gcnt);
   return rc;
 }
 
@@ -297,8 +316,10 @@ static int assemble_constant(csub_fe_model *m)
     fe_element_coords(m, e, m->wX);
     int rc = m->kind->linear(m->wX, &m->sec, m->wA, m->work);
     if (rc != CSUB_OK)
-      return CSUB_ERROR(m->ctx, CSUB_EINPUT, "fe: element %lld (%s) rejected its geometry "
-                        "or section: %s", (long long)e, m->kind->name, csub_strerror(rc));
+      return CSUB_ERROR(m->ctx, CSUB_EINPUT,
+                        "fe: element %lld (%s) rejected its geometry "
+                        "or section: %s",
+                        (long long)e, m->kind->name, csub_strerror(rc));
     if (m->eslave[e]) fe_transform(m, e, 2, m->wA);
     fe_scatter_matrix(m, e, m->wA, m->Alin);
     rc = m->kind->mass(m->wX, &m->sec, m->lumped, m->wA, m->work);
@@ -324,12 +345,12 @@ static void point_block(const csub_fe_model *m, csub_index point, csub_real *Mb,
     if (Mb) { /* Mb <- Tᵀ Mb T, with T = [I S; 0 I] */
       for (int j = 0; j < 3; j++)
         for (int r = 0; r < 6; r++)
-          Mb[(3 + j) * 6 + r] += S[0][j] * Mb[0 * 6 + r] + S[1][j] * Mb[1 * 6 + r] +
-                                 S[2][j] * Mb[2 * 6 + r];
+          Mb[(3 + j) * 6 + r] +=
+              S[0][j] * Mb[0 * 6 + r] + S[1][j] * Mb[1 * 6 + r] + S[2][j] * Mb[2 * 6 + r];
       for (int c = 0; c < 6; c++)
         for (int j = 0; j < 3; j++)
-          Mb[c * 6 + 3 + j] += S[0][j] * Mb[c * 6] + S[1][j] * Mb[c * 6 + 1] +
-                               S[2][j] * Mb[c * 6 + 2];
+          Mb[c * 6 + 3 + j] +=
+              S[0][j] * Mb[c * 6] + S[1][j] * Mb[c * 6 + 1] + S[2][j] * Mb[c * 6 + 2];
     }
     if (fb)
       for (int j = 0; j < 3; j++) fb[3 + j] += S[0][j] * fb[0] + S[1][j] * fb[1] + S[2][j] * fb[2];

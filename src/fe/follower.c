@@ -112,7 +112,8 @@ int csub_fe_load_stiffness(csub_fe_model *m, const csub_real *z, csub_sparse *KL
   int rc = check_state(m, z);
   if (rc) return rc;
   if (!KL || KL->ncols != m->n || KL->nnz != m->nnz)
-    return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: matrix does not have the model's pattern "
+    return CSUB_ERROR(m->ctx, CSUB_EINVAL,
+                      "fe: matrix does not have the model's pattern "
                       "(make it with csub_fe_matrix_create)");
   memset(KL->values, 0, (size_t)m->nnz * sizeof *KL->values);
   fe_load_stiffness_add(m, z, 1.0, KL->values);

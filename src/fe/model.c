@@ -39,8 +39,7 @@ int csub_fe_model_create_kind(csub_context *ctx, csub_index n_nodes, const csub_
   for (csub_index i = 0; i < n_elem * nodes_per_elem; i++)
     if (conn[i] < 0 || conn[i] >= n_nodes)
       return CSUB_ERROR(ctx, CSUB_EINPUT, "fe: element %lld refers to node %lld (of %lld)",
-                        (long long)(i / nodes_per_elem), (long long)conn[i],
-                        (long long)n_nodes);
+                        (long long)(i / nodes_per_elem), (long long)conn[i], (long long)n_nodes);
   for (csub_index i = 0; i < 3 * n_nodes; i++)
     if (!isfinite(X[i]))
       return CSUB_ERROR(ctx, CSUB_EINPUT, "fe: node %lld has a non-finite coordinate",
@@ -76,19 +75,38 @@ void csub_fe_model_free(csub_fe_model **model)
 {
   if (!model || !*model) return;
   csub_fe_model *m = *model;
-  free(m->X); free(m->conn); free(m->ref); free(m->master); free(m->fixed);
-  free(m->pm); free(m->nload); free(m->fpress);
-  free(m->pdof); free(m->sdof); free(m->edof); free(m->eslave);
+  free(m->X);
+  free(m->conn);
+  free(m->ref);
+  free(m->master);
+  free(m->fixed);
+  free(m->pm);
+  free(m->nload);
+  free(m->fpress);
+  free(m->pdof);
+  free(m->sdof);
+  free(m->edof);
+  free(m->eslave);
   free(m->emap);
   csub_sparse_free(&m->Alin_s);
   csub_sparse_free(&m->M_s);
   csub_sparse_free(&m->Alin_nz);
   free(m->p);
-  free(m->wX); free(m->wz); free(m->wA); free(m->wf); free(m->wT); free(m->wtmp);
+  free(m->wX);
+  free(m->wz);
+  free(m->wA);
+  free(m->wf);
+  free(m->wT);
+  free(m->wtmp);
   free(m->work);
   csub_worker_free(&m->worker);
-  free(m->w2X); free(m->w2z); free(m->w2A); free(m->w2f); free(m->w2work);
-  free(m->K2); free(m->f2);
+  free(m->w2X);
+  free(m->w2z);
+  free(m->w2A);
+  free(m->w2f);
+  free(m->w2work);
+  free(m->K2);
+  free(m->f2);
   free(m);
   *model = NULL;
 }
@@ -147,14 +165,15 @@ int csub_fe_clamp(csub_fe_model *m, const csub_index *pts, csub_index n, unsigne
   if (rc || (rc = check_points(m, pts, n))) return rc;
   dofs &= CSUB_FE_ALL;
   for (csub_index i = 0; i < n; i++) {
-    if (pts[i] < m->n_nodes) m->fixed[pts[i]] |= (unsigned char)dofs;
-    else m->ref[pts[i] - m->n_nodes].fixed |= dofs;
+    if (pts[i] < m->n_nodes)
+      m->fixed[pts[i]] |= (unsigned char)dofs;
+    else
+      m->ref[pts[i] - m->n_nodes].fixed |= dofs;
   }
   return CSUB_OK;
 }
 
-int csub_fe_symmetry_plane(csub_fe_model *m, const csub_index *pts, csub_index n,
-                           int normal_axis)
+int csub_fe_symmetry_plane(csub_fe_model *m, const csub_index *pts, csub_index n, int normal_axis)
 {
   if (!m) return CSUB_EINVAL;
   if (normal_axis < 0 || normal_axis > 2)
@@ -264,8 +283,8 @@ static void quad_surface_load(const csub_fe_model *m, csub_index e, const csub_r
   }
 }
 
-static int surface_load(csub_fe_model *m, const csub_index *elems, csub_index n,
-                        const csub_real *q, csub_real p, int normal_p)
+static int surface_load(csub_fe_model *m, const csub_index *elems, csub_index n, const csub_real *q,
+                        csub_real p, int normal_p)
 {
   int rc = check_open(m);
   if (rc) return rc;

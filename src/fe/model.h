@@ -13,8 +13,8 @@ typedef struct fe_point_mass {
 
 typedef struct fe_ref_node {
   csub_real X[3];
-  unsigned fixed;     /* clamped dof bits */
-  csub_real load[6];  /* nodal load, global axes */
+  unsigned fixed;    /* clamped dof bits */
+  csub_real load[6]; /* nodal load, global axes */
 } fe_ref_node;
 
 struct csub_fe_model {
@@ -24,35 +24,35 @@ struct csub_fe_model {
   int npe, ne, nst; /* nodes per element, element unknowns, stress per element */
 
   csub_index n_nodes, n_elem, n_ref, cap_ref;
-  csub_real *X;       /* n_nodes x 3 */
-  csub_index *conn;   /* n_elem x npe */
-  fe_ref_node *ref;   /* n_ref reference nodes */
-  csub_index *master; /* n_nodes: reference index of the rigid section or -1 */
+  csub_real *X;         /* n_nodes x 3 */
+  csub_index *conn;     /* n_elem x npe */
+  fe_ref_node *ref;     /* n_ref reference nodes */
+  csub_index *master;   /* n_nodes: reference index of the rigid section or -1 */
   unsigned char *fixed; /* n_nodes: clamped dof bits */
 
   fe_point_mass *pm;
   csub_index n_pm, cap_pm;
-  csub_real *nload;   /* n_nodes x 6 nodal loads, global axes */
-  csub_real *fpress;  /* n_elem follower pressures [Pa] (NULL: none) */
+  csub_real *nload;  /* n_nodes x 6 nodal loads, global axes */
+  csub_real *fpress; /* n_elem follower pressures [Pa] (NULL: none) */
 
-  int lumped;         /* csub_fe_mass_kind: 1 = lumped element mass */
+  int lumped;                        /* csub_fe_mass_kind: 1 = lumped element mass */
   csub_factor_backend factorization; /* of static solves, modes, buckling [AUTO] */
   int finalized;
   /* ---- after finalize */
-  csub_index n;         /* unknowns */
+  csub_index n; /* unknowns */
   csub_fe_counts counts;
-  csub_index *pdof;     /* (n_nodes + n_ref) x 6 -> z index, -1 eliminated, -2 slave */
-  csub_index *sdof;     /* n_elem x nst -> z index */
-  csub_index *edof;     /* n_elem x ne: element reduced dofs (master's for slave nodes), -1 none */
-  unsigned char *eslave;/* n_elem: element has slave nodes (needs the transform) */
+  csub_index *pdof;      /* (n_nodes + n_ref) x 6 -> z index, -1 eliminated, -2 slave */
+  csub_index *sdof;      /* n_elem x nst -> z index */
+  csub_index *edof;      /* n_elem x ne: element reduced dofs (master's for slave nodes), -1 none */
+  unsigned char *eslave; /* n_elem: element has slave nodes (needs the transform) */
   csub_index nnz;
   csub_index *colptr, *rowind;
-  int *emap;            /* n_elem x ne x ne positions in values (-1 skipped), column-major */
+  int *emap;                 /* n_elem x ne x ne positions in values (-1 skipped), column-major */
   csub_sparse *Alin_s, *M_s; /* own the pattern (colptr/rowind point into Alin_s) */
-  csub_real *Alin, *M;  /* their values */
-  csub_sparse *Alin_nz; /* A_lin's nonzeros only, for products: the mixed pattern holds the
+  csub_real *Alin, *M;       /* their values */
+  csub_sparse *Alin_nz;      /* A_lin's nonzeros only, for products: the mixed pattern holds the
                            membrane uu and stress-stress blocks A_lin leaves empty */
-  csub_real *p;         /* n load vector */
+  csub_real *p;              /* n load vector */
   /* workspaces (sized at finalize) */
   csub_real *wX, *wz, *wA, *wf, *wT, *wtmp, *work;
   /* csub_fe_set_threads: the second half of the element loop on a worker, with its own

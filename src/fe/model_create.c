@@ -12,8 +12,7 @@ int csub_fe_model_create_arrays(csub_context *ctx, csub_index n_nodes, const csu
   if (!kind) return CSUB_ERROR(ctx, CSUB_EINVAL, "fe: NULL element kind");
   const csub_element_kind *k = csub_element_kind_find(kind);
   if (!k) return CSUB_ERROR(ctx, CSUB_ENOTFOUND, "fe: unknown element kind '%s'", kind);
-  return csub_fe_model_create_kind(ctx, n_nodes, X, n_elem, nodes_per_elem, conn, k, section,
-                                   out);
+  return csub_fe_model_create_kind(ctx, n_nodes, X, n_elem, nodes_per_elem, conn, k, section, out);
 }
 
 int csub_fe_model_create(csub_context *ctx, const csub_mesh *mesh, const char *kind,
@@ -22,7 +21,6 @@ int csub_fe_model_create(csub_context *ctx, const csub_mesh *mesh, const char *k
   if (out) *out = NULL;
   if (!mesh) return CSUB_ERROR(ctx, CSUB_EINVAL, "fe: NULL mesh");
   return csub_fe_model_create_arrays(ctx, csub_mesh_n_nodes(mesh), csub_mesh_coordinates(mesh),
-                                     csub_mesh_n_elements(mesh),
-                                     csub_mesh_nodes_per_element(mesh),
+                                     csub_mesh_n_elements(mesh), csub_mesh_nodes_per_element(mesh),
                                      csub_mesh_connectivity(mesh), kind, section, out);
 }

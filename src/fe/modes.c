@@ -34,7 +34,8 @@ int csub_fe_modes(csub_fe_model *m, int n_modes, csub_real shift_hz, csub_real *
   if (!w2) return CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: modes workspace");
   csub_sparse K = pattern_view(m, m->Alin), M = pattern_view(m, m->M);
   csub_eigen_stats st;
-  int rc = csub_eigen_shift_invert_on(m->ctx, m->factorization, &K, &M, sigma, n_modes, NULL, w2, shapes, &st);
+  int rc = csub_eigen_shift_invert_on(m->ctx, m->factorization, &K, &M, sigma, n_modes, NULL, w2,
+                                      shapes, &st);
   if (rc == CSUB_OK) {
     for (int i = 0; i < n_modes; i++)
       freq_hz[i] = (w2[i] < 0 ? -1 : 1) * sqrt(fabs(w2[i])) / (2 * M_PI);
@@ -55,8 +56,8 @@ int csub_fe_buckle(csub_fe_model *m, int n_req, csub_real *factors, csub_real *s
   if (!m->finalized) return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: model not finalized");
   const int n = (int)m->n;
   if (n_req < 1 || n_req + 4 >= n)
-    return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: %d buckling modes requested of %d unknowns",
-                      n_req, n);
+    return CSUB_ERROR(m->ctx, CSUB_EINVAL, "fe: %d buckling modes requested of %d unknowns", n_req,
+                      n);
   int rc = CSUB_OK;
   fe_lu *lu = NULL;
   csub_real *A1 = malloc(((size_t)m->nnz + 1) * sizeof *A1);

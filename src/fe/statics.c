@@ -32,8 +32,8 @@ int csub_fe_solve_linear(csub_fe_model *m, csub_real lambda, csub_real *z)
 typedef struct fe_kin {
   csub_fe_model *m;
   csub_real lambda;
-  int last_rc;       /* our status of the last callback failure */
-  char msg[512];     /* KINSOL's last message */
+  int last_rc;   /* our status of the last callback failure */
+  char msg[512]; /* KINSOL's last message */
 } fe_kin;
 
 /* SUNDIALS contract: 0 ok, > 0 recoverable (KINSOL backtracks), < 0 fatal. */
@@ -55,10 +55,11 @@ static int kin_residual(N_Vector u, N_Vector F, void *data)
   return 0;
 }
 
-static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vector t1,
-                        N_Vector t2)
+static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vector t1, N_Vector t2)
 {
-  (void)fu; (void)t1; (void)t2;
+  (void)fu;
+  (void)t1;
+  (void)t2;
   fe_kin *k = data;
   /* KINSOL zeroes the whole matrix (SUNMatZero clears the index arrays as well), so
    * the pattern is copied back each time before the values */
@@ -136,11 +137,11 @@ int csub_fe_solve_static(csub_fe_model *m, csub_real lambda, const csub_fe_stati
   LS = SUNLinSol_KLU(u, J, sun);
   kin = KINCreate(sun);
   if (!LS || !kin) goto nomem;
-  if (KINInit(kin, kin_residual, u) || KINSetUserData(kin, &k) ||
-      KINSetLinearSolver(kin, LS, J) || KINSetJacFn(kin, kin_jacobian) ||
-      KINSetErrHandlerFn(kin, kin_error, &k) || KINSetMaxSetupCalls(kin, 1) ||
-      KINSetNumMaxIters(kin, opt.max_iters) || KINSetFuncNormTol(kin, opt.ftol) ||
-      KINSetScaledStepTol(kin, 1e-14) || KINSetMaxNewtonStep(kin, 1e30)) {
+  if (KINInit(kin, kin_residual, u) || KINSetUserData(kin, &k) || KINSetLinearSolver(kin, LS, J) ||
+      KINSetJacFn(kin, kin_jacobian) || KINSetErrHandlerFn(kin, kin_error, &k) ||
+      KINSetMaxSetupCalls(kin, 1) || KINSetNumMaxIters(kin, opt.max_iters) ||
+      KINSetFuncNormTol(kin, opt.ftol) || KINSetScaledStepTol(kin, 1e-14) ||
+      KINSetMaxNewtonStep(kin, 1e30)) {
     rc = CSUB_ERROR(m->ctx, CSUB_ESOLVER, "fe: KINSOL set-up failed: %s", k.msg);
     goto done;
   }
@@ -173,8 +174,8 @@ int csub_fe_solve_static(csub_fe_model *m, csub_real lambda, const csub_fe_stati
       st.steps = step;
       st.lambda = lam;
       halvings = 0;
-      csub_log(m->ctx, 2, "fe_static: step = %d, lambda = %.6g, iters = %ld, fnorm = %.3e",
-               step, lam, it, fnorm);
+      csub_log(m->ctx, 2, "fe_static: step = %d, lambda = %.6g, iters = %ld, fnorm = %.3e", step,
+               lam, it, fnorm);
       if (fabs(dl) < fabs(dl0)) dl *= 2; /* grow back after a successful cut */
       continue;
     }
@@ -194,8 +195,7 @@ int csub_fe_solve_static(csub_fe_model *m, csub_real lambda, const csub_fe_stati
   }
   goto done;
 nomem:
-  rc = CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: KINSOL workspace for %lld unknowns",
-                  (long long)m->n);
+  rc = CSUB_ERROR(m->ctx, CSUB_ENOMEM, "fe: KINSOL workspace for %lld unknowns", (long long)m->n);
 done:
   if (u) memcpy(z, N_VGetArrayPointer(u), (size_t)m->n * sizeof *z);
   if (stats) *stats = st;

@@ -12,14 +12,13 @@ int csub_model_location_format(const csub_model_location *loc, char *buf, size_t
   return snprintf(buf, size, "%s:%d:%d", loc->file, loc->line, loc->col);
 }
 
-static int vreport(csub_context *ctx, int status, const csub_model_location *loc,
-                   const char *field, const char *fmt, va_list ap)
+static int vreport(csub_context *ctx, int status, const csub_model_location *loc, const char *field,
+                   const char *fmt, va_list ap)
 {
   char where[1200], msg[900];
   csub_model_location_format(loc, where, sizeof where);
   vsnprintf(msg, sizeof msg, fmt, ap);
-  if (field && field[0])
-    return CSUB_ERROR(ctx, status, "%s: %s: %s", where, field, msg);
+  if (field && field[0]) return CSUB_ERROR(ctx, status, "%s: %s: %s", where, field, msg);
   return CSUB_ERROR(ctx, status, "%s: %s", where, msg);
 }
 
@@ -33,8 +32,8 @@ int csub_model_report(csub_context *ctx, int status, const csub_model_location *
   return st;
 }
 
-int io_fail(csub_context *ctx, const csub_model_location *loc, const char *field,
-            const char *fmt, ...)
+int io_fail(csub_context *ctx, const csub_model_location *loc, const char *field, const char *fmt,
+            ...)
 {
   va_list ap;
   va_start(ap, fmt);

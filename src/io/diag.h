@@ -7,8 +7,8 @@
 #include "corosub/model.h"
 
 /* Record "file:line:col: field: message" as CSUB_EINPUT; returns CSUB_EINPUT. */
-int io_fail(csub_context *ctx, const csub_model_location *loc, const char *field,
-            const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+int io_fail(csub_context *ctx, const csub_model_location *loc, const char *field, const char *fmt,
+            ...) __attribute__((format(printf, 4, 5)));
 
 /* Levenshtein distance between a and b (bytes; capped at 64 characters). */
 int io_edit_distance(const char *a, const char *b);

@@ -126,7 +126,8 @@ static double parse_primary(eparser *p)
 {
   int c = peek(p);
   size_t at = p->pos;
-  if (c == 0) return efail(p, at, "unexpected end of expression (expected a number, name or '(')%s", "");
+  if (c == 0)
+    return efail(p, at, "unexpected end of expression (expected a number, name or '(')%s", "");
   if (c == '(') {
     p->pos++;
     if (++p->depth > 64) return efail(p, at, "expression nested too deeply%s", "");
@@ -154,7 +155,9 @@ static double parse_primary(eparser *p)
     if (r == EXPR_NOT_NUMBER)
       return efail(p, at, "parameter '%s' is a string (expected a number)", nbuf);
     if (r == EXPR_DEFINED_LATER)
-      return efail(p, at, "parameter '%s' is defined later (parameters may only refer to earlier ones)", nbuf);
+      return efail(p, at,
+                   "parameter '%s' is defined later (parameters may only refer to earlier ones)",
+                   nbuf);
     return efail(p, at, "undefined parameter '%s'", nbuf);
   }
   char ch[2] = {(char)c, 0};

@@ -37,11 +37,11 @@ static int load_tree(csub_context *ctx, yfiles *files, const char *path,
     char msg[900];
     size_t used = 0;
     for (int k = i; k < chain->depth; k++)
-      used += (size_t)snprintf(msg + used, sizeof msg - used > 0 ? sizeof msg - used : 0,
-                               "%s -> ", chain->shown[k]);
+      used += (size_t)snprintf(msg + used, sizeof msg - used > 0 ? sizeof msg - used : 0, "%s -> ",
+                               chain->shown[k]);
     free(real);
-    return io_fail(ctx, from, from_field, "include cycle: %s%s (expected no file to include itself)",
-                   msg, path);
+    return io_fail(ctx, from, from_field,
+                   "include cycle: %s%s (expected no file to include itself)", msg, path);
   }
   if (chain->depth == MAX_INCLUDE_DEPTH) {
     free(real);
@@ -170,9 +170,8 @@ int csub_model_load(csub_context *ctx, const char *path, int n_overrides,
                     const char *const *overrides, csub_model **out)
 {
   static const char *const top_keys[] = {
-      "name",   "description", "parameters", "materials",    "substructures", "nodes",
-      "joints", "motions",     "point_masses", "loads",      "gravity",       "damping",
-      "solver", "outputs"};
+      "name",    "description",  "parameters", "materials", "substructures", "nodes",  "joints",
+      "motions", "point_masses", "loads",      "gravity",   "damping",       "solver", "outputs"};
   if (out == NULL) return CSUB_EINVAL;
   *out = NULL;
   if (path == NULL || n_overrides < 0 || (n_overrides > 0 && overrides == NULL))

@@ -9,8 +9,8 @@
  * given at knots (t[i], a[i]); held constant after the last knot, zero before
  * the first, with psi = psi' = 0 at t[0].
  */
-static void integrate_pwl(const csub_real *t, const csub_real *a, int n, csub_real s,
-                          csub_real x, csub_real *psi, csub_real *rate, csub_real *acc)
+static void integrate_pwl(const csub_real *t, const csub_real *a, int n, csub_real s, csub_real x,
+                          csub_real *psi, csub_real *rate, csub_real *acc)
 {
   csub_real p = 0, w = 0;
   if (x < t[0]) {

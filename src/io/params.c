@@ -13,7 +13,7 @@
 
 typedef struct plookup {
   const csub_model *m;
-  int visible;      /* parameters [0, visible) may be referred to */
+  int visible;       /* parameters [0, visible) may be referred to */
   const ynode *pmap; /* the parameters map, for "defined later" */
 } plookup;
 
@@ -141,8 +141,9 @@ static int resolve_scalar(csub_context *ctx, ynode *n, const char *field, plooku
       free(buf);
       csub_model_location loc = n->loc;
       loc.col += (int)i;
-      return io_fail(ctx, &loc, field,
-                     "'$' inside a text (expected ${expression} there; $name only as the whole value)");
+      return io_fail(
+          ctx, &loc, field,
+          "'$' inside a text (expected ${expression} there; $name only as the whole value)");
     }
     if (t[i] == '$' && t[i + 1] == '{') {
       const char *close = strchr(t + i, '}');
@@ -191,8 +192,7 @@ static int resolve_scalar(csub_context *ctx, ynode *n, const char *field, plooku
   return set_text(n, buf);
 }
 
-static int substitute(csub_context *ctx, ynode *n, char *path, size_t plen, size_t pcap,
-                      plookup *L)
+static int substitute(csub_context *ctx, ynode *n, char *path, size_t plen, size_t pcap, plookup *L)
 {
   if (n->kind == Y_SCALAR) return resolve_scalar(ctx, n, path, L);
   for (size_t i = 0; i < n->n; i++) {
@@ -235,8 +235,8 @@ static ynode *override_value(const char *value, const csub_model_location *loc)
  * parameters are substituted, so the value may be `${expr}`. Missing mappings on the way
  * are created; the schema then checks the key and its value like any other, reported at
  * --set:N. */
-static int apply_key_override(csub_context *ctx, ynode *root, const char *name,
-                              const char *value, const csub_model_location *loc)
+static int apply_key_override(csub_context *ctx, ynode *root, const char *name, const char *value,
+                              const csub_model_location *loc)
 {
   ynode *m = root;
   char key[CSUB_MODEL_NAME_MAX];
@@ -246,7 +246,8 @@ static int apply_key_override(csub_context *ctx, ynode *root, const char *name,
     const char *dot = strchr(p, '.');
     size_t len = dot ? (size_t)(dot - p) : strlen(p);
     if (len == 0 || len >= sizeof key)
-      return io_fail(ctx, loc, name, "malformed key path in --set (expected NAME=VALUE for a "
+      return io_fail(ctx, loc, name,
+                     "malformed key path in --set (expected NAME=VALUE for a "
                      "parameter or SECTION.KEY=VALUE for a model-file key, e.g. "
                      "solver.rtol=1e-8)");
     memcpy(key, p, len);
@@ -259,7 +260,8 @@ static int apply_key_override(csub_context *ctx, ynode *root, const char *name,
       if (e) {
         if (e->val->kind != Y_SCALAR) {
           ynode_free(v);
-          return io_fail(ctx, loc, name, "--set gives a value to a key that holds %s in the "
+          return io_fail(ctx, loc, name,
+                         "--set gives a value to a key that holds %s in the "
                          "model file (expected a key with a single value)",
                          ynode_kind_name(e->val));
         }
@@ -276,9 +278,10 @@ static int apply_key_override(csub_context *ctx, ynode *root, const char *name,
       return CSUB_OK;
     }
     if (e && e->val->kind != Y_MAP)
-      return io_fail(ctx, loc, name, "'%s' is %s in the model file, not a mapping (expected "
-                     "SECTION.KEY=VALUE through mappings, e.g. solver.rtol=1e-8)", key,
-                     ynode_kind_name(e->val));
+      return io_fail(ctx, loc, name,
+                     "'%s' is %s in the model file, not a mapping (expected "
+                     "SECTION.KEY=VALUE through mappings, e.g. solver.rtol=1e-8)",
+                     key, ynode_kind_name(e->val));
     if (e == NULL) {
       ynode *sub = ynode_new(Y_MAP, loc);
       if (sub == NULL || ynode_append(m, key, loc, sub) != CSUB_OK) {
@@ -292,8 +295,8 @@ static int apply_key_override(csub_context *ctx, ynode *root, const char *name,
   }
 }
 
-static int apply_override(csub_context *ctx, ynode *root, ynode *pmap, int index,
-                          const char *text, yfiles *files)
+static int apply_override(csub_context *ctx, ynode *root, ynode *pmap, int index, const char *text,
+                          yfiles *files)
 {
   const char *file = yfiles_add(files, "--set");
   if (file == NULL) return CSUB_ENOMEM;
@@ -316,9 +319,10 @@ static int apply_override(csub_context *ctx, ynode *root, ynode *pmap, int index
     for (size_t i = 0; pmap && i < pmap->n && nc < 256; i++) cand[nc++] = pmap->e[i].key;
     char sugg[128];
     io_suggestion(sugg, sizeof sugg, name, cand, nc);
-    return io_fail(ctx, &loc, "parameters", "unknown parameter '%s' in --set%s (a key of "
-                   "the model file is set as SECTION.KEY=VALUE, e.g. solver.rtol=1e-8)", name,
-                   sugg);
+    return io_fail(ctx, &loc, "parameters",
+                   "unknown parameter '%s' in --set%s (a key of "
+                   "the model file is set as SECTION.KEY=VALUE, e.g. solver.rtol=1e-8)",
+                   name, sugg);
   }
   csub_model_location vloc = loc;
   vloc.col = (int)nlen + 2;
@@ -330,8 +334,8 @@ static int apply_override(csub_context *ctx, ynode *root, ynode *pmap, int index
   return CSUB_OK;
 }
 
-int params_apply(csub_context *ctx, ynode *root, int n_over, const char *const *over,
-                 yfiles *files, csub_model *m)
+int params_apply(csub_context *ctx, ynode *root, int n_over, const char *const *over, yfiles *files,
+                 csub_model *m)
 {
   yentry *pe = ymap_entry(root, "parameters");
   ynode *pmap = pe ? pe->val : NULL;
@@ -354,7 +358,8 @@ int params_apply(csub_context *ctx, ynode *root, int n_over, const char *const *
     if (!valid_name(e->key, strlen(e->key)) || strlen(e->key) >= CSUB_MODEL_NAME_MAX)
       return io_fail(ctx, &e->key_loc, field,
                      "invalid parameter name '%s' (expected letters, digits and '_', "
-                     "not starting with a digit, at most 63 characters)", e->key);
+                     "not starting with a digit, at most 63 characters)",
+                     e->key);
     for (size_t k = 0; k < sizeof reserved / sizeof reserved[0]; k++)
       if (strcmp(e->key, reserved[k]) == 0)
         return io_fail(ctx, &e->key_loc, field,

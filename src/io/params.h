@@ -10,6 +10,6 @@
  * and embedded `${expr}` in every other scalar of the tree and infer numbers.
  * Returns CSUB_OK, CSUB_EINPUT (recorded in ctx) or CSUB_ENOMEM.
  */
-int params_apply(csub_context *ctx, ynode *root, int n_over, const char *const *over,
-                 yfiles *files, csub_model *m);
+int params_apply(csub_context *ctx, ynode *root, int n_over, const char *const *over, yfiles *files,
+                 csub_model *m);
 #endif

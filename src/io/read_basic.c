@@ -41,9 +41,9 @@ int read_materials(mreader *r, const ynode *root)
     if ((st = sch_require(r, v, path, "young", mat->young > 0,
                           "must be > 0, got %g (expected Young's modulus in Pa)", mat->young)))
       return st;
-    if ((st = sch_require(r, v, path, "poisson", mat->poisson > -1 && mat->poisson < 0.5,
-                          "must lie in (-1, 0.5), got %g (expected Poisson's ratio)",
-                          mat->poisson)))
+    if ((st =
+             sch_require(r, v, path, "poisson", mat->poisson > -1 && mat->poisson < 0.5,
+                         "must lie in (-1, 0.5), got %g (expected Poisson's ratio)", mat->poisson)))
       return st;
     if ((st = sch_require(r, v, path, "density", mat->density >= 0,
                           "must be >= 0, got %g (expected a density in kg/m^3)", mat->density)))
@@ -95,8 +95,8 @@ int read_point_masses(mreader *r, const ynode *root)
     const ynode *v = e->val;
     if ((st = sch_keys(r, v, path, keys, SCH_N(keys)))) return st;
     if ((st = sch_str(r, v, path, "node", 1, NULL, pm->node, sizeof pm->node))) return st;
-    if ((st = sch_ref(r, v, path, "node", "node", m->nodes, m->n_nodes, sizeof *m->nodes,
-                      pm->node, &pm->node_index)))
+    if ((st = sch_ref(r, v, path, "node", "node", m->nodes, m->n_nodes, sizeof *m->nodes, pm->node,
+                      &pm->node_index)))
       return st;
     if ((st = sch_real(r, v, path, "mass", 1, 0, &pm->mass))) return st;
     if ((st = sch_require(r, v, path, "mass", pm->mass >= 0,

@@ -11,13 +11,12 @@ static const ynode empty_map = {.kind = Y_MAP};
 
 int read_solver(mreader *r, const ynode *root)
 {
-  static const char *const keys[] = {"t_end",     "rtol",    "atol",    "atol_velocity",
-                                     "max_step",  "initial_step", "max_steps", "path", "eigen",
-                                     "damping",   "quasi_static_above_hz", "threads",
-                                     "factorization"};
+  static const char *const keys[] = {
+      "t_end", "rtol",  "atol",    "atol_velocity",         "max_step", "initial_step", "max_steps",
+      "path",  "eigen", "damping", "quasi_static_above_hz", "threads",  "factorization"};
   static const char *const dkeys[] = {"alpha", "beta"};
-  static const char *const pkeys[] = {"load_case",   "max_load", "max_deflection", "arc_initial",
-                                      "arc_min",     "arc_max",  "max_points"};
+  static const char *const pkeys[] = {"load_case", "max_load", "max_deflection", "arc_initial",
+                                      "arc_min",   "arc_max",  "max_points"};
   static const char *const ekeys[] = {"n_modes", "shift"};
   csub_model_solver *s = &r->m->solver;
   const ynode *v = ymap_get(root, "solver");
@@ -27,14 +26,16 @@ int read_solver(mreader *r, const ynode *root)
   const char *P = "solver";
   long n;
   if ((st = sch_real(r, v, P, "t_end", 0, 1.0, &s->t_end))) return st;
-  if ((st = sch_require(r, v, P, "t_end", s->t_end > 0, "must be > 0, got %g (expected an end time in s)", s->t_end)))
+  if ((st = sch_require(r, v, P, "t_end", s->t_end > 0,
+                        "must be > 0, got %g (expected an end time in s)", s->t_end)))
     return st;
   if ((st = sch_real(r, v, P, "rtol", 0, 1e-6, &s->rtol))) return st;
   if ((st = sch_require(r, v, P, "rtol", s->rtol > 0 && s->rtol < 1,
                         "must lie in (0, 1), got %g (expected a relative tolerance)", s->rtol)))
     return st;
   if ((st = sch_real(r, v, P, "atol", 0, 1e-8, &s->atol))) return st;
-  if ((st = sch_require(r, v, P, "atol", s->atol > 0, "must be > 0, got %g (expected an absolute tolerance)", s->atol)))
+  if ((st = sch_require(r, v, P, "atol", s->atol > 0,
+                        "must be > 0, got %g (expected an absolute tolerance)", s->atol)))
     return st;
   if ((st = sch_real(r, v, P, "atol_velocity", 0, 0, &s->atol_velocity))) return st;
   if ((st = sch_require(r, v, P, "atol_velocity", s->atol_velocity >= 0,
@@ -42,7 +43,8 @@ int read_solver(mreader *r, const ynode *root)
                         s->atol_velocity)))
     return st;
   if ((st = sch_real(r, v, P, "max_step", 0, 0, &s->max_step))) return st;
-  if ((st = sch_require(r, v, P, "max_step", s->max_step >= 0, "must be >= 0 (0 = unlimited), got %g", s->max_step)))
+  if ((st = sch_require(r, v, P, "max_step", s->max_step >= 0,
+                        "must be >= 0 (0 = unlimited), got %g", s->max_step)))
     return st;
   if ((st = sch_real(r, v, P, "initial_step", 0, 0, &s->initial_step))) return st;
   if ((st = sch_require(r, v, P, "initial_step", s->initial_step >= 0,
@@ -75,11 +77,12 @@ int read_solver(mreader *r, const ynode *root)
                       sizeof *m->load_cases, s->path.load_case, &s->path.load_case_index)))
       return st;
   } else {
-    s->path.load_case_index = sch_find(m->load_cases, m->n_load_cases, sizeof *m->load_cases,
-                                       s->path.load_case);
+    s->path.load_case_index =
+        sch_find(m->load_cases, m->n_load_cases, sizeof *m->load_cases, s->path.load_case);
   }
   if ((st = sch_real(r, p, P, "max_load", 0, 0, &s->path.max_load))) return st;
-  if ((st = sch_require(r, p, P, "max_load", s->path.max_load >= 0, "must be >= 0 (0 = none), got %g", s->path.max_load)))
+  if ((st = sch_require(r, p, P, "max_load", s->path.max_load >= 0,
+                        "must be >= 0 (0 = none), got %g", s->path.max_load)))
     return st;
   if ((st = sch_real(r, p, P, "max_deflection", 0, 0, &s->path.max_deflection))) return st;
   if ((st = sch_require(r, p, P, "max_deflection", s->path.max_deflection >= 0,
@@ -88,15 +91,19 @@ int read_solver(mreader *r, const ynode *root)
   if ((st = sch_real(r, p, P, "arc_initial", 0, 1e-2, &s->path.arc_initial))) return st;
   if ((st = sch_real(r, p, P, "arc_min", 0, 1e-6, &s->path.arc_min))) return st;
   if ((st = sch_real(r, p, P, "arc_max", 0, 1e-1, &s->path.arc_max))) return st;
-  if ((st = sch_require(r, p, P, "arc_min", s->path.arc_min > 0, "must be > 0, got %g", s->path.arc_min)))
+  if ((st = sch_require(r, p, P, "arc_min", s->path.arc_min > 0, "must be > 0, got %g",
+                        s->path.arc_min)))
     return st;
   if ((st = sch_require(r, p, P, "arc_initial",
-                        s->path.arc_min <= s->path.arc_initial && s->path.arc_initial <= s->path.arc_max,
+                        s->path.arc_min <= s->path.arc_initial &&
+                            s->path.arc_initial <= s->path.arc_max,
                         "must lie in [arc_min, arc_max] = [%g, %g], got %g", s->path.arc_min,
                         s->path.arc_max, s->path.arc_initial)))
     return st;
   if ((st = sch_int(r, p, P, "max_points", 0, 200, &n))) return st;
-  if ((st = sch_require(r, p, P, "max_points", n >= 1 && n < 100000000, "must be >= 1, got %ld", n))) return st;
+  if ((st =
+           sch_require(r, p, P, "max_points", n >= 1 && n < 100000000, "must be >= 1, got %ld", n)))
+    return st;
   s->path.max_points = (int)n;
 
   const ynode *e = ymap_get(v, "eigen");
@@ -104,7 +111,8 @@ int read_solver(mreader *r, const ynode *root)
   P = "solver.eigen";
   if ((st = sch_keys(r, e, P, ekeys, SCH_N(ekeys)))) return st;
   if ((st = sch_int(r, e, P, "n_modes", 0, 20, &n))) return st;
-  if ((st = sch_require(r, e, P, "n_modes", n >= 1 && n <= 100000, "must be >= 1, got %ld", n))) return st;
+  if ((st = sch_require(r, e, P, "n_modes", n >= 1 && n <= 100000, "must be >= 1, got %ld", n)))
+    return st;
   s->eigen.n_modes = (int)n;
   if ((st = sch_real(r, e, P, "shift", 0, 0, &s->eigen.shift))) return st;
 
@@ -128,8 +136,7 @@ int read_solver(mreader *r, const ynode *root)
 
 int read_outputs(mreader *r, const ynode *root)
 {
-  static const char *const keys[] = {"directory", "history_interval", "vtu_interval",
-                                     "quantities"};
+  static const char *const keys[] = {"directory", "history_interval", "vtu_interval", "quantities"};
   static const char *const kinds[] = {"displacement", "relative_displacement", "rotation",
                                       "joint_reaction", "energy"};
   static const char *const comps[] = {"x", "y", "z", "all"};

@@ -8,8 +8,8 @@
 #include "io/diag.h"
 #include "io/reader.h"
 
-static const char *const generators[] = {"tube", "plate", "strip", "panel",
-                                         "hemisphere", "line", "gmsh"};
+static const char *const generators[] = {"tube",       "plate", "strip", "panel",
+                                         "hemisphere", "line",  "gmsh"};
 
 /* Node sets every built-in generator is known to create (NULL: not checked here). */
 static int known_sets(const csub_mesh_spec *s, const char **sets)
@@ -38,7 +38,7 @@ static int known_sets(const csub_mesh_spec *s, const char **sets)
 }
 
 int read_check_set(mreader *r, const ynode *map, const char *path, const char *key,
-                     const csub_model_substructure *s)
+                   const csub_model_substructure *s)
 {
   const char *sets[8];
   int n = known_sets(&s->mesh, sets);
@@ -59,8 +59,8 @@ int read_check_set(mreader *r, const ynode *map, const char *path, const char *k
 static int positive(mreader *r, const ynode *v, const char *path, const char *key, double x,
                     const char *what)
 {
-  return sch_require(r, v, path, key, x > 0 && isfinite(x), "must be > 0, got %g (expected %s)",
-                     x, what);
+  return sch_require(r, v, path, key, x > 0 && isfinite(x), "must be > 0, got %g (expected %s)", x,
+                     what);
 }
 
 static int count(mreader *r, const ynode *v, const char *path, const char *key, int *out)
@@ -76,11 +76,11 @@ static int count(mreader *r, const ynode *v, const char *path, const char *key, 
 
 static int read_mesh(mreader *r, const ynode *v, const char *path, csub_mesh_spec *s)
 {
-  static const char *const k_tube[] = {"generator", "radius", "length", "n_circ",
-                                       "n_axial", "grading", "symmetry"};
+  static const char *const k_tube[] = {"generator", "radius",  "length",  "n_circ",
+                                       "n_axial",   "grading", "symmetry"};
   static const char *const k_plate[] = {"generator", "length", "width", "n1", "n2"};
-  static const char *const k_panel[] = {"generator", "radius", "length", "angle", "n_circ",
-                                        "n_axial"};
+  static const char *const k_panel[] = {"generator", "radius", "length",
+                                        "angle",     "n_circ", "n_axial"};
   static const char *const k_hemi[] = {"generator", "radius", "hole_angle", "n1", "n2"};
   static const char *const k_line[] = {"generator", "length", "n_axial"};
   static const char *const k_gmsh[] = {"generator", "file"};
@@ -157,8 +157,8 @@ static int read_mesh(mreader *r, const ynode *v, const char *path, csub_mesh_spe
     if (sch_resolve_path(f->loc.file, rel, s->path, sizeof s->path))
       return io_fail(r->ctx, &f->loc, field, "path too long");
     if (read_hash_file(r, s->path) != CSUB_OK)
-      return io_fail(r->ctx, &f->loc, field, "cannot read the mesh file '%s' (expected a Gmsh .msh file)",
-                     s->path);
+      return io_fail(r->ctx, &f->loc, field,
+                     "cannot read the mesh file '%s' (expected a Gmsh .msh file)", s->path);
     return CSUB_OK;
   }
   }
@@ -189,9 +189,12 @@ static int read_placement(mreader *r, const ynode *v, const char *path, csub_mes
   if ((st = sch_unit(r, rot, p, "axis", a))) return st;
   if ((st = sch_real(r, rot, p, "angle", 1, 0, &phi))) return st;
   const double c = cos(phi), sn = sin(phi), k = 1 - c;
-  R[0] = c + k * a[0] * a[0], R[1] = k * a[0] * a[1] - sn * a[2], R[2] = k * a[0] * a[2] + sn * a[1];
-  R[3] = k * a[1] * a[0] + sn * a[2], R[4] = c + k * a[1] * a[1], R[5] = k * a[1] * a[2] - sn * a[0];
-  R[6] = k * a[2] * a[0] - sn * a[1], R[7] = k * a[2] * a[1] + sn * a[0], R[8] = c + k * a[2] * a[2];
+  R[0] = c + k * a[0] * a[0], R[1] = k * a[0] * a[1] - sn * a[2],
+  R[2] = k * a[0] * a[2] + sn * a[1];
+  R[3] = k * a[1] * a[0] + sn * a[2], R[4] = c + k * a[1] * a[1],
+  R[5] = k * a[1] * a[2] - sn * a[0];
+  R[6] = k * a[2] * a[0] - sn * a[1], R[7] = k * a[2] * a[1] + sn * a[0],
+  R[8] = c + k * a[2] * a[2];
   return CSUB_OK;
 }
 
@@ -220,18 +223,22 @@ static int check_placement_symmetry(mreader *r, const ynode *v, const char *path
 
 static int read_section(mreader *r, const ynode *v, const char *path, csub_model_beam_section *b)
 {
-  static const char *const keys[] = {"area", "iy", "iz", "torsion_j", "shear_area_y",
-                                     "shear_area_z", "orientation"};
+  static const char *const keys[] = {"area",         "iy",           "iz",         "torsion_j",
+                                     "shear_area_y", "shear_area_z", "orientation"};
   static const double ey[3] = {0, 1, 0};
   int st;
   if ((st = sch_keys(r, v, path, keys, SCH_N(keys)))) return st;
-  struct { const char *key; double *dst; int req; const char *what; } f[] = {
-      {"area", &b->area, 1, "an area in m^2"},
-      {"iy", &b->iy, 1, "a second moment of area in m^4"},
-      {"iz", &b->iz, 1, "a second moment of area in m^4"},
-      {"torsion_j", &b->torsion_j, 1, "a torsion constant in m^4"},
-      {"shear_area_y", &b->shear_area_y, 0, "a shear area in m^2"},
-      {"shear_area_z", &b->shear_area_z, 0, "a shear area in m^2"}};
+  struct {
+    const char *key;
+    double *dst;
+    int req;
+    const char *what;
+  } f[] = {{"area", &b->area, 1, "an area in m^2"},
+           {"iy", &b->iy, 1, "a second moment of area in m^4"},
+           {"iz", &b->iz, 1, "a second moment of area in m^4"},
+           {"torsion_j", &b->torsion_j, 1, "a torsion constant in m^4"},
+           {"shear_area_y", &b->shear_area_y, 0, "a shear area in m^2"},
+           {"shear_area_z", &b->shear_area_z, 0, "a shear area in m^2"}};
   for (int i = 0; i < SCH_N(f); i++) {
     double def = i >= 4 ? b->area : 0;
     if ((st = sch_real(r, v, path, f[i].key, f[i].req, def, f[i].dst))) return st;
@@ -303,7 +310,8 @@ static int read_bcs(mreader *r, const ynode *v, const char *path, csub_model_sub
       if (bit == 0) {
         char sugg[128] = "";
         if (x->kind == Y_SCALAR) io_suggestion(sugg, sizeof sugg, x->text, dofs, 6);
-        return io_fail(r->ctx, &x->loc, f, "unknown degree of freedom '%s'%s (expected ux, uy, uz, rx, ry, rz)",
+        return io_fail(r->ctx, &x->loc, f,
+                       "unknown degree of freedom '%s'%s (expected ux, uy, uz, rx, ry, rz)",
                        x->kind == Y_SCALAR ? x->text : "?", sugg);
       }
       bc->dofs |= bit;
@@ -312,8 +320,7 @@ static int read_bcs(mreader *r, const ynode *v, const char *path, csub_model_sub
   return CSUB_OK;
 }
 
-static int read_interfaces(mreader *r, const ynode *v, const char *path,
-                           csub_model_substructure *s)
+static int read_interfaces(mreader *r, const ynode *v, const char *path, csub_model_substructure *s)
 {
   static const char *const keys[] = {"set", "node"};
   const csub_model *m = r->m;
@@ -343,9 +350,9 @@ static int read_interfaces(mreader *r, const ynode *v, const char *path,
 
 static int read_reduction(mreader *r, const ynode *v, const char *path, csub_model_reduction *red)
 {
-  static const char *const keys[] = {"strategy",      "natural_modes", "static_modes",
+  static const char *const keys[] = {"strategy",          "natural_modes", "static_modes",
                                      "modal_derivatives", "static_states", "stress",
-                                     "critical_modes", "stress_pairs"};
+                                     "critical_modes",    "stress_pairs"};
   static const char *const stresses[] = {"condensed", "tied", "split", "auto"};
   static const char *const pair_kinds[] = {"auto", "none", "constraint"}; /* csub_stress_pairs */
   static const char *const skeys[] = {"load_case", "d_factor"};
@@ -398,8 +405,9 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
     if (red->kind == CSUB_REDUCTION_FULL &&
         (ymap_get(v, "natural_modes") || ymap_get(v, "static_modes") ||
          ymap_get(v, "modal_derivatives") || (cm && !crit_auto && !crit_none)))
-      return sch_require(r, v, path, "strategy", 0,
-                         "mode counts given with strategy 'full' (expected model1, model2 or custom)");
+      return sch_require(
+          r, v, path, "strategy", 0,
+          "mode counts given with strategy 'full' (expected model1, model2 or custom)");
     if ((st = sch_require(r, v, path, "static_modes", stat == 0 || stat == 2 || stat == 4,
                           "expected 0, 2 (+C, -C) or 4 (+C, -C, +D, -D), got %ld", stat)))
       return st;
@@ -415,9 +423,9 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
     /* `stress_pairs`: the split stress space's pair stresses (docs/reduction.md "Never
      * softer"): auto (constraint pairs without static modes), none, constraint */
     if ((st = sch_enum(r, v, path, "stress_pairs", 0, 0, pair_kinds, 3, &pairs))) return st;
-    if ((st = sch_require(r, v, path, "stress_pairs",
-                          red->kind != CSUB_REDUCTION_FULL || pairs == 0,
-                          "stress pairs given with strategy 'full' (expected auto)")))
+    if ((st =
+             sch_require(r, v, path, "stress_pairs", red->kind != CSUB_REDUCTION_FULL || pairs == 0,
+                         "stress pairs given with strategy 'full' (expected auto)")))
       return st;
     const ynode *ss = ymap_get(v, "static_states");
     if (ss) {
@@ -427,8 +435,7 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
       if ((st = sch_str(r, ss, p, "load_case", 0, "path", red->load_case, sizeof red->load_case)))
         return st;
       if ((st = sch_real(r, ss, p, "d_factor", 0, 1.5, &red->d_factor))) return st;
-      if ((st = positive(r, ss, p, "d_factor", red->d_factor, "a deflection ratio D/C")))
-        return st;
+      if ((st = positive(r, ss, p, "d_factor", red->d_factor, "a deflection ratio D/C"))) return st;
     }
   }
   red->natural_modes = (int)nat;
@@ -442,9 +449,9 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
 
 static int read_one(mreader *r, const yentry *e, csub_model_substructure *s)
 {
-  static const char *const keys[] = {"mesh", "element", "material", "thickness", "section",
-                                     "boundary", "interfaces", "reduction", "mass",
-                                     "placement"};
+  static const char *const keys[] = {"mesh",    "element",  "material",   "thickness",
+                                     "section", "boundary", "interfaces", "reduction",
+                                     "mass",    "placement"};
   static const char *const families[] = {"shell_mixed", "beam_mixed"};
   static const char *const masses[] = {"consistent", "lumped"};
   csub_model *m = r->m;
@@ -463,13 +470,14 @@ static int read_one(mreader *r, const yentry *e, csub_model_substructure *s)
   int def = s->mesh.kind == CSUB_MESH_LINE ? CSUB_ELEMENT_BEAM_MIXED : CSUB_ELEMENT_SHELL_MIXED;
   if ((st = sch_enum(r, v, path, "element", 0, def, families, 2, &fam))) return st;
   s->element = (csub_element_family)fam;
-  if ((st = sch_require(r, v, path, "element",
-                        !(s->element == CSUB_ELEMENT_SHELL_MIXED && s->mesh.kind == CSUB_MESH_LINE) &&
-                            !(s->element == CSUB_ELEMENT_BEAM_MIXED && s->mesh.kind != CSUB_MESH_LINE &&
-                              s->mesh.kind != CSUB_MESH_GMSH),
-                        "element family '%s' does not fit the %s mesh (expected %s)",
-                        families[fam], generators[s->mesh.kind],
-                        s->mesh.kind == CSUB_MESH_LINE ? "beam_mixed" : "shell_mixed")))
+  if ((st = sch_require(
+           r, v, path, "element",
+           !(s->element == CSUB_ELEMENT_SHELL_MIXED && s->mesh.kind == CSUB_MESH_LINE) &&
+               !(s->element == CSUB_ELEMENT_BEAM_MIXED && s->mesh.kind != CSUB_MESH_LINE &&
+                 s->mesh.kind != CSUB_MESH_GMSH),
+           "element family '%s' does not fit the %s mesh (expected %s)", families[fam],
+           generators[s->mesh.kind],
+           s->mesh.kind == CSUB_MESH_LINE ? "beam_mixed" : "shell_mixed")))
     return st;
   if ((st = sch_enum(r, v, path, "mass", 0, 0, masses, 2, &s->mass_lumped))) return st;
   if ((st = sch_str(r, v, path, "material", 1, NULL, s->material, sizeof s->material))) return st;
@@ -494,7 +502,8 @@ static int read_one(mreader *r, const yentry *e, csub_model_substructure *s)
     if (s->mesh.placed) { /* given in the mesh's own axes: it turns with the placement */
       const double *R = s->mesh.place_rotation, *o = s->section.orientation;
       double w[3];
-      for (int i = 0; i < 3; i++) w[i] = R[3 * i] * o[0] + R[3 * i + 1] * o[1] + R[3 * i + 2] * o[2];
+      for (int i = 0; i < 3; i++)
+        w[i] = R[3 * i] * o[0] + R[3 * i + 1] * o[1] + R[3 * i + 2] * o[2];
       for (int i = 0; i < 3; i++) s->section.orientation[i] = w[i];
     }
   }
@@ -558,8 +567,8 @@ int read_reduction_refs(mreader *r, const ynode *root)
   const ynode *blk = ymap_get(root, "substructures");
   for (int i = 0; i < m->n_substructures; i++) {
     csub_model_reduction *red = &m->substructures[i].reduction;
-    red->load_case_index = sch_find(m->load_cases, m->n_load_cases, sizeof *m->load_cases,
-                                    red->load_case);
+    red->load_case_index =
+        sch_find(m->load_cases, m->n_load_cases, sizeof *m->load_cases, red->load_case);
     if (red->static_modes == 0 || red->load_case_index >= 0) continue;
     const ynode *v = ymap_get(ymap_get(blk, m->substructures[i].name), "reduction");
     const ynode *ss = ymap_get(v, "static_states");
@@ -570,7 +579,8 @@ int read_reduction_refs(mreader *r, const ynode *root)
     if (at->kind != Y_MAP || ymap_get(at, "load_case") == NULL)
       return io_fail(r->ctx, &at->kloc, path,
                      "static modes need the load case '%s', which is not defined "
-                     "(expected a load case under loads:)", red->load_case);
+                     "(expected a load case under loads:)",
+                     red->load_case);
     int idx;
     return sch_ref(r, at, path, "load_case", "load case", m->load_cases, m->n_load_cases,
                    sizeof *m->load_cases, red->load_case, &idx);

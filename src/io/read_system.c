@@ -92,7 +92,8 @@ static int read_table(mreader *r, const ynode *v, const char *path, csub_model_m
   if (f) {
     char field[512], rel[CSUB_MODEL_PATH_MAX], full[CSUB_MODEL_PATH_MAX];
     sch_field(field, sizeof field, path, "file");
-    if ((st = sch_require(r, v, path, "time", ymap_get(v, "time") == NULL && ymap_get(v, "value") == NULL,
+    if ((st = sch_require(r, v, path, "time",
+                          ymap_get(v, "time") == NULL && ymap_get(v, "value") == NULL,
                           "both a table file and inline values (expected one of them)")))
       return st;
     if ((st = sch_str(r, v, path, "file", 1, NULL, rel, sizeof rel))) return st;
@@ -113,7 +114,8 @@ static int read_table(mreader *r, const ynode *v, const char *path, csub_model_m
       char field[540];
       snprintf(field, sizeof field, "%s.time[%d]", path, i);
       return io_fail(r->ctx, &tl->e[i].val->loc, field,
-                     "times must increase strictly (got %g after %g)", mo->time[i], mo->time[i - 1]);
+                     "times must increase strictly (got %g after %g)", mo->time[i],
+                     mo->time[i - 1]);
     }
   return CSUB_OK;
 }

@@ -25,16 +25,16 @@ int sch_node(mreader *r, const ynode *map, const char *path, const char *key, in
              const char *expected, const ynode **out);
 int sch_real(mreader *r, const ynode *map, const char *path, const char *key, int required,
              double def, double *out);
-int sch_int(mreader *r, const ynode *map, const char *path, const char *key, int required,
-            long def, long *out);
+int sch_int(mreader *r, const ynode *map, const char *path, const char *key, int required, long def,
+            long *out);
 int sch_bool(mreader *r, const ynode *map, const char *path, const char *key, int def, int *out);
 int sch_str(mreader *r, const ynode *map, const char *path, const char *key, int required,
             const char *def, char *out, size_t cap);
 int sch_vec3(mreader *r, const ynode *map, const char *path, const char *key, int required,
              const double def[3], double out[3]);
 /* Enumerated string: *out = index into names. */
-int sch_enum(mreader *r, const ynode *map, const char *path, const char *key, int required,
-             int def, const char *const *names, int count, int *out);
+int sch_enum(mreader *r, const ynode *map, const char *path, const char *key, int required, int def,
+             const char *const *names, int count, int *out);
 /* Read a list of numbers (at least min_n). *out malloc'ed. */
 int sch_reals(mreader *r, const ynode *map, const char *path, const char *key, int min_n,
               double **out, int *n_out);

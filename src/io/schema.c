@@ -116,8 +116,8 @@ int sch_real(mreader *r, const ynode *map, const char *path, const char *key, in
   return number_of(r, v, sch_field(field, sizeof field, path, key), "a number", out);
 }
 
-int sch_int(mreader *r, const ynode *map, const char *path, const char *key, int required,
-            long def, long *out)
+int sch_int(mreader *r, const ynode *map, const char *path, const char *key, int required, long def,
+            long *out)
 {
   const ynode *v;
   char field[512];
@@ -210,8 +210,8 @@ int sch_vec3(mreader *r, const ynode *map, const char *path, const char *key, in
   return CSUB_OK;
 }
 
-int sch_enum(mreader *r, const ynode *map, const char *path, const char *key, int required,
-             int def, const char *const *names, int count, int *out)
+int sch_enum(mreader *r, const ynode *map, const char *path, const char *key, int required, int def,
+             const char *const *names, int count, int *out)
 {
   const ynode *v;
   char field[512], list[400];
@@ -254,8 +254,8 @@ int sch_reals(mreader *r, const ynode *map, const char *path, const char *key, i
       snprintf(got, sizeof got, "a list of %zu", v->n);
     else
       describe(got, sizeof got, v);
-    return io_fail(r->ctx, &v->loc, field, "expected a list of at least %d numbers, got %s",
-                   min_n, got);
+    return io_fail(r->ctx, &v->loc, field, "expected a list of at least %d numbers, got %s", min_n,
+                   got);
   }
   double *a = malloc(v->n * sizeof *a);
   if (a == NULL) return CSUB_ENOMEM;
@@ -328,8 +328,8 @@ int sch_ref(mreader *r, const ynode *map, const char *path, const char *key, con
   char sugg[128], field[512];
   io_suggestion(sugg, sizeof sugg, name, cand, nc);
   csub_model_location loc = sch_loc(map, key);
-  return io_fail(r->ctx, &loc, sch_field(field, sizeof field, path, key),
-                 "undefined %s '%s'%s", what, name, sugg);
+  return io_fail(r->ctx, &loc, sch_field(field, sizeof field, path, key), "undefined %s '%s'%s",
+                 what, name, sugg);
 }
 
 int sch_unit(mreader *r, const ynode *map, const char *path, const char *key, double v[3])

@@ -155,9 +155,12 @@ const char *ynode_kind_name(const ynode *n)
 {
   if (n == NULL) return "nothing";
   switch (n->kind) {
-  case Y_MAP: return "a mapping";
-  case Y_SEQ: return "a list";
-  default: return n->is_num ? "a number" : "a string";
+  case Y_MAP:
+    return "a mapping";
+  case Y_SEQ:
+    return "a list";
+  default:
+    return n->is_num ? "a number" : "a string";
   }
 }
 
@@ -247,8 +250,7 @@ static int yb_attach(ybuild *b, ynode *v)
   if (b->pending_key[lvl] == NULL) {
     /* v is a key */
     if (v->kind != Y_SCALAR)
-      return io_fail(b->ctx, &v->loc, yb_field(b),
-                     "complex mapping key (expected a plain name)");
+      return io_fail(b->ctx, &v->loc, yb_field(b), "complex mapping key (expected a plain name)");
     b->path[b->path_len[lvl]] = '\0';
     yb_path_push(b, v->text, 0);
     for (size_t i = 0; i < top->n; i++)
@@ -317,8 +319,7 @@ static int yb_scalar_or_alias(ybuild *b, struct fy_event *ev)
         if (v == NULL) return CSUB_ENOMEM;
         v->loc = v->kloc = loc;
       }
-    if (v == NULL)
-      return io_fail(b->ctx, &loc, yb_field(b), "unknown alias '*%.*s'", (int)len, s);
+    if (v == NULL) return io_fail(b->ctx, &loc, yb_field(b), "unknown alias '*%.*s'", (int)len, s);
   } else {
     struct fy_token *t = ev->scalar.value;
     v = ynode_new(Y_SCALAR, &loc);
@@ -399,8 +400,11 @@ static int check_utf8(csub_context *ctx, FILE *fp, const char *file)
 {
   int line = 1, col = 1, c;
   while ((c = getc(fp)) != EOF) {
-    int more = c < 0x80 ? 0 : (c & 0xe0) == 0xc0 ? 1 : (c & 0xf0) == 0xe0 ? 2
-             : (c & 0xf8) == 0xf0 ? 3 : -1;
+    int more = c < 0x80             ? 0
+               : (c & 0xe0) == 0xc0 ? 1
+               : (c & 0xf0) == 0xe0 ? 2
+               : (c & 0xf8) == 0xf0 ? 3
+                                    : -1;
     int bad = more < 0 || c == 0xc0 || c == 0xc1 || c > 0xf4;
     for (int k = 0; k < more && !bad; k++) {
       int d = getc(fp);
@@ -414,8 +418,10 @@ static int check_utf8(csub_context *ctx, FILE *fp, const char *file)
       return io_fail(ctx, &loc, NULL, "byte 0x%02x is not UTF-8 text (expected a UTF-8 text file)",
                      c);
     }
-    if (c == '\n') line++, col = 1;
-    else col++;
+    if (c == '\n')
+      line++, col = 1;
+    else
+      col++;
   }
   return CSUB_OK;
 }
@@ -467,12 +473,19 @@ int ytree_load_file(csub_context *ctx, yfiles *files, const char *path,
   while (st == CSUB_OK && (ev = fy_parser_parse(fyp)) != NULL) {
     switch (ev->type) {
     case FYET_SCALAR:
-    case FYET_ALIAS: st = yb_scalar_or_alias(&b, ev); break;
+    case FYET_ALIAS:
+      st = yb_scalar_or_alias(&b, ev);
+      break;
     case FYET_MAPPING_START:
-    case FYET_SEQUENCE_START: st = yb_open(&b, ev); break;
+    case FYET_SEQUENCE_START:
+      st = yb_open(&b, ev);
+      break;
     case FYET_MAPPING_END:
-    case FYET_SEQUENCE_END: yb_close(&b); break;
-    default: break;
+    case FYET_SEQUENCE_END:
+      yb_close(&b);
+      break;
+    default:
+      break;
     }
     fy_parser_event_free(fyp, ev);
   }

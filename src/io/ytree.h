@@ -21,10 +21,10 @@ struct ynode {
   csub_model_location kloc; /* key that introduced it (own loc for items and root) */
   /* scalars */
   char *text;
-  int quoted;  /* 1 for quoted/literal/folded scalars: never a number */
-  int is_num;  /* set by number inference and parameter substitution */
+  int quoted; /* 1 for quoted/literal/folded scalars: never a number */
+  int is_num; /* set by number inference and parameter substitution */
   double num;
-  int param;   /* 1 + index of the parameter a $name/${} value came from, 0 if none */
+  int param; /* 1 + index of the parameter a $name/${} value came from, 0 if none */
   /* maps and sequences */
   size_t n, cap;
   yentry *e;

@@ -52,15 +52,14 @@ int csub_eigen_shift_invert(csub_context *ctx, const csub_sparse *K, const csub_
                             csub_real *eigenvalues, csub_real *eigenvectors,
                             csub_eigen_stats *stats)
 {
-  return csub_eigen_shift_invert_on(ctx, CSUB_FACTOR_AUTO, K, M, sigma, nev, free_mask,
-                                    eigenvalues, eigenvectors, stats);
+  return csub_eigen_shift_invert_on(ctx, CSUB_FACTOR_AUTO, K, M, sigma, nev, free_mask, eigenvalues,
+                                    eigenvectors, stats);
 }
 
-int csub_eigen_shift_invert_on(csub_context *ctx, csub_factor_backend backend,
-                               const csub_sparse *K, const csub_sparse *M,
-                            csub_real sigma, int nev, const csub_index *free_mask,
-                            csub_real *eigenvalues, csub_real *eigenvectors,
-                            csub_eigen_stats *stats)
+int csub_eigen_shift_invert_on(csub_context *ctx, csub_factor_backend backend, const csub_sparse *K,
+                               const csub_sparse *M, csub_real sigma, int nev,
+                               const csub_index *free_mask, csub_real *eigenvalues,
+                               csub_real *eigenvectors, csub_eigen_stats *stats)
 {
   if (K == NULL || eigenvalues == NULL || nev < 1)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "eigen_shift_invert: invalid arguments (nev = %d)", nev);
@@ -73,8 +72,8 @@ int csub_eigen_shift_invert_on(csub_context *ctx, csub_factor_backend backend,
                       (long long)n64);
   const int n = (int)n64;
   if (nev >= n)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "eigen_shift_invert: nev = %d must be < free dofs %d",
-                      nev, n);
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "eigen_shift_invert: nev = %d must be < free dofs %d", nev,
+                      n);
   int ncv = 2 * nev + 1 > 20 ? 2 * nev + 1 : 20; /* ncv = min(n, max(2 nev + 1, 20)) */
   if (ncv > n) ncv = n;
   const int lworkl = ncv * (ncv + 8);
@@ -96,7 +95,8 @@ int csub_eigen_shift_invert_on(csub_context *ctx, csub_factor_backend backend,
   if (status != CSUB_OK) goto done;
   status = csub_factor_factor(fac, C);
   if (status == CSUB_ESINGULAR) {
-    CSUB_ERROR(ctx, status, "eigen_shift_invert: K - sigma M is singular for sigma = %g "
+    CSUB_ERROR(ctx, status,
+               "eigen_shift_invert: K - sigma M is singular for sigma = %g "
                "(sigma is an eigenvalue or K has an unconstrained null space): move the shift",
                sigma);
     goto done;
@@ -124,8 +124,8 @@ int csub_eigen_shift_invert_on(csub_context *ctx, csub_factor_backend backend,
   iparam[6] = 3;             /* mode 3: shift-invert */
   const double tol = 0.0;    /* machine precision */
   for (;;) {
-    dsaupd_c(&ido, bmat, n, "LM", nev, tol, resid, ncv, v, n, iparam, ipntr, workd, workl,
-             lworkl, &info);
+    dsaupd_c(&ido, bmat, n, "LM", nev, tol, resid, ncv, v, n, iparam, ipntr, workd, workl, lworkl,
+             &info);
     /* ipntr holds 1-based positions into workd */
     double *x = workd + ipntr[0] - 1, *y = workd + ipntr[1] - 1;
     if (ido == -1) { /* y = (K − σM)⁻¹ M x (also used to start in range(OP)) */

@@ -30,9 +30,8 @@ static int candidate_order(const void *pa, const void *pb)
 /* Collect the real eigenvalues ν (columns of vecs, LAPACK/ARPACK real-Schur
  * convention: a complex pair occupies two columns) as candidates λ = 1/ν,
  * keeping the `keep` of largest |ν| and dropping ν ≈ 0 (λ = ∞). */
-static int collect_candidates(int n, int m, const double *nr, const double *ni,
-                              const double *vecs, int keep, buckling_candidate *cand,
-                              int *n_complex)
+static int collect_candidates(int n, int m, const double *nr, const double *ni, const double *vecs,
+                              int keep, buckling_candidate *cand, int *n_complex)
 {
   double numax = 0.0;
   for (int j = 0; j < m; ++j) numax = fmax(numax, hypot(nr[j], ni[j]));
@@ -66,14 +65,13 @@ int csub_eigen_buckling(csub_context *ctx, const csub_sparse *A, const csub_spar
                         const csub_index *free_mask, csub_real *load_factors, csub_real *modes,
                         csub_eigen_stats *stats)
 {
-  return csub_eigen_buckling_on(ctx, CSUB_FACTOR_AUTO, A, B, nev, free_mask, load_factors,
-                                modes, stats);
+  return csub_eigen_buckling_on(ctx, CSUB_FACTOR_AUTO, A, B, nev, free_mask, load_factors, modes,
+                                stats);
 }
 
-int csub_eigen_buckling_on(csub_context *ctx, csub_factor_backend backend,
-                           const csub_sparse *A, const csub_sparse *B, int nev,
-                        const csub_index *free_mask, csub_real *load_factors, csub_real *modes,
-                        csub_eigen_stats *stats)
+int csub_eigen_buckling_on(csub_context *ctx, csub_factor_backend backend, const csub_sparse *A,
+                           const csub_sparse *B, int nev, const csub_index *free_mask,
+                           csub_real *load_factors, csub_real *modes, csub_eigen_stats *stats)
 {
   if (A == NULL || B == NULL || load_factors == NULL || nev < 1)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "eigen_buckling: invalid arguments (nev = %d)", nev);
@@ -140,8 +138,8 @@ int csub_eigen_buckling_on(csub_context *ctx, csub_factor_backend backend,
     iparam[2] = BUCKLING_MAXITER;
     iparam[6] = 1; /* mode 1: OP x given by us, bmat = 'I' */
     for (;;) {
-      dnaupd_c(&ido, "I", n, "LM", kreq, 0.0, resid, ncv, v, n, iparam, ipntr, workd, workl,
-               lworkl, &info);
+      dnaupd_c(&ido, "I", n, "LM", kreq, 0.0, resid, ncv, v, n, iparam, ipntr, workd, workl, lworkl,
+               &info);
       if (ido != -1 && ido != 1) break;
       double *x = workd + ipntr[0] - 1, *y = workd + ipntr[1] - 1; /* 1-based */
       csub_sparse_matvec(Bf, x, y);
@@ -154,8 +152,8 @@ int csub_eigen_buckling_on(csub_context *ctx, csub_factor_backend backend,
                           csub_arpack_info_text((int)info, 1, 0));
       goto done;
     }
-    dneupd_c(1, "A", select, nr, ni, z, n, 0.0, 0.0, workev, "I", n, "LM", kreq, 0.0, resid,
-             ncv, v, n, iparam, ipntr, workd, workl, lworkl, &info);
+    dneupd_c(1, "A", select, nr, ni, z, n, 0.0, 0.0, workev, "I", n, "LM", kreq, 0.0, resid, ncv, v,
+             n, iparam, ipntr, workd, workl, lworkl, &info);
     if (info != 0) {
       status = CSUB_ERROR(ctx, CSUB_ESOLVER, "eigen_buckling: ARPACK dneupd info = %d: %s",
                           (int)info, csub_arpack_info_text((int)info, 1, 1));

@@ -82,15 +82,18 @@ int csub_factor_create(csub_context *ctx, const csub_sparse *A, const csub_facto
                       (long long)A->nrows, (long long)A->ncols);
   if ((int)o.kind < 0 || (int)o.kind > 1 || (int)o.backend < 0 || (int)o.backend > 2 ||
       (int)o.condense < 0 || (int)o.condense > 1)
-    return CSUB_ERROR(ctx, CSUB_EINVAL, "factor: option out of range (kind %d, backend %d, "
-                      "condense %d)", (int)o.kind, (int)o.backend, (int)o.condense);
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "factor: option out of range (kind %d, backend %d, "
+                      "condense %d)",
+                      (int)o.kind, (int)o.backend, (int)o.condense);
   if (o.condense == CSUB_FACTOR_CONDENSE_LOCAL && o.local == NULL)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "factor: local condensation needs the local flags");
   if (o.kind == CSUB_FACTOR_SYMMETRIC_INDEFINITE && !pattern_symmetric(A))
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "factor: symmetric kind but the pattern is not "
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "factor: symmetric kind but the pattern is not "
                       "symmetric");
-  csub_factor_backend b = o.backend == CSUB_FACTOR_AUTO ? csub_factor_choose(o.kind, A->nrows)
-                                                        : o.backend;
+  csub_factor_backend b =
+      o.backend == CSUB_FACTOR_AUTO ? csub_factor_choose(o.kind, A->nrows) : o.backend;
   csub_factor *f = calloc(1, sizeof *f);
   if (f == NULL) return CSUB_ERROR(ctx, CSUB_ENOMEM, "factor: out of memory");
   f->ctx = ctx;
@@ -154,8 +157,7 @@ int csub_factor_inertia(const csub_factor *f, csub_index *n_neg, csub_index *n_z
 {
   if (f == NULL) return CSUB_ERROR(NULL, CSUB_EINVAL, "factor: inertia: NULL");
   /* no message: callers ask to learn whether the count exists (KLU falls back to parity) */
-  if (f->type->inertia == NULL || f->kind != CSUB_FACTOR_SYMMETRIC_INDEFINITE)
-    return CSUB_EUNAVAIL;
+  if (f->type->inertia == NULL || f->kind != CSUB_FACTOR_SYMMETRIC_INDEFINITE) return CSUB_EUNAVAIL;
   if (f->status == FACTOR_NONE)
     return CSUB_ERROR(f->ctx, CSUB_EINVAL, "factor: inertia without a factorization");
   return f->type->inertia(f->state, n_neg, n_zero, n_pos);

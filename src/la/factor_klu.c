@@ -21,14 +21,18 @@ static void klu_state_free(void *state)
   free(s);
 }
 
-static int klu_state_create(csub_context *ctx, const csub_sparse *A,
-                            const csub_factor_options *o, void **state)
+static int klu_state_create(csub_context *ctx, const csub_sparse *A, const csub_factor_options *o,
+                            void **state)
 {
   csub_klu_ordering ord;
   switch (o->ordering) {
   case CSUB_FACTOR_ORDERING_AUTO:
-  case CSUB_FACTOR_ORDERING_COLAMD: ord = CSUB_KLU_ORDERING_COLAMD; break;
-  case CSUB_FACTOR_ORDERING_AMD: ord = CSUB_KLU_ORDERING_AMD; break;
+  case CSUB_FACTOR_ORDERING_COLAMD:
+    ord = CSUB_KLU_ORDERING_COLAMD;
+    break;
+  case CSUB_FACTOR_ORDERING_AMD:
+    ord = CSUB_KLU_ORDERING_AMD;
+    break;
   default:
     return CSUB_ERROR(ctx, CSUB_EUNAVAIL, "factor: KLU has no ordering %d (AMD or COLAMD)",
                       (int)o->ordering);
@@ -90,12 +94,12 @@ static void klu_state_stats(const void *state, csub_factor_stats *st)
 }
 
 const csub_factor_type csub_factor_klu_type = {
-  .name = "klu",
-  .create = klu_state_create,
-  .factor = klu_state_factor,
-  .solve = klu_state_solve,
-  .det = klu_state_det,
-  .inertia = NULL, /* LU with partial pivoting keeps no congruence: only the det sign */
-  .stats = klu_state_stats,
-  .free = klu_state_free,
+    .name = "klu",
+    .create = klu_state_create,
+    .factor = klu_state_factor,
+    .solve = klu_state_solve,
+    .det = klu_state_det,
+    .inertia = NULL, /* LU with partial pivoting keeps no congruence: only the det sign */
+    .stats = klu_state_stats,
+    .free = klu_state_free,
 };

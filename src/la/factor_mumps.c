@@ -13,10 +13,10 @@
 #include "la/factor_impl.h"
 
 /* MUMPS documents its arrays 1-based (ICNTL(k) is icntl[k-1] in C). */
-#define ICNTL(k) icntl[(k) - 1]
-#define CNTL(k) cntl[(k) - 1]
-#define INFOG(k) infog[(k) - 1]
-#define RINFOG(k) rinfog[(k) - 1]
+#define ICNTL(k) icntl[(k)-1]
+#define CNTL(k) cntl[(k)-1]
+#define INFOG(k) infog[(k)-1]
+#define RINFOG(k) rinfog[(k)-1]
 #define MUMPS_JOB_INIT -1
 #define MUMPS_JOB_END -2
 #define MUMPS_JOB_ANALYSE 1
@@ -28,14 +28,14 @@
 typedef struct mumps_state {
   csub_context *ctx;
   DMUMPS_STRUC_C id;
-  int initialized;          /* JOB=-1 done: JOB=-2 owed */
-  int analysed;             /* JOB=1 done */
-  csub_index n, nnz;        /* A's order and stored entries */
+  int initialized;             /* JOB=-1 done: JOB=-2 owed */
+  int analysed;                /* JOB=1 done */
+  csub_index n, nnz;           /* A's order and stored entries */
   csub_index *colptr, *rowind; /* the analysed pattern (to refuse another) */
-  csub_index nz;            /* triplets handed to MUMPS */
-  csub_index *pos;          /* [nz] position in A->values of triplet k */
-  MUMPS_INT *irn, *jcn;     /* [nz] 1-based row and column */
-  double *a;                /* [nz] values, gathered from A at each factorization */
+  csub_index nz;               /* triplets handed to MUMPS */
+  csub_index *pos;             /* [nz] position in A->values of triplet k */
+  MUMPS_INT *irn, *jcn;        /* [nz] 1-based row and column */
+  double *a;                   /* [nz] values, gathered from A at each factorization */
   long n_analyze, n_factor, n_solve;
 } mumps_state;
 
@@ -43,19 +43,39 @@ typedef struct mumps_state {
 static const char *mumps_error_text(int info1)
 {
   switch (info1) {
-  case -1: return "an error on another process";
-  case -2: return "NNZ out of range";
-  case -3: return "invalid JOB (e.g. factorization before analysis)";
-  case -4: return "error in the permutation array";
-  case -5: case -7: case -13: return "out of memory (allocation failed)";
-  case -6: return "matrix structurally singular";
-  case -8: case -9: case -14: case -15: case -11: case -12:
+  case -1:
+    return "an error on another process";
+  case -2:
+    return "NNZ out of range";
+  case -3:
+    return "invalid JOB (e.g. factorization before analysis)";
+  case -4:
+    return "error in the permutation array";
+  case -5:
+  case -7:
+  case -13:
+    return "out of memory (allocation failed)";
+  case -6:
+    return "matrix structurally singular";
+  case -8:
+  case -9:
+  case -14:
+  case -15:
+  case -11:
+  case -12:
     return "internal workspace too small";
-  case -10: return "matrix numerically singular";
-  case -16: return "N out of range";
-  case -17: case -20: case -21: return "invalid right-hand side or parallel setting";
-  case -19: return "memory limit ICNTL(23) too small";
-  default: return "see the MUMPS users' guide";
+  case -10:
+    return "matrix numerically singular";
+  case -16:
+    return "N out of range";
+  case -17:
+  case -20:
+  case -21:
+    return "invalid right-hand side or parallel setting";
+  case -19:
+    return "memory limit ICNTL(23) too small";
+  default:
+    return "see the MUMPS users' guide";
   }
 }
 
@@ -126,18 +146,26 @@ static int mumps_triplets(mumps_state *s, const csub_sparse *A, int lower)
   return CSUB_OK;
 }
 
-static int mumps_state_create(csub_context *ctx, const csub_sparse *A,
-                              const csub_factor_options *o, void **state)
+static int mumps_state_create(csub_context *ctx, const csub_sparse *A, const csub_factor_options *o,
+                              void **state)
 {
   int ordering;
   switch (o->ordering) {
   case CSUB_FACTOR_ORDERING_AUTO:
-  case CSUB_FACTOR_ORDERING_AMD: ordering = 0; break;
-  case CSUB_FACTOR_ORDERING_SCOTCH: ordering = 3; break;
-  case CSUB_FACTOR_ORDERING_PORD: ordering = 4; break;
+  case CSUB_FACTOR_ORDERING_AMD:
+    ordering = 0;
+    break;
+  case CSUB_FACTOR_ORDERING_SCOTCH:
+    ordering = 3;
+    break;
+  case CSUB_FACTOR_ORDERING_PORD:
+    ordering = 4;
+    break;
   default:
-    return CSUB_ERROR(ctx, CSUB_EUNAVAIL, "factor: MUMPS has no ordering %d (AMD, SCOTCH or "
-                      "PORD)", (int)o->ordering);
+    return CSUB_ERROR(ctx, CSUB_EUNAVAIL,
+                      "factor: MUMPS has no ordering %d (AMD, SCOTCH or "
+                      "PORD)",
+                      (int)o->ordering);
   }
   if (A->nrows >= INT_MAX)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "factor: n = %lld too large for MUMPS' 32-bit indices",
@@ -151,8 +179,7 @@ static int mumps_state_create(csub_context *ctx, const csub_sparse *A,
   int rc = mumps_triplets(s, A, sym);
   if (rc) {
     mumps_state_free(s);
-    return CSUB_ERROR(ctx, CSUB_ENOMEM, "factor: out of memory (%lld entries)",
-                      (long long)A->nnz);
+    return CSUB_ERROR(ctx, CSUB_ENOMEM, "factor: out of memory (%lld entries)", (long long)A->nnz);
   }
   s->id.par = 1; /* the host works too (the only process in the sequential library) */
   s->id.sym = sym ? 2 : 0;
@@ -207,17 +234,18 @@ static int mumps_state_factor(void *state, const csub_sparse *A)
   s->n_factor++;
   s->id.job = MUMPS_JOB_FACTOR;
   dmumps_c(&s->id);
-  for (int retry = 0; retry < MUMPS_WORKSPACE_RETRIES &&
-                      (s->id.INFOG(1) == -8 || s->id.INFOG(1) == -9);
-       ++retry) {
+  for (int retry = 0;
+       retry < MUMPS_WORKSPACE_RETRIES && (s->id.INFOG(1) == -8 || s->id.INFOG(1) == -9); ++retry) {
     s->id.ICNTL(14) *= 2; /* the pivoting needed more room than the analysis estimated */
     dmumps_c(&s->id);
   }
   if ((rc = mumps_check(s, "factorization"))) return rc;
   if (s->id.INFOG(28) > 0) {
     long first = s->id.pivnul_list ? (long)s->id.pivnul_list[0] - 1 : -1;
-    return CSUB_ERROR(s->ctx, CSUB_ESINGULAR, "mumps: matrix singular: %d null pivot(s), the "
-                      "first at unknown %ld (0-based)", (int)s->id.INFOG(28), first);
+    return CSUB_ERROR(s->ctx, CSUB_ESINGULAR,
+                      "mumps: matrix singular: %d null pivot(s), the "
+                      "first at unknown %ld (0-based)",
+                      (int)s->id.INFOG(28), first);
   }
   return CSUB_OK;
 }
@@ -270,12 +298,12 @@ static void mumps_state_stats(const void *state, csub_factor_stats *st)
 }
 
 const csub_factor_type csub_factor_mumps_type = {
-  .name = "mumps",
-  .create = mumps_state_create,
-  .factor = mumps_state_factor,
-  .solve = mumps_state_solve,
-  .det = mumps_state_det,
-  .inertia = mumps_state_inertia,
-  .stats = mumps_state_stats,
-  .free = mumps_state_free,
+    .name = "mumps",
+    .create = mumps_state_create,
+    .factor = mumps_state_factor,
+    .solve = mumps_state_solve,
+    .det = mumps_state_det,
+    .inertia = mumps_state_inertia,
+    .stats = mumps_state_stats,
+    .free = mumps_state_free,
 };

@@ -34,34 +34,34 @@
 enum { DD_FACTOR, DD_SWEEP1, DD_SWEEP2 };
 
 typedef struct dd_part {
-  csub_index ni, nb;      /* interior unknowns, ni + m */
-  csub_index *glob;       /* [ni] A's index of interior unknown (in B's order) */
-  csub_sparse *B;         /* bordered matrix */
-  csub_index *src;        /* [nnz(B)] A's value index, -1: the shift c on B_2's diagonal */
+  csub_index ni, nb; /* interior unknowns, ni + m */
+  csub_index *glob;  /* [ni] A's index of interior unknown (in B's order) */
+  csub_sparse *B;    /* bordered matrix */
+  csub_index *src;   /* [nnz(B)] A's value index, -1: the shift c on B_2's diagonal */
   csub_klu *klu;
-  csub_real *T;           /* [m·m] trailing Schur complement of B */
-  csub_real *w;           /* [nb] the forward sweep, kept for the backward one */
-  csub_real *p;           /* [ni] b_i in B's order, then x_i */
-  csub_real *g;           /* [m] g_i = A_Γi A_ii⁻¹ b_i */
-  csub_real *work;        /* [m] */
+  csub_real *T;    /* [m·m] trailing Schur complement of B */
+  csub_real *w;    /* [nb] the forward sweep, kept for the backward one */
+  csub_real *p;    /* [ni] b_i in B's order, then x_i */
+  csub_real *g;    /* [m] g_i = A_Γi A_ii⁻¹ b_i */
+  csub_real *work; /* [m] */
 } dd_part;
 
 struct csub_klu_dd {
   csub_context *ctx;
   csub_index n, m, nnz;
-  csub_index *gam;        /* [m] A's index of separator unknown */
-  csub_index *diag;       /* [m] A's value index of A_ΓΓ(j,j), -1 if not stored */
+  csub_index *gam;  /* [m] A's index of separator unknown */
+  csub_index *diag; /* [m] A's value index of A_ΓΓ(j,j), -1 if not stored */
   dd_part part[2];
-  csub_real c;            /* shift of B_2's border block */
-  csub_real *S;           /* [m·m] LU of the separator's Schur complement */
+  csub_real c;  /* shift of B_2's border block */
+  csub_real *S; /* [m·m] LU of the separator's Schur complement */
   lapack_int *piv;
-  csub_real *xg;          /* [m] */
-  const csub_sparse *A;   /* the matrix of the current factorization job */
-  csub_real *b;           /* the vector of the current solve job */
-  csub_worker *worker;    /* runs part 2 (NULL: both parts in turn) */
-  int job;                /* the job of run_both */
-  int rc2;                /* the second part's status in the last run_both */
-  int factored;           /* the last csub_klu_dd_factor succeeded */
+  csub_real *xg;        /* [m] */
+  const csub_sparse *A; /* the matrix of the current factorization job */
+  csub_real *b;         /* the vector of the current solve job */
+  csub_worker *worker;  /* runs part 2 (NULL: both parts in turn) */
+  int job;              /* the job of run_both */
+  int rc2;              /* the second part's status in the last run_both */
+  int factored;         /* the last csub_klu_dd_factor succeeded */
 };
 
 /* ------------------------------------------------------------------ separator */
@@ -127,8 +127,8 @@ static csub_index find_separator(const csub_sparse *A, unsigned char *part, csub
 }
 
 /* AMD order of part p's interior (local index of each unknown in *loc, -1 elsewhere). */
-static int order_interior(const csub_sparse *A, const unsigned char *part, int p,
-                          csub_index ni, csub_index *loc, csub_index *glob)
+static int order_interior(const csub_sparse *A, const unsigned char *part, int p, csub_index ni,
+                          csub_index *loc, csub_index *glob)
 {
   csub_index n = A->ncols, cnt = 0, nz = 0;
   for (csub_index v = 0; v < n; v++) loc[v] = part[v] == p ? cnt++ : -1;
@@ -154,7 +154,8 @@ static int order_interior(const csub_sparse *A, const unsigned char *part, int p
     if (rc == CSUB_OK) {
       /* glob[position] = A's index; loc[A index] = position */
       csub_index *byloc = malloc(((size_t)ni + 1) * sizeof *byloc);
-      if (byloc == NULL) rc = CSUB_ENOMEM;
+      if (byloc == NULL)
+        rc = CSUB_ENOMEM;
       else {
         csub_index i = 0;
         for (csub_index v = 0; v < n; v++)
@@ -272,10 +273,14 @@ static int part_sweep2(csub_klu_dd *dd, int p)
 static int run_job(csub_klu_dd *dd, int job, int p)
 {
   switch (job) {
-  case DD_FACTOR: return part_factor(dd, p);
-  case DD_SWEEP1: return part_sweep1(dd, p);
-  case DD_SWEEP2: return part_sweep2(dd, p);
-  default: return CSUB_OK;
+  case DD_FACTOR:
+    return part_factor(dd, p);
+  case DD_SWEEP1:
+    return part_sweep1(dd, p);
+  case DD_SWEEP2:
+    return part_sweep2(dd, p);
+  default:
+    return CSUB_OK;
   }
 }
 
@@ -324,8 +329,8 @@ void csub_klu_dd_free(csub_klu_dd **ddp)
   *ddp = NULL;
 }
 
-int csub_klu_dd_create(csub_context *ctx, const csub_sparse *A, int threads,
-                       csub_index min_size, csub_klu_dd **out)
+int csub_klu_dd_create(csub_context *ctx, const csub_sparse *A, int threads, csub_index min_size,
+                       csub_klu_dd **out)
 {
   if (out == NULL || A == NULL) return CSUB_ERROR(ctx, CSUB_EINVAL, "klu_dd_create: NULL argument");
   *out = NULL;
@@ -440,9 +445,10 @@ int csub_klu_dd_factor(csub_klu_dd *dd, const csub_sparse *A)
   lapack_int info = LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, (lapack_int)m, (lapack_int)m, dd->S,
                                         (lapack_int)m, dd->piv);
   if (info != 0)
-    return CSUB_ERROR(dd->ctx, CSUB_ESINGULAR,
-                      "klu_dd_factor: the separator's Schur complement is singular (pivot %d of %lld)",
-                      (int)info, (long long)m);
+    return CSUB_ERROR(
+        dd->ctx, CSUB_ESINGULAR,
+        "klu_dd_factor: the separator's Schur complement is singular (pivot %d of %lld)", (int)info,
+        (long long)m);
   dd->factored = 1;
   return CSUB_OK;
 }

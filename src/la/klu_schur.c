@@ -28,26 +28,26 @@
 
 struct csub_klu_schur {
   csub_context *ctx;
-  csub_index n, nnz, nk;   /* A's size and nonzeros, kept unknowns */
-  csub_index *kept;        /* [n] index in S, -1 for local unknowns */
-  csub_index *kept_of;     /* [nk] the unknown of each S index */
-  csub_index ng;           /* groups */
-  csub_index *gstart;      /* [ng + 1] members of group g: gmem[gstart[g] ..] */
-  csub_index *gmem;        /* [number of local unknowns] */
+  csub_index n, nnz, nk;     /* A's size and nonzeros, kept unknowns */
+  csub_index *kept;          /* [n] index in S, -1 for local unknowns */
+  csub_index *kept_of;       /* [nk] the unknown of each S index */
+  csub_index ng;             /* groups */
+  csub_index *gstart;        /* [ng + 1] members of group g: gmem[gstart[g] ..] */
+  csub_index *gmem;          /* [number of local unknowns] */
   csub_index *ustart, *uidx; /* kept rows coupled to a group's columns (S indices) */
   csub_index *vstart, *vidx; /* kept columns coupled to a group's rows (S indices) */
-  size_t *off;             /* [ng] start of a group's dense storage: A_gg, B1, X, y */
+  size_t *off;               /* [ng] start of a group's dense storage: A_gg, B1, X, y */
   csub_index *sstart, *smap; /* S positions of U_g × V_g, column-major */
   csub_real *dense;
-  lapack_int *ipiv;        /* [number of local unknowns], by gstart */
-  csub_index *amap;        /* [nnz] ≥ 0: position in S; ≤ −2: −2 − index in dense */
+  lapack_int *ipiv; /* [number of local unknowns], by gstart */
+  csub_index *amap; /* [nnz] ≥ 0: position in S; ≤ −2: −2 − index in dense */
   csub_sparse *S;
   csub_klu *klu;
-  csub_klu_dd *dd;         /* S as two KLU substructures (csub_klu_schur_split), or NULL */
-  csub_real *work;         /* [nk] */
+  csub_klu_dd *dd; /* S as two KLU substructures (csub_klu_schur_split), or NULL */
+  csub_real *work; /* [nk] */
   int factored;
-  int sign_local;          /* sign of det A_LL of the last factorization */
-  double lad_local;        /* ln |det A_LL| */
+  int sign_local;   /* sign of det A_LL of the last factorization */
+  double lad_local; /* ln |det A_LL| */
 };
 
 /* Union–find root with path halving. */
@@ -136,9 +136,18 @@ void csub_klu_schur_free(csub_klu_schur **sp)
   *sp = NULL;
 }
 
-static csub_index gsize(const csub_klu_schur *s, csub_index g) { return s->gstart[g + 1] - s->gstart[g]; }
-static csub_index usize(const csub_klu_schur *s, csub_index g) { return s->ustart[g + 1] - s->ustart[g]; }
-static csub_index vsize(const csub_klu_schur *s, csub_index g) { return s->vstart[g + 1] - s->vstart[g]; }
+static csub_index gsize(const csub_klu_schur *s, csub_index g)
+{
+  return s->gstart[g + 1] - s->gstart[g];
+}
+static csub_index usize(const csub_klu_schur *s, csub_index g)
+{
+  return s->ustart[g + 1] - s->ustart[g];
+}
+static csub_index vsize(const csub_klu_schur *s, csub_index g)
+{
+  return s->vstart[g + 1] - s->vstart[g];
+}
 
 /* Kept rows U_g (of the group's columns) and kept columns V_g (of its rows), deduplicated. */
 static int couplings(csub_klu_schur *s, const csub_sparse *A, const csub_index *label)
@@ -169,8 +178,10 @@ static int couplings(csub_klu_schur *s, const csub_sparse *A, const csub_index *
           csub_index r = A->rowind[k];
           if (s->kept[r] < 0 || stamp[r] == g) continue;
           stamp[r] = g;
-          if (pass == 0) cnt_u[g + 1]++;
-          else s->uidx[s->ustart[g] + fill_u[g]++] = s->kept[r];
+          if (pass == 0)
+            cnt_u[g + 1]++;
+          else
+            s->uidx[s->ustart[g] + fill_u[g]++] = s->kept[r];
         }
       }
     /* V_g: kept columns c with an entry in a row of g; columns are visited in order */
@@ -181,8 +192,10 @@ static int couplings(csub_klu_schur *s, const csub_sparse *A, const csub_index *
         csub_index g = label[A->rowind[k]];
         if (g < 0 || stamp[g] == c) continue;
         stamp[g] = c;
-        if (pass == 0) cnt_v[g + 1]++;
-        else s->vidx[s->vstart[g] + fill_v[g]++] = s->kept[c];
+        if (pass == 0)
+          cnt_v[g + 1]++;
+        else
+          s->vidx[s->vstart[g] + fill_v[g]++] = s->kept[c];
       }
     }
     if (pass == 0) {
@@ -251,8 +264,7 @@ static int condensed_pattern(csub_klu_schur *s, const csub_sparse *A, const csub
   s->smap = malloc(((size_t)stot + 1) * sizeof *s->smap);
   s->amap = malloc(((size_t)s->nnz + 1) * sizeof *s->amap);
   s->work = malloc(((size_t)s->nk + 1) * sizeof *s->work);
-  if (s->dense == NULL || s->smap == NULL || s->amap == NULL || s->work == NULL)
-    return CSUB_ENOMEM;
+  if (s->dense == NULL || s->smap == NULL || s->amap == NULL || s->work == NULL) return CSUB_ENOMEM;
   for (csub_index g = 0; g < s->ng; g++) {
     csub_index pu = usize(s, g), qv = vsize(s, g);
     const csub_index *U = s->uidx + s->ustart[g], *V = s->vidx + s->vstart[g];
@@ -265,7 +277,8 @@ static int condensed_pattern(csub_klu_schur *s, const csub_sparse *A, const csub
   csub_index *lpos = malloc((size_t)s->n * sizeof *lpos);
   if (lpos == NULL) return CSUB_ENOMEM;
   for (csub_index g = 0; g < s->ng; g++)
-    for (csub_index m = s->gstart[g]; m < s->gstart[g + 1]; m++) lpos[s->gmem[m]] = m - s->gstart[g];
+    for (csub_index m = s->gstart[g]; m < s->gstart[g + 1]; m++)
+      lpos[s->gmem[m]] = m - s->gstart[g];
   for (csub_index c = 0; c < s->n; c++)
     for (csub_index k = A->colptr[c]; k < A->colptr[c + 1]; k++) {
       csub_index r = A->rowind[k], kr = s->kept[r], kc = s->kept[c];
@@ -367,26 +380,31 @@ int csub_klu_schur_factor(csub_klu_schur *s, const csub_sparse *A)
 {
   if (s == NULL || A == NULL) return CSUB_EINVAL;
   if (A->ncols != s->n || A->nnz != s->nnz)
-    return CSUB_ERROR(s->ctx, CSUB_EINPUT, "klu_schur_factor: pattern differs from the analyzed one");
+    return CSUB_ERROR(s->ctx, CSUB_EINPUT,
+                      "klu_schur_factor: pattern differs from the analyzed one");
   s->factored = 0;
   csub_real *Sv = s->S->values;
   memset(Sv, 0, (size_t)s->S->nnz * sizeof *Sv);
   memset(s->dense, 0, s->off[s->ng] * sizeof *s->dense);
   for (csub_index k = 0; k < s->nnz; k++) {
-    if (s->amap[k] >= 0) Sv[s->amap[k]] += A->values[k];
-    else s->dense[-2 - s->amap[k]] = A->values[k];
+    if (s->amap[k] >= 0)
+      Sv[s->amap[k]] += A->values[k];
+    else
+      s->dense[-2 - s->amap[k]] = A->values[k];
   }
   int sign = 1;
   double lad = 0;
   for (csub_index g = 0; g < s->ng; g++) {
-    lapack_int m = (lapack_int)gsize(s, g), pu = (lapack_int)usize(s, g), qv = (lapack_int)vsize(s, g);
+    lapack_int m = (lapack_int)gsize(s, g), pu = (lapack_int)usize(s, g),
+               qv = (lapack_int)vsize(s, g);
     csub_real *Agg = s->dense + s->off[g], *B1 = Agg + (size_t)m * m, *X = B1 + (size_t)pu * m;
     lapack_int *piv = s->ipiv + s->gstart[g];
     lapack_int info = LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, m, m, Agg, m, piv);
     if (info != 0)
-      return CSUB_ERROR(s->ctx, CSUB_ESINGULAR,
-                        "klu_schur_factor: local block %lld (unknown %lld, %d unknowns) is singular",
-                        (long long)g, (long long)s->gmem[s->gstart[g]], (int)m);
+      return CSUB_ERROR(
+          s->ctx, CSUB_ESINGULAR,
+          "klu_schur_factor: local block %lld (unknown %lld, %d unknowns) is singular",
+          (long long)g, (long long)s->gmem[s->gstart[g]], (int)m);
     csub_lu_det_update(m, Agg, piv, &sign, &lad);
     if (qv > 0) LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', m, qv, Agg, m, piv, X, m);
     /* S_{U V} −= B1 X */
@@ -411,10 +429,12 @@ int csub_klu_schur_factor(csub_klu_schur *s, const csub_sparse *A)
 int csub_klu_schur_solve(csub_klu_schur *s, csub_real *b)
 {
   if (s == NULL || b == NULL) return CSUB_EINVAL;
-  if (!s->factored) return CSUB_ERROR(s->ctx, CSUB_EINVAL, "klu_schur_solve: no valid factorization");
+  if (!s->factored)
+    return CSUB_ERROR(s->ctx, CSUB_EINVAL, "klu_schur_solve: no valid factorization");
   /* y_g = A_gg⁻¹ b_g; b_U −= B1 y_g */
   for (csub_index g = 0; g < s->ng; g++) {
-    lapack_int m = (lapack_int)gsize(s, g), pu = (lapack_int)usize(s, g), qv = (lapack_int)vsize(s, g);
+    lapack_int m = (lapack_int)gsize(s, g), pu = (lapack_int)usize(s, g),
+               qv = (lapack_int)vsize(s, g);
     csub_real *Agg = s->dense + s->off[g], *B1 = Agg + (size_t)m * m;
     csub_real *y = B1 + (size_t)pu * m + (size_t)m * qv;
     const csub_index *mem = s->gmem + s->gstart[g], *U = s->uidx + s->ustart[g];
@@ -431,7 +451,8 @@ int csub_klu_schur_solve(csub_klu_schur *s, csub_real *b)
   if (rc) return rc;
   /* x_g = y_g − X x_V */
   for (csub_index g = 0; g < s->ng; g++) {
-    lapack_int m = (lapack_int)gsize(s, g), pu = (lapack_int)usize(s, g), qv = (lapack_int)vsize(s, g);
+    lapack_int m = (lapack_int)gsize(s, g), pu = (lapack_int)usize(s, g),
+               qv = (lapack_int)vsize(s, g);
     const csub_real *X = s->dense + s->off[g] + (size_t)m * m + (size_t)pu * m;
     const csub_real *y = X + (size_t)m * qv;
     const csub_index *mem = s->gmem + s->gstart[g], *V = s->vidx + s->vstart[g];
@@ -460,8 +481,10 @@ int csub_klu_schur_det_sign(const csub_klu_schur *s, int *sign, double *log_abs_
 void csub_klu_schur_get_stats(const csub_klu_schur *s, csub_klu_stats *stats)
 {
   if (s && stats) {
-    if (s->dd) csub_klu_dd_get_stats(s->dd, stats);
-    else csub_klu_get_stats(s->klu, stats);
+    if (s->dd)
+      csub_klu_dd_get_stats(s->dd, stats);
+    else
+      csub_klu_get_stats(s->klu, stats);
   }
 }
 

@@ -26,7 +26,7 @@ struct csub_klu {
   csub_context *ctx;
   csub_index n, nnz;
   csub_index *colptr, *rowind; /* copy of the analyzed pattern (to reject others) */
-  int *colptr32, *rowind32;     /* the same pattern in KLU's 32-bit index type */
+  int *colptr32, *rowind32;    /* the same pattern in KLU's 32-bit index type */
   klu_common common;
   klu_symbolic *sym;
   klu_numeric *num;
@@ -39,12 +39,18 @@ struct csub_klu {
 static const char *klu_status_text(int status)
 {
   switch (status) {
-  case KLU_OK: return "ok";
-  case KLU_SINGULAR: return "singular";
-  case KLU_OUT_OF_MEMORY: return "out of memory";
-  case KLU_INVALID: return "invalid input";
-  case KLU_TOO_LARGE: return "integer overflow";
-  default: return "unknown KLU status";
+  case KLU_OK:
+    return "ok";
+  case KLU_SINGULAR:
+    return "singular";
+  case KLU_OUT_OF_MEMORY:
+    return "out of memory";
+  case KLU_INVALID:
+    return "invalid input";
+  case KLU_TOO_LARGE:
+    return "integer overflow";
+  default:
+    return "unknown KLU status";
   }
 }
 
@@ -55,8 +61,8 @@ static int klu_translate(csub_klu *k, const char *where)
              : s == KLU_INVALID     ? CSUB_EINPUT
              : s == KLU_SINGULAR    ? CSUB_ESINGULAR
                                     : CSUB_ESOLVER;
-  return CSUB_ERROR(k->ctx, code, "klu: %s failed: %s (KLU status %d)", where,
-                    klu_status_text(s), s);
+  return CSUB_ERROR(k->ctx, code, "klu: %s failed: %s (KLU status %d)", where, klu_status_text(s),
+                    s);
 }
 
 void csub_klu_free(csub_klu **kp)
@@ -184,18 +190,14 @@ int csub_klu_factor(csub_klu *k, const csub_sparse *A)
 static int klu_solve_common(csub_klu *k, csub_real *b, int nrhs, int transpose)
 {
   if (k == NULL || b == NULL || nrhs < 1) return CSUB_EINVAL;
-  if (k->num == NULL)
-    return CSUB_ERROR(k->ctx, CSUB_EINVAL, "klu_solve: no valid factorization");
+  if (k->num == NULL) return CSUB_ERROR(k->ctx, CSUB_EINVAL, "klu_solve: no valid factorization");
   int ok = transpose ? klu_tsolve(k->sym, k->num, (int)k->n, nrhs, b, &k->common)
                      : klu_solve(k->sym, k->num, (int)k->n, nrhs, b, &k->common);
   k->stats.n_solve++;
   return ok ? CSUB_OK : klu_translate(k, "solve");
 }
 
-int csub_klu_solve(csub_klu *k, csub_real *b, int nrhs)
-{
-  return klu_solve_common(k, b, nrhs, 0);
-}
+int csub_klu_solve(csub_klu *k, csub_real *b, int nrhs) { return klu_solve_common(k, b, nrhs, 0); }
 
 int csub_klu_solve_transpose(csub_klu *k, csub_real *b, int nrhs)
 {
@@ -308,7 +310,7 @@ int csub_klu_trailing_schur(const csub_klu *k, csub_index m, csub_real *T, csub_
       int i = p < 0 ? j : Ui[p];
       double u = p < 0 ? ud[j] : Ux[p];
       if (i < nl) continue; /* U_lt: the border rows */
-      tj[i - nl] += u; /* unit diagonal of L */
+      tj[i - nl] += u;      /* unit diagonal of L */
       klu_column(num, num->Lip, num->Llen, i, &Li, &Lx, &llen);
       for (int q = 0; q < llen; q++) tj[Li[q] - nl] += Lx[q] * u;
     }

@@ -36,8 +36,7 @@ static so3_coef so3_coefficients(double phi)
     double x = phi * phi;
     static const double cs[] = {1.0, -1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880};
     static const double ca[] = {0.5, -1.0 / 24, 1.0 / 720, -1.0 / 40320, 1.0 / 3628800};
-    static const double cb[] = {1.0 / 6, -1.0 / 120, 1.0 / 5040, -1.0 / 362880,
-                                1.0 / 39916800};
+    static const double cb[] = {1.0 / 6, -1.0 / 120, 1.0 / 5040, -1.0 / 362880, 1.0 / 39916800};
     k.s = poly(cs, 5, x);
     k.a = poly(ca, 5, x);
     k.b = poly(cb, 5, x);
@@ -53,8 +52,7 @@ static so3_coef so3_coefficients(double phi)
 static double so3_coef_c(double phi)
 {
   if (phi < SO3_SERIES_PHI) {
-    static const double cc[] = {1.0 / 12, 1.0 / 720, 1.0 / 30240, 1.0 / 1209600,
-                                1.0 / 47900160};
+    static const double cc[] = {1.0 / 12, 1.0 / 720, 1.0 / 30240, 1.0 / 1209600, 1.0 / 47900160};
     return poly(cc, 5, phi * phi);
   }
   return 1.0 / (phi * phi) - 0.5 / (phi * tan(0.5 * phi));
@@ -65,12 +63,12 @@ static void so3_coef_deriv(double phi, double *da, double *db, double *dc)
 {
   if (phi < SO3_SERIES_PHI_DERIV) {
     double x = phi * phi;
-    static const double cda[] = {-1.0 / 12,       1.0 / 180,          -1.0 / 6720,
-                                 1.0 / 453600,    -1.0 / 47900160,    1.0 / 7264857600.0,
-                                 -1.0 / 1494484992000.0};
-    static const double cdb[] = {-1.0 / 60,        1.0 / 1260,           -1.0 / 60480,
-                                 1.0 / 4989600,    -1.0 / 622702080,     1.0 / 108972864000.0,
-                                 -1.0 / 25406244864000.0};
+    static const double cda[] = {
+        -1.0 / 12,       1.0 / 180,          -1.0 / 6720,           1.0 / 453600,
+        -1.0 / 47900160, 1.0 / 7264857600.0, -1.0 / 1494484992000.0};
+    static const double cdb[] = {
+        -1.0 / 60,        1.0 / 1260,           -1.0 / 60480,           1.0 / 4989600,
+        -1.0 / 622702080, 1.0 / 108972864000.0, -1.0 / 25406244864000.0};
     static const double cdc[] = {1.0 / 360,
                                  1.0 / 7560,
                                  1.0 / 201600,
@@ -96,10 +94,7 @@ static void so3_coef_deriv(double phi, double *da, double *db, double *dc)
   }
 }
 
-static double norm3(const csub_real v[3])
-{
-  return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
+static double norm3(const csub_real v[3]) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 static void cross3(const csub_real a[3], const csub_real b[3], csub_real out[3])
 {
@@ -223,8 +218,7 @@ void csub_so3_tangent_apply(const csub_real theta[3], const csub_real v[3], csub
   so3_poly_apply(theta, v, -k.a, k.b, out);
 }
 
-int csub_so3_tangent_inv_apply(const csub_real theta[3], const csub_real v[3],
-                               csub_real out[3])
+int csub_so3_tangent_inv_apply(const csub_real theta[3], const csub_real v[3], csub_real out[3])
 {
   double phi = norm3(theta);
   if (phi >= SO3_TWO_PI - 1e-6) return CSUB_ERANGE;
@@ -250,8 +244,7 @@ static void so3_poly_deriv(const csub_real t[3], const csub_real v[3], double p,
                      dq * ttv[i] * t[j];
 }
 
-void csub_so3_tangent_apply_deriv(const csub_real theta[3], const csub_real v[3],
-                                  csub_real D[9])
+void csub_so3_tangent_apply_deriv(const csub_real theta[3], const csub_real v[3], csub_real D[9])
 {
   double phi = norm3(theta), da, db;
   so3_coef k = so3_coefficients(phi);
@@ -259,8 +252,7 @@ void csub_so3_tangent_apply_deriv(const csub_real theta[3], const csub_real v[3]
   so3_poly_deriv(theta, v, -k.a, k.b, -da, db, D);
 }
 
-int csub_so3_tangent_inv_apply_deriv(const csub_real theta[3], const csub_real v[3],
-                                     csub_real D[9])
+int csub_so3_tangent_inv_apply_deriv(const csub_real theta[3], const csub_real v[3], csub_real D[9])
 {
   double phi = norm3(theta), dc;
   if (phi >= SO3_TWO_PI - 1e-6) return CSUB_ERANGE;
@@ -270,8 +262,7 @@ int csub_so3_tangent_inv_apply_deriv(const csub_real theta[3], const csub_real v
 }
 
 /* C = op(A) op(B), ta/tb select transposes; via a temporary so out may alias. */
-static void mat3_mul(const csub_real A[9], int ta, const csub_real B[9], int tb,
-                     csub_real out[9])
+static void mat3_mul(const csub_real A[9], int ta, const csub_real B[9], int tb, csub_real out[9])
 {
   csub_real C[9];
   for (int i = 0; i < 3; ++i)

@@ -261,8 +261,8 @@ int csub_sparse_add_block_rect(csub_sparse *A, int nr, const csub_index *rows, i
   return status;
 }
 
-int csub_sparse_add_block(csub_sparse *A, int n, const csub_index *dofs,
-                          const csub_real *dense, csub_real scale)
+int csub_sparse_add_block(csub_sparse *A, int n, const csub_index *dofs, const csub_real *dense,
+                          csub_real scale)
 {
   return csub_sparse_add_block_rect(A, n, dofs, n, dofs, dense, scale);
 }
@@ -314,8 +314,7 @@ void csub_sparse_matvec2(const csub_sparse *A, const csub_real *x1, const csub_r
   }
 }
 
-void csub_sparse_matvec_add(const csub_sparse *A, csub_real alpha, const csub_real *x,
-                            csub_real *y)
+void csub_sparse_matvec_add(const csub_sparse *A, csub_real alpha, const csub_real *x, csub_real *y)
 {
   for (csub_index j = 0; j < A->ncols; ++j) {
     csub_real xj = alpha * x[j];
@@ -351,8 +350,7 @@ int csub_sparse_lincomb_into(csub_sparse *C, csub_real a, const csub_sparse *A, 
                              const csub_sparse *B)
 {
   if (C == NULL || A == NULL || B == NULL || C == A || C == B) return CSUB_EINVAL;
-  if (A->nrows != C->nrows || A->ncols != C->ncols || B->nrows != C->nrows ||
-      B->ncols != C->ncols)
+  if (A->nrows != C->nrows || A->ncols != C->ncols || B->nrows != C->nrows || B->ncols != C->ncols)
     return CSUB_EINPUT;
   csub_sparse_zero(C);
   int st = add_subset(C, a, A);

@@ -36,12 +36,10 @@ static inline int csub_sunls_free_empty(SUNLinearSolver S)
 
 /* A custom direct solver with the given setup, solve and (optional) lastflag operations
  * over `content`; NULL if SUNDIALS cannot allocate it. */
-static inline SUNLinearSolver csub_sunls_new(SUNContext sun,
-                                             int (*setup)(SUNLinearSolver, SUNMatrix),
-                                             int (*solve)(SUNLinearSolver, SUNMatrix, N_Vector,
-                                                          N_Vector, realtype),
-                                             sunindextype (*lastflag)(SUNLinearSolver),
-                                             void *content)
+static inline SUNLinearSolver csub_sunls_new(
+    SUNContext sun, int (*setup)(SUNLinearSolver, SUNMatrix),
+    int (*solve)(SUNLinearSolver, SUNMatrix, N_Vector, N_Vector, realtype),
+    sunindextype (*lastflag)(SUNLinearSolver), void *content)
 {
   SUNLinearSolver S = SUNLinSolNewEmpty(sun);
   if (S == NULL) return NULL;

@@ -7,9 +7,9 @@
 #include "corosub/core.h"
 
 typedef struct csub_atomic_file {
-  FILE *f;     /* write here */
-  char *path;  /* final name */
-  char *tmp;   /* "<path>.<pid>.tmp", in the same folder so rename() is atomic */
+  FILE *f;    /* write here */
+  char *path; /* final name */
+  char *tmp;  /* "<path>.<pid>.tmp", in the same folder so rename() is atomic */
 } csub_atomic_file;
 
 /** Open "<path>.<pid>.tmp" for writing. CSUB_EIO (message names the file) or CSUB_ENOMEM. */

@@ -30,8 +30,8 @@ static void note(first_problem *first, const csub_mesh *m, csub_index e, const c
              (long long)e, (long long)c[0], (long long)c[1], (long long)c[2], (long long)c[3],
              what);
   else
-    snprintf(first->text, sizeof first->text, "element %lld (nodes %lld %lld): %s",
-             (long long)e, (long long)c[0], (long long)c[1], what);
+    snprintf(first->text, sizeof first->text, "element %lld (nodes %lld %lld): %s", (long long)e,
+             (long long)c[0], (long long)c[1], what);
 }
 
 /* Angle between the normals of the two triangles of quad (p0..p3) split along p0-p2. */
@@ -96,8 +96,10 @@ static int check_quad(const csub_mesh *m, csub_index e, const csub_mesh_check_op
   for (int k = 0; k < 4; k++) { /* every corner must turn like the mean normal */
     const csub_real *ck = corner[k];
     if (!(csub_v3_dot(ck, n) > 0)) {
-      snprintf(what, sizeof what, "inverted or re-entrant corner at node %lld (bow tie or "
-               "non-convex quad)", (long long)c[k]);
+      snprintf(what, sizeof what,
+               "inverted or re-entrant corner at node %lld (bow tie or "
+               "non-convex quad)",
+               (long long)c[k]);
       note(first, m, e, what);
       r->n_inverted++;
       return 1;
@@ -175,7 +177,8 @@ static int check_orientation(csub_context *ctx, const csub_mesh *m, csub_mesh_ch
     if (a->lo != b->lo || a->hi != b->hi || a->lo == a->hi || a->element == b->element) continue;
     if (a->forward == b->forward) {
       char what[160];
-      snprintf(what, sizeof what, "normal flipped with respect to element %lld (both run "
+      snprintf(what, sizeof what,
+               "normal flipped with respect to element %lld (both run "
                "along edge %lld-%lld in the same direction)",
                (long long)a->element, (long long)a->lo, (long long)a->hi);
       note(first, m, b->element, what);
@@ -191,8 +194,10 @@ int csub_mesh_check(csub_context *ctx, const csub_mesh *mesh, const csub_mesh_ch
 {
   if (mesh == NULL) return CSUB_ERROR(ctx, CSUB_EINVAL, "mesh check: NULL mesh");
   csub_mesh_check_options o;
-  if (opts) o = *opts;
-  else csub_mesh_check_options_default(&o);
+  if (opts)
+    o = *opts;
+  else
+    csub_mesh_check_options_default(&o);
   csub_mesh_check_report r = {.first_bad_element = -1, .min_area = HUGE_VAL};
   first_problem first = {-1, ""};
   unsigned char *used = calloc((size_t)mesh->n_nodes, 1);
@@ -204,8 +209,10 @@ int csub_mesh_check(csub_context *ctx, const csub_mesh *mesh, const csub_mesh_ch
   const csub_real min_length = o.min_area_ratio * csub_v3_norm(diag);
   for (csub_index e = 0; e < mesh->n_elements; e++) {
     for (int k = 0; k < mesh->npe; k++) used[mesh->conn[e * mesh->npe + k]] = 1;
-    if (mesh->type == CSUB_ELEMENT_QUAD4) check_quad(mesh, e, &o, &r, &first);
-    else check_line(mesh, e, min_length, &r, &first);
+    if (mesh->type == CSUB_ELEMENT_QUAD4)
+      check_quad(mesh, e, &o, &r, &first);
+    else
+      check_line(mesh, e, min_length, &r, &first);
   }
   int status = CSUB_OK;
   if (mesh->type == CSUB_ELEMENT_QUAD4) status = check_orientation(ctx, mesh, &r, &first);
@@ -221,11 +228,14 @@ int csub_mesh_check(csub_context *ctx, const csub_mesh *mesh, const csub_mesh_ch
   if (report) *report = r;
   if (status != CSUB_OK) return status;
   if (first.element >= 0)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh check: %s (%lld degenerate, %lld inverted, %lld "
-                      "warped, %lld flipped elements)", first.text, (long long)r.n_degenerate,
-                      (long long)r.n_inverted, (long long)r.n_warped, (long long)r.n_flipped);
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "mesh check: %s (%lld degenerate, %lld inverted, %lld "
+                      "warped, %lld flipped elements)",
+                      first.text, (long long)r.n_degenerate, (long long)r.n_inverted,
+                      (long long)r.n_warped, (long long)r.n_flipped);
   if (r.n_unused_nodes > 0 && !o.allow_unused_nodes)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh check: node %lld is used by no element (%lld "
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "mesh check: node %lld is used by no element (%lld "
                       "unused nodes; set allow_unused_nodes to accept them)",
                       (long long)first_unused, (long long)r.n_unused_nodes);
   return CSUB_OK;

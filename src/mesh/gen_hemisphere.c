@@ -4,8 +4,7 @@
 
 #include "mesh/generator.h"
 
-int csub_mesh_generate_hemisphere(csub_context *ctx, const csub_mesh_spec *spec,
-                                  csub_mesh **out)
+int csub_mesh_generate_hemisphere(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh **out)
 {
   const char *kind = "hemisphere";
   int status;
@@ -15,8 +14,10 @@ int csub_mesh_generate_hemisphere(csub_context *ctx, const csub_mesh_spec *spec,
       (status = csub_mesh_spec_count(ctx, kind, "n2 (azimuth)", spec->n2, 1)))
     return status;
   if (spec->hole_angle >= 0.5 * M_PI)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh hemisphere: hole_angle = %g rad (expected 0 < "
-                      "hole_angle < pi/2, e.g. 18 deg = 0.314159)", spec->hole_angle);
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "mesh hemisphere: hole_angle = %g rad (expected 0 < "
+                      "hole_angle < pi/2, e.g. 18 deg = 0.314159)",
+                      spec->hole_angle);
   const int n1 = spec->n1, n2 = spec->n2;
   const csub_index row = n2 + 1;
   const csub_real R = spec->radius, t_eq = 0.5 * M_PI, t_hole = spec->hole_angle;

@@ -16,8 +16,10 @@ int csub_mesh_generate_panel(csub_context *ctx, const csub_mesh_spec *spec, csub
       (status = csub_mesh_spec_count(ctx, kind, "n_axial", spec->n_axial, 1)))
     return status;
   if (spec->angle >= 2 * M_PI)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh %s: angle = %g rad (expected 0 < angle < 2 pi; "
-                      "use the tube for a closed cylinder)", kind, spec->angle);
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "mesh %s: angle = %g rad (expected 0 < angle < 2 pi; "
+                      "use the tube for a closed cylinder)",
+                      kind, spec->angle);
   if (quarter != 0 && quarter != 1)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh panel: quarter = %d (expected 0 or 1)", quarter);
   const int nc = spec->n_circ, na = spec->n_axial;

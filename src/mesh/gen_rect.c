@@ -2,12 +2,12 @@
 /* Structured rectangle generator (plate and strip) in the x-y plane. */
 #include "mesh/generator.h"
 
-int csub_mesh_generate_rectangle(csub_context *ctx, const csub_mesh_spec *spec,
-                                 csub_mesh **out)
+int csub_mesh_generate_rectangle(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh **out)
 {
   const char *kind = spec->kind == CSUB_MESH_STRIP ? "strip" : "plate";
   int n2 = spec->n2;
-  if (spec->kind == CSUB_MESH_STRIP && n2 == 0) n2 = 1; /* a strip is one element across by default */
+  if (spec->kind == CSUB_MESH_STRIP && n2 == 0)
+    n2 = 1; /* a strip is one element across by default */
   int status;
   if ((status = csub_mesh_spec_positive(ctx, kind, "length", spec->length)) ||
       (status = csub_mesh_spec_positive(ctx, kind, "width", spec->width)) ||

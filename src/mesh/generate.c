@@ -43,8 +43,10 @@ int csub_mesh_generate(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh 
   *out = NULL;
   const csub_mesh_generator *g = find(spec->kind);
   if (g == NULL)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh: unknown kind %d (expected tube, plate, strip, "
-                      "panel, hemisphere, line or gmsh)", (int)spec->kind);
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "mesh: unknown kind %d (expected tube, plate, strip, "
+                      "panel, hemisphere, line or gmsh)",
+                      (int)spec->kind);
   int rc = g->generate(ctx, spec, out);
   if (rc == CSUB_OK && spec->placed) { /* before any caller sees the coordinates */
     rc = csub_mesh_place(ctx, *out, spec->place_origin, spec->place_rotation);
@@ -53,29 +55,29 @@ int csub_mesh_generate(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh 
   return rc;
 }
 
-int csub_mesh_spec_positive(csub_context *ctx, const char *kind, const char *field,
-                            csub_real value)
+int csub_mesh_spec_positive(csub_context *ctx, const char *kind, const char *field, csub_real value)
 {
   if (isfinite(value) && value > 0) return CSUB_OK;
-  return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh %s: %s = %g (expected a finite value > 0)", kind,
-                    field, value);
+  return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh %s: %s = %g (expected a finite value > 0)", kind, field,
+                    value);
 }
 
 int csub_mesh_spec_count(csub_context *ctx, const char *kind, const char *field, int value,
                          int minimum)
 {
   if (value >= minimum) return CSUB_OK;
-  return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh %s: %s = %d (expected an integer >= %d)", kind,
-                    field, value, minimum);
+  return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh %s: %s = %d (expected an integer >= %d)", kind, field,
+                    value, minimum);
 }
 
-int csub_mesh_spec_grading(csub_context *ctx, const char *kind, csub_real value,
-                           csub_real *grading)
+int csub_mesh_spec_grading(csub_context *ctx, const char *kind, csub_real value, csub_real *grading)
 {
   if (value == 0) value = 1;
   if (!(isfinite(value) && value > 0))
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh %s: grading = %g (expected tip/root element "
-                      "length ratio > 0, 1 for uniform)", kind, value);
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "mesh %s: grading = %g (expected tip/root element "
+                      "length ratio > 0, 1 for uniform)",
+                      kind, value);
   *grading = value;
   return CSUB_OK;
 }

@@ -14,8 +14,7 @@ typedef struct csub_mesh_generator {
 int csub_mesh_generate_tube(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh **out);
 int csub_mesh_generate_rectangle(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh **out);
 int csub_mesh_generate_panel(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh **out);
-int csub_mesh_generate_hemisphere(csub_context *ctx, const csub_mesh_spec *spec,
-                                  csub_mesh **out);
+int csub_mesh_generate_hemisphere(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh **out);
 int csub_mesh_generate_line(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh **out);
 
 /* Spec validation with messages "mesh <kind>: <field> = <value> (expected ...)". */

@@ -26,8 +26,7 @@ static int fail_at(reader *r, const char *what, const char *expected)
 
 static int fail_at_line(reader *r, long line, const char *what, const char *expected)
 {
-  return CSUB_ERROR(r->ctx, CSUB_EINPUT, "%s:%ld: %s (expected %s)", r->path, line, what,
-                    expected);
+  return CSUB_ERROR(r->ctx, CSUB_EINPUT, "%s:%ld: %s (expected %s)", r->path, line, what, expected);
 }
 
 static int is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
@@ -70,8 +69,7 @@ static int end_line(reader *r, const char *after)
     return CSUB_OK;
   }
   size_t start = r->pos, n = 0;
-  while (start + n < r->len && !is_blank(r->buf[start + n]) && r->buf[start + n] != '\n' &&
-         n < 40)
+  while (start + n < r->len && !is_blank(r->buf[start + n]) && r->buf[start + n] != '\n' && n < 40)
     n++;
   char what[96], expected[160];
   snprintf(what, sizeof what, "unexpected extra field '%.*s'", (int)n, r->buf + start);
@@ -184,10 +182,10 @@ typedef struct gmsh_file {
   node_key *keys; /* sorted by tag */
   csub_real *xyz;
   csub_index n_elements;
-  signed char *elem_nodes;  /* 1, 2 or 4 */
-  long long *elem_entity;   /* index into entities, -1 if the entity is unknown */
+  signed char *elem_nodes; /* 1, 2 or 4 */
+  long long *elem_entity;  /* index into entities, -1 if the entity is unknown */
   signed char *elem_dim;
-  csub_index *elem_conn;    /* stride 4, node indices */
+  csub_index *elem_conn; /* stride 4, node indices */
 } gmsh_file;
 
 static void gmsh_file_free(gmsh_file *g)
@@ -373,8 +371,7 @@ static int read_nodes(reader *r, gmsh_file *g)
       return status;
     if (seen + count > n_nodes) {
       char what[128];
-      snprintf(what, sizeof what, "node blocks hold more than the %lld nodes announced",
-               n_nodes);
+      snprintf(what, sizeof what, "node blocks hold more than the %lld nodes announced", n_nodes);
       return fail_at(r, what, "numNodes in the $Nodes header = sum of the block sizes");
     }
     if ((status = end_line(r, bh))) return status;
@@ -385,8 +382,8 @@ static int read_nodes(reader *r, gmsh_file *g)
         return status;
       if (t < min_tag || t > max_tag) {
         char what[128];
-        snprintf(what, sizeof what, "node tag %lld outside [%lld, %lld] of the header", t,
-                 min_tag, max_tag);
+        snprintf(what, sizeof what, "node tag %lld outside [%lld, %lld] of the header", t, min_tag,
+                 max_tag);
         return fail_at(r, what, "minNodeTag <= tag <= maxNodeTag");
       }
       if ((status = end_line(r, "the node tag"))) return status;
@@ -461,9 +458,15 @@ static int read_elements(reader *r, gmsh_file *g)
       return status;
     int npe;
     switch (type) {
-    case 1: npe = 2; break;
-    case 3: npe = 4; break;
-    case 15: npe = 1; break;
+    case 1:
+      npe = 2;
+      break;
+    case 3:
+      npe = 4;
+      break;
+    case 15:
+      npe = 1;
+      break;
     case 2:
       return fail_at(r, "triangles (element type 2) are not supported",
                      "4-node quadrangles (type 3): recombine the mesh, e.g. Mesh.RecombineAll = 1");
@@ -488,8 +491,9 @@ static int read_elements(reader *r, gmsh_file *g)
     if ((status = end_line(r, bh))) return status;
     long long ent = entity_find(g, (int)dim, tag);
     for (long long i = 0; i < count; i++) {
-      const char *eh = npe == 4 ? "element tag and 4 node tags"
-                       : npe == 2 ? "element tag and 2 node tags" : "element tag and 1 node tag";
+      const char *eh = npe == 4   ? "element tag and 4 node tags"
+                       : npe == 2 ? "element tag and 2 node tags"
+                                  : "element tag and 1 node tag";
       long long etag, ntag;
       if ((status = begin_line(r, eh)) ||
           (status = field_count(r, 1, (long long)1 << 62, &etag, eh)))
@@ -513,8 +517,8 @@ static int read_elements(reader *r, gmsh_file *g)
   }
   if (seen != n_elements) {
     char what[128];
-    snprintf(what, sizeof what, "%lld elements in the blocks but %lld announced",
-             (long long)seen, n_elements);
+    snprintf(what, sizeof what, "%lld elements in the blocks but %lld announced", (long long)seen,
+             n_elements);
     return fail_at_line(r, head_line, what,
                         "numElements in the $Elements header = sum of the block sizes");
   }
@@ -593,8 +597,10 @@ static int build_sets(reader *r, const gmsh_file *g, csub_mesh *m, const csub_in
       if (status == CSUB_OK && dim == mesh_dim)
         status = csub_mesh_add_element_set(r->ctx, m, name, n_elems, elems);
       if (status == CSUB_EINVAL)
-        status = CSUB_ERROR(r->ctx, CSUB_EINPUT, "%s: physical name '%s' is used by two "
-                            "groups (expected one name per group)", r->path, name);
+        status = CSUB_ERROR(r->ctx, CSUB_EINPUT,
+                            "%s: physical name '%s' is used by two "
+                            "groups (expected one name per group)",
+                            r->path, name);
     }
 done:
   free(nodes);
@@ -611,13 +617,14 @@ static int build_mesh(reader *r, const gmsh_file *g, csub_mesh **out)
     n_line += g->elem_nodes[e] == 2;
   }
   if (g->n_nodes == 0 || (n_quad == 0 && n_line == 0))
-    return CSUB_ERROR(r->ctx, CSUB_EINPUT, "%s:%ld: no quadrangles or lines in the file "
+    return CSUB_ERROR(r->ctx, CSUB_EINPUT,
+                      "%s:%ld: no quadrangles or lines in the file "
                       "(expected a $Nodes and an $Elements section with elements of type 3 or 1)",
                       r->path, r->line);
   const int npe = n_quad > 0 ? 4 : 2;
   csub_mesh *m = NULL;
-  csub_index *mesh_index = malloc((size_t)(g->n_elements > 0 ? g->n_elements : 1) *
-                                  sizeof *mesh_index);
+  csub_index *mesh_index =
+      malloc((size_t)(g->n_elements > 0 ? g->n_elements : 1) * sizeof *mesh_index);
   if (mesh_index == NULL) return oom(r);
   int status = csub_mesh_alloc(r->ctx, npe == 4 ? CSUB_ELEMENT_QUAD4 : CSUB_ELEMENT_LINE2,
                                g->n_nodes, n_quad > 0 ? n_quad : n_line, &m);
@@ -643,8 +650,7 @@ fail:
 static int read_file(csub_context *ctx, const char *path, char **buf, size_t *len)
 {
   FILE *f = fopen(path, "rb");
-  if (f == NULL)
-    return CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot open (%s)", path, strerror(errno));
+  if (f == NULL) return CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot open (%s)", path, strerror(errno));
   size_t cap = 1 << 16, n = 0;
   char *b = malloc(cap);
   while (b != NULL) {

@@ -50,8 +50,8 @@ int csub_mesh_create(csub_context *ctx, csub_element_type type, csub_index n_nod
       csub_index v = conn[e * npe + k];
       if (v < 0 || v >= n_nodes)
         return CSUB_ERROR(ctx, CSUB_EINPUT,
-                          "mesh: element %lld refers to node %lld (expected 0..%lld)",
-                          (long long)e, (long long)v, (long long)(n_nodes - 1));
+                          "mesh: element %lld refers to node %lld (expected 0..%lld)", (long long)e,
+                          (long long)v, (long long)(n_nodes - 1));
     }
   csub_mesh *m = NULL;
   int status = csub_mesh_alloc(ctx, type, n_nodes, n_elements, &m);
@@ -95,14 +95,15 @@ static const csub_mesh_set *set_find(const csub_mesh_set_list *list, const char 
 
 /* Append a set; `indices` NULL means the range first + k*stride. Duplicates are
  * dropped (first occurrence kept) so a set can be given as a union of lines. */
-static int set_add(csub_context *ctx, csub_mesh_set_list *list, const char *what,
-                   csub_index limit, const char *name, csub_index n, const csub_index *indices,
-                   csub_index first, csub_index stride)
+static int set_add(csub_context *ctx, csub_mesh_set_list *list, const char *what, csub_index limit,
+                   const char *name, csub_index n, const csub_index *indices, csub_index first,
+                   csub_index stride)
 {
   if (name == NULL || name[0] == '\0')
     return CSUB_ERROR(ctx, CSUB_EINVAL, "mesh: %s set without a name", what);
-  if (n < 0) return CSUB_ERROR(ctx, CSUB_EINVAL, "mesh: %s set '%s' has n = %lld < 0", what,
-                               name, (long long)n);
+  if (n < 0)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "mesh: %s set '%s' has n = %lld < 0", what, name,
+                      (long long)n);
   if (set_find(list, name) != NULL)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "mesh: %s set '%s' defined twice", what, name);
   for (csub_index k = 0; k < n; k++) {
@@ -151,25 +152,24 @@ int csub_mesh_add_node_set(csub_context *ctx, csub_mesh *mesh, const char *name,
   return set_add(ctx, &mesh->node_sets, "node", mesh->n_nodes, name, n, indices, 0, 0);
 }
 
-int csub_mesh_add_element_set(csub_context *ctx, csub_mesh *mesh, const char *name,
-                              csub_index n, const csub_index *indices)
+int csub_mesh_add_element_set(csub_context *ctx, csub_mesh *mesh, const char *name, csub_index n,
+                              const csub_index *indices)
 {
   if (mesh == NULL || (indices == NULL && n > 0))
     return CSUB_ERROR(ctx, CSUB_EINVAL, "mesh: NULL mesh or indices");
-  return set_add(ctx, &mesh->element_sets, "element", mesh->n_elements, name, n, indices, 0,
-                 0);
+  return set_add(ctx, &mesh->element_sets, "element", mesh->n_elements, name, n, indices, 0, 0);
 }
 
-int csub_mesh_add_node_range(csub_context *ctx, csub_mesh *mesh, const char *name,
-                             csub_index n, csub_index first, csub_index stride)
+int csub_mesh_add_node_range(csub_context *ctx, csub_mesh *mesh, const char *name, csub_index n,
+                             csub_index first, csub_index stride)
 {
   return set_add(ctx, &mesh->node_sets, "node", mesh->n_nodes, name, n, NULL, first, stride);
 }
 
 int csub_mesh_add_all_elements(csub_context *ctx, csub_mesh *mesh)
 {
-  return set_add(ctx, &mesh->element_sets, "element", mesh->n_elements, "all",
-                 mesh->n_elements, NULL, 0, 1);
+  return set_add(ctx, &mesh->element_sets, "element", mesh->n_elements, "all", mesh->n_elements,
+                 NULL, 0, 1);
 }
 
 static int set_lookup(const csub_mesh_set_list *list, const char *name, csub_index *n,
@@ -218,7 +218,4 @@ int csub_mesh_nodes_per_element(const csub_mesh *mesh) { return mesh ? mesh->npe
 csub_index csub_mesh_n_nodes(const csub_mesh *mesh) { return mesh ? mesh->n_nodes : 0; }
 csub_index csub_mesh_n_elements(const csub_mesh *mesh) { return mesh ? mesh->n_elements : 0; }
 const csub_real *csub_mesh_coordinates(const csub_mesh *mesh) { return mesh ? mesh->xyz : NULL; }
-const csub_index *csub_mesh_connectivity(const csub_mesh *mesh)
-{
-  return mesh ? mesh->conn : NULL;
-}
+const csub_index *csub_mesh_connectivity(const csub_mesh *mesh) { return mesh ? mesh->conn : NULL; }

@@ -19,10 +19,10 @@ typedef struct csub_mesh_set_list {
 
 struct csub_mesh {
   csub_element_type type;
-  int npe;               /* nodes per element */
+  int npe; /* nodes per element */
   csub_index n_nodes, n_elements;
-  csub_real *xyz;        /* n_nodes x 3 */
-  csub_index *conn;      /* n_elements x npe */
+  csub_real *xyz;   /* n_nodes x 3 */
+  csub_index *conn; /* n_elements x npe */
   csub_mesh_set_list node_sets, element_sets;
 };
 
@@ -31,8 +31,8 @@ int csub_mesh_alloc(csub_context *ctx, csub_element_type type, csub_index n_node
                     csub_index n_elements, csub_mesh **out);
 
 /** Add the node set {first, first + stride, ..., first + (n-1) stride}. */
-int csub_mesh_add_node_range(csub_context *ctx, csub_mesh *mesh, const char *name,
-                             csub_index n, csub_index first, csub_index stride);
+int csub_mesh_add_node_range(csub_context *ctx, csub_mesh *mesh, const char *name, csub_index n,
+                             csub_index first, csub_index stride);
 
 /** Add the element set "all" = 0..n_elements-1. */
 int csub_mesh_add_all_elements(csub_context *ctx, csub_mesh *mesh);

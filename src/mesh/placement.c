@@ -15,8 +15,10 @@ int csub_mesh_place(csub_context *ctx, csub_mesh *mesh, const csub_real origin[3
   double worst = 0;
   for (int i = 0; i < 3; i++) {
     if (!isfinite(origin[i]))
-      return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh placement: origin[%d] = %g (expected a finite "
-                        "position in m)", i, origin[i]);
+      return CSUB_ERROR(ctx, CSUB_EINPUT,
+                        "mesh placement: origin[%d] = %g (expected a finite "
+                        "position in m)",
+                        i, origin[i]);
     for (int j = 0; j < 3; j++) {
       double d = R[3 * i] * R[3 * j] + R[3 * i + 1] * R[3 * j + 1] + R[3 * i + 2] * R[3 * j + 2];
       worst = fmax(worst, fabs(d - (i == j)));
@@ -25,7 +27,8 @@ int csub_mesh_place(csub_context *ctx, csub_mesh *mesh, const csub_real origin[3
   double det = R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) +
                R[2] * (R[3] * R[7] - R[4] * R[6]);
   if (!(worst <= 1e-10) || !(det > 0))
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh placement: rotation is not a proper rotation "
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "mesh placement: rotation is not a proper rotation "
                       "(|R R^T - I| = %.3g, det = %.6g; expected an orthonormal matrix, det +1)",
                       worst, det);
   for (csub_index n = 0; n < mesh->n_nodes; n++) {

@@ -25,7 +25,8 @@ static int pvd_write(csub_context *ctx, const csub_pvd *pvd)
   int status = csub_atomic_file_open(ctx, pvd->path, &af);
   if (status) return status;
   fputs("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
-        "byte_order=\"LittleEndian\">\n  <Collection>\n", af.f);
+        "byte_order=\"LittleEndian\">\n  <Collection>\n",
+        af.f);
   for (int i = 0; i < pvd->n; i++) {
     fprintf(af.f, "    <DataSet timestep=\"" CSUB_REAL_FMT "\" group=\"\" part=\"0\" file=\"",
             pvd->entries[i].time);

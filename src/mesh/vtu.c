@@ -54,11 +54,9 @@ int csub_vtu_write(csub_context *ctx, const char *path, const csub_mesh *mesh,
 int csub_vtu_write_ex(csub_context *ctx, const char *path, const csub_mesh *mesh,
                       const csub_real *displacement, int n_point_fields,
                       const csub_vtu_field *point_fields, int n_cell_fields,
-                      const csub_vtu_field *cell_fields, int n_values,
-                      const csub_vtu_value *values)
+                      const csub_vtu_field *cell_fields, int n_values, const csub_vtu_value *values)
 {
-  if (path == NULL || mesh == NULL)
-    return CSUB_ERROR(ctx, CSUB_EINVAL, "vtu: NULL path or mesh");
+  if (path == NULL || mesh == NULL) return CSUB_ERROR(ctx, CSUB_EINVAL, "vtu: NULL path or mesh");
   if (n_point_fields < 0 || n_cell_fields < 0 || (n_point_fields > 0 && point_fields == NULL) ||
       (n_cell_fields > 0 && cell_fields == NULL))
     return CSUB_ERROR(ctx, CSUB_EINVAL, "vtu: bad field counts or NULL field arrays");
@@ -87,14 +85,17 @@ int csub_vtu_write_ex(csub_context *ctx, const char *path, const csub_mesh *mesh
   if ((status = csub_atomic_file_open(ctx, path, &af))) return status;
   FILE *out = af.f;
   fputs("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-        "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n", out);
+        "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n",
+        out);
   if (n_values > 0) {
     fputs("    <FieldData>\n", out);
     for (int i = 0; i < n_values; i++) {
       fputs("      <DataArray type=\"Float64\" Name=\"", out);
       csub_xml_escape(out, values[i].name);
-      fprintf(out, "\" NumberOfTuples=\"1\" format=\"ascii\">\n        " VTU_REAL_FMT
-              "\n      </DataArray>\n", values[i].value);
+      fprintf(out,
+              "\" NumberOfTuples=\"1\" format=\"ascii\">\n        " VTU_REAL_FMT
+              "\n      </DataArray>\n",
+              values[i].value);
     }
     fputs("    </FieldData>\n", out);
   }
@@ -118,14 +119,16 @@ int csub_vtu_write_ex(csub_context *ctx, const char *path, const csub_mesh *mesh
   /* Points at the undeformed position: ParaView's Warp By Vector on "displacement" gives
    * the deformed shape (points at x + u would have it apply u twice). */
   fputs("      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-        "format=\"ascii\">\n", out);
+        "format=\"ascii\">\n",
+        out);
   for (csub_index v = 0; v < mesh->n_nodes; v++) {
     const csub_real *x = mesh->xyz + 3 * v;
     fprintf(out, "          " VTU_REAL_FMT " " VTU_REAL_FMT " " VTU_REAL_FMT "\n", x[0], x[1],
             x[2]);
   }
   fputs("        </DataArray>\n      </Points>\n      <Cells>\n"
-        "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n", out);
+        "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n",
+        out);
   const int npe = mesh->npe;
   for (csub_index e = 0; e < mesh->n_elements; e++) {
     fputs("          ", out);
@@ -134,14 +137,17 @@ int csub_vtu_write_ex(csub_context *ctx, const char *path, const csub_mesh *mesh
     fputc('\n', out);
   }
   fputs("        </DataArray>\n"
-        "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n", out);
+        "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n",
+        out);
   for (csub_index e = 0; e < mesh->n_elements; e++)
     fprintf(out, "          %lld\n", (long long)((e + 1) * npe));
   fputs("        </DataArray>\n"
-        "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n", out);
+        "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n",
+        out);
   for (csub_index e = 0; e < mesh->n_elements; e++)
     fprintf(out, "          %d\n", npe == 4 ? VTK_QUAD : VTK_LINE);
   fputs("        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
-        "</VTKFile>\n", out);
+        "</VTKFile>\n",
+        out);
   return csub_atomic_file_commit(ctx, &af);
 }

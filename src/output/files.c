@@ -14,7 +14,8 @@ int csub_mkdir_p(csub_context *ctx, const char *path)
 {
   char buf[4096];
   size_t n = strlen(path);
-  if (n == 0 || n >= sizeof buf) return CSUB_ERROR(ctx, CSUB_EINVAL, "directory path too long or empty");
+  if (n == 0 || n >= sizeof buf)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "directory path too long or empty");
   memcpy(buf, path, n + 1);
   for (char *p = buf + 1; *p; p++) {
     if (*p != '/') continue;

@@ -14,7 +14,7 @@ struct csub_json {
   char *text;
   size_t len, cap;
   int depth;
-  int count[JSON_MAX_DEPTH]; /* members written at each nesting level */
+  int count[JSON_MAX_DEPTH];  /* members written at each nesting level */
   char close[JSON_MAX_DEPTH]; /* '}' or ']' */
   int failed;
 };
@@ -26,7 +26,10 @@ static void append(csub_json *j, const char *s, size_t n)
     size_t cap = j->cap ? j->cap : 256;
     while (j->len + n + 1 > cap) cap *= 2;
     char *p = realloc(j->text, cap);
-    if (p == NULL) { j->failed = 1; return; }
+    if (p == NULL) {
+      j->failed = 1;
+      return;
+    }
     j->text = p;
     j->cap = cap;
   }
@@ -50,18 +53,25 @@ static void append_string(csub_json *j, const char *s)
 {
   append(j, "\"", 1);
   for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-    if (*p == '"' || *p == '\\') { char e[2] = {'\\', (char)*p}; append(j, e, 2); }
-    else if (*p == '\n') append(j, "\\n", 2);
-    else if (*p < 0x20) appendf(j, "\\u%04x", *p);
-    else append(j, (const char *)p, 1);
+    if (*p == '"' || *p == '\\') {
+      char e[2] = {'\\', (char)*p};
+      append(j, e, 2);
+    } else if (*p == '\n')
+      append(j, "\\n", 2);
+    else if (*p < 0x20)
+      appendf(j, "\\u%04x", *p);
+    else
+      append(j, (const char *)p, 1);
   }
   append(j, "\"", 1);
 }
 
 static void append_real(csub_json *j, csub_real v)
 {
-  if (isfinite(v)) appendf(j, "%.12g", v);
-  else append(j, "null", 4);
+  if (isfinite(v))
+    appendf(j, "%.12g", v);
+  else
+    append(j, "null", 4);
 }
 
 /* Separator, indentation and the key of the next member. */
@@ -81,7 +91,10 @@ int csub_json_create(csub_json **out)
   csub_json *j = calloc(1, sizeof *j);
   if (j == NULL) return CSUB_ENOMEM;
   append(j, "{", 1);
-  if (j->failed) { free(j); return CSUB_ENOMEM; }
+  if (j->failed) {
+    free(j);
+    return CSUB_ENOMEM;
+  }
   j->close[0] = '}';
   *out = j;
   return CSUB_OK;

@@ -12,10 +12,10 @@
 struct csub_table {
   csub_context *ctx;
   FILE *file;
-  char *path;     /* final name */
-  char *partial;  /* name while being written */
+  char *path;    /* final name */
+  char *partial; /* name while being written */
   int n_columns;
-  int cell;       /* cells written in the current row */
+  int cell; /* cells written in the current row */
   long rows;
 };
 
@@ -23,7 +23,8 @@ int csub_table_open(csub_context *ctx, const char *path, int n_columns,
                     const char *const *column_names, csub_table **out)
 {
   *out = NULL;
-  if (n_columns <= 0) return CSUB_ERROR(ctx, CSUB_EINVAL, "%s: a table needs at least one column", path);
+  if (n_columns <= 0)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "%s: a table needs at least one column", path);
   csub_table *t = calloc(1, sizeof *t);
   if (t == NULL) return CSUB_ENOMEM;
   size_t n = strlen(path);
@@ -35,7 +36,9 @@ int csub_table_open(csub_context *ctx, const char *path, int n_columns,
   t->file = fopen(t->partial, "w");
   if (t->file == NULL) {
     int rc = CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot create table: %s", path, strerror(errno));
-    free(t->path); free(t->partial); free(t);
+    free(t->path);
+    free(t->partial);
+    free(t);
     return rc;
   }
   t->ctx = ctx;
@@ -47,14 +50,17 @@ int csub_table_open(csub_context *ctx, const char *path, int n_columns,
   *out = t;
   return CSUB_OK;
 fail_nomem:
-  free(t->path); free(t->partial); free(t);
+  free(t->path);
+  free(t->partial);
+  free(t);
   return CSUB_ENOMEM;
 }
 
 static int check_cell(csub_table *t)
 {
   if (t->cell >= t->n_columns)
-    return CSUB_ERROR(t->ctx, CSUB_EINVAL, "%s: more than %d cells in row %ld", t->path, t->n_columns, t->rows + 1);
+    return CSUB_ERROR(t->ctx, CSUB_EINVAL, "%s: more than %d cells in row %ld", t->path,
+                      t->n_columns, t->rows + 1);
   return CSUB_OK;
 }
 
@@ -63,8 +69,10 @@ int csub_table_put_real(csub_table *t, csub_real value)
   int rc = check_cell(t);
   if (rc) return rc;
   if (t->cell++) fputc(',', t->file);
-  if (isfinite(value)) fprintf(t->file, "%.10g", value);
-  else fputs(isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf"), t->file);
+  if (isfinite(value))
+    fprintf(t->file, "%.10g", value);
+  else
+    fputs(isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf"), t->file);
   return CSUB_OK;
 }
 

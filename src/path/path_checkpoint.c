@@ -34,9 +34,16 @@ int csub_path_checkpoint_write(const csub_path *P, const char *file)
   }
   const int64_t head[3] = {(int64_t)P->n, (int64_t)P->step, (int64_t)P->n_accepted};
   const int64_t ints[4] = {P->branch, P->after_max, P->cur.det_sign, (int64_t)P->opt.control};
-  const double reals[10] = {P->arc,      P->ds,           P->ds_last,          P->psi,
-                            P->lam_scale, P->res.max_load, P->res.max_load_arc, P->ds0,
-                            P->cur.log_abs_det, 0};
+  const double reals[10] = {P->arc,
+                            P->ds,
+                            P->ds_last,
+                            P->psi,
+                            P->lam_scale,
+                            P->res.max_load,
+                            P->res.max_load_arc,
+                            P->ds0,
+                            P->cur.log_abs_det,
+                            0};
   const size_t N = (size_t)P->N;
   int ok = fwrite(MAGIC, 1, 8, f) == 8 && fwrite(head, sizeof head, 1, f) == 1 &&
            fwrite(ints, sizeof ints, 1, f) == 1 && fwrite(reals, sizeof reals, 1, f) == 1 &&
@@ -72,8 +79,8 @@ int csub_path_resume(csub_path *P, const char *file)
       fread(head, sizeof head, 1, f) != 1) {
     rc = CSUB_ERROR(P->ctx, CSUB_EINPUT, "path: %s is not a path checkpoint", file);
   } else if (head[0] != (int64_t)P->n) {
-    rc = CSUB_ERROR(P->ctx, CSUB_EINPUT, "path: checkpoint %s has n = %lld, problem has %lld",
-                    file, (long long)head[0], (long long)P->n);
+    rc = CSUB_ERROR(P->ctx, CSUB_EINPUT, "path: checkpoint %s has n = %lld, problem has %lld", file,
+                    (long long)head[0], (long long)P->n);
   } else if (fread(ints, sizeof ints, 1, f) != 1 || fread(reals, sizeof reals, 1, f) != 1 ||
              fread(P->trial.y, sizeof(double), N, f) != N ||
              fread(P->trial.t, sizeof(double), N, f) != N ||

@@ -22,8 +22,10 @@
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
   csub_path *P = S->content;
-  csub_sparse view = {.nrows = SUNSparseMatrix_Rows(A), .ncols = SUNSparseMatrix_Columns(A),
-                      .nnz = P->B->nnz, .colptr = SUNSparseMatrix_IndexPointers(A),
+  csub_sparse view = {.nrows = SUNSparseMatrix_Rows(A),
+                      .ncols = SUNSparseMatrix_Columns(A),
+                      .nnz = P->B->nnz,
+                      .colptr = SUNSparseMatrix_IndexPointers(A),
                       .rowind = SUNSparseMatrix_IndexValues(A),
                       .values = SUNSparseMatrix_Data(A)};
   int rc = path_linear_factor(P, &view, P->a);
@@ -73,8 +75,7 @@ static int kin_residual(N_Vector u, N_Vector F, void *data)
   return 0;
 }
 
-static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vector t1,
-                        N_Vector t2)
+static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vector t1, N_Vector t2)
 {
   (void)fu;
   (void)t1;
@@ -84,16 +85,13 @@ static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vect
   if (rc) return cb_code(P, rc);
   /* KINSOL calls SUNMatZero(J) before this callback, and SUNMatZero_Sparse zeroes the
    * index arrays too (measured with SUNDIALS 6.4): restore the pattern every time */
-  memcpy(SUNSparseMatrix_IndexPointers(J), P->B->colptr,
-         ((size_t)P->N + 1) * sizeof *P->B->colptr);
-  memcpy(SUNSparseMatrix_IndexValues(J), P->B->rowind,
-         (size_t)P->B->nnz * sizeof *P->B->rowind);
+  memcpy(SUNSparseMatrix_IndexPointers(J), P->B->colptr, ((size_t)P->N + 1) * sizeof *P->B->colptr);
+  memcpy(SUNSparseMatrix_IndexValues(J), P->B->rowind, (size_t)P->B->nnz * sizeof *P->B->rowind);
   path_fill_bordered(P, SUNSparseMatrix_Data(J), P->a);
   return 0;
 }
 
-static void kin_error(int code, const char *module, const char *function, char *msg,
-                      void *data)
+static void kin_error(int code, const char *module, const char *function, char *msg, void *data)
 {
   csub_path *P = data;
   snprintf(P->kin_msg, sizeof P->kin_msg, "%s %s (%d): %s", module, function, code, msg);
@@ -110,8 +108,7 @@ int path_kinsol_setup(csub_path *P)
   if (!P->u || !P->us || !P->fs || !P->J) return CSUB_ENOMEM;
   memcpy(SUNSparseMatrix_IndexPointers(P->J), P->B->colptr,
          ((size_t)P->N + 1) * sizeof *P->B->colptr);
-  memcpy(SUNSparseMatrix_IndexValues(P->J), P->B->rowind,
-         (size_t)P->B->nnz * sizeof *P->B->rowind);
+  memcpy(SUNSparseMatrix_IndexValues(P->J), P->B->rowind, (size_t)P->B->nnz * sizeof *P->B->rowind);
   P->LS = ls_create(P);
   P->kin = KINCreate(P->sun);
   if (!P->LS || !P->kin) return CSUB_ENOMEM;
@@ -193,9 +190,13 @@ int path_correct(csub_path *P, csub_real *y, csub_real cref, int *iters)
     return CSUB_OK;
   }
   if (P->last_cb_rc && P->last_cb_rc != CSUB_ERECOVERABLE)
-    return CSUB_ERROR(P->ctx, P->last_cb_rc, "path: model callback failed (status %d) at "
-                      "lambda = %.6g", P->last_cb_rc, y[P->n]);
-  csub_log(P->ctx, 2, "path: corrector = failed, kinsol_flag = %d, iters = %ld, fnorm = %.3e, "
-           "msg = %s; %s", flag, it, fnorm, P->kin_msg, csub_context_last_error(P->ctx));
+    return CSUB_ERROR(P->ctx, P->last_cb_rc,
+                      "path: model callback failed (status %d) at "
+                      "lambda = %.6g",
+                      P->last_cb_rc, y[P->n]);
+  csub_log(P->ctx, 2,
+           "path: corrector = failed, kinsol_flag = %d, iters = %ld, fnorm = %.3e, "
+           "msg = %s; %s",
+           flag, it, fnorm, P->kin_msg, csub_context_last_error(P->ctx));
   return CSUB_ECONV;
 }

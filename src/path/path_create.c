@@ -13,8 +13,7 @@ int path_apply_defaults(csub_context *ctx, const csub_path_options *in, csub_pat
   if (d.control != CSUB_PATH_ARCLENGTH && d.control != CSUB_PATH_LOAD &&
       d.control != CSUB_PATH_DISPLACEMENT)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "path: unknown control %d", (int)d.control);
-  if (!isfinite(d.step0))
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "path: step0 must be finite");
+  if (!isfinite(d.step0)) return CSUB_ERROR(ctx, CSUB_EINPUT, "path: step0 must be finite");
   if (d.ds_max < 0 || d.ds_min < 0 || (d.ds_max > 0 && d.ds_min > d.ds_max))
     return CSUB_ERROR(ctx, CSUB_EINPUT, "path: need 0 <= ds_min <= ds_max");
   if (!(d.dlambda_max > 0)) d.dlambda_max = INFINITY;
@@ -123,8 +122,9 @@ int csub_path_create(csub_context *ctx, const csub_path_problem *prob,
   *out = NULL;
   const csub_index n = prob->n;
   if (n < 1 || !prob->force || !prob->tangent || !prob->pattern || !prob->load)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "path: problem needs n >= 1, force, tangent, pattern "
-                                        "and load");
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "path: problem needs n >= 1, force, tangent, pattern "
+                      "and load");
   if (prob->pattern->nrows != n || prob->pattern->ncols != n)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "path: pattern is %lld x %lld, expected %lld x %lld",
                       (long long)prob->pattern->nrows, (long long)prob->pattern->ncols,
@@ -179,9 +179,8 @@ int csub_path_create(csub_context *ctx, const csub_path_problem *prob,
   if (!P->p || !P->w || !P->stress || !P->fscale_base || !P->a || !P->x || !P->ab || !P->ypred ||
       !P->vec1 || !P->vec2 || !P->vec3 || !P->eigvec || !P->outv)
     goto fail;
-  if (state_alloc(&P->cur, P->N) || state_alloc(&P->trial, P->N) ||
-      state_alloc(&P->lo, P->N) || state_alloc(&P->hi, P->N) || state_alloc(&P->loc, P->N) ||
-      state_alloc(&P->bif, P->N))
+  if (state_alloc(&P->cur, P->N) || state_alloc(&P->trial, P->N) || state_alloc(&P->lo, P->N) ||
+      state_alloc(&P->hi, P->N) || state_alloc(&P->loc, P->N) || state_alloc(&P->bif, P->N))
     goto fail;
   memcpy(P->p, prob->load, sn * sizeof *P->p);
   if (prob->stress_mask)
@@ -189,8 +188,7 @@ int csub_path_create(csub_context *ctx, const csub_path_problem *prob,
   for (csub_index i = 0; i < n; i++) {
     P->w[i] = prob->weights ? prob->weights[i] : (P->stress[i] ? 0.0 : 1.0);
     if (!(P->w[i] >= 0) || !isfinite(P->w[i])) {
-      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "path: weight[%lld] must be finite and >= 0",
-                      (long long)i);
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "path: weight[%lld] must be finite and >= 0", (long long)i);
       goto fail;
     }
     P->fscale_base[i] = 1;
@@ -204,8 +202,8 @@ int csub_path_create(csub_context *ctx, const csub_path_problem *prob,
   *out = P;
   return CSUB_OK;
 fail:
-  if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, CSUB_ENOMEM, "path: out of memory for n = %lld",
-                                    (long long)n);
+  if (rc == CSUB_ENOMEM)
+    CSUB_ERROR(ctx, CSUB_ENOMEM, "path: out of memory for n = %lld", (long long)n);
   csub_path_free(&P);
   return rc;
 }

@@ -12,13 +12,13 @@
 
 /* A converged point with what we know about it (arrays owned by the path). */
 typedef struct path_state {
-  csub_real *y;        /* [N] (z, λ) */
-  csub_real *t;        /* [N] unit tangent in the weighted norm */
-  int det_sign;        /* sign det K (0 singular) */
+  csub_real *y; /* [N] (z, λ) */
+  csub_real *t; /* [N] unit tangent in the weighted norm */
+  int det_sign; /* sign det K (0 singular) */
   csub_real log_abs_det;
-  int iters;           /* corrector iterations that produced it */
+  int iters;             /* corrector iterations that produced it */
   csub_index n_unstable; /* n_neg(K) − n_stress, −1 unknown */
-  csub_real eig_min;   /* eigenvalue nearest 0 of the displacement problem, NaN unknown */
+  csub_real eig_min;     /* eigenvalue nearest 0 of the displacement problem, NaN unknown */
 } path_state;
 
 struct csub_path {
@@ -45,18 +45,18 @@ struct csub_path {
   int symmetric;       /* K(z) symmetric for every z (the problem says so) */
 
   /* linear algebra (path_linear.c): fac on B, or on K with B solved by bordering */
-  csub_factor *fac;    /* one symbolic analysis for the whole path */
-  csub_factor *facB;   /* KLU on B where K is singular (on_K only), created on first use */
-  csub_factor *facK;   /* K alone for inverse iteration / inertia when fac does not hold it */
-  int on_K;            /* 1: fac is the LDLᵀ of K (MUMPS), B by block elimination */
-  int lin_ok;          /* the last path_linear_factor succeeded */
-  int lin_on_B;        /* ... and fell back to facB */
-  long K_gen;          /* tangent evaluations into P->K (path_eval_tangent) */
-  long lin_gen, facK_gen; /* K_gen of the last factorization of fac, facK */
-  csub_index lin_neg;  /* negative pivots of that factorization of K, −1 unknown */
-  csub_real lin_den;   /* c_λ + cᵀ K⁻¹p of the bordering */
-  csub_real *lin_v;    /* [n] K⁻¹p */
-  csub_real *lin_c;    /* [N] the border row of the factorization */
+  csub_factor *fac;         /* one symbolic analysis for the whole path */
+  csub_factor *facB;        /* KLU on B where K is singular (on_K only), created on first use */
+  csub_factor *facK;        /* K alone for inverse iteration / inertia when fac does not hold it */
+  int on_K;                 /* 1: fac is the LDLᵀ of K (MUMPS), B by block elimination */
+  int lin_ok;               /* the last path_linear_factor succeeded */
+  int lin_on_B;             /* ... and fell back to facB */
+  long K_gen;               /* tangent evaluations into P->K (path_eval_tangent) */
+  long lin_gen, facK_gen;   /* K_gen of the last factorization of fac, facK */
+  csub_index lin_neg;       /* negative pivots of that factorization of K, −1 unknown */
+  csub_real lin_den;        /* c_λ + cᵀ K⁻¹p of the bordering */
+  csub_real *lin_v;         /* [n] K⁻¹p */
+  csub_real *lin_c;         /* [N] the border row of the factorization */
   csub_real *lin_b, *lin_r; /* [N] right-hand side and refinement residual */
 
   /* KINSOL corrector */
@@ -65,40 +65,40 @@ struct csub_path {
   N_Vector u, us, fs;
   SUNMatrix J;
   SUNLinearSolver LS;
-  csub_real *a;        /* [N] constraint row of the current corrector */
-  csub_real c;         /* its right-hand side: aᵀy = c */
-  int last_cb_rc;      /* our status of the last failed callback */
+  csub_real *a;   /* [N] constraint row of the current corrector */
+  csub_real c;    /* its right-hand side: aᵀy = c */
+  int last_cb_rc; /* our status of the last failed callback */
   char kin_msg[256];
 
   csub_path_options opt;
   int started;
-  csub_real psi;       /* λ weight of the arc length */
-  csub_real lam_scale; /* λ scale of the residual tolerance */
-  csub_real ds;        /* next step size (units of the control, > 0; 0: derive from step0) */
-  csub_real ds0;       /* the first step in control units (for the default bounds) */
+  csub_real psi;          /* λ weight of the arc length */
+  csub_real lam_scale;    /* λ scale of the residual tolerance */
+  csub_real ds;           /* next step size (units of the control, > 0; 0: derive from step0) */
+  csub_real ds0;          /* the first step in control units (for the default bounds) */
   csub_real dsmin, dsmax; /* effective step bounds */
-  csub_real ds_last;   /* size of the last accepted step */
-  csub_real arc;       /* arc length at the current point */
-  long step;           /* index of the last delivered point */
+  csub_real ds_last;      /* size of the last accepted step */
+  csub_real arc;          /* arc length at the current point */
+  long step;              /* index of the last delivered point */
   int branch;
-  int after_max;       /* a maximum of λ has been passed */
-  int user_stop;       /* the point callback asked to stop */
-  long n_accepted;     /* accepted steps since the start (for max_points) */
-  csub_real bif_arc;   /* arc length of the bifurcation point in bif */
+  int after_max;     /* a maximum of λ has been passed */
+  int user_stop;     /* the point callback asked to stop */
+  long n_accepted;   /* accepted steps since the start (for max_points) */
+  csub_real bif_arc; /* arc length of the bifurcation point in bif */
 
   path_state cur, trial, lo, hi, loc; /* current, trial, bracket and located points */
-  path_state bif;      /* the last located bifurcation point of this branch */
+  path_state bif;                     /* the last located bifurcation point of this branch */
   int have_bif;
-  int bif_count;       /* bifurcations located in total */
-  int pending_switch;  /* run(): the bifurcation to switch at was just located */
+  int bif_count;      /* bifurcations located in total */
+  int pending_switch; /* run(): the bifurcation to switch at was just located */
 
   /* scratch */
-  csub_real *x;      /* [N] solution of the tangent system */
-  csub_real *ab;     /* [N] border row of the tangent system */
-  csub_real *ypred;  /* [N] */
+  csub_real *x;                  /* [N] solution of the tangent system */
+  csub_real *ab;                 /* [N] border row of the tangent system */
+  csub_real *ypred;              /* [N] */
   csub_real *vec1, *vec2, *vec3; /* [n] inverse iteration */
-  csub_real *eigvec; /* [n] last eigenvector (warm start) */
-  csub_real *outv;   /* [n_outputs] */
+  csub_real *eigvec;             /* [n] last eigenvector (warm start) */
+  csub_real *outv;               /* [n_outputs] */
 
   csub_path_result res;
 };

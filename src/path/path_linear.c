@@ -27,7 +27,7 @@ int path_linear_create(csub_path *P)
    * also below the size at which it is the faster factorization */
   if (b == CSUB_FACTOR_AUTO)
     b = P->symmetric && P->n > P->opt.inertia_max_n ? CSUB_FACTOR_MUMPS
-                                                      : csub_factor_choose(kind, P->n);
+                                                    : csub_factor_choose(kind, P->n);
   P->on_K = b == CSUB_FACTOR_MUMPS && P->symmetric;
   if (P->on_K) {
     o.backend = CSUB_FACTOR_MUMPS;

@@ -19,8 +19,12 @@ static csub_real test_value(const csub_path *P, const path_state *s, int bifurca
 
 static void record(csub_path *P, const path_state *s, csub_path_point_type type, csub_real arc)
 {
-  csub_path_critical c = {.type = type, .lambda = s->y[P->n], .arc = arc, .step = P->step,
-                          .branch = P->branch, .monitor = 0};
+  csub_path_critical c = {.type = type,
+                          .lambda = s->y[P->n],
+                          .arc = arc,
+                          .step = P->step,
+                          .branch = P->branch,
+                          .monitor = 0};
   if (P->opt.monitor_dof >= 0 && P->opt.monitor_dof < P->n) c.monitor = s->y[P->opt.monitor_dof];
   if (type == CSUB_PATH_BIFURCATION) {
     if (P->res.n_bifurcation < CSUB_PATH_MAX_CRITICAL)
@@ -57,7 +61,7 @@ static int locate_count(csub_path *P, csub_real h_step, csub_real *pa, csub_real
     const csub_real m = 0.5 * (a + b);
     int rc = path_try(P, &P->cur, m, &P->loc);
     if (rc == CSUB_ECONV) break; /* keep the bracket we have */
-    if (rc == CSUB_ESINGULAR) { /* onto the singular point: the root itself */
+    if (rc == CSUB_ESINGULAR) {  /* onto the singular point: the root itself */
       memcpy(P->loc.t, P->cur.t, (size_t)P->N * sizeof *P->loc.t);
       P->loc.det_sign = 0;
       P->loc.log_abs_det = -INFINITY;
@@ -254,7 +258,6 @@ int csub_path_switch_branch(csub_path *P, int choice)
   rc = path_deliver(P, &P->cur, CSUB_PATH_SWITCHED, P->arc, h);
   if (rc) return rc;
   path_after_point(P, NULL);
-  csub_log(P->ctx, 1, "path: branch = %d, lambda = %.12g, ds = %.3e", P->branch,
-           P->cur.y[n], h);
+  csub_log(P->ctx, 1, "path: branch = %d, lambda = %.12g, ds = %.3e", P->branch, P->cur.y[n], h);
   return CSUB_OK;
 }

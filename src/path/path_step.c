@@ -125,11 +125,20 @@ int path_deliver(csub_path *P, const path_state *s, csub_path_point_type type, c
     P->res.max_load_arc = arc;
   }
   if (P->opt.point_cb) {
-    csub_path_point pt = {.step = P->step, .branch = P->branch, .type = type,
-                          .lambda = s->y[n], .arc = arc, .ds = ds, .newton_iters = s->iters,
-                          .det_sign = s->det_sign, .log_abs_det = s->log_abs_det,
-                          .n_unstable = s->n_unstable, .eig_min = s->eig_min, .z = s->y,
-                          .tangent = s->t, .outputs = P->n_outputs > 0 ? P->outv : NULL};
+    csub_path_point pt = {.step = P->step,
+                          .branch = P->branch,
+                          .type = type,
+                          .lambda = s->y[n],
+                          .arc = arc,
+                          .ds = ds,
+                          .newton_iters = s->iters,
+                          .det_sign = s->det_sign,
+                          .log_abs_det = s->log_abs_det,
+                          .n_unstable = s->n_unstable,
+                          .eig_min = s->eig_min,
+                          .z = s->y,
+                          .tangent = s->t,
+                          .outputs = P->n_outputs > 0 ? P->outv : NULL};
     if (P->opt.point_cb(P->opt.point_user, &pt)) P->user_stop = 1;
   }
   return CSUB_OK;
@@ -140,9 +149,12 @@ void path_after_point(csub_path *P, csub_path_stop *stop)
   const csub_path_options *o = &P->opt;
   const csub_real lam = P->cur.y[P->n];
   csub_path_stop st = CSUB_PATH_RUNNING;
-  if (P->user_stop) st = CSUB_PATH_USER;
-  else if (P->n_accepted >= o->max_points) st = CSUB_PATH_MAX_POINTS;
-  else if (o->lambda_max > 0 && fabs(lam) >= o->lambda_max) st = CSUB_PATH_LAMBDA_BOUND;
+  if (P->user_stop)
+    st = CSUB_PATH_USER;
+  else if (P->n_accepted >= o->max_points)
+    st = CSUB_PATH_MAX_POINTS;
+  else if (o->lambda_max > 0 && fabs(lam) >= o->lambda_max)
+    st = CSUB_PATH_LAMBDA_BOUND;
   else if (o->max_deflection > 0 && o->monitor_dof >= 0 && o->monitor_dof < P->n &&
            fabs(P->cur.y[o->monitor_dof]) >= o->max_deflection)
     st = CSUB_PATH_DEFLECTION;
@@ -188,8 +200,8 @@ int csub_path_start(csub_path *P, const csub_real *z0, csub_real lambda0)
   P->started = 0;
   int rc = start_scales(P, z0);
   if (rc) return rc;
-  P->lam_scale = P->opt.control == CSUB_PATH_DISPLACEMENT ? fmax(fabs(lambda0), 1.0)
-                                                           : fabs(P->opt.step0);
+  P->lam_scale =
+      P->opt.control == CSUB_PATH_DISPLACEMENT ? fmax(fabs(lambda0), 1.0) : fabs(P->opt.step0);
   path_state *s = &P->trial;
   memcpy(s->y, z0, (size_t)n * sizeof *z0);
   s->y[n] = lambda0;
@@ -198,8 +210,10 @@ int csub_path_start(csub_path *P, const csub_real *z0, csub_real lambda0)
   P->c = lambda0;
   rc = path_correct(P, s->y, P->lam_scale, &s->iters);
   if (rc == CSUB_ECONV)
-    return CSUB_ERROR(P->ctx, CSUB_ECONV, "path: no equilibrium at the start lambda = %.6g "
-                      "(%s)", lambda0, P->kin_msg);
+    return CSUB_ERROR(P->ctx, CSUB_ECONV,
+                      "path: no equilibrium at the start lambda = %.6g "
+                      "(%s)",
+                      lambda0, P->kin_msg);
   if (rc) return rc;
   P->psi = 1; /* provisional, for the norm of x below */
   border_row(P, NULL, P->ab);
@@ -251,7 +265,8 @@ static csub_real clip_dlambda(const csub_path *P, csub_real h)
   if (!isfinite(P->opt.dlambda_max)) return h;
   const csub_index n = P->n;
   csub_real rate = fabs(P->cur.t[n]); /* |Δλ| per unit h */
-  if (P->opt.control == CSUB_PATH_LOAD) rate = 1;
+  if (P->opt.control == CSUB_PATH_LOAD)
+    rate = 1;
   else if (P->opt.control == CSUB_PATH_DISPLACEMENT) {
     const csub_real td = fabs(P->cur.t[P->opt.control_dof]);
     rate = td > 0 ? rate / td : 0;
@@ -286,8 +301,10 @@ int csub_path_step(csub_path *P, csub_path_stop *stop)
       P->ds = h;
       P->res.stop = CSUB_PATH_STEP_FAILED;
       if (stop) *stop = CSUB_PATH_STEP_FAILED;
-      CSUB_ERROR(P->ctx, CSUB_ECONV, "path: step below ds_min = %.3e at lambda = %.9g "
-                 "(%s)", P->dsmin, P->cur.y[n], P->kin_msg);
+      CSUB_ERROR(P->ctx, CSUB_ECONV,
+                 "path: step below ds_min = %.3e at lambda = %.9g "
+                 "(%s)",
+                 P->dsmin, P->cur.y[n], P->kin_msg);
       return CSUB_OK;
     }
   }
@@ -301,8 +318,8 @@ int csub_path_step(csub_path *P, csub_path_stop *stop)
   /* a flat branch (|dλ/ds| at round-off on both sides, e.g. the neutral secondary path
    * of a moderate-rotation strut) changes sign by noise: no limit point there. ψ t_λ is
    * the λ share of the unit tangent (1 on a pure load path). */
-  const int lim = !P->opt.no_limit_detection && tl0 * tl1 < 0 &&
-                  P->psi * fmax(fabs(tl0), fabs(tl1)) > 1e-7;
+  const int lim =
+      !P->opt.no_limit_detection && tl0 * tl1 < 0 && P->psi * fmax(fabs(tl0), fabs(tl1)) > 1e-7;
   /* with exact counts, also where the number of unstable directions changes while det K
    * keeps its sign: an even number of eigenvalues crossing zero in the step (a double
    * root of a symmetric structure, or two crossings within one step), which the det
@@ -332,8 +349,8 @@ int csub_path_step(csub_path *P, csub_path_stop *stop)
   rc = path_deliver(P, &P->cur, CSUB_PATH_REGULAR, P->arc, h);
   if (rc) return rc;
   path_after_point(P, stop);
-  csub_log(P->ctx, 2, "path: step = %ld, lambda = %.9g, ds = %.3e, iters = %d, det = %+d",
-           P->step, P->cur.y[n], h, P->cur.iters, P->cur.det_sign);
+  csub_log(P->ctx, 2, "path: step = %ld, lambda = %.9g, ds = %.3e, iters = %d, det = %+d", P->step,
+           P->cur.y[n], h, P->cur.iters, P->cur.det_sign);
   return CSUB_OK;
 }
 
@@ -376,12 +393,18 @@ int csub_path_get_state(const csub_path *P, csub_real *z, csub_real *lambda)
 const char *csub_path_point_type_name(csub_path_point_type t)
 {
   switch (t) {
-  case CSUB_PATH_REGULAR: return "regular";
-  case CSUB_PATH_START: return "start";
-  case CSUB_PATH_LIMIT_MAX: return "limit_max";
-  case CSUB_PATH_LIMIT_MIN: return "limit_min";
-  case CSUB_PATH_BIFURCATION: return "bifurcation";
-  case CSUB_PATH_SWITCHED: return "switched";
+  case CSUB_PATH_REGULAR:
+    return "regular";
+  case CSUB_PATH_START:
+    return "start";
+  case CSUB_PATH_LIMIT_MAX:
+    return "limit_max";
+  case CSUB_PATH_LIMIT_MIN:
+    return "limit_min";
+  case CSUB_PATH_BIFURCATION:
+    return "bifurcation";
+  case CSUB_PATH_SWITCHED:
+    return "switched";
   }
   return "unknown";
 }
@@ -389,13 +412,20 @@ const char *csub_path_point_type_name(csub_path_point_type t)
 const char *csub_path_stop_name(csub_path_stop s)
 {
   switch (s) {
-  case CSUB_PATH_RUNNING: return "running";
-  case CSUB_PATH_MAX_POINTS: return "max_points";
-  case CSUB_PATH_LAMBDA_BOUND: return "lambda_bound";
-  case CSUB_PATH_DEFLECTION: return "deflection";
-  case CSUB_PATH_LOAD_DROP: return "load_drop";
-  case CSUB_PATH_STEP_FAILED: return "step_failed";
-  case CSUB_PATH_USER: return "user";
+  case CSUB_PATH_RUNNING:
+    return "running";
+  case CSUB_PATH_MAX_POINTS:
+    return "max_points";
+  case CSUB_PATH_LAMBDA_BOUND:
+    return "lambda_bound";
+  case CSUB_PATH_DEFLECTION:
+    return "deflection";
+  case CSUB_PATH_LOAD_DROP:
+    return "load_drop";
+  case CSUB_PATH_STEP_FAILED:
+    return "step_failed";
+  case CSUB_PATH_USER:
+    return "user";
   }
   return "unknown";
 }

@@ -12,10 +12,7 @@ csub_real path_dot(const csub_path *P, const csub_real *u, const csub_real *v)
   return s + P->psi * P->psi * u[P->n] * v[P->n];
 }
 
-csub_real path_norm(const csub_path *P, const csub_real *u)
-{
-  return sqrt(path_dot(P, u, u));
-}
+csub_real path_norm(const csub_path *P, const csub_real *u) { return sqrt(path_dot(P, u, u)); }
 
 void path_fill_bordered(csub_path *P, csub_real *values, const csub_real *a)
 {
@@ -119,8 +116,10 @@ int path_stability(csub_path *P, path_state *s)
   if (P->opt.eigenvalue) {
     csub_real mu = NAN;
     int rc = path_inverse_iteration(P, 200, &mu);
-    if (rc == CSUB_OK || rc == CSUB_ESINGULAR) s->eig_min = mu;
-    else if (rc == CSUB_ENOMEM) return rc;
+    if (rc == CSUB_OK || rc == CSUB_ESINGULAR)
+      s->eig_min = mu;
+    else if (rc == CSUB_ENOMEM)
+      return rc;
   }
   return CSUB_OK;
 }

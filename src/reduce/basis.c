@@ -80,10 +80,11 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
                       "reduce: bad counts (natural %d, static %d: expected 0, 2 or 4, "
                       "derivatives %d, d_factor %g: expected > 1)",
                       o.natural_modes, o.static_modes, o.modal_derivatives, o.d_factor);
-  if (o.critical_modes < 0 || o.critical_modes > 8 ||
-      (o.critical_modes > 0 && o.static_modes < 2))
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: critical_modes %d: expected 0..8, and static "
-                      "modes (states C) to take them from", o.critical_modes);
+  if (o.critical_modes < 0 || o.critical_modes > 8 || (o.critical_modes > 0 && o.static_modes < 2))
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "reduce: critical_modes %d: expected 0..8, and static "
+                      "modes (states C) to take them from",
+                      o.critical_modes);
   if (o.modal_derivatives > 0 && o.natural_modes < 1)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: modal derivatives need natural modes");
   for (int i = 0; i < n_interfaces; i++)
@@ -132,8 +133,10 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
       keep[k] = 0;
       if (t == 0) fixed[k] = 1;
       idof[ni++] = (iface_dof){interfaces[t], k, d, t};
-      if (t == 0) nf++;
-      else nc++;
+      if (t == 0)
+        nf++;
+      else
+        nc++;
     }
   if (ni == 0 && nm + ns + nd == 0) {
     rc = CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: no interface unknowns and no modes requested");
@@ -145,8 +148,10 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   if (rc) goto fail;
   rc = red_sub_factor(sub, A);
   if (rc) {
-    CSUB_ERROR(ctx, rc, "reduce: the substructure with its interfaces held is a mechanism or "
-                        "singular (%s)", csub_strerror(rc));
+    CSUB_ERROR(ctx, rc,
+               "reduce: the substructure with its interfaces held is a mechanism or "
+               "singular (%s)",
+               csub_strerror(rc));
     goto fail;
   }
   rc = CSUB_ENOMEM;
@@ -183,8 +188,10 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
                                1e-6 * fmax(fabs(eval[nkeep]), fabs(eval[nkeep - 1])))
       nkeep++;
     if (nkeep > nm)
-      csub_log(ctx, 1, "reduce: natural modes = %d (%d requested: the eigenvalue of mode %d "
-               "is repeated, the eigenspace kept whole)", nkeep, nm, nm);
+      csub_log(ctx, 1,
+               "reduce: natural modes = %d (%d requested: the eigenvalue of mode %d "
+               "is repeated, the eigenspace kept whole)",
+               nkeep, nm, nm);
     nm = nkeep;
     rc = red_canonical_modes(ctx, fe, body, nm, eval, cand);
     if (rc) goto fail;
@@ -220,8 +227,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
       for (int a = 0; a < ncr; a++) {
         csub_mode_info *ci = &cinfo[ncand + got + ncrit + a];
         *ci = (csub_mode_info){CSUB_MODE_CRITICAL, -1, -1, lam[sg], ""};
-        snprintf(ci->label, sizeof ci->label, "critical %d at %s mu=%.4g", a + 1, names[sg],
-                 mu[a]);
+        snprintf(ci->label, sizeof ci->label, "critical %d at %s mu=%.4g", a + 1, names[sg], mu[a]);
       }
       ncrit += ncr;
     }
@@ -281,13 +287,16 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
          * column. Dimensionless size: ‖x‖_M ℓ √m / (‖φ_a‖_M ‖φ_b‖_M), ℓ the size of the
          * structure, m its mass (x ~ φ²/ℓ); O(1) for a real derivative */
         csub_real xm = sqrt(fabs(m_dot(M, z, z, work + N, N)));
-        csub_real size = xm * dscale / sqrt(fabs(m_dot(M, pa, pa, work + N, N)) *
-                                            fabs(m_dot(M, cand + (size_t)N * b,
-                                                       cand + (size_t)N * b, work + N, N)));
+        csub_real size =
+            xm * dscale /
+            sqrt(fabs(m_dot(M, pa, pa, work + N, N)) *
+                 fabs(m_dot(M, cand + (size_t)N * b, cand + (size_t)N * b, work + N, N)));
         if (!(size > 1e-6)) {
           st.n_dropped++;
-          csub_log(ctx, 2, "reduce: derivative d(phi%d)/d(eta%d) vanishes (size %.3g): "
-                   "skipped", a + 1, b + 1, size);
+          csub_log(ctx, 2,
+                   "reduce: derivative d(phi%d)/d(eta%d) vanishes (size %.3g): "
+                   "skipped",
+                   a + 1, b + 1, size);
           continue;
         }
         cinfo[ncand + made] = (csub_mode_info){CSUB_MODE_DERIVATIVE, -1, -1, 0, ""};
@@ -312,10 +321,14 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
       memcpy(cand + (size_t)N * nint, z, (size_t)N * sizeof *z);
       cinfo[nint] = cinfo[c];
     }
-    if (cinfo[nint].kind == CSUB_MODE_NATURAL) st.n_natural++;
-    else if (cinfo[nint].kind == CSUB_MODE_STATIC) st.n_static++;
-    else if (cinfo[nint].kind == CSUB_MODE_CRITICAL) st.n_critical++;
-    else st.n_derivative++;
+    if (cinfo[nint].kind == CSUB_MODE_NATURAL)
+      st.n_natural++;
+    else if (cinfo[nint].kind == CSUB_MODE_STATIC)
+      st.n_static++;
+    else if (cinfo[nint].kind == CSUB_MODE_CRITICAL)
+      st.n_critical++;
+    else
+      st.n_derivative++;
     nint++;
   }
 
@@ -335,8 +348,8 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     memcpy(red->psi + (size_t)N * (nf + c), cons + (size_t)N * c, (size_t)N * sizeof *cons);
     const iface_dof *d = &idof[nf + c];
     red->info[nf + c] = (csub_mode_info){CSUB_MODE_CONSTRAINT, d->point, d->dof, 0, ""};
-    snprintf(red->info[nf + c].label, sizeof red->info[nf + c].label,
-             "constraint interface %d %s", d->itf, dof_name[d->dof]);
+    snprintf(red->info[nf + c].label, sizeof red->info[nf + c].label, "constraint interface %d %s",
+             d->itf, dof_name[d->dof]);
   }
   if (nint > 0) {
     memcpy(red->psi + (size_t)N * (nf + nc), cand, (size_t)N * nint * sizeof *cand);
@@ -347,7 +360,8 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   for (csub_index k = 0; k < A->nnz; k++) amax = fmax(amax, fabs(A->values[k]));
   for (int f = 0; f < nf; f++) {
     csub_sparse_matvec(A, red->psi + (size_t)N * f, work);
-    for (csub_index i = 0; i < N; i++) st.frame_residual = fmax(st.frame_residual, fabs(work[i]) / amax);
+    for (csub_index i = 0; i < N; i++)
+      st.frame_residual = fmax(st.frame_residual, fabs(work[i]) / amax);
   }
   red->stress = o.stress;
   if (o.stress == CSUB_STRESS_CONDENSED && (rc = red_condense_columns(red, fe))) goto fail;
@@ -360,9 +374,10 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   st.n_frame = nf;
   st.n_constraint = nc;
   st.tensor_asymmetry = red->tensor_asymmetry;
-  csub_log(ctx, 2, "reduce: modes = %d (frame %d, constraint %d, natural %d, static %d, "
-           "derivative %d, critical %d, dropped %d)", n, nf, nc, st.n_natural, st.n_static,
-           st.n_derivative, st.n_critical, st.n_dropped);
+  csub_log(ctx, 2,
+           "reduce: modes = %d (frame %d, constraint %d, natural %d, static %d, "
+           "derivative %d, critical %d, dropped %d)",
+           n, nf, nc, st.n_natural, st.n_static, st.n_derivative, st.n_critical, st.n_dropped);
   *out = red;
   red = NULL;
   rc = CSUB_OK;

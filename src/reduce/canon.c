@@ -28,7 +28,8 @@
 /* Weight in [-1, 1] of body component c (0..5) of point p for rule j (splitmix64). */
 static csub_real weight(csub_index p, int c, int j)
 {
-  uint64_t z = (uint64_t)p * 0x9E3779B97F4A7C15ull + (uint64_t)(6 * j + c + 1) * 0xBF58476D1CE4E5B9ull;
+  uint64_t z =
+      (uint64_t)p * 0x9E3779B97F4A7C15ull + (uint64_t)(6 * j + c + 1) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   z ^= z >> 31;
@@ -93,8 +94,8 @@ static int canon_cluster(const csub_fe_model *fe, const csub_real R[9], csub_ind
   return 0;
 }
 
-int red_canonical_modes(csub_context *ctx, const csub_fe_model *fe, const csub_real body[9],
-                        int k, const csub_real *eval, csub_real *modes)
+int red_canonical_modes(csub_context *ctx, const csub_fe_model *fe, const csub_real body[9], int k,
+                        const csub_real *eval, csub_real *modes)
 {
   static const csub_real I3[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   const csub_real *R = body ? body : I3;
@@ -109,16 +110,18 @@ int red_canonical_modes(csub_context *ctx, const csub_fe_model *fe, const csub_r
   }
   for (int a = 0; a < k;) {
     int b = a + 1; /* cluster [a, b) */
-    while (b < k && fabs(eval[b] - eval[b - 1]) <=
-                        CLUSTER_TOL * fmax(fabs(eval[b]), fabs(eval[b - 1])))
+    while (b < k &&
+           fabs(eval[b] - eval[b - 1]) <= CLUSTER_TOL * fmax(fabs(eval[b]), fabs(eval[b - 1])))
       b++;
     int r = canon_cluster(fe, R, N, b - a, modes + (size_t)N * a, F, Q, W);
     if (r > 0)
-      csub_log(ctx, 1, "reduce: modes %d..%d: no canonical orientation (weights degenerate)",
-               a + 1, b);
+      csub_log(ctx, 1, "reduce: modes %d..%d: no canonical orientation (weights degenerate)", a + 1,
+               b);
     else if (b - a > 1)
-      csub_log(ctx, 2, "reduce: modes %d..%d: repeated eigenvalue, canonical basis of the "
-               "eigenspace", a + 1, b);
+      csub_log(ctx, 2,
+               "reduce: modes %d..%d: repeated eigenvalue, canonical basis of the "
+               "eigenspace",
+               a + 1, b);
     a = b;
   }
 done:

@@ -142,9 +142,9 @@ int red_quartic(csub_reduced *red, csub_fe_model *fe)
   rc = CSUB_ENOMEM;
   free(red->T4);
   red->T4 = calloc(nn * nn, sizeof *red->T4);
-  E = malloc((size_t)ns * P * sizeof *E);          /* E_ij = Q(φ_i, φ_j), stress rows */
-  Y = malloc((size_t)ns * chunk * sizeof *Y);      /* H⁻¹ E for a chunk of pairs */
-  b = malloc(P * P * sizeof *b);                   /* b = Eᵀ H⁻¹ E */
+  E = malloc((size_t)ns * P * sizeof *E);     /* E_ij = Q(φ_i, φ_j), stress rows */
+  Y = malloc((size_t)ns * chunk * sizeof *Y); /* H⁻¹ E for a chunk of pairs */
+  b = malloc(P * P * sizeof *b);              /* b = Eᵀ H⁻¹ E */
   if (!red->T4 || !E || !Y || !b) goto done;
   if ((rc = red_pair_strains(red, fe, mask, sub, E))) goto done;
   /* b[:, chunk] = Eᵀ H⁻¹ E[:, chunk], H = −A_σσ */
@@ -152,8 +152,8 @@ int red_quartic(csub_reduced *red, csub_fe_model *fe)
     size_t m = P - c0 < chunk ? P - c0 : chunk;
     for (size_t k = 0; k < (size_t)ns * m; k++) Y[k] = -E[(size_t)ns * c0 + k];
     if ((rc = csub_factor_solve(sub->fac, Y, (csub_index)m))) goto done;
-    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)P, (int)m, (int)ns, 1.0, E,
-                (int)ns, Y, (int)ns, 0.0, b + P * c0, (int)P);
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)P, (int)m, (int)ns, 1.0, E, (int)ns,
+                Y, (int)ns, 0.0, b + P * c0, (int)P);
   }
   /* T4_ijkl = b_(ij)(kl) + b_(ik)(jl) + b_(il)(jk): (1/24)T4 q⁴ = ⅛ Σ b q⁴ */
 #define PB(a, c) ((a) <= (c) ? red_pair(a, c) : red_pair(c, a))
@@ -194,8 +194,7 @@ int csub_reduced_expand_condensed(csub_context *ctx, const csub_reduced *red, cs
     rc = CSUB_ENOMEM;
     goto done;
   }
-  cblas_dgemv(CblasColMajor, CblasNoTrans, (int)N, red->n, 1.0, red->psi, (int)N, q, 1, 0.0, z,
-              1);
+  cblas_dgemv(CblasColMajor, CblasNoTrans, (int)N, red->n, 1.0, red->psi, (int)N, q, 1, 0.0, z, 1);
   for (csub_index i = 0; i < N; i++)
     if (mask[i]) z[i] = 0;
   /* σ rows of f_int((u, 0)) are ε(u) = Bu + ½Q(u,u); then A_σσ σ = −ε(u) */

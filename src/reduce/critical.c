@@ -80,7 +80,8 @@ int red_critical_modes(csub_context *ctx, csub_fe_model *fe, const csub_index *f
   /* start: the displacement part of z_C and deterministic smooth variations of it */
   for (int a = 0; a < k; a++)
     for (csub_index i = 0; i < n; i++)
-      X[(size_t)n * a + i] = zc[sub->from_sub[i]] + (a > 0 ? sin(0.37 * (a + 1) * (i + 1)) : 1e-3 * sin(0.1 * i));
+      X[(size_t)n * a + i] =
+          zc[sub->from_sub[i]] + (a > 0 ? sin(0.37 * (a + 1) * (i + 1)) : 1e-3 * sin(0.1 * i));
   if (!sub_m_orthonormalize(sub, M, X, k, zf, mf)) {
     rc = CSUB_ERROR(ctx, CSUB_ECONV, "reduce: critical modes: degenerate start vectors");
     goto done;
@@ -132,8 +133,7 @@ int red_critical_modes(csub_context *ctx, csub_fe_model *fe, const csub_index *f
     for (csub_index i = 0; i < N; i++) s += z[i] * mf[i];
     mu[a] = s;
   }
-  csub_log(ctx, 2, "reduce: critical modes: %d inverse-iteration sweeps, mu_1 = %g", it + 1,
-           mu[0]);
+  csub_log(ctx, 2, "reduce: critical modes: %d inverse-iteration sweeps, mu_1 = %g", it + 1, mu[0]);
   rc = CSUB_OK;
 done:
   if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, rc, "reduce: critical-mode workspace");

@@ -168,10 +168,11 @@ int csub_reduced_load(csub_context *ctx, const char *file, csub_reduced **out, c
   if (!get(&b, hash, 64) || !get(&b, name, 64) || !get(&b, &N, 8) || !get(&b, &n, 8) ||
       !get(&b, &nf, 8) || !get(&b, &npts, 8) || !get(&b, &nel, 8))
     goto truncated;
-  if (N < 1 || n < 1 || n > 100000 || nf < 0 || nf > n || (double)N * (double)n * 8 > (double)size ||
+  if (N < 1 || n < 1 || n > 100000 || nf < 0 || nf > n ||
+      (double)N * (double)n * 8 > (double)size ||
       (double)n * n * n * (reserved == CSUB_STRESS_CONDENSED ? n : 1) * 8 > (double)size) {
-    CSUB_ERROR(ctx, rc, "reduce: '%s': inconsistent sizes (N = %lld, n = %lld)", file,
-               (long long)N, (long long)n);
+    CSUB_ERROR(ctx, rc, "reduce: '%s': inconsistent sizes (N = %lld, n = %lld)", file, (long long)N,
+               (long long)n);
     goto fail;
   }
   if (reserved > CSUB_STRESS_SPLIT) {
@@ -195,8 +196,8 @@ int csub_reduced_load(csub_context *ctx, const char *file, csub_reduced **out, c
     int32_t kind, dof;
     int64_t point;
     csub_mode_info *m = &r->info[i];
-    if (!get(&b, &kind, 4) || !get(&b, &dof, 4) || !get(&b, &point, 8) ||
-        !get(&b, &m->value, 8) || !get(&b, m->label, CSUB_MODE_LABEL_MAX))
+    if (!get(&b, &kind, 4) || !get(&b, &dof, 4) || !get(&b, &point, 8) || !get(&b, &m->value, 8) ||
+        !get(&b, m->label, CSUB_MODE_LABEL_MAX))
       goto truncated;
     m->kind = (csub_mode_kind)kind;
     m->dof = dof;
@@ -211,8 +212,7 @@ int csub_reduced_load(csub_context *ctx, const char *file, csub_reduced **out, c
     int64_t m;
     if (!get(&b, &m, 8)) goto truncated;
     if (m < 0 || (double)m * nn * 8 > (double)size) {
-      CSUB_ERROR(ctx, rc, "reduce: '%s': inconsistent stress space size %lld", file,
-                 (long long)m);
+      CSUB_ERROR(ctx, rc, "reduce: '%s': inconsistent stress space size %lld", file, (long long)m);
       goto fail;
     }
     r->n_sigma = (int)m;
@@ -223,9 +223,8 @@ int csub_reduced_load(csub_context *ctx, const char *file, csub_reduced **out, c
     }
     if (!get(&b, r->R, (size_t)m * nn * 8)) goto truncated;
   }
-  if (!get(&b, r->mass, nn * 8) ||
-      !get(&b, r->load, (size_t)n * 8) || !get(&b, r->coupling, 6 * (size_t)n * 8) ||
-      !get(&b, r->rigid_mass, 36 * 8))
+  if (!get(&b, r->mass, nn * 8) || !get(&b, r->load, (size_t)n * 8) ||
+      !get(&b, r->coupling, 6 * (size_t)n * 8) || !get(&b, r->rigid_mass, 36 * 8))
     goto truncated;
   for (int k = 0; k < 6; k++) {
     int32_t v;

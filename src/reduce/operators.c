@@ -28,8 +28,10 @@ int red_rigid_field(const csub_fe_model *fe, const csub_real X0[3], int k, csub_
     }
     for (int dof = 0; dof < 6; dof++) {
       csub_index i = csub_fe_dof_index(fe, p, dof);
-      if (i >= 0) z[i] = v[dof];
-      else if (i == CSUB_FE_ELIMINATED && fabs(v[dof]) > 1e-12) ok = 0;
+      if (i >= 0)
+        z[i] = v[dof];
+      else if (i == CSUB_FE_ELIMINATED && fabs(v[dof]) > 1e-12)
+        ok = 0;
     }
   }
   return ok;
@@ -71,11 +73,11 @@ int red_operators(csub_reduced *red, csub_fe_model *fe, const csub_real X0[3])
   red->n_elements = csub_fe_n_elements(fe);
   /* Ā_lin, M̄ */
   for (int k = 0; k < n; k++) csub_sparse_matvec(A, psi + (size_t)N * k, Y + (size_t)N * k);
-  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, n, n, (int)N, 1.0, psi, (int)N, Y,
-              (int)N, 0.0, red->alin, n);
+  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, n, n, (int)N, 1.0, psi, (int)N, Y, (int)N,
+              0.0, red->alin, n);
   for (int k = 0; k < n; k++) csub_sparse_matvec(M, psi + (size_t)N * k, Y + (size_t)N * k);
-  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, n, n, (int)N, 1.0, psi, (int)N, Y,
-              (int)N, 0.0, red->mass, n);
+  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, n, n, (int)N, 1.0, psi, (int)N, Y, (int)N,
+              0.0, red->mass, n);
   /* T: slab j = Ψᵀ A1(ψ_j) Ψ */
   size_t nn = (size_t)n * n;
   for (int j = 0; j < n; j++) {
@@ -85,8 +87,8 @@ int red_operators(csub_reduced *red, csub_fe_model *fe, const csub_real X0[3])
       goto done;
     }
     for (int k = 0; k < n; k++) csub_sparse_matvec(A1, psi + (size_t)N * k, Y + (size_t)N * k);
-    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, n, n, (int)N, 1.0, psi, (int)N, Y,
-                (int)N, 0.0, red->T + nn * j, n);
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, n, n, (int)N, 1.0, psi, (int)N, Y, (int)N,
+                0.0, red->T + nn * j, n);
   }
   red->tensor_asymmetry = asymmetry(red->T, n);
   /* load */
@@ -98,10 +100,10 @@ int red_operators(csub_reduced *red, csub_fe_model *fe, const csub_real X0[3])
     if (!red->rigid_mask[k]) memset(G + (size_t)N * k, 0, (size_t)N * sizeof *G);
     csub_sparse_matvec(M, G + (size_t)N * k, Y + (size_t)N * k);
   }
-  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, n, 6, (int)N, 1.0, psi, (int)N, Y,
-              (int)N, 0.0, red->coupling, n);
-  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, 6, 6, (int)N, 1.0, G, (int)N, Y, (int)N,
-              0.0, red->rigid_mass, 6);
+  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, n, 6, (int)N, 1.0, psi, (int)N, Y, (int)N,
+              0.0, red->coupling, n);
+  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, 6, 6, (int)N, 1.0, G, (int)N, Y, (int)N, 0.0,
+              red->rigid_mass, 6);
   rc = CSUB_OK;
 done:
   if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, rc, "reduce: operator workspace");
@@ -148,8 +150,10 @@ int csub_reduced_create_with(csub_context *ctx, csub_fe_model *fe, int n, const 
   csub_real X0[3] = {0, 0, 0};
   if (n_frame > 0 && info && info[0].point >= 0) csub_fe_point_coords(fe, info[0].point, X0);
   r->stress = stress;
-  if (stress == CSUB_STRESS_CONDENSED) rc = red_condense_columns(r, fe);
-  else if (stress == CSUB_STRESS_SPLIT) rc = red_split(r, fe, pairs, natural);
+  if (stress == CSUB_STRESS_CONDENSED)
+    rc = red_condense_columns(r, fe);
+  else if (stress == CSUB_STRESS_SPLIT)
+    rc = red_split(r, fe, pairs, natural);
   if (!rc) rc = red_operators(r, fe, X0);
   if (!rc && stress == CSUB_STRESS_CONDENSED) rc = red_quartic(r, fe);
   if (rc) {

@@ -70,8 +70,8 @@ static csub_real h_dot(const red_sub *ssub, const csub_real *a, const csub_real 
  * a constraint interface; a natural mode alone, whose ψᵀA_linψ = ω² is shared by a cluster of
  * repeated eigenvalues): the pair stresses get the same units whatever their columns' and
  * the weighted set of a placed copy is an orthogonal transformation of the original's. */
-static void column_weights(const csub_reduced *red, const csub_sparse *A, const int *cols,
-                           int nc, csub_real *wt, csub_real *work)
+static void column_weights(const csub_reduced *red, const csub_sparse *A, const int *cols, int nc,
+                           csub_real *wt, csub_real *work)
 {
   const csub_index N = red->N;
   for (int a = 0; a < nc; a++) {
@@ -97,8 +97,8 @@ static void column_weights(const csub_reduced *red, const csub_sparse *A, const 
 }
 
 int red_pair_stresses(csub_reduced *red, csub_fe_model *fe, const csub_sparse *A,
-                      const red_sub *ssub, csub_stress_pairs pairs, int natural,
-                      csub_real *Y, int *count)
+                      const red_sub *ssub, csub_stress_pairs pairs, int natural, csub_real *Y,
+                      int *count)
 {
   csub_context *ctx = red->ctx;
   const csub_index N = red->N, ns = ssub->n;
@@ -128,7 +128,8 @@ int red_pair_stresses(csub_reduced *red, csub_fe_model *fe, const csub_sparse *A
     csub_index k = csub_fe_dof_index(fe, mi->point, mi->dof);
     if (k >= 0) keep[k] = 0;
   }
-  if ((rc = red_sub_create(ctx, A, keep, csub_fe_factorization(fe), &isub)) || (rc = red_sub_factor(isub, A))) {
+  if ((rc = red_sub_create(ctx, A, keep, csub_fe_factorization(fe), &isub)) ||
+      (rc = red_sub_factor(isub, A))) {
     CSUB_ERROR(ctx, rc, "reduce: the substructure with its interfaces held (pair stresses)");
     goto done;
   }
@@ -217,4 +218,3 @@ done:
   free(w), free(G), free(ev);
   return rc;
 }
-

@@ -9,11 +9,11 @@
 
 struct csub_reduced_path {
   const csub_reduced *red;
-  int m, nf;             /* path unknowns, frame columns skipped */
-  csub_sparse *pattern;  /* m × m, full */
-  csub_real *load;       /* m */
-  csub_real *q, *f, *K;  /* n, n, n² */
-  csub_real *work;       /* csub_reduced_work_size */
+  int m, nf;            /* path unknowns, frame columns skipped */
+  csub_sparse *pattern; /* m × m, full */
+  csub_real *load;      /* m */
+  csub_real *q, *f, *K; /* n, n, n² */
+  csub_real *work;      /* csub_reduced_work_size */
 };
 
 static int rp_force(void *user, const csub_real *x, csub_real *f)

@@ -51,7 +51,9 @@ int csub_reduced_projection_error(csub_context *ctx, const csub_reduced *red, cs
     for (csub_index e = 0; e < csub_fe_n_elements(fe); e++)
       for (int k = 0; k < 64 && csub_fe_stress_index(fe, e, k) >= 0; k++)
         smask[csub_fe_stress_index(fe, e, k)] = 1;
-    if ((rc = red_sub_create(ctx, W, smask, csub_fe_factorization(fe), &sub)) || (rc = red_sub_factor(sub, W))) goto done;
+    if ((rc = red_sub_create(ctx, W, smask, csub_fe_factorization(fe), &sub)) ||
+        (rc = red_sub_factor(sub, W)))
+      goto done;
     for (int k = 0; k <= n; k++)
       if ((rc = condense(sub, W, V + (size_t)N * k, work, rs))) goto done;
   } else if ((rc = csub_fe_mass(fe, W))) {
@@ -59,8 +61,8 @@ int csub_reduced_projection_error(csub_context *ctx, const csub_reduced *red, cs
   }
   for (int k = 0; k <= n; k++) csub_sparse_matvec(W, V + (size_t)N * k, WV + (size_t)N * k);
   const int m = n + 1;
-  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, m, m, (int)N, 1.0, V, (int)N, WV,
-              (int)N, 0.0, G, m);
+  cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, m, m, (int)N, 1.0, V, (int)N, WV, (int)N,
+              0.0, G, m);
   const csub_real zz = G[n + (size_t)m * n], b0 = 0;
   (void)b0;
   if (!(zz > 0)) {

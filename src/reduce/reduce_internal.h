@@ -11,19 +11,19 @@ struct csub_reduced {
   int n, n_frame;
   csub_index N;
   csub_index n_points, n_elements; /* mesh size of the fe model (provenance) */
-  csub_mode_info *info; /* n */
-  csub_real *psi;       /* N x n */
-  csub_real *alin;      /* n x n */
-  csub_real *T;         /* n^3, slab j = Psi^T A1(psi_j) Psi */
-  csub_reduce_stress stress; /* formulation */
-  csub_real *T4;        /* n^4 quartic tensor (CONDENSED only, else NULL) */
-  csub_real *T4p;       /* P × P, P = n(n+1)/2: T4/3 on unordered pairs (red_quartic_pairs),
+  csub_mode_info *info;            /* n */
+  csub_real *psi;                  /* N x n */
+  csub_real *alin;                 /* n x n */
+  csub_real *T;                    /* n^3, slab j = Psi^T A1(psi_j) Psi */
+  csub_reduce_stress stress;       /* formulation */
+  csub_real *T4;                   /* n^4 quartic tensor (CONDENSED only, else NULL) */
+  csub_real *T4p;      /* P × P, P = n(n+1)/2: T4/3 on unordered pairs (red_quartic_pairs),
                            for forces and energies; NULL: use T4 */
-  int n_sigma;          /* SPLIT: dimension m of the stress space Σ (else 0) */
-  csub_real *R;         /* SPLIT: n x m x n, R[i + n a + n m j] = s_a^T Q(phi_i, phi_j) */
-  csub_real *mass;      /* n x n */
-  csub_real *load;      /* n */
-  csub_real *coupling;  /* n x 6 */
+  int n_sigma;         /* SPLIT: dimension m of the stress space Σ (else 0) */
+  csub_real *R;        /* SPLIT: n x m x n, R[i + n a + n m j] = s_a^T Q(phi_i, phi_j) */
+  csub_real *mass;     /* n x n */
+  csub_real *load;     /* n */
+  csub_real *coupling; /* n x 6 */
   csub_real rigid_mass[36];
   int rigid_mask[6];
   double tensor_asymmetry;
@@ -77,8 +77,8 @@ int red_pair_space(const struct red_sub *ssub, const csub_real *S, int m0, csub_
                    csub_real *out, int *added);
 /** The stress block A_σσ = −H of A_lin of fe restricted to the stress unknowns and
  *  factored (*sub), the full matrix (*A) and the stress flags (*mask); caller frees. */
-int red_stress_block(csub_context *ctx, csub_fe_model *fe, csub_sparse **A,
-                     struct red_sub **sub, csub_index **mask);
+int red_stress_block(csub_context *ctx, csub_fe_model *fe, csub_sparse **A, struct red_sub **sub,
+                     csub_index **mask);
 /** Index of the pair (i, j), i ≤ j, in the packed upper triangle by columns. */
 size_t red_pair(int i, int j);
 /** E (sub->n × n(n+1)/2): the quadratic element strains E_ij = Q(φ_i, φ_j) (stress rows
@@ -93,8 +93,8 @@ csub_index *red_stress_mask(const csub_fe_model *fe);
  *  fixed from their components in the body axes (body: row-major rotation body → global,
  *  NULL identity), so a rigidly placed copy of the mesh gets the placed vectors
  *  (src/reduce/canon.c). CSUB_OK or CSUB_ENOMEM. */
-int red_canonical_modes(csub_context *ctx, const csub_fe_model *fe, const csub_real body[9],
-                        int k, const csub_real *eval, csub_real *modes);
+int red_canonical_modes(csub_context *ctx, const csub_fe_model *fe, const csub_real body[9], int k,
+                        const csub_real *eval, csub_real *modes);
 
 /** Wall-clock seconds (monotonic). */
 double red_now(void);

@@ -94,7 +94,10 @@ int csub_reduced_stress_dim(const csub_reduced *red)
   return red && red->stress == CSUB_STRESS_SPLIT ? red->n_sigma : 0;
 }
 const csub_real *csub_reduced_mass(const csub_reduced *red) { return red ? red->mass : NULL; }
-const csub_real *csub_reduced_load_vector(const csub_reduced *red) { return red ? red->load : NULL; }
+const csub_real *csub_reduced_load_vector(const csub_reduced *red)
+{
+  return red ? red->load : NULL;
+}
 csub_index csub_reduced_work_size(const csub_reduced *red)
 {
   if (!red) return 0;
@@ -115,14 +118,22 @@ void csub_reduced_rigid_coupling(const csub_reduced *red, const csub_real **C,
 const char *csub_mode_kind_name(csub_mode_kind kind)
 {
   switch (kind) {
-  case CSUB_MODE_FRAME: return "frame";
-  case CSUB_MODE_CONSTRAINT: return "constraint";
-  case CSUB_MODE_NATURAL: return "natural";
-  case CSUB_MODE_STATIC: return "static";
-  case CSUB_MODE_DERIVATIVE: return "derivative";
-  case CSUB_MODE_CUSTOM: return "custom";
-  case CSUB_MODE_STRESS: return "stress";
-  case CSUB_MODE_CRITICAL: return "critical";
+  case CSUB_MODE_FRAME:
+    return "frame";
+  case CSUB_MODE_CONSTRAINT:
+    return "constraint";
+  case CSUB_MODE_NATURAL:
+    return "natural";
+  case CSUB_MODE_STATIC:
+    return "static";
+  case CSUB_MODE_DERIVATIVE:
+    return "derivative";
+  case CSUB_MODE_CUSTOM:
+    return "custom";
+  case CSUB_MODE_STRESS:
+    return "stress";
+  case CSUB_MODE_CRITICAL:
+    return "critical";
   }
   return "unknown";
 }
@@ -171,8 +182,8 @@ static csub_real quartic_pairs(const csub_reduced *r, const csub_real *q, csub_r
 
 /* SPLIT quartic (src/reduce/split.c): Y_a = R_a q (n × m), g = ½ Yᵀq, then
  * f += Y g, K += Y Yᵀ + Σ_a g_a R_a, W4 = ½ gᵀg. O(m n²). */
-static csub_real split_terms(const csub_reduced *r, const csub_real *q, csub_real *f,
-                             csub_real *K, csub_real *Y)
+static csub_real split_terms(const csub_reduced *r, const csub_real *q, csub_real *f, csub_real *K,
+                             csub_real *Y)
 {
   const int n = r->n, m = r->n_sigma;
   if (m == 0) return 0;
@@ -183,8 +194,8 @@ static csub_real split_terms(const csub_reduced *r, const csub_real *q, csub_rea
   if (K) {
     cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, n, n, m, 1.0, Y, n, Y, n, 1.0, K, n);
     for (int j = 0; j < n; j++) /* column j of Σ_a g_a R_a: the n × m slice j times g */
-      cblas_dgemv(CblasColMajor, CblasNoTrans, n, m, 1.0, r->R + (size_t)n * m * j, n, g, 1,
-                  1.0, K + (size_t)n * j, 1);
+      cblas_dgemv(CblasColMajor, CblasNoTrans, n, m, 1.0, r->R + (size_t)n * m * j, n, g, 1, 1.0,
+                  K + (size_t)n * j, 1);
   }
   return 0.5 * cblas_ddot(m, g, 1, g, 1);
 }
@@ -231,23 +242,20 @@ int csub_reduced_force_tangent(const csub_reduced *red, const csub_real *q, csub
   return CSUB_OK;
 }
 
-int csub_reduced_force(const csub_reduced *red, const csub_real *q, csub_real *f,
-                       csub_real *work)
+int csub_reduced_force(const csub_reduced *red, const csub_real *q, csub_real *f, csub_real *work)
 {
   if (!f || !work) return CSUB_EINVAL;
   return csub_reduced_force_tangent(red, q, f, NULL, work);
 }
 
-int csub_reduced_tangent(const csub_reduced *red, const csub_real *q, csub_real *K,
-                         csub_real *work)
+int csub_reduced_tangent(const csub_reduced *red, const csub_real *q, csub_real *K, csub_real *work)
 {
   if (!K) return CSUB_EINVAL;
   return csub_reduced_force_tangent(red, q, NULL, K, work);
 }
 
 /* W = ½qᵀĀq + ⅙qᵀB(q)q [+ (1/24)qᵀX(q)q]  (seed Eq. 21; quartic term if condensed). */
-int csub_reduced_energy(const csub_reduced *red, const csub_real *q, csub_real *W,
-                        csub_real *work)
+int csub_reduced_energy(const csub_reduced *red, const csub_real *q, csub_real *W, csub_real *work)
 {
   if (!red || !q || !W || !work) return CSUB_EINVAL;
   if (!finite_vector(red->n, q)) return CSUB_ERECOVERABLE;
@@ -274,7 +282,7 @@ int csub_reduced_energy(const csub_reduced *red, const csub_real *q, csub_real *
 int csub_reduced_expand(const csub_reduced *red, const csub_real *q, csub_real *z)
 {
   if (!red || !q || !z) return CSUB_EINVAL;
-  cblas_dgemv(CblasColMajor, CblasNoTrans, (int)red->N, red->n, 1.0, red->psi, (int)red->N, q,
-              1, 0.0, z, 1);
+  cblas_dgemv(CblasColMajor, CblasNoTrans, (int)red->N, red->n, 1.0, red->psi, (int)red->N, q, 1,
+              0.0, z, 1);
   return CSUB_OK;
 }

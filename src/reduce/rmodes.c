@@ -13,14 +13,16 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-int csub_reduced_modes(csub_context *ctx, const csub_reduced *red, int n_modes,
-                       csub_real *freq_hz, csub_real *vectors)
+int csub_reduced_modes(csub_context *ctx, const csub_reduced *red, int n_modes, csub_real *freq_hz,
+                       csub_real *vectors)
 {
   if (!red || !freq_hz) return CSUB_ERROR(ctx, CSUB_EINVAL, "reduce: NULL argument");
   const int n = red->n, nf = red->n_frame, m = n - nf;
   if (n_modes < 1 || n_modes > m)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: %d modes requested, the reduced model has %d "
-                      "coordinates besides the frame", n_modes, m);
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "reduce: %d modes requested, the reduced model has %d "
+                      "coordinates besides the frame",
+                      n_modes, m);
   csub_real *K = malloc((size_t)m * m * sizeof *K), *M = malloc((size_t)m * m * sizeof *M);
   csub_real *w = malloc((size_t)m * sizeof *w);
   int rc = CSUB_ENOMEM;
@@ -32,9 +34,10 @@ int csub_reduced_modes(csub_context *ctx, const csub_reduced *red, int n_modes,
     }
   lapack_int info = LAPACKE_dsygv(LAPACK_COL_MAJOR, 1, vectors ? 'V' : 'N', 'U', m, K, m, M, m, w);
   if (info != 0) {
-    rc = CSUB_ERROR(ctx, CSUB_ESINGULAR, "reduce: reduced eigenproblem failed (dsygv info %d: "
-                    "%s)", (int)info, info > m ? "reduced mass not positive definite"
-                                                : "no convergence");
+    rc = CSUB_ERROR(ctx, CSUB_ESINGULAR,
+                    "reduce: reduced eigenproblem failed (dsygv info %d: "
+                    "%s)",
+                    (int)info, info > m ? "reduced mass not positive definite" : "no convergence");
     goto done;
   }
   for (int k = 0; k < n_modes; k++)

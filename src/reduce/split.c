@@ -176,9 +176,11 @@ int red_split(csub_reduced *red, csub_fe_model *fe, csub_stress_pairs pairs, int
             Rp[a + (size_t)m * (i <= j ? red_pair(i, j) : red_pair(j, i))];
   red->n_sigma = m;
   red->stress = CSUB_STRESS_SPLIT;
-  csub_log(ctx, 2, "reduce: split stress space m = %d (linear stresses of %d columns, own "
+  csub_log(ctx, 2,
+           "reduce: split stress space m = %d (linear stresses of %d columns, own "
            "stress parts of %d, second-order stresses of %d pairs, %d negligible or "
-           "dependent dropped)", m, nlin, nown, mpair, dropped);
+           "dependent dropped)",
+           m, nlin, nown, mpair, dropped);
   rc = CSUB_OK;
 done:
   if (rc == CSUB_ENOMEM) CSUB_ERROR(ctx, rc, "reduce: split stress space (%d modes)", n);

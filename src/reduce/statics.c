@@ -160,17 +160,21 @@ static int path_point(void *user, const csub_path_point *pt)
   return 0;
 }
 
-static int trace_path(stepper *s, csub_real lam_est, csub_real sign, csub_real d_factor,
-                      int want_d, csub_real pnorm, csub_real *zc, csub_real *zd, csub_real *lc,
-                      csub_real *ld)
+static int trace_path(stepper *s, csub_real lam_est, csub_real sign, csub_real d_factor, int want_d,
+                      csub_real pnorm, csub_real *zc, csub_real *zd, csub_real *lc, csub_real *ld)
 {
   csub_context *ctx = s->ctx;
   const csub_index n = s->sub->n, N = s->N;
   csub_index monitor = 0;
   csub_real *load = malloc((size_t)n * sizeof *load), *z0 = calloc((size_t)n, sizeof *z0);
   unsigned char *mask = calloc((size_t)n, 1);
-  path_user u = {.s = s, .pnorm = pnorm, .d_factor = d_factor, .sign = sign, .want_d = want_d,
-                 .zc = zc, .zd = zd};
+  path_user u = {.s = s,
+                 .pnorm = pnorm,
+                 .d_factor = d_factor,
+                 .sign = sign,
+                 .want_d = want_d,
+                 .zc = zc,
+                 .zd = zd};
   u.zfull = malloc((size_t)N * sizeof *u.zfull);
   u.ffull = malloc((size_t)N * sizeof *u.ffull);
   u.zlast = calloc((size_t)N, sizeof *u.zlast);
@@ -191,30 +195,44 @@ static int trace_path(stepper *s, csub_real lam_est, csub_real sign, csub_real d
     load[i] = sign * s->p[s->sub->from_sub[i]];
     if (fabs(load[i]) > fabs(load[monitor])) monitor = i;
   }
-  csub_path_problem pb = {.n = n, .force = path_force, .tangent = path_tangent,
-                          .pattern = s->sub->A, .load = load, .n_stress = n_stress,
-                          .stress_mask = mask, .user = &u,
+  csub_path_problem pb = {.n = n,
+                          .force = path_force,
+                          .tangent = path_tangent,
+                          .pattern = s->sub->A,
+                          .load = load,
+                          .n_stress = n_stress,
+                          .stress_mask = mask,
+                          .user = &u,
                           .symmetric = 1}; /* dead load: K is the energy's Hessian */
-  csub_path_options o = {.step0 = 0.1 * lam_est, .dlambda_max = 0.1 * lam_est,
-                         .max_points = 300, .lambda_max = 3 * lam_est, .monitor_dof = monitor,
-                         .no_bifurcation_detection = 1, .inertia_max_n = -1,
+  csub_path_options o = {.step0 = 0.1 * lam_est,
+                         .dlambda_max = 0.1 * lam_est,
+                         .max_points = 300,
+                         .lambda_max = 3 * lam_est,
+                         .monitor_dof = monitor,
+                         .no_bifurcation_detection = 1,
+                         .inertia_max_n = -1,
                          .factorization = csub_fe_factorization(s->fe),
-                         .point_cb = path_point, .point_user = &u};
+                         .point_cb = path_point,
+                         .point_user = &u};
   if ((rc = csub_path_create(ctx, &pb, &o, &P))) goto done;
   if ((rc = csub_path_start(P, z0, 0.0))) goto done;
   csub_path_result r;
   if ((rc = csub_path_run(P, &r))) goto done;
   if (want_d && !u.have_d && u.have_valley) u.have_d = 2;
   if (!u.have_c || (want_d && !u.have_d)) {
-    rc = CSUB_ERROR(ctx, CSUB_ECONV, "reduce: the path for %cP ended (%s at lambda = %g) "
-                    "before %s", sign > 0 ? '+' : '-', csub_path_stop_name(r.stop), r.lambda,
+    rc = CSUB_ERROR(ctx, CSUB_ECONV,
+                    "reduce: the path for %cP ended (%s at lambda = %g) "
+                    "before %s",
+                    sign > 0 ? '+' : '-', csub_path_stop_name(r.stop), r.lambda,
                     u.have_c ? "state D" : "a limit point (state C)");
     goto done;
   }
   *lc = u.lc * sign;
   *ld = u.ld * sign;
-  csub_log(ctx, 1, "reduce: path %cP: C at lambda = %g, w = %g m; D at lambda = %g (%s); "
-           "points = %ld", sign > 0 ? '+' : '-', u.lc, u.wc, u.ld,
+  csub_log(ctx, 1,
+           "reduce: path %cP: C at lambda = %g, w = %g m; D at lambda = %g (%s); "
+           "points = %ld",
+           sign > 0 ? '+' : '-', u.lc, u.wc, u.ld,
            u.have_d == 2 ? "first post-limit minimum: the path snaps back" : "d_factor w_C",
            r.n_points);
   rc = CSUB_OK;
@@ -247,8 +265,9 @@ int red_static_states(csub_context *ctx, csub_fe_model *fe, const csub_index *fi
   for (csub_index i = 0; i < N; i++) pnorm += s.p[i] * s.p[i];
   pnorm = sqrt(pnorm);
   if (!(pnorm > 0)) {
-    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "reduce: static modes need a load (the load case of the "
-                                      "static states is empty)");
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                    "reduce: static modes need a load (the load case of the "
+                    "static states is empty)");
     goto done;
   }
   if ((rc = csub_fe_matrix_create(fe, &s.K)) || (rc = csub_fe_matrix_create(fe, &A)) ||
@@ -280,8 +299,7 @@ int red_static_states(csub_context *ctx, csub_fe_model *fe, const csub_index *fi
   for (int sg = 0; sg < nsign && source != CSUB_STATIC_STEPPING; sg++) {
     csub_real sign = sg == 0 ? 1 : -1, *zc = states + (size_t)N * sg;
     rc = trace_path(&s, sg == 0 ? lam_pos : lam_neg, sign, d_factor, want == 4, pnorm, zc,
-                    want == 4 ? states + (size_t)N * (2 + sg) : NULL, &lambda[sg],
-                    &lambda[2 + sg]);
+                    want == 4 ? states + (size_t)N * (2 + sg) : NULL, &lambda[sg], &lambda[2 + sg]);
     if (rc) goto done;
     if (stats) {
       stats->lambda_c[sg] = lambda[sg];

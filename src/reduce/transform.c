@@ -34,8 +34,8 @@ static void mode_product(const csub_real *X, size_t pre, int n, size_t post, con
  * (n = n0 − first). Modes listed in `skip` (a bit per mode) keep their full length
  * `len_skip` and are neither restricted nor transformed (the stress index of R). */
 static void transform_tensor(const csub_real *X, int n0, int rank, unsigned skip, int len_skip,
-                             int first, const csub_real *Phi, int k, csub_real *t1,
-                             csub_real *t2, csub_real *Y)
+                             int first, const csub_real *Phi, int k, csub_real *t1, csub_real *t2,
+                             csub_real *Y)
 {
   int n = n0 - first, len[4], full[4];
   size_t total = 1;

@@ -29,26 +29,28 @@ static int model_law(void *user, csub_real t, csub_real out[3])
  * a prescribed rotation, tip output, symmetry share. */
 typedef struct acc_setup {
   csub_study_fe *s;
-  csub_reduced *red;   /* model1/model2/custom: the cached basis of `run`; NULL if full */
+  csub_reduced *red; /* model1/model2/custom: the cached basis of `run`; NULL if full */
   csub_dyn_frame_motion fm;
   csub_dyn_options o;
-  int component;       /* tip component, -1 = magnitude */
+  int component; /* tip component, -1 = magnitude */
   csub_real t_end;
-  int ns;              /* samples */
-  csub_real *tip_ref;  /* [ns + 1] */
-  csub_real *q_ref;    /* [n] final state of the reference */
-  csub_real *tip;      /* [ns + 1] scratch */
+  int ns;             /* samples */
+  csub_real *tip_ref; /* [ns + 1] */
+  csub_real *q_ref;   /* [n] final state of the reference */
+  csub_real *tip;     /* [ns + 1] scratch */
   csub_index n;
-  const char *ckpt;    /* start checkpoint (NULL: from rest at 0) */
-  csub_real t0;        /* start time of every run [s] */
-  csub_real f_qs;      /* reduced + ckpt: the run's quasi-static cutoff [Hz] (its layout) */
+  const char *ckpt; /* start checkpoint (NULL: from rest at 0) */
+  csub_real t0;     /* start time of every run [s] */
+  csub_real f_qs;   /* reduced + ckpt: the run's quasi-static cutoff [Hz] (its layout) */
 } acc_setup;
 
 static int setup(csub_context *ctx, const csub_model *m, acc_setup *a)
 {
   if (m->n_substructures != 1 || m->substructures[0].n_interfaces < 1)
-    return CSUB_ERROR(ctx, CSUB_EUNAVAIL, "%s: accuracy: needs one substructure with an "
-                      "interface (as `run` in this version)", m->path);
+    return CSUB_ERROR(ctx, CSUB_EUNAVAIL,
+                      "%s: accuracy: needs one substructure with an "
+                      "interface (as `run` in this version)",
+                      m->path);
   int reduced = m->substructures[0].reduction.kind != CSUB_REDUCTION_FULL;
   const csub_model_substructure *sub = &m->substructures[0];
   int frame = sub->interfaces[0].node_index;
@@ -58,8 +60,10 @@ static int setup(csub_context *ctx, const csub_model *m, acc_setup *a)
         m->joints[i].motion_index >= 0)
       drive = &m->joints[i];
   if (!drive)
-    return CSUB_ERROR(ctx, CSUB_EUNAVAIL, "%s: accuracy: needs a prescribed_rotation joint on "
-                      "the first interface's node", m->path);
+    return CSUB_ERROR(ctx, CSUB_EUNAVAIL,
+                      "%s: accuracy: needs a prescribed_rotation joint on "
+                      "the first interface's node",
+                      m->path);
   const csub_model_motion *mo = &m->motions[drive->motion_index];
   int tip = -1;
   a->component = -1;
@@ -99,14 +103,12 @@ static int setup(csub_context *ctx, const csub_model *m, acc_setup *a)
     if (sub->bcs[i].kind == CSUB_BC_SYMMETRY) a->o.share *= 0.5;
   if (m->has_gravity) memcpy(a->o.gravity, m->gravity, sizeof a->o.gravity);
   if (a->o.tip_point < 0)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: accuracy: tip node not on the substructure",
-                      m->path);
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: accuracy: tip node not on the substructure", m->path);
   return CSUB_OK;
 }
 
 /* The dynamics object of the set-up: full or reduced substructure. */
-static int make_dyn(csub_context *ctx, const acc_setup *a, const csub_dyn_options *o,
-                    csub_dyn **d)
+static int make_dyn(csub_context *ctx, const acc_setup *a, const csub_dyn_options *o, csub_dyn **d)
 {
   if (a->red) return csub_dyn_create_reduced(ctx, a->red, a->s->fe, &a->fm, o, d);
   return csub_dyn_create(ctx, a->s->fe, &a->fm, o, d);
@@ -194,8 +196,8 @@ static int ga_jac(void *u, csub_real t, const csub_real *y, const csub_real *yp,
 }
 
 /* One generalized-α run with nsteps fixed steps, from IDA's consistent initial state. */
-static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho,
-                  csub_real *q_final, csub_accuracy_row *row)
+static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho, csub_real *q_final,
+                  csub_accuracy_row *row)
 {
   csub_dyn *d = NULL;
   csub_ga *g = NULL;
@@ -259,10 +261,9 @@ static int write_files(csub_context *ctx, const csub_accuracy_result *r, const c
                        const csub_accuracy_options *o, const csub_model *m,
                        const csub_real *err_tip_end, const acc_setup *a)
 {
-  static const char *const cols[] = {"method", "rtol", "step_s", "err_tip_rel",
-                                     "err_final_rel", "wall_time_s", "steps",
-                                     "residual_evals", "jacobian_evals", "newton_iters",
-                                     "err_tip_end_rel"};
+  static const char *const cols[] = {
+      "method", "rtol",           "step_s",         "err_tip_rel",  "err_final_rel",  "wall_time_s",
+      "steps",  "residual_evals", "jacobian_evals", "newton_iters", "err_tip_end_rel"};
   char path[4200];
   snprintf(path, sizeof path, "%s/accuracy.csv", dir);
   csub_table *t = NULL;
@@ -360,8 +361,10 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
     return CSUB_ERROR(ctx, CSUB_EINVAL, "accuracy: at most 32 runs");
   for (int i = 0; i < o.n_ga; i++)
     if (o.ga_steps[i] < o.n_samples || o.ga_steps[i] % o.n_samples)
-      return CSUB_ERROR(ctx, CSUB_EINVAL, "accuracy: generalized-alpha steps %ld: not a "
-                        "multiple of the %d samples", o.ga_steps[i], o.n_samples);
+      return CSUB_ERROR(ctx, CSUB_EINVAL,
+                        "accuracy: generalized-alpha steps %ld: not a "
+                        "multiple of the %d samples",
+                        o.ga_steps[i], o.n_samples);
   acc_setup a;
   memset(&a, 0, sizeof a);
   a.t_end = o.t_end;
@@ -398,8 +401,10 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
       if (rc == CSUB_OK) rc = csub_dyn_get_quantities(probe, &q0);
       if (rc == CSUB_OK) a.t0 = q0.t;
       if (rc == CSUB_OK && !(a.t0 < a.t_end))
-        rc = CSUB_ERROR(ctx, CSUB_EINVAL, "accuracy: checkpoint %s is at t = %g s, not before "
-                        "t_end = %g s", a.ckpt, a.t0, a.t_end);
+        rc = CSUB_ERROR(ctx, CSUB_EINVAL,
+                        "accuracy: checkpoint %s is at t = %g s, not before "
+                        "t_end = %g s",
+                        a.ckpt, a.t0, a.t_end);
       if (rc == CSUB_OK)
         csub_log(ctx, 1, "accuracy: start_checkpoint = %s, t_start_s = %.9g", a.ckpt, a.t0);
     }
@@ -418,24 +423,28 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
   csub_accuracy_row ref = {0};
   rc = run_ida(ctx, &a, o.ref_rtol, 1e-2 * o.ref_rtol, a.q_ref, &ref);
   if (rc) {
-    rc = CSUB_ERROR(ctx, CSUB_ECONV, "accuracy: the reference run (rtol %g) failed: %s",
-                    o.ref_rtol, csub_context_last_error(ctx));
+    rc = CSUB_ERROR(ctx, CSUB_ECONV, "accuracy: the reference run (rtol %g) failed: %s", o.ref_rtol,
+                    csub_context_last_error(ctx));
     goto done;
   }
   memcpy(a.tip_ref, a.tip, (size_t)(a.ns + 1) * sizeof *a.tip);
   r.ref_wall_time_s = ref.wall_time_s;
   r.ref_steps = ref.steps;
   for (int k = 0; k <= a.ns; k++) r.tip_ref_max_m = fmax(r.tip_ref_max_m, fabs(a.tip_ref[k]));
-  csub_log(ctx, 1, "accuracy: reference rtol = %g, steps = %ld, wall_time_s = %.3f, "
-           "tip_ref_max_m = %.6g", o.ref_rtol, ref.steps, ref.wall_time_s, r.tip_ref_max_m);
+  csub_log(ctx, 1,
+           "accuracy: reference rtol = %g, steps = %ld, wall_time_s = %.3f, "
+           "tip_ref_max_m = %.6g",
+           o.ref_rtol, ref.steps, ref.wall_time_s, r.tip_ref_max_m);
   csub_real tip_scale = r.tip_ref_max_m > 0 ? r.tip_ref_max_m : 1;
   for (int i = 0; i < o.n_rtol + o.n_ga; i++) {
     csub_accuracy_row *w = &r.rows[r.n_rows++];
     int is_ida = i < o.n_rtol, rr;
     w->method = is_ida ? "ida" : "genalpha";
     w->rtol = is_ida ? o.rtol[i] : NAN;
-    if (is_ida) rr = run_ida(ctx, &a, o.rtol[i], 1e-2 * o.rtol[i], q, w);
-    else rr = run_ga(ctx, &a, o.ga_steps[i - o.n_rtol], o.rho_inf, q, w);
+    if (is_ida)
+      rr = run_ida(ctx, &a, o.rtol[i], 1e-2 * o.rtol[i], q, w);
+    else
+      rr = run_ga(ctx, &a, o.ga_steps[i - o.n_rtol], o.rho_inf, q, w);
     if (is_ida && w->steps > 0) w->step = (a.t_end - a.t0) / (csub_real)w->steps;
     if (rr == CSUB_ECONV || rr == CSUB_ESOLVER || rr == CSUB_ESINGULAR) {
       w->failed = 1;
@@ -448,10 +457,12 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
       goto done;
     }
     errors(&a, q, w, tip_scale, &err_tip_end[r.n_rows - 1]);
-    csub_log(ctx, 1, "accuracy: method = %s, rtol = %g, step_s = %.4g, err_tip_rel = %.3e, "
-             "err_tip_end_rel = %.3e, err_final_rel = %.3e, wall_time_s = %.3f, steps = %ld, residual_evals = %ld, "
-             "jacobian_evals = %ld", w->method, w->rtol, w->step, w->err_tip,
-             err_tip_end[r.n_rows - 1], w->err_final,
+    csub_log(ctx, 1,
+             "accuracy: method = %s, rtol = %g, step_s = %.4g, err_tip_rel = %.3e, "
+             "err_tip_end_rel = %.3e, err_final_rel = %.3e, wall_time_s = %.3f, steps = %ld, "
+             "residual_evals = %ld, "
+             "jacobian_evals = %ld",
+             w->method, w->rtol, w->step, w->err_tip, err_tip_end[r.n_rows - 1], w->err_final,
              w->wall_time_s, w->steps, w->residual_evals, w->jacobian_evals);
   }
   if (dir) rc = write_files(ctx, &r, dir, &o, model, err_tip_end, &a);

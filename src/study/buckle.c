@@ -44,10 +44,12 @@ int csub_study_buckle(csub_context *ctx, const csub_model *model, const char *di
       rc = csub_table_end_row(table);
       all[n_all++] = factors[m];
     }
-    if (rc == CSUB_OK) rc = csub_study_write_shapes(ctx, s, dir, "buckle", 3, shapes,
-                                                       "load_factor", factors);
-    free(factors); factors = NULL;
-    free(shapes); shapes = NULL;
+    if (rc == CSUB_OK)
+      rc = csub_study_write_shapes(ctx, s, dir, "buckle", 3, shapes, "load_factor", factors);
+    free(factors);
+    factors = NULL;
+    free(shapes);
+    shapes = NULL;
     csub_study_fe_free(&s);
   }
   free(factors);

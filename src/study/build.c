@@ -117,8 +117,8 @@ static int add_load_case(csub_context *ctx, csub_study_fe *s, const csub_model_l
                                  "node '%s' is not attached to substructure '%s' (expected a "
                                  "node named by one of its interfaces)",
                                  it->node, model->substructures[s->substructure].name);
-      csub_real load[6], share = symmetry_share(model, &model->substructures[s->substructure],
-                                                it->node_index);
+      csub_real load[6],
+          share = symmetry_share(model, &model->substructures[s->substructure], it->node_index);
       for (int k = 0; k < 3; k++) {
         load[k] = share * scale * it->force[k];
         load[3 + k] = share * scale * it->moment[k];
@@ -149,8 +149,8 @@ static int add_load_case(csub_context *ctx, csub_study_fe *s, const csub_model_l
   return CSUB_OK;
 }
 
-int csub_study_fe_build(csub_context *ctx, const csub_model *model, int isub,
-                        const char *load_case, csub_study_support support, csub_study_fe **out)
+int csub_study_fe_build(csub_context *ctx, const csub_model *model, int isub, const char *load_case,
+                        csub_study_support support, csub_study_fe **out)
 {
   if (out == NULL || model == NULL) return CSUB_EINVAL;
   *out = NULL;
@@ -262,8 +262,10 @@ int csub_study_fe_build(csub_context *ctx, const csub_model *model, int isub,
     for (int i = 0; i < model->n_load_cases; i++)
       if (strcmp(model->load_cases[i].name, load_case) == 0) lc = &model->load_cases[i];
     if (lc == NULL) {
-      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s: load case '%s' is not defined (expected a key of "
-                      "`loads:`)", model->path, load_case);
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "%s: load case '%s' is not defined (expected a key of "
+                      "`loads:`)",
+                      model->path, load_case);
       goto fail;
     }
     rc = add_load_case(ctx, s, lc, 1);

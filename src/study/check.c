@@ -31,7 +31,8 @@ int csub_study_validate_model(csub_context *ctx, const csub_model *model,
       if (!attached)
         return csub_model_report(ctx, CSUB_EINPUT, &it->loc, "loads.node",
                                  "load case '%s': node '%s' is not attached to a substructure "
-                                 "(expected a node named by an interface)", lc->name, it->node);
+                                 "(expected a node named by an interface)",
+                                 lc->name, it->node);
     }
   }
   return CSUB_OK;

@@ -14,11 +14,11 @@
  * (invariants, so averaging over elements with different axes means something).
  * Beams: the element's own outputs (N, torque, bending moments at both ends). */
 enum { SH_OUT = 6 };
-static const char *const shell_cells[] = {"N_N_per_m",         "M_N",
-                                          "sigma_top_Pa",      "sigma_mid_Pa",
-                                          "sigma_bottom_Pa",   "von_mises_top_Pa",
-                                          "von_mises_mid_Pa",  "von_mises_bottom_Pa",
-                                          "axis_e1",           "axis_e2",
+static const char *const shell_cells[] = {"N_N_per_m",        "M_N",
+                                          "sigma_top_Pa",     "sigma_mid_Pa",
+                                          "sigma_bottom_Pa",  "von_mises_top_Pa",
+                                          "von_mises_mid_Pa", "von_mises_bottom_Pa",
+                                          "axis_e1",          "axis_e2",
                                           "axis_e3"};
 static const int shell_ncomp[] = {3, 3, 3, 3, 3, 1, 1, 1, 3, 3, 3};
 enum { SH_FIELDS = 11, SH_VALUES = 30 };
@@ -55,8 +55,8 @@ int csub_study_cells_fill(csub_context *ctx, const csub_study_fe *s, const csub_
   if (!shell) { /* one scalar field per output, in the family's own naming */
     for (int k = 0; k < nout && k < CSUB_STUDY_CELLS_MAX; k++) {
       for (csub_index e = 0; e < ne; e++) c->data[(size_t)k * ne + e] = raw[(size_t)e * nout + k];
-      c->cell[c->n_cell++] = (csub_vtu_field){csub_fe_output_name(s->fe, k), 1,
-                                              c->data + (size_t)k * ne};
+      c->cell[c->n_cell++] =
+          (csub_vtu_field){csub_fe_output_name(s->fe, k), 1, c->data + (size_t)k * ne};
     }
     return CSUB_OK;
   }

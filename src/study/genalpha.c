@@ -14,18 +14,18 @@ struct csub_ga {
   csub_ga_residual_fn F;
   csub_ga_jacobian_fn J;
   void *user;
-  csub_klu *klu;           /* created at the first Jacobian (its pattern) */
+  csub_klu *klu; /* created at the first Jacobian (its pattern) */
   csub_real t;
-  csub_real *y, *yp;       /* state at t_n */
-  csub_real *y1, *yp1;     /* iterate at t_{n+1} */
-  csub_real *ya, *ypa;     /* y_{n+αf}, y'_{n+αm} */
-  csub_real *r;            /* residual, then the Newton increment */
+  csub_real *y, *yp;   /* state at t_n */
+  csub_real *y1, *yp1; /* iterate at t_{n+1} */
+  csub_real *ya, *ypa; /* y_{n+αf}, y'_{n+αm} */
+  csub_real *r;        /* residual, then the Newton increment */
   csub_ga_stats st;
 };
 
 int csub_ga_create(csub_context *ctx, csub_index n, csub_real rho_inf, csub_real newton_rtol,
-                   csub_real newton_atol, csub_ga_residual_fn F, csub_ga_jacobian_fn J,
-                   void *user, csub_ga **out)
+                   csub_real newton_atol, csub_ga_residual_fn F, csub_ga_jacobian_fn J, void *user,
+                   csub_ga **out)
 {
   if (out) *out = NULL;
   if (!out || n < 1 || !F || !J || !(rho_inf >= 0 && rho_inf <= 1) || !(newton_rtol > 0) ||
@@ -157,8 +157,8 @@ int csub_ga_step(csub_ga *g, csub_real h)
   }
   if (rc == CSUB_OK && !converged) rc = CSUB_ECONV;
   if (rc) {
-    return CSUB_ERROR(g->ctx, rc, "genalpha: step at t = %.9g s with h = %.3g s failed (%s)",
-                      g->t, h, csub_strerror(rc));
+    return CSUB_ERROR(g->ctx, rc, "genalpha: step at t = %.9g s with h = %.3g s failed (%s)", g->t,
+                      h, csub_strerror(rc));
   }
   memcpy(g->y, g->y1, (size_t)n * sizeof *g->y);
   memcpy(g->yp, g->yp1, (size_t)n * sizeof *g->yp);
@@ -174,7 +174,4 @@ void csub_ga_state(const csub_ga *g, csub_real *t, const csub_real **y, const cs
   if (yp) *yp = g->yp;
 }
 
-void csub_ga_get_stats(const csub_ga *g, csub_ga_stats *st)
-{
-  *st = g->st;
-}
+void csub_ga_get_stats(const csub_ga *g, csub_ga_stats *st) { *st = g->st; }

@@ -25,11 +25,11 @@
  */
 
 /** Residual F(t, y, y') (n values): 0 ok, CSUB_ERECOVERABLE bad state, else fatal. */
-typedef int (*csub_ga_residual_fn)(void *user, csub_real t, const csub_real *y,
-                                   const csub_real *yp, csub_real *F);
+typedef int (*csub_ga_residual_fn)(void *user, csub_real t, const csub_real *y, const csub_real *yp,
+                                   csub_real *F);
 /** Iteration matrix ∂F/∂y + c_j ∂F/∂y' (fixed pattern, storage owned by the callee). */
-typedef int (*csub_ga_jacobian_fn)(void *user, csub_real t, const csub_real *y,
-                                   const csub_real *yp, csub_real c_j, const csub_sparse **J);
+typedef int (*csub_ga_jacobian_fn)(void *user, csub_real t, const csub_real *y, const csub_real *yp,
+                                   csub_real c_j, const csub_sparse **J);
 
 typedef struct csub_ga csub_ga;
 
@@ -45,8 +45,8 @@ typedef struct csub_ga_stats {
  * relative tolerance of the Newton increment (max norm per component, plus
  * newton_atol). CSUB_EINVAL, CSUB_ENOMEM; *out NULL on failure. */
 int csub_ga_create(csub_context *ctx, csub_index n, csub_real rho_inf, csub_real newton_rtol,
-                   csub_real newton_atol, csub_ga_residual_fn F, csub_ga_jacobian_fn J,
-                   void *user, csub_ga **out);
+                   csub_real newton_atol, csub_ga_residual_fn F, csub_ga_jacobian_fn J, void *user,
+                   csub_ga **out);
 void csub_ga_free(csub_ga **ga);
 /* Start at t0 from a consistent (y0, y0') (copied); counters reset. */
 int csub_ga_init(csub_ga *ga, csub_real t0, const csub_real *y0, const csub_real *yp0);

@@ -49,7 +49,9 @@ int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const cha
     for (csub_index i = 0; i < 3 * nn; i++) u3[i] *= scale;
     char path[4200];
     snprintf(path, sizeof path, "%s/%s_%02d.vtu", dir, prefix, m + 1);
-    csub_vtu_value fd[4] = {{"mode", m + 1}, {value_name, values[m]}, {"shape_scale", scale},
+    csub_vtu_value fd[4] = {{"mode", m + 1},
+                            {value_name, values[m]},
+                            {"shape_scale", scale},
                             {"max_displacement_m", amax * scale}};
     /* the resultants of the scaled shape (linear: those of the mode times shape_scale) */
     csub_real *zs = malloc((size_t)nu * sizeof *zs);
@@ -74,11 +76,13 @@ int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const cha
 
 int csub_study_modes(csub_context *ctx, const csub_model *model, const char *dir)
 {
-  static const char *const cols[] = {"substructure", "mode", "frequency_hz", "omega_rad_per_s",
-                                     "class", "wave_number", "class_share"};
+  static const char *const cols[] = {"substructure",    "mode",  "frequency_hz",
+                                     "omega_rad_per_s", "class", "wave_number",
+                                     "class_share"};
   int n_req = model->solver.eigen.n_modes;
-  csub_real shift_hz = model->solver.eigen.shift >= 0 ? sqrt(model->solver.eigen.shift) / (2 * M_PI)
-                                                      : -sqrt(-model->solver.eigen.shift) / (2 * M_PI);
+  csub_real shift_hz = model->solver.eigen.shift >= 0
+                           ? sqrt(model->solver.eigen.shift) / (2 * M_PI)
+                           : -sqrt(-model->solver.eigen.shift) / (2 * M_PI);
   csub_real *all = NULL;
   int n_all = 0;
   csub_table *table = NULL;
@@ -99,7 +103,8 @@ int csub_study_modes(csub_context *ctx, const csub_model *model, const char *dir
       /* the reduced model has n − n_frame coordinates: ask for no more (say so) */
       const int have = csub_reduced_size(red) - csub_reduced_n_frame(red);
       if (n > have) {
-        fprintf(stderr, "modes: substructure %s: solver.eigen.n_modes = %d, but the reduced "
+        fprintf(stderr,
+                "modes: substructure %s: solver.eigen.n_modes = %d, but the reduced "
                 "model has %d coordinates besides its frame: computing %d modes\n",
                 model->substructures[isub].name, n_req, have, have);
         n = have;
@@ -156,10 +161,13 @@ int csub_study_modes(csub_context *ctx, const csub_model *model, const char *dir
       rc = csub_table_end_row(table);
       all[n_all++] = freq[m];
     }
-    if (rc == CSUB_OK) rc = csub_study_write_shapes(ctx, s, dir, "mode", n < 6 ? n : 6, shapes,
-                                                       "frequency_hz", freq);
-    free(freq); freq = NULL;
-    free(shapes); shapes = NULL;
+    if (rc == CSUB_OK)
+      rc =
+          csub_study_write_shapes(ctx, s, dir, "mode", n < 6 ? n : 6, shapes, "frequency_hz", freq);
+    free(freq);
+    freq = NULL;
+    free(shapes);
+    shapes = NULL;
     csub_study_fe_free(&s);
   }
   free(freq);
@@ -171,7 +179,9 @@ int csub_study_modes(csub_context *ctx, const csub_model *model, const char *dir
     /* ascending over all substructures */
     for (int i = 1; i < n_all; i++)
       for (int j = i; j > 0 && all[j - 1] > all[j]; j--) {
-        csub_real t = all[j]; all[j] = all[j - 1]; all[j - 1] = t;
+        csub_real t = all[j];
+        all[j] = all[j - 1];
+        all[j - 1] = t;
       }
     csub_json *js = NULL;
     rc = csub_json_create(&js);

@@ -20,8 +20,8 @@
 #include "study/study_impl.h"
 
 enum { N_OUT = 8 }; /* tip ux uy uz rx ry rz, ovalization, its ring's x */
-static const char *const out_names[N_OUT] = {"tip_ux_m",   "tip_uy_m",     "tip_uz_m",
-                                             "tip_rx_rad", "tip_ry_rad",   "tip_rz_rad",
+static const char *const out_names[N_OUT] = {"tip_ux_m",    "tip_uy_m",       "tip_uz_m",
+                                             "tip_rx_rad",  "tip_ry_rad",     "tip_rz_rad",
                                              "ovalization", "ovalization_x_m"};
 static const char state_magic[8] = {'C', 'S', 'U', 'B', 'Z', 'S', 'T', '1'};
 
@@ -30,17 +30,17 @@ typedef struct ps_run {
   csub_context *ctx;
   const csub_model *model;
   csub_study_fe *s;
-  const char *dir;               /* NULL: in memory */
+  const char *dir; /* NULL: in memory */
   const csub_study_path_options *opts;
   csub_study_path_result *res;
   csub_index n, n_points;
   csub_real *p, *u6, *u3;
   unsigned char *mask;
   csub_sparse *pattern;
-  csub_index mon_point, mon_dof;  /* monitor point and its dof index in z */
-  int mon_comp;                   /* 0..2: component of the deflection */
-  csub_real mon_sign;             /* sign of p along that component */
-  csub_real load_ref;             /* N per unit λ */
+  csub_index mon_point, mon_dof; /* monitor point and its dof index in z */
+  int mon_comp;                  /* 0..2: component of the deflection */
+  csub_real mon_sign;            /* sign of p along that component */
+  csub_real load_ref;            /* N per unit λ */
   csub_real radius;
   csub_index n_rings, *ring_a, *ring_b; /* nodes at +R and −R along the load direction */
   csub_real *ring_x;
@@ -55,20 +55,20 @@ typedef struct ps_run {
   /* resume: the previous rows, copied when the restored point arrives */
   const char *resume_csv;
   long lim_step[16], bif_step[16];
-  int n_lim_rows, n_bif_rows;   /* critical points recovered from the old rows */
-  int branch;                   /* 1: switch onto the secondary branch at the first bifurcation */
-  csub_real first_ds;           /* arc length of the first step (the path room's units) */
+  int n_lim_rows, n_bif_rows; /* critical points recovered from the old rows */
+  int branch;                 /* 1: switch onto the secondary branch at the first bifurcation */
+  csub_real first_ds;         /* arc length of the first step (the path room's units) */
   /* reduced model (reduction != full): the path unknowns x are the basis coordinates
    * without the frame's; s is the fe model the basis was built on (all interfaces free),
    * z = Ψq its expanded state */
   csub_reduced *red;
   csub_reduced_path *rp;
-  csub_path_problem inner;      /* the reduced problem: force, tangent, load */
-  csub_index m;                 /* path unknowns */
-  csub_real *q, *xlast;         /* n coordinates, m: the x of the state in zx */
+  csub_path_problem inner; /* the reduced problem: force, tangent, load */
+  csub_index m;            /* path unknowns */
+  csub_real *q, *xlast;    /* n coordinates, m: the x of the state in zx */
   int have_xlast;
-  csub_real *zx;                /* expanded state (N) */
-  double wall0;                 /* progress: the start of the tracing */
+  csub_real *zx; /* expanded state (N) */
+  double wall0;  /* progress: the start of the tracing */
 } ps_run;
 
 static double now(void)
@@ -174,8 +174,10 @@ static int find_rings(ps_run *r)
   csub_index na = 0, nb = 0;
   for (csub_index i = 0; i < nn; i++) {
     if (fabs(X[3 * i + o]) > 1e-9 * R) continue;
-    if (X[3 * i + c] > 0) r->ring_a[na++] = i;
-    else r->ring_b[nb++] = i;
+    if (X[3 * i + c] > 0)
+      r->ring_a[na++] = i;
+    else
+      r->ring_b[nb++] = i;
   }
   if (na != nb) return CSUB_OK; /* e.g. a full tube with odd n_circ: no diameter pairs */
   for (csub_index j = 0; j < na; j++) {
@@ -237,7 +239,8 @@ static int find_monitor(ps_run *r)
     }
   }
   if (r->mon_dof < 0)
-    return CSUB_ERROR(r->ctx, CSUB_EINPUT, "path: no free translation to monitor (the model "
+    return CSUB_ERROR(r->ctx, CSUB_EINPUT,
+                      "path: no free translation to monitor (the model "
                       "has no free interface node and no loaded free node)");
   return CSUB_OK;
 }
@@ -300,13 +303,15 @@ static int write_vtu(ps_run *r, long step, const csub_real *z, csub_real lambda,
   if (rc) return rc;
   char path[4200];
   snprintf(path, sizeof path, "%s/state_%04ld.vtu", r->dir, step);
-  csub_vtu_value fd[4] = {{"point", (csub_real)step}, {"load_factor", lambda},
-                          {"load_N", load}, {"tip_deflection_m", deflection}};
+  csub_vtu_value fd[4] = {{"point", (csub_real)step},
+                          {"load_factor", lambda},
+                          {"load_N", load},
+                          {"tip_deflection_m", deflection}};
   csub_study_cells c;
   rc = csub_study_cells_fill(r->ctx, r->s, z, &c);
   if (rc == CSUB_OK)
-    rc = csub_vtu_write_ex(r->ctx, path, r->s->mesh, r->u3, c.n_point, c.point, c.n_cell,
-                           c.cell, 4, fd);
+    rc = csub_vtu_write_ex(r->ctx, path, r->s->mesh, r->u3, c.n_point, c.point, c.n_cell, c.cell, 4,
+                           fd);
   csub_study_cells_free(&c);
   return rc ? rc : csub_study_vtu_series(r->ctx, r->dir, "state", "path.pvd");
 }
@@ -341,11 +346,26 @@ static int capture_states(ps_run *r, const csub_path_point *pt, csub_real w)
   return rc;
 }
 
-static const char *const csv_cols[] = {
-    "step", "branch", "load_factor", "load_N", "arc_length", "tip_ux_m", "tip_uy_m",
-    "tip_uz_m", "tip_rx_rad", "tip_ry_rad", "tip_rz_rad", "ovalization", "ovalization_x_m",
-    "deflection_m", "det_sign", "unstable_parity", "n_unstable", "eig_min", "newton_iters",
-    "point_type"};
+static const char *const csv_cols[] = {"step",
+                                       "branch",
+                                       "load_factor",
+                                       "load_N",
+                                       "arc_length",
+                                       "tip_ux_m",
+                                       "tip_uy_m",
+                                       "tip_uz_m",
+                                       "tip_rx_rad",
+                                       "tip_ry_rad",
+                                       "tip_rz_rad",
+                                       "ovalization",
+                                       "ovalization_x_m",
+                                       "deflection_m",
+                                       "det_sign",
+                                       "unstable_parity",
+                                       "n_unstable",
+                                       "eig_min",
+                                       "newton_iters",
+                                       "point_type"};
 enum { N_COLS = (int)(sizeof csv_cols / sizeof csv_cols[0]) };
 
 /* On resume: copy the rows of the previous path.csv(.partial) up to the checkpointed
@@ -357,7 +377,10 @@ static int resume_rows(ps_run *r, const char *csv, long upto)
   char line[4096];
   int rc = CSUB_OK, first = 1;
   while (rc == CSUB_OK && fgets(line, sizeof line, f)) {
-    if (first) { first = 0; continue; }
+    if (first) {
+      first = 0;
+      continue;
+    }
     line[strcspn(line, "\r\n")] = 0;
     char *cell[N_COLS], *save = NULL;
     int nc = 0;
@@ -422,16 +445,24 @@ static int cb_point(void *user, const csub_path_point *pt_in)
   if (pt_in->step == 1 && !(r->first_ds > 0)) r->first_ds = pt_in->ds;
   csub_path_point pt_full = *pt_in; /* reduced model: the expanded state */
   if ((pt_full.z = full_state(r, pt_in->z)) == NULL)
-    return CSUB_ERROR(r->ctx, CSUB_ECONV, "path: expansion of the reduced state at point %ld "
-                      "failed", pt_in->step);
+    return CSUB_ERROR(r->ctx, CSUB_ECONV,
+                      "path: expansion of the reduced state at point %ld "
+                      "failed",
+                      pt_in->step);
   const csub_path_point *pt = &pt_full;
   csub_study_path_result *res = r->res;
   const csub_real *v = pt->outputs;
-  csub_study_path_sample smp = {.step = pt->step, .type = csub_path_point_type_name(pt->type),
-                                .lambda = pt->lambda, .load = pt->lambda * r->load_ref,
-                                .arc = pt->arc, .newton_iters = pt->newton_iters,
-                                .det_sign = pt->det_sign, .n_unstable = pt->n_unstable,
-                                .ovalization = v[6], .ovalization_x = v[7], .z = pt->z};
+  csub_study_path_sample smp = {.step = pt->step,
+                                .type = csub_path_point_type_name(pt->type),
+                                .lambda = pt->lambda,
+                                .load = pt->lambda * r->load_ref,
+                                .arc = pt->arc,
+                                .newton_iters = pt->newton_iters,
+                                .det_sign = pt->det_sign,
+                                .n_unstable = pt->n_unstable,
+                                .ovalization = v[6],
+                                .ovalization_x = v[7],
+                                .z = pt->z};
   memcpy(smp.tip, v, 6 * sizeof *v);
   smp.deflection = r->mon_sign * v[r->mon_comp];
   /* det_sign = (−1)^(n_unstable + n_stress) for the mixed saddle-point tangent; a reduced
@@ -439,8 +470,7 @@ static int cb_point(void *user, const csub_path_point *pt_in)
   csub_fe_counts cnt;
   csub_fe_counts_get(r->s->fe, &cnt);
   csub_index nst = r->red ? r->inner.n_stress : cnt.stress;
-  smp.unstable_parity = pt->det_sign == 0 ? -1
-                        : (int)(((pt->det_sign < 0 ? 1 : 0) + nst) % 2);
+  smp.unstable_parity = pt->det_sign == 0 ? -1 : (int)(((pt->det_sign < 0 ? 1 : 0) + nst) % 2);
   if (isfinite(v[6]) &&
       (!isfinite(res->max_ovalization) || fabs(v[6]) > fabs(res->max_ovalization))) {
     res->max_ovalization = v[6];
@@ -454,9 +484,11 @@ static int cb_point(void *user, const csub_path_point *pt_in)
   if (max_defl > 0 && fabs(smp.deflection) / max_defl > frac)
     frac = fabs(smp.deflection) / max_defl;
   char eta[96];
-  csub_log(r->ctx, 1, "path: point = %ld, lambda = %.6g, load_N = %.6g, tip = %.6g, "
-           "type = %s, iters = %d%s", pt->step, pt->lambda, smp.load, smp.deflection, smp.type,
-           pt->newton_iters, csub_study_progress(eta, sizeof eta, r->wall0, frac));
+  csub_log(r->ctx, 1,
+           "path: point = %ld, lambda = %.6g, load_N = %.6g, tip = %.6g, "
+           "type = %s, iters = %d%s",
+           pt->step, pt->lambda, smp.load, smp.deflection, smp.type, pt->newton_iters,
+           csub_study_progress(eta, sizeof eta, r->wall0, frac));
   int rc = CSUB_OK;
   if (r->resume_csv && pt->type == CSUB_PATH_START) {
     rc = resume_rows(r, r->resume_csv, pt->step - 1);
@@ -500,23 +532,31 @@ static int branch_parameters(csub_context *ctx, const csub_model *model, int *br
   const csub_model_param *pa = NULL;
   if (csub_model_parameter(model, "path_branch", &pa) == CSUB_OK && pa) {
     if (pa->is_string) {
-      if (strcmp(pa->string, "primary") == 0) *branch = 0;
-      else if (strcmp(pa->string, "secondary") == 0) *branch = 1;
+      if (strcmp(pa->string, "primary") == 0)
+        *branch = 0;
+      else if (strcmp(pa->string, "secondary") == 0)
+        *branch = 1;
       else
-        return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: path: parameter path_branch = '%s' (expected "
-                          "primary, secondary, 0 or 1)", model->path, pa->string);
+        return CSUB_ERROR(ctx, CSUB_EINPUT,
+                          "%s: path: parameter path_branch = '%s' (expected "
+                          "primary, secondary, 0 or 1)",
+                          model->path, pa->string);
     } else if (pa->number == 0 || pa->number == 1) {
       *branch = (int)pa->number;
     } else {
-      return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: path: parameter path_branch = %g (expected 0: "
-                        "primary or 1: secondary)", model->path, pa->number);
+      return CSUB_ERROR(ctx, CSUB_EINPUT,
+                        "%s: path: parameter path_branch = %g (expected 0: "
+                        "primary or 1: secondary)",
+                        model->path, pa->number);
     }
   }
   pa = NULL;
   if (csub_model_parameter(model, "path_branch_side", &pa) == CSUB_OK && pa) {
     if (pa->is_string || (pa->number != 1 && pa->number != -1))
-      return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: path: parameter path_branch_side must be +1 or "
-                        "-1", model->path);
+      return CSUB_ERROR(ctx, CSUB_EINPUT,
+                        "%s: path: parameter path_branch_side must be +1 or "
+                        "-1",
+                        model->path);
     *side = (int)pa->number;
   }
   csub_context_clear_error(ctx);
@@ -525,15 +565,16 @@ static int branch_parameters(csub_context *ctx, const csub_model *model, int *br
 
 /* Reduced model: the basis (cached or built), its path problem and the expansion
  * buffers; checks that the fe build s is the one the basis was made on. */
-static int reduced_setup(ps_run *r, int isub, const csub_model_load_case *lc,
-                         csub_reduce_stats *st, int *cached, double *time_s)
+static int reduced_setup(ps_run *r, int isub, const csub_model_load_case *lc, csub_reduce_stats *st,
+                         int *cached, double *time_s)
 {
   const csub_model_substructure *sub = &r->model->substructures[isub];
   if (strcmp(sub->reduction.load_case, lc->name) != 0)
-    return CSUB_ERROR(r->ctx, CSUB_EINPUT, "%s: path: the reduced substructure '%s' carries the "
+    return CSUB_ERROR(r->ctx, CSUB_EINPUT,
+                      "%s: path: the reduced substructure '%s' carries the "
                       "load of load case '%s' (reduction.static_states.load_case), but "
-                      "solver.path.load_case is '%s' (expected the same case)", r->model->path,
-                      sub->name, sub->reduction.load_case, lc->name);
+                      "solver.path.load_case is '%s' (expected the same case)",
+                      r->model->path, sub->name, sub->reduction.load_case, lc->name);
   double t0 = now();
   /* the model's formulation; `stress: auto` (the model2 default) is the mixed (split)
    * reduced model, as in every study (docs/reduction.md, "Defaults") */
@@ -541,9 +582,10 @@ static int reduced_setup(ps_run *r, int isub, const csub_model_load_case *lc,
   *time_s = now() - t0;
   if (rc) return rc;
   if (csub_reduced_n_full(r->red) != r->n)
-    return CSUB_ERROR(r->ctx, CSUB_EINPUT, "path: the reduced basis has %lld fe unknowns, the "
-                      "substructure %lld", (long long)csub_reduced_n_full(r->red),
-                      (long long)r->n);
+    return CSUB_ERROR(r->ctx, CSUB_EINPUT,
+                      "path: the reduced basis has %lld fe unknowns, the "
+                      "substructure %lld",
+                      (long long)csub_reduced_n_full(r->red), (long long)r->n);
   if ((rc = csub_reduced_path_create(r->ctx, r->red, &r->rp, &r->inner))) return rc;
   r->m = r->inner.n;
   r->q = calloc((size_t)csub_reduced_size(r->red), sizeof *r->q);
@@ -605,15 +647,17 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
   res->stop = "none";
   const int lci = model->solver.path.load_case_index;
   if (lci < 0 || lci >= model->n_load_cases)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: path: solver.path.load_case '%s' is not a load "
-                      "case of the model (expected a key of `loads:`)", model->path,
-                      model->solver.path.load_case);
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "%s: path: solver.path.load_case '%s' is not a load "
+                      "case of the model (expected a key of `loads:`)",
+                      model->path, model->solver.path.load_case);
   const csub_model_load_case *lc = &model->load_cases[lci];
-  ps_run r = {.ctx = ctx, .model = model, .dir = dir, .opts = opts, .res = res,
-              .wall0 = csub_study_wall()};
+  ps_run r = {
+      .ctx = ctx, .model = model, .dir = dir, .opts = opts, .res = res, .wall0 = csub_study_wall()};
   r.vtu_every = opts->vtu_every == 0 ? 10 : opts->vtu_every;
   r.d_factor = model->substructures[isub].reduction.d_factor > 0
-                   ? model->substructures[isub].reduction.d_factor : 1.5;
+                   ? model->substructures[isub].reduction.d_factor
+                   : 1.5;
   csub_path *P = NULL;
   char file[4200], ckpt[4200];
   csub_real *z0 = NULL;
@@ -698,16 +742,24 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
   if (reduced) {
     mon_x = reduced_monitor(&r);
     if (mon_x < 0)
-      csub_log(ctx, 1, "path: the monitor point is not an interface of the reduced model: no "
+      csub_log(ctx, 1,
+               "path: the monitor point is not an interface of the reduced model: no "
                "deflection bound, limit deflections 0");
   }
   csub_real ai = model->solver.path.arc_initial > 0 ? model->solver.path.arc_initial : 1e-2;
   csub_real amax = model->solver.path.arc_max > 0 ? model->solver.path.arc_max : 1e-1;
   csub_real amin = model->solver.path.arc_min > 0 ? model->solver.path.arc_min : 1e-6;
-  csub_path_problem pb = {.n = r.n, .force = cb_force, .tangent = cb_tangent,
-                          .pattern = r.pattern, .load = r.p, .n_stress = cnt.stress,
-                          .stress_mask = r.mask, .n_outputs = N_OUT, .output_names = out_names,
-                          .outputs = cb_outputs, .user = &r,
+  csub_path_problem pb = {.n = r.n,
+                          .force = cb_force,
+                          .tangent = cb_tangent,
+                          .pattern = r.pattern,
+                          .load = r.p,
+                          .n_stress = cnt.stress,
+                          .stress_mask = r.mask,
+                          .n_outputs = N_OUT,
+                          .output_names = out_names,
+                          .outputs = cb_outputs,
+                          .user = &r,
                           .symmetric = 1}; /* dead loads: K is the Hessian of the energy */
   if (reduced) { /* the reduced coordinates; outputs from the expanded states */
     pb.n = r.m;
@@ -722,12 +774,15 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
   csub_path_options po = {
       .step0 = ai * lambda_ref,
       .dlambda_max = amax * lambda_ref,
-      .max_points = opts->max_points > 0 ? opts->max_points
-                    : model->solver.path.max_points > 0 ? model->solver.path.max_points : 200,
+      .max_points = opts->max_points > 0                ? opts->max_points
+                    : model->solver.path.max_points > 0 ? model->solver.path.max_points
+                                                        : 200,
       .lambda_max = model->solver.path.max_load > 0 ? lambda_ref * (1 + 1e-9) : 0,
       .monitor_dof = reduced ? mon_x : r.mon_dof,
       .max_deflection = model->solver.path.max_deflection,
-      .load_drop = opts->load_drop < 0 ? 0 : opts->load_drop > 0 ? opts->load_drop : 0.5,
+      .load_drop = opts->load_drop < 0   ? 0
+                   : opts->load_drop > 0 ? opts->load_drop
+                                         : 0.5,
       .eigenvalue = opts->eigenvalue,
       .factorization = model->solver.factorization,
       .point_cb = cb_point,
@@ -756,8 +811,10 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
     if (opts->resume) {
       FILE *f = fopen(ckpt, "rb");
       if (f == NULL) {
-        rc = CSUB_ERROR(ctx, CSUB_EIO, "%s: --resume: no checkpoint in this folder (run "
-                        "without --resume first)", ckpt);
+        rc = CSUB_ERROR(ctx, CSUB_EIO,
+                        "%s: --resume: no checkpoint in this folder (run "
+                        "without --resume first)",
+                        ckpt);
         goto done;
       }
       fclose(f);
@@ -772,8 +829,9 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
   double t0 = now();
   if (dir && opts->resume) {
     rc = csub_path_resume(P, ckpt);
-    if (rc == CSUB_OK) csub_log(ctx, 1, "path: resumed = %s, point = %ld, lambda = %.6g", ckpt,
-                                r.last_step, r.last_lambda);
+    if (rc == CSUB_OK)
+      csub_log(ctx, 1, "path: resumed = %s, point = %ld, lambda = %.6g", ckpt, r.last_step,
+               r.last_lambda);
   } else {
     rc = csub_path_start(P, z0, 0.0);
     /* solver.path.arc_min: no step below arc_min / arc_initial times the first step. The
@@ -814,10 +872,10 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
   if (rc == CSUB_OK && pr.stop == CSUB_PATH_STEP_FAILED) {
     char why[600];
     snprintf(why, sizeof why, "%s", csub_context_last_error(ctx));
-    rc = CSUB_ERROR(ctx, CSUB_ECONV, "path: the step after point %ld (lambda = %.6g, load = "
+    rc = CSUB_ERROR(ctx, CSUB_ECONV,
+                    "path: the step after point %ld (lambda = %.6g, load = "
                     "%.6g N) failed below the smallest arc length; last solver message: %s",
-                    r.last_step, r.last_lambda, r.last_lambda * r.load_ref,
-                    why[0] ? why : "none");
+                    r.last_step, r.last_lambda, r.last_lambda * r.load_ref, why[0] ? why : "none");
   } else if (rc != CSUB_OK && rc != CSUB_ENOMEM) {
     char why[600];
     snprintf(why, sizeof why, "%s", csub_context_last_error(ctx));
@@ -843,8 +901,9 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
       csub_json_int(js, "unknowns", reduced ? r.m : r.n);
       const csub_model_reduction *rd = &model->substructures[isub].reduction;
       static const char *const kinds[] = {"full", "model1", "model2", "custom"};
-      csub_json_string(js, "reduction", reduced && (int)rd->kind >= 0 && (int)rd->kind < 4
-                                            ? kinds[rd->kind] : "full");
+      csub_json_string(js, "reduction",
+                       reduced && (int)rd->kind >= 0 && (int)rd->kind < 4 ? kinds[rd->kind]
+                                                                          : "full");
       if (reduced) {
         static const char *const stresses[] = {"condensed", "tied", "split"};
         const int sk = (int)csub_reduced_stress_kind(r.red);
@@ -874,10 +933,12 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
         csub_json_bool(js, "cached", bcached);
         csub_json_real(js, "time_s", btime);
         if (!bcached)
-          csub_json_real(js, "build_time_s", bstats.time_constraint + bstats.time_natural +
-                                                 bstats.time_static + bstats.time_operators);
-        csub_json_string(js, "state_files", "expanded z of the fe model with all interfaces "
-                                            "free (the basis' fe model)");
+          csub_json_real(js, "build_time_s",
+                         bstats.time_constraint + bstats.time_natural + bstats.time_static +
+                             bstats.time_operators);
+        csub_json_string(js, "state_files",
+                         "expanded z of the fe model with all interfaces "
+                         "free (the basis' fe model)");
         csub_json_end_object(js);
       }
       csub_json_string(js, "stop", res->stop);
@@ -981,14 +1042,17 @@ int csub_study_path_states(csub_context *ctx, const csub_model *model, int isub,
   csub_index nu = csub_fe_n_unknowns(s->fe);
   csub_study_fe_free(&s);
   if (nu != n)
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "path states: n = %lld, but the substructure has %lld "
-                      "unknowns", (long long)n, (long long)nu);
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "path states: n = %lld, but the substructure has %lld "
+                      "unknowns",
+                      (long long)n, (long long)nu);
   rc = trace(ctx, model, isub, sign, 0, NULL, &o, res, z_C, z_D);
   if (rc) return rc;
   if (!res->have_c || (z_D && !res->have_d))
     return CSUB_ERROR(ctx, CSUB_ECONV, "path states: the %cP path ended (%s) before state %s%s",
                       sign > 0 ? '+' : '-', res->stop, res->have_c ? "D" : "C",
                       res->have_c ? " (the path snaps back: the deflection falls after the "
-                                    "limit point, so it never reaches d_factor times C's)" : "");
+                                    "limit point, so it never reaches d_factor times C's)"
+                                  : "");
   return CSUB_OK;
 }

@@ -9,7 +9,7 @@
 #include "corosub/output.h"
 #include "corosub/reduce.h"
 #include "corosub/study.h"
-#include "io/sha256.h" /* the io room's SHA-256 (one copy in the code base) */
+#include "io/sha256.h"     /* the io room's SHA-256 (one copy in the code base) */
 #include "reduce/placed.h" /* the basis build in the mesh's body axes */
 
 int csub_study_reduced_path(const csub_model *model, int isub, char *buf, size_t size)
@@ -29,7 +29,7 @@ static void options_of(const csub_model_reduction *r, int stress, csub_reduce_op
   o->static_modes = r->static_modes;
   o->modal_derivatives = r->modal_derivatives;
   o->d_factor = r->d_factor > 0 ? r->d_factor : 1.5;
-  o->stress = (csub_reduce_stress)(stress >= 0     ? stress
+  o->stress = (csub_reduce_stress)(stress >= 0      ? stress
                                    : r->stress >= 0 ? r->stress
                                                     : CSUB_STRESS_SPLIT);
   o->critical_modes = r->critical_modes;
@@ -116,9 +116,10 @@ int csub_study_reduce_key(csub_context *ctx, const csub_model *model, int isub, 
    * canonical natural modes (red_build_placed) */
   const csub_real *po = m->place_origin, *pr = m->place_rotation;
   if (m->placed)
-    key_put(&h, "placement %.17g %.17g %.17g | %.17g %.17g %.17g %.17g %.17g %.17g %.17g "
-            "%.17g %.17g", po[0], po[1], po[2], pr[0], pr[1], pr[2], pr[3], pr[4], pr[5], pr[6],
-            pr[7], pr[8]);
+    key_put(&h,
+            "placement %.17g %.17g %.17g | %.17g %.17g %.17g %.17g %.17g %.17g %.17g "
+            "%.17g %.17g",
+            po[0], po[1], po[2], pr[0], pr[1], pr[2], pr[3], pr[4], pr[5], pr[6], pr[7], pr[8]);
   else
     key_put(&h, "placement none");
   key_put(&h, "element %d mass_lumped %d", (int)sub->element, sub->mass_lumped);
@@ -141,13 +142,12 @@ int csub_study_reduce_key(csub_context *ctx, const csub_model *model, int isub, 
     for (int k = 0; k < model->n_point_masses; k++) {
       const csub_model_point_mass *pm = &model->point_masses[k];
       if (pm->node_index != it->node_index) continue;
-      key_put(&h, "point_mass %.17g %.17g %.17g %.17g", pm->mass, pm->inertia[0],
-              pm->inertia[1], pm->inertia[2]);
+      key_put(&h, "point_mass %.17g %.17g %.17g %.17g", pm->mass, pm->inertia[0], pm->inertia[1],
+              pm->inertia[2]);
     }
   }
   key_put(&h, "reduction %d %d %d %.17g %d %d %d", o.natural_modes, o.static_modes,
-          o.modal_derivatives, o.d_factor, (int)o.stress, o.critical_modes,
-          (int)o.static_source);
+          o.modal_derivatives, o.d_factor, (int)o.stress, o.critical_modes, (int)o.static_source);
   /* split 2: the mixed stress space with the linear stresses of every column (the
    * earlier split without them is a different model); tied and condensed keys unchanged */
   /* split 3: the stress space with the second-order stresses of pairs of columns (issue
@@ -166,8 +166,8 @@ int csub_study_reduce_key(csub_context *ctx, const csub_model *model, int isub, 
       for (int j = 0; j < sub->n_interfaces && it->kind == CSUB_LOAD_NODAL; j++)
         if (sub->interfaces[j].node_index == it->node_index) at = j;
       if (it->kind != CSUB_LOAD_NODAL && it->substructure_index != isub) continue;
-      key_put(&h, "load %d %d %s %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d", (int)it->kind,
-              at, it->kind == CSUB_LOAD_SET_FORCE ? it->set : "", it->force[0], it->force[1],
+      key_put(&h, "load %d %d %s %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d", (int)it->kind, at,
+              it->kind == CSUB_LOAD_SET_FORCE ? it->set : "", it->force[0], it->force[1],
               it->force[2], it->moment[0], it->moment[1], it->moment[2], it->pressure,
               it->follower);
     }
@@ -178,8 +178,7 @@ int csub_study_reduce_key(csub_context *ctx, const csub_model *model, int isub, 
 
 /* The content-addressed copy of a basis: results/<model>-reduce/<sub>.basis-<key16>.csubred,
  * found by any caller whatever cache file it names (e.g. one file per model hash). */
-static int store_path(const csub_model *model, int isub, const char *key, char *buf,
-                      size_t size)
+static int store_path(const csub_model *model, int isub, const char *key, char *buf, size_t size)
 {
   int k = snprintf(buf, size, "results/%s-reduce/%s.basis-%.16s.csubred", model->name,
                    model->substructures[isub].name, key);
@@ -257,8 +256,8 @@ int csub_study_reduce_as(csub_context *ctx, const csub_model *model, int isub, i
   options_of(&sub->reduction, stress, &o);
   int rc = csub_study_reduce_key(ctx, model, isub, (int)o.stress, key);
   if (rc) return rc;
-  int have_store = store_path(model, isub, key, store, sizeof store) == CSUB_OK &&
-                   strcmp(store, file) != 0;
+  int have_store =
+      store_path(model, isub, key, store, sizeof store) == CSUB_OK && strcmp(store, file) != 0;
   /* a CONDENSED or SPLIT basis with static modes is made from the TIED one of the same
    * columns: the static states (two full paths) are computed once for all formulations */
   const int via_tied = o.stress != CSUB_STRESS_TIED && o.static_modes > 0;
@@ -292,8 +291,8 @@ int csub_study_reduce_as(csub_context *ctx, const csub_model *model, int isub, i
                              "a reduced substructure needs at least one interface (its frame)");
   }
   csub_study_fe *s = NULL;
-  rc = csub_study_fe_build(ctx, model, isub, basis_load_case(model, sub, &o), CSUB_SUPPORT_FREE,
-                           &s);
+  rc =
+      csub_study_fe_build(ctx, model, isub, basis_load_case(model, sub, &o), CSUB_SUPPORT_FREE, &s);
   if (rc) {
     csub_reduced_free(&tied);
     return rc;
@@ -390,8 +389,8 @@ int csub_study_reduce_run(csub_context *ctx, const csub_model *model, const char
              st.time_constraint, st.time_natural, st.time_static, st.time_operators,
              st.tensor_asymmetry);
     if (!cached && count[3] > 0)
-      printf("reduce: lambda_c = %.6g, %.6g\nreduce: deflection_c_m = %.6g, %.6g\n",
-             st.lambda_c[0], st.lambda_c[1], st.deflection_c[0], st.deflection_c[1]);
+      printf("reduce: lambda_c = %.6g, %.6g\nreduce: deflection_c_m = %.6g, %.6g\n", st.lambda_c[0],
+             st.lambda_c[1], st.deflection_c[0], st.deflection_c[1]);
     (void)t0;
     csub_json_begin_object(js, NULL);
     csub_json_string(js, "name", name);
@@ -410,8 +409,8 @@ int csub_study_reduce_run(csub_context *ctx, const csub_model *model, const char
     csub_json_string(js, "stress_pairs",
                      csub_stress_pairs_name(model->substructures[isub].reduction.stress_pairs));
     if (!cached) {
-      csub_json_real(js, "time_s", st.time_constraint + st.time_natural + st.time_static +
-                                       st.time_operators);
+      csub_json_real(js, "time_s",
+                     st.time_constraint + st.time_natural + st.time_static + st.time_operators);
       csub_json_real_array(js, "lambda_c", 2, st.lambda_c);
       csub_json_real(js, "tensor_asymmetry", st.tensor_asymmetry);
     }
@@ -423,11 +422,10 @@ int csub_study_reduce_run(csub_context *ctx, const csub_model *model, const char
     snprintf(path, sizeof path, "%s/summary.json", dir);
     rc = csub_json_write(ctx, js, path);
   }
-done:
-  {
-    int crc = csub_table_close(&table, rc == CSUB_OK);
-    if (rc == CSUB_OK) rc = crc;
-  }
+done : {
+  int crc = csub_table_close(&table, rc == CSUB_OK);
+  if (rc == CSUB_OK) rc = crc;
+}
   csub_json_free(&js);
   return rc;
 }

@@ -32,9 +32,9 @@ static int model_law(void *user, csub_real t, csub_real out[3])
 typedef struct run_setup {
   const csub_model_joint *drive;
   const csub_model_motion *motion;
-  int tip_node;      /* model node of the tip output */
-  int component;     /* -1 magnitude, else 0..2 */
-  csub_real share;   /* modelled fraction (symmetry) */
+  int tip_node;    /* model node of the tip output */
+  int component;   /* -1 magnitude, else 0..2 */
+  csub_real share; /* modelled fraction (symmetry) */
 } run_setup;
 
 static int check_model(csub_context *ctx, const csub_model *model, run_setup *rs)
@@ -168,10 +168,31 @@ int csub_run_stability_parse(const char *name, int *out)
  * of a full model, the start of the current unstable interval, the last row's time, the
  * time of the dynamic switch (NaN: none) and the det-sign rows added at step collapses. */
 enum {
-  X_K, X_T, X_TIPMAX, X_TIPMAG, X_TORQUE, X_NVTU, X_NEXTVTU, X_SETUP, X_WALL, NX_V1,
-  X_NQS = NX_V1, X_NCROSS, X_LAM, X_DSIGN, X_DETNEXT, X_UNSTABLE, X_TPREV, X_TSWITCH,
-  X_NCOLLAPSE, X_CROSS, NX_V2 = X_CROSS + 64 /* MAXCROSS */,
-  X_LOSS = NX_V2, X_LONGEST, X_NCROSS_ALL, NX /* the monitor's verdict (third layout) */
+  X_K,
+  X_T,
+  X_TIPMAX,
+  X_TIPMAG,
+  X_TORQUE,
+  X_NVTU,
+  X_NEXTVTU,
+  X_SETUP,
+  X_WALL,
+  NX_V1,
+  X_NQS = NX_V1,
+  X_NCROSS,
+  X_LAM,
+  X_DSIGN,
+  X_DETNEXT,
+  X_UNSTABLE,
+  X_TPREV,
+  X_TSWITCH,
+  X_NCOLLAPSE,
+  X_CROSS,
+  NX_V2 = X_CROSS + 64 /* MAXCROSS */,
+  X_LOSS = NX_V2,
+  X_LONGEST,
+  X_NCROSS_ALL,
+  NX /* the monitor's verdict (third layout) */
 };
 
 int csub_study_run(csub_context *ctx, const struct csub_model *model, const char *dir)
@@ -190,18 +211,31 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
 int csub_study_run_result(csub_context *ctx, const struct csub_model *model, const char *dir,
                           const csub_run_options *ropt, csub_run_result *result)
 {
-  static const char *const base_cols[] = {
-      "time_s",         "tip_ux_m",           "tip_uy_m",      "tip_uz_m",
-      "hub_angle_rad",  "hub_rate_rad_per_s", "hub_accel_rad_per_s2",
-      "hub_torque_Nm",  "kinetic_J",          "strain_J",      "work_external_J",
-      "step_s",         "order",              "newton_iters",
-      "tangent_lowest_eig_per_s2", "tangent_det_sign", "dissipated_J"};
+  static const char *const base_cols[] = {"time_s",
+                                          "tip_ux_m",
+                                          "tip_uy_m",
+                                          "tip_uz_m",
+                                          "hub_angle_rad",
+                                          "hub_rate_rad_per_s",
+                                          "hub_accel_rad_per_s2",
+                                          "hub_torque_Nm",
+                                          "kinetic_J",
+                                          "strain_J",
+                                          "work_external_J",
+                                          "step_s",
+                                          "order",
+                                          "newton_iters",
+                                          "tangent_lowest_eig_per_s2",
+                                          "tangent_det_sign",
+                                          "dissipated_J"};
   enum { NBASE = 17, MAXETA = 64 };
   int n_qs = 0;
   double wall0 = wall_now();
   csub_run_options ro;
-  if (ropt) ro = *ropt;
-  else csub_run_options_default(&ro);
+  if (ropt)
+    ro = *ropt;
+  else
+    csub_run_options_default(&ro);
   if (result) {
     memset(result, 0, sizeof *result);
     result->t_instability_s = result->t_first_crossing_s = NAN;
@@ -209,14 +243,18 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   if (csub_run_stability_name(ro.stability) == NULL)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "run: unknown stability criterion %d", ro.stability);
   if (!(ro.post_critical_damping >= 0 && isfinite(ro.post_critical_damping)))
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "run: post_critical_damping %g: expected a damping "
-                      "ratio >= 0", ro.post_critical_damping);
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "run: post_critical_damping %g: expected a damping "
+                      "ratio >= 0",
+                      ro.post_critical_damping);
   if (!(ro.instability_dwell >= 0 && isfinite(ro.instability_dwell)))
     return CSUB_ERROR(ctx, CSUB_EINPUT, "run: instability_dwell %g s: expected a time >= 0",
                       ro.instability_dwell);
   if (ro.stability == CSUB_RUN_STABILITY_TIP && ro.stability_bound == 0) ro.stability_bound = 0.25;
-  if (ro.stability == CSUB_RUN_STABILITY_TIP && !(ro.stability_bound > 0 && ro.stability_bound <= 0.25))
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "run: stability tip: bound %g must be in (0, 0.25] (a "
+  if (ro.stability == CSUB_RUN_STABILITY_TIP &&
+      !(ro.stability_bound > 0 && ro.stability_bound <= 0.25))
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "run: stability tip: bound %g must be in (0, 0.25] (a "
                       "fraction of the tip distance; the run itself stops at 0.25)",
                       ro.stability_bound);
   if (ro.stability == CSUB_RUN_STABILITY_ENERGY && !(ro.stability_bound > 0))
@@ -230,8 +268,8 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   int reduced = sub->reduction.kind != CSUB_REDUCTION_FULL;
   const char *red_name = sub->reduction.kind == CSUB_REDUCTION_MODEL1   ? "model1"
                          : sub->reduction.kind == CSUB_REDUCTION_MODEL2 ? "model2"
-                         : reduced                                       ? "custom"
-                                                                         : "full";
+                         : reduced                                      ? "custom"
+                                                                        : "full";
   csub_study_fe *s = NULL;
   csub_dyn *d = NULL;
   csub_table *table = NULL;
@@ -275,8 +313,10 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   if (ro.threads > 0) o.threads = ro.threads;
   o.tip_point = s->node_point[rs.tip_node];
   if (o.tip_point < 0) {
-    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s: run: output node '%s' is not attached to the "
-                    "substructure", model->path, model->nodes[rs.tip_node].name);
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                    "%s: run: output node '%s' is not attached to the "
+                    "substructure",
+                    model->path, model->nodes[rs.tip_node].name);
     goto done;
   }
   csub_real Xt[3], dist = 0;
@@ -284,11 +324,14 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   for (int c = 0; c < 3; c++) dist += (Xt[c] - fm.origin[c]) * (Xt[c] - fm.origin[c]);
   o.tip_bound = 0.25 * sqrt(dist);
   /* Rayleigh damping: solver.damping, else the top-level damping key */
-  o.damping_alpha = model->solver.damping.given ? model->solver.damping.alpha : model->damping_alpha;
+  o.damping_alpha =
+      model->solver.damping.given ? model->solver.damping.alpha : model->damping_alpha;
   o.damping_beta = model->solver.damping.given ? model->solver.damping.beta : model->damping_beta;
   o.tangent_root = reduced; /* λ_1 of the reduced tangent as a root function */
-  if (reduced) rc = csub_dyn_create_reduced(ctx, red, s->fe, &fm, &o, &d);
-  else rc = csub_dyn_create(ctx, s->fe, &fm, &o, &d);
+  if (reduced)
+    rc = csub_dyn_create_reduced(ctx, red, s->fe, &fm, &o, &d);
+  else
+    rc = csub_dyn_create(ctx, s->fe, &fm, &o, &d);
   if (rc) goto done;
   int ncol = NBASE;
   for (int c = 0; c < NBASE; c++) cols[c] = base_cols[c];
@@ -330,13 +373,15 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
       int nd = 0;
       if ((rc = csub_dyn_modal_error_cut(d, f_cut))) goto done;
       if (zeta > 0 && (rc = csub_dyn_modal_damp_above(d, f_cut, zeta, &nd))) goto done;
-      csub_log(ctx, 1, "run: post_critical = error test off above %.6g Hz, damping ratio %g "
-               "(%d coordinates, once dynamic)", f_cut, zeta, n_stiff);
+      csub_log(ctx, 1,
+               "run: post_critical = error test off above %.6g Hz, damping ratio %g "
+               "(%d coordinates, once dynamic)",
+               f_cut, zeta, n_stiff);
     }
   }
   csub_log(ctx, 1, "run: unknowns = %lld, state = %lld, t_end = %g s, tip_bound_m = %g",
-           (long long)csub_dyn_n_coords(d), (long long)csub_dyn_n_state(d),
-           model->solver.t_end, o.tip_bound);
+           (long long)csub_dyn_n_coords(d), (long long)csub_dyn_n_state(d), model->solver.t_end,
+           o.tip_bound);
   row = calloc((size_t)ncol, sizeof *row);
   if (row == NULL) {
     rc = CSUB_ENOMEM;
@@ -358,8 +403,10 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     int nx = 0;
     rc = csub_dyn_checkpoint_read(d, ckpt, x, NX, &nx);
     if (rc == CSUB_OK && nx != NX && nx != NX_V2 && nx != NX_V1)
-      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "run: checkpoint %s is not a run checkpoint (%d "
-                      "values, expected %d)", ckpt, nx, (int)NX);
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "run: checkpoint %s is not a run checkpoint (%d "
+                      "values, expected %d)",
+                      ckpt, nx, (int)NX);
     if (rc) goto done;
     k_start = (long)x[X_K] + 1;
     mon.t_prev_row = x[X_T];
@@ -384,8 +431,10 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
                 file for a run with quasi-static coordinates); a det sign at the next row */
       for (int i = NX_V1; i < NX; i++) x[i] = 0;
       det_next = x[X_T];
-      csub_log(ctx, 1, "run: warning = checkpoint %s has no tangent fields (an older run): "
-               "tangent_crossings start afresh", ckpt);
+      csub_log(ctx, 1,
+               "run: warning = checkpoint %s has no tangent fields (an older run): "
+               "tangent_crossings start afresh",
+               ckpt);
     }
     if (csub_stability_lost(&mon) && reduced &&
         (rc = csub_dyn_tangent_root_hold(d, mon.lam < 0 ? -1 : 1)))
@@ -400,8 +449,7 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   snprintf(path, sizeof path, "%s/history.csv", dir);
   rc = csub_table_open(ctx, path, ncol, cols, &table);
   if (rc) goto done;
-  if (ro.resume && (rc = csub_study_history_copy(ctx, moved, ncol, x[X_T], table, row)))
-    goto done;
+  if (ro.resume && (rc = csub_study_history_copy(ctx, moved, ncol, x[X_T], table, row))) goto done;
   csub_real vtu_dt = model->outputs.vtu_interval;
   csub_index nn = csub_mesh_n_nodes(s->mesh);
   if (vtu_dt > 0) {
@@ -432,8 +480,8 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   }
   if (!ro.resume && (rc = csub_dyn_init(d, 0.0, NULL, NULL))) goto done;
   csub_real t_end = model->solver.t_end;
-  csub_real dt = model->outputs.history_interval > 0 ? model->outputs.history_interval
-                                                     : t_end / 1000;
+  csub_real dt =
+      model->outputs.history_interval > 0 ? model->outputs.history_interval : t_end / 1000;
   long n_out = (long)ceil(t_end / dt - 1e-9);
   csub_real t_reached = 0;
   int event = CSUB_DYN_REACHED, stopped = 0;
@@ -469,20 +517,18 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
         csub_real tgo = t;
         csub_dyn_stats sc;
         csub_dyn_get_stats(d, &sc);
-        int collapsed = !reduced && hmed > 0 && sc.last_step > 0 &&
-                        sc.last_step < COLLAPSE * hmed;
+        int collapsed = !reduced && hmed > 0 && sc.last_step > 0 && sc.last_step < COLLAPSE * hmed;
         if (collapsed && t_now + CHUNK_STEPS * sc.last_step < t)
           tgo = t_now + CHUNK_STEPS * sc.last_step;
         rc = csub_dyn_advance(d, tgo, &tr, &event);
         while (rc == CSUB_OK && event == CSUB_DYN_TANGENT_CROSSING) { /* record, go on */
           csub_stability_crossing(&mon, tr);
-          csub_log(ctx, 1, "run: event = tangent lowest eigenvalue crosses zero at t = %.6g s",
-                   tr);
+          csub_log(ctx, 1, "run: event = tangent lowest eigenvalue crosses zero at t = %.6g s", tr);
           if (n_qs > 0) { /* the quasi-static equations turn singular there (§4d): go dynamic */
             int nd = 0;
             rc = csub_dyn_modal_dynamic(d, &nd);
-            csub_log(ctx, 1, "run: quasi_static = 0 (%d coordinates dynamic from t = %.6g s)",
-                     nd, tr);
+            csub_log(ctx, 1, "run: quasi_static = 0 (%d coordinates dynamic from t = %.6g s)", nd,
+                     tr);
 
             n_qs = 0;
             t_switch = tr;
@@ -503,9 +549,10 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
         n_collapse_checks++;
         if (sg > 0) csub_stability_stable_seen(&mon, tr);
         if (sg != 0 && sg != mon.det_sign) {
-          csub_log(ctx, 1, "run: event = tangent det sign %+d at t = %.9g s (step %.3g s, "
-                   "collapsed below %g x the median %.3g s)", sg, tr, sc.last_step, COLLAPSE,
-                   hmed);
+          csub_log(ctx, 1,
+                   "run: event = tangent det sign %+d at t = %.9g s (step %.3g s, "
+                   "collapsed below %g x the median %.3g s)",
+                   sg, tr, sc.last_step, COLLAPSE, hmed);
           mon.lam = lm;
           mon.det_sign = sg;
           early = 1;
@@ -519,18 +566,30 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     if ((rc = csub_dyn_get_quantities(d, &q))) break;
     csub_dyn_stats st;
     csub_dyn_get_stats(d, &st);
-    csub_real r0[NBASE] = {q.t, q.tip[0], q.tip[1], q.tip[2], q.psi, q.rate, q.accel,
-                           q.torque, q.kinetic / rs.share, q.strain / rs.share,
-                           q.work / rs.share, st.last_step, st.last_order,
-                           (csub_real)st.newton_iters, NAN, 0, q.dissipated / rs.share};
+    csub_real r0[NBASE] = {q.t,
+                           q.tip[0],
+                           q.tip[1],
+                           q.tip[2],
+                           q.psi,
+                           q.rate,
+                           q.accel,
+                           q.torque,
+                           q.kinetic / rs.share,
+                           q.strain / rs.share,
+                           q.work / rs.share,
+                           st.last_step,
+                           st.last_order,
+                           (csub_real)st.newton_iters,
+                           NAN,
+                           0,
+                           q.dissipated / rs.share};
     /* full systems: a KLU factorization per evaluation, so at most 200 per run (the sign
      * is repeated in between); reduced: every row (dense n × n) */
     int collapsed_row = !reduced && hmed > 0 && st.last_step < COLLAPSE * hmed;
     csub_real lam_row = mon.lam;
     int dsign_row = mon.det_sign;
     if (!early && (reduced || collapsed_row || q.t >= det_next - 1e-12 * t_end)) {
-      if (csub_dyn_tangent_eig(d, &lam_row, &dsign_row) != CSUB_OK)
-        csub_context_clear_error(ctx);
+      if (csub_dyn_tangent_eig(d, &lam_row, &dsign_row) != CSUB_OK) csub_context_clear_error(ctx);
       if (!collapsed_row) det_next = q.t + t_end / 200;
     }
     if (!early && !reduced && st.last_step > 0) { /* running median of the row steps */
@@ -546,8 +605,10 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     r0[14] = lam_row;
     r0[15] = dsign_row;
     if (csub_stability_row(&mon, q.t, lam_row, dsign_row)) { /* the verdict's moment */
-      csub_log(ctx, 1, "run: event = loss of stability: the tangent unstable since t = %.6g s "
-               "for the dwell %g s (at t = %.6g s)", mon.t_loss, mon.dwell, q.t);
+      csub_log(ctx, 1,
+               "run: event = loss of stability: the tangent unstable since t = %.6g s "
+               "for the dwell %g s (at t = %.6g s)",
+               mon.t_loss, mon.dwell, q.t);
       /* decided: λ_1's zeros are no longer located (the ringing buckle's tangent changes
        * sign at kHz rates); the rows still record λ_1 */
       if (reduced && (rc = csub_dyn_tangent_root_hold(d, lam_row < 0 ? -1 : 1))) break;
@@ -564,13 +625,13 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     x[X_K] = (csub_real)(early ? k - 1 : k);
     x[X_T] = q.t;
     x[X_TIPMAX] = fmax(x[X_TIPMAX], tip_measure(&rs, q.tip));
-    x[X_TIPMAG] = fmax(x[X_TIPMAG], sqrt(q.tip[0] * q.tip[0] + q.tip[1] * q.tip[1] +
-                                         q.tip[2] * q.tip[2]));
+    x[X_TIPMAG] =
+        fmax(x[X_TIPMAG], sqrt(q.tip[0] * q.tip[0] + q.tip[1] * q.tip[1] + q.tip[2] * q.tip[2]));
     x[X_TORQUE] = fmax(x[X_TORQUE], fabs(q.torque));
-    if (isnan(t_over) && ((ro.stability == CSUB_RUN_STABILITY_TIP &&
-                           x[X_TIPMAG] >= ro.stability_bound / 0.25 * o.tip_bound) ||
-                          (ro.stability == CSUB_RUN_STABILITY_ENERGY &&
-                           strain_max >= ro.stability_bound)))
+    if (isnan(t_over) &&
+        ((ro.stability == CSUB_RUN_STABILITY_TIP &&
+          x[X_TIPMAG] >= ro.stability_bound / 0.25 * o.tip_bound) ||
+         (ro.stability == CSUB_RUN_STABILITY_ENERGY && strain_max >= ro.stability_bound)))
       t_over = q.t;
     if (pvd && q.t >= x[X_NEXTVTU] - 1e-12 * t_end) {
       const csub_real *z = y;
@@ -578,25 +639,25 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
         if ((rc = csub_reduced_expand(red, qf, zfull))) break;
         z = zfull;
       }
-      if ((rc = write_vtu(ctx, s, z, &fm, q.psi, dir, (int)x[X_NVTU], pvd, q.t, work6, disp,
-                          def)))
+      if ((rc = write_vtu(ctx, s, z, &fm, q.psi, dir, (int)x[X_NVTU], pvd, q.t, work6, disp, def)))
         break;
       x[X_NVTU] += 1;
       x[X_NEXTVTU] += vtu_dt;
     }
     if (q.t >= next_log || wall_now() - wall_log > 10 || event != CSUB_DYN_REACHED) {
-      csub_log(ctx, 1, "run: t = %.6g s, steps = %ld, h = %.3g s, order = %d, tip_m = %.6g%s",
-               q.t, st.steps, st.last_step, st.last_order, tip_measure(&rs, q.tip),
-               csub_study_progress(eta, sizeof eta, wall_prog0,
-                                   (q.t - t_int0) / (t_end - t_int0)));
+      csub_log(ctx, 1, "run: t = %.6g s, steps = %ld, h = %.3g s, order = %d, tip_m = %.6g%s", q.t,
+               st.steps, st.last_step, st.last_order, tip_measure(&rs, q.tip),
+               csub_study_progress(eta, sizeof eta, wall_prog0, (q.t - t_int0) / (t_end - t_int0)));
       /* IDA caught at small steps, failing its error test on every other one: on full
        * shell models the trap of docs/dynamics.md "Velocity tolerance" (once per run) */
       long ds = st.steps - log_steps, df = st.error_test_fails - log_fails;
       if (!warned_fails && ds >= 200 && df > ds / 4) {
-        csub_log(ctx, 1, "run: warning = %ld of the last %ld steps failed the error test (h = "
+        csub_log(ctx, 1,
+                 "run: warning = %ld of the last %ld steps failed the error test (h = "
                  "%.3g s, order %d); fast vibrations held to atol in the velocities? "
                  "solver.atol_velocity sets their own tolerance (docs/dynamics.md, "
-                 "\"Velocity tolerance\")", df, ds, st.last_step, st.last_order);
+                 "\"Velocity tolerance\")",
+                 df, ds, st.last_step, st.last_order);
         warned_fails = 1;
       }
       log_steps = st.steps;
@@ -608,7 +669,8 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     if (ro.stop_on_instability && ro.stability == CSUB_RUN_STABILITY_TANGENT &&
         csub_stability_lost(&mon) && k < n_out) {
       stopped_unstable = 1;
-      csub_log(ctx, 1, "run: stopped = unstable tangent since t = %.6g s (dwell %g s), at t = %.6g s",
+      csub_log(ctx, 1,
+               "run: stopped = unstable tangent since t = %.6g s (dwell %g s), at t = %.6g s",
                mon.t_loss, mon.dwell, q.t);
       break;
     }
@@ -648,14 +710,13 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     if (early) k--; /* the grid row k is still to come */
   }
   double integration_s = x[X_WALL] + (wall_now() - wall_int0);
-  int reached = rc == CSUB_OK && event == CSUB_DYN_REACHED && !stopped &&
-                t_reached >= t_end * (1 - 1e-12);
+  int reached =
+      rc == CSUB_OK && event == CSUB_DYN_REACHED && !stopped && t_reached >= t_end * (1 - 1e-12);
   /* the verdict (docs/dynamics.md §4g): the tangent criterion decides without reaching
    * t_end (a failure after the loss of stability does not undo it); the tip and energy
    * criteria need the run to reach t_end below their bound */
-  int stable = ro.stability == CSUB_RUN_STABILITY_TANGENT
-                   ? !csub_stability_lost(&mon) && reached
-                   : reached && isnan(t_over);
+  int stable = ro.stability == CSUB_RUN_STABILITY_TANGENT ? !csub_stability_lost(&mon) && reached
+                                                          : reached && isnan(t_over);
   csub_real t_inst = ro.stability == CSUB_RUN_STABILITY_TANGENT ? mon.t_loss : t_over;
   if (stable) t_inst = NAN;
   if (event == CSUB_DYN_TIP_BOUND)
@@ -673,11 +734,12 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     csub_json_real(js, "tip_displacement_magnitude_max_m", x[X_TIPMAG]);
     csub_json_bool(js, "stable", stable);
     csub_json_string(js, "stable_criterion", csub_run_stability_name(ro.stability));
-    csub_json_string(js, "stable_meaning",
-                     ro.stability == CSUB_RUN_STABILITY_TANGENT ? csub_stability_wording
-                     : ro.stability == CSUB_RUN_STABILITY_TIP
-                         ? "reached t_end and |tip displacement| < bound x distance frame origin-tip"
-                         : "reached t_end and the strain energy < bound");
+    csub_json_string(
+        js, "stable_meaning",
+        ro.stability == CSUB_RUN_STABILITY_TANGENT ? csub_stability_wording
+        : ro.stability == CSUB_RUN_STABILITY_TIP
+            ? "reached t_end and |tip displacement| < bound x distance frame origin-tip"
+            : "reached t_end and the strain energy < bound");
     if (ro.stability == CSUB_RUN_STABILITY_TANGENT)
       csub_json_real(js, "instability_dwell_s", mon.dwell);
     else

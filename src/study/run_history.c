@@ -28,8 +28,9 @@ int csub_study_history_copy(csub_context *ctx, const char *old, int ncol, csub_r
   enum { LINE = 65536 };
   FILE *f = fopen(old, "r");
   if (f == NULL) {
-    csub_log(ctx, 1, "run: warning = no earlier history: the resumed history.csv starts at "
-                     "the checkpoint");
+    csub_log(ctx, 1,
+             "run: warning = no earlier history: the resumed history.csv starts at "
+             "the checkpoint");
     return CSUB_OK;
   }
   char *line = malloc(LINE);

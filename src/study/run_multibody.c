@@ -90,8 +90,8 @@ static int add_link(csub_context *ctx, csub_rigid *sys, csub_rigid_joint_kind ki
     attach t = a;
     a = b, b = t;
   }
-  csub_rigid_flex_joint_desc d = {.kind = kind, .body_a = a.body, .point_a = a.point,
-                                  .body_b = b.body, .point_b = b.point};
+  csub_rigid_flex_joint_desc d = {
+      .kind = kind, .body_a = a.body, .point_a = a.point, .body_b = b.body, .point_b = b.point};
   memcpy(d.point, point, sizeof d.point);
   memcpy(d.axis, axis, sizeof d.axis);
   (void)ctx;
@@ -129,8 +129,10 @@ static int vtu_open(csub_context *ctx, const char *dir, const csub_model *model,
   char path[4200];
   const char *name = model->substructures[isub].name;
   snprintf(v->stem, sizeof v->stem, "%s", model->n_substructures == 1 ? "state" : name);
-  if (model->n_substructures == 1) snprintf(path, sizeof path, "%s/run.pvd", dir);
-  else snprintf(path, sizeof path, "%s/run_%s.pvd", dir, name);
+  if (model->n_substructures == 1)
+    snprintf(path, sizeof path, "%s/run.pvd", dir);
+  else
+    snprintf(path, sizeof path, "%s/run_%s.pvd", dir, name);
   int rc = csub_pvd_open(ctx, path, &v->pvd);
   if (rc) return rc;
   csub_index nn = csub_mesh_n_nodes(sf->mesh);
@@ -144,9 +146,9 @@ static int vtu_open(csub_context *ctx, const char *dir, const csub_model *model,
   return CSUB_OK;
 }
 
-static int vtu_snapshot(csub_context *ctx, const char *dir, const csub_rigid *sys,
-                        csub_index body, const csub_study_fe *sf, const csub_reduced *red,
-                        const csub_real O[3], int k, csub_real t, vtu_series *v)
+static int vtu_snapshot(csub_context *ctx, const char *dir, const csub_rigid *sys, csub_index body,
+                        const csub_study_fe *sf, const csub_reduced *red, const csub_real O[3],
+                        int k, csub_real t, vtu_series *v)
 {
   const int nf = csub_reduced_n_frame(red);
   int rc = csub_rigid_flex_coords(sys, body, v->qf + nf, NULL);
@@ -204,19 +206,21 @@ int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, 
   return csub_study_run_multibody_ex(ctx, model, dir, NULL);
 }
 
-int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *model,
-                                const char *dir, const struct csub_run_options *ropt)
+int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *model, const char *dir,
+                                const struct csub_run_options *ropt)
 {
   static const char *const base_cols[] = {
-      "time_s",    "tip_ux_m",    "tip_uy_m", "tip_uz_m",       "frame_angle_rad",
-      "frame_x_m", "frame_y_m",   "frame_z_m", "kinetic_J",     "potential_J",
+      "time_s",    "tip_ux_m",       "tip_uy_m",  "tip_uz_m",  "frame_angle_rad",
+      "frame_x_m", "frame_y_m",      "frame_z_m", "kinetic_J", "potential_J",
       "strain_J",  "energy_error_J", "steps"};
   enum { NBASE = 13, NCOL_MAX = NBASE + MB_MAX_SUBS, NX = NX_BASE + MB_MAX_SUBS };
   const double wall0 = wall_now();
   if (!model || !dir) return CSUB_EINVAL;
   csub_run_options ro;
-  if (ropt) ro = *ropt;
-  else csub_run_options_default(&ro);
+  if (ropt)
+    ro = *ropt;
+  else
+    csub_run_options_default(&ro);
   const int ns = model->n_substructures;
   if (ns > MB_MAX_SUBS)
     return CSUB_ERROR(ctx, CSUB_EUNAVAIL, "%s: run: more than %d substructures", model->path,
@@ -245,20 +249,19 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     rc = csub_study_reduce(ctx, model, i, NULL, 0, &red[i], NULL, NULL);
     if (rc == CSUB_OK) rc = csub_study_fe_build(ctx, model, i, NULL, CSUB_SUPPORT_FREE, &sfe[i]);
   }
-  csub_rigid_options o = {.rtol = model->solver.rtol, .atol = model->solver.atol,
-                          .max_step = model->solver.max_step};
+  csub_rigid_options o = {
+      .rtol = model->solver.rtol, .atol = model->solver.atol, .max_step = model->solver.max_step};
   if (model->solver.max_steps > 0) o.max_steps = model->solver.max_steps;
   if (model->has_gravity) memcpy(o.gravity, model->gravity, sizeof o.gravity);
   if (rc == CSUB_OK) rc = csub_rigid_create(ctx, &o, &sys);
   for (int i = 0; rc == CSUB_OK && i < ns; i++) {
     const csub_model_substructure *sub = &model->substructures[i];
-    csub_rigid_flex_desc d = {.reduced = red[i], .fe = sfe[i]->fe,
-                              .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+    csub_rigid_flex_desc d = {
+        .reduced = red[i], .fe = sfe[i]->fe, .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
     /* Rayleigh damping as run.c: solver.damping, else the top-level damping key */
-    d.damping_alpha = model->solver.damping.given ? model->solver.damping.alpha
-                                                  : model->damping_alpha;
-    d.damping_beta = model->solver.damping.given ? model->solver.damping.beta
-                                                 : model->damping_beta;
+    d.damping_alpha =
+        model->solver.damping.given ? model->solver.damping.alpha : model->damping_alpha;
+    d.damping_beta = model->solver.damping.given ? model->solver.damping.beta : model->damping_beta;
     /* the fe model is in placed (global) coordinates: the frame starts at the identity */
     const csub_real *O = model->nodes[sub->interfaces[0].node_index].position;
     memcpy(d.origin, O, sizeof d.origin);
@@ -310,8 +313,8 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
   if (rc == CSUB_OK) tip = node_attach(model, sfe, body, tip_node, 0); /* sfe all built */
   if (rc == CSUB_OK) rc = csub_rigid_init(sys, 0.0);
   const csub_real t_end = model->solver.t_end;
-  const csub_real dt = model->outputs.history_interval > 0 ? model->outputs.history_interval
-                                                           : t_end / 1000;
+  const csub_real dt =
+      model->outputs.history_interval > 0 ? model->outputs.history_interval : t_end / 1000;
   /* the energy reference of the consistent state at t = 0 (recomputed on resume: the same
    * set-up gives the same value) */
   csub_real T0 = 0, V0 = 0;
@@ -330,8 +333,10 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     int nx = 0;
     rc = csub_rigid_checkpoint_read(sys, ckpt, x, NX, &nx);
     if (rc == CSUB_OK && nx != NX_BASE + ns)
-      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "run: checkpoint %s is not a multibody run checkpoint "
-                      "of this model", ckpt);
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "run: checkpoint %s is not a multibody run checkpoint "
+                      "of this model",
+                      ckpt);
     no_summary = rc != CSUB_OK; /* keep the folder of the earlier run as it is */
     if (rc == CSUB_OK) {
       k_start = (long)x[X_K] + 1;
@@ -372,8 +377,19 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     csub_rigid_energy(sys, &T, &V);
     csub_rigid_stats st;
     csub_rigid_get_stats(sys, &st);
-    csub_real r0[NBASE] = {t,    u[0], u[1], u[2], x[X_ANG0], xo[0], xo[1], xo[2], T, V,
-                           csub_rigid_flex_strain(sys), T + V - T0 - V0, (csub_real)st.steps};
+    csub_real r0[NBASE] = {t,
+                           u[0],
+                           u[1],
+                           u[2],
+                           x[X_ANG0],
+                           xo[0],
+                           xo[1],
+                           xo[2],
+                           T,
+                           V,
+                           csub_rigid_flex_strain(sys),
+                           T + V - T0 - V0,
+                           (csub_real)st.steps};
     memcpy(row, r0, sizeof r0);
     for (int i = 0; i < ns; i++) {
       csub_real Ri[9];
@@ -406,8 +422,8 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     }
     /* checkpoints and stops as run.c: at output rows, the state after this row */
     rows_since_ckpt++;
-    int stop_now = (ro.stop_time > 0 && t >= ro.stop_time * (1 - 1e-12)) ||
-                   (ro.interrupt && *ro.interrupt);
+    int stop_now =
+        (ro.stop_time > 0 && t >= ro.stop_time * (1 - 1e-12)) || (ro.interrupt && *ro.interrupt);
     int due = (ro.checkpoint_rows > 0 && rows_since_ckpt >= ro.checkpoint_rows) ||
               (ro.checkpoint_wall > 0 && wall_now() - wall_ckpt > ro.checkpoint_wall);
     if (stop_now || due) {
@@ -420,8 +436,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     }
     if (stop_now) {
       stopped = 1;
-      csub_log(ctx, 1, "run: stopped = t %.9g s, checkpoint %s (continue with --resume)", t,
-               ckpt);
+      csub_log(ctx, 1, "run: stopped = t %.9g s, checkpoint %s (continue with --resume)", t, ckpt);
       break;
     }
   }

@@ -26,10 +26,7 @@ void csub_stability_crossing(csub_stability *m, csub_real t)
   m->n_cross_total++;
 }
 
-void csub_stability_stable_seen(csub_stability *m, csub_real t)
-{
-  m->t_stable_check = t;
-}
+void csub_stability_stable_seen(csub_stability *m, csub_real t) { m->t_stable_check = t; }
 
 int csub_stability_row(csub_stability *m, csub_real t, csub_real lam, int det_sign)
 {
@@ -61,10 +58,7 @@ int csub_stability_row(csub_stability *m, csub_real t, csub_real lam, int det_si
   return 1;
 }
 
-int csub_stability_lost(const csub_stability *m)
-{
-  return isfinite(m->t_loss);
-}
+int csub_stability_lost(const csub_stability *m) { return isfinite(m->t_loss); }
 
 csub_real csub_stability_indicator(const csub_stability *m, csub_real t_stop, csub_real t_end)
 {

@@ -13,20 +13,20 @@ enum { CSUB_STABILITY_MAXCROSS = 64 };
  *  unstable interval has lasted the dwell (the verdict "unstable"). Plain data: a run's
  *  checkpoint stores the fields and restores them with the state. */
 typedef struct csub_stability {
-  int reduced;               /**< 1: λ_1 known; 0: the det sign of a full model only */
-  csub_real dwell;           /**< [s] ≥ 0: how long an unstable interval must last */
-  csub_real lam;             /**< λ_1 at the last evaluation [1/s²] (NaN: full, or none) */
-  int det_sign;              /**< det sign at the last evaluation (0: none) */
-  csub_real t_since;         /**< start of the current unstable interval (NaN: stable now) */
-  csub_real t_stable_check;  /**< full: last time a det sign +1 was seen (NaN: none) */
-  csub_real t_prev_row;      /**< time of the previous row */
-  csub_real t_loss;          /**< start of the first unstable interval that lasted the
+  int reduced;              /**< 1: λ_1 known; 0: the det sign of a full model only */
+  csub_real dwell;          /**< [s] ≥ 0: how long an unstable interval must last */
+  csub_real lam;            /**< λ_1 at the last evaluation [1/s²] (NaN: full, or none) */
+  int det_sign;             /**< det sign at the last evaluation (0: none) */
+  csub_real t_since;        /**< start of the current unstable interval (NaN: stable now) */
+  csub_real t_stable_check; /**< full: last time a det sign +1 was seen (NaN: none) */
+  csub_real t_prev_row;     /**< time of the previous row */
+  csub_real t_loss;         /**< start of the first unstable interval that lasted the
                                   dwell: the crossing time of the verdict (NaN: none) */
-  csub_real longest;         /**< longest unstable interval seen [s] */
-  csub_real lam0;            /**< λ_1 at the first row (NaN: none) */
-  csub_real lam_min;         /**< lowest λ_1 at the rows (+inf: none) */
-  int n_cross;               /**< located zeros of λ_1 recorded (at most MAXCROSS) */
-  long n_cross_total;        /**< all located zeros, also those past the list's end */
+  csub_real longest;        /**< longest unstable interval seen [s] */
+  csub_real lam0;           /**< λ_1 at the first row (NaN: none) */
+  csub_real lam_min;        /**< lowest λ_1 at the rows (+inf: none) */
+  int n_cross;              /**< located zeros of λ_1 recorded (at most MAXCROSS) */
+  long n_cross_total;       /**< all located zeros, also those past the list's end */
   csub_real cross[CSUB_STABILITY_MAXCROSS];
 } csub_stability;
 

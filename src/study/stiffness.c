@@ -38,27 +38,37 @@ int csub_study_stiffness_options_from_model(csub_context *ctx, const csub_model 
   const csub_model_param *p = NULL;
   if (param_string(model, "stiffness_study", &p)) {
     const char *v = p->is_string ? p->string : "";
-    if (strcmp(v, "rotating") == 0) o->kind = CSUB_STIFFNESS_ROTATING;
-    else if (strcmp(v, "path") == 0) o->kind = CSUB_STIFFNESS_PATH;
-    else if (strcmp(v, "maneuver") == 0) o->kind = CSUB_STIFFNESS_MANEUVER;
+    if (strcmp(v, "rotating") == 0)
+      o->kind = CSUB_STIFFNESS_ROTATING;
+    else if (strcmp(v, "path") == 0)
+      o->kind = CSUB_STIFFNESS_PATH;
+    else if (strcmp(v, "maneuver") == 0)
+      o->kind = CSUB_STIFFNESS_MANEUVER;
     else
       return csub_model_report(ctx, CSUB_EINPUT, &p->loc, "parameters.stiffness_study",
                                "unknown stiffness study '%s' (expected rotating, path or "
-                               "maneuver)", v);
+                               "maneuver)",
+                               v);
   }
   if (param_string(model, "stiffness_method", &p)) {
     const char *v = p->is_string ? p->string : "";
-    if (strcmp(v, "auto") == 0) o->method = CSUB_STIFFNESS_AUTO;
-    else if (strcmp(v, "gyroscopic") == 0) o->method = CSUB_STIFFNESS_GYROSCOPIC;
-    else if (strcmp(v, "symmetric") == 0) o->method = CSUB_STIFFNESS_SYMMETRIC;
+    if (strcmp(v, "auto") == 0)
+      o->method = CSUB_STIFFNESS_AUTO;
+    else if (strcmp(v, "gyroscopic") == 0)
+      o->method = CSUB_STIFFNESS_GYROSCOPIC;
+    else if (strcmp(v, "symmetric") == 0)
+      o->method = CSUB_STIFFNESS_SYMMETRIC;
     else
       return csub_model_report(ctx, CSUB_EINPUT, &p->loc, "parameters.stiffness_method",
                                "unknown method '%s' (expected auto, gyroscopic or symmetric)", v);
   }
-  struct { const char *name; int *dst; int lo, hi; } ints[] = {
-      {"stiffness_points", &o->n_points, 1, 100000},
-      {"stiffness_modes", &o->n_modes, 1, 200},
-      {"stiffness_every", &o->path_every, 1, 100000}};
+  struct {
+    const char *name;
+    int *dst;
+    int lo, hi;
+  } ints[] = {{"stiffness_points", &o->n_points, 1, 100000},
+              {"stiffness_modes", &o->n_modes, 1, 200},
+              {"stiffness_every", &o->path_every, 1, 100000}};
   for (size_t k = 0; k < sizeof ints / sizeof ints[0]; k++) {
     if (!param_string(model, ints[k].name, &p)) continue;
     if (p->is_string || p->number != floor(p->number) || p->number < ints[k].lo ||
@@ -84,9 +94,9 @@ typedef struct stiff {
   csub_study_stiffness_options o;
   csub_study_fe *s;
   csub_dyn *d;
-  csub_index n, ny;        /* coordinates, first-order state */
-  int gyro;                /* 1: dense QZ on the DAE pencil */
-  int nm;                  /* frequencies per state */
+  csub_index n, ny; /* coordinates, first-order state */
+  int gyro;         /* 1: dense QZ on the DAE pencil */
+  int nm;           /* frequencies per state */
   /* geometry for the labels: drive axis a, span direction e_r, chord e_c = a × e_r */
   csub_real a[3], er[3], ec[3], span;
   /* dense pencil (gyroscopic) */
@@ -102,13 +112,13 @@ typedef struct stiff {
   char (*label)[LABEL_LEN];
   const char **label_ptr;
   csub_table *table;
-  int n_lead;              /* parameter columns of the table */
+  int n_lead; /* parameter columns of the table */
   long n_samples;
   /* summary */
   csub_real *sum_par, *sum_low;
   long sum_cap;
-  int stop;                /* point_cb asked to stop */
-  int rc_cb;               /* error inside the path callback */
+  int stop;  /* point_cb asked to stop */
+  int rc_cb; /* error inside the path callback */
 } stiff;
 
 static void unit3(csub_real v[3])
@@ -132,8 +142,8 @@ static const csub_model_motion *find_drive(const csub_model *m, int *node)
   int fnode = m->substructures[0].interfaces[0].node_index;
   for (int i = 0; i < m->n_joints; i++) {
     const csub_model_joint *j = &m->joints[i];
-    if (j->kind == CSUB_JOINT_PRESCRIBED_ROTATION && j->other_index < 0 &&
-        j->node_index == fnode && j->motion_index >= 0) {
+    if (j->kind == CSUB_JOINT_PRESCRIBED_ROTATION && j->other_index < 0 && j->node_index == fnode &&
+        j->motion_index >= 0) {
       *node = fnode;
       return &m->motions[j->motion_index];
     }
@@ -279,7 +289,8 @@ static int solve_gyroscopic(stiff *st, csub_real t, const csub_real *y, const cs
     const csub_real *vre = st->vr + (size_t)j * (size_t)ny, *vim = NULL;
     if (st->ai[j] != 0) {
       /* complex pair: columns j, j+1 hold re, im of the first of the pair */
-      if (st->ai[j] > 0) vim = st->vr + (size_t)(j + 1) * (size_t)ny;
+      if (st->ai[j] > 0)
+        vim = st->vr + (size_t)(j + 1) * (size_t)ny;
       else {
         vre = st->vr + (size_t)(j - 1) * (size_t)ny;
         vim = st->vr + (size_t)j * (size_t)ny;
@@ -298,8 +309,10 @@ static csub_index find_entry(const csub_sparse *S, csub_index r, csub_index c)
   while (lo <= hi) {
     csub_index mid = lo + (hi - lo) / 2;
     if (S->rowind[mid] == r) return mid;
-    if (S->rowind[mid] < r) lo = mid + 1;
-    else hi = mid - 1;
+    if (S->rowind[mid] < r)
+      lo = mid + 1;
+    else
+      hi = mid - 1;
   }
   return -1;
 }
@@ -360,16 +373,21 @@ static int solve_symmetric_dyn(stiff *st, csub_real t, const csub_real *y, const
   for (csub_index c = 0; c < 2 * n; c++)
     for (csub_index k = J->colptr[c]; k < J->colptr[c + 1]; k++) {
       csub_index r = J->rowind[k], i;
-      if (r < n && st->alg[r]) i = r;
-      else if (r >= n && r < 2 * n && !st->alg[r - n]) i = r - n;
-      else continue;
+      if (r < n && st->alg[r])
+        i = r;
+      else if (r >= n && r < 2 * n && !st->alg[r - n])
+        i = r - n;
+      else
+        continue;
       csub_sparse *T = c < n ? st->K : st->M;
       csub_real v = c < n ? st->Jv0[k] : J->values[k] - st->Jv0[k];
       csub_index cc = c < n ? c : c - n;
       if (v == 0) continue;
       csub_index e = find_entry(T, i, cc);
-      if (e < 0) dropped++;
-      else T->values[e] += v;
+      if (e < 0)
+        dropped++;
+      else
+        T->values[e] += v;
     }
   if (dropped)
     return CSUB_ERROR(st->ctx, CSUB_EINTERNAL,
@@ -385,7 +403,7 @@ static int open_table(stiff *st, const char *dir, const char *name, int n_lead,
   st->n_lead = n_lead;
   if (dir == NULL) return CSUB_OK;
   int nc = n_lead + 2 * st->nm + 2;
-  char (*names)[24] = malloc((size_t)nc * sizeof *names);
+  char(*names)[24] = malloc((size_t)nc * sizeof *names);
   const char **ptr = malloc((size_t)nc * sizeof *ptr);
   int rc = names && ptr ? CSUB_OK : CSUB_ENOMEM;
   if (rc == CSUB_OK) {
@@ -439,11 +457,11 @@ static int emit(stiff *st, csub_real parameter, csub_real rate, int n, const cha
   st->sum_par[st->n_samples] = parameter;
   st->sum_low[st->n_samples] = n > 0 ? st->freq[0] : NAN;
   for (int m = 0; m < n; m++) st->label_ptr[m] = st->label[m];
-  csub_study_stiffness_sample smp = {st->o.kind, st->n_samples, parameter, rate, n,
-                                     st->freq, st->label_ptr, type, deflection};
+  csub_study_stiffness_sample smp = {st->o.kind, st->n_samples, parameter, rate,      n,
+                                     st->freq,   st->label_ptr, type,      deflection};
   st->n_samples++;
-  csub_log(st->ctx, 1, "stiffness: sample = %ld, parameter = %.6g, f1_hz = %.6g (%s)",
-           smp.index, parameter, n > 0 ? st->freq[0] : NAN, n > 0 ? st->label[0] : "none");
+  csub_log(st->ctx, 1, "stiffness: sample = %ld, parameter = %.6g, f1_hz = %.6g (%s)", smp.index,
+           parameter, n > 0 ? st->freq[0] : NAN, n > 0 ? st->label[0] : "none");
   if (st->o.point_cb && st->o.point_cb(st->o.point_user, &smp)) st->stop = 1;
   return CSUB_OK;
 }
@@ -476,14 +494,13 @@ static int alloc_ws(stiff *st)
     st->be = malloc(ny * sizeof *st->be);
     st->cand = malloc(ny * sizeof *st->cand);
     st->cand_col = malloc(ny * sizeof *st->cand_col);
-    if (!st->A || !st->B || !st->vr || !st->ar || !st->ai || !st->be || !st->cand ||
-        !st->cand_col)
+    if (!st->A || !st->B || !st->vr || !st->ar || !st->ai || !st->be || !st->cand || !st->cand_col)
       return CSUB_ENOMEM;
     /* workspace query once: nothing is allocated per state */
     double q = 0;
     lapack_int N = (lapack_int)ny;
-    lapack_int info = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', 'V', N, st->A, N, st->B, N,
-                                         st->ar, st->ai, st->be, NULL, 1, st->vr, N, &q, -1);
+    lapack_int info = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', 'V', N, st->A, N, st->B, N, st->ar,
+                                         st->ai, st->be, NULL, 1, st->vr, N, &q, -1);
     if (info != 0) return CSUB_ERROR(st->ctx, CSUB_ESOLVER, "stiffness: dggev query failed");
     st->lwork = (lapack_int)q;
     st->work = malloc((size_t)st->lwork * sizeof *st->work);
@@ -515,19 +532,35 @@ static int alloc_ws(stiff *st)
 static void free_ws(stiff *st)
 {
   if (st->table) csub_table_close(&st->table, 0);
-  free(st->A); free(st->B); free(st->vr); free(st->ar); free(st->ai); free(st->be);
-  free(st->cand); free(st->cand_col); free(st->work);
+  free(st->A);
+  free(st->B);
+  free(st->vr);
+  free(st->ar);
+  free(st->ai);
+  free(st->be);
+  free(st->cand);
+  free(st->cand_col);
+  free(st->work);
   csub_sparse_free(&st->K);
   csub_sparse_free(&st->M);
-  free(st->Jv0); free(st->eval); free(st->evec); free(st->alg);
-  free(st->freq); free(st->label); free(st->label_ptr); free(st->work6);
-  free(st->sum_par); free(st->sum_low);
+  free(st->Jv0);
+  free(st->eval);
+  free(st->evec);
+  free(st->alg);
+  free(st->freq);
+  free(st->label);
+  free(st->label_ptr);
+  free(st->work6);
+  free(st->sum_par);
+  free(st->sum_low);
   csub_dyn_free(&st->d);
   csub_study_fe_free(&st->s);
 }
 
 /* Constant-rate law for the rotating study (rate changed between samples). */
-typedef struct spin_law { csub_real rate; } spin_law;
+typedef struct spin_law {
+  csub_real rate;
+} spin_law;
 static int spin_eval(void *user, csub_real t, csub_real out[3])
 {
   const spin_law *l = user;
@@ -546,7 +579,8 @@ static int make_dyn(stiff *st, const csub_model_motion *mot, int node, spin_law 
   const csub_model *m = st->model;
   if (m->substructures[0].reduction.kind != CSUB_REDUCTION_FULL)
     return csub_model_report(st->ctx, CSUB_EUNAVAIL, &m->substructures[0].reduction.loc,
-                             "reduction", "stiffness studies of rotating states need "
+                             "reduction",
+                             "stiffness studies of rotating states need "
                              "`reduction: full` in this version");
   int rc = csub_study_fe_build(st->ctx, m, 0, NULL, CSUB_SUPPORT_JOINTS_FIXED, &st->s);
   if (rc) return rc;
@@ -570,7 +604,8 @@ static int study_rotating(stiff *st, const char *dir)
   int node = -1;
   const csub_model_motion *mot = find_drive(st->model, &node);
   if (mot == NULL)
-    return CSUB_ERROR(st->ctx, CSUB_EUNAVAIL, "%s: stiffness: the rotating study needs a "
+    return CSUB_ERROR(st->ctx, CSUB_EUNAVAIL,
+                      "%s: stiffness: the rotating study needs a "
                       "prescribed_rotation joint on the first interface's node",
                       st->model->path);
   spin_law spin = {0};
@@ -618,14 +653,15 @@ static int study_maneuver(stiff *st, const char *dir)
   int node = -1;
   const csub_model_motion *mot = find_drive(st->model, &node);
   if (mot == NULL)
-    return CSUB_ERROR(st->ctx, CSUB_EUNAVAIL, "%s: stiffness: the maneuver study needs a "
+    return CSUB_ERROR(st->ctx, CSUB_EUNAVAIL,
+                      "%s: stiffness: the maneuver study needs a "
                       "prescribed_rotation joint on the first interface's node",
                       st->model->path);
   int rc = make_dyn(st, mot, node, NULL);
   if (rc == CSUB_OK) rc = alloc_ws(st);
   if (rc) return rc;
-  static const char *const lead[] = {"time_s", "hub_rate_rad_per_s", "hub_accel_rad_per_s2",
-                                     "tip_ux_m", "tip_uy_m", "tip_uz_m"};
+  static const char *const lead[] = {"time_s",   "hub_rate_rad_per_s", "hub_accel_rad_per_s2",
+                                     "tip_ux_m", "tip_uy_m",           "tip_uz_m"};
   if ((rc = open_table(st, dir, "stiffness_maneuver.csv", 6, lead))) return rc;
   if ((rc = csub_dyn_init(st->d, 0.0, NULL, NULL))) return rc;
   int np = st->o.n_points > 0 ? st->o.n_points : 21;
@@ -636,8 +672,7 @@ static int study_maneuver(stiff *st, const char *dir)
     if (k > 0 && (rc = csub_dyn_advance(st->d, t, &tr, &event))) break;
     const csub_real *y, *yp;
     csub_dyn_quantities q;
-    if ((rc = csub_dyn_state(st->d, &y, &yp)) || (rc = csub_dyn_get_quantities(st->d, &q)))
-      break;
+    if ((rc = csub_dyn_state(st->d, &y, &yp)) || (rc = csub_dyn_get_quantities(st->d, &q))) break;
     int n = 0;
     rc = st->gyro ? solve_gyroscopic(st, q.t, y, yp, &n) : solve_symmetric_dyn(st, q.t, y, yp, &n);
     if (rc) break;
@@ -654,7 +689,10 @@ static int study_maneuver(stiff *st, const char *dir)
   return rc;
 }
 
-typedef struct path_ctx { stiff *st; long count; } path_ctx;
+typedef struct path_ctx {
+  stiff *st;
+  long count;
+} path_ctx;
 
 static int path_point(void *user, const csub_study_path_sample *p)
 {
@@ -685,8 +723,8 @@ static int path_point(void *user, const csub_study_path_sample *p)
 static int study_path(stiff *st, const char *dir)
 {
   const csub_model *m = st->model;
-  int rc = csub_study_fe_build(st->ctx, m, 0, m->solver.path.load_case,
-                               CSUB_SUPPORT_JOINTS_FIXED, &st->s);
+  int rc = csub_study_fe_build(st->ctx, m, 0, m->solver.path.load_case, CSUB_SUPPORT_JOINTS_FIXED,
+                               &st->s);
   if (rc) return rc;
   int node = -1;
   const csub_model_motion *mot = find_drive(m, &node);
@@ -726,9 +764,15 @@ int csub_study_stiffness(csub_context *ctx, const csub_model *model, const char 
   if ((unsigned)st.o.kind > CSUB_STIFFNESS_MANEUVER) return CSUB_EINVAL;
   int rc;
   switch (st.o.kind) {
-  case CSUB_STIFFNESS_PATH: rc = study_path(&st, dir); break;
-  case CSUB_STIFFNESS_MANEUVER: rc = study_maneuver(&st, dir); break;
-  default: rc = study_rotating(&st, dir); break;
+  case CSUB_STIFFNESS_PATH:
+    rc = study_path(&st, dir);
+    break;
+  case CSUB_STIFFNESS_MANEUVER:
+    rc = study_maneuver(&st, dir);
+    break;
+  default:
+    rc = study_rotating(&st, dir);
+    break;
   }
   char errmsg[1024] = "";
   if (rc) snprintf(errmsg, sizeof errmsg, "%s", csub_context_last_error(ctx));
@@ -743,9 +787,10 @@ int csub_study_stiffness(csub_context *ctx, const csub_model *model, const char 
       csub_json_string(js, "model_hash", model->hash);
       csub_json_string(js, "study", "stiffness");
       csub_json_string(js, "kind", kinds[st.o.kind]);
-      csub_json_string(js, "method", st.o.kind == CSUB_STIFFNESS_PATH || !st.gyro
-                                          ? "symmetric: K_eff x = omega^2 M x, Coriolis dropped"
-                                          : "gyroscopic: F_y x + s F_y' x = 0 (dense QZ)");
+      csub_json_string(js, "method",
+                       st.o.kind == CSUB_STIFFNESS_PATH || !st.gyro
+                           ? "symmetric: K_eff x = omega^2 M x, Coriolis dropped"
+                           : "gyroscopic: F_y x + s F_y' x = 0 (dense QZ)");
       csub_json_string(js, "parameter", pnames[st.o.kind]);
       csub_json_int(js, "samples", st.n_samples);
       csub_json_real_array(js, "parameter_values", (int)st.n_samples, st.sum_par);

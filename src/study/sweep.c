@@ -88,9 +88,9 @@ static int grow(sweep_state *s, int extra)
 static const char journal_magic[] = "# corosub sweep journal 1";
 
 typedef struct journal {
-  FILE *f;                 /* append stream (rank 0), NULL: not written */
+  FILE *f; /* append stream (rank 0), NULL: not written */
   char path[4200];
-  csub_sweep_point *pts;   /* records read on resume, by point index */
+  csub_sweep_point *pts; /* records read on resume, by point index */
   int *round;
   char *have;
   int cap, n_read, n_used;
@@ -98,10 +98,11 @@ typedef struct journal {
 
 static void journal_options(const csub_sweep_options *o, char *buf, size_t size)
 {
-  snprintf(buf, size, "param=%s lo=%.17g hi=%.17g tol=%.17g criterion=%s bound=%.17g "
-           "per_round=%d max_expand=%d max_rounds=%d", o->param, o->lo, o->hi, o->tol,
-           csub_sweep_criterion_name(o->criterion), o->bound, o->per_round, o->max_expand,
-           o->max_rounds);
+  snprintf(buf, size,
+           "param=%s lo=%.17g hi=%.17g tol=%.17g criterion=%s bound=%.17g "
+           "per_round=%d max_expand=%d max_rounds=%d",
+           o->param, o->lo, o->hi, o->tol, csub_sweep_criterion_name(o->criterion), o->bound,
+           o->per_round, o->max_expand, o->max_rounds);
 }
 
 static void journal_free(journal *J)
@@ -128,16 +129,24 @@ static int journal_append(csub_context *ctx, journal *J, int k, int round,
                           const csub_sweep_point *p)
 {
   if (!J || !J->f) return CSUB_OK;
-  fprintf(J->f, "p %d %d %.17g %d %.17g %.17g %.17g %.17g %ld ", k, round, p->value,
-          p->verdict, p->indicator, p->tip_max_m, p->t_instability_s, p->wall_time_s,
-          p->steps);
+  fprintf(J->f, "p %d %d %.17g %d %.17g %.17g %.17g %.17g %ld ", k, round, p->value, p->verdict,
+          p->indicator, p->tip_max_m, p->t_instability_s, p->wall_time_s, p->steps);
   for (const char *c = p->message; *c && c < p->message + sizeof p->message; c++) {
     switch (*c) {
-    case '\\': fputs("\\\\", J->f); break;
-    case '\n': fputs("\\n", J->f); break;
-    case '\t': fputs("\\t", J->f); break;
-    case '\r': fputs("\\r", J->f); break;
-    default: fputc(*c, J->f);
+    case '\\':
+      fputs("\\\\", J->f);
+      break;
+    case '\n':
+      fputs("\\n", J->f);
+      break;
+    case '\t':
+      fputs("\\t", J->f);
+      break;
+    case '\r':
+      fputs("\\r", J->f);
+      break;
+    default:
+      fputc(*c, J->f);
     }
   }
   fputc('\n', J->f);
@@ -185,8 +194,7 @@ static int journal_parse(char *line, int *k, int *round, csub_sweep_point *p)
   for (int i = 0; i < 5; i++) {
     if (i == 1) {
       long vd = strtol(c, &end, 10);
-      if (end == c || *end != ' ' || vd < CSUB_SWEEP_STABLE || vd > CSUB_SWEEP_FAILED)
-        return -1;
+      if (end == c || *end != ' ' || vd < CSUB_SWEEP_STABLE || vd > CSUB_SWEEP_FAILED) return -1;
       p->verdict = (int)vd;
     } else {
       *reals[i] = strtod(c, &end);
@@ -219,8 +227,8 @@ static int journal_parse(char *line, int *k, int *round, csub_sweep_point *p)
 
 /* Open the journal: afresh (header written), or on resume read its records, check that
  * they were written for the same options and inputs, cut a torn last line and append. */
-static int journal_open(csub_context *ctx, journal *J, const csub_sweep_options *o,
-                        const char *dir, int writer)
+static int journal_open(csub_context *ctx, journal *J, const csub_sweep_options *o, const char *dir,
+                        int writer)
 {
   memset(J, 0, sizeof *J);
   snprintf(J->path, sizeof J->path, "%s/sweep.journal", dir);
@@ -236,8 +244,10 @@ static int journal_open(csub_context *ctx, journal *J, const csub_sweep_options 
   }
   FILE *f = fopen(J->path, "rb");
   if (!f)
-    return CSUB_ERROR(ctx, CSUB_EIO, "%s: --resume: no sweep journal in this folder (run "
-                      "without --resume first)", J->path);
+    return CSUB_ERROR(ctx, CSUB_EIO,
+                      "%s: --resume: no sweep journal in this folder (run "
+                      "without --resume first)",
+                      J->path);
   char *text = NULL;
   size_t n = 0, cap = 0;
   for (;;) {
@@ -270,39 +280,44 @@ static int journal_open(csub_context *ctx, journal *J, const csub_sweep_options 
         rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s:1: --resume: not a sweep journal", J->path);
     } else if (lineno == 2) {
       if (strncmp(line, "options: ", 9) != 0 || strcmp(line + 9, opt) != 0)
-        rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s:2: --resume: the sweep was run with other "
+        rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                        "%s:2: --resume: the sweep was run with other "
                         "options (recorded '%s', now '%s'); resume with the same sweep "
-                        "options or start afresh without --resume", J->path,
-                        strncmp(line, "options: ", 9) == 0 ? line + 9 : line, opt);
+                        "options or start afresh without --resume",
+                        J->path, strncmp(line, "options: ", 9) == 0 ? line + 9 : line, opt);
     } else if (lineno == 3) {
       if (strncmp(line, "inputs: ", 8) != 0 || strcmp(line + 8, o->inputs) != 0)
-        rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s:3: --resume: the sweep was run with another "
+        rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                        "%s:3: --resume: the sweep was run with another "
                         "model or other --set overrides (model hash recorded '%.16s', now "
                         "'%.16s'); resume with the same inputs or start afresh without "
-                        "--resume", J->path, strncmp(line, "inputs: ", 8) == 0 ? line + 8
-                        : line, o->inputs);
+                        "--resume",
+                        J->path, strncmp(line, "inputs: ", 8) == 0 ? line + 8 : line, o->inputs);
     } else {
       int k, round;
       csub_sweep_point p;
       if (journal_parse(line, &k, &round, &p) != 0)
-        rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s:%d: --resume: malformed record", J->path,
-                        lineno);
-      else rc = journal_store(J, k, round, &p);
+        rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s:%d: --resume: malformed record", J->path, lineno);
+      else
+        rc = journal_store(J, k, round, &p);
     }
     valid = (size_t)(eol + 1 - text);
     line = eol + 1;
   }
   free(text);
   if (rc == CSUB_OK && lineno < 3)
-    rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s: --resume: the journal has no header (the sweep "
-                    "was killed while creating it); start afresh without --resume", J->path);
+    rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                    "%s: --resume: the journal has no header (the sweep "
+                    "was killed while creating it); start afresh without --resume",
+                    J->path);
   if (rc == CSUB_OK && writer) {
     if (truncate(J->path, (off_t)valid) != 0 || !(J->f = fopen(J->path, "ab")))
-      rc = CSUB_ERROR(ctx, CSUB_EIO, "sweep: cannot append to %s: %s", J->path,
-                      strerror(errno));
+      rc = CSUB_ERROR(ctx, CSUB_EIO, "sweep: cannot append to %s: %s", J->path, strerror(errno));
   }
-  if (rc) journal_free(J);
-  else csub_log(ctx, 1, "sweep: resume = %s, recorded_points = %d", J->path, J->n_read);
+  if (rc)
+    journal_free(J);
+  else
+    csub_log(ctx, 1, "sweep: resume = %s, recorded_points = %d", J->path, J->n_read);
   return rc;
 }
 
@@ -313,10 +328,11 @@ static int journal_take(csub_context *ctx, journal *J, int k, int round, csub_re
 {
   if (!J || k >= J->cap || !J->have[k]) return 0;
   if (J->round[k] != round || memcmp(&J->pts[k].value, &v, sizeof v) != 0)
-    return -CSUB_ERROR(ctx, CSUB_EINPUT, "%s: --resume: point %d was recorded at value %.17g "
-                      "in round %d, the search now asks for %.17g in round %d (the journal "
-                      "belongs to another search); start afresh without --resume", J->path,
-                      k, J->pts[k].value, J->round[k], v, round);
+    return -CSUB_ERROR(ctx, CSUB_EINPUT,
+                       "%s: --resume: point %d was recorded at value %.17g "
+                       "in round %d, the search now asks for %.17g in round %d (the journal "
+                       "belongs to another search); start afresh without --resume",
+                       J->path, k, J->pts[k].value, J->round[k], v, round);
   *p = J->pts[k];
   J->n_used++;
   return 1;
@@ -414,8 +430,7 @@ static int mpi_share(csub_context *ctx, csub_sweep_point *pts, int m, int fatal)
   if (size <= 1) return fatal;
 #ifdef CSUB_HAVE_MPI
   for (int j = 0; j < m; j++)
-    if (MPI_Bcast(&pts[j], (int)sizeof pts[j], MPI_BYTE, j % size, MPI_COMM_WORLD) !=
-        MPI_SUCCESS)
+    if (MPI_Bcast(&pts[j], (int)sizeof pts[j], MPI_BYTE, j % size, MPI_COMM_WORLD) != MPI_SUCCESS)
       return CSUB_ERROR(ctx, CSUB_EIO, "sweep: MPI_Bcast of point %d failed", j);
   int mine = fatal ? fatal : 0, lo = 0, hi = 0;
   MPI_Allreduce(&mine, &lo, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
@@ -434,22 +449,23 @@ static int mpi_share(csub_context *ctx, csub_sweep_point *pts, int m, int fatal)
 static void log_point(csub_context *ctx, int k, const csub_sweep_point *p, int from_journal)
 {
   if (p->verdict == CSUB_SWEEP_FAILED)
-    csub_log(ctx, 1, "sweep: point = %d, value = %.10g, verdict = failed (%s); skipped, "
-             "wall_time_s = %.2f%s", k, p->value, p->message, p->wall_time_s,
-             from_journal ? " (from the journal)" : "");
+    csub_log(ctx, 1,
+             "sweep: point = %d, value = %.10g, verdict = failed (%s); skipped, "
+             "wall_time_s = %.2f%s",
+             k, p->value, p->message, p->wall_time_s, from_journal ? " (from the journal)" : "");
   else
-    csub_log(ctx, 1, "sweep: point = %d, value = %.10g, verdict = %s, indicator = %.6g, "
-             "tip_max_m = %.6g, t_instability_s = %.6g, wall_time_s = %.2f%s%s%s", k,
-             p->value, csub_sweep_verdict_name(p->verdict), p->indicator, p->tip_max_m,
+    csub_log(ctx, 1,
+             "sweep: point = %d, value = %.10g, verdict = %s, indicator = %.6g, "
+             "tip_max_m = %.6g, t_instability_s = %.6g, wall_time_s = %.2f%s%s%s",
+             k, p->value, csub_sweep_verdict_name(p->verdict), p->indicator, p->tip_max_m,
              p->t_instability_s, p->wall_time_s, p->message[0] ? "; " : "", p->message,
              from_journal ? " (from the journal)" : "");
 }
 
 /* Evaluate the m values of one round into s (points k0 .. k0+m−1), with up to
  * `workers` processes. The points are written in value order whatever finishes first. */
-static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_real *vals,
-                      int m, int workers, csub_sweep_eval_fn eval, void *user, const char *dir,
-                      journal *J)
+static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_real *vals, int m,
+                      int workers, csub_sweep_eval_fn eval, void *user, const char *dir, journal *J)
 {
   int rc = grow(s, m);
   if (rc) return rc;
@@ -593,9 +609,8 @@ static int eval_round(csub_context *ctx, sweep_state *s, int round, const csub_r
 static int write_table(csub_context *ctx, const sweep_state *st, const char *dir, int complete);
 
 /* One round, then sweep.csv.partial with every point so far (rank 0). */
-static int run_round(csub_context *ctx, sweep_state *s, int round, const csub_real *vals,
-                     int m, int workers, csub_sweep_eval_fn eval, void *user, const char *dir,
-                     journal *J)
+static int run_round(csub_context *ctx, sweep_state *s, int round, const csub_real *vals, int m,
+                     int workers, csub_sweep_eval_fn eval, void *user, const char *dir, journal *J)
 {
   int rc = eval_round(ctx, s, round, vals, m, workers, eval, user, dir, J), rank, size;
   mpi_layout(&rank, &size);
@@ -624,9 +639,9 @@ static int bracket(const sweep_state *st, int *iu, int *is)
  * after every round, so an interrupted sweep shows its points but no complete table). */
 static int write_table(csub_context *ctx, const sweep_state *st, const char *dir, int complete)
 {
-  static const char *const cols[] = {"point", "round", "value", "verdict", "indicator",
-                                     "tip_max_m", "t_instability_s", "wall_time_s", "steps",
-                                     "failure_after_s"};
+  static const char *const cols[] = {
+      "point",     "round",           "value",       "verdict", "indicator",
+      "tip_max_m", "t_instability_s", "wall_time_s", "steps",   "failure_after_s"};
   char path[4200];
   snprintf(path, sizeof path, "%s/sweep.csv", dir);
   csub_table *t = NULL;
@@ -710,9 +725,8 @@ static int write_outputs(csub_context *ctx, const sweep_state *st, const csub_sw
   return rc ? rc : rc2;
 }
 
-int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
-                      csub_sweep_eval_fn eval, void *user, const char *dir,
-                      csub_sweep_result *result)
+int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in, csub_sweep_eval_fn eval,
+                      void *user, const char *dir, csub_sweep_result *result)
 {
   if (!opts_in || !eval || !dir) return CSUB_ERROR(ctx, CSUB_EINVAL, "sweep: NULL argument");
   double wall0 = wall_now();
@@ -735,17 +749,21 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
   if (o.max_expand <= 0) o.max_expand = 4;
   if (o.max_rounds <= 0) o.max_rounds = 40;
   if (!(o.lo < o.hi) || !(o.tol > 0) || !isfinite(o.lo) || !isfinite(o.hi))
-    return CSUB_ERROR(ctx, CSUB_EINVAL, "sweep: need lo < hi and tol > 0 (lo = %g, hi = %g, "
-                      "tol = %g)", o.lo, o.hi, o.tol);
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "sweep: need lo < hi and tol > 0 (lo = %g, hi = %g, "
+                      "tol = %g)",
+                      o.lo, o.hi, o.tol);
   if (csub_sweep_criterion_name(o.criterion) == NULL)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "sweep: unknown criterion %d", o.criterion);
-  csub_sweep_result r = {.bracket_lo = NAN, .bracket_hi = NAN, .critical_value = NAN,
-                         .stop = "not_bracketed"};
+  csub_sweep_result r = {
+      .bracket_lo = NAN, .bracket_hi = NAN, .critical_value = NAN, .stop = "not_bracketed"};
   sweep_state st = {0};
   int m = o.per_round, round = 0, rc;
-  csub_log(ctx, 1, "sweep: parameter = %s, bracket = [%g, %g], tol = %g, criterion = %s, "
-           "bound = %g, workers = %d, per_round = %d", o.param, o.lo, o.hi, o.tol,
-           csub_sweep_criterion_name(o.criterion), o.bound, o.workers, m);
+  csub_log(ctx, 1,
+           "sweep: parameter = %s, bracket = [%g, %g], tol = %g, criterion = %s, "
+           "bound = %g, workers = %d, per_round = %d",
+           o.param, o.lo, o.hi, o.tol, csub_sweep_criterion_name(o.criterion), o.bound, o.workers,
+           m);
   journal J;
   rc = journal_open(ctx, &J, &o, dir, rank == 0); /* a refused resume changes nothing */
   if (rc) return rc;
@@ -779,8 +797,10 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
       for (int j = 0; j < m; j++)
         vals[m - 1 - j] = bot > 0 ? bot * ldexp(1.0, -(j + 1)) : bot - w0 * ldexp(1.0, j);
     }
-    csub_log(ctx, 1, "sweep: round = %d, expand = %s (%s), values = %.6g ... %.6g (%d points, "
-             "expansion %d of at most %d)", round, iu < 0 ? "up" : "down",
+    csub_log(ctx, 1,
+             "sweep: round = %d, expand = %s (%s), values = %.6g ... %.6g (%d points, "
+             "expansion %d of at most %d)",
+             round, iu < 0 ? "up" : "down",
              iu < 0 ? "no unstable point yet" : "no stable point below the lowest unstable one",
              vals[0], vals[m - 1], m, e + 1, o.max_expand);
     rc = run_round(ctx, &st, round++, vals, m, o.workers, eval, user, dir, &J);
@@ -802,8 +822,7 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
      * them; then the search ends with "failed_points") */
     csub_real f_lo = b, f_hi = a;
     for (int k = 0; k < st.n; k++)
-      if (st.pts[k].verdict == CSUB_SWEEP_FAILED && st.pts[k].value > a &&
-          st.pts[k].value < b) {
+      if (st.pts[k].verdict == CSUB_SWEEP_FAILED && st.pts[k].value > a && st.pts[k].value < b) {
         f_lo = fmin(f_lo, st.pts[k].value);
         f_hi = fmax(f_hi, st.pts[k].value);
       }
@@ -812,8 +831,10 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
     } else {
       int use_lo = f_lo - a > 0.5 * o.tol, use_hi = b - f_hi > 0.5 * o.tol;
       if (!use_lo && !use_hi) {
-        csub_log(ctx, 1, "sweep: stop = the bracket [%.10g, %.10g] is narrowed to points "
-                 "that failed (no convergence) between %.10g and %.10g", a, b, f_lo, f_hi);
+        csub_log(ctx, 1,
+                 "sweep: stop = the bracket [%.10g, %.10g] is narrowed to points "
+                 "that failed (no convergence) between %.10g and %.10g",
+                 a, b, f_lo, f_hi);
         r.stop = "failed_points";
         break;
       }
@@ -832,8 +853,10 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
     for (int k = n_before; k < st.n; k++)
       if (st.pts[k].verdict != CSUB_SWEEP_FAILED) all_failed = 0;
     if (rc == CSUB_OK && all_failed) {
-      csub_log(ctx, 1, "sweep: stop = every point of round %d failed (no convergence); the "
-               "bracket cannot be refined", round - 1);
+      csub_log(ctx, 1,
+               "sweep: stop = every point of round %d failed (no convergence); the "
+               "bracket cannot be refined",
+               round - 1);
       r.stop = "failed_points";
       break;
     }
@@ -858,14 +881,17 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in,
   for (int k = 0; k < st.n; k++) r.n_failed += st.pts[k].verdict == CSUB_SWEEP_FAILED;
   r.wall_time_s = wall_now() - wall0;
   if (rc == CSUB_OK && J.n_used < J.n_read)
-    csub_log(ctx, 1, "sweep: journal = %d of its %d points used (the others were not "
-             "reached by the search)", J.n_used, J.n_read);
+    csub_log(ctx, 1,
+             "sweep: journal = %d of its %d points used (the others were not "
+             "reached by the search)",
+             J.n_used, J.n_read);
   int rw = rank == 0 ? write_outputs(ctx, &st, &o, &r, J.n_used, rc, dir) : CSUB_OK;
   journal_free(&J);
   if (rc == CSUB_OK) rc = rw;
-  csub_log(ctx, 1, "sweep: stop = %s, critical_value = %.10g, bracket_lo = %.10g, "
-           "bracket_hi = %.10g, points = %d, failed = %d, wall_time_s = %.2f", r.stop,
-           r.critical_value, r.bracket_lo, r.bracket_hi, r.n_points, r.n_failed,
+  csub_log(ctx, 1,
+           "sweep: stop = %s, critical_value = %.10g, bracket_lo = %.10g, "
+           "bracket_hi = %.10g, points = %d, failed = %d, wall_time_s = %.2f",
+           r.stop, r.critical_value, r.bracket_lo, r.bracket_hi, r.n_points, r.n_failed,
            r.wall_time_s);
   if (result) *result = r;
   free(vals);

@@ -16,12 +16,12 @@
 typedef struct model_sweep {
   const char *model_path;
   int n_sets;
-  const char **sets;     /* the user's overrides minus the swept parameter, + 1 slot */
+  const char **sets; /* the user's overrides minus the swept parameter, + 1 slot */
   const char *param;
   int criterion;
-  csub_real bound;       /* TIP: fraction; ENERGY: J; TANGENT: dwell time [s] */
+  csub_real bound; /* TIP: fraction; ENERGY: J; TANGENT: dwell time [s] */
   csub_context *ctx;
-  int threads;           /* csub_run_options.threads of each point (0: the model's) */
+  int threads; /* csub_run_options.threads of each point (0: the model's) */
 } model_sweep;
 
 /* The lowest eigenvalue of the frozen-time linearization along the maneuver, one per
@@ -101,8 +101,10 @@ static void tangent_verdict(tangent_trace *tr, csub_real dwell, csub_sweep_point
     k = e;
   }
   out->indicator = 1 - mud / mu0;
-  if (out->verdict == CSUB_SWEEP_UNSTABLE) out->indicator = fmax(out->indicator, 1);
-  else out->indicator = fmin(out->indicator, 1 - 1e-12);
+  if (out->verdict == CSUB_SWEEP_UNSTABLE)
+    out->indicator = fmax(out->indicator, 1);
+  else
+    out->indicator = fmin(out->indicator, 1 - 1e-12);
 }
 
 /* One point under the tangent criterion: the stiffness study of the maneuver (IDA as
@@ -221,8 +223,7 @@ static void header_columns(char *text, char **eol, int n, const char *const *wan
 /* Scan history.csv (or its .partial): peak measure and the first time the criterion
  * holds (linear interpolation between samples). */
 static int scan_history(const char *dir, int criterion, int component, csub_real bound_abs,
-                        csub_real *peak, csub_real *peak_tip, csub_real *t_cross,
-                        csub_real *t_last)
+                        csub_real *peak, csub_real *peak_tip, csub_real *t_cross, csub_real *t_last)
 {
   char *text = read_history(dir);
   *peak = *peak_tip = 0;
@@ -256,8 +257,8 @@ static int scan_history(const char *dir, int criterion, int component, csub_real
     for (int i = 0; i < 5; i++) maxc = col[i] > maxc ? col[i] : maxc;
     if (nv <= maxc) break; /* truncated last row of a partial file */
     csub_real t = v[col[0]], u[3] = {v[col[1]], v[col[2]], v[col[3]]};
-    csub_real tip = component >= 0 ? fabs(u[component])
-                                   : sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    csub_real tip =
+        component >= 0 ? fabs(u[component]) : sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
     csub_real meas = criterion == CSUB_SWEEP_ENERGY ? v[col[4]] : tip;
     *peak = fmax(*peak, meas);
     *peak_tip = fmax(*peak_tip, tip);
@@ -372,8 +373,7 @@ static int read_tangent_rows(const char *dir, tangent_rows *r)
 {
   char *text = read_history(dir);
   if (!text) return CSUB_EIO;
-  static const char *const want[3] = {"time_s", "tangent_lowest_eig_per_s2",
-                                      "tangent_det_sign"};
+  static const char *const want[3] = {"time_s", "tangent_lowest_eig_per_s2", "tangent_det_sign"};
   int col[3], rc = CSUB_OK;
   char *line, *eol;
   header_columns(text, &eol, 3, want, col);
@@ -415,8 +415,10 @@ int csub_sweep_tangent_from_run(csub_context *ctx, const char *dir, int run_fail
   int rc = read_tangent_rows(dir, &r);
   if (rc == CSUB_EIO || (rc == CSUB_OK && r.n == 0)) {
     rows_free(&r);
-    return CSUB_ERROR(ctx, CSUB_EIO, "sweep: tangent: %s: no history rows with the columns "
-                      "tangent_lowest_eig_per_s2 and tangent_det_sign", dir);
+    return CSUB_ERROR(ctx, CSUB_EIO,
+                      "sweep: tangent: %s: no history rows with the columns "
+                      "tangent_lowest_eig_per_s2 and tangent_det_sign",
+                      dir);
   }
   if (rc) {
     rows_free(&r);
@@ -454,7 +456,8 @@ int csub_sweep_tangent_from_run(csub_context *ctx, const char *dir, int run_fail
   for (int k = 0; k <= r.n; k++) {
     while (ic < nc && (k == r.n || cross[ic] <= r.t[k] + 1e-9 * fmax(1, fabs(r.t[k])))) {
       csub_real tc = cross[ic++];
-      if (!neg) ts = tc;
+      if (!neg)
+        ts = tc;
       else {
         longest = fmax(longest, tc - ts);
         if (!found && tc - ts >= dwell) {
@@ -475,7 +478,8 @@ int csub_sweep_tangent_from_run(csub_context *ctx, const char *dir, int run_fail
       csub_real tc = t;
       if (reduced && !isnan(vp) && vp != v) tc = tp + vp / (vp - v) * (t - tp);
       if (k == 0) tc = t;
-      if (nn) ts = tc;
+      if (nn)
+        ts = tc;
       else {
         longest = fmax(longest, tc - ts);
         if (!found && tc - ts >= dwell) {
@@ -513,8 +517,8 @@ int csub_sweep_tangent_from_run(csub_context *ctx, const char *dir, int run_fail
     if (!isfinite(mud)) mud = r.lam[r.n - 1];
     ind = 1 - mud / mu0;
   } else {
-    ind = found ? 1 + (t_stop - t_inst) / (t_end > 0 ? t_end : 1)
-                : (dwell > 0 ? longest / dwell : 0);
+    ind =
+        found ? 1 + (t_stop - t_inst) / (t_end > 0 ? t_end : 1) : (dwell > 0 ? longest / dwell : 0);
   }
   rows_free(&r);
   const char *msg = fail_msg && *fail_msg ? fail_msg : "integration failure";
@@ -534,8 +538,10 @@ int csub_sweep_tangent_from_run(csub_context *ctx, const char *dir, int run_fail
     out->verdict = CSUB_SWEEP_FAILED;
     out->t_instability_s = out->indicator = NAN;
     if (longest > 0 || neg)
-      snprintf(out->message, sizeof out->message, "%s (tangent negative for %.3g s only, "
-               "dwell %g s)", msg, longest, dwell);
+      snprintf(out->message, sizeof out->message,
+               "%s (tangent negative for %.3g s only, "
+               "dwell %g s)",
+               msg, longest, dwell);
     else
       snprintf(out->message, sizeof out->message, "%s", msg);
   } else {
@@ -571,8 +577,10 @@ static void tangent_from_result(const csub_run_result *res, csub_real dwell, int
     out->verdict = CSUB_SWEEP_FAILED;
     out->t_instability_s = out->indicator = NAN;
     if (res->unstable_longest_s > 0)
-      snprintf(out->message, sizeof out->message, "%s (tangent negative for %.3g s only, "
-               "dwell %g s)", msg, res->unstable_longest_s, dwell);
+      snprintf(out->message, sizeof out->message,
+               "%s (tangent negative for %.3g s only, "
+               "dwell %g s)",
+               msg, res->unstable_longest_s, dwell);
     else
       snprintf(out->message, sizeof out->message, "%s", msg);
   } else {
@@ -646,8 +654,8 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
   csub_real bound_abs = ms->criterion == CSUB_SWEEP_TIP ? ms->bound * dist : ms->bound;
   csub_real t_end = m->solver.t_end;
   csub_model_free(&m);
-  int rs = scan_history(dir, ms->criterion, component, bound_abs, &peak, &peak_tip, &t_cross,
-                        &t_last);
+  int rs =
+      scan_history(dir, ms->criterion, component, bound_abs, &peak, &peak_tip, &t_cross, &t_last);
   out->tip_max_m = peak_tip;
   out->wall_time_s = wall_now() - w0;
   if (out->verdict == CSUB_SWEEP_FAILED) {
@@ -655,8 +663,7 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
     out->t_instability_s = NAN;
     return CSUB_OK;
   }
-  if (rs)
-    return CSUB_ERROR(ctx, CSUB_EIO, "sweep: %s: no readable history.csv after the run", dir);
+  if (rs) return CSUB_ERROR(ctx, CSUB_EIO, "sweep: %s: no readable history.csv after the run", dir);
   /* the run stops itself at |u_tip| = 0.25 × distance (its root function): an early
    * stop that was not a failure is an instability even if our measure is just below */
   int stopped_early = t_last < t_end * (1 - 1e-9);
@@ -677,9 +684,8 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
   return CSUB_OK;
 }
 
-int csub_study_sweep(csub_context *ctx, const char *model_path, int n_sets,
-                     const char *const *sets, const csub_sweep_options *opts, const char *dir,
-                     csub_sweep_result *result)
+int csub_study_sweep(csub_context *ctx, const char *model_path, int n_sets, const char *const *sets,
+                     const csub_sweep_options *opts, const char *dir, csub_sweep_result *result)
 {
   if (!model_path || !opts || !dir || n_sets < 0 || (n_sets > 0 && !sets))
     return CSUB_ERROR(ctx, CSUB_EINVAL, "sweep: NULL argument");
@@ -687,19 +693,25 @@ int csub_study_sweep(csub_context *ctx, const char *model_path, int n_sets,
   if (!o.param[0]) snprintf(o.param, sizeof o.param, "accel_scale");
   if (o.criterion == CSUB_SWEEP_TIP && o.bound == 0) o.bound = 0.25;
   if (o.criterion == CSUB_SWEEP_TIP && !(o.bound > 0 && o.bound <= 0.25))
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: criterion tip: bound %g must be in (0, 0.25] "
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "sweep: criterion tip: bound %g must be in (0, 0.25] "
                       "(a fraction of the tip distance; the run itself stops at 0.25)",
                       o.bound);
   if (o.criterion == CSUB_SWEEP_TANGENT && !(o.bound >= 0 && isfinite(o.bound)))
     return CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: criterion tangent: dwell %g s must be >= 0",
                       o.bound);
   if (o.criterion == CSUB_SWEEP_ENERGY && !(o.bound > 0))
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: criterion energy needs a bound > 0 [J] "
+    return CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "sweep: criterion energy needs a bound > 0 [J] "
                       "(--bound)");
   /* one thread per point when several worker processes share the cores; with one worker
    * the model file's solver.threads (0 = leave it) */
-  model_sweep ms = {.model_path = model_path, .param = o.param, .criterion = o.criterion,
-                    .bound = o.bound, .ctx = ctx, .threads = o.workers == 1 ? 0 : 1};
+  model_sweep ms = {.model_path = model_path,
+                    .param = o.param,
+                    .criterion = o.criterion,
+                    .bound = o.bound,
+                    .ctx = ctx,
+                    .threads = o.workers == 1 ? 0 : 1};
   ms.sets = malloc((size_t)(n_sets + 1) * sizeof *ms.sets);
   if (!ms.sets) return CSUB_ENOMEM;
   size_t plen = strlen(o.param);
@@ -712,11 +724,15 @@ int csub_study_sweep(csub_context *ctx, const char *model_path, int n_sets,
   if (rc == CSUB_OK) {
     const csub_model_param *p = NULL;
     if (csub_model_parameter(m, o.param, &p) != CSUB_OK)
-      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: %s has no parameter '%s' (see its "
-                      "`parameters:` block)", model_path, o.param);
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "sweep: %s has no parameter '%s' (see its "
+                      "`parameters:` block)",
+                      model_path, o.param);
     else if (p->is_string)
-      rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: parameter '%s' of %s is a string; a sweep "
-                      "needs a number", o.param, model_path);
+      rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                      "sweep: parameter '%s' of %s is a string; a sweep "
+                      "needs a number",
+                      o.param, model_path);
     else if (m->n_substructures < 1 || m->substructures[0].n_interfaces < 1)
       rc = CSUB_ERROR(ctx, CSUB_EINPUT, "sweep: %s: need a substructure with an interface",
                       model_path);

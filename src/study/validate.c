@@ -23,8 +23,7 @@ int csub_study_validate_mesh(csub_context *ctx, const csub_model_substructure *s
   snprintf(message, sizeof message, "%s", text);
   snprintf(field, sizeof field, "substructures.%s.mesh", sub->name);
   char where[CSUB_MODEL_PATH_MAX + 32] = "";
-  if (sub->mesh.kind == CSUB_MESH_GMSH)
-    snprintf(where, sizeof where, " in '%s'", sub->mesh.path);
+  if (sub->mesh.kind == CSUB_MESH_GMSH) snprintf(where, sizeof where, " in '%s'", sub->mesh.path);
   return csub_model_report(ctx, CSUB_EINPUT, &sub->mesh_loc, field,
                            "bad %s mesh%s: %s; elements and nodes count from 0 in file order "
                            "(expected non-degenerate, non-inverted, consistently oriented "
@@ -81,7 +80,8 @@ static int check_system(csub_context *ctx, const csub_study_fe *s, unsigned char
       return csub_model_report(ctx, CSUB_EINPUT, &j->loc, field,
                                "joint '%s' acts on node '%s', which no substructure's interface "
                                "attaches, directly or through other joints (expected a node named "
-                               "by an interface)", j->name, j->node);
+                               "by an interface)",
+                               j->name, j->node);
     if (j->other_index >= 0) continue;
     for (int k = 0; k < i; k++) {
       const csub_model_joint *o = &m->joints[k];
@@ -89,8 +89,8 @@ static int check_system(csub_context *ctx, const csub_study_fe *s, unsigned char
         return csub_model_report(ctx, CSUB_EINPUT, &j->loc, field,
                                  "node '%s' is over-constrained: joints '%s' (%s, line %d) and "
                                  "'%s' (%s) both tie it to ground (expected at most one joint to "
-                                 "ground per node)", j->node, o->name,
-                                 joint_kind_names[o->kind], o->loc.line, j->name,
+                                 "ground per node)",
+                                 j->node, o->name, joint_kind_names[o->kind], o->loc.line, j->name,
                                  joint_kind_names[j->kind]);
     }
   }
@@ -101,7 +101,8 @@ static int check_system(csub_context *ctx, const csub_study_fe *s, unsigned char
       return csub_model_report(ctx, CSUB_EINPUT, &pm->loc, field,
                                "point mass '%s' sits on node '%s', which no substructure's "
                                "interface attaches: its mass would be lost (expected a node "
-                               "named by an interface)", pm->name, pm->node);
+                               "named by an interface)",
+                               pm->name, pm->node);
   }
   /* A clamp on the cross-section of an interface whose node a joint turns. */
   csub_index nn = csub_mesh_n_nodes(s->mesh);
@@ -130,8 +131,9 @@ static int check_system(csub_context *ctx, const csub_study_fe *s, unsigned char
                                  "over-constrained: the clamp on node set '%s' holds the "
                                  "cross-section of interface '%s', whose node '%s' joint '%s' "
                                  "(%s, line %d) lets turn (expected the clamp elsewhere, or a "
-                                 "clamp joint)", bc->set, itf->name, itf->node, j->name,
-                                 joint_kind_names[j->kind], j->loc.line);
+                                 "clamp joint)",
+                                 bc->set, itf->name, itf->node, j->name, joint_kind_names[j->kind],
+                                 j->loc.line);
       }
     }
   }
@@ -163,11 +165,12 @@ static void describe_motion(const csub_real q[6], const csub_real c[3], csub_rea
   csub_real nw = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
   csub_real nt = sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
   if (nw < 1e-6 * (nw + nt)) {
-    snprintf(buf, size, "translation along (%.3g, %.3g, %.3g)", clean(t[0] / nt),
-             clean(t[1] / nt), clean(t[2] / nt));
+    snprintf(buf, size, "translation along (%.3g, %.3g, %.3g)", clean(t[0] / nt), clean(t[1] / nt),
+             clean(t[2] / nt));
     return;
   }
-  csub_real p[3] = {(w[1] * t[2] - w[2] * t[1]) / (nw * nw), (w[2] * t[0] - w[0] * t[2]) / (nw * nw),
+  csub_real p[3] = {(w[1] * t[2] - w[2] * t[1]) / (nw * nw),
+                    (w[2] * t[0] - w[0] * t[2]) / (nw * nw),
                     (w[0] * t[1] - w[1] * t[0]) / (nw * nw)};
   snprintf(buf, size, "rotation about the axis (%.3g, %.3g, %.3g) through (%.4g, %.4g, %.4g) m",
            clean(w[0] / nw), clean(w[1] / nw), clean(w[2] / nw), clean(c[0] + L * p[0]),
@@ -178,19 +181,22 @@ static void describe_motion(const csub_real q[6], const csub_real c[3], csub_rea
 static void constraint_row(int d, const csub_real x[3], csub_real r[6])
 {
   memset(r, 0, 6 * sizeof *r);
-  if (d >= 3) { r[d] = 1; return; } /* theta = w */
-  r[d] = 1;                         /* u_d = t_d + (w x x)_d */
+  if (d >= 3) {
+    r[d] = 1;
+    return;
+  }         /* theta = w */
+  r[d] = 1; /* u_d = t_d + (w x x)_d */
   int a = (d + 1) % 3, b = (d + 2) % 3;
-  r[3 + a] = x[b];   /* (w x x)_d = w_a x_b - w_b x_a */
+  r[3 + a] = x[b]; /* (w x x)_d = w_a x_b - w_b x_a */
   r[3 + b] = -x[a];
 }
 
 typedef struct parts {
   csub_index n_points, n_parts;
-  csub_index *parent;  /* union-find over points, then point -> part */
+  csub_index *parent; /* union-find over points, then point -> part */
   unsigned char *attached;
-  csub_real *lo, *hi;  /* bounding box per part */
-  csub_real *gram;     /* 36 per part */
+  csub_real *lo, *hi; /* bounding box per part */
+  csub_real *gram;    /* 36 per part */
 } parts;
 
 static int check_parts(csub_context *ctx, const csub_study_fe *s, csub_study_support support,
@@ -219,8 +225,7 @@ static int check_parts(csub_context *ctx, const csub_study_fe *s, csub_study_sup
   for (csub_index i = 0; i < np; i++) P->parent[i] = find(P->parent, i);
   csub_index *label = P->parent;
   P->n_parts = 0;
-  for (csub_index i = 0; i < np; i++)
-    label[i] = label[i] == i ? -(++P->n_parts) : label[label[i]];
+  for (csub_index i = 0; i < np; i++) label[i] = label[i] == i ? -(++P->n_parts) : label[label[i]];
   for (csub_index i = 0; i < np; i++) label[i] = -label[i] - 1;
   memset(P->attached, 0, (size_t)P->n_parts);
   for (int f = 0; f < sub->n_interfaces && nn + f < np; f++) P->attached[label[nn + f]] = 1;
@@ -242,8 +247,8 @@ static int check_parts(csub_context *ctx, const csub_study_fe *s, csub_study_sup
                                "the mesh of substructure '%s' falls apart into %lld unconnected "
                                "parts; the part of element %lld (%lld elements) is attached to "
                                "no interface and no boundary condition (expected every part "
-                               "connected to the rest or held by an interface)", sub->name,
-                               (long long)P->n_parts, (long long)e, (long long)count);
+                               "connected to the rest or held by an interface)",
+                               sub->name, (long long)P->n_parts, (long long)e, (long long)count);
     }
   }
   if (support != CSUB_SUPPORT_JOINTS_FIXED) return CSUB_OK;
@@ -326,8 +331,8 @@ int csub_study_validate_fe(csub_context *ctx, const csub_study_fe *s, csub_study
   P.lo = malloc((size_t)(np > 0 ? np : 1) * 3 * sizeof *P.lo);
   P.hi = malloc((size_t)(np > 0 ? np : 1) * 3 * sizeof *P.hi);
   rc = CSUB_ENOMEM;
-  if (relevant == NULL || mark == NULL || P.parent == NULL || P.attached == NULL ||
-      P.lo == NULL || P.hi == NULL)
+  if (relevant == NULL || mark == NULL || P.parent == NULL || P.attached == NULL || P.lo == NULL ||
+      P.hi == NULL)
     goto done;
   rc = check_system(ctx, s, relevant, mark);
   if (rc) goto done;

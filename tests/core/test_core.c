@@ -12,7 +12,10 @@ static int handler_calls = 0;
 static void count_handler(int status, const char *file, int line, const char *func,
                           const char *message, void *data)
 {
-  (void)file; (void)line; (void)func; (void)message;
+  (void)file;
+  (void)line;
+  (void)func;
+  (void)message;
   *(int *)data = status;
   handler_calls++;
 }

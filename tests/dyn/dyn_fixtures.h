@@ -18,8 +18,8 @@ typedef struct beam_data {
 /* Cantilever of n elements from `origin` along R e_x (R row-major rotation, NULL =
  * identity), bending plane spanned by R e_x, R e_y; root node clamped; optional tip mass. */
 static inline csub_fe_model *fixture_beam(csub_context *ctx, const beam_data *b, int n,
-                                          const double origin[3], const double *R,
-                                          double tip_mass, csub_index *tip)
+                                          const double origin[3], const double *R, double tip_mass,
+                                          csub_index *tip)
 {
   double I9[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   if (R == NULL) R = I9;

@@ -47,14 +47,16 @@ static void forces(const ref_beam *b, int n, double h, const double *q, double *
   }
 }
 
-int ref_spinup_tip(const ref_beam *b, int n, double dt, double sample_dt, int n_samples,
-                   double *v)
+int ref_spinup_tip(const ref_beam *b, int n, double dt, double sample_dt, int n_samples, double *v)
 {
   int nd = 3 * (n + 1);
   double *q = calloc(nd, sizeof *q), *u = calloc(nd, sizeof *u), *f = calloc(nd, sizeof *f);
   double *minv = calloc(nd, sizeof *minv);
   if (!q || !u || !f || !minv) {
-    free(q); free(u); free(f); free(minv);
+    free(q);
+    free(u);
+    free(f);
+    free(minv);
     return -1;
   }
   double h = b->L / n;
@@ -88,6 +90,9 @@ int ref_spinup_tip(const ref_beam *b, int n, double dt, double sample_dt, int n_
     }
     t = (k + 1) * sample_dt;
   }
-  free(q); free(u); free(f); free(minv);
+  free(q);
+  free(u);
+  free(f);
+  free(minv);
   return rc;
 }

@@ -27,12 +27,11 @@
  * planar-revolute joints (in-plane coincidence only: the out-of-plane motion is
  * already held by the revolute chains, so a full revolute there would be
  * redundant). The angles are read back from the body rotations. */
-static const double m1 = .04325, m2 = .00365, m3 = .02373, m4 = .00706, m5 = .07050,
-                    m6 = .00706, m7 = .05498;
-static const double i1 = 2.194e-6, i2 = 4.410e-7, i3 = 5.255e-6, i4 = 5.667e-7,
-                    i5 = 1.169e-5, i6 = 5.667e-7, i7 = 1.912e-5;
-static const double xa = -.06934, ya = -.00227, xb = -.03635, yb = .03273, xc = .014,
-                    yc = .072;
+static const double m1 = .04325, m2 = .00365, m3 = .02373, m4 = .00706, m5 = .07050, m6 = .00706,
+                    m7 = .05498;
+static const double i1 = 2.194e-6, i2 = 4.410e-7, i3 = 5.255e-6, i4 = 5.667e-7, i5 = 1.169e-5,
+                    i6 = 5.667e-7, i7 = 1.912e-5;
+static const double xa = -.06934, ya = -.00227, xb = -.03635, yb = .03273, xc = .014, yc = .072;
 static const double d = 28e-3, da = 115e-4, e = 2e-2, ea = 1421e-5, rr = 7e-3, ra = 92e-5;
 static const double ss = 35e-3, sa = 1874e-5, sb = 1043e-5, sc = 18e-3, sd = 2e-2;
 static const double ta = 2308e-5, tb = 916e-5, u = 4e-2, ua = 1228e-5, ub = 449e-5;
@@ -40,14 +39,13 @@ static const double zf = 2e-2, zt = 4e-2, fa = 1421e-5, mom = 33e-3, c0 = 4530, 
 
 /* initial relative angles (consistent, from andrews.f INIT) */
 static const double q0[7] = {-0.0617138900142764496358948458001, 0.0,
-                             0.455279819163070380255912382449, 0.222668390165885884674473185609,
-                             0.487364979543842550225598953530,
-                             -0.222668390165885884674473185609, 1.23054744454982119249735015568};
+                             0.455279819163070380255912382449,   0.222668390165885884674473185609,
+                             0.487364979543842550225598953530,   -0.222668390165885884674473185609,
+                             1.23054744454982119249735015568};
 /* reference at t = 0.03 s (andrews.f SOLN): angles, then multipliers λ1..λ6 */
-static const double qref[7] = {0.1581077119629904e+2,  -0.1575637105984298e+2,
-                               0.4082224013073101e-1,  -0.5347301163226948e+0,
-                               0.5244099658805304e+0,  0.5347301163226948e+0,
-                               0.1048080741042263e+1};
+static const double qref[7] = {
+    0.1581077119629904e+2, -0.1575637105984298e+2, 0.4082224013073101e-1, -0.5347301163226948e+0,
+    0.5244099658805304e+0, 0.5347301163226948e+0,  0.1048080741042263e+1};
 static const double lamref[6] = {0.1991753333731910e+3, -0.2975531228015052e+2,
                                  0.2306654119098399e+2, 0.3145271365475927e+2,
                                  0.2264249232082739e+2, 0.1161740700019673e+2};
@@ -92,8 +90,7 @@ static csub_rigid *build(csub_context *ctx, const csub_rigid_options *o, csub_in
 {
   csub_rigid *s = NULL;
   CHECK_OK(csub_rigid_create(ctx, o, &s));
-  const double be = q0[0], Th = q0[1], ga = q0[2], ph = q0[3], de = q0[4], Om = q0[5],
-               ep = q0[6];
+  const double be = q0[0], Th = q0[1], ga = q0[2], ph = q0[3], de = q0[4], Om = q0[5], ep = q0[6];
   const double O[2] = {0, 0}, A[2] = {xa, ya}, B[2] = {xb, yb}, C[2] = {xc, yc};
   double P[2], E[2], D[2], F[2], G[2], c[2], t[2];
   along(O, rr, be, P);
@@ -132,8 +129,8 @@ static csub_rigid *build(csub_context *ctx, const csub_rigid_options *o, csub_in
   joint(s, CSUB_RIGID_PLANAR_REVOLUTE, body[5], body[1], E); /* NJ_E62 */
   along(B, sd, ga, t);
   across(t, sc, ga, D);
-  csub_rigid_spring_desc sp = {body[2], CSUB_RIGID_GROUND, {D[0], D[1], 0}, {C[0], C[1], 0},
-                               c0, l0, 0};
+  csub_rigid_spring_desc sp = {body[2], CSUB_RIGID_GROUND, {D[0], D[1], 0}, {C[0], C[1], 0}, c0, l0,
+                               0};
   CHECK_OK(csub_rigid_add_spring(s, &sp, NULL));
   /* closure check of the construction: the three chains meet at E */
   double E3[2], E4[2], E6[2];
@@ -234,8 +231,8 @@ int main(void)
   CHECK_OK(csub_rigid_get_stats(s, &st));
   printf("andrews: max rel.err = %.2e, |g| = %.2e m, |Gw| = %.2e; steps = %ld, res = %ld, "
          "jac = %ld, newton = %ld, rebases = %ld, klu_factor = %ld, klu_refactor = %ld\n",
-         worst, gm, gv, st.steps, st.residual_evals, st.jacobian_evals, st.newton_iters,
-         st.rebases, st.klu_factor, st.klu_refactor);
+         worst, gm, gv, st.steps, st.residual_evals, st.jacobian_evals, st.newton_iters, st.rebases,
+         st.klu_factor, st.klu_refactor);
   CHECK(gm < 1e-10);
   csub_rigid_free(&s);
   csub_context_free(&ctx);

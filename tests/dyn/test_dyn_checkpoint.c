@@ -65,7 +65,7 @@ int main(void)
   csub_run_options_default(&ro);
   ro.checkpoint_wall = -1;
   CHECK_OK(csub_study_run_ex(ctx, model, da, &ro)); /* uninterrupted */
-  ro.stop_time = 2.5;                                 /* "interrupted" at t1 = 2.5 s */
+  ro.stop_time = 2.5;                               /* "interrupted" at t1 = 2.5 s */
   CHECK_OK(csub_study_run_ex(ctx, model, db, &ro));
   CHECK(exists(pc) && exists(pp) && !exists(pb)); /* only a partial history so far */
   /* resuming a missing checkpoint is refused with a message */
@@ -87,7 +87,8 @@ int main(void)
     tdiff = fmax(tdiff, fabs(ta[k] - tb[k]));
   }
   printf("test_dyn_checkpoint: rows %d / %d, peak |u_y| = %.6f m, max |uninterrupted − "
-         "resumed| = %.3e m (%.2e of the peak)\n", na, nb, peak, diff, diff / peak);
+         "resumed| = %.3e m (%.2e of the peak)\n",
+         na, nb, peak, diff, diff / peak);
   CHECK(tdiff < 1e-12);
   CHECK(peak > 0.1);
   /* before t1 the rows are copied; after it IDA restarts at order 1: tolerance-level */

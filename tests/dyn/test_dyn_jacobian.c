@@ -36,8 +36,10 @@ static void check_model(csub_context *ctx, csub_fe_model *fe, const char *name, 
   csub_dyn_options_default(&opt);
   opt.damping_alpha = alpha;
   opt.damping_beta = beta;
-  if (red) CHECK_OK(csub_dyn_create_reduced(ctx, red, fe, &mo, &opt, &d));
-  else CHECK_OK(csub_dyn_create(ctx, fe, &mo, &opt, &d));
+  if (red)
+    CHECK_OK(csub_dyn_create_reduced(ctx, red, fe, &mo, &opt, &d));
+  else
+    CHECK_OK(csub_dyn_create(ctx, fe, &mo, &opt, &d));
   if (d == NULL) return;
   csub_index n = csub_dyn_n_coords(d), ny = csub_dyn_n_state(d);
   CHECK(ny == 2 * n + 1 + (alpha > 0 || beta > 0)); /* + the dissipated energy */
@@ -96,8 +98,8 @@ static void check_model(csub_context *ctx, csub_fe_model *fe, const char *name, 
     worst = fmax(worst, err / cmax);
   }
   for (csub_index i = nw; i < ny; i++) CHECK_CLOSE(Jd[i + ny * i], cj, 1e-15, 0);
-  printf("test_dyn_jacobian: %s: n = %lld, nnz(J) = %lld, max column-relative error = %.3e\n",
-         name, (long long)n, (long long)J->nnz, worst);
+  printf("test_dyn_jacobian: %s: n = %lld, nnz(J) = %lld, max column-relative error = %.3e\n", name,
+         (long long)n, (long long)J->nnz, worst);
   CHECK(worst < 1e-6);
   free(y);
   free(yp);

@@ -70,8 +70,7 @@ static void compare_residuals(csub_dyn *full, csub_dyn *red, const char *name)
       printf("  row %lld: full %.9e reduced %.9e\n", (long long)i, F1[i], F2[i]);
   }
   double scale = max_abs(F1, ny);
-  printf("test_dyn_reduced: %s: residual max |F_full − F_red| / max|F| = %.3e\n", name,
-         d / scale);
+  printf("test_dyn_reduced: %s: residual max |F_full − F_red| / max|F| = %.3e\n", name, d / scale);
   CHECK(d <= 1e-11 * scale);
   csub_dyn_quantities q1, q2;
   CHECK_OK(csub_dyn_eval_quantities(full, t, y, yp, &q1));
@@ -80,8 +79,8 @@ static void compare_residuals(csub_dyn *full, csub_dyn *red, const char *name)
   CHECK_CLOSE(q2.strain, q1.strain, 1e-9, 1e-14);
   CHECK_CLOSE(q2.torque, q1.torque, 1e-10, 1e-12);
   for (int c = 0; c < 3; c++) CHECK_CLOSE(q2.tip[c], q1.tip[c], 1e-12, 1e-15);
-  printf("test_dyn_reduced: %s: T = %.9e / %.9e J, torque = %.9e / %.9e N m\n", name,
-         q1.kinetic, q2.kinetic, q1.torque, q2.torque);
+  printf("test_dyn_reduced: %s: T = %.9e / %.9e J, torque = %.9e / %.9e N m\n", name, q1.kinetic,
+         q2.kinetic, q1.torque, q2.torque);
   free(y);
   free(yp);
   free(F1);
@@ -93,7 +92,8 @@ static void check_jacobian(csub_dyn *d, const char *name)
 {
   csub_index ny = csub_dyn_n_state(d);
   double *y = malloc(ny * sizeof *y), *yp = malloc(ny * sizeof *yp);
-  double *Fp = malloc(ny * sizeof *Fp), *Fm = malloc(ny * sizeof *Fm), *fd = malloc(ny * sizeof *fd);
+  double *Fp = malloc(ny * sizeof *Fp), *Fm = malloc(ny * sizeof *Fm),
+         *fd = malloc(ny * sizeof *fd);
   double *Jd = calloc((size_t)ny * ny, sizeof *Jd);
   unsigned seed = 5;
   for (csub_index i = 0; i < ny; i++) {
@@ -125,7 +125,8 @@ static void check_jacobian(csub_dyn *d, const char *name)
     worst = fmax(worst, err / cmax);
   }
   printf("test_dyn_reduced: %s: Jacobian vs central differences, max column-relative error "
-         "= %.3e\n", name, worst);
+         "= %.3e\n",
+         name, worst);
   CHECK(worst < 1e-5); /* rounding-limited (measured 2e-8 tied, 1e-6 condensed) */
   free(y);
   free(yp);
@@ -257,7 +258,8 @@ int main(void)
       csub_dyn_get_stats(full, &s1);
       csub_dyn_get_stats(red, &s2);
       printf("test_dyn_reduced: modal filter 10 Hz: max |full − filtered| = %.2e of the peak; "
-             "steps %ld / %ld\n", dd / peak, s1.steps, s2.steps);
+             "steps %ld / %ld\n",
+             dd / peak, s1.steps, s2.steps);
       CHECK(dd <= 1e-2 * peak);
       CHECK(s2.steps < s1.steps);
     }

@@ -186,7 +186,8 @@ int main(void)
   }
   printf("test_dyn_resume_switch: stopped at %.2f s and resumed: rows %d / %d, peak tip %.4e m, "
          "max |uninterrupted - resumed| = %.3e m (%.2e of the peak), quasi-static after "
-         "resume %g\n", t1, na, nb, peak, diff, diff / peak, qs_b);
+         "resume %g\n",
+         t1, na, nb, peak, diff, diff / peak, qs_b);
   CHECK(tdiff < 1e-12);
   CHECK(peak > 1e-5);
   CHECK(diff <= 1e-6 * peak);
@@ -198,8 +199,8 @@ int main(void)
     CHECK(f != NULL);
     if (f) {
       fwrite("CSUBDCK1", 1, 8, f);
-      fwrite(ck + 8, 1, 16, f);                      /* ny, n_extra */
-      fwrite(ck + 32, 1, 8 * 8 + 16, f);             /* counters, t, h */
+      fwrite(ck + 8, 1, 16, f);          /* ny, n_extra */
+      fwrite(ck + 32, 1, 8 * 8 + 16, f); /* counters, t, h */
       /* y, y', extra, then the end mark (format 3's IDA history after extra dropped) */
       long ny = (long)((const int64_t *)(ck + 8))[0], nx = (long)((const int64_t *)(ck + 8))[1];
       long body = 8 * (2 * ny + nx);
@@ -213,7 +214,8 @@ int main(void)
     CHECK(strstr(msg, "checkpoint.bin") != NULL && strstr(msg, "algebraic") != NULL);
   }
   free(ck), free(ja), free(jb);
-  if (csub_test_failures == 0 && !getenv("KEEP")) { /* keep the folders of a failed run for inspection */
+  if (csub_test_failures == 0 &&
+      !getenv("KEEP")) { /* keep the folders of a failed run for inspection */
     static const char *const files[] = {"history.csv", "history.csv.partial", "summary.json",
                                         "checkpoint.bin", "history.resumed-from.csv"};
     char path[300];

@@ -75,7 +75,10 @@ static void spinup_case(csub_context *ctx, double omega_s, int ref_elements, dou
   for (int k = 0; k < NS; k++) {
     dmax = fmax(dmax, fabs(v[k] - vref[k]));
     rmax = fmax(rmax, fabs(vref[k]));
-    if (vref[k] < rmin) { rmin = vref[k]; kmin = k; }
+    if (vref[k] < rmin) {
+      rmin = vref[k];
+      kmin = k;
+    }
     cmin = fmin(cmin, v[k]);
   }
   printf("test_dyn_spinup: omega_s = %g: steps = %ld, jac = %ld, tip min corosub = %.5f m, "

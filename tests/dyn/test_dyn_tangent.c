@@ -31,8 +31,10 @@ static double eb_omega(double ei)
     double x = 0.5 * (lo + hi);
     double g = 1 + cos(x) * cosh(x) + mu * x * (cos(x) * sinh(x) - sin(x) * cosh(x));
     double glo = 1 + cos(lo) * cosh(lo) + mu * lo * (cos(lo) * sinh(lo) - sin(lo) * cosh(lo));
-    if ((g > 0) == (glo > 0)) lo = x;
-    else hi = x;
+    if ((g > 0) == (glo > 0))
+      lo = x;
+    else
+      hi = x;
   }
   double x = 0.5 * (lo + hi);
   return x * x * sqrt(ei / (RHOA * L * L * L * L));
@@ -145,10 +147,10 @@ int main(void)
            "t = %.6f s vs Euler-Bernoulli w_1/a = %.6f s (%+.3f %%), lambda_1 there = %.2e, "
            "crossings = %d, lambda_1(1.6 s) = %.4g\n",
            lam0, w1 * w1, tc, t1, 100 * (tc - t1) / t1, lam, n_cross, lam_end);
-    CHECK(n_cross == 1);                     /* λ_1 changes sign once (λ_2 crosses later) */
-    CHECK_CLOSE(lam0, w1 * w1, 5e-3, 0);     /* at rest: the Euler–Bernoulli frequency² */
-    CHECK_CLOSE(tc, t1, 3e-3, 0);            /* the same to the discretization */
-    CHECK(fabs(lam) <= 1e-5 * w1 * w1);      /* and located where λ_1 vanishes */
+    CHECK(n_cross == 1);                 /* λ_1 changes sign once (λ_2 crosses later) */
+    CHECK_CLOSE(lam0, w1 * w1, 5e-3, 0); /* at rest: the Euler–Bernoulli frequency² */
+    CHECK_CLOSE(tc, t1, 3e-3, 0);        /* the same to the discretization */
+    CHECK(fabs(lam) <= 1e-5 * w1 * w1);  /* and located where λ_1 vanishes */
     CHECK(lam_end < 0);
   }
   csub_dyn_free(&d);
@@ -162,44 +164,45 @@ int main(void)
   csub_fe_model *fe_fine = beam_z(ctx, 340, &tip);
   CHECK(fe_fine != NULL);
   for (int pass = 0; pass < 2; pass++) {
-  if (pass) o.rtol = 1e-3, o.atol = 1e-5; /* q ≈ 0 still; the fine beam's stiff axial modes */
-  CHECK_OK(csub_dyn_create(ctx, pass ? fe_fine : fe, &mo, &o, &d));
-  if (d) {
-    CHECK_OK(csub_dyn_init(d, 0, NULL, NULL));
-    double tr = 0, first_neg = -1, first_pos_after = -1, lam = 0;
-    double first_one = -1, first_two = -1; /* the count of unstable directions: 0 → 1 → 2 */
-    int count_parity_ok = 1;
-    for (int k = 1; k <= 100; k++) {
-      double tout = 0.02 * k;
-      CHECK_OK(csub_dyn_advance(d, tout, &tr, NULL));
-      int sg = 0;
-      CHECK_OK(csub_dyn_tangent_eig(d, &lam, &sg));
-      if (sg < 0 && first_neg < 0) first_neg = tr;
-      if (sg > 0 && first_neg > 0 && first_pos_after < 0) first_pos_after = tr;
-      csub_index nu = -1;
-      CHECK_OK(csub_dyn_tangent_unstable(d, &nu));
-      if (nu >= 1 && first_one < 0) first_one = tr;
-      if (nu >= 2 && first_two < 0) first_two = tr;
-      if (nu < 0 || nu > 2 || (nu % 2 ? -1 : 1) != sg) count_parity_ok = 0;
+    if (pass) o.rtol = 1e-3, o.atol = 1e-5; /* q ≈ 0 still; the fine beam's stiff axial modes */
+    CHECK_OK(csub_dyn_create(ctx, pass ? fe_fine : fe, &mo, &o, &d));
+    if (d) {
+      CHECK_OK(csub_dyn_init(d, 0, NULL, NULL));
+      double tr = 0, first_neg = -1, first_pos_after = -1, lam = 0;
+      double first_one = -1, first_two = -1; /* the count of unstable directions: 0 → 1 → 2 */
+      int count_parity_ok = 1;
+      for (int k = 1; k <= 100; k++) {
+        double tout = 0.02 * k;
+        CHECK_OK(csub_dyn_advance(d, tout, &tr, NULL));
+        int sg = 0;
+        CHECK_OK(csub_dyn_tangent_eig(d, &lam, &sg));
+        if (sg < 0 && first_neg < 0) first_neg = tr;
+        if (sg > 0 && first_neg > 0 && first_pos_after < 0) first_pos_after = tr;
+        csub_index nu = -1;
+        CHECK_OK(csub_dyn_tangent_unstable(d, &nu));
+        if (nu >= 1 && first_one < 0) first_one = tr;
+        if (nu >= 2 && first_two < 0) first_two = tr;
+        if (nu < 0 || nu > 2 || (nu % 2 ? -1 : 1) != sg) count_parity_ok = 0;
+      }
+      printf("test_dyn_tangent: full, %d elements: n_unstable 1 from t = %.2f s, 2 from t = "
+             "%.2f s (det sign +1 again)\n",
+             pass ? 340 : 8, first_one, first_two);
+      /* the count rises at both crossings (the second one restores the det sign) */
+      CHECK(first_one == first_neg && first_two == first_pos_after);
+      CHECK(count_parity_ok); /* (−1)^n_unstable = the det sign at every row */
+      csub_dyn_stats st;
+      csub_dyn_get_stats(d, &st);
+      printf("test_dyn_tangent: full, %d elements: det sign -1 from t = %.2f s (t_1 = %.4f s), "
+             "+1 again from t = %.2f s (t_2 = %.4f s); lowest_eig = %g (not computed for full "
+             "systems); det-sign separator %ld\n",
+             pass ? 340 : 8, first_neg, t1, first_pos_after, t2, lam, st.tangent_separator);
+      /* the first output row after each crossing, to the discretization (3e-3) */
+      CHECK(first_neg > t1 * (1 - 3e-3) && first_neg <= t1 * (1 + 3e-3) + 0.02);
+      CHECK(first_pos_after > t2 * (1 - 3e-3) && first_pos_after <= t2 * (1 + 3e-3) + 0.02);
+      CHECK(isnan(lam));
+      CHECK(pass ? st.tangent_separator == 6 : st.tangent_separator == 0); /* one node: 6 */
     }
-    printf("test_dyn_tangent: full, %d elements: n_unstable 1 from t = %.2f s, 2 from t = "
-           "%.2f s (det sign +1 again)\n", pass ? 340 : 8, first_one, first_two);
-    /* the count rises at both crossings (the second one restores the det sign) */
-    CHECK(first_one == first_neg && first_two == first_pos_after);
-    CHECK(count_parity_ok); /* (−1)^n_unstable = the det sign at every row */
-    csub_dyn_stats st;
-    csub_dyn_get_stats(d, &st);
-    printf("test_dyn_tangent: full, %d elements: det sign -1 from t = %.2f s (t_1 = %.4f s), "
-           "+1 again from t = %.2f s (t_2 = %.4f s); lowest_eig = %g (not computed for full "
-           "systems); det-sign separator %ld\n", pass ? 340 : 8, first_neg, t1,
-           first_pos_after, t2, lam, st.tangent_separator);
-    /* the first output row after each crossing, to the discretization (3e-3) */
-    CHECK(first_neg > t1 * (1 - 3e-3) && first_neg <= t1 * (1 + 3e-3) + 0.02);
-    CHECK(first_pos_after > t2 * (1 - 3e-3) && first_pos_after <= t2 * (1 + 3e-3) + 0.02);
-    CHECK(isnan(lam));
-    CHECK(pass ? st.tangent_separator == 6 : st.tangent_separator == 0); /* one node: 6 */
-  }
-  csub_dyn_free(&d);
+    csub_dyn_free(&d);
   }
   csub_fe_model_free(&fe_fine);
   /* contract: a full system has no tangent root function */

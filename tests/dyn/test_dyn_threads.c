@@ -66,8 +66,8 @@ static int simulate(csub_context *ctx, csub_fe_model *fe, csub_index tip, int th
   if (rc == CSUB_OK)
     printf("test_dyn_threads: threads = %d, atol_velocity = %g: n = %lld, separator %ld, "
            "steps %ld, peak tip %.6e m, |T + W - work| %.2e of work %.3e J\n",
-           threads, atol_velocity, (long long)csub_dyn_n_coords(d), r->separator, r->steps,
-           r->peak, r->balance, r->work_max);
+           threads, atol_velocity, (long long)csub_dyn_n_coords(d), r->separator, r->steps, r->peak,
+           r->balance, r->work_max);
   csub_dyn_free(&d);
   return rc;
 }
@@ -111,7 +111,8 @@ int main(void)
   for (int k = 1; k <= NOUT; k++)
     for (int c = 0; c < 3; c++) devv = fmax(devv, fabs(rv->tip[k][c] - r2->tip[k][c]));
   printf("test_dyn_threads: atol_velocity 1e-7: tip history moves by %.2e m (%.2e of the "
-         "peak)\n", devv, devv / r2->peak);
+         "peak)\n",
+         devv, devv / r2->peak);
   CHECK(devv <= 5 * 1e-8); /* opt.atol's default */
   free(rv);
   free(r1);

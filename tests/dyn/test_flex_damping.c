@@ -47,13 +47,17 @@ int main(void)
   csub_rigid_options o = {.rtol = 1e-10, .atol = 1e-14};
   csub_rigid *s = NULL;
   CHECK_OK(csub_rigid_create(ctx, &o, &s));
-  csub_rigid_flex_desc d = {.reduced = red, .fe = fe, .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1},
-                            .q0 = q0, .damping_alpha = alpha, .damping_beta = beta};
+  csub_rigid_flex_desc d = {.reduced = red,
+                            .fe = fe,
+                            .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1},
+                            .q0 = q0,
+                            .damping_alpha = alpha,
+                            .damping_beta = beta};
   csub_index fb;
   const double z[3] = {0, 0, 1};
   CHECK_OK(csub_rigid_add_flex_body(s, &d, &fb));
-  csub_rigid_joint_desc rj = {.kind = CSUB_RIGID_REVOLUTE, .body_a = fb,
-                              .body_b = CSUB_RIGID_GROUND, .axis = {0, 0, 1}};
+  csub_rigid_joint_desc rj = {
+      .kind = CSUB_RIGID_REVOLUTE, .body_a = fb, .body_b = CSUB_RIGID_GROUND, .axis = {0, 0, 1}};
   CHECK_OK(csub_rigid_add_joint(s, &rj, NULL));
   CHECK_OK(csub_rigid_add_driver(s, fb, z, still, NULL, NULL));
   csub_rigid_flex_desc bad = d;
@@ -77,7 +81,8 @@ int main(void)
     for (int i = 0; i < n; i++) eta += V[nf + i] * q[i];
     eta /= pp;
     for (int i = 0; i < n; i++) r = fmax(r, fabs(q[i] - eta * V[nf + i]));
-    double want = amp * exp(-zeta * w * t) * (cos(wd * t) + zeta / sqrt(1 - zeta * zeta) * sin(wd * t));
+    double want =
+        amp * exp(-zeta * w * t) * (cos(wd * t) + zeta / sqrt(1 - zeta * zeta) * sin(wd * t));
     err = fmax(err, fabs(eta - want));
     off = fmax(off, r);
   }
@@ -85,8 +90,9 @@ int main(void)
   csub_rigid_energy(s, &E1, &V1);
   printf("test_flex_damping: f1 = %.6g Hz, zeta = %.6g, 3 periods: max |eta - damped oscillator| "
          "= %.3g of the amplitude, off-mode part %.3g; energy %.6g -> %.6g (x %.6g, oscillator "
-         "envelope x %.6g)\n", f1, zeta, err / amp, off / amp, E0 + V0, E1 + V1,
-         (E1 + V1) / (E0 + V0), exp(-2 * zeta * w * T));
+         "envelope x %.6g)\n",
+         f1, zeta, err / amp, off / amp, E0 + V0, E1 + V1, (E1 + V1) / (E0 + V0),
+         exp(-2 * zeta * w * T));
   CHECK(zeta > 0.01 && zeta < 0.3);
   CHECK(err < 1e-4 * amp);
   CHECK(off < 1e-4 * amp);

@@ -12,8 +12,8 @@
  * tip mass on node n (0 = none) with rotary inertia tip_J (diagonal, NULL = none).
  * Products EA, GA, EI, ρA as in the spin-up beam. */
 static inline csub_fe_model *flex_free_beam_j(csub_context *ctx, int n, double L, double EA,
-                                              double GA, double EI, double rhoA,
-                                              double tip_mass, const double *tip_J)
+                                              double GA, double EI, double rhoA, double tip_mass,
+                                              const double *tip_J)
 {
   double *X = malloc(3 * (size_t)(n + 1) * sizeof *X);
   csub_index *conn = malloc(2 * (size_t)n * sizeof *conn);

@@ -109,8 +109,8 @@ done:
 /* Constant translation v and spin about the beam axis (through every node, so the
  * lumped/consistent beam model has no centrifugal load and the axis is principal):
  * the exact motion is rigid, q ≡ 0, v and Ω constant. */
-static void rigid_motion(csub_reduced *red, csub_fe_model *fe, const double v[3],
-                         const double w[3], const char *name, double qtol)
+static void rigid_motion(csub_reduced *red, csub_fe_model *fe, const double v[3], const double w[3],
+                         const char *name, double qtol)
 {
   const int n = csub_reduced_size(red) - csub_reduced_n_frame(red);
   const double th[3] = {0.2, 0.4, -0.1}, x0[3] = {0, 0, 0};
@@ -134,7 +134,8 @@ static void rigid_motion(csub_reduced *red, csub_fe_model *fe, const double v[3]
     }
   }
   printf("test_flex_free: rigid motion %s, 0-2 s: max |q| = %.3g, |dOmega| = %.3g rad/s, "
-         "|x - v t| = %.3g m\n", name, qmax, dw, dx);
+         "|x - v t| = %.3g m\n",
+         name, qmax, dw, dx);
   if (qtol > 0) {
     CHECK(qmax < qtol);
     CHECK(dw < 1e-9);
@@ -156,19 +157,28 @@ static void chain(csub_reduced *red, csub_fe_model *fe)
   double *q0 = calloc((size_t)n, sizeof *q0);
   int iy = coord_of(red, 1);
   q0[iy] = 0.04;
-  csub_rigid_flex_desc da = {.reduced = red, .fe = fe, .q0 = q0,
-                             .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}, .omega = {0.2, -0.3, 1.5},
+  csub_rigid_flex_desc da = {.reduced = red,
+                             .fe = fe,
+                             .q0 = q0,
+                             .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1},
+                             .omega = {0.2, -0.3, 1.5},
                              .velocity = {0.1, 0.2, 0}};
   csub_index A, B;
   CHECK_OK(csub_rigid_add_flex_body(s, &da, &A));
   double ut[6];
   CHECK_OK(csub_rigid_flex_point(s, A, NEL, ut));
-  csub_rigid_flex_desc db = {.reduced = red, .fe = fe, .rotation = {0, -1, 0, 1, 0, 0, 0, 0, 1},
+  csub_rigid_flex_desc db = {.reduced = red,
+                             .fe = fe,
+                             .rotation = {0, -1, 0, 1, 0, 0, 0, 0, 1},
                              .position = {L + ut[0], ut[1], ut[2]}};
   CHECK_OK(csub_rigid_add_flex_body(s, &db, &B));
-  csub_rigid_flex_joint_desc j = {.kind = CSUB_RIGID_REVOLUTE, .body_a = A, .point_a = NEL,
-                                  .body_b = B, .point_b = -1,
-                                  .point = {L + ut[0], ut[1], ut[2]}, .axis = {0.2, 0.1, 1}};
+  csub_rigid_flex_joint_desc j = {.kind = CSUB_RIGID_REVOLUTE,
+                                  .body_a = A,
+                                  .point_a = NEL,
+                                  .body_b = B,
+                                  .point_b = -1,
+                                  .point = {L + ut[0], ut[1], ut[2]},
+                                  .axis = {0.2, 0.1, 1}};
   CHECK_OK(csub_rigid_add_flex_joint(s, &j, NULL));
   CHECK_OK(csub_rigid_init(s, 0.0));
   double p0[3], L0[3], T0, V0, dp = 0, dL = 0, dE = 0;

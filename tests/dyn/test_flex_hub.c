@@ -153,18 +153,26 @@ static int multibody(csub_reduced *red, csub_fe_model *fe, int mode, int tip_bod
   csub_index fb = -1, drv = -1;
   const double *z = AX;
   if (rc == CSUB_OK) rc = csub_rigid_add_flex_body(s, &d, &fb);
-  csub_rigid_joint_desc rj = {.kind = CSUB_RIGID_REVOLUTE, .body_a = fb,
-                              .body_b = CSUB_RIGID_GROUND, .axis = {AX[0], AX[1], AX[2]}};
+  csub_rigid_joint_desc rj = {.kind = CSUB_RIGID_REVOLUTE,
+                              .body_a = fb,
+                              .body_b = CSUB_RIGID_GROUND,
+                              .axis = {AX[0], AX[1], AX[2]}};
   if (rc == CSUB_OK) rc = csub_rigid_add_joint(s, &rj, NULL);
   if (rc == CSUB_OK && mode == 0) rc = csub_rigid_add_driver(s, fb, z, law, NULL, &drv);
   if (rc == CSUB_OK && mode == 1) rc = csub_rigid_add_torque_law(s, fb, z, torque_law, NULL);
   if (rc == CSUB_OK && tip_body) {
-    csub_rigid_body_desc bd = {.mass = MTIP, .inertia = {JTIP, 0, 0, 0, JTIP, 0, 0, 0, JTIP},
-                               .position = {L, 0, 0}, .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+    csub_rigid_body_desc bd = {.mass = MTIP,
+                               .inertia = {JTIP, 0, 0, 0, JTIP, 0, 0, 0, JTIP},
+                               .position = {L, 0, 0},
+                               .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
     csub_index tb;
     rc = csub_rigid_add_body(s, &bd, &tb);
-    csub_rigid_flex_joint_desc fj = {.kind = CSUB_RIGID_CLAMP, .body_a = fb, .point_a = NEL,
-                                     .body_b = tb, .point_b = -1, .point = {L, 0, 0}};
+    csub_rigid_flex_joint_desc fj = {.kind = CSUB_RIGID_CLAMP,
+                                     .body_a = fb,
+                                     .point_a = NEL,
+                                     .body_b = tb,
+                                     .point_b = -1,
+                                     .point = {L, 0, 0}};
     if (rc == CSUB_OK) rc = csub_rigid_add_flex_joint(s, &fj, NULL);
   }
   if (rc == CSUB_OK) rc = csub_rigid_init(s, 0.0);
@@ -215,8 +223,8 @@ static void scenario(csub_fe_model *fe, csub_reduced *red, int planar)
   double dpsi = 0, d2 = diff_tip(&ref, &b);
   for (int k = 0; k < NOUT; k++) dpsi = fmax(dpsi, fabs(b.psi[k] - ref.psi[k]));
   printf("test_flex_hub: (2) torque drive (J_hub = %g kg m^2): max |psi - psi_prescribed| = %.3g "
-         "rad (psi(T) = %.6g rad); tip difference %.2e of the peak\n", JHUB, dpsi,
-         ref.psi[NOUT - 1], d2 / peak);
+         "rad (psi(T) = %.6g rad); tip difference %.2e of the peak\n",
+         JHUB, dpsi, ref.psi[NOUT - 1], d2 / peak);
   CHECK(dpsi < 1e-5 * fabs(ref.psi[NOUT - 1]));
   CHECK(d2 < 1e-4 * peak);
   /* (3) rigid tip body with inertia, clamped at the tip interface, on the same basis

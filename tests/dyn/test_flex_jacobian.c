@@ -59,29 +59,35 @@ int main(void)
   double *q0 = calloc((size_t)n, sizeof *q0);
   unsigned seed = 7;
   for (int i = 0; i < n; i++) q0[i] = 0.02 * urand(&seed);
-  csub_rigid_flex_desc d = {.reduced = red, .fe = fe, .q0 = q0, .hub_mass = 0.5,
+  csub_rigid_flex_desc d = {.reduced = red,
+                            .fe = fe,
+                            .q0 = q0,
+                            .hub_mass = 0.5,
                             .hub_inertia = {0.1, 0, 0, 0, 0.2, 0, 0, 0, 0.3},
-                            .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}, .omega = {0, 0, 0.7},
-                            .damping_alpha = 0.3, .damping_beta = 1e-3};
+                            .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1},
+                            .omega = {0, 0, 0.7},
+                            .damping_alpha = 0.3,
+                            .damping_beta = 1e-3};
   csub_index fb, tip, b2;
   CHECK_OK(csub_rigid_add_flex_body(s, &d, &fb));
   double utip[6];
   CHECK_OK(csub_rigid_flex_point(s, fb, NEL, utip));
-  csub_rigid_body_desc bd = {.mass = 0.3, .inertia = {1e-3, 0, 0, 0, 2e-3, 0, 0, 0, 3e-3},
+  csub_rigid_body_desc bd = {.mass = 0.3,
+                             .inertia = {1e-3, 0, 0, 0, 2e-3, 0, 0, 0, 3e-3},
                              .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
   for (int i = 0; i < 3; i++) bd.position[i] = (i == 0 ? 1.5 : 0) + utip[i];
   bd.position[0] += 0.05; /* COM off the interface point */
   CHECK_OK(csub_rigid_add_body(s, &bd, &tip));
   bd.position[1] += 0.2;
   CHECK_OK(csub_rigid_add_body(s, &bd, &b2));
-  csub_rigid_joint_desc rj = {.kind = CSUB_RIGID_REVOLUTE, .body_a = fb,
-                              .body_b = CSUB_RIGID_GROUND, .axis = {0, 0, 1}};
+  csub_rigid_joint_desc rj = {
+      .kind = CSUB_RIGID_REVOLUTE, .body_a = fb, .body_b = CSUB_RIGID_GROUND, .axis = {0, 0, 1}};
   CHECK_OK(csub_rigid_add_joint(s, &rj, NULL));
   const double z[3] = {0, 0, 1};
   CHECK_OK(csub_rigid_add_driver(s, fb, z, angle_law, NULL, NULL));
   CHECK_OK(csub_rigid_add_torque_law(s, fb, z, torque_law, NULL));
-  csub_rigid_flex_joint_desc fj = {.kind = CSUB_RIGID_CLAMP, .body_a = fb, .point_a = NEL,
-                                   .body_b = tip, .point_b = -1};
+  csub_rigid_flex_joint_desc fj = {
+      .kind = CSUB_RIGID_CLAMP, .body_a = fb, .point_a = NEL, .body_b = tip, .point_b = -1};
   for (int i = 0; i < 3; i++) fj.point[i] = (i == 0 ? 1.5 : 0) + utip[i];
   CHECK_OK(csub_rigid_add_flex_joint(s, &fj, NULL));
   fj.kind = CSUB_RIGID_REVOLUTE;
@@ -98,9 +104,9 @@ int main(void)
   { /* a basis without its frame columns cannot float: refused, nothing added */
     const int nt = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
     csub_reduced *r0 = NULL;
-    CHECK_OK(csub_reduced_create(ctx, fe, nt - nf, csub_reduced_basis(red) +
-                                 (size_t)csub_reduced_n_full(red) * nf, NULL, 0,
-                                 CSUB_STRESS_CONDENSED, &r0));
+    CHECK_OK(csub_reduced_create(ctx, fe, nt - nf,
+                                 csub_reduced_basis(red) + (size_t)csub_reduced_n_full(red) * nf,
+                                 NULL, 0, CSUB_STRESS_CONDENSED, &r0));
     csub_rigid_flex_desc d0 = d;
     d0.reduced = r0;
     d0.q0 = NULL;
@@ -122,7 +128,8 @@ int main(void)
   double gm, gv;
   csub_rigid_constraint_error(s, &gm, &gv);
   printf("test_flex_jacobian: ny = %lld, residual of the consistent initial state %.3g, "
-         "|g| = %.3g, |Gw| = %.3g\n", (long long)ny, r0, gm, gv);
+         "|g| = %.3g, |Gw| = %.3g\n",
+         (long long)ny, r0, gm, gv);
   CHECK(r0 < 1e-9);
   CHECK(gm < 1e-12 && gv < 1e-10);
   /* random state: charts 0.3 rad, rates, multipliers */

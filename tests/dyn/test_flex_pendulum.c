@@ -51,14 +51,20 @@ int main(void)
   csub_rigid_flex_desc d = {.reduced = red, .fe = fe, .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
   csub_index fb, tb;
   CHECK_OK(csub_rigid_add_flex_body(s, &d, &fb));
-  csub_rigid_body_desc bd = {.mass = MT, .inertia = {JT, 0, 0, 0, JT, 0, 0, 0, JT},
-                             .position = {L, 0, 0}, .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  csub_rigid_body_desc bd = {.mass = MT,
+                             .inertia = {JT, 0, 0, 0, JT, 0, 0, 0, JT},
+                             .position = {L, 0, 0},
+                             .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
   CHECK_OK(csub_rigid_add_body(s, &bd, &tb));
-  csub_rigid_joint_desc rj = {.kind = CSUB_RIGID_REVOLUTE, .body_a = fb,
-                              .body_b = CSUB_RIGID_GROUND, .axis = {0, 0, 1}};
+  csub_rigid_joint_desc rj = {
+      .kind = CSUB_RIGID_REVOLUTE, .body_a = fb, .body_b = CSUB_RIGID_GROUND, .axis = {0, 0, 1}};
   CHECK_OK(csub_rigid_add_joint(s, &rj, NULL));
-  csub_rigid_flex_joint_desc fj = {.kind = CSUB_RIGID_CLAMP, .body_a = fb, .point_a = NEL,
-                                   .body_b = tb, .point_b = -1, .point = {L, 0, 0}};
+  csub_rigid_flex_joint_desc fj = {.kind = CSUB_RIGID_CLAMP,
+                                   .body_a = fb,
+                                   .point_a = NEL,
+                                   .body_b = tb,
+                                   .point_b = -1,
+                                   .point = {L, 0, 0}};
   CHECK_OK(csub_rigid_add_flex_joint(s, &fj, NULL));
   CHECK_OK(csub_rigid_init(s, 0.0));
   /* rigid compound pendulum: pivot inertia (beam ρAL³/3 + its rotary inertia ρI_z L,
@@ -87,8 +93,9 @@ int main(void)
   printf("test_flex_pendulum: quarter period %.9g s (rigid closed form): phi = %.9g (want "
          "%.9g), L_z/I_p %.9g (rigid rate %.9g) rad/s (frame rate %.6g: root-slope vibration), "
          "pivot force on the beam %.6g N (rigid %.6g N); max |d(T+V+W)| = %.3g of m g d; "
-         "W = %.3g J; %ld steps\n", tq, phi, -M_PI / 2, Lm[2] / Ip, -wb, w[2], F[1], Fy, dE,
-         csub_rigid_flex_strain(s), st.steps);
+         "W = %.3g J; %ld steps\n",
+         tq, phi, -M_PI / 2, Lm[2] / Ip, -wb, w[2], F[1], Fy, dE, csub_rigid_flex_strain(s),
+         st.steps);
   CHECK(dE < 1e-7);
   CHECK(fabs(phi + M_PI / 2) < 1e-3);
   CHECK_CLOSE(Lm[2] / Ip, -wb, 1e-3, 0);

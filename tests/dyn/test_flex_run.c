@@ -73,8 +73,8 @@ int main(void)
     fclose(f);
   }
   printf("test_flex_run: %d rows, t = %.9g s (rigid quarter period %.9g), frame angle %.9g "
-         "(want %.9g), max |energy error| = %.3g J of m g d = %.4g J\n", rows, last[0], tq,
-         last[4], -M_PI / 2, emax, md * g);
+         "(want %.9g), max |energy error| = %.3g J of m g d = %.4g J\n",
+         rows, last[0], tq, last[4], -M_PI / 2, emax, md * g);
   CHECK(rows == 41);
   CHECK_CLOSE(last[0], tq, 1e-9, 0); /* the table keeps 10 digits */
   CHECK(fabs(last[4] + M_PI / 2) < 1e-3);

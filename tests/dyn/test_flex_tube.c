@@ -112,8 +112,10 @@ static int multibody(csub_reduced *red, csub_fe_model *fe, int torque, hist *h, 
   csub_rigid_flex_desc d = {.reduced = red, .fe = fe, .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
   csub_index fb = -1, drv = -1;
   if (rc == CSUB_OK) rc = csub_rigid_add_flex_body(s, &d, &fb);
-  csub_rigid_joint_desc rj = {.kind = CSUB_RIGID_REVOLUTE, .body_a = fb,
-                              .body_b = CSUB_RIGID_GROUND, .axis = {AX[0], AX[1], AX[2]}};
+  csub_rigid_joint_desc rj = {.kind = CSUB_RIGID_REVOLUTE,
+                              .body_a = fb,
+                              .body_b = CSUB_RIGID_GROUND,
+                              .axis = {AX[0], AX[1], AX[2]}};
   if (rc == CSUB_OK) rc = csub_rigid_add_joint(s, &rj, NULL);
   if (rc == CSUB_OK && !torque) rc = csub_rigid_add_driver(s, fb, AX, law, NULL, &drv);
   if (rc == CSUB_OK && torque) rc = csub_rigid_add_torque_law(s, fb, AX, torque_law, NULL);
@@ -185,8 +187,8 @@ int main(void)
     printf("test_flex_tube: n = %d coordinates, skew hub axis, 0-%.2g s: peak |u_tip| = %.4g m; "
            "driver: max |flex - prescribed| = %.2e of the peak, torque %.2e of its peak %.4g N m; "
            "torque drive: angle error %.2e rad, tip %.2e of the peak\n",
-           csub_reduced_size(red) - csub_reduced_n_frame(red), TEND, peak, da / peak, dt / tpk,
-           tpk, dpsi_b, db / peak);
+           csub_reduced_size(red) - csub_reduced_n_frame(red), TEND, peak, da / peak, dt / tpk, tpk,
+           dpsi_b, db / peak);
     CHECK(peak > 1e-7);
     CHECK(da < 1e-5 * peak);
     CHECK(dt < 1e-5 * tpk);

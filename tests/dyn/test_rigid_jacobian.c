@@ -105,15 +105,16 @@ int main(void)
     double e = emax / (1 + cmax);
     if (getenv("RIGID_DEBUG") && e > 1e-7)
       for (csub_index r = 0; r < n; r++)
-        if (fabs(col[r]) > 1e-7 * (1 + cmax)) printf("  row %lld col %lld err %g\n", (long long)r, (long long)c, col[r]);
+        if (fabs(col[r]) > 1e-7 * (1 + cmax))
+          printf("  row %lld col %lld err %g\n", (long long)r, (long long)c, col[r]);
     if (e > worst) worst = e;
   }
   printf("rigid_jacobian: n = %lld, nnz = %lld, worst column error = %.3g\n", (long long)n,
          (long long)J->nnz, worst);
   CHECK(worst < 1e-7);
   /* contracts: no adds after init, time must advance, a failed call leaves the state */
-  csub_rigid_body_desc late = {.mass = 1, .inertia = {1, 0, 0, 0, 1, 0, 0, 0, 1},
-                               .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  csub_rigid_body_desc late = {
+      .mass = 1, .inertia = {1, 0, 0, 0, 1, 0, 0, 0, 1}, .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
   CHECK(csub_rigid_add_body(sys, &late, NULL) == CSUB_EINVAL);
   CHECK(csub_rigid_init(sys, 0) == CSUB_EINVAL);
   CHECK(csub_rigid_advance(sys, 0.0) == CSUB_EINVAL);
@@ -127,8 +128,8 @@ int main(void)
   /* input checks: bad mass, bad joint */
   csub_rigid *s2 = NULL;
   CHECK_OK(csub_rigid_create(ctx, NULL, &s2));
-  csub_rigid_body_desc bd = {.mass = -1, .inertia = {1, 0, 0, 0, 1, 0, 0, 0, 1},
-                             .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  csub_rigid_body_desc bd = {
+      .mass = -1, .inertia = {1, 0, 0, 0, 1, 0, 0, 0, 1}, .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
   CHECK(csub_rigid_add_body(s2, &bd, NULL) == CSUB_EINPUT);
   bd.mass = 1;
   CHECK_OK(csub_rigid_add_body(s2, &bd, NULL));

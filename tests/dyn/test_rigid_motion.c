@@ -30,8 +30,10 @@ static void free_symmetric(csub_context *ctx)
   csub_rigid_options o = {.rtol = 1e-10, .atol = 1e-12};
   csub_rigid *s = NULL;
   CHECK_OK(csub_rigid_create(ctx, &o, &s));
-  csub_rigid_body_desc b = {.mass = 2.0, .inertia = {J1, 0, 0, 0, J1, 0, 0, 0, J3},
-                            .position = {1, 2, 3}, .velocity = {0.1, -0.2, 0.3}};
+  csub_rigid_body_desc b = {.mass = 2.0,
+                            .inertia = {J1, 0, 0, 0, J1, 0, 0, 0, J3},
+                            .position = {1, 2, 3},
+                            .velocity = {0.1, -0.2, 0.3}};
   double th0[3] = {0.3, -0.5, 0.2};
   csub_so3_exp(th0, b.rotation);
   memcpy(b.omega, W0, sizeof W0);
@@ -43,8 +45,8 @@ static void free_symmetric(csub_context *ctx)
   for (int i = 1; i <= 200; i++) {
     double t = tend * i / 200;
     CHECK_OK(csub_rigid_advance(s, t));
-    double x[3], R[9], v[3], W[3], Rex[9], tmp[9], a[3] = {t * L[0] / J1, t * L[1] / J1,
-                                                           t * L[2] / J1};
+    double x[3], R[9], v[3], W[3], Rex[9], tmp[9],
+        a[3] = {t * L[0] / J1, t * L[1] / J1, t * L[2] / J1};
     double c[3] = {0, 0, -lam * t}, E1[9], E2[9];
     csub_rigid_body_state(s, 0, x, R, v, W);
     csub_so3_exp(a, E1);
@@ -99,7 +101,8 @@ static void free_asymmetric(csub_context *ctx)
   csub_rigid_stats st;
   CHECK_OK(csub_rigid_get_stats(s, &st));
   printf("rigid_motion: free asymmetric body, 30 s (~40 turns): max |ΔT|/T = %.2e, "
-         "max |ΔL|/|L| = %.2e; steps = %ld, rebases = %ld\n", dT, dL, st.steps, st.rebases);
+         "max |ΔL|/|L| = %.2e; steps = %ld, rebases = %ld\n",
+         dT, dL, st.steps, st.rebases);
   CHECK(dT < 1e-6);
   CHECK(dL < 1e-6);
   csub_rigid_free(&s);
@@ -116,8 +119,8 @@ static void heavy_top(csub_context *ctx)
   CHECK_OK(csub_rigid_create(ctx, &o, &s));
   double tilt[3] = {0.5, 0, 0}, R0[9];
   csub_so3_exp(tilt, R0);
-  csub_rigid_body_desc b = {.mass = m, .inertia = {J1, 0, 0, 0, J1, 0, 0, 0, J3},
-                            .omega = {0.0, 0.3, 60.0}};
+  csub_rigid_body_desc b = {
+      .mass = m, .inertia = {J1, 0, 0, 0, J1, 0, 0, 0, J3}, .omega = {0.0, 0.3, 60.0}};
   memcpy(b.rotation, R0, sizeof R0);
   double e3[3] = {0, 0, l};
   csub_so3_rotate(R0, e3, b.position); /* COM at distance l along the symmetry axis */
@@ -171,7 +174,8 @@ static void pendulum(csub_context *ctx)
   csub_rigid_options o = {.rtol = 1e-10, .atol = 1e-12, .gravity = {0, 0, -g}};
   csub_rigid *s = NULL;
   CHECK_OK(csub_rigid_create(ctx, &o, &s));
-  csub_rigid_body_desc b = {.mass = m, .inertia = {Jc / 50, 0, 0, 0, Jc, 0, 0, 0, Jc},
+  csub_rigid_body_desc b = {.mass = m,
+                            .inertia = {Jc / 50, 0, 0, 0, Jc, 0, 0, 0, Jc},
                             .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1},
                             .position = {a / 2, 0, 0}};
   CHECK_OK(csub_rigid_add_body(s, &b, NULL));
@@ -192,7 +196,8 @@ static void pendulum(csub_context *ctx)
   CHECK(fabs(x[0]) < 1e-7 * a);
   CHECK_OK(csub_rigid_joint_reaction(s, 0, F, M));
   printf("rigid_motion: pendulum: reaction at release m g/4, at the bottom %.9g N (exact "
-         "5mg/2 = %.9g N), x = %.3g m\n", F[2], 2.5 * m * g, x[0]);
+         "5mg/2 = %.9g N), x = %.3g m\n",
+         F[2], 2.5 * m * g, x[0]);
   CHECK_CLOSE(F[2], 2.5 * m * g, 1e-6, 0);
   csub_rigid_free(&s);
 }

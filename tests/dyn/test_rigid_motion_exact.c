@@ -163,9 +163,9 @@ static int make_kind(int k, csub_fe_model *fe, csub_reduced *red_all, csub_reduc
 {
   const double o[3] = {0, 0, 0};
   void *self = NULL;
-  int rc = k == 0 ? csub_dyn_sub_full_create(ctx, fe, o, 3, AXES, &self)
-                  : csub_dyn_sub_reduced_create(ctx, k == 1 ? red_all : red_nat, fe, o, 3, AXES,
-                                                &self);
+  int rc =
+      k == 0 ? csub_dyn_sub_full_create(ctx, fe, o, 3, AXES, &self)
+             : csub_dyn_sub_reduced_create(ctx, k == 1 ? red_all : red_nat, fe, o, 3, AXES, &self);
   if (rc) return rc;
   return stepper_init(s, k == 0 ? &csub_dyn_sub_full : &csub_dyn_sub_reduced, self);
 }
@@ -276,7 +276,8 @@ static void free_body(void)
       for (int i = 0; i < 3; i++) dw = fmax(dw, fabs(ww[i] - w[i]));
     }
     printf("test_rigid_motion_exact: free flexible body, spin 6 rad/s about its axis + "
-           "sideways translation, 0-2 s: max |q| = %.3g, |dOmega| = %.3g rad/s\n", qmax, dw);
+           "sideways translation, 0-2 s: max |q| = %.3g, |dOmega| = %.3g rad/s\n",
+           qmax, dw);
     CHECK(qmax < 1e-10);
     CHECK(dw < 1e-9);
     free(q);

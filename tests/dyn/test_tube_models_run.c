@@ -50,8 +50,8 @@ int main(void)
     csub_model_free(&m);
   }
   printf("test_tube_models_run: peak tip displacement full %.6g m, model 1 %.6g m (%+.2f %%), "
-         "model 2 %.6g m (%+.2f %%)\n", tip[0], tip[1], 100 * (tip[1] / tip[0] - 1), tip[2],
-         100 * (tip[2] / tip[0] - 1));
+         "model 2 %.6g m (%+.2f %%)\n",
+         tip[0], tip[1], 100 * (tip[1] / tip[0] - 1), tip[2], 100 * (tip[2] / tip[0] - 1));
   CHECK(tip[0] > 0 && tip[1] > 0 && tip[2] > 0);
   CHECK(tip[1] <= tip[0] * 1.002); /* model 1: never softer than the full model */
   CHECK_CLOSE(tip[2], tip[0], 0.02, 0);

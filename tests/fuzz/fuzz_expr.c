@@ -12,8 +12,14 @@
 static int lookup(void *user, const char *name, size_t len, double *value)
 {
   (void)user;
-  if (len == 1 && name[0] == 'a') { *value = 2; return EXPR_FOUND; }
-  if (len == 1 && name[0] == 'b') { *value = -0.5; return EXPR_FOUND; }
+  if (len == 1 && name[0] == 'a') {
+    *value = 2;
+    return EXPR_FOUND;
+  }
+  if (len == 1 && name[0] == 'b') {
+    *value = -0.5;
+    return EXPR_FOUND;
+  }
   if (len == 1 && name[0] == 's') return EXPR_NOT_NUMBER;
   if (len == 4 && memcmp(name, "late", 4) == 0) return EXPR_DEFINED_LATER;
   return EXPR_UNDEFINED;

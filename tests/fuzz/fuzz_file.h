@@ -16,8 +16,8 @@ static const char *fuzz_write_input(const uint8_t *data, size_t size, const char
   static char path[512];
   if (path[0] == '\0') {
     const char *dir = getenv("TMPDIR");
-    snprintf(path, sizeof path, "%s/csub-fuzz-%ld%s", dir && dir[0] ? dir : "/tmp",
-             (long)getpid(), suffix);
+    snprintf(path, sizeof path, "%s/csub-fuzz-%ld%s", dir && dir[0] ? dir : "/tmp", (long)getpid(),
+             suffix);
   }
   FILE *f = fopen(path, "wb");
   if (f == NULL) return NULL;

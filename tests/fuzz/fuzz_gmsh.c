@@ -28,8 +28,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (int i = 0; i < csub_mesh_n_node_sets(mesh); i++) {
       csub_index n;
       const csub_index *idx;
-      if (csub_mesh_node_set(mesh, csub_mesh_node_set_name(mesh, i), &n, &idx) != CSUB_OK)
-        abort();
+      if (csub_mesh_node_set(mesh, csub_mesh_node_set_name(mesh, i), &n, &idx) != CSUB_OK) abort();
       for (csub_index k = 0; k < n; k++)
         if (idx[k] < 0 || idx[k] >= csub_mesh_n_nodes(mesh)) abort();
     }

@@ -38,7 +38,8 @@ static void bad(const char *s, size_t want_pos, const char *word)
   int rc = expr_eval(s, strlen(s), lookup, NULL, &v, &pos, err, sizeof err);
   CHECK(rc != 0);
   if (pos != want_pos || strstr(err, word) == NULL)
-    fprintf(stderr, "'%s': got position %zu '%s', expected %zu '%s'\n", s, pos, err, want_pos, word);
+    fprintf(stderr, "'%s': got position %zu '%s', expected %zu '%s'\n", s, pos, err, want_pos,
+            word);
   CHECK(pos == want_pos);
   CHECK(strstr(err, word) != NULL);
 }
@@ -84,7 +85,7 @@ int main(void)
   CHECK_CLOSE(eval("sin(pi/6)"), 0.5, 1e-15, 0);
   CHECK_CLOSE(eval("cos(pi/3)"), 0.5, 1e-15, 0);
   CHECK_CLOSE(eval("tan(pi/4)"), 1, 1e-15, 0);
-  CHECK_CLOSE(eval("1.72*sqrt(0.05*0.5e-3)"), 0.0086, 1e-12, 0); /* DESIGN.md: 8.6 mm */
+  CHECK_CLOSE(eval("1.72*sqrt(0.05*0.5e-3)"), 0.0086, 1e-12, 0);        /* DESIGN.md: 8.6 mm */
   CHECK_CLOSE(eval("(2*sqrt(2)/9)*pi/sqrt(1-0.3^2)"), 1.0349, 1e-4, 0); /* benchmarks.md */
   /* errors at the right offset */
   bad("2*(3+4", 6, "expected ')'");

@@ -68,8 +68,10 @@ static void test_tube(csub_context *ctx)
   CHECK(strcmp(s->bcs[0].set, "symmetry") == 0);
   /* rigid end cross-sections on the hub and tip nodes */
   CHECK(s->n_interfaces == 2);
-  CHECK(strcmp(s->interfaces[0].set, "root") == 0 && strcmp(m->nodes[s->interfaces[0].node_index].name, "hub") == 0);
-  CHECK(strcmp(s->interfaces[1].set, "tip") == 0 && strcmp(m->nodes[s->interfaces[1].node_index].name, "tip") == 0);
+  CHECK(strcmp(s->interfaces[0].set, "root") == 0 &&
+        strcmp(m->nodes[s->interfaces[0].node_index].name, "hub") == 0);
+  CHECK(strcmp(s->interfaces[1].set, "tip") == 0 &&
+        strcmp(m->nodes[s->interfaces[1].node_index].name, "tip") == 0);
   CHECK_CLOSE(m->nodes[1].position[0], 2.0, 0, 0);
   CHECK(s->reduction.kind == CSUB_REDUCTION_FULL && s->reduction.load_case_index == 0);
   CHECK_CLOSE(s->reduction.d_factor, 1.5, 0, 0);
@@ -78,7 +80,8 @@ static void test_tube(csub_context *ctx)
   CHECK_CLOSE(m->motions[0].scale, 1.0, 0, 0);
   CHECK_CLOSE(m->motions[0].axis[2], 1.0, 0, 0);
   CHECK(m->n_joints == 1 && m->joints[0].kind == CSUB_JOINT_PRESCRIBED_ROTATION);
-  CHECK(m->joints[0].motion_index == 0 && m->joints[0].node_index == 0 && m->joints[0].other_index == -1);
+  CHECK(m->joints[0].motion_index == 0 && m->joints[0].node_index == 0 &&
+        m->joints[0].other_index == -1);
   CHECK(m->n_point_masses == 1 && strcmp(m->nodes[m->point_masses[0].node_index].name, "tip") == 0);
   CHECK_CLOSE(m->point_masses[0].mass, 55.0, 0, 0);
   CHECK(m->n_load_cases == 1 && strcmp(m->load_cases[0].name, "path") == 0);
@@ -96,7 +99,8 @@ static void test_tube(csub_context *ctx)
   CHECK(m->outputs.n_quantities == 3);
   const csub_model_output *q = &m->outputs.quantities[0];
   CHECK(q->kind == CSUB_OUTPUT_RELATIVE_DISPLACEMENT && q->component == 1);
-  CHECK(strcmp(m->nodes[q->node_index].name, "tip") == 0 && strcmp(m->nodes[q->frame_index].name, "hub") == 0);
+  CHECK(strcmp(m->nodes[q->node_index].name, "tip") == 0 &&
+        strcmp(m->nodes[q->frame_index].name, "hub") == 0);
   CHECK(m->outputs.quantities[1].joint_index == 0);
   CHECK(!m->has_gravity && m->damping_alpha == 0 && m->damping_beta == 0);
   /* parameter access */

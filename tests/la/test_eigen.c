@@ -20,10 +20,7 @@ static double urand(unsigned *s)
   return (double)(*s >> 8) / 16777216.0;
 }
 
-static csub_sparse *from_dense(int n, const double *a)
-{
-  return la_test_from_dense(n, a, NULL, 1);
-}
+static csub_sparse *from_dense(int n, const double *a) { return la_test_from_dense(n, a, NULL, 1); }
 
 /* Second-difference matrix S = tridiag(−1, 2, −1) of order n, dense column-major. */
 static double *second_difference(int n)
@@ -104,7 +101,8 @@ static void test_generalized_and_mask(void)
   for (int i = 0; i < n; ++i) mask[i] = (i != 0 && i != n - 1);
   double lam[5], X[62 * 5];
   CHECK_OK(csub_eigen_shift_invert(NULL, K, NULL, -0.01, nev, mask, lam, X, NULL));
-  for (int k = 0; k < nev; ++k) CHECK_CLOSE(lam[k], 2 - 2 * cos((k + 1) * PI / (n - 1)), 1e-10, 1e-13);
+  for (int k = 0; k < nev; ++k)
+    CHECK_CLOSE(lam[k], 2 - 2 * cos((k + 1) * PI / (n - 1)), 1e-10, 1e-13);
   for (int k = 0; k < nev; ++k) CHECK(X[0 + n * k] == 0.0 && X[n - 1 + n * k] == 0.0);
   /* without mask K is singular at σ = 0: reported */
   csub_context *ctx = NULL;

@@ -20,10 +20,8 @@ static double urand(unsigned *s)
   return (double)(*s >> 8) / 16777216.0 - 0.5;
 }
 
-
 /* Random sparse symmetric matrix with diagonal of random sign: indefinite. */
-static void random_symmetric(int n, double density, unsigned seed, double *a,
-                             char *pat)
+static void random_symmetric(int n, double density, unsigned seed, double *a, char *pat)
 {
   memset(a, 0, sizeof(double) * n * n);
   memset(pat, 0, (size_t)n * n);
@@ -89,8 +87,8 @@ static void check_backend(csub_factor_backend b, csub_factor_kind kind, int n, c
     err = fmax(err, fabs(x[i] - xr[i]));
     mx = fmax(mx, fabs(xr[i]));
   }
-  printf("test_factor: %-5s %-28s solve err %.2e of %.2e\n", csub_factor_backend_name(b), what,
-         err, mx);
+  printf("test_factor: %-5s %-28s solve err %.2e of %.2e\n", csub_factor_backend_name(b), what, err,
+         mx);
   CHECK(err <= 1e-9 * mx);
   int s = 0, sr = 0;
   double lad = 0, ladr = 0;
@@ -116,7 +114,10 @@ static void check_backend(csub_factor_backend b, csub_factor_kind kind, int n, c
   csub_factor_stats st;
   csub_factor_get_stats(f, &st);
   CHECK(st.n_analyze == 1 && st.n_factor == 1 && st.n_solve == 1);
-  free(x); free(xr); free(ad); free(ipiv);
+  free(x);
+  free(xr);
+  free(ad);
+  free(ipiv);
   csub_factor_free(&f);
   CHECK(f == NULL);
   csub_sparse_free(&A);
@@ -196,8 +197,9 @@ static void test_saddle_point(void)
   CHECK_OK(csub_factor_inertia(f, &neg, &zero, &pos));
   CHECK_OK(csub_sparse_inertia_dense(NULL, A, &nr, &zr, &pr));
   printf("test_factor: shifted saddle point: inertia (%lld, %lld, %lld), dense (%lld, %lld, "
-         "%lld)\n", (long long)neg, (long long)zero, (long long)pos, (long long)nr,
-         (long long)zr, (long long)pr);
+         "%lld)\n",
+         (long long)neg, (long long)zero, (long long)pos, (long long)nr, (long long)zr,
+         (long long)pr);
   CHECK(neg == nr && zero == zr && pos == pr);
   CHECK(neg > m);
   csub_factor_stats st;
@@ -220,8 +222,10 @@ static void test_singular(int parts)
   for (int p = 0; p < parts; ++p)
     for (int e = 0; e + 1 < len; ++e) {
       int i = p * len + e, j = i + 1;
-      a[i + n * i] += 1; a[j + n * j] += 1;
-      a[i + n * j] -= 1; a[j + n * i] -= 1;
+      a[i + n * i] += 1;
+      a[j + n * j] += 1;
+      a[i + n * j] -= 1;
+      a[j + n * i] -= 1;
       pat[i + n * i] = pat[j + n * j] = pat[i + n * j] = pat[j + n * i] = 1;
     }
   csub_sparse *A = la_test_from_dense(n, a, pat, 0);

@@ -153,7 +153,8 @@ static void test_refactor_and_singular(void)
     memcpy(m, a2, sizeof m);
     for (int i = 0; i < 3; ++i) m[i + 3 * c] = b[i];
     x[c] = (m[0] * (m[4] * m[8] - m[7] * m[5]) - m[3] * (m[1] * m[8] - m[7] * m[2]) +
-            m[6] * (m[1] * m[5] - m[4] * m[2])) / det;
+            m[6] * (m[1] * m[5] - m[4] * m[2])) /
+           det;
   }
   CHECK_OK(csub_klu_solve(k, b, 1));
   for (int i = 0; i < 3; ++i) CHECK_CLOSE(b[i], x[i], 1e-13, 1e-14);

@@ -226,7 +226,7 @@ static void test_no_split(void)
   strip s;
   strip_build(&s, 30, 6, 1u);
   csub_sparse *A = to_sparse(s.n, s.a, s.pat);
-  csub_klu_dd *dd = (csub_klu_dd *)A; /* must be overwritten */
+  csub_klu_dd *dd = (csub_klu_dd *)A;                    /* must be overwritten */
   CHECK_OK(csub_klu_dd_create(NULL, A, 2, 100000, &dd)); /* below min_size */
   CHECK(dd == NULL);
   csub_sparse_free(&A);

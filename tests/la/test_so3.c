@@ -72,8 +72,8 @@ static double det3(const double *R)
 static void test_exp_log(void)
 {
   unsigned s = 12345u;
-  const double mags[] = {0.0, 1e-12, 1e-9, 1e-4, 0.05, 0.1, 0.3, 1.0, 2.0, 3.0,
-                         PI - 1e-3, PI - 1e-6, PI - 1e-9};
+  const double mags[] = {0.0, 1e-12, 1e-9, 1e-4,      0.05,      0.1,      0.3,
+                         1.0, 2.0,   3.0,  PI - 1e-3, PI - 1e-6, PI - 1e-9};
   for (size_t m = 0; m < sizeof mags / sizeof mags[0]; ++m)
     for (int r = 0; r < 20; ++r) {
       double th[3], R[9], back[3], RtR[9], Rt[9];
@@ -121,8 +121,8 @@ static void test_exp_log(void)
 static void test_tangent(void)
 {
   unsigned s = 777u;
-  const double mags[] = {0.0, 1e-9, 1e-4, 0.05, 0.0999999, 0.1000001, 0.3, 0.4999, 0.5001,
-                         1.0, 2.0, 3.0, PI, 4.0, 6.0};
+  const double mags[] = {0.0,    1e-9, 1e-4, 0.05, 0.0999999, 0.1000001, 0.3, 0.4999,
+                         0.5001, 1.0,  2.0,  3.0,  PI,        4.0,       6.0};
   for (size_t m = 0; m < sizeof mags / sizeof mags[0]; ++m)
     for (int r = 0; r < 10; ++r) {
       double th[3], T[9], Ti[9], P[9];

@@ -187,7 +187,8 @@ static void test_fe_like(void)
   maxerr = 0;
   for (csub_index i = 0; i < Sub->nrows; ++i)
     for (csub_index j = 0; j < Sub->ncols; ++j)
-      maxerr = fmax(maxerr, fabs(csub_sparse_get(Sub, i, j) - csub_sparse_get(A, 2 * i + 1, 2 * j + 1)));
+      maxerr =
+          fmax(maxerr, fabs(csub_sparse_get(Sub, i, j) - csub_sparse_get(A, 2 * i + 1, 2 * j + 1)));
   CHECK(maxerr == 0.0);
 
   /* create_csc validation */

@@ -47,7 +47,8 @@ static void test_quads(void)
   expect_bad((csub_index[]){1, 2, 5, 2}, "repeated node 2");
   expect_bad((csub_index[]){1, 2, 5, 1}, "repeated node 1");
   expect_bad((csub_index[]){1, 2, 4, 5}, "inverted or re-entrant corner"); /* bow tie */
-  expect_bad((csub_index[]){1, 4, 5, 2}, "normal flipped");  /* clockwise next to a counter-clockwise */
+  expect_bad((csub_index[]){1, 4, 5, 2},
+             "normal flipped"); /* clockwise next to a counter-clockwise */
   CHECK(check_pair((csub_index[]){1, 4, 5, 2}, 6, NULL, &rep) == CSUB_EINPUT && rep.n_flipped == 1);
   /* Unused node 6. */
   CHECK(check_pair((csub_index[]){1, 2, 5, 4}, 7, NULL, &rep) == CSUB_EINPUT);
@@ -112,8 +113,7 @@ static void test_lines_and_create(void)
   CHECK_OK(csub_mesh_add_node_set(ctx, m, "ends", 4, (csub_index[]){0, 2, 0, 2}));
   csub_index n;
   const csub_index *idx;
-  CHECK(csub_mesh_node_set(m, "ends", &n, &idx) == CSUB_OK && n == 2 && idx[0] == 0 &&
-        idx[1] == 2);
+  CHECK(csub_mesh_node_set(m, "ends", &n, &idx) == CSUB_OK && n == 2 && idx[0] == 0 && idx[1] == 2);
   CHECK(csub_mesh_add_node_set(ctx, m, "ends", 1, (csub_index[]){1}) == CSUB_EINVAL);
   CHECK(csub_mesh_add_node_set(ctx, m, "far", 1, (csub_index[]){3}) == CSUB_EINPUT);
   CHECK(csub_mesh_add_element_set(ctx, m, "e", 1, (csub_index[]){1}) == CSUB_EINPUT);

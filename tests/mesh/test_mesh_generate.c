@@ -74,8 +74,13 @@ static void check_passes(const csub_mesh *m)
 static void test_half_tube(void)
 {
   const csub_real R = 0.05, L = 2.0;
-  csub_mesh *m = make((csub_mesh_spec){.kind = CSUB_MESH_TUBE, .radius = R, .length = L,
-                                       .grading = 1, .n_circ = 20, .n_axial = 40, .half = 1});
+  csub_mesh *m = make((csub_mesh_spec){.kind = CSUB_MESH_TUBE,
+                                       .radius = R,
+                                       .length = L,
+                                       .grading = 1,
+                                       .n_circ = 20,
+                                       .n_axial = 40,
+                                       .half = 1});
   if (!m) return;
   CHECK(csub_mesh_n_nodes(m) == 861);
   CHECK(csub_mesh_n_elements(m) == 800);
@@ -119,8 +124,8 @@ static void test_half_tube(void)
 static csub_real full_tube_area_error(int n_circ)
 {
   const csub_real R = 0.05, L = 2.0;
-  csub_mesh *m = make((csub_mesh_spec){.kind = CSUB_MESH_TUBE, .radius = R, .length = L,
-                                       .n_circ = n_circ, .n_axial = 10});
+  csub_mesh *m = make((csub_mesh_spec){
+      .kind = CSUB_MESH_TUBE, .radius = R, .length = L, .n_circ = n_circ, .n_axial = 10});
   if (!m) return NAN;
   csub_real a = csub_mesh_total_area(m);
   CHECK_CLOSE(a, n_circ * 2 * R * sin(M_PI / n_circ) * L, 1e-13, 0);
@@ -131,8 +136,8 @@ static csub_real full_tube_area_error(int n_circ)
 static void test_full_tube(void)
 {
   const csub_real R = 0.05;
-  csub_mesh *m = make((csub_mesh_spec){.kind = CSUB_MESH_TUBE, .radius = R, .length = 2,
-                                       .n_circ = 48, .n_axial = 10});
+  csub_mesh *m = make((csub_mesh_spec){
+      .kind = CSUB_MESH_TUBE, .radius = R, .length = 2, .n_circ = 48, .n_axial = 10});
   if (!m) return;
   CHECK(csub_mesh_n_nodes(m) == 48 * 11);
   CHECK(csub_mesh_n_elements(m) == 480);
@@ -166,8 +171,13 @@ static void test_grading(void)
   const csub_real L = 2;
   for (int pass = 0; pass < 2; pass++) {
     const csub_real g = pass ? 4.0 : 1.0;
-    csub_mesh *m = make((csub_mesh_spec){.kind = CSUB_MESH_TUBE, .radius = 0.05, .length = L,
-                                         .grading = g, .n_circ = 6, .n_axial = na, .half = 1});
+    csub_mesh *m = make((csub_mesh_spec){.kind = CSUB_MESH_TUBE,
+                                         .radius = 0.05,
+                                         .length = L,
+                                         .grading = g,
+                                         .n_circ = 6,
+                                         .n_axial = na,
+                                         .half = 1});
     if (!m) return;
     const csub_index ring = 7;
     csub_real h_first = node(m, ring)[0] - node(m, 0)[0];
@@ -191,8 +201,8 @@ static void test_grading(void)
 
 static void test_plate_and_strip(void)
 {
-  csub_mesh *m = make((csub_mesh_spec){.kind = CSUB_MESH_PLATE, .length = 2, .width = 1,
-                                       .n1 = 4, .n2 = 3});
+  csub_mesh *m =
+      make((csub_mesh_spec){.kind = CSUB_MESH_PLATE, .length = 2, .width = 1, .n1 = 4, .n2 = 3});
   if (!m) return;
   CHECK(csub_mesh_n_nodes(m) == 20 && csub_mesh_n_elements(m) == 12);
   CHECK(set_size(m, "x0") == 4 && set_size(m, "x1") == 4);
@@ -226,8 +236,8 @@ static void test_plate_and_strip(void)
 static void test_panel(void)
 {
   const csub_real R = 25, L = 50, th = 80 * M_PI / 180;
-  csub_mesh *m = make((csub_mesh_spec){.kind = CSUB_MESH_PANEL, .radius = R, .length = L,
-                                       .angle = th, .n_circ = 8, .n_axial = 6});
+  csub_mesh *m = make((csub_mesh_spec){
+      .kind = CSUB_MESH_PANEL, .radius = R, .length = L, .angle = th, .n_circ = 8, .n_axial = 6});
   if (!m) return;
   CHECK(csub_mesh_n_nodes(m) == 9 * 7 && csub_mesh_n_elements(m) == 48);
   csub_real worst = 0, pmax = 0;
@@ -258,8 +268,13 @@ static void test_panel(void)
   csub_mesh_free(&m);
 
   /* Quarter model: x in [0, L/2], p in [0, th/2]; the symmetry lines are edges. */
-  m = make((csub_mesh_spec){.kind = CSUB_MESH_PANEL, .radius = R, .length = L, .angle = th,
-                            .n_circ = 5, .n_axial = 3, .quarter = 1});
+  m = make((csub_mesh_spec){.kind = CSUB_MESH_PANEL,
+                            .radius = R,
+                            .length = L,
+                            .angle = th,
+                            .n_circ = 5,
+                            .n_axial = 3,
+                            .quarter = 1});
   if (!m) return;
   CHECK(csub_mesh_n_nodes(m) == 24 && csub_mesh_n_elements(m) == 15);
   CHECK(set_size(m, "x1") == -1 && set_size(m, "edge0") == -1);
@@ -277,8 +292,8 @@ static void test_panel(void)
 static csub_real hemisphere_area_error(int n)
 {
   const csub_real R = 10, hole = 18 * M_PI / 180;
-  csub_mesh *m = make((csub_mesh_spec){.kind = CSUB_MESH_HEMISPHERE, .radius = R,
-                                       .hole_angle = hole, .n1 = n, .n2 = n});
+  csub_mesh *m = make((csub_mesh_spec){
+      .kind = CSUB_MESH_HEMISPHERE, .radius = R, .hole_angle = hole, .n1 = n, .n2 = n});
   if (!m) return NAN;
   csub_real exact = 0.5 * M_PI * R * R * cos(hole); /* quarter of the zone 2 pi R^2 cos(hole) */
   csub_real e = exact - csub_mesh_total_area(m);
@@ -289,8 +304,8 @@ static csub_real hemisphere_area_error(int n)
 static void test_hemisphere(void)
 {
   const csub_real R = 10, hole = 18 * M_PI / 180;
-  csub_mesh *m = make((csub_mesh_spec){.kind = CSUB_MESH_HEMISPHERE, .radius = R,
-                                       .hole_angle = hole, .n1 = 8, .n2 = 8});
+  csub_mesh *m = make((csub_mesh_spec){
+      .kind = CSUB_MESH_HEMISPHERE, .radius = R, .hole_angle = hole, .n1 = 8, .n2 = 8});
   if (!m) return;
   CHECK(csub_mesh_n_nodes(m) == 81 && csub_mesh_n_elements(m) == 64);
   csub_real worst = 0;
@@ -348,8 +363,8 @@ static void expect_refused(csub_mesh_spec spec, const char *word)
 
 static void test_validation(void)
 {
-  const csub_mesh_spec tube = {.kind = CSUB_MESH_TUBE, .radius = 0.05, .length = 2,
-                               .n_circ = 20, .n_axial = 40, .half = 1};
+  const csub_mesh_spec tube = {
+      .kind = CSUB_MESH_TUBE, .radius = 0.05, .length = 2, .n_circ = 20, .n_axial = 40, .half = 1};
   csub_mesh_spec s = tube;
   s.radius = 0;
   expect_refused(s, "radius = 0");
@@ -368,18 +383,34 @@ static void test_validation(void)
   s = tube;
   s.radius = NAN;
   expect_refused(s, "radius");
-  expect_refused((csub_mesh_spec){.kind = CSUB_MESH_PLATE, .length = 1, .width = 1, .n1 = 0,
-                                  .n2 = 2}, "n1 = 0");
-  expect_refused((csub_mesh_spec){.kind = CSUB_MESH_PLATE, .length = 1, .width = 0, .n1 = 2,
-                                  .n2 = 2}, "width");
-  expect_refused((csub_mesh_spec){.kind = CSUB_MESH_PANEL, .radius = 25, .length = 50,
-                                  .angle = 7, .n_circ = 4, .n_axial = 4}, "angle");
-  expect_refused((csub_mesh_spec){.kind = CSUB_MESH_PANEL, .radius = 25, .length = 50,
-                                  .angle = 0, .n_circ = 4, .n_axial = 4}, "angle = 0");
-  expect_refused((csub_mesh_spec){.kind = CSUB_MESH_HEMISPHERE, .radius = 10,
-                                  .hole_angle = 2.0, .n1 = 4, .n2 = 4}, "hole_angle");
-  expect_refused((csub_mesh_spec){.kind = CSUB_MESH_HEMISPHERE, .radius = 10,
-                                  .hole_angle = 0, .n1 = 4, .n2 = 4}, "hole_angle = 0");
+  expect_refused(
+      (csub_mesh_spec){.kind = CSUB_MESH_PLATE, .length = 1, .width = 1, .n1 = 0, .n2 = 2},
+      "n1 = 0");
+  expect_refused(
+      (csub_mesh_spec){.kind = CSUB_MESH_PLATE, .length = 1, .width = 0, .n1 = 2, .n2 = 2},
+      "width");
+  expect_refused((csub_mesh_spec){.kind = CSUB_MESH_PANEL,
+                                  .radius = 25,
+                                  .length = 50,
+                                  .angle = 7,
+                                  .n_circ = 4,
+                                  .n_axial = 4},
+                 "angle");
+  expect_refused((csub_mesh_spec){.kind = CSUB_MESH_PANEL,
+                                  .radius = 25,
+                                  .length = 50,
+                                  .angle = 0,
+                                  .n_circ = 4,
+                                  .n_axial = 4},
+                 "angle = 0");
+  expect_refused(
+      (csub_mesh_spec){
+          .kind = CSUB_MESH_HEMISPHERE, .radius = 10, .hole_angle = 2.0, .n1 = 4, .n2 = 4},
+      "hole_angle");
+  expect_refused(
+      (csub_mesh_spec){
+          .kind = CSUB_MESH_HEMISPHERE, .radius = 10, .hole_angle = 0, .n1 = 4, .n2 = 4},
+      "hole_angle = 0");
   expect_refused((csub_mesh_spec){.kind = CSUB_MESH_LINE, .length = 1}, "n_axial = 0");
   expect_refused((csub_mesh_spec){.kind = (csub_mesh_kind)99}, "unknown kind");
   expect_refused((csub_mesh_spec){.kind = CSUB_MESH_GMSH}, "path");

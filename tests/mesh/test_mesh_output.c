@@ -91,9 +91,14 @@ static int count_files(void)
 static void test_vtu(void)
 {
   csub_mesh *m = NULL;
-  CHECK_OK(csub_mesh_generate(ctx, &(csub_mesh_spec){.kind = CSUB_MESH_TUBE, .radius = 0.05,
-                                                     .length = 2, .n_circ = 4, .n_axial = 2,
-                                                     .half = 1}, &m));
+  CHECK_OK(csub_mesh_generate(ctx,
+                              &(csub_mesh_spec){.kind = CSUB_MESH_TUBE,
+                                                .radius = 0.05,
+                                                .length = 2,
+                                                .n_circ = 4,
+                                                .n_axial = 2,
+                                                .half = 1},
+                              &m));
   if (!m) return;
   const csub_index nn = csub_mesh_n_nodes(m), ne = csub_mesh_n_elements(m);
   CHECK(nn == 15 && ne == 8);
@@ -168,8 +173,8 @@ static void test_vtu(void)
   csub_mesh_free(&m);
 
   /* A beam mesh: VTK lines (type 3), no fields. */
-  CHECK_OK(csub_mesh_generate(ctx, &(csub_mesh_spec){.kind = CSUB_MESH_LINE, .length = 1,
-                                                     .n_axial = 3}, &m));
+  CHECK_OK(csub_mesh_generate(
+      ctx, &(csub_mesh_spec){.kind = CSUB_MESH_LINE, .length = 1, .n_axial = 3}, &m));
   snprintf(path, sizeof path, "%s/beam.vtu", dir);
   CHECK_OK(csub_vtu_write(ctx, path, m, NULL, 0, NULL, 0, NULL));
   s = slurp(path);

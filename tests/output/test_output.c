@@ -76,8 +76,9 @@ int main(void)
   CHECK(csub_json_end_array(j) == CSUB_EINVAL);
   CHECK_OK(csub_json_write(ctx, j, "build-test-output/s.json"));
   s = slurp("build-test-output/s.json");
-  const char *want = "{\n  \"model\": \"tu\\\"be\",\n  \"frequencies_hz\": [1.5, 2, null],\n"
-                     "  \"stable\": true,\n  \"limit_points\": [\n    {\n      \"load_N\": -12.5\n    }\n  ]\n}\n";
+  const char *want =
+      "{\n  \"model\": \"tu\\\"be\",\n  \"frequencies_hz\": [1.5, 2, null],\n"
+      "  \"stable\": true,\n  \"limit_points\": [\n    {\n      \"load_N\": -12.5\n    }\n  ]\n}\n";
   CHECK(s && strcmp(s, want) == 0);
   if (s && strcmp(s, want) != 0) fprintf(stderr, "got:\n%s", s);
   csub_json_free(&j);

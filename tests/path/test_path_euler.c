@@ -24,8 +24,8 @@
  * secondary path is flat, λ = λ_cr, neutral equilibrium (K singular along it). It
  * agrees with the elastica while (2K/π)² − 1 ≈ α²/8 stays small: 1 % at α ≈ 16°. */
 enum { NEL = 20 };
-static const double L = 1.0, E = 2.1e11, NU = 0.3, RHO = 7850, A = 1e-3, IZ = 1e-9,
-                    IY = 4e-9, J = 2e-9;
+static const double L = 1.0, E = 2.1e11, NU = 0.3, RHO = 7850, A = 1e-3, IZ = 1e-9, IY = 4e-9,
+                    J = 2e-9;
 
 typedef struct fe_user {
   csub_fe_model *m;
@@ -95,8 +95,14 @@ int main(void)
   csub_context *ctx = NULL;
   CHECK_OK(csub_context_create(&ctx));
   if (getenv("CSUB_TEST_VERBOSE")) csub_context_set_verbosity(ctx, 2);
-  csub_fe_section s = {.young = E, .poisson = NU, .density = RHO, .area = A, .iy = IY,
-                       .iz = IZ, .torsion_j = J, .orientation = {0, 1, 0}};
+  csub_fe_section s = {.young = E,
+                       .poisson = NU,
+                       .density = RHO,
+                       .area = A,
+                       .iy = IY,
+                       .iz = IZ,
+                       .torsion_j = J,
+                       .orientation = {0, 1, 0}};
   csub_fe_model *m = NULL;
   CHECK_OK(fixture_straight_beam(ctx, NEL, L, &s, &m));
   const csub_index root = 0;
@@ -117,18 +123,30 @@ int main(void)
   unsigned char *mask = calloc((size_t)n, 1);
   CHECK_OK(csub_fe_load_vector(m, p));
   for (csub_index e = 0; e < NEL; e++) mask[csub_fe_stress_index(m, e, 0)] = 1;
-  fe_user fu = {.m = m, .tip_rz = csub_fe_dof_index(m, NEL, 5),
-                .tip_uy = csub_fe_dof_index(m, NEL, 1)};
+  fe_user fu = {
+      .m = m, .tip_rz = csub_fe_dof_index(m, NEL, 5), .tip_uy = csub_fe_dof_index(m, NEL, 1)};
   const char *names[2] = {"tip_rz_rad", "tip_uy_m"};
-  csub_path_problem pb = {.n = n, .force = fe_force, .tangent = fe_tangent, .pattern = pat,
-                          .load = p, .n_stress = cnt.stress, .stress_mask = mask,
-                          .n_outputs = 2, .output_names = names, .outputs = fe_outputs,
+  csub_path_problem pb = {.n = n,
+                          .force = fe_force,
+                          .tangent = fe_tangent,
+                          .pattern = pat,
+                          .load = p,
+                          .n_stress = cnt.stress,
+                          .stress_mask = mask,
+                          .n_outputs = 2,
+                          .output_names = names,
+                          .outputs = fe_outputs,
                           .user = &fu};
   const double pcr = M_PI * M_PI * E * IZ / (4 * L * L);
   track tr = {.pcr = pcr};
-  csub_path_options o = {.step0 = 40.0, .dlambda_max = 60.0, .ds_max = 0.05,
-                         .ds_switch = 0.01, .max_points = 400, .lambda_max = 1.6 * pcr,
-                         .point_cb = on_point, .point_user = &tr};
+  csub_path_options o = {.step0 = 40.0,
+                         .dlambda_max = 60.0,
+                         .ds_max = 0.05,
+                         .ds_switch = 0.01,
+                         .max_points = 400,
+                         .lambda_max = 1.6 * pcr,
+                         .point_cb = on_point,
+                         .point_user = &tr};
   csub_path *P = NULL;
   CHECK_OK(csub_path_create(ctx, &pb, &o, &P));
 
@@ -173,12 +191,11 @@ int main(void)
   CHECK_OK(csub_path_run(P, &r));
   CHECK(r.stop == CSUB_PATH_DEFLECTION);
   CHECK(tr.n_secondary > 5 && tr.max_alpha >= 0.6);
-  CHECK(tr.err_flat < 1e-6);            /* moderate rotations: neutral branch */
-  CHECK(tr.err_elastica_15 < 1e-2);     /* elastica within 1 % up to 15° */
+  CHECK(tr.err_flat < 1e-6);        /* moderate rotations: neutral branch */
+  CHECK(tr.err_elastica_15 < 1e-2); /* elastica within 1 % up to 15° */
   printf("test_path_euler: secondary points = %d, max |lambda/lambda_bif - 1| = %.2e, "
          "elastica deviation <= 15 deg: %.2e, at 30 deg: %.3e (alpha^2/8 = %.3e)\n",
-         tr.n_secondary, tr.err_flat, tr.err_elastica_15, tr.dev_30,
-         pow(M_PI / 6, 2) / 8);
+         tr.n_secondary, tr.err_flat, tr.err_elastica_15, tr.dev_30, pow(M_PI / 6, 2) / 8);
   csub_path_free(&P);
   csub_sparse_free(&pat);
   free(p);

@@ -74,8 +74,14 @@ typedef struct strut {
 
 static void strut_create(csub_context *ctx, double iy, double iz, strut *s)
 {
-  csub_fe_section sec = {.young = E, .poisson = NU, .density = RHO, .area = A, .iy = iy,
-                         .iz = iz, .torsion_j = J, .orientation = {0, 1, 0}};
+  csub_fe_section sec = {.young = E,
+                         .poisson = NU,
+                         .density = RHO,
+                         .area = A,
+                         .iy = iy,
+                         .iz = iz,
+                         .torsion_j = J,
+                         .orientation = {0, 1, 0}};
   CHECK_OK(fixture_straight_beam(ctx, NEL, L, &sec, &s->m));
   const csub_index root = 0;
   CHECK_OK(csub_fe_clamp(s->m, &root, 1, CSUB_FE_ALL));
@@ -111,15 +117,26 @@ static void strut_free(strut *s)
 static void trace(csub_context *ctx, strut *s, csub_factor_backend backend, csub_index dense_n,
                   double pcr, track *tr, csub_path_result *r)
 {
-  csub_path_problem pb = {.n = csub_fe_n_unknowns(s->m), .force = fe_force,
-                          .tangent = fe_tangent, .pattern = s->pat, .load = s->p,
-                          .n_stress = s->cnt.stress, .stress_mask = s->mask, .user = &s->fu,
+  csub_path_problem pb = {.n = csub_fe_n_unknowns(s->m),
+                          .force = fe_force,
+                          .tangent = fe_tangent,
+                          .pattern = s->pat,
+                          .load = s->p,
+                          .n_stress = s->cnt.stress,
+                          .stress_mask = s->mask,
+                          .user = &s->fu,
                           .symmetric = 1};
   tr->n = 0;
   tr->bad_count = 0;
-  csub_path_options o = {.step0 = 40.0, .dlambda_max = 60.0, .ds_max = 0.05,
-                         .max_points = 400, .lambda_max = 1.6 * pcr, .inertia_max_n = dense_n,
-                         .factorization = backend, .point_cb = on_point, .point_user = tr};
+  csub_path_options o = {.step0 = 40.0,
+                         .dlambda_max = 60.0,
+                         .ds_max = 0.05,
+                         .max_points = 400,
+                         .lambda_max = 1.6 * pcr,
+                         .inertia_max_n = dense_n,
+                         .factorization = backend,
+                         .point_cb = on_point,
+                         .point_user = tr};
   csub_path *P = NULL;
   CHECK_OK(csub_path_create(ctx, &pb, &o, &P));
   CHECK_OK(csub_path_start(P, s->z0, 0.0));
@@ -164,7 +181,8 @@ int main(void)
   if (r1.n_bifurcation == 1 && r2.n_bifurcation == 1) {
     const double l1 = r1.bifurcation_points[0].lambda, l2 = r2.bifurcation_points[0].lambda;
     printf("test_path_factor: double root: mumps %.12g, klu+dense %.12g, fe_buckle %.12g, "
-           "pi^2EI/4L^2 %.12g\n", l1, l2, buck[0], pcr);
+           "pi^2EI/4L^2 %.12g\n",
+           l1, l2, buck[0], pcr);
     CHECK_CLOSE(l1, buck[0], 1e-7, 0);
     CHECK_CLOSE(l2, buck[0], 1e-7, 0);
     CHECK_CLOSE(l1, pcr, 5e-3, 0); /* 20 elements against Euler */
@@ -190,8 +208,8 @@ int main(void)
     }
   }
   printf("test_path_factor: simple root: %d points, max |dlambda|/P_cr = %.2e, bifurcation "
-         "mumps %.12g klu %.12g\n", t1.n, dl, r1.bifurcation_points[0].lambda,
-         r2.bifurcation_points[0].lambda);
+         "mumps %.12g klu %.12g\n",
+         t1.n, dl, r1.bifurcation_points[0].lambda, r2.bifurcation_points[0].lambda);
   CHECK(same);
   CHECK(dl < 1e-9);
   CHECK_CLOSE(r1.bifurcation_points[0].lambda, r2.bifurcation_points[0].lambda, 1e-9, 0);

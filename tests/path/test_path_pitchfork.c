@@ -49,8 +49,8 @@ static int tangent(void *user, const double *z, csub_sparse *K)
   const model *m = user;
   const double th = z[0], e = z[1] - LB * (1 - cos(th)), s = sin(th), c = cos(th);
   if (!m->mixed) {
-    const double k[4] = {KR + KA * LB * LB * s * s - KA * e * LB * c, -KA * LB * s,
-                         -KA * LB * s, KA};
+    const double k[4] = {KR + KA * LB * LB * s * s - KA * e * LB * c, -KA * LB * s, -KA * LB * s,
+                         KA};
     for (int q = 0; q < 4; q++) K->values[q] = k[q];
   } else {
     const double N = z[2];
@@ -88,15 +88,20 @@ static int on_point(void *user, const csub_path_point *pt)
     const int unstable = lam > Pcr();
     if (pt->n_unstable != unstable || pt->det_sign != ((unstable + tr->n_stress) % 2 ? -1 : 1)) {
       tr->bad++;
-      if (getenv("CSUB_TEST_VERBOSE")) fprintf(stderr, "bad primary lam %g nu %lld det %d\n", lam, (long long)pt->n_unstable, pt->det_sign);
+      if (getenv("CSUB_TEST_VERBOSE"))
+        fprintf(stderr, "bad primary lam %g nu %lld det %d\n", lam, (long long)pt->n_unstable,
+                pt->det_sign);
     }
-    if (unstable) tr->n_primary_unstable++;
-    else tr->n_primary_stable++;
+    if (unstable)
+      tr->n_primary_unstable++;
+    else
+      tr->n_primary_stable++;
     if (isfinite(pt->eig_min))
       tr->err_eig = fmax(tr->err_eig, fabs(pt->eig_min - (KR - lam * LB)) / KR);
   } else {
     tr->n_secondary++;
-    if (th * tr->choice <= 0 || pt->n_unstable != 0 || pt->det_sign != (tr->n_stress ? -1 : 1)) tr->bad++;
+    if (th * tr->choice <= 0 || pt->n_unstable != 0 || pt->det_sign != (tr->n_stress ? -1 : 1))
+      tr->bad++;
     tr->err_secondary = fmax(tr->err_secondary, fabs(lam - KR * th / (LB * sin(th))) / Pcr());
     tr->max_theta = fmax(tr->max_theta, fabs(th));
   }
@@ -110,15 +115,27 @@ static void run(csub_context *ctx, int mixed, int do_switch, int choice)
   csub_sparse *pat = full_pattern(n);
   const double p[3] = {0, 1, 0};
   const unsigned char mask[3] = {0, 0, 1};
-  csub_path_problem pb = {.n = n, .force = force, .tangent = tangent, .pattern = pat,
-                          .load = p, .n_stress = mixed ? 1 : 0,
-                          .stress_mask = mixed ? mask : NULL, .user = &m};
+  csub_path_problem pb = {.n = n,
+                          .force = force,
+                          .tangent = tangent,
+                          .pattern = pat,
+                          .load = p,
+                          .n_stress = mixed ? 1 : 0,
+                          .stress_mask = mixed ? mask : NULL,
+                          .user = &m};
   track tr = {.choice = choice, .n_stress = mixed};
-  csub_path_options o = {.step0 = 7.0, .dlambda_max = 10.0, .ds_max = 0.1,
-                         .max_points = 300, .lambda_max = do_switch ? 1e3 : 2.5 * Pcr(),
-                         .monitor_dof = 0, .max_deflection = 1.5, .eigenvalue = 1,
-                         .switch_branch = do_switch, .branch_choice = choice,
-                         .point_cb = on_point, .point_user = &tr};
+  csub_path_options o = {.step0 = 7.0,
+                         .dlambda_max = 10.0,
+                         .ds_max = 0.1,
+                         .max_points = 300,
+                         .lambda_max = do_switch ? 1e3 : 2.5 * Pcr(),
+                         .monitor_dof = 0,
+                         .max_deflection = 1.5,
+                         .eigenvalue = 1,
+                         .switch_branch = do_switch,
+                         .branch_choice = choice,
+                         .point_cb = on_point,
+                         .point_user = &tr};
   csub_path *P = NULL;
   CHECK_OK(csub_path_create(ctx, &pb, &o, &P));
   const double z0[3] = {0, 0, 0};

@@ -82,8 +82,8 @@ static const double P_LOAD[2] = {0, 1};
 
 static csub_path_problem problem(const csub_sparse *pat)
 {
-  csub_path_problem pb = {.n = 2, .force = force, .tangent = tangent, .pattern = pat,
-                          .load = P_LOAD};
+  csub_path_problem pb = {
+      .n = 2, .force = force, .tangent = tangent, .pattern = pat, .load = P_LOAD};
   return pb;
 }
 
@@ -91,8 +91,12 @@ static csub_path_problem problem(const csub_sparse *pat)
 static void arclength(csub_context *ctx, const csub_sparse *pat)
 {
   track tr = {0};
-  csub_path_options o = {.step0 = 20.0, .max_points = 2000, .monitor_dof = 0,
-                         .max_deflection = 2.1 * H, .point_cb = on_point, .point_user = &tr};
+  csub_path_options o = {.step0 = 20.0,
+                         .max_points = 2000,
+                         .monitor_dof = 0,
+                         .max_deflection = 2.1 * H,
+                         .point_cb = on_point,
+                         .point_user = &tr};
   csub_path_problem pb = problem(pat);
   csub_path *P = NULL;
   CHECK_OK(csub_path_create(ctx, &pb, &o, &P));
@@ -125,9 +129,15 @@ static void arclength(csub_context *ctx, const csub_sparse *pat)
 static void displacement_control_w(csub_context *ctx, const csub_sparse *pat)
 {
   track tr = {0};
-  csub_path_options o = {.control = CSUB_PATH_DISPLACEMENT, .control_dof = 0, .step0 = 0.004,
-                         .ds_max = 0.01, .max_points = 500, .monitor_dof = 0,
-                         .max_deflection = 2.5 * H, .point_cb = on_point, .point_user = &tr};
+  csub_path_options o = {.control = CSUB_PATH_DISPLACEMENT,
+                         .control_dof = 0,
+                         .step0 = 0.004,
+                         .ds_max = 0.01,
+                         .max_points = 500,
+                         .monitor_dof = 0,
+                         .max_deflection = 2.5 * H,
+                         .point_cb = on_point,
+                         .point_user = &tr};
   csub_path_problem pb = problem(pat);
   csub_path *P = NULL;
   CHECK_OK(csub_path_create(ctx, &pb, &o, &P));
@@ -154,8 +164,11 @@ static void failing_controls(csub_context *ctx, const csub_sparse *pat)
   csub_path_problem pb = problem(pat);
   const double z0[2] = {0, 0};
   csub_path *P = NULL;
-  csub_path_options o = {.control = CSUB_PATH_DISPLACEMENT, .control_dof = 1, .step0 = 0.01,
-                         .ds_max = 0.02, .max_points = 500};
+  csub_path_options o = {.control = CSUB_PATH_DISPLACEMENT,
+                         .control_dof = 1,
+                         .step0 = 0.01,
+                         .ds_max = 0.02,
+                         .max_points = 500};
   CHECK_OK(csub_path_create(ctx, &pb, &o, &P));
   CHECK_OK(csub_path_start(P, z0, 0.0));
   csub_path_result r;
@@ -175,8 +188,7 @@ static void failing_controls(csub_context *ctx, const csub_sparse *pat)
   CHECK(r.stop == CSUB_PATH_STEP_FAILED);
   CHECK(r.lambda <= Plim() * (1 + 1e-9));
   CHECK_CLOSE(r.lambda, Plim(), 1e-3, 0);
-  printf("test_path_truss: load control stops at lambda = %.9g (P_lim %.9g)\n", r.lambda,
-         Plim());
+  printf("test_path_truss: load control stops at lambda = %.9g (P_lim %.9g)\n", r.lambda, Plim());
   csub_path_free(&P);
 }
 
@@ -189,8 +201,11 @@ static void checkpoint_resume(csub_context *ctx, const csub_sparse *pat)
   csub_path_problem pb = problem(pat);
   const double z0[2] = {0, 0};
   track t1 = {0}, t2 = {0};
-  csub_path_options o = {.step0 = 20.0, .max_points = 15, .checkpoint_file = file,
-                         .point_cb = on_point, .point_user = &t1};
+  csub_path_options o = {.step0 = 20.0,
+                         .max_points = 15,
+                         .checkpoint_file = file,
+                         .point_cb = on_point,
+                         .point_user = &t1};
   csub_path *P = NULL, *Q = NULL;
   CHECK_OK(csub_path_create(ctx, &pb, &o, &P));
   CHECK_OK(csub_path_start(P, z0, 0.0));

@@ -42,8 +42,10 @@ static int on_point(void *user, const csub_study_path_sample *s)
   w->max_dev_flat = fmax(w->max_dev_flat, fabs(s->load / PCR - 1));
   w->max_dev_elastica = fmax(w->max_dev_elastica, fabs(s->load / PCR - el));
   if (fabs(s->tip[2]) > 1e-6 * fabs(s->tip[1])) w->out_of_plane = 1;
-  if (w->n_after == 0) w->uy_first = s->tip[1];
-  else if (fabs(s->tip[1]) < fabs(w->uy_last)) w->monotone = 0;
+  if (w->n_after == 0)
+    w->uy_first = s->tip[1];
+  else if (fabs(s->tip[1]) < fabs(w->uy_last))
+    w->monotone = 0;
   w->uy_last = s->tip[1];
   w->alpha_last = alpha;
   return ++w->n_after >= 40;
@@ -86,19 +88,18 @@ int main(void)
   /* secondary branch, both sides of the mode */
   double uy_side[2] = {0, 0};
   for (int side = 0; side < 2; side++) {
-    const char *sets[2] = {"path_branch=secondary", side ? "path_branch_side=-1"
-                                                          : "path_branch_side=1"};
+    const char *sets[2] = {"path_branch=secondary",
+                           side ? "path_branch_side=-1" : "path_branch_side=1"};
     CHECK_OK(trace(ctx, 2, sets, &w, &r));
     CHECK(w.switched);
     CHECK(w.n_after >= 10);
-    CHECK(!w.out_of_plane);       /* the weak plane buckles first */
-    CHECK(w.monotone);            /* the buckle grows along the branch */
+    CHECK(!w.out_of_plane); /* the weak plane buckles first */
+    CHECK(w.monotone);      /* the buckle grows along the branch */
     CHECK(fabs(w.uy_last) > 10 * fabs(w.uy_first));
     uy_side[side] = w.uy_last;
     printf("test_pathstudy_branch: side %+d: %d points on the secondary branch, tip uy = %.3e m, "
            "alpha = %.3e rad, max |P/Pcr - 1| = %.2e, max |P/Pcr - elastica| = %.2e\n",
-           side ? -1 : 1, w.n_after, w.uy_last, w.alpha_last, w.max_dev_flat,
-           w.max_dev_elastica);
+           side ? -1 : 1, w.n_after, w.uy_last, w.alpha_last, w.max_dev_flat, w.max_dev_elastica);
     /* the moderate-rotation beam's secondary branch is flat at P_cr; the elastica rises
      * by α²/8, which is below 1e-3 over the range reached */
     CHECK(w.alpha_last < 0.08);

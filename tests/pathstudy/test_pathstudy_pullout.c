@@ -105,8 +105,8 @@ int main(void)
   }
   if (r.n_limit >= 1)
     printf("test_pathstudy_pullout: snap (limit) P/Pmax = %.4f, w_A = %.4f (Sze: jump between "
-           "0.50 and 0.525, w_A 2.473 before it)\n", r.limit_load[0] / PMAX,
-           r.limit_deflection[0]);
+           "0.50 and 0.525, w_A 2.473 before it)\n",
+           r.limit_load[0] / PMAX, r.limit_deflection[0]);
   CHECK(r.n_limit >= 1);
   if (r.n_limit >= 1) {
     /* the model snaps early (0.33 Pmax against Sze's 0.50-0.525), at nearly Sze's w_A */

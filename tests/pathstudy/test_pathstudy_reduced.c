@@ -37,7 +37,10 @@ static csub_model *load(const char *file, int n, const char **extra)
   return m;
 }
 
-typedef struct at_limit { int have; double load, deflection; } at_limit;
+typedef struct at_limit {
+  int have;
+  double load, deflection;
+} at_limit;
 static int on_sample(void *u, const csub_study_path_sample *s)
 {
   at_limit *a = u;
@@ -64,8 +67,8 @@ static char *slurp(const char *dir, const char *name)
 
 static void remove_dir(const char *dir)
 {
-  static const char *const names[] = {"path.csv", "path.csv.partial", "summary.json",
-                                      "state_C.bin", "state_D.bin", "path.ckpt"};
+  static const char *const names[] = {"path.csv",    "path.csv.partial", "summary.json",
+                                      "state_C.bin", "state_D.bin",      "path.ckpt"};
   char p[1024];
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
     snprintf(p, sizeof p, "%s/%s", dir, names[i]);
@@ -102,8 +105,8 @@ int main(void)
   CHECK_OK(csub_study_path(ctx, m2, dir, &o, &res));
   const double P2 = res.n_limit > 0 ? res.limit_load[0] : NAN;
   printf("test_pathstudy_reduced: model 2 (split + critical, %lld coordinates): limit %.9g N "
-         "(%+.2e rel.) at %.6g m\n", (long long)res.n_unknowns, P2, (P2 - Pf) / Pf,
-         res.limit_deflection[0]);
+         "(%+.2e rel.) at %.6g m\n",
+         (long long)res.n_unknowns, P2, (P2 - Pf) / Pf, res.limit_deflection[0]);
   CHECK(res.n_unknowns == 19); /* 3 constraint + 10 natural + 4 static + 2 critical */
   CHECK_CLOSE(P2, Pf, 1e-6, 0);
   CHECK(fabs(P2 - Pf) < 0.03 * Pf);
@@ -134,8 +137,9 @@ int main(void)
   o.point_user = &a1;
   CHECK_OK(csub_study_path(ctx, m1, NULL, &o, &res));
   printf("test_pathstudy_reduced: model 1 (split, %lld coordinates): %d limit points, "
-         "max load %.6g N (%+.1f %% of the full limit), stop %s\n", (long long)res.n_unknowns,
-         res.n_limit, res.max_load, 100 * (res.max_load - Pf) / Pf, res.stop);
+         "max load %.6g N (%+.1f %% of the full limit), stop %s\n",
+         (long long)res.n_unknowns, res.n_limit, res.max_load, 100 * (res.max_load - Pf) / Pf,
+         res.stop);
   CHECK(res.n_limit == 0 || res.limit_load[0] > 1.03 * Pf);
   CHECK(res.max_load > 1.03 * Pf);
   csub_model_free(&m1);
@@ -146,8 +150,8 @@ int main(void)
     csub_model *ml = load("tests/pathstudy/tube_reduced.yaml", 2, lit_sets);
     CHECK_OK(csub_study_path(ctx, ml, NULL, &o, &res));
     printf("test_pathstudy_reduced: model 2 literal (%s, critical_modes 0, %lld coordinates): "
-           "limit %.7g N (%+.2f %%)\n", k ? "tied" : "split", (long long)res.n_unknowns,
-           res.n_limit ? res.limit_load[0] : NAN,
+           "limit %.7g N (%+.2f %%)\n",
+           k ? "tied" : "split", (long long)res.n_unknowns, res.n_limit ? res.limit_load[0] : NAN,
            res.n_limit ? 100 * (res.limit_load[0] - Pf) / Pf : NAN);
     CHECK(res.n_unknowns == 17);
     csub_model_free(&ml);

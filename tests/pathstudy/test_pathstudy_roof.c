@@ -12,9 +12,8 @@
 /* Sze, Liu & Lo (2004), Finite Elements in Analysis and Design 40:1551-1569, Riks path
  * of the isotropic roof h = 12.7 (sze38_ref_a.dat, copies in MBDyn and Elmer tests):
  * P/Pmax against -W under the load, Pmax = 3000; limit point 0.742 Pmax ≈ 2226. */
-static const double ref[][2] = {{0.0877, 0.693}, {0.1980, 1.638}, {0.3473, 3.087},
-                                {0.4686, 4.477}, {0.5647, 5.802}, {0.6381, 7.057},
-                                {0.6908, 8.237}, {0.7246, 9.339}};
+static const double ref[][2] = {{0.0877, 0.693}, {0.1980, 1.638}, {0.3473, 3.087}, {0.4686, 4.477},
+                                {0.5647, 5.802}, {0.6381, 7.057}, {0.6908, 8.237}, {0.7246, 9.339}};
 enum { NREF = sizeof ref / sizeof ref[0], MAXP = 400 };
 static const double PMAX = 3000;
 
@@ -40,7 +39,8 @@ static int load_at(const samples *sm, double W, double *P)
 {
   for (int i = 1; i < sm->n; i++)
     if (sm->W[i - 1] <= W && sm->W[i] >= W) {
-      *P = sm->P[i - 1] + (W - sm->W[i - 1]) / (sm->W[i] - sm->W[i - 1]) * (sm->P[i] - sm->P[i - 1]);
+      *P =
+          sm->P[i - 1] + (W - sm->W[i - 1]) / (sm->W[i] - sm->W[i - 1]) * (sm->P[i] - sm->P[i - 1]);
       return 1;
     }
   return 0;
@@ -63,8 +63,8 @@ int main(void)
   CHECK(r.have_c);
   if (r.n_limit >= 1) {
     printf("test_pathstudy_roof: limit P = %.1f (Sze 2226, %+.2f%%), -W = %.3f (Sze between "
-           "10.358 and 11.293)\n", r.limit_load[0], 100 * (r.limit_load[0] / 2226 - 1),
-           r.limit_deflection[0]);
+           "10.358 and 11.293)\n",
+           r.limit_load[0], 100 * (r.limit_load[0] / 2226 - 1), r.limit_deflection[0]);
     CHECK(r.limit_is_max[0]);
     CHECK_CLOSE(r.limit_load[0], 0.742 * PMAX, 0.03, 0);
     CHECK(r.limit_deflection[0] > 9.339 && r.limit_deflection[0] < 12.903);

@@ -13,8 +13,8 @@
  * the isotropic roof h = 6.35, P/Pmax against -W under the load, Pmax = 3000 (the
  * whole-roof P, as for h = 12.7): sze38_ref_d.dat of MBDyn's tests/plates/sze2004/sze38
  * (zanoni-mbdyn/MBDyn). Rising part: */
-static const double rise[][2] = {{0.0517, 1.846}, {0.1182, 5.271}, {0.1583, 8.257},
-                                 {0.1837, 10.799}, {0.1914, 11.904}};
+static const double rise[][2] = {
+    {0.0517, 1.846}, {0.1182, 5.271}, {0.1583, 8.257}, {0.1837, 10.799}, {0.1914, 11.904}};
 /* critical values of the same curve: load maximum 0.1953 at -W = 12.892 (samples 0.1950 at
  * 13.752 either side); largest -W on the snap-back 17.008 (P/Pmax 0.0083); load minimum
  * -0.1288 at -W = 15.778; smallest -W after the snap-back 14.451 (P/Pmax -0.1142). */
@@ -54,7 +54,8 @@ static int load_at(const samples *sm, double W, double *P)
 {
   for (int i = 1; i < sm->n_rise; i++)
     if (sm->W[i - 1] <= W && sm->W[i] >= W) {
-      *P = sm->P[i - 1] + (W - sm->W[i - 1]) / (sm->W[i] - sm->W[i - 1]) * (sm->P[i] - sm->P[i - 1]);
+      *P =
+          sm->P[i - 1] + (W - sm->W[i - 1]) / (sm->W[i] - sm->W[i - 1]) * (sm->P[i] - sm->P[i - 1]);
       return 1;
     }
   return 0;
@@ -69,8 +70,8 @@ int main(void)
   csub_model *model = NULL;
   CHECK_OK(csub_model_load(ctx, "models/benchmarks/sze-roof.yaml", 1, sets, &model));
   static samples sm;
-  csub_study_path_options o = {.vtu_every = -1, .load_drop = -1, .point_cb = on_point,
-                               .point_user = &sm};
+  csub_study_path_options o = {
+      .vtu_every = -1, .load_drop = -1, .point_cb = on_point, .point_user = &sm};
   csub_study_path_result r;
   int rc = csub_study_path(ctx, model, NULL, &o, &r);
   if (rc) fprintf(stderr, "%s\n", csub_context_last_error(ctx));
@@ -79,11 +80,13 @@ int main(void)
   CHECK(r.n_limit >= 2);
   if (r.n_limit >= 2) {
     printf("test_pathstudy_roofthin: load maximum P = %.1f = %.4f Pmax (Sze 0.1953, %+.2f%%), "
-           "-W = %.3f (Sze 12.892)\n", r.limit_load[0], r.limit_load[0] / PMAX,
-           100 * (r.limit_load[0] / PMAX / 0.1953 - 1), r.limit_deflection[0]);
+           "-W = %.3f (Sze 12.892)\n",
+           r.limit_load[0], r.limit_load[0] / PMAX, 100 * (r.limit_load[0] / PMAX / 0.1953 - 1),
+           r.limit_deflection[0]);
     printf("test_pathstudy_roofthin: load minimum P = %.1f = %.4f Pmax (Sze -0.1288, %+.2f%%), "
-           "-W = %.3f (Sze 15.778)\n", r.limit_load[1], r.limit_load[1] / PMAX,
-           100 * (r.limit_load[1] / PMAX / -0.1288 - 1), r.limit_deflection[1]);
+           "-W = %.3f (Sze 15.778)\n",
+           r.limit_load[1], r.limit_load[1] / PMAX, 100 * (r.limit_load[1] / PMAX / -0.1288 - 1),
+           r.limit_deflection[1]);
     CHECK(r.limit_is_max[0] && !r.limit_is_max[1]);
     CHECK_CLOSE(r.limit_load[0] / PMAX, 0.1953, 0.02, 0);
     CHECK(r.limit_deflection[0] > 11.904 && r.limit_deflection[0] < 14.472);
@@ -92,7 +95,8 @@ int main(void)
   }
   /* the snap-back: -W turns back after the load maximum, then grows again */
   printf("test_pathstudy_roofthin: snap-back: largest -W = %.3f (Sze 17.008), smallest -W "
-         "at P < 0 = %.3f (Sze 14.451)\n", sm.w_back_max, sm.w_back_min);
+         "at P < 0 = %.3f (Sze 14.451)\n",
+         sm.w_back_max, sm.w_back_min);
   CHECK_CLOSE(sm.w_back_max, 17.008, 0.02, 0);
   CHECK_CLOSE(sm.w_back_min, 14.451, 0.03, 0);
   for (int k = 0; k < (int)(sizeof rise / sizeof rise[0]); k++) {

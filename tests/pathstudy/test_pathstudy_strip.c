@@ -11,9 +11,8 @@
 /* Sze, Liu & Lo (2004), Finite Elements in Analysis and Design 40:1551-1569, Table of
  * problem 3.1 (16x1 mesh; read from the copies in MBDyn tests/plates/sze2004/sze31 and
  * Elmer fem/tests/Shell_Cantilever_High_Order): P/Pmax, -u_tip, w_tip. */
-static const double ref[][3] = {{0.05, 0.026, 0.663}, {0.10, 0.103, 1.309},
-                                {0.15, 0.224, 1.922}, {0.20, 0.381, 2.493},
-                                {0.25, 0.563, 3.015}, {0.30, 0.763, 3.488},
+static const double ref[][3] = {{0.05, 0.026, 0.663}, {0.10, 0.103, 1.309}, {0.15, 0.224, 1.922},
+                                {0.20, 0.381, 2.493}, {0.25, 0.563, 3.015}, {0.30, 0.763, 3.488},
                                 {0.40, 1.184, 4.292}};
 enum { NREF = sizeof ref / sizeof ref[0], MAXP = 1000 };
 static const double L = 10, EI = 1.2e6 * 1.0 * 0.001 / 12, PMAX = 4;
@@ -94,8 +93,8 @@ int main(void)
     printf("test_pathstudy_strip: %.2f, %.4f, %.3f, %+.2f%%, %.4f, %.3f, %+.2f%%, %.3f\n",
            ref[k][0], u, ref[k][1], 100 * (u / ref[k][1] - 1), w, ref[k][2],
            100 * (w / ref[k][2] - 1), theta);
-    CHECK_CLOSE(w, P * L * L * L / (3 * EI), 1e-3, 0);     /* linear bending of the theory */
-    CHECK_CLOSE(u, shortening(P), 0.01, 0);                 /* its shortening */
+    CHECK_CLOSE(w, P * L * L * L / (3 * EI), 1e-3, 0); /* linear bending of the theory */
+    CHECK_CLOSE(u, shortening(P), 0.01, 0);            /* its shortening */
     if (theta <= 0.2 + 1e-12) {
       /* valid range (θ ≤ 0.2 rad, P/Pmax ≤ 0.10): w within 2 % of the table; -u, a
        * second-order quantity tabulated to 3 decimals, within 2 % plus half a unit of
@@ -112,9 +111,8 @@ int main(void)
    * 0.5 Pmax (tip slope 1) that the exact (elastica) solution does not have */
   CHECK(r.n_limit >= 1);
   if (r.n_limit >= 1) CHECK_CLOSE(r.limit_load[0], 2 * EI / (L * L), 0.01, 0);
-  printf("test_pathstudy_strip: limit points = %d, first at P/Pmax = %.4f, w = %.4f\n",
-         r.n_limit, r.n_limit ? r.limit_load[0] / PMAX : 0.0,
-         r.n_limit ? r.limit_deflection[0] : 0.0);
+  printf("test_pathstudy_strip: limit points = %d, first at P/Pmax = %.4f, w = %.4f\n", r.n_limit,
+         r.n_limit ? r.limit_load[0] / PMAX : 0.0, r.n_limit ? r.limit_deflection[0] : 0.0);
   csub_model_free(&model);
   csub_context_free(&ctx);
   return csub_test_summary("test_pathstudy_strip");

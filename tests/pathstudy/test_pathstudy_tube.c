@@ -32,8 +32,8 @@ static int file_exists(const char *dir, const char *name)
 
 static void remove_dir(const char *dir)
 {
-  static const char *const names[] = {"path.csv", "path.csv.partial", "summary.json",
-                                      "state_C.bin", "state_D.bin", "path.ckpt"};
+  static const char *const names[] = {"path.csv",    "path.csv.partial", "summary.json",
+                                      "state_C.bin", "state_D.bin",      "path.ckpt"};
   char p[1024];
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
     snprintf(p, sizeof p, "%s/%s", dir, names[i]);

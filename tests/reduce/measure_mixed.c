@@ -50,7 +50,10 @@ static csub_model *load(int n_sets, const char **sets, const char *reduction)
   return m;
 }
 
-typedef struct first_limit { int have; csub_real lambda; } first_limit;
+typedef struct first_limit {
+  int have;
+  csub_real lambda;
+} first_limit;
 static int on_point(void *u, const csub_path_point *pt)
 {
   first_limit *t = u;
@@ -69,9 +72,13 @@ static double limit(const csub_reduced *red, double step0, double dlmax, double 
   csub_path_problem pb;
   if (csub_reduced_path_create(ctx, red, &rp, &pb)) return NAN;
   first_limit t = {0};
-  csub_path_options o = {.step0 = step0, .dlambda_max = dlmax, .max_points = 4000,
-                         .lambda_max = lmax, .no_bifurcation_detection = 1,
-                         .point_cb = on_point, .point_user = &t};
+  csub_path_options o = {.step0 = step0,
+                         .dlambda_max = dlmax,
+                         .max_points = 4000,
+                         .lambda_max = lmax,
+                         .no_bifurcation_detection = 1,
+                         .point_cb = on_point,
+                         .point_user = &t};
   csub_path *P = NULL;
   csub_real *x0 = calloc((size_t)pb.n, sizeof *x0);
   csub_path_result r;
@@ -125,7 +132,11 @@ static csub_reduced *variant(const csub_reduced *red, csub_fe_model *fe, int dro
 /* ---- softer: P(v) of the −P path against the full model's path.csv (issue 21) ---- */
 
 enum { MAXP = 20000 };
-typedef struct curve { int n; double v[MAXP], P[MAXP]; double lim, vlim; } curve;
+typedef struct curve {
+  int n;
+  double v[MAXP], P[MAXP];
+  double lim, vlim;
+} curve;
 
 /* Load at deflection v on the rising part of a curve (before its first maximum), quadratic
  * through the three points around v; NAN outside. */
@@ -174,7 +185,11 @@ static int read_full(const char *file, curve *c)
   return iP < 0 || iv < 0 || c->n < 3;
 }
 
-typedef struct trace { curve *c; int iv, nf; double sign; } trace;
+typedef struct trace {
+  curve *c;
+  int iv, nf;
+  double sign;
+} trace;
 static int on_curve_point(void *u, const csub_path_point *pt)
 {
   trace *t = u;
@@ -202,9 +217,14 @@ static int reduced_curve(const csub_reduced *red, double dl, double lmax, curve 
   trace t = {c, iv, nf, csub_reduced_load_vector(red)[iv] < 0 ? -1.0 : 1.0};
   c->n = 0;
   c->lim = 0;
-  csub_path_options o = {.step0 = dl, .dlambda_max = dl, .max_points = MAXP - 1,
-                         .lambda_max = lmax, .no_bifurcation_detection = 1,
-                         .inertia_max_n = -1, .point_cb = on_curve_point, .point_user = &t};
+  csub_path_options o = {.step0 = dl,
+                         .dlambda_max = dl,
+                         .max_points = MAXP - 1,
+                         .lambda_max = lmax,
+                         .no_bifurcation_detection = 1,
+                         .inertia_max_n = -1,
+                         .point_cb = on_curve_point,
+                         .point_user = &t};
   csub_path *P = NULL;
   csub_real *x0 = calloc((size_t)pb.n, sizeof *x0);
   csub_path_result r;
@@ -252,11 +272,17 @@ static void one_model(const char *which, int n_sets, const char **sets, const cu
   const int n = csub_reduced_size(tied);
   csub_mode_info *info = malloc((size_t)n * sizeof *info);
   for (int i = 0; i < n; i++) info[i] = *csub_reduced_mode(tied, i);
-  static const struct { csub_stress_pairs p; int nat; } pairs[] = {
-      {CSUB_PAIRS_NONE, 0}, {CSUB_PAIRS_AUTO, 0}, {CSUB_PAIRS_CONSTRAINT, 0},
-      {CSUB_PAIRS_CONSTRAINT, 2}, {CSUB_PAIRS_CONSTRAINT, 6}};
+  static const struct {
+    csub_stress_pairs p;
+    int nat;
+  } pairs[] = {{CSUB_PAIRS_NONE, 0},
+               {CSUB_PAIRS_AUTO, 0},
+               {CSUB_PAIRS_CONSTRAINT, 0},
+               {CSUB_PAIRS_CONSTRAINT, 2},
+               {CSUB_PAIRS_CONSTRAINT, 6}};
   for (size_t k = 0; k < sizeof pairs / sizeof pairs[0]; k++) {
-    csub_reduce_options o = {.stress = CSUB_STRESS_SPLIT, .stress_pairs = pairs[k].p,
+    csub_reduce_options o = {.stress = CSUB_STRESS_SPLIT,
+                             .stress_pairs = pairs[k].p,
                              .stress_pair_natural = pairs[k].nat};
     csub_reduced *red = NULL;
     t0 = now();
@@ -274,17 +300,18 @@ static void one_model(const char *which, int n_sets, const char **sets, const cu
     tp = now() - tp;
     printf("measure_softer: %s split pairs %s + %d natural: m = %d, derived %.2f s, "
            "force+tangent %.1f us, at rest negative %d, eig_min %.6g, f1..f6 %.6g %.6g %.6g "
-           "%.6g %.6g %.6g Hz\n", which, csub_stress_pairs_name(pairs[k].p), pairs[k].nat,
-           csub_reduced_stress_dim(red), tb, eval_cost(red), neg, emin, fr[0], fr[1], fr[2],
-           fr[3], fr[4], fr[5]);
+           "%.6g %.6g %.6g Hz\n",
+           which, csub_stress_pairs_name(pairs[k].p), pairs[k].nat, csub_reduced_stress_dim(red),
+           tb, eval_cost(red), neg, emin, fr[0], fr[1], fr[2], fr[3], fr[4], fr[5]);
     for (size_t j = 0; j < sizeof vs / sizeof vs[0]; j++) {
       double pf = at(full, vs[j]), pr = at(&c, vs[j]);
       printf("measure_softer:   v = %.3f m: full %.6g N, reduced %.6g N (%+.3f %%)\n", vs[j], pf,
              pr, 100 * (pr / pf - 1));
     }
     printf("measure_softer:   limit: full %.7g N at %.5g m, reduced %.7g N at %.5g m (%+.3f %%)"
-           "%s; path %.2f s, %d points\n", full->lim, full->vlim, c.lim, c.vlim,
-           100 * (c.lim / full->lim - 1), prc ? " (path failed)" : "", tp, c.n);
+           "%s; path %.2f s, %d points\n",
+           full->lim, full->vlim, c.lim, c.vlim, 100 * (c.lim / full->lim - 1),
+           prc ? " (path failed)" : "", tp, c.n);
     csub_reduced_free(&red);
   }
   free(info);
@@ -299,9 +326,12 @@ int main(int argc, char **argv)
   const char *sets[60], *which = "both", *csv = NULL;
   int n_sets = 0;
   for (int i = 1; i < argc; i++) {
-    if (strcmp(argv[i], "--set") == 0 && i + 1 < argc && n_sets < 60) sets[n_sets++] = argv[++i];
-    else if (strcmp(argv[i], "softer") == 0 && i + 1 < argc) csv = argv[++i];
-    else if (csv) which = argv[i];
+    if (strcmp(argv[i], "--set") == 0 && i + 1 < argc && n_sets < 60)
+      sets[n_sets++] = argv[++i];
+    else if (strcmp(argv[i], "softer") == 0 && i + 1 < argc)
+      csv = argv[++i];
+    else if (csv)
+      which = argv[i];
   }
   csub_context_create(&ctx);
   csub_context_set_verbosity(ctx, 0);
@@ -313,8 +343,8 @@ int main(int argc, char **argv)
       csub_context_free(&ctx);
       return 1;
     }
-    printf("measure_softer: full path %d points to its first maximum %.7g N at %.5g m\n",
-           full.n, full.lim, full.vlim);
+    printf("measure_softer: full path %d points to its first maximum %.7g N at %.5g m\n", full.n,
+           full.lim, full.vlim);
     if (strcmp(which, "model2") != 0) one_model("model1", n_sets, sets, &full);
     if (strcmp(which, "model1") != 0) one_model("model2", n_sets, sets, &full);
     csub_context_free(&ctx);
@@ -331,8 +361,8 @@ int main(int argc, char **argv)
   t0 = now();
   if (csub_study_reduce_as(ctx, m2, 0, CSUB_STRESS_TIED, NULL, 0, &r2, NULL, &cached)) goto fail;
   printf("measure_mixed: model2 tied basis %.2f s (cached %d)\n", now() - t0, cached);
-  if (csub_study_fe_build(ctx, m2, 0, m2->substructures[0].reduction.load_case,
-                          CSUB_SUPPORT_FREE, &s))
+  if (csub_study_fe_build(ctx, m2, 0, m2->substructures[0].reduction.load_case, CSUB_SUPPORT_FREE,
+                          &s))
     goto fail;
   const csub_model_substructure *sub = &m2->substructures[0];
   const csub_model_material *mat = &m2->materials[sub->material_index];
@@ -341,9 +371,11 @@ int main(int argc, char **argv)
   printf("measure_mixed: unknowns %lld, Brazier scale %.6g N\n",
          (long long)csub_fe_n_unknowns(s->fe), Pb);
   static const char *const sname[] = {"condensed", "tied", "split"};
-  struct { int model, drop; csub_reduce_stress stress; } v[] = {
-      {2, 0, CSUB_STRESS_SPLIT}, {2, 1, CSUB_STRESS_SPLIT}, {1, 0, CSUB_STRESS_SPLIT},
-      {2, 0, CSUB_STRESS_TIED},  {2, 0, CSUB_STRESS_CONDENSED}, {1, 0, CSUB_STRESS_CONDENSED}};
+  struct {
+    int model, drop;
+    csub_reduce_stress stress;
+  } v[] = {{2, 0, CSUB_STRESS_SPLIT}, {2, 1, CSUB_STRESS_SPLIT},     {1, 0, CSUB_STRESS_SPLIT},
+           {2, 0, CSUB_STRESS_TIED},  {2, 0, CSUB_STRESS_CONDENSED}, {1, 0, CSUB_STRESS_CONDENSED}};
   for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
     t0 = now();
     csub_reduced *red = variant(v[i].model == 1 ? r1 : r2, s->fe, v[i].drop, v[i].stress);
@@ -357,8 +389,8 @@ int main(int argc, char **argv)
     double lf = limit(red, 0.01 * Pb, 0.01 * Pb, 4 * Pb);
     double tf = now() - t0;
     printf("measure_mixed: model %d %s%s (n = %d): derived %.2f s; at rest negative %d, eig_min "
-           "%.4g; limit coarse %.7g N (%.2f s), fine %.7g N (%.2f s)\n", v[i].model,
-           sname[v[i].stress], v[i].model == 2 && !v[i].drop ? " + critical" : "",
+           "%.4g; limit coarse %.7g N (%.2f s), fine %.7g N (%.2f s)\n",
+           v[i].model, sname[v[i].stress], v[i].model == 2 && !v[i].drop ? " + critical" : "",
            csub_reduced_size(red), tb, neg, emin, lc, tc, lf, tf);
     csub_reduced_free(&red);
   }

@@ -30,8 +30,13 @@ int rt_fe_path_problem(csub_context *ctx, csub_fe_model *fe, csub_path_problem *
   for (csub_index e = 0; e < csub_fe_n_elements(fe); e++)
     for (int k = 0; k < 64 && csub_fe_stress_index(fe, e, k) >= 0; k++)
       (*mask)[csub_fe_stress_index(fe, e, k)] = 1;
-  *pb = (csub_path_problem){.n = N, .force = fe_force, .tangent = fe_tangent, .pattern = *pat,
-                            .load = *load, .n_stress = cnt.stress, .stress_mask = *mask,
+  *pb = (csub_path_problem){.n = N,
+                            .force = fe_force,
+                            .tangent = fe_tangent,
+                            .pattern = *pat,
+                            .load = *load,
+                            .n_stress = cnt.stress,
+                            .stress_mask = *mask,
                             .user = fe};
   return CSUB_OK;
 }
@@ -39,14 +44,19 @@ int rt_fe_path_problem(csub_context *ctx, csub_fe_model *fe, csub_path_problem *
 int rt_tube(csub_context *ctx, int n_circ, int n_axial, int half, double L, int clamp_root,
             double tip_force, double tip_mass, csub_fe_model **out, csub_index points[2])
 {
-  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE, .radius = TUBE_R, .length = L,
-                         .n_circ = n_circ, .n_axial = n_axial, .half = half, .grading = 1};
+  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE,
+                         .radius = TUBE_R,
+                         .length = L,
+                         .n_circ = n_circ,
+                         .n_axial = n_axial,
+                         .half = half,
+                         .grading = 1};
   csub_mesh *mesh = NULL;
   csub_fe_model *m = NULL;
   int rc = csub_mesh_generate(ctx, &spec, &mesh);
   if (rc) return rc;
-  csub_fe_section s = {.young = TUBE_E, .poisson = TUBE_NU, .density = TUBE_RHO,
-                       .thickness = TUBE_T};
+  csub_fe_section s = {
+      .young = TUBE_E, .poisson = TUBE_NU, .density = TUBE_RHO, .thickness = TUBE_T};
   rc = csub_fe_model_create(ctx, mesh, "shell_mixed", &s, &m);
   const char *names[2] = {"root", "tip"};
   for (int k = 0; k < 2 && rc == 0; k++) {

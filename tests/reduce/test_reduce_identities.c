@@ -136,7 +136,8 @@ static void condensed_vs_fe(void)
   CHECK_OK(csub_reduced_expand_condensed(ctx, red, fe, q, z));
   CHECK_OK(csub_fe_internal_force(fe, z, f));
   double fs = 0, fu = 0;
-  for (csub_index k = 0; k < N; k++) (smask[k] ? (fs = fmax(fs, fabs(f[k]))) : (fu = fmax(fu, fabs(f[k]))));
+  for (csub_index k = 0; k < N; k++)
+    (smask[k] ? (fs = fmax(fs, fabs(f[k]))) : (fu = fmax(fu, fabs(f[k]))));
   double W = 0, Wr = 0, W2 = 0;
   CHECK_OK(csub_fe_energy(fe, z, &W));
   CHECK_OK(csub_reduced_energy(red, q, &Wr, work));
@@ -150,12 +151,12 @@ static void condensed_vs_fe(void)
   }
   /* the tied model with the same (linear-stress) columns lacks the quartic term */
   csub_reduced *tied = NULL;
-  CHECK_OK(csub_reduced_create(ctx, fe, n, csub_reduced_basis(red), NULL, 0, CSUB_STRESS_TIED,
-                               &tied));
+  CHECK_OK(
+      csub_reduced_create(ctx, fe, n, csub_reduced_basis(red), NULL, 0, CSUB_STRESS_TIED, &tied));
   if (tied) CHECK_OK(csub_reduced_energy(tied, q, &W2, work));
   printf("test_reduce_identities: condensed vs fe: energy %.12g (fe %.12g, tied %.6g), force "
-         "error %.3g of %.3g, stress residual %.3g (force scale %.3g)\n", Wr, W, W2, emax, fmax_,
-         fs, fu);
+         "error %.3g of %.3g, stress residual %.3g (force scale %.3g)\n",
+         Wr, W, W2, emax, fmax_, fs, fu);
   CHECK(fs <= 1e-9 * fu);
   CHECK_CLOSE(Wr, W, 1e-9, 0);
   CHECK(emax <= 1e-9 * fmax_);
@@ -209,11 +210,13 @@ static void split_identities(int nc, int na, int expect_full)
   CHECK_OK(csub_reduced_energy(co, q, &Wc, work));
   CHECK_OK(csub_reduced_energy(ti, q, &Wt, work));
   printf("test_reduce_identities: split (%d x %d tube, %lld stress unknowns): energy tied %.10g "
-         "<= split %.10g <= condensed %.10g; |A_split - A_condensed| %.3g of %.3g\n", nc, na,
-         (long long)cnt.stress, Wt, Ws, Wc, da, asc);
+         "<= split %.10g <= condensed %.10g; |A_split - A_condensed| %.3g of %.3g\n",
+         nc, na, (long long)cnt.stress, Wt, Ws, Wc, da, asc);
   CHECK(Wt <= Ws * (1 + 1e-12) && Ws <= Wc * (1 + 1e-12));
-  if (expect_full) CHECK_CLOSE(Ws, Wc, 1e-9, 0);
-  else CHECK(Ws < Wc * (1 - 1e-6) && Ws > Wt * (1 + 1e-6));
+  if (expect_full)
+    CHECK_CLOSE(Ws, Wc, 1e-9, 0);
+  else
+    CHECK(Ws < Wc * (1 - 1e-6) && Ws > Wt * (1 + 1e-6));
   CHECK_OK(csub_reduced_force_tangent(sp, q, f, K, work));
   double ferr = 0, fsc = 0, kerr = 0, ksc = 0;
   for (int j = 0; j < n; j++) {
@@ -232,8 +235,8 @@ static void split_identities(int nc, int na, int expect_full)
       ksc = fmax(ksc, fabs(K[i + n * j]));
     }
   }
-  printf("test_reduce_identities: split FD force %.3g of %.3g, tangent %.3g of %.3g\n", ferr,
-         fsc, kerr, ksc);
+  printf("test_reduce_identities: split FD force %.3g of %.3g, tangent %.3g of %.3g\n", ferr, fsc,
+         kerr, ksc);
   CHECK(ferr <= 1e-6 * fsc);
   CHECK(kerr <= 1e-6 * ksc);
   if (expect_full) { /* the whole stress space: force and tangent equal the condensed ones */
@@ -289,15 +292,18 @@ static void built_basis(void)
   }
   const int n = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
   printf("test_reduce_identities: built n = %d (frame %d, constraint %d, natural %d, "
-         "derivative %d), asymmetry %.3g, frame residual %.3g\n", n, st.n_frame,
-         st.n_constraint, st.n_natural, st.n_derivative, st.tensor_asymmetry, st.frame_residual);
+         "derivative %d), asymmetry %.3g, frame residual %.3g\n",
+         n, st.n_frame, st.n_constraint, st.n_natural, st.n_derivative, st.tensor_asymmetry,
+         st.frame_residual);
   CHECK(nf == 3 && st.n_constraint == 3 && st.n_natural == 6 && st.n_derivative == 3);
   CHECK(n == 15);
   /* kinds in the documented order */
   for (int i = 0; i < n; i++) {
     const csub_mode_info *mi = csub_reduced_mode(red, i);
-    csub_mode_kind want = i < 3 ? CSUB_MODE_FRAME : i < 6 ? CSUB_MODE_CONSTRAINT
-                          : i < 12 ? CSUB_MODE_NATURAL : CSUB_MODE_DERIVATIVE;
+    csub_mode_kind want = i < 3    ? CSUB_MODE_FRAME
+                          : i < 6  ? CSUB_MODE_CONSTRAINT
+                          : i < 12 ? CSUB_MODE_NATURAL
+                                   : CSUB_MODE_DERIVATIVE;
     CHECK(mi->kind == want);
   }
   CHECK(csub_reduced_mode(red, n) == NULL);
@@ -386,8 +392,8 @@ static void built_basis(void)
       ksc = fmax(ksc, fabs(K[i + n * j]));
     }
   }
-  printf("test_reduce_identities: FD force %.3g of %.3g, tangent %.3g of %.3g\n", ferr, fsc,
-         kerr, ksc);
+  printf("test_reduce_identities: FD force %.3g of %.3g, tangent %.3g of %.3g\n", ferr, fsc, kerr,
+         ksc);
   CHECK(ferr <= 1e-6 * fsc);
   CHECK(kerr <= 1e-6 * ksc);
   /* tangent differs from Ā_lin (the cubic part matters) and the failure contract */
@@ -465,7 +471,8 @@ int main(void)
   split_identities(4, 4, 0);
   split_identities(2, 1, 1);
   built_basis();
-  if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
+  if (csub_context_last_status(ctx))
+    fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
   return csub_test_summary("test_reduce_identities");
 }

@@ -52,7 +52,7 @@ int main(void)
   key_of("t_end=2.5", -1, k);
   CHECK(strcmp(k, base) == 0);
   /* ... part of it */
-  static const char *const differ[] = {"thickness=0.6e-3", "tip_mass=6", "n_axial=7",
+  static const char *const differ[] = {"thickness=0.6e-3", "tip_mass=6",       "n_axial=7",
                                        "natural_modes=11", "stress=condensed", "length=0.61"};
   for (size_t i = 0; i < sizeof differ / sizeof differ[0]; i++) {
     key_of(differ[i], -1, k);

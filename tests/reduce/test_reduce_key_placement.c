@@ -46,7 +46,7 @@ int main(void)
   CHECK_OK(key_of(ctx, pi_x, turned));
   CHECK_OK(key_of(ctx, pi_x, again));
   CHECK(strlen(base) == 64 && strlen(turned) == 64);
-  CHECK(strcmp(base, turned) != 0); /* the mesh turned about the interfaces' axis */
+  CHECK(strcmp(base, turned) != 0);  /* the mesh turned about the interfaces' axis */
   CHECK(strcmp(turned, again) == 0); /* the same placement: the same basis */
   printf("test_reduce_key_placement: base %.16s, turned by pi about x %.16s\n", base, turned);
   csub_context_free(&ctx);

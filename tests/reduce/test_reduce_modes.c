@@ -51,8 +51,8 @@ static void beam_theory(void)
   const double kvv = 12 * EI / (pow(L, 3) * (1 + Phi)), kvr = -6 * EI / (L * L * (1 + Phi));
   const double krr = (4 + Phi) * EI / (L * (1 + Phi)), kuu = TUBE_E * Ah / L;
   printf("test_reduce_modes: tip stiffness uy %.6g (beam %.6g), uy-rz %.6g (%.6g), rz %.6g "
-         "(%.6g), ux %.6g (%.6g), Phi %.4f\n", A[iv + n * iv], kvv, A[iv + n * ir], kvr,
-         A[ir + n * ir], krr, A[iu + n * iu], kuu, Phi);
+         "(%.6g), ux %.6g (%.6g), Phi %.4f\n",
+         A[iv + n * iv], kvv, A[iv + n * ir], kvr, A[ir + n * ir], krr, A[iu + n * iu], kuu, Phi);
   /* the shell model is about 1 % softer than beam theory on this mesh (12 elements on
    * the half circumference); a wrong sign or factor (e.g. 3EI/L for 4EI/L) fails */
   CHECK_CLOSE(A[iv + n * iv], kvv, 0.02, 0);
@@ -104,7 +104,8 @@ static void frequencies(void)
     double f[8];
     for (int k = 0; k < 8; k++) f[k] = NAN;
     const int nev = csub_reduced_size(red) - csub_reduced_n_frame(red) < 8
-                        ? csub_reduced_size(red) - csub_reduced_n_frame(red) : 8;
+                        ? csub_reduced_size(red) - csub_reduced_n_frame(red)
+                        : 8;
     CHECK_OK(csub_reduced_modes(ctx, red, nev, f, NULL));
     double f2[8];
     CHECK_OK(reduced_frequencies(red, 8, f2)); /* the test's own dsygv of the same block */
@@ -117,9 +118,9 @@ static void frequencies(void)
       err6 = fmax(err6, fabs(e));
     }
     printf("test_reduce_modes: %2d natural modes: f1..6 = %.5g %.5g %.5g %.5g %.5g %.5g Hz "
-           "(full %.5g %.5g %.5g %.5g %.5g %.5g), max error %.3g %%\n", counts[c], f[0], f[1],
-           f[2], f[3], f[4], f[5], fref[0], fref[1], fref[2], fref[3], fref[4], fref[5],
-           100 * err6);
+           "(full %.5g %.5g %.5g %.5g %.5g %.5g), max error %.3g %%\n",
+           counts[c], f[0], f[1], f[2], f[3], f[4], f[5], fref[0], fref[1], fref[2], fref[3],
+           fref[4], fref[5], 100 * err6);
     if (m >= 6) CHECK(err6 <= err_prev * 1.0000001);
     if (m >= 6) err_prev = err6;
     if (counts[c] == 14) CHECK(err6 < 0.005);
@@ -134,7 +135,8 @@ int main(void)
   csub_context_create(&ctx);
   beam_theory();
   frequencies();
-  if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
+  if (csub_context_last_status(ctx))
+    fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
   return csub_test_summary("test_reduce_modes");
 }

@@ -69,9 +69,14 @@ static long path_points = 300; /* max_points of the traces (the fine one needs m
 static double limit_load(const csub_path_problem *pb, double step0, double lambda_max, track *t)
 {
   t->n = pb->n;
-  csub_path_options o = {.step0 = step0, .dlambda_max = step0, .max_points = path_points,
-                         .lambda_max = lambda_max, .no_bifurcation_detection = 1,
-                         .inertia_max_n = -1, .point_cb = on_point, .point_user = t};
+  csub_path_options o = {.step0 = step0,
+                         .dlambda_max = step0,
+                         .max_points = path_points,
+                         .lambda_max = lambda_max,
+                         .no_bifurcation_detection = 1,
+                         .inertia_max_n = -1,
+                         .point_cb = on_point,
+                         .point_user = t};
   csub_path *P = NULL;
   csub_real *z0 = calloc((size_t)pb->n, sizeof *z0);
   CHECK_OK(csub_path_create(ctx, pb, &o, &P));
@@ -92,16 +97,14 @@ static double limit_load(const csub_path_problem *pb, double step0, double lambd
  * the 20 x 40 tube: 336.373345492 vs λ_C = 336.373345494 N, cross_err = NaN). The state at
  * the reduced limit point is the quantity that says "its path passes through C". */
 static double reduced_limit_at(const csub_reduced *red, double sign, double step0, double lmax,
-                               double lc, const csub_real *qc, double *cross_err,
-                               double *lim_err);
+                               double lc, const csub_real *qc, double *cross_err, double *lim_err);
 static double reduced_limit(const csub_reduced *red, double sign, double step0, double lmax,
                             double lc, const csub_real *qc, double *cross_err)
 {
   return reduced_limit_at(red, sign, step0, lmax, lc, qc, cross_err, NULL);
 }
 static double reduced_limit_at(const csub_reduced *red, double sign, double step0, double lmax,
-                               double lc, const csub_real *qc, double *cross_err,
-                               double *lim_err)
+                               double lc, const csub_real *qc, double *cross_err, double *lim_err)
 {
   const int n = csub_reduced_size(red);
   csub_reduced_path *rp = NULL;
@@ -172,8 +175,8 @@ static void at_state_c(const char *name, const csub_reduced *red, csub_fe_model 
   *sing = amin / amax; /* ~0: q_C is a singular equilibrium (a limit point) of the model */
   printf("test_reduce_path: %s at C: projection error (energy) %.3g at 0.5 lambda_C, %.3g at C "
          "(mass %.3g); residual |f(q_C) - lambda_C p|/|lambda_C p| = %.3g; tangent eig min "
-         "%.4g, max %.4g, negative %d of %d, min |eig| / max |eig| %.3g\n", name, eh, ec, em,
-         *resid, ev[0], ev[m - 1], nneg, m, *sing);
+         "%.4g, max %.4g, negative %d of %d, min |eig| / max |eig| %.3g\n",
+         name, eh, ec, em, *resid, ev[0], ev[m - 1], nneg, m, *sing);
   free(f), free(K), free(w), free(ev);
 }
 
@@ -195,7 +198,8 @@ int main(int argc, char **argv)
   CHECK_OK(rt_fe_path_problem(ctx, fe, &pb, &pat, &p, &mask));
   for (csub_index i = 0; i < N; i++) pm[i] = -p[i];
   /* Brazier's collapse moment of the whole tube, 0.99 E R t²/sqrt(1-ν²), as the scale */
-  const double Pb = 0.5 * 0.99 * TUBE_E * TUBE_R * TUBE_T * TUBE_T / sqrt(1 - TUBE_NU * TUBE_NU) / L;
+  const double Pb =
+      0.5 * 0.99 * TUBE_E * TUBE_R * TUBE_T * TUBE_T / sqrt(1 - TUBE_NU * TUBE_NU) / L;
   double lf[2];
   csub_real *zc = malloc((size_t)N * sizeof *zc), *zh = malloc((size_t)N * sizeof *zh);
   track tf = {.zc = zc, .zhalf = zh, .half = 1e30};
@@ -205,7 +209,8 @@ int main(int argc, char **argv)
   track tm = {.zc = zc, .zhalf = zh, .half = 0.5 * lf[0]};
   lf[1] = limit_load(&pb, 0.1 * Pb, 4 * Pb, &tm);
   printf("test_reduce_path: full model (N = %lld): limit loads +P %.5g N, -P %.5g N "
-         "(Brazier half-tube scale %.5g N)\n", (long long)N, lf[0], lf[1], Pb);
+         "(Brazier half-tube scale %.5g N)\n",
+         (long long)N, lf[0], lf[1], Pb);
   CHECK(lf[0] > 0 && lf[1] > 0);
   CHECK_CLOSE(lf[1], lf[0], 1e-6, 0); /* mirror symmetry y -> -y of the half tube */
 
@@ -216,8 +221,10 @@ int main(int argc, char **argv)
   const int prelimit = argc > 1 && (strcmp(argv[argc - 1], "prelimit") == 0);
   csub_reduced *base[2] = {NULL, NULL};
   for (int b = 0; b < 2; b++) {
-    csub_reduce_options o = {.natural_modes = b ? 10 : 14, .static_modes = b ? 4 : 0,
-                             .critical_modes = b ? 1 : 0, .stress = CSUB_STRESS_TIED};
+    csub_reduce_options o = {.natural_modes = b ? 10 : 14,
+                             .static_modes = b ? 4 : 0,
+                             .critical_modes = b ? 1 : 0,
+                             .stress = CSUB_STRESS_TIED};
     csub_reduce_stats st;
     double t0 = now_s();
     CHECK_OK(csub_reduce_build(ctx, fe, 2, pts, &o, &base[b], &st));
@@ -233,11 +240,12 @@ int main(int argc, char **argv)
      * against the unloaded structure's lowest ω² (the first natural mode) */
     const csub_mode_info *nat = NULL;
     for (int i = 0; i < csub_reduced_size(base[b]) && !nat; i++)
-      if (csub_reduced_mode(base[b], i)->kind == CSUB_MODE_NATURAL) nat = csub_reduced_mode(base[b], i);
+      if (csub_reduced_mode(base[b], i)->kind == CSUB_MODE_NATURAL)
+        nat = csub_reduced_mode(base[b], i);
     double w1 = 2 * M_PI * nat->value;
     printf("test_reduce_path: critical mode at C: mu_1 = %.4g, %.4g 1/s^2 (omega_1^2 unloaded "
-           "%.4g); critical columns kept %d\n", st.critical_mu[0], st.critical_mu[1], w1 * w1,
-           st.n_critical);
+           "%.4g); critical columns kept %d\n",
+           st.critical_mu[0], st.critical_mu[1], w1 * w1, st.n_critical);
     CHECK(fabs(st.critical_mu[0]) < 1e-3 * w1 * w1);
     CHECK(fabs(st.critical_mu[1]) < 1e-3 * w1 * w1);
     CHECK(st.n_critical == 2);
@@ -291,7 +299,8 @@ int main(int argc, char **argv)
     int neg0 = 0;
     for (int i = 0; i < mm; i++) neg0 += ev[i] < 0;
     printf("test_reduce_path: %s (n = %d): at rest %d negative eigenvalues, min %.4g, next "
-           "%.4g; operators %.2f s\n", c->name, n, neg0, ev[0], ev[1], tb);
+           "%.4g; operators %.2f s\n",
+           c->name, n, neg0, ev[0], ev[1], tb);
     if (c->stress != CSUB_STRESS_TIED) CHECK(neg0 == 0); /* Ā = ΦᵀKΦ: stable at rest */
     free(K0), free(ev);
     csub_real *qc = malloc((size_t)n * sizeof *qc);
@@ -304,21 +313,22 @@ int main(int argc, char **argv)
     /* with the critical direction in the span too, a singular one (Galerkin: the reduced
      * tangent is the projection of the singular full tangent at C) */
     if (c->model == 2 && c->critical) CHECK(sing < 1e-9);
-    double l = reduced_limit_at(m, -1.0, 0.1 * Pb, 4 * Pb, lf[1], c->model == 2 ? qc : NULL,
-                                &cross, &at_lim);
+    double l = reduced_limit_at(m, -1.0, 0.1 * Pb, 4 * Pb, lf[1], c->model == 2 ? qc : NULL, &cross,
+                                &at_lim);
     lim[f] = l;
     double t1 = now_s();
     printf("test_reduce_path: %s (n = %d): limit load full %.5g N, reduced %s%.5g N (%+.2f %%); "
            "reduced state at lambda_C vs q_C %.3g, at its limit point vs q_C %.3g; operators + "
-           "path %.2f s\n", c->name, n, lf[1], l > 0 ? "" : "none below ", l > 0 ? l : 4 * Pb,
+           "path %.2f s\n",
+           c->name, n, lf[1], l > 0 ? "" : "none below ", l > 0 ? l : 4 * Pb,
            100 * ((l > 0 ? l : 4 * Pb) / lf[1] - 1), cross, at_lim, t1 - t0);
     if (c->stress == CSUB_STRESS_SPLIT && c->model == 2 && c->critical) {
       /* the mixed model 2: the 3 % criterion with a fine step (0.01 Pb: no fold jumped) */
       path_points = 2000;
       double lfine = reduced_limit(m, -1.0, 0.01 * Pb, 4 * Pb, lf[1], NULL, NULL);
       path_points = 300;
-      printf("test_reduce_path: %s: fine steps: limit load %.5g N (%+.2f %%)\n", c->name,
-             lfine, 100 * (lfine / lf[1] - 1));
+      printf("test_reduce_path: %s: fine steps: limit load %.5g N (%+.2f %%)\n", c->name, lfine,
+             100 * (lfine / lf[1] - 1));
       CHECK(l > 0 && lfine > 0);
       CHECK_CLOSE(l, lf[1], 0.03, 0);
       CHECK_CLOSE(lfine, lf[1], 0.03, 0);
@@ -363,8 +373,9 @@ int main(int argc, char **argv)
       if (mx) {
         double lx = reduced_limit(mx, -1.0, 0.1 * Pb, 4 * Pb, lf[1], NULL, NULL);
         printf("test_reduce_path: condensed model 2 + critical + state at 0.5 lambda_C "
-               "(n = %d): limit load %s%.5g N (%+.2f %%)\n", n + 1, lx > 0 ? "" : "none below ",
-               lx > 0 ? lx : 4 * Pb, 100 * ((lx > 0 ? lx : 4 * Pb) / lf[1] - 1));
+               "(n = %d): limit load %s%.5g N (%+.2f %%)\n",
+               n + 1, lx > 0 ? "" : "none below ", lx > 0 ? lx : 4 * Pb,
+               100 * ((lx > 0 ? lx : 4 * Pb) / lf[1] - 1));
       }
       csub_reduced_free(&mx);
       free(psi);
@@ -381,7 +392,8 @@ out:
   csub_sparse_free(&pat);
   free(p), free(pm), free(mask);
   csub_fe_model_free(&fe);
-  if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
+  if (csub_context_last_status(ctx))
+    fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
   return csub_test_summary("test_reduce_path");
 }

@@ -34,7 +34,8 @@ static void rotation(const double a_in[3], double ang, double R[9])
 
 static void place(const double o[3], const double R[9], const double x[3], double y[3])
 {
-  for (int i = 0; i < 3; i++) y[i] = o[i] + R[3 * i] * x[0] + R[3 * i + 1] * x[1] + R[3 * i + 2] * x[2];
+  for (int i = 0; i < 3; i++)
+    y[i] = o[i] + R[3 * i] * x[0] + R[3 * i + 1] * x[1] + R[3 * i + 2] * x[2];
 }
 
 /* Beam of NB mixed elements along +x (length 1 m), products of the flexible pendulum,
@@ -46,13 +47,21 @@ static csub_fe_model *beam(const double o[3], const double R[9], csub_index pts[
   csub_index conn[2 * NB];
   for (int i = 0; i <= NB; i++) {
     const double x[3] = {(double)i / NB, 0, 0};
-    if (R) place(o, R, x, X + 3 * i);
-    else memcpy(X + 3 * i, x, sizeof x);
+    if (R)
+      place(o, R, x, X + 3 * i);
+    else
+      memcpy(X + 3 * i, x, sizeof x);
   }
   for (int e = 0; e < NB; e++) conn[2 * e] = e, conn[2 * e + 1] = e + 1;
   const double E = 70e9, nu = 0.3, G = E / (2 * (1 + nu)), EA = 2.8e5, GA = 1e5, EI = 20;
-  csub_fe_section s = {.young = E, .poisson = nu, .area = EA / E, .iy = EI / E, .iz = EI / E,
-                       .torsion_j = 2 * EI / E, .shear_area_y = GA / G, .shear_area_z = GA / G};
+  csub_fe_section s = {.young = E,
+                       .poisson = nu,
+                       .area = EA / E,
+                       .iy = EI / E,
+                       .iz = EI / E,
+                       .torsion_j = 2 * EI / E,
+                       .shear_area_y = GA / G,
+                       .shear_area_z = GA / G};
   s.density = 1.2 / s.area;
   s.orientation[1] = 1;
   if (R) /* the section's y axis turns with the mesh */
@@ -69,8 +78,8 @@ static csub_fe_model *beam(const double o[3], const double R[9], csub_index pts[
 static csub_fe_model *tube(const double o[3], const double R[9], csub_index pts[2])
 {
   const double L = 0.3;
-  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE, .radius = 0.05, .length = L, .n_circ = 6,
-                         .n_axial = 3, .grading = 1};
+  csub_mesh_spec spec = {
+      .kind = CSUB_MESH_TUBE, .radius = 0.05, .length = L, .n_circ = 6, .n_axial = 3, .grading = 1};
   if (R) {
     spec.placed = 1;
     memcpy(spec.place_origin, o, sizeof spec.place_origin);
@@ -86,8 +95,10 @@ static csub_fe_model *tube(const double o[3], const double R[9], csub_index pts[
     csub_index n;
     const csub_index *idx;
     double x[3] = {k ? L : 0, 0, 0}, X[3];
-    if (R) place(o, R, x, X);
-    else memcpy(X, x, sizeof X);
+    if (R)
+      place(o, R, x, X);
+    else
+      memcpy(X, x, sizeof X);
     rc = csub_mesh_node_set(mesh, names[k], &n, &idx);
     if (rc == 0) rc = csub_fe_add_rigid_section(m, idx, n, X, &pts[k]);
   }
@@ -262,8 +273,8 @@ static void compare(const char *name, csub_fe_model *fe0, const csub_index p0[2]
   }
   static const char *const sname[3] = {"condensed", "tied", "split"};
   printf("test_reduce_placement: %s %s (n = %d): psi' - R psi %.2g (nodal), %.2g (stress); "
-         "W %.2g, f %.2g, K %.2g (relative)%s", name, sname[stress], n, dpsi[0], dpsi[1], dW,
-         df, dK,
+         "W %.2g, f %.2g, K %.2g (relative)%s",
+         name, sname[stress], n, dpsi[0], dpsi[1], dW, df, dK,
          stress == CSUB_STRESS_TIED ? "; W - W_fe(Psi q) " : "\n");
   if (stress == CSUB_STRESS_TIED) printf("%.2g\n", dfe);
   CHECK(dpsi[0] < 1e-7 && dpsi[1] < 1e-7);

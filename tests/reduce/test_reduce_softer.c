@@ -36,7 +36,12 @@
 static csub_context *ctx;
 
 enum { MAXP = 4000 };
-typedef struct curve { int n; double v[MAXP], P[MAXP]; csub_index dof; double lim, vlim; } curve;
+typedef struct curve {
+  int n;
+  double v[MAXP], P[MAXP];
+  csub_index dof;
+  double lim, vlim;
+} curve;
 
 static int on_point(void *u, const csub_path_point *pt)
 {
@@ -71,12 +76,18 @@ static void trace(const csub_path_problem *pb, csub_index dof, double dv, double
   c->dof = dof;
   c->lim = 0;
   csub_path_options o = {.control = dv > 0 ? CSUB_PATH_DISPLACEMENT : CSUB_PATH_ARCLENGTH,
-                         .control_dof = dof, .step0 = dv > 0 ? dv : dl,
-                         .ds_max = dv > 0 ? dv : 0, .dlambda_max = dv > 0 ? 0 : dl,
+                         .control_dof = dof,
+                         .step0 = dv > 0 ? dv : dl,
+                         .ds_max = dv > 0 ? dv : 0,
+                         .dlambda_max = dv > 0 ? 0 : dl,
                          .max_points = dv > 0 ? (long)(vmax / dv + 0.5) : MAXP - 1,
-                         .no_bifurcation_detection = 1, .no_limit_detection = dv > 0,
-                         .monitor_dof = dof, .max_deflection = vmax, .inertia_max_n = -1,
-                         .point_cb = on_point, .point_user = c};
+                         .no_bifurcation_detection = 1,
+                         .no_limit_detection = dv > 0,
+                         .monitor_dof = dof,
+                         .max_deflection = vmax,
+                         .inertia_max_n = -1,
+                         .point_cb = on_point,
+                         .point_user = c};
   if (dv == 0) o.load_drop = 0.999;
   csub_path *P = NULL;
   csub_real *z0 = calloc((size_t)pb->n, sizeof *z0);
@@ -94,7 +105,8 @@ static void reduced_trace(const csub_reduced *red, double dv, double vmax, doubl
   const int n = csub_reduced_size(red), nf = csub_reduced_n_frame(red);
   int iv = -1;
   for (int i = 0; i < n; i++)
-    if (csub_reduced_mode(red, i)->kind == CSUB_MODE_CONSTRAINT && csub_reduced_mode(red, i)->dof == 1)
+    if (csub_reduced_mode(red, i)->kind == CSUB_MODE_CONSTRAINT &&
+        csub_reduced_mode(red, i)->dof == 1)
       iv = i;
   CHECK(iv >= nf);
   csub_reduced_path *rp = NULL;
@@ -157,18 +169,22 @@ int main(int argc, char **argv)
   if (!model2) {
     trace(&pb, tip, 0.01, 0.1, 0, &full);
     printf("test_reduce_softer: full model (N = %lld): P(v) at v = 0.01 .. 0.09 m: %.6g %.6g "
-           "%.6g %.6g %.6g N (half tube)\n", (long long)pb.n, at(&full, 0.01), at(&full, 0.03),
-           at(&full, 0.05), at(&full, 0.07), at(&full, 0.09));
+           "%.6g %.6g %.6g N (half tube)\n",
+           (long long)pb.n, at(&full, 0.01), at(&full, 0.03), at(&full, 0.05), at(&full, 0.07),
+           at(&full, 0.09));
     CHECK(full.n >= 10);
     csub_reduce_options o = {.natural_modes = 14, .stress = CSUB_STRESS_TIED};
     csub_reduced *tied = NULL;
     CHECK_OK(csub_reduce_build(ctx, fe, 2, pts, &o, &tied, NULL));
     if (!tied) goto out;
     const int n = csub_reduced_size(tied);
-    struct { const char *name; csub_reduce_stress s; csub_stress_pairs pairs; } cfg[] = {
-        {"split model 1 (pair stresses, default)", CSUB_STRESS_SPLIT, CSUB_PAIRS_AUTO},
-        {"split model 1, stress_pairs none", CSUB_STRESS_SPLIT, CSUB_PAIRS_NONE},
-        {"condensed model 1 (Ritz)", CSUB_STRESS_CONDENSED, CSUB_PAIRS_AUTO}};
+    struct {
+      const char *name;
+      csub_reduce_stress s;
+      csub_stress_pairs pairs;
+    } cfg[] = {{"split model 1 (pair stresses, default)", CSUB_STRESS_SPLIT, CSUB_PAIRS_AUTO},
+               {"split model 1, stress_pairs none", CSUB_STRESS_SPLIT, CSUB_PAIRS_NONE},
+               {"condensed model 1 (Ritz)", CSUB_STRESS_CONDENSED, CSUB_PAIRS_AUTO}};
     double f[3][4] = {{0}};
     for (int k = 0; k < 3; k++) {
       csub_reduced *r = variant(tied, fe, cfg[k].s, cfg[k].pairs);
@@ -184,8 +200,9 @@ int main(int argc, char **argv)
       }
       printf("test_reduce_softer: %s (n = %d, stress space %d): at rest negative %d, lowest "
              "%.6g; f1..f4 %.6g %.6g %.6g %.6g Hz; P vs full at 0.01 .. 0.09 m: %+.3f %+.3f "
-             "%+.3f %+.3f %+.3f %%\n", cfg[k].name, n, csub_reduced_stress_dim(r), neg, emin,
-             f[k][0], f[k][1], f[k][2], f[k][3], 100 * (at(&red, 0.01) / at(&full, 0.01) - 1),
+             "%+.3f %+.3f %+.3f %%\n",
+             cfg[k].name, n, csub_reduced_stress_dim(r), neg, emin, f[k][0], f[k][1], f[k][2],
+             f[k][3], 100 * (at(&red, 0.01) / at(&full, 0.01) - 1),
              100 * (at(&red, 0.03) / at(&full, 0.03) - 1),
              100 * (at(&red, 0.05) / at(&full, 0.05) - 1),
              100 * (at(&red, 0.07) / at(&full, 0.07) - 1),
@@ -212,8 +229,8 @@ int main(int argc, char **argv)
     CHECK_OK(csub_eigen_shift_invert(ctx, A, M, 0.0, 4, NULL, ev, NULL, &es));
     for (int i = 0; i < 4; i++) {
       double ff = sqrt(fabs(ev[i])) / (2 * M_PI);
-      printf("test_reduce_softer: frequency %d: full %.6g Hz, reduced %.6g Hz (%+.3f %%)\n",
-             i + 1, ff, f[0][i], 100 * (f[0][i] / ff - 1));
+      printf("test_reduce_softer: frequency %d: full %.6g Hz, reduced %.6g Hz (%+.3f %%)\n", i + 1,
+             ff, f[0][i], 100 * (f[0][i] / ff - 1));
       CHECK(f[0][i] >= ff * (1 - 1e-8));
       if (i == 0) CHECK_CLOSE(f[0][i], ff, 0.01, 0);
     }
@@ -225,8 +242,8 @@ int main(int argc, char **argv)
     trace(&pb, tip, 0, 0.3, 5.0, &full);
     printf("test_reduce_softer: full model: limit load %.7g N (half tube)\n", full.lim);
     CHECK(full.lim > 0);
-    csub_reduce_options o = {.natural_modes = 10, .static_modes = 4, .critical_modes = 1,
-                             .stress = CSUB_STRESS_TIED};
+    csub_reduce_options o = {
+        .natural_modes = 10, .static_modes = 4, .critical_modes = 1, .stress = CSUB_STRESS_TIED};
     csub_reduced *tied = NULL;
     CHECK_OK(csub_reduce_build(ctx, fe, 2, pts, &o, &tied, NULL));
     if (!tied) goto out;
@@ -248,12 +265,12 @@ int main(int argc, char **argv)
              100 * (at(&red, 0.5 * full.vlim) / at(&full, 0.5 * full.vlim) - 1),
              100 * (at(&red, 0.75 * full.vlim) / at(&full, 0.75 * full.vlim) - 1),
              100 * (at(&red, 0.9 * full.vlim) / at(&full, 0.9 * full.vlim) - 1),
-             100 * (at(&red, 0.95 * full.vlim) / at(&full, 0.95 * full.vlim) - 1), vmax,
-             full.vlim);
+             100 * (at(&red, 0.95 * full.vlim) / at(&full, 0.95 * full.vlim) - 1), vmax, full.vlim);
       printf("test_reduce_softer: split model 2 + critical, pairs %s (stress space %d): at rest "
              "negative %d, lowest %.6g; max |P/P_full - 1| up to the limit %.3f %%; limit "
-             "%.7g N (%+.3f %%)\n", k ? "constraint" : "auto (none)", csub_reduced_stress_dim(r), neg, emin,
-             100 * dmax, red.lim, 100 * (red.lim / full.lim - 1));
+             "%.7g N (%+.3f %%)\n",
+             k ? "constraint" : "auto (none)", csub_reduced_stress_dim(r), neg, emin, 100 * dmax,
+             red.lim, 100 * (red.lim / full.lim - 1));
       CHECK(neg == 0);
       if (k == 0) {
         CHECK(dmax < 0.005);
@@ -267,7 +284,8 @@ out:
   csub_sparse_free(&pat);
   free(p), free(mask);
   csub_fe_model_free(&fe);
-  if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
+  if (csub_context_last_status(ctx))
+    fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
   return csub_test_summary("test_reduce_softer");
 }

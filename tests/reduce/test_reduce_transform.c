@@ -98,7 +98,8 @@ static void check_formulation(csub_fe_model *fe, csub_reduce_stress stress, cons
   double eo = max_diff(fo, fref, (size_t)k) / max_abs(fref, (size_t)k);
   double eK = max_diff(Kt, Kref, (size_t)k * k) / max_abs(Kref, (size_t)k * k);
   printf("test_reduce_transform: %s: energy %.12g vs %.12g, force %.2g, force-only %.2g, "
-         "tangent %.2g (relative)\n", name, Wt, W0, ef, eo, eK);
+         "tangent %.2g (relative)\n",
+         name, Wt, W0, ef, eo, eK);
   CHECK_CLOSE(Wt, W0, 1e-11, 0);
   CHECK(ef <= 1e-11 && eo <= 1e-11 && eK <= 1e-11);
 
@@ -142,8 +143,8 @@ static void check_formulation(csub_fe_model *fe, csub_reduce_stress stress, cons
   mat_tn((int)N, k, k, psit, MP, Kref);
   double eM = max_diff(csub_reduced_mass(rt), Kref, (size_t)k * k) / max_abs(Kref, (size_t)k * k);
   printf("test_reduce_transform: %s: basis %.2g, couplings %.2g (of %.3g), load %.2g (of %.3g), "
-         "mass vs fe %.2g\n", name, ep, eC, max_abs(Cref, (size_t)k * 6), eL,
-         max_abs(fref, (size_t)k), eM);
+         "mass vs fe %.2g\n",
+         name, ep, eC, max_abs(Cref, (size_t)k * 6), eL, max_abs(fref, (size_t)k), eM);
   CHECK(eM <= 1e-12);
   if (stress == CSUB_STRESS_TIED) {
     csub_real *z = malloc((size_t)N * sizeof *z), *f = malloc((size_t)N * sizeof *f);
@@ -164,7 +165,8 @@ static void check_formulation(csub_fe_model *fe, csub_reduce_stress stress, cons
     double gf = max_diff(ft, fref, (size_t)k) / max_abs(fref, (size_t)k);
     double gK = max_diff(Kt, Kref, (size_t)k * k) / max_abs(Kref, (size_t)k * k);
     printf("test_reduce_transform: tied vs fe model: energy %.12g vs %.12g, force %.2g, "
-           "tangent %.2g\n", Wt, Wfe, gf, gK);
+           "tangent %.2g\n",
+           Wt, Wfe, gf, gK);
     CHECK_CLOSE(Wt, Wfe, 1e-10, 0);
     CHECK(gf <= 1e-10 && gK <= 1e-10);
     csub_sparse_free(&K);
@@ -213,7 +215,8 @@ int main(void)
     bad_arguments(fe);
   }
   csub_fe_model_free(&fe);
-  if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
+  if (csub_context_last_status(ctx))
+    fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
   return csub_test_summary("test_reduce_transform");
 }

@@ -39,8 +39,8 @@ static void run(csub_context *ctx, double ds_min, double *dist)
   CHECK_OK(csub_sparse_create_csc(NULL, 1, 1, cp, ri, NULL, &S));
   counts c = {0, 0};
   const double p[1] = {1}, z0[1] = {0};
-  csub_path_problem pb = {.n = 1, .force = force, .tangent = tangent, .pattern = S,
-                          .load = p, .user = &c};
+  csub_path_problem pb = {
+      .n = 1, .force = force, .tangent = tangent, .pattern = S, .load = p, .user = &c};
   csub_path_options o = {.step0 = 0.1, .ds_min = ds_min, .max_points = 10000};
   csub_path *P = NULL;
   CHECK_OK(csub_path_create(ctx, &pb, &o, &P));
@@ -62,8 +62,8 @@ static void run(csub_context *ctx, double ds_min, double *dist)
   /* arc-length distance (ψ = 1: the first tangent is (1, 1)/√2) to the end of the path */
   *dist = hypot(1 - z[0], 2 - lam);
   printf("test_path_nan: ds_min = %.0e: stop at z = %.12f, lambda = %.12f, distance to the "
-         "end %.3e, %ld steps cut, %ld NaN residuals of %ld\n  message: %s\n", ds_min, z[0],
-         lam, *dist, r.failed_steps, c.nan_force, c.calls, msg);
+         "end %.3e, %ld steps cut, %ld NaN residuals of %ld\n  message: %s\n",
+         ds_min, z[0], lam, *dist, r.failed_steps, c.nan_force, c.calls, msg);
   csub_path_free(&P);
   csub_sparse_free(&S);
 }

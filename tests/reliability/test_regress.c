@@ -41,8 +41,8 @@ int main(void)
       csub_model *m = NULL;
       int rc = csub_model_load(ctx, path, 0, NULL, &m);
       int ok = rc == CSUB_EINPUT && m == NULL && located(csub_context_last_error(ctx), path);
-      if (!ok) fprintf(stderr, "%s: status %d, message '%s'\n", name, rc,
-                       csub_context_last_error(ctx));
+      if (!ok)
+        fprintf(stderr, "%s: status %d, message '%s'\n", name, rc, csub_context_last_error(ctx));
       CHECK(ok);
       csub_model_free(&m);
       n_model++;
@@ -50,8 +50,8 @@ int main(void)
       csub_mesh *mesh = NULL;
       int rc = csub_mesh_read_gmsh(ctx, path, &mesh);
       int ok = rc == CSUB_EINPUT && mesh == NULL && located(csub_context_last_error(ctx), path);
-      if (!ok) fprintf(stderr, "%s: status %d, message '%s'\n", name, rc,
-                       csub_context_last_error(ctx));
+      if (!ok)
+        fprintf(stderr, "%s: status %d, message '%s'\n", name, rc, csub_context_last_error(ctx));
       CHECK(ok);
       csub_mesh_free(&mesh);
       n_mesh++;

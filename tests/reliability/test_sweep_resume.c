@@ -118,7 +118,7 @@ int main(void)
   a.die_at = -1;
   CHECK(csub_sweep_search(ctx, &bad, eval, &a, dir, NULL) == CSUB_EINPUT);
   CHECK(strstr(csub_context_last_error(ctx), "sweep.journal:2: --resume: the sweep was run "
-                                              "with other options") != NULL);
+                                             "with other options") != NULL);
   bad = o;
   bad.resume = 1;
   snprintf(bad.inputs, sizeof bad.inputs, "analytic p* = 1.3");
@@ -130,7 +130,8 @@ int main(void)
   o.resume = 1;
   CHECK_OK(csub_sweep_search(ctx, &o, eval, &a, dir, &r1));
   printf("test_sweep_resume: %d points, %d evaluated after the resume, critical value "
-         "%.12g (p* = %.12g)\n", total, a.calls, r1.critical_value, a.pstar);
+         "%.12g (p* = %.12g)\n",
+         total, a.calls, r1.critical_value, a.pstar);
   CHECK(a.calls == total - 9);
   CHECK(r1.n_points == r0.n_points && r1.critical_value == r0.critical_value &&
         r1.bracket_lo == r0.bracket_lo && r1.bracket_hi == r0.bracket_hi);

@@ -62,13 +62,13 @@ int main(void)
   o.point_user = &r;
   CHECK_OK(csub_study_stiffness(ctx, model, NULL, &o));
   printf("f1(0) = %.6g Hz, f1 before limit = %.6g Hz, f1(limit at %.6g N) = %.3g Hz, "
-         "f1 after = %.6g Hz, samples = %d\n", r.f0, r.f_prev, r.load_limit, r.f_limit,
-         r.f_after, r.n);
+         "f1 after = %.6g Hz, samples = %d\n",
+         r.f0, r.f_prev, r.load_limit, r.f_limit, r.f_after, r.n);
   CHECK(r.have_limit);
-  CHECK(r.f0 > 0.5);                          /* the unloaded tube: ~1.5 Hz */
-  CHECK(fabs(r.f_limit) < 1e-3 * r.f0);       /* singular tangent at the limit */
-  CHECK(r.f_prev > 0 && r.f_prev < r.f0);     /* falling towards it */
-  CHECK(r.f_after < 0);                       /* unstable past the limit */
+  CHECK(r.f0 > 0.5);                      /* the unloaded tube: ~1.5 Hz */
+  CHECK(fabs(r.f_limit) < 1e-3 * r.f0);   /* singular tangent at the limit */
+  CHECK(r.f_prev > 0 && r.f_prev < r.f0); /* falling towards it */
+  CHECK(r.f_after < 0);                   /* unstable past the limit */
   csub_model_free(&model);
   csub_context_free(&ctx);
   return csub_test_summary("test_stiffness_path");

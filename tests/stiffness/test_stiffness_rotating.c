@@ -34,7 +34,8 @@ static int collect(void *user, const csub_study_stiffness_sample *s)
   g->flap[g->n] = g->chord[g->n] = NAN;
   for (int m = 0; m < s->n; m++) {
     if (isnan(g->flap[g->n]) && strcmp(s->label[m], "flapwise") == 0) g->flap[g->n] = s->freq_hz[m];
-    if (isnan(g->chord[g->n]) && strcmp(s->label[m], "chordwise") == 0) g->chord[g->n] = s->freq_hz[m];
+    if (isnan(g->chord[g->n]) && strcmp(s->label[m], "chordwise") == 0)
+      g->chord[g->n] = s->freq_hz[m];
   }
   g->n++;
   return 0;
@@ -74,17 +75,17 @@ int main(void)
       double mu = g.rate[k] * tscale;
       double wf = 2 * M_PI * g.flap[k] * tscale, wc = 2 * M_PI * g.chord[k] * tscale;
       printf("%s mu = %5.2f  flapwise %8.4f (ref %8.4f, %+.2f %%)  chordwise %8.4f (ref %8.4f, "
-             "%+.2f %%)\n", method == CSUB_STIFFNESS_GYROSCOPIC ? "gyro" : "symm", mu, wf,
-             flap_ref[k], 100 * (wf / flap_ref[k] - 1), wc, chord_ref[k],
-             100 * (wc / chord_ref[k] - 1));
+             "%+.2f %%)\n",
+             method == CSUB_STIFFNESS_GYROSCOPIC ? "gyro" : "symm", mu, wf, flap_ref[k],
+             100 * (wf / flap_ref[k] - 1), wc, chord_ref[k], 100 * (wc / chord_ref[k] - 1));
       CHECK_CLOSE(mu, mu_ref[k], 1e-9, 1e-9);
       CHECK_CLOSE(wf, flap_ref[k], 0.01, 0);
-      if (k == 0) CHECK_CLOSE(wc, flap_ref[0], 0.01, 0); /* square section: same at rest */
+      if (k == 0)
+        CHECK_CLOSE(wc, flap_ref[0], 0.01, 0); /* square section: same at rest */
       else if (method == CSUB_STIFFNESS_GYROSCOPIC) {
         CHECK_CLOSE(wc, chord_ref[k], 0.015, 0);
         chord_gyro[k] = wc;
-      }
-      else {
+      } else {
         /* without Coriolis the chordwise-axial coupling is lost: frequencies come out
          * higher, by under 3 % up to mu = 10 on this slenderness */
         CHECK_CLOSE(wc, chord_ref[k], 0.03, 0);

@@ -116,8 +116,8 @@ int main(void)
   const double J1 = rhoA * L1 * L1 * L1 / 3 + rI * L1, J2 = rhoA * L2 * L2 * L2 / 3 + rI * L2;
   dp par = {J1 + m2 * L1 * L1, J2, m2 * L1 * L2 / 2, g * (m1 * L1 / 2 + m2 * L1), g * m2 * L2 / 2};
   gsl_odeiv2_system sys = {dp_rhs, NULL, 4, &par};
-  gsl_odeiv2_driver *drv = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6,
-                                                         1e-13, 1e-13);
+  gsl_odeiv2_driver *drv =
+      gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6, 1e-13, 1e-13);
   double y[4] = {0, a20, 0, 0}, t = 0, worst1 = 0, worst2 = 0, e0 = dp_energy(&par, y);
   const int ct = history_col(&h, "time_s"), c1 = history_col(&h, "angle_upper_rad"),
             c2 = history_col(&h, "angle_lower_rad");
@@ -151,7 +151,8 @@ int main(void)
     double wmax = 0;
     for (int r = 0; r < h.nrow; r++) wmax = fmax(wmax, history_at(&h, r, cs));
     printf("test_double_pendulum: soft (EI = %g N m^2): energy error %.3g of T_max = %.4g J, "
-           "peak strain energy %.3g J\n", param(model, "EI"), drift, kmax, wmax);
+           "peak strain energy %.3g J\n",
+           param(model, "EI"), drift, kmax, wmax);
     CHECK(drift < 1e-6);
     CHECK(wmax > 1e-4); /* the soft beams do bend */
   }

@@ -81,7 +81,8 @@ int main(void)
   int wc = -1;
   const int csteps = history_col(&a, "steps"), cerr = history_col(&a, "energy_error_J");
   double kmax = 0;
-  for (int r = 0; r < a.nrow; r++) kmax = fmax(kmax, history_at(&a, r, history_col(&a, "kinetic_J")));
+  for (int r = 0; r < a.nrow; r++)
+    kmax = fmax(kmax, history_at(&a, r, history_col(&a, "kinetic_J")));
   for (int c = 1; c < a.ncol && a.nrow == b.nrow; c++) {
     if (c == csteps) continue; /* a restart changes the step sequence */
     double peak = 0, d = 0, d0 = 0;
@@ -91,7 +92,7 @@ int main(void)
       d = fmax(d, e);
       if (history_at(&a, r, 0) <= 0.25 + 1e-12) d0 = fmax(d0, e);
     }
-    peak = fmax(peak, 1e-6); /* columns that stay ~0 (the pivot's frame origin) */
+    peak = fmax(peak, 1e-6);    /* columns that stay ~0 (the pivot's frame origin) */
     if (c == cerr) peak = kmax; /* the energy error: on the energy scale */
     if (d / peak > worst) worst = d / peak, wc = c;
     worst_before = fmax(worst_before, d0 / peak);

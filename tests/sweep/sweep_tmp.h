@@ -9,7 +9,9 @@
 
 static int sweep_tmp_rm_one(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
 {
-  (void)sb; (void)flag; (void)ftw;
+  (void)sb;
+  (void)flag;
+  (void)ftw;
   return remove(path);
 }
 

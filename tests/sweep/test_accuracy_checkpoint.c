@@ -69,14 +69,24 @@ int main(void)
 
   static const csub_real rtol[3] = {1e-3, 1e-5, 1e-7};
   static const long ga[2] = {NS, 2 * NS}; /* h = 50 ms, 25 ms over [2, 4] s */
-  csub_accuracy_options o = {.n_rtol = 3, .rtol = rtol, .n_ga = 2, .ga_steps = ga,
-                             .ref_rtol = 1e-10, .t_end = 4.0, .n_samples = NS,
+  csub_accuracy_options o = {.n_rtol = 3,
+                             .rtol = rtol,
+                             .n_ga = 2,
+                             .ga_steps = ga,
+                             .ref_rtol = 1e-10,
+                             .t_end = 4.0,
+                             .n_samples = NS,
                              .start_checkpoint = ck};
   csub_accuracy_result r;
   CHECK_OK(csub_study_accuracy(ctx, model, &o, dc, &r));
   static const long none[1] = {0};
-  csub_accuracy_options ou = {.n_rtol = 0, .rtol = rtol, .n_ga = 0, .ga_steps = none,
-                              .ref_rtol = 1e-10, .t_end = 4.0, .n_samples = NS_FULL};
+  csub_accuracy_options ou = {.n_rtol = 0,
+                              .rtol = rtol,
+                              .n_ga = 0,
+                              .ga_steps = none,
+                              .ref_rtol = 1e-10,
+                              .t_end = 4.0,
+                              .n_samples = NS_FULL};
   csub_accuracy_result ru;
   CHECK_OK(csub_study_accuracy(ctx, model, &ou, du, &ru));
 
@@ -100,15 +110,16 @@ int main(void)
     }
   }
   printf("test_accuracy_checkpoint: t_start %.6f s; reference from the checkpoint vs "
-         "uninterrupted: %d samples, max diff %.3e m (%.2e of the peak %.4f m)\n", r.t_start_s,
-         matched, diff, peak > 0 ? diff / peak : NAN, peak);
+         "uninterrupted: %d samples, max diff %.3e m (%.2e of the peak %.4f m)\n",
+         r.t_start_s, matched, diff, peak > 0 ? diff / peak : NAN, peak);
   CHECK(matched == NS + 1 && peak > 0.05);
   CHECK(diff <= 1e-6 * peak);
   CHECK(r.n_rows == 5);
   for (int i = 0; i < r.n_rows; i++)
     printf("test_accuracy_checkpoint: %s rtol %g step %.4g s: err_tip %.3e, err_final %.3e, "
-           "steps %ld%s\n", r.rows[i].method, r.rows[i].rtol, r.rows[i].step, r.rows[i].err_tip,
-           r.rows[i].err_final, r.rows[i].steps, r.rows[i].failed ? " (failed)" : "");
+           "steps %ld%s\n",
+           r.rows[i].method, r.rows[i].rtol, r.rows[i].step, r.rows[i].err_tip, r.rows[i].err_final,
+           r.rows[i].steps, r.rows[i].failed ? " (failed)" : "");
   if (r.n_rows == 5) {
     for (int i = 0; i < 5; i++) CHECK(!r.rows[i].failed);
     CHECK(r.rows[0].err_tip > r.rows[1].err_tip && r.rows[1].err_tip > r.rows[2].err_tip);

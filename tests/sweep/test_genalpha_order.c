@@ -36,15 +36,17 @@ static int osc_jac(void *u, csub_real t, const csub_real *y, const csub_real *yp
                    const csub_sparse **J)
 {
   osc *o = u;
-  (void)t; (void)y; (void)yp;
+  (void)t;
+  (void)y;
+  (void)yp;
   /* CSC of [[cj, −1, 0], [0, cj m, 1], [−k, 0, 1]] */
   csub_real *v = o->J->values;
-  v[0] = cj;      /* (0,0) */
-  v[1] = -o->k;   /* (2,0) */
-  v[2] = -1;      /* (0,1) */
+  v[0] = cj;        /* (0,0) */
+  v[1] = -o->k;     /* (2,0) */
+  v[2] = -1;        /* (0,1) */
   v[3] = cj * o->m; /* (1,1) */
-  v[4] = 1;       /* (1,2) */
-  v[5] = 1;       /* (2,2) */
+  v[4] = 1;         /* (1,2) */
+  v[5] = 1;         /* (2,2) */
   *J = o->J;
   return 0;
 }
@@ -88,8 +90,8 @@ static void test_oscillator(csub_context *ctx)
     for (int i = 0; i < 4; i++) e[i] = osc_error(ctx, &o, rhos[r], 100L << i, 3.0);
     for (int i = 0; i < 3; i++) {
       double ratio = e[i] / e[i + 1];
-      printf("genalpha oscillator: rho_inf = %.2f, n = %ld, error = %.3e, ratio = %.3f\n",
-             rhos[r], 100L << i, e[i], ratio);
+      printf("genalpha oscillator: rho_inf = %.2f, n = %ld, error = %.3e, ratio = %.3f\n", rhos[r],
+             100L << i, e[i], ratio);
       CHECK(ratio > 3.6 && ratio < 4.4); /* second order: 4; first order would give 2 */
     }
     CHECK(e[3] < 2e-3);
@@ -110,16 +112,22 @@ static void test_spinup(csub_context *ctx)
   if (!m) return;
   long steps[3] = {400, 800, 1600};
   csub_real rt[2] = {1e-4, 1e-7};
-  csub_accuracy_options o = {.n_rtol = 2, .rtol = rt, .n_ga = 3, .ga_steps = steps,
-                             .t_end = 4.0, .n_samples = 40, .rho_inf = 0.9};
+  csub_accuracy_options o = {.n_rtol = 2,
+                             .rtol = rt,
+                             .n_ga = 3,
+                             .ga_steps = steps,
+                             .t_end = 4.0,
+                             .n_samples = 40,
+                             .rho_inf = 0.9};
   csub_accuracy_result r;
   CHECK_OK(csub_study_accuracy(ctx, m, &o, NULL, &r));
   CHECK(r.n_rows == 5);
   for (int i = 0; i < r.n_rows; i++)
     printf("accuracy spinup: %s rtol = %g step = %.4g err_tip = %.3e err_final = %.3e "
-           "wall = %.3f s steps = %ld res = %ld jac = %ld\n", r.rows[i].method, r.rows[i].rtol,
-           r.rows[i].step, r.rows[i].err_tip, r.rows[i].err_final, r.rows[i].wall_time_s,
-           r.rows[i].steps, r.rows[i].residual_evals, r.rows[i].jacobian_evals);
+           "wall = %.3f s steps = %ld res = %ld jac = %ld\n",
+           r.rows[i].method, r.rows[i].rtol, r.rows[i].step, r.rows[i].err_tip, r.rows[i].err_final,
+           r.rows[i].wall_time_s, r.rows[i].steps, r.rows[i].residual_evals,
+           r.rows[i].jacobian_evals);
   CHECK(r.tip_ref_max_m > 0.05);
   /* IDA converges to its own reference as the tolerance tightens */
   CHECK(r.rows[1].err_tip < r.rows[0].err_tip);

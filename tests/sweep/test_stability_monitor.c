@@ -8,13 +8,12 @@
 #include "testlib.h"
 
 typedef double (*lam_fn)(double t);
-static double ramp(double t) { return 100 - 200 * t; }              /* zero at 0.5 */
-static double dip(double t) { return (t - 1) * (t - 1) - 0.0225; }   /* < 0 on (0.85, 1.15) */
+static double ramp(double t) { return 100 - 200 * t; }             /* zero at 0.5 */
+static double dip(double t) { return (t - 1) * (t - 1) - 0.0225; } /* < 0 on (0.85, 1.15) */
 
 /* Rows every dt on [0, t_end] with the located zeros z[] fed before the first row after
  * each; returns the row time at which the verdict became unstable (NaN: never). */
-static double feed(csub_stability *m, lam_fn f, double dt, double t_end, const double *z,
-                   int nz)
+static double feed(csub_stability *m, lam_fn f, double dt, double t_end, const double *z, int nz)
 {
   double when = NAN;
   int iz = 0;
@@ -68,7 +67,7 @@ int main(void)
   CHECK(!csub_stability_row(&m, 1.0, NAN, -1));
   CHECK_CLOSE(m.t_since, 0.97, 0, 1e-15);
   CHECK(!csub_stability_row(&m, 1.05, NAN, -1));
-  CHECK(csub_stability_row(&m, 1.1, NAN, -1)); /* 0.13 s ≥ 0.1 */
+  CHECK(csub_stability_row(&m, 1.1, NAN, -1));   /* 0.13 s ≥ 0.1 */
   CHECK(!csub_stability_row(&m, 1.15, NAN, -1)); /* decided once */
   CHECK_CLOSE(m.t_loss, 0.97, 0, 1e-15);
   /* full indicator: 1 + (t_stop − t_loss − dwell) / t_end */

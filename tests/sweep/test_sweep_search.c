@@ -69,8 +69,10 @@ static void run(csub_context *ctx, analytic *a, csub_sweep_options o, csub_sweep
   FILE *f = fopen(path, "r"); /* the folder of point 0 exists */
   CHECK(f != NULL);
   if (f) fclose(f);
-  if (csv) *csv = text;
-  else free(text);
+  if (csv)
+    *csv = text;
+  else
+    free(text);
   sweep_tmp_remove(dir);
 }
 

@@ -20,8 +20,10 @@ static char *strip_wall(char *csv)
   char *out = malloc(strlen(csv) + 1), *o = out;
   int field = 0;
   for (const char *p = csv; *p; p++) {
-    if (*p == '\n') field = 0;
-    else if (*p == ',') field++;
+    if (*p == '\n')
+      field = 0;
+    else if (*p == ',')
+      field++;
     if (field != 7) *o++ = *p;
   }
   *o = '\0';
@@ -66,8 +68,10 @@ static void check_rows(const char *csv)
     char verdict[16];
     if (sscanf(line, "%d,%d,%lf,%15[a-z],%lf,%lf", &k, &round, &v, verdict, &ind, &tip) == 6) {
       rows++;
-      if (strcmp(verdict, "stable") == 0) CHECK(tip < 0.4 && ind < 1);
-      else CHECK(strcmp(verdict, "unstable") == 0 && tip >= 0.4 && ind >= 1);
+      if (strcmp(verdict, "stable") == 0)
+        CHECK(tip < 0.4 && ind < 1);
+      else
+        CHECK(strcmp(verdict, "unstable") == 0 && tip >= 0.4 && ind >= 1);
     }
     line = strchr(line, '\n');
   }

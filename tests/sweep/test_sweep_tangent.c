@@ -28,8 +28,10 @@ static double crossing(double omega_s, double w)
   if (omega_s * rate_fraction(b) < w) return NAN;
   for (int i = 0; i < 80; i++) {
     double c = 0.5 * (a + b);
-    if (omega_s * rate_fraction(c) < w) a = c;
-    else b = c;
+    if (omega_s * rate_fraction(c) < w)
+      a = c;
+    else
+      b = c;
   }
   return 0.5 * (a + b);
 }
@@ -71,7 +73,7 @@ int main(void)
     char *csv = sweep_tmp_read(path);
     CHECK(csv != NULL);
     int n_unstable = 0;
-    for (const char *line = csv ? strchr(csv, '\n') : NULL; line && line[1]; ) {
+    for (const char *line = csv ? strchr(csv, '\n') : NULL; line && line[1];) {
       line++;
       int k, round;
       double value, ind, tip, tinst;

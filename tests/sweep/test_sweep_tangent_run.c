@@ -26,9 +26,8 @@ static double lam_pos(double t) { return 50 + t; }
 /* A point folder: history rows t = 0, dt, ..., ≤ t_last (λ_1 from f, or NaN with the det
  * sign −1 on [det_lo, det_hi] for a full model), summary.json with the crossings and an
  * error message (NULL: none). Returns the folder in dir. */
-static void make_point(char *dir, size_t size, lam_fn f, double dt, double t_last,
-                       double det_lo, double det_hi, const double *cross, int nc,
-                       const char *error, int partial)
+static void make_point(char *dir, size_t size, lam_fn f, double dt, double t_last, double det_lo,
+                       double det_hi, const double *cross, int nc, const char *error, int partial)
 {
   CHECK(sweep_tmp_make(dir, size, "tangent_run") == 0);
   char path[700];

@@ -25,9 +25,9 @@ int csub_beam_geometry(const csub_real *X, const csub_element_section *sec, int 
   const csub_real E = sec->young, nu = sec->poisson;
   if (!(E > 0.0) || !(nu > -1.0 && nu < 0.5) || !(sec->area > 0.0) || !(sec->iy > 0.0) ||
       !(sec->iz > 0.0) || !(sec->torsion_j > 0.0) || !(sec->shear_area_y >= 0.0) ||
-      !(sec->shear_area_z >= 0.0) || !isfinite(E) || !isfinite(sec->area) ||
-      !isfinite(sec->iy) || !isfinite(sec->iz) || !isfinite(sec->torsion_j) ||
-      !isfinite(sec->shear_area_y) || !isfinite(sec->shear_area_z))
+      !(sec->shear_area_z >= 0.0) || !isfinite(E) || !isfinite(sec->area) || !isfinite(sec->iy) ||
+      !isfinite(sec->iz) || !isfinite(sec->torsion_j) || !isfinite(sec->shear_area_y) ||
+      !isfinite(sec->shear_area_z))
     return CSUB_EINPUT;
   if (need_mass && !(sec->density >= 0.0 && isfinite(sec->density))) return CSUB_EINPUT;
 
@@ -73,8 +73,7 @@ int csub_beam_geometry(const csub_real *X, const csub_element_section *sec, int 
  * rot, the axial force N (index 12) is frame-independent. */
 static csub_real tmat(const csub_real rot[9], int i, int j)
 {
-  if (i == CSUB_BEAM_N_INDEX || j == CSUB_BEAM_N_INDEX)
-    return (i == j) ? 1.0 : 0.0;
+  if (i == CSUB_BEAM_N_INDEX || j == CSUB_BEAM_N_INDEX) return (i == j) ? 1.0 : 0.0;
   if (i / 3 != j / 3) return 0.0;
   return rot[3 * (i % 3) + (j % 3)];
 }
@@ -109,8 +108,8 @@ void csub_beam_vector_to_local(const csub_real rot[9], const csub_real *zg, csub
 {
   for (int b = 0; b < 4; b++)
     for (int i = 0; i < 3; i++)
-      zl[3 * b + i] = rot[3 * i] * zg[3 * b] + rot[3 * i + 1] * zg[3 * b + 1] +
-                      rot[3 * i + 2] * zg[3 * b + 2];
+      zl[3 * b + i] =
+          rot[3 * i] * zg[3 * b] + rot[3 * i + 1] * zg[3 * b + 1] + rot[3 * i + 2] * zg[3 * b + 2];
   zl[CSUB_BEAM_N_INDEX] = zg[CSUB_BEAM_N_INDEX];
 }
 
@@ -135,8 +134,7 @@ void csub_beam_add_block4(csub_real *K, const int d[4], const csub_real *sg, csu
 void csub_beam_hermite_geometric(csub_real L, csub_real G[16])
 {
   const csub_real c = 1.0 / (30.0 * L), L2 = L * L;
-  const csub_real m[16] = {36.0,    3.0 * L, -36.0,   3.0 * L,  3.0 * L, 4.0 * L2,
-                           -3.0 * L, -L2,    -36.0,   -3.0 * L, 36.0,    -3.0 * L,
-                           3.0 * L, -L2,     -3.0 * L, 4.0 * L2};
+  const csub_real m[16] = {36.0,  3.0 * L,  -36.0, 3.0 * L,  3.0 * L, 4.0 * L2, -3.0 * L, -L2,
+                           -36.0, -3.0 * L, 36.0,  -3.0 * L, 3.0 * L, -L2,      -3.0 * L, 4.0 * L2};
   for (int k = 0; k < 16; k++) G[k] = c * m[k];
 }

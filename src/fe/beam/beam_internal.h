@@ -7,17 +7,17 @@
 
 /** Element geometry and section constants in the element frame. */
 typedef struct csub_beam_geom {
-  csub_real length;   /**< L [m] */
-  csub_real rot[9];   /**< rows e1, e2, e3 (row-major): local = rot * global */
+  csub_real length;           /**< L [m] */
+  csub_real rot[9];           /**< rows e1, e2, e3 (row-major): local = rot * global */
   csub_real ea, eiy, eiz, gj; /**< EA [N], EI_y, EI_z [N m^2], GJ [N m^2] */
-  csub_real phi_y, phi_z; /**< shear parameters 12 EI_z/(G As_y L²), 12 EI_y/(G As_z L²) */
+  csub_real phi_y, phi_z;     /**< shear parameters 12 EI_z/(G As_y L²), 12 EI_y/(G As_z L²) */
 } csub_beam_geom;
 
 /** Scratch layout (doubles) inside the kernels' `work`. */
 enum {
-  CSUB_BEAM_W_LOCAL = 0,                              /* 13x13 local matrix */
-  CSUB_BEAM_W_TMP = CSUB_BEAM_NE * CSUB_BEAM_NE,      /* 13x13 product */
-  CSUB_BEAM_W_VEC = 2 * CSUB_BEAM_NE * CSUB_BEAM_NE   /* 2 x 13 vectors, up to CSUB_BEAM_WORK_SIZE */
+  CSUB_BEAM_W_LOCAL = 0,                            /* 13x13 local matrix */
+  CSUB_BEAM_W_TMP = CSUB_BEAM_NE * CSUB_BEAM_NE,    /* 13x13 product */
+  CSUB_BEAM_W_VEC = 2 * CSUB_BEAM_NE * CSUB_BEAM_NE /* 2 x 13 vectors, up to CSUB_BEAM_WORK_SIZE */
 };
 
 /** Validate X and the section and compute frame and constants.
@@ -53,8 +53,8 @@ int csub_beam_linear(const csub_real *X, const csub_element_section *sec, csub_r
                      csub_real *work);
 int csub_beam_cubic(const csub_real *X, const csub_element_section *sec, const csub_real *z_e,
                     csub_real *A1, csub_real *f3, csub_real *work);
-int csub_beam_mass(const csub_real *X, const csub_element_section *sec, int lumped,
-                   csub_real *M, csub_real *work);
+int csub_beam_mass(const csub_real *X, const csub_element_section *sec, int lumped, csub_real *M,
+                   csub_real *work);
 int csub_beam_output(const csub_real *X, const csub_element_section *sec, const csub_real *z_e,
                      csub_real *out, csub_real *work);
 /** Names (with units) of the 6 output values. */

@@ -10,10 +10,9 @@
 static void bending_block(csub_real ei, csub_real L, csub_real phi, csub_real B[16])
 {
   const csub_real c = ei / ((1.0 + phi) * L * L * L), L2 = L * L;
-  const csub_real m[16] = {12.0,    6.0 * L,  -12.0,   6.0 * L,
-                           6.0 * L, (4.0 + phi) * L2, -6.0 * L, (2.0 - phi) * L2,
-                           -12.0,   -6.0 * L, 12.0,    -6.0 * L,
-                           6.0 * L, (2.0 - phi) * L2, -6.0 * L, (4.0 + phi) * L2};
+  const csub_real m[16] = {
+      12.0,  6.0 * L,  -12.0, 6.0 * L,  6.0 * L, (4.0 + phi) * L2, -6.0 * L, (2.0 - phi) * L2,
+      -12.0, -6.0 * L, 12.0,  -6.0 * L, 6.0 * L, (2.0 - phi) * L2, -6.0 * L, (4.0 + phi) * L2};
   for (int k = 0; k < 16; k++) B[k] = c * m[k];
 }
 

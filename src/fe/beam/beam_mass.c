@@ -37,8 +37,8 @@ static void mass_local(const csub_beam_geom *g, const csub_element_section *sec,
   M[3 + n * 3] = M[9 + n * 9] = 2.0 * ct;
   M[3 + n * 9] = M[9 + n * 3] = ct;
   const csub_real L2 = L * L;
-  const csub_real h[16] = {156.0,    22.0 * L,  54.0,      -13.0 * L, 22.0 * L, 4.0 * L2,
-                           13.0 * L, -3.0 * L2, 54.0,      13.0 * L,  156.0,    -22.0 * L,
+  const csub_real h[16] = {156.0,     22.0 * L,  54.0,      -13.0 * L, 22.0 * L, 4.0 * L2,
+                           13.0 * L,  -3.0 * L2, 54.0,      13.0 * L,  156.0,    -22.0 * L,
                            -13.0 * L, -3.0 * L2, -22.0 * L, 4.0 * L2};
   csub_real G[16];
   csub_beam_hermite_geometric(L, G);
@@ -48,8 +48,8 @@ static void mass_local(const csub_beam_geom *g, const csub_element_section *sec,
   csub_beam_add_block4(M, csub_beam_dofs_w, csub_beam_sign_w, rho * sec->iy, G);
 }
 
-int csub_beam_mass(const csub_real *X, const csub_element_section *sec, int lumped,
-                   csub_real *M, csub_real *work)
+int csub_beam_mass(const csub_real *X, const csub_element_section *sec, int lumped, csub_real *M,
+                   csub_real *work)
 {
   if (!M || !work) return CSUB_EINVAL;
   csub_beam_geom g;

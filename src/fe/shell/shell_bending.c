@@ -101,9 +101,11 @@ void shell_bending_add(const shell_geom *g, const csub_element_section *sec, csu
     csub_real B[3][12], DB[3][12];
     shell_dkq_curvature(g, g->xi[q], g->eta[q], (const csub_real(*)[2])g->Jinv[q], B);
     for (int r = 0; r < 3; r++)
-      for (int c = 0; c < 12; c++) DB[r][c] = (D[r][0] * B[0][c] + D[r][1] * B[1][c] + D[r][2] * B[2][c]) * g->dA[q];
+      for (int c = 0; c < 12; c++)
+        DB[r][c] = (D[r][0] * B[0][c] + D[r][1] * B[1][c] + D[r][2] * B[2][c]) * g->dA[q];
     for (int a = 0; a < 12; a++)
-      for (int b = a; b < 12; b++) K[a][b] += B[0][a] * DB[0][b] + B[1][a] * DB[1][b] + B[2][a] * DB[2][b];
+      for (int b = a; b < 12; b++)
+        K[a][b] += B[0][a] * DB[0][b] + B[1][a] * DB[1][b] + B[2][a] * DB[2][b];
   }
   for (int a = 0; a < 12; a++) {
     const int ia = 6 * (a / 3) + 2 + a % 3;

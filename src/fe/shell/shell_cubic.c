@@ -37,7 +37,7 @@ void shell_cubic_local(const shell_geom *g, const csub_real *z, csub_real *A1, c
       n[r] = 0.0;
       for (int k = 0; k < 5; k++) n[r] += P[r][k] * beta[k];
     }
-    for (int c = 0; c < 3; c++) { /* displacement component u_c */
+    for (int c = 0; c < 3; c++) {   /* displacement component u_c */
       csub_real p1 = 0.0, p2 = 0.0; /* u_c,x and u_c,y */
       for (int i = 0; i < 4; i++) {
         p1 += Gx[i] * z[6 * i + c];
@@ -45,8 +45,8 @@ void shell_cubic_local(const shell_geom *g, const csub_real *z, csub_real *A1, c
       }
       for (int a = 0; A1 && a < 4; a++)
         for (int b = 0; b < 4; b++) {
-          const csub_real kab = (Gx[a] * (n[0] * Gx[b] + n[2] * Gy[b]) +
-                                 Gy[a] * (n[2] * Gx[b] + n[1] * Gy[b])) * dA;
+          const csub_real kab =
+              (Gx[a] * (n[0] * Gx[b] + n[2] * Gy[b]) + Gy[a] * (n[2] * Gx[b] + n[1] * Gy[b])) * dA;
           A1[(6 * a + c) + (6 * b + c) * ld] += kab;
         }
       for (int k = 0; k < 5; k++) {
@@ -58,7 +58,8 @@ void shell_cubic_local(const shell_geom *g, const csub_real *z, csub_real *A1, c
           A1[(6 * a + c) + s * ld] += v;
           A1[s + (6 * a + c) * ld] += v;
         }
-        if (f3) f3[s] += 0.5 * (P[0][k] * p1 * p1 + P[1][k] * p2 * p2 + 2.0 * P[2][k] * p1 * p2) * dA;
+        if (f3)
+          f3[s] += 0.5 * (P[0][k] * p1 * p1 + P[1][k] * p2 * p2 + 2.0 * P[2][k] * p1 * p2) * dA;
       }
       if (f3) {
         const csub_real np1 = (n[0] * p1 + n[2] * p2) * dA, np2 = (n[2] * p1 + n[1] * p2) * dA;

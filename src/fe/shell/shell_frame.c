@@ -24,7 +24,10 @@ static void cross3(const csub_real a[3], const csub_real b[3], csub_real c[3])
   c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-static csub_real norm3(const csub_real a[3]) { return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+static csub_real norm3(const csub_real a[3])
+{
+  return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+}
 
 /* Frame: e3 along d1 x d2 (diagonals d1 = X2-X0, d2 = X3-X1), so the mean plane
  * through the centroid has every node at height +-h (alternating); e1 along the
@@ -68,13 +71,13 @@ int shell_geometry(const csub_real *X, shell_geom *g)
   }
   /* convexity: the corner Jacobians (cross products of adjacent edges) must be
    * positive; they bound the Jacobian everywhere inside the bilinear map */
-  csub_real area = 0.5 * ((g->x[2] - g->x[0]) * (g->y[3] - g->y[1]) -
-                          (g->y[2] - g->y[0]) * (g->x[3] - g->x[1]));
+  csub_real area =
+      0.5 * ((g->x[2] - g->x[0]) * (g->y[3] - g->y[1]) - (g->y[2] - g->y[0]) * (g->x[3] - g->x[1]));
   g->area = area;
   for (int i = 0; i < 4; i++) {
     int ip = (i + 1) % 4, im = (i + 3) % 4;
-    csub_real cr = (g->x[ip] - g->x[i]) * (g->y[im] - g->y[i]) -
-                   (g->y[ip] - g->y[i]) * (g->x[im] - g->x[i]);
+    csub_real cr =
+        (g->x[ip] - g->x[i]) * (g->y[im] - g->y[i]) - (g->y[ip] - g->y[i]) * (g->x[im] - g->x[i]);
     if (!(cr > 1e-10 * area)) return CSUB_ERECOVERABLE;
   }
   g->g1[0] = g->g1[1] = g->g2[0] = g->g2[1] = 0.0;

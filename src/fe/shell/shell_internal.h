@@ -8,23 +8,23 @@
 enum {
   SHELL_NODES = 4,
   SHELL_NSTRESS = 5,
-  SHELL_NU = 24,              /* node unknowns */
-  SHELL_NE = 29,              /* all unknowns */
-  SHELL_NGP = 4               /* 2x2 Gauss points */
+  SHELL_NU = 24, /* node unknowns */
+  SHELL_NE = 29, /* all unknowns */
+  SHELL_NGP = 4  /* 2x2 Gauss points */
 };
 
 /** Element geometry in the element frame, with the 2x2 Gauss data of the
  *  bilinear map. Filled by shell_geometry(); lives on the caller's stack. */
 typedef struct shell_geom {
-  csub_real R[3][3];          /* rows e1 e2 e3 (global components): x_loc = R (X - c) */
-  csub_real x[4], y[4];       /* projected local node coordinates [m] */
-  csub_real h[4];             /* warp: node height over the mean plane [m] */
-  csub_real area;             /* projected area [m^2] */
-  csub_real g1[2], g2[2];     /* dx/dxi, dx/deta at the centre (Pian–Sumihara) */
+  csub_real R[3][3];      /* rows e1 e2 e3 (global components): x_loc = R (X - c) */
+  csub_real x[4], y[4];   /* projected local node coordinates [m] */
+  csub_real h[4];         /* warp: node height over the mean plane [m] */
+  csub_real area;         /* projected area [m^2] */
+  csub_real g1[2], g2[2]; /* dx/dxi, dx/deta at the centre (Pian–Sumihara) */
   /* at Gauss point g: xi, eta, shape functions, Cartesian derivatives, detJ*weight */
   csub_real xi[4], eta[4];
   csub_real N[4][4], dNdx[4][4], dNdy[4][4];
-  csub_real Jinv[4][2][2];    /* [dxi/dx dxi/dy; deta/dx deta/dy] */
+  csub_real Jinv[4][2][2]; /* [dxi/dx dxi/dy; deta/dx deta/dy] */
   csub_real dA[4];
 } shell_geom;
 
@@ -50,8 +50,7 @@ void shell_dkq_curvature(const shell_geom *g, csub_real xi, csub_real eta,
 void shell_bending_rigidity(const csub_element_section *sec, csub_real D[3][3]);
 
 /** Local A1(z_loc) (full ne x ne, overwritten) and optional f3 = ½ A1 z (local). */
-void shell_cubic_local(const shell_geom *g, const csub_real *z_loc, csub_real *A1,
-                       csub_real *f3);
+void shell_cubic_local(const shell_geom *g, const csub_real *z_loc, csub_real *A1, csub_real *f3);
 
 /* Frame transforms of node blocks: T_i = [[R, S_i R], [0, R]], S_i the rigid
  * link from the node to its projection on the mean plane (warping). */

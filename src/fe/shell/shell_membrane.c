@@ -28,9 +28,8 @@ void shell_membrane_add(const shell_geom *g, const csub_element_section *sec, cs
 {
   const int ld = SHELL_NE;
   const csub_real Et = sec->young * sec->thickness, nu = sec->poisson;
-  const csub_real Ci[3][3] = {{1.0 / Et, -nu / Et, 0.0},
-                              {-nu / Et, 1.0 / Et, 0.0},
-                              {0.0, 0.0, 2.0 * (1.0 + nu) / Et}};
+  const csub_real Ci[3][3] = {
+      {1.0 / Et, -nu / Et, 0.0}, {-nu / Et, 1.0 / Et, 0.0}, {0.0, 0.0, 2.0 * (1.0 + nu) / Et}};
   csub_real G[5][8] = {{0}}, H[5][5] = {{0}};
   for (int q = 0; q < SHELL_NGP; q++) {
     csub_real P[3][5];
@@ -43,8 +42,10 @@ void shell_membrane_add(const shell_geom *g, const csub_element_section *sec, cs
         G[k][2 * i + 1] += (P[1][k] * ny + P[2][k] * nx) * dA;
       }
       csub_real CP[3];
-      for (int r = 0; r < 3; r++) CP[r] = Ci[r][0] * P[0][k] + Ci[r][1] * P[1][k] + Ci[r][2] * P[2][k];
-      for (int l = 0; l < 5; l++) H[l][k] += (P[0][l] * CP[0] + P[1][l] * CP[1] + P[2][l] * CP[2]) * dA;
+      for (int r = 0; r < 3; r++)
+        CP[r] = Ci[r][0] * P[0][k] + Ci[r][1] * P[1][k] + Ci[r][2] * P[2][k];
+      for (int l = 0; l < 5; l++)
+        H[l][k] += (P[0][l] * CP[0] + P[1][l] * CP[1] + P[2][l] * CP[2]) * dA;
     }
   }
   for (int k = 0; k < 5; k++) {

@@ -62,8 +62,8 @@ static int shell_axes(const csub_real *X, csub_real R[9])
   return CSUB_OK;
 }
 
-static const char *const shell_output_names[] = {
-    "Nxx_N_per_m", "Nyy_N_per_m", "Nxy_N_per_m", "Mxx_N", "Myy_N", "Mxy_N"};
+static const char *const shell_output_names[] = {"Nxx_N_per_m", "Nyy_N_per_m", "Nxy_N_per_m",
+                                                 "Mxx_N",       "Myy_N",       "Mxy_N"};
 
 const csub_element_kind csub_element_shell_mixed = {
     .name = "shell_mixed",

@@ -63,7 +63,9 @@ static void free_modes(const csub_mesh_spec *spec, const char *name)
 
   CHECK(mx < 1e-6); /* against element forces ~ E t |θ| ~ 4e4 for a wrong mode */
   csub_sparse_free(&A);
-  free(z); free(fz); free(p);
+  free(z);
+  free(fz);
+  free(p);
   csub_fe_model_free(&m);
   csub_mesh_free(&mesh);
 }
@@ -78,8 +80,13 @@ static double urand(unsigned *s)
  * a clamped root and a symmetry plane (every transform of the dof manager is active). */
 static void finite_differences(void)
 {
-  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE, .radius = 0.05, .length = 0.2, .n_circ = 4,
-                         .n_axial = 3, .half = 1, .grading = 1};
+  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE,
+                         .radius = 0.05,
+                         .length = 0.2,
+                         .n_circ = 4,
+                         .n_axial = 3,
+                         .half = 1,
+                         .grading = 1};
   csub_mesh *mesh = NULL;
   csub_fe_model *m = mesh_model(&spec, &mesh);
   csub_index k, ref;
@@ -135,7 +142,11 @@ static void finite_differences(void)
   CHECK(ef < 1e-6 * mf);
   CHECK(ek < 1e-6 * mk);
   csub_sparse_free(&K);
-  free(z); free(f); free(fp); free(fm); free(sc);
+  free(z);
+  free(f);
+  free(fp);
+  free(fm);
+  free(sc);
   csub_fe_model_free(&m);
   csub_mesh_free(&mesh);
 }
@@ -149,18 +160,29 @@ static void one_element(void)
     const double Xb[6] = {0, 0, 0, 0.3, 0.1, 0.05};
     const double *X = kind->n_nodes == 4 ? Xq : Xb;
     csub_index conn[4] = {0, 1, 2, 3};
-    csub_fe_section s = {.young = 70e9, .poisson = 0.3, .density = 2700, .thickness = 2e-3,
-                         .area = 1e-4, .iy = 1e-9, .iz = 2e-9, .torsion_j = 3e-9,
+    csub_fe_section s = {.young = 70e9,
+                         .poisson = 0.3,
+                         .density = 2700,
+                         .thickness = 2e-3,
+                         .area = 1e-4,
+                         .iy = 1e-9,
+                         .iz = 2e-9,
+                         .torsion_j = 3e-9,
                          .orientation = {0, 0, 1}};
     csub_fe_model *m = NULL;
-    CHECK_OK(csub_fe_model_create_arrays(ctx, kind->n_nodes, X, 1, kind->n_nodes, conn,
-                                         kind->name, &s, &m));
+    CHECK_OK(csub_fe_model_create_arrays(ctx, kind->n_nodes, X, 1, kind->n_nodes, conn, kind->name,
+                                         &s, &m));
     CHECK_OK(csub_fe_model_finalize(m));
     const int ne = 6 * kind->n_nodes + kind->n_stress;
     CHECK(csub_fe_n_unknowns(m) == ne);
-    csub_element_section es = {.young = s.young, .poisson = s.poisson, .density = s.density,
-                               .thickness = s.thickness, .area = s.area, .iy = s.iy,
-                               .iz = s.iz, .torsion_j = s.torsion_j,
+    csub_element_section es = {.young = s.young,
+                               .poisson = s.poisson,
+                               .density = s.density,
+                               .thickness = s.thickness,
+                               .area = s.area,
+                               .iy = s.iy,
+                               .iz = s.iz,
+                               .torsion_j = s.torsion_j,
                                .orientation = {0, 0, 1}};
     double *Ae = malloc(ne * ne * sizeof *Ae), *work = malloc((kind->work_size + 1) * sizeof *work);
     CHECK_OK(kind->linear(X, &es, Ae, work));
@@ -180,7 +202,8 @@ static void one_element(void)
     CHECK(err <= 1e-14 * mx);
     printf("test_fe_assembly: one %s element: max |A - A_e| = %.3g of %.3g\n", kind->name, err, mx);
     csub_sparse_free(&A);
-    free(Ae); free(work);
+    free(Ae);
+    free(work);
     csub_fe_model_free(&m);
   }
 }
@@ -228,13 +251,17 @@ static void nonlinear_static(void)
     }
   double w = csub_fe_point_value(m, z, ref, 2), wl = 0.5 / 3.0;
   printf("test_fe_assembly: nonlinear strip: w = %.5g (linear %.5g), steps %d, newton %ld, "
-         "residual %.3g of load %.3g\n", w, wl, st.steps, st.newton_iters, r, pm);
+         "residual %.3g of load %.3g\n",
+         w, wl, st.steps, st.newton_iters, r, pm);
   CHECK(r < 1e-6 * pm);
   CHECK(st.newton_iters <= 5 * 5); /* quadratic convergence: a few iterations per step */
   /* the tip is free to move axially, so the axial force stays small and the response
    * stays close to the linear one (Euler–Bernoulli P L^3 / 3EI) */
   CHECK_CLOSE(w, wl, 0.05, 0);
-  free(zl); free(z); free(f); free(p);
+  free(zl);
+  free(z);
+  free(f);
+  free(p);
   csub_fe_model_free(&m);
   csub_mesh_free(&mesh);
 }
@@ -243,14 +270,19 @@ int main(void)
 {
   csub_context_create(&ctx);
   csub_mesh_spec plate = {.kind = CSUB_MESH_PLATE, .length = 0.4, .width = 0.3, .n1 = 6, .n2 = 4};
-  csub_mesh_spec tube = {.kind = CSUB_MESH_TUBE, .radius = 0.05, .length = 0.4, .n_circ = 12,
-                         .n_axial = 6, .grading = 1};
+  csub_mesh_spec tube = {.kind = CSUB_MESH_TUBE,
+                         .radius = 0.05,
+                         .length = 0.4,
+                         .n_circ = 12,
+                         .n_axial = 6,
+                         .grading = 1};
   free_modes(&plate, "plate");
   free_modes(&tube, "tube");
   finite_differences();
   one_element();
   nonlinear_static();
-  if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
+  if (csub_context_last_status(ctx))
+    fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
   return csub_test_summary("test_fe_assembly");
 }

@@ -14,16 +14,21 @@
 #endif
 
 enum { NEL = 20 };
-static const double L = 1.0, E = 2.1e11, NU = 0.3, RHO = 7850, A = 1e-3, IZ = 1e-9,
-                    IY = 4e-9, J = 2e-9;
+static const double L = 1.0, E = 2.1e11, NU = 0.3, RHO = 7850, A = 1e-3, IZ = 1e-9, IY = 4e-9,
+                    J = 2e-9;
 
 static csub_fe_model *make_beam(csub_context *ctx, int clamp_root)
 {
-  csub_fe_section s = {.young = E, .poisson = NU, .density = RHO, .area = A, .iy = IY,
-                       .iz = IZ, .torsion_j = J, .orientation = {0, 1, 0}};
+  csub_fe_section s = {.young = E,
+                       .poisson = NU,
+                       .density = RHO,
+                       .area = A,
+                       .iy = IY,
+                       .iz = IZ,
+                       .torsion_j = J,
+                       .orientation = {0, 1, 0}};
   csub_fe_model *m = NULL;
-  if (fixture_straight_beam(ctx, NEL, L, &s, &m))
-    return NULL;
+  if (fixture_straight_beam(ctx, NEL, L, &s, &m)) return NULL;
   if (clamp_root) {
     csub_index root = 0;
     csub_fe_clamp(m, &root, 1, CSUB_FE_ALL);
@@ -160,7 +165,11 @@ static void finite_differences(csub_context *ctx)
   double want = ur[1] + (th[2] * d[0] - th[0] * d[2]);
   CHECK_CLOSE(csub_fe_point_value(m, z, NEL, 1), want, 1e-12, 1e-15);
   csub_sparse_free(&Ks);
-  free(z); free(f); free(fp); free(fm); free(scale);
+  free(z);
+  free(f);
+  free(fp);
+  free(fm);
+  free(scale);
   csub_fe_model_free(&m);
 }
 
@@ -172,7 +181,8 @@ int main(void)
   euler_buckling(ctx);
   free_modes(ctx);
   finite_differences(ctx);
-  if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
+  if (csub_context_last_status(ctx))
+    fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
   return csub_test_summary("test_fe_beam");
 }

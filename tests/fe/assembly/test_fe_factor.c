@@ -97,8 +97,13 @@ int main(void)
 {
   csub_context *ctx = NULL;
   CHECK_OK(csub_context_create(&ctx));
-  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE, .radius = 0.05, .length = 0.2, .n_circ = 6,
-                         .n_axial = 5, .half = 1, .grading = 1};
+  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE,
+                         .radius = 0.05,
+                         .length = 0.2,
+                         .n_circ = 6,
+                         .n_axial = 5,
+                         .half = 1,
+                         .grading = 1};
   csub_mesh *mesh = NULL;
   csub_fe_model *m = NULL;
   csub_fe_section sec = {.young = 70e9, .poisson = 0.3, .density = 2700, .thickness = 2e-3};

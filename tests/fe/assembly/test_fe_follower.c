@@ -29,8 +29,12 @@ static const csub_index *set(const csub_mesh *mesh, const char *name, csub_index
  * the central difference of f_p (exact for f_p quadratic in u up to round-off). */
 static void finite_differences(void)
 {
-  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE, .radius = 0.05, .length = 0.3, .n_circ = 8,
-                         .n_axial = 4, .grading = 1};
+  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE,
+                         .radius = 0.05,
+                         .length = 0.3,
+                         .n_circ = 8,
+                         .n_axial = 4,
+                         .grading = 1};
   csub_mesh *mesh = NULL;
   CHECK_OK(csub_mesh_generate(ctx, &spec, &mesh));
   csub_fe_section s = {.young = 70e9, .poisson = 0.3, .density = 2700, .thickness = 1e-3};
@@ -81,7 +85,13 @@ static void finite_differences(void)
   printf("test_fe_follower: |K_L v - FD| / |FD| = %.3g\n", num / den);
   CHECK(den > 0 && num <= 1e-8 * den);
   csub_sparse_free(&KL);
-  free(z); free(v); free(fp); free(fm); free(kv); free(p); free(z0);
+  free(z);
+  free(v);
+  free(fp);
+  free(fm);
+  free(kv);
+  free(p);
+  free(z0);
   csub_fe_model_free(&m);
   csub_mesh_free(&mesh);
 }
@@ -113,8 +123,10 @@ static csub_fe_model *ring(const csub_mesh *mesh, double sign, int follower, dou
       const csub_real F[6] = {0, c * cos(th), c * sin(th), 0, 0, 0};
       CHECK_OK(csub_fe_add_nodal_load(m, i, F));
     }
-  if (follower) CHECK_OK(csub_fe_add_follower_pressure(m, NULL, 0, sign));
-  else CHECK_OK(csub_fe_add_pressure(m, NULL, 0, sign));
+  if (follower)
+    CHECK_OK(csub_fe_add_follower_pressure(m, NULL, 0, sign));
+  else
+    CHECK_OK(csub_fe_add_pressure(m, NULL, 0, sign));
   CHECK_OK(csub_fe_model_finalize(m));
   return m;
 }
@@ -169,8 +181,8 @@ static void ring_buckling(void)
 {
   const double R = 1.0, t = 0.01, E = 70e9, nu = 0.3;
   const double D = E * t * t * t / (12 * (1 - nu * nu));
-  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE, .radius = R, .length = 0.1, .n_circ = 64,
-                         .n_axial = 1, .grading = 1};
+  csub_mesh_spec spec = {
+      .kind = CSUB_MESH_TUBE, .radius = R, .length = 0.1, .n_circ = 64, .n_axial = 1, .grading = 1};
   csub_mesh *mesh = NULL;
   CHECK_OK(csub_mesh_generate(ctx, &spec, &mesh));
   /* which sign of p pushes inwards: look at the load on the node at (y, z) = (R, 0) */
@@ -215,8 +227,8 @@ static void ring_buckling(void)
     double lam[2];
     CHECK_OK(csub_fe_buckle(m, 2, lam, NULL));
     printf("test_fe_follower: ring %s pressure p_cr = %.6g Pa (%.4f D/R^3), classical %.6g Pa; "
-           "second %.6g Pa\n", follower ? "follower" : "dead", lam[0], lam[0] * R * R * R / D,
-           want[follower], lam[1]);
+           "second %.6g Pa\n",
+           follower ? "follower" : "dead", lam[0], lam[0] * R * R * R / D, want[follower], lam[1]);
     CHECK_CLOSE(lam[0], want[follower], 0.01, 0); /* 64 facets: +0.5 % */
     csub_fe_model_free(&m);
   }

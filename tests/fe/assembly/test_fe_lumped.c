@@ -22,9 +22,18 @@ static double quad_form(csub_fe_model *m, const csub_sparse *M, const csub_real 
   for (csub_index p = 0; p < np; p++) {
     const csub_real *x = &X[3 * p];
     csub_real u[6] = {0};
-    if (rigid_kind == 0) u[0] = 1.0;                               /* translation along x */
-    else if (rigid_kind == 1) { u[1] = -x[2]; u[2] = x[1]; u[3] = 1; } /* rotation about x */
-    else { u[0] = x[2]; u[2] = -(x[0] - 1.0); u[4] = 1; }         /* rotation about y at x = 1 */
+    if (rigid_kind == 0)
+      u[0] = 1.0; /* translation along x */
+    else if (rigid_kind == 1) {
+      u[1] = -x[2];
+      u[2] = x[1];
+      u[3] = 1;
+    } /* rotation about x */
+    else {
+      u[0] = x[2];
+      u[2] = -(x[0] - 1.0);
+      u[4] = 1;
+    } /* rotation about y at x = 1 */
     for (int k = 0; k < 6; k++) {
       csub_index i = csub_fe_dof_index(m, p, k);
       if (i >= 0) v[i] = u[k];
@@ -45,8 +54,8 @@ static double quad_form(csub_fe_model *m, const csub_sparse *M, const csub_real 
 static void free_tube(void)
 {
   const double R = 0.05, t = 0.5e-3, L = 2.0, rho = 2700;
-  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE, .radius = R, .length = L, .n_circ = 24,
-                         .n_axial = 40, .grading = 1};
+  csub_mesh_spec spec = {
+      .kind = CSUB_MESH_TUBE, .radius = R, .length = L, .n_circ = 24, .n_axial = 40, .grading = 1};
   csub_mesh *mesh = NULL;
   CHECK_OK(csub_mesh_generate(ctx, &spec, &mesh));
   csub_fe_section s = {.young = 70e9, .poisson = 0.3, .density = rho, .thickness = t};
@@ -102,10 +111,22 @@ static void beam_cantilever(void)
   const double L = 1.0, E = 210e9, rho = 7850, A = 1e-4, I = 1e-9;
   csub_real X[3 * (NEL + 1)];
   csub_index conn[2 * NEL];
-  for (int i = 0; i <= NEL; i++) { X[3 * i] = L * i / NEL; X[3 * i + 1] = X[3 * i + 2] = 0; }
-  for (int e = 0; e < NEL; e++) { conn[2 * e] = e; conn[2 * e + 1] = e + 1; }
-  csub_fe_section s = {.young = E, .poisson = 0.3, .density = rho, .area = A, .iy = I, .iz = I,
-                       .torsion_j = 2 * I, .orientation = {0, 1, 0}};
+  for (int i = 0; i <= NEL; i++) {
+    X[3 * i] = L * i / NEL;
+    X[3 * i + 1] = X[3 * i + 2] = 0;
+  }
+  for (int e = 0; e < NEL; e++) {
+    conn[2 * e] = e;
+    conn[2 * e + 1] = e + 1;
+  }
+  csub_fe_section s = {.young = E,
+                       .poisson = 0.3,
+                       .density = rho,
+                       .area = A,
+                       .iy = I,
+                       .iz = I,
+                       .torsion_j = 2 * I,
+                       .orientation = {0, 1, 0}};
   const double beta[3] = {1.8751, 4.6941, 7.8548};
   const double c = sqrt(E * I / (rho * A * pow(L, 4))) / (2 * M_PI);
   double f[2][3];
@@ -142,8 +163,8 @@ static void plate(void)
   const int n1[3] = {10, 20, 40};
   double err[3][2];
   for (int lev = 0; lev < 3; lev++) {
-    csub_mesh_spec spec = {.kind = CSUB_MESH_PLATE, .length = a, .width = b, .n1 = n1[lev],
-                           .n2 = n1[lev] * 3 / 5};
+    csub_mesh_spec spec = {
+        .kind = CSUB_MESH_PLATE, .length = a, .width = b, .n1 = n1[lev], .n2 = n1[lev] * 3 / 5};
     csub_mesh *mesh = NULL;
     CHECK_OK(csub_mesh_generate(ctx, &spec, &mesh));
     csub_fe_section s = {.young = E, .poisson = nu, .density = rho, .thickness = t};
@@ -155,15 +176,16 @@ static void plate(void)
       csub_index nn;
       const csub_index *idx = NULL;
       CHECK_OK(csub_mesh_node_set(mesh, sets[k], &nn, &idx));
-      CHECK_OK(csub_fe_clamp(m, idx, nn,
-                             CSUB_FE_UX | CSUB_FE_UY | CSUB_FE_UZ | (k < 2 ? CSUB_FE_RX : CSUB_FE_RY)));
+      CHECK_OK(csub_fe_clamp(
+          m, idx, nn, CSUB_FE_UX | CSUB_FE_UY | CSUB_FE_UZ | (k < 2 ? CSUB_FE_RX : CSUB_FE_RY)));
     }
     CHECK_OK(csub_fe_model_finalize(m));
     double f[2];
     CHECK_OK(csub_fe_modes(m, 2, 0.0, f, NULL));
     for (int i = 0; i < 2; i++) err[lev][i] = fabs(f[i] / fa[i] - 1);
     printf("test_fe_lumped: plate %dx%d lumped f11 = %.6g (analytic %.6g), f21 = %.6g "
-           "(analytic %.6g) Hz\n", spec.n1, spec.n2, f[0], fa[0], f[1], fa[1]);
+           "(analytic %.6g) Hz\n",
+           spec.n1, spec.n2, f[0], fa[0], f[1], fa[1]);
     csub_fe_model_free(&m);
     csub_mesh_free(&mesh);
   }

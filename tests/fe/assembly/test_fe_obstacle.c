@@ -23,8 +23,8 @@ static const csub_index *set(const csub_mesh *mesh, const char *name, csub_index
   return idx;
 }
 
-static csub_fe_model *shell_model(const csub_mesh_spec *spec, csub_mesh **mesh, double E,
-                                  double nu, double t)
+static csub_fe_model *shell_model(const csub_mesh_spec *spec, csub_mesh **mesh, double E, double nu,
+                                  double t)
 {
   csub_fe_section s = {.young = E, .poisson = nu, .density = 1.0, .thickness = t};
   csub_fe_model *m = NULL;
@@ -38,8 +38,13 @@ static csub_fe_model *shell_model(const csub_mesh_spec *spec, csub_mesh **mesh, 
  * vertical displacement at the midside of the free edge 0.3024 (MacNeal & Harder 1985). */
 static double scordelis_lo(int n)
 {
-  csub_mesh_spec spec = {.kind = CSUB_MESH_PANEL, .radius = 25, .length = 50,
-                         .angle = 80 * M_PI / 180, .n_circ = n, .n_axial = n, .quarter = 1};
+  csub_mesh_spec spec = {.kind = CSUB_MESH_PANEL,
+                         .radius = 25,
+                         .length = 50,
+                         .angle = 80 * M_PI / 180,
+                         .n_circ = n,
+                         .n_axial = n,
+                         .quarter = 1};
   csub_mesh *mesh = NULL;
   csub_fe_model *m = shell_model(&spec, &mesh, 4.32e8, 0.0, 0.25);
   csub_index k;
@@ -67,8 +72,13 @@ static double scordelis_lo(int n)
  * 1985). Octant model (panel of 180° opening, quarter), load P/4 at the crown. */
 static double pinched_cylinder(int n)
 {
-  csub_mesh_spec spec = {.kind = CSUB_MESH_PANEL, .radius = 300, .length = 600,
-                         .angle = M_PI, .n_circ = n, .n_axial = n, .quarter = 1};
+  csub_mesh_spec spec = {.kind = CSUB_MESH_PANEL,
+                         .radius = 300,
+                         .length = 600,
+                         .angle = M_PI,
+                         .n_circ = n,
+                         .n_axial = n,
+                         .quarter = 1};
   csub_mesh *mesh = NULL;
   csub_fe_model *m = shell_model(&spec, &mesh, 3e6, 0.3, 3.0);
   csub_index k;
@@ -99,8 +109,8 @@ static double pinched_cylinder(int n)
  * the rigid motion along the axis (the loads are horizontal). */
 static double pinched_hemisphere(int n)
 {
-  csub_mesh_spec spec = {.kind = CSUB_MESH_HEMISPHERE, .radius = 10,
-                         .hole_angle = 18 * M_PI / 180, .n1 = n, .n2 = n};
+  csub_mesh_spec spec = {
+      .kind = CSUB_MESH_HEMISPHERE, .radius = 10, .hole_angle = 18 * M_PI / 180, .n1 = n, .n2 = n};
   csub_mesh *mesh = NULL;
   csub_fe_model *m = shell_model(&spec, &mesh, 6.825e7, 0.3, 0.04);
   csub_index k;
@@ -144,7 +154,8 @@ int main(void)
    * 0.0924 (e.g. Simo, Fox & Rifai 1989), hence "0.093" in some sources: the 2 %
    * band about 0.094 contains both. */
   study("pinched_hemisphere", pinched_hemisphere, 8, 16, 0.094);
-  if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
+  if (csub_context_last_status(ctx))
+    fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
   return csub_test_summary("test_fe_obstacle");
 }

@@ -107,8 +107,13 @@ static void strip(void)
 static void tube(void)
 {
   const double R = 0.05, t = 0.5e-3, L = 2.0, E = 70e9, rho = 2700;
-  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE, .radius = R, .length = L, .n_circ = 20,
-                         .n_axial = 40, .half = 1, .grading = 1};
+  csub_mesh_spec spec = {.kind = CSUB_MESH_TUBE,
+                         .radius = R,
+                         .length = L,
+                         .n_circ = 20,
+                         .n_axial = 40,
+                         .half = 1,
+                         .grading = 1};
   csub_mesh *mesh = NULL;
   CHECK_OK(csub_mesh_generate(ctx, &spec, &mesh));
   csub_fe_section s = {.young = E, .poisson = 0.3, .density = rho, .thickness = t};
@@ -136,12 +141,13 @@ static void tube(void)
       /* mode 2 sits near the n = 2 shell modes, which soften it by a few per cent
        * against Euler–Bernoulli: 3 % there */
       CHECK_CLOSE(f[i], fb[nb], nb == 0 ? 0.02 : 0.03, 0);
-      printf("test_fe_shell_verify: tube bending %d: %.5g Hz, beam theory %.5g Hz\n", nb + 1,
-             f[i], fb[nb]);
+      printf("test_fe_shell_verify: tube bending %d: %.5g Hz, beam theory %.5g Hz\n", nb + 1, f[i],
+             fb[nb]);
       nb++;
     }
     if (cl.kind == CSUB_FE_MODE_SECTION && cl.wave_number == 2) noval++;
-    CHECK(cl.kind != CSUB_FE_MODE_BENDING_XZ && cl.kind != CSUB_FE_MODE_TORSION); /* excluded by symmetry */
+    CHECK(cl.kind != CSUB_FE_MODE_BENDING_XZ &&
+          cl.kind != CSUB_FE_MODE_TORSION); /* excluded by symmetry */
   }
   CHECK(nb == 2);
   CHECK(noval >= 1);
@@ -160,7 +166,8 @@ int main(void)
   plate_frequencies();
   strip();
   tube();
-  if (csub_context_last_status(ctx)) fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
+  if (csub_context_last_status(ctx))
+    fprintf(stderr, "last error: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
   return csub_test_summary("test_fe_shell_verify");
 }

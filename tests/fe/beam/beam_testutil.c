@@ -101,13 +101,17 @@ int bt_condense(const double *A, int n, const int *is_stress, double *S, int *ke
   int *sidx = malloc(sizeof(int) * (size_t)n);
   if (!sidx) return -1;
   for (int i = 0; i < n; i++) {
-    if (is_stress[i]) sidx[ns++] = i;
-    else keep[nk++] = i;
+    if (is_stress[i])
+      sidx[ns++] = i;
+    else
+      keep[nk++] = i;
   }
   double *Ass = malloc(sizeof(double) * ((size_t)ns * ns + (size_t)ns * nk + 1));
   lapack_int *piv = malloc(sizeof(lapack_int) * ((size_t)ns + 1));
   if (!Ass || !piv) {
-    free(sidx); free(Ass); free(piv);
+    free(sidx);
+    free(Ass);
+    free(piv);
     return -1;
   }
   double *Asu = Ass + (size_t)ns * ns;
@@ -121,11 +125,14 @@ int bt_condense(const double *A, int n, const int *is_stress, double *S, int *ke
     for (int j = 0; j < nk; j++)
       for (int i = 0; i < nk; i++) {
         double s = A[keep[i] + (size_t)n * keep[j]];
-        for (int k = 0; k < ns; k++) s -= A[keep[i] + (size_t)n * sidx[k]] * Asu[k + (size_t)ns * j];
+        for (int k = 0; k < ns; k++)
+          s -= A[keep[i] + (size_t)n * sidx[k]] * Asu[k + (size_t)ns * j];
         S[i + (size_t)nk * j] = s;
       }
   }
-  free(sidx); free(Ass); free(piv);
+  free(sidx);
+  free(Ass);
+  free(piv);
   return info == 0 ? nk : -1;
 }
 
@@ -147,11 +154,12 @@ csub_element_section bt_rect_section(double E, double nu, double rho, double b, 
   s.poisson = nu;
   s.density = rho;
   s.area = b * h;
-  s.iy = b * h * h * h / 12.0;  /* about local y: bending in x-z, depth h along z */
-  s.iz = h * b * b * b / 12.0;  /* about local z: bending in x-y, depth b along y */
+  s.iy = b * h * h * h / 12.0; /* about local y: bending in x-z, depth h along z */
+  s.iz = h * b * b * b / 12.0; /* about local z: bending in x-y, depth b along y */
   /* Saint-Venant constant of a rectangle, a = max, c = min (Roark, series to 1st term). */
   const double a = b > h ? b : h, c = b > h ? h : b;
-  s.torsion_j = a * c * c * c * (1.0 / 3.0 - 0.21 * (c / a) * (1.0 - c * c * c * c / (12.0 * a * a * a * a)));
+  s.torsion_j =
+      a * c * c * c * (1.0 / 3.0 - 0.21 * (c / a) * (1.0 - c * c * c * c / (12.0 * a * a * a * a)));
   s.orientation[0] = 0.0;
   s.orientation[1] = 1.0;
   s.orientation[2] = 0.0;

@@ -9,7 +9,7 @@
 
 /** A straight line of n_elem beam elements from P0 to P1 (nodes 0..n_elem). */
 typedef struct bt_model {
-  int n_nodes, n_elem, ndof;   /* ndof = 6 n_nodes + n_elem (one N per element) */
+  int n_nodes, n_elem, ndof; /* ndof = 6 n_nodes + n_elem (one N per element) */
   double X[3 * BT_MAX_NODES];
   csub_element_section sec;
   double work[CSUB_BEAM_WORK_SIZE];

@@ -20,7 +20,11 @@ static int buckling(bt_model *m, const int *fixed, const double *F, int n_want, 
   const int n = m->ndof;
   int *idx = malloc(sizeof(int) * (size_t)n * 3);
   double *A = malloc(sizeof(double) * (size_t)n * n * 4 + sizeof(double) * (size_t)n * 4);
-  if (!idx || !A) { free(idx); free(A); return -1; }
+  if (!idx || !A) {
+    free(idx);
+    free(A);
+    return -1;
+  }
   int *keep = idx + n, *is_s = idx + 2 * n;
   double *A1 = A + (size_t)n * n, *Kf = A1 + (size_t)n * n, *S = Kf + (size_t)n * n;
   double *z = S + (size_t)n * n, *b = z + n, *w = b + n;
@@ -79,8 +83,8 @@ int main(void)
     fixed[6 * 8 + 1] = fixed[6 * 8 + 2] = 1;
     F[6 * 8 + 0] = -1.0;
     CHECK_OK(buckling(m, fixed, F, 3, lam));
-    printf("pinned-pinned: lambda1/PE = %.6f, lambda2/PE = %.6f, lambda3/PE = %.6f\n",
-           lam[0] / PE, lam[1] / PE, lam[2] / PE);
+    printf("pinned-pinned: lambda1/PE = %.6f, lambda2/PE = %.6f, lambda3/PE = %.6f\n", lam[0] / PE,
+           lam[1] / PE, lam[2] / PE);
     CHECK_CLOSE(lam[0], PE, 5e-3, 0.0);
     CHECK_CLOSE(lam[1], PE * sec.iy / sec.iz, 5e-3, 0.0);
     CHECK_CLOSE(lam[2], 4.0 * PE, 5e-3, 0.0);

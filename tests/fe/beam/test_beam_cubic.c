@@ -14,7 +14,10 @@ static double work[CSUB_BEAM_WORK_SIZE];
 static double X[6], L, R[9]; /* R rows e1, e2, e3 */
 static csub_element_section sec;
 
-static double dot(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static double dot(const double *a, const double *b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 static void setup(void)
 {
@@ -77,9 +80,9 @@ static double energy(const double *z)
       w2 += d2[a] * qw[a];
     }
     const double du = (l[6] - l[0]) / L, dphi = (l[9] - l[3]) / L;
-    const double dens = N * (du + 0.5 * (v1 * v1 + w1 * w1)) - N * N / (2.0 * E * sec.area) +
-                        0.5 * (E * sec.iz * v2 * v2 + E * sec.iy * w2 * w2 +
-                               G * sec.torsion_j * dphi * dphi);
+    const double dens =
+        N * (du + 0.5 * (v1 * v1 + w1 * w1)) - N * N / (2.0 * E * sec.area) +
+        0.5 * (E * sec.iz * v2 * v2 + E * sec.iy * w2 * w2 + G * sec.torsion_j * dphi * dphi);
     W += gw[p] * L * dens;
   }
   return W;
@@ -136,8 +139,10 @@ static void test_identities(void)
      * O(h²) error is exactly h²/6 · W''' and tiny at h = 1e-5 scale). */
     double fmax_u = 0, fmax_r = 0;
     for (int i = 0; i < 12; i++) {
-      if (i % 6 < 3) fmax_u = fmax(fmax_u, fabs(f[i]));
-      else fmax_r = fmax(fmax_r, fabs(f[i]));
+      if (i % 6 < 3)
+        fmax_u = fmax(fmax_u, fabs(f[i]));
+      else
+        fmax_r = fmax(fmax_r, fabs(f[i]));
     }
     for (int i = 0; i < NE; i++) {
       const double h = 1e-5 * scale_of(i), zi = z[i];
@@ -225,7 +230,8 @@ static void rigid_residual(double th, int with_twist, double *rN, double *rM)
   double z[NE] = {0}, f[NE];
   const double r[3] = {X[3] - X[0], X[4] - X[1], X[5] - X[2]};
   const double c = cos(th), s = sin(th), nr = dot(n, r);
-  const double nxr[3] = {n[1] * r[2] - n[2] * r[1], n[2] * r[0] - n[0] * r[2], n[0] * r[1] - n[1] * r[0]};
+  const double nxr[3] = {n[1] * r[2] - n[2] * r[1], n[2] * r[0] - n[0] * r[2],
+                         n[0] * r[1] - n[1] * r[0]};
   for (int k = 0; k < 3; k++) {
     z[6 + k] = r[k] * c + nxr[k] * s + n[k] * nr * (1.0 - c) - r[k];
     z[3 + k] = z[9 + k] = th * n[k];
@@ -243,8 +249,8 @@ static void test_rigid_rotation(void)
   for (int twist = 0; twist < 2; twist++) {
     rigid_residual(0.02, twist, &n1, &m1);
     rigid_residual(0.01, twist, &n2, &m2);
-    printf("rigid rotation (twist %d): axial residual ratio %.4f, bending ratio %.4f\n",
-           twist, n1 / n2, m1 / m2);
+    printf("rigid rotation (twist %d): axial residual ratio %.4f, bending ratio %.4f\n", twist,
+           n1 / n2, m1 / m2);
     CHECK_CLOSE(n1 / n2, 16.0, 0.05, 0.0);
     CHECK_CLOSE(m1 / m2, twist ? 4.0 : 8.0, 0.05, 0.0);
     CHECK(n1 < 1e-6 * 0.02 * L); /* axial stretch residual, in metres */

@@ -16,7 +16,10 @@ static void cross(const double a[3], const double b[3], double c[3])
   c[1] = a[2] * b[0] - a[0] * b[2];
   c[2] = a[0] * b[1] - a[1] * b[0];
 }
-static double dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static double dot(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 /* The skewed test element and its frame, built here from the definition
  * (x along the element, y in the plane of x and orientation, z = x × y). */
@@ -38,7 +41,7 @@ static void setup(void)
   sec.poisson = 0.3;
   sec.density = 7850.0;
   sec.area = 3.0e-4;
-  sec.iy = 4.0e-8;  /* iy = 4 iz: bending about local y is four times stiffer */
+  sec.iy = 4.0e-8; /* iy = 4 iz: bending about local y is four times stiffer */
   sec.iz = 1.0e-8;
   sec.torsion_j = 2.5e-8;
   sec.orientation[0] = 0.2;
@@ -126,7 +129,10 @@ static void test_cantilever(void)
 
   /* Tip force along local y: bending about local z uses I_z. Exact EB: δ = PL³/(3EI_z),
    * θ_z = PL²/(2EI_z), root moment Mz(0) = P L. */
-  for (int k = 0; k < 3; k++) { F[k] = P * e2[k]; F[3 + k] = 0.0; }
+  for (int k = 0; k < 3; k++) {
+    F[k] = P * e2[k];
+    F[3 + k] = 0.0;
+  }
   cantilever(&sec, F, u, &N);
   CHECK_CLOSE(dot(u, e2), P * L * L * L / (3.0 * E * sec.iz), 1e-10, 0.0);
   CHECK_CLOSE(dot(u + 3, e3), P * L * L / (2.0 * E * sec.iz), 1e-10, 0.0);
@@ -136,7 +142,7 @@ static void test_cantilever(void)
   for (int i = 0; i < 6; i++) z[6 + i] = u[i];
   z[12] = N;
   CHECK_OK(csub_element_beam_mixed.output(X, &sec, z, out, work));
-  CHECK_CLOSE(out[3], P * L, 1e-10, 0.0);     /* Mz at root */
+  CHECK_CLOSE(out[3], P * L, 1e-10, 0.0);       /* Mz at root */
   CHECK_CLOSE(out[5], 0.0, 0.0, 1e-10 * P * L); /* Mz at the free tip */
 
   /* Tip force along local z: I_y = 4 I_z, so a quarter of the deflection;
@@ -158,7 +164,10 @@ static void test_cantilever(void)
   CHECK_CLOSE(N, P, 1e-12, 0.0);
 
   /* Torsion moment about the axis: GJ/L. */
-  for (int k = 0; k < 3; k++) { F[k] = 0.0; F[3 + k] = T * e1[k]; }
+  for (int k = 0; k < 3; k++) {
+    F[k] = 0.0;
+    F[3 + k] = T * e1[k];
+  }
   cantilever(&sec, F, u, &N);
   CHECK_CLOSE(dot(u + 3, e1), T * L / (G * sec.torsion_j), 1e-12, 0.0);
   for (int i = 0; i < 6; i++) z[6 + i] = u[i];
@@ -168,10 +177,13 @@ static void test_cantilever(void)
   /* Timoshenko: δ = PL³/(3EI_z) + PL/(G A_s) (exact for the shear-flexible cantilever). */
   csub_element_section st = sec;
   st.shear_area_y = 5.0 / 6.0 * sec.area;
-  for (int k = 0; k < 3; k++) { F[k] = P * e2[k]; F[3 + k] = 0.0; }
+  for (int k = 0; k < 3; k++) {
+    F[k] = P * e2[k];
+    F[3 + k] = 0.0;
+  }
   cantilever(&st, F, u, &N);
-  CHECK_CLOSE(dot(u, e2), P * L * L * L / (3.0 * E * sec.iz) + P * L / (G * st.shear_area_y),
-              1e-10, 0.0);
+  CHECK_CLOSE(dot(u, e2), P * L * L * L / (3.0 * E * sec.iz) + P * L / (G * st.shear_area_y), 1e-10,
+              0.0);
   CHECK_CLOSE(dot(u + 3, e3), P * L * L / (2.0 * E * sec.iz), 1e-10, 0.0);
 }
 

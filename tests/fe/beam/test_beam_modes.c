@@ -22,7 +22,11 @@ static int frequencies(bt_model *m, const int *fixed, const double *F, int lumpe
   const int n = m->ndof;
   int *idx = malloc(sizeof(int) * (size_t)n * 3);
   double *A = malloc(sizeof(double) * ((size_t)n * n * 5 + (size_t)n * 3));
-  if (!idx || !A) { free(idx); free(A); return -1; }
+  if (!idx || !A) {
+    free(idx);
+    free(A);
+    return -1;
+  }
   int *keep = idx + n, *is_s = idx + 2 * n, ok = 0;
   double *A1 = A + (size_t)n * n, *M = A1 + (size_t)n * n, *Kf = M + (size_t)n * n;
   double *S = Kf + (size_t)n * n, *z = S + (size_t)n * n, *b = z + n, *w = b + n;
@@ -44,7 +48,8 @@ static int frequencies(bt_model *m, const int *fixed, const double *F, int lumpe
   if (nk <= 0) goto done;
   /* mass on the kept (displacement) unknowns */
   for (int j = 0; j < nk; j++)
-    for (int i = 0; i < nk; i++) Kf[i + (size_t)nk * j] = M[idx[keep[i]] + (size_t)n * idx[keep[j]]];
+    for (int i = 0; i < nk; i++)
+      Kf[i + (size_t)nk * j] = M[idx[keep[i]] + (size_t)n * idx[keep[j]]];
   if (bt_sygv(S, Kf, nk, w, 0) != 0) goto done;
   for (int k = 0; k < n_want; k++) w2[k] = w[k];
   ok = 1;
@@ -97,7 +102,8 @@ int main(void)
           /* 0.5 % in ω for the consistent mass. The lumped (HRZ) mass is cruder: its
            * rotary masses ρAL³/78 lower the frequencies (≈ 0.5, 2, 3.5 % for modes
            * 1–3 at 10 elements), so we check it from below, within 1 % / 4 %. */
-          if (!lumped) CHECK_CLOSE(sqrt(got), sqrt(ref), 5e-3, 0.0);
+          if (!lumped)
+            CHECK_CLOSE(sqrt(got), sqrt(ref), 5e-3, 0.0);
           else {
             CHECK(got < ref);
             CHECK_CLOSE(sqrt(got), sqrt(ref), k == 0 ? 1e-2 : 4e-2, 0.0);

@@ -25,7 +25,11 @@ static int newton(bt_model *m, const int *fixed, const double *F, int n_steps, d
   const int n = m->ndof;
   int *idx = malloc(sizeof(int) * (size_t)n), iters = -1;
   double *A = malloc(sizeof(double) * ((size_t)n * n * 3 + (size_t)n * 3));
-  if (!idx || !A) { free(idx); free(A); return -1; }
+  if (!idx || !A) {
+    free(idx);
+    free(A);
+    return -1;
+  }
   double *A1 = A + (size_t)n * n, *K = A1 + (size_t)n * n, *f3 = K + (size_t)n * n;
   double *r = f3 + n, *rr = r + n;
   const int nf = bt_free_list(fixed, n, idx);
@@ -45,8 +49,10 @@ static int newton(bt_model *m, const int *fixed, const double *F, int n_steps, d
         double s_ = f3[i];
         for (int j = 0; j < n; j++) s_ += A[i + (size_t)n * j] * z[j];
         rr[a] = lf * F[i] - s_;
-        if (i < 6 * m->n_nodes) res_f = fmax(res_f, fabs(rr[a]));
-        else res_n = fmax(res_n, fabs(rr[a])); /* compatibility, metres */
+        if (i < 6 * m->n_nodes)
+          res_f = fmax(res_f, fabs(rr[a]));
+        else
+          res_n = fmax(res_n, fabs(rr[a])); /* compatibility, metres */
       }
       if (res_f <= 1e-10 * fnorm && res_n <= 1e-14) break;
       for (size_t k = 0; k < (size_t)n * n; k++) A1[k] += A[k]; /* tangent A_lin + A1(z) */
@@ -83,8 +89,8 @@ static void test_cantilever(void)
     const int it = newton(m, fixed, F, 1, z);
     CHECK(it >= 0);
     const double v = P * Lb * Lb * Lb / (3.0 * EI);
-    printf("cantilever delta/L = %g: v/v_lin = %.12f, u/u_theory = %.12f (%d Newton its)\n",
-           dl[c], z[6 * 4 + 1] / v, z[6 * 4] / (-0.6 * v * v / Lb), it);
+    printf("cantilever delta/L = %g: v/v_lin = %.12f, u/u_theory = %.12f (%d Newton its)\n", dl[c],
+           z[6 * 4 + 1] / v, z[6 * 4] / (-0.6 * v * v / Lb), it);
     CHECK_CLOSE(z[6 * 4 + 1], v, 1e-9, 0.0);
     CHECK_CLOSE(z[6 * 4 + 5], P * Lb * Lb / (2.0 * EI), 1e-9, 0.0);
     CHECK_CLOSE(z[6 * 4], -P * P * pow(Lb, 5) / (15.0 * EI * EI), 1e-8, 0.0);
@@ -109,8 +115,10 @@ static void restrained_exact(double P, double L, double EI, double EA, double *N
   while (restrained_residual(hi, P, L, EI, EA) < 0.0) hi *= 2.0;
   for (int it = 0; it < 200; it++) {
     const double mid = 0.5 * (lo + hi);
-    if (restrained_residual(mid, P, L, EI, EA) < 0.0) lo = mid;
-    else hi = mid;
+    if (restrained_residual(mid, P, L, EI, EA) < 0.0)
+      lo = mid;
+    else
+      hi = mid;
   }
   *N = 0.5 * (lo + hi);
   const double k = sqrt(*N / EI);
@@ -120,7 +128,8 @@ static void restrained_exact(double P, double L, double EI, double EA, double *N
 /* One-term Galerkin w = A sin(πx/L): P = π⁴EI A/(2L³) + π⁴EA A³/(8L³) (Newton on A). */
 static double galerkin(double P, double L, double EI, double EA)
 {
-  const double c1 = pow(M_PI, 4) * EI / (2.0 * L * L * L), c3 = pow(M_PI, 4) * EA / (8.0 * L * L * L);
+  const double c1 = pow(M_PI, 4) * EI / (2.0 * L * L * L),
+               c3 = pow(M_PI, 4) * EA / (8.0 * L * L * L);
   double A = P / c1;
   for (int i = 0; i < 100; i++) A -= (c1 * A + c3 * A * A * A - P) / (c1 + 3.0 * c3 * A * A);
   return A;
@@ -146,7 +155,12 @@ static void test_restrained(void)
       const int nd = m->ndof, mid = ne / 2;
       int *fixed = calloc((size_t)nd, sizeof(int));
       double *F = calloc((size_t)nd, sizeof(double)), *z = malloc(sizeof(double) * (size_t)nd);
-      if (!fixed || !F || !z) { free(fixed); free(F); free(z); break; }
+      if (!fixed || !F || !z) {
+        free(fixed);
+        free(F);
+        free(z);
+        break;
+      }
       fixed[0] = fixed[1] = fixed[2] = fixed[3] = 1;
       fixed[6 * ne] = fixed[6 * ne + 1] = fixed[6 * ne + 2] = 1;
       F[6 * mid + 1] = P;
@@ -171,7 +185,7 @@ static void test_restrained(void)
          * δ ≈ 2h, where the deflected shape moves from a sine towards a triangle) */
         CHECK_CLOSE(d, dg, 0.1, 0.0);
         CHECK(d > dg);
-        CHECK(d < 0.8 * dlin);         /* membrane stiffening */
+        CHECK(d < 0.8 * dlin); /* membrane stiffening */
       }
       free(fixed);
       free(F);

@@ -36,7 +36,8 @@ int tmesh_patch5(tmesh *m)
 {
   static const csub_real xy[8][2] = {{0.0, 0.0},   {0.24, 0.0},  {0.24, 0.12}, {0.0, 0.12},
                                      {0.04, 0.02}, {0.18, 0.03}, {0.16, 0.08}, {0.08, 0.08}};
-  static const int cn[5][4] = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}, {4, 5, 6, 7}};
+  static const int cn[5][4] = {
+      {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}, {4, 5, 6, 7}};
   m->nn = 8;
   m->ne = 5;
   m->X = calloc(24, sizeof(csub_real));
@@ -65,8 +66,8 @@ static void element_map(const tmesh *m, int e, int map[29])
   for (int k = 0; k < 5; k++) map[24 + k] = 6 * m->nn + 5 * e + k;
 }
 
-int tmesh_assemble(const tmesh *m, const csub_element_section *sec, int which,
-                   const csub_real *z, csub_real *A)
+int tmesh_assemble(const tmesh *m, const csub_element_section *sec, int which, const csub_real *z,
+                   csub_real *A)
 {
   const csub_element_kind *k = &csub_element_shell_mixed;
   const int n = tmesh_ndof(m);

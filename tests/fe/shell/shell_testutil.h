@@ -21,8 +21,8 @@ int tmesh_patch5(tmesh *m);
 void tmesh_free(tmesh *m);
 
 /** Dense global A_lin (ndof^2, column-major), or A1(z) if z != NULL, or mass if which == 2. */
-int tmesh_assemble(const tmesh *m, const csub_element_section *sec, int which,
-                   const csub_real *z, csub_real *A);
+int tmesh_assemble(const tmesh *m, const csub_element_section *sec, int which, const csub_real *z,
+                   csub_real *A);
 /** Solve A x = f with x[d] prescribed where fixed[d] != 0 (x holds the
  *  prescribed values on entry, the solution on exit). A, f unchanged. */
 int dense_solve_constrained(int n, const csub_real *A, const csub_real *f, const int *fixed,

@@ -19,7 +19,8 @@ typedef struct problem {
   int *fixed;
 } problem;
 
-static int problem_grid(problem *p, int nx, int ny, double a, double b, const csub_element_section *s)
+static int problem_grid(problem *p, int nx, int ny, double a, double b,
+                        const csub_element_section *s)
 {
   memset(p, 0, sizeof *p);
   int rc = tmesh_grid(&p->m, nx, ny, a, b);
@@ -35,7 +36,10 @@ static int problem_grid(problem *p, int nx, int ny, double a, double b, const cs
 
 static void problem_free(problem *p)
 {
-  free(p->A); free(p->x); free(p->f); free(p->fixed);
+  free(p->A);
+  free(p->x);
+  free(p->f);
+  free(p->fixed);
   tmesh_free(&p->m);
 }
 
@@ -57,9 +61,11 @@ static void inplane_cantilever(void)
   p.f[6 * node(4, 4, 0) + 1] = p.f[6 * node(4, 4, 1) + 1] = 0.5 * P;
   CHECK_OK(dense_solve_constrained(p.n, p.A, p.f, p.fixed, p.x));
   const double I = s.thickness * h * h * h / 12.0, G = s.young / (2.0 * (1.0 + s.poisson));
-  const double ref = P * L * L * L / (3.0 * s.young * I) + P * L / (5.0 / 6.0 * G * s.thickness * h);
+  const double ref =
+      P * L * L * L / (3.0 * s.young * I) + P * L / (5.0 / 6.0 * G * s.thickness * h);
   const double tip = 0.5 * (p.x[6 * node(4, 4, 0) + 1] + p.x[6 * node(4, 4, 1) + 1]);
-  fprintf(stderr, "in-plane cantilever 4x1: tip %.6g, Timoshenko %.6g, ratio %.4f (bending only %.4f)\n",
+  fprintf(stderr,
+          "in-plane cantilever 4x1: tip %.6g, Timoshenko %.6g, ratio %.4f (bending only %.4f)\n",
           tip, ref, tip / ref, tip / (P * L * L * L / (3.0 * s.young * I)));
   CHECK_CLOSE(tip, ref, 0.03, 0.0);
   problem_free(&p);
@@ -71,8 +77,8 @@ static void inplane_cantilever(void)
  * element gives about 0.6 of it on this mesh: shear locking). */
 static void inplane_pure_bending(double drill, double tol)
 {
-  const csub_element_section s = {.young = 1e7, .poisson = 0.0, .density = 1, .thickness = 0.01,
-                                  .drill_factor = drill};
+  const csub_element_section s = {
+      .young = 1e7, .poisson = 0.0, .density = 1, .thickness = 0.01, .drill_factor = drill};
   const double L = 1.0, h = 0.25, F = 1.0;
   problem p;
   CHECK_OK(problem_grid(&p, 4, 1, L, h, &s));
@@ -178,15 +184,17 @@ int main(void)
 
   const double wn = navier_coefficient();
   const double ws = square_plate(8, 0);
-  fprintf(stderr, "SS square plate 8x8: w_c D/(q a^4) = %.6f, Navier %.6f, ratio %.4f\n", ws, wn, ws / wn);
+  fprintf(stderr, "SS square plate 8x8: w_c D/(q a^4) = %.6f, Navier %.6f, ratio %.4f\n", ws, wn,
+          ws / wn);
   CHECK_CLOSE(wn, 0.00406, 0.002, 0.0); /* the series itself (Timoshenko's table value) */
   CHECK_CLOSE(ws, wn, 0.02, 0.0);
   /* clamped: DKQ converges from above at O(h^2) (4x4: +15 %, 8x8: +4.5 %), so check
    * the 8x8 value loosely and its Richardson extrapolation from 4x4 and 8x8 tightly */
   const double wc4 = square_plate(4, 1), wc8 = square_plate(8, 1);
   const double wce = wc8 + (wc8 - wc4) / 3.0;
-  fprintf(stderr, "clamped square plate: 4x4 %.6f, 8x8 %.6f, extrapolated %.6f, Timoshenko 0.00126\n",
-          wc4, wc8, wce);
+  fprintf(stderr,
+          "clamped square plate: 4x4 %.6f, 8x8 %.6f, extrapolated %.6f, Timoshenko 0.00126\n", wc4,
+          wc8, wce);
   CHECK(wc4 > wc8 && wc8 > 0.00126);
   CHECK_CLOSE(wc8, 0.00126, 0.06, 0.0);
   CHECK_CLOSE(wce, 0.00126, 0.015, 0.0);

@@ -62,9 +62,19 @@ static double strip_buckling(int nx, double *ratio_out)
       }
     }
   }
-  free(K); free(Ks); free(S); free(B); free(ev); free(piv);
+  free(K);
+  free(Ks);
+  free(S);
+  free(B);
+  free(ev);
+  free(piv);
 done:
-  free(A); free(A1); free(z); free(f); free(fixed); free(fu);
+  free(A);
+  free(A1);
+  free(z);
+  free(f);
+  free(fixed);
+  free(fu);
   tmesh_free(&m);
   return res;
 }
@@ -73,8 +83,8 @@ int main(void)
 {
   double r8 = NAN, r16 = NAN;
   const double p8 = strip_buckling(8, &r8), p16 = strip_buckling(16, &r16);
-  fprintf(stderr, "strip buckling: P_cr 8x1 = %.6g N (ratio %.5f), 16x1 = %.6g N (ratio %.5f)\n", p8, r8,
-          p16, r16);
+  fprintf(stderr, "strip buckling: P_cr 8x1 = %.6g N (ratio %.5f), 16x1 = %.6g N (ratio %.5f)\n",
+          p8, r8, p16, r16);
   CHECK_CLOSE(r8, 1.0, 0.02, 0.0);
   CHECK_CLOSE(r16, 1.0, 0.01, 0.0);
   CHECK(fabs(r16 - 1.0) <= fabs(r8 - 1.0)); /* converging */

@@ -11,7 +11,8 @@
 static const csub_element_section sec = {
     .young = 70e9, .poisson = 0.3, .density = 2700.0, .thickness = 1e-3, .drill_factor = 0.0};
 /* a distorted, slightly warped facet in general position */
-static const double X[12] = {0.01, 0.02, 0.00, 0.11, 0.03, 0.02, 0.09, 0.10, 0.05, 0.00, 0.08, 0.035};
+static const double X[12] = {0.01, 0.02, 0.00, 0.11, 0.03, 0.02,
+                             0.09, 0.10, 0.05, 0.00, 0.08, 0.035};
 static double A_lin[NE * NE];
 static double work[128];
 
@@ -20,7 +21,8 @@ static double energy(const double *z)
   double A1[NE * NE], w = 0.0;
   csub_element_shell_mixed.cubic(X, &sec, z, A1, NULL, work);
   for (int r = 0; r < NE; r++)
-    for (int c = 0; c < NE; c++) w += z[r] * (0.5 * A_lin[r + NE * c] + A1[r + NE * c] / 6.0) * z[c];
+    for (int c = 0; c < NE; c++)
+      w += z[r] * (0.5 * A_lin[r + NE * c] + A1[r + NE * c] / 6.0) * z[c];
   return w;
 }
 
@@ -57,7 +59,8 @@ int main(void)
 
   /* 1. force = gradient of W (central differences; W cubic so the error is h²/6 W''') */
   double fnorm = 0.0, err = 0.0;
-  for (int i = 0; i < NE; i++) fnorm = fnorm > fabs(f[i]) * scale_of(i) ? fnorm : fabs(f[i]) * scale_of(i);
+  for (int i = 0; i < NE; i++)
+    fnorm = fnorm > fabs(f[i]) * scale_of(i) ? fnorm : fabs(f[i]) * scale_of(i);
   for (int i = 0; i < NE; i++) {
     double zp[NE], zm[NE], h = 1e-4 * scale_of(i);
     memcpy(zp, z, sizeof z);
@@ -139,13 +142,18 @@ int main(void)
   random_state(zr, 5);
   for (int n = 0; n < 4; n++)
     for (int c = 0; c < 3; c++) zr[6 * n + c] = ga[c] * Xr[3 * n] + gb[c] * Xr[3 * n + 1];
-  zr[24] = Nxx; zr[25] = Nyy; zr[26] = Nxy; zr[27] = 0.0; zr[28] = 0.0;
+  zr[24] = Nxx;
+  zr[25] = Nyy;
+  zr[26] = Nxy;
+  zr[27] = 0.0;
+  zr[28] = 0.0;
   CHECK_OK(k->cubic(Xr, &sec, zr, A1, NULL, work));
   double w3r = 0.0, w3_exact = 0.0;
   for (int r = 0; r < NE; r++)
     for (int c = 0; c < NE; c++) w3r += zr[r] * A1[r + NE * c] * zr[c] / 6.0;
   for (int c = 0; c < 3; c++)
-    w3_exact += 0.5 * 0.06 * (Nxx * ga[c] * ga[c] + Nyy * gb[c] * gb[c] + 2.0 * Nxy * ga[c] * gb[c]);
+    w3_exact +=
+        0.5 * 0.06 * (Nxx * ga[c] * ga[c] + Nyy * gb[c] * gb[c] + 2.0 * Nxy * ga[c] * gb[c]);
   CHECK_CLOSE(w3r, w3_exact, 1e-12, 0.0);
   /* and the membrane-force output returns the uniform N */
   double out[6];

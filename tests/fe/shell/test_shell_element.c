@@ -17,9 +17,12 @@ static void rotation(const double axis[3], double ang, double Q[3][3])
   double k[3] = {axis[0] / n, axis[1] / n, axis[2] / n}, c = cos(ang), s = sin(ang);
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) Q[i][j] = (i == j ? c : 0.0) + (1.0 - c) * k[i] * k[j];
-  Q[0][1] -= s * k[2]; Q[0][2] += s * k[1];
-  Q[1][0] += s * k[2]; Q[1][2] -= s * k[0];
-  Q[2][0] -= s * k[1]; Q[2][1] += s * k[0];
+  Q[0][1] -= s * k[2];
+  Q[0][2] += s * k[1];
+  Q[1][0] += s * k[2];
+  Q[1][2] -= s * k[0];
+  Q[2][0] -= s * k[1];
+  Q[2][1] += s * k[0];
 }
 
 static void rot_apply(double Q[3][3], const double *a, double *b)
@@ -30,7 +33,8 @@ static void rot_apply(double Q[3][3], const double *a, double *b)
 /* distorted quad (size ~0.1 m) placed in 3D by Q and offset; warp = +-w on z */
 static void element_coords(double Q[3][3], double warp, double *X)
 {
-  const double p[4][3] = {{0.0, 0.0, warp}, {0.10, 0.012, -warp}, {0.088, 0.075, warp}, {0.015, 0.06, -warp}};
+  const double p[4][3] = {
+      {0.0, 0.0, warp}, {0.10, 0.012, -warp}, {0.088, 0.075, warp}, {0.015, 0.06, -warp}};
   const double off[3] = {0.3, -0.2, 1.1};
   for (int a = 0; a < 4; a++) {
     rot_apply(Q, p[a], X + 3 * a);
@@ -69,7 +73,8 @@ static int count_zero(int n, const double *eig)
 {
   double mx = fabs(eig[n - 1]);
   int c = 0;
-  for (int i = 0; i < n; i++) c += fabs(eig[i]) < 1e-12 * mx; /* rigid modes ~1e-16, softest bending ~3e-8 */
+  for (int i = 0; i < n; i++)
+    c += fabs(eig[i]) < 1e-12 * mx; /* rigid modes ~1e-16, softest bending ~3e-8 */
   return c;
 }
 
@@ -180,7 +185,8 @@ static void test_mass(void)
   /* area of the quad by the shoelace formula in its own plane */
   const double p[4][2] = {{0.0, 0.0}, {0.10, 0.012}, {0.088, 0.075}, {0.015, 0.06}};
   double area = 0.0;
-  for (int a = 0; a < 4; a++) area += 0.5 * (p[a][0] * p[(a + 1) % 4][1] - p[(a + 1) % 4][0] * p[a][1]);
+  for (int a = 0; a < 4; a++)
+    area += 0.5 * (p[a][0] * p[(a + 1) % 4][1] - p[(a + 1) % 4][0] * p[a][1]);
   const double mass = sec.density * sec.thickness * area;
   for (int lumped = 0; lumped < 2; lumped++) {
     CHECK_OK(k->mass(X, &sec, lumped, M, work));

@@ -70,7 +70,10 @@ static void membrane_patch(void)
     CHECK(fabs(ze[27]) < 1e-9 * Nxx && fabs(ze[28]) < 1e-9 * Nxx);
     CHECK(fabs(out[3]) + fabs(out[4]) + fabs(out[5]) < 1e-15);
   }
-  free(A); free(x); free(f); free(fixed);
+  free(A);
+  free(x);
+  free(f);
+  free(fixed);
   tmesh_free(&m);
 }
 
@@ -117,7 +120,10 @@ static void bending_patch(void)
     fprintf(stderr, "bending patch element %d: M = %.6g %.6g %.6g (exact invariants tr %.6g)\n", e,
             out[3], out[4], out[5], Mxx + Myy);
   }
-  free(A); free(x); free(f); free(fixed);
+  free(A);
+  free(x);
+  free(f);
+  free(fixed);
   tmesh_free(&m);
 }
 
