@@ -72,3 +72,46 @@ csub_real csub_stability_indicator(const csub_stability *m, csub_real t_stop, cs
     ind = m->dwell > 0 ? m->longest / m->dwell : 0;
   return lost ? fmax(ind, 1) : fmin(ind, 1 - 1e-12);
 }
+
+void csub_stability_schedule_init(csub_stability_schedule *s, int reduced, csub_real t_end)
+{
+  memset(s, 0, sizeof *s);
+  s->reduced = reduced;
+  s->t_end = t_end;
+}
+
+int csub_stability_collapsed(const csub_stability_schedule *s, csub_real h)
+{
+  return !s->reduced && s->hmed > 0 && h < CSUB_STABILITY_COLLAPSE * s->hmed;
+}
+
+csub_real csub_stability_chunk_end(const csub_stability_schedule *s, csub_real t_now, csub_real h,
+                                   csub_real t)
+{
+  if (h > 0 && csub_stability_collapsed(s, h) && t_now + CSUB_STABILITY_CHUNK_STEPS * h < t)
+    return t_now + CSUB_STABILITY_CHUNK_STEPS * h;
+  return t;
+}
+
+int csub_stability_det_due(const csub_stability_schedule *s, csub_real t, int collapsed_row)
+{
+  return s->reduced || collapsed_row || t >= s->det_next - 1e-12 * s->t_end;
+}
+
+void csub_stability_det_done(csub_stability_schedule *s, csub_real t, int collapsed_row)
+{
+  if (!collapsed_row) s->det_next = t + s->t_end / 200;
+}
+
+void csub_stability_row_step(csub_stability_schedule *s, csub_real h)
+{
+  if (s->reduced || !(h > 0)) return;
+  int b = (int)floor(20 * (log10(h) + 12));
+  s->hbin[b < 0 ? 0 : b >= CSUB_STABILITY_HBINS ? CSUB_STABILITY_HBINS - 1 : b]++;
+  if (++s->n_hrow >= CSUB_STABILITY_HMED_MIN) {
+    long c = 0;
+    int m = 0;
+    while (m < CSUB_STABILITY_HBINS - 1 && (c += s->hbin[m]) * 2 < s->n_hrow) m++;
+    s->hmed = pow(10, (m + 0.5) / 20 - 12); /* the bin's centre: ±6 % */
+  }
+}

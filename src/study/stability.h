@@ -50,4 +50,50 @@ int csub_stability_lost(const csub_stability *m);
 csub_real csub_stability_indicator(const csub_stability *m, csub_real t_stop, csub_real t_end);
 /** Wording of the tangent criterion for summary.json (the same in run, sweep, stiffness). */
 extern const char csub_stability_wording[];
+/* The tangent's evaluation schedule of a full model (a KLU factorization per det sign, so
+ * at most 200 per run on a grid of t_end/200, the sign repeated in between) and its step-
+ * collapse detector (docs/sweep.md, "Det sign at step collapses"). The grid is too coarse
+ * once the structure has lost stability: the steps fall to ~1e-7 s and a
+ * stop_on_instability run would spend minutes until the next grid row. While the last
+ * step is below COLLAPSE x the median of the row steps, the loop advances the row
+ * interval in chunks of CHUNK_STEPS steps (IDA interpolates at the chunk ends; its own
+ * steps are unchanged) and evaluates the sign at every chunk end; a change of sign there
+ * ends the interval early with an extra history row. The median is over ALL rows so far
+ * (a log-spaced histogram, 20 bins per decade from 1e-12 s): a window of recent rows
+ * would follow a gradual collapse down (measured on the 12 x 24 tube: the step falls from
+ * 4e-4 to 2e-7 s over ~30 rows and a 31-row median never saw it). Reduced systems
+ * evaluate λ_1 at every row (dense n x n) and never chunk. */
+enum {
+  CSUB_STABILITY_HBINS = 280,      /* histogram bins: 1e-12 s .. 1e2 s */
+  CSUB_STABILITY_HMED_MIN = 8,     /* rows before the median counts */
+  CSUB_STABILITY_CHUNK_STEPS = 100 /* steps per chunk while collapsed */
+};
+#define CSUB_STABILITY_COLLAPSE 1e-3 /* step / median below which the step has collapsed */
+
+typedef struct csub_stability_schedule {
+  int reduced;            /**< 1: λ_1 at every row, no collapse detection */
+  csub_real t_end;        /**< [s] the run's end (grid spacing t_end/200) */
+  csub_real det_next;     /**< next grid time of a det sign [s] (a checkpoint carries it) */
+  long n_collapse_checks; /**< det signs evaluated at chunk ends (checkpointed) */
+  long hbin[CSUB_STABILITY_HBINS]; /**< row steps by decade/20; not checkpointed: a
+                                        resumed run finds its median afresh */
+  long n_hrow;                     /**< rows in the histogram */
+  csub_real hmed;                  /**< median row step [s] (0: fewer than HMED_MIN rows) */
+} csub_stability_schedule;
+
+/** Fresh schedule: the first det sign at t = 0. */
+void csub_stability_schedule_init(csub_stability_schedule *s, int reduced, csub_real t_end);
+/** 1: a full model whose step h is below COLLAPSE x the median row step. */
+int csub_stability_collapsed(const csub_stability_schedule *s, csub_real h);
+/** Where the loop's next advance ends: t, or a chunk of CHUNK_STEPS steps h from t_now
+ *  when the step has collapsed (h > 0) and the chunk ends before t. */
+csub_real csub_stability_chunk_end(const csub_stability_schedule *s, csub_real t_now, csub_real h,
+                                   csub_real t);
+/** 1: evaluate the tangent at the row at time t (reduced; a collapsed row; the grid). */
+int csub_stability_det_due(const csub_stability_schedule *s, csub_real t, int collapsed_row);
+/** The tangent was evaluated at the row at time t: the next grid time (not after a
+ *  collapsed row, which is off the grid). */
+void csub_stability_det_done(csub_stability_schedule *s, csub_real t, int collapsed_row);
+/** A grid row's last step h into the median (full models, h > 0). */
+void csub_stability_row_step(csub_stability_schedule *s, csub_real h);
 #endif

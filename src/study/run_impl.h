@@ -1,0 +1,115 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The parts of `corosub run` (private to the study room): one state handed from the
+ * set-up (run_setup.c) to the stepping loop (run_loop.c), the stability monitor
+ * (stability.c), the checkpoint (run_checkpoint.c) and the output (run_output.c). */
+#ifndef CSUB_STUDY_RUN_IMPL_H
+#define CSUB_STUDY_RUN_IMPL_H
+#include "corosub/dyn.h"
+#include "corosub/output.h"
+#include "corosub/reduce.h"
+#include "study/stability.h"
+#include "study/study_impl.h"
+
+/* history.csv's fixed columns (run_output.c names them), then at most MAXETA η_i. */
+enum { CSUB_RUN_NBASE = 17, CSUB_RUN_MAXETA = 64 };
+
+/** What the run needs from the model: the drive joint, the frame, the tip output. */
+typedef struct csub_run_model {
+  const csub_model_joint *drive;
+  const csub_model_motion *motion;
+  int tip_node;    /**< model node of the tip output */
+  int component;   /**< -1 magnitude, else 0..2 */
+  csub_real share; /**< modelled fraction (symmetry) */
+} csub_run_model;
+
+/** The run's progress besides the IDA state and the monitor: what a checkpoint carries
+ *  so that a resumed run continues as the uninterrupted one. */
+typedef struct csub_run_progress {
+  long k;               /**< last output row written (grid index) */
+  csub_real t;          /**< its time [s] */
+  csub_real tip_max;    /**< peak tip measure [m] */
+  csub_real tip_mag;    /**< peak |tip displacement| [m] */
+  csub_real torque_max; /**< peak |hub torque| [N m] */
+  long n_vtu;           /**< VTU frames written */
+  csub_real next_vtu;   /**< time of the next VTU frame [s] */
+  csub_real setup_s;    /**< wall time of the set-up [s] */
+  csub_real wall_s;     /**< wall time of the integration before this part [s] */
+  int n_qs;             /**< quasi-static coordinates left (0 after the first crossing) */
+  csub_real t_switch;   /**< time they turned dynamic (NaN: none) */
+} csub_run_progress;
+
+/** One run from set-up to summary. Owns everything it points to except ctx, model, dir. */
+typedef struct csub_run {
+  csub_context *ctx;
+  const csub_model *model;
+  const char *dir;
+  csub_run_options ro;
+  csub_run_model rs;
+  double wall0; /**< wall clock at the start of csub_study_run_result */
+  /* the system (run_setup.c) */
+  int reduced;          /**< 1: a reduced substructure */
+  const char *red_name; /**< csub_reduction_name of the substructure's reduction */
+  int cached;           /**< 1: the basis came from the cache */
+  csub_study_fe *s;
+  csub_reduced *red;
+  csub_dyn *d;
+  csub_dyn_frame_motion fm;
+  csub_dyn_options o;
+  int nf;                          /**< frame coordinates of the reduced basis */
+  int n_eta;                       /**< η columns: internal modes */
+  int eta_coord[CSUB_RUN_MAXETA];  /**< dyn coordinate of each η column */
+  char eta_names[CSUB_RUN_MAXETA][16];
+  const char *cols[CSUB_RUN_NBASE + CSUB_RUN_MAXETA];
+  int ncol;
+  /* the state the loop advances and a checkpoint carries */
+  csub_run_progress p;
+  csub_stability mon;        /**< the tangent criterion (stop_on_instability, verdict) */
+  csub_stability_schedule sched; /**< when the tangent is evaluated (det sign, collapses) */
+  csub_real strain_max;      /**< peak strain energy [J] (energy criterion) */
+  csub_real t_over;          /**< first row over the tip/energy bound (NaN: none) */
+  double setup_s;            /**< this invocation's set-up wall time [s] */
+  char ckpt[4200];           /**< dir/checkpoint.bin */
+  /* how the loop ended */
+  csub_real t_end, t_reached;
+  int event, stopped, stopped_unstable;
+  double integration_s;
+  /* output (run_output.c) */
+  csub_table *table;
+  csub_pvd *pvd;
+  csub_real vtu_dt;
+  csub_real *work6, *disp, *def, *zfull, *qf, *row;
+} csub_run;
+
+/** Refuse what this run does not support; fill r->rs. (run_setup.c) */
+int csub_run_check_model(csub_run *r);
+/** The dyn system of the model: basis (cache), fe model, frame motion, options, the η
+ *  columns, modal condensation and the post-critical step controller. (run_setup.c) */
+int csub_run_setup(csub_run *r);
+
+/** Resume: read dir/checkpoint.bin into the IDA state, r->p, r->mon and r->sched; the
+ *  caller checks first that ro.resume is set. (run_checkpoint.c) */
+int csub_run_checkpoint_read(csub_run *r);
+/** Write dir/checkpoint.bin from the IDA state, r->p, r->mon and r->sched. */
+int csub_run_checkpoint_write(csub_run *r);
+
+/** history.csv's columns: the fixed ones (r->ncol = NBASE); set-up appends the η. */
+void csub_run_output_columns(csub_run *r);
+/** history.csv (on resume continuing the earlier rows up to the checkpoint), the VTU
+ *  series and the workspaces of the output. (run_output.c) */
+int csub_run_output_open(csub_run *r);
+/** One VTU frame of state z (full unknowns) at hub angle psi and time t, added to run.pvd. */
+int csub_run_output_vtu(csub_run *r, const csub_real *z, csub_real psi, csub_real t);
+/** summary.json (also after a failure: rc and the context's message) and the last log
+ *  lines; the verdict as the caller decided it. Returns rc or the write's status. */
+int csub_run_output_summary(csub_run *r, int rc, int reached, int stable, csub_real t_inst);
+/** Close what csub_run_output_open opened (the table kept complete only when ok). */
+int csub_run_output_close(csub_run *r, int rc, int complete);
+
+/** The stepping loop: output rows to t_end (or a stop), the monitor fed at every row,
+ *  checkpoints when due. Sets r->t_reached, event, stopped, stopped_unstable,
+ *  integration_s. (run_loop.c) */
+int csub_run_loop(csub_run *r);
+
+/** The tip measure of the criterion: the output's component, or the magnitude. */
+csub_real csub_run_tip_measure(const csub_run_model *rs, const csub_real u[3]);
+#endif
