@@ -415,53 +415,6 @@ CSUB_API csub_real csub_rigid_flex_strain(const csub_rigid *sys);
  */
 CSUB_API int csub_rigid_driver_torque(const csub_rigid *sys, csub_index id, csub_real *tau);
 
-/* ------------------------------------------------- `corosub run` on such systems
- * Implemented in src/study/run_multibody.c (the study room). */
-struct csub_model;
-
-/** 1 if `corosub run` should use csub_study_run_multibody for this model: every
- *  substructure reduced (model1, model2, custom) with an interface, and no
- *  prescribed_rotation joint (those models run on the prescribed-frame system). */
-CSUB_API int csub_study_run_multibody_applies(const struct csub_model *model);
-
-/**
- * `corosub run` of a multibody model: each substructure a flexible body whose frame is
- * its first interface's node (basis from the reduce cache, csub_study_reduce), the
- * model's clamp/revolute/spherical joints (to ground or between nodes; a node shared by
- * several substructures clamps them), gravity, Rayleigh damping of the elastic coordinates
- * (solver.damping or the top-level damping key); 0 ≤ t ≤ solver.t_end. Writes into dir:
- * history.csv (time_s, tip_ux_m, tip_uy_m, tip_uz_m: the first relative_displacement
- * output node's displacement in its substructure's frame; frame_angle_rad: rotation of
- * the body of the first revolute joint about its axis; frame_x/y/z_m: that body's frame
- * origin; kinetic_J, potential_J (strain + gravity), strain_J, energy_error_J = T + V −
- * (T + V)(0); steps) every outputs.history_interval (t_end/1000 if 0), and summary.json
- * (tip_displacement_max_m, stable = t_end reached, wall_time_s, energy_error_max_J, step
- * statistics); every outputs.vtu_interval (none if 0) vtu/state_NNNNN.vtu and run.pvd
- * (several substructures: vtu/<name>_NNNNN.vtu, run_<name>.pvd): the deformed mesh in
- * inertial axes (displacement Y − X) with the field deformation_in_frame_m. After
- * `steps`, one column angle_<substructure>_rad per substructure: the unwrapped rotation of
- * its frame about the axis of the first revolute joint on it (else the first revolute
- * joint's axis, else z). Checkpoints as csub_study_run (every 60 s of wall time; see
- * csub_study_run_multibody_ex).
- * @return CSUB_OK; CSUB_EINPUT (a joint on an unattached node); the codes of
- *         csub_study_reduce, csub_study_fe_build, csub_rigid_init / advance, CSUB_EIO.
- */
-CSUB_API int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model,
-                                      const char *dir);
-
-struct csub_run_options;
-/**
- * csub_study_run_multibody with the run options of csub_study_run_ex (dyn.h): resume from
- * dir/checkpoint.bin (csub_rigid_checkpoint_read after the same set-up; history.csv keeps
- * the earlier rows up to the checkpoint, the earlier file stays as
- * history.resumed-from.csv), stop_time / interrupt (checkpoint, history.csv.partial,
- * summary.json "stopped_at_s"), checkpoint_rows / checkpoint_wall. NULL = defaults.
- * @return as csub_study_run_multibody; with resume also CSUB_EIO / CSUB_EINPUT (no or
- *         another system's checkpoint). A stopped run returns CSUB_OK.
- */
-CSUB_API int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *model,
-                                         const char *dir, const struct csub_run_options *opts);
-
 #ifdef __cplusplus
 }
 #endif

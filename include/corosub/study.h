@@ -17,6 +17,8 @@
 #include "corosub/fe.h"
 #include "corosub/mesh.h"
 #include "corosub/model.h"
+#include "corosub/study_reduce.h"
+#include "corosub/study_run.h"
 
 #ifdef __cplusplus
 extern "C" {

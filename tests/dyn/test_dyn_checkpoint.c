@@ -9,6 +9,7 @@
 #include "corosub/dyn.h"
 #include "corosub/model.h"
 #include "corosub/output.h"
+#include "corosub/study.h"
 #include "testlib.h"
 
 enum { MAXROWS = 1000 };

@@ -10,6 +10,7 @@
 #include "corosub/dyn.h"
 #include "corosub/model.h"
 #include "corosub/output.h"
+#include "corosub/study.h"
 #include "testlib.h"
 
 #ifndef M_PI

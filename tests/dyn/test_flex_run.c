@@ -12,6 +12,7 @@
 #include "corosub/model.h"
 #include "corosub/output.h"
 #include "corosub/rigid.h"
+#include "corosub/study.h"
 #include "testlib.h"
 
 #ifndef M_PI

@@ -18,6 +18,7 @@
 #include "corosub/model.h"
 #include "corosub/output.h"
 #include "corosub/rigid.h"
+#include "corosub/study.h"
 #include "testlib.h"
 
 void openblas_set_num_threads(int n);

@@ -13,6 +13,7 @@
 #include "corosub/dyn.h"
 #include "corosub/model.h"
 #include "corosub/output.h"
+#include "corosub/study.h"
 #include "testlib.h"
 
 /* tip_displacement_max_m of a run's summary.json (NAN if absent). */

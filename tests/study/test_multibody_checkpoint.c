@@ -15,6 +15,7 @@
 #include "corosub/model.h"
 #include "corosub/output.h"
 #include "corosub/rigid.h"
+#include "corosub/study.h"
 #include "history_read.h"
 #include "testlib.h"
 
