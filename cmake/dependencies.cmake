@@ -45,15 +45,39 @@ endif()
 # the sweep's MPI calls must reach Open MPI (MUMPS calls only mpiseq's Fortran stubs).
 target_link_libraries(csub_deps INTERFACE ${MUMPS_LIBRARIES})
 
-# csub_add_room(<room> SOURCES ... [DEPENDS other rooms])
+# csub_private_includes(<target> <room folder> [private headers of other rooms])
+# The include path of one room's sources: the public headers (include/) and a folder in the
+# build tree that holds a link to the room's own folder and links to exactly the private
+# headers of other rooms it declares, so "dyn/dyn_impl.h" works inside dyn and fails to
+# compile anywhere else unless the using room names it (docs/design.md "Rooms").
+function(csub_private_includes target folder)
+  set(priv ${PROJECT_BINARY_DIR}/private/${target})
+  get_filename_component(parent ${priv}/${folder} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${folder} ${priv}/${folder} SYMBOLIC)
+  foreach(hdr IN LISTS ARGN)
+    if(NOT EXISTS ${PROJECT_SOURCE_DIR}/src/${hdr})
+      message(FATAL_ERROR "${target}: declared private header src/${hdr} does not exist")
+    endif()
+    get_filename_component(hdir ${priv}/${hdr} DIRECTORY)
+    file(MAKE_DIRECTORY ${hdir})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${hdr} ${priv}/${hdr} SYMBOLIC)
+  endforeach()
+  target_include_directories(${target} PRIVATE
+    ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include ${priv})
+endfunction()
+
+# csub_add_room(<room> SOURCES ... [DEPENDS other rooms] [USES private headers of other
+# rooms, as paths under src/])
 function(csub_add_room room)
-  cmake_parse_arguments(R "" "" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(R "" "" "SOURCES;DEPENDS;USES" ${ARGN})
   add_library(csub_${room}_obj OBJECT ${R_SOURCES})
-  target_include_directories(csub_${room}_obj PUBLIC
-    ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  csub_private_includes(csub_${room}_obj ${folder} ${R_USES})
   target_compile_definitions(csub_${room}_obj PRIVATE CSUB_BUILDING_LIBRARY)
   target_link_libraries(csub_${room}_obj PUBLIC csub_deps)
   add_library(csub_${room} STATIC $<TARGET_OBJECTS:csub_${room}_obj>)
+  # White-box tests and benchmarks link the archive and see every room's private headers.
   target_include_directories(csub_${room} PUBLIC
     ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(csub_${room} PUBLIC ${R_DEPENDS} csub_deps)

@@ -6,7 +6,10 @@ csub_add_room(dyn
           rigid_system.c rigid_joint.c rigid_spring.c rigid_residual.c rigid_ic.c
           rigid_integrator.c rigid_output.c rigid_checkpoint.c
           flex_body.c flex_inertia.c flex_joint.c flex_setup.c flex_ic.c point_fields.c
-  DEPENDS csub_core csub_la csub_fe csub_output csub_reduce)
+  DEPENDS csub_core csub_la csub_fe csub_output csub_reduce
+  # IDA's linear solver on our KLU and its threaded two-block variant, threaded element
+  # assembly of the full kind, atomic checkpoint files
+  USES core/worker.h fe/fe_worker.h la/klu_dd_worker.h la/sunls_custom.h mesh/atomic_file.h)
 
 # Benchmark (run from the repository root; argument: t_end in s, default 3).
 if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_dyn.c)

@@ -3,7 +3,9 @@
 csub_add_room(fe
   SOURCES model.c finalize.c assemble.c lu.c statics.c modes.c element_registry.c
           model_create.c classify.c follower.c
-  DEPENDS csub_core csub_la csub_mesh csub_fe_shell csub_fe_beam)
+  DEPENDS csub_core csub_la csub_mesh csub_fe_shell csub_fe_beam
+  # threaded element assembly
+  USES core/worker.h)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_fe.c)
   add_executable(bench_fe ${PROJECT_SOURCE_DIR}/benchmarks/bench_fe.c)

@@ -4,7 +4,9 @@
 csub_add_room(la SOURCES so3.c sparse_pattern.c sparse_matrix.c klu_solver.c klu_schur.c klu_dd.c inertia.c
               factor.c factor_klu.c factor_mumps.c
               eigen_common.c eigen_arpack.c eigen_buckling.c
-              DEPENDS csub_core)
+              DEPENDS csub_core
+              # the worker threads of the two-substructure KLU
+              USES core/worker.h)
 
 # Benchmark (run by benchmarks/run; argument: elements per side, default 200).
 if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_la.c)
