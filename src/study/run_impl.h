@@ -55,20 +55,20 @@ typedef struct csub_run {
   csub_dyn *d;
   csub_dyn_frame_motion fm;
   csub_dyn_options o;
-  int nf;                          /**< frame coordinates of the reduced basis */
-  int n_eta;                       /**< η columns: internal modes */
-  int eta_coord[CSUB_RUN_MAXETA];  /**< dyn coordinate of each η column */
+  int nf;                         /**< frame coordinates of the reduced basis */
+  int n_eta;                      /**< η columns: internal modes */
+  int eta_coord[CSUB_RUN_MAXETA]; /**< dyn coordinate of each η column */
   char eta_names[CSUB_RUN_MAXETA][16];
   const char *cols[CSUB_RUN_NBASE + CSUB_RUN_MAXETA];
   int ncol;
   /* the state the loop advances and a checkpoint carries */
   csub_run_progress p;
-  csub_stability mon;        /**< the tangent criterion (stop_on_instability, verdict) */
+  csub_stability mon;            /**< the tangent criterion (stop_on_instability, verdict) */
   csub_stability_schedule sched; /**< when the tangent is evaluated (det sign, collapses) */
-  csub_real strain_max;      /**< peak strain energy [J] (energy criterion) */
-  csub_real t_over;          /**< first row over the tip/energy bound (NaN: none) */
-  double setup_s;            /**< this invocation's set-up wall time [s] */
-  char ckpt[4200];           /**< dir/checkpoint.bin */
+  csub_real strain_max;          /**< peak strain energy [J] (energy criterion) */
+  csub_real t_over;              /**< first row over the tip/energy bound (NaN: none) */
+  double setup_s;                /**< this invocation's set-up wall time [s] */
+  char ckpt[4200];               /**< dir/checkpoint.bin */
   /* how the loop ended */
   csub_real t_end, t_reached;
   int event, stopped, stopped_unstable;

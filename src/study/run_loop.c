@@ -105,10 +105,10 @@ static void log_progress(csub_run *r, progress_log *pl, const csub_dyn_quantitie
 {
   csub_context *ctx = r->ctx;
   char eta[96];
-  csub_log(ctx, 1, "run: t = %.6g s, steps = %ld, h = %.3g s, order = %d, tip_m = %.6g%s", q->t,
-           st->steps, st->last_step, st->last_order, csub_run_tip_measure(&r->rs, q->tip),
-           csub_study_progress(eta, sizeof eta, pl->wall_start,
-                               (q->t - pl->t0) / (r->t_end - pl->t0)));
+  csub_log(
+      ctx, 1, "run: t = %.6g s, steps = %ld, h = %.3g s, order = %d, tip_m = %.6g%s", q->t,
+      st->steps, st->last_step, st->last_order, csub_run_tip_measure(&r->rs, q->tip),
+      csub_study_progress(eta, sizeof eta, pl->wall_start, (q->t - pl->t0) / (r->t_end - pl->t0)));
   long ds = st->steps - pl->steps, df = st->error_test_fails - pl->fails;
   if (!pl->warned && ds >= 200 && df > ds / 4) {
     csub_log(ctx, 1,

@@ -128,8 +128,8 @@ static int modal_setup(csub_run *r)
   else if (mrc)
     return mrc;
   else
-    csub_log(ctx, 1, "run: quasi_static_above_hz = %.6g, quasi_static = %d, f_max_hz = %.6g",
-             f_cut, n_stiff, f_max);
+    csub_log(ctx, 1, "run: quasi_static_above_hz = %.6g, quasi_static = %d, f_max_hz = %.6g", f_cut,
+             n_stiff, f_max);
   csub_real zeta = r->ro.post_critical_damping;
   if (mrc == CSUB_OK && n_stiff > 0 && !r->ro.keep_error_test) {
     int nd = 0, rc;
@@ -181,8 +181,7 @@ int csub_run_setup(csub_run *r)
   /* Rayleigh damping: solver.damping, else the top-level damping key */
   o->damping_alpha =
       model->solver.damping.given ? model->solver.damping.alpha : model->damping_alpha;
-  o->damping_beta =
-      model->solver.damping.given ? model->solver.damping.beta : model->damping_beta;
+  o->damping_beta = model->solver.damping.given ? model->solver.damping.beta : model->damping_beta;
   o->tangent_root = r->reduced; /* λ_1 of the reduced tangent as a root function */
   if (r->reduced)
     rc = csub_dyn_create_reduced(ctx, r->red, r->s->fe, fm, o, &r->d);
