@@ -33,7 +33,32 @@ typedef int64_t csub_index;
 /** Print format for reals in logs and tables (round-trip exact). */
 #define CSUB_REAL_FMT "%.17g"
 
-/* X-macro: status code, value, message. Keep values stable (they are API). */
+/* X-macro: status code, value, message. Keep values stable (they are API).
+ * When to return which (a status reports a failure; it never steers a caller's normal
+ * control flow — an expected outcome such as "the split does not suit this matrix" or
+ * "key taken" is an out-parameter, and the success path returns CSUB_OK):
+ *  CSUB_OK           the call did what it documents.
+ *  CSUB_ENOMEM       an allocation failed; nothing half-built is left behind.
+ *  CSUB_EINVAL       the caller broke the API contract (NULL, index out of range, call out
+ *                    of order): a programming error, not bad user data.
+ *  CSUB_EINPUT       user data is wrong (model file, mesh, option value): the message names
+ *                    the file, line and field and what was expected.
+ *  CSUB_EIO          a file could not be opened, read or written: the message names it.
+ *  CSUB_ESINGULAR    a matrix that had to be factored is singular (or a pencil indefinite
+ *                    where definiteness is required).
+ *  CSUB_ECONV        an iteration (Newton, continuation, eigen-solver) did not converge
+ *                    within its limits: the message says where (time, load, residual).
+ *  CSUB_ESOLVER      a third-party solver (SUNDIALS, KLU, MUMPS, ARPACK, LAPACK) reported a
+ *                    failure not covered above: the message gives its flag.
+ *  CSUB_ERECOVERABLE only inside residual/Jacobian callbacks: the step should be cut and
+ *                    retried (translated to SUNDIALS' > 0 at the boundary).
+ *  CSUB_EUNAVAIL     a valid request this build or version cannot serve (a model feature
+ *                    not implemented, a library not linked): the message says which part.
+ *  CSUB_ERANGE       a numeric argument or result outside the representable or admissible
+ *                    range (overflow, a parameter outside its documented interval).
+ *  CSUB_ENOTFOUND    a named thing (node set, substructure, output, checkpoint entry) does
+ *                    not exist.
+ *  CSUB_EINTERNAL    an invariant of corosub itself failed: a bug to report. */
 #define CSUB_STATUS_LIST(X)                                                                        \
   X(CSUB_OK, 0, "success")                                                                         \
   X(CSUB_ENOMEM, 1, "out of memory")                                                               \

@@ -330,10 +330,16 @@ CSUB_API void csub_klu_get_stats(const csub_klu *k, csub_klu_stats *stats);
  * @param T     m × m, column-major, receives the complement
  * @param work  m scratch values
  * @return CSUB_OK; CSUB_EINVAL (no factorization, not GIVEN, m out of range);
- *         CSUB_ESOLVER (the pivots crossed the border: T is not available)
+ *         CSUB_ESOLVER (the pivots crossed the border: T is not available; ask
+ *         csub_klu_border_crossed first)
  */
 CSUB_API int csub_klu_trailing_schur(const csub_klu *k, csub_index m, csub_real *T,
                                      csub_real *work);
+
+/** 1 if partial pivoting of the factored A took a pivot row for one of the last m columns
+ *  from before the border (csub_klu_trailing_schur is then not available), 0 if not, −1
+ *  (no factorization, not GIVEN, m out of range). */
+CSUB_API int csub_klu_border_crossed(const csub_klu *k, csub_index m);
 
 /* ------------------------------------------------- KLU on two substructures */
 
@@ -368,10 +374,12 @@ CSUB_API csub_index csub_klu_dd_separator_size(const csub_klu_dd *dd);
  * Factor A (the pattern given at creation): both bordered blocks (csub_klu_factor:
  * refactorization with the old pivots where possible), their trailing Schur
  * complements and the LU of Γ's complement. No allocation.
- * @return CSUB_OK; CSUB_ESINGULAR; CSUB_ESOLVER (a block's pivots crossed its border:
- *         use a plain csub_klu instead); CSUB_EINPUT (pattern differs)
+ * @param crossed out: 1 when a block's pivots crossed its border — nothing usable was
+ *        factored, the split does not suit this matrix: free dd and use a plain csub_klu
+ *        (CSUB_OK is returned then); 0 when the factors are ready
+ * @return CSUB_OK; CSUB_ESINGULAR; CSUB_EINPUT (pattern differs); CSUB_EINVAL
  */
-CSUB_API int csub_klu_dd_factor(csub_klu_dd *dd, const csub_sparse *A);
+CSUB_API int csub_klu_dd_factor(csub_klu_dd *dd, const csub_sparse *A, int *crossed);
 
 /**
  * Solve A x = b in place (one right-hand side): a forward and a backward sweep through

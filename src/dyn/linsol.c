@@ -121,8 +121,9 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
   reduced_values(d);
   gather_velocity_couplings(d);
   if (d->dd) {
-    rc = csub_klu_dd_factor(d->dd, d->R);
-    if (rc == CSUB_ESOLVER) { /* a block's pivots crossed its border: one KLU from now on */
+    int crossed = 0;
+    rc = csub_klu_dd_factor(d->dd, d->R, &crossed);
+    if (crossed) { /* a block's pivots crossed its border: one KLU from now on */
       csub_klu_dd_free(&d->dd);
       rc = csub_klu_create_ordered(d->ctx, d->R, CSUB_KLU_ORDERING_AMD, &d->klu);
       if (rc) return SUNLS_MEM_FAIL;

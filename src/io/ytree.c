@@ -228,9 +228,12 @@ static int yb_add_anchor(ybuild *b, struct fy_token *anchor, ynode *n)
   return CSUB_OK;
 }
 
-/* Attach a finished or opened node to the current container. */
-static int yb_attach(ybuild *b, ynode *v)
+/* Attach a finished or opened node to the current container. A scalar in a mapping's key
+ * position is taken as the pending key instead: its text moves into the builder and
+ * *key_taken = 1 tells the caller that v itself is no longer needed. */
+static int yb_attach(ybuild *b, ynode *v, int *key_taken)
 {
+  *key_taken = 0;
   if (b->depth == 0) {
     if (b->root != NULL)
       return io_fail(b->ctx, &v->loc, NULL,
@@ -261,7 +264,8 @@ static int yb_attach(ybuild *b, ynode *v)
     b->pending_key[lvl] = v->text;
     v->text = NULL;
     b->pending_loc[lvl] = v->loc;
-    return CSUB_ERANGE; /* key consumed: tell the caller to free v */
+    *key_taken = 1;
+    return CSUB_OK;
   }
   int st = ynode_append(top, b->pending_key[lvl], &b->pending_loc[lvl], v);
   free(b->pending_key[lvl]);
@@ -340,8 +344,9 @@ static int yb_scalar_or_alias(ybuild *b, struct fy_event *ev)
                       fy_token_scalar_style(t) == FYSS_DOUBLE_QUOTED))
       v->loc.col += 1; /* columns inside the text start after the quote */
   }
-  int st = yb_attach(b, v);
-  if (st == CSUB_ERANGE) {
+  int key_taken = 0;
+  int st = yb_attach(b, v, &key_taken);
+  if (st == CSUB_OK && key_taken) {
     ynode_free(v);
     return CSUB_OK;
   }
@@ -362,9 +367,8 @@ static int yb_open(ybuild *b, struct fy_event *ev)
     ynode_free(v);
     return io_fail(b->ctx, &loc, yb_field(b), "nesting too deep (at most %d levels)", YT_MAX_DEPTH);
   }
-  int st = yb_attach(b, v);
-  if (st == CSUB_ERANGE)
-    return io_fail(b->ctx, &loc, yb_field(b), "complex mapping key (expected a plain name)");
+  int key_taken = 0; /* never for a mapping or sequence: yb_attach refuses those as keys */
+  int st = yb_attach(b, v, &key_taken);
   if (st) {
     if (b->root != v) ynode_free(v);
     return st;

@@ -44,6 +44,7 @@ typedef struct dd_part {
   csub_real *p;    /* [ni] b_i in B's order, then x_i */
   csub_real *g;    /* [m] g_i = A_Γi A_ii⁻¹ b_i */
   csub_real *work; /* [m] */
+  int crossed;     /* the last factorization's pivots crossed the border (T not available) */
 } dd_part;
 
 struct csub_klu_dd {
@@ -247,7 +248,10 @@ static int part_factor(csub_klu_dd *dd, int p)
   csub_index nnz = P->B->nnz;
   for (csub_index q = 0; q < nnz; q++) P->B->values[q] = P->src[q] >= 0 ? ax[P->src[q]] : dd->c;
   int rc = csub_klu_factor(P->klu, P->B);
-  if (rc == CSUB_OK) rc = csub_klu_trailing_schur(P->klu, dd->m, P->T, P->work);
+  /* A pivot row that crossed the border leaves no trailing Schur complement: not a failure
+   * of the matrix, but of the split (the caller falls back to one KLU). */
+  P->crossed = rc == CSUB_OK && csub_klu_border_crossed(P->klu, dd->m) == 1;
+  if (rc == CSUB_OK && !P->crossed) rc = csub_klu_trailing_schur(P->klu, dd->m, P->T, P->work);
   return rc;
 }
 
@@ -415,9 +419,10 @@ done:
 
 csub_index csub_klu_dd_separator_size(const csub_klu_dd *dd) { return dd ? dd->m : 0; }
 
-int csub_klu_dd_factor(csub_klu_dd *dd, const csub_sparse *A)
+int csub_klu_dd_factor(csub_klu_dd *dd, const csub_sparse *A, int *crossed)
 {
-  if (dd == NULL || A == NULL) return CSUB_EINVAL;
+  if (dd == NULL || A == NULL || crossed == NULL) return CSUB_EINVAL;
+  *crossed = 0;
   if (A->ncols != dd->n || A->nnz != dd->nnz)
     return CSUB_ERROR(dd->ctx, CSUB_EINPUT, "klu_dd_factor: pattern differs from the analyzed one");
   csub_real cmax = 0;
@@ -434,10 +439,12 @@ int csub_klu_dd_factor(csub_klu_dd *dd, const csub_sparse *A)
   if (rc && rc == dd->rc2)
     return CSUB_ERROR(dd->ctx, rc, "klu_dd_factor: the second block (%lld of %lld unknowns) %s",
                       (long long)dd->part[1].ni, (long long)dd->n,
-                      rc == CSUB_ESINGULAR ? "is singular"
-                      : rc == CSUB_ESOLVER ? "had its pivots cross the border"
-                                           : csub_strerror(rc));
+                      rc == CSUB_ESINGULAR ? "is singular" : csub_strerror(rc));
   if (rc) return rc;
+  if (dd->part[0].crossed || dd->part[1].crossed) {
+    *crossed = 1;
+    return CSUB_OK;
+  }
   csub_index m = dd->m;
   size_t mm = (size_t)m * (size_t)m;
   for (size_t q = 0; q < mm; q++) dd->S[q] = dd->part[0].T[q] + dd->part[1].T[q];

@@ -418,9 +418,9 @@ int csub_klu_schur_factor(csub_klu_schur *s, const csub_sparse *A)
   }
   s->sign_local = sign;
   s->lad_local = lad;
-  int rc = CSUB_ESOLVER;
-  if (s->dd && (rc = csub_klu_dd_factor(s->dd, s->S)) == CSUB_ESOLVER)
-    csub_klu_dd_free(&s->dd); /* a block's pivots crossed its border: one KLU from now on */
+  int rc = CSUB_OK, crossed = 0;
+  if (s->dd) rc = csub_klu_dd_factor(s->dd, s->S, &crossed);
+  if (crossed) csub_klu_dd_free(&s->dd); /* a block's pivots crossed its border: one KLU now */
   if (s->dd == NULL) rc = csub_klu_factor(s->klu, s->S);
   if (rc == CSUB_OK) s->factored = 1;
   return rc;

@@ -286,6 +286,12 @@ static csub_index border_check(const csub_klu *k, csub_index m)
   return -1;
 }
 
+int csub_klu_border_crossed(const csub_klu *k, csub_index m)
+{
+  csub_index cross = border_check(k, m);
+  return cross == -2 ? -1 : cross >= 0;
+}
+
 int csub_klu_trailing_schur(const csub_klu *k, csub_index m, csub_real *T, csub_real *work)
 {
   csub_index cross = border_check(k, m);

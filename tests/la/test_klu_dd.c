@@ -153,7 +153,9 @@ static double solve_error(csub_klu_dd *dd, const strip *s, const csub_sparse *A,
   double *b = malloc((size_t)n * sizeof *b), *xr = malloc((size_t)n * sizeof *xr);
   for (int i = 0; i < n; i++) b[i] = urand(&seed);
   memcpy(x_out, b, (size_t)n * sizeof *b);
-  CHECK_OK(csub_klu_dd_factor(dd, A));
+  int crossed = -1;
+  CHECK_OK(csub_klu_dd_factor(dd, A, &crossed));
+  CHECK(crossed == 0);
   CHECK_OK(csub_klu_dd_solve(dd, x_out));
   dense_solve(n, s->a, b, xr);
   double err = 0, nrm = 0;
@@ -209,7 +211,8 @@ static void test_strip(void)
   /* a singular matrix: a zero column of a node unknown */
   csub_index v = A->ncols - 1;
   for (csub_index q = A->colptr[v]; q < A->colptr[v + 1]; q++) A->values[q] = 0;
-  CHECK(csub_klu_dd_factor(d2, A) == CSUB_ESINGULAR);
+  int crossed2 = -1;
+  CHECK(csub_klu_dd_factor(d2, A, &crossed2) == CSUB_ESINGULAR);
   csub_klu_dd_free(&d1);
   csub_klu_dd_free(&d2);
   CHECK(d2 == NULL);
@@ -293,9 +296,11 @@ static void test_trailing_schur(void)
   CHECK_OK(csub_klu_create_ordered(NULL, A, CSUB_KLU_ORDERING_GIVEN, &k));
   CHECK_OK(csub_klu_factor(k, A));
   double T[16], work[4], err = 0, nrm = 1;
+  int crossed = csub_klu_border_crossed(k, m);
+  CHECK(crossed == 0 || crossed == 1);
   int rc = csub_klu_trailing_schur(k, m, T, work);
   /* the pivots may cross the border on such a matrix; then T is refused, not wrong */
-  CHECK(rc == CSUB_OK || rc == CSUB_ESOLVER);
+  CHECK(crossed ? rc == CSUB_ESOLVER : rc == CSUB_OK);
   if (rc == CSUB_OK) {
     dense_schur_error(n, m, a, T, &err, &nrm);
     CHECK(err <= 1e-9 * nrm);
