@@ -143,7 +143,7 @@ typedef enum csub_reduce_stress {
  */
 typedef enum csub_stress_pairs {
   CSUB_PAIRS_AUTO = 0,      /**< CONSTRAINT without static modes, NONE with static modes */
-  CSUB_PAIRS_NONE = 1,      /**< no pair stresses (the stress space of issue 5) */
+  CSUB_PAIRS_NONE = 1,      /**< no pair stresses: Σ spanned by the basis columns alone */
   CSUB_PAIRS_CONSTRAINT = 2 /**< the pairs of the constraint columns (6 on the half tube) */
 } csub_stress_pairs;
 

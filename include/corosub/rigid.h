@@ -270,7 +270,7 @@ CSUB_API int csub_rigid_checkpoint_read(csub_rigid *sys, const char *path, csub_
                                         int max_extra, int *n_extra);
 
 /* ====================================================================================
- * FLEXIBLE BODIES: reduced elastic substructures on free frames (issue #6; docs/rigid.md
+ * FLEXIBLE BODIES: reduced elastic substructures on free frames (docs/rigid.md
  * "Flexible bodies", docs/dynamics.md "Free frames"). Implemented in src/dyn/flex_*.c.
  *
  * A flexible body is a body whose pose (x, R) is the FRAME (Y_0, T_0) of a reduced

@@ -14,7 +14,7 @@
  * (phi[0] = y(t_n), phi[1] ~ h y', ...) with the step-size products psi, alpha, beta,
  * sigma, gamma (Brenan, Campbell & Petzold, ch. 5); IDAReInit discards them and restarts
  * at order 1 with a step that must first grow back, which on a shell model costs many
- * error-test failures (issue 18: 84 s for a rest that took 7 s). The public API can set
+ * error-test failures (on the 20×40 tube, 12 times the cost of the rest). The API can set
  * neither, so this file reads and writes IDA's memory through ida_impl.h, which Debian
  * ships with the library: tied to SUNDIALS 6 (other versions restart as before). */
 #if SUNDIALS_VERSION_MAJOR == 6
