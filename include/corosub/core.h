@@ -139,6 +139,10 @@ typedef void (*csub_log_handler)(int level, const char *line, void *user_data);
 CSUB_API void csub_context_set_log_handler(csub_context *ctx, csub_log_handler handler,
                                            void *user_data);
 
+/** Seconds on a monotonic clock (arbitrary origin: use differences), the one timer of
+ *  the library for elapsed times (studies' wall_time_s, progress lines, timeouts). */
+CSUB_API double csub_wall_seconds(void);
+
 #ifdef __cplusplus
 }
 #endif

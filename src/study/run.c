@@ -79,8 +79,10 @@ int csub_study_run_ex(csub_context *ctx, const struct csub_model *model, const c
 /* Resume: the state, the progress and the monitor from the checkpoint. */
 static int resume(csub_run *r)
 {
-  int rc = csub_run_checkpoint_read(r);
+  csub_run_checkpoint ck;
+  int rc = csub_run_checkpoint_read(r->ctx, r->d, r->ckpt, &ck);
   if (rc) return rc;
+  csub_run_checkpoint_apply(r, &ck);
   if (csub_stability_lost(&r->mon) && r->reduced &&
       (rc = csub_dyn_tangent_root_hold(r->d, r->mon.lam < 0 ? -1 : 1)))
     return rc;
@@ -132,7 +134,7 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
 {
   csub_run r;
   memset(&r, 0, sizeof r);
-  r.wall0 = csub_study_wall();
+  r.wall0 = csub_wall_seconds();
   r.ctx = ctx;
   r.model = model;
   r.dir = dir;
@@ -156,7 +158,7 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   csub_stability_init(&r.mon, r.reduced, r.ro.instability_dwell);
   csub_stability_schedule_init(&r.sched, r.reduced, r.t_end);
   snprintf(r.ckpt, sizeof r.ckpt, "%s/checkpoint.bin", dir);
-  r.setup_s = csub_study_wall() - r.wall0;
+  r.setup_s = csub_wall_seconds() - r.wall0;
   if (r.ro.resume && (rc = resume(&r))) goto done;
   if ((rc = csub_run_output_open(&r))) goto done;
   if (!r.ro.resume && (rc = csub_dyn_init(r.d, 0.0, NULL, NULL))) goto done;

@@ -86,11 +86,34 @@ int csub_run_check_model(csub_run *r);
  *  columns, modal condensation and the post-critical step controller. (run_setup.c) */
 int csub_run_setup(csub_run *r);
 
-/** Resume: read dir/checkpoint.bin into the IDA state, r->p, r->mon and r->sched; the
- *  caller checks first that ro.resume is set. (run_checkpoint.c) */
-int csub_run_checkpoint_read(csub_run *r);
-/** Write dir/checkpoint.bin from the IDA state, r->p, r->mon and r->sched. */
-int csub_run_checkpoint_write(csub_run *r);
+/** What a run's checkpoint carries besides the IDA state, as read or to be written. */
+enum { CSUB_RUN_CHECKPOINT_VERSION = 4 };
+typedef struct csub_run_checkpoint {
+  /** layout: CSUB_RUN_CHECKPOINT_VERSION when written; read: 1 (progress only), 2 (and
+   *  the tangent bookkeeping), 3 (and the verdict so far), 4 (the same as 3, versioned) */
+  int version;
+  csub_run_progress p;
+  /** the monitor: crossings, λ_1, det sign, open interval, last row (version ≥ 2), the
+   *  verdict's t_loss, longest, n_cross_total (≥ 3); its other fields are not stored */
+  csub_stability mon;
+  csub_real det_next;     /**< the schedule's next det-sign time (version ≥ 2) */
+  long n_collapse_checks; /**< det signs at step collapses so far (version ≥ 2) */
+} csub_run_checkpoint;
+
+/** Write ck (version CSUB_RUN_CHECKPOINT_VERSION) with dyn's state into path
+ *  (csub_dyn_checkpoint_write: atomic). (run_checkpoint.c) */
+int csub_run_checkpoint_write(csub_dyn *d, const char *path, const csub_run_checkpoint *ck);
+/** Read path into dyn's state and ck: the current version or one of the unversioned
+ *  layouts 1-3 of earlier builds; an unknown version, or a file of another length, is
+ *  refused with CSUB_EINPUT and a message naming the file (dyn's state is then set but
+ *  the caller does not go on). Other codes as csub_dyn_checkpoint_read. */
+int csub_run_checkpoint_read(csub_context *ctx, csub_dyn *d, const char *path,
+                             csub_run_checkpoint *ck);
+/** The checkpoint of a run's state now (progress, monitor, schedule). */
+void csub_run_checkpoint_save(const csub_run *r, csub_run_checkpoint *ck);
+/** Continue r from ck: what its version carries; the rest keeps r's fresh values (an
+ *  older layout's det sign comes at the next row). */
+void csub_run_checkpoint_apply(csub_run *r, const csub_run_checkpoint *ck);
 
 /** history.csv's columns: the fixed ones (r->ncol = NBASE); set-up appends the η. */
 void csub_run_output_columns(csub_run *r);

@@ -122,7 +122,7 @@ static void log_progress(csub_run *r, progress_log *pl, const csub_dyn_quantitie
   pl->steps = st->steps;
   pl->fails = st->error_test_fails;
   pl->next_t = q->t + 0.1 * r->t_end;
-  pl->wall_last = csub_study_wall();
+  pl->wall_last = csub_wall_seconds();
 }
 
 /* The row's values, the peaks and the criteria's bounds, the VTU frame when due. */
@@ -197,11 +197,11 @@ int csub_run_loop(csub_run *r)
   r->t_reached = 0;
   r->event = CSUB_DYN_REACHED;
   r->stopped = 0;
-  double wall_ckpt = csub_study_wall(), wall_int0 = csub_study_wall();
-  progress_log pl = {.next_t = 0.1 * t_end, .wall_last = csub_study_wall()};
+  double wall_ckpt = csub_wall_seconds(), wall_int0 = csub_wall_seconds();
+  progress_log pl = {.next_t = 0.1 * t_end, .wall_last = csub_wall_seconds()};
   long rows_since_ckpt = 0;
   csub_real t_now = ro->resume ? r->p.t : 0;
-  pl.wall_start = csub_study_wall(); /* progress: by simulated time from here */
+  pl.wall_start = csub_wall_seconds(); /* progress: by simulated time from here */
   pl.t0 = t_now;
   for (long k = k_start; k <= n_out; k++) {
     csub_real t = k == n_out ? t_end : (csub_real)k * dt, tr = 0;
@@ -218,7 +218,7 @@ int csub_run_loop(csub_run *r)
     int dsign_row;
     if ((rc = monitor_row(r, &q, &st, early, &lam_row, &dsign_row))) break;
     if ((rc = write_row(r, &q, &st, lam_row, dsign_row, early ? k - 1 : k))) break;
-    if (q.t >= pl.next_t || csub_study_wall() - pl.wall_last > 10 || r->event != CSUB_DYN_REACHED)
+    if (q.t >= pl.next_t || csub_wall_seconds() - pl.wall_last > 10 || r->event != CSUB_DYN_REACHED)
       log_progress(r, &pl, &q, &st);
     if (r->event != CSUB_DYN_REACHED) break;
     if (ro->stop_on_instability && ro->stability == CSUB_RUN_STABILITY_TANGENT &&
@@ -233,14 +233,16 @@ int csub_run_loop(csub_run *r)
     int stop_now = (ro->stop_time > 0 && q.t >= ro->stop_time * (1 - 1e-12) && k < n_out) ||
                    (ro->interrupt && *ro->interrupt);
     int due = (ro->checkpoint_rows > 0 && rows_since_ckpt >= ro->checkpoint_rows) ||
-              (ro->checkpoint_wall > 0 && csub_study_wall() - wall_ckpt > ro->checkpoint_wall);
+              (ro->checkpoint_wall > 0 && csub_wall_seconds() - wall_ckpt > ro->checkpoint_wall);
     if (stop_now || (due && k < n_out)) {
       r->p.setup_s = r->setup_s;
-      r->p.wall_s += csub_study_wall() - wall_int0;
-      wall_int0 = csub_study_wall();
-      if ((rc = csub_run_checkpoint_write(r))) break;
+      r->p.wall_s += csub_wall_seconds() - wall_int0;
+      wall_int0 = csub_wall_seconds();
+      csub_run_checkpoint ck;
+      csub_run_checkpoint_save(r, &ck);
+      if ((rc = csub_run_checkpoint_write(r->d, r->ckpt, &ck))) break;
       csub_log(ctx, 2, "run: checkpoint = %s, t = %.9g s", r->ckpt, q.t);
-      wall_ckpt = csub_study_wall();
+      wall_ckpt = csub_wall_seconds();
       rows_since_ckpt = 0;
     }
     if (stop_now) {
@@ -251,6 +253,6 @@ int csub_run_loop(csub_run *r)
     }
     if (early) k--; /* the grid row k is still to come */
   }
-  r->integration_s = r->p.wall_s + (csub_study_wall() - wall_int0);
+  r->integration_s = r->p.wall_s + (csub_wall_seconds() - wall_int0);
   return rc;
 }

@@ -4,7 +4,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "corosub/dyn.h"
 #include "corosub/fe.h"
@@ -15,6 +14,7 @@
 #include "corosub/rigid.h"
 #include "corosub/so3.h"
 #include "corosub/study.h"
+#include "study/run_summary.h"
 #include "study/study_impl.h"
 
 #ifndef M_PI
@@ -38,13 +38,6 @@ typedef struct attach {
   csub_index body;  /* −1: not attached */
   csub_index point; /* −1: the body's frame */
 } attach;
-
-static double wall_now(void)
-{
-  struct timespec ts; /* C11 wall clock */
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 int csub_study_run_multibody_applies(const struct csub_model *model)
 {
@@ -214,7 +207,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
       "frame_x_m", "frame_y_m",      "frame_z_m", "kinetic_J", "potential_J",
       "strain_J",  "energy_error_J", "steps"};
   enum { NBASE = 13, NCOL_MAX = NBASE + MB_MAX_SUBS, NX = NX_BASE + MB_MAX_SUBS };
-  const double wall0 = wall_now();
+  const double wall0 = csub_wall_seconds();
   if (!model || !dir) return CSUB_EINVAL;
   csub_run_options ro;
   if (ropt)
@@ -240,7 +233,6 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
   }
   csub_rigid *sys = NULL;
   csub_table *table = NULL;
-  csub_json *js = NULL;
   vtu_series vs[MB_MAX_SUBS];
   memset(vs, 0, sizeof vs);
   csub_real x[NX] = {0};
@@ -327,7 +319,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
   char path[4200], ckpt[4200], moved[4200];
   snprintf(ckpt, sizeof ckpt, "%s/checkpoint.bin", dir);
   snprintf(moved, sizeof moved, "%s/history.resumed-from.csv", dir);
-  const double setup_s = wall_now() - wall0;
+  const double setup_s = csub_wall_seconds() - wall0;
   long k_start = 0;
   if (rc == CSUB_OK && ro.resume) {
     int nx = 0;
@@ -365,7 +357,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     }
   }
   long nout = (long)ceil(t_end / dt - 1e-9), next_log = 1, rows_since_ckpt = 0;
-  double wall_ckpt = wall_now(), wall_int0 = wall_now();
+  double wall_ckpt = csub_wall_seconds(), wall_int0 = csub_wall_seconds();
   csub_real t_reached = ro.resume ? x[X_T] : 0;
   for (long k = k_start; rc == CSUB_OK && k <= nout; k++) {
     csub_real t = k == nout ? t_end : k * dt;
@@ -425,13 +417,13 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     int stop_now =
         (ro.stop_time > 0 && t >= ro.stop_time * (1 - 1e-12)) || (ro.interrupt && *ro.interrupt);
     int due = (ro.checkpoint_rows > 0 && rows_since_ckpt >= ro.checkpoint_rows) ||
-              (ro.checkpoint_wall > 0 && wall_now() - wall_ckpt > ro.checkpoint_wall);
+              (ro.checkpoint_wall > 0 && csub_wall_seconds() - wall_ckpt > ro.checkpoint_wall);
     if (stop_now || due) {
-      x[X_WALL] += wall_now() - wall_int0;
-      wall_int0 = wall_now();
+      x[X_WALL] += csub_wall_seconds() - wall_int0;
+      wall_int0 = csub_wall_seconds();
       if ((rc = csub_rigid_checkpoint_write(sys, ckpt, x, NX_BASE + ns))) break;
       csub_log(ctx, 2, "run: checkpoint = %s, t = %.9g s", ckpt, t);
-      wall_ckpt = wall_now();
+      wall_ckpt = csub_wall_seconds();
       rows_since_ckpt = 0;
     }
     if (stop_now) {
@@ -444,34 +436,37 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     int rcc = csub_table_close(&table, rc == CSUB_OK && reached);
     if (rc == CSUB_OK) rc = rcc;
   }
-  if (sys && !no_summary && csub_rigid_state_size(sys) > 0 && csub_json_create(&js) == CSUB_OK) {
+  if (sys && !no_summary && csub_rigid_state_size(sys) > 0) {
     csub_rigid_stats st;
     csub_rigid_get_stats(sys, &st);
-    csub_json_real(js, "tip_displacement_max_m", x[X_TIPMAX]);
-    csub_json_bool(js, "stable", reached);
-    csub_json_bool(js, "t_end_reached", reached);
-    csub_json_real(js, "t_reached_s", t_reached);
-    if (stopped) csub_json_real(js, "stopped_at_s", t_reached);
-    csub_json_bool(js, "resumed", ro.resume != 0);
-    csub_json_string(js, "solver", "multibody (flexible bodies on free frames)");
-    csub_json_real(js, "wall_time_s", wall_now() - wall0);
-    csub_json_real(js, "setup_s", setup_s);
-    csub_json_real(js, "integration_wall_s", x[X_WALL] + (wall_now() - wall_int0));
-    csub_json_real(js, "energy_error_max_J", x[X_EMAX]);
-    csub_json_real(js, "energy_initial_J", T0 + V0);
-    csub_json_int(js, "flexible_bodies", ns);
-    csub_json_int(js, "steps", st.steps);
-    csub_json_int(js, "residual_evals", st.residual_evals);
-    csub_json_int(js, "jacobian_evals", st.jacobian_evals);
-    csub_json_int(js, "rebases", st.rebases);
-    csub_json_int(js, "klu_factorizations", st.klu_factor);
-    csub_json_int(js, "klu_refactorizations", st.klu_refactor);
-    csub_json_int(js, "vtu_snapshots", (long long)x[X_NVTU]);
-    if (rc) csub_json_string(js, "error", csub_context_last_error(ctx));
-    snprintf(path, sizeof path, "%s/summary.json", dir);
-    int wrc = csub_json_write(ctx, js, path);
+    csub_run_summary_multibody mb = {.energy_error_max_J = x[X_EMAX],
+                                     .energy_initial_J = T0 + V0,
+                                     .flexible_bodies = ns,
+                                     .vtu_snapshots = (long)x[X_NVTU]};
+    csub_run_summary sum = {.tip_displacement_max_m = x[X_TIPMAX],
+                            .stable = reached,
+                            .t_end_reached = reached,
+                            .stopped = stopped,
+                            .resumed = ro.resume != 0,
+                            .t_reached_s = t_reached,
+                            .solver = "multibody (flexible bodies on free frames)",
+                            .wall_time_s = csub_wall_seconds() - wall0,
+                            .setup_s = setup_s,
+                            .integration_wall_s = x[X_WALL] + (csub_wall_seconds() - wall_int0),
+                            .multibody = &mb,
+                            .statistics = {.steps = st.steps,
+                                           .residual_evals = st.residual_evals,
+                                           .jacobian_evals = st.jacobian_evals,
+                                           .klu_factorizations = st.klu_factor,
+                                           .klu_refactorizations = st.klu_refactor,
+                                           .newton_iters = st.newton_iters,
+                                           .newton_fails = st.newton_fails,
+                                           .error_test_fails = st.error_test_fails,
+                                           .refused_states = CSUB_RUN_NOT_COUNTED,
+                                           .rebases = st.rebases},
+                            .error = rc ? csub_context_last_error(ctx) : NULL};
+    int wrc = csub_run_summary_write(ctx, dir, &sum);
     if (rc == CSUB_OK) rc = wrc;
-    csub_json_free(&js);
     csub_log(ctx, 1, "run: done, steps = %ld, tip_displacement_max_m = %.6g, energy_error_J = %.3g",
              st.steps, x[X_TIPMAX], x[X_EMAX]);
   }

@@ -9,6 +9,7 @@
 #include "corosub/reduce.h"
 #include "corosub/so3.h"
 #include "study/run_impl.h"
+#include "study/run_summary.h"
 
 static const char *const base_cols[CSUB_RUN_NBASE] = {"time_s",
                                                       "tip_ux_m",
@@ -119,84 +120,70 @@ int csub_run_output_summary(csub_run *r, int rc, int reached, int stable, csub_r
   const csub_stability *mon = &r->mon;
   const csub_run_progress *p = &r->p;
   const csub_model_substructure *sub = &r->model->substructures[0];
-  char errmsg[1024] = "", path[4200];
+  char errmsg[1024] = "";
   if (rc) snprintf(errmsg, sizeof errmsg, "%s", csub_context_last_error(ctx));
   int rc_close = csub_table_close(&r->table, rc == CSUB_OK && !r->stopped);
   if (rc == CSUB_OK) rc = rc_close;
   csub_dyn_stats st;
   csub_dyn_get_stats(r->d, &st);
-  csub_json *js = NULL;
-  if (csub_json_create(&js) == CSUB_OK) {
-    csub_json_real(js, "tip_displacement_max_m", p->tip_max);
-    csub_json_real(js, "tip_displacement_magnitude_max_m", p->tip_mag);
-    csub_json_bool(js, "stable", stable);
-    csub_json_string(js, "stable_criterion", csub_run_stability_name(ro->stability));
-    csub_json_string(
-        js, "stable_meaning",
-        ro->stability == CSUB_RUN_STABILITY_TANGENT ? csub_stability_wording
-        : ro->stability == CSUB_RUN_STABILITY_TIP
-            ? "reached t_end and |tip displacement| < bound x distance frame origin-tip"
-            : "reached t_end and the strain energy < bound");
-    if (ro->stability == CSUB_RUN_STABILITY_TANGENT)
-      csub_json_real(js, "instability_dwell_s", mon->dwell);
-    else
-      csub_json_real(js, "stability_bound", ro->stability_bound);
-    csub_json_real(js, "instability_s", t_inst);
-    csub_json_real(js, "tangent_unstable_longest_s", mon->longest);
-    csub_json_bool(js, "tip_within_bound", p->tip_mag < r->o.tip_bound);
-    csub_json_real(js, "tip_bound_m", r->o.tip_bound);
-    csub_json_real(js, "strain_energy_max_J", r->strain_max);
-    csub_json_bool(js, "t_end_reached", reached);
-    csub_json_real(js, "t_reached_s", r->t_reached);
-    if (r->stopped) csub_json_real(js, "stopped_at_s", r->t_reached);
-    if (r->stopped_unstable) {
-      csub_json_real(js, "stopped_unstable_at_s", r->t_reached);
-      csub_json_real(js, "unstable_since_s", mon->t_loss);
-    }
-    csub_json_bool(js, "resumed", ro->resume != 0);
-    csub_json_real(js, "hub_torque_max_Nm", p->torque_max);
-    csub_json_real_array(js, "tangent_crossings", mon->n_cross, mon->cross); /* the first 64 */
-    if (r->reduced) csub_json_int(js, "tangent_crossings_total", mon->n_cross_total);
-    if (!r->reduced) /* det-sign evaluations inside row intervals at step collapses */
-      csub_json_int(js, "det_sign_collapse_checks", r->sched.n_collapse_checks);
-    if (r->reduced) { /* quasi-static coordinates left at the end, and when they turned dynamic */
-      csub_json_int(js, "quasi_static_coordinates", p->n_qs);
-      csub_json_real(js, "dynamic_switch_s", p->t_switch);
-    }
-    csub_json_real(js, "wall_time_s", csub_study_wall() - r->wall0);
-    csub_json_real(js, "setup_s", ro->resume ? p->setup_s : r->setup_s);
-    csub_json_real(js, "integration_wall_s", r->integration_s);
-    csub_json_string(js, "reduction", r->red_name);
-    if (r->reduced) csub_json_bool(js, "basis_cached", r->cached);
-    csub_json_int(js, "unknowns", (long long)csub_dyn_n_coords(r->d));
-    csub_json_int(js, "internal_modes", r->n_eta);
-    if (r->reduced) { /* the split model's stress space Σ (0 for the other formulations) */
-      csub_json_int(js, "stress_columns", csub_reduced_stress_dim(r->red));
-      csub_json_string(js, "stress_pairs", csub_stress_pairs_name(sub->reduction.stress_pairs));
-    }
-    csub_json_begin_object(js, "statistics");
-    csub_json_int(js, "steps", st.steps);
-    csub_json_int(js, "residual_evals", st.residual_evals);
-    csub_json_int(js, "jacobian_evals", st.jacobian_evals);
-    csub_json_int(js, "klu_factorizations", st.klu_factor);
-    csub_json_int(js, "klu_refactorizations", st.klu_refactor);
-    csub_json_int(js, "newton_iters", st.newton_iters);
-    csub_json_int(js, "newton_fails", st.newton_fails);
-    csub_json_int(js, "error_test_fails", st.error_test_fails);
-    csub_json_int(js, "refused_states", st.bad_states);
-    csub_json_end_object(js);
-    if (errmsg[0]) csub_json_string(js, "error", errmsg);
-    snprintf(path, sizeof path, "%s/summary.json", r->dir);
-    int rj = csub_json_write(ctx, js, path);
-    if (rc == CSUB_OK) rc = rj;
-  }
-  csub_json_free(&js);
+  csub_run_summary_frame f = {
+      .tip_magnitude_max_m = p->tip_mag,
+      .criterion = ro->stability,
+      .meaning = ro->stability == CSUB_RUN_STABILITY_TANGENT ? csub_stability_wording
+                 : ro->stability == CSUB_RUN_STABILITY_TIP
+                     ? "reached t_end and |tip displacement| < bound x distance frame origin-tip"
+                     : "reached t_end and the strain energy < bound",
+      .dwell_s = mon->dwell,
+      .bound = ro->stability_bound,
+      .instability_s = t_inst,
+      .unstable_longest_s = mon->longest,
+      .tip_bound_m = r->o.tip_bound,
+      .strain_energy_max_J = r->strain_max,
+      .stopped_unstable = r->stopped_unstable,
+      .unstable_since_s = mon->t_loss,
+      .hub_torque_max_Nm = p->torque_max,
+      .n_crossings_listed = mon->n_cross,
+      .crossings = mon->cross,
+      .reduced = r->reduced,
+      .crossings_total = mon->n_cross_total,
+      .collapse_checks = r->sched.n_collapse_checks,
+      .quasi_static = p->n_qs,
+      .dynamic_switch_s = p->t_switch,
+      .reduction = r->red_name,
+      .basis_cached = r->cached,
+      .unknowns = (long long)csub_dyn_n_coords(r->d),
+      .internal_modes = r->n_eta,
+      .stress_columns = r->reduced ? (long long)csub_reduced_stress_dim(r->red) : 0,
+      .stress_pairs = csub_stress_pairs_name(sub->reduction.stress_pairs)};
+  csub_run_summary sum = {.tip_displacement_max_m = p->tip_max,
+                          .stable = stable,
+                          .t_end_reached = reached,
+                          .stopped = r->stopped,
+                          .resumed = ro->resume != 0,
+                          .t_reached_s = r->t_reached,
+                          .wall_time_s = csub_wall_seconds() - r->wall0,
+                          .setup_s = ro->resume ? p->setup_s : r->setup_s,
+                          .integration_wall_s = r->integration_s,
+                          .frame = &f,
+                          .statistics = {.steps = st.steps,
+                                         .residual_evals = st.residual_evals,
+                                         .jacobian_evals = st.jacobian_evals,
+                                         .klu_factorizations = st.klu_factor,
+                                         .klu_refactorizations = st.klu_refactor,
+                                         .newton_iters = st.newton_iters,
+                                         .newton_fails = st.newton_fails,
+                                         .error_test_fails = st.error_test_fails,
+                                         .refused_states = st.bad_states,
+                                         .rebases = CSUB_RUN_NOT_COUNTED},
+                          .error = errmsg};
+  int rj = csub_run_summary_write(ctx, r->dir, &sum);
+  if (rc == CSUB_OK) rc = rj;
   csub_log(ctx, 1,
            "run: steps = %ld, residual_evals = %ld, jacobian_evals = %ld, newton_iters = %ld, "
            "wall_time_s = %.3f, integration_wall_s = %.4f, tip_displacement_max_m = %.6g, "
            "stable = %s",
            st.steps, st.residual_evals, st.jacobian_evals, st.newton_iters,
-           csub_study_wall() - r->wall0, r->integration_s, p->tip_max, stable ? "true" : "false");
+           csub_wall_seconds() - r->wall0, r->integration_s, p->tip_max, stable ? "true" : "false");
   if (!stable && isfinite(t_inst))
     csub_log(ctx, 1, "run: stable = false (%s criterion): instability at t = %.6g s",
              csub_run_stability_name(ro->stability), t_inst);
