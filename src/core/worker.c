@@ -5,7 +5,6 @@
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "core/worker.h"
 #include "corosub/core.h"
@@ -34,20 +33,12 @@ struct csub_worker {
   atomic_int refs;              /* owners (csub_worker_share) */
 };
 
-static long elapsed_ns(const struct timespec *t0)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (long)(t.tv_sec - t0->tv_sec) * 1000000000L + (t.tv_nsec - t0->tv_nsec);
-}
-
 /* Poll until a job is posted after `seen`, for at most WORKER_IDLE_NS. */
 static void idle_poll(csub_worker *w, long seen)
 {
-  struct timespec t0;
-  clock_gettime(CLOCK_MONOTONIC, &t0);
+  const double t0 = csub_wall_seconds();
   for (unsigned k = 1; atomic_load(&w->posted) == seen; k++)
-    if ((k & 255u) == 0 && elapsed_ns(&t0) > WORKER_IDLE_NS) return;
+    if ((k & 255u) == 0 && (csub_wall_seconds() - t0) * 1e9 > WORKER_IDLE_NS) return;
 }
 
 static void *worker_main(void *p)

@@ -93,7 +93,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
                         (long long)interfaces[i]);
   csub_reduce_stats st;
   memset(&st, 0, sizeof st);
-  double t0 = red_now();
+  double t0 = csub_wall_seconds();
 
   int rc = CSUB_ENOMEM;
   csub_sparse *A = NULL, *M = NULL, *A1 = NULL;
@@ -173,10 +173,10 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     for (csub_index i = 0; i < sub->n; i++) col[sub->from_sub[i]] = rhs[(size_t)sub->n * c + i];
     col[idof[nf + c].index] = 1;
   }
-  st.time_constraint = red_now() - t0;
+  st.time_constraint = csub_wall_seconds() - t0;
 
   /* fixed-interface natural modes (ARPACK shift-invert about 0, interfaces clamped) */
-  double t1 = red_now();
+  double t1 = csub_wall_seconds();
   int ncand = 0;
   if (nm > 0) {
     csub_eigen_stats es;
@@ -202,10 +202,10 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     }
     ncand = nm;
   }
-  st.time_natural = red_now() - t1;
+  st.time_natural = csub_wall_seconds() - t1;
 
   /* static equilibrium modes, minus their weighted constraint-mode part */
-  double t2 = red_now();
+  double t2 = csub_wall_seconds();
   if (ns > 0) {
     int got = 0;
     csub_real lam[4] = {0};
@@ -246,7 +246,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     }
     ncand += got + ncrit;
   }
-  st.time_static = red_now() - t2;
+  st.time_static = csub_wall_seconds() - t2;
 
   /* modal derivatives (Idelsohn–Cardona): A_II x = −A1(φ_b) φ_a, interfaces fixed;
    * symmetric in (a, b) since A1(φ_b)φ_a = A1(φ_a)φ_b for a cubic potential */
@@ -333,7 +333,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   }
 
   /* assemble Ψ = [frame | constraint | internal] and the operators */
-  double t3 = red_now();
+  double t3 = csub_wall_seconds();
   const int n = nf + nc + nint;
   if ((rc = red_alloc(ctx, N, n, &red))) goto fail;
   red->n_frame = nf;
@@ -370,7 +370,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     goto fail;
   if ((rc = red_operators(red, fe, X0))) goto fail;
   if (o.stress == CSUB_STRESS_CONDENSED && (rc = red_quartic(red, fe))) goto fail;
-  st.time_operators = red_now() - t3;
+  st.time_operators = csub_wall_seconds() - t3;
   st.n_frame = nf;
   st.n_constraint = nc;
   st.tensor_asymmetry = red->tensor_asymmetry;

@@ -96,9 +96,6 @@ csub_index *red_stress_mask(const csub_fe_model *fe);
 int red_canonical_modes(csub_context *ctx, const csub_fe_model *fe, const csub_real body[9], int k,
                         const csub_real *eval, csub_real *modes);
 
-/** Wall-clock seconds (monotonic). */
-double red_now(void);
-
 /** A_lin restricted to the unknowns with keep[i] != 0, with the positions of its
  *  entries in the full pattern so the values can be refreshed from any full matrix. */
 typedef struct red_sub {

@@ -7,16 +7,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "reduce/reduce_internal.h"
-
-double red_now(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 int red_alloc(csub_context *ctx, csub_index N, int n, csub_reduced **out)
 {

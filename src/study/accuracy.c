@@ -4,7 +4,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "corosub/dyn.h"
 #include "corosub/output.h"
@@ -12,13 +11,6 @@
 #include "corosub/study.h"
 #include "dyn/modal.h"
 #include "study/genalpha.h"
-
-static double wall_now(void)
-{
-  struct timespec ts;
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int model_law(void *user, csub_real t, csub_real out[3])
 {
@@ -151,7 +143,7 @@ static int run_ida(csub_context *ctx, acc_setup *a, csub_real rtol, csub_real at
   csub_dyn_options o = a->o;
   o.rtol = rtol;
   o.atol = atol;
-  double w0 = wall_now();
+  double w0 = csub_wall_seconds();
   int rc = make_dyn(ctx, a, &o, &d);
   if (rc == CSUB_OK) rc = start(ctx, a, d);
   csub_dyn_stats s0; /* a checkpoint carries the run's counters: count from here */
@@ -171,7 +163,7 @@ static int run_ida(csub_context *ctx, acc_setup *a, csub_real rtol, csub_real at
     csub_dyn_state(d, &y, NULL);
     memcpy(q_final, y, (size_t)a->n * sizeof *q_final);
   }
-  row->wall_time_s = wall_now() - w0;
+  row->wall_time_s = csub_wall_seconds() - w0;
   if (d) {
     csub_dyn_stats st;
     csub_dyn_get_stats(d, &st);
@@ -201,7 +193,7 @@ static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho, c
 {
   csub_dyn *d = NULL;
   csub_ga *g = NULL;
-  double w0 = wall_now();
+  double w0 = csub_wall_seconds();
   int rc = make_dyn(ctx, a, &a->o, &d);
   if (rc == CSUB_OK) rc = start(ctx, a, d);
   const csub_real *y0 = NULL, *yp0 = NULL;
@@ -227,7 +219,7 @@ static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho, c
     csub_ga_state(g, &t, &y, &yp);
     memcpy(q_final, y, (size_t)a->n * sizeof *q_final);
   }
-  row->wall_time_s = wall_now() - w0;
+  row->wall_time_s = csub_wall_seconds() - w0;
   if (g) {
     csub_ga_stats st;
     csub_ga_get_stats(g, &st);

@@ -2,13 +2,12 @@
 /* `corosub path`: the model's static equilibrium path (seed Figs. 2, 5-7) with path.csv,
  * VTU states, summary.json, the saved states C and D, checkpoints and resume; of the full
  * fe model or, with `reduction` other than full, of the reduced substructure. */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime */
+#define _POSIX_C_SOURCE 200809L /* strtok_r */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <lapacke.h>
 
@@ -70,13 +69,6 @@ typedef struct ps_run {
   csub_real *zx; /* expanded state (N) */
   double wall0;  /* progress: the start of the tracing */
 } ps_run;
-
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static int cb_force(void *user, const csub_real *z, csub_real *f)
 {
@@ -575,11 +567,11 @@ static int reduced_setup(ps_run *r, int isub, const csub_model_load_case *lc, cs
                       "load of load case '%s' (reduction.static_states.load_case), but "
                       "solver.path.load_case is '%s' (expected the same case)",
                       r->model->path, sub->name, sub->reduction.load_case, lc->name);
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   /* the model's formulation; `stress: auto` (the model2 default) is the mixed (split)
    * reduced model, as in every study (docs/reduction.md, "Defaults") */
   int rc = csub_study_reduce_as(r->ctx, r->model, isub, -1, NULL, 0, &r->red, st, cached);
-  *time_s = now() - t0;
+  *time_s = csub_wall_seconds() - t0;
   if (rc) return rc;
   if (csub_reduced_n_full(r->red) != r->n)
     return CSUB_ERROR(r->ctx, CSUB_EINPUT,
@@ -652,8 +644,12 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
                       "case of the model (expected a key of `loads:`)",
                       model->path, model->solver.path.load_case);
   const csub_model_load_case *lc = &model->load_cases[lci];
-  ps_run r = {
-      .ctx = ctx, .model = model, .dir = dir, .opts = opts, .res = res, .wall0 = csub_study_wall()};
+  ps_run r = {.ctx = ctx,
+              .model = model,
+              .dir = dir,
+              .opts = opts,
+              .res = res,
+              .wall0 = csub_wall_seconds()};
   r.vtu_every = opts->vtu_every == 0 ? 10 : opts->vtu_every;
   r.d_factor = model->substructures[isub].reduction.d_factor > 0
                    ? model->substructures[isub].reduction.d_factor
@@ -826,7 +822,7 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
     }
     if ((rc = csub_table_open(ctx, file, N_COLS, csv_cols, &r.table))) goto done;
   }
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   if (dir && opts->resume) {
     rc = csub_path_resume(P, ckpt);
     if (rc == CSUB_OK)
@@ -848,7 +844,7 @@ static int trace(csub_context *ctx, const csub_model *model, int isub, int sign,
   memset(&pr, 0, sizeof pr);
   if (rc == CSUB_OK) rc = csub_path_run(P, &pr);
   csub_path_get_result(P, &pr);
-  res->time_s = now() - t0;
+  res->time_s = csub_wall_seconds() - t0;
   res->stop = csub_path_stop_name(pr.stop);
   res->max_load = fmax(fabs(pr.max_load), 0) * r.load_ref;
   res->newton_iters = pr.newton_iters;

@@ -2,16 +2,8 @@
 /* The elapsed time and the estimate of the time left on a study's progress lines. */
 #include <math.h>
 #include <stdio.h>
-#include <time.h>
 
 #include "study/study_impl.h"
-
-double csub_study_wall(void)
-{
-  struct timespec ts; /* the C11 wall clock the studies' own timings use */
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* The time left is the elapsed time scaled by what is left of the measure the study
  * advances in (simulated time, deflection, bracket width in decades, stages), i.e. the
@@ -19,7 +11,7 @@ double csub_study_wall(void)
  * is why the line says "about". */
 const char *csub_study_progress(char *buf, size_t size, double wall_start, double fraction)
 {
-  double el = csub_study_wall() - wall_start;
+  double el = csub_wall_seconds() - wall_start;
   if (!(fraction > 1e-6) || !isfinite(fraction) || fraction >= 1)
     snprintf(buf, size, ", elapsed_s = %.1f", el);
   else

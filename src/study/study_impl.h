@@ -29,8 +29,6 @@ int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const cha
 int csub_study_vtu_series(csub_context *ctx, const char *dir, const char *prefix,
                           const char *pvd_name);
 
-/** Wall clock [s] (timespec_get, as the studies' own timings). */
-double csub_study_wall(void);
 /** ", elapsed_s = E, left_s = about L" for a progress line: E since wall_start, L the
  *  time left if the rest (1 - fraction of the study's measure: simulated time,
  *  deflection, decades of bracket width, stages) goes at the rate so far; no estimate

@@ -9,7 +9,6 @@
 #include <string.h>
 #include <sys/types.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 #ifdef __linux__
 #include <signal.h>
@@ -45,13 +44,6 @@ int csub_sweep_criterion_parse(const char *name, int *out)
 const char *csub_sweep_verdict_name(int v)
 {
   return v >= 0 && v <= CSUB_SWEEP_FAILED ? verdict_names[v] : "unknown";
-}
-
-static double wall_now(void)
-{
-  struct timespec ts;
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 /* Everything evaluated so far, in point order. */
@@ -729,7 +721,7 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in, csub
                       void *user, const char *dir, csub_sweep_result *result)
 {
   if (!opts_in || !eval || !dir) return CSUB_ERROR(ctx, CSUB_EINVAL, "sweep: NULL argument");
-  double wall0 = wall_now();
+  double wall0 = csub_wall_seconds();
   csub_sweep_options o = *opts_in;
   if (!o.param[0]) snprintf(o.param, sizeof o.param, "accel_scale");
   if (o.lo == 0 && o.hi == 0) {
@@ -879,7 +871,7 @@ int csub_sweep_search(csub_context *ctx, const csub_sweep_options *opts_in, csub
   r.n_points = st.n;
   r.n_rounds = round;
   for (int k = 0; k < st.n; k++) r.n_failed += st.pts[k].verdict == CSUB_SWEEP_FAILED;
-  r.wall_time_s = wall_now() - wall0;
+  r.wall_time_s = csub_wall_seconds() - wall0;
   if (rc == CSUB_OK && J.n_used < J.n_read)
     csub_log(ctx, 1,
              "sweep: journal = %d of its %d points used (the others were not "

@@ -4,7 +4,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "corosub/dyn.h"
 #include "corosub/output.h"
@@ -140,13 +139,6 @@ static int eval_tangent(model_sweep *ms, csub_model *m, const char *dir, csub_sw
   free(tr.t);
   free(tr.mu);
   return rc;
-}
-
-static double wall_now(void)
-{
-  struct timespec ts;
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 /* The tip measure of the run study (run.c): the first relative_displacement output's
@@ -594,7 +586,7 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
 {
   model_sweep *ms = user;
   csub_context *ctx = ms->ctx;
-  double w0 = wall_now();
+  double w0 = csub_wall_seconds();
   char kv[CSUB_MODEL_NAME_MAX + 40];
   snprintf(kv, sizeof kv, "%s=%.17g", ms->param, value);
   ms->sets[ms->n_sets] = kv;
@@ -614,7 +606,7 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
     rc = eval_tangent(ms, m, dir, out);
     csub_context_set_verbosity(ctx, level);
     csub_model_free(&m);
-    out->wall_time_s = wall_now() - w0;
+    out->wall_time_s = csub_wall_seconds() - w0;
     return rc;
   }
   /* tangent criterion: the run ends as soon as the verdict is decided (the tangent unstable
@@ -645,7 +637,7 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
   if (ms->criterion == CSUB_SWEEP_TANGENT) {
     csub_model_free(&m);
     tangent_from_result(&res, ms->bound, run_failed, fail_msg, out);
-    out->wall_time_s = wall_now() - w0;
+    out->wall_time_s = csub_wall_seconds() - w0;
     return CSUB_OK;
   }
   int component;
@@ -657,7 +649,7 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
   int rs =
       scan_history(dir, ms->criterion, component, bound_abs, &peak, &peak_tip, &t_cross, &t_last);
   out->tip_max_m = peak_tip;
-  out->wall_time_s = wall_now() - w0;
+  out->wall_time_s = csub_wall_seconds() - w0;
   if (out->verdict == CSUB_SWEEP_FAILED) {
     out->indicator = NAN;
     out->t_instability_s = NAN;
