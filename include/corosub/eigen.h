@@ -126,6 +126,40 @@ CSUB_API int csub_eigen_buckling_on(csub_context *ctx, csub_factor_backend backe
                                     const csub_index *free_mask, csub_real *load_factors,
                                     csub_real *modes, csub_eigen_stats *stats);
 
+/**
+ * Dense real pencil A x = s B x of order n (LAPACK QZ, dggev), for the linearized
+ * first-order equations of a spinning structure: F_y x + s F_y' x = 0 with A = F_y and
+ * B = −F_y' (gyroscopic and centrifugal terms in A, so its eigenvalues come in pairs
+ * ±iω and ±σ). The workspace (A, B, eigenvectors, LAPACK's work array from one query) is
+ * sized once by csub_eigen_pencil_create; solving allocates nothing.
+ */
+typedef struct csub_eigen_pencil csub_eigen_pencil;
+
+/** Workspace for pencils of order n ≥ 1. @return CSUB_OK, CSUB_EINVAL, CSUB_ENOMEM,
+ *  CSUB_ESOLVER (LAPACK's workspace query failed). */
+CSUB_API int csub_eigen_pencil_create(csub_context *ctx, csub_index n, csub_eigen_pencil **out);
+/** Free the workspace and set *p to NULL; accepts NULL. */
+CSUB_API void csub_eigen_pencil_free(csub_eigen_pencil **p);
+/** The pencil's matrices to fill, column-major n × n: which = 0 A, 1 B. Their contents
+ *  are destroyed by csub_eigen_pencil_frequencies. */
+CSUB_API csub_real *csub_eigen_pencil_matrix(csub_eigen_pencil *p, int which);
+/**
+ * The eigenvalues s = (α_r + iα_i)/β as frequencies, the n_max lowest ascending into
+ * freq [Hz]: an oscillation s = ±iω gives f = ω/2π (the one with ω > 0), a divergence
+ * s = ±σ gives f = −σ/2π < 0 (the one with σ > 0); infinite eigenvalues (|α| > 1e9 |β|:
+ * massless rows) and |s| < 1e-7 (rigid motions, a drive-work row) are dropped.
+ * @param found  receives the number written (≤ n_max)
+ * @return CSUB_OK; CSUB_ESOLVER (dggev failed, message with its info); CSUB_EINVAL.
+ */
+CSUB_API int csub_eigen_pencil_frequencies(csub_eigen_pencil *p, int n_max, csub_real *freq,
+                                           int *found);
+/** Right eigenvector of the i-th frequency of the last csub_eigen_pencil_frequencies:
+ *  *re its real part, *im its imaginary part (NULL for a real eigenvalue); both point
+ *  into the workspace (n values), valid until the next solve. CSUB_EINVAL for i out of
+ *  range. */
+CSUB_API int csub_eigen_pencil_mode(const csub_eigen_pencil *p, int i, const csub_real **re,
+                                    const csub_real **im);
+
 #ifdef __cplusplus
 }
 #endif

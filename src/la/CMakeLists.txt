@@ -3,7 +3,7 @@
 # (csub_factor: KLU and MUMPS backends), ARPACK eigensolvers.
 csub_add_room(la SOURCES so3.c sparse_pattern.c sparse_matrix.c klu_solver.c klu_schur.c klu_dd.c inertia.c
               factor.c factor_klu.c factor_mumps.c
-              eigen_common.c eigen_arpack.c eigen_buckling.c
+              eigen_common.c eigen_arpack.c eigen_buckling.c eigen_pencil.c
               DEPENDS csub_core
               # the worker threads of the two-substructure KLU
               USES core/worker.h)

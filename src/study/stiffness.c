@@ -5,9 +5,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-#include <lapacke.h>
 
 #include "corosub/dyn.h"
 #include "corosub/eigen.h"
@@ -16,13 +13,6 @@
 #include "study/study_impl.h"
 
 enum { LABEL_LEN = 32, DENSE_MAX = 700 };
-
-static double wall_now(void)
-{
-  struct timespec ts;
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* ------------------------------------------------------------ options */
 
@@ -99,16 +89,13 @@ typedef struct stiff {
   int nm;           /* frequencies per state */
   /* geometry for the labels: drive axis a, span direction e_r, chord e_c = a × e_r */
   csub_real a[3], er[3], ec[3], span;
-  /* dense pencil (gyroscopic) */
-  csub_real *A, *B, *ar, *ai, *be, *vr, *work;
-  lapack_int lwork;
+  csub_eigen_pencil *pencil; /* dense pencil (gyroscopic) */
   /* sparse symmetric problem */
   csub_sparse *K, *M;
   csub_real *Jv0, *eval, *evec;
   unsigned char *alg;
   /* results of one state */
-  csub_real *freq, *cand, *work6, *re, *im;
-  int *cand_col;
+  csub_real *freq, *work6, *re, *im;
   char (*label)[LABEL_LEN];
   const char **label_ptr;
   csub_table *table;
@@ -227,75 +214,34 @@ static void sort_freq(stiff *st, int n)
 }
 
 /* Linearized DAE about (t, y, y'): F_y x + s F_y' x = 0, i.e. the real pencil
- * A x = s B x with A = F_y = J(c_j = 0), B = −F_y' = J(0) − J(1). Dense QZ. The
- * massless stress rows give infinite s, the drive-work row s = 0; both are
- * dropped. Returns the number of frequencies found in st->freq. */
+ * A x = s B x with A = F_y = J(c_j = 0), B = −F_y' = J(0) − J(1), solved by the la room
+ * (csub_eigen_pencil: dense QZ, the massless stress rows' infinite s and the drive-work
+ * row's s = 0 dropped). Returns the number of frequencies found in st->freq. */
 static int solve_gyroscopic(stiff *st, csub_real t, const csub_real *y, const csub_real *yp,
                             int *found)
 {
   const csub_sparse *J = NULL;
   csub_index ny = st->ny;
+  csub_real *A = csub_eigen_pencil_matrix(st->pencil, 0),
+            *B = csub_eigen_pencil_matrix(st->pencil, 1);
   int rc = csub_dyn_jacobian(st->d, t, y, yp, 0.0, &J);
   if (rc) return rc;
-  memset(st->A, 0, (size_t)(ny * ny) * sizeof *st->A);
-  memset(st->B, 0, (size_t)(ny * ny) * sizeof *st->B);
+  memset(A, 0, (size_t)(ny * ny) * sizeof *A);
+  memset(B, 0, (size_t)(ny * ny) * sizeof *B);
   for (csub_index c = 0; c < ny; c++)
     for (csub_index k = J->colptr[c]; k < J->colptr[c + 1]; k++) {
-      st->A[J->rowind[k] + ny * c] = J->values[k];
-      st->B[J->rowind[k] + ny * c] = J->values[k];
+      A[J->rowind[k] + ny * c] = J->values[k];
+      B[J->rowind[k] + ny * c] = J->values[k];
     }
   if ((rc = csub_dyn_jacobian(st->d, t, y, yp, 1.0, &J))) return rc;
   for (csub_index c = 0; c < ny; c++)
     for (csub_index k = J->colptr[c]; k < J->colptr[c + 1]; k++)
-      st->B[J->rowind[k] + ny * c] -= J->values[k];
-  lapack_int N = (lapack_int)ny, info;
-  info = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', 'V', N, st->A, N, st->B, N, st->ar, st->ai,
-                            st->be, NULL, 1, st->vr, N, st->work, st->lwork);
-  if (info != 0)
-    return CSUB_ERROR(st->ctx, CSUB_ESOLVER, "stiffness: LAPACK dggev failed (info = %d)",
-                      (int)info);
-  /* candidates: finite, nonzero, one of each ±iω or ±σ pair */
-  int nc = 0;
-  for (lapack_int j = 0; j < N; j++) {
-    csub_real mag = hypot(st->ar[j], st->ai[j]);
-    if (!(fabs(st->be[j]) > 1e-300) || mag > 1e9 * fabs(st->be[j])) continue; /* infinite */
-    csub_real sr = st->ar[j] / st->be[j], si = st->ai[j] / st->be[j];
-    if (hypot(sr, si) < 1e-7) continue; /* drive work, rigid motion */
-    csub_real f;
-    if (fabs(si) > fabs(sr)) {
-      if (si < 0) continue;
-      f = si / (2 * M_PI);
-    } else {
-      if (sr < 0) continue;
-      f = -sr / (2 * M_PI); /* divergence */
-    }
-    st->cand[nc] = f;
-    st->cand_col[nc++] = (int)j;
-  }
-  /* the nm smallest, with their labels */
-  int n = nc < st->nm ? nc : st->nm;
-  for (int i = 0; i < n; i++) {
-    int best = i;
-    for (int k = i + 1; k < nc; k++)
-      if (st->cand[k] < st->cand[best]) best = k;
-    csub_real tf = st->cand[i];
-    st->cand[i] = st->cand[best];
-    st->cand[best] = tf;
-    int tc = st->cand_col[i];
-    st->cand_col[i] = st->cand_col[best];
-    st->cand_col[best] = tc;
-    st->freq[i] = st->cand[i];
-    int j = st->cand_col[i];
-    const csub_real *vre = st->vr + (size_t)j * (size_t)ny, *vim = NULL;
-    if (st->ai[j] != 0) {
-      /* complex pair: columns j, j+1 hold re, im of the first of the pair */
-      if (st->ai[j] > 0)
-        vim = st->vr + (size_t)(j + 1) * (size_t)ny;
-      else {
-        vre = st->vr + (size_t)(j - 1) * (size_t)ny;
-        vim = st->vr + (size_t)j * (size_t)ny;
-      }
-    }
+      B[J->rowind[k] + ny * c] -= J->values[k];
+  int n = 0;
+  if ((rc = csub_eigen_pencil_frequencies(st->pencil, st->nm, st->freq, &n))) return rc;
+  for (int i = 0; i < n; i++) { /* with their labels */
+    const csub_real *vre = NULL, *vim = NULL;
+    if ((rc = csub_eigen_pencil_mode(st->pencil, i, &vre, &vim))) return rc;
     if ((rc = direction_label(st, vre, vim, st->label[i]))) return rc;
   }
   *found = n;
@@ -486,25 +432,8 @@ static int alloc_ws(stiff *st)
   st->work6 = malloc((size_t)csub_fe_n_points(st->s->fe) * 6 * sizeof *st->work6);
   if (!st->freq || !st->label || !st->label_ptr || !st->work6) return CSUB_ENOMEM;
   if (st->gyro) {
-    st->A = malloc(ny * ny * sizeof *st->A);
-    st->B = malloc(ny * ny * sizeof *st->B);
-    st->vr = malloc(ny * ny * sizeof *st->vr);
-    st->ar = malloc(ny * sizeof *st->ar);
-    st->ai = malloc(ny * sizeof *st->ai);
-    st->be = malloc(ny * sizeof *st->be);
-    st->cand = malloc(ny * sizeof *st->cand);
-    st->cand_col = malloc(ny * sizeof *st->cand_col);
-    if (!st->A || !st->B || !st->vr || !st->ar || !st->ai || !st->be || !st->cand || !st->cand_col)
-      return CSUB_ENOMEM;
-    /* workspace query once: nothing is allocated per state */
-    double q = 0;
-    lapack_int N = (lapack_int)ny;
-    lapack_int info = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', 'V', N, st->A, N, st->B, N, st->ar,
-                                         st->ai, st->be, NULL, 1, st->vr, N, &q, -1);
-    if (info != 0) return CSUB_ERROR(st->ctx, CSUB_ESOLVER, "stiffness: dggev query failed");
-    st->lwork = (lapack_int)q;
-    st->work = malloc((size_t)st->lwork * sizeof *st->work);
-    if (!st->work) return CSUB_ENOMEM;
+    int rc = csub_eigen_pencil_create(st->ctx, st->ny, &st->pencil);
+    if (rc) return rc;
   } else {
     int rc = csub_fe_matrix_create(st->s->fe, &st->K);
     if (rc == CSUB_OK) rc = csub_fe_matrix_create(st->s->fe, &st->M);
@@ -532,15 +461,7 @@ static int alloc_ws(stiff *st)
 static void free_ws(stiff *st)
 {
   if (st->table) csub_table_close(&st->table, 0);
-  free(st->A);
-  free(st->B);
-  free(st->vr);
-  free(st->ar);
-  free(st->ai);
-  free(st->be);
-  free(st->cand);
-  free(st->cand_col);
-  free(st->work);
+  csub_eigen_pencil_free(&st->pencil);
   csub_sparse_free(&st->K);
   csub_sparse_free(&st->M);
   free(st->Jv0);
@@ -752,7 +673,7 @@ int csub_study_stiffness(csub_context *ctx, const csub_model *model, const char 
   if (model == NULL) return CSUB_EINVAL;
   if (model->n_substructures < 1)
     return CSUB_ERROR(ctx, CSUB_EINPUT, "%s: stiffness: no substructure", model->path);
-  double wall0 = wall_now();
+  double wall0 = csub_wall_seconds();
   stiff st;
   memset(&st, 0, sizeof st);
   st.ctx = ctx;
@@ -798,7 +719,7 @@ int csub_study_stiffness(csub_context *ctx, const csub_model *model, const char 
       csub_real lo = INFINITY;
       for (long k = 0; k < st.n_samples; k++) lo = fmin(lo, st.sum_low[k]);
       if (st.n_samples) csub_json_real(js, "lowest_frequency_min_hz", lo);
-      csub_json_real(js, "wall_time_s", wall_now() - wall0);
+      csub_json_real(js, "wall_time_s", csub_wall_seconds() - wall0);
       if (errmsg[0]) csub_json_string(js, "error", errmsg);
       char path[4200];
       snprintf(path, sizeof path, "%s/summary.json", dir);
@@ -808,7 +729,7 @@ int csub_study_stiffness(csub_context *ctx, const csub_model *model, const char 
     csub_json_free(&js);
   }
   csub_log(ctx, 1, "stiffness: samples = %ld, wall_time_s = %.3f", st.n_samples,
-           wall_now() - wall0);
+           csub_wall_seconds() - wall0);
   free_ws(&st);
   return rc;
 }

@@ -7,3 +7,4 @@ csub_add_test(test_eigen SOURCES test_eigen.c la_testutil.c LIBS csub_la LABELS 
 csub_add_test(test_sundials_layout SOURCES test_sundials_layout.c LIBS csub_la LABELS unit)
 csub_add_test(test_klu_dd SOURCES test_klu_dd.c LIBS csub_la LABELS unit)
 csub_add_test(test_factor SOURCES test_factor.c la_testutil.c LIBS csub_la LABELS unit)
+csub_add_test(test_eigen_pencil SOURCES test_eigen_pencil.c LIBS csub_la LABELS unit)
