@@ -23,8 +23,8 @@ int csub_study_path_reduced_tangent(void *user, const csub_real *x, csub_sparse 
 
 /* Reduced model: the basis (cached or built), its path problem and the expansion
  * buffers; checks that the fe build s is the one the basis was made on. */
-int csub_study_path_reduced_setup(ps_run *r, int isub, const csub_model_load_case *lc, csub_reduce_stats *st,
-                         int *cached, double *time_s)
+int csub_study_path_reduced_setup(ps_run *r, int isub, const csub_model_load_case *lc,
+                                  csub_reduce_stats *st, int *cached, double *time_s)
 {
   const csub_model_substructure *sub = &r->model->substructures[isub];
   if (strcmp(sub->reduction.load_case, lc->name) != 0)
@@ -90,4 +90,3 @@ csub_index csub_study_path_reduced_monitor(const ps_run *r)
   }
   return -1;
 }
-

@@ -13,8 +13,8 @@
 #include "corosub/study.h"
 #include "study/study_impl.h"
 
-enum { PS_N_OUT = 8 }; /* tip ux uy uz rx ry rz, ovalization, its ring's x */
-enum { PS_N_COLS = 20 }; /* the columns of path.csv (path_point.c) */
+enum { PS_N_OUT = 8 };     /* tip ux uy uz rx ry rz, ovalization, its ring's x */
+enum { PS_N_COLS = 20 };   /* the columns of path.csv (path_point.c) */
 enum { PS_MAX_ROWS = 16 }; /* critical points kept in the result */
 extern const char *const csub_study_path_out_names[PS_N_OUT];
 extern const char *const csub_study_path_csv_cols[PS_N_COLS];
@@ -49,7 +49,7 @@ typedef struct ps_run {
   csub_path_options po;
   csub_path *P;
   csub_path_result pr;
-  csub_real arc_initial, arc_min; /* solver.path.arc_initial, arc_min (defaults set) */
+  csub_real arc_initial, arc_min;         /* solver.path.arc_initial, arc_min (defaults set) */
   char file[4200], ckpt[4200], old[4200]; /* path.csv, path.ckpt, the moved rows */
   /* states C and D */
   csub_real d_factor;

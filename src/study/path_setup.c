@@ -246,7 +246,7 @@ static int path_problem(ps_run *r, const csub_fe_counts *cnt)
       .factorization = model->solver.factorization,
       .point_cb = csub_study_path_point,
       .point_user = r};
-  /* Branch choice (issue #4): the model parameter `path_branch` (1: at the first simple
+  /* Branch choice: the model parameter `path_branch` (1: at the first simple
    * bifurcation of the primary path, switch onto the secondary branch along the critical
    * eigenvector and follow it; 0: stay on the primary branch) and `path_branch_side`
    * (+1/-1: which side of the null vector). Parameters, so `--set path_branch=1` works
@@ -285,7 +285,8 @@ int csub_study_path_setup(ps_run *r, int sign)
   csub_fe_model *fe = r->s->fe;
   r->n = csub_fe_n_unknowns(fe);
   r->n_points = csub_fe_n_points(fe);
-  if (r->reduced && (rc = csub_study_path_reduced_setup(r, r->isub, lc, &r->bstats, &r->bcached, &r->btime)))
+  if (r->reduced &&
+      (rc = csub_study_path_reduced_setup(r, r->isub, lc, &r->bstats, &r->bcached, &r->btime)))
     return rc;
   r->res->n_unknowns = r->reduced ? r->m : r->n;
   r->p = malloc((size_t)r->n * sizeof *r->p);

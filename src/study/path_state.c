@@ -14,7 +14,7 @@
 static const char state_magic[8] = {'C', 'S', 'U', 'B', 'Z', 'S', 'T', '1'};
 
 int csub_study_path_state_write(ps_run *r, const char *name, const csub_real *z, csub_real lambda,
-                       csub_real w)
+                                csub_real w)
 {
   if (r->dir == NULL) return CSUB_OK;
   size_t size = 8 + 8 + 3 * 8 + (size_t)r->n * sizeof(double);
@@ -95,7 +95,8 @@ int csub_study_path_resume_rows(ps_run *r, const char *csv, long upto)
       res->lambda_c = lam;
       res->deflection_c = w;
     }
-    if ((strcmp(type, "limit_max") == 0 || strcmp(type, "limit_min") == 0) && r->n_lim_rows < PS_MAX_ROWS) {
+    if ((strcmp(type, "limit_max") == 0 || strcmp(type, "limit_min") == 0) &&
+        r->n_lim_rows < PS_MAX_ROWS) {
       res->limit_load[r->n_lim_rows] = lam * r->load_ref;
       res->limit_deflection[r->n_lim_rows] = w;
       res->limit_is_max[r->n_lim_rows] = type[6] == 'm' && type[7] == 'a';

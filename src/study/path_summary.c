@@ -26,7 +26,7 @@ int csub_study_path_summary(ps_run *r, int rc)
     static const char *const kinds[] = {"full", "model1", "model2", "custom"};
     csub_json_string(js, "reduction",
                      r->reduced && (int)rd->kind >= 0 && (int)rd->kind < 4 ? kinds[rd->kind]
-                                                                        : "full");
+                                                                           : "full");
     if (r->reduced) {
       static const char *const stresses[] = {"condensed", "tied", "split"};
       const int sk = (int)csub_reduced_stress_kind(r->red);
