@@ -125,6 +125,10 @@ typedef enum csub_reduction_kind {
   CSUB_REDUCTION_CUSTOM    /**< counts given explicitly */
 } csub_reduction_kind;
 
+/** The model file's name of a csub_reduction_kind ("full", "model1", "model2", "custom";
+ *  the one table the reader parses `reduction.strategy` with); NULL for another value. */
+CSUB_API const char *csub_reduction_kind_name(int kind);
+
 /**
  * Reduction strategy of a substructure. Constraint modes are implied by the
  * interfaces (6 per interface). Static equilibrium modes are taken from the

@@ -256,6 +256,8 @@ CSUB_API int csub_reduced_create_with(csub_context *ctx, csub_fe_model *fe, int 
                                       const csub_real *psi, const csub_mode_info *info, int n_frame,
                                       const csub_reduce_options *opts, csub_reduced **out);
 
+/** Name of a csub_reduce_stress value ("condensed", "tied", "split"; "?" out of range). */
+CSUB_API const char *csub_reduce_stress_name(int stress);
 /** Name of a csub_stress_pairs value ("auto", "none", "constraint"; "?" out of range). */
 CSUB_API const char *csub_stress_pairs_name(int pairs);
 

@@ -348,6 +348,14 @@ static int read_interfaces(mreader *r, const ynode *v, const char *path, csub_mo
   return CSUB_OK;
 }
 
+static const char *const strategies[] = {"full", "model1", "model2", "custom"};
+
+const char *csub_reduction_kind_name(int kind)
+{
+  return kind >= 0 && kind < (int)(sizeof strategies / sizeof strategies[0]) ? strategies[kind]
+                                                                             : NULL;
+}
+
 static int read_reduction(mreader *r, const ynode *v, const char *path, csub_model_reduction *red)
 {
   static const char *const keys[] = {"strategy",          "natural_modes", "static_modes",
@@ -356,7 +364,6 @@ static int read_reduction(mreader *r, const ynode *v, const char *path, csub_mod
   static const char *const stresses[] = {"condensed", "tied", "split", "auto"};
   static const char *const pair_kinds[] = {"auto", "none", "constraint"}; /* csub_stress_pairs */
   static const char *const skeys[] = {"load_case", "d_factor"};
-  static const char *const strategies[] = {"full", "model1", "model2", "custom"};
   int st, kind;
   red->loc = v->kloc;
   red->load_case_index = -1;

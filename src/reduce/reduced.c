@@ -75,6 +75,12 @@ csub_reduce_stress csub_reduced_stress_kind(const csub_reduced *red)
 {
   return red ? red->stress : CSUB_STRESS_TIED;
 }
+const char *csub_reduce_stress_name(int stress)
+{
+  static const char *const names[] = {"condensed", "tied", "split"};
+  return stress >= 0 && stress < 3 ? names[stress] : "?";
+}
+
 const char *csub_stress_pairs_name(int pairs)
 {
   static const char *const names[] = {"auto", "none", "constraint"};

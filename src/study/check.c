@@ -69,8 +69,7 @@ int csub_study_check(csub_context *ctx, const csub_model *model, FILE *out)
     fprintf(out, "check: %s.unknowns_stress = %lld\n", name, (long long)c.stress);
     fprintf(out, "check: %s.dofs_eliminated = %lld\n", name, (long long)c.eliminated);
     fprintf(out, "check: %s.dofs_slave = %lld\n", name, (long long)c.slave);
-    static const char *const reductions[] = {"full", "model1", "model2", "custom"};
-    fprintf(out, "check: %s.reduction = %s\n", name, reductions[sub->reduction.kind]);
+    fprintf(out, "check: %s.reduction = %s\n", name, csub_reduction_kind_name(sub->reduction.kind));
     total += c.total;
     csub_study_fe_free(&s);
   }

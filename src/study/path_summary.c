@@ -23,12 +23,9 @@ int csub_study_path_summary(ps_run *r, int rc)
     csub_json_real(js, "lambda_ref", r->lambda_ref);
     csub_json_int(js, "unknowns", r->reduced ? r->m : r->n);
     const csub_model_reduction *rd = &r->model->substructures[r->isub].reduction;
-    static const char *const kinds[] = {"full", "model1", "model2", "custom"};
-    csub_json_string(js, "reduction",
-                     r->reduced && (int)rd->kind >= 0 && (int)rd->kind < 4 ? kinds[rd->kind]
-                                                                           : "full");
+    const char *kind = r->reduced ? csub_reduction_kind_name(rd->kind) : NULL;
+    csub_json_string(js, "reduction", kind ? kind : "full");
     if (r->reduced) {
-      static const char *const stresses[] = {"condensed", "tied", "split"};
       const int sk = (int)csub_reduced_stress_kind(r->red);
       int cnt_k[8] = {0};
       const int nb = csub_reduced_size(r->red);
@@ -40,7 +37,7 @@ int csub_study_path_summary(ps_run *r, int rc)
       csub_study_reduce_key(r->ctx, r->model, r->isub, (int)csub_reduced_stress_kind(r->red), key);
       csub_json_int(js, "full_unknowns", r->n);
       csub_json_begin_object(js, "basis");
-      csub_json_string(js, "stress", sk >= 0 && sk < 3 ? stresses[sk] : "?");
+      csub_json_string(js, "stress", csub_reduce_stress_name(sk));
       csub_json_int(js, "modes", nb);
       csub_json_int(js, "frame", cnt_k[CSUB_MODE_FRAME]);
       csub_json_int(js, "constraint", cnt_k[CSUB_MODE_CONSTRAINT]);

@@ -372,15 +372,14 @@ int csub_study_reduce_run(csub_context *ctx, const csub_model *model, const char
       csub_table_put_text(table, mi->label);
       rc = csub_table_end_row(table);
     }
-    static const char *const stress_names[] = {"condensed", "tied", "split"};
     const int sk = (int)csub_reduced_stress_kind(red);
     printf("reduce: substructure = %s\nreduce: file = %s\nreduce: basis_key = %s\n"
            "reduce: cached = %s\nreduce: stress = %s\n"
            "reduce: modes = %d\nreduce: frame = %d\nreduce: constraint = %d\n"
            "reduce: natural = %d\nreduce: static = %d\nreduce: critical = %d\n"
            "reduce: derivative = %d\nreduce: stress_columns = %d\n",
-           name, path, key, cached ? "true" : "false", sk >= 0 && sk < 3 ? stress_names[sk] : "?",
-           n, count[0], count[1], count[2], count[3], count[CSUB_MODE_CRITICAL], count[4],
+           name, path, key, cached ? "true" : "false", csub_reduce_stress_name(sk), n, count[0],
+           count[1], count[2], count[3], count[CSUB_MODE_CRITICAL], count[4],
            csub_reduced_stress_dim(red));
     if (!cached)
       printf("reduce: time_constraint_s = %.3f\nreduce: time_natural_s = %.3f\n"
@@ -396,7 +395,7 @@ int csub_study_reduce_run(csub_context *ctx, const csub_model *model, const char
     csub_json_string(js, "name", name);
     csub_json_string(js, "file", path);
     csub_json_string(js, "basis_key", key);
-    csub_json_string(js, "stress", sk >= 0 && sk < 3 ? stress_names[sk] : "?");
+    csub_json_string(js, "stress", csub_reduce_stress_name(sk));
     csub_json_bool(js, "cached", cached);
     csub_json_int(js, "modes", n);
     csub_json_int(js, "frame", count[0]);

@@ -149,10 +149,7 @@ int csub_run_setup(csub_run *r)
   const csub_model *model = r->model;
   const csub_model_substructure *sub = &model->substructures[0];
   r->reduced = sub->reduction.kind != CSUB_REDUCTION_FULL;
-  r->red_name = sub->reduction.kind == CSUB_REDUCTION_MODEL1   ? "model1"
-                : sub->reduction.kind == CSUB_REDUCTION_MODEL2 ? "model2"
-                : r->reduced                                   ? "custom"
-                                                               : "full";
+  r->red_name = csub_reduction_kind_name(sub->reduction.kind);
   int rc = r->reduced ? build_reduced(r)
                       : csub_study_fe_build(ctx, model, 0, NULL, CSUB_SUPPORT_JOINTS_FIXED, &r->s);
   if (rc) return rc;
