@@ -73,6 +73,31 @@ CSUB_API const char *csub_json_text(const csub_json *json);
 
 /* ---- files and folders ---------------------------------------------------- */
 
+/* ---------------------------------------------------------------- CSV reading */
+
+/** A CSV table read whole (the tables the studies write: a header line of names, then
+ *  rows of cells separated by commas, no quoting). A row may have fewer cells than the
+ *  header (the last row of a .partial file cut by a crash); empty lines are skipped. */
+typedef struct csub_csv csub_csv;
+/** Read path. CSUB_EIO when it cannot be opened or read (message names the file; a
+ *  missing file is reported as CSUB_ENOTFOUND with its name), CSUB_ENOMEM. */
+CSUB_API int csub_csv_read(csub_context *ctx, const char *path, csub_csv **out);
+/** Free the table and set *t to NULL; accepts NULL. */
+CSUB_API void csub_csv_free(csub_csv **t);
+/** Columns of the header; data rows. */
+CSUB_API int csub_csv_n_cols(const csub_csv *t);
+CSUB_API long csub_csv_n_rows(const csub_csv *t);
+/** Header name of column c (NULL out of range); index of the column named name (−1). */
+CSUB_API const char *csub_csv_name(const csub_csv *t, int c);
+CSUB_API int csub_csv_column(const csub_csv *t, const char *name);
+/** Cells of row r (≤ n_cols; fewer for a cut row). */
+CSUB_API int csub_csv_row_cells(const csub_csv *t, long r);
+/** Text of cell (r, c) ("" past the row's cells). */
+CSUB_API const char *csub_csv_text(const csub_csv *t, long r, int c);
+/** 1 when cell (r, c) is a number (strtod takes the whole cell but trailing blanks; "nan"
+ *  and "inf" are numbers), its value in *x; else 0 and *x = NaN. */
+CSUB_API int csub_csv_number(const csub_csv *t, long r, int c, csub_real *x);
+
 /** Create a directory and its parents (like mkdir -p). CSUB_EIO on failure. */
 CSUB_API int csub_mkdir_p(csub_context *ctx, const char *path);
 /** Write a whole buffer to path atomically (temporary file in the same folder + rename). */

@@ -12,117 +12,61 @@
 
 #include "cli/cli.h"
 #include "corosub/model.h"
+#include "corosub/output.h"
 
 enum { MAX_DIRS = 8, MAX_SERIES = 64, PATH_LEN = 4200 };
 
 /* ------------------------------------------------------------ CSV tables */
 
-/* A CSV table of the result files (csub_table format: header row, quoted text
- * with "" escapes, numbers or nan). Cells are kept as text and as numbers (NaN
- * for text). */
+/* A CSV table of the result files, read by csub_csv_read (output.h); cells kept as text
+ * and as numbers (NaN for text) for the figures' loops. */
 typedef struct csv {
-  char *buf; /* the file, cells cut in place */
+  csub_csv *src; /* the table; names and text point into it */
   int ncols;
   long nrows;
-  char **names; /* [ncols] */
-  char **text;  /* [nrows * ncols] */
-  double *num;  /* [nrows * ncols] */
+  const char **names; /* [ncols] */
+  const char **text;  /* [nrows * ncols] */
+  double *num;        /* [nrows * ncols] */
 } csv;
 
 static void csv_free(csv *t)
 {
-  free(t->buf);
+  csub_csv_free(&t->src);
   free(t->names);
   free(t->text);
   free(t->num);
   memset(t, 0, sizeof *t);
 }
 
-/* Cut one cell starting at *p (quotes removed); returns its start, advances *p past
- * the separator; *eol set at the end of a line. */
-static char *cut_cell(char **p, int *eol)
-{
-  char *s = *p, *w = s, *start = s;
-  *eol = 0;
-  if (*s == '"') {
-    s++;
-    for (;;) {
-      if (*s == '\0') break;
-      if (*s == '"' && s[1] == '"') {
-        *w++ = '"';
-        s += 2;
-      } else if (*s == '"') {
-        s++;
-        break;
-      } else {
-        *w++ = *s++;
-      }
-    }
-  }
-  while (*s && *s != ',' && *s != '\n' && *s != '\r') *w++ = *s++;
-  if (*s == '\r') s++;
-  if (*s == '\n' || *s == '\0') *eol = 1;
-  if (*s) s++;
-  *w = '\0';
-  *p = s;
-  return start;
-}
-
-/* 0 ok, 1 absent, -1 unreadable or malformed (message on stderr). */
+/* 0 ok, 1 absent, -1 unreadable (message on stderr). */
 static int csv_read(const char *path, csv *t)
 {
   memset(t, 0, sizeof *t);
-  FILE *f = fopen(path, "rb");
-  if (f == NULL) return 1;
-  fseek(f, 0, SEEK_END);
-  long size = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  t->buf = malloc((size_t)size + 1);
-  if (t->buf == NULL || fread(t->buf, 1, (size_t)size, f) != (size_t)size) {
-    fclose(f);
-    csv_free(t);
+  int rc = csub_csv_read(NULL, path, &t->src);
+  if (rc == CSUB_ENOTFOUND) return 1;
+  if (rc) {
     fprintf(stderr, "corosub: error: %s: cannot read\n", path);
     return -1;
   }
-  fclose(f);
-  t->buf[size] = '\0';
-  long lines = 0;
-  for (long i = 0; i < size; i++) lines += t->buf[i] == '\n';
-  char *p = t->buf;
-  int eol = 0, nc = 0;
-  for (char *q = p; *q && *q != '\n'; q++) nc += *q == ',';
-  t->ncols = nc + 1;
+  t->ncols = csub_csv_n_cols(t->src);
+  t->nrows = csub_csv_n_rows(t->src);
+  size_t cells = (size_t)(t->nrows + 1) * (size_t)t->ncols;
   t->names = malloc((size_t)t->ncols * sizeof *t->names);
-  t->text = malloc((size_t)(lines + 1) * (size_t)t->ncols * sizeof *t->text);
-  t->num = malloc((size_t)(lines + 1) * (size_t)t->ncols * sizeof *t->num);
+  t->text = malloc(cells * sizeof *t->text);
+  t->num = malloc(cells * sizeof *t->num);
   if (!t->names || !t->text || !t->num) {
     csv_free(t);
     return -1;
   }
-  for (int c = 0; c < t->ncols; c++) t->names[c] = cut_cell(&p, &eol);
-  while (*p) {
-    if (*p == '\n' || *p == '\r') {
-      p++;
-      continue;
-    }
-    long r = t->nrows;
-    int c = 0;
-    do {
-      char *cell = cut_cell(&p, &eol);
-      if (c < t->ncols) {
-        t->text[r * t->ncols + c] = cell;
-        char *end;
-        double v = strtod(cell, &end);
-        t->num[r * t->ncols + c] = (end != cell && *end == '\0') ? v : NAN;
-      }
-      c++;
-    } while (!eol);
-    for (; c < t->ncols; c++) {
-      t->text[r * t->ncols + c] = "";
-      t->num[r * t->ncols + c] = NAN;
-    }
-    t->nrows++;
+  for (int c = 0; c < t->ncols; c++) {
+    const char *name = csub_csv_name(t->src, c);
+    t->names[c] = name ? name : "";
   }
+  for (long r = 0; r < t->nrows; r++)
+    for (int c = 0; c < t->ncols; c++) {
+      t->text[r * t->ncols + c] = csub_csv_text(t->src, r, c);
+      csub_csv_number(t->src, r, c, &t->num[r * t->ncols + c]);
+    }
   return 0;
 }
 
@@ -290,7 +234,7 @@ static void fig_paths(plotter *pl, folder *fd, int nd)
            "tip deflection along the load [m]", "load [N]");
   for (int i = 0; i < nd; i++) {
     const csv *t = &fd[i].path;
-    if (t->buf == NULL) continue;
+    if (t->src == NULL) continue;
     int x = csv_col(t, "deflection_m"), y = csv_col(t, "load_N");
     if (x < 0) x = csv_col(t, "tip_uy_m");
     char title[160];
@@ -321,7 +265,7 @@ static void fig_history(plotter *pl, folder *fd, int nd)
   fig_init(&e, "energy", "Energies", "time [s]", "energy [J]");
   for (int i = 0; i < nd; i++) {
     const csv *t = &fd[i].history;
-    if (t->buf == NULL) continue;
+    if (t->src == NULL) continue;
     int x = csv_col(t, "time_s");
     for (int c = 0; c < 3; c++) {
       int y = csv_col(t, comp[c]);
@@ -360,7 +304,7 @@ static void fig_participation(plotter *pl, folder *fd, int nd)
     }
     for (int k = 0; k < nt; k++) {
       const csv *t = tabs[k];
-      if (t->buf == NULL) continue;
+      if (t->src == NULL) continue;
       for (int c = 0; c < t->ncols; c++) {
         if (strncmp(t->names[c], "eta_", 4) != 0) continue;
         if (f.xlabel[0] == '\0') {
@@ -389,7 +333,7 @@ static void fig_sweep(plotter *pl, folder *fd, int nd)
            "peak tip displacement [m]");
   for (int i = 0; i < nd; i++) {
     const csv *t = &fd[i].sweep;
-    if (t->buf == NULL) continue;
+    if (t->src == NULL) continue;
     int x = csv_col(t, "value"), y = csv_col(t, "tip_max_m");
     for (int v = 0; v < 3; v++) {
       char title[160];
@@ -422,7 +366,7 @@ static void fig_stiffness(plotter *pl, folder *fd, int nd)
     fig_init(&f, name, ttl[k], xlab[k], "frequency [Hz] (negative: divergence rate / 2 pi)");
     for (int i = 0; i < nd; i++) {
       const csv *t = &fd[i].stiff[k];
-      if (t->buf == NULL) continue;
+      if (t->src == NULL) continue;
       int x = csv_col(t, xcol[k]);
       for (int c = 0; c < t->ncols; c++) {
         const char *nm = t->names[c];
@@ -456,11 +400,11 @@ static void fig_modes(plotter *pl, folder *fd, int nd)
   fig_init(&f, "modes", "Natural frequencies (joints fixed)", "mode number [-]", "frequency [Hz]");
   fig_init(&b, "buckling", "Linear buckling load factors", "mode number [-]", "load factor [-]");
   for (int i = 0; i < nd; i++) {
-    if (fd[i].modes.buf)
+    if (fd[i].modes.src)
       add_series(&f, &fd[i].modes, csv_col(&fd[i].modes, "mode"),
                  csv_col(&fd[i].modes, "frequency_hz"), fd[i].label, "linespoints pt 7 ps 1.2");
     const csv *t = &fd[i].buckling;
-    if (t->buf) {
+    if (t->src) {
       int y = csv_col(t, "load_factor");
       if (y < 0) y = t->ncols > 1 ? 1 : -1;
       add_series(&b, t, csv_col(t, "mode"), y, fd[i].label, "linespoints pt 7 ps 1.2");

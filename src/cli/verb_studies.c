@@ -1,6 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The verbs that load a model and run a study: check, modes, buckle. */
-#define _POSIX_C_SOURCE 200809L /* strtok_r */
 #include <stdio.h>
 #include <string.h>
 
@@ -19,21 +18,21 @@ static int load_model(csub_context *ctx, const cli_args *args, csub_model **mode
  * prints its .dat: a title, a header line, one row per mode. */
 static void print_table(const char *dir, const char *file, const char *title)
 {
-  char path[4200], line[1024];
+  char path[4200];
   snprintf(path, sizeof path, "%s/%s", dir, file);
-  FILE *f = fopen(path, "r");
-  if (f == NULL) return;
+  csub_csv *t = NULL;
+  if (csub_csv_read(NULL, path, &t) != CSUB_OK) return;
   printf("\n     %s\n\n", title);
-  for (int row = 0; fgets(line, sizeof line, f); row++) {
-    line[strcspn(line, "\r\n")] = '\0';
-    int col = 0;
-    for (char *save = NULL, *c = strtok_r(line, ",", &save); c; c = strtok_r(NULL, ",", &save))
-      printf(col++ == 0 ? "  %-14s" : " %16s", c);
+  for (int c = 0; c < csub_csv_n_cols(t); c++)
+    printf(c == 0 ? "  %-14s" : " %16s", csub_csv_name(t, c));
+  printf("\n\n");
+  for (long r = 0; r < csub_csv_n_rows(t); r++) {
+    for (int c = 0; c < csub_csv_row_cells(t, r); c++)
+      printf(c == 0 ? "  %-14s" : " %16s", csub_csv_text(t, r, c));
     printf("\n");
-    if (row == 0) printf("\n");
   }
   printf("\n");
-  fclose(f);
+  csub_csv_free(&t);
 }
 
 /* check -v: the node sets of every substructure's mesh (Gmsh physical groups), with their

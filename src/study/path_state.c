@@ -2,7 +2,6 @@
 /* `corosub path`, state files and resume: the states C and D as binary files
  * (CSUBZST1), read back by callers and on resume, and the old rows of path.csv copied
  * into the resumed table with the critical points they hold. */
-#define _POSIX_C_SOURCE 200809L /* strtok_r */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -65,20 +64,14 @@ int csub_study_path_state_read(csub_context *ctx, const char *file, csub_index n
  * step into the new table and recover the critical points and C from them. */
 int csub_study_path_resume_rows(ps_run *r, const char *csv, long upto)
 {
-  FILE *f = fopen(csv, "r");
-  if (f == NULL) return CSUB_OK;
-  char line[4096];
-  int rc = CSUB_OK, first = 1;
-  while (rc == CSUB_OK && fgets(line, sizeof line, f)) {
-    if (first) {
-      first = 0;
-      continue;
-    }
-    line[strcspn(line, "\r\n")] = 0;
-    char *cell[PS_N_COLS], *save = NULL;
-    int nc = 0;
-    for (char *t = strtok_r(line, ",", &save); t && nc < PS_N_COLS; t = strtok_r(NULL, ",", &save))
-      cell[nc++] = t;
+  csub_csv *t = NULL;
+  int rc = csub_csv_read(NULL, csv, &t); /* no earlier table: nothing to copy */
+  if (rc == CSUB_ENOMEM) return CSUB_ERROR(r->ctx, rc, "path: %s: out of memory", csv);
+  if (rc) return CSUB_OK;
+  for (long row = 0; rc == CSUB_OK && row < csub_csv_n_rows(t); row++) {
+    const char *cell[PS_N_COLS];
+    int nc = csub_csv_row_cells(t, row);
+    for (int k = 0; k < nc && k < PS_N_COLS; k++) cell[k] = csub_csv_text(t, row, k);
     if (nc != PS_N_COLS || atol(cell[0]) > upto) continue;
     for (int k = 0; k < PS_N_COLS; k++) csub_table_put_text(r->table, cell[k]);
     rc = csub_table_end_row(r->table);
@@ -108,7 +101,7 @@ int csub_study_path_resume_rows(ps_run *r, const char *csv, long upto)
       r->bif_step[r->n_bif_rows++] = atol(cell[0]);
     }
   }
-  fclose(f);
+  csub_csv_free(&t);
   return rc;
 }
 

@@ -182,34 +182,28 @@ static char *read_text(const char *path)
   return buf;
 }
 
-/* The text of dir/history.csv, else of its .partial (NULL if neither is readable). */
-static char *read_history(const char *dir)
+/* dir/history.csv, else its .partial (NULL if neither is readable). */
+static csub_csv *read_history(const char *dir)
 {
   char path[4200];
+  csub_csv *t = NULL;
   snprintf(path, sizeof path, "%s/history.csv", dir);
-  char *text = read_text(path);
-  if (!text) {
-    snprintf(path, sizeof path, "%s/history.csv.partial", dir);
-    text = read_text(path);
-  }
-  return text;
+  if (csub_csv_read(NULL, path, &t) == CSUB_OK) return t;
+  snprintf(path, sizeof path, "%s/history.csv.partial", dir);
+  if (csub_csv_read(NULL, path, &t) == CSUB_OK) return t;
+  return NULL;
 }
 
-/* Cut the header line off `text` (NUL at its end; *eol = that position or NULL) and find
- * the columns named want[0..n-1] in it; col[i] = −1 for a missing one. */
-static void header_columns(char *text, char **eol, int n, const char *const *want, int *col)
+/* The columns named want[0..n-1] (col[i]); the largest index, −1 if one is missing. */
+static int history_columns(const csub_csv *t, int n, const char *const *want, int *col)
 {
-  for (int i = 0; i < n; i++) col[i] = -1;
-  *eol = strchr(text, '\n');
-  if (*eol) **eol = '\0';
-  int c = 0;
-  for (char *tok = text; tok; c++) {
-    char *comma = strchr(tok, ',');
-    if (comma) *comma = '\0';
-    for (int i = 0; i < n; i++)
-      if (strcmp(tok, want[i]) == 0) col[i] = c;
-    tok = comma ? comma + 1 : NULL;
+  int maxc = 0;
+  for (int i = 0; i < n; i++) {
+    col[i] = csub_csv_column(t, want[i]);
+    if (col[i] < 0) return -1;
+    maxc = col[i] > maxc ? col[i] : maxc;
   }
+  return maxc;
 }
 
 /* Scan history.csv (or its .partial): peak measure and the first time the criterion
@@ -217,7 +211,7 @@ static void header_columns(char *text, char **eol, int n, const char *const *wan
 static int scan_history(const char *dir, int criterion, int component, csub_real bound_abs,
                         csub_real *peak, csub_real *peak_tip, csub_real *t_cross, csub_real *t_last)
 {
-  char *text = read_history(dir);
+  csub_csv *text = read_history(dir);
   *peak = *peak_tip = 0;
   *t_cross = NAN;
   *t_last = 0;
@@ -225,33 +219,21 @@ static int scan_history(const char *dir, int criterion, int component, csub_real
   /* columns of run.c's history.csv */
   static const char *const want[5] = {"time_s", "tip_ux_m", "tip_uy_m", "tip_uz_m", "strain_J"};
   int col[5];
-  char *line, *eol;
-  header_columns(text, &eol, 5, want, col);
-  for (int i = 0; i < 5; i++)
-    if (col[i] < 0) {
-      free(text);
-      return CSUB_EIO;
-    }
+  const int maxc = history_columns(text, 5, want, col);
+  if (maxc < 0) {
+    csub_csv_free(&text);
+    return CSUB_EIO;
+  }
   csub_real prev_t = 0, prev_v = 0;
   int first = 1;
-  for (line = eol ? eol + 1 : NULL; line && *line; line = eol ? eol + 1 : NULL) {
-    eol = strchr(line, '\n');
-    if (eol) *eol = '\0';
-    csub_real v[32];
-    int nv = 0;
-    for (char *p = line; nv < 32;) {
-      char *end;
-      v[nv++] = strtod(p, &end);
-      if (*end != ',') break;
-      p = end + 1;
-    }
-    int maxc = 0;
-    for (int i = 0; i < 5; i++) maxc = col[i] > maxc ? col[i] : maxc;
-    if (nv <= maxc) break; /* truncated last row of a partial file */
-    csub_real t = v[col[0]], u[3] = {v[col[1]], v[col[2]], v[col[3]]};
+  for (long k = 0; k < csub_csv_n_rows(text); k++) {
+    if (csub_csv_row_cells(text, k) <= maxc) break; /* truncated last row of a partial file */
+    csub_real v[5];
+    for (int i = 0; i < 5; i++) csub_csv_number(text, k, col[i], &v[i]);
+    csub_real t = v[0], u[3] = {v[1], v[2], v[3]};
     csub_real tip =
         component >= 0 ? fabs(u[component]) : sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    csub_real meas = criterion == CSUB_SWEEP_ENERGY ? v[col[4]] : tip;
+    csub_real meas = criterion == CSUB_SWEEP_ENERGY ? v[4] : tip;
     *peak = fmax(*peak, meas);
     *peak_tip = fmax(*peak_tip, tip);
     if (isnan(*t_cross) && meas >= bound_abs)
@@ -261,7 +243,7 @@ static int scan_history(const char *dir, int criterion, int component, csub_real
     *t_last = t;
     first = 0;
   }
-  free(text);
+  csub_csv_free(&text);
   return CSUB_OK;
 }
 
@@ -363,39 +345,20 @@ static int rows_push(tangent_rows *r, csub_real t, csub_real lam, csub_real det)
 /* time_s, tangent_lowest_eig_per_s2, tangent_det_sign of dir/history.csv(.partial). */
 static int read_tangent_rows(const char *dir, tangent_rows *r)
 {
-  char *text = read_history(dir);
+  csub_csv *text = read_history(dir);
   if (!text) return CSUB_EIO;
   static const char *const want[3] = {"time_s", "tangent_lowest_eig_per_s2", "tangent_det_sign"};
   int col[3], rc = CSUB_OK;
-  char *line, *eol;
-  header_columns(text, &eol, 3, want, col);
-  int maxc = 0;
-  for (int i = 0; i < 3; i++) {
-    if (col[i] < 0) rc = CSUB_EIO;
-    maxc = col[i] > maxc ? col[i] : maxc;
-  }
-  for (line = eol ? eol + 1 : NULL; !rc && line && *line; line = eol ? eol + 1 : NULL) {
-    eol = strchr(line, '\n');
-    if (eol) *eol = '\0';
+  const int maxc = history_columns(text, 3, want, col);
+  if (maxc < 0) rc = CSUB_EIO;
+  for (long k = 0; !rc && k < csub_csv_n_rows(text); k++) {
     csub_real v[3] = {NAN, NAN, NAN};
-    int got = 0;
-    char *p = line;
-    for (int k = 0; k <= maxc; k++) {
-      char *end;
-      double x = strtod(p, &end); /* "nan" reads as NaN */
-      if (end == p) break;
-      for (int i = 0; i < 3; i++)
-        if (col[i] == k) {
-          v[i] = x;
-          got++;
-        }
-      if (*end != ',') break;
-      p = end + 1;
-    }
+    int got = 0; /* "nan" reads as NaN */
+    while (got < 3 && csub_csv_number(text, k, col[got], &v[got])) got++;
     if (got < 3) break; /* truncated last row of a partial file */
     rc = rows_push(r, v[0], v[1], v[2]);
   }
-  free(text);
+  csub_csv_free(&text);
   return rc;
 }
 
