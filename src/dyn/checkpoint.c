@@ -89,7 +89,7 @@ static int restore_layout(csub_dyn *d, const char *path, const unsigned char *al
     if (alg[i] && !d->alg[i]) fewer = 0;
   }
   if (first < 0) return CSUB_OK;
-  if (fewer && d->kind == &csub_dyn_sub_reduced && csub_dyn_sub_reduced_all_dynamic(d->sub) > 0) {
+  if (fewer && d->kind->all_dynamic && d->kind->all_dynamic(d->sub) > 0) {
     d->initialized = 0;
     int rc = csub_dyn_relayout(d);
     if (rc) return rc;
@@ -152,7 +152,7 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
   if (rc == CSUB_OK && version == 1) {
     int has_alg = 0;
     for (csub_index i = 0; i < d->n; i++) has_alg |= d->alg[i];
-    if (d->kind == &csub_dyn_sub_reduced && has_alg)
+    if (d->kind->quasistatic && has_alg) /* a kind whose layout can change */
       rc = CSUB_ERROR(d->ctx, CSUB_EINPUT,
                       "dyn: checkpoint %s is of format 1 (CSUBDCK1), "
                       "which has no field algebraic: it cannot tell whether the quasi-static "

@@ -33,13 +33,9 @@ struct csub_dyn {
   csub_index *mapTR;       /* [nnzP] algebraic row r, massive column c: (r, n + c) with β > 0 */
   csub_index idiss, diagD; /* dissipated energy D = y[2n+1] (damping), else -1 */
   int damped;
-  /* tangent stability (csub_dyn_tangent_eig, root function) */
-  csub_real *lam;  /* [n] eigenvalues (reduced) */
-  csub_sparse *Kt; /* full: Kq at c_j = 0 in the kind's pattern */
-  csub_real *Dt;   /* [nnzP] scratch for its Dv (d->Dv is the linear solver's) */
-  csub_klu *klu_t;
-  csub_klu_schur *schur_t; /* instead of klu_t when the stresses form element blocks */
-  int det0;                /* sign of det at rest (full), 0 = not yet */
+  /* tangent stability (csub_dyn_tangent_eig, root function); the det-sign factorization
+   * of a kind without eigenvalues is the kind's own (its det_sign slot) */
+  csub_real *lam; /* [n] eigenvalues of the kind's tangent_eig slot */
   /* csub_dyn_tangent_unstable (tangent_count.c): LDLᵀ of sym Kq of a full system */
   csub_sparse *Ks;                    /* the kind's pattern; values (Kq + Kqᵀ)/2 */
   csub_real *Ds;                      /* [nnzP] scratch for the jacobian's Dv */
@@ -100,7 +96,8 @@ int csub_dyn_external(csub_dyn *d, csub_real t, const csub_real m[3]);
 SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d);
 /* Kq, Dv of the kind at (t, y) and c_j (stored in d->cj). */
 int csub_dyn_eval_blocks(csub_dyn *d, csub_real t, const csub_real *y, csub_real c_j);
-/* Eigenvalue workspace of a reduced system's tangent (system.c); CSUB_EINPUT if massless. */
+/* The kind's tangent_setup and the eigenvalue workspace (system.c); CSUB_EINPUT if massless,
+ * CSUB_EUNAVAIL if the kind has no tangent eigenvalues. */
 int csub_dyn_tangent_prepare(csub_dyn *d);
 /* IDA's tolerances again from the options and the error-test cut (integrator.c). */
 int csub_dyn_ida_tolerances(csub_dyn *d);

@@ -54,7 +54,7 @@ static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vect
 }
 
 /* Events: bound² − |u_tip|² crosses zero when the tip displacement reaches the bound;
- * λ_1 of the reduced tangent (csub_dyn_sub_reduced_tangent_eig) crosses zero where the
+ * λ_1 of the kind's tangent (its tangent_eig slot: the reduced kind) crosses zero where the
  * state in the spinning frame loses (or regains) stability. */
 static int root_fn(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype *g, void *user)
 {
@@ -74,7 +74,7 @@ static int root_fn(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype *g, void 
     csub_dyn_frame_state fr;
     csub_real m[3];
     if (csub_dyn_frame_at(d, t, &fr, m)) return -1;
-    int rc = csub_dyn_sub_reduced_tangent_eig(d->sub, &fr, yy, d->lam);
+    int rc = d->kind->tangent_eig(d->sub, &fr, yy, d->lam);
     if (rc == CSUB_ERECOVERABLE) return 1;
     if (rc) return -1;
     g[d->root_tangent] = d->lam[0];
@@ -136,7 +136,7 @@ int csub_dyn_ida_setup(csub_dyn *d)
   d->root_tip = d->root_tangent = -1;
   if (d->opts.tip_bound > 0 && d->opts.tip_point >= 0) d->root_tip = d->nroots++;
   if (d->opts.tangent_root) {
-    if (d->kind != &csub_dyn_sub_reduced)
+    if (d->kind->tangent_eig == NULL)
       return CSUB_ERROR(d->ctx, CSUB_EINVAL,
                         "dyn: tangent_root needs a reduced system "
                         "(full systems: csub_dyn_tangent_eig at output rows)");
@@ -313,5 +313,5 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
     s->klu_factor = -1; /* SUNLinSol_KLU: not counted separately */
     s->klu_refactor = -1;
   }
-  s->tangent_separator = (long)csub_klu_schur_separator_size(d->schur_t);
+  s->tangent_separator = d->kind->det_separator ? d->kind->det_separator(d->sub) : 0;
 }

@@ -15,7 +15,7 @@ int csub_dyn_modal_filter(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_re
 {
   if (n_stiff) *n_stiff = 0;
   if (f_max_hz) *f_max_hz = 0;
-  if (d == NULL || d->kind != &csub_dyn_sub_reduced) return CSUB_EINVAL;
+  if (d == NULL || d->kind->modal == NULL) return CSUB_EINVAL;
   csub_index n = d->n;
   csub_real *w2 = malloc((size_t)n * sizeof *w2);
   N_Vector atol = N_VNew_Serial(d->ny, d->sun);
@@ -24,7 +24,7 @@ int csub_dyn_modal_filter(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_re
   csub_real *a = N_VGetArrayPointer(atol);
   for (csub_index i = 0; i < d->ny; i++) a[i] = d->opts.atol;
   int ns = 0;
-  if ((rc = csub_dyn_sub_reduced_modal(d->ctx, d->sub, w2))) goto fail;
+  if ((rc = d->kind->modal(d->ctx, d->sub, w2))) goto fail;
   for (csub_index i = 0; i < n; i++) {
     csub_real f = sqrt(fmax(w2[i], 0)) / two_pi;
     if (f_max_hz && f > *f_max_hz) *f_max_hz = f;
@@ -51,11 +51,12 @@ int csub_dyn_modal_condense(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_
 {
   if (n_stiff) *n_stiff = 0;
   if (f_max_hz) *f_max_hz = 0;
-  if (d == NULL || d->kind != &csub_dyn_sub_reduced || d->initialized) return CSUB_EINVAL;
+  if (d == NULL || d->kind->modal == NULL || d->kind->quasistatic == NULL || d->initialized)
+    return CSUB_EINVAL;
   csub_index n = d->n;
   csub_real *w2 = malloc((size_t)n * sizeof *w2);
   if (w2 == NULL) return CSUB_ENOMEM;
-  int rc = csub_dyn_sub_reduced_modal(d->ctx, d->sub, w2), ns = 0;
+  int rc = d->kind->modal(d->ctx, d->sub, w2), ns = 0;
   if (rc == CSUB_OK && w2[0] < -1e-9 * fabs(w2[n - 1])) {
     /* an indefinite linear pencil: the reduced model is unstable at rest (e.g. TIED static
      * modes, whose stress parts are not the linear stresses of their displacements) */
@@ -71,7 +72,7 @@ int csub_dyn_modal_condense(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_
     if (f_max_hz && f > *f_max_hz) *f_max_hz = f;
     int qs = f_cut_hz > 0 && f > f_cut_hz;
     if (qs) {
-      rc = csub_dyn_sub_reduced_quasistatic(d->sub, i);
+      rc = d->kind->quasistatic(d->sub, i);
       ns++;
     }
     csub_log(d->ctx, 2, "dyn: modal = %lld, f_hz = %.6g, %s", (long long)i, f,
@@ -87,7 +88,7 @@ int csub_dyn_modal_condense(csub_dyn *d, csub_real f_cut_hz, int *n_stiff, csub_
 int csub_dyn_modal_dynamic(csub_dyn *d, int *n_changed)
 {
   if (n_changed) *n_changed = 0;
-  if (d == NULL || d->kind != &csub_dyn_sub_reduced || !d->initialized) return CSUB_EINVAL;
+  if (d == NULL || d->kind->all_dynamic == NULL || !d->initialized) return CSUB_EINVAL;
   csub_index n = d->n, ny = d->ny;
   csub_real *buf = malloc(2 * (size_t)ny * sizeof *buf);
   if (buf == NULL) return CSUB_ENOMEM;
@@ -98,7 +99,7 @@ int csub_dyn_modal_dynamic(csub_dyn *d, int *n_changed)
     if (d->alg[i]) y[n + i] = yp[i];
   csub_dyn_stats st;
   csub_dyn_get_stats(d, &st);
-  int k = csub_dyn_sub_reduced_all_dynamic(d->sub), rc = CSUB_OK;
+  int k = d->kind->all_dynamic(d->sub), rc = CSUB_OK;
   if (k > 0) {
     d->initialized = 0;
     rc = csub_dyn_relayout(d);
@@ -118,8 +119,8 @@ int csub_dyn_modal_dynamic(csub_dyn *d, int *n_changed)
 
 void csub_dyn_basis_coords(const csub_dyn *d, const csub_real *y, csub_real *q)
 {
-  if (d->kind == &csub_dyn_sub_reduced)
-    csub_dyn_sub_reduced_to_basis(d->sub, y, q);
+  if (d->kind->to_basis)
+    d->kind->to_basis(d->sub, y, q);
   else
     memcpy(q, y, (size_t)d->n * sizeof *q);
 }
@@ -149,9 +150,7 @@ int csub_dyn_modal_error_cut(csub_dyn *d, csub_real f_cut_hz)
 {
   /* before csub_dyn_init only: IDA's tolerances set after its initial set-up (IDACalcIC,
    * or a checkpoint's restored history) would lose the error weights' data pointer */
-  if (d == NULL || d->kind != &csub_dyn_sub_reduced || d->modal_f == NULL || d->initialized ||
-      !(f_cut_hz >= 0))
-    return CSUB_EINVAL;
+  if (d == NULL || d->modal_f == NULL || d->initialized || !(f_cut_hz >= 0)) return CSUB_EINVAL;
   d->error_cut_hz = f_cut_hz;
   if (d->ida == NULL) return CSUB_OK; /* applied when IDA is set up */
   int n_out = 0;
@@ -171,13 +170,13 @@ int csub_dyn_tangent_root_hold(csub_dyn *d, int sign)
 int csub_dyn_modal_damp_above(csub_dyn *d, csub_real f_cut_hz, csub_real zeta, int *n_damped)
 {
   if (n_damped) *n_damped = 0;
-  if (d == NULL || d->kind != &csub_dyn_sub_reduced || d->modal_f == NULL || d->initialized ||
+  if (d == NULL || d->kind->modal_damping == NULL || d->modal_f == NULL || d->initialized ||
       !(f_cut_hz > 0) || !(zeta > 0))
     return CSUB_EINVAL;
   int k = 0, rc = CSUB_OK;
   for (csub_index i = 0; i < d->n && rc == CSUB_OK; i++)
     if (d->modal_f[i] > f_cut_hz) {
-      rc = csub_dyn_sub_reduced_modal_damping(d->sub, i, 2 * zeta * two_pi * d->modal_f[i]);
+      rc = d->kind->modal_damping(d->sub, i, 2 * zeta * two_pi * d->modal_f[i]);
       k++;
     }
   if (rc || k == 0) return rc;

@@ -6,6 +6,7 @@
 
 #include "corosub/so3.h"
 #include "corosub/sparse.h"
+#include "dyn/det_sign.h"
 #include "dyn/substructure.h"
 
 typedef struct full_sub {
@@ -39,6 +40,7 @@ typedef struct full_sub {
   csub_index *kv_inv_off; /* [nblk] offset of block b's inverse in kv_inv */
   csub_real *kv_inv;      /* Σ size² values, column-major */
   csub_real *kv_r;        /* [n] r = A_σu u̇ on the stress rows */
+  csub_dyn_det *det;      /* det-sign factorization of the tangent (full_det_sign), lazily */
 } full_sub;
 
 /* out = S(Ω) x: Ω × each point's translation triplet and Ω × its rotation triplet
@@ -464,13 +466,44 @@ static void full_destroy(void *self)
   free(s->Mw);
   free(s->Macc);
   free(s->tmp);
+  csub_dyn_det_free(&s->det);
   free(s);
 }
 
-const csub_dyn_sub_kind csub_dyn_sub_full = {"full",        full_n,           full_alg,
-                                             full_pattern,  full_forces,      full_jacobian,
-                                             full_energies, full_body_force,  full_point_value,
-                                             full_destroy,  full_set_damping, full_dissipation};
+/* Stability by the determinant (sub_full_det.c): the factorization lives in the kind. */
+static int full_det_sign(void *self, const csub_dyn_tangent_env *env,
+                         const csub_dyn_frame_state *fr, const csub_real *q, const csub_real *v,
+                         int *sign)
+{
+  full_sub *s = self;
+  if (s->det == NULL) {
+    int rc = csub_dyn_det_create(s->ctx, &csub_dyn_sub_full, self, env, &s->det);
+    if (rc) return rc;
+  }
+  return csub_dyn_det_eval(s->det, fr, q, v, sign);
+}
+
+static long full_det_separator(const void *self)
+{
+  return csub_dyn_det_separator(((const full_sub *)self)->det);
+}
+
+const csub_dyn_sub_kind csub_dyn_sub_full = {
+    .name = "full",
+    .n_coords = full_n,
+    .algebraic = full_alg,
+    .pattern = full_pattern,
+    .forces = full_forces,
+    .jacobian = full_jacobian,
+    .energies = full_energies,
+    .body_force = full_body_force,
+    .point_value = full_point_value,
+    .destroy = full_destroy,
+    .set_damping = full_set_damping,
+    .dissipation = full_dissipation,
+    .det_sign = full_det_sign,
+    .det_separator = full_det_separator,
+};
 
 /* Add scale·value at (row, col) of the pattern; CSUB_EINTERNAL if it is not there. */
 static int add_at(const full_sub *s, csub_real *V, csub_index row, csub_index col, csub_real val)

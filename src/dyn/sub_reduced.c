@@ -406,8 +406,26 @@ static void red_destroy(void *self)
 }
 
 const csub_dyn_sub_kind csub_dyn_sub_reduced = {
-    "reduced",    red_n,          red_alg,         red_pattern, red_forces,      red_jacobian,
-    red_energies, red_body_force, red_point_value, red_destroy, red_set_damping, red_dissipation};
+    .name = "reduced",
+    .n_coords = red_n,
+    .algebraic = red_alg,
+    .pattern = red_pattern,
+    .forces = red_forces,
+    .jacobian = red_jacobian,
+    .energies = red_energies,
+    .body_force = red_body_force,
+    .point_value = red_point_value,
+    .destroy = red_destroy,
+    .set_damping = red_set_damping,
+    .dissipation = red_dissipation,
+    .tangent_setup = csub_dyn_sub_reduced_tangent_setup,
+    .tangent_eig = csub_dyn_sub_reduced_tangent_eig,
+    .modal = csub_dyn_sub_reduced_modal,
+    .to_basis = csub_dyn_sub_reduced_to_basis,
+    .quasistatic = csub_dyn_sub_reduced_quasistatic,
+    .all_dynamic = csub_dyn_sub_reduced_all_dynamic,
+    .modal_damping = csub_dyn_sub_reduced_modal_damping,
+};
 
 /* ----------------------------------------------------------------- set-up */
 

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The interface a substructure (full FE now, reduced later) offers to the dynamic system. */
+/* The interface a substructure kind (full FE, reduced) offers to the dynamic system. */
 #ifndef CSUB_DYN_SUBSTRUCTURE_H
 #define CSUB_DYN_SUBSTRUCTURE_H
 
@@ -18,11 +18,25 @@ typedef struct csub_dyn_frame_state {
 /*
  * A substructure kind: a static const table of functions on an opaque `self`.
  * Coordinates q (n of them) are the substructure's generalized coordinates in
- * its frame; the full kind has q = z (fe unknowns, first interface clamped), a
- * reduced kind (issue #5) will have z = Ψ q and the same frame. All matrices
- * are value arrays in the kind's own CSC pattern (square n × n, structurally
- * symmetric, every diagonal entry present). Nothing allocates after create.
+ * its frame; the full kind has q = z (fe unknowns, first interface clamped), the
+ * reduced kind z = Ψ q and the same frame. All matrices are value arrays in the
+ * kind's own CSC pattern (square n × n, structurally symmetric, every diagonal entry
+ * present). Nothing allocates after create (the optional slots' set-ups aside).
+ *
+ * The first twelve slots every kind has; the optional ones after them may be NULL
+ * (the kind does not support it), and the system (system.c, modal.c, integrator.c,
+ * checkpoint.c) asks for the slot, never for the kind. Tables are written with
+ * designated initializers, so a new slot is NULL in every kind that does not name it.
  */
+struct csub_worker;
+
+/* What the det-sign factorization of the tangent may use (csub_dyn_options). */
+typedef struct csub_dyn_tangent_env {
+  int threads;                /* csub_dyn_options.threads */
+  int split;                  /* 1: the condensed tangent as two KLU substructures */
+  struct csub_worker *worker; /* the run's fe worker (may be NULL) */
+} csub_dyn_tangent_env;
+
 typedef struct csub_dyn_sub_kind {
   const char *name;
   csub_index (*n_coords)(const void *self);
@@ -54,6 +68,37 @@ typedef struct csub_dyn_sub_kind {
   int (*set_damping)(void *self, csub_real alpha, csub_real beta);
   /* Dissipation rate v̂ᵀ C v̂ [W] of the damping set above (0 without). */
   csub_real (*dissipation)(void *self, const csub_real *v);
+
+  /* ---- optional slots: NULL = not supported ---- */
+
+  /* Stability by eigenvalues (csub_dyn_tangent_eig, the tangent_root function): set-up once
+   * (CSUB_EINPUT: massless coordinates), then lambda[n] ← the ascending eigenvalues
+   * [1/s²] of sym(K(q) + Σ ω_m ω_l E_ml) relative to the mass (seed Fig. 9). */
+  int (*tangent_setup)(csub_context *ctx, void *self);
+  int (*tangent_eig)(void *self, const csub_dyn_frame_state *fr, const csub_real *q,
+                     csub_real *lambda);
+  /* Stability by the determinant (csub_dyn_tangent_eig of a kind without tangent_eig):
+   * sign ← sign of det K_q(q, v) at c_j = 0 relative to its sign at rest, 0 if singular.
+   * The factorization is set up at the first call from env (and kept by the kind). */
+  int (*det_sign)(void *self, const csub_dyn_tangent_env *env, const csub_dyn_frame_state *fr,
+                  const csub_real *q, const csub_real *v, int *sign);
+  /* Separator size of det_sign's split factorization (csub_dyn_stats.tangent_separator). */
+  long (*det_separator)(const void *self);
+
+  /* Modal coordinates (modal.c): q = V η, V the mass-orthonormal eigenvectors of the
+   * linear pencil; omega2[n] ← ω² ascending. CSUB_EINVAL if already modal, CSUB_EINPUT
+   * with massless coordinates (unchanged). */
+  int (*modal)(csub_context *ctx, void *self, csub_real *omega2);
+  /* Basis coordinates (point expansion, participation factors) of the state's
+   * coordinates: q = V η (NULL: the state's coordinates are the basis coordinates). */
+  void (*to_basis)(const void *self, const csub_real *eta, csub_real *q);
+  /* Modal coordinate i quasi-static (algebraic, no relative inertia); after modal only. */
+  int (*quasistatic)(void *self, csub_index i);
+  /* Every quasi-static coordinate dynamic again; returns their number (0: unchanged).
+   * Also what a checkpoint's layout restores (checkpoint.c). */
+  int (*all_dynamic)(void *self);
+  /* Add c [1/s] to the damping of modal coordinate i (post-critical damping, modal.c). */
+  int (*modal_damping)(void *self, csub_index i, csub_real c);
 } csub_dyn_sub_kind;
 
 /* The full finite-element kind. `axes` (n_axes = 1 or 3, orthonormal) spans the

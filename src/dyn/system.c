@@ -428,10 +428,6 @@ void csub_dyn_free(csub_dyn **dp)
   free(d->diagBR);
   free(d->lam);
   free(d->modal_f);
-  csub_sparse_free(&d->Kt);
-  free(d->Dt);
-  csub_klu_free(&d->klu_t);
-  csub_klu_schur_free(&d->schur_t);
   csub_sparse_free(&d->Ks);
   free(d->Ds);
   free(d->tmap_s);
@@ -446,18 +442,9 @@ void csub_dyn_free(csub_dyn **dp)
   *dp = NULL;
 }
 
-/* Factor the full tangent in d->Kt and take its determinant's sign. */
-static int tangent_det(csub_dyn *d, int *sign, double *lad)
-{
-  if (d->schur_t) {
-    int rc = csub_klu_schur_factor(d->schur_t, d->Kt);
-    return rc ? rc : csub_klu_schur_det_sign(d->schur_t, sign, lad);
-  }
-  int rc = csub_klu_factor(d->klu_t, d->Kt);
-  return rc ? rc : csub_klu_det_sign(d->klu_t, sign, lad);
-}
-
-/* Tangent stability at the output state (dyn.h): reduced λ_1 by dsygv, full det sign by KLU. */
+/* Tangent stability at the output state (dyn.h), by the kind's slot: eigenvalues (the
+ * reduced kind's λ_1 by dsygv; the det sign their product's) or the det sign alone (the
+ * full kind's KLU). */
 int csub_dyn_tangent_eig(csub_dyn *d, csub_real *lowest, int *det_sign)
 {
   if (lowest) *lowest = NAN;
@@ -468,57 +455,31 @@ int csub_dyn_tangent_eig(csub_dyn *d, csub_real *lowest, int *det_sign)
   csub_real m[3];
   int rc = csub_dyn_frame_at(d, d->t, &fr, m);
   if (rc) return rc;
-  if (d->kind == &csub_dyn_sub_reduced) {
+  if (d->kind->tangent_eig) {
     if ((rc = csub_dyn_tangent_prepare(d))) return rc;
-    if ((rc = csub_dyn_sub_reduced_tangent_eig(d->sub, &fr, y, d->lam))) return rc;
+    if ((rc = d->kind->tangent_eig(d->sub, &fr, y, d->lam))) return rc;
     int sg = 1;
     for (csub_index i = 0; i < d->n; i++) sg *= d->lam[i] < 0 ? -1 : 1;
     if (lowest) *lowest = d->lam[0];
     if (det_sign) *det_sign = sg;
     return CSUB_OK;
   }
-  if (d->Kt == NULL) {
-    rc = csub_sparse_create_csc(d->ctx, d->n, d->n, d->Pcol, d->Prow, NULL, &d->Kt);
-    if (rc == CSUB_OK && (d->Dt = malloc((size_t)d->nnzP * sizeof *d->Dt)) == NULL)
-      rc = CSUB_ENOMEM;
-    /* the mixed tangent is a saddle-point matrix: with its element stress blocks
-     * condensed (det K = det A_σσ · det S) the factorization is several times cheaper */
-    csub_index largest = 0, blocks = 0;
-    if (rc == CSUB_OK) rc = csub_klu_schur_largest_block(d->Kt, d->alg, &largest, &blocks);
-    if (rc == CSUB_OK && blocks >= 2 && largest <= 32) {
-      rc = csub_klu_schur_create(d->ctx, d->Kt, d->alg, 32, &d->schur_t);
-      /* the condensed displacement stiffness as two KLU substructures on the run's worker
-       * (its diagonal pivots hold while the tangent is definite; else one KLU again) */
-      if (rc == CSUB_OK && d->opts.threads >= 2 && d->opts.linear_solver == 0)
-        rc = csub_klu_schur_split(d->schur_t, d->worker ? 1 : d->opts.threads,
-                                  CSUB_DYN_THREADS_MIN_SIZE);
-      if (rc == CSUB_OK && d->worker) csub_klu_schur_set_worker(d->schur_t, d->worker);
-    } else if (rc == CSUB_OK)
-      rc = csub_klu_create(d->ctx, d->Kt, &d->klu_t);
-    if (rc) return rc;
-  }
+  if (d->kind->det_sign == NULL)
+    return CSUB_ERROR(d->ctx, CSUB_EUNAVAIL, "dyn: the %s kind has no tangent stability",
+                      d->kind->name);
+  const csub_dyn_tangent_env env = {d->opts.threads, d->opts.linear_solver == 0, d->worker};
   int sg = 0;
-  double lad = 0;
-  if (d->det0 == 0) { /* the sign at rest (q = 0, no rotation) */
-    csub_dyn_frame_state f0;
-    memset(&f0, 0, sizeof f0);
-    memset(d->dq, 0, (size_t)d->ny * sizeof *d->dq);
-    rc = d->kind->jacobian(d->sub, &f0, d->dq, d->dq + d->n, 0, d->Kt->values, d->Dt);
-    if (rc == CSUB_OK) rc = tangent_det(d, &d->det0, &lad);
-    if (rc) return rc;
-  }
-  rc = d->kind->jacobian(d->sub, &fr, y, y + d->n, 0, d->Kt->values, d->Dt);
-  if (rc == CSUB_OK) rc = tangent_det(d, &sg, &lad);
-  if (rc == CSUB_ESINGULAR) sg = 0, rc = CSUB_OK;
+  rc = d->kind->det_sign(d->sub, &env, &fr, y, y + d->n, &sg);
   if (rc) return rc;
-  if (det_sign) *det_sign = sg * d->det0;
+  if (det_sign) *det_sign = sg;
   return CSUB_OK;
 }
 
 int csub_dyn_tangent_prepare(csub_dyn *d)
 {
   if (d->lam) return CSUB_OK;
-  int rc = csub_dyn_sub_reduced_tangent_setup(d->ctx, d->sub);
+  if (d->kind->tangent_setup == NULL || d->kind->tangent_eig == NULL) return CSUB_EUNAVAIL;
+  int rc = d->kind->tangent_setup(d->ctx, d->sub);
   if (rc) return rc;
   d->lam = malloc((size_t)d->n * sizeof *d->lam);
   return d->lam ? CSUB_OK : CSUB_ENOMEM;
