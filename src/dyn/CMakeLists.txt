@@ -2,7 +2,7 @@
 # The dyn room: corotational substructure dynamics on IDA with KLU (docs/dynamics.md).
 csub_add_room(dyn
   SOURCES sub_full.c sub_reduced.c modal.c system.c integrator.c steady.c linsol.c checkpoint.c
-          ida_history.c tangent_count.c det_sign.c
+          ida_history.c tangent_count.c det_sign.c reduced_inertia.c
           rigid_system.c rigid_joint.c rigid_spring.c rigid_residual.c rigid_ic.c
           rigid_integrator.c rigid_output.c rigid_checkpoint.c
           flex_body.c flex_inertia.c flex_joint.c flex_setup.c flex_ic.c point_fields.c

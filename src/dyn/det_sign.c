@@ -12,12 +12,12 @@ struct csub_dyn_det {
   const csub_dyn_sub_kind *kind;
   void *self;
   csub_index n, nnz;
-  csub_sparse *K;         /* K_q at c_j = 0 in the kind's pattern */
-  csub_real *D;           /* [nnz] scratch for the jacobian's Dv */
-  csub_real *zero;        /* [2n] the state at rest */
-  csub_klu *klu;          /* without element stress blocks */
-  csub_klu_schur *schur;  /* instead of klu when the stresses form element blocks */
-  int det0;               /* sign of det at rest, 0 = not yet */
+  csub_sparse *K;        /* K_q at c_j = 0 in the kind's pattern */
+  csub_real *D;          /* [nnz] scratch for the jacobian's Dv */
+  csub_real *zero;       /* [2n] the state at rest */
+  csub_klu *klu;         /* without element stress blocks */
+  csub_klu_schur *schur; /* instead of klu when the stresses form element blocks */
+  int det0;              /* sign of det at rest, 0 = not yet */
 };
 
 int csub_dyn_det_create(csub_context *ctx, const csub_dyn_sub_kind *kind, void *self,
@@ -45,8 +45,8 @@ int csub_dyn_det_create(csub_context *ctx, const csub_dyn_sub_kind *kind, void *
     /* the condensed displacement stiffness as two KLU substructures on the run's worker
      * (its diagonal pivots hold while the tangent is definite; else one KLU again) */
     if (rc == CSUB_OK && env->threads >= 2 && env->split)
-      rc = csub_klu_schur_split(t->schur, env->worker ? 1 : env->threads,
-                                CSUB_DYN_THREADS_MIN_SIZE);
+      rc =
+          csub_klu_schur_split(t->schur, env->worker ? 1 : env->threads, CSUB_DYN_THREADS_MIN_SIZE);
     if (rc == CSUB_OK && env->worker) csub_klu_schur_set_worker(t->schur, env->worker);
   } else if (rc == CSUB_OK)
     rc = csub_klu_create(ctx, t->K, &t->klu);

@@ -8,33 +8,16 @@
 #include "corosub/so3.h"
 #include "corosub/sparse.h"
 #include "dyn/flex_impl.h"
-#include "dyn/point_fields.h"
+#include "dyn/reduced_inertia.h"
 
 /*
  * The operators are those of the prescribed-frame reduced kind (src/dyn/sub_reduced.c,
  * docs/dynamics.md §4a) for the three frame axes e_x, e_y, e_z, so that a frame turning
- * about a fixed axis reproduces that kind exactly. With P the non-frame columns of Ψ,
- * Γ the six rigid fields through the frame origin and S_m = S(e_m):
+ * about a fixed axis reproduces that kind exactly; both are built by one function
+ * (dyn/reduced_inertia.c): with P the non-frame columns of Ψ, Γ the six rigid fields
+ * through the frame origin and S_m = S(e_m),
  *   M̄ = PᵀMP, G_m = PᵀMS_mP, E_ml = PᵀS_mMS_lP, C = PᵀMΓ, D_m = PᵀS_mMΓ, RB = ΓᵀMΓ.
- * The point structure, S(b) x and the rigid fields come from dyn/point_fields.h (shared
- * with sub_reduced.c).
  */
-typedef csub_point_fields fields;
-
-/* out = S_m x: e_m × every point's translation and rotation triplet, zero on stresses. */
-static void s_apply(const fields *f, int m, const csub_real *x, csub_real *out)
-{
-  csub_real b[3] = {0, 0, 0};
-  b[m] = 1;
-  csub_point_fields_cross(f, b, x, out);
-}
-
-static csub_real dotn(csub_index n, const csub_real *a, const csub_real *b)
-{
-  csub_real t = 0;
-  for (csub_index i = 0; i < n; i++) t += a[i] * b[i];
-  return t;
-}
 
 static void flex_body_clear(flex_body *b)
 {
@@ -82,74 +65,31 @@ void csub_flex_free(struct csub_flex **fp)
   *fp = NULL;
 }
 
-/* The constant operators from the fe mass (O(N n²), once). */
+/* The constant operators from the fe mass (O(N n²), once): the builder shared with the
+ * prescribed-frame kind, for the three frame axes. */
 static int operators(csub_context *ctx, flex_body *b)
 {
-  const csub_index N = b->N;
   const int n = b->n;
-  const size_t nn = (size_t)n * n, Nn = (size_t)N * n;
-  fields fl = {0};
-  csub_sparse *M = NULL;
-  csub_real *MP = malloc(Nn * sizeof *MP), *SP = malloc(3 * Nn * sizeof *SP);
-  csub_real *MSP = malloc(3 * Nn * sizeof *MSP), *Gm = malloc(6 * (size_t)N * sizeof *Gm);
-  csub_real *MG = malloc(6 * (size_t)N * sizeof *MG);
-  int rc = CSUB_ENOMEM;
-  if (!MP || !SP || !MSP || !Gm || !MG) goto done;
-  if ((rc = csub_point_fields_init(b->fe, b->origin, &fl))) goto done;
-  if ((rc = csub_fe_matrix_create(b->fe, &M)) || (rc = csub_fe_mass(b->fe, M))) goto done;
-  for (int j = 0; j < n; j++) csub_sparse_matvec(M, b->P + (size_t)N * j, MP + (size_t)N * j);
-  for (int m = 0; m < 3; m++)
-    for (int j = 0; j < n; j++) {
-      csub_real *sp = SP + Nn * m + (size_t)N * j;
-      s_apply(&fl, m, b->P + (size_t)N * j, sp);
-      csub_sparse_matvec(M, sp, MSP + Nn * m + (size_t)N * j);
-    }
-  for (int k = 0; k < 6; k++) {
-    csub_point_fields_rigid(&fl, k, Gm + (size_t)N * k);
-    csub_sparse_matvec(M, Gm + (size_t)N * k, MG + (size_t)N * k);
-  }
-  for (int k = 0; k < 6; k++)
-    for (int l = 0; l < 6; l++) b->RB[k + 6 * l] = dotn(N, Gm + (size_t)N * k, MG + (size_t)N * l);
-  for (int j = 0; j < n; j++) {
-    const csub_real *mpj = MP + (size_t)N * j;
-    for (int i = 0; i < n; i++) b->Mr[i + (size_t)n * j] = dotn(N, b->P + (size_t)N * i, mpj);
-    for (int k = 0; k < 6; k++) b->C[j + (size_t)n * k] = dotn(N, mpj, Gm + (size_t)N * k);
-  }
+  const size_t nn = (size_t)n * n;
+  static const csub_real axes[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  csub_reduced_inertia ops = {.Mr = b->Mr, .C = b->C, .RB = b->RB};
   for (int m = 0; m < 3; m++) {
-    const csub_real *SPm = SP + Nn * m;
-    for (int j = 0; j < n; j++) {
-      for (int i = 0; i < n; i++)
-        b->G[m][i + (size_t)n * j] = dotn(N, MP + (size_t)N * i, SPm + (size_t)N * j);
-      for (int k = 0; k < 6; k++)
-        b->D[m][j + (size_t)n * k] = -dotn(N, SPm + (size_t)N * j, MG + (size_t)N * k);
-    }
-    for (int l = 0; l < 3; l++)
-      for (int j = 0; j < n; j++)
-        for (int i = 0; i < n; i++)
-          b->E[3 * m + l][i + (size_t)n * j] =
-              -dotn(N, SPm + (size_t)N * i, MSP + Nn * l + (size_t)N * j);
+    ops.G[m] = b->G[m];
+    ops.D[m] = b->D[m];
   }
+  for (int m = 0; m < 9; m++) ops.E[m] = b->E[m];
+  int rc = csub_reduced_inertia_build(b->fe, b->P, n, b->origin, 3, axes, &ops);
+  if (rc) return rc;
   /* every coordinate must carry mass: the flexible body has no algebraic coordinates */
   csub_real mmax = 0;
   for (size_t k = 0; k < nn; k++) mmax = fmax(mmax, fabs(b->Mr[k]));
   for (int i = 0; i < n; i++)
-    if (!(b->Mr[i + (size_t)n * i] > 1e-14 * mmax)) {
-      rc = CSUB_ERROR(ctx, CSUB_EINPUT,
-                      "rigid: flexible body coordinate %d has no mass (use "
-                      "CSUB_STRESS_CONDENSED bases: stress-only columns are massless)",
-                      i);
-      goto done;
-    }
-  rc = CSUB_OK;
-done:
-  csub_sparse_free(&M);
-  csub_point_fields_free(&fl);
-  free(MP);
-  free(SP);
-  free(MSP);
-  free(Gm);
-  free(MG);
-  return rc;
+    if (!(b->Mr[i + (size_t)n * i] > 1e-14 * mmax))
+      return CSUB_ERROR(ctx, CSUB_EINPUT,
+                        "rigid: flexible body coordinate %d has no mass (use "
+                        "CSUB_STRESS_CONDENSED bases: stress-only columns are massless)",
+                        i);
+  return CSUB_OK;
 }
 
 static int alloc_body(flex_body *b)

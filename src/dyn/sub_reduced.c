@@ -8,7 +8,7 @@
 
 #include "corosub/so3.h"
 #include "corosub/sparse.h"
-#include "dyn/point_fields.h"
+#include "dyn/reduced_inertia.h"
 #include "dyn/substructure.h"
 
 /*
@@ -429,9 +429,6 @@ const csub_dyn_sub_kind csub_dyn_sub_reduced = {
 
 /* ----------------------------------------------------------------- set-up */
 
-/* Point structure of the fe unknowns: dyn/point_fields.h (shared with flex_body.c). */
-typedef csub_point_fields fields;
-
 int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub_fe_model *fe,
                                 const csub_real origin[3], int n_axes, const csub_real axes[][3],
                                 void **self)
@@ -448,9 +445,6 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
     return CSUB_ERROR(ctx, CSUB_EINPUT, "dyn: reduced basis has no elastic columns");
   red_sub *s = calloc(1, sizeof *s);
   if (s == NULL) return CSUB_ENOMEM;
-  fields fl = {0};
-  csub_sparse *M = NULL;
-  csub_real *MP = NULL, *SP = NULL, *MSP = NULL, *Gm = NULL, *MG = NULL;
   int rc = CSUB_ENOMEM;
   s->red = red;
   s->fe = fe;
@@ -461,7 +455,7 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   s->nb = n_axes;
   for (int m = 0; m < n_axes; m++) memcpy(s->basis[m], axes[m], sizeof s->basis[m]);
   int n = s->n;
-  size_t nn = (size_t)n * n, Nn = (size_t)N * n;
+  size_t nn = (size_t)n * n;
   s->Mr = calloc(nn, sizeof *s->Mr);
   s->C = calloc(6 * (size_t)n, sizeof *s->C);
   s->alg = calloc((size_t)n, 1);
@@ -475,13 +469,8 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   s->c = calloc((size_t)n, sizeof *s->c);
   s->W = calloc((size_t)6 * (size_t)n + 1, sizeof *s->W);
   s->wpoint = -1;
-  MP = malloc(Nn * sizeof *MP);
-  SP = malloc(Nn * (size_t)n_axes * sizeof *SP);
-  MSP = malloc(Nn * (size_t)n_axes * sizeof *MSP);
-  Gm = malloc(6 * (size_t)N * sizeof *Gm);
-  MG = malloc(6 * (size_t)N * sizeof *MG);
   if (!s->Mr || !s->C || !s->alg || !s->colptr || !s->rowind || !s->work || !s->a || !s->b ||
-      !s->c || !s->W || !MP || !SP || !MSP || !Gm || !MG)
+      !s->c || !s->W)
     goto fail;
   for (int m = 0; m < n_axes; m++) {
     s->G[m] = calloc(nn, sizeof(csub_real));
@@ -493,42 +482,14 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   }
   for (int j = 0; j <= n; j++) s->colptr[j] = (csub_index)j * n;
   for (size_t k = 0; k < nn; k++) s->rowind[k] = (csub_index)(k % (size_t)n);
-  if ((rc = csub_point_fields_init(fe, origin, &fl))) goto fail;
-  if ((rc = csub_fe_matrix_create(fe, &M)) || (rc = csub_fe_mass(fe, M))) goto fail;
-  /* M P, S_m P, M S_m P, Γ, M Γ */
-  for (int j = 0; j < n; j++) csub_sparse_matvec(M, s->P + (size_t)N * j, MP + (size_t)N * j);
-  for (int m = 0; m < n_axes; m++)
-    for (int j = 0; j < n; j++) {
-      csub_real *sp = SP + Nn * m + (size_t)N * j;
-      csub_point_fields_cross(&fl, axes[m], s->P + (size_t)N * j, sp);
-      csub_sparse_matvec(M, sp, MSP + Nn * m + (size_t)N * j);
-    }
-  for (int k = 0; k < 6; k++) {
-    csub_point_fields_rigid(&fl, k, Gm + (size_t)N * k);
-    csub_sparse_matvec(M, Gm + (size_t)N * k, MG + (size_t)N * k);
-  }
-  for (int k = 0; k < 6; k++)
-    for (int l = 0; l < 6; l++)
-      s->RB[k + 6 * l] = dot((int)N, Gm + (size_t)N * k, MG + (size_t)N * l);
-  for (int j = 0; j < n; j++) {
-    const csub_real *mpj = MP + (size_t)N * j;
-    for (int i = 0; i < n; i++) s->Mr[i + (size_t)n * j] = dot((int)N, s->P + (size_t)N * i, mpj);
-    for (int k = 0; k < 6; k++) s->C[j + (size_t)n * k] = dot((int)N, mpj, Gm + (size_t)N * k);
-  }
+  /* M̄, G, E, C, D, RB: the builder shared with the free-frame flexible body */
+  csub_reduced_inertia ops = {.Mr = s->Mr, .C = s->C, .RB = s->RB};
   for (int m = 0; m < n_axes; m++) {
-    const csub_real *SPm = SP + Nn * m;
-    for (int j = 0; j < n; j++) {
-      for (int i = 0; i < n; i++) /* G_m[i,j] = (M P_i)ᵀ S_m P_j */
-        s->G[m][i + (size_t)n * j] = dot((int)N, MP + (size_t)N * i, SPm + (size_t)N * j);
-      for (int k = 0; k < 6; k++) /* D_m[j,k] = P_jᵀ S_m M Γ_k = −(S_m P_j)ᵀ M Γ_k */
-        s->D[m][j + (size_t)n * k] = -dot((int)N, SPm + (size_t)N * j, MG + (size_t)N * k);
-    }
-    for (int l = 0; l < n_axes; l++) /* E_ml[i,j] = P_iᵀ S_m M S_l P_j (S_mᵀ = −S_m) */
-      for (int j = 0; j < n; j++)
-        for (int i = 0; i < n; i++)
-          s->E[3 * m + l][i + (size_t)n * j] =
-              -dot((int)N, SPm + (size_t)N * i, MSP + Nn * l + (size_t)N * j);
+    ops.G[m] = s->G[m];
+    ops.D[m] = s->D[m];
+    for (int l = 0; l < n_axes; l++) ops.E[3 * m + l] = s->E[3 * m + l];
   }
+  if ((rc = csub_reduced_inertia_build(fe, s->P, n, origin, n_axes, axes, &ops))) goto fail;
   for (int m = 0; m < n_axes; m++)
     for (int j = 0; j < n; j++)
       for (int i = 0; i < n; i++)
@@ -543,13 +504,6 @@ int csub_dyn_sub_reduced_create(csub_context *ctx, const csub_reduced *red, csub
   }
   rc = CSUB_OK;
 fail:
-  csub_sparse_free(&M);
-  csub_point_fields_free(&fl);
-  free(MP);
-  free(SP);
-  free(MSP);
-  free(Gm);
-  free(MG);
   if (rc) {
     red_destroy(s);
     return rc;
