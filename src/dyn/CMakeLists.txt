@@ -2,10 +2,13 @@
 # The dyn room: corotational substructure dynamics on IDA with KLU (docs/dynamics.md).
 csub_add_room(dyn
   SOURCES sub_full.c sub_reduced.c modal.c system.c integrator.c steady.c linsol.c checkpoint.c
-          ida_history.c tangent_count.c det_sign.c reduced_inertia.c
-          rigid_system.c rigid_joint.c rigid_spring.c rigid_residual.c rigid_ic.c
-          rigid_integrator.c rigid_output.c rigid_checkpoint.c
-          flex_body.c flex_inertia.c flex_joint.c flex_setup.c flex_ic.c point_fields.c
+          ida_history.c tangent_count.c det_sign.c reduced_inertia.c genalpha.c
+          point_fields.c
+          # the rigid multibody system (docs/rigid.md)
+          rigid/rigid_system.c rigid/rigid_joint.c rigid/rigid_spring.c rigid/rigid_residual.c
+          rigid/rigid_ic.c rigid/rigid_integrator.c rigid/rigid_output.c rigid/rigid_checkpoint.c
+          # flexible bodies: reduced substructures on free frames (docs/dynamics.md)
+          flex/flex_body.c flex/flex_inertia.c flex/flex_joint.c flex/flex_setup.c flex/flex_ic.c
   DEPENDS csub_core csub_la csub_fe csub_output csub_reduce
   # IDA's linear solver on our KLU and its threaded two-block variant, threaded element
   # assembly of the full kind, atomic checkpoint files

@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 csub_add_room(study SOURCES build.c check.c modes.c buckle.c run.c run_history.c stability.c reduce.c validate.c path.c
-              sweep.c sweep_point.c progress.c vtu_series.c element_fields.c genalpha.c accuracy.c stiffness.c run_multibody.c
+              sweep.c sweep_point.c progress.c vtu_series.c element_fields.c accuracy.c stiffness.c run_multibody.c
               DEPENDS csub_core csub_output csub_io csub_mesh csub_fe csub_reduce csub_dyn csub_path
               # the run's modal coordinates and post-critical damping; the basis build in
-              # the mesh's body axes; the basis cache's SHA-256 key
-              USES dyn/modal.h reduce/placed.h io/sha256.h)
+              # the mesh's body axes; the basis cache's SHA-256 key; generalized-α, the accuracy
+              # study's fixed-step peer
+              USES dyn/modal.h reduce/placed.h io/sha256.h dyn/genalpha.h)
 if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_accuracy.c)
   add_executable(bench_accuracy ${PROJECT_SOURCE_DIR}/benchmarks/bench_accuracy.c)
   target_link_libraries(bench_accuracy PRIVATE csub_study)

@@ -11,7 +11,7 @@
 #include "corosub/reduce.h"
 #include "corosub/study.h"
 #include "dyn/modal.h"
-#include "study/genalpha.h"
+#include "dyn/genalpha.h"
 
 static double wall_now(void)
 {

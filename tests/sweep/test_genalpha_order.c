@@ -8,7 +8,7 @@
 #include "corosub/model.h"
 #include "corosub/sparse.h"
 #include "corosub/study.h"
-#include "study/genalpha.h"
+#include "dyn/genalpha.h"
 #include "testlib.h"
 
 #ifndef M_PI

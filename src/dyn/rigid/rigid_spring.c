@@ -2,7 +2,7 @@
 /* Linear spring–dampers between body points: generalized forces in dual arithmetic. */
 #include <math.h>
 
-#include "dyn/rigid_impl.h"
+#include "dyn/rigid/rigid_impl.h"
 
 /* o = R u for a dual matrix and a dual vector. */
 static void rot_dual(const rdual R[9], const rdual u[3], rdual o[3])

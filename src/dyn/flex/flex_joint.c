@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "corosub/so3.h"
-#include "dyn/flex_impl.h"
+#include "dyn/flex/flex_impl.h"
 
 /*
  * An interface I of flexible body (x, R, q) is a virtual body with the pose

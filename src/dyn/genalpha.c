@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "study/genalpha.h"
+#include "dyn/genalpha.h"
 
 struct csub_ga {
   csub_context *ctx;

@@ -4,8 +4,8 @@
 #include <string.h>
 
 #include "corosub/so3.h"
-#include "dyn/flex_impl.h"
-#include "dyn/rigid_impl.h"
+#include "dyn/flex/flex_impl.h"
+#include "dyn/rigid/rigid_impl.h"
 
 int csub_rigid_body_state(const csub_rigid *s, csub_index b, csub_real x[3], csub_real R[9],
                           csub_real v[3], csub_real omega[3])

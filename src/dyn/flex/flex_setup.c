@@ -6,7 +6,7 @@
 
 #include "corosub/fe.h"
 #include "corosub/so3.h"
-#include "dyn/flex_impl.h"
+#include "dyn/flex/flex_impl.h"
 
 static int flex_ensure(csub_rigid *s)
 {

@@ -5,8 +5,8 @@
 #include <string.h>
 
 #include "corosub/so3.h"
-#include "dyn/flex_impl.h"
-#include "dyn/rigid_impl.h"
+#include "dyn/flex/flex_impl.h"
+#include "dyn/rigid/rigid_impl.h"
 
 /* The saddle-point matrix K = [W Gᵀ; G 0] over (w = (v, Ω) per body, one row per
  * constraint), W = I (position projection) or the mass matrix M. */

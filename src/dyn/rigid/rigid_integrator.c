@@ -8,7 +8,7 @@
 #include <ida/ida.h>
 
 #include "corosub/so3.h"
-#include "dyn/rigid_impl.h"
+#include "dyn/rigid/rigid_impl.h"
 #include "la/sunls_custom.h"
 
 /* SUNDIALS contract: 0 ok, > 0 recoverable (IDA cuts the step), < 0 fatal. */

@@ -5,8 +5,8 @@
 #include <string.h>
 
 #include "corosub/so3.h"
-#include "dyn/flex_impl.h"
-#include "dyn/rigid_impl.h"
+#include "dyn/flex/flex_impl.h"
+#include "dyn/rigid/rigid_impl.h"
 
 int csub_rigid_create(csub_context *ctx, const csub_rigid_options *opts, csub_rigid **out)
 {

@@ -7,7 +7,7 @@
 #include "corosub/fe.h"
 #include "corosub/so3.h"
 #include "corosub/sparse.h"
-#include "dyn/flex_impl.h"
+#include "dyn/flex/flex_impl.h"
 #include "dyn/reduced_inertia.h"
 
 /*

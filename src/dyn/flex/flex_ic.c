@@ -7,7 +7,7 @@
 #include <lapacke.h>
 
 #include "corosub/so3.h"
-#include "dyn/flex_impl.h"
+#include "dyn/flex/flex_impl.h"
 
 /*
  * As rigid_ic.c, on the generalized velocities s = (v, Ω [, u]) of every body (a

@@ -4,7 +4,7 @@
 #define CSUB_FLEX_IMPL_H
 
 #include "corosub/reduce.h"
-#include "dyn/rigid_impl.h"
+#include "dyn/rigid/rigid_impl.h"
 
 /* ------------------------------------------------------------ hyper-duals
  * A "hyper-dual vector" of length len is stored as 4 consecutive arrays of len

@@ -7,7 +7,7 @@
 
 #include <ida/ida.h>
 
-#include "dyn/rigid_impl.h"
+#include "dyn/rigid/rigid_impl.h"
 #include "mesh/atomic_file.h"
 
 /* Layout (native doubles / int64, written and read on the same machine kind):

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Fixed-step generalized-α integrator for implicit index-1 DAEs F(t, y, y') = 0 (private). */
-#ifndef CSUB_STUDY_GENALPHA_H
-#define CSUB_STUDY_GENALPHA_H
+/* Fixed-step generalized-α integrator for implicit index-1 DAEs F(t, y, y') = 0: the dyn-level
+ * peer of IDA (csub_dyn_residual, csub_dyn_jacobian), used by the accuracy study. */
+#ifndef CSUB_DYN_GENALPHA_H
+#define CSUB_DYN_GENALPHA_H
 
 #include "corosub/core.h"
 #include "corosub/sparse.h"

@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "corosub/so3.h"
-#include "dyn/flex_impl.h"
+#include "dyn/flex/flex_impl.h"
 
 /*
  * Lagrangian (seed Eqs. 17–19, 22–24): with ξ = (v_0, Ω), v_0 = Rᵀẋ (frame components),

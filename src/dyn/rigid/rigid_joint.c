@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "corosub/so3.h"
-#include "dyn/rigid_impl.h"
+#include "dyn/rigid/rigid_impl.h"
 
 void csub_rigid_rotation(const csub_rigid *s, csub_index b, const csub_real *y, csub_real R[9])
 {

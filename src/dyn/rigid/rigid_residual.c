@@ -4,8 +4,8 @@
 #include <string.h>
 
 #include "corosub/so3.h"
-#include "dyn/flex_impl.h"
-#include "dyn/rigid_impl.h"
+#include "dyn/flex/flex_impl.h"
+#include "dyn/rigid/rigid_impl.h"
 
 /* Largest local block: two bodies and the rows of a clamp (λ and μ). */
 enum { LB_MAX = 2 * RB_N + 2 * RIGID_MAX_ROWS };
