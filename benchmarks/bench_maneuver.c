@@ -23,7 +23,7 @@
  *                  [--stress tied|condensed] [--critical K] [--natural N] [--static S]
  *                  [--stiff quasistatic|filter] [--cut auto|none|HZ] [--trace]
  *                  [--probe FILE T0 T1] [--set name=value]... [--compare-solvers]
- *                  [--linear-solver 0|1|2]
+ *                  [--linear-solver 0|1|2|3]
  * Every --mesh (default 8x12) runs model 2 and the full model of models/tube.yaml at the
  * model file's tolerances, side by side. Model 2's basis: `run` (default) = the one
  * `corosub run` uses (csub_study_reduce and its cache); `api` (implied by --stress,
@@ -160,7 +160,12 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
   o.atol = model->solver.atol;
   o.atol_velocity = bo->atol_v > 0 ? bo->atol_v : model->solver.atol_velocity;
   o.share = 0.5;
-  if (red == NULL) o.linear_solver = bo->linear_solver;
+  if (red ==
+      NULL) { /* the codes of --linear-solver: 0 klu, 1 sundials-klu, 2 condensed, 3 colamd */
+    o.linear_solver = bo->linear_solver == 1 ? CSUB_DYN_LINSOL_SUNDIALS_KLU : CSUB_DYN_LINSOL_KLU;
+    if (bo->linear_solver == 2) o.condense = CSUB_FACTOR_CONDENSE_LOCAL;
+    if (bo->linear_solver == 3) o.ordering = CSUB_FACTOR_ORDERING_COLAMD;
+  }
   if (bo->conv_coef > 0) o.nonlin_conv_coef = bo->conv_coef;
   if (bo->dcj > 0) o.dcj_lsetup = bo->dcj;
   if (bo->max_order > 0) o.max_order = bo->max_order;

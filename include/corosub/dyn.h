@@ -41,6 +41,7 @@
 #include <signal.h>
 
 #include "corosub/core.h"
+#include "corosub/factor.h"
 #include "corosub/fe.h"
 #include "corosub/reduce.h"
 #include "corosub/sparse.h"
@@ -59,6 +60,30 @@ typedef struct csub_dyn csub_dyn;
  */
 typedef int (*csub_dyn_motion_fn)(void *user, csub_real t, csub_real out[3]);
 
+/**
+ * Who solves IDA's Newton systems with the iteration matrix ∂F/∂y + c_j ∂F/∂y'
+ * (csub_dyn_options.linear_solver). The ordering and the stress condensation of the KLU
+ * factorization are the separate options csub_dyn_options.ordering and .condense, named
+ * as in factor.h.
+ */
+typedef enum csub_dyn_linsol {
+  CSUB_DYN_LINSOL_KLU = 0,         /**< "klu": the velocities eliminated, csub_klu on the
+                                        n × n matrix Kq + c_j Dv as IDA's linear solver
+                                        (symbolic analysis once, refactorizations, a fresh
+                                        factorization only when the pivots degrade; with
+                                        threads ≥ 2 two KLU substructures at once when the
+                                        matrix is large and splits; default) */
+  CSUB_DYN_LINSOL_SUNDIALS_KLU = 1 /**< "sundials-klu": SUNLinSol_KLU on the whole
+                                        Jacobian, which re-factors from scratch whenever
+                                        rcond < 4e-11 (every setup on shells); AUTO
+                                        ordering and no condensation only, no β damping */
+} csub_dyn_linsol;
+
+/** "klu", "sundials-klu" (NULL for a value out of range). */
+CSUB_API const char *csub_dyn_linsol_name(csub_dyn_linsol v);
+/** Value from its name (case-sensitive). @return CSUB_OK; CSUB_EINPUT (unknown; *v untouched) */
+CSUB_API int csub_dyn_linsol_parse(const char *name, csub_dyn_linsol *v);
+
 /** The prescribed frame motion: rotation about a fixed axis through a fixed origin. */
 typedef struct csub_dyn_frame_motion {
   csub_real axis[3];       /**< rotation axis, global axes (normalized at creation) [-] */
@@ -71,66 +96,69 @@ typedef struct csub_dyn_frame_motion {
 /** Integrator options (zero fields take the value in brackets; csub_dyn_create refuses
  *  negative or out-of-range values with CSUB_EINVAL instead of replacing them). */
 typedef struct csub_dyn_options {
-  csub_real rtol;             /**< IDA relative tolerance [1e-6] */
-  csub_real atol;             /**< IDA absolute tolerance (m, rad, m/s, J) [1e-8] */
-  csub_real atol_velocity;    /**< absolute tolerance of the velocity coordinates v alone
+  csub_real rtol;                /**< IDA relative tolerance [1e-6] */
+  csub_real atol;                /**< IDA absolute tolerance (m, rad, m/s, J) [1e-8] */
+  csub_real atol_velocity;       /**< absolute tolerance of the velocity coordinates v alone
                                (m/s, rad/s; modal rates for reduced systems) [0: atol].
                                One atol for q and v = q̇ holds a mode of frequency ω to a
                                displacement error atol/ω in v: on a fine shell mesh the
                                error test then resolves its highest modes (docs/dynamics.md
                                "Velocity tolerance") */
-  csub_real max_step;         /**< largest step [s], 0 = unlimited */
-  csub_real initial_step;     /**< first step [s], 0 = IDA's choice */
-  long max_steps;             /**< steps per csub_dyn_advance call [100000] */
-  int max_order;              /**< largest BDF order [2]. BDF1–2 are A-stable; orders 3–5 are
+  csub_real max_step;            /**< largest step [s], 0 = unlimited */
+  csub_real initial_step;        /**< first step [s], 0 = IDA's choice */
+  long max_steps;                /**< steps per csub_dyn_advance call [100000] */
+  int max_order;                 /**< largest BDF order [2]. BDF1–2 are A-stable; orders 3–5 are
                                not, and the undamped stiff modes of a structure (axial,
                                shear, rotary: |λ| ~ 1e5 rad/s for the spin-up beam) sit
                                on the imaginary axis where they are unstable: with order 5
                                IDA took 70 times more steps on the spin-up beam. */
-  csub_index tip_point;       /**< fe point whose displacement is reported, -1 = none (the
+  csub_index tip_point;          /**< fe point whose displacement is reported, -1 = none (the
                                default of csub_dyn_options_default; 0 is a valid point) */
-  csub_real tip_bound;        /**< root function: stop when |u_tip| reaches this [m]; 0 = none */
-  csub_real gravity[3];       /**< gravity, global axes [m/s²] (zeros: none) */
-  int linear_solver;          /**< 0: csub_klu as a SUNDIALS linear solver (symbolic analysis
-                               once, klu_refactor, fresh factorization only when the pivots
-                               degrade; AMD ordering; default); 1: SUNLinSol_KLU, which
-                               re-factors from scratch whenever rcond < 4e-11 (every setup
-                               on shells); 2: as 0 with the element-local algebraic blocks
-                               (mixed element stresses) condensed before KLU
-                               (csub_klu_schur): cheaper factorizations, but ill-conditioned
-                               on thin shells (IDA's error test may stall, docs/dynamics.md);
-                               3: as 0 with COLAMD (the ordering of earlier versions) */
-  csub_real share;            /**< modelled fraction of the structure (½ for a half model by
+  csub_real tip_bound;           /**< root function: stop when |u_tip| reaches this [m]; 0 = none */
+  csub_real gravity[3];          /**< gravity, global axes [m/s²] (zeros: none) */
+  csub_dyn_linsol linear_solver; /**< who solves the Newton systems [CSUB_DYN_LINSOL_KLU];
+                                  the integers 2 and 3 of earlier versions are refused
+                                  with a message naming their replacements (condense
+                                  LOCAL, ordering COLAMD) */
+  csub_factor_ordering ordering; /**< ordering of the KLU factorization [AUTO = AMD]: AMD or
+                                  COLAMD (the ordering of earlier versions); the MUMPS
+                                  orderings are refused */
+  csub_factor_condense condense; /**< [NONE]; LOCAL: the element-local algebraic blocks
+                                  (mixed element stresses) condensed before KLU
+                                  (csub_klu_schur, AMD): cheaper factorizations, but
+                                  ill-conditioned on thin shells (IDA's error test may
+                                  stall, docs/dynamics.md) */
+  csub_real share;               /**< modelled fraction of the structure (½ for a half model by
                                symmetry); torque and work are divided by it [1] */
-  csub_real min_step;         /**< smallest step [s] (IDASetMinStep), 0 = none */
-  csub_real nonlin_conv_coef; /**< Newton convergence test: the iteration error must fall
+  csub_real min_step;            /**< smallest step [s] (IDASetMinStep), 0 = none */
+  csub_real nonlin_conv_coef;    /**< Newton convergence test: the iteration error must fall
                                below this × the local error tolerance (IDASetNonlinConvCoef)
                                [0.05; IDA's own default 0.33]. With 0.33 the full tube
                                models stalled after the hub reached constant rate (14×24:
                                step 1e-5 s at t = 2.15 s, error-test failures on every
                                second step, the unconverged Newton noise seen by the error
                                estimate); 0.05: 0–3 s in 6 265 steps (docs/dynamics.md) */
-  csub_real dcj_lsetup;       /**< relative change of c_j that triggers a new Jacobian and KLU
+  csub_real dcj_lsetup;          /**< relative change of c_j that triggers a new Jacobian and KLU
                                refactorization (IDASetDeltaCjLSetup) [IDA's 0.25]; a larger
                                value means fewer Jacobians (docs/dynamics.md §6) */
-  csub_real damping_alpha;    /**< Rayleigh damping C = αM + βK_lin on the elastic coordinates
+  csub_real damping_alpha;       /**< Rayleigh damping C = αM + βK_lin on the elastic coordinates
                                (never on the frame motion): α [1/s] [0] */
-  csub_real damping_beta;     /**< β [s] [0]. Reduced kind: β Ā_lin (the condensed linear
+  csub_real damping_beta;        /**< β [s] [0]. Reduced kind: β Ā_lin (the condensed linear
                                stiffness for CONDENSED bases); full mixed kind: Kelvin–Voigt
                                form β A_lin,σu u̇ in the stress rows (its uu block, zero for
                                the mixed elements, on the displacement rows), which after
                                condensation is exactly β K_lin u̇ (docs/dynamics.md §4e).
                                With α or β > 0 the state gains the dissipated energy D
                                (y[2n+1], D' = u̇ᵀ C u̇ including, for the full kind, the
-                               stress-row Kelvin–Voigt part β u̇ᵀK_σu̇). linear_solver 1
+                               stress-row Kelvin–Voigt part β u̇ᵀK_σu̇). CSUB_DYN_LINSOL_SUNDIALS_KLU
                                refuses β > 0. */
-  int threads;                /**< threads of linear_solver 0 [2]: with 2, a large iteration
+  int threads;      /**< threads of CSUB_DYN_LINSOL_KLU with AMD [2]: with 2, a large iteration
                                matrix (n ≥ 2000) that a thin separator splits in two is
                                factored and solved as two KLU substructures at once
                                (csub_klu_dd, docs/la.md), and csub_dyn_create splits the
                                fe model's element loop over two threads
                                (csub_fe_set_threads); 1 = one KLU on one thread */
-  int tangent_root;           /**< 1: root function on the lowest eigenvalue λ_1 of the reduced
+  int tangent_root; /**< 1: root function on the lowest eigenvalue λ_1 of the reduced
                                tangent (reduced systems only, csub_dyn_tangent_eig); IDA
                                locates its sign changes (CSUB_DYN_TANGENT_CROSSING) [0] */
 } csub_dyn_options;

@@ -286,6 +286,12 @@ typedef struct csub_model_solver {
    *  buckle, modes, reduce, stiffness, the run's full-model stability rows) [AUTO:
    *  csub_factor_choose, docs/la.md] */
   csub_factor_backend factorization;
+  /** solver.dynamic_linear_solver, dynamic_ordering, dynamic_condense: the dynamic
+   *  iteration matrix's solver (csub_dyn_options.linear_solver, ordering, condense, by
+   *  name in the file) [klu, auto, none] */
+  int dyn_linear_solver; /**< csub_dyn_linsol: 0 klu, 1 sundials-klu */
+  csub_factor_ordering dyn_ordering;
+  csub_factor_condense dyn_condense;
   struct {
     char load_case[CSUB_MODEL_NAME_MAX]; /**< default "path" */
     int load_case_index;                 /**< -1 if no such load case */

@@ -61,12 +61,12 @@ struct csub_dyn {
   N_Vector y, yp, id;
   SUNMatrix A;
   SUNLinearSolver LS;
-  csub_klu *klu;               /* our KLU on the reduced matrix (linear_solver 0 and 3; 2
-                                without local algebraic blocks) */
-  csub_klu_schur *schur;       /* linear_solver 2 with element-local algebraic blocks: KLU on
+  csub_klu *klu;               /* our KLU on the reduced matrix (CSUB_DYN_LINSOL_KLU; with
+                                condense LOCAL when there are no local algebraic blocks) */
+  csub_klu_schur *schur;       /* condense LOCAL with element-local algebraic blocks: KLU on
                                 the matrix with those blocks condensed (linsol.c) */
-  csub_klu_dd *dd;             /* linear_solver 0 with threads ≥ 2 on a separable R: two KLU
-                                substructures at once (linsol.c) */
+  csub_klu_dd *dd;             /* csub_dyn_linsol_splits with threads ≥ 2 on a separable R:
+                                two KLU substructures at once (linsol.c) */
   struct csub_worker *worker;  /* the full kind's fe worker, shared with dd (one thread) */
   csub_sparse *R;              /* reduced n × n iteration matrix Kq + c_j Dv (kind's pattern) */
   csub_real *xr;               /* [n] reduced right-hand side */
@@ -86,6 +86,14 @@ struct csub_dyn {
   int status;            /* last status of a callback (for messages) */
   char ida_message[512]; /* IDA's last error message */
 };
+
+/* The iteration matrix's KLU with AMD and the stresses kept: the one that may split in two
+ * KLU substructures on two threads (linsol.c) and the det-sign factorization's split. */
+static inline int csub_dyn_linsol_splits(const csub_dyn_options *o)
+{
+  return o->linear_solver == CSUB_DYN_LINSOL_KLU && o->condense == CSUB_FACTOR_CONDENSE_NONE &&
+         o->ordering != CSUB_FACTOR_ORDERING_COLAMD;
+}
 
 /* Frame state at time t from the prescribed motion; motion values into m[3]. */
 int csub_dyn_frame_at(const csub_dyn *d, csub_real t, csub_dyn_frame_state *fr, csub_real m[3]);

@@ -40,7 +40,7 @@ static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vect
   (void)t2;
   (void)t3;
   csub_dyn *d = user;
-  if (d->opts.linear_solver != 1) /* our solvers need only the blocks */
+  if (d->opts.linear_solver != CSUB_DYN_LINSOL_SUNDIALS_KLU) /* ours need only the blocks */
     return to_sundials(d, csub_dyn_eval_blocks(d, t, N_VGetArrayPointer(y), cj));
   int rc = csub_dyn_fill_jacobian(d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), cj);
   if (rc) return to_sundials(d, rc);
@@ -144,12 +144,13 @@ int csub_dyn_ida_setup(csub_dyn *d)
     if (rc) return rc;
     d->root_tangent = d->nroots++;
   }
-  /* IDA zeroes its matrix before every Jacobian call; our solvers (linear_solver ≠ 1) take
+  /* IDA zeroes its matrix before every Jacobian call; our solvers (CSUB_DYN_LINSOL_KLU) take
    * the blocks from d->Kq, d->Dv and never read it, so they get one with room for a
    * single entry (the full pattern cost 1.4 % of the 20×40 tube's run in SUNMatZero). */
-  d->A = SUNSparseMatrix(d->ny, d->ny, d->opts.linear_solver == 1 ? d->J->nnz : 1, CSC_MAT, d->sun);
+  const int sun_klu = d->opts.linear_solver == CSUB_DYN_LINSOL_SUNDIALS_KLU;
+  d->A = SUNSparseMatrix(d->ny, d->ny, sun_klu ? d->J->nnz : 1, CSC_MAT, d->sun);
   if (d->A == NULL) return CSUB_ENOMEM;
-  d->LS = d->opts.linear_solver == 1 ? SUNLinSol_KLU(d->y, d->A, d->sun) : csub_dyn_linsol_klu(d);
+  d->LS = sun_klu ? SUNLinSol_KLU(d->y, d->A, d->sun) : csub_dyn_linsol_klu(d);
   if (d->LS == NULL) return CSUB_ESOLVER;
   d->ida = IDACreate(d->sun);
   if (d->ida == NULL) return CSUB_ENOMEM;

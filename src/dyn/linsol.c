@@ -50,14 +50,15 @@ static void gather_velocity_couplings(csub_dyn *d)
   d->ve_n = m;
 }
 
-/* linear_solver 2 condenses the element stress blocks before KLU (csub_klu_schur) when
+/* condense LOCAL condenses the element stress blocks before KLU (csub_klu_schur) when
  * the algebraic unknowns form at least two separate blocks of at most this many unknowns
  * (5 membrane stresses per shell element, 1 axial force per beam element). */
 #define SCHUR_MAX_BLOCK 32
 
-/* KLU on R with AMD (linear_solver 0, the default; with threads ≥ 2 as two substructures
- * on two threads when R is large and a thin separator splits it: csub_klu_dd, docs/la.md),
- * COLAMD (3), or on R with its local algebraic blocks condensed (2). Why AMD and the stresses kept: on the 20×40 half tube
+/* KLU on R with AMD (ordering AUTO or AMD, the default; with threads ≥ 2 as two
+ * substructures on two threads when R is large and a thin separator splits it: csub_klu_dd,
+ * docs/la.md), COLAMD (ordering COLAMD), or on R with its local algebraic blocks condensed
+ * (condense LOCAL). Why AMD and the stresses kept: on the 20×40 half tube
  * AMD gives 1.12 M entries in L+U and 0.12 Gflop per factorization against COLAMD's
  * 2.59 M and 0.41 Gflop, and the 0–3 s maneuver runs in 88 s (6 395 steps). Condensing
  * the stresses cuts that to 0.90 M / 0.11 Gflop, but the displacement-only Schur
@@ -68,21 +69,23 @@ static int create_factorization(csub_dyn *d)
 {
   csub_index largest = 0, blocks = 0;
   int rc = CSUB_OK;
-  if (d->opts.linear_solver == 2)
+  if (d->opts.condense == CSUB_FACTOR_CONDENSE_LOCAL)
     rc = csub_klu_schur_largest_block(d->R, d->alg, &largest, &blocks);
   if (rc) return rc;
   if (blocks >= 2 && largest <= SCHUR_MAX_BLOCK)
     return csub_klu_schur_create(d->ctx, d->R, d->alg, SCHUR_MAX_BLOCK, &d->schur);
-  if (d->opts.linear_solver == 0 && d->opts.threads >= 2) {
+  if (csub_dyn_linsol_splits(&d->opts) && d->opts.threads >= 2) {
     /* on the element loop's worker when there is one (one thread per run) */
     rc = csub_klu_dd_create(d->ctx, d->R, d->worker ? 1 : d->opts.threads,
                             CSUB_DYN_THREADS_MIN_SIZE, &d->dd);
     if (rc == CSUB_OK && d->dd && d->worker) csub_klu_dd_set_worker(d->dd, d->worker);
     if (rc || d->dd) return rc; /* else: no useful split, one KLU */
   }
-  return csub_klu_create_ordered(
-      d->ctx, d->R, d->opts.linear_solver == 3 ? CSUB_KLU_ORDERING_COLAMD : CSUB_KLU_ORDERING_AMD,
-      &d->klu);
+  return csub_klu_create_ordered(d->ctx, d->R,
+                                 d->opts.ordering == CSUB_FACTOR_ORDERING_COLAMD
+                                     ? CSUB_KLU_ORDERING_COLAMD
+                                     : CSUB_KLU_ORDERING_AMD,
+                                 &d->klu);
 }
 
 /* The values are already in d->J (the Jacobian callback fills it). */
@@ -173,4 +176,22 @@ SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d);
 SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d)
 {
   return csub_sunls_new(d->sun, ls_setup, ls_solve, ls_lastflag, d);
+}
+
+/* The name table of csub_dyn_linsol (dyn.h), in the order of its values. */
+static const char *const linsol_names[] = {"klu", "sundials-klu"};
+
+const char *csub_dyn_linsol_name(csub_dyn_linsol v)
+{
+  return (int)v >= 0 && (int)v < 2 ? linsol_names[v] : NULL;
+}
+
+int csub_dyn_linsol_parse(const char *name, csub_dyn_linsol *v)
+{
+  for (int i = 0; name && i < 2; i++)
+    if (strcmp(name, linsol_names[i]) == 0) {
+      *v = (csub_dyn_linsol)i;
+      return CSUB_OK;
+    }
+  return CSUB_EINPUT;
 }

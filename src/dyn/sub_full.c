@@ -470,7 +470,7 @@ static void full_destroy(void *self)
   free(s);
 }
 
-/* Stability by the determinant (sub_full_det.c): the factorization lives in the kind. */
+/* Stability by the determinant (det_sign.c): the factorization lives in the kind. */
 static int full_det_sign(void *self, const csub_dyn_tangent_env *env,
                          const csub_dyn_frame_state *fr, const csub_real *q, const csub_real *v,
                          int *sign)

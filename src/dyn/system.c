@@ -252,6 +252,43 @@ int csub_dyn_state(const csub_dyn *d, const csub_real **y, const csub_real **yp)
 int csub_dyn_ida_setup(csub_dyn *d);
 void csub_dyn_ida_free(csub_dyn *d);
 
+/* The iteration matrix's options (linear_solver, ordering, condense), each refused with a
+ * message when out of range or when the combination has no meaning. */
+static int linsol_options_check(csub_context *ctx, const csub_dyn_options *o)
+{
+  const int ls = (int)o->linear_solver, ord = (int)o->ordering, cd = (int)o->condense;
+  if (ls == 2 || ls == 3)
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: linear_solver = %d is no longer a solver: it was KLU with %s; use "
+                      "linear_solver = CSUB_DYN_LINSOL_KLU and %s",
+                      ls, ls == 2 ? "the local stress blocks condensed" : "COLAMD",
+                      ls == 2 ? "condense = CSUB_FACTOR_CONDENSE_LOCAL"
+                              : "ordering = CSUB_FACTOR_ORDERING_COLAMD");
+  if (csub_dyn_linsol_name(o->linear_solver) == NULL)
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: linear_solver = %d out of range (expected klu = 0, sundials-klu = 1)",
+                      ls);
+  if (ord != CSUB_FACTOR_ORDERING_AUTO && ord != CSUB_FACTOR_ORDERING_AMD &&
+      ord != CSUB_FACTOR_ORDERING_COLAMD)
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: ordering = %d: the iteration matrix's KLU orders by auto (= amd), "
+                      "amd or colamd",
+                      ord);
+  if (cd != CSUB_FACTOR_CONDENSE_NONE && cd != CSUB_FACTOR_CONDENSE_LOCAL)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: condense = %d out of range (expected none, local)",
+                      cd);
+  if (ls == CSUB_DYN_LINSOL_SUNDIALS_KLU && (ord != CSUB_FACTOR_ORDERING_AUTO || cd != 0))
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: linear_solver sundials-klu takes SUNDIALS' own ordering and no "
+                      "condensation (ordering = %d, condense = %d: expected 0, 0)",
+                      ord, cd);
+  if (cd == CSUB_FACTOR_CONDENSE_LOCAL && ord == CSUB_FACTOR_ORDERING_COLAMD)
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: condense local orders the condensed matrix by AMD: ordering colamd "
+                      "has no effect there (expected auto or amd)");
+  return CSUB_OK;
+}
+
 /* Common part of the constructors: options, the kind `make` creates, pattern, IDA. */
 typedef int (*make_fn)(csub_context *ctx, void *arg, const csub_real origin[3],
                        const csub_real axes[][3], void **sub);
@@ -288,13 +325,17 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
     free(d);
     return rc;
   }
+  int rc = linsol_options_check(ctx, o);
+  if (rc) {
+    free(d);
+    return rc;
+  }
   if (d->opts.share == 0) d->opts.share = 1;
   if (d->opts.rtol == 0) d->opts.rtol = 1e-6;
   if (d->opts.atol == 0) d->opts.atol = 1e-8;
   if (d->opts.max_steps == 0) d->opts.max_steps = 100000;
   if (d->opts.max_order == 0) d->opts.max_order = 2;
   d->have_gravity = d->opts.gravity[0] != 0 || d->opts.gravity[1] != 0 || d->opts.gravity[2] != 0;
-  int rc;
   const csub_real axes[1][3] = {{d->motion.axis[0], d->motion.axis[1], d->motion.axis[2]}};
   d->kind = kind;
   rc = make(ctx, arg, d->motion.origin, axes, &d->sub);
@@ -313,8 +354,8 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
                       d->opts.damping_alpha, d->opts.damping_beta, d->kind->name);
       goto fail;
     }
-    if (d->opts.damping_beta > 0 && d->opts.linear_solver == 1) {
-      rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: beta damping needs linear_solver 0, 2 or 3");
+    if (d->opts.damping_beta > 0 && d->opts.linear_solver == CSUB_DYN_LINSOL_SUNDIALS_KLU) {
+      rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: beta damping needs linear_solver klu");
       goto fail;
     }
     if ((rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, d->opts.damping_beta))) goto fail;
@@ -467,7 +508,7 @@ int csub_dyn_tangent_eig(csub_dyn *d, csub_real *lowest, int *det_sign)
   if (d->kind->det_sign == NULL)
     return CSUB_ERROR(d->ctx, CSUB_EUNAVAIL, "dyn: the %s kind has no tangent stability",
                       d->kind->name);
-  const csub_dyn_tangent_env env = {d->opts.threads, d->opts.linear_solver == 0, d->worker};
+  const csub_dyn_tangent_env env = {d->opts.threads, csub_dyn_linsol_splits(&d->opts), d->worker};
   int sg = 0;
   rc = d->kind->det_sign(d->sub, &env, &fr, y, y + d->n, &sg);
   if (rc) return rc;

@@ -11,9 +11,22 @@ static const ynode empty_map = {.kind = Y_MAP};
 
 int read_solver(mreader *r, const ynode *root)
 {
-  static const char *const keys[] = {
-      "t_end", "rtol",  "atol",    "atol_velocity",         "max_step", "initial_step", "max_steps",
-      "path",  "eigen", "damping", "quasi_static_above_hz", "threads",  "factorization"};
+  static const char *const keys[] = {"t_end",
+                                     "rtol",
+                                     "atol",
+                                     "atol_velocity",
+                                     "max_step",
+                                     "initial_step",
+                                     "max_steps",
+                                     "path",
+                                     "eigen",
+                                     "damping",
+                                     "quasi_static_above_hz",
+                                     "threads",
+                                     "factorization",
+                                     "dynamic_linear_solver",
+                                     "dynamic_ordering",
+                                     "dynamic_condense"};
   static const char *const dkeys[] = {"alpha", "beta"};
   static const char *const pkeys[] = {"load_case", "max_load", "max_deflection", "arc_initial",
                                       "arc_min",   "arc_max",  "max_points"};
@@ -63,6 +76,30 @@ int read_solver(mreader *r, const ynode *root)
   int fb = CSUB_FACTOR_AUTO;
   if ((st = sch_enum(r, v, P, "factorization", 0, CSUB_FACTOR_AUTO, fnames, 3, &fb))) return st;
   s->factorization = (csub_factor_backend)fb;
+  /* the dynamic iteration matrix (csub_dyn_options), in the order of csub_dyn_linsol,
+   * csub_factor_ordering (KLU's three) and csub_factor_condense */
+  static const char *const lnames[] = {"klu", "sundials-klu"};
+  static const char *const onames[] = {"auto", "amd", "colamd"};
+  static const char *const cnames[] = {"none", "local"};
+  {
+    int de = 0;
+    if ((st = sch_enum(r, v, P, "dynamic_linear_solver", 0, 0, lnames, 2, &de))) return st;
+    s->dyn_linear_solver = de;
+    if ((st = sch_enum(r, v, P, "dynamic_ordering", 0, 0, onames, 3, &de))) return st;
+    s->dyn_ordering = (csub_factor_ordering)de;
+    if ((st = sch_enum(r, v, P, "dynamic_condense", 0, 0, cnames, 2, &de))) return st;
+    s->dyn_condense = (csub_factor_condense)de;
+    if ((st = sch_require(r, v, P, "dynamic_linear_solver",
+                          s->dyn_linear_solver == 0 || (s->dyn_ordering == 0 && de == 0),
+                          "sundials-klu takes SUNDIALS' own ordering and no condensation "
+                          "(expected dynamic_ordering auto and dynamic_condense none)")))
+      return st;
+    if ((st = sch_require(r, v, P, "dynamic_ordering",
+                          de == 0 || s->dyn_ordering != CSUB_FACTOR_ORDERING_COLAMD,
+                          "colamd has no effect with dynamic_condense local, which orders the "
+                          "condensed matrix by AMD (expected auto or amd)")))
+      return st;
+  }
 
   const ynode *p = ymap_get(v, "path");
   if (p == NULL) p = &empty_map;

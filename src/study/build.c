@@ -317,5 +317,8 @@ void csub_study_dyn_options(const csub_model *m, csub_dyn_options *o)
   o->max_step = m->solver.max_step;
   o->initial_step = m->solver.initial_step;
   o->max_steps = m->solver.max_steps;
+  o->linear_solver = (csub_dyn_linsol)m->solver.dyn_linear_solver;
+  o->ordering = m->solver.dyn_ordering;
+  o->condense = m->solver.dyn_condense;
   if (m->has_gravity) memcpy(o->gravity, m->gravity, sizeof o->gravity);
 }

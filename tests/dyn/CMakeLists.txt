@@ -4,6 +4,7 @@ csub_add_test(test_dyn_spinup SOURCES test_dyn_spinup.c ref_planar_beam.c
               LIBS csub_dyn csub_study LABELS verify TIMEOUT 120)
 csub_add_test(test_dyn_frame SOURCES test_dyn_frame.c ref_planar_beam.c
               LIBS csub_dyn csub_mesh LABELS unit)
+csub_add_test(test_dyn_linsol SOURCES test_dyn_linsol.c LIBS csub_dyn csub_mesh csub_io LABELS unit)
 csub_add_test(test_dyn_reduced SOURCES test_dyn_reduced.c LIBS csub_dyn csub_reduce LABELS "unit;nomemcheck")
 csub_add_test(test_rigid_jacobian SOURCES test_rigid_jacobian.c LIBS csub_dyn LABELS unit)
 csub_add_test(test_andrews SOURCES test_andrews.c LIBS csub_dyn LABELS verify)
