@@ -33,13 +33,9 @@ struct csub_dyn {
   csub_index *mapTR;       /* [nnzP] algebraic row r, massive column c: (r, n + c) with β > 0 */
   csub_index idiss, diagD; /* dissipated energy D = y[2n+1] (damping), else -1 */
   int damped;
-  /* tangent stability (csub_dyn_tangent_eig, root function) */
-  csub_real *lam;  /* [n] eigenvalues (reduced) */
-  csub_sparse *Kt; /* full: Kq at c_j = 0 in the kind's pattern */
-  csub_real *Dt;   /* [nnzP] scratch for its Dv (d->Dv is the linear solver's) */
-  csub_klu *klu_t;
-  csub_klu_schur *schur_t; /* instead of klu_t when the stresses form element blocks */
-  int det0;                /* sign of det at rest (full), 0 = not yet */
+  /* tangent stability (csub_dyn_tangent_eig, root function); the det-sign factorization
+   * of a kind without eigenvalues is the kind's own (its det_sign slot) */
+  csub_real *lam; /* [n] eigenvalues of the kind's tangent_eig slot */
   /* csub_dyn_tangent_unstable (tangent_count.c): LDLᵀ of sym Kq of a full system */
   csub_sparse *Ks;                    /* the kind's pattern; values (Kq + Kqᵀ)/2 */
   csub_real *Ds;                      /* [nnzP] scratch for the jacobian's Dv */
@@ -65,12 +61,12 @@ struct csub_dyn {
   N_Vector y, yp, id;
   SUNMatrix A;
   SUNLinearSolver LS;
-  csub_klu *klu;               /* our KLU on the reduced matrix (linear_solver 0 and 3; 2
-                                without local algebraic blocks) */
-  csub_klu_schur *schur;       /* linear_solver 2 with element-local algebraic blocks: KLU on
+  csub_klu *klu;               /* our KLU on the reduced matrix (CSUB_DYN_LINSOL_KLU; with
+                                condense LOCAL when there are no local algebraic blocks) */
+  csub_klu_schur *schur;       /* condense LOCAL with element-local algebraic blocks: KLU on
                                 the matrix with those blocks condensed (linsol.c) */
-  csub_klu_dd *dd;             /* linear_solver 0 with threads ≥ 2 on a separable R: two KLU
-                                substructures at once (linsol.c) */
+  csub_klu_dd *dd;             /* csub_dyn_linsol_splits with threads ≥ 2 on a separable R:
+                                two KLU substructures at once (linsol.c) */
   struct csub_worker *worker;  /* the full kind's fe worker, shared with dd (one thread) */
   csub_sparse *R;              /* reduced n × n iteration matrix Kq + c_j Dv (kind's pattern) */
   csub_real *xr;               /* [n] reduced right-hand side */
@@ -91,6 +87,14 @@ struct csub_dyn {
   char ida_message[512]; /* IDA's last error message */
 };
 
+/* The iteration matrix's KLU with AMD and the stresses kept: the one that may split in two
+ * KLU substructures on two threads (linsol.c) and the det-sign factorization's split. */
+static inline int csub_dyn_linsol_splits(const csub_dyn_options *o)
+{
+  return o->linear_solver == CSUB_DYN_LINSOL_KLU && o->condense == CSUB_FACTOR_CONDENSE_NONE &&
+         o->ordering != CSUB_FACTOR_ORDERING_COLAMD;
+}
+
 /* Frame state at time t from the prescribed motion; motion values into m[3]. */
 int csub_dyn_frame_at(const csub_dyn *d, csub_real t, csub_dyn_frame_state *fr, csub_real m[3]);
 /* Body force at time t (gravity rotated into the frame), into d->fext. */
@@ -100,7 +104,8 @@ int csub_dyn_external(csub_dyn *d, csub_real t, const csub_real m[3]);
 SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d);
 /* Kq, Dv of the kind at (t, y) and c_j (stored in d->cj). */
 int csub_dyn_eval_blocks(csub_dyn *d, csub_real t, const csub_real *y, csub_real c_j);
-/* Eigenvalue workspace of a reduced system's tangent (system.c); CSUB_EINPUT if massless. */
+/* The kind's tangent_setup and the eigenvalue workspace (system.c); CSUB_EINPUT if massless,
+ * CSUB_EUNAVAIL if the kind has no tangent eigenvalues. */
 int csub_dyn_tangent_prepare(csub_dyn *d);
 /* IDA's tolerances again from the options and the error-test cut (integrator.c). */
 int csub_dyn_ida_tolerances(csub_dyn *d);

@@ -10,7 +10,7 @@
 #include "corosub/reduce.h"
 #include "corosub/study.h"
 #include "dyn/modal.h"
-#include "study/genalpha.h"
+#include "dyn/genalpha.h"
 
 static int model_law(void *user, csub_real t, csub_real out[3])
 {
