@@ -12,6 +12,8 @@
 #ifndef COROSUB_OUTPUT_H
 #define COROSUB_OUTPUT_H
 
+#include <stdio.h>
+
 #include "corosub/core.h"
 
 #ifdef __cplusplus
@@ -100,6 +102,21 @@ CSUB_API int csub_csv_number(const csub_csv *t, long r, int c, csub_real *x);
 
 /** Create a directory and its parents (like mkdir -p). CSUB_EIO on failure. */
 CSUB_API int csub_mkdir_p(csub_context *ctx, const char *path);
+/** A file written under a temporary name in its folder ("<path>.<pid>.tmp": two
+ *  processes writing the same output do not clobber each other's) and renamed onto path
+ *  when complete, so a crash never leaves half a file: the one atomic writer (VTU, PVD,
+ *  JSON, checkpoints). Write to f between open and commit. */
+typedef struct csub_atomic_file {
+  FILE *f;    /**< write here */
+  char *path; /**< final name */
+  char *tmp;  /**< the temporary name */
+} csub_atomic_file;
+/** Open the temporary file for writing. CSUB_EIO (message names the file), CSUB_ENOMEM. */
+CSUB_API int csub_atomic_file_open(csub_context *ctx, const char *path, csub_atomic_file *af);
+/** Close and rename onto path; on any write error remove the temporary (CSUB_EIO). */
+CSUB_API int csub_atomic_file_commit(csub_context *ctx, csub_atomic_file *af);
+/** Close and remove the temporary file, leaving path untouched. */
+CSUB_API void csub_atomic_file_abort(csub_atomic_file *af);
 /** Write a whole buffer to path atomically (temporary file in the same folder + rename). */
 CSUB_API int csub_write_file_atomic(csub_context *ctx, const char *path, const char *data,
                                     size_t size);

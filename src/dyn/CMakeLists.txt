@@ -12,7 +12,7 @@ csub_add_room(dyn
   DEPENDS csub_core csub_la csub_fe csub_output csub_reduce
   # IDA's linear solver on our KLU and its threaded two-block variant, threaded element
   # assembly of the full kind, atomic checkpoint files
-  USES core/worker.h fe/fe_worker.h la/klu_dd_worker.h la/sunls_custom.h mesh/atomic_file.h)
+  USES core/worker.h fe/fe_worker.h la/klu_dd_worker.h la/sunls_custom.h)
 
 # Benchmark (run from the repository root; argument: t_end in s, default 3).
 if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_dyn.c)

@@ -6,6 +6,7 @@
 
 #include <ida/ida.h>
 
+#include "corosub/output.h"
 #include "dyn/dyn_impl.h"
 #include "dyn/ida_history.h"
 
@@ -46,15 +47,10 @@ int csub_dyn_checkpoint_write(csub_dyn *d, const char *path, const csub_real *ex
   if (d == NULL || path == NULL || n_extra < 0 || (n_extra > 0 && extra == NULL))
     return CSUB_EINVAL;
   if (!d->initialized) return CSUB_ERROR(d->ctx, CSUB_EINVAL, "dyn: checkpoint before init");
-  size_t len = strlen(path) + 16;
-  char *tmp = malloc(len);
-  if (tmp == NULL) return CSUB_ENOMEM;
-  snprintf(tmp, len, "%s.tmp", path);
-  FILE *f = fopen(tmp, "wb");
-  if (f == NULL) {
-    free(tmp);
+  csub_atomic_file af;
+  if (csub_atomic_file_open(d->ctx, path, &af) != CSUB_OK)
     return CSUB_ERROR(d->ctx, CSUB_EIO, "dyn: cannot write checkpoint %s", path);
-  }
+  FILE *f = af.f;
   int64_t hdr[3] = {d->ny, n_extra, d->n}, c[8];
   counters_of(d, c);
   sunrealtype h = 0;
@@ -68,11 +64,10 @@ int csub_dyn_checkpoint_write(csub_dyn *d, const char *path, const csub_real *ex
       fwrite(N_VGetArrayPointer(d->yp), sizeof(csub_real), (size_t)d->ny, f) == (size_t)d->ny &&
       (n_extra == 0 || fwrite(extra, sizeof *extra, (size_t)n_extra, f) == (size_t)n_extra) &&
       csub_dyn_history_write(d->ida, d->ny, d->cj_pivots, f) == 0 && fwrite(END, 1, 8, f) == 8;
-  ok = (fflush(f) == 0) && ok;
-  ok = (fclose(f) == 0) && ok;
-  if (ok) ok = rename(tmp, path) == 0; /* same folder: atomic */
-  if (!ok) remove(tmp);
-  free(tmp);
+  if (ok)
+    ok = csub_atomic_file_commit(d->ctx, &af) == CSUB_OK; /* temporary + rename */
+  else
+    csub_atomic_file_abort(&af);
   return ok ? CSUB_OK : CSUB_ERROR(d->ctx, CSUB_EIO, "dyn: writing checkpoint %s failed", path);
 }
 

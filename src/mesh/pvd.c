@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "corosub/mesh.h"
-#include "mesh/atomic_file.h"
+#include "corosub/output.h"
 #include "mesh/xml.h"
 
 typedef struct pvd_entry {

@@ -3,7 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "mesh/atomic_file.h"
+#include "corosub/output.h"
 #include "mesh/mesh_impl.h"
 #include "mesh/xml.h"
 

@@ -33,8 +33,8 @@ static int slurp(csub_context *ctx, const char *path, char **out, long *size)
   FILE *f = fopen(path, "rb");
   if (f == NULL) {
     int err = errno;
-    return CSUB_ERROR(ctx, err == ENOENT ? CSUB_ENOTFOUND : CSUB_EIO, "%s: cannot open (%s)",
-                      path, strerror(err));
+    return CSUB_ERROR(ctx, err == ENOENT ? CSUB_ENOTFOUND : CSUB_EIO, "%s: cannot open (%s)", path,
+                      strerror(err));
   }
   long n = -1;
   if (fseek(f, 0, SEEK_END) == 0) n = ftell(f);
@@ -44,8 +44,8 @@ static int slurp(csub_context *ctx, const char *path, char **out, long *size)
   if (!ok) {
     free(buf);
     return n < 0 ? CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot read", path)
-                 : buf ? CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot read", path)
-                       : CSUB_ERROR(ctx, CSUB_ENOMEM, "%s: out of memory", path);
+           : buf ? CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot read", path)
+                 : CSUB_ERROR(ctx, CSUB_ENOMEM, "%s: out of memory", path);
   }
   buf[n] = '\0';
   *out = buf;

@@ -31,19 +31,16 @@ int csub_mkdir_p(csub_context *ctx, const char *path)
 
 int csub_write_file_atomic(csub_context *ctx, const char *path, const char *data, size_t size)
 {
-  char tmp[4200];
-  if (snprintf(tmp, sizeof tmp, "%s.tmp%ld", path, (long)getpid()) >= (int)sizeof tmp)
-    return CSUB_ERROR(ctx, CSUB_EINVAL, "%s: path too long", path);
-  FILE *f = fopen(tmp, "wb");
-  if (f == NULL) return CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot write: %s", path, strerror(errno));
-  int ok = fwrite(data, 1, size, f) == size;
-  ok = (fflush(f) == 0) && ok;
-  ok = (fsync(fileno(f)) == 0 || errno == EINVAL) && ok;
-  ok = (fclose(f) == 0) && ok;
-  if (!ok || rename(tmp, path) != 0) {
+  csub_atomic_file af;
+  int rc = csub_atomic_file_open(ctx, path, &af);
+  if (rc) return rc;
+  int ok = fwrite(data, 1, size, af.f) == size;
+  ok = (fflush(af.f) == 0) && ok;
+  ok = (fsync(fileno(af.f)) == 0 || errno == EINVAL) && ok; /* on disk before the rename */
+  if (!ok) {
     int err = errno;
-    remove(tmp);
+    csub_atomic_file_abort(&af);
     return CSUB_ERROR(ctx, CSUB_EIO, "%s: write failed: %s", path, strerror(err));
   }
-  return CSUB_OK;
+  return csub_atomic_file_commit(ctx, &af);
 }

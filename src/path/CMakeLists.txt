@@ -3,7 +3,7 @@
 csub_add_room(path
   SOURCES path_create.c path_corrector.c path_tangent.c path_step.c path_locate.c
           path_checkpoint.c path_linear.c
-  DEPENDS csub_core csub_la
+  DEPENDS csub_core csub_la csub_output
   # KINSOL's linear solver on our KLU (a SUNLinearSolver built in la)
   USES la/sunls_custom.h)
 

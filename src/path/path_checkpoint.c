@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "corosub/output.h"
 #include "path/path_internal.h"
 
 /* Layout (native byte order, this is a restart file, not an exchange format):
@@ -20,18 +21,10 @@ int csub_path_checkpoint_write(const csub_path *P, const char *file)
 {
   if (!P || !file) return CSUB_EINVAL;
   if (!P->started) return CSUB_ERROR(P->ctx, CSUB_EINVAL, "path: nothing to checkpoint");
-  const size_t len = strlen(file);
-  char *tmp = malloc(len + 5);
-  if (!tmp) return CSUB_ENOMEM;
-  memcpy(tmp, file, len);
-  memcpy(tmp + len, ".tmp", 5);
-  FILE *f = fopen(tmp, "wb");
-  if (!f) {
-    int e = errno;
-    free(tmp);
-    return CSUB_ERROR(P->ctx, CSUB_EIO, "path: cannot write checkpoint %s.tmp: %s", file,
-                      strerror(e));
-  }
+  csub_atomic_file af;
+  if (csub_atomic_file_open(P->ctx, file, &af) != CSUB_OK)
+    return CSUB_ERROR(P->ctx, CSUB_EIO, "path: cannot write checkpoint %s", file);
+  FILE *f = af.f;
   const int64_t head[3] = {(int64_t)P->n, (int64_t)P->step, (int64_t)P->n_accepted};
   const int64_t ints[4] = {P->branch, P->after_max, P->cur.det_sign, (int64_t)P->opt.control};
   const double reals[10] = {P->arc,
@@ -51,15 +44,11 @@ int csub_path_checkpoint_write(const csub_path *P, const char *file)
            fwrite(P->cur.t, sizeof(double), N, f) == N &&
            fwrite(P->fscale_base, sizeof(double), N - 1, f) == N - 1 &&
            fwrite(&head[0], sizeof head[0], 1, f) == 1;
-  ok = (fclose(f) == 0) && ok;
-  if (ok && rename(tmp, file) != 0) ok = 0;
-  if (!ok) {
-    remove(tmp);
-    free(tmp);
-    return CSUB_ERROR(P->ctx, CSUB_EIO, "path: writing checkpoint %s failed", file);
-  }
-  free(tmp);
-  return CSUB_OK;
+  if (ok)
+    ok = csub_atomic_file_commit(P->ctx, &af) == CSUB_OK; /* temporary + rename */
+  else
+    csub_atomic_file_abort(&af);
+  return ok ? CSUB_OK : CSUB_ERROR(P->ctx, CSUB_EIO, "path: writing checkpoint %s failed", file);
 }
 
 int csub_path_resume(csub_path *P, const char *file)

@@ -37,9 +37,9 @@ int main(void)
   CHECK(strcmp(csub_csv_text(t, 1, 1), "say \"hi\"") == 0);
   csub_real x = 0;
   CHECK(csub_csv_number(t, 0, 2, &x) && x == 1.5);
-  CHECK(csub_csv_number(t, 1, 2, &x) && isnan(x)); /* "nan" is a number */
-  CHECK(csub_csv_number(t, 2, 2, &x) && x == 2e-3);  /* trailing blanks */
-  CHECK(!csub_csv_number(t, 2, 1, &x) && isnan(x));  /* text */
+  CHECK(csub_csv_number(t, 1, 2, &x) && isnan(x));                       /* "nan" is a number */
+  CHECK(csub_csv_number(t, 2, 2, &x) && x == 2e-3);                      /* trailing blanks */
+  CHECK(!csub_csv_number(t, 2, 1, &x) && isnan(x));                      /* text */
   CHECK(csub_csv_row_cells(t, 2) == 3 && csub_csv_row_cells(t, 3) == 2); /* the cut row */
   CHECK(strcmp(csub_csv_text(t, 3, 2), "") == 0 && !csub_csv_number(t, 3, 2, &x));
   CHECK(csub_csv_row_cells(t, 4) == 0 && strcmp(csub_csv_text(t, 9, 0), "") == 0);

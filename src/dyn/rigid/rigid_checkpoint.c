@@ -8,7 +8,7 @@
 #include <ida/ida.h>
 
 #include "dyn/rigid/rigid_impl.h"
-#include "mesh/atomic_file.h"
+#include "corosub/output.h"
 
 /* Layout (native doubles / int64, written and read on the same machine kind):
  * "CSUBRCK1", int64 ny, nb, n_extra, counters[8] (IDA's running totals: steps, residual

@@ -6,7 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "mesh/atomic_file.h"
+#include "corosub/output.h"
 
 static void release(csub_atomic_file *af)
 {
@@ -30,7 +30,7 @@ int csub_atomic_file_open(csub_context *ctx, const char *path, csub_atomic_file 
   memcpy(af->path, path, n + 1);
   /* The pid keeps two processes writing the same output from clobbering each other's temp. */
   snprintf(af->tmp, n + 32, "%s.%ld.tmp", path, (long)getpid());
-  af->f = fopen(af->tmp, "w");
+  af->f = fopen(af->tmp, "wb");
   if (af->f == NULL) {
     int err = errno;
     release(af);
