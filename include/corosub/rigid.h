@@ -271,7 +271,7 @@ CSUB_API int csub_rigid_checkpoint_read(csub_rigid *sys, const char *path, csub_
 
 /* ====================================================================================
  * FLEXIBLE BODIES: reduced elastic substructures on free frames (docs/rigid.md
- * "Flexible bodies", docs/dynamics.md "Free frames"). Implemented in src/dyn/flex_*.c.
+ * "Flexible bodies", docs/dynamics.md "Free frames"). Implemented in src/dyn/flex/flex_*.c.
  *
  * A flexible body is a body whose pose (x, R) is the FRAME (Y_0, T_0) of a reduced
  * substructure (seed Eqs. 1–2): x = the frame origin (the frame interface's reference

@@ -9,6 +9,7 @@ csub_add_test(test_dyn_reduced SOURCES test_dyn_reduced.c LIBS csub_dyn csub_red
 csub_add_test(test_rigid_jacobian SOURCES test_rigid_jacobian.c LIBS csub_dyn LABELS unit)
 csub_add_test(test_andrews SOURCES test_andrews.c LIBS csub_dyn LABELS verify)
 csub_add_test(test_rigid_motion SOURCES test_rigid_motion.c LIBS csub_dyn LABELS verify)
+csub_add_test(test_rigid_resume SOURCES test_rigid_resume.c LIBS csub_dyn csub_output LABELS verify)
 csub_add_test(test_dyn_checkpoint SOURCES test_dyn_checkpoint.c LIBS csub_study csub_dyn LABELS unit)
 csub_add_test(test_flex_free SOURCES test_flex_free.c LIBS csub_dyn csub_reduce LABELS verify)
 csub_add_test(test_flex_jacobian SOURCES test_flex_jacobian.c LIBS csub_dyn csub_reduce LABELS unit)

@@ -36,8 +36,8 @@ static void names(void)
 }
 
 /* Refused: the message names the field and what to use instead. */
-static void refused(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_motion *mo,
-                    int ls, int ord, int cd, const char *text)
+static void refused(csub_context *ctx, csub_fe_model *fe, const csub_dyn_frame_motion *mo, int ls,
+                    int ord, int cd, const char *text)
 {
   csub_dyn_options op;
   csub_dyn_options_default(&op);

@@ -2,8 +2,9 @@
 /* Checkpoint/restart of a multibody (free-frame) run: models/double-pendulum.yaml (two soft
  * flexible beams) run uninterrupted to 0.6 s, and run again, stopped at 0.25 s (stop_time:
  * checkpoint.bin written atomically, history.csv.partial left) and resumed (resume = 1) to
- * 0.6 s. The resumed history must equal the uninterrupted one: IDA is restarted at the
- * checkpoint with order 1 (IDAReInit), so the two step sequences differ after 0.25 s and
+ * 0.6 s. The resumed history must equal the uninterrupted one: IDA continues from the
+ * checkpoint's step history, but the new process's fresh Jacobian makes the two step
+ * sequences part after 0.25 s, so
  * the histories agree to the integration tolerance (rtol 1e-10), not bit for bit; every
  * column is compared relative to its peak (at least 1e-6 in its unit; the energy error
  * relative to the peak kinetic energy), to 1e-7. Also: no checkpoint

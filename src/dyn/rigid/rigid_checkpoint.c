@@ -7,18 +7,22 @@
 
 #include <ida/ida.h>
 
+#include "dyn/ida_history.h"
 #include "dyn/rigid/rigid_impl.h"
 #include "mesh/atomic_file.h"
 
-/* Layout (native doubles / int64, written and read on the same machine kind):
- * "CSUBRCK1", int64 ny, nb, n_extra, counters[8] (IDA's running totals: steps, residual
+/* Layout (native doubles / int64, written and read on the same machine kind), format 2:
+ * "CSUBRCK2", int64 ny, nb, n_extra, counters[8] (IDA's running totals: steps, residual
  * and Jacobian evaluations, Newton iterations and failures, error-test failures; then
  * re-basings and initial-projection iterations), double t, h_last, y[ny], y'[ny],
- * R_ref[9 nb] (the chart bases: θ in y is relative to them), extra[n_extra], "CSUBEND\0".
- * IDA's history (order, older steps) is not stored: IDAReInit restarts at order 1, so a
- * resumed run agrees with an uninterrupted one to the tolerance, not bit for bit (as
- * src/dyn/checkpoint.c for the prescribed-frame systems). */
-static const char MAGIC[8] = {'C', 'S', 'U', 'B', 'R', 'C', 'K', '1'};
+ * R_ref[9 nb] (the chart bases: θ in y is relative to them), extra[n_extra], IDA's step
+ * history (dyn/ida_history.c: order, step sizes, divided differences), "CSUBEND\0".
+ * With the history the resumed run takes the steps the uninterrupted one would have (as
+ * src/dyn/checkpoint.c for the prescribed-frame systems); format 1 ("CSUBRCK1", still
+ * read) has none, and IDAReInit restarts at order 1. A history is empty right after a
+ * chart re-basing, where the uninterrupted run restarts IDA too. */
+static const char MAGIC[8] = {'C', 'S', 'U', 'B', 'R', 'C', 'K', '2'};
+static const char MAGIC1[8] = {'C', 'S', 'U', 'B', 'R', 'C', 'K', '1'};
 static const char END[8] = {'C', 'S', 'U', 'B', 'E', 'N', 'D', 0};
 
 int csub_rigid_checkpoint_write(csub_rigid *s, const char *path, const csub_real *extra,
@@ -47,7 +51,7 @@ int csub_rigid_checkpoint_write(csub_rigid *s, const char *path, const csub_real
     ok = fwrite(s->body[b].Rref, sizeof(csub_real), 9, af.f) == 9;
   ok = ok &&
        (n_extra == 0 || fwrite(extra, sizeof *extra, (size_t)n_extra, af.f) == (size_t)n_extra) &&
-       fwrite(END, 1, 8, af.f) == 8;
+       csub_dyn_history_write(s->ida, s->ny, 0, af.f) == 0 && fwrite(END, 1, 8, af.f) == 8;
   if (!ok) {
     csub_atomic_file_abort(&af);
     return CSUB_ERROR(s->ctx, CSUB_EIO, "rigid: writing checkpoint %s failed", path);
@@ -76,9 +80,11 @@ int csub_rigid_checkpoint_read(csub_rigid *s, const char *path, csub_real *extra
     return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: checkpoint buffer");
   }
   csub_real *y = buf, *yp = buf + ny, *Rr = buf + 2 * ny, *ex = Rr + 9 * nb;
-  int rc = CSUB_OK;
-  if (fread(magic, 1, 8, f) != 8 || memcmp(magic, MAGIC, 8) != 0 ||
-      fread(hdr, sizeof *hdr, 3, f) != 3) {
+  int rc = CSUB_OK, version = 0;
+  csub_dyn_history *hist = NULL;
+  if (fread(magic, 1, 8, f) == 8)
+    version = memcmp(magic, MAGIC, 8) == 0 ? 2 : memcmp(magic, MAGIC1, 8) == 0 ? 1 : 0;
+  if (version == 0 || fread(hdr, sizeof *hdr, 3, f) != 3) {
     rc = CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: %s is not a multibody checkpoint", path);
   } else if (hdr[0] != s->ny || hdr[1] != s->nb || hdr[2] < 0 || hdr[2] > max_extra) {
     rc = CSUB_ERROR(s->ctx, CSUB_EINPUT,
@@ -90,11 +96,13 @@ int csub_rigid_checkpoint_read(csub_rigid *s, const char *path, csub_real *extra
              fread(y, sizeof *y, ny, f) != ny || fread(yp, sizeof *yp, ny, f) != ny ||
              fread(Rr, sizeof *Rr, 9 * nb, f) != 9 * nb ||
              (hdr[2] > 0 && fread(ex, sizeof *ex, (size_t)hdr[2], f) != (size_t)hdr[2]) ||
+             (version == 2 && csub_dyn_history_read(f, s->ny, &hist) != 0) ||
              fread(end, 1, 8, f) != 8 || memcmp(end, END, 8) != 0) {
     rc = CSUB_ERROR(s->ctx, CSUB_EINPUT, "rigid: checkpoint %s is truncated or damaged", path);
   }
   fclose(f);
   if (rc) {
+    csub_dyn_history_free(&hist);
     free(buf);
     return rc;
   }
@@ -109,10 +117,21 @@ int csub_rigid_checkpoint_read(csub_rigid *s, const char *path, csub_real *extra
   int fl = IDAReInit(s->ida, th[0], s->ny_y, s->ny_yp);
   /* first step of order 1: a quarter of the last step keeps its local error in scale */
   if (fl == IDA_SUCCESS && th[1] > 0) fl = IDASetInitStep(s->ida, 0.25 * th[1]);
-  if (fl != IDA_SUCCESS)
+  if (fl != IDA_SUCCESS) {
+    csub_dyn_history_free(&hist);
     return CSUB_ERROR(s->ctx, CSUB_ESOLVER, "rigid: IDAReInit at the checkpoint, flag %d", fl);
+  }
+  int restored = hist ? csub_dyn_history_restore(s->ida, hist, s->y, s->yp) : 0;
+  csub_dyn_history_free(&hist);
+  if (restored < 0)
+    return CSUB_ERROR(s->ctx, CSUB_ESOLVER,
+                      "rigid: checkpoint %s: IDA's step history could not be restored", path);
+  if (restored == 0)
+    csub_log(s->ctx, 2, "rigid: checkpoint %s: no IDA step history (format %d): order 1", path,
+             version);
   s->t = th[0];
   for (int k = 0; k < 6; k++) s->acc[k] = (long)c[k];
+  if (restored > 0) s->acc[0] -= 1; /* the restored history counts as IDA's one step */
   s->rebases = (long)c[6];
   s->ic_iters = (long)c[7];
   if (n_extra) *n_extra = (int)hdr[2];

@@ -8,6 +8,7 @@
 #include <ida/ida.h>
 
 #include "corosub/so3.h"
+#include "dyn/ida_history.h"
 #include "dyn/rigid/rigid_impl.h"
 #include "la/sunls_custom.h"
 
@@ -100,6 +101,7 @@ int csub_rigid_ida_start(csub_rigid *s, csub_real t0)
   s->ida = IDACreate(s->sun);
   if (!s->ida) return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: IDACreate");
   int f = IDAInit(s->ida, res_fn, t0, s->ny_y, s->ny_yp);
+  if (f == IDA_SUCCESS) csub_dyn_history_define(s->ida); /* defined bytes in checkpoints */
   if (f == IDA_SUCCESS) f = IDASetUserData(s->ida, s);
   if (f == IDA_SUCCESS) f = IDASetErrHandlerFn(s->ida, err_fn, s);
   /* λ and μ are index-2 variables: their Newton corrections carry rounding noise
