@@ -141,6 +141,17 @@ typedef struct csub_path_point {
 /** Point callback: return 0 to continue, nonzero to stop the run (CSUB_PATH_USER). */
 typedef int (*csub_path_point_fn)(void *user, const csub_path_point *point);
 
+/** The corrector's Newton iteration. */
+typedef enum csub_path_corrector {
+  CSUB_PATH_CORRECTOR_AUTO = 0, /**< MODIFIED on the LDLᵀ of K (MUMPS, symmetric), else FULL */
+  CSUB_PATH_CORRECTOR_FULL,     /**< a tangent evaluation and a factorization every iteration */
+  /** the factorization of K at the last point (the tangent's) reused with the corrector's
+   *  border; refreshed at the iterate by KINSOL's residual monitoring (when the residual
+   *  norm falls by less than its factor ω over two iterations) or after 10 iterations; the
+   *  step controller's target and limit are twice opt_iters and max_iters */
+  CSUB_PATH_CORRECTOR_MODIFIED
+} csub_path_corrector;
+
 /** Options (zero fields take the defaults in brackets). */
 typedef struct csub_path_options {
   csub_path_control control; /**< [CSUB_PATH_ARCLENGTH] */
@@ -151,22 +162,23 @@ typedef struct csub_path_options {
   /** largest step, in units of the control (arc length: the weighted norm)
    *  [100 × the first step converted to those units] */
   csub_real ds_max;
-  csub_real ds_min;         /**< smallest step before giving up [1e-8 × the first step] */
-  csub_real dlambda_max;    /**< largest |Δλ| of a predictor [unbounded] */
-  csub_real psi;            /**< λ weight ψ of the arc length [‖w∘x_z‖/|x_λ| of the first
+  csub_real ds_min;      /**< smallest step before giving up [1e-8 × the first step] */
+  csub_real dlambda_max; /**< largest |Δλ| of a predictor [unbounded] */
+  csub_real psi;         /**< λ weight ψ of the arc length [‖w∘x_z‖/|x_λ| of the first
                                     tangent: z and λ parts equal at the start] */
-  int opt_iters;            /**< target corrector iterations: steps grow below, shrink above [4] */
-  int max_iters;            /**< corrector iterations before a step is cut [12] */
-  csub_real ftol;           /**< KINSOL's scaled residual tolerance [1e-10] (see docs/path.md) */
-  int line_search;          /**< 1: KINSOL line search; 0: plain Newton [0] */
-  csub_real max_turn;       /**< largest angle between successive tangents [0.5 rad] */
-  long max_points;          /**< converged points after the start [100] */
-  csub_real lambda_max;     /**< stop when |λ| ≥ this [0: no bound] */
-  csub_index monitor_dof;   /**< unknown of the deflection bound [-1: none] */
-  csub_real max_deflection; /**< stop when |z[monitor_dof]| ≥ this [0: none] */
-  csub_real load_drop;      /**< stop when λ < load_drop · max λ after a maximum [0: off] */
-  int no_limit_detection;   /**< 1: do not locate limit points */
-  int no_bifurcation_detection; /**< 1: do not locate bifurcation points */
+  int opt_iters;         /**< target corrector iterations: steps grow below, shrink above [4] */
+  int max_iters;         /**< corrector iterations before a step is cut [12] */
+  csub_real ftol;        /**< KINSOL's scaled residual tolerance [1e-10] (see docs/path.md) */
+  int line_search;       /**< 1: KINSOL line search; 0: plain Newton [0] */
+  csub_path_corrector corrector; /**< full or modified Newton [AUTO], read at creation */
+  csub_real max_turn;            /**< largest angle between successive tangents [0.5 rad] */
+  long max_points;               /**< converged points after the start [100] */
+  csub_real lambda_max;          /**< stop when |λ| ≥ this [0: no bound] */
+  csub_index monitor_dof;        /**< unknown of the deflection bound [-1: none] */
+  csub_real max_deflection;      /**< stop when |z[monitor_dof]| ≥ this [0: none] */
+  csub_real load_drop;           /**< stop when λ < load_drop · max λ after a maximum [0: off] */
+  int no_limit_detection;        /**< 1: do not locate limit points */
+  int no_bifurcation_detection;  /**< 1: do not locate bifurcation points */
   csub_real locate_tol;     /**< location tolerance, relative to the step's arc length [1e-10] */
   csub_index inertia_max_n; /**< count negative eigenvalues densely up to this n [400; <0: never] */
   int eigenvalue;           /**< 1: eig_min by inverse iteration at each point [0] */

@@ -81,6 +81,7 @@ static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vect
   (void)t1;
   (void)t2;
   csub_path *P = data;
+  P->reuse_ok = 0; /* a refresh at an iterate: the next corrector starts afresh */
   int rc = path_eval_tangent(P, N_VGetArrayPointer(u));
   if (rc) return cb_code(P, rc);
   /* KINSOL calls SUNMatZero(J) before this callback, and SUNMatZero_Sparse zeroes the
@@ -116,8 +117,8 @@ int path_kinsol_setup(csub_path *P)
   N_VConst(1.0, P->fs);
   if (KINInit(P->kin, kin_residual, P->u) || KINSetUserData(P->kin, P) ||
       KINSetErrHandlerFn(P->kin, kin_error, P) || KINSetLinearSolver(P->kin, P->LS, P->J) ||
-      KINSetJacFn(P->kin, kin_jacobian) || KINSetMaxSetupCalls(P->kin, 1) ||
-      KINSetScaledStepTol(P->kin, 1e-15))
+      KINSetJacFn(P->kin, kin_jacobian) || KINSetMaxSetupCalls(P->kin, P->modified ? 10 : 1) ||
+      KINSetMaxSubSetupCalls(P->kin, P->modified ? 2 : 5) || KINSetScaledStepTol(P->kin, 1e-15))
     return CSUB_ERROR(P->ctx, CSUB_ESOLVER, "path: KINSOL set-up failed: %s", P->kin_msg);
   return CSUB_OK;
 }
@@ -171,7 +172,12 @@ int path_correct(csub_path *P, csub_real *y, csub_real cref, int *iters)
   *iters = 0;
   memcpy(N_VGetArrayPointer(P->u), y, (size_t)P->N * sizeof *y);
   set_scales(P, y, cref);
-  KINSetNumMaxIters(P->kin, P->opt.max_iters);
+  /* modified Newton: start from the factorization of K held (the last point's tangent, or
+   * the last refresh), bordered by this corrector's constraint row; KINSOL refreshes it at
+   * the iterate when its residual monitoring says so */
+  const int reuse = P->modified && path_linear_reborder(P, P->a) == CSUB_OK;
+  KINSetNoInitSetup(P->kin, reuse);
+  KINSetNumMaxIters(P->kin, P->modified ? 2 * P->opt.max_iters : P->opt.max_iters);
   KINSetFuncNormTol(P->kin, P->opt.ftol);
   P->last_cb_rc = 0;
   P->kin_msg[0] = 0;

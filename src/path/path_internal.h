@@ -58,6 +58,8 @@ struct csub_path {
   csub_real *lin_v;         /* [n] K⁻¹p */
   csub_real *lin_c;         /* [N] the border row of the factorization */
   csub_real *lin_b, *lin_r; /* [N] right-hand side and refinement residual */
+  int modified;             /* the corrector reuses the last factorization of K (on_K only) */
+  int reuse_ok;             /* fac holds the tangent's K of a converged point (no refresh since) */
 
   /* KINSOL corrector */
   SUNContext sun;
@@ -69,6 +71,7 @@ struct csub_path {
   csub_real c;    /* its right-hand side: aᵀy = c */
   int last_cb_rc; /* our status of the last failed callback */
   char kin_msg[256];
+  const char *cut_why; /* why path_try's last step failed (the step-cut log) */
 
   csub_path_options opt;
   int started;
@@ -123,6 +126,10 @@ int path_eval_tangent(csub_path *P, const csub_real *y);
 int path_linear_factor(csub_path *P, const csub_sparse *B, const csub_real *c);
 /* x ← B⁻¹ x, x [N]. */
 int path_linear_solve(csub_path *P, csub_real *x);
+/* The factorization of K held (on_K, of the current P->K) with a new border row c: the
+ * modified corrector's first iterations. CSUB_EUNAVAIL where none is held (KLU on B, K
+ * singular, a tangent evaluated since) or the elimination breaks down with this c. */
+int path_linear_reborder(csub_path *P, const csub_real *c);
 /* Sign and ln|det B| of the last factorization. */
 int path_linear_det(const csub_path *P, int *sign, double *log_abs_det);
 /* A factorization of the current P->K (NULL with *rc on failure; *rc = CSUB_ESINGULAR with

@@ -29,6 +29,8 @@ int path_linear_create(csub_path *P)
     b = P->symmetric && P->n > P->opt.inertia_max_n ? CSUB_FACTOR_MUMPS
                                                     : csub_factor_choose(kind, P->n);
   P->on_K = b == CSUB_FACTOR_MUMPS && P->symmetric;
+  P->modified = P->on_K ? P->opt.corrector != CSUB_PATH_CORRECTOR_FULL
+                        : P->opt.corrector == CSUB_PATH_CORRECTOR_MODIFIED;
   if (P->on_K) {
     o.backend = CSUB_FACTOR_MUMPS;
     o.kind = CSUB_FACTOR_SYMMETRIC_INDEFINITE;
@@ -115,6 +117,19 @@ int path_linear_factor(csub_path *P, const csub_sparse *B, const csub_real *c)
   }
   P->lin_den = den;
   P->lin_ok = 1;
+  return CSUB_OK;
+}
+
+int path_linear_reborder(csub_path *P, const csub_real *c)
+{
+  if (!P->reuse_ok || !P->on_K || !P->lin_ok || P->lin_on_B || P->lin_gen != P->K_gen)
+    return CSUB_EUNAVAIL;
+  const csub_index n = P->n;
+  csub_real den = c[n];
+  for (csub_index i = 0; i < n; i++) den += c[i] * P->lin_v[i];
+  if (!(fabs(den) > 0) || !isfinite(den)) return CSUB_EUNAVAIL;
+  memcpy(P->lin_c, c, (size_t)P->N * sizeof *c);
+  P->lin_den = den;
   return CSUB_OK;
 }
 

@@ -95,8 +95,10 @@ int path_try(csub_path *P, const path_state *from, csub_real h, path_state *s)
   int rc = predict(P, from, h);
   if (rc) return rc;
   memcpy(s->y, P->ypred, (size_t)P->N * sizeof *s->y);
+  P->cut_why = "corrector";
   rc = path_correct(P, s->y, h, &s->iters);
   if (rc) return rc;
+  P->cut_why = "correction longer than the predictor";
   /* a correction longer than the predictor step means the corrector left the branch
    * (or jumped over a turn): cut the step rather than accept a point elsewhere */
   csub_real dc = 0, dp = 0;
@@ -106,6 +108,7 @@ int path_try(csub_path *P, const path_state *from, csub_real h, path_state *s)
     dp += wi * (P->ypred[i] - from->y[i]) * (P->ypred[i] - from->y[i]);
   }
   if (dc > dp) return CSUB_ECONV;
+  P->cut_why = "singular tangent";
   return path_tangent_at(P, s, from->t); /* CSUB_ESINGULAR: B singular at s->y */
 }
 
@@ -291,12 +294,16 @@ int csub_path_step(csub_path *P, csub_path_stop *stop)
     h = clip_dlambda(P, fmin(P->ds, P->dsmax));
     rc = path_try(P, &P->cur, h, &P->trial);
     if (rc == CSUB_ESINGULAR) rc = CSUB_ECONV; /* landed on a singular point: cut */
-    if (rc == CSUB_OK && path_dot(P, P->trial.t, P->cur.t) < cos_max) rc = CSUB_ECONV;
+    if (rc == CSUB_OK && path_dot(P, P->trial.t, P->cur.t) < cos_max) {
+      rc = CSUB_ECONV;
+      P->cut_why = "turn above max_turn";
+    }
     if (rc == CSUB_OK) break;
     if (rc != CSUB_ECONV) return rc;
     P->res.failed_steps++;
     P->ds = 0.5 * h;
-    csub_log(P->ctx, 2, "path: step = cut, ds = %.3e, lambda = %.6g", P->ds, P->cur.y[n]);
+    csub_log(P->ctx, 2, "path: step = cut, ds = %.3e, lambda = %.6g, why = %s", P->ds, P->cur.y[n],
+             P->cut_why);
     if (P->ds < P->dsmin) {
       P->ds = h;
       P->res.stop = CSUB_PATH_STEP_FAILED;
@@ -333,9 +340,17 @@ int csub_path_step(csub_path *P, csub_path_stop *stop)
     if (rc) return rc;
   }
 
-  /* step control: grow when the corrector is fast, shrink when slow */
-  csub_real f = (double)P->opt.opt_iters / (double)(P->trial.iters > 0 ? P->trial.iters : 1);
+  /* step control: grow when the corrector is fast, shrink when slow (the modified
+   * corrector converges linearly: twice the target); and never grow past the step whose
+   * turn would reach max_turn, the angle growing about linearly with the step (θ ≈ κh on
+   * a branch of curvature κ), with the safety factor 0.8 of step controllers: without it
+   * a fast corrector doubles the step into a turn cut, halves it back and repeats
+   * (measured: every second step cut after the tube's limit point) */
+  const int target = P->modified ? 2 * P->opt.opt_iters : P->opt.opt_iters;
+  csub_real f = (double)target / (double)(P->trial.iters > 0 ? P->trial.iters : 1);
   f = fmin(2.0, fmax(0.5, f));
+  const csub_real turn = acos(fmin(1.0, fmax(-1.0, path_dot(P, P->trial.t, P->cur.t))));
+  if (turn > 0 && f > 1) f = fmax(1.0, fmin(f, 0.8 * P->opt.max_turn / turn));
   P->ds = fmin(P->dsmax, fmax(P->dsmin, h * f));
   if (P->opt.control == CSUB_PATH_ARCLENGTH) {
     P->arc += h;

@@ -32,8 +32,10 @@ int path_tangent_solve(csub_path *P, const csub_real *y, const csub_real *a, pat
   int rc = path_eval_tangent(P, y);
   if (rc) return rc == CSUB_ERECOVERABLE ? CSUB_ECONV : rc;
   path_fill_bordered(P, P->B->values, a);
+  P->reuse_ok = 0;
   rc = path_linear_factor(P, P->B, a);
   if (rc) return rc;
+  P->reuse_ok = 1; /* K of a converged point: the modified corrector's next matrix */
   int sB = 0;
   double logB = 0;
   path_linear_det(P, &sB, &logB);

@@ -5,6 +5,20 @@
 
 #include "study/path_run.h"
 
+/* One critical point's object: its type (limit points only), load factor, load [N], tip
+ * deflection [m] and step. */
+static void critical_point(csub_json *js, const char *type, csub_real load, csub_real load_ref,
+                           csub_real deflection, long step)
+{
+  csub_json_begin_object(js, NULL);
+  if (type) csub_json_string(js, "type", type);
+  csub_json_real(js, "load_factor", load / load_ref);
+  csub_json_real(js, "load_N", load);
+  csub_json_real(js, "tip_deflection_m", deflection);
+  csub_json_int(js, "step", step);
+  csub_json_end_object(js);
+}
+
 int csub_study_path_summary(ps_run *r, int rc)
 {
   if (r->dir == NULL) return rc;
@@ -70,25 +84,14 @@ int csub_study_path_summary(ps_run *r, int rc)
     csub_json_int(js, "points", res->n_points);
     csub_json_real(js, "max_load", res->max_load);
     csub_json_begin_array(js, "limit_points");
-    for (int i = 0; i < res->n_limit; i++) {
-      csub_json_begin_object(js, NULL);
-      csub_json_string(js, "type", res->limit_is_max[i] ? "max" : "min");
-      csub_json_real(js, "load_factor", res->limit_load[i] / r->load_ref);
-      csub_json_real(js, "load_N", res->limit_load[i]);
-      csub_json_real(js, "tip_deflection_m", res->limit_deflection[i]);
-      csub_json_int(js, "step", r->lim_step[i]);
-      csub_json_end_object(js);
-    }
+    for (int i = 0; i < res->n_limit; i++)
+      critical_point(js, res->limit_is_max[i] ? "max" : "min", res->limit_load[i], r->load_ref,
+                     res->limit_deflection[i], r->lim_step[i]);
     csub_json_end_array(js);
     csub_json_begin_array(js, "bifurcation_points");
-    for (int i = 0; i < res->n_bifurcation; i++) {
-      csub_json_begin_object(js, NULL);
-      csub_json_real(js, "load_factor", res->bifurcation_load[i] / r->load_ref);
-      csub_json_real(js, "load_N", res->bifurcation_load[i]);
-      csub_json_real(js, "tip_deflection_m", res->bifurcation_deflection[i]);
-      csub_json_int(js, "step", r->bif_step[i]);
-      csub_json_end_object(js);
-    }
+    for (int i = 0; i < res->n_bifurcation; i++)
+      critical_point(js, NULL, res->bifurcation_load[i], r->load_ref,
+                     res->bifurcation_deflection[i], r->bif_step[i]);
     csub_json_end_array(js);
     csub_json_real(js, "max_ovalization", res->max_ovalization);
     csub_json_real(js, "max_ovalization_x_m", res->max_ovalization_x);

@@ -113,9 +113,11 @@ static void strut_free(strut *s)
   csub_fe_model_free(&s->m);
 }
 
-/* The trivial path to 1.6 P_cr on `backend`, dense counts up to inertia_max_n. */
-static void trace(csub_context *ctx, strut *s, csub_factor_backend backend, csub_index dense_n,
-                  double pcr, track *tr, csub_path_result *r)
+/* The trivial path to 1.6 P_cr on `backend` with `corrector`, dense counts up to
+ * inertia_max_n. */
+static void trace_with(csub_context *ctx, strut *s, csub_factor_backend backend,
+                       csub_path_corrector corrector, csub_index dense_n, double pcr, track *tr,
+                       csub_path_result *r)
 {
   csub_path_problem pb = {.n = csub_fe_n_unknowns(s->m),
                           .force = fe_force,
@@ -135,6 +137,7 @@ static void trace(csub_context *ctx, strut *s, csub_factor_backend backend, csub
                          .lambda_max = 1.6 * pcr,
                          .inertia_max_n = dense_n,
                          .factorization = backend,
+                         .corrector = corrector,
                          .point_cb = on_point,
                          .point_user = tr};
   csub_path *P = NULL;
@@ -146,6 +149,12 @@ static void trace(csub_context *ctx, strut *s, csub_factor_backend backend, csub
   CHECK(r->inertia == (backend == CSUB_FACTOR_MUMPS));
   CHECK(r->n_analyze == 1);
   csub_path_free(&P);
+}
+
+static void trace(csub_context *ctx, strut *s, csub_factor_backend backend, csub_index dense_n,
+                  double pcr, track *tr, csub_path_result *r)
+{
+  trace_with(ctx, s, backend, CSUB_PATH_CORRECTOR_AUTO, dense_n, pcr, tr, r);
 }
 
 int main(void)
@@ -189,11 +198,12 @@ int main(void)
   }
   strut_free(&s);
 
-  /* 2. simple roots (I_y = 4 I_z): the same path point by point on both backends */
+  /* 2. simple roots (I_y = 4 I_z): the same path point by point on both backends, with
+   * the same (full Newton) corrector */
   strut_create(ctx, 4 * I, I, &s);
   t1.pcr = t2.pcr = 0;
-  trace(ctx, &s, CSUB_FACTOR_MUMPS, -1, pcr, &t1, &r1);
-  trace(ctx, &s, CSUB_FACTOR_KLU, 400, pcr, &t2, &r2);
+  trace_with(ctx, &s, CSUB_FACTOR_MUMPS, CSUB_PATH_CORRECTOR_FULL, -1, pcr, &t1, &r1);
+  trace_with(ctx, &s, CSUB_FACTOR_KLU, CSUB_PATH_CORRECTOR_FULL, 400, pcr, &t2, &r2);
   CHECK(t1.n == t2.n && r1.n_bifurcation == 1 && r2.n_bifurcation == 1);
   double dl = 0;
   int same = 1;
@@ -213,6 +223,7 @@ int main(void)
   CHECK(same);
   CHECK(dl < 1e-9);
   CHECK_CLOSE(r1.bifurcation_points[0].lambda, r2.bifurcation_points[0].lambda, 1e-9, 0);
+
   strut_free(&s);
   csub_context_free(&ctx);
   return csub_test_summary("test_path_factor");

@@ -87,17 +87,23 @@ static csub_path_problem problem(const csub_sparse *pat)
   return pb;
 }
 
-/* Arc length through both limit points and both snap-back turns of v. */
-static void arclength(csub_context *ctx, const csub_sparse *pat)
+/* Arc length through both limit points and both snap-back turns of v, on `backend`
+ * with `corrector` (MUMPS: K symmetric, its LDLᵀ with the border eliminated, the count
+ * from its inertia); returns the numeric factorizations. */
+static long arclength(csub_context *ctx, const csub_sparse *pat, csub_factor_backend backend,
+                      csub_path_corrector corrector)
 {
   track tr = {0};
   csub_path_options o = {.step0 = 20.0,
                          .max_points = 2000,
                          .monitor_dof = 0,
                          .max_deflection = 2.1 * H,
+                         .factorization = backend,
+                         .corrector = corrector,
                          .point_cb = on_point,
                          .point_user = &tr};
   csub_path_problem pb = problem(pat);
+  pb.symmetric = backend == CSUB_FACTOR_MUMPS;
   csub_path *P = NULL;
   CHECK_OK(csub_path_create(ctx, &pb, &o, &P));
   const double z0[2] = {0, 0};
@@ -117,12 +123,16 @@ static void arclength(csub_context *ctx, const csub_sparse *pat)
   CHECK(tr.bad_path == 0 && tr.bad_det == 0 && tr.bad_count == 0);
   CHECK(tr.v_turns == 2); /* snap-back: v goes back and forth again */
   CHECK(r.n_analyze == 1);
-  printf("test_path_truss: arclength points = %ld, newton = %ld, failed = %ld, "
-         "lambda_max = %.12g (analytic %.12g), lambda_min = %.12g\n",
-         r.n_points, r.newton_iters, r.failed_steps, r.limit_points[0].lambda, Plim(),
+  CHECK(r.backend == backend);
+  printf("test_path_truss: arclength %s %s: points = %ld, newton = %ld, failed = %ld, "
+         "factorizations = %ld, lambda_max = %.12g (analytic %.12g), lambda_min = %.12g\n",
+         csub_factor_backend_name(backend),
+         corrector == CSUB_PATH_CORRECTOR_MODIFIED ? "modified" : "full", r.n_points,
+         r.newton_iters, r.failed_steps, r.factorizations, r.limit_points[0].lambda, Plim(),
          r.limit_points[1].lambda);
   csub_path_free(&P);
   CHECK(P == NULL);
+  return r.factorizations;
 }
 
 /* Displacement control on w passes the λ limit points (w grows monotonically). */
@@ -301,7 +311,12 @@ int main(void)
   if (getenv("CSUB_TEST_VERBOSE")) csub_context_set_verbosity(ctx, 2);
   csub_sparse *pat = pattern2();
   CHECK(pat != NULL);
-  arclength(ctx, pat);
+  const long n_full = arclength(ctx, pat, CSUB_FACTOR_KLU, CSUB_PATH_CORRECTOR_FULL);
+  arclength(ctx, pat, CSUB_FACTOR_MUMPS, CSUB_PATH_CORRECTOR_FULL);
+  /* the modified corrector: the same analytic path and critical points, and fewer
+   * factorizations (one per point where the last point's K suffices) */
+  const long n_mod = arclength(ctx, pat, CSUB_FACTOR_MUMPS, CSUB_PATH_CORRECTOR_MODIFIED);
+  CHECK(n_mod < n_full);
   displacement_control_w(ctx, pat);
   failing_controls(ctx, pat);
   checkpoint_resume(ctx, pat);
