@@ -143,8 +143,10 @@ typedef int (*csub_path_point_fn)(void *user, const csub_path_point *point);
 
 /** The corrector's Newton iteration. */
 typedef enum csub_path_corrector {
-  CSUB_PATH_CORRECTOR_AUTO = 0, /**< MODIFIED on the LDLᵀ of K (MUMPS, symmetric), else FULL */
-  CSUB_PATH_CORRECTOR_FULL,     /**< a tangent evaluation and a factorization every iteration */
+  /** FULL: a resumed MODIFIED path does not yet repeat the uninterrupted one (the
+   *  corrector's iteration counts, hence the steps, differ some points after the resume) */
+  CSUB_PATH_CORRECTOR_AUTO = 0,
+  CSUB_PATH_CORRECTOR_FULL, /**< a tangent evaluation and a factorization every iteration */
   /** the factorization of K at the last point (the tangent's) reused with the corrector's
    *  border; refreshed at the iterate by KINSOL's residual monitoring (when the residual
    *  norm falls by less than its factor ω over two iterations) or after 10 iterations; the

@@ -116,7 +116,7 @@ int csub_path_resume(csub_path *P, const char *file)
   P->user_stop = 0;
   path_step_bounds(P, reals[7]);
   /* stability of the restored point (K at z) for the delivered record */
-  rc = path_eval_tangent(P, P->cur.y);
+  rc = P->modified ? path_hold_at(P, &P->cur) : path_eval_tangent(P, P->cur.y);
   if (rc) return CSUB_ERROR(P->ctx, rc, "path: tangent callback failed on resume");
   rc = path_stability(P, &P->cur);
   if (rc) return rc;

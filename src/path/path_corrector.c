@@ -175,8 +175,15 @@ int path_correct(csub_path *P, csub_real *y, csub_real cref, int *iters)
   /* modified Newton: start from the factorization of K held (the last point's tangent, or
    * the last refresh), bordered by this corrector's constraint row; KINSOL refreshes it at
    * the iterate when its residual monitoring says so */
-  const int reuse = P->modified && path_linear_reborder(P, P->a) == CSUB_OK;
+  const int reuse = P->modified && P->corr_from && P->reuse_ok &&
+                    memcmp(P->held_y, P->corr_from, (size_t)P->N * sizeof *y) == 0 &&
+                    path_linear_reborder(P, P->a) == CSUB_OK;
   KINSetNoInitSetup(P->kin, reuse);
+  if (P->modified)
+    csub_log(P->ctx, 3, "path: corrector start = %s (held %d, same point %d, gen %ld/%ld)",
+             reuse ? "held K" : "fresh", P->reuse_ok,
+             P->corr_from ? memcmp(P->held_y, P->corr_from, (size_t)P->N * sizeof *y) == 0 : -1,
+             P->lin_gen, P->K_gen);
   KINSetNumMaxIters(P->kin, P->modified ? 2 * P->opt.max_iters : P->opt.max_iters);
   KINSetFuncNormTol(P->kin, P->opt.ftol);
   P->last_cb_rc = 0;

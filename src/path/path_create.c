@@ -67,6 +67,7 @@ void csub_path_free(csub_path **pp)
   free(P->x);
   free(P->ab);
   free(P->ypred);
+  free(P->held_y);
   free(P->vec1);
   free(P->vec2);
   free(P->vec3);
@@ -171,13 +172,14 @@ int csub_path_create(csub_context *ctx, const csub_path_problem *prob,
   P->x = calloc(sN, sizeof *P->x);
   P->ab = calloc(sN, sizeof *P->ab);
   P->ypred = calloc(sN, sizeof *P->ypred);
+  P->held_y = calloc(sN, sizeof *P->held_y);
   P->vec1 = calloc(sn, sizeof *P->vec1);
   P->vec2 = calloc(sn, sizeof *P->vec2);
   P->vec3 = calloc(sn, sizeof *P->vec3);
   P->eigvec = calloc(sn, sizeof *P->eigvec);
   P->outv = calloc((size_t)P->n_outputs + 1, sizeof *P->outv);
   if (!P->p || !P->w || !P->stress || !P->fscale_base || !P->a || !P->x || !P->ab || !P->ypred ||
-      !P->vec1 || !P->vec2 || !P->vec3 || !P->eigvec || !P->outv)
+      !P->held_y || !P->vec1 || !P->vec2 || !P->vec3 || !P->eigvec || !P->outv)
     goto fail;
   if (state_alloc(&P->cur, P->N) || state_alloc(&P->trial, P->N) || state_alloc(&P->lo, P->N) ||
       state_alloc(&P->hi, P->N) || state_alloc(&P->loc, P->N) || state_alloc(&P->bif, P->N))

@@ -59,7 +59,9 @@ struct csub_path {
   csub_real *lin_c;         /* [N] the border row of the factorization */
   csub_real *lin_b, *lin_r; /* [N] right-hand side and refinement residual */
   int modified;             /* the corrector reuses the last factorization of K (on_K only) */
-  int reuse_ok;             /* fac holds the tangent's K of a converged point (no refresh since) */
+  int reuse_ok;             /* fac holds the tangent's K at held_y (no refresh since) */
+  csub_real *held_y;        /* [N] the point whose K fac holds (path_tangent_solve) */
+  const csub_real *corr_from; /* the step's start of the running corrector (NULL: none) */
 
   /* KINSOL corrector */
   SUNContext sun;
@@ -130,6 +132,10 @@ int path_linear_solve(csub_path *P, csub_real *x);
  * modified corrector's first iterations. CSUB_EUNAVAIL where none is held (KLU on B, K
  * singular, a tangent evaluated since) or the elimination breaks down with this c. */
 int path_linear_reborder(csub_path *P, const csub_real *c);
+/* The modified corrector's matrix at s: K(s) factored unless fac holds it already (after
+ * a location fac holds the located point's K; on resume nothing). So every step starts
+ * from the K of its start point, and a resumed path repeats the uninterrupted one. */
+int path_hold_at(csub_path *P, path_state *s);
 /* Sign and ln|det B| of the last factorization. */
 int path_linear_det(const csub_path *P, int *sign, double *log_abs_det);
 /* A factorization of the current P->K (NULL with *rc on failure; *rc = CSUB_ESINGULAR with

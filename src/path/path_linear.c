@@ -29,8 +29,7 @@ int path_linear_create(csub_path *P)
     b = P->symmetric && P->n > P->opt.inertia_max_n ? CSUB_FACTOR_MUMPS
                                                     : csub_factor_choose(kind, P->n);
   P->on_K = b == CSUB_FACTOR_MUMPS && P->symmetric;
-  P->modified = P->on_K ? P->opt.corrector != CSUB_PATH_CORRECTOR_FULL
-                        : P->opt.corrector == CSUB_PATH_CORRECTOR_MODIFIED;
+  P->modified = P->opt.corrector == CSUB_PATH_CORRECTOR_MODIFIED;
   if (P->on_K) {
     o.backend = CSUB_FACTOR_MUMPS;
     o.kind = CSUB_FACTOR_SYMMETRIC_INDEFINITE;

@@ -96,7 +96,9 @@ int path_try(csub_path *P, const path_state *from, csub_real h, path_state *s)
   if (rc) return rc;
   memcpy(s->y, P->ypred, (size_t)P->N * sizeof *s->y);
   P->cut_why = "corrector";
+  P->corr_from = from->y;
   rc = path_correct(P, s->y, h, &s->iters);
+  P->corr_from = NULL;
   if (rc) return rc;
   P->cut_why = "correction longer than the predictor";
   /* a correction longer than the predictor step means the corrector left the branch
@@ -361,6 +363,7 @@ int csub_path_step(csub_path *P, csub_path_stop *stop)
   P->ds_last = h;
   path_state_copy(P, &P->cur, &P->trial);
   P->n_accepted++;
+  if ((rc = path_hold_at(P, &P->cur))) return rc;
   rc = path_deliver(P, &P->cur, CSUB_PATH_REGULAR, P->arc, h);
   if (rc) return rc;
   path_after_point(P, stop);

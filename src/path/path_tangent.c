@@ -36,6 +36,7 @@ int path_tangent_solve(csub_path *P, const csub_real *y, const csub_real *a, pat
   rc = path_linear_factor(P, P->B, a);
   if (rc) return rc;
   P->reuse_ok = 1; /* K of a converged point: the modified corrector's next matrix */
+  memcpy(P->held_y, y, (size_t)P->N * sizeof *y);
   int sB = 0;
   double logB = 0;
   path_linear_det(P, &sB, &logB);
@@ -49,6 +50,22 @@ int path_tangent_solve(csub_path *P, const csub_real *y, const csub_real *a, pat
   s->det_sign = xl > 0 ? sB : xl < 0 ? -sB : 0;
   s->log_abs_det = xl != 0 ? logB + log(fabs(xl)) : -INFINITY;
   return CSUB_OK;
+}
+
+int path_hold_at(csub_path *P, path_state *s)
+{
+  if (!P->modified || (P->reuse_ok && P->lin_gen == P->K_gen &&
+                       memcmp(P->held_y, s->y, (size_t)P->N * sizeof *s->y) == 0))
+    return CSUB_OK;
+  path_state tmp = *s; /* det fields written here only; y and t are read */
+  memset(P->ab, 0, (size_t)P->N * sizeof *P->ab);
+  P->ab[P->n] = 1;
+  int rc = path_tangent_solve(P, s->y, P->ab, &tmp);
+  if (rc == CSUB_ESINGULAR || rc == CSUB_ECONV) { /* the next corrector starts afresh */
+    P->reuse_ok = 0;
+    return CSUB_OK;
+  }
+  return rc;
 }
 
 /* Inverse iteration x ← K⁻¹ M x for the eigenpair of K x = μ M x nearest 0, with M = 1

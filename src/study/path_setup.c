@@ -244,6 +244,10 @@ static int path_problem(ps_run *r, const csub_fe_counts *cnt)
                                          : 0.5,
       .eigenvalue = opts->eigenvalue,
       .factorization = model->solver.factorization,
+      /* modified Newton where the path is not resumable (in memory: the reduction's
+       * states C and D); a resumed modified path does not yet repeat the uninterrupted
+       * one, so the `path` study keeps full Newton */
+      .corrector = r->dir ? CSUB_PATH_CORRECTOR_AUTO : CSUB_PATH_CORRECTOR_MODIFIED,
       .point_cb = csub_study_path_point,
       .point_user = r};
   /* Branch choice: the model parameter `path_branch` (1: at the first simple
