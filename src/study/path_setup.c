@@ -244,10 +244,10 @@ static int path_problem(ps_run *r, const csub_fe_counts *cnt)
                                          : 0.5,
       .eigenvalue = opts->eigenvalue,
       .factorization = model->solver.factorization,
-      /* modified Newton where the path is not resumable (in memory: the reduction's
-       * states C and D); a resumed modified path does not yet repeat the uninterrupted
-       * one, so the `path` study keeps full Newton */
-      .corrector = r->dir ? CSUB_PATH_CORRECTOR_AUTO : CSUB_PATH_CORRECTOR_MODIFIED,
+      /* full Newton (AUTO): the modified corrector changes the −P limit of 24×120@4 from
+       * 660.456 to 660.897 N (eigenvalue crossings before the limit, docs/la.md) and a
+       * resumed modified path does not repeat the uninterrupted one */
+      .corrector = CSUB_PATH_CORRECTOR_AUTO,
       .point_cb = csub_study_path_point,
       .point_user = r};
   /* Branch choice: the model parameter `path_branch` (1: at the first simple
