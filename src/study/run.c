@@ -120,8 +120,8 @@ static int write_vtu(csub_context *ctx, const csub_study_fe *s, const csub_real 
   csub_vtu_value fd[2] = {{"TimeValue", t}, {"hub_angle_rad", psi}};
   csub_study_cells c;
   rc = csub_study_cells_fill(ctx, s, z, &c);
-  csub_vtu_field pf[5] = {f};
-  for (int i = 0; i < c.n_point && i < 4; i++) pf[1 + i] = c.point[i];
+  csub_vtu_field pf[1 + CSUB_STUDY_POINTS_MAX] = {f};
+  for (int i = 0; i < c.n_point; i++) pf[1 + i] = c.point[i];
   if (rc == CSUB_OK)
     rc = csub_vtu_write_ex(ctx, path, s->mesh, disp, 1 + c.n_point, pf, c.n_cell, c.cell, 2, fd);
   csub_study_cells_free(&c);

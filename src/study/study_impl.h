@@ -39,16 +39,18 @@ const char *csub_study_progress(char *buf, size_t size, double wall_start, doubl
 
 /** VTU fields of a state's stress resultants (element_fields.c): cells and the
  *  node-averaged points, pointing into data (owned). */
-enum { CSUB_STUDY_CELLS_MAX = 16 };
+enum { CSUB_STUDY_CELLS_MAX = 16, CSUB_STUDY_POINTS_MAX = 8 };
 typedef struct csub_study_cells {
   int n_cell, n_point;
-  csub_vtu_field cell[CSUB_STUDY_CELLS_MAX], point[4];
+  csub_vtu_field cell[CSUB_STUDY_CELLS_MAX], point[CSUB_STUDY_POINTS_MAX];
   csub_real *data;
 } csub_study_cells;
 /** Shells: N_N_per_m (N11 N22 N12), M_N (M11 M22 M12), sigma_top/mid/bottom_Pa (s11 s22
  *  s12), von_mises_top/mid/bottom_Pa in the element axes axis_e1, axis_e2, axis_e3 (cell
- *  fields), von_mises_top/bottom_Pa averaged at the nodes (point fields); beams their
- *  outputs (N, torque, end moments). Nothing for a family without outputs.
+ *  fields); the same five tensors in the mesh's x, y, z axes (N_xyz_N_per_m, M_xyz_N,
+ *  sigma_top/mid/bottom_xyz_Pa: XX YY ZZ XY YZ XZ) and von_mises_top/bottom_Pa averaged
+ *  at the nodes (point fields); beams their outputs (N, torque, end moments, shear
+ *  forces). Nothing for a family without outputs.
  *  @return CSUB_OK, CSUB_ENOMEM or the fe status (c is then empty). */
 int csub_study_cells_fill(csub_context *ctx, const csub_study_fe *s, const csub_real *z,
                           csub_study_cells *c);

@@ -21,7 +21,10 @@ S=(--set n_circ=4 --set n_axial=6 -q)
 "$exe" buckle tests/cli/data/tube-axial.yaml "${S[@]}" -o "$tmp/buckle" || fail=1
 "$exe" path models/tube.yaml "${S[@]}" --set max_deflection=0.05 -o "$tmp/path" || fail=1
 "$exe" run models/tube.yaml "${S[@]}" --set solver.t_end=0.2 -o "$tmp/run" || fail=1
+"$exe" modes models/rotating-cantilever.yaml -q --set n_axial=6 --set solver.eigen.n_modes=4 \
+  -o "$tmp/beam" >/dev/null || fail=1
 for k in modes buckle path run; do "$py" tests/mesh/vtu_readback.py $k "$tmp/$k" || fail=1; done
+"$py" tests/mesh/vtu_readback.py modes "$tmp/beam" || fail=1
 # the frequencies in the files are the table's
 "$py" - "$tmp/modes" <<'PY' || fail=1
 import csv, sys, vtk

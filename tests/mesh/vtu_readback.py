@@ -5,8 +5,9 @@
   - each file parses without a VTK error and has points and cells;
   - the points are the undeformed mesh: the same in every file of the folder;
   - "displacement" is a 3-vector point field; the shell's resultants, surface stresses,
-    von Mises values and axes are cell fields, von Mises averaged at the nodes a point
-    field;
+    von Mises values and axes are cell fields, the same tensors in x, y, z (6-component
+    symmetric tensors) and von Mises averaged at the nodes point fields; a beam's
+    N, Q, M and torque are cell fields;
   - FieldData carries the values of the folder's kind (run: TimeValue; path: point,
     load_factor; modes: mode, frequency_hz; buckle: mode, load_factor), and
     mode shapes their scale: max |displacement| = max_displacement_m = 10 % of the
@@ -71,14 +72,43 @@ for p in vtus:
         fails.append(f"{p}: no 3-component point field 'displacement'")
         continue
     u = vtk_to_numpy(d)
-    # the shell's stress resultants and surface stresses as cell data (element_fields.c)
-    for name, nc in (("N_N_per_m", 3), ("M_N", 3), ("sigma_top_Pa", 3), ("sigma_bottom_Pa", 3),
-                     ("von_mises_top_Pa", 1), ("axis_e1", 3), ("axis_e3", 3)):
-        a = g.GetCellData().GetArray(name)
-        if a is None or a.GetNumberOfComponents() != nc or a.GetNumberOfTuples() != g.GetNumberOfCells():
-            fails.append(f"{p}: no cell field '{name}' of {nc} components")
-    if g.GetPointData().GetArray("von_mises_top_Pa") is None:
-        fails.append(f"{p}: no node-averaged point field 'von_mises_top_Pa'")
+    # the stress resultants as cell data, shells' also averaged at the nodes
+    # (element_fields.c); lines (VTK_LINE = 3) are beams
+    beam = g.GetCellType(0) == 3
+    cells = ((("N_N", 1), ("Qy_N", 1), ("Qz_N", 1), ("Mt_Nm", 1), ("My0_Nm", 1), ("Mz0_Nm", 1),
+              ("My1_Nm", 1), ("Mz1_Nm", 1)) if beam else
+             (("N_N_per_m", 3), ("M_N", 3), ("sigma_top_Pa", 3), ("sigma_mid_Pa", 3),
+              ("sigma_bottom_Pa", 3), ("von_mises_top_Pa", 1), ("axis_e1", 3), ("axis_e3", 3)))
+    points = () if beam else (("N_xyz_N_per_m", 6), ("M_xyz_N", 6), ("sigma_top_xyz_Pa", 6),
+                              ("sigma_mid_xyz_Pa", 6), ("sigma_bottom_xyz_Pa", 6),
+                              ("von_mises_top_Pa", 1), ("von_mises_bottom_Pa", 1))
+    for where, data, n, fields in (("cell", g.GetCellData(), g.GetNumberOfCells(), cells),
+                                   ("point", g.GetPointData(), g.GetNumberOfPoints(), points)):
+        for name, nc in fields:
+            a = data.GetArray(name)
+            if a is None or a.GetNumberOfComponents() != nc or a.GetNumberOfTuples() != n:
+                fails.append(f"{p}: no {where} field '{name}' of {nc} components")
+    if not beam:
+        # the node average of the x, y, z membrane tensor keeps the invariant the
+        # elements give: at a node inside the mesh its trace lies within the range of
+        # the traces N11 + N22 of the elements around it
+        nc_ = vtk_to_numpy(g.GetCellData().GetArray("N_N_per_m"))
+        npt = vtk_to_numpy(g.GetPointData().GetArray("N_xyz_N_per_m"))
+        tr_c = nc_[:, 0] + nc_[:, 1]
+        lo = [float("inf")] * g.GetNumberOfPoints()
+        hi = [-float("inf")] * g.GetNumberOfPoints()
+        for e in range(g.GetNumberOfCells()):
+            ids = g.GetCell(e).GetPointIds()
+            for k in range(ids.GetNumberOfIds()):
+                i = ids.GetId(k)
+                lo[i], hi[i] = min(lo[i], tr_c[e]), max(hi[i], tr_c[e])
+        scale = abs(tr_c).max() + 1e-300
+        for i in range(g.GetNumberOfPoints()):
+            t = npt[i, 0] + npt[i, 1] + npt[i, 2]
+            if t < lo[i] - 1e-9 * scale or t > hi[i] + 1e-9 * scale:
+                fails.append(f"{p}: node {i}: trace of N_xyz {t:.6g} outside its elements' "
+                             f"[{lo[i]:.6g}, {hi[i]:.6g}]")
+                break
     fd = g.GetFieldData()
     got = {}
     for name in need:

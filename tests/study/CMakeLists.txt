@@ -3,3 +3,4 @@
 csub_add_test(test_double_pendulum SOURCES test_double_pendulum.c LIBS csub_study csub_dyn LABELS verify)
 csub_add_test(test_multibody_checkpoint SOURCES test_multibody_checkpoint.c LIBS csub_study csub_dyn LABELS verify)
 csub_add_test(test_stress_resultants SOURCES test_stress_resultants.c LIBS csub_study LABELS verify)
+csub_add_test(test_stress_analytic SOURCES test_stress_analytic.c LIBS csub_study LABELS verify)

@@ -36,7 +36,7 @@ int main(void)
   CHECK_OK(csub_fe_solve_linear(s->fe, 1.0, z));
   csub_study_cells c;
   CHECK_OK(csub_study_cells_fill(ctx, s, z, &c));
-  CHECK(c.n_cell == 11 && c.n_point == 2);
+  CHECK(c.n_cell == 11 && c.n_point == 7);
   const csub_real *N = c.cell[0].data, *vm_mid = c.cell[6].data, *e1 = c.cell[8].data,
                   *e2 = c.cell[9].data;
   const double R = 0.05, L = 2.0, t = 0.5e-3, F = -1.0;

@@ -57,7 +57,9 @@ int csub_beam_mass(const csub_real *X, const csub_element_section *sec, int lump
                    csub_real *work);
 int csub_beam_output(const csub_real *X, const csub_element_section *sec, const csub_real *z_e,
                      csub_real *out, csub_real *work);
-/** Names (with units) of the 6 output values. */
-extern const char *const csub_beam_output_names[6];
+/** Number of output values: N, Mt, My and Mz at both ends, Qy, Qz. */
+enum { CSUB_BEAM_N_OUTPUT = 8 };
+/** Names (with units) of the output values. */
+extern const char *const csub_beam_output_names[CSUB_BEAM_N_OUTPUT];
 
 #endif

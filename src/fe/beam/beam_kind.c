@@ -10,7 +10,7 @@ const csub_element_kind csub_element_beam_mixed = {
     .linear = csub_beam_linear,
     .cubic = csub_beam_cubic,
     .mass = csub_beam_mass,
-    .n_output = 6,
+    .n_output = CSUB_BEAM_N_OUTPUT,
     .output = csub_beam_output,
     .output_names = csub_beam_output_names,
 };

@@ -125,7 +125,7 @@ static void test_cantilever(void)
 {
   const double E = sec.young, G = E / (2.0 * (1.0 + sec.poisson));
   const double P = 150.0, T = 7.0;
-  double F[6], u[6], N, out[6], z[NE] = {0};
+  double F[6], u[6], N, out[8], z[NE] = {0};
 
   /* Tip force along local y: bending about local z uses I_z. Exact EB: δ = PL³/(3EI_z),
    * θ_z = PL²/(2EI_z), root moment Mz(0) = P L. */
@@ -144,6 +144,8 @@ static void test_cantilever(void)
   CHECK_OK(csub_element_beam_mixed.output(X, &sec, z, out, work));
   CHECK_CLOSE(out[3], P * L, 1e-10, 0.0);       /* Mz at root */
   CHECK_CLOSE(out[5], 0.0, 0.0, 1e-10 * P * L); /* Mz at the free tip */
+  CHECK_CLOSE(out[6], P, 1e-10, 0.0);           /* Qy: the tip force (statics) */
+  CHECK_CLOSE(out[7], 0.0, 0.0, 1e-10 * P);
 
   /* Tip force along local z: I_y = 4 I_z, so a quarter of the deflection;
    * θ_y = −w' = −PL²/(2EI_y), My(0) = −P L. */
@@ -156,6 +158,7 @@ static void test_cantilever(void)
   z[12] = N;
   CHECK_OK(csub_element_beam_mixed.output(X, &sec, z, out, work));
   CHECK_CLOSE(out[2], -P * L, 1e-10, 0.0);
+  CHECK_CLOSE(out[7], P, 1e-10, 0.0); /* Qz: the tip force */
 
   /* Axial force: EA/L and N = P. */
   for (int k = 0; k < 3; k++) F[k] = P * e1[k];
@@ -248,7 +251,7 @@ static void test_mass(void)
 
 static void test_errors(void)
 {
-  double A[NE * NE], out[6], z[NE] = {0};
+  double A[NE * NE], out[8], z[NE] = {0};
   const double X0[6] = {1.0, 2.0, 3.0, 1.0, 2.0, 3.0};
   CHECK(csub_element_beam_mixed.linear(X0, &sec, A, work) == CSUB_ERECOVERABLE);
   CHECK(csub_element_beam_mixed.cubic(X0, &sec, z, A, NULL, work) == CSUB_ERECOVERABLE);
@@ -273,9 +276,10 @@ int main(void)
   setup();
   const csub_element_kind *k = &csub_element_beam_mixed;
   CHECK(strcmp(k->name, "beam_mixed") == 0);
-  CHECK(k->n_nodes == 2 && k->n_stress == 1 && k->n_output == 6);
+  CHECK(k->n_nodes == 2 && k->n_stress == 1 && k->n_output == 8);
   CHECK(k->work_size >= CSUB_BEAM_WORK_SIZE);
   CHECK(strcmp(k->output_names[0], "N_N") == 0);
+  CHECK(strcmp(k->output_names[6], "Qy_N") == 0 && strcmp(k->output_names[7], "Qz_N") == 0);
   test_symmetry_and_rigid_modes();
   test_cantilever();
   test_mass();
