@@ -195,6 +195,27 @@ CSUB_API const char *csub_mesh_kind_name(csub_mesh_kind kind);
  */
 CSUB_API int csub_mesh_read_gmsh(csub_context *ctx, const char *path, csub_mesh **out);
 
+/**
+ * Read an Abaqus / CalculiX input deck (`.inp`): the mesh, its sets and shell sections.
+ *
+ * Keywords read (case-insensitive, `**` comments): *NODE [NSET=], *ELEMENT TYPE=S4 |
+ * S4R (4-node shells) or B31 (2-node beams) [ELSET=], *NSET NSET= and *ELSET ELSET=
+ * (numbers or names of earlier sets; GENERATE: first, last[, increment]), *SHELL
+ * SECTION ELSET= MATERIAL= (thickness on the next line). Every other keyword
+ * (*MATERIAL, *STEP, *BOUNDARY, ...) is skipped with one notice per keyword: the
+ * model file gives materials, supports and loads. Nodes and elements keep the deck's
+ * order; their numbers are kept for messages (csub_mesh_node_tag). Each element set
+ * also gives a node set of its nodes unless a node set has its name.
+ *
+ * @return CSUB_OK; CSUB_EIO if the file cannot be read; CSUB_EINPUT with
+ *         "path:line: what (expected ...)" for everything refused: triangles (S3:
+ *         the shell element is a quadrilateral) and other element types, a number
+ *         defined twice, an unknown node or set, a bad GENERATE, a missing TYPE=,
+ *         ELSET= or MATERIAL=, a non-positive thickness, *INCLUDE, non-numeric
+ *         fields, no elements; CSUB_ENOMEM. On failure *out is NULL.
+ */
+CSUB_API int csub_mesh_read_inp(csub_context *ctx, const char *path, csub_mesh **out);
+
 /* ---- access (a NULL mesh gives 0 counts and NULL arrays) ------------------ */
 
 CSUB_API csub_element_type csub_mesh_element_type(const csub_mesh *mesh);
@@ -223,6 +244,24 @@ CSUB_API int csub_mesh_n_node_sets(const csub_mesh *mesh);
 CSUB_API const char *csub_mesh_node_set_name(const csub_mesh *mesh, int i);
 CSUB_API int csub_mesh_n_element_sets(const csub_mesh *mesh);
 CSUB_API const char *csub_mesh_element_set_name(const csub_mesh *mesh, int i);
+
+/**
+ * The number a mesh file gives node i / element e (Gmsh's tag, the .inp deck's
+ * number), which messages quote; i (e) for a generated mesh; -1 out of range.
+ */
+CSUB_API long long csub_mesh_node_tag(const csub_mesh *mesh, csub_index i);
+CSUB_API long long csub_mesh_element_tag(const csub_mesh *mesh, csub_index e);
+/** Path of the file the mesh was read from; NULL for a generated mesh. */
+CSUB_API const char *csub_mesh_source(const csub_mesh *mesh);
+/** Shell sections of an .inp deck (*SHELL SECTION): how many (0 for other meshes). */
+CSUB_API int csub_mesh_n_shell_sections(const csub_mesh *mesh);
+/**
+ * Section i: its element set, material name and thickness [m], and the line of the
+ * deck that gave it (any output pointer may be NULL).
+ * @return CSUB_OK or CSUB_ENOTFOUND (i out of range).
+ */
+CSUB_API int csub_mesh_shell_section(const csub_mesh *mesh, int i, const char **elset,
+                                     const char **material, csub_real *thickness, long *line);
 
 /* ---- geometry ------------------------------------------------------------ */
 

@@ -8,8 +8,10 @@
 #include "io/diag.h"
 #include "io/reader.h"
 
+/* "file" is read as "gmsh": one kind for every mesh file, its reader chosen by the
+ * extension (.msh Gmsh, .inp Abaqus/CalculiX) */
 static const char *const generators[] = {"tube",       "plate", "strip", "panel",
-                                         "hemisphere", "line",  "gmsh"};
+                                         "hemisphere", "line",  "gmsh",  "file"};
 
 /* Node sets every built-in generator is known to create (NULL: not checked here). */
 static int known_sets(const csub_mesh_spec *s, const char **sets)
@@ -91,7 +93,7 @@ static int read_mesh(mreader *r, const ynode *v, const char *path, csub_mesh_spe
   if ((st = sch_enum(r, v, path, "generator", 1, 0, generators, SCH_N(generators), &kind)))
     return st;
   memset(s, 0, sizeof *s);
-  s->kind = (csub_mesh_kind)kind;
+  s->kind = kind == CSUB_MESH_GMSH + 1 ? CSUB_MESH_GMSH : (csub_mesh_kind)kind;
   s->grading = 1;
   switch (s->kind) {
   case CSUB_MESH_TUBE:
@@ -157,8 +159,11 @@ static int read_mesh(mreader *r, const ynode *v, const char *path, csub_mesh_spe
     if (sch_resolve_path(f->loc.file, rel, s->path, sizeof s->path))
       return io_fail(r->ctx, &f->loc, field, "path too long");
     if (read_hash_file(r, s->path) != CSUB_OK)
-      return io_fail(r->ctx, &f->loc, field,
-                     "cannot read the mesh file '%s' (expected a Gmsh .msh file)", s->path);
+      return io_fail(
+          r->ctx, &f->loc, field,
+          "cannot read the mesh file '%s' (expected a Gmsh .msh or an Abaqus/CalculiX .inp "
+          "file)",
+          s->path);
     return CSUB_OK;
   }
   }

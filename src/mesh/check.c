@@ -25,13 +25,15 @@ static void note(first_problem *first, const csub_mesh *m, csub_index e, const c
   if (first->element >= 0) return;
   first->element = e;
   const csub_index *c = m->conn + (size_t)e * m->npe;
+  /* the numbers of the mesh file (Gmsh tags, .inp numbers), 0-based for generated meshes */
   if (m->npe == 4)
     snprintf(first->text, sizeof first->text, "element %lld (nodes %lld %lld %lld %lld): %s",
-             (long long)e, (long long)c[0], (long long)c[1], (long long)c[2], (long long)c[3],
-             what);
+             csub_mesh_element_tag(m, e), csub_mesh_node_tag(m, c[0]), csub_mesh_node_tag(m, c[1]),
+             csub_mesh_node_tag(m, c[2]), csub_mesh_node_tag(m, c[3]), what);
   else
-    snprintf(first->text, sizeof first->text, "element %lld (nodes %lld %lld): %s", (long long)e,
-             (long long)c[0], (long long)c[1], what);
+    snprintf(first->text, sizeof first->text, "element %lld (nodes %lld %lld): %s",
+             csub_mesh_element_tag(m, e), csub_mesh_node_tag(m, c[0]), csub_mesh_node_tag(m, c[1]),
+             what);
 }
 
 /* Angle between the normals of the two triangles of quad (p0..p3) split along p0-p2. */
@@ -61,7 +63,7 @@ static int check_quad(const csub_mesh *m, csub_index e, const csub_mesh_check_op
   for (int a = 0; a < 4; a++)
     for (int b = a + 1; b < 4; b++)
       if (c[a] == c[b]) {
-        snprintf(what, sizeof what, "repeated node %lld", (long long)c[a]);
+        snprintf(what, sizeof what, "repeated node %lld", csub_mesh_node_tag(m, c[a]));
         note(first, m, e, what);
         r->n_degenerate++;
         return 1;
@@ -99,7 +101,7 @@ static int check_quad(const csub_mesh *m, csub_index e, const csub_mesh_check_op
       snprintf(what, sizeof what,
                "inverted or re-entrant corner at node %lld (bow tie or "
                "non-convex quad)",
-               (long long)c[k]);
+               csub_mesh_node_tag(m, c[k]));
       note(first, m, e, what);
       r->n_inverted++;
       return 1;
@@ -123,7 +125,7 @@ static int check_line(const csub_mesh *m, csub_index e, csub_real min_length,
   const csub_index *c = m->conn + 2 * e;
   char what[96];
   if (c[0] == c[1]) {
-    snprintf(what, sizeof what, "repeated node %lld", (long long)c[0]);
+    snprintf(what, sizeof what, "repeated node %lld", csub_mesh_node_tag(m, c[0]));
     note(first, m, e, what);
     r->n_degenerate++;
     return 1;
@@ -180,7 +182,8 @@ static int check_orientation(csub_context *ctx, const csub_mesh *m, csub_mesh_ch
       snprintf(what, sizeof what,
                "normal flipped with respect to element %lld (both run "
                "along edge %lld-%lld in the same direction)",
-               (long long)a->element, (long long)a->lo, (long long)a->hi);
+               csub_mesh_element_tag(m, a->element), csub_mesh_node_tag(m, a->lo),
+               csub_mesh_node_tag(m, a->hi));
       note(first, m, b->element, what);
       r->n_flipped++;
     }
@@ -237,6 +240,6 @@ int csub_mesh_check(csub_context *ctx, const csub_mesh *mesh, const csub_mesh_ch
     return CSUB_ERROR(ctx, CSUB_EINPUT,
                       "mesh check: node %lld is used by no element (%lld "
                       "unused nodes; set allow_unused_nodes to accept them)",
-                      (long long)first_unused, (long long)r.n_unused_nodes);
+                      csub_mesh_node_tag(mesh, first_unused), (long long)r.n_unused_nodes);
   return CSUB_OK;
 }

@@ -1,15 +1,27 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Dispatch of csub_mesh_generate over the generator table; spec validation helpers. */
+#include <ctype.h>
 #include <math.h>
+#include <string.h>
 
 #include "mesh/generator.h"
 #include "mesh/placement.h"
 
-static int generate_gmsh(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh **out)
+/* A mesh file, read by the reader its extension names (case-insensitive). */
+static int generate_file(csub_context *ctx, const csub_mesh_spec *spec, csub_mesh **out)
 {
   if (spec->path[0] == '\0')
-    return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh gmsh: empty path (expected a .msh file)");
-  return csub_mesh_read_gmsh(ctx, spec->path, out);
+    return CSUB_ERROR(ctx, CSUB_EINPUT, "mesh file: empty path (expected a .msh or .inp file)");
+  const char *dot = strrchr(spec->path, '.');
+  char ext[8] = "";
+  if (dot && strlen(dot) < sizeof ext)
+    for (size_t i = 0; i <= strlen(dot); i++) ext[i] = (char)tolower((unsigned char)dot[i]);
+  if (strcmp(ext, ".inp") == 0) return csub_mesh_read_inp(ctx, spec->path, out);
+  if (strcmp(ext, ".msh") == 0) return csub_mesh_read_gmsh(ctx, spec->path, out);
+  return CSUB_ERROR(ctx, CSUB_EINPUT,
+                    "%s: unknown mesh file extension (expected .msh for Gmsh 4.1 or .inp for an "
+                    "Abaqus/CalculiX deck)",
+                    spec->path);
 }
 
 static const csub_mesh_generator generators[] = {
@@ -19,7 +31,7 @@ static const csub_mesh_generator generators[] = {
     {CSUB_MESH_PANEL, "panel", csub_mesh_generate_panel},
     {CSUB_MESH_HEMISPHERE, "hemisphere", csub_mesh_generate_hemisphere},
     {CSUB_MESH_LINE, "line", csub_mesh_generate_line},
-    {CSUB_MESH_GMSH, "gmsh", generate_gmsh},
+    {CSUB_MESH_GMSH, "gmsh", generate_file},
 };
 enum { N_GENERATORS = sizeof generators / sizeof generators[0] };
 

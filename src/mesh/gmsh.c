@@ -185,6 +185,7 @@ typedef struct gmsh_file {
   signed char *elem_nodes; /* 1, 2 or 4 */
   long long *elem_entity;  /* index into entities, -1 if the entity is unknown */
   signed char *elem_dim;
+  long long *elem_tag;   /* Gmsh's element tags, for messages */
   csub_index *elem_conn; /* stride 4, node indices */
 } gmsh_file;
 
@@ -199,6 +200,7 @@ static void gmsh_file_free(gmsh_file *g)
   free(g->elem_nodes);
   free(g->elem_entity);
   free(g->elem_dim);
+  free(g->elem_tag);
   free(g->elem_conn);
 }
 
@@ -447,7 +449,9 @@ static int read_elements(reader *r, gmsh_file *g)
   g->elem_dim = malloc(cap);
   g->elem_entity = malloc(cap * sizeof *g->elem_entity);
   g->elem_conn = malloc(cap * 4 * sizeof *g->elem_conn);
-  if (!g->elem_nodes || !g->elem_dim || !g->elem_entity || !g->elem_conn) return oom(r);
+  g->elem_tag = malloc(cap * sizeof *g->elem_tag);
+  if (!g->elem_nodes || !g->elem_dim || !g->elem_entity || !g->elem_conn || !g->elem_tag)
+    return oom(r);
   csub_index seen = 0;
   for (long long b = 0; b < n_blocks; b++) {
     long long dim, tag, type, count;
@@ -512,6 +516,7 @@ static int read_elements(reader *r, gmsh_file *g)
       g->elem_nodes[seen] = (signed char)npe;
       g->elem_dim[seen] = (signed char)dim;
       g->elem_entity[seen] = ent;
+      g->elem_tag[seen] = etag;
       seen++;
     }
   }
@@ -570,6 +575,14 @@ static int build_sets(reader *r, const gmsh_file *g, csub_mesh *m, const csub_in
     status = oom(r);
     goto done;
   }
+  int any = 0;
+  for (long long i = 0; i < g->n_entities; i++) any |= g->entities[i].n_phys > 0;
+  if (!any)
+    csub_log(r->ctx, 1,
+             "mesh: %s: no physical groups, so the mesh has no node or element sets "
+             "(supports, interfaces and set loads name them: add Physical Curve / Physical "
+             "Surface groups in Gmsh)",
+             r->path);
   /* One set per distinct (dim, physical tag), in the order of first appearance. */
   for (long long i = 0; i < g->n_entities && status == CSUB_OK; i++)
     for (int k = 0; k < g->entities[i].n_phys && status == CSUB_OK; k++) {
@@ -638,6 +651,19 @@ static int build_mesh(reader *r, const gmsh_file *g, csub_mesh **out)
     mesh_index[e] = k++;
   }
   if ((status = build_sets(r, g, m, mesh_index))) goto fail;
+  /* Gmsh's own numbers, which messages quote */
+  long long *ntag = malloc((size_t)g->n_nodes * sizeof *ntag);
+  long long *etag = malloc((size_t)(k > 0 ? k : 1) * sizeof *etag);
+  if (ntag == NULL || etag == NULL) {
+    free(ntag);
+    free(etag);
+    status = oom(r);
+    goto fail;
+  }
+  for (csub_index i = 0; i < g->n_nodes; i++) ntag[g->keys[i].index] = g->keys[i].tag;
+  for (csub_index e = 0; e < g->n_elements; e++)
+    if (mesh_index[e] >= 0) etag[mesh_index[e]] = g->elem_tag[e];
+  if ((status = csub_mesh_set_source(r->ctx, m, r->path, ntag, etag))) goto fail;
   free(mesh_index);
   *out = m;
   return CSUB_OK;
@@ -647,15 +673,15 @@ fail:
   return status;
 }
 
-static int read_file(csub_context *ctx, const char *path, char **buf, size_t *len)
+int csub_mesh_read_text(csub_context *ctx, const char *path, char **buf, size_t *len)
 {
   FILE *f = fopen(path, "rb");
   if (f == NULL) return CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot open (%s)", path, strerror(errno));
   size_t cap = 1 << 16, n = 0;
   char *b = malloc(cap);
   while (b != NULL) {
-    n += fread(b + n, 1, cap - n, f);
-    if (n < cap) break;
+    n += fread(b + n, 1, cap - 1 - n, f); /* one byte kept for the terminating NUL */
+    if (n < cap - 1) break;
     char *grown = realloc(b, 2 * cap);
     if (grown == NULL) {
       free(b);
@@ -672,6 +698,7 @@ static int read_file(csub_context *ctx, const char *path, char **buf, size_t *le
     return CSUB_ERROR(ctx, bad, "%s: %s while reading", path,
                       bad == CSUB_ENOMEM ? "out of memory" : "read error");
   }
+  b[n] = '\0';
   *buf = b;
   *len = n;
   return CSUB_OK;
@@ -685,7 +712,7 @@ int csub_mesh_read_gmsh(csub_context *ctx, const char *path, csub_mesh **out)
   reader r = {ctx, path, NULL, 0, 0, 1};
   gmsh_file g;
   memset(&g, 0, sizeof g);
-  int status = read_file(ctx, path, &r.buf, &r.len);
+  int status = csub_mesh_read_text(ctx, path, &r.buf, &r.len);
   if (status) return status;
   int have_format = 0;
   for (;;) {

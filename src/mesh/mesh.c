@@ -79,6 +79,14 @@ void csub_mesh_free(csub_mesh **mesh)
   csub_mesh *m = *mesh;
   set_list_free(&m->node_sets);
   set_list_free(&m->element_sets);
+  for (int i = 0; i < m->n_sections; i++) {
+    free(m->sections[i].elset);
+    free(m->sections[i].material);
+  }
+  free(m->sections);
+  free(m->node_tag);
+  free(m->elem_tag);
+  free(m->source);
   free(m->xyz);
   free(m->conn);
   free(m);
@@ -219,3 +227,46 @@ csub_index csub_mesh_n_nodes(const csub_mesh *mesh) { return mesh ? mesh->n_node
 csub_index csub_mesh_n_elements(const csub_mesh *mesh) { return mesh ? mesh->n_elements : 0; }
 const csub_real *csub_mesh_coordinates(const csub_mesh *mesh) { return mesh ? mesh->xyz : NULL; }
 const csub_index *csub_mesh_connectivity(const csub_mesh *mesh) { return mesh ? mesh->conn : NULL; }
+
+int csub_mesh_set_source(csub_context *ctx, csub_mesh *mesh, const char *path, long long *node_tag,
+                         long long *elem_tag)
+{
+  free(mesh->node_tag);
+  free(mesh->elem_tag);
+  mesh->node_tag = node_tag;
+  mesh->elem_tag = elem_tag;
+  free(mesh->source);
+  mesh->source = NULL;
+  if (path && (mesh->source = malloc(strlen(path) + 1)) == NULL)
+    return CSUB_ERROR(ctx, CSUB_ENOMEM, "mesh: out of memory");
+  if (path) strcpy(mesh->source, path);
+  return CSUB_OK;
+}
+
+long long csub_mesh_node_tag(const csub_mesh *mesh, csub_index i)
+{
+  if (mesh == NULL || i < 0 || i >= mesh->n_nodes) return -1;
+  return mesh->node_tag ? mesh->node_tag[i] : (long long)i;
+}
+
+long long csub_mesh_element_tag(const csub_mesh *mesh, csub_index e)
+{
+  if (mesh == NULL || e < 0 || e >= mesh->n_elements) return -1;
+  return mesh->elem_tag ? mesh->elem_tag[e] : (long long)e;
+}
+
+const char *csub_mesh_source(const csub_mesh *mesh) { return mesh ? mesh->source : NULL; }
+
+int csub_mesh_n_shell_sections(const csub_mesh *mesh) { return mesh ? mesh->n_sections : 0; }
+
+int csub_mesh_shell_section(const csub_mesh *mesh, int i, const char **elset, const char **material,
+                            csub_real *thickness, long *line)
+{
+  if (mesh == NULL || i < 0 || i >= mesh->n_sections) return CSUB_ENOTFOUND;
+  const csub_mesh_section *s = &mesh->sections[i];
+  if (elset) *elset = s->elset;
+  if (material) *material = s->material;
+  if (thickness) *thickness = s->thickness;
+  if (line) *line = s->line;
+  return CSUB_OK;
+}

@@ -17,6 +17,13 @@ typedef struct csub_mesh_set_list {
   csub_mesh_set *sets;
 } csub_mesh_set_list;
 
+/** A *SHELL SECTION of an .inp deck: element set, material name, thickness, where. */
+typedef struct csub_mesh_section {
+  char *elset, *material;
+  csub_real thickness;
+  long line;
+} csub_mesh_section;
+
 struct csub_mesh {
   csub_element_type type;
   int npe; /* nodes per element */
@@ -24,7 +31,22 @@ struct csub_mesh {
   csub_real *xyz;   /* n_nodes x 3 */
   csub_index *conn; /* n_elements x npe */
   csub_mesh_set_list node_sets, element_sets;
+  /* a mesh read from a file: the file's own node and element numbers (messages name
+   * them), its path and its shell sections; NULL / 0 for a generated mesh */
+  long long *node_tag, *elem_tag;
+  char *source;
+  int n_sections;
+  csub_mesh_section *sections;
 };
+
+/** The whole file at path into *buf (malloc'ed, NUL-terminated after len bytes).
+ *  @return CSUB_OK, CSUB_EIO (path named) or CSUB_ENOMEM. */
+int csub_mesh_read_text(csub_context *ctx, const char *path, char **buf, size_t *len);
+
+/** Give a read mesh its file's numbers (arrays taken over: freed with the mesh) and the
+ *  file's path (copied). */
+int csub_mesh_set_source(csub_context *ctx, csub_mesh *mesh, const char *path, long long *node_tag,
+                         long long *elem_tag);
 
 /** Allocate a mesh with uninitialised coordinate and connectivity arrays. */
 int csub_mesh_alloc(csub_context *ctx, csub_element_type type, csub_index n_nodes,

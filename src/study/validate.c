@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include <lapacke.h>
 
@@ -12,11 +13,40 @@
 static const char *const joint_kind_names[] = {"clamp", "revolute", "spherical",
                                                "prescribed_rotation"};
 
+/* The shell sections of an .inp deck against the model: corosub takes one thickness
+ * per substructure, from the model file; a deck that says otherwise is refused rather
+ * than silently overridden. A different material name is only noted (the model file
+ * defines the material's data). */
+static int check_sections(csub_context *ctx, const csub_model_substructure *sub,
+                          const csub_mesh *mesh)
+{
+  for (int i = 0; i < csub_mesh_n_shell_sections(mesh); i++) {
+    const char *elset, *material;
+    csub_real t;
+    long line;
+    csub_mesh_shell_section(mesh, i, &elset, &material, &t, &line);
+    if (fabs(t - sub->thickness) > 1e-9 * t) {
+      char field[CSUB_MODEL_NAME_MAX + 32];
+      snprintf(field, sizeof field, "substructures.%s.thickness", sub->name);
+      return csub_model_report(ctx, CSUB_EINPUT, &sub->loc, field,
+                               "%s:%ld: *SHELL SECTION ELSET=%s has thickness %g m, the model "
+                               "%g m (expected the same: one thickness per substructure)",
+                               csub_mesh_source(mesh), line, elset, t, sub->thickness);
+    }
+    if (strcasecmp(material, sub->material) != 0)
+      csub_log(ctx, 1,
+               "mesh: %s:%ld: *SHELL SECTION MATERIAL=%s; substructure '%s' uses the model's "
+               "material '%s'",
+               csub_mesh_source(mesh), line, material, sub->name, sub->material);
+  }
+  return CSUB_OK;
+}
+
 int csub_study_validate_mesh(csub_context *ctx, const csub_model_substructure *sub,
                              const csub_mesh *mesh)
 {
   csub_mesh_check_report report;
-  if (csub_mesh_check(ctx, mesh, NULL, &report) == CSUB_OK) return CSUB_OK;
+  if (csub_mesh_check(ctx, mesh, NULL, &report) == CSUB_OK) return check_sections(ctx, sub, mesh);
   char message[512], field[CSUB_MODEL_NAME_MAX + 32];
   const char *text = csub_context_last_error(ctx);
   if (strncmp(text, "mesh check: ", 12) == 0) text += 12;
@@ -25,10 +55,12 @@ int csub_study_validate_mesh(csub_context *ctx, const csub_model_substructure *s
   char where[CSUB_MODEL_PATH_MAX + 32] = "";
   if (sub->mesh.kind == CSUB_MESH_GMSH) snprintf(where, sizeof where, " in '%s'", sub->mesh.path);
   return csub_model_report(ctx, CSUB_EINPUT, &sub->mesh_loc, field,
-                           "bad %s mesh%s: %s; elements and nodes count from 0 in file order "
-                           "(expected non-degenerate, non-inverted, consistently oriented "
-                           "elements and no unused nodes)",
-                           csub_mesh_kind_name(sub->mesh.kind), where, message);
+                           "bad %s mesh%s: %s; %s (expected non-degenerate, non-inverted, "
+                           "consistently oriented elements and no unused nodes)",
+                           csub_mesh_kind_name(sub->mesh.kind), where, message,
+                           csub_mesh_source(mesh) ? "element and node numbers are the file's"
+                                                  : "elements and nodes count from 0 in the "
+                                                    "generator's order");
 }
 
 /* ---- system nodes: joints and point masses that reach a substructure ---- */
@@ -248,7 +280,8 @@ static int check_parts(csub_context *ctx, const csub_study_fe *s, csub_study_sup
                                "parts; the part of element %lld (%lld elements) is attached to "
                                "no interface and no boundary condition (expected every part "
                                "connected to the rest or held by an interface)",
-                               sub->name, (long long)P->n_parts, (long long)e, (long long)count);
+                               sub->name, (long long)P->n_parts, csub_mesh_element_tag(mesh, e),
+                               (long long)count);
     }
   }
   if (support != CSUB_SUPPORT_JOINTS_FIXED) return CSUB_OK;
