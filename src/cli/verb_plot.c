@@ -1,5 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* `corosub plot DIR[,DIR...]`: PNG figures of result folders, drawn by gnuplot through a pipe. */
+/* `corosub plot DIR[,DIR...]`: PNG and SVG figures of result folders, each drawn by a
+ * gnuplot script saved beside it (NAME.gp holds its data: `gnuplot NAME.gp` in the
+ * folder redraws NAME.png and NAME.svg). */
 #define _POSIX_C_SOURCE 200809L /* popen, pclose, strtok_r */
 #include <ctype.h>
 #include <dirent.h>
@@ -144,23 +146,37 @@ typedef struct series {
   int filter_exact;            /* 1: ... equals it ("stable" must not match "unstable") */
   char title[160];
   const char *style; /* "lines", "points", "linespoints", "impulses" */
+  int folder;        /* which result folder (its colour and dash type when overlaid) */
+  int notitle;       /* 1: no key entry (the folder's other curves of one family) */
+  int panel;         /* 0 the main panel, 1 the lower one */
 } series;
 
+enum { MAX_MARKS = 4 };
 typedef struct figure {
   char name[64]; /* file stem */
   char title[160];
-  char xlabel[96], ylabel[96];
+  char xlabel[96], ylabel[96], ylabel2[96]; /* ylabel2: the lower panel's */
   int logx, logy;
+  int folder; /* folder of the series added next */
   int n;
   series s[MAX_SERIES];
+  /* vertical marks (the sweep's critical value) and shaded x ranges (its bracket) */
+  int n_marks, n_bands;
+  double mark[MAX_MARKS], band[MAX_MARKS][2];
+  char mark_label[MAX_MARKS][96];
 } figure;
 
 typedef struct plotter {
   const char *out_dir;
   const char *terminal; /* pngcairo or png */
+  int svg;              /* 1: gnuplot has the svg terminal: NAME.svg too */
   int n_written;
   int failed;
 } plotter;
+
+/* Overlaid folders: one colour and one dash type each (dash type 1 = solid). */
+static const char *const folder_colour[MAX_DIRS] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                                    "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 
 /* gnuplot single-quoted string: '' escapes a quote. */
 static void put_quoted(FILE *g, const char *s)
@@ -182,32 +198,55 @@ static int row_kept(const series *s, long r)
   return s->filter_exact ? strcmp(text, s->filter) == 0 : strstr(text, s->filter) != NULL;
 }
 
-/* Draw one figure into out_dir/<name>.png; the data travel inline as datablocks. */
-static void draw(plotter *pl, const figure *fig)
+/* The plot commands of one terminal: one panel, or two (multiplot) when some series go
+ * to the lower one. */
+static void put_plots(FILE *g, const figure *fig, int overlaid, const int *has)
 {
-  if (fig->n == 0) return;
-  char png[PATH_LEN];
-  snprintf(png, sizeof png, "%s/%s.png", pl->out_dir, fig->name);
-  FILE *g = popen("gnuplot", "w");
-  if (g == NULL) {
-    fprintf(stderr, "corosub: error: cannot start gnuplot\n");
-    pl->failed = 1;
-    return;
+  int panels = 1;
+  for (int k = 0; k < fig->n; k++)
+    if (fig->s[k].panel && has[k]) panels = 2;
+  if (panels == 2) {
+    fprintf(g, "set multiplot layout 2,1 title ");
+    put_quoted(g, fig->title);
+    fprintf(g, "\nunset title\n");
   }
-  fprintf(g, "set terminal %s size 960,640 noenhanced font ',12'\n", pl->terminal);
-  fprintf(g, "set output ");
-  put_quoted(g, png);
-  fprintf(g, "\nset datafile missing 'NaN'\nset grid\nset key outside right top\n");
-  fprintf(g, "set title ");
+  for (int p = 0; p < panels; p++) {
+    fprintf(g, "set ylabel ");
+    put_quoted(g, p ? fig->ylabel2 : fig->ylabel);
+    fprintf(g, "\nplot ");
+    int first = 1;
+    for (int k = 0; k < fig->n; k++) {
+      const series *s = &fig->s[k];
+      if (s->panel != p || !has[k]) continue; /* no rows: gnuplot would warn */
+      fprintf(g, "%s$d%d using 1:2 with %s lw 2", first ? "" : ", \\\n     ", k, s->style);
+      if (overlaid && strstr(s->style, "lc ") == NULL)
+        fprintf(g, " lc rgb '%s' dt %d", folder_colour[s->folder % MAX_DIRS], 1 + s->folder % 5);
+      if (s->notitle) {
+        fprintf(g, " notitle");
+      } else {
+        fprintf(g, " title ");
+        put_quoted(g, s->title);
+      }
+      first = 0;
+    }
+    fprintf(g, "\n");
+  }
+  if (panels == 2) fprintf(g, "unset multiplot\n");
+}
+
+/* The figure's gnuplot script: data as datablocks, settings, the PNG and the SVG. File
+ * names are relative: the script is run in (and kept in) the output folder. */
+static void put_script(FILE *g, const plotter *pl, const figure *fig, long *rows_drawn)
+{
+  fprintf(g, "# corosub plot: ");
   put_quoted(g, fig->title);
-  fprintf(g, "\nset xlabel ");
-  put_quoted(g, fig->xlabel);
-  fprintf(g, "\nset ylabel ");
-  put_quoted(g, fig->ylabel);
-  fprintf(g, "\n");
-  if (fig->logx) fprintf(g, "set logscale x\n");
-  if (fig->logy) fprintf(g, "set logscale y\n");
-  int drawn = 0;
+  fprintf(g, "\n# `gnuplot %s.gp` in this folder redraws %s.png%s%s%s from the data below.\n",
+          fig->name, fig->name, pl->svg ? " and " : "", pl->svg ? fig->name : "",
+          pl->svg ? ".svg" : "");
+  int overlaid = 0;
+  for (int k = 1; k < fig->n; k++) overlaid |= fig->s[k].folder != fig->s[0].folder;
+  *rows_drawn = 0;
+  int has[MAX_SERIES] = {0};
   for (int k = 0; k < fig->n; k++) {
     const series *s = &fig->s[k];
     fprintf(g, "$d%d << EOD\n", k);
@@ -225,23 +264,90 @@ static void draw(plotter *pl, const figure *fig)
     }
     if (rows == 0) fprintf(g, "NaN NaN\n");
     fprintf(g, "EOD\n");
-    drawn += rows > 0;
+    has[k] = rows > 0;
+    *rows_drawn += rows > 0;
   }
-  fprintf(g, "plot ");
-  for (int k = 0; k < fig->n; k++) {
-    fprintf(g, "%s$d%d using 1:2 with %s lw 2 title ", k ? ", " : "", k, fig->s[k].style);
-    put_quoted(g, fig->s[k].title);
+  fprintf(g, "set datafile missing 'NaN'\nset grid\nset key outside right top\nset title ");
+  put_quoted(g, fig->title);
+  fprintf(g, "\nset xlabel ");
+  put_quoted(g, fig->xlabel);
+  fprintf(g, "\n");
+  /* log axes: a tick per decade written 1e-06, minor ticks between */
+  if (fig->logx) fprintf(g, "set logscale x\nset format x '%%.0e'\nset mxtics 10\n");
+  if (fig->logy) fprintf(g, "set logscale y\nset format y '%%.0e'\nset mytics 10\n");
+  for (int b = 0; b < fig->n_bands; b++)
+    fprintf(g,
+            "set object %d rect from %.10g, graph 0 to %.10g, graph 1 behind fc rgb '#e0e0e0' "
+            "fs solid 0.6 noborder\n",
+            b + 1, fig->band[b][0], fig->band[b][1]);
+  for (int m = 0; m < fig->n_marks; m++) {
+    fprintf(
+        g, "set arrow %d from %.10g, graph 0 to %.10g, graph 1 nohead dt 2 lw 2 lc rgb '#000000'\n",
+        m + 1, fig->mark[m], fig->mark[m]);
+    fprintf(g, "set label %d ", m + 1);
+    put_quoted(g, fig->mark_label[m]);
+    fprintf(g, " at %.10g, graph 0.95 left offset 0.5,0\n", fig->mark[m]);
   }
-  fprintf(g, "\nunset output\nquit\n");
+  fprintf(g, "set terminal %s size 960,%d noenhanced font ',12'\nset output '%s.png'\n",
+          pl->terminal, 640, fig->name);
+  put_plots(g, fig, overlaid, has);
+  if (pl->svg) {
+    fprintf(g, "set terminal svg size 960,640 noenhanced font ',12'\nset output '%s.svg'\n",
+            fig->name);
+    put_plots(g, fig, overlaid, has);
+  }
+  fprintf(g, "unset output\n");
+}
+
+/* Draw one figure: out_dir/<name>.gp (the script with its data), then gnuplot runs it in
+ * out_dir, writing <name>.png (and <name>.svg). */
+static void draw(plotter *pl, const figure *fig)
+{
+  if (fig->n == 0) return;
+  char gp[PATH_LEN], tmp[PATH_LEN + 16], png[PATH_LEN];
+  snprintf(gp, sizeof gp, "%s/%s.gp", pl->out_dir, fig->name);
+  snprintf(tmp, sizeof tmp, "%s.tmp", gp);
+  snprintf(png, sizeof png, "%s/%s.png", pl->out_dir, fig->name);
+  FILE *f = fopen(tmp, "w");
+  if (f == NULL) {
+    fprintf(stderr, "corosub: error: %s: cannot write\n", tmp);
+    pl->failed = 1;
+    return;
+  }
+  long drawn = 0;
+  put_script(f, pl, fig, &drawn);
+  if (drawn == 0) { /* tables without a drawable row: no script, no figure */
+    fclose(f);
+    remove(tmp);
+    fprintf(stderr, "corosub: error: %s: no series with data to draw\n", png);
+    pl->failed = 1;
+    return;
+  }
+  if (fclose(f) != 0 || rename(tmp, gp) != 0) {
+    remove(tmp);
+    fprintf(stderr, "corosub: error: %s: cannot write\n", gp);
+    pl->failed = 1;
+    return;
+  }
+  FILE *g = popen("gnuplot", "w");
+  if (g == NULL) {
+    fprintf(stderr, "corosub: error: cannot start gnuplot\n");
+    pl->failed = 1;
+    return;
+  }
+  /* gnuplot's own cd and load: no shell quoting of the folder's name */
+  fprintf(g, "cd ");
+  put_quoted(g, pl->out_dir);
+  fprintf(g, "\nload '%s.gp'\nquit\n", fig->name);
   int st = pclose(g);
   struct stat sb;
   if (st != 0 || drawn == 0 || stat(png, &sb) != 0 || sb.st_size == 0) {
-    fprintf(stderr, "corosub: error: %s: gnuplot failed (status %d, %d series with data)\n", png,
+    fprintf(stderr, "corosub: error: %s: gnuplot failed (status %d, %ld series with data)\n", png,
             st, drawn);
     pl->failed = 1;
     return;
   }
-  fprintf(stderr, "plot: figure = %s\n", png);
+  fprintf(stderr, "plot: figure = %s%s\n", png, pl->svg ? " (and .svg, .gp)" : " (and .gp)");
   pl->n_written++;
 }
 
@@ -255,6 +361,7 @@ static series *add_series(figure *f, const csv *t, int x, int y, const char *tit
   s->x = x;
   s->y = y;
   s->xs = s->ys = 1;
+  s->folder = f->folder;
   snprintf(s->title, sizeof s->title, "%s", title);
   s->style = style;
   return s;
@@ -279,7 +386,51 @@ typedef struct folder {
   csv extra[16]; /* accuracy*.csv and any other table with eta_* columns */
   char extra_name[16][256];
   int n_extra;
+  char *summary; /* summary.json's text, NULL if absent */
 } folder;
+
+/* The value of "key" in summary.json's text (the first occurrence: the studies write
+ * each key once): a string into out, or a number; 0 if absent or of the other kind. */
+static int json_string(const char *js, const char *key, char *out, size_t size)
+{
+  char pat[128];
+  snprintf(pat, sizeof pat, "\"%s\":", key);
+  const char *p = js ? strstr(js, pat) : NULL;
+  if (p == NULL) return 0;
+  p += strlen(pat);
+  while (*p == ' ') p++;
+  if (*p != '"') return 0;
+  size_t n = 0;
+  for (p++; *p && *p != '"' && n + 1 < size; p++) {
+    if (*p == '\\' && p[1]) p++;
+    out[n++] = *p;
+  }
+  out[n] = '\0';
+  return 1;
+}
+
+static int json_number(const char *js, const char *key, double *v)
+{
+  char pat[128];
+  snprintf(pat, sizeof pat, "\"%s\":", key);
+  const char *p = js ? strstr(js, pat) : NULL;
+  if (p == NULL) return 0;
+  char *end;
+  *v = strtod(p + strlen(pat), &end);
+  return end != p + strlen(pat) && isfinite(*v);
+}
+
+/* "natural 3 f=41.2Hz" -> "natural 3", "static +C lambda=..." -> "static +C": the kind
+ * and number of a reduced-basis column, without its value. */
+static void mode_kind(const char *label, char *out, size_t size)
+{
+  snprintf(out, size, "%s", label);
+  static const char *const cut[] = {" f=", " lambda=", " mu="};
+  for (int k = 0; k < 3; k++) {
+    char *c = strstr(out, cut[k]);
+    if (c) *c = '\0';
+  }
+}
 
 static const char *const stiff_kinds[3] = {"rotating", "path", "maneuver"};
 
@@ -290,6 +441,7 @@ static void fig_paths(plotter *pl, folder *fd, int nd)
            "tip deflection along the load [m]", "load [N]");
   for (int i = 0; i < nd; i++) {
     const csv *t = &fd[i].path;
+    f.folder = i;
     if (t->buf == NULL) continue;
     int x = csv_col(t, "deflection_m"), y = csv_col(t, "load_N");
     if (x < 0) x = csv_col(t, "tip_uy_m");
@@ -321,6 +473,7 @@ static void fig_history(plotter *pl, folder *fd, int nd)
   fig_init(&e, "energy", "Energies", "time [s]", "energy [J]");
   for (int i = 0; i < nd; i++) {
     const csv *t = &fd[i].history;
+    f.folder = e.folder = i;
     if (t->buf == NULL) continue;
     int x = csv_col(t, "time_s");
     for (int c = 0; c < 3; c++) {
@@ -367,9 +520,13 @@ static void fig_participation(plotter *pl, folder *fd, int nd)
           snprintf(f.xlabel, sizeof f.xlabel, "%s", t->names[0]);
           if (strcmp(t->names[0], "time_s") == 0) snprintf(f.xlabel, sizeof f.xlabel, "time [s]");
         }
-        char title[160];
-        snprintf(title, sizeof title, "%s%s%s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "",
-                 t->names[c]);
+        /* the column's mode kind from summary.json (natural, static +-C/D, critical) */
+        char label[96] = "", kind[96] = "", title[160];
+        if (json_string(fd[i].summary, t->names[c], label, sizeof label))
+          mode_kind(label, kind, sizeof kind);
+        snprintf(title, sizeof title, "%s%s%s%s%s%s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "",
+                 t->names[c], kind[0] ? " (" : "", kind, kind[0] ? ")" : "");
+        f.folder = i;
         add_series(&f, t, 0, c, title, "lines");
       }
       (void)tnames;
@@ -389,7 +546,27 @@ static void fig_sweep(plotter *pl, folder *fd, int nd)
            "peak tip displacement [m]");
   for (int i = 0; i < nd; i++) {
     const csv *t = &fd[i].sweep;
+    f.folder = i;
     if (t->buf == NULL) continue;
+    /* the parameter's name on the axis; its critical value and final bracket marked */
+    char param[64];
+    double crit, lo, hi;
+    if (json_string(fd[i].summary, "parameter", param, sizeof param)) {
+      snprintf(f.xlabel, sizeof f.xlabel, "%s", param);
+      snprintf(f.title, sizeof f.title, "Instability-threshold search over %s", param);
+    } else {
+      snprintf(param, sizeof param, "parameter");
+    }
+    if (f.n_bands < MAX_MARKS && json_number(fd[i].summary, "bracket_lo", &lo) &&
+        json_number(fd[i].summary, "bracket_hi", &hi)) {
+      f.band[f.n_bands][0] = lo;
+      f.band[f.n_bands++][1] = hi;
+    }
+    if (f.n_marks < MAX_MARKS && json_number(fd[i].summary, "critical_value", &crit)) {
+      f.mark[f.n_marks] = crit;
+      snprintf(f.mark_label[f.n_marks++], sizeof f.mark_label[0], "%s%scritical %s = %.6g",
+               nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "", param, crit);
+    }
     int x = csv_col(t, "value"), y = csv_col(t, "tip_max_m");
     for (int v = 0; v < 3; v++) {
       char title[160];
@@ -420,17 +597,41 @@ static void fig_stiffness(plotter *pl, folder *fd, int nd)
     char name[64];
     snprintf(name, sizeof name, "stiffness_%s", stiff_kinds[k]);
     fig_init(&f, name, ttl[k], xlab[k], "frequency [Hz] (negative: divergence rate / 2 pi)");
+    snprintf(f.ylabel2, sizeof f.ylabel2, "lowest frequency [Hz]");
     for (int i = 0; i < nd; i++) {
       const csv *t = &fd[i].stiff[k];
+      f.folder = i;
       if (t->buf == NULL) continue;
-      int x = csv_col(t, xcol[k]);
+      int x = csv_col(t, xcol[k]), lowest = -1, last = -1, n_f = 0;
       for (int c = 0; c < t->ncols; c++) {
+        const char *nm = t->names[c];
+        if (!(nm[0] == 'f' && isdigit((unsigned char)nm[1]) && strstr(nm, "_hz"))) continue;
+        if (lowest < 0) lowest = c;
+        last = c;
+        n_f++;
+      }
+      for (int c = lowest; c >= 0 && c <= last; c++) {
         const char *nm = t->names[c];
         if (!(nm[0] == 'f' && isdigit((unsigned char)nm[1]) && strstr(nm, "_hz"))) continue;
         char title[160];
         snprintf(title, sizeof title, "%s%s%.*s", nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "",
                  (int)(strstr(nm, "_hz") - nm), nm);
-        add_series(&f, t, x, c, title, "linespoints pt 7 ps 0.6");
+        if (nd > 1 && n_f > 1) /* overlaid: one key entry per folder for its branches */
+          snprintf(title, sizeof title, "%s: %.*s-%.*s", fd[i].label,
+                   (int)(strstr(t->names[lowest], "_hz") - t->names[lowest]), t->names[lowest],
+                   (int)(strstr(t->names[last], "_hz") - t->names[last]), t->names[last]);
+        series *s = add_series(&f, t, x, c, title, "linespoints pt 7 ps 0.6");
+        if (s && nd > 1 && c != lowest) s->notitle = 1;
+      }
+      /* the lowest frequency alone in a lower panel, on its own scale: beside the higher
+       * branches it is a flat line at the bottom */
+      if (lowest >= 0) {
+        char title[160];
+        snprintf(title, sizeof title, "%s%slowest (%.*s)", nd > 1 ? fd[i].label : "",
+                 nd > 1 ? ": " : "", (int)(strstr(t->names[lowest], "_hz") - t->names[lowest]),
+                 t->names[lowest]);
+        series *s = add_series(&f, t, x, lowest, title, "linespoints pt 7 ps 0.6");
+        if (s) s->panel = 1;
       }
       /* the lowest of each beam class, open symbols over the sorted curves */
       static const char *const cls[2][2] = {{"flapwise1_hz", "1st flapwise"},
@@ -456,6 +657,7 @@ static void fig_modes(plotter *pl, folder *fd, int nd)
   fig_init(&f, "modes", "Natural frequencies (joints fixed)", "mode number [-]", "frequency [Hz]");
   fig_init(&b, "buckling", "Linear buckling load factors", "mode number [-]", "load factor [-]");
   for (int i = 0; i < nd; i++) {
+    f.folder = b.folder = i;
     if (fd[i].modes.buf)
       add_series(&f, &fd[i].modes, csv_col(&fd[i].modes, "mode"),
                  csv_col(&fd[i].modes, "frequency_hz"), fd[i].label, "linespoints pt 7 ps 1.2");
@@ -480,6 +682,7 @@ static void fig_work_precision(plotter *pl, folder *fd, int nd)
   for (int i = 0; i < nd; i++)
     for (int k = 0; k < fd[i].n_extra; k++) {
       const csv *t = &fd[i].extra[k];
+      f.folder = i;
       if (strncmp(fd[i].extra_name[k], "accuracy", 8) != 0) continue;
       int x = csv_col(t, "wall_time_s"), y = -1;
       if (x < 0) {
@@ -516,7 +719,7 @@ static void fig_work_precision(plotter *pl, folder *fd, int nd)
 
 /* ------------------------------------------------------------ the verb */
 
-static int gnuplot_terminal(const char **term)
+static int gnuplot_terminal(const char **term, int *svg)
 {
   FILE *p = popen("gnuplot -e 'set terminal' 2>&1 </dev/null", "r");
   if (p == NULL) return -1;
@@ -529,6 +732,8 @@ static int gnuplot_terminal(const char **term)
       cairo = 1;
     else if (strncmp(s, "png ", 4) == 0)
       png = 1;
+    else if (strncmp(s, "svg ", 4) == 0)
+      *svg = 1;
   }
   int st = pclose(p);
   if (st == -1 || !WIFEXITED(st) || WEXITSTATUS(st) != 0) return -1;
@@ -549,6 +754,17 @@ static void load_folder(folder *f)
   for (int k = 0; k < 3; k++) {
     snprintf(p, sizeof p, "%s/stiffness_%s.csv", f->dir, stiff_kinds[k]);
     csv_read(p, &f->stiff[k]);
+  }
+  snprintf(p, sizeof p, "%s/summary.json", f->dir);
+  FILE *js = fopen(p, "rb");
+  if (js) {
+    size_t cap = 1 << 16, n = 0;
+    f->summary = malloc(cap);
+    if (f->summary) {
+      n = fread(f->summary, 1, cap - 1, js);
+      f->summary[n] = '\0'; /* the keys plotted come first; a longer tail is not needed */
+    }
+    fclose(js);
   }
   DIR *d = opendir(f->dir);
   if (d == NULL) return;
@@ -577,10 +793,11 @@ static void free_folder(folder *f)
   csv_free(&f->buckling);
   for (int k = 0; k < 3; k++) csv_free(&f->stiff[k]);
   for (int k = 0; k < f->n_extra; k++) csv_free(&f->extra[k]);
+  free(f->summary);
 }
 
 /* Figures of the folders in `spec` (comma-separated) into out_dir (NULL: the first). */
-static int plot_folders(const char *spec, const char *out_dir, const char *term)
+static int plot_folders(const char *spec, const char *out_dir, const char *term, int svg)
 {
   /* DIR may list several folders separated by commas (reduced vs full paths) */
   char list[PATH_LEN];
@@ -608,7 +825,7 @@ static int plot_folders(const char *spec, const char *out_dir, const char *term)
     fprintf(stderr, "corosub: error: plot needs a result folder\n");
     return CSUB_EXIT_INPUT;
   }
-  plotter pl = {out_dir ? out_dir : fd[0].dir, term, 0, 0};
+  plotter pl = {out_dir ? out_dir : fd[0].dir, term, svg, 0, 0};
   if (out_dir) mkdir(out_dir, 0777);
   fig_paths(&pl, fd, nd);
   fig_history(&pl, fd, nd);
@@ -631,7 +848,7 @@ static int plot_folders(const char *spec, const char *out_dir, const char *term)
 
 /* `corosub plot MODEL`: the folders the verbs wrote for MODEL (same --set: the folder
  * rule of cli_result_dir_name), each plotted into itself (or all into -o DIR). */
-static int plot_model(csub_context *ctx, const cli_args *args, const char *term)
+static int plot_model(csub_context *ctx, const cli_args *args, const char *term, int svg)
 {
   static const char *const verbs[] = {"modes", "buckle",    "path",    "run",
                                       "sweep", "stiffness", "accuracy"};
@@ -653,7 +870,7 @@ static int plot_model(csub_context *ctx, const cli_args *args, const char *term)
       if (len + strlen(dir) + 2 < sizeof list && found <= MAX_DIRS)
         snprintf(list + len, sizeof list - len, "%s%s", len ? "," : "", dir);
     } else {
-      int c = plot_folders(dir, NULL, term);
+      int c = plot_folders(dir, NULL, term, svg);
       if (c > code) code = c;
     }
   }
@@ -669,7 +886,7 @@ static int plot_model(csub_context *ctx, const cli_args *args, const char *term)
             args->model_path, dir);
     code = CSUB_EXIT_INPUT;
   } else if (args->output_dir) {
-    code = plot_folders(list, args->output_dir, term);
+    code = plot_folders(list, args->output_dir, term, svg);
   }
   csub_model_free(&model);
   return code;
@@ -678,7 +895,8 @@ static int plot_model(csub_context *ctx, const cli_args *args, const char *term)
 int cli_verb_plot(csub_context *ctx, const cli_args *args)
 {
   const char *term = NULL;
-  int g = gnuplot_terminal(&term);
+  int svg = 0;
+  int g = gnuplot_terminal(&term, &svg);
   if (g < 0) {
     fprintf(stderr, "corosub: error: plot needs gnuplot, which was not found on PATH: "
                     "install the Debian package gnuplot-nox (apt-get install gnuplot-nox)\n");
@@ -692,6 +910,6 @@ int cli_verb_plot(csub_context *ctx, const cli_args *args)
   struct stat sb;
   if (strchr(args->model_path, ',') == NULL && stat(args->model_path, &sb) == 0 &&
       S_ISREG(sb.st_mode))
-    return plot_model(ctx, args, term);
-  return plot_folders(args->model_path, args->output_dir, term);
+    return plot_model(ctx, args, term, svg);
+  return plot_folders(args->model_path, args->output_dir, term, svg);
 }

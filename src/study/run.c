@@ -278,7 +278,7 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   csub_reduced *red = NULL;
   csub_real *work6 = NULL, *disp = NULL, *def = NULL, *zfull = NULL, *qf = NULL, *row = NULL;
   int eta_coord[MAXETA], n_eta = 0, cached = 0, nf = 0;
-  char eta_names[MAXETA][16];
+  char eta_names[MAXETA][16], eta_modes[MAXETA][CSUB_MODE_LABEL_MAX];
   const char *cols[NBASE + MAXETA];
   if (reduced) {
     /* the basis from the cache (built on the fe model with every interface free) */
@@ -345,6 +345,7 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
         continue;
       eta_coord[n_eta] = (int)i;
       snprintf(eta_names[n_eta], sizeof eta_names[n_eta], "eta_%d", n_eta + 1);
+      snprintf(eta_modes[n_eta], sizeof eta_modes[n_eta], "%s", mi->label); /* for plots */
       cols[ncol++] = eta_names[n_eta];
       n_eta++;
     }
@@ -758,6 +759,11 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     }
     csub_json_bool(js, "resumed", ro.resume != 0);
     csub_json_real(js, "hub_torque_max_Nm", x[X_TORQUE]);
+    if (n_eta > 0) { /* which mode each participation column is (corosub plot's legend) */
+      csub_json_begin_object(js, "participation_modes");
+      for (int k = 0; k < n_eta; k++) csub_json_string(js, eta_names[k], eta_modes[k]);
+      csub_json_end_object(js);
+    }
     csub_json_real_array(js, "tangent_crossings", mon.n_cross, mon.cross); /* the first 64 */
     if (reduced) csub_json_int(js, "tangent_crossings_total", mon.n_cross_total);
     if (!reduced) /* det-sign evaluations inside row intervals at step collapses */

@@ -1,8 +1,13 @@
 #!/bin/bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # corosub plot on a synthetic result folder: the expected PNG files appear, are PNG
-# images and non-empty, nothing else is left behind; exit 2 naming gnuplot-nox when
-# gnuplot is missing. Skips (passes with a message) only if gnuplot is absent.
+# images and non-empty, each with its SVG and the gnuplot script that drew both, nothing
+# else is left behind; the scripts hold what docs/plots.md promises (parsed below:
+# folders in their own colour and dash type, participation factors named by mode kind,
+# the sweep's parameter, critical value and bracket, log axes with 1e-06 ticks, the
+# lowest frequency in its own panel) and gnuplot reruns each without an error or a
+# warning; exit 2 naming gnuplot-nox when gnuplot is missing. Skips (passes with a
+# message) only if gnuplot is absent.
 set -u
 corosub="$1"
 fail=0
@@ -36,19 +41,43 @@ printf 'point,round,value,verdict,indicator,tip_max_m,t_instability_s,wall_time_
 printf 'hub_rate_rad_per_s,hub_rate_rpm,f01_hz,class01,f02_hz,class02,flapwise1_hz,chordwise1_hz\n0,0,1,flapwise,1,chordwise,1,1\n10,95.5,1.5,chordwise,2,flapwise,2,1.5\n' > "$d/stiffness_rotating.csv"
 printf 'substructure,mode,frequency_hz,omega_rad_per_s,class,wave_number,class_share\ntube,1,1.5,9.4,bending_xy,1,0.99\ntube,2,50,314,axial,0,0.9\n' > "$d/modes.csv"
 printf 'integrator,rtol,wall_time_s,steps,tip_error_m\nida,1e-2,0.1,50,1e-2\nida,1e-4,0.3,150,1e-4\ngenalpha,0,0.2,100,1e-3\ngenalpha,0,0.8,400,6e-5\n' > "$d/accuracy.csv"
+# what run and sweep write into summary.json (one folder holds both here)
+printf '{\n  "parameter": "accel_scale",\n  "critical_value": 1.3125,\n  "bracket_lo": 1.25,\n  "bracket_hi": 1.375,\n  "participation_modes": {"eta_1": "natural 1 f=41.2Hz", "eta_2": "static +C lambda=812.5"}\n}\n' > "$d/summary.json"
 
 "$corosub" plot "$d" > "$tmp/out.txt" 2>&1; rc=$?
 check "[ $rc -eq 0 ]"
+svg=0
+gnuplot -e 'set terminal' 2>&1 | grep -q '^ *svg ' && svg=1
 for f in path history energy participation sweep stiffness_rotating modes work_precision; do
   check "[ -s '$d/$f.png' ]"
   check "[ \"\$(head -c 8 '$d/$f.png' | od -An -tx1 | tr -d ' \n')\" = 89504e470d0a1a0a ]"
+  check "[ -s '$d/$f.gp' ]"
+  [ $svg -eq 1 ] && check "grep -q '<svg' '$d/$f.svg'"
+  # the saved script redraws the figure, in its folder, without an error or a warning
+  check "[ -z \"\$(cd '$d' && gnuplot '$f.gp' 2>&1)\" ]"
 done
-# nothing but the tables and the figures in the folder
-check "[ -z \"\$(ls -A '$d' | grep -v -e '\.csv$' -e '\.png$')\" ]"
+# nothing but the tables, the figures and their scripts in the folder
+check "[ -z \"\$(ls -A '$d' | grep -v -e '\.csv$' -e '\.png$' -e '\.svg$' -e '\.gp$' -e '^summary.json$')\" ]"
+# the scripts say what the figures show
+g=$d
+check "grep -q \"title 'eta_1 (natural 1)'\" '$g/participation.gp'"
+check "grep -q \"title 'eta_2 (static +C)'\" '$g/participation.gp'"
+check "grep -q \"set xlabel 'accel_scale'\" '$g/sweep.gp'"
+check "grep -q 'set arrow 1 from 1.3125, graph 0 to 1.3125, graph 1' '$g/sweep.gp'"
+check "grep -q \"set label 1 'critical accel_scale = 1.3125'\" '$g/sweep.gp'"
+check "grep -q 'set object 1 rect from 1.25, graph 0 to 1.375, graph 1' '$g/sweep.gp'"
+check "grep -q 'set logscale x' '$g/work_precision.gp' && grep -q \"set format x '%.0e'\" '$g/work_precision.gp'"
+check "grep -q 'set logscale y' '$g/work_precision.gp' && grep -q \"set format y '%.0e'\" '$g/work_precision.gp'"
+for f in "$g"/*.gp; do check "! grep -q \"set xlabel ''\" '$f'"; check "! grep -q \"set ylabel ''\" '$f'"; done
+check "grep -q 'set multiplot layout 2,1' '$g/stiffness_rotating.gp'"
+check "grep -q \"set ylabel 'lowest frequency \[Hz\]'\" '$g/stiffness_rotating.gp'"
 # several folders: curves overlaid into the first one, or into -o
 "$corosub" plot "$d,$r" -o "$tmp/cmp" > "$tmp/out2.txt" 2>&1; rc=$?
 check "[ $rc -eq 0 ]"
 check "[ -s '$tmp/cmp/path.png' ]"
+# overlaid folders: each in its own colour and dash type, labelled by its folder
+check "grep -q \"lc rgb '#1f77b4' dt 1 title 'full'\" '$tmp/cmp/path.gp'"
+check "grep -q \"lc rgb '#d62728' dt 2 title 'reduced'\" '$tmp/cmp/path.gp'"
 # a folder without tables: input error
 mkdir "$tmp/empty"
 "$corosub" plot "$tmp/empty" > /dev/null 2>&1; rc=$?
