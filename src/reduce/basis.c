@@ -52,6 +52,27 @@ static int m_orthonormalize(const csub_sparse *M, csub_real *U, int m, csub_real
   return 1;
 }
 
+/* One progress line per finished stage of the build (quiet at verbosity 0): the time
+ * left is the elapsed time scaled by the stages left, the rate so far held constant
+ * (rough: the static states, a path trace, usually cost the most, hence "about"). */
+typedef struct stages {
+  csub_context *ctx;
+  double t0;
+  int done, total;
+} stages;
+
+static void stage_done(stages *sg, const char *name)
+{
+  sg->done++;
+  double el = red_now() - sg->t0;
+  if (sg->done < sg->total)
+    csub_log(sg->ctx, 1, "reduce: stage %d/%d = %s, elapsed_s = %.1f, left_s = about %.0f",
+             sg->done, sg->total, name, el, el * (sg->total - sg->done) / sg->done);
+  else
+    csub_log(sg->ctx, 1, "reduce: stage %d/%d = %s, elapsed_s = %.1f", sg->done, sg->total, name,
+             el);
+}
+
 int csub_reduce_build(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
                       const csub_index *interfaces, const csub_reduce_options *opts,
                       csub_reduced **out, csub_reduce_stats *stats)
@@ -109,6 +130,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   enum { NM_EXTRA = 2 };
   int nm = o.natural_modes;
   const int ns = o.static_modes, nd = o.modal_derivatives;
+  stages sg = {ctx, t0, 0, 2 + (nm > 0) + (ns > 0) + (nd > 0)};
   const int ncr = o.critical_modes, ncand_max = nm + NM_EXTRA + ns + nd + 2 * ncr;
   csub_real *cand = malloc((size_t)N * (ncand_max > 0 ? ncand_max : 1) * sizeof *cand);
   csub_real *eval = malloc((size_t)(nm + NM_EXTRA) * sizeof *eval);
@@ -174,6 +196,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     col[idof[nf + c].index] = 1;
   }
   st.time_constraint = red_now() - t0;
+  stage_done(&sg, "constraint modes");
 
   /* fixed-interface natural modes (ARPACK shift-invert about 0, interfaces clamped) */
   double t1 = red_now();
@@ -203,6 +226,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     ncand = nm;
   }
   st.time_natural = red_now() - t1;
+  if (nm > 0) stage_done(&sg, "natural modes");
 
   /* static equilibrium modes, minus their weighted constraint-mode part */
   double t2 = red_now();
@@ -247,6 +271,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     ncand += got + ncrit;
   }
   st.time_static = red_now() - t2;
+  if (ns > 0) stage_done(&sg, "static modes");
 
   /* modal derivatives (Idelsohn–Cardona): A_II x = −A1(φ_b) φ_a, interfaces fixed;
    * symmetric in (a, b) since A1(φ_b)φ_a = A1(φ_a)φ_b for a cubic potential */
@@ -332,6 +357,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
     nint++;
   }
 
+  if (nd > 0) stage_done(&sg, "modal derivatives");
   /* assemble Ψ = [frame | constraint | internal] and the operators */
   double t3 = red_now();
   const int n = nf + nc + nint;
@@ -371,6 +397,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   if ((rc = red_operators(red, fe, X0))) goto fail;
   if (o.stress == CSUB_STRESS_CONDENSED && (rc = red_quartic(red, fe))) goto fail;
   st.time_operators = red_now() - t3;
+  stage_done(&sg, "operators");
   st.n_frame = nf;
   st.n_constraint = nc;
   st.tensor_asymmetry = red->tensor_asymmetry;

@@ -65,7 +65,7 @@ int csub_study_write_shapes(csub_context *ctx, const csub_study_fe *s, const cha
     free(zs);
   }
   if (rc == CSUB_OK) {
-    char pvd[64];
+    char pvd[CSUB_MODEL_NAME_MAX + 16];
     snprintf(pvd, sizeof pvd, "%s.pvd", prefix);
     rc = csub_study_vtu_series(ctx, dir, prefix, pvd);
   }
@@ -92,6 +92,11 @@ int csub_study_modes(csub_context *ctx, const csub_model *model, const char *dir
   snprintf(path, sizeof path, "%s/modes.csv", dir);
   int rc = csub_table_open(ctx, path, 7, cols, &table);
   if (rc) return rc;
+  /* several full substructures: mode_<name>_NN.vtu and mode_<name>.pvd each (one name
+   * for all would let the second overwrite the first's shapes) */
+  int n_full = 0;
+  for (int isub = 0; isub < model->n_substructures; isub++)
+    n_full += model->substructures[isub].reduction.kind == CSUB_REDUCTION_FULL;
   for (int isub = 0; isub < model->n_substructures && rc == CSUB_OK; isub++) {
     if (model->substructures[isub].reduction.kind != CSUB_REDUCTION_FULL) {
       /* reduced substructure: Ā_lin x = ω² M̄ x, frame clamped (docs/reduction.md) */
@@ -161,9 +166,11 @@ int csub_study_modes(csub_context *ctx, const csub_model *model, const char *dir
       rc = csub_table_end_row(table);
       all[n_all++] = freq[m];
     }
+    char prefix[CSUB_MODEL_NAME_MAX + 8] = "mode";
+    if (n_full > 1) snprintf(prefix, sizeof prefix, "mode_%s", model->substructures[isub].name);
     if (rc == CSUB_OK)
       rc =
-          csub_study_write_shapes(ctx, s, dir, "mode", n < 6 ? n : 6, shapes, "frequency_hz", freq);
+          csub_study_write_shapes(ctx, s, dir, prefix, n < 6 ? n : 6, shapes, "frequency_hz", freq);
     free(freq);
     freq = NULL;
     free(shapes);

@@ -126,4 +126,20 @@ for _ in $(seq 100); do grep -q "run: t = " "$tmp/err" && break; sleep 0.1; done
 kill -INT $pid; wait $pid; got=$?
 [ $got = 130 ] && echo "ok: Ctrl-C exits 130" || { echo "FAIL: Ctrl-C exit $got"; cat "$tmp/err"; fail=1; }
 [ -f "$tmp/r1/checkpoint.bin" ] && echo "ok: Ctrl-C leaves a checkpoint" || { echo "FAIL: no checkpoint after Ctrl-C"; fail=1; }
+
+# reduce: one progress line per stage with the elapsed time and the time left; -q: none
+expect 0 "reduce prints its stages" -- "$exe" reduce models/tube.yaml $S --set reduction=model1 -o "$tmp/red"
+contains err "reduce: stage 1/" "reduce: a line per stage"
+contains err "left_s = about" "reduce: the time left"
+contains err "stage 3/3 = operators, elapsed_s" "reduce: the last stage"
+expect 0 "reduce -q" -- "$exe" reduce models/tube.yaml $S --set reduction=model1 -o "$tmp/redq" -q
+grep -q "reduce: stage" "$tmp/err" && { echo "FAIL: reduce -q printed stages"; fail=1; } || echo "ok: reduce -q is quiet"
+
+# modes of several full substructures: shapes named by substructure, none overwritten
+expect 0 "modes of two substructures" -- "$exe" modes models/double-pendulum.yaml -q --set substructures.upper.reduction.strategy=full --set substructures.lower.reduction.strategy=full -o "$tmp/dp"
+for sub in upper lower; do
+  [ -f "$tmp/dp/mode_${sub}_01.vtu" ] && [ -f "$tmp/dp/mode_$sub.pvd" ] && echo "ok: mode_${sub}_01.vtu" \
+    || { echo "FAIL: no mode_${sub}_01.vtu / mode_$sub.pvd"; ls "$tmp/dp"; fail=1; }
+done
+[ -e "$tmp/dp/mode_01.vtu" ] && { echo "FAIL: mode_01.vtu shared by both"; fail=1; } || echo "ok: no shared mode_01.vtu"
 exit $fail
