@@ -52,8 +52,7 @@ typedef struct deck {
 
 static int fail(deck *d, long line, const char *what, const char *expected)
 {
-  return CSUB_ERROR(d->ctx, CSUB_EINPUT, "%s:%ld: %s (expected %s)", d->path, line, what,
-                    expected);
+  return CSUB_ERROR(d->ctx, CSUB_EINPUT, "%s:%ld: %s (expected %s)", d->path, line, what, expected);
 }
 
 static int oom(deck *d) { return CSUB_ERROR(d->ctx, CSUB_ENOMEM, "%s: out of memory", d->path); }
@@ -256,12 +255,14 @@ static int element_nodes(deck *d, const keyword *k, int *npe)
   char t[16];
   snprintf(t, sizeof t, "%s", type);
   for (char *c = t; *c; c++) *c = (char)toupper((unsigned char)*c);
-  if (strcmp(t, "S4") == 0 || strcmp(t, "S4R") == 0) *npe = 4;
+  if (strcmp(t, "S4") == 0 || strcmp(t, "S4R") == 0)
+    *npe = 4;
   else if (strcmp(t, "B31") == 0)
     *npe = 2;
   else if (t[0] == 'S' && (t[1] == '3' || strncmp(t, "STRI", 4) == 0))
-    return fail(d, d->line, "triangular shells are not supported (the shell element is a 4-node "
-                            "quadrilateral)",
+    return fail(d, d->line,
+                "triangular shells are not supported (the shell element is a 4-node "
+                "quadrilateral)",
                 "TYPE=S4 or S4R: mesh with quadrilaterals");
   else {
     char what[96];
@@ -283,8 +284,8 @@ static int read_element(deck *d, const keyword *k)
   const char *elset = param(k, "ELSET");
   inp_set *s = NULL;
   if (elset && *elset && (rc = find_set(d, elset, 1, 1, &s))) return rc;
-  const char *expected = npe == 4 ? "element number and 4 node numbers"
-                                  : "element number and 2 node numbers";
+  const char *expected =
+      npe == 4 ? "element number and 4 node numbers" : "element number and 2 node numbers";
   while (rc == CSUB_OK && data_line(d)) {
     long long v[6];
     int got = 0;
@@ -361,7 +362,8 @@ static int read_set(deck *d, const keyword *k, int elem)
         snprintf(what, sizeof what, "unknown %s set '%s'", elem ? "element" : "node", f[i]);
         return fail(d, d->line, what, "numbers or the name of a set defined above");
       }
-      for (size_t j = 0; j < o->n && rc == CSUB_OK; j++) rc = set_add(d, &d->sets[idx], o->ids[j].id);
+      for (size_t j = 0; j < o->n && rc == CSUB_OK; j++)
+        rc = set_add(d, &d->sets[idx], o->ids[j].id);
     }
   }
   return rc;
@@ -379,7 +381,8 @@ static int read_shell_section(deck *d, const keyword *k)
   csub_real t = 0;
   char *f[MAX_FIELDS];
   if (!data_line(d))
-    return fail(d, line, "*SHELL SECTION without its thickness line", "the thickness on the next line");
+    return fail(d, line, "*SHELL SECTION without its thickness line",
+                "the thickness on the next line");
   split(d->text, f);
   if (!to_real(f[0], &t) || t <= 0)
     return fail(d, d->line, "bad shell thickness", "a thickness > 0 as the line's first field");
@@ -415,8 +418,8 @@ static void note_skipped(const deck *d)
   char list[MAX_SKIPPED * 42] = "";
   size_t used = 0;
   for (int i = 0; i < d->n_skipped; i++)
-    used += (size_t)snprintf(list + used, sizeof list - used, "%s*%s", i ? ", " : "",
-                             d->skipped[i]);
+    used +=
+        (size_t)snprintf(list + used, sizeof list - used, "%s*%s", i ? ", " : "", d->skipped[i]);
   csub_log(d->ctx, 1,
            "mesh: %s: skipped %s (the deck gives the mesh, its sets and shell sections; "
            "materials, supports and loads come from the model file)",
@@ -428,13 +431,15 @@ static int parse(deck *d)
   int rc = CSUB_OK, any = 0;
   while (rc == CSUB_OK && next_line(d)) {
     if (d->text[0] != '*')
-      return fail(d, d->line, any ? "data line after a keyword that takes none"
-                                  : "data line before any keyword",
+      return fail(d, d->line,
+                  any ? "data line after a keyword that takes none"
+                      : "data line before any keyword",
                   "a keyword line starting with *");
     any = 1;
     keyword k;
     parse_keyword(d->text, &k);
-    if (strcmp(k.name, "NODE") == 0) rc = read_node(d, &k);
+    if (strcmp(k.name, "NODE") == 0)
+      rc = read_node(d, &k);
     else if (strcmp(k.name, "ELEMENT") == 0)
       rc = read_element(d, &k);
     else if (strcmp(k.name, "NSET") == 0)
@@ -509,7 +514,8 @@ static int add_sets(deck *d, csub_mesh *m, const tag_index *nt, const tag_index 
           char what[160];
           snprintf(what, sizeof what, "%s %lld of set '%s' is not defined",
                    s->elem ? "element" : "node", s->ids[j].id, s->name);
-          rc = fail(d, s->ids[j].line, what, s->elem ? "a number of *ELEMENT" : "a number of *NODE");
+          rc =
+              fail(d, s->ids[j].line, what, s->elem ? "a number of *ELEMENT" : "a number of *NODE");
           break;
         }
         idx[n++] = k;

@@ -16,8 +16,7 @@ static csub_index node_at(const csub_mesh *m, double x, double y)
 {
   const csub_real *X = csub_mesh_coordinates(m);
   for (csub_index i = 0; i < csub_mesh_n_nodes(m); i++)
-    if (fabs(X[3 * i] - x) < 1e-12 && fabs(X[3 * i + 1] - y) < 1e-12 && X[3 * i + 2] == 0)
-      return i;
+    if (fabs(X[3 * i] - x) < 1e-12 && fabs(X[3 * i + 1] - y) < 1e-12 && X[3 * i + 2] == 0) return i;
   return -1;
 }
 
@@ -46,7 +45,8 @@ static void test_plate(void)
   int same = 0;
   for (csub_index e = 0; e < 24; e++) {
     csub_index want[4];
-    for (int k = 0; k < 4; k++) want[k] = node_at(a, xb[3 * cb[4 * e + k]], xb[3 * cb[4 * e + k] + 1]);
+    for (int k = 0; k < 4; k++)
+      want[k] = node_at(a, xb[3 * cb[4 * e + k]], xb[3 * cb[4 * e + k] + 1]);
     for (csub_index f = 0; f < 24; f++)
       for (int s = 0; s < 4; s++) {
         int ok = 1;
