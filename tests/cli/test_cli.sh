@@ -128,16 +128,19 @@ kill -INT $pid; wait $pid; got=$?
 [ -f "$tmp/r1/checkpoint.bin" ] && echo "ok: Ctrl-C leaves a checkpoint" || { echo "FAIL: no checkpoint after Ctrl-C"; fail=1; }
 
 # reduce: one progress line per stage with the elapsed time and the time left; -q: none
-expect 0 "reduce prints its stages" -- "$exe" reduce models/tube.yaml $S --set reduction=model1 -o "$tmp/red"
+# (run in $tmp, so no basis cached under the repository's results/ is found)
+mkdir -p "$tmp/wd"
+tube=$PWD/models/tube.yaml
+expect 0 "reduce prints its stages" -- bash -c "cd '$tmp/wd' && '$exe' reduce '$tube' $S --set reduction=model1 -o red"
 contains err "reduce: stage 1/" "reduce: a line per stage"
 contains err "left_s = about" "reduce: the time left"
 contains err "stage 3/3 = operators, elapsed_s" "reduce: the last stage"
-expect 0 "reduce -q" -- "$exe" reduce models/tube.yaml $S --set reduction=model1 -o "$tmp/redq" -q
+expect 0 "reduce -q" -- bash -c "cd '$tmp/wd' && rm -rf results && '$exe' reduce '$tube' $S --set reduction=model1 -o redq -q"
 grep -q "reduce: stage" "$tmp/err" && { echo "FAIL: reduce -q printed stages"; fail=1; } || echo "ok: reduce -q is quiet"
 
 # modes of several full substructures: shapes named by substructure, none overwritten
-expect 0 "modes of two substructures" -- "$exe" modes models/double-pendulum.yaml -q --set substructures.upper.reduction.strategy=full --set substructures.lower.reduction.strategy=full -o "$tmp/dp"
-for sub in upper lower; do
+expect 0 "modes of two substructures" -- "$exe" modes tests/cli/data/two-plates.yaml -q -o "$tmp/dp"
+for sub in left right; do
   [ -f "$tmp/dp/mode_${sub}_01.vtu" ] && [ -f "$tmp/dp/mode_$sub.pvd" ] && echo "ok: mode_${sub}_01.vtu" \
     || { echo "FAIL: no mode_${sub}_01.vtu / mode_$sub.pvd"; ls "$tmp/dp"; fail=1; }
 done
