@@ -88,7 +88,8 @@ CSUB_API int csub_study_check(csub_context *ctx, const csub_model *model, FILE *
  * `corosub modes`: lowest natural frequencies of each substructure with the
  * joints fixed (for the tube: the cantilever on the hub at rest). Writes
  * `modes.csv` (mode, frequency_hz, classification), `mode_<k>.vtu` for the
- * first modes and `summary.json` (`frequencies_hz`, ascending) into dir.
+ * first modes (`mode_<substructure>_<k>.vtu` when the model has several full
+ * substructures) and `summary.json` (`frequencies_hz`, ascending) into dir.
  */
 CSUB_API int csub_study_modes(csub_context *ctx, const csub_model *model, const char *dir);
 
