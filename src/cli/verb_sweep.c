@@ -38,6 +38,19 @@ static int mpi_begin(int *started)
   return rank;
 }
 
+/* Rank 0's status for every rank: the others must not start writing point folders into
+ * the result folder before rank 0 has checked that it holds no earlier results (they
+ * raced it, and rank 0 then refused its own folder while the others waited for it). */
+static int mpi_share(int rc)
+{
+#ifdef CSUB_HAVE_MPI
+  int on = 0;
+  MPI_Initialized(&on);
+  if (on) MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+#endif
+  return rc;
+}
+
 static void mpi_end(int started)
 {
 #ifdef CSUB_HAVE_MPI
@@ -175,6 +188,7 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
   if (rc == CSUB_OK) {
     cli_result_dir_name(args, model, dir, sizeof dir);
     rc = rank == 0 ? cli_result_dir_open(ctx, args, dir) : CSUB_OK;
+    rc = mpi_share(rc);
     o.resume = cli_resume_point(args, dir, "sweep.journal");
   }
   csub_model_free(&model);
