@@ -40,7 +40,7 @@ static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vect
   (void)t2;
   (void)t3;
   csub_dyn *d = user;
-  if (d->opts.linear_solver != 1) /* our solvers need only the blocks */
+  if (d->opts.linear_solver != CSUB_DYN_LINSOL_SUNDIALS_KLU) /* ours need only the blocks */
     return to_sundials(d, csub_dyn_eval_blocks(d, t, N_VGetArrayPointer(y), cj));
   int rc = csub_dyn_fill_jacobian(d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), cj);
   if (rc) return to_sundials(d, rc);
@@ -54,7 +54,7 @@ static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vect
 }
 
 /* Events: bound² − |u_tip|² crosses zero when the tip displacement reaches the bound;
- * λ_1 of the reduced tangent (csub_dyn_sub_reduced_tangent_eig) crosses zero where the
+ * λ_1 of the kind's tangent (its tangent_eig slot: the reduced kind) crosses zero where the
  * state in the spinning frame loses (or regains) stability. */
 static int root_fn(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype *g, void *user)
 {
@@ -74,7 +74,7 @@ static int root_fn(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype *g, void 
     csub_dyn_frame_state fr;
     csub_real m[3];
     if (csub_dyn_frame_at(d, t, &fr, m)) return -1;
-    int rc = csub_dyn_sub_reduced_tangent_eig(d->sub, &fr, yy, d->lam);
+    int rc = d->kind->tangent_eig(d->sub, &fr, yy, d->lam);
     if (rc == CSUB_ERECOVERABLE) return 1;
     if (rc) return -1;
     g[d->root_tangent] = d->lam[0];
@@ -136,7 +136,7 @@ int csub_dyn_ida_setup(csub_dyn *d)
   d->root_tip = d->root_tangent = -1;
   if (d->opts.tip_bound > 0 && d->opts.tip_point >= 0) d->root_tip = d->nroots++;
   if (d->opts.tangent_root) {
-    if (d->kind != &csub_dyn_sub_reduced)
+    if (d->kind->tangent_eig == NULL)
       return CSUB_ERROR(d->ctx, CSUB_EINVAL,
                         "dyn: tangent_root needs a reduced system "
                         "(full systems: csub_dyn_tangent_eig at output rows)");
@@ -144,12 +144,13 @@ int csub_dyn_ida_setup(csub_dyn *d)
     if (rc) return rc;
     d->root_tangent = d->nroots++;
   }
-  /* IDA zeroes its matrix before every Jacobian call; our solvers (linear_solver ≠ 1) take
+  /* IDA zeroes its matrix before every Jacobian call; our solvers (CSUB_DYN_LINSOL_KLU) take
    * the blocks from d->Kq, d->Dv and never read it, so they get one with room for a
    * single entry (the full pattern cost 1.4 % of the 20×40 tube's run in SUNMatZero). */
-  d->A = SUNSparseMatrix(d->ny, d->ny, d->opts.linear_solver == 1 ? d->J->nnz : 1, CSC_MAT, d->sun);
+  const int sun_klu = d->opts.linear_solver == CSUB_DYN_LINSOL_SUNDIALS_KLU;
+  d->A = SUNSparseMatrix(d->ny, d->ny, sun_klu ? d->J->nnz : 1, CSC_MAT, d->sun);
   if (d->A == NULL) return CSUB_ENOMEM;
-  d->LS = d->opts.linear_solver == 1 ? SUNLinSol_KLU(d->y, d->A, d->sun) : csub_dyn_linsol_klu(d);
+  d->LS = sun_klu ? SUNLinSol_KLU(d->y, d->A, d->sun) : csub_dyn_linsol_klu(d);
   if (d->LS == NULL) return CSUB_ESOLVER;
   d->ida = IDACreate(d->sun);
   if (d->ida == NULL) return CSUB_ENOMEM;
@@ -313,5 +314,5 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
     s->klu_factor = -1; /* SUNLinSol_KLU: not counted separately */
     s->klu_refactor = -1;
   }
-  s->tangent_separator = (long)csub_klu_schur_separator_size(d->schur_t);
+  s->tangent_separator = d->kind->det_separator ? d->kind->det_separator(d->sub) : 0;
 }
