@@ -244,9 +244,8 @@ static int path_problem(ps_run *r, const csub_fe_counts *cnt)
                                          : 0.5,
       .eigenvalue = opts->eigenvalue,
       .factorization = model->solver.factorization,
-      /* full Newton (AUTO): the modified corrector changes the −P limit of 24×120@4 from
-       * 660.456 to 660.897 N (eigenvalue crossings before the limit, docs/la.md) and a
-       * resumed modified path does not repeat the uninterrupted one */
+      /* full Newton (AUTO): a path resumed with the modified corrector does not repeat
+       * the uninterrupted one (docs/path.md) */
       .corrector = CSUB_PATH_CORRECTOR_AUTO,
       .point_cb = csub_study_path_point,
       .point_user = r};

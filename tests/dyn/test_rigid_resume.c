@@ -34,8 +34,8 @@ static csub_rigid *build(csub_context *ctx)
     csub_rigid_body_desc bd = {.mass = M,
                                .inertia = {Jc / 50, 0, 0, 0, Jc, 0, 0, 0, Jc},
                                .rotation = {c, 0, sn, 0, 1, 0, -sn, 0, c}};
-    csub_rigid_joint_desc j = {CSUB_RIGID_REVOLUTE, b, b == 0 ? CSUB_RIGID_GROUND : b - 1,
-                               {0, 0, 0}, {0, 1, 0}};
+    csub_rigid_joint_desc j = {
+        CSUB_RIGID_REVOLUTE, b, b == 0 ? CSUB_RIGID_GROUND : b - 1, {0, 0, 0}, {0, 1, 0}};
     for (int k = 0; k < 3; k++) {
       bd.position[k] = A * (b + 0.5) * d[k];
       j.point[k] = A * b * d[k];
@@ -53,8 +53,10 @@ static void state(csub_rigid *s, double x[6], double *E)
 {
   double R[9], T, V;
   csub_rigid_body_state(s, 0, x, R, NULL, NULL);
-  if (NB > 1) csub_rigid_body_state(s, 1, x + 3, R, NULL, NULL);
-  else memset(x + 3, 0, 3 * sizeof *x);
+  if (NB > 1)
+    csub_rigid_body_state(s, 1, x + 3, R, NULL, NULL);
+  else
+    memset(x + 3, 0, 3 * sizeof *x);
   csub_rigid_energy(s, &T, &V);
   *E = T + V;
 }
