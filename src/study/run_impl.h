@@ -59,6 +59,7 @@ typedef struct csub_run {
   int n_eta;                      /**< η columns: internal modes */
   int eta_coord[CSUB_RUN_MAXETA]; /**< dyn coordinate of each η column */
   char eta_names[CSUB_RUN_MAXETA][16];
+  char eta_modes[CSUB_RUN_MAXETA][CSUB_MODE_LABEL_MAX]; /**< each η column's mode (plots) */
   const char *cols[CSUB_RUN_NBASE + CSUB_RUN_MAXETA];
   int ncol;
   /* the state the loop advances and a checkpoint carries */

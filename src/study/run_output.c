@@ -104,8 +104,8 @@ int csub_run_output_vtu(csub_run *r, const csub_real *z, csub_real psi, csub_rea
   csub_vtu_value fd[2] = {{"TimeValue", t}, {"hub_angle_rad", psi}};
   csub_study_cells c;
   rc = csub_study_cells_fill(ctx, s, z, &c);
-  csub_vtu_field pf[5] = {f};
-  for (int i = 0; i < c.n_point && i < 4; i++) pf[1 + i] = c.point[i];
+  csub_vtu_field pf[1 + CSUB_STUDY_POINTS_MAX] = {f};
+  for (int i = 0; i < c.n_point; i++) pf[1 + i] = c.point[i];
   if (rc == CSUB_OK)
     rc = csub_vtu_write_ex(ctx, path, s->mesh, disp, 1 + c.n_point, pf, c.n_cell, c.cell, 2, fd);
   csub_study_cells_free(&c);
@@ -142,6 +142,9 @@ int csub_run_output_summary(csub_run *r, int rc, int reached, int stable, csub_r
       .stopped_unstable = r->stopped_unstable,
       .unstable_since_s = mon->t_loss,
       .hub_torque_max_Nm = p->torque_max,
+      .n_participation = r->n_eta,
+      .eta_names = (const char(*)[16])r->eta_names,
+      .eta_modes = (const char(*)[CSUB_MODE_LABEL_MAX])r->eta_modes,
       .n_crossings_listed = mon->n_cross,
       .crossings = mon->cross,
       .reduced = r->reduced,

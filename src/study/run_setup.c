@@ -105,6 +105,7 @@ static void eta_columns(csub_run *r)
       continue;
     r->eta_coord[r->n_eta] = (int)i;
     snprintf(r->eta_names[r->n_eta], sizeof r->eta_names[r->n_eta], "eta_%d", r->n_eta + 1);
+    snprintf(r->eta_modes[r->n_eta], sizeof r->eta_modes[r->n_eta], "%s", mi->label);
     r->cols[r->ncol++] = r->eta_names[r->n_eta];
     r->n_eta++;
   }

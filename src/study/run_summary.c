@@ -24,6 +24,12 @@ static void frame_verdict(csub_json *js, const csub_run_summary_frame *f)
 static void frame_tangent(csub_json *js, const csub_run_summary_frame *f)
 {
   csub_json_real(js, "hub_torque_max_Nm", f->hub_torque_max_Nm);
+  if (f->n_participation > 0) { /* which mode each participation column is (plot legends) */
+    csub_json_begin_object(js, "participation_modes");
+    for (int k = 0; k < f->n_participation; k++)
+      csub_json_string(js, f->eta_names[k], f->eta_modes[k]);
+    csub_json_end_object(js);
+  }
   csub_json_real_array(js, "tangent_crossings", f->n_crossings_listed, f->crossings);
   if (f->reduced) csub_json_int(js, "tangent_crossings_total", f->crossings_total);
   if (!f->reduced) /* det-sign evaluations inside row intervals at step collapses */

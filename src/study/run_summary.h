@@ -7,6 +7,7 @@
 #include <limits.h>
 
 #include "corosub/core.h"
+#include "corosub/reduce.h"
 
 /** A counter this integrator does not keep: left out of "statistics". */
 #define CSUB_RUN_NOT_COUNTED LONG_MIN
@@ -34,7 +35,10 @@ typedef struct csub_run_summary_frame {
   int stopped_unstable;
   csub_real unstable_since_s;
   csub_real hub_torque_max_Nm;
-  int n_crossings_listed; /**< the first crossings, in crossings */
+  int n_participation;         /**< reduced: η columns named in participation_modes */
+  const char (*eta_names)[16]; /**< [n_participation] history column names */
+  const char (*eta_modes)[CSUB_MODE_LABEL_MAX]; /**< [n_participation] their modes */
+  int n_crossings_listed;                       /**< the first crossings, in crossings */
   const csub_real *crossings;
   int reduced;
   long crossings_total; /**< reduced */
