@@ -312,8 +312,9 @@ CSUB_API int csub_dyn_tangent_eig(csub_dyn *dyn, csub_real *lowest_eig, int *det
  * counted by Sylvester's law from the negative pivots of a MUMPS LDLᵀ, exact at any size.
  * For a full shell system the skew part ω̇ M S drops out, so this counts the negative
  * eigenvalues of K(q) + ω² S M S, the full-model counterpart of the reduced tangent's
- * λ_1 < 0 (also defined for a reduced system, on its coordinates). The first call also factors the tangent
- * at rest; one symbolic analysis per system.
+ * λ_1 < 0; the first call also factors the tangent at rest, one symbolic analysis per
+ * system. Reduced systems: the number of negative λ of csub_dyn_tangent_eig's pencil
+ * (dense dsygv; M̄ > 0, so by Sylvester's law the negative eigenvalues of sym K̄).
  * @param n_unstable  receives the count (−1 on failure)
  * @return CSUB_OK; CSUB_EUNAVAIL (a structurally unsymmetric pattern); CSUB_EINVAL (not
  *         initialized); CSUB_ENOMEM; CSUB_ESOLVER. The integration state is unchanged.
@@ -446,8 +447,9 @@ typedef struct csub_run_options {
 /** The criterion of a run's `stable` (summary.json, csub_run_result; docs/dynamics.md §4g). */
 typedef enum csub_run_stability {
   /** stable unless the instantaneous state loses stability for longer than the dwell:
-   *  λ_1 of the reduced tangent in the spinning frame below 0 (full models: the det sign
-   *  of the tangent −1) for instability_dwell seconds */
+   *  λ_1 of the reduced tangent in the spinning frame below 0 (full models: a negative
+   *  eigenvalue of the tangent, counted by the inertia of an LDLᵀ) for instability_dwell
+   *  seconds */
   CSUB_RUN_STABILITY_TANGENT = 0,
   /** stable when t_end is reached and |tip displacement| < bound × distance origin–tip */
   CSUB_RUN_STABILITY_TIP,
@@ -482,7 +484,10 @@ typedef struct csub_run_result {
    *  t_end (what a threshold search interpolates) */
   csub_real indicator;
   long n_crossings; /**< located zeros of λ_1 (reduced models) */
-  long steps;       /**< integrator steps */
+  /** largest number of unstable directions of the tangent at the rows (negative
+   *  eigenvalues, csub_dyn_tangent_unstable; −1: never counted) */
+  long n_unstable_max;
+  long steps; /**< integrator steps */
 } csub_run_result;
 
 /** Name of a csub_run_stability ("tangent", "tip", "energy"), NULL if unknown. */

@@ -38,6 +38,21 @@ static int mpi_begin(int *started)
   return rank;
 }
 
+/* Rank 0's status for every rank. Only rank 0 checks and prepares the result folder; the
+ * other ranks must not start before it has (their first point folder would make rank 0
+ * find "earlier results", refuse, and leave them waiting in the sweep's first broadcast:
+ * test_sweep_mpi hung so about one time in six under load). */
+static int mpi_agree(int rc)
+{
+#ifdef CSUB_HAVE_MPI
+  int on = 0, off = 0;
+  MPI_Initialized(&on);
+  MPI_Finalized(&off);
+  if (on && !off) MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+#endif
+  return rc;
+}
+
 static void mpi_end(int started)
 {
 #ifdef CSUB_HAVE_MPI
@@ -175,8 +190,12 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
   if (rc == CSUB_OK) {
     cli_result_dir_name(args, model, dir, sizeof dir);
     rc = rank == 0 ? cli_result_dir_open(ctx, args, dir) : CSUB_OK;
-    o.resume = cli_resume_point(args, dir, "sweep.journal");
   }
+  /* every rank reaches this (the checks above fail alike on all ranks, rank 0's folder
+   * only on rank 0): the others wait for the folder, and stop with rank 0 */
+  int rc0 = mpi_agree(rc);
+  if (rank > 0 && rc == CSUB_OK) rc = rc0;
+  if (rc == CSUB_OK) o.resume = cli_resume_point(args, dir, "sweep.journal");
   csub_model_free(&model);
   if (rc == CSUB_OK) {
     csub_sweep_result r;

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The number of unstable directions of a system's tangent at the output state, by an
- * LDLᵀ (MUMPS) of its symmetric part (dyn.h csub_dyn_tangent_unstable). */
+/* The number of unstable directions of a system's tangent at the output state (dyn.h
+ * csub_dyn_tangent_unstable): full systems by an LDLᵀ (MUMPS) of its symmetric part,
+ * reduced ones by the negative eigenvalues λ of the reduced pencil. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -50,7 +51,16 @@ int csub_dyn_tangent_unstable(csub_dyn *d, csub_index *n_unstable)
 {
   if (n_unstable) *n_unstable = -1;
   if (d == NULL || n_unstable == NULL || !d->initialized) return CSUB_EINVAL;
-  int rc = count_setup(d);
+  int rc;
+  if (d->kind == &csub_dyn_sub_reduced) { /* the same dense dsygv as λ_1: M̄ > 0, so the
+                                             negative λ are sym K̄'s (Sylvester) */
+    if ((rc = csub_dyn_tangent_eig(d, NULL, NULL))) return rc;
+    csub_index neg = 0;
+    for (csub_index i = 0; i < d->n; i++) neg += d->lam[i] < 0;
+    *n_unstable = neg;
+    return CSUB_OK;
+  }
+  rc = count_setup(d);
   if (rc) return rc;
   if (!d->have_neg0_s) { /* at rest (q = 0, no motion): the stress unknowns' pivots */
     csub_dyn_frame_state f0;

@@ -22,8 +22,13 @@
 #define MUMPS_JOB_ANALYSE 1
 #define MUMPS_JOB_FACTOR 2
 #define MUMPS_JOB_SOLVE 3
-#define MUMPS_USE_COMM_WORLD -987654 /* the Fortran MPI_COMM_WORLD (MUMPS' C examples) */
-#define MUMPS_WORKSPACE_RETRIES 4    /* ICNTL(14) doubled at most this often (INFO -8, -9) */
+/* The Fortran MPI_COMM_WORLD (MUMPS' C examples). Safe under mpirun with the sequential
+ * library: its MPI calls are Fortran stubs built into libdmumps_seq (Open MPI's libmpi
+ * defines no Fortran symbols to shadow them), so each rank's MUMPS stays on its own;
+ * measured with a 2-rank program factoring on rank 0 alone. A parallel MUMPS would need
+ * MPI_Comm_c2f(MPI_COMM_SELF) here. */
+#define MUMPS_USE_COMM_WORLD -987654
+#define MUMPS_WORKSPACE_RETRIES 4 /* ICNTL(14) doubled at most this often (INFO -8, -9) */
 
 typedef struct mumps_state {
   csub_context *ctx;

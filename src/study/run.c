@@ -135,6 +135,26 @@ static csub_real tip_measure(const run_setup *rs, const csub_real u[3])
   return sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
 }
 
+/* The tangent at the output state: λ_1 (reduced; NaN full), the det sign and the number of
+ * unstable directions (csub_dyn_tangent_unstable: the negative λ of the reduced pencil, or
+ * the negative eigenvalues of a full model's symmetric tangent by the inertia of a MUMPS
+ * LDLᵀ; −1 when it failed). Returns the monitor's sign: −1 unstable, +1 stable, 0 unknown.
+ * A full model is judged by the count, which the det sign's parity cannot replace (two
+ * negative eigenvalues give det sign +1); the det sign only when the count failed. */
+static int tangent_at(csub_context *ctx, csub_dyn *d, int reduced, csub_real *lam, int *dsign,
+                      long *n_unstable)
+{
+  if (csub_dyn_tangent_eig(d, lam, dsign) != CSUB_OK) csub_context_clear_error(ctx);
+  csub_index nu = -1;
+  if (csub_dyn_tangent_unstable(d, &nu) != CSUB_OK) {
+    csub_context_clear_error(ctx);
+    nu = -1;
+  }
+  *n_unstable = (long)nu;
+  if (reduced || nu < 0) return *dsign;
+  return nu > 0 ? -1 : 1;
+}
+
 void csub_run_options_default(csub_run_options *o)
 {
   memset(o, 0, sizeof *o);
@@ -166,7 +186,9 @@ int csub_run_stability_parse(const char *name, int *out)
  * the first crossing; the dyn checkpoint restores the layout itself), the crossings so far
  * (summary.json lists the whole run's), the last λ_1 and det sign, the next det-sign time
  * of a full model, the start of the current unstable interval, the last row's time, the
- * time of the dynamic switch (NaN: none) and the det-sign rows added at step collapses. */
+ * time of the dynamic switch (NaN: none) and the det-sign rows added at step collapses;
+ * then the verdict (third layout); then the last and largest counts of unstable directions
+ * and the last det sign (fourth layout; X_DSIGN holds the monitor's sign). */
 enum {
   X_K,
   X_T,
@@ -192,7 +214,11 @@ enum {
   X_LOSS = NX_V2,
   X_LONGEST,
   X_NCROSS_ALL,
-  NX /* the monitor's verdict (third layout) */
+  NX_V3, /* the monitor's verdict (third layout) */
+  X_NUNST = NX_V3,
+  X_NUNST_MAX,
+  X_DSIGN_ROW,
+  NX /* the count of unstable directions (fourth layout) */
 };
 
 int csub_study_run(csub_context *ctx, const struct csub_model *model, const char *dir)
@@ -227,8 +253,9 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
                                           "newton_iters",
                                           "tangent_lowest_eig_per_s2",
                                           "tangent_det_sign",
-                                          "dissipated_J"};
-  enum { NBASE = 17, MAXETA = 64 };
+                                          "dissipated_J",
+                                          "tangent_unstable_count"};
+  enum { NBASE = 18, MAXETA = 64 };
   int n_qs = 0;
   double wall0 = wall_now();
   csub_run_options ro;
@@ -399,10 +426,12 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
   csub_real det_next = 0, t_switch = NAN;
   int stopped_unstable = 0;
   long n_collapse_checks = 0;
+  long nu_last = -1, nu_max = -1; /* unstable directions: the last count, the largest */
+  int msign = 0, dsign = 0;       /* the monitor's sign (full: by the count), the det sign */
   if (ro.resume) {
     int nx = 0;
     rc = csub_dyn_checkpoint_read(d, ckpt, x, NX, &nx);
-    if (rc == CSUB_OK && nx != NX && nx != NX_V2 && nx != NX_V1)
+    if (rc == CSUB_OK && nx != NX && nx != NX_V3 && nx != NX_V2 && nx != NX_V1)
       rc = CSUB_ERROR(ctx, CSUB_EINPUT,
                       "run: checkpoint %s is not a run checkpoint (%d "
                       "values, expected %d)",
@@ -422,10 +451,16 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
       mon.t_prev_row = x[X_TPREV];
       t_switch = x[X_TSWITCH];
       n_collapse_checks = (long)x[X_NCOLLAPSE];
-      if (nx == NX) { /* the verdict so far (second layout: found again from the state) */
+      msign = dsign = mon.det_sign;
+      if (nx >= NX_V3) { /* the verdict so far (second layout: found again from the state) */
         mon.t_loss = x[X_LOSS];
         mon.longest = x[X_LONGEST];
         mon.n_cross_total = (long)x[X_NCROSS_ALL];
+      }
+      if (nx == NX) { /* the counts (older layouts: counted afresh from the next row) */
+        nu_last = (long)x[X_NUNST];
+        nu_max = (long)x[X_NUNST_MAX];
+        dsign = (int)x[X_DSIGN_ROW];
       }
     } else { /* first layout: no tangent bookkeeping (the dyn checkpoint refuses such a
                 file for a run with quasi-static coordinates); a det sign at the next row */
@@ -539,22 +574,23 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
         if (rc) break;
         t_now = tr;
         if (tgo >= t || event != CSUB_DYN_REACHED) break;
-        /* a chunk end inside the row interval: the det sign here */
+        /* a chunk end inside the row interval: the tangent here */
         csub_real lm = NAN;
         int sg = 0;
-        if (csub_dyn_tangent_eig(d, &lm, &sg) != CSUB_OK) {
-          csub_context_clear_error(ctx);
-          continue;
-        }
+        long nu = -1;
+        int ms = tangent_at(ctx, d, reduced, &lm, &sg, &nu);
+        if (ms == 0) continue;
         n_collapse_checks++;
-        if (sg > 0) csub_stability_stable_seen(&mon, tr);
-        if (sg != 0 && sg != mon.det_sign) {
+        if (ms > 0) csub_stability_stable_seen(&mon, tr);
+        if (ms != msign) {
           csub_log(ctx, 1,
-                   "run: event = tangent det sign %+d at t = %.9g s (step %.3g s, "
-                   "collapsed below %g x the median %.3g s)",
-                   sg, tr, sc.last_step, COLLAPSE, hmed);
+                   "run: event = tangent %s (det sign %+d, %ld unstable directions) at "
+                   "t = %.9g s (step %.3g s, collapsed below %g x the median %.3g s)",
+                   ms < 0 ? "unstable" : "stable", sg, nu, tr, sc.last_step, COLLAPSE, hmed);
           mon.lam = lm;
-          mon.det_sign = sg;
+          dsign = sg;
+          msign = ms;
+          nu_last = nu;
           early = 1;
           break;
         }
@@ -582,16 +618,22 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
                            (csub_real)st.newton_iters,
                            NAN,
                            0,
-                           q.dissipated / rs.share};
+                           q.dissipated / rs.share,
+                           -1};
     /* full systems: a KLU factorization per evaluation, so at most 200 per run (the sign
      * is repeated in between); reduced: every row (dense n × n) */
     int collapsed_row = !reduced && hmed > 0 && st.last_step < COLLAPSE * hmed;
     csub_real lam_row = mon.lam;
-    int dsign_row = mon.det_sign;
+    int dsign_row = dsign;
     if (!early && (reduced || collapsed_row || q.t >= det_next - 1e-12 * t_end)) {
-      if (csub_dyn_tangent_eig(d, &lam_row, &dsign_row) != CSUB_OK) csub_context_clear_error(ctx);
+      long nu = -1;
+      int ms = tangent_at(ctx, d, reduced, &lam_row, &dsign_row, &nu);
+      if (ms != 0) msign = ms;
+      dsign = dsign_row;
+      nu_last = nu;
       if (!collapsed_row) det_next = q.t + t_end / 200;
     }
+    if (nu_last > nu_max) nu_max = nu_last;
     if (!early && !reduced && st.last_step > 0) { /* running median of the row steps */
       int b = (int)floor(20 * (log10(st.last_step) + 12));
       hbin[b < 0 ? 0 : b >= HBINS ? HBINS - 1 : b]++;
@@ -604,7 +646,10 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     }
     r0[14] = lam_row;
     r0[15] = dsign_row;
-    if (csub_stability_row(&mon, q.t, lam_row, dsign_row)) { /* the verdict's moment */
+    r0[17] = (csub_real)nu_last;
+    /* full models: the monitor judges by the count (msign), the row records the det sign */
+    if (csub_stability_row(&mon, q.t, lam_row, reduced ? dsign_row : msign)) {
+      /* the verdict's moment */
       csub_log(ctx, 1,
                "run: event = loss of stability: the tangent unstable since t = %.6g s "
                "for the dwell %g s (at t = %.6g s)",
@@ -694,6 +739,9 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
       x[X_NCROSS_ALL] = (csub_real)mon.n_cross_total;
       x[X_TSWITCH] = t_switch;
       x[X_NCOLLAPSE] = (csub_real)n_collapse_checks;
+      x[X_NUNST] = (csub_real)nu_last;
+      x[X_NUNST_MAX] = (csub_real)nu_max;
+      x[X_DSIGN_ROW] = dsign;
       x[X_WALL] += wall_now() - wall_int0;
       wall_int0 = wall_now();
       if ((rc = csub_dyn_checkpoint_write(d, ckpt, x, NX))) break;
@@ -746,6 +794,9 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
       csub_json_real(js, "stability_bound", ro.stability_bound);
     csub_json_real(js, "instability_s", t_inst);
     csub_json_real(js, "tangent_unstable_longest_s", mon.longest);
+    /* unstable directions of the tangent (negative eigenvalues; −1: not counted) */
+    csub_json_int(js, "tangent_unstable_count", nu_last);
+    csub_json_int(js, "tangent_unstable_count_max", nu_max);
     csub_json_bool(js, "tip_within_bound", x[X_TIPMAG] < o.tip_bound);
     csub_json_real(js, "tip_bound_m", o.tip_bound);
     csub_json_real(js, "strain_energy_max_J", strain_max);
@@ -819,6 +870,7 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     result->unstable_longest_s = mon.longest;
     result->indicator = csub_stability_indicator(&mon, t_reached, t_end);
     result->n_crossings = mon.n_cross_total;
+    result->n_unstable_max = nu_max;
     result->steps = st.steps;
   }
 done:

@@ -7,7 +7,8 @@
 
 const char csub_stability_wording[] =
     "the instantaneous state did not lose stability (lowest eigenvalue of the tangent in "
-    "the spinning frame; full models: its det sign) for longer than the dwell";
+    "the spinning frame; full models: the number of its negative eigenvalues) for longer "
+    "than the dwell";
 
 void csub_stability_init(csub_stability *m, int reduced, csub_real dwell)
 {

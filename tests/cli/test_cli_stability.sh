@@ -15,9 +15,9 @@ ok() { echo "ok: $1"; }
 bad() { echo "FAIL: $1"; fail=1; }
 # json FILE KEY: the value of "KEY" in our own summary.json
 json() { sed -n "s/^ *\"$2\": \(.*\),\{0,1\}$/\1/p" "$1" | sed 's/,$//' | head -1; }
-# the time the rate reaches ω_1 for the final rate $1 and spin-up time $2 (bisection)
-t_cross() {
-  awk -v ws="$1" -v ts="$2" 'BEGIN { pi = atan2(0, -1); w1 = 1.875104068711961^2 * sqrt(1.4e4 / 1.2e4);
+# the time the rate reaches ω_1 (× $3) for the final rate $1 and spin-up time $2 (bisection)
+t_cross() { # [$3: a multiple of ω_1]
+  awk -v ws="$1" -v ts="$2" -v f="${3:-1}" 'BEGIN { pi = atan2(0, -1); w1 = f * 1.875104068711961^2 * sqrt(1.4e4 / 1.2e4);
     a = 0; b = ts; for (i = 0; i < 100; i++) { c = (a + b) / 2;
       if (ws * (c - ts / (2 * pi) * sin(2 * pi * c / ts)) / ts < w1) a = c; else b = c }
     printf "%.9f", (a + b) / 2 }'
@@ -58,9 +58,30 @@ s=$(json "$tmp/f6/summary.json" stable); ti=$(json "$tmp/f6/summary.json" instab
 [ "$s" = false ] && ok "full ω_s 6: stable false" || bad "full ω_s 6: stable $s"
 awk -v t="$ti" -v w="$want" 'BEGIN { exit !(t <= w && t > w - 0.0501) }' \
   && ok "full ω_s 6: instability_s $ti, the row before $want" || bad "full: instability_s $ti vs $want"
+# past ω_2 = √2 ω_1 (EI_2 = 2 EI_1; ω_s = 6 > 5.371) both planes are unstable: the det
+# sign is +1 again, the count of negative eigenvalues (LDLᵀ inertia) is 2 and keeps the
+# state unstable to t_end; the reduced model counts the same 2 from its λ
+lg=$(json "$tmp/f6/summary.json" tangent_unstable_longest_s)
+cm=$(json "$tmp/f6/summary.json" tangent_unstable_count_max)
+ce=$(json "$tmp/f6/summary.json" tangent_unstable_count)
+awk -v l="$lg" -v t="$ti" 'BEGIN { exit !(l >= 3 - t - 1e-9) }' && [ "$cm" = 2 ] && [ "$ce" = 2 ] \
+  && ok "full ω_s 6: unstable to t_end past ω_2 (longest $lg s, 2 negative eigenvalues)" \
+  || bad "full ω_s 6: longest $lg s, count $ce (max $cm): expected unstable from $ti to 3 s, 2"
+[ "$(json "$tmp/r6/summary.json" tangent_unstable_count)" = 2 ] && ok "reduced ω_s 6: count 2" \
+  || bad "reduced ω_s 6: count $(json "$tmp/r6/summary.json" tangent_unstable_count), expected 2"
+# history.csv's count at every row against the analytic crossings ω = ω_1 and ω = √2 ω_1
+# (rows within 0.02 s of them not judged: the beam's discretization and the det grid)
+want2=$(t_cross 6 3 1.4142135623730951)
+awk -F, -v t1="$want" -v t2="$want2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "tangent_unstable_count") c = i; next }
+  { w = $1 < t1 - 0.02 ? 0 : $1 > t1 + 0.02 && $1 < t2 - 0.02 ? 1 : $1 > t2 + 0.02 ? 2 : -1 }
+  c && w >= 0 && $c != w { bad = 1 } c && w >= 0 { n++ } END { exit !(c && !bad && n > 50) }' \
+  "$tmp/f6/history.csv" && ok "full ω_s 6: history.csv count 0, 1, 2 between the analytic crossings ($want, $want2 s)" \
+  || bad "full ω_s 6: history.csv count vs the analytic crossings $want, $want2 s"
 "$exe" run $shaft_f --set omega_s=3.5 --set t_s=3 --set t_hold=0 -o "$tmp/f35" >/dev/null 2>&1
 [ "$(json "$tmp/f35/summary.json" stable)" = true ] && ok "full ω_s 3.5: stable true" \
   || bad "full ω_s 3.5: stable $(json "$tmp/f35/summary.json" stable)"
+[ "$(json "$tmp/f35/summary.json" tangent_unstable_count_max)" = 0 ] && ok "full ω_s 3.5: count 0" \
+  || bad "full ω_s 3.5: count max $(json "$tmp/f35/summary.json" tangent_unstable_count_max)"
 
 # 4. bad criterion: input error
 "$exe" run $shaft_r --set run.stability=wobble -o "$tmp/bad" >/dev/null 2>"$tmp/err"

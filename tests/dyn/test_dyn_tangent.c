@@ -126,8 +126,19 @@ int main(void)
     int ev = -1, n_cross = 0;
     CHECK_OK(csub_dyn_tangent_eig(d, &lam0, NULL));
     double tc = -1;
+    int count_ok = 1, n_rows = 0;
     for (double tout = 0.1; tout <= 1.6 + 1e-9; tout += 0.1) {
       CHECK_OK(csub_dyn_advance(d, tout, &tr, &ev));
+      /* the reduced count of unstable directions: 0 before t_1, 1 after, 2 after t_2
+       * (rows within 1 % of a crossing not judged) */
+      csub_index nun = -1;
+      CHECK_OK(csub_dyn_tangent_unstable(d, &nun));
+      int want = tr < 0.99 * t1                     ? 0
+                 : tr > 1.01 * t1 && tr < 0.99 * t2 ? 1
+                 : tr > 1.01 * t2                   ? 2
+                                                    : -1;
+      if (want >= 0 && nun != want) count_ok = 0;
+      n_rows += want >= 0;
       if (getenv("DYN_DEBUG")) {
         csub_dyn_stats st;
         csub_dyn_get_stats(d, &st);
@@ -152,6 +163,7 @@ int main(void)
     CHECK_CLOSE(tc, t1, 3e-3, 0);        /* the same to the discretization */
     CHECK(fabs(lam) <= 1e-5 * w1 * w1);  /* and located where λ_1 vanishes */
     CHECK(lam_end < 0);
+    CHECK(count_ok && n_rows >= 14); /* 0 → 1 at the Euler–Bernoulli t_1 */
   }
   csub_dyn_free(&d);
 
