@@ -124,13 +124,18 @@ typedef struct csub_dyn_options {
                                (y[2n+1], D' = u̇ᵀ C u̇ including, for the full kind, the
                                stress-row Kelvin–Voigt part β u̇ᵀK_σu̇). linear_solver 1
                                refuses β > 0. */
-  int threads;                /**< threads of linear_solver 0 [2]: with 2, a large iteration
+  /** 1: β may change during the run (full kind, csub_dyn_damping_beta_set in the private
+   *  dyn/modal.h: the post-critical damping of docs/dynamics.md §4h): the pattern of β K_lin,
+   *  A_lin and the dissipated-energy state exist from the start, β = damping_beta (may be
+   *  0) until changed [0] */
+  int damping_beta_switch;
+  int threads;      /**< threads of linear_solver 0 [2]: with 2, a large iteration
                                matrix (n ≥ 2000) that a thin separator splits in two is
                                factored and solved as two KLU substructures at once
                                (csub_klu_dd, docs/la.md), and csub_dyn_create splits the
                                fe model's element loop over two threads
                                (csub_fe_set_threads); 1 = one KLU on one thread */
-  int tangent_root;           /**< 1: root function on the lowest eigenvalue λ_1 of the reduced
+  int tangent_root; /**< 1: root function on the lowest eigenvalue λ_1 of the reduced
                                tangent (reduced systems only, csub_dyn_tangent_eig); IDA
                                locates its sign changes (CSUB_DYN_TANGENT_CROSSING) [0] */
 } csub_dyn_options;

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The dyn room: corotational substructure dynamics on IDA with KLU (docs/dynamics.md).
 csub_add_room(dyn
-  SOURCES sub_full.c sub_reduced.c modal.c system.c integrator.c steady.c linsol.c checkpoint.c
+  SOURCES sub_full.c sub_reduced.c modal.c damping_switch.c system.c integrator.c steady.c linsol.c checkpoint.c
           ida_history.c tangent_count.c
           rigid_system.c rigid_joint.c rigid_spring.c rigid_residual.c rigid_ic.c
           rigid_integrator.c rigid_output.c rigid_checkpoint.c

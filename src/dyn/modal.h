@@ -92,4 +92,16 @@ int csub_dyn_tangent_root_hold(csub_dyn *dyn, int sign);
  */
 int csub_dyn_modal_damp_above(csub_dyn *dyn, csub_real f_cut_hz, csub_real zeta, int *n_damped);
 
+/*
+ * The full kind's stiffness-proportional damping β K_lin set to beta during a run: the
+ * post-critical step controller of full models (docs/dynamics.md §4h). The system must
+ * have been created with csub_dyn_options.damping_beta_switch = 1 (the damping's pattern,
+ * A_lin and the dissipated-energy state exist from the start: one pattern, one symbolic
+ * analysis); before csub_dyn_init it only sets β, after
+ * it IDA restarts at the current state with consistent accelerations and stresses
+ * (velocities, drive work and dissipated energy continuous). CSUB_OK, CSUB_EINVAL (not a
+ * full system with damping_beta_switch, beta < 0), CSUB_ENOMEM, CSUB_ECONV.
+ */
+int csub_dyn_damping_beta_set(csub_dyn *dyn, csub_real beta);
+
 #endif

@@ -194,6 +194,7 @@ static csub_real kv_quadratic(full_sub *s, const csub_real *v)
 static csub_real full_dissipation(void *self, const csub_real *v)
 {
   full_sub *s = self;
+  if (!(s->alpha > 0) && !(s->beta > 0)) return 0; /* switched off (csub_dyn_damping_beta_set) */
   const csub_sparse *M = s->M;
   csub_real p = 0;
   for (csub_index c = 0; c < s->n; c++) {
@@ -204,7 +205,7 @@ static csub_real full_dissipation(void *self, const csub_real *v)
       p += v[r] * (s->alpha * M->values[k] + (s->Alin ? s->beta * s->Alin[k] : 0)) * v[c];
     }
   }
-  if (s->Alin) p += s->beta * kv_quadratic(s, v);
+  if (s->Alin && s->beta > 0) p += s->beta * kv_quadratic(s, v);
   return p;
 }
 
@@ -329,9 +330,9 @@ static int full_set_damping(void *self, csub_real alpha, csub_real beta)
   full_sub *s = self;
   s->alpha = alpha;
   s->beta = beta;
-  s->vm = calloc((size_t)s->n, sizeof *s->vm);
-  if (s->vm == NULL) return CSUB_ENOMEM;
-  if (!(beta > 0)) return CSUB_OK;
+  /* called again during a run (csub_dyn_damping_beta_set): a new β on the same A_lin */
+  if (s->vm == NULL && (s->vm = calloc((size_t)s->n, sizeof *s->vm)) == NULL) return CSUB_ENOMEM;
+  if (!(beta > 0) || s->Alin) return CSUB_OK;
   s->Alin = malloc((size_t)s->nnz * sizeof *s->Alin);
   if (s->Alin == NULL) return CSUB_ENOMEM;
   memset(s->tmp, 0, (size_t)s->n * sizeof *s->tmp);
@@ -354,7 +355,7 @@ static int full_forces(void *self, const csub_dyn_frame_state *fr, const csub_re
   s_apply(s, fr->omega, s->Mw, s->tmp);
   for (csub_index i = 0; i < s->n; i++) f[i] += s->Macc[i] + s->tmp[i];
   if (Ldot) momentum(s, q, v, s->Mw, s->Macc, Ldot);
-  if (v && (s->alpha > 0 || s->Alin)) damping_add(s, v, f);
+  if (v && (s->alpha > 0 || (s->Alin && s->beta > 0))) damping_add(s, v, f);
   return finite_all(f, s->n) ? CSUB_OK : CSUB_ERECOVERABLE;
 }
 
@@ -390,7 +391,7 @@ static int full_jacobian(void *self, const csub_dyn_frame_state *fr, const csub_
       for (csub_index k = 0; k < s->nnz; k++) Kq[k] += c * B[k];
     }
   }
-  if (s->alpha > 0 || s->Alin) /* ∂(C v̂)/∂v on the massive columns (c_j-free) */
+  if (s->alpha > 0 || (s->Alin && s->beta > 0)) /* ∂(C v̂)/∂v on the massive columns (c_j-free) */
     for (csub_index c = 0; c < s->n; c++) {
       if (s->alg[c]) continue;
       for (csub_index k = s->M->colptr[c]; k < s->M->colptr[c + 1]; k++)
@@ -416,7 +417,8 @@ static int full_energies(void *self, const csub_dyn_frame_state *fr, const csub_
     /* With the Kelvin–Voigt stresses σ = σ_el + τ, τ = βH⁻¹Bu̇, the mixed functional is
      * W(u, σ) = W(u, σ_el) − ½τᵀHτ exactly (quadratic in σ); the stored energy is
      * W(u, σ_el) = W(u, σ) + ½β² u̇ᵀK_σu̇ (docs/dynamics.md §4e). */
-    if (rc == CSUB_OK && v && s->Alin) *strain += 0.5 * s->beta * s->beta * kv_quadratic(s, v);
+    if (rc == CSUB_OK && v && s->Alin && s->beta > 0)
+      *strain += 0.5 * s->beta * s->beta * kv_quadratic(s, v);
     return rc;
   }
   return CSUB_OK;

@@ -73,7 +73,8 @@ static int build_pattern(csub_dyn *d)
   if (rc == CSUB_OK) rc = csub_sparse_pattern_add_entry(p, 2 * n, 2 * n);
   if (rc == CSUB_OK && d->idiss >= 0) rc = csub_sparse_pattern_add_entry(p, d->idiss, d->idiss);
   /* Kelvin–Voigt damping: algebraic (stress) rows depend on the velocities */
-  for (csub_index c = 0; c < n && rc == CSUB_OK && d->opts.damping_beta > 0; c++)
+  const int kv = d->opts.damping_beta > 0 || d->opts.damping_beta_switch;
+  for (csub_index c = 0; c < n && rc == CSUB_OK && kv; c++)
     for (csub_index k = d->Pcol[c]; k < d->Pcol[c + 1] && rc == CSUB_OK; k++)
       if (d->alg[d->Prow[k]] && !d->alg[c])
         rc = csub_sparse_pattern_add_entry(p, d->Prow[k], n + c);
@@ -96,9 +97,10 @@ static int build_pattern(csub_dyn *d)
       d->mapTL[k] = d->alg[r] ? csub_sparse_find(d->J, r, c) : -1;
       d->mapBL[k] = d->alg[r] ? -1 : csub_sparse_find(d->J, n + r, c);
       d->mapBR[k] = d->alg[r] ? -1 : csub_sparse_find(d->J, n + r, n + c);
-      d->mapTR[k] = d->alg[r] && !d->alg[c] && d->opts.damping_beta > 0
-                        ? csub_sparse_find(d->J, r, n + c)
-                        : -1;
+      d->mapTR[k] =
+          d->alg[r] && !d->alg[c] && (d->opts.damping_beta > 0 || d->opts.damping_beta_switch)
+              ? csub_sparse_find(d->J, r, n + c)
+              : -1;
     }
   for (csub_index i = 0; i < n; i++) {
     d->diagTL[i] = d->alg[i] ? -1 : csub_sparse_find(d->J, i, i);
@@ -300,7 +302,9 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
   rc = make(ctx, arg, d->motion.origin, axes, &d->sub);
   if (rc) goto fail;
   d->n = d->kind->n_coords(d->sub);
-  d->damped = d->opts.damping_alpha > 0 || d->opts.damping_beta > 0;
+  /* a β that csub_dyn_damping_beta_set may switch: its pattern and state from the start */
+  const int beta_pattern = d->opts.damping_beta > 0 || d->opts.damping_beta_switch;
+  d->damped = d->opts.damping_alpha > 0 || beta_pattern;
   d->idiss = d->damped ? 2 * d->n + 1 : -1;
   d->ny = 2 * d->n + 1 + (d->damped ? 1 : 0);
   if (d->damped) {
@@ -313,10 +317,13 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
                       d->opts.damping_alpha, d->opts.damping_beta, d->kind->name);
       goto fail;
     }
-    if (d->opts.damping_beta > 0 && d->opts.linear_solver == 1) {
+    if (beta_pattern && d->opts.linear_solver == 1) {
       rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: beta damping needs linear_solver 0, 2 or 3");
       goto fail;
     }
+    if (d->opts.damping_beta_switch && !(d->opts.damping_beta > 0) && /* A_lin computed */
+        (rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, 1)))
+      goto fail;
     if ((rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, d->opts.damping_beta))) goto fail;
   }
   rc = CSUB_ENOMEM;

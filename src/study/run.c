@@ -155,6 +155,18 @@ static int tangent_at(csub_context *ctx, csub_dyn *d, int reduced, csub_real *la
   return nu > 0 ? -1 : 1;
 }
 
+/* β of a full model's post-critical damping (§4h): ζ = β ω / 2 = zeta at the cut-off
+ * (csub_study_run_cutoff_hz), never below the model's own β; the model's when there is no
+ * cut-off (solver.quasi_static_above_hz < 0). */
+static int post_critical_beta(csub_context *ctx, const csub_model *model, csub_real zeta,
+                              csub_real beta_model, csub_real *f_cut, csub_real *beta)
+{
+  int rc = csub_study_run_cutoff_hz(ctx, model, f_cut);
+  if (rc) return rc;
+  *beta = *f_cut > 0 ? fmax(beta_model, 2 * zeta / (2 * M_PI * *f_cut)) : beta_model;
+  return CSUB_OK;
+}
+
 void csub_run_options_default(csub_run_options *o)
 {
   memset(o, 0, sizeof *o);
@@ -355,11 +367,27 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
       model->solver.damping.given ? model->solver.damping.alpha : model->damping_alpha;
   o.damping_beta = model->solver.damping.given ? model->solver.damping.beta : model->damping_beta;
   o.tangent_root = reduced; /* λ_1 of the reduced tangent as a root function */
+  /* full models' step controller through the instability (§4h): stiffness-proportional
+   * damping β K_lin switched on when the tangent first turns unstable, β such that the
+   * modes above the reduced models' quasi-static cut-off are at least critically damped
+   * (ζ = β ω / 2 ≥ post_critical_damping there); the damping's pattern and the
+   * dissipated-energy state exist from the start, β is the model's (0) until then, the
+   * cut-off is computed at the switch (stable runs never pay for it) */
+  const csub_real beta_model = o.damping_beta;
+  csub_real beta_post = NAN, f_cut_full = NAN;
+  const int post_full =
+      !reduced && !ro.keep_error_test && ro.post_critical_damping > 0 && o.linear_solver != 1;
+  o.damping_beta_switch = post_full;
   if (reduced)
     rc = csub_dyn_create_reduced(ctx, red, s->fe, &fm, &o, &d);
   else
     rc = csub_dyn_create(ctx, s->fe, &fm, &o, &d);
   if (rc) goto done;
+  if (post_full)
+    csub_log(ctx, 1,
+             "run: post_critical = stiffness-proportional damping once the tangent is unstable "
+             "(damping ratio %g at the quasi-static cut-off)",
+             ro.post_critical_damping);
   int ncol = NBASE;
   for (int c = 0; c < NBASE; c++) cols[c] = base_cols[c];
   if (reduced) {
@@ -473,6 +501,11 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     }
     if (csub_stability_lost(&mon) && reduced &&
         (rc = csub_dyn_tangent_root_hold(d, mon.lam < 0 ? -1 : 1)))
+      goto done;
+    if (post_full && isfinite(t_switch) &&
+        ((rc = post_critical_beta(ctx, model, ro.post_critical_damping, beta_model, &f_cut_full,
+                                  &beta_post)) ||
+         (rc = csub_dyn_damping_beta_set(d, beta_post))))
       goto done;
     csub_log(ctx, 1, "run: resume = %s, t = %.9g s", ckpt, x[X_T]);
     csub_log(ctx, 1, "run: resumed_quasi_static = %d, resumed_tangent_crossings = %d", n_qs,
@@ -647,6 +680,18 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     r0[14] = lam_row;
     r0[15] = dsign_row;
     r0[17] = (csub_real)nu_last;
+    /* full models: the tangent unstable for the first time: the post-critical damping on */
+    if (post_full && isnan(t_switch) && msign < 0) {
+      if ((rc = post_critical_beta(ctx, model, ro.post_critical_damping, beta_model, &f_cut_full,
+                                   &beta_post)) ||
+          (rc = csub_dyn_damping_beta_set(d, beta_post)))
+        break;
+      t_switch = q.t;
+      csub_log(ctx, 1,
+               "run: post_critical = beta %.6g s from t = %.9g s (cut-off %.6g Hz, %ld unstable "
+               "directions)",
+               beta_post, q.t, f_cut_full, nu_last);
+    }
     /* full models: the monitor judges by the count (msign), the row records the det sign */
     if (csub_stability_row(&mon, q.t, lam_row, reduced ? dsign_row : msign)) {
       /* the verdict's moment */
@@ -811,8 +856,13 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     csub_json_real(js, "hub_torque_max_Nm", x[X_TORQUE]);
     csub_json_real_array(js, "tangent_crossings", mon.n_cross, mon.cross); /* the first 64 */
     if (reduced) csub_json_int(js, "tangent_crossings_total", mon.n_cross_total);
-    if (!reduced) /* det-sign evaluations inside row intervals at step collapses */
+    if (!reduced) { /* det-sign evaluations inside row intervals at step collapses; the
+                       post-critical damping (§4h) and when it was switched on */
       csub_json_int(js, "det_sign_collapse_checks", n_collapse_checks);
+      csub_json_real(js, "post_critical_beta_s", beta_post);
+      csub_json_real(js, "post_critical_cutoff_hz", f_cut_full);
+      csub_json_real(js, "post_critical_from_s", t_switch);
+    }
     if (reduced) { /* quasi-static coordinates left at the end, and when they turned dynamic */
       csub_json_int(js, "quasi_static_coordinates", n_qs);
       csub_json_real(js, "dynamic_switch_s", t_switch);

@@ -155,6 +155,67 @@ static void balance(csub_context *ctx, csub_fe_model *fe, const csub_reduced *re
   csub_dyn_free(&d);
 }
 
+/* The full kind's β switched during a spin-up (csub_dyn_damping_beta_set, the post-critical
+ * damping of run, docs/dynamics.md §4h): undamped until t_on (D = 0 exactly), then β K_lin;
+ * the energy balance T + W − W_drive + D = 0 holds before and after the switch, D grows
+ * only after it, and the restart keeps the velocities (T continuous). */
+static void switched(csub_context *ctx, csub_fe_model *fe)
+{
+  csub_dyn_frame_motion mo = {{0, 0, 1}, {0, 0, 0}, spinup, NULL};
+  csub_dyn_options o;
+  csub_dyn_options_default(&o);
+  o.rtol = 1e-8;
+  o.atol = 1e-10;
+  o.damping_beta_switch = 1; /* β = 0 until switched */
+  csub_dyn *d = NULL;
+  CHECK_OK(csub_dyn_create(ctx, fe, &mo, &o, &d));
+  if (d == NULL) return;
+  CHECK(csub_dyn_damping_beta_set(d, -1) == CSUB_EINVAL);
+  CHECK_OK(csub_dyn_init(d, 0, NULL, NULL));
+  const double t_on = 0.6, beta = 2e-3;
+  double worst = 0, worst_on = 0, scale = 0, d_before = 0, d_after = 0, tr = 0, T_before = 0,
+         T_after = 0;
+  for (int k = 1; k <= 40; k++) {
+    CHECK_OK(csub_dyn_advance(d, 0.05 * k, &tr, NULL));
+    csub_dyn_quantities q;
+    CHECK_OK(csub_dyn_get_quantities(d, &q));
+    if (fabs(tr - t_on) < 1e-9) {
+      T_before = q.kinetic;
+      CHECK_OK(csub_dyn_damping_beta_set(d, beta));
+      csub_dyn_quantities q2;
+      CHECK_OK(csub_dyn_get_quantities(d, &q2));
+      T_after = q2.kinetic;
+      printf("test_dyn_damping: at the switch: T + W - W_drive + D = %.6e -> %.6e J\n",
+             q.kinetic + q.strain - q.work + q.dissipated,
+             q2.kinetic + q2.strain - q2.work + q2.dissipated);
+    }
+    scale = fmax(scale, q.kinetic + q.strain);
+    if (tr <= t_on + 1e-9)
+      d_before = fmax(d_before, fabs(q.dissipated));
+    else
+      d_after = q.dissipated;
+    const double bal = fabs(q.kinetic + q.strain - q.work + q.dissipated);
+    if (tr <= t_on + 1e-9)
+      worst = fmax(worst, bal);
+    else
+      worst_on = fmax(worst_on, bal);
+  }
+  printf("test_dyn_damping: full spin-up 0-2 s, beta %g s from %g s: max |T + W - W_drive + D| "
+         "= %.3e J before (%.2e of max T + W = %.4e J), %.3e J after (%.3f of D(2 s) = %.4e J), "
+         "D(t_on) = %g, T at the switch %.6e -> %.6e J\n",
+         beta, t_on, worst, worst / scale, scale, worst_on, worst_on / d_after, d_after, d_before,
+         T_before, T_after);
+  CHECK(d_before == 0);          /* off: nothing dissipated */
+  CHECK(worst <= 1e-6 * scale);  /* and the balance exact */
+  CHECK(d_after > 1e-4 * scale); /* on: it does dissipate */
+  /* the state's D is the Kelvin–Voigt power with the linear strain rate (β u̇ᵀK_σu̇, §4e):
+   * exact in the small free vibrations of decay() above, here 9 % above what the
+   * nonlinear motion loses (measured; the same with β on from t = 0): a bound, not 0 */
+  CHECK(worst_on <= 0.12 * d_after);
+  CHECK_CLOSE(T_after, T_before, 1e-12, 0); /* the restart keeps the velocities */
+  csub_dyn_free(&d);
+}
+
 /* OpenBLAS threads on these tiny dense operators cost ~10× on a loaded machine */
 void openblas_set_num_threads(int n);
 
@@ -178,6 +239,7 @@ int main(void)
     decay(ctx, fe, red, idx, 2, 0, 2e-4, 1);   /* full kind: Kelvin–Voigt stress rows */
     balance(ctx, fe, red);
   }
+  if (fe) switched(ctx, fe);
   /* contracts: negative coefficients are refused */
   csub_dyn_frame_motion rest = {{0, 0, 1}, {0, 0, 0}, NULL, NULL};
   csub_dyn_options bad;

@@ -1,0 +1,40 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Stiffness-proportional damping of a full system switched during a run (modal.h
+ * csub_dyn_damping_beta_set): the post-critical step controller of full models
+ * (docs/dynamics.md §4h). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <ida/ida.h>
+
+#include "dyn/dyn_impl.h"
+#include "dyn/modal.h"
+
+int csub_dyn_damping_beta_set(csub_dyn *d, csub_real beta)
+{
+  if (d == NULL || d->kind != &csub_dyn_sub_full || !d->opts.damping_beta_switch ||
+      !(beta >= 0 && isfinite(beta)) || d->kind->set_damping == NULL)
+    return CSUB_EINVAL;
+  int rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, beta);
+  if (rc || !d->initialized) return rc;
+  /* the velocities are continuous, the accelerations and stresses are not (the damping
+   * force β K_lin u̇ appears at once): consistent ones at the same state (IDACalcIC), the
+   * drive work, the dissipated energy and the counters kept */
+  csub_index n = d->n, ny = d->ny;
+  csub_real *y = malloc((size_t)ny * sizeof *y), t = d->t;
+  if (y == NULL) return CSUB_ENOMEM;
+  memcpy(y, N_VGetArrayPointer(d->y), (size_t)ny * sizeof *y);
+  csub_dyn_stats st;
+  csub_dyn_get_stats(d, &st);
+  rc = csub_dyn_init(d, t, y, y + n);
+  if (rc == CSUB_OK) {
+    csub_real *yy = N_VGetArrayPointer(d->y);
+    yy[2 * n] = y[2 * n];
+    if (d->idiss >= 0) yy[d->idiss] = y[d->idiss];
+    if (IDAReInit(d->ida, t, d->y, d->yp) != IDA_SUCCESS) rc = CSUB_ESOLVER;
+    d->base = st;
+  }
+  free(y);
+  return rc;
+}
