@@ -111,7 +111,11 @@ static int setup(csub_context *ctx, const csub_model *m, acc_setup *a)
 static int make_dyn(csub_context *ctx, const acc_setup *a, const csub_dyn_options *o, csub_dyn **d)
 {
   if (a->red) return csub_dyn_create_reduced(ctx, a->red, a->s->fe, &a->fm, o, d);
-  return csub_dyn_create(ctx, a->s->fe, &a->fm, o, d);
+  /* a full run's checkpoint holds the dissipated energy of its post-critical damping
+   * (run.c, docs/dynamics.md §4h): the same state layout, β stays the model's */
+  csub_dyn_options of = *o;
+  if (a->ckpt && of.linear_solver != 1) of.damping_beta_switch = 1;
+  return csub_dyn_create(ctx, a->s->fe, &a->fm, &of, d);
 }
 
 /* The initial state of every run: rest at t = 0 (csub_dyn_init), or the start checkpoint

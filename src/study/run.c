@@ -656,6 +656,12 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     /* full systems: a KLU factorization per evaluation, so at most 200 per run (the sign
      * is repeated in between); reduced: every row (dense n × n) */
     int collapsed_row = !reduced && hmed > 0 && st.last_step < COLLAPSE * hmed;
+    /* until the post-critical damping is on, the tangent at every row where the step has
+     * fallen below SLOWED × the median: measured on the 20 × 40 tube at 1.5, the steps fall
+     * from 2e-4 to 1e-6 s over the 1.545–1.55 s rows, above the collapse threshold and
+     * between the t_end/200 grid rows, so the instability (and the switch) came late */
+    const csub_real SLOWED = 0.1;
+    if (post_full && isnan(t_switch) && hmed > 0 && st.last_step < SLOWED * hmed) collapsed_row = 1;
     csub_real lam_row = mon.lam;
     int dsign_row = dsign;
     if (!early && (reduced || collapsed_row || q.t >= det_next - 1e-12 * t_end)) {
