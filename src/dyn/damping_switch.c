@@ -13,8 +13,8 @@
 
 int csub_dyn_damping_beta_set(csub_dyn *d, csub_real beta)
 {
-  if (d == NULL || d->kind != &csub_dyn_sub_full || !d->opts.damping_beta_switch ||
-      !(beta >= 0 && isfinite(beta)) || d->kind->set_damping == NULL)
+  if (d == NULL || !d->opts.damping_beta_switch || !(beta >= 0 && isfinite(beta)) ||
+      d->kind->set_damping == NULL)
     return CSUB_EINVAL;
   int rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, beta);
   if (rc || !d->initialized) return rc;

@@ -99,8 +99,9 @@ int csub_dyn_modal_damp_above(csub_dyn *dyn, csub_real f_cut_hz, csub_real zeta,
  * A_lin and the dissipated-energy state exist from the start: one pattern, one symbolic
  * analysis); before csub_dyn_init it only sets β, after
  * it IDA restarts at the current state with consistent accelerations and stresses
- * (velocities, drive work and dissipated energy continuous). CSUB_OK, CSUB_EINVAL (not a
- * full system with damping_beta_switch, beta < 0), CSUB_ENOMEM, CSUB_ECONV.
+ * (velocities, drive work and dissipated energy continuous). Meant for the full kind (a
+ * reduced kind's set_damping would reset its modal damping). CSUB_OK, CSUB_EINVAL (no
+ * damping_beta_switch, no damping in the kind, beta < 0), CSUB_ENOMEM, CSUB_ECONV.
  */
 int csub_dyn_damping_beta_set(csub_dyn *dyn, csub_real beta);
 

@@ -254,6 +254,43 @@ int csub_dyn_state(const csub_dyn *d, const csub_real **y, const csub_real **yp)
 int csub_dyn_ida_setup(csub_dyn *d);
 void csub_dyn_ida_free(csub_dyn *d);
 
+/* The iteration matrix's options (linear_solver, ordering, condense), each refused with a
+ * message when out of range or when the combination has no meaning. */
+static int linsol_options_check(csub_context *ctx, const csub_dyn_options *o)
+{
+  const int ls = (int)o->linear_solver, ord = (int)o->ordering, cd = (int)o->condense;
+  if (ls == 2 || ls == 3)
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: linear_solver = %d is no longer a solver: it was KLU with %s; use "
+                      "linear_solver = CSUB_DYN_LINSOL_KLU and %s",
+                      ls, ls == 2 ? "the local stress blocks condensed" : "COLAMD",
+                      ls == 2 ? "condense = CSUB_FACTOR_CONDENSE_LOCAL"
+                              : "ordering = CSUB_FACTOR_ORDERING_COLAMD");
+  if (csub_dyn_linsol_name(o->linear_solver) == NULL)
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: linear_solver = %d out of range (expected klu = 0, sundials-klu = 1)",
+                      ls);
+  if (ord != CSUB_FACTOR_ORDERING_AUTO && ord != CSUB_FACTOR_ORDERING_AMD &&
+      ord != CSUB_FACTOR_ORDERING_COLAMD)
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: ordering = %d: the iteration matrix's KLU orders by auto (= amd), "
+                      "amd or colamd",
+                      ord);
+  if (cd != CSUB_FACTOR_CONDENSE_NONE && cd != CSUB_FACTOR_CONDENSE_LOCAL)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: condense = %d out of range (expected none, local)",
+                      cd);
+  if (ls == CSUB_DYN_LINSOL_SUNDIALS_KLU && (ord != CSUB_FACTOR_ORDERING_AUTO || cd != 0))
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: linear_solver sundials-klu takes SUNDIALS' own ordering and no "
+                      "condensation (ordering = %d, condense = %d: expected 0, 0)",
+                      ord, cd);
+  if (cd == CSUB_FACTOR_CONDENSE_LOCAL && ord == CSUB_FACTOR_ORDERING_COLAMD)
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: condense local orders the condensed matrix by AMD: ordering colamd "
+                      "has no effect there (expected auto or amd)");
+  return CSUB_OK;
+}
+
 /* Common part of the constructors: options, the kind `make` creates, pattern, IDA. */
 typedef int (*make_fn)(csub_context *ctx, void *arg, const csub_real origin[3],
                        const csub_real axes[][3], void **sub);
@@ -290,13 +327,17 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
     free(d);
     return rc;
   }
+  int rc = linsol_options_check(ctx, o);
+  if (rc) {
+    free(d);
+    return rc;
+  }
   if (d->opts.share == 0) d->opts.share = 1;
   if (d->opts.rtol == 0) d->opts.rtol = 1e-6;
   if (d->opts.atol == 0) d->opts.atol = 1e-8;
   if (d->opts.max_steps == 0) d->opts.max_steps = 100000;
   if (d->opts.max_order == 0) d->opts.max_order = 2;
   d->have_gravity = d->opts.gravity[0] != 0 || d->opts.gravity[1] != 0 || d->opts.gravity[2] != 0;
-  int rc;
   const csub_real axes[1][3] = {{d->motion.axis[0], d->motion.axis[1], d->motion.axis[2]}};
   d->kind = kind;
   rc = make(ctx, arg, d->motion.origin, axes, &d->sub);
@@ -317,8 +358,8 @@ static int create_kind(csub_context *ctx, const csub_dyn_sub_kind *kind, make_fn
                       d->opts.damping_alpha, d->opts.damping_beta, d->kind->name);
       goto fail;
     }
-    if (beta_pattern && d->opts.linear_solver == 1) {
-      rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: beta damping needs linear_solver 0, 2 or 3");
+    if (beta_pattern && d->opts.linear_solver == CSUB_DYN_LINSOL_SUNDIALS_KLU) {
+      rc = CSUB_ERROR(ctx, CSUB_EINVAL, "dyn: beta damping needs linear_solver klu");
       goto fail;
     }
     if (d->opts.damping_beta_switch && !(d->opts.damping_beta > 0) && /* A_lin computed */
@@ -435,10 +476,6 @@ void csub_dyn_free(csub_dyn **dp)
   free(d->diagBR);
   free(d->lam);
   free(d->modal_f);
-  csub_sparse_free(&d->Kt);
-  free(d->Dt);
-  csub_klu_free(&d->klu_t);
-  csub_klu_schur_free(&d->schur_t);
   csub_sparse_free(&d->Ks);
   free(d->Ds);
   free(d->tmap_s);
@@ -453,18 +490,9 @@ void csub_dyn_free(csub_dyn **dp)
   *dp = NULL;
 }
 
-/* Factor the full tangent in d->Kt and take its determinant's sign. */
-static int tangent_det(csub_dyn *d, int *sign, double *lad)
-{
-  if (d->schur_t) {
-    int rc = csub_klu_schur_factor(d->schur_t, d->Kt);
-    return rc ? rc : csub_klu_schur_det_sign(d->schur_t, sign, lad);
-  }
-  int rc = csub_klu_factor(d->klu_t, d->Kt);
-  return rc ? rc : csub_klu_det_sign(d->klu_t, sign, lad);
-}
-
-/* Tangent stability at the output state (dyn.h): reduced λ_1 by dsygv, full det sign by KLU. */
+/* Tangent stability at the output state (dyn.h), by the kind's slot: eigenvalues (the
+ * reduced kind's λ_1 by dsygv; the det sign their product's) or the det sign alone (the
+ * full kind's KLU). */
 int csub_dyn_tangent_eig(csub_dyn *d, csub_real *lowest, int *det_sign)
 {
   if (lowest) *lowest = NAN;
@@ -475,57 +503,31 @@ int csub_dyn_tangent_eig(csub_dyn *d, csub_real *lowest, int *det_sign)
   csub_real m[3];
   int rc = csub_dyn_frame_at(d, d->t, &fr, m);
   if (rc) return rc;
-  if (d->kind == &csub_dyn_sub_reduced) {
+  if (d->kind->tangent_eig) {
     if ((rc = csub_dyn_tangent_prepare(d))) return rc;
-    if ((rc = csub_dyn_sub_reduced_tangent_eig(d->sub, &fr, y, d->lam))) return rc;
+    if ((rc = d->kind->tangent_eig(d->sub, &fr, y, d->lam))) return rc;
     int sg = 1;
     for (csub_index i = 0; i < d->n; i++) sg *= d->lam[i] < 0 ? -1 : 1;
     if (lowest) *lowest = d->lam[0];
     if (det_sign) *det_sign = sg;
     return CSUB_OK;
   }
-  if (d->Kt == NULL) {
-    rc = csub_sparse_create_csc(d->ctx, d->n, d->n, d->Pcol, d->Prow, NULL, &d->Kt);
-    if (rc == CSUB_OK && (d->Dt = malloc((size_t)d->nnzP * sizeof *d->Dt)) == NULL)
-      rc = CSUB_ENOMEM;
-    /* the mixed tangent is a saddle-point matrix: with its element stress blocks
-     * condensed (det K = det A_σσ · det S) the factorization is several times cheaper */
-    csub_index largest = 0, blocks = 0;
-    if (rc == CSUB_OK) rc = csub_klu_schur_largest_block(d->Kt, d->alg, &largest, &blocks);
-    if (rc == CSUB_OK && blocks >= 2 && largest <= 32) {
-      rc = csub_klu_schur_create(d->ctx, d->Kt, d->alg, 32, &d->schur_t);
-      /* the condensed displacement stiffness as two KLU substructures on the run's worker
-       * (its diagonal pivots hold while the tangent is definite; else one KLU again) */
-      if (rc == CSUB_OK && d->opts.threads >= 2 && d->opts.linear_solver == 0)
-        rc = csub_klu_schur_split(d->schur_t, d->worker ? 1 : d->opts.threads,
-                                  CSUB_DYN_THREADS_MIN_SIZE);
-      if (rc == CSUB_OK && d->worker) csub_klu_schur_set_worker(d->schur_t, d->worker);
-    } else if (rc == CSUB_OK)
-      rc = csub_klu_create(d->ctx, d->Kt, &d->klu_t);
-    if (rc) return rc;
-  }
+  if (d->kind->det_sign == NULL)
+    return CSUB_ERROR(d->ctx, CSUB_EUNAVAIL, "dyn: the %s kind has no tangent stability",
+                      d->kind->name);
+  const csub_dyn_tangent_env env = {d->opts.threads, csub_dyn_linsol_splits(&d->opts), d->worker};
   int sg = 0;
-  double lad = 0;
-  if (d->det0 == 0) { /* the sign at rest (q = 0, no rotation) */
-    csub_dyn_frame_state f0;
-    memset(&f0, 0, sizeof f0);
-    memset(d->dq, 0, (size_t)d->ny * sizeof *d->dq);
-    rc = d->kind->jacobian(d->sub, &f0, d->dq, d->dq + d->n, 0, d->Kt->values, d->Dt);
-    if (rc == CSUB_OK) rc = tangent_det(d, &d->det0, &lad);
-    if (rc) return rc;
-  }
-  rc = d->kind->jacobian(d->sub, &fr, y, y + d->n, 0, d->Kt->values, d->Dt);
-  if (rc == CSUB_OK) rc = tangent_det(d, &sg, &lad);
-  if (rc == CSUB_ESINGULAR) sg = 0, rc = CSUB_OK;
+  rc = d->kind->det_sign(d->sub, &env, &fr, y, y + d->n, &sg);
   if (rc) return rc;
-  if (det_sign) *det_sign = sg * d->det0;
+  if (det_sign) *det_sign = sg;
   return CSUB_OK;
 }
 
 int csub_dyn_tangent_prepare(csub_dyn *d)
 {
   if (d->lam) return CSUB_OK;
-  int rc = csub_dyn_sub_reduced_tangent_setup(d->ctx, d->sub);
+  if (d->kind->tangent_setup == NULL || d->kind->tangent_eig == NULL) return CSUB_EUNAVAIL;
+  int rc = d->kind->tangent_setup(d->ctx, d->sub);
   if (rc) return rc;
   d->lam = malloc((size_t)d->n * sizeof *d->lam);
   return d->lam ? CSUB_OK : CSUB_ENOMEM;

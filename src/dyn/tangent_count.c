@@ -52,7 +52,7 @@ int csub_dyn_tangent_unstable(csub_dyn *d, csub_index *n_unstable)
   if (n_unstable) *n_unstable = -1;
   if (d == NULL || n_unstable == NULL || !d->initialized) return CSUB_EINVAL;
   int rc;
-  if (d->kind == &csub_dyn_sub_reduced) { /* the same dense dsygv as λ_1: M̄ > 0, so the
+  if (d->kind->tangent_eig) { /* the same dense dsygv as λ_1: M̄ > 0, so the
                                              negative λ are sym K̄'s (Sylvester) */
     if ((rc = csub_dyn_tangent_eig(d, NULL, NULL))) return rc;
     csub_index neg = 0;

@@ -11,7 +11,7 @@
 #include "corosub/reduce.h"
 #include "corosub/study.h"
 #include "dyn/modal.h"
-#include "study/genalpha.h"
+#include "dyn/genalpha.h"
 
 static double wall_now(void)
 {
@@ -114,7 +114,7 @@ static int make_dyn(csub_context *ctx, const acc_setup *a, const csub_dyn_option
   /* a full run's checkpoint holds the dissipated energy of its post-critical damping
    * (run.c, docs/dynamics.md §4h): the same state layout, β stays the model's */
   csub_dyn_options of = *o;
-  if (a->ckpt && of.linear_solver != 1) of.damping_beta_switch = 1;
+  if (a->ckpt && of.linear_solver != CSUB_DYN_LINSOL_SUNDIALS_KLU) of.damping_beta_switch = 1;
   return csub_dyn_create(ctx, a->s->fe, &a->fm, &of, d);
 }
 

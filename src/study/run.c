@@ -375,8 +375,8 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
    * cut-off is computed at the switch (stable runs never pay for it) */
   const csub_real beta_model = o.damping_beta;
   csub_real beta_post = NAN, f_cut_full = NAN;
-  const int post_full =
-      !reduced && !ro.keep_error_test && ro.post_critical_damping > 0 && o.linear_solver != 1;
+  const int post_full = !reduced && !ro.keep_error_test && ro.post_critical_damping > 0 &&
+                        o.linear_solver != CSUB_DYN_LINSOL_SUNDIALS_KLU;
   o.damping_beta_switch = post_full;
   if (reduced)
     rc = csub_dyn_create_reduced(ctx, red, s->fe, &fm, &o, &d);
