@@ -152,6 +152,11 @@ typedef struct csub_dyn_options {
                                (y[2n+1], D' = u̇ᵀ C u̇ including, for the full kind, the
                                stress-row Kelvin–Voigt part β u̇ᵀK_σu̇). CSUB_DYN_LINSOL_SUNDIALS_KLU
                                refuses β > 0. */
+  /** 1: β may change during the run (full kind, csub_dyn_damping_beta_set in the private
+   *  dyn/modal.h: the post-critical damping of docs/dynamics.md §4h): the pattern of β K_lin,
+   *  A_lin and the dissipated-energy state exist from the start, β = damping_beta (may be
+   *  0) until changed [0] */
+  int damping_beta_switch;
   int threads;      /**< threads of CSUB_DYN_LINSOL_KLU with AMD [2]: with 2, a large iteration
                                matrix (n ≥ 2000) that a thin separator splits in two is
                                factored and solved as two KLU substructures at once
@@ -340,8 +345,9 @@ CSUB_API int csub_dyn_tangent_eig(csub_dyn *dyn, csub_real *lowest_eig, int *det
  * counted by Sylvester's law from the negative pivots of a MUMPS LDLᵀ, exact at any size.
  * For a full shell system the skew part ω̇ M S drops out, so this counts the negative
  * eigenvalues of K(q) + ω² S M S, the full-model counterpart of the reduced tangent's
- * λ_1 < 0 (also defined for a reduced system, on its coordinates). The first call also factors the tangent
- * at rest; one symbolic analysis per system.
+ * λ_1 < 0; the first call also factors the tangent at rest, one symbolic analysis per
+ * system. Reduced systems: the number of negative λ of csub_dyn_tangent_eig's pencil
+ * (dense dsygv; M̄ > 0, so by Sylvester's law the negative eigenvalues of sym K̄).
  * @param n_unstable  receives the count (−1 on failure)
  * @return CSUB_OK; CSUB_EUNAVAIL (a structurally unsymmetric pattern); CSUB_EINVAL (not
  *         initialized); CSUB_ENOMEM; CSUB_ESOLVER. The integration state is unchanged.

@@ -34,7 +34,9 @@ extern "C" {
  *    newton_iters, tangent_lowest_eig_per_s2 (λ_1 of the reduced tangent, NaN for a
  *    full model), tangent_det_sign (±1: sign of det of the tangent relative to rest; full
  *    models: at most 200 evaluations per run, repeated in between), dissipated_J (Rayleigh
- *    damping, whole structure), and for a reduced model eta_1, eta_2, ... (participation
+ *    damping, whole structure), tangent_unstable_count (negative eigenvalues of the
+ *    tangent, csub_dyn_tangent_unstable, at the same rows; −1 not counted), and for a
+ *    reduced model eta_1, eta_2, ... (participation
  *    factors of the internal modes, in the order of Ψ's internal columns, seed Fig. 9) —
  *    every outputs.history_interval (t_end/1000 if 0). Reduced models run in the modal
  *    coordinates of their pencil with the coordinates above solver.quasi_static_above_hz
@@ -80,8 +82,8 @@ typedef struct csub_run_options {
                                    several worker processes give each point 1, so that the
                                    points do not compete for the cores with their threads */
   /** 1: end the run once the tangent has been unstable for `instability_dwell` seconds
-   *  (reduced: λ_1 < 0 at the output rows since the last located crossing; full: det sign
-   *  −1 at the sampled rows), at the first output row after that: the table is complete,
+   *  (reduced: λ_1 < 0 at the output rows since the last located crossing; full: a
+   *  negative eigenvalue counted at the sampled rows), at the first output row after that: the table is complete,
    *  summary.json says "stopped_unstable_at_s". What a threshold search needs: the
    *  verdict is decided and the post-buckling motion (µs steps) is not wanted [0] */
   int stop_on_instability;
@@ -106,8 +108,9 @@ typedef struct csub_run_options {
 /** The criterion of a run's `stable` (summary.json, csub_run_result; docs/dynamics.md §4g). */
 typedef enum csub_run_stability {
   /** stable unless the instantaneous state loses stability for longer than the dwell:
-   *  λ_1 of the reduced tangent in the spinning frame below 0 (full models: the det sign
-   *  of the tangent −1) for instability_dwell seconds */
+   *  λ_1 of the reduced tangent in the spinning frame below 0 (full models: a negative
+   *  eigenvalue of the tangent, counted by the inertia of an LDLᵀ) for instability_dwell
+   *  seconds */
   CSUB_RUN_STABILITY_TANGENT = 0,
   /** stable when t_end is reached and |tip displacement| < bound × distance origin–tip */
   CSUB_RUN_STABILITY_TIP,
@@ -142,7 +145,10 @@ typedef struct csub_run_result {
    *  t_end (what a threshold search interpolates) */
   csub_real indicator;
   long n_crossings; /**< located zeros of λ_1 (reduced models) */
-  long steps;       /**< integrator steps */
+  /** largest number of unstable directions of the tangent at the rows (negative
+   *  eigenvalues, csub_dyn_tangent_unstable; −1: never counted) */
+  long n_unstable_max;
+  long steps; /**< integrator steps */
 } csub_run_result;
 
 /** Name of a csub_run_stability ("tangent", "tip", "energy"), NULL if unknown. */

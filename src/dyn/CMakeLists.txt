@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The dyn room: corotational substructure dynamics on IDA with KLU (docs/dynamics.md).
 csub_add_room(dyn
-  SOURCES sub_full.c sub_reduced.c modal.c system.c integrator.c steady.c linsol.c checkpoint.c
+  SOURCES sub_full.c sub_reduced.c modal.c damping_switch.c system.c integrator.c steady.c linsol.c checkpoint.c
           ida_history.c tangent_count.c det_sign.c reduced_inertia.c genalpha.c
           point_fields.c
           # the rigid multibody system (docs/rigid.md)

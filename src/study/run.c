@@ -86,6 +86,7 @@ static int resume(csub_run *r)
   if (csub_stability_lost(&r->mon) && r->reduced &&
       (rc = csub_dyn_tangent_root_hold(r->d, r->mon.lam < 0 ? -1 : 1)))
     return rc;
+  if (r->post_full && isfinite(r->p.t_switch) && (rc = csub_run_post_critical_on(r))) return rc;
   csub_log(r->ctx, 1, "run: resume = %s, t = %.9g s", r->ckpt, r->p.t);
   csub_log(r->ctx, 1, "run: resumed_quasi_static = %d, resumed_tangent_crossings = %d", r->p.n_qs,
            r->mon.n_cross);
@@ -126,6 +127,7 @@ static void fill_result(const csub_run *r, int rc, int reached, int stable, csub
   result->unstable_longest_s = mon->longest;
   result->indicator = csub_stability_indicator(mon, r->t_reached, r->t_end);
   result->n_crossings = mon->n_cross_total;
+  result->n_unstable_max = r->p.nu_max;
   result->steps = st.steps;
 }
 
@@ -152,6 +154,8 @@ int csub_study_run_result(csub_context *ctx, const struct csub_model *model, con
     return csub_study_run_multibody_ex(ctx, model, dir, &r.ro);
   if ((rc = csub_run_check_model(&r))) return rc;
   r.p.t_switch = NAN;
+  r.p.nu_last = r.p.nu_max = -1;
+  r.beta_post = r.f_cut_full = NAN;
   r.t_over = NAN;
   r.t_end = model->solver.t_end;
   if ((rc = csub_run_setup(&r))) goto done;

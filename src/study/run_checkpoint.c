@@ -7,7 +7,8 @@
 #include "study/run_impl.h"
 
 /* The run's values ride in the dyn checkpoint's caller values (csub_dyn_checkpoint_write).
- * Version 4 (written now): MARK, 4, then the version-3 layout below. Versions 1-3 (read
+ * Version 4 (written now): MARK, 4, then the version-3 layout below and the counts of
+ * unstable directions with the last det sign. Versions 1-3 (read
  * only) carried no version and are told apart by their length: version 1 the values up to
  * X_WALL, version 2 adds the tangent bookkeeping (quasi-static coordinates left, the
  * crossings, the last λ_1 and det sign, the next det-sign time, the open unstable
@@ -41,8 +42,12 @@ enum {
   X_LONGEST,
   X_NCROSS_ALL,
   NX_V3,
+  X_NUNST = NX_V3, /* version 4: the counts of unstable directions, the last det sign */
+  X_NUNST_MAX,
+  X_DSIGN_ROW,
+  NX_V4,
   HEAD = 2, /* MARK, version */
-  NX = HEAD + NX_V3
+  NX = HEAD + NX_V4
 };
 
 void csub_run_checkpoint_save(const csub_run *r, csub_run_checkpoint *ck)
@@ -85,6 +90,9 @@ void csub_run_checkpoint_apply(csub_run *r, const csub_run_checkpoint *ck)
       mon->longest = ck->mon.longest;
       mon->n_cross_total = ck->mon.n_cross_total;
     }
+    r->p.nu_last = ck->p.nu_last; /* older layouts: −1, counted afresh from the next row */
+    r->p.nu_max = ck->p.nu_max;
+    r->p.dsign = ck->p.dsign;
   } else { /* no tangent bookkeeping (the dyn checkpoint refuses such a file for a run
               with quasi-static coordinates): a det sign at the next row */
     r->sched.det_next = ck->p.t;
@@ -124,6 +132,9 @@ int csub_run_checkpoint_write(csub_dyn *d, const char *path, const csub_run_chec
   v[X_NCROSS_ALL] = (csub_real)mon->n_cross_total;
   v[X_TSWITCH] = p->t_switch;
   v[X_NCOLLAPSE] = (csub_real)ck->n_collapse_checks;
+  v[X_NUNST] = (csub_real)p->nu_last;
+  v[X_NUNST_MAX] = (csub_real)p->nu_max;
+  v[X_DSIGN_ROW] = p->dsign;
   return csub_dyn_checkpoint_write(d, path, x, NX);
 }
 
@@ -168,6 +179,7 @@ int csub_run_checkpoint_read(csub_context *ctx, csub_dyn *d, const char *path,
   p->setup_s = v[X_SETUP];
   p->wall_s = v[X_WALL];
   p->t_switch = NAN;
+  p->nu_last = p->nu_max = -1;
   mon->lam = mon->t_since = mon->t_loss = NAN;
   if (ck->version >= 2) {
     p->n_qs = (int)v[X_NQS];
@@ -185,6 +197,12 @@ int csub_run_checkpoint_read(csub_context *ctx, csub_dyn *d, const char *path,
     mon->t_loss = v[X_LOSS];
     mon->longest = v[X_LONGEST];
     mon->n_cross_total = (long)v[X_NCROSS_ALL];
+  }
+  p->dsign = mon->det_sign;
+  if (ck->version >= 4) {
+    p->nu_last = (long)v[X_NUNST];
+    p->nu_max = (long)v[X_NUNST_MAX];
+    p->dsign = (int)v[X_DSIGN_ROW];
   }
   return CSUB_OK;
 }

@@ -11,7 +11,7 @@
 #include "study/study_impl.h"
 
 /* history.csv's fixed columns (run_output.c names them), then at most MAXETA η_i. */
-enum { CSUB_RUN_NBASE = 17, CSUB_RUN_MAXETA = 64 };
+enum { CSUB_RUN_NBASE = 18, CSUB_RUN_MAXETA = 64 };
 
 /** What the run needs from the model: the drive joint, the frame, the tip output. */
 typedef struct csub_run_model {
@@ -35,7 +35,11 @@ typedef struct csub_run_progress {
   csub_real setup_s;    /**< wall time of the set-up [s] */
   csub_real wall_s;     /**< wall time of the integration before this part [s] */
   int n_qs;             /**< quasi-static coordinates left (0 after the first crossing) */
-  csub_real t_switch;   /**< time they turned dynamic (NaN: none) */
+  csub_real t_switch;   /**< time they turned dynamic, or a full model's post-critical
+                             damping switched on (NaN: none) */
+  long nu_last;         /**< unstable directions of the tangent at the last count (−1: none) */
+  long nu_max;          /**< the largest count so far (−1: none) */
+  int dsign;            /**< the det sign at the last tangent row */
 } csub_run_progress;
 
 /** One run from set-up to summary. Owns everything it points to except ctx, model, dir. */
@@ -55,9 +59,13 @@ typedef struct csub_run {
   csub_dyn *d;
   csub_dyn_frame_motion fm;
   csub_dyn_options o;
-  int nf;                         /**< frame coordinates of the reduced basis */
-  int n_eta;                      /**< η columns: internal modes */
-  int eta_coord[CSUB_RUN_MAXETA]; /**< dyn coordinate of each η column */
+  /* a full model's post-critical damping (docs/dynamics.md §4h; run_setup.c, run_loop.c) */
+  int post_full;                   /**< 1: β K_lin switched on at the first unstable count */
+  csub_real beta_model;            /**< the model's own β [s] */
+  csub_real beta_post, f_cut_full; /**< β after the switch [s], its cut-off [Hz] (NaN) */
+  int nf;                          /**< frame coordinates of the reduced basis */
+  int n_eta;                       /**< η columns: internal modes */
+  int eta_coord[CSUB_RUN_MAXETA];  /**< dyn coordinate of each η column */
   char eta_names[CSUB_RUN_MAXETA][16];
   char eta_modes[CSUB_RUN_MAXETA][CSUB_MODE_LABEL_MAX]; /**< each η column's mode (plots) */
   const char *cols[CSUB_RUN_NBASE + CSUB_RUN_MAXETA];
@@ -80,6 +88,9 @@ typedef struct csub_run {
   csub_real vtu_dt;
   csub_real *work6, *disp, *def, *zfull, *qf, *row;
 } csub_run;
+
+/** Switch a full model's post-critical damping on: β from the cut-off (run_setup.c). */
+int csub_run_post_critical_on(csub_run *r);
 
 /** Refuse what this run does not support; fill r->rs. (run_setup.c) */
 int csub_run_check_model(csub_run *r);

@@ -23,6 +23,25 @@ static int on_crossing(csub_run *r, csub_real tr)
   return rc;
 }
 
+/* The tangent at the output state: λ_1 (reduced; NaN full), the det sign and the number of
+ * unstable directions (csub_dyn_tangent_unstable: the negative λ of the reduced pencil, or
+ * the negative eigenvalues of a full model's symmetric tangent by the inertia of a MUMPS
+ * LDLᵀ; −1 when it failed). Returns the monitor's sign: −1 unstable, +1 stable, 0 unknown.
+ * A full model is judged by the count, which the det sign's parity cannot replace (two
+ * negative eigenvalues give det sign +1); by the det sign only when the count failed. */
+static int tangent_at(csub_run *r, csub_real *lam, int *dsign, long *n_unstable)
+{
+  if (csub_dyn_tangent_eig(r->d, lam, dsign) != CSUB_OK) csub_context_clear_error(r->ctx);
+  csub_index nu = -1;
+  if (csub_dyn_tangent_unstable(r->d, &nu) != CSUB_OK) {
+    csub_context_clear_error(r->ctx);
+    nu = -1;
+  }
+  *n_unstable = (long)nu;
+  if (r->reduced || nu < 0) return *dsign;
+  return nu > 0 ? -1 : 1;
+}
+
 /* Advance to the grid time t: in one call, or in chunks while a full model's step has
  * collapsed, with the det sign at every chunk end (stability.h); *early = 1 when a sign
  * change there ends the interval before t. *t_now follows the integrator. */
@@ -42,22 +61,24 @@ static int advance_row(csub_run *r, csub_real t, csub_real *t_now, csub_real *tr
     if (rc) return rc;
     *t_now = *tr;
     if (tgo >= t || r->event != CSUB_DYN_REACHED) return CSUB_OK;
-    /* a chunk end inside the row interval: the det sign here */
+    /* a chunk end inside the row interval: the tangent here */
     csub_real lm = NAN;
     int sg = 0;
-    if (csub_dyn_tangent_eig(r->d, &lm, &sg) != CSUB_OK) {
-      csub_context_clear_error(ctx);
-      continue;
-    }
+    long nu = -1;
+    int ms = tangent_at(r, &lm, &sg, &nu);
+    if (ms == 0) continue;
     r->sched.n_collapse_checks++;
-    if (sg > 0) csub_stability_stable_seen(&r->mon, *tr);
-    if (sg != 0 && sg != r->mon.det_sign) {
+    if (ms > 0) csub_stability_stable_seen(&r->mon, *tr);
+    if (ms != r->mon.det_sign) {
       csub_log(ctx, 1,
-               "run: event = tangent det sign %+d at t = %.9g s (step %.3g s, "
-               "collapsed below %g x the median %.3g s)",
-               sg, *tr, sc.last_step, CSUB_STABILITY_COLLAPSE, r->sched.hmed);
+               "run: event = tangent %s (det sign %+d, %ld unstable directions) at "
+               "t = %.9g s (step %.3g s, collapsed below %g x the median %.3g s)",
+               ms < 0 ? "unstable" : "stable", sg, nu, *tr, sc.last_step, CSUB_STABILITY_COLLAPSE,
+               r->sched.hmed);
       r->mon.lam = lm;
-      r->mon.det_sign = sg;
+      r->mon.det_sign = ms;
+      r->p.dsign = sg;
+      r->p.nu_last = nu;
       *early = 1;
       return CSUB_OK;
     }
@@ -72,14 +93,40 @@ static int monitor_row(csub_run *r, const csub_dyn_quantities *q, const csub_dyn
 {
   csub_context *ctx = r->ctx;
   int collapsed_row = csub_stability_collapsed(&r->sched, st->last_step);
+  /* until the post-critical damping is on, the tangent at every row where the step has
+   * fallen below SLOWED × the median: measured on the 20 × 40 tube at 1.5, the steps fall
+   * from 2e-4 to 1e-6 s over the 1.545–1.55 s rows, above the collapse threshold and
+   * between the t_end/200 grid rows, so the instability (and the switch) came late */
+  const csub_real SLOWED = 0.1;
+  if (r->post_full && isnan(r->p.t_switch) && r->sched.hmed > 0 &&
+      st->last_step < SLOWED * r->sched.hmed)
+    collapsed_row = 1;
   *lam_row = r->mon.lam;
-  *dsign_row = r->mon.det_sign;
+  *dsign_row = r->p.dsign;
+  int msign = r->mon.det_sign; /* the monitor's sign: full models by the count */
   if (!early && csub_stability_det_due(&r->sched, q->t, collapsed_row)) {
-    if (csub_dyn_tangent_eig(r->d, lam_row, dsign_row) != CSUB_OK) csub_context_clear_error(ctx);
+    long nu = -1;
+    int ms = tangent_at(r, lam_row, dsign_row, &nu);
+    if (ms != 0) msign = ms;
+    r->p.dsign = *dsign_row;
+    r->p.nu_last = nu;
     csub_stability_det_done(&r->sched, q->t, collapsed_row);
   }
+  if (r->p.nu_last > r->p.nu_max) r->p.nu_max = r->p.nu_last;
   if (!early) csub_stability_row_step(&r->sched, st->last_step);
-  if (csub_stability_row(&r->mon, q->t, *lam_row, *dsign_row)) { /* the verdict's moment */
+  /* full models: the tangent unstable for the first time: the post-critical damping on */
+  if (r->post_full && isnan(r->p.t_switch) && msign < 0) {
+    int rc = csub_run_post_critical_on(r);
+    if (rc) return rc;
+    r->p.t_switch = q->t;
+    csub_log(ctx, 1,
+             "run: post_critical = beta %.6g s from t = %.9g s (cut-off %.6g Hz, %ld unstable "
+             "directions)",
+             r->beta_post, q->t, r->f_cut_full, r->p.nu_last);
+  }
+  /* full models: the monitor judges by the count (msign), the row records the det sign */
+  if (csub_stability_row(&r->mon, q->t, *lam_row, r->reduced ? *dsign_row : msign)) {
+    /* the verdict's moment */
     csub_log(ctx, 1,
              "run: event = loss of stability: the tangent unstable since t = %.6g s "
              "for the dwell %g s (at t = %.6g s)",
@@ -148,7 +195,8 @@ static int write_row(csub_run *r, const csub_dyn_quantities *q, const csub_dyn_s
                                   (csub_real)st->newton_iters,
                                   lam_row,
                                   dsign_row,
-                                  q->dissipated / share};
+                                  q->dissipated / share,
+                                  (csub_real)r->p.nu_last};
   int rc;
   r->strain_max = fmax(r->strain_max, q->strain / share);
   memcpy(row, r0, sizeof r0);

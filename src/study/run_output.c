@@ -27,7 +27,8 @@ static const char *const base_cols[CSUB_RUN_NBASE] = {"time_s",
                                                       "newton_iters",
                                                       "tangent_lowest_eig_per_s2",
                                                       "tangent_det_sign",
-                                                      "dissipated_J"};
+                                                      "dissipated_J",
+                                                      "tangent_unstable_count"};
 
 void csub_run_output_columns(csub_run *r)
 {
@@ -137,6 +138,11 @@ int csub_run_output_summary(csub_run *r, int rc, int reached, int stable, csub_r
       .bound = ro->stability_bound,
       .instability_s = t_inst,
       .unstable_longest_s = mon->longest,
+      .unstable_count = p->nu_last,
+      .unstable_count_max = p->nu_max,
+      .post_beta_s = r->beta_post,
+      .post_cutoff_hz = r->f_cut_full,
+      .post_from_s = r->reduced ? NAN : p->t_switch,
       .tip_bound_m = r->o.tip_bound,
       .strain_energy_max_J = r->strain_max,
       .stopped_unstable = r->stopped_unstable,

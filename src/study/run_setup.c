@@ -181,11 +181,26 @@ int csub_run_setup(csub_run *r)
       model->solver.damping.given ? model->solver.damping.alpha : model->damping_alpha;
   o->damping_beta = model->solver.damping.given ? model->solver.damping.beta : model->damping_beta;
   o->tangent_root = r->reduced; /* λ_1 of the reduced tangent as a root function */
+  /* full models' step controller through the instability (§4h): stiffness-proportional
+   * damping β K_lin switched on when the tangent first turns unstable, β such that the
+   * modes above the reduced models' quasi-static cut-off are at least critically damped
+   * (ζ = β ω / 2 ≥ post_critical_damping there); the damping's pattern and the
+   * dissipated-energy state exist from the start, β is the model's until then, the
+   * cut-off is computed at the switch (stable runs never pay for it) */
+  r->beta_model = o->damping_beta;
+  r->post_full = !r->reduced && !r->ro.keep_error_test && r->ro.post_critical_damping > 0 &&
+                 o->linear_solver != CSUB_DYN_LINSOL_SUNDIALS_KLU;
+  o->damping_beta_switch = r->post_full;
   if (r->reduced)
     rc = csub_dyn_create_reduced(ctx, r->red, r->s->fe, fm, o, &r->d);
   else
     rc = csub_dyn_create(ctx, r->s->fe, fm, o, &r->d);
   if (rc) return rc;
+  if (r->post_full)
+    csub_log(ctx, 1,
+             "run: post_critical = stiffness-proportional damping once the tangent is unstable "
+             "(damping ratio %g at the quasi-static cut-off)",
+             r->ro.post_critical_damping);
   csub_run_output_columns(r);
   if (r->reduced) {
     eta_columns(r);
@@ -198,4 +213,18 @@ int csub_run_setup(csub_run *r)
            (long long)csub_dyn_n_coords(r->d), (long long)csub_dyn_n_state(r->d),
            model->solver.t_end, o->tip_bound);
   return CSUB_OK;
+}
+
+/* β of a full model's post-critical damping (§4h): ζ = β ω / 2 = post_critical_damping at
+ * the cut-off (csub_study_run_cutoff_hz), never below the model's own β; the model's when
+ * there is no cut-off (solver.quasi_static_above_hz < 0). Then on in the system. */
+int csub_run_post_critical_on(csub_run *r)
+{
+  int rc = csub_study_run_cutoff_hz(r->ctx, r->model, &r->f_cut_full);
+  if (rc) return rc;
+  r->beta_post =
+      r->f_cut_full > 0
+          ? fmax(r->beta_model, 2 * r->ro.post_critical_damping / (2 * M_PI * r->f_cut_full))
+          : r->beta_model;
+  return csub_dyn_damping_beta_set(r->d, r->beta_post);
 }

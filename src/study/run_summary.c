@@ -16,6 +16,9 @@ static void frame_verdict(csub_json *js, const csub_run_summary_frame *f)
     csub_json_real(js, "stability_bound", f->bound);
   csub_json_real(js, "instability_s", f->instability_s);
   csub_json_real(js, "tangent_unstable_longest_s", f->unstable_longest_s);
+  /* unstable directions of the tangent (negative eigenvalues; −1: not counted) */
+  csub_json_int(js, "tangent_unstable_count", f->unstable_count);
+  csub_json_int(js, "tangent_unstable_count_max", f->unstable_count_max);
   csub_json_bool(js, "tip_within_bound", f->tip_magnitude_max_m < f->tip_bound_m);
   csub_json_real(js, "tip_bound_m", f->tip_bound_m);
   csub_json_real(js, "strain_energy_max_J", f->strain_energy_max_J);
@@ -32,8 +35,13 @@ static void frame_tangent(csub_json *js, const csub_run_summary_frame *f)
   }
   csub_json_real_array(js, "tangent_crossings", f->n_crossings_listed, f->crossings);
   if (f->reduced) csub_json_int(js, "tangent_crossings_total", f->crossings_total);
-  if (!f->reduced) /* det-sign evaluations inside row intervals at step collapses */
+  if (!f->reduced) { /* det-sign evaluations inside row intervals at step collapses; the
+                       post-critical damping (§4h) and when it was switched on */
     csub_json_int(js, "det_sign_collapse_checks", f->collapse_checks);
+    csub_json_real(js, "post_critical_beta_s", f->post_beta_s);
+    csub_json_real(js, "post_critical_cutoff_hz", f->post_cutoff_hz);
+    csub_json_real(js, "post_critical_from_s", f->post_from_s);
+  }
   if (f->reduced) { /* quasi-static coordinates left at the end, and when they turned dynamic */
     csub_json_int(js, "quasi_static_coordinates", f->quasi_static);
     csub_json_real(js, "dynamic_switch_s", f->dynamic_switch_s);
