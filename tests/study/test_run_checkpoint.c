@@ -85,15 +85,19 @@ int main(void)
   long h = b ? find_head(b, n, 4.0) : -1;
   CHECK(h > 24);
   if (h > 24 && partial) {
-    /* version 3: the same values without the head; n_extra (int64 at byte 16) two less */
+    /* version 3: the same values without the head and without version 4's last three
+     * (the counts of unstable directions and the det sign); n_extra (int64 at byte 16)
+     * five less */
     int64_t nx;
     memcpy(&nx, b + 16, sizeof nx);
     char *c = malloc((size_t)n);
+    const long v3 = 8 * (long)(nx - 5), tail = h + 16 + 8 * (long)(nx - 2);
     memcpy(c, b, (size_t)h);
-    memcpy(c + h, b + h + 16, (size_t)(n - h - 16));
-    nx -= 2;
+    memcpy(c + h, b + h + 16, (size_t)v3);
+    memcpy(c + h + v3, b + tail, (size_t)(n - tail));
+    nx -= 5;
     memcpy(c + 16, &nx, sizeof nx);
-    CHECK(spit(path[2], c, n - 16) == 0);
+    CHECK(spit(path[2], c, n - 40) == 0);
     free(c);
     double v5 = 5.0; /* a version from the future */
     memcpy(b + h + 8, &v5, sizeof v5);
