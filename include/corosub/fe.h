@@ -380,7 +380,9 @@ typedef struct csub_fe_mode_class {
 
 /** Classify a mode shape (n_unknowns) of a tube-like mesh from the circumferential
  *  Fourier content of the axial, radial and tangential displacements.
- *  @return CSUB_OK or CSUB_EINPUT (nodes on the axis: not a tube). */
+ *  @return CSUB_OK; CSUB_EUNAVAIL when the mesh is not a tube (a node on the x axis): the
+ *          classes do not apply, and no error is reported (callers write "unclassified");
+ *          CSUB_EINVAL; CSUB_ENOMEM. */
 CSUB_API int csub_fe_mode_classify(const csub_fe_model *model, const csub_real *shape,
                                    csub_fe_mode_class *out);
 

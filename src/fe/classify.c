@@ -37,9 +37,8 @@ int csub_fe_mode_classify(const csub_fe_model *m, const csub_real *shape, csub_f
   }
   for (csub_index i = 0; i < nn; i++)
     if (hypot(m->X[3 * i + 1], m->X[3 * i + 2]) < 1e-6 * rmax) {
-      free(ord);
-      return CSUB_ERROR(m->ctx, CSUB_EINPUT, "fe: node %lld lies on the x axis: not a tube",
-                        (long long)i);
+      free(ord); /* not a tube: the classes do not apply; nothing to report (fe.h) */
+      return CSUB_EUNAVAIL;
     }
   qsort(ord, (size_t)nn, sizeof *ord, cmp_x);
   const csub_real tol = 1e-9 * (xmax - xmin + rmax);
