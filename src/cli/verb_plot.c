@@ -14,6 +14,7 @@
 
 #include "cli/cli.h"
 #include "corosub/model.h"
+#include "corosub/output.h"
 
 enum { MAX_DIRS = 8, MAX_SERIES = 64, PATH_LEN = 4200 };
 
@@ -23,108 +24,57 @@ enum { MAX_DIRS = 8, MAX_SERIES = 64, PATH_LEN = 4200 };
  * with "" escapes, numbers or nan). Cells are kept as text and as numbers (NaN
  * for text). */
 typedef struct csv {
-  char *buf; /* the file, cells cut in place */
+  csub_csv *table; /* the file (csub_csv_read); NULL: absent */
   int ncols;
   long nrows;
-  char **names; /* [ncols] */
-  char **text;  /* [nrows * ncols] */
-  double *num;  /* [nrows * ncols] */
+  const char **names; /* [ncols], into table */
+  const char **text;  /* [nrows * ncols], into table */
+  double *num;        /* [nrows * ncols] */
 } csv;
 
 static void csv_free(csv *t)
 {
-  free(t->buf);
+  csub_csv_free(&t->table);
   free(t->names);
   free(t->text);
   free(t->num);
   memset(t, 0, sizeof *t);
 }
 
-/* Cut one cell starting at *p (quotes removed); returns its start, advances *p past
- * the separator; *eol set at the end of a line. */
-static char *cut_cell(char **p, int *eol)
-{
-  char *s = *p, *w = s, *start = s;
-  *eol = 0;
-  if (*s == '"') {
-    s++;
-    for (;;) {
-      if (*s == '\0') break;
-      if (*s == '"' && s[1] == '"') {
-        *w++ = '"';
-        s += 2;
-      } else if (*s == '"') {
-        s++;
-        break;
-      } else {
-        *w++ = *s++;
-      }
-    }
-  }
-  while (*s && *s != ',' && *s != '\n' && *s != '\r') *w++ = *s++;
-  if (*s == '\r') s++;
-  if (*s == '\n' || *s == '\0') *eol = 1;
-  if (*s) s++;
-  *w = '\0';
-  *p = s;
-  return start;
-}
-
-/* 0 ok, 1 absent, -1 unreadable or malformed (message on stderr). */
+/* The table in the plot's row-major form, read by the one CSV reader (csub_csv_read).
+ * 0 ok, 1 absent, -1 unreadable (message on stderr). */
 static int csv_read(const char *path, csv *t)
 {
   memset(t, 0, sizeof *t);
-  FILE *f = fopen(path, "rb");
-  if (f == NULL) return 1;
-  fseek(f, 0, SEEK_END);
-  long size = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  t->buf = malloc((size_t)size + 1);
-  if (t->buf == NULL || fread(t->buf, 1, (size_t)size, f) != (size_t)size) {
-    fclose(f);
-    csv_free(t);
-    fprintf(stderr, "corosub: error: %s: cannot read\n", path);
+  csub_context *ctx = NULL;
+  if (csub_context_create(&ctx) != CSUB_OK) return -1;
+  int rc = csub_csv_read(ctx, path, &t->table);
+  if (rc == CSUB_ENOTFOUND) {
+    csub_context_free(&ctx);
+    return 1;
+  }
+  if (rc) {
+    fprintf(stderr, "corosub: error: %s\n", csub_context_last_error(ctx));
+    csub_context_free(&ctx);
     return -1;
   }
-  fclose(f);
-  t->buf[size] = '\0';
-  long lines = 0;
-  for (long i = 0; i < size; i++) lines += t->buf[i] == '\n';
-  char *p = t->buf;
-  int eol = 0, nc = 0;
-  for (char *q = p; *q && *q != '\n'; q++) nc += *q == ',';
-  t->ncols = nc + 1;
+  csub_context_free(&ctx);
+  t->ncols = csub_csv_n_cols(t->table);
+  t->nrows = csub_csv_n_rows(t->table);
+  size_t cells = (size_t)(t->nrows > 0 ? t->nrows : 1) * (size_t)t->ncols;
   t->names = malloc((size_t)t->ncols * sizeof *t->names);
-  t->text = malloc((size_t)(lines + 1) * (size_t)t->ncols * sizeof *t->text);
-  t->num = malloc((size_t)(lines + 1) * (size_t)t->ncols * sizeof *t->num);
+  t->text = malloc(cells * sizeof *t->text);
+  t->num = malloc(cells * sizeof *t->num);
   if (!t->names || !t->text || !t->num) {
     csv_free(t);
     return -1;
   }
-  for (int c = 0; c < t->ncols; c++) t->names[c] = cut_cell(&p, &eol);
-  while (*p) {
-    if (*p == '\n' || *p == '\r') {
-      p++;
-      continue;
+  for (int c = 0; c < t->ncols; c++) t->names[c] = csub_csv_name(t->table, c);
+  for (long r = 0; r < t->nrows; r++)
+    for (int c = 0; c < t->ncols; c++) {
+      t->text[r * t->ncols + c] = csub_csv_text(t->table, r, c);
+      csub_csv_number(t->table, r, c, &t->num[r * t->ncols + c]);
     }
-    long r = t->nrows;
-    int c = 0;
-    do {
-      char *cell = cut_cell(&p, &eol);
-      if (c < t->ncols) {
-        t->text[r * t->ncols + c] = cell;
-        char *end;
-        double v = strtod(cell, &end);
-        t->num[r * t->ncols + c] = (end != cell && *end == '\0') ? v : NAN;
-      }
-      c++;
-    } while (!eol);
-    for (; c < t->ncols; c++) {
-      t->text[r * t->ncols + c] = "";
-      t->num[r * t->ncols + c] = NAN;
-    }
-    t->nrows++;
-  }
   return 0;
 }
 
@@ -442,7 +392,7 @@ static void fig_paths(plotter *pl, folder *fd, int nd)
   for (int i = 0; i < nd; i++) {
     const csv *t = &fd[i].path;
     f.folder = i;
-    if (t->buf == NULL) continue;
+    if (t->table == NULL) continue;
     int x = csv_col(t, "deflection_m"), y = csv_col(t, "load_N");
     if (x < 0) x = csv_col(t, "tip_uy_m");
     char title[160];
@@ -474,7 +424,7 @@ static void fig_history(plotter *pl, folder *fd, int nd)
   for (int i = 0; i < nd; i++) {
     const csv *t = &fd[i].history;
     f.folder = e.folder = i;
-    if (t->buf == NULL) continue;
+    if (t->table == NULL) continue;
     int x = csv_col(t, "time_s");
     for (int c = 0; c < 3; c++) {
       int y = csv_col(t, comp[c]);
@@ -513,7 +463,7 @@ static void fig_participation(plotter *pl, folder *fd, int nd)
     }
     for (int k = 0; k < nt; k++) {
       const csv *t = tabs[k];
-      if (t->buf == NULL) continue;
+      if (t->table == NULL) continue;
       for (int c = 0; c < t->ncols; c++) {
         if (strncmp(t->names[c], "eta_", 4) != 0) continue;
         if (f.xlabel[0] == '\0') {
@@ -547,7 +497,7 @@ static void fig_sweep(plotter *pl, folder *fd, int nd)
   for (int i = 0; i < nd; i++) {
     const csv *t = &fd[i].sweep;
     f.folder = i;
-    if (t->buf == NULL) continue;
+    if (t->table == NULL) continue;
     /* the parameter's name on the axis; its critical value and final bracket marked */
     char param[64];
     double crit, lo, hi;
@@ -601,7 +551,7 @@ static void fig_stiffness(plotter *pl, folder *fd, int nd)
     for (int i = 0; i < nd; i++) {
       const csv *t = &fd[i].stiff[k];
       f.folder = i;
-      if (t->buf == NULL) continue;
+      if (t->table == NULL) continue;
       int x = csv_col(t, xcol[k]), lowest = -1, last = -1, n_f = 0;
       for (int c = 0; c < t->ncols; c++) {
         const char *nm = t->names[c];
@@ -658,11 +608,11 @@ static void fig_modes(plotter *pl, folder *fd, int nd)
   fig_init(&b, "buckling", "Linear buckling load factors", "mode number [-]", "load factor [-]");
   for (int i = 0; i < nd; i++) {
     f.folder = b.folder = i;
-    if (fd[i].modes.buf)
+    if (fd[i].modes.table)
       add_series(&f, &fd[i].modes, csv_col(&fd[i].modes, "mode"),
                  csv_col(&fd[i].modes, "frequency_hz"), fd[i].label, "linespoints pt 7 ps 1.2");
     const csv *t = &fd[i].buckling;
-    if (t->buf) {
+    if (t->table) {
       int y = csv_col(t, "load_factor");
       if (y < 0) y = t->ncols > 1 ? 1 : -1;
       add_series(&b, t, csv_col(t, "mode"), y, fd[i].label, "linespoints pt 7 ps 1.2");
