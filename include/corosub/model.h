@@ -349,6 +349,9 @@ typedef struct csub_model_output {
 /** Output settings. */
 typedef struct csub_model_outputs {
   char directory[CSUB_MODEL_PATH_MAX]; /**< default "results/<model name>" */
+  /** Folder of the reduced-basis cache (csub_study_reduce): default
+   *  "results/<model name>-reduce"; relative paths are taken from the working folder. */
+  char basis_cache[CSUB_MODEL_PATH_MAX];
   csub_real history_interval; /**< sample interval of the history table [s], 0 = every step */
   csub_real vtu_interval;     /**< VTU snapshot interval [s], 0 = none */
   int n_quantities;

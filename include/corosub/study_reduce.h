@@ -38,7 +38,7 @@ CSUB_API int csub_study_reduce_key(csub_context *ctx, const struct csub_model *m
 /**
  * The reduced substructure `isub` of a model, cached by its basis key
  * (csub_study_reduce_key, stored in the file's hash field): if `file` holds that key it
- * is loaded, else if the shared copy results/<model name>-reduce/<substructure>.basis-
+ * is loaded, else if the shared copy <outputs.basis_cache>/<substructure>.basis-
  * <first 16 hex digits of the key>.csubred holds it, that one is loaded; otherwise the
  * basis is built (fe model with ALL interfaces free: the first interface becomes the
  * frame, its rigid fields the leading columns; counts, stress formulation and critical
@@ -67,7 +67,8 @@ CSUB_API int csub_study_reduce(csub_context *ctx, const struct csub_model *model
 CSUB_API int csub_study_reduce_as(csub_context *ctx, const struct csub_model *model, int isub,
                                   int stress, const char *file, int rebuild, csub_reduced **out,
                                   csub_reduce_stats *stats, int *cached);
-/** Default cache file of substructure isub: results/<model name>-reduce/<substructure>.csubred. */
+/** Default cache file of substructure isub: <outputs.basis_cache>/<substructure>.csubred
+ * (outputs.basis_cache defaults to results/<model name>-reduce). */
 CSUB_API int csub_study_reduced_path(const struct csub_model *model, int isub, char *buf,
                                      size_t size);
 /**

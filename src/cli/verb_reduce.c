@@ -15,11 +15,9 @@ int cli_verb_reduce(csub_context *ctx, const cli_args *args)
   int rc = csub_model_load(ctx, args->model_path, args->n_sets, args->sets, &model);
   if (rc == CSUB_OK) rc = csub_study_validate_model(ctx, model, CSUB_SUPPORT_FREE);
   if (rc == CSUB_OK) {
-    /* -o DIR, else the default cache folder results/<model name>-reduce/ */
-    if (args->output_dir)
-      snprintf(dir, sizeof dir, "%s", args->output_dir);
-    else
-      snprintf(dir, sizeof dir, "results/%s-reduce", model->name);
+    /* -o DIR, else the model's basis cache (outputs.basis_cache) */
+    snprintf(dir, sizeof dir, "%s",
+             args->output_dir ? args->output_dir : model->outputs.basis_cache);
     rc = csub_mkdir_p(ctx, dir);
   }
   if (rc == CSUB_OK) {

@@ -33,8 +33,9 @@ const cli_verb cli_verbs[] = {
     {"reduce", "build the reduced substructure (component mode synthesis)",
      "Constraint modes, fixed-interface natural modes and static equilibrium modes;\n"
      "writes the reduced-substructure file used by path, modes and run. Its folder is\n"
-     "the shared cache results/<model>-reduce/ the other verbs read (files keyed by\n"
-     "what the basis depends on, so it is reused, never refused).\n",
+     "the shared cache the other verbs read, outputs.basis_cache (default\n"
+     "results/<model>-reduce/; files keyed by what the basis depends on, so it is\n"
+     "reused, never refused).\n",
      NULL, cli_verb_reduce},
     {"run", "dynamics of the maneuver with IDA",
      "Integrates the corotational equations of motion from 0 to t_end. Writes\n"

@@ -173,7 +173,8 @@ int read_solver(mreader *r, const ynode *root)
 
 int read_outputs(mreader *r, const ynode *root)
 {
-  static const char *const keys[] = {"directory", "history_interval", "vtu_interval", "quantities"};
+  static const char *const keys[] = {"directory", "basis_cache", "history_interval", "vtu_interval",
+                                     "quantities"};
   static const char *const kinds[] = {"displacement", "relative_displacement", "rotation",
                                       "joint_reaction", "energy"};
   static const char *const comps[] = {"x", "y", "z", "all"};
@@ -188,6 +189,9 @@ int read_outputs(mreader *r, const ynode *root)
   char def[CSUB_MODEL_PATH_MAX];
   snprintf(def, sizeof def, "results/%s", m->name);
   if ((st = sch_str(r, v, P, "directory", 0, def, o->directory, sizeof o->directory))) return st;
+  snprintf(def, sizeof def, "results/%s-reduce", m->name);
+  if ((st = sch_str(r, v, P, "basis_cache", 0, def, o->basis_cache, sizeof o->basis_cache)))
+    return st;
   if ((st = sch_real(r, v, P, "history_interval", 0, 0, &o->history_interval))) return st;
   if ((st = sch_require(r, v, P, "history_interval", o->history_interval >= 0,
                         "must be >= 0 (0 = every step), got %g", o->history_interval)))

@@ -12,11 +12,22 @@
 #include "io/sha256.h"     /* the io room's SHA-256 (one copy in the code base) */
 #include "reduce/placed.h" /* the basis build in the mesh's body axes */
 
+/* The cache folder: outputs.basis_cache, or its default for a model not read from a file
+ * (a caller-built csub_model leaves the field empty; an empty folder name would be "/"). */
+static void cache_dir(const csub_model *model, char *dir, size_t size)
+{
+  if (model->outputs.basis_cache[0])
+    snprintf(dir, size, "%s", model->outputs.basis_cache);
+  else
+    snprintf(dir, size, "results/%s-reduce", model->name);
+}
+
 int csub_study_reduced_path(const csub_model *model, int isub, char *buf, size_t size)
 {
   if (!model || !buf || isub < 0 || isub >= model->n_substructures) return CSUB_EINVAL;
-  int k = snprintf(buf, size, "results/%s-reduce/%s.csubred", model->name,
-                   model->substructures[isub].name);
+  char dir[CSUB_MODEL_PATH_MAX + 16];
+  cache_dir(model, dir, sizeof dir);
+  int k = snprintf(buf, size, "%s/%s.csubred", dir, model->substructures[isub].name);
   return k < 0 || (size_t)k >= size ? CSUB_ERANGE : CSUB_OK;
 }
 
@@ -176,12 +187,14 @@ int csub_study_reduce_key(csub_context *ctx, const csub_model *model, int isub, 
   return CSUB_OK;
 }
 
-/* The content-addressed copy of a basis: results/<model>-reduce/<sub>.basis-<key16>.csubred,
+/* The content-addressed copy of a basis: <outputs.basis_cache>/<sub>.basis-<key16>.csubred,
  * found by any caller whatever cache file it names (e.g. one file per model hash). */
 static int store_path(const csub_model *model, int isub, const char *key, char *buf, size_t size)
 {
-  int k = snprintf(buf, size, "results/%s-reduce/%s.basis-%.16s.csubred", model->name,
-                   model->substructures[isub].name, key);
+  char dir[CSUB_MODEL_PATH_MAX + 16];
+  cache_dir(model, dir, sizeof dir);
+  int k =
+      snprintf(buf, size, "%s/%s.basis-%.16s.csubred", dir, model->substructures[isub].name, key);
   return k < 0 || (size_t)k >= size ? CSUB_ERANGE : CSUB_OK;
 }
 

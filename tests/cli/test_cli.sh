@@ -137,6 +137,13 @@ contains err "left_s = about" "reduce: the time left"
 contains err "stage 3/3 = operators, elapsed_s" "reduce: the last stage"
 expect 0 "reduce -q" -- bash -c "cd '$tmp/wd' && rm -rf results && '$exe' reduce '$tube' $S --set reduction=model1 -o redq -q"
 grep -q "reduce: stage" "$tmp/err" && { echo "FAIL: reduce -q printed stages"; fail=1; } || echo "ok: reduce -q is quiet"
+# the basis cache is outputs.basis_cache (default results/<model>-reduce/): reduce writes
+# it there without -o, and a second reduce finds the basis in it instead of rebuilding
+expect 0 "reduce into outputs.basis_cache" -- bash -c "cd '$tmp/wd' && rm -rf results && '$exe' reduce '$tube' $S --set reduction=model1 --set outputs.basis_cache=cache2 -q"
+ls "$tmp"/wd/cache2/tube.basis-*.csubred >/dev/null 2>&1 && [ -f "$tmp/wd/cache2/tube.csubred" ] && [ ! -e "$tmp/wd/results" ] \
+  && echo "ok: the basis written to outputs.basis_cache only" || { echo "FAIL: basis not in cache2/"; ls -R "$tmp/wd"; fail=1; }
+expect 0 "reduce again from outputs.basis_cache" -- bash -c "cd '$tmp/wd' && '$exe' reduce '$tube' $S --set reduction=model1 --set outputs.basis_cache=cache2 -o again -q"
+contains out "reduce: cached = true" "the second reduce reuses the cached basis"
 
 # modes of several full substructures: shapes named by substructure, none overwritten
 expect 0 "modes of two substructures" -- "$exe" modes tests/cli/data/two-plates.yaml -q -o "$tmp/dp"
