@@ -368,17 +368,10 @@ typedef struct csub_sweep_point {
   char message[256];         /**< why the point failed ("" otherwise) */
   /** UNSTABLE points whose run failed after the criterion was met (tangent criterion,
    *  docs/sweep.md "Verdict rule with failures"): seconds from t_instability_s to the
-   *  run's failure [s] (sweep.csv column failure_after_s); NaN otherwise. An evaluator may
-   *  leave it NaN (csub_sweep_search sets NaN before calling it) and say it in `message`
-   *  instead ("run failed D s after the instability ..."): the search then takes D from
-   *  the message (csub_sweep_point_failure_after) */
+   *  run's failure [s] (sweep.csv column failure_after_s); NaN otherwise
+   *  (csub_sweep_search sets NaN before calling an evaluator, which sets it) */
   csub_real failure_after_s;
 } csub_sweep_point;
-
-/** The point's failure_after_s if it is a number, else the seconds parsed from an
- *  UNSTABLE point's message "run failed D s after the instability ..." (points read
- *  from a journal written before the field existed), else NaN. p must not be NULL. */
-CSUB_API csub_real csub_sweep_point_failure_after(const csub_sweep_point *p);
 
 /**
  * Evaluates one point: fills *out (verdict FAILED for a numerical failure, with

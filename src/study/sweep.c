@@ -73,11 +73,13 @@ static int grow(sweep_state *s, int extra)
  * (all but workers), the evaluator's inputs (csub_study_sweep: the model hash), then one
  * line per finished point, appended in the order the points finish and fsync'ed before
  * the sweep goes on:
- *   p K ROUND VALUE VERDICT INDICATOR TIP_MAX T_INST WALL STEPS MESSAGE
+ *   p K ROUND VALUE VERDICT INDICATOR TIP_MAX T_INST FAIL_AFTER WALL STEPS MESSAGE
+ * (version 1, of corosub 0.1, had no FAIL_AFTER: --resume refuses it by name)
  * reals in %.17g (they read back to the same double, so the replayed search takes the
  * same decisions and writes the same sweep.csv), the message with \\, \n, \t, \r escaped.
  * A kill -9 can only cut the last line; resume drops such a line (and truncates it off). */
-static const char journal_magic[] = "# corosub sweep journal 1";
+static const char journal_magic[] = "# corosub sweep journal 2";
+static const char journal_magic_v1[] = "# corosub sweep journal 1";
 
 typedef struct journal {
   FILE *f; /* append stream (rank 0), NULL: not written */
@@ -121,8 +123,9 @@ static int journal_append(csub_context *ctx, journal *J, int k, int round,
                           const csub_sweep_point *p)
 {
   if (!J || !J->f) return CSUB_OK;
-  fprintf(J->f, "p %d %d %.17g %d %.17g %.17g %.17g %.17g %ld ", k, round, p->value, p->verdict,
-          p->indicator, p->tip_max_m, p->t_instability_s, p->wall_time_s, p->steps);
+  fprintf(J->f, "p %d %d %.17g %d %.17g %.17g %.17g %.17g %.17g %ld ", k, round, p->value,
+          p->verdict, p->indicator, p->tip_max_m, p->t_instability_s, p->failure_after_s,
+          p->wall_time_s, p->steps);
   for (const char *c = p->message; *c && c < p->message + sizeof p->message; c++) {
     switch (*c) {
     case '\\':
@@ -194,6 +197,9 @@ static int journal_parse(char *line, int *k, int *round, csub_sweep_point *p)
     }
     c = end + 1;
   }
+  p->failure_after_s = strtod(c, &end);
+  if (end == c || *end != ' ') return -1;
+  c = end + 1;
   p->wall_time_s = strtod(c, &end);
   if (end == c || *end != ' ') return -1;
   c = end + 1;
@@ -211,9 +217,6 @@ static int journal_parse(char *line, int *k, int *round, csub_sweep_point *p)
     p->message[n++] = ch;
   }
   p->message[n] = '\0';
-  /* not journaled: the message of an unstable point that failed later carries it */
-  p->failure_after_s = NAN;
-  p->failure_after_s = csub_sweep_point_failure_after(p);
   return 0;
 }
 
@@ -268,7 +271,12 @@ static int journal_open(csub_context *ctx, journal *J, const csub_sweep_options 
     *eol = '\0';
     lineno++;
     if (lineno == 1) {
-      if (strcmp(line, journal_magic) != 0)
+      if (strcmp(line, journal_magic_v1) == 0)
+        rc = CSUB_ERROR(ctx, CSUB_EINPUT,
+                        "%s:1: --resume: a sweep journal of version 1 (corosub 0.1), "
+                        "which this version does not continue; start afresh without --resume",
+                        J->path);
+      else if (strcmp(line, journal_magic) != 0)
         rc = CSUB_ERROR(ctx, CSUB_EINPUT, "%s:1: --resume: not a sweep journal", J->path);
     } else if (lineno == 2) {
       if (strncmp(line, "options: ", 9) != 0 || strcmp(line + 9, opt) != 0)
@@ -342,7 +350,6 @@ static int eval_here(csub_sweep_eval_fn eval, void *user, const char *pdir, csub
   out->failure_after_s = NAN;
   int rc = eval(user, v, pdir, out);
   out->value = v;
-  out->failure_after_s = csub_sweep_point_failure_after(out); /* also from the message */
   return rc;
 }
 

@@ -160,28 +160,6 @@ static void tip_setup(const csub_model *m, int *component, csub_real *dist)
                (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-static char *read_text(const char *path)
-{
-  FILE *f = fopen(path, "rb");
-  if (!f) return NULL;
-  char *buf = NULL;
-  size_t n = 0, cap = 0;
-  for (;;) {
-    if (n + 4096 + 1 > cap) {
-      cap = 2 * cap + 8192;
-      char *nb = realloc(buf, cap);
-      if (!nb) break;
-      buf = nb;
-    }
-    size_t r = fread(buf + n, 1, 4096, f);
-    n += r;
-    if (r < 4096) break;
-  }
-  fclose(f);
-  if (buf) buf[n] = '\0';
-  return buf;
-}
-
 /* dir/history.csv, else its .partial (NULL if neither is readable). */
 static csub_csv *read_history(const char *dir)
 {
@@ -247,273 +225,16 @@ static int scan_history(const char *dir, int criterion, int component, csub_real
   return CSUB_OK;
 }
 
-/* ---- the tangent criterion from the run's own tangent information ---------------------
- * `run` writes λ_1 of the reduced tangent (an IDA root function: summary.json
- * tangent_crossings holds the located zeros) or, for full models, the det sign of the
- * tangent at output rows (at most 200 evaluations per run, repeated in between). */
+/* ---- the tangent criterion from the run's own stability monitor ---------------------- */
 
 #define FAIL_AFTER_FMT "run failed %.6g s after the instability (at t = %.9g s): %s"
-
-csub_real csub_sweep_point_failure_after(const csub_sweep_point *p)
-{
-  double d;
-  if (p->verdict != CSUB_SWEEP_UNSTABLE) return NAN;
-  if (isfinite(p->failure_after_s)) return p->failure_after_s;
-  if (sscanf(p->message, "run failed %lf s after the instability", &d) != 1) return NAN;
-  return d;
-}
-
-csub_real csub_sweep_failure_after(const csub_sweep_point *p)
-{
-  return csub_sweep_point_failure_after(p);
-}
-
-/* The numbers of the JSON array "key": [a, b, ...] of our own summary.json (malloc'ed,
- * NULL with *n = 0 if absent or empty). */
-static csub_real *json_reals(const char *text, const char *key, int *n)
-{
-  char pat[80];
-  snprintf(pat, sizeof pat, "\"%s\": [", key);
-  const char *p = text ? strstr(text, pat) : NULL;
-  *n = 0;
-  if (!p) return NULL;
-  p += strlen(pat);
-  int cap = 0;
-  csub_real *v = NULL;
-  for (;;) {
-    char *end;
-    double x = strtod(p, &end);
-    if (end == p) break;
-    if (*n == cap) {
-      cap = 2 * cap + 8;
-      csub_real *nv = realloc(v, (size_t)cap * sizeof *nv);
-      if (!nv) break;
-      v = nv;
-    }
-    v[(*n)++] = x;
-    p = end;
-    while (*p == ',' || *p == ' ') p++;
-  }
-  return v;
-}
-
-/* The failure time in an IDA message of dyn ("... failed at t = 1.549 s ..."), NaN. */
-static csub_real failure_time(const char *msg)
-{
-  const char *p = msg ? strstr(msg, "failed at t = ") : NULL;
-  if (!p) return NAN;
-  char *end;
-  double t = strtod(p + 14, &end);
-  return end == p + 14 ? NAN : t;
-}
-
-/* History rows: time, λ_1 (NaN for full) and det sign. */
-typedef struct tangent_rows {
-  int n, cap;
-  csub_real *t, *lam, *det;
-} tangent_rows;
-
-static void rows_free(tangent_rows *r)
-{
-  free(r->t);
-  free(r->lam);
-  free(r->det);
-}
-
-static int rows_push(tangent_rows *r, csub_real t, csub_real lam, csub_real det)
-{
-  if (r->n == r->cap) {
-    int cap = 2 * r->cap + 256;
-    csub_real *a = realloc(r->t, (size_t)cap * sizeof *a);
-    if (!a) return CSUB_ENOMEM;
-    r->t = a;
-    a = realloc(r->lam, (size_t)cap * sizeof *a);
-    if (!a) return CSUB_ENOMEM;
-    r->lam = a;
-    a = realloc(r->det, (size_t)cap * sizeof *a);
-    if (!a) return CSUB_ENOMEM;
-    r->det = a;
-    r->cap = cap;
-  }
-  r->t[r->n] = t;
-  r->lam[r->n] = lam;
-  r->det[r->n] = det;
-  r->n++;
-  return CSUB_OK;
-}
-
-/* time_s, tangent_lowest_eig_per_s2, tangent_det_sign of dir/history.csv(.partial). */
-static int read_tangent_rows(const char *dir, tangent_rows *r)
-{
-  csub_csv *text = read_history(dir);
-  if (!text) return CSUB_EIO;
-  static const char *const want[3] = {"time_s", "tangent_lowest_eig_per_s2", "tangent_det_sign"};
-  int col[3], rc = CSUB_OK;
-  const int maxc = history_columns(text, 3, want, col);
-  if (maxc < 0) rc = CSUB_EIO;
-  for (long k = 0; !rc && k < csub_csv_n_rows(text); k++) {
-    csub_real v[3] = {NAN, NAN, NAN};
-    int got = 0; /* "nan" reads as NaN */
-    while (got < 3 && csub_csv_number(text, k, col[got], &v[got])) got++;
-    if (got < 3) break; /* truncated last row of a partial file */
-    rc = rows_push(r, v[0], v[1], v[2]);
-  }
-  csub_csv_free(&text);
-  return rc;
-}
-
-int csub_sweep_tangent_from_run(csub_context *ctx, const char *dir, int run_failed,
-                                const char *fail_msg, csub_real dwell, csub_real t_end,
-                                csub_sweep_point *out)
-{
-  tangent_rows r = {0};
-  int rc = read_tangent_rows(dir, &r);
-  if (rc == CSUB_EIO || (rc == CSUB_OK && r.n == 0)) {
-    rows_free(&r);
-    return CSUB_ERROR(ctx, CSUB_EIO,
-                      "sweep: tangent: %s: no history rows with the columns "
-                      "tangent_lowest_eig_per_s2 and tangent_det_sign",
-                      dir);
-  }
-  if (rc) {
-    rows_free(&r);
-    return CSUB_ERROR(ctx, rc, "sweep: tangent: %s: out of memory", dir);
-  }
-  char spath[4200];
-  snprintf(spath, sizeof spath, "%s/summary.json", dir);
-  char *summary = read_text(spath);
-  int nc = 0;
-  csub_real *cross = json_reals(summary, "tangent_crossings", &nc);
-  /* the run's error as its summary.json records it (when the caller has none) */
-  char err[sizeof out->message] = "";
-  const char *e = summary ? strstr(summary, "\"error\": \"") : NULL;
-  if (e) {
-    e += 10;
-    size_t len = strcspn(e, "\"");
-    snprintf(err, sizeof err, "%.*s", (int)(len < sizeof err ? len : sizeof err - 1), e);
-  }
-  if (!fail_msg || !*fail_msg) fail_msg = err;
-  csub_real t_fail = failure_time(fail_msg);
-  free(summary);
-  int reduced = 0;
-  for (int k = 0; k < r.n && !reduced; k++) reduced = isfinite(r.lam[k]);
-  if (!reduced) nc = 0; /* full: no root function, the det sign only */
-  /* the state is known up to the last row; a failed run went on to its failure time */
-  csub_real t_stop = r.t[r.n - 1];
-  if (run_failed && t_fail > t_stop) t_stop = t_fail;
-  for (int i = 0; i < nc; i++) t_stop = fmax(t_stop, cross[i]);
-
-  /* walk rows and located crossings in time order (a crossing at a row's time, up to the
-   * rounding of the summary's numbers, comes first: the row is taken after the root);
-   * a crossing flips the sign, a row sets it (λ_1 < 0 or det sign −1) */
-  int neg = 0, found = 0, ic = 0;
-  csub_real ts = NAN, t_inst = NAN, longest = 0, tp = NAN, vp = NAN;
-  for (int k = 0; k <= r.n; k++) {
-    while (ic < nc && (k == r.n || cross[ic] <= r.t[k] + 1e-9 * fmax(1, fabs(r.t[k])))) {
-      csub_real tc = cross[ic++];
-      if (!neg)
-        ts = tc;
-      else {
-        longest = fmax(longest, tc - ts);
-        if (!found && tc - ts >= dwell) {
-          found = 1;
-          t_inst = ts + dwell;
-        }
-      }
-      neg = !neg;
-      tp = tc;
-      vp = 0;
-    }
-    if (k == r.n) break;
-    csub_real v = reduced ? r.lam[k] : r.det[k], t = r.t[k];
-    int nn = v < 0 ? 1 : v > 0 ? 0 : neg;
-    if (nn != neg) {
-      /* a change between rows that no root located: linear interpolation of λ_1 (full:
-       * the det sign is known at this row only) */
-      csub_real tc = t;
-      if (reduced && !isnan(vp) && vp != v) tc = tp + vp / (vp - v) * (t - tp);
-      if (k == 0) tc = t;
-      if (nn)
-        ts = tc;
-      else {
-        longest = fmax(longest, tc - ts);
-        if (!found && tc - ts >= dwell) {
-          found = 1;
-          t_inst = ts + dwell;
-        }
-      }
-      neg = nn;
-    }
-    tp = t;
-    vp = v;
-  }
-  if (neg) { /* still negative when the run ended */
-    longest = fmax(longest, t_stop - ts);
-    if (!found && t_stop - ts >= dwell) {
-      found = 1;
-      t_inst = ts + dwell;
-    }
-  }
-  free(cross);
-
-  /* indicator, < 1 stable, ≥ 1 unstable, for the interpolation of the critical value:
-   * reduced: 1 − μ_d / |λ_1(0)| with μ_d the lowest, over row windows at least a dwell
-   * long, of the highest λ_1 in the window; full (a sign only): the longest negative
-   * interval over the dwell (< 1) when stable, 1 + (t_stop − t*) / t_end when unstable */
-  csub_real ind;
-  if (reduced) {
-    csub_real mu0 = r.lam[0] != 0 && isfinite(r.lam[0]) ? fabs(r.lam[0]) : 1, mud = INFINITY;
-    for (int i = 0; i < r.n; i++) {
-      csub_real hi = r.lam[i];
-      int j = i;
-      while (j + 1 < r.n && r.t[j] - r.t[i] < dwell) hi = fmax(hi, r.lam[++j]);
-      if (r.t[j] - r.t[i] >= dwell) mud = fmin(mud, hi);
-    }
-    if (!isfinite(mud)) mud = r.lam[r.n - 1];
-    ind = 1 - mud / mu0;
-  } else {
-    ind =
-        found ? 1 + (t_stop - t_inst) / (t_end > 0 ? t_end : 1) : (dwell > 0 ? longest / dwell : 0);
-  }
-  rows_free(&r);
-  const char *msg = fail_msg && *fail_msg ? fail_msg : "integration failure";
-  if (found) {
-    out->verdict = CSUB_SWEEP_UNSTABLE;
-    out->t_instability_s = t_inst;
-    out->indicator = fmax(ind, 1);
-    out->message[0] = '\0';
-    out->failure_after_s = NAN;
-    if (run_failed) { /* the criterion decided first; the failure is reported, not judged */
-      csub_real tf = isnan(t_fail) ? t_stop : t_fail;
-      out->failure_after_s = tf - t_inst;
-      snprintf(out->message, sizeof out->message, FAIL_AFTER_FMT, tf - t_inst, tf, msg);
-    }
-  } else if (run_failed) {
-    out->failure_after_s = NAN;
-    out->verdict = CSUB_SWEEP_FAILED;
-    out->t_instability_s = out->indicator = NAN;
-    if (longest > 0 || neg)
-      snprintf(out->message, sizeof out->message,
-               "%s (tangent negative for %.3g s only, "
-               "dwell %g s)",
-               msg, longest, dwell);
-    else
-      snprintf(out->message, sizeof out->message, "%s", msg);
-  } else {
-    out->verdict = CSUB_SWEEP_STABLE;
-    out->t_instability_s = NAN;
-    out->failure_after_s = NAN;
-    out->indicator = fmin(ind, 1 - 1e-12);
-  }
-  return CSUB_OK;
-}
 
 /* A point under the tangent criterion judged by the run's stability monitor: unstable when
  * the tangent stayed unstable for the dwell (also when the run failed later: the failure
  * is reported, not judged), failed when the run failed before, else stable.
  * t_instability_s = start of that interval + the dwell (when the criterion is met). */
-static void tangent_from_result(const csub_run_result *res, csub_real dwell, int run_failed,
-                                const char *fail_msg, csub_sweep_point *out)
+void csub_sweep_point_from_run(const csub_run_result *res, csub_real dwell, int run_failed,
+                               const char *fail_msg, csub_sweep_point *out)
 {
   out->tip_max_m = res->tip_max_m;
   out->failure_after_s = NAN;
@@ -560,7 +281,7 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
   csub_context_set_verbosity(ctx, level > 1 ? level : 0); /* the runs' progress only with -v */
   /* tangent: a full model that declares `stiffness_points` is judged by the stiffness
    * study's frozen-time linearization (gyroscopic pencil); every other model by its run's
-   * own tangent information (csub_sweep_tangent_from_run) */
+   * own stability monitor (csub_run_result, csub_sweep_point_from_run) */
   const csub_model_param *sp = NULL;
   int stiffness_path = ms->criterion == CSUB_SWEEP_TANGENT && m->n_substructures > 0 &&
                        m->substructures[0].reduction.kind == CSUB_REDUCTION_FULL &&
@@ -599,7 +320,7 @@ static int eval_model(void *user, csub_real value, const char *dir, csub_sweep_p
   out->steps = res.steps;
   if (ms->criterion == CSUB_SWEEP_TANGENT) {
     csub_model_free(&m);
-    tangent_from_result(&res, ms->bound, run_failed, fail_msg, out);
+    csub_sweep_point_from_run(&res, ms->bound, run_failed, fail_msg, out);
     out->wall_time_s = csub_wall_seconds() - w0;
     return CSUB_OK;
   }
