@@ -4,20 +4,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "corosub/dyn.h"
 #include "corosub/model.h"
 #include "corosub/reduce.h"
 #include "corosub/study.h"
 #include "dyn/modal.h"
-
-static double now(void)
-{
-  struct timespec ts;
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int law(void *user, double t, double out[3])
 {
@@ -38,7 +30,7 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
 {
   result r;
   memset(&r, 0, sizeof r);
-  double w0 = now();
+  double w0 = csub_wall_seconds();
   csub_study_fe *s = NULL;
   csub_dyn *d = NULL;
   r.rc = csub_study_fe_build(ctx, model, 0, NULL,
@@ -64,7 +56,7 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
     r.f_cut = f_cut > 0 ? f_cut : csub_dyn_modal_auto_cutoff(red);
     r.rc = csub_dyn_modal_filter(d, r.f_cut, &r.n_stiff, &r.f_max);
   }
-  double w1 = now();
+  double w1 = csub_wall_seconds();
   if (r.rc == CSUB_OK) r.rc = csub_dyn_init(d, 0, NULL, NULL);
   double tr = 0;
   for (int k = 1; r.rc == CSUB_OK && k <= 300; k++) {
@@ -73,7 +65,7 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
     if (r.rc == CSUB_OK && csub_dyn_get_quantities(d, &q) == CSUB_OK && fabs(q.tip[1]) > r.tmax)
       r.tmax = fabs(q.tip[1]);
   }
-  r.wall = now() - w1;
+  r.wall = csub_wall_seconds() - w1;
   r.setup = w1 - w0;
   csub_dyn_get_stats(d, &r.st);
   r.n = (long long)csub_dyn_n_coords(d);
@@ -135,7 +127,7 @@ int main(int argc, char **argv)
   sets[n_sets] = "reduction=model2";
   if (rc == CSUB_OK) rc = csub_model_load(ctx, "models/tube.yaml", n_sets + 1, sets, &model2);
   csub_reduced *red = NULL;
-  double wr = now();
+  double wr = csub_wall_seconds();
   char cache[4200], base[4096];
   int need_red = strcmp(only, "full") != 0;
   if (rc == CSUB_OK && need_red) rc = csub_study_reduced_path(model2, 0, base, sizeof base);
@@ -143,7 +135,7 @@ int main(int argc, char **argv)
     snprintf(cache, sizeof cache, "%s-%.12s", base, model2->hash);
     rc = csub_study_reduce(ctx, model2, 0, cache, 0, &red, NULL, NULL);
   }
-  wr = now() - wr;
+  wr = csub_wall_seconds() - wr;
   if (rc) {
     fprintf(stderr, "bench_dyn: error = %s\n", csub_context_last_error(ctx));
     return 1;

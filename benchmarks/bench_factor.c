@@ -5,28 +5,12 @@
  * three times after the analysis (minimum), and one solve. Wall and process CPU seconds.
  * Usage: bench_factor [n_circ n_axial]...   (default: 8 16, 12 24, 20 40, 24 120)
  * Prints `bench_factor: key = value` lines (docs/la.md "Choosing the backend"). */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "corosub/factor.h"
 #include "corosub/fe.h"
 #include "corosub/mesh.h"
-
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-static double cpu(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
 
 static void time_backend(const char *name, csub_factor_backend b, csub_factor_ordering ord,
                          const csub_sparse *K, double *rhs)
@@ -37,21 +21,22 @@ static void time_backend(const char *name, csub_factor_backend b, csub_factor_or
   o.kind = CSUB_FACTOR_SYMMETRIC_INDEFINITE;
   o.ordering = ord;
   csub_factor *f = NULL;
-  double t0 = now(), c0 = cpu();
+  double t0 = csub_wall_seconds(), c0 = csub_cpu_seconds();
   int rc = csub_factor_create(NULL, K, &o, &f);
   if (!rc) rc = csub_factor_factor(f, K);
-  double t_first = now() - t0, c_first = cpu() - c0, t_min = 1e300, c_min = 1e300;
+  double t_first = csub_wall_seconds() - t0, c_first = csub_cpu_seconds() - c0, t_min = 1e300,
+         c_min = 1e300;
   for (int r = 0; r < 3 && !rc; ++r) {
-    t0 = now();
-    c0 = cpu();
+    t0 = csub_wall_seconds();
+    c0 = csub_cpu_seconds();
     rc = csub_factor_factor(f, K);
-    double t = now() - t0, c = cpu() - c0;
+    double t = csub_wall_seconds() - t0, c = csub_cpu_seconds() - c0;
     if (t < t_min) t_min = t;
     if (c < c_min) c_min = c;
   }
-  t0 = now();
+  t0 = csub_wall_seconds();
   if (!rc) rc = csub_factor_solve(f, rhs, 1);
-  double t_solve = now() - t0;
+  double t_solve = csub_wall_seconds() - t0;
   csub_index neg = -1;
   csub_factor_inertia(f, &neg, NULL, NULL);
   csub_factor_stats st;

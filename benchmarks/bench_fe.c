@@ -1,20 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Benchmark of the fe room: tangent + residual assembly rate, linear solve and modes time
  * for the half tube (20x40 paper mesh, 4x and 16x finer). Prints `bench_fe: key = value`. */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "corosub/fe.h"
 #include "corosub/mesh.h"
-
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
 
 static int run(csub_context *ctx, int nc, int na)
 {
@@ -43,26 +34,26 @@ static int run(csub_context *ctx, int nc, int na)
   csub_real Xr[3] = {2.0, 0, 0}, P[6] = {0, 100, 0, 0, 0, 0};
   csub_fe_add_rigid_section(m, set, k, Xr, &ref);
   csub_fe_add_nodal_load(m, ref, P);
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   if ((rc = csub_fe_model_finalize(m))) goto done;
-  double t_fin = now() - t0;
+  double t_fin = csub_wall_seconds() - t0;
   const csub_index n = csub_fe_n_unknowns(m), ne = csub_fe_n_elements(m);
   z = calloc(n, sizeof *z);
   f = calloc(n, sizeof *f);
   if ((rc = csub_fe_matrix_create(m, &K))) goto done;
-  t0 = now();
+  t0 = csub_wall_seconds();
   if ((rc = csub_fe_solve_linear(m, 1.0, z))) goto done;
-  double t_lin = now() - t0;
+  double t_lin = csub_wall_seconds() - t0;
   int reps = (int)(2e5 / ne) + 1;
-  t0 = now();
+  t0 = csub_wall_seconds();
   for (int r = 0; r < reps; r++) {
     csub_fe_tangent(m, z, K);
     csub_fe_internal_force(m, z, f);
   }
-  double t_asm = (now() - t0) / reps;
-  t0 = now();
+  double t_asm = (csub_wall_seconds() - t0) / reps;
+  t0 = csub_wall_seconds();
   if ((rc = csub_fe_modes(m, 6, 0.0, freq, NULL))) goto done;
-  double t_modes = now() - t0;
+  double t_modes = csub_wall_seconds() - t0;
   printf("bench_fe: mesh = %dx%d, elements = %lld, unknowns = %lld\n", nc, na, (long long)ne,
          (long long)n);
   printf("bench_fe: finalize_s = %.4g\n", t_fin);

@@ -9,16 +9,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "corosub/sparse.h"
-
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 #define NDPN 6
 #define NB (4 * NDPN)
@@ -50,29 +42,29 @@ static int run(int nx, int do_klu)
         for (int j = 0; j < NDPN; ++j)
           ke[(a * NDPN + i) + NB * (b * NDPN + j)] = k4[a + 4 * b] / 6.0 * ((i == j) + 0.1);
 
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   csub_sparse_pattern *p = NULL;
   csub_sparse *A = NULL;
   if (csub_sparse_pattern_create(NULL, ndof, ndof, &p) != CSUB_OK) return 1;
   for (int e = 0; e < nel; ++e) csub_sparse_pattern_add_block(p, NB, edofs + (size_t)e * NB);
   if (csub_sparse_pattern_finalize(p, &A) != CSUB_OK) return 1;
-  double t_pattern = now() - t0;
+  double t_pattern = csub_wall_seconds() - t0;
 
-  t0 = now();
+  t0 = csub_wall_seconds();
   csub_sparse_zero(A);
   for (int e = 0; e < nel; ++e) csub_sparse_add_block(A, NB, edofs + (size_t)e * NB, ke, 1.0);
-  double t_asm_search = now() - t0;
+  double t_asm_search = csub_wall_seconds() - t0;
 
   csub_index *maps = malloc(sizeof *maps * (size_t)nel * NB * NB);
-  t0 = now();
+  t0 = csub_wall_seconds();
   for (int e = 0; e < nel; ++e)
     csub_sparse_block_map(A, NB, edofs + (size_t)e * NB, maps + (size_t)e * NB * NB);
-  double t_maps = now() - t0;
-  t0 = now();
+  double t_maps = csub_wall_seconds() - t0;
+  t0 = csub_wall_seconds();
   csub_sparse_zero(A);
   for (int e = 0; e < nel; ++e)
     csub_sparse_add_block_mapped(A, NB, maps + (size_t)e * NB * NB, ke, 1.0);
-  double t_asm_mapped = now() - t0;
+  double t_asm_mapped = csub_wall_seconds() - t0;
 
   const char *tag = do_klu ? "klu_" : "";
   printf("bench_la: %smesh = %dx%d quads\n", tag, nx, ny);
@@ -94,24 +86,24 @@ static int run(int nx, int do_klu)
     return 0;
   }
   csub_klu *k = NULL;
-  t0 = now();
+  t0 = csub_wall_seconds();
   if (csub_klu_create(NULL, A, &k) != CSUB_OK) return 1;
-  double t_analyze = now() - t0;
-  t0 = now();
+  double t_analyze = csub_wall_seconds() - t0;
+  t0 = csub_wall_seconds();
   if (csub_klu_factor(k, A) != CSUB_OK) return 1;
-  double t_factor = now() - t0;
+  double t_factor = csub_wall_seconds() - t0;
   for (csub_index q = 0; q < A->nnz; ++q)
     A->values[q] *= 1.0 + 1e-3 * (double)(q % 7); /* new values */
-  t0 = now();
+  t0 = csub_wall_seconds();
   if (csub_klu_factor(k, A) != CSUB_OK) return 1;
-  double t_refactor = now() - t0;
+  double t_refactor = csub_wall_seconds() - t0;
 
   double *x = malloc(sizeof *x * (size_t)ndof), *b = malloc(sizeof *b * (size_t)ndof);
   for (csub_index i = 0; i < ndof; ++i) x[i] = sin(0.001 * (double)i);
   csub_sparse_matvec(A, x, b);
-  t0 = now();
+  t0 = csub_wall_seconds();
   csub_klu_solve(k, b, 1);
-  double t_solve = now() - t0;
+  double t_solve = csub_wall_seconds() - t0;
   double err = 0, xn = 0;
   for (csub_index i = 0; i < ndof; ++i) {
     err = fmax(err, fabs(b[i] - x[i]));

@@ -4,7 +4,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <ida/ida.h>
 
@@ -45,13 +44,6 @@
  * speedup at that tolerance;
  * model 2's wall time is the median of 5 runs.
  */
-
-static double now(void)
-{
-  struct timespec ts;
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int law(void *user, double t, double out[3])
 {
@@ -143,7 +135,7 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
 {
   static result r; /* large; one at a time */
   memset(&r, 0, sizeof r);
-  double w0 = now();
+  double w0 = csub_wall_seconds();
   csub_study_fe *s = NULL;
   csub_dyn *d = NULL;
   r.rc = csub_study_fe_build(ctx, model, 0, NULL,
@@ -194,7 +186,7 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
       printf("\n");
     }
   }
-  double w1 = now();
+  double w1 = csub_wall_seconds();
   if (r.rc == CSUB_OK) r.rc = csub_dyn_init(d, 0, NULL, NULL);
   double tr = 0;
   const int n_out = N_OUT;
@@ -208,7 +200,7 @@ static result run_one(csub_context *ctx, const csub_model *model, const csub_red
     }
     if (bo->trace && r.rc == CSUB_OK && k % (n_out / 60) == 0) trace_errors(d, tr);
   }
-  r.wall = now() - w1;
+  r.wall = csub_wall_seconds() - w1;
   r.setup = w1 - w0;
   if (r.rc == CSUB_OK && bo->probe_file && bo->probe_t1 > bo->probe_t0) {
     /* relative velocity field of the mesh nodes (fe points 0..nodes-1), a diagnostic */
@@ -308,7 +300,7 @@ static int build_model2(csub_context *ctx, const csub_model *model, const bench_
   snprintf(file, sizeof file, "results/bench-maneuver/tube-%.12s-%s-n%ds%dc%d.csubred", model->hash,
            bo->stress == CSUB_STRESS_TIED ? "tied" : "condensed", bo->natural, bo->statics,
            bo->critical);
-  double w0 = now();
+  double w0 = csub_wall_seconds();
   *red = NULL;
   if (bo->api == 0) { /* the basis of `corosub run` (its cache file, csub_study_reduce) */
     char cache[4200], def[4096];
@@ -317,12 +309,12 @@ static int build_model2(csub_context *ctx, const csub_model *model, const bench_
     if (L > 8 && strcmp(def + L - 8, ".csubred") == 0) def[L - 8] = 0;
     snprintf(cache, sizeof cache, "%s-%.12s.csubred", def, model->hash);
     if (rc == CSUB_OK) rc = csub_study_reduce(ctx, model, 0, cache, 0, red, NULL, NULL);
-    *build_s = now() - w0;
+    *build_s = csub_wall_seconds() - w0;
     return rc;
   }
   char hash[65] = "";
   if (csub_reduced_load(ctx, file, red, hash) == CSUB_OK && strcmp(hash, model->hash) == 0) {
-    *build_s = now() - w0;
+    *build_s = csub_wall_seconds() - w0;
     return CSUB_OK;
   }
   csub_reduced_free(red);
@@ -344,7 +336,7 @@ static int build_model2(csub_context *ctx, const csub_model *model, const bench_
   csub_study_fe_free(&s);
   if (rc == CSUB_OK && csub_mkdir_p(ctx, "results/bench-maneuver") == CSUB_OK)
     csub_reduced_write(ctx, *red, file, model->hash, sub->name);
-  *build_s = now() - w0;
+  *build_s = csub_wall_seconds() - w0;
   return rc;
 }
 

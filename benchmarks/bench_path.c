@@ -1,21 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Benchmark of the path room: Newton iterations and wall time per converged path point on
  * an imperfect beam strut and on the 20x40 half tube. Prints `bench_path: key = value`. */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "corosub/fe.h"
 #include "corosub/mesh.h"
 #include "corosub/path.h"
-
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
 
 static int fe_force(void *u, const double *z, double *f) { return csub_fe_internal_force(u, z, f); }
 
@@ -62,11 +53,11 @@ static int trace(csub_context *ctx, csub_fe_model *m, const char *label, double 
                          .max_deflection = max_deflection};
   rc = csub_path_create(ctx, &pb, &o, &P);
   if (rc) goto done;
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   rc = csub_path_start(P, z0, 0.0);
   csub_path_result r = {0};
   if (!rc) rc = csub_path_run(P, &r);
-  const double t = now() - t0;
+  const double t = csub_wall_seconds() - t0;
   if (rc) goto done;
   printf("bench_path: %s_unknowns = %lld\n", label, (long long)n);
   printf("bench_path: %s_points = %ld\n", label, r.n_points);

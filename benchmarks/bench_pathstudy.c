@@ -6,11 +6,9 @@
  * Environment: BENCH_PATHSTUDY_SIGN (+1/-1), BENCH_PATHSTUDY_VERBOSE, BENCH_PATHSTUDY_ARC,
  * BENCH_PATHSTUDY_FACTORIZATION (auto | klu | mumps: solver.factorization),
  * BENCH_PATHSTUDY_FULL (1: do not stop past the first limit; the model's own bounds). */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "corosub/model.h"
 #include "corosub/study.h"
@@ -71,12 +69,11 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
   }
   watch w = {0};
   w.full = getenv("BENCH_PATHSTUDY_FULL") && atoi(getenv("BENCH_PATHSTUDY_FULL"));
-  struct timespec c0, c1;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
+  double c0 = csub_cpu_seconds();
   csub_study_path_options o = {.vtu_every = -1, .point_cb = on_point, .point_user = &w};
   csub_study_path_result r;
   rc = csub_study_path(ctx, model, NULL, &o, &r);
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+  double c1 = csub_cpu_seconds();
   char label[96];
   snprintf(label, sizeof label, "%dx%d_g%g_%s", nc, na, g, sign > 0 ? "plus" : "minus");
   if (rc) fprintf(stderr, "bench_pathstudy: %s failed: %s\n", label, csub_context_last_error(ctx));
@@ -86,8 +83,7 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
   printf("bench_pathstudy: %s_newton_per_point = %.2f\n", label, (double)r.newton_iters / pts);
   printf("bench_pathstudy: %s_s_per_point = %.3f\n", label, r.time_s / pts);
   printf("bench_pathstudy: %s_time_s = %.2f\n", label, r.time_s);
-  printf("bench_pathstudy: %s_cpu_s = %.2f\n", label,
-         (double)(c1.tv_sec - c0.tv_sec) + 1e-9 * (double)(c1.tv_nsec - c0.tv_nsec));
+  printf("bench_pathstudy: %s_cpu_s = %.2f\n", label, c1 - c0);
   printf("bench_pathstudy: %s_factorization = %s\n", label, fac ? fac : "auto");
   printf("bench_pathstudy: %s_limit_N = %.6g\n", label, r.n_limit ? r.limit_load[0] : 0.0);
   printf("bench_pathstudy: %s_limit_tip_m = %.6g\n", label,

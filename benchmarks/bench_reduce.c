@@ -9,18 +9,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "corosub/model.h"
 #include "corosub/reduce.h"
 #include "corosub/study.h"
-
-static double now(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static double eval_timing(const csub_reduced *red)
 {
@@ -30,9 +22,9 @@ static double eval_timing(const csub_reduced *red)
   csub_real *w = malloc((size_t)csub_reduced_work_size(red) * sizeof *w);
   for (int i = csub_reduced_n_frame(red); i < n; i++) q[i] = 1e-3 * (i % 5 - 2);
   const int reps = 20000;
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   for (int r = 0; r < reps; r++) csub_reduced_force_tangent(red, q, f, K, w);
-  double t = (now() - t0) / reps;
+  double t = (csub_wall_seconds() - t0) / reps;
   const char *kind = csub_reduced_stress_kind(red) == CSUB_STRESS_CONDENSED ? "condensed" : "tied";
   printf("bench_reduce: n = %d\nbench_reduce: force_tangent_us_n%d_%s = %.3f\n", n, n, kind,
          1e6 * t);
@@ -78,17 +70,17 @@ int main(int argc, char **argv)
   int rc = 0;
   if (n26_only) { /* tied and condensed force + tangent for n = 26, side by side */
     csub_reduced *tied = NULL, *cond = NULL;
-    double t0 = now();
+    double t0 = csub_wall_seconds();
     rc = csub_reduce_build(ctx, s->fe, sub->n_interfaces, pts, &cases[2].o, &tied, NULL);
-    printf("bench_reduce: n26_tied_build_s = %.3f\n", now() - t0);
+    printf("bench_reduce: n26_tied_build_s = %.3f\n", csub_wall_seconds() - t0);
     const int n = rc ? 0 : csub_reduced_size(tied);
     csub_mode_info *info = malloc((size_t)(n > 0 ? n : 1) * sizeof *info);
     for (int i = 0; i < n; i++) info[i] = *csub_reduced_mode(tied, i);
-    t0 = now();
+    t0 = csub_wall_seconds();
     if (rc == CSUB_OK)
       rc = csub_reduced_create(ctx, s->fe, n, csub_reduced_basis(tied), info,
                                csub_reduced_n_frame(tied), CSUB_STRESS_CONDENSED, &cond);
-    printf("bench_reduce: n26_condensed_operators_s = %.3f\n", now() - t0);
+    printf("bench_reduce: n26_condensed_operators_s = %.3f\n", csub_wall_seconds() - t0);
     if (rc == CSUB_OK) {
       double tt = eval_timing(tied), tc = eval_timing(cond);
       printf("bench_reduce: force_tangent_us_n%d: tied = %.3f, condensed = %.3f (target tied "
@@ -107,9 +99,9 @@ int main(int argc, char **argv)
   for (int c = 0; c < 5; c++) {
     csub_reduced *red = NULL;
     csub_reduce_stats st;
-    double t0 = now();
+    double t0 = csub_wall_seconds();
     rc = csub_reduce_build(ctx, s->fe, sub->n_interfaces, pts, &cases[c].o, &red, &st);
-    double t = now() - t0;
+    double t = csub_wall_seconds() - t0;
     if (rc) {
       fprintf(stderr, "bench_reduce: %s: %s\n", cases[c].name, csub_context_last_error(ctx));
       break;

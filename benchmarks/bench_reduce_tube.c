@@ -14,7 +14,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <lapacke.h>
 
@@ -24,13 +23,6 @@
 #include "corosub/study.h"
 
 static csub_context *ctx;
-
-static double now(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static csub_model *load(int n_sets, const char **sets, const char *reduction)
 {
@@ -91,10 +83,10 @@ static double reduced_limit(const csub_reduced *red, double step0, double lmax, 
   csub_path *P = NULL;
   csub_real *x0 = calloc((size_t)pb.n, sizeof *x0);
   csub_path_result r;
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   if (csub_path_create(ctx, &pb, &o, &P) == CSUB_OK && csub_path_start(P, x0, 0.0) == CSUB_OK)
     csub_path_run(P, &r);
-  *time_s = now() - t0;
+  *time_s = csub_wall_seconds() - t0;
   csub_path_free(&P);
   csub_reduced_path_free(&rp);
   free(x0);
@@ -187,14 +179,14 @@ int main(int argc, char **argv)
   /* bases (cache or build) */
   csub_reduce_stats st;
   int cached = 0;
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   if (csub_study_reduce(ctx, m1, 0, NULL, 0, &r1, &st, &cached)) goto fail;
   printf("bench_reduce_tube: model1_basis_s = %.3f\nbench_reduce_tube: model1_cached = %d\n",
-         now() - t0, cached);
-  t0 = now();
+         csub_wall_seconds() - t0, cached);
+  t0 = csub_wall_seconds();
   if (csub_study_reduce_as(ctx, m2, 0, CSUB_STRESS_TIED, NULL, 0, &r2, &st, &cached)) goto fail;
   printf("bench_reduce_tube: model2_basis_s = %.3f\nbench_reduce_tube: model2_cached = %d\n",
-         now() - t0, cached);
+         csub_wall_seconds() - t0, cached);
   if (!cached)
     printf("bench_reduce_tube: model2_time_static_s = %.3f\nbench_reduce_tube: lambda_c = %.9g, "
            "%.9g\n",

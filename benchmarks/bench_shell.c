@@ -3,16 +3,8 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "fe/shell/shell_mixed.h"
-
-static double now(void)
-{
-  struct timespec ts;
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 int main(int argc, char **argv)
 {
@@ -32,19 +24,19 @@ int main(int argc, char **argv)
   for (int i = 0; i < 29; i++) z[i] = (rand() / (double)RAND_MAX - 0.5) * (i < 24 ? 1e-4 : 1e3);
   double sink = 0.0;
   int rc = 0;
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   for (long e = 0; e < n; e++) {
     z[e % 24] += 1e-12; /* keep the compiler honest */
     rc |= k->linear(X, &sec, A, work);
     sink += A[e % (29 * 29)];
   }
-  double t1 = now();
+  double t1 = csub_wall_seconds();
   for (long e = 0; e < n; e++) {
     z[e % 24] += 1e-12;
     rc |= k->cubic(X, &sec, z, A1, f3, work);
     sink += A1[e % (29 * 29)] + f3[e % 29];
   }
-  double t2 = now();
+  double t2 = csub_wall_seconds();
   if (rc) {
     fprintf(stderr, "bench_shell: kernel failed\n");
     return 1;

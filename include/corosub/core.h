@@ -143,6 +143,10 @@ CSUB_API void csub_context_set_log_handler(csub_context *ctx, csub_log_handler h
  *  the library for elapsed times (studies' wall_time_s, progress lines, timeouts). */
 CSUB_API double csub_wall_seconds(void);
 
+/** CPU seconds (user + system) of the whole process, all its threads (arbitrary origin:
+ *  use differences): what benchmarks compare on a shared machine. */
+CSUB_API double csub_cpu_seconds(void);
+
 #ifdef __cplusplus
 }
 #endif

@@ -16,7 +16,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <lapacke.h>
 
@@ -26,13 +25,6 @@
 #include "corosub/study.h"
 
 static csub_context *ctx;
-
-static double now(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static csub_model *load(int n_sets, const char **sets, const char *reduction)
 {
@@ -246,9 +238,9 @@ static double eval_cost(const csub_reduced *red)
   csub_real *w = malloc((size_t)csub_reduced_work_size(red) * sizeof *w);
   for (int i = csub_reduced_n_frame(red); i < n; i++) q[i] = 1e-3 * (1 + i % 3);
   const int reps = 4000;
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   for (int k = 0; k < reps; k++) csub_reduced_force_tangent(red, q, f, K, w);
-  double t = (now() - t0) / reps * 1e6;
+  double t = (csub_wall_seconds() - t0) / reps * 1e6;
   free(q), free(f), free(K), free(w);
   return t;
 }
@@ -260,15 +252,15 @@ static void one_model(const char *which, int n_sets, const char **sets, const cu
   csub_reduced *tied = NULL;
   csub_study_fe *s = NULL;
   int cached = 0;
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   if (!m || csub_study_reduce_as(ctx, m, 0, CSUB_STRESS_TIED, NULL, 0, &tied, NULL, &cached) ||
       csub_study_fe_build(ctx, m, 0, m->substructures[0].reduction.load_case, CSUB_SUPPORT_FREE,
                           &s)) {
     fprintf(stderr, "measure_softer: %s\n", csub_context_last_error(ctx));
     goto done;
   }
-  printf("measure_softer: %s tied basis %.2f s (cached %d), n = %d\n", which, now() - t0, cached,
-         csub_reduced_size(tied));
+  printf("measure_softer: %s tied basis %.2f s (cached %d), n = %d\n", which,
+         csub_wall_seconds() - t0, cached, csub_reduced_size(tied));
   const int n = csub_reduced_size(tied);
   csub_mode_info *info = malloc((size_t)n * sizeof *info);
   for (int i = 0; i < n; i++) info[i] = *csub_reduced_mode(tied, i);
@@ -285,19 +277,19 @@ static void one_model(const char *which, int n_sets, const char **sets, const cu
                              .stress_pairs = pairs[k].p,
                              .stress_pair_natural = pairs[k].nat};
     csub_reduced *red = NULL;
-    t0 = now();
+    t0 = csub_wall_seconds();
     if (csub_reduced_create_with(ctx, s->fe, n, csub_reduced_basis(tied), info,
                                  csub_reduced_n_frame(tied), &o, &red)) {
       fprintf(stderr, "measure_softer: %s\n", csub_context_last_error(ctx));
       continue;
     }
-    double tb = now() - t0, emin = NAN, fr[6] = {0};
+    double tb = csub_wall_seconds() - t0, emin = NAN, fr[6] = {0};
     int neg = at_rest(red, &emin);
     csub_reduced_modes(ctx, red, 6, fr, NULL);
     static curve c;
-    double tp = now();
+    double tp = csub_wall_seconds();
     int prc = reduced_curve(red, 0.002 * full->lim, 3 * full->lim, &c);
-    tp = now() - tp;
+    tp = csub_wall_seconds() - tp;
     printf("measure_softer: %s split pairs %s + %d natural: m = %d, derived %.2f s, "
            "force+tangent %.1f us, at rest negative %d, eig_min %.6g, f1..f6 %.6g %.6g %.6g "
            "%.6g %.6g %.6g Hz\n",
@@ -355,12 +347,12 @@ int main(int argc, char **argv)
   csub_reduced *r1 = NULL, *r2 = NULL;
   csub_study_fe *s = NULL;
   if (!m1 || !m2) goto done;
-  double t0 = now();
+  double t0 = csub_wall_seconds();
   if (csub_study_reduce_as(ctx, m1, 0, CSUB_STRESS_TIED, NULL, 0, &r1, NULL, &cached)) goto fail;
-  printf("measure_mixed: model1 tied basis %.2f s (cached %d)\n", now() - t0, cached);
-  t0 = now();
+  printf("measure_mixed: model1 tied basis %.2f s (cached %d)\n", csub_wall_seconds() - t0, cached);
+  t0 = csub_wall_seconds();
   if (csub_study_reduce_as(ctx, m2, 0, CSUB_STRESS_TIED, NULL, 0, &r2, NULL, &cached)) goto fail;
-  printf("measure_mixed: model2 tied basis %.2f s (cached %d)\n", now() - t0, cached);
+  printf("measure_mixed: model2 tied basis %.2f s (cached %d)\n", csub_wall_seconds() - t0, cached);
   if (csub_study_fe_build(ctx, m2, 0, m2->substructures[0].reduction.load_case, CSUB_SUPPORT_FREE,
                           &s))
     goto fail;
@@ -377,17 +369,17 @@ int main(int argc, char **argv)
   } v[] = {{2, 0, CSUB_STRESS_SPLIT}, {2, 1, CSUB_STRESS_SPLIT},     {1, 0, CSUB_STRESS_SPLIT},
            {2, 0, CSUB_STRESS_TIED},  {2, 0, CSUB_STRESS_CONDENSED}, {1, 0, CSUB_STRESS_CONDENSED}};
   for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
-    t0 = now();
+    t0 = csub_wall_seconds();
     csub_reduced *red = variant(v[i].model == 1 ? r1 : r2, s->fe, v[i].drop, v[i].stress);
     if (!red) continue;
-    double tb = now() - t0, emin = NAN;
+    double tb = csub_wall_seconds() - t0, emin = NAN;
     int neg = at_rest(red, &emin);
-    t0 = now();
+    t0 = csub_wall_seconds();
     double lc = limit(red, 0.05 * Pb, 0.5 * Pb, 4 * Pb);
-    double tc = now() - t0;
-    t0 = now();
+    double tc = csub_wall_seconds() - t0;
+    t0 = csub_wall_seconds();
     double lf = limit(red, 0.01 * Pb, 0.01 * Pb, 4 * Pb);
-    double tf = now() - t0;
+    double tf = csub_wall_seconds() - t0;
     printf("measure_mixed: model %d %s%s (n = %d): derived %.2f s; at rest negative %d, eig_min "
            "%.4g; limit coarse %.7g N (%.2f s), fine %.7g N (%.2f s)\n",
            v[i].model, sname[v[i].stress], v[i].model == 2 && !v[i].drop ? " + critical" : "",
