@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include <string.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "corosub/core.h"
@@ -54,6 +55,21 @@ static void test_log_handler(csub_context *ctx)
   csub_context_set_verbosity(ctx, 1);
 }
 
+/* The two timers: a busy loop of ≥ 20 ms wall on one thread costs CPU time, at most
+ * its wall time (one thread) plus the clocks' resolution; a sleep costs none. */
+static void test_timers(void)
+{
+  double w0 = csub_wall_seconds(), c0 = csub_cpu_seconds();
+  volatile double x = 0;
+  while (csub_wall_seconds() - w0 < 0.02) x += 1e-9;
+  double w = csub_wall_seconds() - w0, c = csub_cpu_seconds() - c0;
+  CHECK(w >= 0.02 && c > 0 && c <= w + 1e-3);
+  c0 = csub_cpu_seconds();
+  struct timespec nap = {0, 20000000};
+  nanosleep(&nap, NULL);
+  CHECK(csub_cpu_seconds() - c0 < 0.01);
+}
+
 int main(void)
 {
   csub_context *ctx = NULL;
@@ -77,6 +93,7 @@ int main(void)
   CHECK(CSUB_ERROR(NULL, CSUB_ECONV, "no ctx") == CSUB_ECONV);
 
   test_log_handler(ctx);
+  test_timers();
 
   csub_context_free(&ctx);
   CHECK(ctx == NULL);
