@@ -76,6 +76,18 @@ static int make_side(csub_rigid *s, csub_index body, csub_index point, flex_side
   return rc == CSUB_ENOMEM ? CSUB_ERROR(s->ctx, rc, "rigid: out of memory") : rc;
 }
 
+/* Append a set-up joint (or driver) to the flexible system's list; its index in *id. */
+static int append_joint(csub_rigid *s, const flex_joint *fj, csub_index *id)
+{
+  struct csub_flex *f = s->flex;
+  if (grow((void **)&f->fj, &f->cap_fj, f->nfj, sizeof *f->fj))
+    return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: out of memory");
+  f->fj[f->nfj] = *fj;
+  if (id) *id = f->nfj;
+  f->nfj++;
+  return CSUB_OK;
+}
+
 int csub_rigid_add_flex_joint(csub_rigid *s, const csub_rigid_flex_joint_desc *d, csub_index *id)
 {
   if (!s || !d) return CSUB_EINVAL;
@@ -111,13 +123,7 @@ int csub_rigid_add_flex_joint(csub_rigid *s, const csub_rigid_flex_joint_desc *d
   memcpy(jd.axis, d->axis, sizeof jd.axis);
   if ((rc = csub_rigid_joint_setup(&tmp, &jd, &fj.jt))) return rc;
   fj.nrows = fj.jt.nrows;
-  struct csub_flex *f = s->flex;
-  if (grow((void **)&f->fj, &f->cap_fj, f->nfj, sizeof *f->fj))
-    return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: out of memory");
-  f->fj[f->nfj] = fj;
-  if (id) *id = f->nfj;
-  f->nfj++;
-  return CSUB_OK;
+  return append_joint(s, &fj, id);
 }
 
 int csub_rigid_add_driver(csub_rigid *s, csub_index body, const csub_real axis[3],
@@ -150,13 +156,7 @@ int csub_rigid_add_driver(csub_rigid *s, csub_index body, const csub_real axis[3
   fj.w0[0] = a[1] * e1[2] - a[2] * e1[1];
   fj.w0[1] = a[2] * e1[0] - a[0] * e1[2];
   fj.w0[2] = a[0] * e1[1] - a[1] * e1[0];
-  struct csub_flex *f = s->flex;
-  if (grow((void **)&f->fj, &f->cap_fj, f->nfj, sizeof *f->fj))
-    return CSUB_ERROR(s->ctx, CSUB_ENOMEM, "rigid: out of memory");
-  f->fj[f->nfj] = fj;
-  if (id) *id = f->nfj;
-  f->nfj++;
-  return CSUB_OK;
+  return append_joint(s, &fj, id);
 }
 
 int csub_rigid_add_torque_law(csub_rigid *s, csub_index body, const csub_real axis[3],
