@@ -346,12 +346,19 @@ typedef struct csub_model_output {
   csub_model_location loc;
 } csub_model_output;
 
+/** Whether the path study measures the tube's cross-section ovalization. */
+typedef enum csub_model_ovalization {
+  CSUB_OVALIZATION_AUTO = 0, /**< on generated tube meshes (mesh.kind tube), else none */
+  CSUB_OVALIZATION_OFF       /**< never (the path.csv columns are NaN) */
+} csub_model_ovalization;
+
 /** Output settings. */
 typedef struct csub_model_outputs {
   char directory[CSUB_MODEL_PATH_MAX]; /**< default "results/<model name>" */
   /** Folder of the reduced-basis cache (csub_study_reduce): default
    *  "results/<model name>-reduce"; relative paths are taken from the working folder. */
   char basis_cache[CSUB_MODEL_PATH_MAX];
+  csub_model_ovalization ovalization; /**< path.csv's ovalization columns (default auto) */
   csub_real history_interval; /**< sample interval of the history table [s], 0 = every step */
   csub_real vtu_interval;     /**< VTU snapshot interval [s], 0 = none */
   int n_quantities;

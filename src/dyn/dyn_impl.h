@@ -36,13 +36,9 @@ struct csub_dyn {
   /* tangent stability (csub_dyn_tangent_eig, root function); the det-sign factorization
    * of a kind without eigenvalues is the kind's own (its det_sign slot) */
   csub_real *lam; /* [n] eigenvalues of the kind's tangent_eig slot */
-  /* csub_dyn_tangent_unstable (tangent_count.c): LDLᵀ of sym Kq of a full system */
-  csub_sparse *Ks;                    /* the kind's pattern; values (Kq + Kqᵀ)/2 */
-  csub_real *Ds;                      /* [nnzP] scratch for the jacobian's Dv */
-  csub_index *tmap_s;                 /* [nnzP] position of the transposed entry */
-  csub_factor *fac_s;                 /* MUMPS, symmetric-indefinite: its inertia */
-  csub_index neg0_s;                  /* negative pivots at rest */
-  int have_neg0_s;                    /* neg0_s computed */
+  /* csub_dyn_tangent_unstable of a system without tangent eigenvalues: the LDLᵀ count's
+   * own state (tangent_count.c), created at its first use */
+  struct csub_dyn_count *count;
   int nroots, root_tip, root_tangent; /* IDA root functions and their slots (-1 none) */
   int root_tangent_hold;              /* ≠ 0: λ_1's root function frozen at this sign (csub_dyn_
                                 tangent_root_hold: the verdict is decided) */
@@ -94,6 +90,9 @@ static inline int csub_dyn_linsol_splits(const csub_dyn_options *o)
   return o->linear_solver == CSUB_DYN_LINSOL_KLU && o->condense == CSUB_FACTOR_CONDENSE_NONE &&
          o->ordering != CSUB_FACTOR_ORDERING_COLAMD;
 }
+
+/* Releases the tangent count's state (tangent_count.c); safe with *c NULL. */
+void csub_dyn_count_free(struct csub_dyn_count **c);
 
 /* Frame state at time t from the prescribed motion; motion values into m[3]. */
 int csub_dyn_frame_at(const csub_dyn *d, csub_real t, csub_dyn_frame_state *fr, csub_real m[3]);

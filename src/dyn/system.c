@@ -476,10 +476,7 @@ void csub_dyn_free(csub_dyn **dp)
   free(d->diagBR);
   free(d->lam);
   free(d->modal_f);
-  csub_sparse_free(&d->Ks);
-  free(d->Ds);
-  free(d->tmap_s);
-  csub_factor_free(&d->fac_s);
+  csub_dyn_count_free(&d->count);
   free(d->f);
   free(d->fext);
   free(d->Kq);

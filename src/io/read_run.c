@@ -173,8 +173,9 @@ int read_solver(mreader *r, const ynode *root)
 
 int read_outputs(mreader *r, const ynode *root)
 {
-  static const char *const keys[] = {"directory", "basis_cache", "history_interval", "vtu_interval",
-                                     "quantities"};
+  static const char *const keys[] = {"directory",    "basis_cache", "history_interval",
+                                     "vtu_interval", "ovalization", "quantities"};
+  static const char *const ovalization[] = {"auto", "off"};
   static const char *const kinds[] = {"displacement", "relative_displacement", "rotation",
                                       "joint_reaction", "energy"};
   static const char *const comps[] = {"x", "y", "z", "all"};
@@ -192,6 +193,10 @@ int read_outputs(mreader *r, const ynode *root)
   snprintf(def, sizeof def, "results/%s-reduce", m->name);
   if ((st = sch_str(r, v, P, "basis_cache", 0, def, o->basis_cache, sizeof o->basis_cache)))
     return st;
+  int ov = CSUB_OVALIZATION_AUTO;
+  if ((st = sch_enum(r, v, P, "ovalization", 0, CSUB_OVALIZATION_AUTO, ovalization, 2, &ov)))
+    return st;
+  o->ovalization = (csub_model_ovalization)ov;
   if ((st = sch_real(r, v, P, "history_interval", 0, 0, &o->history_interval))) return st;
   if ((st = sch_require(r, v, P, "history_interval", o->history_interval >= 0,
                         "must be >= 0 (0 = every step), got %g", o->history_interval)))

@@ -53,10 +53,8 @@ const csub_real *csub_study_path_full_state(ps_run *r, const csub_real *x)
   return r->zx;
 }
 
-/* Named outputs: the monitor point's 6 values and the largest ovalization
- * ov_j = (D_j − 2R)/(2R), D_j the deformed distance of the ring's two nodes at ±R along
- * the load direction (the bending plane holds the axis and the load). Rigid motions of
- * the section leave D unchanged to first order; Brazier flattening makes it negative. */
+/* Named outputs: the monitor point's 6 values and the largest ovalization of the tube's
+ * rings with its axial position (csub_ovalization_measure; NaN without rings). */
 int csub_study_path_outputs(void *user, const csub_real *z, csub_real lambda, csub_real *v)
 {
   (void)lambda;
@@ -65,24 +63,7 @@ int csub_study_path_outputs(void *user, const csub_real *z, csub_real lambda, cs
   int rc = csub_fe_expand(r->s->fe, z, r->u6);
   if (rc) return CSUB_ERECOVERABLE;
   for (int k = 0; k < 6; k++) v[k] = r->u6[6 * r->mon_point + k];
-  v[6] = v[7] = NAN;
-  if (r->n_rings > 0) {
-    const csub_real *X = csub_mesh_coordinates(r->s->mesh);
-    const int c = r->mon_comp;
-    csub_real best = 0;
-    csub_index jbest = -1;
-    for (csub_index j = 0; j < r->n_rings; j++) {
-      csub_index a = r->ring_a[j], b = r->ring_b[j];
-      csub_real d = (X[3 * a + c] + r->u6[6 * a + c]) - (X[3 * b + c] + r->u6[6 * b + c]);
-      csub_real ov = (fabs(d) - 2 * r->radius) / (2 * r->radius);
-      if (jbest < 0 || fabs(ov) > fabs(best)) {
-        best = ov;
-        jbest = j;
-      }
-    }
-    v[6] = best;
-    v[7] = r->ring_x[jbest];
-  }
+  csub_ovalization_measure(&r->oval, csub_mesh_coordinates(r->s->mesh), r->u6, &v[6], &v[7]);
   return 0;
 }
 

@@ -11,6 +11,7 @@
 #include "corosub/path.h"
 #include "corosub/reduce.h"
 #include "corosub/study.h"
+#include "study/ovalization.h"
 #include "study/study_impl.h"
 
 enum { PS_N_OUT = 8 };     /* tip ux uy uz rx ry rz, ovalization, its ring's x */
@@ -39,9 +40,7 @@ typedef struct ps_run {
   csub_real mon_sign;            /* sign of p along that component */
   csub_real load_ref;            /* N per unit λ */
   csub_real lambda_ref;          /* λ scale of the steps */
-  csub_real radius;
-  csub_index n_rings, *ring_a, *ring_b; /* nodes at +R and −R along the load direction */
-  csub_real *ring_x;
+  csub_ovalization oval;         /* the tube's diameter pairs along the load direction, if any */
   csub_table *table;
   int vtu_every;
   /* the path room's problem, options, object and result */

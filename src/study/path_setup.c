@@ -21,37 +21,11 @@ static int cb_tangent(void *user, const csub_real *z, csub_sparse *K)
   return csub_fe_tangent_values(r->s->fe, z, K->values) ? CSUB_ERECOVERABLE : 0;
 }
 
-/* Ring pairs of a tube mesh: nodes where the load direction's coordinate is ±R and the
- * other transverse coordinate is 0, paired in ring order (the generator numbers ring by
- * ring). Nothing for other meshes. */
+/* The tube's ovalization pairs along the monitored direction (outputs.ovalization). */
 static int find_rings(ps_run *r)
 {
   const csub_model_substructure *sub = &r->model->substructures[r->s->substructure];
-  if (sub->mesh.kind != CSUB_MESH_TUBE || r->mon_comp == 0) return CSUB_OK;
-  const csub_index nn = csub_mesh_n_nodes(r->s->mesh);
-  const csub_real *X = csub_mesh_coordinates(r->s->mesh), R = sub->mesh.radius;
-  const int c = r->mon_comp, o = 3 - c;
-  r->radius = R;
-  r->ring_a = malloc((size_t)nn * sizeof *r->ring_a);
-  r->ring_b = malloc((size_t)nn * sizeof *r->ring_b);
-  r->ring_x = malloc((size_t)nn * sizeof *r->ring_x);
-  if (!r->ring_a || !r->ring_b || !r->ring_x) return CSUB_ENOMEM;
-  csub_index na = 0, nb = 0;
-  for (csub_index i = 0; i < nn; i++) {
-    if (fabs(X[3 * i + o]) > 1e-9 * R) continue;
-    if (X[3 * i + c] > 0)
-      r->ring_a[na++] = i;
-    else
-      r->ring_b[nb++] = i;
-  }
-  if (na != nb) return CSUB_OK; /* e.g. a full tube with odd n_circ: no diameter pairs */
-  for (csub_index j = 0; j < na; j++) {
-    if (fabs(X[3 * r->ring_a[j]] - X[3 * r->ring_b[j]]) > 1e-9 * (1 + fabs(X[3 * r->ring_a[j]])))
-      return CSUB_OK;
-    r->ring_x[j] = X[3 * r->ring_a[j]];
-  }
-  r->n_rings = na;
-  return CSUB_OK;
+  return csub_ovalization_setup(r->model, sub, r->s->mesh, r->mon_comp, &r->oval);
 }
 
 /* Monitor point: the first interface whose node has a free dof, else the mesh node with
@@ -189,7 +163,7 @@ static int lambda_scale(ps_run *r)
         r->mon_sign = z0[k] > 0 ? 1 : -1;
       }
     }
-    if (r->ring_a == NULL && (rc = find_rings(r))) return rc; /* rings along the new direction */
+    if ((rc = find_rings(r))) return rc; /* rings along the new direction */
   }
   csub_real wl = fabs(z0[r->mon_dof]);
   memset(z0, 0, (size_t)r->n * sizeof *z0);
@@ -340,7 +314,8 @@ void csub_study_path_release(ps_run *r)
   csub_sparse_free(&r->pattern);
   csub_study_fe_free(&r->s);
   free(r->p), free(r->mask), free(r->u6), free(r->u3), free(r->zc), free(r->zd), free(r->zlast);
-  free(r->ring_a), free(r->ring_b), free(r->ring_x), free(r->z0);
+  csub_ovalization_free(&r->oval);
+  free(r->z0);
   csub_reduced_path_free(&r->rp);
   csub_reduced_free(&r->red);
   free(r->q), free(r->xlast), free(r->zx);

@@ -145,6 +145,15 @@ ls "$tmp"/wd/cache2/tube.basis-*.csubred >/dev/null 2>&1 && [ -f "$tmp/wd/cache2
 expect 0 "reduce again from outputs.basis_cache" -- bash -c "cd '$tmp/wd' && '$exe' reduce '$tube' $S --set reduction=model1 --set outputs.basis_cache=cache2 -o again -q"
 contains out "reduce: cached = true" "the second reduce reuses the cached basis"
 
+# outputs.ovalization: auto measures the tube's rings (finite, flattening < 0 under the
+# tip load), off leaves the columns NaN (Brazier's value itself: verify_brazier.sh)
+P8="--set n_circ=8 --set n_axial=8 --set solver.path.max_points=4"
+expect 0 "path with ovalization auto" -- "$exe" path models/tube.yaml $P8 -q -o "$tmp/ov1"
+expect 0 "path with ovalization off" -- "$exe" path models/tube.yaml $P8 --set outputs.ovalization=off -q -o "$tmp/ov0"
+ov() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i } NR == 3 { print $c["ovalization"] }' "$1/path.csv"; }
+awk -v a="$(ov "$tmp/ov1")" -v b="$(ov "$tmp/ov0")" 'BEGIN { exit !(a + 0 < 0 && b == "nan") }' \
+  && echo "ok: ovalization measured (auto), NaN (off)" || { echo "FAIL: ovalization auto '$(ov "$tmp/ov1")' off '$(ov "$tmp/ov0")'"; fail=1; }
+
 # modes of several full substructures: shapes named by substructure, none overwritten
 expect 0 "modes of two substructures" -- "$exe" modes tests/cli/data/two-plates.yaml -q -o "$tmp/dp"
 for sub in left right; do

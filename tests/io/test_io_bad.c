@@ -63,6 +63,8 @@ static const bad_case cases[] = {
      "must be an int in [1, 64], got 0"},
     {"factorization_name.yaml", "factorization_name.yaml:3:18", "solver.factorization",
      "'mumsp' (did you mean 'mumps'?)"},
+    {"ovalization_word.yaml", "ovalization_word.yaml:2:16", "outputs.ovalization",
+     "'of' (did you mean 'off'?)"},
     {"atol_velocity_negative.yaml", "atol_velocity_negative.yaml:2:18", "solver.atol_velocity",
      "must be >= 0 (0 = atol), got -1"},
     /* files */

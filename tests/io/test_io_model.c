@@ -97,6 +97,7 @@ static void test_tube(csub_context *ctx)
   CHECK(m->solver.atol_velocity == 0); /* not given: atol for the velocities too */
   CHECK(strcmp(m->outputs.directory, "results/tube-20x40") == 0);
   CHECK(strcmp(m->outputs.basis_cache, "results/tube-reduce") == 0);
+  CHECK(m->outputs.ovalization == CSUB_OVALIZATION_AUTO);
   CHECK(m->outputs.n_quantities == 3);
   const csub_model_output *q = &m->outputs.quantities[0];
   CHECK(q->kind == CSUB_OUTPUT_RELATIVE_DISPLACEMENT && q->component == 1);
