@@ -24,8 +24,10 @@ int csub_run_check_model(csub_run *r)
   rs->component = -1;
   if (model->n_substructures != 1)
     return CSUB_ERROR(ctx, CSUB_EUNAVAIL,
-                      "%s: run: %d substructures; this version runs one substructure "
-                      "(several coupled by joints: issue #6, free frames and joints)",
+                      "%s: run: %d substructures in a prescribed-frame run; several "
+                      "substructures run as a free multibody system, which needs every one "
+                      "reduced (not `full`) and no prescribed_rotation joint "
+                      "(docs/model-format.md \"Joints\")",
                       model->path, model->n_substructures);
   const csub_model_substructure *sub = &model->substructures[0];
   if (sub->n_interfaces < 1)
