@@ -13,10 +13,20 @@ pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 find_package(GSL 2.7 REQUIRED)
 find_package(BLAS REQUIRED)
 find_package(LAPACK REQUIRED)
-# MUMPS, sequential (libmumps-seq-dev; its MPI stubs in mpiseq_seq): Debian ships no CMake
-# config or .pc file for it (docs/la.md "The factorization object").
+# MUMPS: Debian ships no CMake config or .pc file for it (docs/la.md "The factorization
+# object"). The header dmumps_c.h is the same for both builds (libmumps-headers-dev).
+# CSUB_MPI=OFF (default): sequential libmumps-seq-dev, its MPI stubs in mpiseq_seq.
+# CSUB_MPI=ON: parallel libmumps-dev on Open MPI, for `mpirun -n N corosub path` (the
+# factorization distributed over the ranks, docs/la.md "MUMPS on MPI"). The two cannot be
+# linked together: both define dmumps_c and the mpiseq stubs would shadow Open MPI.
+option(CSUB_MPI "Link the parallel MUMPS (libmumps-dev) with Open MPI" OFF)
 find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED) # not mumps_seq/: its mpi.h stub would hide Open MPI's
-foreach(lib dmumps_seq mumps_common_seq mpiseq_seq pord_seq)
+if(CSUB_MPI)
+  set(CSUB_MUMPS_LIBS dmumps mumps_common pord)
+else()
+  set(CSUB_MUMPS_LIBS dmumps_seq mumps_common_seq mpiseq_seq pord_seq)
+endif()
+foreach(lib ${CSUB_MUMPS_LIBS})
   find_library(MUMPS_${lib}_LIBRARY ${lib} REQUIRED)
   list(APPEND MUMPS_LIBRARIES ${MUMPS_${lib}_LIBRARY})
 endforeach()
@@ -24,7 +34,12 @@ find_package(Threads REQUIRED) # the worker of the two-substructure KLU (src/la/
 
 # Optional: Open MPI for `mpirun -n N corosub sweep` (docs/sweep.md).
 option(CSUB_WITH_MPI "Build MPI support for sweeps when MPI is found" ON)
-if(CSUB_WITH_MPI)
+if(CSUB_MPI AND NOT CSUB_WITH_MPI)
+  message(FATAL_ERROR "CSUB_MPI=ON (parallel MUMPS) needs CSUB_WITH_MPI=ON")
+endif()
+if(CSUB_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+elseif(CSUB_WITH_MPI)
   find_package(MPI COMPONENTS C)
 endif()
 
@@ -39,6 +54,9 @@ target_link_libraries(csub_deps INTERFACE
 if(CSUB_WITH_MPI AND MPI_C_FOUND)
   target_link_libraries(csub_deps INTERFACE MPI::MPI_C)
   target_compile_definitions(csub_deps INTERFACE CSUB_HAVE_MPI)
+endif()
+if(CSUB_MPI)
+  target_compile_definitions(csub_deps INTERFACE CSUB_HAVE_MPI_MUMPS)
 endif()
 # After Open MPI: mpiseq_seq also defines MPI_Init, MPI_Comm_rank, MPI_Finalize and
 # MPI_Wtime (C stubs for sequential MUMPS); the first library in the link order wins, and

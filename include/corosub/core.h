@@ -111,6 +111,26 @@ CSUB_API void csub_context_set_verbosity(csub_context *ctx, int level);
 CSUB_API int csub_context_verbosity(const csub_context *ctx);
 
 /**
+ * The MPI communicator the context's distributed backends run on (the MUMPS factorization
+ * of csub_factor in a CSUB_MPI build), as a Fortran handle (MPI_Comm_c2f), so that this
+ * header needs no mpi.h. CSUB_COMM_SELF (the default): every process factors alone, as
+ * the sequential build does. Every process of a communicator other than self must then
+ * make the same collective calls in the same order (docs/la.md "MUMPS on MPI").
+ */
+#define CSUB_COMM_SELF (-1)
+CSUB_API void csub_context_set_comm(csub_context *ctx, int fortran_comm);
+/** The communicator set by csub_context_set_comm (CSUB_COMM_SELF for NULL). */
+CSUB_API int csub_context_comm(const csub_context *ctx);
+/**
+ * Files on (1, default) or off (0): with 0 every writer of the output room (atomic files,
+ * tables, csub_mkdir_p) succeeds without touching the file system — the ranks other than
+ * 0 of an SPMD run (`mpirun corosub path`), which compute what rank 0 writes.
+ */
+CSUB_API void csub_context_set_output(csub_context *ctx, int on);
+/** 1 unless csub_context_set_output(ctx, 0) (1 for NULL). */
+CSUB_API int csub_context_output(const csub_context *ctx);
+
+/**
  * Record an error in ctx (ctx may be NULL: then it is only returned).
  * Returns `status`, so callers can write `return CSUB_ERROR(ctx, CSUB_EINPUT, "...")`.
  * The one place to put a breakpoint on.

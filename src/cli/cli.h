@@ -62,6 +62,19 @@ int cli_resume_point(const cli_args *args, const char *dir, const char *file);
  *  its outcome). */
 void cli_result_dir_close(csub_context *ctx, const char *dir);
 
+/* MPI (mpi.c), for the verbs that run under mpirun: sweep, path. */
+
+/** Start MPI when launched by mpirun (Open MPI's or a PMI launcher's environment); *size
+ *  receives the number of ranks (1 without MPI). Returns this rank, or −1 when mpirun
+ *  started several ranks of a program built without MPI. */
+int cli_mpi_begin(int *started, int *size);
+/** Rank 0's status for every rank (rc itself without MPI). */
+int cli_mpi_share(int rc);
+/** MPI_COMM_WORLD as a Fortran handle (csub_context_set_comm); CSUB_COMM_SELF without MPI. */
+int cli_mpi_world(void);
+/** Finalize MPI if cli_mpi_begin started it. */
+void cli_mpi_end(int started);
+
 int cli_verb_check(csub_context *ctx, const cli_args *args);
 int cli_verb_modes(csub_context *ctx, const cli_args *args);
 int cli_verb_buckle(csub_context *ctx, const cli_args *args);

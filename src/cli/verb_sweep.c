@@ -10,56 +10,6 @@
 #include "corosub/model.h"
 #include "corosub/output.h"
 #include "corosub/study.h"
-#ifdef CSUB_HAVE_MPI
-#include <mpi.h>
-#endif
-
-/* Under mpirun (Open MPI's or a PMI launcher's environment) the sweep distributes the
- * points of each round over the ranks (src/study/sweep.c). Returns this rank. */
-static int mpi_begin(int *started)
-{
-  int rank = 0;
-  *started = 0;
-#ifdef CSUB_HAVE_MPI
-  int on = 0;
-  MPI_Initialized(&on);
-  if (!on && (getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK"))) {
-    if (MPI_Init(NULL, NULL) == MPI_SUCCESS) *started = 1;
-    on = *started;
-  }
-  if (on) MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-#else
-  /* launched by mpirun with several ranks, but no MPI here: the ranks would each run the
-   * whole sweep into the same folder */
-  const char *n = getenv("OMPI_COMM_WORLD_SIZE");
-  if (!n) n = getenv("PMI_SIZE");
-  if (n && atoi(n) > 1) return -1;
-#endif
-  return rank;
-}
-
-/* Rank 0's status for every rank: the others must not start writing point folders into
- * the result folder before rank 0 has checked that it holds no earlier results (they
- * raced it, and rank 0 then refused its own folder while the others waited for it). */
-static int mpi_share(int rc)
-{
-#ifdef CSUB_HAVE_MPI
-  int on = 0;
-  MPI_Initialized(&on);
-  if (on) MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
-#endif
-  return rc;
-}
-
-static void mpi_end(int started)
-{
-#ifdef CSUB_HAVE_MPI
-  if (started) MPI_Finalize();
-#else
-  (void)started;
-#endif
-}
-
 /* One sweep option NAME=VALUE (NAME without its "sweep." prefix). The program's
  * argument parser (main.c) knows only the common options, so the sweep's options are
  * given as `--set sweep.NAME=VALUE`; they never reach the model. */
@@ -149,7 +99,9 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
     o.lo = 1;
     o.hi = 1.5;
   }
-  int mpi_started, rank = mpi_begin(&mpi_started);
+  /* under mpirun the sweep distributes the points of each round over the ranks
+   * (src/study/sweep.c) */
+  int mpi_started, mpi_size, rank = cli_mpi_begin(&mpi_started, &mpi_size);
   if (rank < 0) {
     fprintf(stderr, "corosub: sweep: started by mpirun with several ranks, but this corosub "
                     "was built without MPI (CSUB_HAVE_MPI); run it without mpirun (local "
@@ -188,7 +140,10 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
   if (rc == CSUB_OK) {
     cli_result_dir_name(args, model, dir, sizeof dir);
     rc = rank == 0 ? cli_result_dir_open(ctx, args, dir) : CSUB_OK;
-    rc = mpi_share(rc);
+    /* the others must not start writing point folders into the result folder before
+     * rank 0 has checked that it holds no earlier results (they raced it, and rank 0 then
+     * refused its own folder while the others waited for it) */
+    rc = cli_mpi_share(rc);
     o.resume = cli_resume_point(args, dir, "sweep.journal");
   }
   csub_model_free(&model);
@@ -217,6 +172,6 @@ int cli_verb_sweep(csub_context *ctx, const cli_args *args)
     }
   }
   csub_context_set_verbosity(ctx, level);
-  mpi_end(mpi_started);
+  cli_mpi_end(mpi_started);
   return cli_exit_code(rc);
 }

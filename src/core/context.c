@@ -10,6 +10,7 @@ int csub_context_create(csub_context **ctx)
   *ctx = calloc(1, sizeof **ctx);
   if (*ctx == NULL) return CSUB_ENOMEM;
   (*ctx)->verbosity = 1;
+  (*ctx)->comm = CSUB_COMM_SELF;
   return CSUB_OK;
 }
 
@@ -37,3 +38,15 @@ void csub_context_clear_error(csub_context *ctx)
 
 void csub_context_set_verbosity(csub_context *ctx, int level) { ctx->verbosity = level; }
 int csub_context_verbosity(const csub_context *ctx) { return ctx->verbosity; }
+
+void csub_context_set_comm(csub_context *ctx, int fortran_comm)
+{
+  if (ctx) ctx->comm = fortran_comm;
+}
+int csub_context_comm(const csub_context *ctx) { return ctx ? ctx->comm : CSUB_COMM_SELF; }
+
+void csub_context_set_output(csub_context *ctx, int on)
+{
+  if (ctx) ctx->no_output = !on;
+}
+int csub_context_output(const csub_context *ctx) { return ctx ? !ctx->no_output : 1; }

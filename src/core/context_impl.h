@@ -12,6 +12,8 @@ struct csub_context {
   int verbosity;
   csub_log_handler log_handler; /* NULL: stderr */
   void *log_data;
-  long log_pid; /* process that installed log_handler */
+  long log_pid;  /* process that installed log_handler */
+  int comm;      /* Fortran MPI handle of the distributed backends, CSUB_COMM_SELF */
+  int no_output; /* csub_context_set_output(ctx, 0): the writers write nothing */
 };
 #endif

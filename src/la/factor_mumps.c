@@ -22,12 +22,23 @@
 #define MUMPS_JOB_ANALYSE 1
 #define MUMPS_JOB_FACTOR 2
 #define MUMPS_JOB_SOLVE 3
+#ifdef CSUB_HAVE_MPI_MUMPS
+/* Parallel MUMPS (libmumps-dev, CSUB_MPI=ON) on the context's communicator
+ * (csub_context_comm): MPI_COMM_SELF unless an SPMD verb set another (`mpirun corosub
+ * path`, docs/la.md "MUMPS on MPI"). Every process of it then calls every JOB in the same
+ * order; the matrix and the right-hand sides are read on the host (rank 0, ICNTL(18) = 0,
+ * ICNTL(20) = 0), the solution is centralized there (ICNTL(21) = 0) and broadcast, and the
+ * factorization's numbers are broadcast from the host, so every rank continues with the
+ * same bits. */
+#include <mpi.h>
+#include <pthread.h>
+#else
 /* The Fortran MPI_COMM_WORLD (MUMPS' C examples). Safe under mpirun with the sequential
  * library: its MPI calls are Fortran stubs built into libdmumps_seq (Open MPI's libmpi
  * defines no Fortran symbols to shadow them), so each rank's MUMPS stays on its own;
- * measured with a 2-rank program factoring on rank 0 alone. A parallel MUMPS would need
- * MPI_Comm_c2f(MPI_COMM_SELF) here. */
+ * measured with a 2-rank program factoring on rank 0 alone. */
 #define MUMPS_USE_COMM_WORLD -987654
+#endif
 #define MUMPS_WORKSPACE_RETRIES 4 /* ICNTL(14) doubled at most this often (INFO -8, -9) */
 
 typedef struct mumps_state {
@@ -42,7 +53,79 @@ typedef struct mumps_state {
   MUMPS_INT *irn, *jcn;        /* [nz] 1-based row and column */
   double *a;                   /* [nz] values, gathered from A at each factorization */
   long n_analyze, n_factor, n_solve;
+  long first_null; /* 0-based unknown of the first null pivot of the last factor, or −1 */
+#ifdef CSUB_HAVE_MPI_MUMPS
+  MPI_Comm comm;
+  int comm_size;
+#endif
 } mumps_state;
+
+#ifdef CSUB_HAVE_MPI_MUMPS
+static int mpi_init_rc = MPI_SUCCESS;
+static void mpi_finalize_at_exit(void)
+{
+  int done = 0;
+  MPI_Finalized(&done);
+  if (!done) MPI_Finalize();
+}
+/* Parallel MUMPS needs MPI even on MPI_COMM_SELF: a program that did not start it (a test,
+ * `corosub path` without mpirun) gets it here, once, and finalized at exit. */
+static void mpi_init_once(void)
+{
+  int on = 0, provided;
+  MPI_Initialized(&on);
+  if (on) return;
+  mpi_init_rc = MPI_Init_thread(NULL, NULL, MPI_THREAD_MULTIPLE, &provided);
+  if (mpi_init_rc == MPI_SUCCESS) atexit(mpi_finalize_at_exit);
+}
+
+/* The context's communicator into id.comm_fortran; CSUB_ESOLVER when MPI cannot be started
+ * (or was finalized), CSUB_EINVAL for an invalid handle. */
+static int mumps_comm(csub_context *ctx, mumps_state *s)
+{
+  static pthread_once_t once = PTHREAD_ONCE_INIT;
+  pthread_once(&once, mpi_init_once);
+  int fin = 0;
+  MPI_Finalized(&fin);
+  if (mpi_init_rc != MPI_SUCCESS || fin)
+    return CSUB_ERROR(ctx, CSUB_ESOLVER, "factor: MUMPS on MPI: MPI %s",
+                      fin ? "already finalized" : "could not be initialized");
+  int f = csub_context_comm(ctx);
+  s->comm = f == CSUB_COMM_SELF ? MPI_COMM_SELF : MPI_Comm_f2c((MPI_Fint)f);
+  if (s->comm == MPI_COMM_NULL || MPI_Comm_size(s->comm, &s->comm_size) != MPI_SUCCESS)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "factor: MUMPS on MPI: invalid communicator %d", f);
+  s->id.comm_fortran = (MUMPS_INT)MPI_Comm_c2f(s->comm);
+  return CSUB_OK;
+}
+
+/* The host's numbers of the factorization to every rank (the determinant, the inertia, the
+ * null pivots and the statistics), so that the ranks' decisions cannot differ. */
+static void mumps_share_factor(mumps_state *s)
+{
+  if (s->comm_size < 2) return;
+  double v[8] = {s->id.RINFOG(12), s->id.INFOG(34), s->id.INFOG(12), s->id.INFOG(28),
+                 s->id.INFOG(13),  s->id.INFOG(29), s->id.INFOG(22), (double)s->first_null};
+  MPI_Bcast(v, 8, MPI_DOUBLE, 0, s->comm);
+  s->id.RINFOG(12) = v[0];
+  s->id.INFOG(34) = (MUMPS_INT)v[1];
+  s->id.INFOG(12) = (MUMPS_INT)v[2];
+  s->id.INFOG(28) = (MUMPS_INT)v[3];
+  s->id.INFOG(13) = (MUMPS_INT)v[4];
+  s->id.INFOG(29) = (MUMPS_INT)v[5];
+  s->id.INFOG(22) = (MUMPS_INT)v[6];
+  s->first_null = (long)v[7];
+}
+
+/* The host's solution (centralized, ICNTL(21) = 0) to every rank, column by column so that
+ * a count never exceeds an int. */
+static int mumps_share_solution(mumps_state *s, csub_real *b, int nrhs)
+{
+  for (int k = 0; k < nrhs && s->comm_size > 1; ++k)
+    if (MPI_Bcast(b + (size_t)k * (size_t)s->n, (int)s->n, MPI_DOUBLE, 0, s->comm) != MPI_SUCCESS)
+      return CSUB_ERROR(s->ctx, CSUB_ESOLVER, "mumps: broadcast of the solution failed");
+  return CSUB_OK;
+}
+#endif
 
 /* The meaning of MUMPS' error codes INFOG(1) < 0 (users' guide 5.5, section 8). */
 static const char *mumps_error_text(int info1)
@@ -188,7 +271,14 @@ static int mumps_state_create(csub_context *ctx, const csub_sparse *A, const csu
   }
   s->id.par = 1; /* the host works too (the only process in the sequential library) */
   s->id.sym = sym ? 2 : 0;
+#ifdef CSUB_HAVE_MPI_MUMPS
+  if ((rc = mumps_comm(ctx, s))) {
+    mumps_state_free(s);
+    return rc;
+  }
+#else
   s->id.comm_fortran = MUMPS_USE_COMM_WORLD;
+#endif
   if ((rc = mumps_call(s, MUMPS_JOB_INIT, "initialization"))) {
     mumps_state_free(s);
     return rc;
@@ -208,6 +298,15 @@ static int mumps_state_create(csub_context *ctx, const csub_sparse *A, const csu
   id->CNTL(1) = 0.01; /* relative pivot threshold (threshold partial pivoting) */
   id->ICNTL(24) = 1;  /* detect null pivots instead of failing with -10 */
   id->ICNTL(33) = 1;  /* the determinant, from the pivots */
+#ifdef CSUB_HAVE_MPI_MUMPS
+  id->ICNTL(5) = 0;  /* assembled matrix, */
+  id->ICNTL(18) = 0; /* centralized on the host: every rank assembles it, the host reads it */
+  id->ICNTL(20) = 0; /* dense right-hand sides on the host */
+  id->ICNTL(21) = 0; /* the solution centralized on the host (then broadcast) */
+  /* no ScaLAPACK on the root front, so that INFOG(12) counts the negative pivots of the
+   * whole matrix (ScaLAPACK's factorization of the root does not report them) */
+  id->ICNTL(13) = 1;
+#endif
   id->n = (MUMPS_INT)s->n;
   id->nnz = (MUMPS_INT8)s->nz;
   id->irn = s->irn;
@@ -244,14 +343,17 @@ static int mumps_state_factor(void *state, const csub_sparse *A)
     s->id.ICNTL(14) *= 2; /* the pivoting needed more room than the analysis estimated */
     dmumps_c(&s->id);
   }
-  if ((rc = mumps_check(s, "factorization"))) return rc;
-  if (s->id.INFOG(28) > 0) {
-    long first = s->id.pivnul_list ? (long)s->id.pivnul_list[0] - 1 : -1;
+  if ((rc = mumps_check(s, "factorization"))) return rc; /* INFOG(1) is global */
+  /* PIVNUL_LIST is on the host */
+  s->first_null = s->id.INFOG(28) > 0 && s->id.pivnul_list ? (long)s->id.pivnul_list[0] - 1 : -1;
+#ifdef CSUB_HAVE_MPI_MUMPS
+  mumps_share_factor(s);
+#endif
+  if (s->id.INFOG(28) > 0)
     return CSUB_ERROR(s->ctx, CSUB_ESINGULAR,
                       "mumps: matrix singular: %d null pivot(s), the "
                       "first at unknown %ld (0-based)",
-                      (int)s->id.INFOG(28), first);
-  }
+                      (int)s->id.INFOG(28), s->first_null);
   return CSUB_OK;
 }
 
@@ -264,6 +366,9 @@ static int mumps_state_solve(void *state, csub_real *b, int nrhs)
   s->n_solve++;
   int rc = mumps_call(s, MUMPS_JOB_SOLVE, "solve");
   s->id.rhs = NULL;
+#ifdef CSUB_HAVE_MPI_MUMPS
+  if (rc == CSUB_OK) rc = mumps_share_solution(s, b, nrhs);
+#endif
   return rc;
 }
 

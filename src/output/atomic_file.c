@@ -20,6 +20,10 @@ int csub_atomic_file_open(csub_context *ctx, const char *path, csub_atomic_file 
 {
   af->f = NULL;
   af->path = af->tmp = NULL;
+  if (!csub_context_output(ctx)) { /* an SPMD rank > 0: rank 0 writes this file */
+    af->f = fopen("/dev/null", "wb");
+    return af->f ? CSUB_OK : CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot open /dev/null", path);
+  }
   size_t n = strlen(path);
   af->path = malloc(n + 1);
   af->tmp = malloc(n + 32);
@@ -48,6 +52,7 @@ int csub_atomic_file_commit(csub_context *ctx, csub_atomic_file *af)
     err = errno;
   }
   af->f = NULL;
+  if (af->tmp == NULL) return CSUB_OK; /* output off (csub_context_set_output) */
   if (!bad && rename(af->tmp, af->path) != 0) {
     bad = 1;
     err = errno;

@@ -13,6 +13,7 @@
 int csub_mkdir_p(csub_context *ctx, const char *path)
 {
   char buf[4096];
+  if (!csub_context_output(ctx)) return CSUB_OK; /* an SPMD rank > 0: rank 0 creates it */
   size_t n = strlen(path);
   if (n == 0 || n >= sizeof buf)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "directory path too long or empty");

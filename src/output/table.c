@@ -17,6 +17,7 @@ struct csub_table {
   int n_columns;
   int cell; /* cells written in the current row */
   long rows;
+  int quiet; /* output off (csub_context_set_output): written to /dev/null */
 };
 
 int csub_table_open(csub_context *ctx, const char *path, int n_columns,
@@ -33,7 +34,8 @@ int csub_table_open(csub_context *ctx, const char *path, int n_columns,
   if (t->path == NULL || t->partial == NULL) goto fail_nomem;
   memcpy(t->path, path, n + 1);
   snprintf(t->partial, n + 9, "%s.partial", path);
-  t->file = fopen(t->partial, "w");
+  t->quiet = !csub_context_output(ctx); /* an SPMD rank > 0: rank 0 writes the table */
+  t->file = fopen(t->quiet ? "/dev/null" : t->partial, "w");
   if (t->file == NULL) {
     int rc = CSUB_ERROR(ctx, CSUB_EIO, "%s: cannot create table: %s", path, strerror(errno));
     free(t->path);
@@ -46,7 +48,7 @@ int csub_table_open(csub_context *ctx, const char *path, int n_columns,
   for (int j = 0; j < n_columns; j++) fprintf(t->file, "%s%s", j ? "," : "", column_names[j]);
   fputc('\n', t->file);
   fflush(t->file);
-  remove(path); /* an older complete table of the same name would look current */
+  if (!t->quiet) remove(path); /* an older complete table of the same name would look current */
   *out = t;
   return CSUB_OK;
 fail_nomem:
@@ -132,7 +134,7 @@ int csub_table_close(csub_table **table, int complete)
   csub_table *t = *table;
   int rc = CSUB_OK;
   if (fclose(t->file) != 0) rc = CSUB_ERROR(t->ctx, CSUB_EIO, "%s: close failed", t->path);
-  if (rc == CSUB_OK && complete && rename(t->partial, t->path) != 0)
+  if (rc == CSUB_OK && complete && !t->quiet && rename(t->partial, t->path) != 0)
     rc = CSUB_ERROR(t->ctx, CSUB_EIO, "%s: cannot rename: %s", t->path, strerror(errno));
   free(t->path);
   free(t->partial);
