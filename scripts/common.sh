@@ -8,7 +8,7 @@ CSUB_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 CSUB_BUILD=${CSUB_BUILD:-$CSUB_ROOT/build}
 CSUB_PACKAGES=(build-essential cmake pkg-config libsundials-dev libsuitesparse-dev
                liblapacke-dev libopenblas-dev libgsl-dev libarpack2-dev libfyaml-dev
-               gnuplot-nox libopenmpi-dev openmpi-bin libmumps-seq-dev
+               gnuplot-nox libopenmpi-dev openmpi-bin libmumps-seq-dev libmumps-dev
                python3 python3-numpy python3-scipy python3-matplotlib python3-vtk9)
 
 csub_missing_packages() {

@@ -21,3 +21,9 @@ if(TARGET csub_study AND EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/bench_pathstudy
   add_executable(bench_pathstudy ${PROJECT_SOURCE_DIR}/benchmarks/bench_pathstudy.c)
   target_link_libraries(bench_pathstudy PRIVATE csub_study csub_io)
 endif()
+
+# mpirun -n 2 corosub path = the one-process path (a CSUB_MPI build; skipped in others).
+# Label mpi only: .ci/run runs it in its MPI build (the default build would skip it).
+add_test(NAME test_path_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_path_mpi.sh
+         $<TARGET_FILE:corosub_cli> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_path_mpi PROPERTIES LABELS mpi TIMEOUT 300 SKIP_RETURN_CODE 77)
