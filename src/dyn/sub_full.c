@@ -39,7 +39,14 @@ typedef struct full_sub {
   csub_index nblk;
   csub_index *kv_inv_off; /* [nblk] offset of block b's inverse in kv_inv */
   csub_real *kv_inv;      /* Σ size² values, column-major */
-  csub_real *kv_r;        /* [n] r = A_σu u̇ on the stress rows */
+  /* the Kelvin–Voigt stresses τ = βH⁻¹ε̇ work on the rate of the nonlinear strain,
+   * ε̇ = A_σu(u) v̂ (strain_rate): the power the residual's damping applies is τᵀε̇ ≥ 0 */
+  csub_real *kv_r;        /* [n] ε̇ on the stress rows (strain_rate) */
+  csub_real *er_q, *er_v; /* [n] the state kv_r belongs to */
+  int er_valid;           /* kv_r is ε̇ at (er_q, er_v) */
+  csub_real *zp, *zm;     /* [n] the central-difference states u ± h v̂ */
+  csub_real *fp, *fm;     /* [n] their internal forces */
+  csub_real *Kv;          /* [nnz] tangent at z = v̂ (the σu block: ∂ε̇/∂u) */
   csub_dyn_det *det;      /* det-sign factorization of the tangent (full_det_sign), lazily */
 } full_sub;
 
@@ -149,34 +156,87 @@ static int finite_all(const csub_real *x, csub_index n)
   return 1;
 }
 
-/* f += α M v̂ + β A_lin v̂, v̂ = v on the massive coordinates (0 on stresses): Rayleigh
- * damping on the elastic coordinates; on the stress rows β A_σu u̇ is the Kelvin–Voigt
- * form σ = H⁻¹B(u + βu̇), which condenses to β K_lin u̇ (the mixed uu block is zero). */
-static void damping_add(full_sub *s, const csub_real *v, csub_real *f)
+/* vm ← v̂: v on the massive coordinates, 0 on the algebraic ones. */
+static void vhat(full_sub *s, const csub_real *v)
 {
   for (csub_index i = 0; i < s->n; i++) s->vm[i] = s->alg[i] ? 0 : v[i];
+}
+
+/* A stress unknown's row (massless, not a point's dof): ∂W/∂σ = ε(u) − Hσ. */
+static int is_stress(const full_sub *s, csub_index i) { return s->alg[i] && s->dkind[i] < 0; }
+
+/* kv_r ← ε̇ = A_σu(u) v̂ on the stress rows, the rate of the element strains (Green strain of
+ * moderate rotations) at the state (q, v). The stress rows of the internal force are
+ * ε(u) − Hσ with ε quadratic in u (the cubic energy, docs/shell.md, docs/beam.md), so the
+ * central difference [f_σ(u + h v̂) − f_σ(u − h v̂)] / 2h is exact for every h (σ cancels);
+ * h v̂ of the size of u keeps the round-off of the cancelled terms at the size of the result.
+ * Two internal-force evaluations, kept for the same (q, v) (the residual's forces, its
+ * dissipation rate and the energies ask at one state). */
+static int strain_rate(full_sub *s, const csub_real *q, const csub_real *v)
+{
+  const size_t nb = (size_t)s->n * sizeof *q;
+  if (s->er_valid && memcmp(q, s->er_q, nb) == 0 && memcmp(v, s->er_v, nb) == 0) return CSUB_OK;
+  s->er_valid = 0;
+  csub_real umax = 0, vmax = 0;
+  for (csub_index i = 0; i < s->n; i++)
+    if (!s->alg[i]) {
+      umax = fmax(umax, fabs(q[i]));
+      vmax = fmax(vmax, fabs(v[i]));
+    }
+  for (csub_index i = 0; i < s->nkv; i++) s->kv_r[s->kv_idx[i]] = 0;
+  if (vmax > 0) {
+    const csub_real h = fmax(umax, 1e-6) / vmax;
+    for (csub_index i = 0; i < s->n; i++) {
+      csub_real dv = s->alg[i] ? 0 : h * v[i];
+      s->zp[i] = q[i] + dv;
+      s->zm[i] = q[i] - dv;
+    }
+    int rc = csub_fe_internal_force(s->fe, s->zp, s->fp);
+    if (rc == CSUB_OK) rc = csub_fe_internal_force(s->fe, s->zm, s->fm);
+    if (rc) return rc;
+    for (csub_index i = 0; i < s->nkv; i++) {
+      const csub_index j = s->kv_idx[i];
+      s->kv_r[j] = (s->fp[j] - s->fm[j]) / (2 * h);
+    }
+  }
+  memcpy(s->er_q, q, nb);
+  memcpy(s->er_v, v, nb);
+  s->er_valid = 1;
+  return CSUB_OK;
+}
+
+/* f += α M v̂ + β A_lin,uu v̂ on the massive rows and β ε̇ on the stress rows, v̂ = v on the
+ * massive coordinates (0 on stresses): Rayleigh damping on the elastic coordinates, its β
+ * part on the stresses in the Kelvin–Voigt form ε(u) + βε̇ − Hσ = 0 (the mixed uu block is
+ * zero but for the bending/drilling terms), which condenses to β K_lin u̇ in the linear
+ * range and dissipates τᵀε̇ = β ε̇ᵀH⁻¹ε̇ ≥ 0 in the nonlinear one (docs/dynamics.md §4e). */
+static int damping_add(full_sub *s, const csub_real *q, const csub_real *v, csub_real *f)
+{
+  vhat(s, v);
   const csub_sparse *M = s->M;
+  const int kv = s->Alin && s->beta > 0;
   for (csub_index c = 0; c < s->n; c++) {
     csub_real vc = s->vm[c];
     if (vc == 0) continue;
-    for (csub_index k = M->colptr[c]; k < M->colptr[c + 1]; k++)
-      f[M->rowind[k]] += (s->alpha * M->values[k] + (s->Alin ? s->beta * s->Alin[k] : 0)) * vc;
+    for (csub_index k = M->colptr[c]; k < M->colptr[c + 1]; k++) {
+      const csub_index r = M->rowind[k];
+      f[r] += (s->alpha * M->values[k] + (kv && !is_stress(s, r) ? s->beta * s->Alin[k] : 0)) * vc;
+    }
   }
+  if (!kv) return CSUB_OK;
+  int rc = strain_rate(s, q, s->vm);
+  if (rc) return rc;
+  for (csub_index i = 0; i < s->nkv; i++) f[s->kv_idx[i]] += s->beta * s->kv_r[s->kv_idx[i]];
+  return CSUB_OK;
 }
 
-/* β rᵀ(−A_σσ)⁻¹ r with r = A_σu v̂: β u̇ᵀ K_σ u̇, the condensed (Kelvin–Voigt) part of
- * β u̇ᵀ K_lin u̇ (K_σ = A_uσ(−A_σσ)⁻¹A_σu, the membrane/axial part of K_lin). */
-static csub_real kv_quadratic(full_sub *s, const csub_real *v)
+/* rᵀ(−A_σσ)⁻¹ r = ε̇ᵀH⁻¹ε̇ with r = kv_r (strain_rate): β times it is the Kelvin–Voigt
+ * power τᵀε̇ (β u̇ᵀK_σu̇ in the linear range, K_σ = A_uσ(−A_σσ)⁻¹A_σu the membrane/axial
+ * part of K_lin). */
+static csub_real kv_quadratic(full_sub *s)
 {
   if (s->nblk == 0) return 0;
-  const csub_sparse *M = s->M;
-  csub_real *r = s->kv_r;
-  for (csub_index i = 0; i < s->nkv; i++) r[s->kv_idx[i]] = 0;
-  for (csub_index c = 0; c < s->n; c++) {
-    if (s->alg[c] || v[c] == 0) continue;
-    for (csub_index k = M->colptr[c]; k < M->colptr[c + 1]; k++)
-      if (s->dkind[M->rowind[k]] < 0 && s->alg[M->rowind[k]]) r[M->rowind[k]] += s->Alin[k] * v[c];
-  }
+  const csub_real *r = s->kv_r;
   csub_real p = 0;
   for (csub_index b = 0; b < s->nblk; b++) {
     const csub_index *id = s->kv_idx + s->kv_start[b];
@@ -191,9 +251,10 @@ static csub_real kv_quadratic(full_sub *s, const csub_real *v)
   return p;
 }
 
-/* v̂ᵀ (α M + β A_lin,uu) v̂ + β u̇ᵀK_σu̇: the complete Rayleigh dissipation rate v̂ᵀCv̂ of
- * C = αM + βK_lin, K_lin = A_uu + K_σ the condensed linear stiffness (docs/dynamics.md §4e). */
-static csub_real full_dissipation(void *self, const csub_real *v)
+/* v̂ᵀ (α M + β A_lin,uu) v̂ + β ε̇ᵀH⁻¹ε̇: the power of the damping forces damping_add
+ * applies (in the linear range v̂ᵀCv̂ of C = αM + βK_lin, K_lin = A_uu + K_σ the condensed
+ * linear stiffness; docs/dynamics.md §4e). NaN when the strain rate fails. */
+static csub_real full_dissipation(void *self, const csub_real *q, const csub_real *v)
 {
   full_sub *s = self;
   if (!(s->alpha > 0) && !(s->beta > 0)) return 0; /* switched off (csub_dyn_damping_beta_set) */
@@ -207,7 +268,11 @@ static csub_real full_dissipation(void *self, const csub_real *v)
       p += v[r] * (s->alpha * M->values[k] + (s->Alin ? s->beta * s->Alin[k] : 0)) * v[c];
     }
   }
-  if (s->Alin && s->beta > 0) p += s->beta * kv_quadratic(s, v);
+  if (s->Alin && s->beta > 0) {
+    vhat(s, v);
+    if (strain_rate(s, q, s->vm)) return NAN;
+    p += s->beta * kv_quadratic(s);
+  }
   return p;
 }
 
@@ -264,11 +329,20 @@ static int kv_setup(full_sub *s)
   csub_real *W = malloc(KV_MAX * KV_MAX * sizeof *W);
   csub_index piv[KV_MAX];
   s->kv_r = calloc((size_t)n, sizeof *s->kv_r);
+  s->er_q = calloc((size_t)n, sizeof *s->er_q);
+  s->er_v = calloc((size_t)n, sizeof *s->er_v);
+  s->zp = calloc((size_t)n, sizeof *s->zp);
+  s->zm = calloc((size_t)n, sizeof *s->zm);
+  s->fp = calloc((size_t)n, sizeof *s->fp);
+  s->fm = calloc((size_t)n, sizeof *s->fm);
+  s->Kv = calloc((size_t)s->nnz, sizeof *s->Kv);
   s->kv_idx = malloc((size_t)n * sizeof *s->kv_idx);
   s->kv_start = malloc(((size_t)n + 1) * sizeof *s->kv_start);
   s->kv_inv_off = malloc(((size_t)n + 1) * sizeof *s->kv_inv_off);
   int rc = CSUB_ENOMEM;
-  if (!blk || !stack || !W || !s->kv_r || !s->kv_idx || !s->kv_start || !s->kv_inv_off) goto done;
+  if (!blk || !stack || !W || !s->kv_r || !s->kv_idx || !s->kv_start || !s->kv_inv_off ||
+      !s->er_q || !s->er_v || !s->zp || !s->zm || !s->fp || !s->fm || !s->Kv)
+    goto done;
   for (csub_index i = 0; i < n; i++) blk[i] = -1;
   size_t ninv = 0;
   s->nkv = s->nblk = 0;
@@ -357,7 +431,7 @@ static int full_forces(void *self, const csub_dyn_frame_state *fr, const csub_re
   s_apply(s, fr->omega, s->Mw, s->tmp);
   for (csub_index i = 0; i < s->n; i++) f[i] += s->Macc[i] + s->tmp[i];
   if (Ldot) momentum(s, q, v, s->Mw, s->Macc, Ldot);
-  if (v && (s->alpha > 0 || (s->Alin && s->beta > 0))) damping_add(s, v, f);
+  if (v && (s->alpha > 0 || (s->Alin && s->beta > 0)) && (rc = damping_add(s, q, v, f))) return rc;
   return finite_all(f, s->n) ? CSUB_OK : CSUB_ERECOVERABLE;
 }
 
@@ -367,8 +441,7 @@ static int full_jacobian(void *self, const csub_dyn_frame_state *fr, const csub_
                          const csub_real *v, csub_real c_j, csub_real *Kq, csub_real *Dv)
 {
   full_sub *s = self;
-  (void)v;
-  if (!finite_all(q, s->n)) return CSUB_ERECOVERABLE;
+  if (!finite_all(q, s->n) || (v && !finite_all(v, s->n))) return CSUB_ERECOVERABLE;
   int rc = csub_fe_tangent_values(s->fe, q, Kq);
   if (rc) return rc;
   csub_real om[3], omd[3];
@@ -393,11 +466,26 @@ static int full_jacobian(void *self, const csub_dyn_frame_state *fr, const csub_
       for (csub_index k = 0; k < s->nnz; k++) Kq[k] += c * B[k];
     }
   }
-  if (s->alpha > 0 || (s->Alin && s->beta > 0)) /* ∂(C v̂)/∂v on the massive columns (c_j-free) */
+  const int kv = s->Alin && s->beta > 0;
+  /* the Kelvin–Voigt rows β ε̇ = β A_σu(u) v̂: ∂/∂v = β A_σu(u), the tangent's own σu block
+   * (Kq holds no inertia there); ∂/∂u = β A1(v̂)_σu = β (K_t(v̂) − A_lin)_σu, in the iteration
+   * matrix only (c_j > 0): the tangent's det sign and inertia (c_j = 0) stay the elastic ones */
+  const int kv_u = kv && c_j > 0 && v != NULL;
+  if (kv_u) {
+    vhat(s, v);
+    if ((rc = csub_fe_tangent_values(s->fe, s->vm, s->Kv))) return rc;
+  }
+  if (s->alpha > 0 || kv) /* ∂(C v̂)/∂v on the massive columns (c_j-free) */
     for (csub_index c = 0; c < s->n; c++) {
       if (s->alg[c]) continue;
-      for (csub_index k = s->M->colptr[c]; k < s->M->colptr[c + 1]; k++)
-        Dv[k] += s->alpha * M[k] + (s->Alin ? s->beta * s->Alin[k] : 0);
+      for (csub_index k = s->M->colptr[c]; k < s->M->colptr[c + 1]; k++) {
+        const csub_index r = s->M->rowind[k];
+        if (kv && is_stress(s, r)) {
+          Dv[k] += s->beta * Kq[k];
+          if (kv_u) Kq[k] += s->beta * (s->Kv[k] - s->Alin[k]);
+        } else
+          Dv[k] += s->alpha * M[k] + (kv ? s->beta * s->Alin[k] : 0);
+      }
     }
   return finite_all(Kq, s->nnz) ? CSUB_OK : CSUB_ERECOVERABLE;
 }
@@ -416,11 +504,14 @@ static int full_energies(void *self, const csub_dyn_frame_state *fr, const csub_
   if (L) momentum(s, q, NULL, s->Mw, NULL, L);
   if (strain) {
     int rc = csub_fe_energy(s->fe, q, strain);
-    /* With the Kelvin–Voigt stresses σ = σ_el + τ, τ = βH⁻¹Bu̇, the mixed functional is
+    /* With the Kelvin–Voigt stresses σ = σ_el + τ, τ = βH⁻¹ε̇, the mixed functional is
      * W(u, σ) = W(u, σ_el) − ½τᵀHτ exactly (quadratic in σ); the stored energy is
-     * W(u, σ_el) = W(u, σ) + ½β² u̇ᵀK_σu̇ (docs/dynamics.md §4e). */
-    if (rc == CSUB_OK && v && s->Alin && s->beta > 0)
-      *strain += 0.5 * s->beta * s->beta * kv_quadratic(s, v);
+     * W(u, σ_el) = W(u, σ) + ½β² ε̇ᵀH⁻¹ε̇ (docs/dynamics.md §4e). */
+    if (rc == CSUB_OK && v && s->Alin && s->beta > 0) {
+      vhat(s, v);
+      if ((rc = strain_rate(s, q, s->vm))) return rc;
+      *strain += 0.5 * s->beta * s->beta * kv_quadratic(s);
+    }
     return rc;
   }
   return CSUB_OK;
@@ -463,6 +554,13 @@ static void full_destroy(void *self)
   free(s->kv_inv_off);
   free(s->kv_inv);
   free(s->kv_r);
+  free(s->er_q);
+  free(s->er_v);
+  free(s->zp);
+  free(s->zm);
+  free(s->fp);
+  free(s->fm);
+  free(s->Kv);
   free(s->w);
   free(s->acc);
   free(s->Mw);

@@ -266,9 +266,10 @@ static int red_set_damping(void *self, csub_real alpha, csub_real beta)
   return CSUB_OK;
 }
 
-static csub_real red_dissipation(void *self, const csub_real *v)
+static csub_real red_dissipation(void *self, const csub_real *q, const csub_real *v)
 {
   red_sub *s = self;
+  (void)q;
   if (s->Cd == NULL) return 0;
   int n = s->n;
   for (int i = 0; i < n; i++) s->b[i] = s->alg[i] ? 0 : v[i];

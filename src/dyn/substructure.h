@@ -63,11 +63,13 @@ typedef struct csub_dyn_sub_kind {
   void (*destroy)(void *self);
   /* Rayleigh damping C = α M + β K_lin on the massive coordinates (may be NULL: the kind
    * has none). After it, forces add C v̂ and jacobian adds C to Dv (v̂ = v with the
-   * algebraic entries zeroed; rows of algebraic coordinates get the Kelvin–Voigt term
-   * β K_lin v̂). Call once, before the pattern is used. */
+   * algebraic entries zeroed; the full kind's stress rows get the Kelvin–Voigt term β ε̇,
+   * the rate of the nonlinear strain). Call before the pattern is used; the full kind
+   * takes a new β during a run (csub_dyn_damping_beta_set). */
   int (*set_damping)(void *self, csub_real alpha, csub_real beta);
-  /* Dissipation rate v̂ᵀ C v̂ [W] of the damping set above (0 without). */
-  csub_real (*dissipation)(void *self, const csub_real *v);
+  /* Dissipation rate [W] at (q, v): the power of the damping forces the residual applies
+   * (v̂ᵀ C v̂ for a linear C; 0 without damping; NaN if it cannot be evaluated). */
+  csub_real (*dissipation)(void *self, const csub_real *q, const csub_real *v);
 
   /* ---- optional slots: NULL = not supported ---- */
 

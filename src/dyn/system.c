@@ -152,7 +152,7 @@ int csub_dyn_residual(csub_dyn *d, csub_real t, const csub_real *y, const csub_r
   const csub_real *a = d->motion.axis;
   csub_real tau = a[0] * Ld[3] + a[1] * Ld[4] + a[2] * Ld[5];
   F[2 * n] = yp[2 * n] - tau * m[1];
-  if (d->idiss >= 0) F[d->idiss] = yp[d->idiss] - d->kind->dissipation(d->sub, y + n);
+  if (d->idiss >= 0) F[d->idiss] = yp[d->idiss] - d->kind->dissipation(d->sub, y, y + n);
   for (csub_index i = 0; i < d->ny; i++)
     if (!isfinite(F[i])) return CSUB_ERECOVERABLE;
   return CSUB_OK;

@@ -208,10 +208,12 @@ static void switched(csub_context *ctx, csub_fe_model *fe)
   CHECK(d_before == 0);          /* off: nothing dissipated */
   CHECK(worst <= 1e-6 * scale);  /* and the balance exact */
   CHECK(d_after > 1e-4 * scale); /* on: it does dissipate */
-  /* the state's D is the Kelvin–Voigt power with the linear strain rate (β u̇ᵀK_σu̇, §4e):
-   * exact in the small free vibrations of decay() above, here 9 % above what the
-   * nonlinear motion loses (measured; the same with β on from t = 0): a bound, not 0 */
-  CHECK(worst_on <= 0.12 * d_after);
+  /* the conservation law after the switch too: D is the power of the Kelvin–Voigt forces
+   * the residual applies, τᵀε̇ with ε̇ the rate of the nonlinear strain (§4e). With the
+   * linear strain rate (β u̇ᵀK_σu̇) the balance missed by 9 % of D here (1.1e-5 of T + W):
+   * measured 1.6e-6 J = 1.5e-7 of T + W, the integration error before the switch */
+  CHECK(worst_on <= 1e-6 * scale);
+  CHECK(worst_on <= 0.01 * d_after);
   CHECK_CLOSE(T_after, T_before, 1e-12, 0); /* the restart keeps the velocities */
   csub_dyn_free(&d);
 }
