@@ -30,8 +30,9 @@ static void on_sigint(int sig)
  * checkpoint_wall (every S seconds of wall time; 0: none), stop_on_instability (0/1: end
  * the run once the tangent has been unstable for instability_dwell seconds, as a sweep
  * point does), instability_dwell [s] (the tangent criterion's dwell), stability (the
- * criterion of `stable`: tangent, tip or energy) and stability_bound (tip: fraction of the
- * tip distance; energy: J). They never reach the model. */
+ * criterion of `stable`: tangent, tip or energy), stability_bound (tip: fraction of the
+ * tip distance; energy: J) and stop_time [s] (stop with a checkpoint at the first output
+ * row at or after it, to be continued with --resume). They never reach the model. */
 static int run_option(csub_run_options *ro, const char *kv)
 {
   const char *eq = strchr(kv, '=');
@@ -50,6 +51,10 @@ static int run_option(csub_run_options *ro, const char *kv)
   }
   if (ok && strncmp(kv, "checkpoint_wall=", 16) == 0) {
     ro->checkpoint_wall = x;
+    return CSUB_OK;
+  }
+  if (ok && strncmp(kv, "stop_time=", 10) == 0) {
+    ro->stop_time = x;
     return CSUB_OK;
   }
   if (ok && strncmp(kv, "stop_on_instability=", 20) == 0 && (x == 0 || x == 1)) {
@@ -75,16 +80,16 @@ static int run_option(csub_run_options *ro, const char *kv)
   if (strncmp(kv, "checkpoint_rows=", 16) && strncmp(kv, "checkpoint_wall=", 16) &&
       strncmp(kv, "stop_on_instability=", 20) && strncmp(kv, "instability_dwell=", 18) &&
       strncmp(kv, "stability_bound=", 16) && strncmp(kv, "keep_error_test=", 16) &&
-      strncmp(kv, "post_critical_damping=", 22))
+      strncmp(kv, "post_critical_damping=", 22) && strncmp(kv, "stop_time=", 10))
     fprintf(stderr,
             "corosub: unknown run option 'run.%.*s' (checkpoint_rows, "
             "checkpoint_wall, stop_on_instability, instability_dwell, stability, "
-            "stability_bound, keep_error_test, post_critical_damping)\n",
+            "stability_bound, keep_error_test, post_critical_damping, stop_time)\n",
             (int)(eq - kv), kv);
   else
     fprintf(stderr,
             "corosub: run.%.*s: bad value '%s' (checkpoint_rows: a whole number "
-            "of output rows >= 0; checkpoint_wall, instability_dwell: seconds >= 0; "
+            "of output rows >= 0; checkpoint_wall, instability_dwell, stop_time: seconds >= 0; "
             "stop_on_instability, keep_error_test: 0 or 1; stability_bound, post_critical_damping "
             ">= 0)\n",
             (int)(eq - kv), kv, v);

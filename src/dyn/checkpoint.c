@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Checkpoint/restart of the integration: (t, y, y', counters, caller values) in one file. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,8 +23,16 @@
  * Format 3 ("CSUBDCK3", written) appends IDA's step history after extra
  * (dyn/ida_history.c: order, step sizes, divided differences), so the resumed run takes
  * the steps the uninterrupted one would have; format 2 (still read) has none, and IDAReInit
- * restarts at order 1 with a quarter of the last step as the first. */
-static const char MAGIC[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '3'};
+ * restarts at order 1 with a quarter of the last step as the first.
+ * Format 4 ("CSUBDCK4", written) appends the iteration matrix's factorization after the
+ * history: int64 m, then m doubles (today 4: 1 when the two-substructure KLU had been
+ * given up for one KLU, the c_j of the active factor's last fresh factorization, the KLU
+ * factorizations and refactorizations so far); a later build may append values. Format 3
+ * (still read) resumes on the two substructures with the c_j of the first factorization;
+ * when the interrupted run had given them up (their pivots crossed the border), the
+ * resumed one found out again at its own c_j, with other pivots. */
+static const char MAGIC[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '4'};
+static const char MAGIC3[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '3'};
 static const char MAGIC2[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '2'};
 static const char MAGIC1[8] = {'C', 'S', 'U', 'B', 'D', 'C', 'K', '1'};
 static const char END[8] = {'C', 'S', 'U', 'B', 'E', 'N', 'D', 0};
@@ -40,6 +49,58 @@ static void counters_of(const csub_dyn *d, int64_t c[8])
   c[5] = s.newton_fails;
   c[6] = s.error_test_fails;
   c[7] = s.bad_states;
+}
+
+/* Format 4's factorization block (the layout above). */
+enum {
+  F_DROPPED, /* 1: the two-substructure KLU given up for one KLU */
+  F_CJ_FRESH,
+  F_NFACTOR,
+  F_NREFACTOR,
+  F_STATES, /* 1: y_fresh and y_setup follow the values */
+  F_T_FRESH,
+  F_T_SETUP,
+  F_CJ_SETUP,
+  NFACT
+};
+
+static int write_factor(const csub_dyn *d, FILE *f)
+{
+  csub_dyn_stats s;
+  csub_dyn_get_stats(d, &s);
+  int states = d->R != NULL && d->opts.linear_solver != CSUB_DYN_LINSOL_SUNDIALS_KLU;
+  int64_t m = NFACT;
+  double v[NFACT] = {d->split_dropped,
+                     d->cj_pivots,
+                     s.klu_factor > 0 ? (double)s.klu_factor : 0,
+                     s.klu_refactor > 0 ? (double)s.klu_refactor : 0,
+                     states,
+                     d->t_fresh,
+                     d->t_setup,
+                     d->cj};
+  size_t ny = (size_t)d->ny;
+  return fwrite(&m, sizeof m, 1, f) == 1 && fwrite(v, sizeof *v, NFACT, f) == NFACT &&
+                 (!states || (fwrite(d->y_fresh, sizeof *d->y_fresh, ny, f) == ny &&
+                              fwrite(d->y_setup, sizeof *d->y_setup, ny, f) == ny))
+             ? 0
+             : -1;
+}
+
+/* Read the block into v[NFACT] (values a later build appended are skipped) and, when it
+ * has them, the two states into ys[2 ny] (allocated). */
+static int read_factor(FILE *f, csub_index ny, double v[NFACT], csub_real **ys)
+{
+  int64_t m = 0;
+  if (fread(&m, sizeof m, 1, f) != 1 || m < NFACT || m > 1024) return -1;
+  for (int64_t i = 0; i < m; i++) {
+    double x;
+    if (fread(&x, sizeof x, 1, f) != 1) return -1;
+    if (i < NFACT) v[i] = x;
+  }
+  if (v[F_STATES] == 0) return 0;
+  size_t n2 = 2 * (size_t)ny;
+  *ys = malloc(n2 * sizeof **ys);
+  return *ys && fread(*ys, sizeof **ys, n2, f) == n2 ? 0 : -1;
 }
 
 int csub_dyn_checkpoint_write(csub_dyn *d, const char *path, const csub_real *extra, int n_extra)
@@ -63,7 +124,8 @@ int csub_dyn_checkpoint_write(csub_dyn *d, const char *path, const csub_real *ex
       fwrite(N_VGetArrayPointer(d->y), sizeof(csub_real), (size_t)d->ny, f) == (size_t)d->ny &&
       fwrite(N_VGetArrayPointer(d->yp), sizeof(csub_real), (size_t)d->ny, f) == (size_t)d->ny &&
       (n_extra == 0 || fwrite(extra, sizeof *extra, (size_t)n_extra, f) == (size_t)n_extra) &&
-      csub_dyn_history_write(d->ida, d->ny, d->cj_pivots, f) == 0 && fwrite(END, 1, 8, f) == 8;
+      csub_dyn_history_write(d->ida, d->ny, d->cj_pivots, f) == 0 && write_factor(d, f) == 0 &&
+      fwrite(END, 1, 8, f) == 8;
   if (ok)
     ok = csub_atomic_file_commit(d->ctx, &af) == CSUB_OK; /* temporary + rename */
   else
@@ -117,9 +179,12 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
   csub_real *y = d->dq, *yp = d->F; /* workspaces of ny values */
   unsigned char *alg = NULL;
   csub_dyn_history *hist = NULL;
+  double fact[NFACT] = {0}; /* format 4's factorization block */
+  csub_real *ys = NULL;     /* its two states */
   int rc = CSUB_OK, version = 0;
   if (fread(magic, 1, 8, f) == 8)
-    version = memcmp(magic, MAGIC, 8) == 0    ? 3
+    version = memcmp(magic, MAGIC, 8) == 0    ? 4
+              : memcmp(magic, MAGIC3, 8) == 0 ? 3
               : memcmp(magic, MAGIC2, 8) == 0 ? 2
               : memcmp(magic, MAGIC1, 8) == 0 ? 1
                                               : 0;
@@ -139,8 +204,9 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
              fread(y, sizeof *y, (size_t)d->ny, f) != (size_t)d->ny ||
              fread(yp, sizeof *yp, (size_t)d->ny, f) != (size_t)d->ny ||
              (hdr[1] > 0 && fread(extra, sizeof *extra, (size_t)hdr[1], f) != (size_t)hdr[1]) ||
-             (version == 3 && csub_dyn_history_read(f, d->ny, &hist) != 0) ||
-             fread(end, 1, 8, f) != 8 || memcmp(end, END, 8) != 0) {
+             (version >= 3 && csub_dyn_history_read(f, d->ny, &hist) != 0) ||
+             (version >= 4 && read_factor(f, d->ny, fact, &ys) != 0) || fread(end, 1, 8, f) != 8 ||
+             memcmp(end, END, 8) != 0) {
     rc = CSUB_ERROR(d->ctx, CSUB_EINPUT, "dyn: checkpoint %s is truncated or damaged", path);
   }
   fclose(f);
@@ -161,6 +227,7 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
   free(alg);
   if (rc) {
     csub_dyn_history_free(&hist);
+    free(ys);
     return rc;
   }
   memcpy(N_VGetArrayPointer(d->y), y, (size_t)d->ny * sizeof *y);
@@ -172,10 +239,34 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
   if (fl == IDA_SUCCESS && hl > 0) fl = IDASetInitStep(d->ida, 0.25 * hl);
   if (fl != IDA_SUCCESS) {
     csub_dyn_history_free(&hist);
+    free(ys);
     return CSUB_ERROR(d->ctx, CSUB_ESOLVER, "dyn: IDAReInit flag %d", fl);
   }
-  int restored = hist ? csub_dyn_history_restore(d->ida, hist, y, yp) : 0;
-  if (restored > 0) d->cj_pivots_pending = csub_dyn_history_cj_pivots(hist);
+  if (version >= 4 && fact[F_DROPPED] != 0) d->split_dropped = 1; /* one KLU, as the run had */
+  /* format 4: the iteration matrix the run was using (its pivots, its last set-up), so
+   * that IDA goes on with it as the uninterrupted run does, instead of a set-up at the
+   * resume (a Jacobian more, and a modified-Newton matrix of another age: 11 Jacobians
+   * instead of 4 after the resume in test_dyn_resume_split) */
+  int factored = 0;
+  const csub_real cj_setup = fact[F_CJ_SETUP];
+  if (ys && hist && d->R == NULL && cj_setup > 0 &&
+      fabs(cj_setup - csub_dyn_history_cj_setup(hist)) <= 1e-12 * cj_setup) {
+    memcpy(d->y_fresh, ys, (size_t)d->ny * sizeof *ys);
+    memcpy(d->y_setup, ys + d->ny, (size_t)d->ny * sizeof *ys);
+    d->t_fresh = fact[F_T_FRESH];
+    factored = csub_dyn_linsol_replay(d, fact[F_CJ_FRESH], fact[F_T_SETUP], cj_setup) == CSUB_OK;
+    if (!factored) {
+      csub_log(d->ctx, 1,
+               "dyn: checkpoint %s: warning = the iteration matrix could not be rebuilt "
+               "(%s): IDA sets up a new one",
+               path, csub_context_last_error(d->ctx));
+      csub_context_clear_error(d->ctx);
+    }
+  }
+  free(ys);
+  int restored = hist ? csub_dyn_history_restore(d->ida, hist, y, yp, factored) : 0;
+  if (restored > 0 && !factored) /* format 3: the c_j of the run's first factorization */
+    d->cj_pivots_pending = version >= 4 ? fact[F_CJ_FRESH] : csub_dyn_history_cj_pivots(hist);
   csub_dyn_history_free(&hist);
   if (restored < 0)
     return CSUB_ERROR(d->ctx, CSUB_ESOLVER,
@@ -198,6 +289,8 @@ int csub_dyn_checkpoint_read(csub_dyn *d, const char *path, csub_real *extra, in
                    &d->base.error_test_fails,
                    &d->base.bad_states};
   for (int k = 0; k < 8; k++) *base[k] = (long)c[k];
+  d->base.klu_factor = (long)fact[F_NFACTOR];
+  d->base.klu_refactor = (long)fact[F_NREFACTOR];
   if (restored > 0) d->base.steps -= 1; /* the restored history counts as IDA's one step */
   d->bad_states = 0;
   if (n_extra) *n_extra = (int)hdr[1];

@@ -74,11 +74,18 @@ struct csub_dyn {
   csub_real *ve_val;           /* (rows, columns, ±Dv) gathered at each set-up (linsol.c) */
   csub_index ve_n;             /* their number */
   csub_real cj;                /* c_j of the blocks in Kq, Dv */
-  /* KLU keeps the pivot sequence of its first fresh factorization (refactorizations reuse
-   * it), whose fill depends on the values: c_j of that first one (checkpointed), and on
-   * the first set-up after a resume the c_j to factor at first, so the resumed process
-   * gets the same pivots and fill as the run it continues (0: none) */
+  /* KLU keeps the pivot sequence of its last fresh factorization (refactorizations reuse
+   * it), whose fill depends on the values: c_j of that one (checkpointed), and on the
+   * first set-up after a resume the c_j to factor at first, so the resumed process gets
+   * the same pivots and fill as the run it continues (0: none) */
   csub_real cj_pivots, cj_pivots_pending;
+  int split_dropped; /* dd's pivots crossed its border once: one KLU from then on (also
+                        after a resume: checkpointed) */
+  /* the iteration matrix's two states (linsol.c, checkpointed, format 4): where its last
+   * set-up evaluated the blocks (t_setup, y_setup, at d->cj) and where the factorization
+   * in use chose its pivots (t_fresh, y_fresh, at cj_pivots) */
+  csub_real *y_setup, *y_fresh; /* [ny] */
+  csub_real t_setup, t_fresh;
   int initialized;
   csub_real t; /* time of the output state in y, yp */
   long bad_states;
@@ -94,6 +101,16 @@ static inline int csub_dyn_linsol_splits(const csub_dyn_options *o)
   return o->linear_solver == CSUB_DYN_LINSOL_KLU && o->condense == CSUB_FACTOR_CONDENSE_NONE &&
          o->ordering != CSUB_FACTOR_ORDERING_COLAMD;
 }
+
+/* A resumed process's iteration matrix as the interrupted run had it (checkpoint format 4,
+ * d->y_fresh, d->t_fresh and d->y_setup filled from the file): the blocks at the fresh
+ * factorization's state factored (its pivots), then at the last set-up's state
+ * refactored, so that IDA continues with the same modified-Newton matrix and needs no set-up
+ * of its own. CSUB_EUNAVAIL: not for SUNLinSol_KLU, or a factorization exists already. */
+int csub_dyn_linsol_replay(csub_dyn *d, csub_real cj_fresh, csub_real t_setup, csub_real cj_setup);
+
+/* The counters of the iteration matrix's factorization in use (zero: none yet). */
+void csub_dyn_klu_stats(const csub_dyn *d, csub_klu_stats *ks);
 
 /* Frame state at time t from the prescribed motion; motion values into m[3]. */
 int csub_dyn_frame_at(const csub_dyn *d, csub_real t, csub_dyn_frame_state *fr, csub_real m[3]);

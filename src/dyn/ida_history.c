@@ -107,6 +107,8 @@ int csub_dyn_history_read(FILE *f, csub_index ny, csub_dyn_history **out)
 
 double csub_dyn_history_cj_pivots(const csub_dyn_history *h) { return h ? h->rv[14] : 0; }
 
+double csub_dyn_history_cj_setup(const csub_dyn_history *h) { return h ? h->rv[6] : 0; }
+
 void csub_dyn_history_free(csub_dyn_history **h)
 {
   if (h == NULL || *h == NULL) return;
@@ -116,7 +118,7 @@ void csub_dyn_history_free(csub_dyn_history **h)
 }
 
 int csub_dyn_history_restore(void *ida, const csub_dyn_history *h, const double *y,
-                             const double *yp)
+                             const double *yp, int factored)
 {
 #if HAVE_HISTORY
   IDAMem m = (IDAMem)ida;
@@ -151,9 +153,10 @@ int csub_dyn_history_restore(void *ida, const csub_dyn_history *h, const double 
   m->ida_eta = r[3];
   m->ida_cj = r[4];
   m->ida_cjlast = r[5];
-  /* the new process has no factorization: a cj ratio far out of IDA's band makes its
-   * first Newton iteration set the linear solver up (idaNls) */
-  m->ida_cjold = 1e-3 * r[4];
+  /* the c_j of the last set-up, when the caller has rebuilt that iteration matrix; else the
+   * new process has no factorization: a cj ratio far out of IDA's band makes its first
+   * Newton iteration set the linear solver up (idaNls) */
+  m->ida_cjold = factored ? r[6] : 1e-3 * r[4];
   m->ida_cjratio = r[7];
   m->ida_ss = r[8];
   m->ida_oldnrm = r[9];
@@ -185,6 +188,7 @@ int csub_dyn_history_restore(void *ida, const csub_dyn_history *h, const double 
   (void)h;
   (void)y;
   (void)yp;
+  (void)factored;
   return 0;
 #endif
 }

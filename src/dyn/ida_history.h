@@ -34,9 +34,15 @@ void csub_dyn_history_define(void *ida);
  * Put the history into an IDA memory just re-initialized (IDAReInit) at the checkpoint's
  * output time with its y, y' (needed for the root functions' values there), so the next
  * IDASolve takes the step the uninterrupted run would have taken (same order, step size,
- * predictor). @return 1 restored; 0 nothing to restore (empty history, other maximum
- * order): IDA restarts at order 1; -1 IDA's set-up or a root function failed.
+ * predictor). factored = 1: the caller has rebuilt the iteration matrix of the run's last
+ * set-up (csub_dyn_linsol_replay), at csub_dyn_history_cj_setup, and IDA goes on with it;
+ * 0: IDA sets up a new one at its first step. @return 1 restored; 0 nothing to restore
+ * (empty history, other maximum order): IDA restarts at order 1; -1 IDA's set-up or a
+ * root function failed.
  */
 int csub_dyn_history_restore(void *ida, const csub_dyn_history *h, const double *y,
-                             const double *yp);
+                             const double *yp, int factored);
+
+/** c_j of the interrupted run's last linear-solver set-up (IDA's cjold), 0 if unknown. */
+double csub_dyn_history_cj_setup(const csub_dyn_history *h);
 #endif

@@ -40,8 +40,15 @@ static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vect
   (void)t2;
   (void)t3;
   csub_dyn *d = user;
-  if (d->opts.linear_solver != CSUB_DYN_LINSOL_SUNDIALS_KLU) /* ours need only the blocks */
-    return to_sundials(d, csub_dyn_eval_blocks(d, t, N_VGetArrayPointer(y), cj));
+  if (d->opts.linear_solver != CSUB_DYN_LINSOL_SUNDIALS_KLU) { /* ours need only the blocks */
+    const csub_real *yy = N_VGetArrayPointer(y);
+    int rc = csub_dyn_eval_blocks(d, t, yy, cj);
+    if (rc == CSUB_OK) { /* where the iteration matrix was evaluated: checkpointed */
+      memcpy(d->y_setup, yy, (size_t)d->ny * sizeof *yy);
+      d->t_setup = t;
+    }
+    return to_sundials(d, rc);
+  }
   int rc = csub_dyn_fill_jacobian(d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), cj);
   if (rc) return to_sundials(d, rc);
   /* IDA zeroes the matrix (indices included) before calling us: restore the
@@ -128,6 +135,9 @@ int csub_dyn_ida_setup(csub_dyn *d)
   if (!d->y || !d->yp || !d->id) return CSUB_ENOMEM;
   N_VConst(0, d->y);
   N_VConst(0, d->yp);
+  d->y_setup = calloc((size_t)d->ny, sizeof *d->y_setup);
+  d->y_fresh = calloc((size_t)d->ny, sizeof *d->y_fresh);
+  if (!d->y_setup || !d->y_fresh) return CSUB_ENOMEM;
   csub_real *id = N_VGetArrayPointer(d->id);
   for (csub_index i = 0; i < d->n; i++) id[i] = id[d->n + i] = d->alg[i] ? 0.0 : 1.0;
   id[2 * d->n] = 1.0;
@@ -193,6 +203,9 @@ void csub_dyn_ida_free(csub_dyn *d)
   csub_klu_schur_free(&d->schur);
   csub_sparse_free(&d->R);
   free(d->xr);
+  free(d->y_setup);
+  free(d->y_fresh);
+  d->y_setup = d->y_fresh = NULL;
   free(d->ve_row);
   free(d->ve_col);
   free(d->ve_val);
@@ -272,6 +285,17 @@ int csub_dyn_advance(csub_dyn *d, csub_real tout, csub_real *tret, int *event)
   return CSUB_OK;
 }
 
+void csub_dyn_klu_stats(const csub_dyn *d, csub_klu_stats *ks)
+{
+  memset(ks, 0, sizeof *ks);
+  if (d->klu)
+    csub_klu_get_stats(d->klu, ks);
+  else if (d->dd)
+    csub_klu_dd_get_stats(d->dd, ks);
+  else if (d->schur)
+    csub_klu_schur_get_stats(d->schur, ks);
+}
+
 void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
 {
   memset(s, 0, sizeof *s);
@@ -301,12 +325,7 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
   s->bad_states += d->base.bad_states;
   if (d->klu || d->schur || d->dd) {
     csub_klu_stats ks;
-    if (d->klu)
-      csub_klu_get_stats(d->klu, &ks);
-    else if (d->dd)
-      csub_klu_dd_get_stats(d->dd, &ks);
-    else
-      csub_klu_schur_get_stats(d->schur, &ks);
+    csub_dyn_klu_stats(d, &ks);
     s->klu_factor = ks.n_factor + (d->base.klu_factor > 0 ? d->base.klu_factor : 0);
     s->klu_refactor = ks.n_refactor + (d->base.klu_refactor > 0 ? d->base.klu_refactor : 0);
     s->klu_separator = (long)csub_klu_dd_separator_size(d->dd);

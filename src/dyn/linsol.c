@@ -74,7 +74,7 @@ static int create_factorization(csub_dyn *d)
   if (rc) return rc;
   if (blocks >= 2 && largest <= SCHUR_MAX_BLOCK)
     return csub_klu_schur_create(d->ctx, d->R, d->alg, SCHUR_MAX_BLOCK, &d->schur);
-  if (csub_dyn_linsol_splits(&d->opts) && d->opts.threads >= 2) {
+  if (csub_dyn_linsol_splits(&d->opts) && d->opts.threads >= 2 && !d->split_dropped) {
     /* on the element loop's worker when there is one (one thread per run) */
     rc = csub_klu_dd_create(d->ctx, d->R, d->worker ? 1 : d->opts.threads,
                             CSUB_DYN_THREADS_MIN_SIZE, &d->dd);
@@ -88,51 +88,104 @@ static int create_factorization(csub_dyn *d)
                                  &d->klu);
 }
 
-/* The values are already in d->J (the Jacobian callback fills it). */
-static int ls_setup(SUNLinearSolver S, SUNMatrix A)
+/* Factor R with its values (d->cj, evaluated at time t_at, state y_at): two substructures,
+ * falling back to one KLU when a block's pivots cross its border, or the one KLU /
+ * condensed factorization. When the factorization was a fresh one (new pivots), its state
+ * is kept (d->t_fresh, d->y_fresh, d->cj_pivots): a checkpoint carries it, so that the
+ * resumed process chooses the same pivots (csub_dyn_linsol_replay). */
+static int factor_R(csub_dyn *d, const csub_real *y_at, csub_real t_at)
 {
-  (void)A;
-  csub_dyn *d = S->content;
   int rc = CSUB_OK;
-  int first = d->R == NULL;
-  if (d->R == NULL) {
-    rc = csub_sparse_create_csc(d->ctx, d->n, d->n, d->Pcol, d->Prow, NULL, &d->R);
-    size_t nnz = (size_t)d->nnzP;
-    d->xr = rc == CSUB_OK ? malloc((size_t)d->n * sizeof *d->xr) : NULL;
-    d->ve_row = rc == CSUB_OK ? malloc(nnz * sizeof *d->ve_row) : NULL;
-    d->ve_col = rc == CSUB_OK ? malloc(nnz * sizeof *d->ve_col) : NULL;
-    d->ve_val = rc == CSUB_OK ? malloc(nnz * sizeof *d->ve_val) : NULL;
-    if (rc == CSUB_OK && (!d->xr || !d->ve_row || !d->ve_col || !d->ve_val)) rc = CSUB_ENOMEM;
-    if (rc == CSUB_OK) rc = create_factorization(d);
-    if (rc) return SUNLS_MEM_FAIL;
-  }
-  if (first && d->cj_pivots_pending > 0 && !d->dd) {
-    /* a resumed run: the pivots of the interrupted run's first factorization (at its c_j)
-     * first, then the refactorization below at this step's (measured: the pivots chosen at
-     * the resume's own c_j made each refactorization 4x dearer on the 4 x 6 tube) */
-    csub_real cj = d->cj;
-    d->cj = d->cj_pivots_pending;
-    reduced_values(d);
-    rc = d->schur ? csub_klu_schur_factor(d->schur, d->R) : csub_klu_factor(d->klu, d->R);
-    d->cj = cj;
-    d->cj_pivots = d->cj_pivots_pending;
-    if (rc) return rc == CSUB_ESINGULAR ? SUNLS_PACKAGE_FAIL_REC : SUNLS_PACKAGE_FAIL_UNREC;
-  } else if (first) {
-    d->cj_pivots = d->cj;
-  }
-  d->cj_pivots_pending = 0;
-  reduced_values(d);
-  gather_velocity_couplings(d);
+  csub_klu_stats before, after;
+  csub_dyn_klu_stats(d, &before);
   if (d->dd) {
     int crossed = 0;
     rc = csub_klu_dd_factor(d->dd, d->R, &crossed);
     if (crossed) { /* a block's pivots crossed its border: one KLU from now on */
       csub_klu_dd_free(&d->dd);
+      d->split_dropped = 1;
       rc = csub_klu_create_ordered(d->ctx, d->R, CSUB_KLU_ORDERING_AMD, &d->klu);
-      if (rc) return SUNLS_MEM_FAIL;
+      if (rc) return CSUB_ENOMEM;
+      before.n_factor = -1;
     }
   }
   if (!d->dd) rc = d->schur ? csub_klu_schur_factor(d->schur, d->R) : csub_klu_factor(d->klu, d->R);
+  csub_dyn_klu_stats(d, &after);
+  if (rc == CSUB_OK && after.n_factor != before.n_factor) {
+    d->cj_pivots = d->cj;
+    d->t_fresh = t_at;
+    if (y_at != d->y_fresh) memcpy(d->y_fresh, y_at, (size_t)d->ny * sizeof *y_at);
+  }
+  return rc;
+}
+
+/* The reduced matrix, its workspaces and its factorization object, once. */
+static int linsol_alloc(csub_dyn *d)
+{
+  if (d->R) return CSUB_OK;
+  int rc = csub_sparse_create_csc(d->ctx, d->n, d->n, d->Pcol, d->Prow, NULL, &d->R);
+  size_t nnz = (size_t)d->nnzP;
+  d->xr = rc == CSUB_OK ? malloc((size_t)d->n * sizeof *d->xr) : NULL;
+  d->ve_row = rc == CSUB_OK ? malloc(nnz * sizeof *d->ve_row) : NULL;
+  d->ve_col = rc == CSUB_OK ? malloc(nnz * sizeof *d->ve_col) : NULL;
+  d->ve_val = rc == CSUB_OK ? malloc(nnz * sizeof *d->ve_val) : NULL;
+  if (rc == CSUB_OK && (!d->xr || !d->ve_row || !d->ve_col || !d->ve_val)) rc = CSUB_ENOMEM;
+  if (rc == CSUB_OK) rc = create_factorization(d);
+  return rc;
+}
+
+int csub_dyn_linsol_replay(csub_dyn *d, csub_real cj_fresh, csub_real t_setup, csub_real cj_setup)
+{
+  if (d->opts.linear_solver == CSUB_DYN_LINSOL_SUNDIALS_KLU || d->R) return CSUB_EUNAVAIL;
+  int rc = linsol_alloc(d);
+  /* the fresh factorization: the same matrix, so the same pivots (and the same crossing
+   * of the substructures' border, or none) */
+  if (rc == CSUB_OK) rc = csub_dyn_eval_blocks(d, d->t_fresh, d->y_fresh, cj_fresh);
+  if (rc == CSUB_OK) {
+    reduced_values(d);
+    rc = factor_R(d, d->y_fresh, d->t_fresh);
+  }
+  /* the last set-up: refactored with those pivots, the iteration matrix IDA had */
+  if (rc == CSUB_OK) rc = csub_dyn_eval_blocks(d, t_setup, d->y_setup, cj_setup);
+  if (rc == CSUB_OK) {
+    reduced_values(d);
+    gather_velocity_couplings(d);
+    rc = factor_R(d, d->y_setup, t_setup);
+  }
+  d->t_setup = t_setup;
+  d->cj_pivots_pending = 0;
+  return rc;
+}
+
+/* The values are already in d->J (the Jacobian callback fills it, and d->y_setup). */
+static int ls_setup(SUNLinearSolver S, SUNMatrix A)
+{
+  (void)A;
+  csub_dyn *d = S->content;
+  int rc = CSUB_OK;
+  if (d->R == NULL) {
+    if (linsol_alloc(d)) return SUNLS_MEM_FAIL;
+    if (d->cj_pivots_pending > 0) {
+      /* a resumed run of a format-3 checkpoint: pivots chosen at the c_j of the
+       * interrupted run's first factorization (at the resume's state), then the
+       * refactorization below at this step's. Chosen at the resume's own c_j they made
+       * every refactorization 4x dearer on the 4 x 6 tube; on the 12 x 24 tube they
+       * crossed the two substructures' border, and the rest ran on one KLU at 5x the
+       * cost per refactorization. Format 4 replays the factorizations themselves. */
+      csub_real cj = d->cj;
+      d->cj = d->cj_pivots_pending;
+      reduced_values(d);
+      rc = factor_R(d, d->y_setup, d->t_setup);
+      d->cj = cj;
+      if (rc == CSUB_ENOMEM) return SUNLS_MEM_FAIL;
+      if (rc) return rc == CSUB_ESINGULAR ? SUNLS_PACKAGE_FAIL_REC : SUNLS_PACKAGE_FAIL_UNREC;
+    }
+  }
+  d->cj_pivots_pending = 0;
+  reduced_values(d);
+  gather_velocity_couplings(d);
+  rc = factor_R(d, d->y_setup, d->t_setup);
+  if (rc == CSUB_ENOMEM) return SUNLS_MEM_FAIL;
   if (rc == CSUB_ESINGULAR) return SUNLS_PACKAGE_FAIL_REC; /* IDA cuts the step */
   return rc == CSUB_OK ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_UNREC;
 }

@@ -24,5 +24,6 @@ csub_add_test(test_dyn_resume_switch SOURCES test_dyn_resume_switch.c LIBS csub_
 csub_add_test(test_placement SOURCES test_placement.c LIBS csub_study csub_dyn LABELS verify)
 csub_add_test(test_rigid_motion_exact SOURCES test_rigid_motion_exact.c LIBS csub_dyn csub_reduce LABELS verify)
 csub_add_test(test_dyn_threads SOURCES test_dyn_threads.c LIBS csub_dyn csub_mesh LABELS verify)
+csub_add_test(test_dyn_resume_split SOURCES test_dyn_resume_split.c LIBS csub_dyn csub_mesh csub_output LABELS verify)
 csub_add_test(test_tube_models_run SOURCES test_tube_models_run.c LIBS csub_study csub_dyn
               LABELS slow TIMEOUT 1800)

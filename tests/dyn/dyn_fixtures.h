@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "corosub/dyn.h"
 #include "corosub/fe.h"
 #include "corosub/mesh.h"
 #include "corosub/so3.h"
@@ -97,4 +98,25 @@ fail:
   csub_fe_model_free(&m);
   return NULL;
 }
+/* The seed's spin-up law (Eq. 25 form) to ω_s = 20 rad/s in T_s = 0.1 s for a frame motion
+ * (ψ, ψ', ψ''): ψ'' starts at 0, so a shell's membrane modes are not kicked (a jump in ψ''
+ * made IDA follow them at 1e-7 s steps). */
+static inline int fixture_spinup_law(void *user, double t, double out[3])
+{
+  (void)user;
+  const double ws = 20, Ts = 0.1, pi = 3.14159265358979323846, c = Ts / (2 * pi);
+  out[0] = ws / Ts * (t * t / 2 + c * c * (cos(2 * pi * t / Ts) - 1));
+  out[1] = ws / Ts * (t - c * sin(2 * pi * t / Ts));
+  out[2] = ws / Ts * (1 - cos(2 * pi * t / Ts));
+  return 0;
+}
+
+/* Advance d to the output time t and read the quantities there. */
+static inline int fixture_row(csub_dyn *d, double t, csub_dyn_quantities *q)
+{
+  double tr = 0;
+  int rc = csub_dyn_advance(d, t, &tr, NULL);
+  return rc ? rc : csub_dyn_get_quantities(d, q);
+}
+
 #endif

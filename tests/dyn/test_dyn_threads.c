@@ -16,19 +16,6 @@
 enum { NOUT = 20 };
 static const double TEND = 0.03;
 
-/* The seed's spin-up law (Eq. 25 form) to ω_s = 20 rad/s in T_s = 0.1 s: ψ'' starts at 0,
- * so the shell's membrane modes are not kicked (a jump in ψ'' made IDA follow them at
- * 1e-7 s steps). */
-static int law(void *user, double t, double out[3])
-{
-  (void)user;
-  const double ws = 20, Ts = 0.1, pi = 3.14159265358979323846, c = Ts / (2 * pi);
-  out[0] = ws / Ts * (t * t / 2 + c * c * (cos(2 * pi * t / Ts) - 1));
-  out[1] = ws / Ts * (t - c * sin(2 * pi * t / Ts));
-  out[2] = ws / Ts * (1 - cos(2 * pi * t / Ts));
-  return 0;
-}
-
 typedef struct run {
   double tip[NOUT + 1][3];
   double balance, work_max, peak;
@@ -38,7 +25,7 @@ typedef struct run {
 static int simulate(csub_context *ctx, csub_fe_model *fe, csub_index tip, int threads,
                     double atol_velocity, run *r)
 {
-  csub_dyn_frame_motion mo = {{0.3, -0.4, 0.866}, {0, 0, 0}, law, NULL};
+  csub_dyn_frame_motion mo = {{0.3, -0.4, 0.866}, {0, 0, 0}, fixture_spinup_law, NULL};
   csub_dyn_options opt;
   csub_dyn_options_default(&opt);
   opt.threads = threads;
@@ -49,11 +36,8 @@ static int simulate(csub_context *ctx, csub_fe_model *fe, csub_index tip, int th
   if (rc == CSUB_OK) rc = csub_dyn_init(d, 0, NULL, NULL);
   r->balance = r->work_max = r->peak = 0;
   for (int k = 1; rc == CSUB_OK && k <= NOUT; k++) {
-    double tr = 0;
-    rc = csub_dyn_advance(d, TEND * k / NOUT, &tr, NULL);
     csub_dyn_quantities q;
-    if (rc == CSUB_OK) rc = csub_dyn_get_quantities(d, &q);
-    if (rc) break;
+    if ((rc = fixture_row(d, TEND * k / NOUT, &q))) break;
     for (int c = 0; c < 3; c++) r->tip[k][c] = q.tip[c];
     r->balance = fmax(r->balance, fabs(q.kinetic + q.strain - q.work));
     r->work_max = fmax(r->work_max, fabs(q.work));

@@ -121,7 +121,7 @@ int csub_rigid_checkpoint_read(csub_rigid *s, const char *path, csub_real *extra
     csub_dyn_history_free(&hist);
     return CSUB_ERROR(s->ctx, CSUB_ESOLVER, "rigid: IDAReInit at the checkpoint, flag %d", fl);
   }
-  int restored = hist ? csub_dyn_history_restore(s->ida, hist, s->y, s->yp) : 0;
+  int restored = hist ? csub_dyn_history_restore(s->ida, hist, s->y, s->yp, 0) : 0;
   csub_dyn_history_free(&hist);
   if (restored < 0)
     return CSUB_ERROR(s->ctx, CSUB_ESOLVER,
