@@ -5,24 +5,104 @@
  * the paper-like 20x40 half tube and the 4x finer 40x80). Prints `bench_pathstudy: key = value`.
  * Environment: BENCH_PATHSTUDY_SIGN (+1/-1), BENCH_PATHSTUDY_VERBOSE, BENCH_PATHSTUDY_ARC,
  * BENCH_PATHSTUDY_FACTORIZATION (auto | klu | mumps: solver.factorization),
- * BENCH_PATHSTUDY_FULL (1: do not stop past the first limit; the model's own bounds). */
+ * BENCH_PATHSTUDY_FULL (1: do not stop past the first limit; the model's own bounds),
+ * BENCH_PATHSTUDY_CORRECTOR (auto | full | modified: solver.path.corrector),
+ * BENCH_PATHSTUDY_MODES=k: at every critical point and wherever n_unstable changes, the k
+ * eigenpairs of K(z) x = ω² M x nearest ω² = −1 (consistent mass, ARPACK shift-invert),
+ * each described: signed ω², tube class and wave number, where its largest radial
+ * displacement is (x, angle from +y, and whether that is the compressed side −y of the
+ * −P path), its axial half-wave length there and its share on the compressed half. */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+#include "corosub/eigen.h"
+#include "corosub/fe.h"
+#include "corosub/mesh.h"
 #include "corosub/model.h"
 #include "corosub/study.h"
 
 typedef struct watch {
   int after_limit; /* points after the first limit maximum */
   int full;        /* 1: trace the whole path */
+  int modes;       /* eigenpairs per described point (0: none) */
+  long n_unstable; /* count of the last point */
+  csub_context *ctx;
+  csub_study_fe *s; /* the path's fe model (joints fixed) */
+  csub_sparse *K, *M;
+  double *val, *vec;
 } watch;
+
+/* Radial displacement of node i in mode v (0 where the dof is not an unknown). */
+static double radial(const watch *w, const double *v, csub_index i, const double *X)
+{
+  double u[3] = {0, 0, 0};
+  for (int d = 0; d < 3; d++) {
+    csub_index k = csub_fe_dof_index(w->s->fe, i, d);
+    if (k >= 0) u[d] = v[k];
+  }
+  const double r = hypot(X[1], X[2]);
+  return r > 0 ? (u[1] * X[1] + u[2] * X[2]) / r : 0;
+}
+
+static void describe(watch *w, const csub_study_path_sample *s)
+{
+  csub_fe_model *fe = w->s->fe;
+  const csub_index n = csub_fe_n_unknowns(fe);
+  if (csub_fe_tangent(fe, s->z, w->K)) return;
+  if (csub_eigen_shift_invert(w->ctx, w->K, w->M, -1.0, w->modes, NULL, w->val, w->vec, NULL)) {
+    printf("bench_pathstudy: modes at step %ld failed: %s\n", s->step,
+           csub_context_last_error(w->ctx));
+    return;
+  }
+  const csub_index nn = csub_mesh_n_nodes(w->s->mesh);
+  const csub_real *X = csub_mesh_coordinates(w->s->mesh);
+  for (int m = 0; m < w->modes; m++) {
+    const double *v = w->vec + (size_t)n * m;
+    csub_fe_mode_class c = {0};
+    csub_fe_mode_classify(fe, v, &c);
+    csub_index imax = 0;
+    double amax = 0, comp = 0, all = 0;
+    for (csub_index i = 0; i < nn; i++) {
+      const double ur = radial(w, v, i, X + 3 * i);
+      if (fabs(ur) > amax) amax = fabs(ur), imax = i;
+      all += ur * ur;
+      if (X[3 * i + 1] < 0) comp += ur * ur;
+    }
+    /* half-wave length along the generator of the largest amplitude: the x range where
+     * |u_r| > 0.1 max over the number of sign changes + 1 */
+    const double *Xm = X + 3 * imax;
+    double x0 = INFINITY, x1 = -INFINITY, prev = 0;
+    int changes = 0;
+    for (csub_index i = 0; i < nn; i++) { /* the generator: nodes at the same angle, x ascending */
+      const double *Xi = X + 3 * i;
+      if (fabs(Xi[1] - Xm[1]) > 1e-9 || fabs(Xi[2] - Xm[2]) > 1e-9) continue;
+      const double ur = radial(w, v, i, Xi);
+      if (fabs(ur) < 0.1 * amax) continue;
+      x0 = fmin(x0, Xi[0]), x1 = fmax(x1, Xi[0]);
+      if (prev != 0 && ur * prev < 0) changes++;
+      prev = ur;
+    }
+    printf("bench_pathstudy: step %ld (%s, %.4f N, n_unstable %ld) mode %d: omega2 = %+.5g, "
+           "%s (n = %d, share %.2f), max |u_r| at x = %.4f m, angle %.1f deg from +y, "
+           "compressed-half share %.2f, %d sign changes over x = %.3f..%.3f m (half-wave "
+           "%.4f m)\n",
+           s->step, s->type, s->load, (long)s->n_unstable, m, w->val[m], c.label, c.wave_number,
+           c.share, Xm[0], atan2(Xm[2], Xm[1]) * 45 / atan(1.0), all > 0 ? comp / all : 0, changes,
+           x0, x1, (x1 - x0) / (changes + 1));
+  }
+  fflush(stdout);
+}
 
 static int on_point(void *user, const csub_study_path_sample *s)
 {
   watch *w = user;
+  if (w->modes > 0 && (strcmp(s->type, "regular") != 0 || s->n_unstable != w->n_unstable))
+    describe(w, s);
+  w->n_unstable = s->n_unstable;
   if (w->after_limit > 0 || strcmp(s->type, "limit_max") == 0) w->after_limit++;
   if (w->full) return 0;
   return w->after_limit > 2; /* stop two points past the limit */
@@ -69,8 +149,36 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
     }
     model->solver.factorization = b;
   }
-  watch w = {0};
+  static const char *const correctors[] = {"auto", "full", "modified"};
+  const char *cor = getenv("BENCH_PATHSTUDY_CORRECTOR");
+  if (cor) {
+    int k = 0;
+    while (k < 3 && strcmp(cor, correctors[k]) != 0) k++;
+    if (k == 3) {
+      fprintf(stderr,
+              "bench_pathstudy: BENCH_PATHSTUDY_CORRECTOR '%s' is not auto, full or modified\n",
+              cor);
+      csub_model_free(&model);
+      return 1;
+    }
+    model->solver.path.corrector = k; /* in the order of csub_path_corrector */
+  }
+  watch w = {.ctx = ctx, .n_unstable = 0};
   w.full = getenv("BENCH_PATHSTUDY_FULL") && atoi(getenv("BENCH_PATHSTUDY_FULL"));
+  w.modes = getenv("BENCH_PATHSTUDY_MODES") ? atoi(getenv("BENCH_PATHSTUDY_MODES")) : 0;
+  if (w.modes > 0) {
+    const char *lc = model->solver.path.load_case;
+    if (csub_study_fe_build(ctx, model, 0, lc, CSUB_SUPPORT_JOINTS_FIXED, &w.s) ||
+        csub_fe_matrix_create(w.s->fe, &w.K) || csub_fe_matrix_create(w.s->fe, &w.M) ||
+        csub_fe_mass(w.s->fe, w.M)) {
+      fprintf(stderr, "bench_pathstudy: %s\n", csub_context_last_error(ctx));
+      csub_model_free(&model);
+      return 1;
+    }
+    const csub_index n = csub_fe_n_unknowns(w.s->fe);
+    w.val = malloc((size_t)w.modes * sizeof *w.val);
+    w.vec = malloc((size_t)n * (size_t)w.modes * sizeof *w.vec);
+  }
   struct timespec c0, c1;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
   csub_study_path_options o = {.vtu_every = -1, .point_cb = on_point, .point_user = &w};
@@ -89,12 +197,20 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
   printf("bench_pathstudy: %s_cpu_s = %.2f\n", label,
          (double)(c1.tv_sec - c0.tv_sec) + 1e-9 * (double)(c1.tv_nsec - c0.tv_nsec));
   printf("bench_pathstudy: %s_factorization = %s\n", label, fac ? fac : "auto");
-  printf("bench_pathstudy: %s_limit_N = %.6g\n", label, r.n_limit ? r.limit_load[0] : 0.0);
+  printf("bench_pathstudy: %s_corrector = %s\n", label, cor ? cor : "auto");
+  for (int k = 0; k < r.n_bifurcation && k < 16; k++)
+    printf("bench_pathstudy: %s_bifurcation_N = %.6f (tip %.6g m)\n", label, r.bifurcation_load[k],
+           r.bifurcation_deflection[k]);
+  printf("bench_pathstudy: %s_limit_N = %.9g\n", label, r.n_limit ? r.limit_load[0] : 0.0);
   printf("bench_pathstudy: %s_limit_tip_m = %.6g\n", label,
          r.n_limit ? r.limit_deflection[0] : 0.0);
   printf("bench_pathstudy: %s_ovalization = %.4g\n", label, r.max_ovalization);
   printf("bench_pathstudy: %s_ovalization_x_m = %.4g\n", label, r.max_ovalization_x);
   fflush(stdout);
+  free(w.val), free(w.vec);
+  csub_sparse_free(&w.K);
+  csub_sparse_free(&w.M);
+  csub_study_fe_free(&w.s);
   csub_model_free(&model);
   return rc ? 1 : 0;
 }

@@ -305,6 +305,9 @@ typedef struct csub_model_solver {
     csub_real arc_min;
     csub_real arc_max;
     int max_points; /**< default 200 */
+    /** solver.path.corrector: csub_path_corrector by name (auto, full, modified) [auto:
+     *  modified Newton on MUMPS' LDLᵀ, full Newton otherwise] */
+    int corrector;
   } path;
   struct {
     int n_modes;     /**< default 20 */

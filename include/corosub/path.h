@@ -143,8 +143,8 @@ typedef int (*csub_path_point_fn)(void *user, const csub_path_point *point);
 
 /** The corrector's Newton iteration. */
 typedef enum csub_path_corrector {
-  /** FULL: a resumed MODIFIED path does not yet repeat the uninterrupted one (the
-   *  corrector's iteration counts, hence the steps, differ some points after the resume) */
+  /** MODIFIED where K has its own LDLᵀ (symmetric K on MUMPS), FULL otherwise (KLU on
+   *  the bordered matrix) */
   CSUB_PATH_CORRECTOR_AUTO = 0,
   CSUB_PATH_CORRECTOR_FULL, /**< a tangent evaluation and a factorization every iteration */
   /** the factorization of K at the last point (the tangent's) reused with the corrector's
@@ -218,13 +218,14 @@ typedef struct csub_path_result {
   int n_limit, n_bifurcation; /**< critical points found (arrays keep the first 16) */
   csub_path_critical limit_points[CSUB_PATH_MAX_CRITICAL];
   csub_path_critical bifurcation_points[CSUB_PATH_MAX_CRITICAL];
-  long newton_iters;           /**< corrector iterations, all steps and locations */
-  long corrector_calls;        /**< KINSol calls */
-  long failed_steps;           /**< steps cut (non-convergence or excessive turn) */
-  long factorizations;         /**< numeric factorizations of the bordered matrix (or of K) */
-  long n_analyze;              /**< symbolic analyses (1 for the whole path) */
-  csub_factor_backend backend; /**< the backend used: KLU or MUMPS */
-  int inertia;                 /**< 1: n_unstable counted by the factorization at every point */
+  long newton_iters;             /**< corrector iterations, all steps and locations */
+  long corrector_calls;          /**< KINSol calls */
+  long failed_steps;             /**< steps cut (non-convergence or excessive turn) */
+  long factorizations;           /**< numeric factorizations of the bordered matrix (or of K) */
+  long n_analyze;                /**< symbolic analyses (1 for the whole path) */
+  csub_factor_backend backend;   /**< the backend used: KLU or MUMPS */
+  int inertia;                   /**< 1: n_unstable counted by the factorization at every point */
+  csub_path_corrector corrector; /**< the corrector used: FULL or MODIFIED (AUTO resolved) */
 } csub_path_result;
 
 /** Opaque continuation object. */

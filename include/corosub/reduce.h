@@ -175,6 +175,10 @@ typedef struct csub_reduce_options {
   /** with CSUB_PAIRS_CONSTRAINT: the first this many natural modes join the constraint
    *  columns in the pairs [0] (an experiment: more pairs, stiffer; docs/reduction.md) */
   int stress_pair_natural;
+  /** the corrector of the static states' two paths (csub_path_options.corrector, model
+   *  key solver.path.corrector) [CSUB_PATH_CORRECTOR_AUTO: modified Newton on MUMPS];
+   *  the states agree with either to the path's tolerances, so it is no part of the key */
+  int path_corrector;
 } csub_reduce_options;
 
 /** Statistics and measured numbers of a build (all outputs). */

@@ -29,7 +29,7 @@ int read_solver(mreader *r, const ynode *root)
                                      "dynamic_condense"};
   static const char *const dkeys[] = {"alpha", "beta"};
   static const char *const pkeys[] = {"load_case", "max_load", "max_deflection", "arc_initial",
-                                      "arc_min",   "arc_max",  "max_points"};
+                                      "arc_min",   "arc_max",  "max_points",     "corrector"};
   static const char *const ekeys[] = {"n_modes", "shift"};
   csub_model_solver *s = &r->m->solver;
   const ynode *v = ymap_get(root, "solver");
@@ -142,6 +142,9 @@ int read_solver(mreader *r, const ynode *root)
            sch_require(r, p, P, "max_points", n >= 1 && n < 100000000, "must be >= 1, got %ld", n)))
     return st;
   s->path.max_points = (int)n;
+  /* in the order of csub_path_corrector (the io room does not link the path room) */
+  static const char *const cnames_path[] = {"auto", "full", "modified"};
+  if ((st = sch_enum(r, p, P, "corrector", 0, 0, cnames_path, 3, &s->path.corrector))) return st;
 
   const ynode *e = ymap_get(v, "eigen");
   if (e == NULL) e = &empty_map;

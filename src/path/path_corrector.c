@@ -22,6 +22,11 @@
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
   csub_path *P = S->content;
+  long nni = 0;
+  KINGetNumNonlinSolvIters(P->kin, &nni);
+  /* KINSOL's refresh after PATH_MSBSET iterations without one (see path_correct) */
+  P->kin_forced = nni - P->kin_setup_nni >= PATH_MSBSET ? nni : -1;
+  P->kin_setup_nni = nni;
   csub_sparse view = {.nrows = SUNSparseMatrix_Rows(A),
                       .ncols = SUNSparseMatrix_Columns(A),
                       .nnz = P->B->nnz,
@@ -98,6 +103,20 @@ static void kin_error(int code, const char *module, const char *function, char *
   snprintf(P->kin_msg, sizeof P->kin_msg, "%s %s (%d): %s", module, function, code, msg);
 }
 
+/* KINSOL's memory with the corrector's settings (vectors, J and LS are the path's). */
+static int kin_create(csub_path *P)
+{
+  P->kin = KINCreate(P->sun);
+  if (!P->kin) return CSUB_ENOMEM;
+  if (KINInit(P->kin, kin_residual, P->u) || KINSetUserData(P->kin, P) ||
+      KINSetErrHandlerFn(P->kin, kin_error, P) || KINSetLinearSolver(P->kin, P->LS, P->J) ||
+      KINSetJacFn(P->kin, kin_jacobian) ||
+      KINSetMaxSetupCalls(P->kin, P->modified ? PATH_MSBSET : 1) ||
+      KINSetMaxSubSetupCalls(P->kin, P->modified ? 2 : 5) || KINSetScaledStepTol(P->kin, 1e-15))
+    return CSUB_ERROR(P->ctx, CSUB_ESOLVER, "path: KINSOL set-up failed: %s", P->kin_msg);
+  return CSUB_OK;
+}
+
 int path_kinsol_setup(csub_path *P)
 {
   const sunindextype N = (sunindextype)P->N;
@@ -111,16 +130,10 @@ int path_kinsol_setup(csub_path *P)
          ((size_t)P->N + 1) * sizeof *P->B->colptr);
   memcpy(SUNSparseMatrix_IndexValues(P->J), P->B->rowind, (size_t)P->B->nnz * sizeof *P->B->rowind);
   P->LS = ls_create(P);
-  P->kin = KINCreate(P->sun);
-  if (!P->LS || !P->kin) return CSUB_ENOMEM;
+  if (!P->LS) return CSUB_ENOMEM;
   N_VConst(1.0, P->us);
   N_VConst(1.0, P->fs);
-  if (KINInit(P->kin, kin_residual, P->u) || KINSetUserData(P->kin, P) ||
-      KINSetErrHandlerFn(P->kin, kin_error, P) || KINSetLinearSolver(P->kin, P->LS, P->J) ||
-      KINSetJacFn(P->kin, kin_jacobian) || KINSetMaxSetupCalls(P->kin, P->modified ? 10 : 1) ||
-      KINSetMaxSubSetupCalls(P->kin, P->modified ? 2 : 5) || KINSetScaledStepTol(P->kin, 1e-15))
-    return CSUB_ERROR(P->ctx, CSUB_ESOLVER, "path: KINSOL set-up failed: %s", P->kin_msg);
-  return CSUB_OK;
+  return kin_create(P);
 }
 
 void path_kinsol_free(csub_path *P)
@@ -188,11 +201,32 @@ int path_correct(csub_path *P, csub_real *y, csub_real cref, int *iters)
   KINSetFuncNormTol(P->kin, P->opt.ftol);
   P->last_cb_rc = 0;
   P->kin_msg[0] = 0;
+  /* ω of the residual monitoring from this corrector's own residuals: KINSOL computes
+   * it at the first monitoring of a KINSol call when its stored ω is 0, stores it, and
+   * so keeps the first corrector's ω for the whole path (SUNDIALS 6.4 kinsol.c:
+   * eval_omega = (omega == 0) at each KINSol). That value was state outside the
+   * checkpoint: a path resumed after point 5 of the 8×10 tube refreshed K elsewhere and
+   * took other steps from point 11 on. 0 restores the documented default at each call. */
+  KINSetResMonConstValue(P->kin, 0.0);
+  P->kin_setup_nni = 0;
+  P->kin_forced = -1;
   int flag = KINSol(P->kin, P->u, P->opt.line_search ? KIN_LINESEARCH : KIN_NONE, P->us, P->fs);
   long it = 0;
   csub_real fnorm = 0;
   KINGetNumNonlinSolvIters(P->kin, &it);
   KINGetFuncNorm(P->kin, &fnorm);
+  /* The second piece of state KINSOL carries from one KINSol call into the next: a
+   * refresh forced by the PATH_MSBSET rule sets its flag update_fnorm_sub, which only the
+   * residual monitoring of a later iteration clears; a call that ends in that very
+   * iteration (it converged there) hands the flag to the next corrector, whose first
+   * monitoring then compares with another residual than a fresh KINSOL's would (as on
+   * resume). No option resets it, so the memory is made afresh in that case (rare: a
+   * corrector of 10 or more iterations that converged right after the refresh). */
+  if (P->modified && P->kin_forced == it) {
+    KINFree(&P->kin);
+    int rc = kin_create(P);
+    if (rc) return rc;
+  }
   *iters = (int)it;
   P->res.newton_iters += it;
   P->res.corrector_calls++;

@@ -73,6 +73,8 @@ struct csub_path {
   csub_real c;    /* its right-hand side: aᵀy = c */
   int last_cb_rc; /* our status of the last failed callback */
   char kin_msg[256];
+  long kin_setup_nni;  /* KINSOL iteration of the last setup in the running KINSol call */
+  long kin_forced;     /* iteration of a setup forced by PATH_MSBSET in it, −1 none */
   const char *cut_why; /* why path_try's last step failed (the step-cut log) */
 
   csub_path_options opt;
@@ -112,6 +114,9 @@ struct csub_path {
 int path_apply_defaults(csub_context *ctx, const csub_path_options *in, csub_path_options *out);
 
 /* path_corrector.c: KINSOL with the bordered solver of path_linear.c */
+/* The modified corrector's refresh at the latest after this many iterations (KINSOL's
+ * KINSetMaxSetupCalls). */
+#define PATH_MSBSET 10
 int path_kinsol_setup(csub_path *P);
 void path_kinsol_free(csub_path *P);
 /* Converge y (in: predictor, out: solution) under the constraint P->a, P->c; cref is

@@ -29,7 +29,10 @@ int path_linear_create(csub_path *P)
     b = P->symmetric && P->n > P->opt.inertia_max_n ? CSUB_FACTOR_MUMPS
                                                     : csub_factor_choose(kind, P->n);
   P->on_K = b == CSUB_FACTOR_MUMPS && P->symmetric;
-  P->modified = P->opt.corrector == CSUB_PATH_CORRECTOR_MODIFIED;
+  /* auto: modified Newton where K has its own LDLᵀ (the held factorization is reused
+   * with each corrector's border row), full Newton on KLU's factorization of B */
+  P->modified = P->opt.corrector == CSUB_PATH_CORRECTOR_MODIFIED ||
+                (P->opt.corrector == CSUB_PATH_CORRECTOR_AUTO && P->on_K);
   if (P->on_K) {
     o.backend = CSUB_FACTOR_MUMPS;
     o.kind = CSUB_FACTOR_SYMMETRIC_INDEFINITE;

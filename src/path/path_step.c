@@ -398,6 +398,7 @@ void csub_path_get_result(const csub_path *P, csub_path_result *r)
   path_linear_stats(P, &r->factorizations, &r->n_analyze);
   r->backend = path_linear_backend(P);
   r->inertia = P->on_K;
+  r->corrector = P->modified ? CSUB_PATH_CORRECTOR_MODIFIED : CSUB_PATH_CORRECTOR_FULL;
 }
 
 int csub_path_get_state(const csub_path *P, csub_real *z, csub_real *lambda)

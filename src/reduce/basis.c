@@ -233,7 +233,7 @@ int red_build_placed(csub_context *ctx, csub_fe_model *fe, int n_interfaces,
   if (ns > 0) {
     int got = 0;
     csub_real lam[4] = {0};
-    rc = red_static_states(ctx, fe, fixed, ns, o.d_factor, o.static_source,
+    rc = red_static_states(ctx, fe, fixed, ns, o.d_factor, o.static_source, o.path_corrector,
                            cand + (size_t)N * ncand, &got, lam, &st);
     if (rc) goto fail;
     static const char *const names[4] = {"+C", "-C", "+D", "-D"};

@@ -116,10 +116,12 @@ void red_sub_free(red_sub **s);
 int red_sub_factor(red_sub *s, const csub_sparse *full);
 
 /** Static equilibrium states for ±P on the fe model with the unknowns fixed[i] != 0 held
- *  at zero: writes up to 4 states (N each) C+, C−, D+, D− into states; n_states out. */
+ *  at zero: writes up to 4 states (N each) C+, C−, D+, D− into states; n_states out.
+ *  corrector: the paths' csub_path_corrector. */
 int red_static_states(csub_context *ctx, csub_fe_model *fe, const csub_index *fixed, int want,
-                      csub_real d_factor, csub_static_source source, csub_real *states,
-                      int *n_states, csub_real *lambda, csub_reduce_stats *stats);
+                      csub_real d_factor, csub_static_source source, int corrector,
+                      csub_real *states, int *n_states, csub_real *lambda,
+                      csub_reduce_stats *stats);
 
 /** Critical modes of the state zc: the k eigenvectors of smallest |μ| of
  *  K(zc) x = μ M x with the unknowns fixed[i] != 0 held (subspace inverse iteration,

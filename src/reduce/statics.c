@@ -161,7 +161,8 @@ static int path_point(void *user, const csub_path_point *pt)
 }
 
 static int trace_path(stepper *s, csub_real lam_est, csub_real sign, csub_real d_factor, int want_d,
-                      csub_real pnorm, csub_real *zc, csub_real *zd, csub_real *lc, csub_real *ld)
+                      int corrector, csub_real pnorm, csub_real *zc, csub_real *zd, csub_real *lc,
+                      csub_real *ld)
 {
   csub_context *ctx = s->ctx;
   const csub_index n = s->sub->n, N = s->N;
@@ -212,6 +213,7 @@ static int trace_path(stepper *s, csub_real lam_est, csub_real sign, csub_real d
                          .no_bifurcation_detection = 1,
                          .inertia_max_n = -1,
                          .factorization = csub_fe_factorization(s->fe),
+                         .corrector = (csub_path_corrector)corrector,
                          .point_cb = path_point,
                          .point_user = &u};
   if ((rc = csub_path_create(ctx, &pb, &o, &P))) goto done;
@@ -244,8 +246,8 @@ done:
 }
 
 int red_static_states(csub_context *ctx, csub_fe_model *fe, const csub_index *fixed, int want,
-                      csub_real d_factor, csub_static_source source, csub_real *states,
-                      int *n_states, csub_real *lambda, csub_reduce_stats *stats)
+                      csub_real d_factor, csub_static_source source, int corrector,
+                      csub_real *states, int *n_states, csub_real *lambda, csub_reduce_stats *stats)
 {
   *n_states = 0;
   const csub_index N = csub_fe_n_unknowns(fe);
@@ -298,8 +300,9 @@ int red_static_states(csub_context *ctx, csub_fe_model *fe, const csub_index *fi
   int nsign = want >= 2 ? 2 : 1;
   for (int sg = 0; sg < nsign && source != CSUB_STATIC_STEPPING; sg++) {
     csub_real sign = sg == 0 ? 1 : -1, *zc = states + (size_t)N * sg;
-    rc = trace_path(&s, sg == 0 ? lam_pos : lam_neg, sign, d_factor, want == 4, pnorm, zc,
-                    want == 4 ? states + (size_t)N * (2 + sg) : NULL, &lambda[sg], &lambda[2 + sg]);
+    rc =
+        trace_path(&s, sg == 0 ? lam_pos : lam_neg, sign, d_factor, want == 4, corrector, pnorm, zc,
+                   want == 4 ? states + (size_t)N * (2 + sg) : NULL, &lambda[sg], &lambda[2 + sg]);
     if (rc) goto done;
     if (stats) {
       stats->lambda_c[sg] = lambda[sg];

@@ -244,9 +244,7 @@ static int path_problem(ps_run *r, const csub_fe_counts *cnt)
                                          : 0.5,
       .eigenvalue = opts->eigenvalue,
       .factorization = model->solver.factorization,
-      /* full Newton (AUTO): a path resumed with the modified corrector does not repeat
-       * the uninterrupted one (docs/path.md) */
-      .corrector = CSUB_PATH_CORRECTOR_AUTO,
+      .corrector = (csub_path_corrector)model->solver.path.corrector,
       .point_cb = csub_study_path_point,
       .point_user = r};
   /* Branch choice: the model parameter `path_branch` (1: at the first simple

@@ -112,6 +112,8 @@ int csub_study_path_summary(ps_run *r, int rc)
     csub_json_int(js, "factorizations", r->pr.factorizations);
     csub_json_string(js, "factorization", csub_factor_backend_name(r->pr.backend));
     csub_json_bool(js, "unstable_count_exact", r->pr.inertia);
+    csub_json_string(js, "corrector",
+                     r->pr.corrector == CSUB_PATH_CORRECTOR_MODIFIED ? "modified" : "full");
     csub_json_real(js, "time_s", res->time_s);
     snprintf(file, sizeof file, "%s/summary.json", r->dir);
     jrc = csub_json_write(r->ctx, js, file);

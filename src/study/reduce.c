@@ -254,6 +254,7 @@ int csub_study_reduce_as(csub_context *ctx, const csub_model *model, int isub, i
   const csub_model_substructure *sub = &model->substructures[isub];
   csub_reduce_options o;
   options_of(&sub->reduction, stress, &o);
+  o.path_corrector = model->solver.path.corrector;
   int rc = csub_study_reduce_key(ctx, model, isub, (int)o.stress, key);
   if (rc) return rc;
   int have_store =

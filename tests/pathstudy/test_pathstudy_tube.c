@@ -15,12 +15,31 @@
 static const char *const sets_small[] = {"n_circ=8", "n_axial=10"};
 static const double E = 70e9, NU = 0.3, R = 0.05, T = 0.5e-3, LEN = 2.0;
 
-static csub_model *load(csub_context *ctx, int sign)
+static csub_model *load(csub_context *ctx, int sign, const char *extra)
 {
-  const char *sets[3] = {sets_small[0], sets_small[1], sign > 0 ? "load_sign=1" : "load_sign=-1"};
+  const char *sets[4] = {sets_small[0], sets_small[1], sign > 0 ? "load_sign=1" : "load_sign=-1",
+                         extra};
   csub_model *m = NULL;
-  if (csub_model_load(ctx, "models/tube.yaml", 3, sets, &m)) return NULL;
+  if (csub_model_load(ctx, "models/tube.yaml", extra ? 4 : 3, sets, &m)) return NULL;
   return m;
+}
+
+/* The points of a run, by step: λ and tip deflection. */
+enum { MAX_REC = 400 };
+typedef struct rec {
+  double lambda[MAX_REC], defl[MAX_REC];
+  long first, last; /* steps recorded */
+} rec;
+
+static int record(void *user, const csub_study_path_sample *s)
+{
+  rec *r = user;
+  if (s->step < 0 || s->step >= MAX_REC) return 0;
+  if (r->last < 0) r->first = s->step;
+  r->lambda[s->step] = s->lambda;
+  r->defl[s->step] = s->deflection;
+  r->last = s->step;
+  return 0;
 }
 
 static int file_exists(const char *dir, const char *name)
@@ -55,12 +74,14 @@ int main(void)
   CHECK(mkdtemp(dir) != NULL);
 
   /* (1) −P (the model's default sign) with files */
-  csub_model *mm = load(ctx, -1);
+  csub_model *mm = load(ctx, -1, NULL);
   CHECK(mm != NULL);
   if (!mm) return csub_test_summary("test_pathstudy_tube");
   csub_study_path_result rm, rp;
   double rmax = 0, pmax = 0;
-  CHECK_OK(csub_study_path(ctx, mm, dir, NULL, &rm));
+  static rec rec_m = {.last = -1}, rec_r = {.last = -1};
+  csub_study_path_options o1 = {.point_cb = record, .point_user = &rec_m};
+  CHECK_OK(csub_study_path(ctx, mm, dir, &o1, &rm));
   CHECK(rm.n_limit >= 1 && rm.limit_is_max[0]);
   CHECK(file_exists(dir, "path.csv") && file_exists(dir, "summary.json"));
   CHECK(file_exists(dir, "state_C.bin") && file_exists(dir, "state_0000.vtu"));
@@ -130,19 +151,51 @@ int main(void)
   CHECK_CLOSE(w, rm.deflection_c, 1e-12, 0);
   CHECK(csub_study_path_state_read(ctx, file, n + 1, zf, NULL, NULL, NULL) == CSUB_EINPUT);
 
-  /* (5) interrupted after 6 points, then --resume: the same limit point as run (1) */
+  /* (5) interrupted after 5 points, then --resume: the same path as run (1), point by
+   * point. The default corrector here is the modified one (MUMPS above 400 unknowns);
+   * before KINSOL's residual-monitoring state was reset per corrector, this resume took
+   * other steps from point 11 on (docs/path.md, "Modified Newton and resume"). */
   char dir2[] = "/tmp/csub_pathstudy_XXXXXX";
   CHECK(mkdtemp(dir2) != NULL);
-  csub_study_path_options o = {.max_points = 6};
+  csub_study_path_options o = {.max_points = 5};
   csub_study_path_result r1, r2;
   CHECK_OK(csub_study_path(ctx, mm, dir2, &o, &r1));
   CHECK(r1.n_limit == 0);
   o.max_points = 0;
   o.resume = 1;
+  o.point_cb = record;
+  o.point_user = &rec_r;
   CHECK_OK(csub_study_path(ctx, mm, dir2, &o, &r2));
   CHECK(r2.n_limit == rm.n_limit);
   if (r2.n_limit >= 1) CHECK_CLOSE(r2.limit_load[0], rm.limit_load[0], 1e-9, 0);
   CHECK(r2.n_points == rm.n_points);
+  CHECK(rec_r.first == 5 && rec_r.last == rec_m.last);
+  double dev = 0;
+  for (long k = rec_r.first; k <= rec_r.last && k <= rec_m.last; k++)
+    dev = fmax(dev, fabs(rec_r.lambda[k] - rec_m.lambda[k]) / fabs(rec_m.lambda[k]) +
+                        fabs(rec_r.defl[k] - rec_m.defl[k]) / fabs(rec_m.defl[k]));
+  printf("test_pathstudy_tube: resumed after point 5: %ld points, largest relative deviation "
+         "in load + tip = %.2e\n",
+         rec_r.last - rec_r.first, dev);
+  CHECK(dev < 1e-9);
+
+  /* (6) full Newton (solver.path.corrector: full) gives the same critical points as the
+   * default modified Newton, with other steps: a second corrector for the same equations */
+  csub_model *mf = load(ctx, -1, "solver.path.corrector=full");
+  CHECK(mf != NULL);
+  csub_study_path_result rf;
+  if (mf) {
+    CHECK_OK(csub_study_path(ctx, mf, NULL, NULL, &rf));
+    CHECK(rf.n_limit == rm.n_limit);
+    for (int k = 0; k < rf.n_limit && k < rm.n_limit; k++) {
+      printf("test_pathstudy_tube: limit %d: modified %.10f N (tip %.10f m), full Newton "
+             "%.10f N (tip %.10f m)\n",
+             k, rm.limit_load[k], rm.limit_deflection[k], rf.limit_load[k], rf.limit_deflection[k]);
+      CHECK_CLOSE(rf.limit_load[k], rm.limit_load[k], 1e-9, 0);
+      CHECK_CLOSE(rf.limit_deflection[k], rm.limit_deflection[k], 1e-7, 0);
+    }
+  }
+  csub_model_free(&mf);
   CHECK(csub_study_path(ctx, mm, "/tmp/csub_pathstudy_no_such_dir_x", &o, NULL) != CSUB_OK);
 
   free(zc), free(zd), free(zf), free(f), free(p);
