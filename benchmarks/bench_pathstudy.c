@@ -12,12 +12,10 @@
  * each described: signed ω², tube class and wave number, where its largest radial
  * displacement is (x, angle from +y, and whether that is the compressed side −y of the
  * −P path), its axial half-wave length there and its share on the compressed half. */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "corosub/eigen.h"
 #include "corosub/fe.h"
@@ -179,12 +177,11 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
     w.val = malloc((size_t)w.modes * sizeof *w.val);
     w.vec = malloc((size_t)n * (size_t)w.modes * sizeof *w.vec);
   }
-  struct timespec c0, c1;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
+  double c0 = csub_cpu_seconds();
   csub_study_path_options o = {.vtu_every = -1, .point_cb = on_point, .point_user = &w};
   csub_study_path_result r;
   rc = csub_study_path(ctx, model, NULL, &o, &r);
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+  double c1 = csub_cpu_seconds();
   char label[96];
   snprintf(label, sizeof label, "%dx%d_g%g_%s", nc, na, g, sign > 0 ? "plus" : "minus");
   if (rc) fprintf(stderr, "bench_pathstudy: %s failed: %s\n", label, csub_context_last_error(ctx));
@@ -194,8 +191,7 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
   printf("bench_pathstudy: %s_newton_per_point = %.2f\n", label, (double)r.newton_iters / pts);
   printf("bench_pathstudy: %s_s_per_point = %.3f\n", label, r.time_s / pts);
   printf("bench_pathstudy: %s_time_s = %.2f\n", label, r.time_s);
-  printf("bench_pathstudy: %s_cpu_s = %.2f\n", label,
-         (double)(c1.tv_sec - c0.tv_sec) + 1e-9 * (double)(c1.tv_nsec - c0.tv_nsec));
+  printf("bench_pathstudy: %s_cpu_s = %.2f\n", label, c1 - c0);
   printf("bench_pathstudy: %s_factorization = %s\n", label, fac ? fac : "auto");
   printf("bench_pathstudy: %s_corrector = %s\n", label, cor ? cor : "auto");
   for (int k = 0; k < r.n_bifurcation && k < 16; k++)
