@@ -67,19 +67,23 @@ typedef int (*csub_dyn_motion_fn)(void *user, csub_real t, csub_real out[3]);
  * as in factor.h.
  */
 typedef enum csub_dyn_linsol {
-  CSUB_DYN_LINSOL_KLU = 0,         /**< "klu": the velocities eliminated, csub_klu on the
+  CSUB_DYN_LINSOL_KLU = 0,          /**< "klu": the velocities eliminated, csub_klu on the
                                         n × n matrix Kq + c_j Dv as IDA's linear solver
                                         (symbolic analysis once, refactorizations, a fresh
                                         factorization only when the pivots degrade; with
                                         threads ≥ 2 two KLU substructures at once when the
                                         matrix is large and splits; default) */
-  CSUB_DYN_LINSOL_SUNDIALS_KLU = 1 /**< "sundials-klu": SUNLinSol_KLU on the whole
+  CSUB_DYN_LINSOL_SUNDIALS_KLU = 1, /**< "sundials-klu": SUNLinSol_KLU on the whole
                                         Jacobian, which re-factors from scratch whenever
                                         rcond < 4e-11 (every setup on shells); AUTO
                                         ordering and no condensation only, no β damping */
+  /* 2 and 3 were KLU variants (now `condense` and `ordering`): refused by name */
+  CSUB_DYN_LINSOL_MUMPS = 4 /**< "mumps": the velocities eliminated as for "klu", the
+                                 n × n matrix by MUMPS's unsymmetric multifrontal LU
+                                 (csub_factor; AUTO or AMD ordering, no condensation) */
 } csub_dyn_linsol;
 
-/** "klu", "sundials-klu" (NULL for a value out of range). */
+/** "klu", "sundials-klu", "mumps" (NULL for a value out of range). */
 CSUB_API const char *csub_dyn_linsol_name(csub_dyn_linsol v);
 /** Value from its name (case-sensitive). @return CSUB_OK; CSUB_EINPUT (unknown; *v untouched) */
 CSUB_API int csub_dyn_linsol_parse(const char *name, csub_dyn_linsol *v);

@@ -79,6 +79,8 @@ typedef struct csub_factor_options {
 typedef struct csub_factor_stats {
   long n_analyze;     /**< symbolic analyses */
   long n_factor;      /**< numeric factorizations */
+  long n_fresh;       /**< of those, the ones that chose new pivots (KLU: not a refactorization
+                           with the pivots of the last fresh one; MUMPS: every one) */
   long n_solve;       /**< csub_factor_solve calls */
   double nnz_factors; /**< entries in the factors (L+U, or L for LDLᵀ) after the last factor */
   long n_delayed;     /**< pivots delayed by numerical pivoting in the last factor */

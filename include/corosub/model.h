@@ -293,7 +293,7 @@ typedef struct csub_model_solver {
   /** solver.dynamic_linear_solver, dynamic_ordering, dynamic_condense: the dynamic
    *  iteration matrix's solver (csub_dyn_options.linear_solver, ordering, condense, by
    *  name in the file) [klu, auto, none] */
-  int dyn_linear_solver; /**< csub_dyn_linsol: 0 klu, 1 sundials-klu */
+  int dyn_linear_solver; /**< csub_dyn_linsol: 0 klu, 1 sundials-klu, 4 mumps */
   csub_factor_ordering dyn_ordering;
   csub_factor_condense dyn_condense;
   struct {

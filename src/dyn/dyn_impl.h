@@ -57,10 +57,9 @@ struct csub_dyn {
   N_Vector y, yp, id;
   SUNMatrix A;
   SUNLinearSolver LS;
-  csub_klu *klu;               /* our KLU on the reduced matrix (CSUB_DYN_LINSOL_KLU; with
-                                condense LOCAL when there are no local algebraic blocks) */
-  csub_klu_schur *schur;       /* condense LOCAL with element-local algebraic blocks: KLU on
-                                the matrix with those blocks condensed (linsol.c) */
+  csub_factor *fac;            /* the factorization of the reduced matrix (CSUB_DYN_LINSOL_KLU:
+                                KLU, with its local algebraic blocks condensed under condense
+                                LOCAL; linsol.c), unless dd holds it */
   csub_klu_dd *dd;             /* csub_dyn_linsol_splits with threads ≥ 2 on a separable R:
                                 two KLU substructures at once (linsol.c) */
   struct csub_worker *worker;  /* the full kind's fe worker, shared with dd (one thread) */

@@ -198,9 +198,8 @@ void csub_dyn_ida_free(csub_dyn *d)
   if (d->yp) N_VDestroy(d->yp);
   if (d->id) N_VDestroy(d->id);
   if (d->sun) SUNContext_Free(&d->sun);
-  csub_klu_free(&d->klu);
+  csub_factor_free(&d->fac);
   csub_klu_dd_free(&d->dd);
-  csub_klu_schur_free(&d->schur);
   csub_sparse_free(&d->R);
   free(d->xr);
   free(d->y_setup);
@@ -288,12 +287,16 @@ int csub_dyn_advance(csub_dyn *d, csub_real tout, csub_real *tret, int *event)
 void csub_dyn_klu_stats(const csub_dyn *d, csub_klu_stats *ks)
 {
   memset(ks, 0, sizeof *ks);
-  if (d->klu)
-    csub_klu_get_stats(d->klu, ks);
-  else if (d->dd)
+  if (d->dd) {
     csub_klu_dd_get_stats(d->dd, ks);
-  else if (d->schur)
-    csub_klu_schur_get_stats(d->schur, ks);
+  } else if (d->fac) { /* fresh factorizations and refactorizations with the old pivots */
+    csub_factor_stats fs;
+    csub_factor_get_stats(d->fac, &fs);
+    ks->n_analyze = fs.n_analyze;
+    ks->n_factor = fs.n_fresh;
+    ks->n_refactor = fs.n_factor - fs.n_fresh;
+    ks->n_solve = fs.n_solve;
+  }
 }
 
 void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
@@ -323,7 +326,7 @@ void csub_dyn_get_stats(const csub_dyn *d, csub_dyn_stats *s)
   s->newton_fails += d->base.newton_fails;
   s->error_test_fails += d->base.error_test_fails;
   s->bad_states += d->base.bad_states;
-  if (d->klu || d->schur || d->dd) {
+  if (d->fac || d->dd) {
     csub_klu_stats ks;
     csub_dyn_klu_stats(d, &ks);
     s->klu_factor = ks.n_factor + (d->base.klu_factor > 0 ? d->base.klu_factor : 0);

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* A SUNDIALS linear solver over csub_klu on the velocity-eliminated n × n iteration matrix. */
+/* A SUNDIALS linear solver over csub_factor (KLU) or csub_klu_dd on the velocity-eliminated
+ * n × n iteration matrix. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -58,13 +59,15 @@ static void gather_velocity_couplings(csub_dyn *d)
 /* KLU on R with AMD (ordering AUTO or AMD, the default; with threads ≥ 2 as two
  * substructures on two threads when R is large and a thin separator splits it: csub_klu_dd,
  * docs/la.md), COLAMD (ordering COLAMD), or on R with its local algebraic blocks condensed
- * (condense LOCAL). Why AMD and the stresses kept: on the 20×40 half tube
- * AMD gives 1.12 M entries in L+U and 0.12 Gflop per factorization against COLAMD's
- * 2.59 M and 0.41 Gflop, and the 0–3 s maneuver runs in 88 s (6 395 steps). Condensing
- * the stresses cuts that to 0.90 M / 0.11 Gflop, but the displacement-only Schur
- * complement of a thin shell is ill-conditioned (membrane stiffness ≫ bending + c_j M):
- * on the same run IDA's error test then failed on every second step after 2.15 s
- * (12 878 steps, 870 s). docs/dynamics.md. */
+ * (condense LOCAL, when they form at least two blocks of at most SCHUR_MAX_BLOCK), or
+ * MUMPS's LU (linear_solver mumps): the csub_factor of la, so another backend is a file
+ * there. Why AMD and the stresses kept: on
+ * the 20×40 half tube AMD gives 1.12 M entries in L+U and 0.12 Gflop per factorization
+ * against COLAMD's 2.59 M and 0.41 Gflop, and the 0–3 s maneuver runs in 88 s (6 395
+ * steps). Condensing the stresses cuts that to 0.90 M / 0.11 Gflop, but the
+ * displacement-only Schur complement of a thin shell is ill-conditioned (membrane
+ * stiffness ≫ bending + c_j M): on the same run IDA's error test then failed on every
+ * second step after 2.15 s (12 878 steps, 870 s). docs/dynamics.md. */
 static int create_factorization(csub_dyn *d)
 {
   csub_index largest = 0, blocks = 0;
@@ -72,20 +75,40 @@ static int create_factorization(csub_dyn *d)
   if (d->opts.condense == CSUB_FACTOR_CONDENSE_LOCAL)
     rc = csub_klu_schur_largest_block(d->R, d->alg, &largest, &blocks);
   if (rc) return rc;
-  if (blocks >= 2 && largest <= SCHUR_MAX_BLOCK)
-    return csub_klu_schur_create(d->ctx, d->R, d->alg, SCHUR_MAX_BLOCK, &d->schur);
-  if (csub_dyn_linsol_splits(&d->opts) && d->opts.threads >= 2 && !d->split_dropped) {
+  csub_factor_options o;
+  csub_factor_options_default(&o);
+  o.backend = d->opts.linear_solver == CSUB_DYN_LINSOL_MUMPS ? CSUB_FACTOR_MUMPS : CSUB_FACTOR_KLU;
+  o.kind = CSUB_FACTOR_UNSYMMETRIC;
+  o.ordering = d->opts.ordering == CSUB_FACTOR_ORDERING_COLAMD ? CSUB_FACTOR_ORDERING_COLAMD
+                                                               : CSUB_FACTOR_ORDERING_AMD;
+  if (o.backend == CSUB_FACTOR_MUMPS) return csub_factor_create(d->ctx, d->R, &o, &d->fac);
+  if (blocks >= 2 && largest <= SCHUR_MAX_BLOCK) {
+    o.condense = CSUB_FACTOR_CONDENSE_LOCAL;
+    o.local = d->alg;
+    o.max_block = SCHUR_MAX_BLOCK;
+    return csub_factor_create(d->ctx, d->R, &o, &d->fac);
+  }
+  if (csub_dyn_linsol_splits(&d->opts) && d->opts.threads >= 2) {
     /* on the element loop's worker when there is one (one thread per run) */
     rc = csub_klu_dd_create(d->ctx, d->R, d->worker ? 1 : d->opts.threads,
                             CSUB_DYN_THREADS_MIN_SIZE, &d->dd);
     if (rc == CSUB_OK && d->dd && d->worker) csub_klu_dd_set_worker(d->dd, d->worker);
     if (rc || d->dd) return rc; /* else: no useful split, one KLU */
   }
-  return csub_klu_create_ordered(d->ctx, d->R,
-                                 d->opts.ordering == CSUB_FACTOR_ORDERING_COLAMD
-                                     ? CSUB_KLU_ORDERING_COLAMD
-                                     : CSUB_KLU_ORDERING_AMD,
-                                 &d->klu);
+  return csub_factor_create(d->ctx, d->R, &o, &d->fac);
+}
+
+/* One KLU with AMD instead of the two substructures (their border was crossed). */
+static int drop_split(csub_dyn *d)
+{
+  csub_klu_dd_free(&d->dd);
+  d->split_dropped = 1;
+  csub_factor_options o;
+  csub_factor_options_default(&o);
+  o.backend = CSUB_FACTOR_KLU;
+  o.kind = CSUB_FACTOR_UNSYMMETRIC;
+  o.ordering = CSUB_FACTOR_ORDERING_AMD;
+  return csub_factor_create(d->ctx, d->R, &o, &d->fac);
 }
 
 /* Factor R with its values (d->cj, evaluated at time t_at, state y_at): two substructures,
@@ -102,14 +125,11 @@ static int factor_R(csub_dyn *d, const csub_real *y_at, csub_real t_at)
     int crossed = 0;
     rc = csub_klu_dd_factor(d->dd, d->R, &crossed);
     if (crossed) { /* a block's pivots crossed its border: one KLU from now on */
-      csub_klu_dd_free(&d->dd);
-      d->split_dropped = 1;
-      rc = csub_klu_create_ordered(d->ctx, d->R, CSUB_KLU_ORDERING_AMD, &d->klu);
-      if (rc) return CSUB_ENOMEM;
+      if (drop_split(d)) return CSUB_ENOMEM;
       before.n_factor = -1;
     }
   }
-  if (!d->dd) rc = d->schur ? csub_klu_schur_factor(d->schur, d->R) : csub_klu_factor(d->klu, d->R);
+  if (!d->dd) rc = csub_factor_factor(d->fac, d->R);
   csub_dyn_klu_stats(d, &after);
   if (rc == CSUB_OK && after.n_factor != before.n_factor) {
     d->cj_pivots = d->cj;
@@ -204,9 +224,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
     csub_index c = d->ve_col[m];
     xr[d->ve_row[m]] += d->ve_val[m] * (d->alg[c] ? bb[n + c] : bb[c]);
   }
-  int rc = d->dd      ? csub_klu_dd_solve(d->dd, xr)
-           : d->schur ? csub_klu_schur_solve(d->schur, xr)
-                      : csub_klu_solve(d->klu, xr, 1);
+  int rc = d->dd ? csub_klu_dd_solve(d->dd, xr) : csub_factor_solve(d->fac, xr, 1);
   if (rc) return SUNLS_PACKAGE_FAIL_UNREC;
   csub_real w = bb[2 * n] / d->cj;
   for (csub_index i = 0; i < n; i++) {
@@ -231,18 +249,19 @@ SUNLinearSolver csub_dyn_linsol_klu(csub_dyn *d)
   return csub_sunls_new(d->sun, ls_setup, ls_solve, ls_lastflag, d);
 }
 
-/* The name table of csub_dyn_linsol (dyn.h), in the order of its values. */
-static const char *const linsol_names[] = {"klu", "sundials-klu"};
+/* The name table of csub_dyn_linsol (dyn.h), indexed by value (2 and 3: retired). */
+static const char *const linsol_names[] = {"klu", "sundials-klu", NULL, NULL, "mumps"};
+enum { N_LINSOL_NAMES = (int)(sizeof linsol_names / sizeof *linsol_names) };
 
 const char *csub_dyn_linsol_name(csub_dyn_linsol v)
 {
-  return (int)v >= 0 && (int)v < 2 ? linsol_names[v] : NULL;
+  return (int)v >= 0 && (int)v < N_LINSOL_NAMES ? linsol_names[v] : NULL;
 }
 
 int csub_dyn_linsol_parse(const char *name, csub_dyn_linsol *v)
 {
-  for (int i = 0; name && i < 2; i++)
-    if (strcmp(name, linsol_names[i]) == 0) {
+  for (int i = 0; name && i < N_LINSOL_NAMES; i++)
+    if (linsol_names[i] && strcmp(name, linsol_names[i]) == 0) {
       *v = (csub_dyn_linsol)i;
       return CSUB_OK;
     }

@@ -268,7 +268,8 @@ static int linsol_options_check(csub_context *ctx, const csub_dyn_options *o)
                               : "ordering = CSUB_FACTOR_ORDERING_COLAMD");
   if (csub_dyn_linsol_name(o->linear_solver) == NULL)
     return CSUB_ERROR(ctx, CSUB_EINVAL,
-                      "dyn: linear_solver = %d out of range (expected klu = 0, sundials-klu = 1)",
+                      "dyn: linear_solver = %d out of range (expected klu = 0, sundials-klu = 1, "
+                      "mumps = 4)",
                       ls);
   if (ord != CSUB_FACTOR_ORDERING_AUTO && ord != CSUB_FACTOR_ORDERING_AMD &&
       ord != CSUB_FACTOR_ORDERING_COLAMD)
@@ -283,6 +284,11 @@ static int linsol_options_check(csub_context *ctx, const csub_dyn_options *o)
     return CSUB_ERROR(ctx, CSUB_EINVAL,
                       "dyn: linear_solver sundials-klu takes SUNDIALS' own ordering and no "
                       "condensation (ordering = %d, condense = %d: expected 0, 0)",
+                      ord, cd);
+  if (ls == CSUB_DYN_LINSOL_MUMPS && (ord == CSUB_FACTOR_ORDERING_COLAMD || cd != 0))
+    return CSUB_ERROR(ctx, CSUB_EINVAL,
+                      "dyn: linear_solver mumps orders by AMD and condenses nothing "
+                      "(ordering = %d, condense = %d: expected auto or amd, none)",
                       ord, cd);
   if (cd == CSUB_FACTOR_CONDENSE_LOCAL && ord == CSUB_FACTOR_ORDERING_COLAMD)
     return CSUB_ERROR(ctx, CSUB_EINVAL,

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "corosub/dyn.h"
 #include "io/diag.h"
 #include "io/reader.h"
 
@@ -78,21 +79,28 @@ int read_solver(mreader *r, const ynode *root)
   s->factorization = (csub_factor_backend)fb;
   /* the dynamic iteration matrix (csub_dyn_options), in the order of csub_dyn_linsol,
    * csub_factor_ordering (KLU's three) and csub_factor_condense */
-  static const char *const lnames[] = {"klu", "sundials-klu"};
+  static const char *const lnames[] = {"klu", "sundials-klu", "mumps"};
   static const char *const onames[] = {"auto", "amd", "colamd"};
   static const char *const cnames[] = {"none", "local"};
   {
     int de = 0;
-    if ((st = sch_enum(r, v, P, "dynamic_linear_solver", 0, 0, lnames, 2, &de))) return st;
-    s->dyn_linear_solver = de;
+    if ((st = sch_enum(r, v, P, "dynamic_linear_solver", 0, 0, lnames, 3, &de))) return st;
+    s->dyn_linear_solver = de == 2 ? CSUB_DYN_LINSOL_MUMPS : de; /* csub_dyn_linsol's values */
     if ((st = sch_enum(r, v, P, "dynamic_ordering", 0, 0, onames, 3, &de))) return st;
     s->dyn_ordering = (csub_factor_ordering)de;
     if ((st = sch_enum(r, v, P, "dynamic_condense", 0, 0, cnames, 2, &de))) return st;
     s->dyn_condense = (csub_factor_condense)de;
     if ((st = sch_require(r, v, P, "dynamic_linear_solver",
-                          s->dyn_linear_solver == 0 || (s->dyn_ordering == 0 && de == 0),
+                          s->dyn_linear_solver != CSUB_DYN_LINSOL_SUNDIALS_KLU ||
+                              (s->dyn_ordering == 0 && de == 0),
                           "sundials-klu takes SUNDIALS' own ordering and no condensation "
                           "(expected dynamic_ordering auto and dynamic_condense none)")))
+      return st;
+    if ((st = sch_require(r, v, P, "dynamic_linear_solver",
+                          s->dyn_linear_solver != CSUB_DYN_LINSOL_MUMPS ||
+                              (s->dyn_ordering != CSUB_FACTOR_ORDERING_COLAMD && de == 0),
+                          "mumps orders by AMD and condenses nothing "
+                          "(expected dynamic_ordering auto or amd and dynamic_condense none)")))
       return st;
     if ((st = sch_require(r, v, P, "dynamic_ordering",
                           de == 0 || s->dyn_ordering != CSUB_FACTOR_ORDERING_COLAMD,

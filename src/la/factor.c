@@ -166,7 +166,7 @@ int csub_factor_inertia(const csub_factor *f, csub_index *n_neg, csub_index *n_z
 void csub_factor_get_stats(const csub_factor *f, csub_factor_stats *s)
 {
   if (s == NULL) return;
-  s->n_analyze = s->n_factor = s->n_solve = 0;
+  s->n_analyze = s->n_factor = s->n_fresh = s->n_solve = 0;
   s->nnz_factors = -1.0;
   s->n_delayed = -1;
   s->n_null_pivots = -1;

@@ -90,6 +90,7 @@ static void klu_state_stats(const void *state, csub_factor_stats *st)
     csub_klu_get_stats(s->klu, &ks);
   st->n_analyze = ks.n_analyze;
   st->n_factor = ks.n_factor + ks.n_refactor;
+  st->n_fresh = ks.n_factor;
   st->n_solve = s->n_solve;
 }
 

@@ -398,6 +398,7 @@ static void mumps_state_stats(const void *state, csub_factor_stats *st)
   const mumps_state *s = state;
   st->n_analyze = s->n_analyze;
   st->n_factor = s->n_factor;
+  st->n_fresh = s->n_factor; /* MUMPS pivots afresh at every factorization */
   st->n_solve = s->n_solve;
   if (s->n_factor == 0) return;
   int e29 = s->id.INFOG(29); /* negative: millions of entries */

@@ -30,7 +30,9 @@ static void names(void)
   csub_dyn_linsol v = CSUB_DYN_LINSOL_KLU;
   CHECK(strcmp(csub_dyn_linsol_name(CSUB_DYN_LINSOL_KLU), "klu") == 0);
   CHECK(strcmp(csub_dyn_linsol_name(CSUB_DYN_LINSOL_SUNDIALS_KLU), "sundials-klu") == 0);
+  CHECK(strcmp(csub_dyn_linsol_name(CSUB_DYN_LINSOL_MUMPS), "mumps") == 0);
   CHECK(csub_dyn_linsol_name((csub_dyn_linsol)2) == NULL);
+  CHECK(csub_dyn_linsol_name((csub_dyn_linsol)5) == NULL);
   CHECK(csub_dyn_linsol_parse("sundials-klu", &v) == CSUB_OK && v == CSUB_DYN_LINSOL_SUNDIALS_KLU);
   CHECK(csub_dyn_linsol_parse("KLU", &v) == CSUB_EINPUT && v == CSUB_DYN_LINSOL_SUNDIALS_KLU);
 }
@@ -67,6 +69,8 @@ static void solvers(csub_context *ctx)
   refused(ctx, fe, &mo, 0, 0, 4, "condense = 4 out of range");
   refused(ctx, fe, &mo, 1, 0, 1, "sundials-klu takes SUNDIALS' own ordering");
   refused(ctx, fe, &mo, 0, CSUB_FACTOR_ORDERING_COLAMD, 1, "condense local orders");
+  refused(ctx, fe, &mo, 4, CSUB_FACTOR_ORDERING_COLAMD, 0, "mumps orders by AMD");
+  refused(ctx, fe, &mo, 4, 0, 1, "mumps orders by AMD");
 
   /* linear bar under ρAω²x: u(L) = ρAω²L³/(3EA), held by the relative equilibrium */
   const double want = b.rhoA * W * W * pow(b.L, 3) / (3 * b.EA);
@@ -76,8 +80,9 @@ static void solvers(csub_context *ctx)
   } combos[] = {{0, 0, 0, "klu/auto"},
                 {0, 2, 0, "klu/colamd"},
                 {0, 0, 1, "klu/local"},
-                {1, 0, 0, "sundials-klu"}};
-  for (int c = 0; c < 4; c++) {
+                {1, 0, 0, "sundials-klu"},
+                {4, 0, 0, "mumps"}};
+  for (int c = 0; c < 5; c++) {
     csub_dyn_options op;
     csub_dyn_options_default(&op);
     op.tip_point = tip;
@@ -100,9 +105,10 @@ static void solvers(csub_context *ctx)
       dev = fmax(dev, fabs(qq.tip[0] - want) + fabs(qq.tip[1]));
     }
     /* the factorization the options name (white box: dyn_impl.h) */
-    int klu_ok = combos[c].ls == 1   ? d->klu == NULL && d->schur == NULL
-                 : combos[c].cd == 1 ? d->schur != NULL && d->klu == NULL
-                                     : d->klu != NULL && d->schur == NULL;
+    int klu_ok = combos[c].ls == 1 ? d->fac == NULL && d->dd == NULL
+                 : combos[c].ls == 4
+                     ? d->fac != NULL && csub_factor_get_backend(d->fac) == CSUB_FACTOR_MUMPS
+                     : d->fac != NULL && csub_factor_get_backend(d->fac) == CSUB_FACTOR_KLU;
     csub_dyn_stats st;
     csub_dyn_get_stats(d, &st);
     printf("test_dyn_linsol: %-12s steps = %ld, klu_factor = %ld, max |u_tip - analytic| = "
@@ -147,6 +153,9 @@ static void model_keys(csub_context *ctx)
   CHECK_OK(load_with(ctx, "  dynamic_linear_solver: sundials-klu\n", &m));
   if (m) CHECK(m->solver.dyn_linear_solver == CSUB_DYN_LINSOL_SUNDIALS_KLU);
   csub_model_free(&m);
+  CHECK_OK(load_with(ctx, "  dynamic_linear_solver: mumps\n", &m));
+  if (m) CHECK(m->solver.dyn_linear_solver == CSUB_DYN_LINSOL_MUMPS);
+  csub_model_free(&m);
   static const struct {
     const char *lines, *want;
   } bad[] = {
@@ -157,8 +166,10 @@ static void model_keys(csub_context *ctx)
        "solver.dynamic_ordering: colamd has no effect with dynamic_condense local"},
       {"  dynamic_linear_solver: sundials-klu\n  dynamic_condense: local\n",
        "solver.dynamic_linear_solver: sundials-klu takes SUNDIALS' own ordering"},
+      {"  dynamic_linear_solver: mumps\n  dynamic_ordering: colamd\n",
+       "solver.dynamic_linear_solver: mumps orders by AMD"},
   };
-  for (int i = 0; i < 4; i++) {
+  for (int i = 0; i < 5; i++) {
     CHECK(load_with(ctx, bad[i].lines, &m) == CSUB_EINPUT && m == NULL);
     const char *msg = csub_context_last_error(ctx);
     int ok = msg && strstr(msg, bad[i].want);
