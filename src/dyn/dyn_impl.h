@@ -36,13 +36,9 @@ struct csub_dyn {
   /* tangent stability (csub_dyn_tangent_eig, root function); the det-sign factorization
    * of a kind without eigenvalues is the kind's own (its det_sign slot) */
   csub_real *lam; /* [n] eigenvalues of the kind's tangent_eig slot */
-  /* csub_dyn_tangent_unstable (tangent_count.c): LDLᵀ of sym Kq of a full system */
-  csub_sparse *Ks;                    /* the kind's pattern; values (Kq + Kqᵀ)/2 */
-  csub_real *Ds;                      /* [nnzP] scratch for the jacobian's Dv */
-  csub_index *tmap_s;                 /* [nnzP] position of the transposed entry */
-  csub_factor *fac_s;                 /* MUMPS, symmetric-indefinite: its inertia */
-  csub_index neg0_s;                  /* negative pivots at rest */
-  int have_neg0_s;                    /* neg0_s computed */
+  /* csub_dyn_tangent_unstable of a system without tangent eigenvalues: the LDLᵀ count's
+   * own state (tangent_count.c), created at its first use */
+  struct csub_dyn_count *count;
   int nroots, root_tip, root_tangent; /* IDA root functions and their slots (-1 none) */
   int root_tangent_hold;              /* ≠ 0: λ_1's root function frozen at this sign (csub_dyn_
                                 tangent_root_hold: the verdict is decided) */
@@ -74,11 +70,18 @@ struct csub_dyn {
   csub_real *ve_val;           /* (rows, columns, ±Dv) gathered at each set-up (linsol.c) */
   csub_index ve_n;             /* their number */
   csub_real cj;                /* c_j of the blocks in Kq, Dv */
-  /* KLU keeps the pivot sequence of its first fresh factorization (refactorizations reuse
-   * it), whose fill depends on the values: c_j of that first one (checkpointed), and on
-   * the first set-up after a resume the c_j to factor at first, so the resumed process
-   * gets the same pivots and fill as the run it continues (0: none) */
+  /* KLU keeps the pivot sequence of its last fresh factorization (refactorizations reuse
+   * it), whose fill depends on the values: c_j of that one (checkpointed), and on the
+   * first set-up after a resume the c_j to factor at first, so the resumed process gets
+   * the same pivots and fill as the run it continues (0: none) */
   csub_real cj_pivots, cj_pivots_pending;
+  int split_dropped; /* dd's pivots crossed its border once: one KLU from then on (also
+                        after a resume: checkpointed) */
+  /* the iteration matrix's two states (linsol.c, checkpointed, format 4): where its last
+   * set-up evaluated the blocks (t_setup, y_setup, at d->cj) and where the factorization
+   * in use chose its pivots (t_fresh, y_fresh, at cj_pivots) */
+  csub_real *y_setup, *y_fresh; /* [ny] */
+  csub_real t_setup, t_fresh;
   int initialized;
   csub_real t; /* time of the output state in y, yp */
   long bad_states;
@@ -94,6 +97,19 @@ static inline int csub_dyn_linsol_splits(const csub_dyn_options *o)
   return o->linear_solver == CSUB_DYN_LINSOL_KLU && o->condense == CSUB_FACTOR_CONDENSE_NONE &&
          o->ordering != CSUB_FACTOR_ORDERING_COLAMD;
 }
+
+/* Releases the tangent count's state (tangent_count.c); safe with *c NULL. */
+void csub_dyn_count_free(struct csub_dyn_count **c);
+
+/* A resumed process's iteration matrix as the interrupted run had it (checkpoint format 4,
+ * d->y_fresh, d->t_fresh and d->y_setup filled from the file): the blocks at the fresh
+ * factorization's state factored (its pivots), then at the last set-up's state
+ * refactored, so that IDA continues with the same modified-Newton matrix and needs no set-up
+ * of its own. CSUB_EUNAVAIL: not for SUNLinSol_KLU, or a factorization exists already. */
+int csub_dyn_linsol_replay(csub_dyn *d, csub_real cj_fresh, csub_real t_setup, csub_real cj_setup);
+
+/* The counters of the iteration matrix's factorization in use (zero: none yet). */
+void csub_dyn_klu_stats(const csub_dyn *d, csub_klu_stats *ks);
 
 /* Frame state at time t from the prescribed motion; motion values into m[3]. */
 int csub_dyn_frame_at(const csub_dyn *d, csub_real t, csub_dyn_frame_state *fr, csub_real m[3]);

@@ -29,7 +29,7 @@ int read_solver(mreader *r, const ynode *root)
                                      "dynamic_condense"};
   static const char *const dkeys[] = {"alpha", "beta"};
   static const char *const pkeys[] = {"load_case", "max_load", "max_deflection", "arc_initial",
-                                      "arc_min",   "arc_max",  "max_points"};
+                                      "arc_min",   "arc_max",  "max_points",     "corrector"};
   static const char *const ekeys[] = {"n_modes", "shift"};
   csub_model_solver *s = &r->m->solver;
   const ynode *v = ymap_get(root, "solver");
@@ -142,6 +142,9 @@ int read_solver(mreader *r, const ynode *root)
            sch_require(r, p, P, "max_points", n >= 1 && n < 100000000, "must be >= 1, got %ld", n)))
     return st;
   s->path.max_points = (int)n;
+  /* in the order of csub_path_corrector (the io room does not link the path room) */
+  static const char *const cnames_path[] = {"auto", "full", "modified"};
+  if ((st = sch_enum(r, p, P, "corrector", 0, 0, cnames_path, 3, &s->path.corrector))) return st;
 
   const ynode *e = ymap_get(v, "eigen");
   if (e == NULL) e = &empty_map;
@@ -173,8 +176,9 @@ int read_solver(mreader *r, const ynode *root)
 
 int read_outputs(mreader *r, const ynode *root)
 {
-  static const char *const keys[] = {"directory", "basis_cache", "history_interval", "vtu_interval",
-                                     "quantities"};
+  static const char *const keys[] = {"directory",    "basis_cache", "history_interval",
+                                     "vtu_interval", "ovalization", "quantities"};
+  static const char *const ovalization[] = {"auto", "off"};
   static const char *const kinds[] = {"displacement", "relative_displacement", "rotation",
                                       "joint_reaction", "energy"};
   static const char *const comps[] = {"x", "y", "z", "all"};
@@ -192,6 +196,10 @@ int read_outputs(mreader *r, const ynode *root)
   snprintf(def, sizeof def, "results/%s-reduce", m->name);
   if ((st = sch_str(r, v, P, "basis_cache", 0, def, o->basis_cache, sizeof o->basis_cache)))
     return st;
+  int ov = CSUB_OVALIZATION_AUTO;
+  if ((st = sch_enum(r, v, P, "ovalization", 0, CSUB_OVALIZATION_AUTO, ovalization, 2, &ov)))
+    return st;
+  o->ovalization = (csub_model_ovalization)ov;
   if ((st = sch_real(r, v, P, "history_interval", 0, 0, &o->history_interval))) return st;
   if ((st = sch_require(r, v, P, "history_interval", o->history_interval >= 0,
                         "must be >= 0 (0 = every step), got %g", o->history_interval)))
