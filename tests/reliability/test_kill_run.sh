@@ -77,10 +77,13 @@ for k in tip_displacement_max_m tip_displacement_magnitude_max_m hub_torque_max_
   else say_fail "$k: resumed $b vs uninterrupted $a"; fi
 done
 # 4. the cost of a resume: the checkpoint carries IDA's step history (order, step sizes,
-#    divided differences) and the c_j of the first KLU pivots, so the resumed part takes
-#    the steps the uninterrupted run takes. The 4 x 6 tube to 3 s (where a restart at
-#    order 1 took 15 432 steps, 3 558 error-test failures and 7 138 Jacobians against the
-#    uninterrupted 6 583, 558 and 1 132, its peak off by 5.6e-5 of itself)
+#    divided differences) and the iteration matrix (format 4: the states of its pivots'
+#    factorization and of its last set-up), so the resumed part takes the steps the
+#    uninterrupted run takes. The 4 x 6 tube to 3 s (where a restart at order 1 took
+#    15 432 steps, 3 558 error-test failures and 7 138 Jacobians against the uninterrupted
+#    6 583, 558 and 1 132, its peak off by 5.6e-5 of itself; format 3, with the history
+#    but a new matrix at the resume: 6 532, 553, 1 129, peak off by 1.4e-7; format 4: the
+#    same counts and peak as uninterrupted)
 tube=(models/tube.yaml --set n_circ=4 --set n_axial=6 --set solver.t_end=3 -q)
 "$exe" run "${tube[@]}" -o "$tmp/tref" >"$tmp/tref.out" 2>&1 || { say_fail "tube run"; cat "$tmp/tref.out"; }
 "$exe" run "${tube[@]}" --checkpoint-every 1000 -o "$tmp/tint" >"$tmp/ta.out" 2>&1 &
@@ -91,11 +94,11 @@ kill_hard $pid
 "$exe" run "${tube[@]}" --resume -o "$tmp/tint" >"$tmp/tb.out" 2>&1 || { say_fail "tube resume"; cat "$tmp/tb.out"; }
 for k in steps error_test_fails jacobian_evals residual_evals; do
   a=$(json_value "$tmp/tref/summary.json" $k); b=$(json_value "$tmp/tint/summary.json" $k)
-  if close_rel "$a" "$b" 0.05 3; then echo "ok: tube resumed: $k $b (uninterrupted $a)"
-  else say_fail "tube resumed: $k $b vs uninterrupted $a (expected within 5 %)"; fi
+  if close_rel "$a" "$b" 0 1; then echo "ok: tube resumed: $k $b (uninterrupted $a)"
+  else say_fail "tube resumed: $k $b vs uninterrupted $a (expected within 1)"; fi
 done
 a=$(json_value "$tmp/tref/summary.json" tip_displacement_max_m); b=$(json_value "$tmp/tint/summary.json" tip_displacement_max_m)
-close_rel "$a" "$b" 1e-6 0 && echo "ok: tube resumed: peak $b (uninterrupted $a)" ||
-  say_fail "tube resumed: peak $b vs uninterrupted $a (expected within 1e-6)"
+close_rel "$a" "$b" 1e-9 0 && echo "ok: tube resumed: peak $b (uninterrupted $a)" ||
+  say_fail "tube resumed: peak $b vs uninterrupted $a (expected within 1e-9)"
 [ $fail -eq 0 ] && echo "ok: run interrupted twice gives the uninterrupted history"
 exit $fail
