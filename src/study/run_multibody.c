@@ -14,6 +14,7 @@
 #include "corosub/rigid.h"
 #include "corosub/so3.h"
 #include "corosub/study.h"
+#include "study/run_mb_checkpoint.h"
 #include "study/run_summary.h"
 #include "study/study_impl.h"
 
@@ -32,7 +33,7 @@
  * models with a prescribed_rotation joint are run by run.c.
  */
 
-enum { MB_MAX_SUBS = 16 };
+enum { MB_MAX_SUBS = CSUB_MB_MAX_SUBS };
 
 typedef struct attach {
   csub_index body;  /* −1: not attached */
@@ -190,10 +191,6 @@ static const csub_real *body_axis(const csub_model *model, int isub)
   return first ? first : z;
 }
 
-/* Values a checkpoint carries for the run besides the integration state; the unwrapped
- * angles of the bodies follow (X_ANG + i). */
-enum { X_K, X_T, X_TIPMAX, X_EMAX, X_ANG0, X_NVTU, X_NEXTVTU, X_WALL, X_ANG, NX_BASE = X_ANG };
-
 int csub_study_run_multibody(csub_context *ctx, const struct csub_model *model, const char *dir)
 {
   return csub_study_run_multibody_ex(ctx, model, dir, NULL);
@@ -206,7 +203,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
       "time_s",    "tip_ux_m",       "tip_uy_m",  "tip_uz_m",  "frame_angle_rad",
       "frame_x_m", "frame_y_m",      "frame_z_m", "kinetic_J", "potential_J",
       "strain_J",  "energy_error_J", "steps"};
-  enum { NBASE = 13, NCOL_MAX = NBASE + MB_MAX_SUBS, NX = NX_BASE + MB_MAX_SUBS };
+  enum { NBASE = 13, NCOL_MAX = NBASE + MB_MAX_SUBS };
   const double wall0 = csub_wall_seconds();
   if (!model || !dir) return CSUB_EINVAL;
   csub_run_options ro;
@@ -235,7 +232,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
   csub_table *table = NULL;
   vtu_series vs[MB_MAX_SUBS];
   memset(vs, 0, sizeof vs);
-  csub_real x[NX] = {0};
+  csub_mb_progress pr = {.ns = ns}; /* what a checkpoint carries besides the state */
   int rc = CSUB_OK, reached = 0, stopped = 0, no_summary = 0;
   for (int i = 0; rc == CSUB_OK && i < ns; i++) {
     rc = csub_study_reduce(ctx, model, i, NULL, 0, &red[i], NULL, NULL);
@@ -322,17 +319,11 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
   const double setup_s = csub_wall_seconds() - wall0;
   long k_start = 0;
   if (rc == CSUB_OK && ro.resume) {
-    int nx = 0;
-    rc = csub_rigid_checkpoint_read(sys, ckpt, x, NX, &nx);
-    if (rc == CSUB_OK && nx != NX_BASE + ns)
-      rc = CSUB_ERROR(ctx, CSUB_EINPUT,
-                      "run: checkpoint %s is not a multibody run checkpoint "
-                      "of this model",
-                      ckpt);
+    rc = csub_mb_checkpoint_read(ctx, sys, ckpt, &pr);
     no_summary = rc != CSUB_OK; /* keep the folder of the earlier run as it is */
     if (rc == CSUB_OK) {
-      k_start = (long)x[X_K] + 1;
-      csub_log(ctx, 1, "run: resume = %s, t = %.9g s", ckpt, x[X_T]);
+      k_start = pr.k + 1;
+      csub_log(ctx, 1, "run: resume = %s, t = %.9g s", ckpt, pr.t);
       rc = csub_study_history_move_aside(ctx, dir, moved);
     }
   }
@@ -341,15 +332,14 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     snprintf(path, sizeof path, "%s/history.csv", dir);
     rc = csub_table_open(ctx, path, ncol, cols, &table);
   }
-  if (rc == CSUB_OK && ro.resume)
-    rc = csub_study_history_copy(ctx, moved, ncol, x[X_T], table, row);
+  if (rc == CSUB_OK && ro.resume) rc = csub_study_history_copy(ctx, moved, ncol, pr.t, table, row);
   const csub_real vtu_dt = model->outputs.vtu_interval;
   if (rc == CSUB_OK && vtu_dt > 0) {
     snprintf(path, sizeof path, "%s/vtu", dir);
     rc = csub_mkdir_p(ctx, path);
     for (int i = 0; rc == CSUB_OK && i < ns; i++) {
       rc = vtu_open(ctx, dir, model, i, sfe[i], red[i], &vs[i]);
-      for (int k = 0; rc == CSUB_OK && k < (int)x[X_NVTU]; k++) { /* before a resume */
+      for (int k = 0; rc == CSUB_OK && k < (int)pr.n_vtu; k++) { /* before a resume */
         char rel[128];
         snprintf(rel, sizeof rel, "vtu/%s_%05d.vtu", vs[i].stem, k);
         rc = csub_pvd_add(ctx, vs[i].pvd, k * vtu_dt, rel);
@@ -358,14 +348,14 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
   }
   long nout = (long)ceil(t_end / dt - 1e-9), next_log = 1, rows_since_ckpt = 0;
   double wall_ckpt = csub_wall_seconds(), wall_int0 = csub_wall_seconds();
-  csub_real t_reached = ro.resume ? x[X_T] : 0;
+  csub_real t_reached = ro.resume ? pr.t : 0;
   for (long k = k_start; rc == CSUB_OK && k <= nout; k++) {
     csub_real t = k == nout ? t_end : k * dt;
     if (k > 0 && (rc = csub_rigid_advance(sys, t))) break;
     csub_real u[6] = {0}, xo[3], R[9], T, V;
     if (tip.body >= 0 && tip.point >= 0) csub_rigid_flex_point(sys, tip.body, tip.point, u);
     csub_rigid_body_state(sys, angle_body, xo, R, NULL, NULL);
-    if (angle_axis) x[X_ANG0] = axis_angle(R, angle_axis, x[X_ANG0]);
+    if (angle_axis) pr.frame_angle = axis_angle(R, angle_axis, pr.frame_angle);
     csub_rigid_energy(sys, &T, &V);
     csub_rigid_stats st;
     csub_rigid_get_stats(sys, &st);
@@ -373,7 +363,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
                            u[0],
                            u[1],
                            u[2],
-                           x[X_ANG0],
+                           pr.frame_angle,
                            xo[0],
                            xo[1],
                            xo[2],
@@ -386,24 +376,24 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     for (int i = 0; i < ns; i++) {
       csub_real Ri[9];
       csub_rigid_body_state(sys, body[i], NULL, Ri, NULL, NULL);
-      x[X_ANG + i] = axis_angle(Ri, axis_of[i], x[X_ANG + i]);
-      row[NBASE + i] = x[X_ANG + i];
+      pr.angle[i] = axis_angle(Ri, axis_of[i], pr.angle[i]);
+      row[NBASE + i] = pr.angle[i];
     }
-    x[X_TIPMAX] = fmax(x[X_TIPMAX], sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
-    x[X_EMAX] = fmax(x[X_EMAX], fabs(T + V - T0 - V0));
+    pr.tip_max = fmax(pr.tip_max, sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+    pr.energy_error_max = fmax(pr.energy_error_max, fabs(T + V - T0 - V0));
     rc = csub_table_row(table, row);
-    if (rc == CSUB_OK && vtu_dt > 0 && t >= x[X_NEXTVTU] - 1e-12 * t_end) {
+    if (rc == CSUB_OK && vtu_dt > 0 && t >= pr.next_vtu - 1e-12 * t_end) {
       for (int i = 0; rc == CSUB_OK && i < ns; i++)
         rc = vtu_snapshot(ctx, dir, sys, body[i], sfe[i], red[i],
                           model->nodes[model->substructures[i].interfaces[0].node_index].position,
-                          (int)x[X_NVTU], t, &vs[i]);
-      x[X_NVTU] += 1;
-      x[X_NEXTVTU] += vtu_dt;
+                          (int)pr.n_vtu, t, &vs[i]);
+      pr.n_vtu += 1;
+      pr.next_vtu += vtu_dt;
     }
     if (rc) break;
     t_reached = t;
-    x[X_K] = (csub_real)k;
-    x[X_T] = t;
+    pr.k = k;
+    pr.t = t;
     if (k * 10 >= next_log * nout) {
       csub_log(ctx, 1, "run: t = %.6g s, steps = %ld", t, st.steps);
       next_log = k * 10 / (nout > 0 ? nout : 1) + 1;
@@ -419,9 +409,9 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     int due = (ro.checkpoint_rows > 0 && rows_since_ckpt >= ro.checkpoint_rows) ||
               (ro.checkpoint_wall > 0 && csub_wall_seconds() - wall_ckpt > ro.checkpoint_wall);
     if (stop_now || due) {
-      x[X_WALL] += csub_wall_seconds() - wall_int0;
+      pr.wall += csub_wall_seconds() - wall_int0;
       wall_int0 = csub_wall_seconds();
-      if ((rc = csub_rigid_checkpoint_write(sys, ckpt, x, NX_BASE + ns))) break;
+      if ((rc = csub_mb_checkpoint_write(sys, ckpt, &pr))) break;
       csub_log(ctx, 2, "run: checkpoint = %s, t = %.9g s", ckpt, t);
       wall_ckpt = csub_wall_seconds();
       rows_since_ckpt = 0;
@@ -439,11 +429,11 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
   if (sys && !no_summary && csub_rigid_state_size(sys) > 0) {
     csub_rigid_stats st;
     csub_rigid_get_stats(sys, &st);
-    csub_run_summary_multibody mb = {.energy_error_max_J = x[X_EMAX],
+    csub_run_summary_multibody mb = {.energy_error_max_J = pr.energy_error_max,
                                      .energy_initial_J = T0 + V0,
                                      .flexible_bodies = ns,
-                                     .vtu_snapshots = (long)x[X_NVTU]};
-    csub_run_summary sum = {.tip_displacement_max_m = x[X_TIPMAX],
+                                     .vtu_snapshots = pr.n_vtu};
+    csub_run_summary sum = {.tip_displacement_max_m = pr.tip_max,
                             .stable = reached,
                             .t_end_reached = reached,
                             .stopped = stopped,
@@ -452,7 +442,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
                             .solver = "multibody (flexible bodies on free frames)",
                             .wall_time_s = csub_wall_seconds() - wall0,
                             .setup_s = setup_s,
-                            .integration_wall_s = x[X_WALL] + (csub_wall_seconds() - wall_int0),
+                            .integration_wall_s = pr.wall + (csub_wall_seconds() - wall_int0),
                             .multibody = &mb,
                             .statistics = {.steps = st.steps,
                                            .residual_evals = st.residual_evals,
@@ -468,7 +458,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     int wrc = csub_run_summary_write(ctx, dir, &sum);
     if (rc == CSUB_OK) rc = wrc;
     csub_log(ctx, 1, "run: done, steps = %ld, tip_displacement_max_m = %.6g, energy_error_J = %.3g",
-             st.steps, x[X_TIPMAX], x[X_EMAX]);
+             st.steps, pr.tip_max, pr.energy_error_max);
   }
   csub_rigid_free(&sys);
   for (int i = 0; i < ns; i++) vtu_free(ctx, &vs[i]);

@@ -8,9 +8,12 @@
  * the histories agree to the integration tolerance (rtol 1e-10), not bit for bit; every
  * column is compared relative to its peak (at least 1e-6 in its unit; the energy error
  * relative to the peak kinetic energy), to 1e-7. Also: no checkpoint
- * → CSUB_EIO; another system's checkpoint → CSUB_EINPUT. */
+ * → CSUB_EIO; another system's checkpoint → CSUB_EINPUT; the run's values of the checkpoint
+ * in version 1 (earlier builds) resume to the same history, an unknown version is refused. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "corosub/dyn.h"
 #include "corosub/model.h"
@@ -32,6 +35,39 @@ static csub_model *load(csub_context *ctx, const char *file, double t_end)
   m->outputs.history_interval = 0.01;
   m->outputs.vtu_interval = 0.1;
   return m;
+}
+
+/* A versioned checkpoint rewritten (csub_rigid_checkpoint_write's layout: magic, ny, nb,
+ * n_extra, 8 counters, t, h, y, y', 9 nb chart values, the caller values, ...): version 1
+ * (mark and version number left out) when version = 1, else the version number changed. */
+static int rewrite_version(const char *path, int version)
+{
+  FILE *f = fopen(path, "rb");
+  if (f == NULL) return -1;
+  static char b[1 << 20];
+  size_t n = fread(b, 1, sizeof b, f);
+  fclose(f);
+  int64_t h[3];
+  if (n < 32 + 64 + 16) return -1;
+  memcpy(h, b + 8, sizeof h);
+  size_t at = 8 + 24 + 64 + 16 + 16 * (size_t)h[0] + 72 * (size_t)h[1];
+  double mark[2];
+  if (at + 16 > n) return -1;
+  memcpy(mark, b + at, sizeof mark);
+  if (mark[0] != -1) return -1; /* a versioned file */
+  if (version == 1) {
+    h[2] -= 2;
+    memcpy(b + 8, h, sizeof h);
+    memmove(b + at, b + at + 16, n - at - 16);
+    n -= 16;
+  } else {
+    mark[1] = version;
+    memcpy(b + at, mark, sizeof mark);
+  }
+  f = fopen(path, "wb");
+  if (f == NULL) return -1;
+  int ok = fwrite(b, 1, n, f) == n;
+  return fclose(f) == 0 && ok ? 0 : -1;
 }
 
 static int file_exists(const char *dir, const char *name)
@@ -106,6 +142,33 @@ int main(void)
          a.nrow, worst, wc >= 0 ? a.names[wc] : "-", worst_before);
   CHECK(worst_before == 0);
   CHECK(worst < 1e-7);
+  history_free(&a), history_free(&b);
+  /* the run's values are versioned (run_mb_checkpoint.c): a version this build does not
+   * know is refused naming the file; version 1 (no version, earlier builds) is still read
+   * and resumes to the same history, byte for byte */
+  const char *cut1 = "results/test-mb-checkpoint/cut1";
+  CHECK_OK(csub_mkdir_p(ctx, cut1));
+  remove("results/test-mb-checkpoint/cut1/checkpoint.bin");
+  remove("results/test-mb-checkpoint/cut1/history.csv");
+  ro.resume = 0;
+  ro.stop_time = 0.25;
+  CHECK_OK(csub_study_run_multibody_ex(ctx, m, cut1, &ro));
+  ro.stop_time = 0;
+  ro.resume = 1;
+  CHECK(rewrite_version("results/test-mb-checkpoint/cut1/checkpoint.bin", 3) == 0);
+  CHECK(csub_study_run_multibody_ex(ctx, m, cut1, &ro) == CSUB_EINPUT);
+  const char *msg = csub_context_last_error(ctx);
+  printf("test_multibody_checkpoint: refused: %s\n", msg);
+  CHECK(strstr(msg, "cut1/checkpoint.bin") && strstr(msg, "version 3"));
+  CHECK(rewrite_version("results/test-mb-checkpoint/cut1/checkpoint.bin", 2) == 0);
+  CHECK(rewrite_version("results/test-mb-checkpoint/cut1/checkpoint.bin", 1) == 0);
+  CHECK_OK(csub_study_run_multibody_ex(ctx, m, cut1, &ro));
+  CHECK(history_read("results/test-mb-checkpoint/cut/history.csv", &a) == 0);
+  CHECK(history_read("results/test-mb-checkpoint/cut1/history.csv", &b) == 0);
+  int same = a.nrow == b.nrow && a.ncol == b.ncol;
+  for (int r = 0; same && r < a.nrow; r++)
+    for (int c = 0; same && c < a.ncol; c++) same = history_at(&a, r, c) == history_at(&b, r, c);
+  CHECK(same);
   history_free(&a), history_free(&b);
   /* another system's checkpoint (the one-beam pendulum) is refused */
   csub_model *p = load(ctx, "models/flexible-pendulum.yaml", 0.6);
