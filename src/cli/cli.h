@@ -64,6 +64,9 @@ void cli_result_dir_close(csub_context *ctx, const char *dir);
 
 /* MPI (mpi.c), for the verbs that run under mpirun: sweep, path. */
 
+/** The number of ranks mpirun (or a PMI launcher) started, from the environment; 1
+ *  when not launched by one. Needs no MPI. */
+int cli_mpi_launched_ranks(void);
 /** Start MPI when launched by mpirun (Open MPI's or a PMI launcher's environment); *size
  *  receives the number of ranks (1 without MPI). Returns this rank, or −1 when mpirun
  *  started several ranks of a program built without MPI. */

@@ -156,6 +156,15 @@ int main(int argc, char **argv)
             verb->name, verb->pending_issue);
     return CSUB_EXIT_INPUT;
   }
+  int ranks = cli_mpi_launched_ranks();
+  if (ranks > 1 && strcmp(verb->name, "path") != 0 && strcmp(verb->name, "sweep") != 0) {
+    fprintf(stderr,
+            "corosub: %s: started by mpirun with %d ranks, but only path and sweep "
+            "run under mpirun (each rank would run the whole study into the same "
+            "folder); run it without mpirun\n",
+            verb->name, ranks);
+    return CSUB_EXIT_INPUT;
+  }
   if (args.model_path == NULL) return usage_error("'%s' needs a model file", verb->name);
   args.verb_resumes =
       !strcmp(verb->name, "run") || !strcmp(verb->name, "path") || !strcmp(verb->name, "sweep");

@@ -8,6 +8,13 @@
 #include <mpi.h>
 #endif
 
+int cli_mpi_launched_ranks(void)
+{
+  const char *n = getenv("OMPI_COMM_WORLD_SIZE");
+  if (!n) n = getenv("PMI_SIZE");
+  return n && atoi(n) > 1 ? atoi(n) : 1;
+}
+
 int cli_mpi_begin(int *started, int *size)
 {
   int rank = 0;
@@ -33,9 +40,7 @@ int cli_mpi_begin(int *started, int *size)
 #else
   /* launched by mpirun with several ranks, but no MPI here: the ranks would each run the
    * whole study into the same folder */
-  const char *n = getenv("OMPI_COMM_WORLD_SIZE");
-  if (!n) n = getenv("PMI_SIZE");
-  if (n && atoi(n) > 1) return -1;
+  if (cli_mpi_launched_ranks() > 1) return -1;
 #endif
   return rank;
 }
