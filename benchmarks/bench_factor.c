@@ -2,7 +2,8 @@
 /* Benchmark of csub_factor's backends on the mixed half tube's static tangent (clamped
  * root, symmetry plane, rigid tip section; at rest and shifted by −σM so that some modes
  * are negative, as past a limit point): KLU (COLAMD, AMD) and MUMPS LDLᵀ, each factored
- * three times after the analysis (minimum), and one solve. Wall and process CPU seconds.
+ * three times after the analysis (minimum), and solved three times (minimum). Wall and
+ * process CPU seconds.
  * Usage: bench_factor [--grading G] [--mumps-only] [n_circ n_axial]...   (default: 8 16,
  * 12 24, 20 40, 24 120; G, the tip/root element length ratio, applies to the meshes after
  * it; --mumps-only skips KLU)
@@ -65,9 +66,17 @@ static void time_backend(csub_context *ctx, const char *name, csub_factor_backen
     if (t < t_min) t_min = t;
     if (c < c_min) c_min = c;
   }
-  t0 = csub_wall_seconds();
-  if (!rc) rc = csub_factor_solve(f, rhs, 1);
-  double t_solve = over_ranks(csub_wall_seconds() - t0, 0);
+  double t_solve = 1e300, c_solve = 1e300, c_solve_rank = 1e300; /* minimum of 3 */
+  for (int r = 0; r < 3 && !rc; ++r) {
+    t0 = csub_wall_seconds();
+    c0 = csub_cpu_seconds();
+    rc = csub_factor_solve(f, rhs, 1);
+    double mine = csub_cpu_seconds() - c0, t = over_ranks(csub_wall_seconds() - t0, 0);
+    double c = over_ranks(mine, 1), cr = over_ranks(mine, 0);
+    if (t < t_solve) t_solve = t;
+    if (c < c_solve) c_solve = c;
+    if (cr < c_solve_rank) c_solve_rank = cr;
+  }
   csub_index neg = -1;
   csub_factor_inertia(f, &neg, NULL, NULL);
   csub_factor_stats st;
@@ -75,9 +84,10 @@ static void time_backend(csub_context *ctx, const char *name, csub_factor_backen
   if (my_rank == 0)
     printf("bench_factor: n = %lld, backend = %s, ranks = %d, status = %d, first_s = %.4f, "
            "first_cpu_s = %.4f, factor_s = %.4f, factor_cpu_s = %.4f, factor_cpu_rank_s = %.4f, "
-           "solve_s = %.4f, n_neg = %lld, nnz_factors = %.0f, delayed = %ld\n",
-           (long long)K->nrows, name, n_ranks, rc, t_first, c_first, t_min, c_min, c_rank,
-           t_solve, (long long)neg, st.nnz_factors, st.n_delayed);
+           "solve_s = %.4f, solve_cpu_s = %.4f, solve_cpu_rank_s = %.4f, n_neg = %lld, "
+           "nnz_factors = %.0f, delayed = %ld\n",
+           (long long)K->nrows, name, n_ranks, rc, t_first, c_first, t_min, c_min, c_rank, t_solve,
+           c_solve, c_solve_rank, (long long)neg, st.nnz_factors, st.n_delayed);
   fflush(stdout);
   csub_factor_free(&f);
 }
@@ -175,7 +185,8 @@ int main(int argc, char **argv)
     a += 2;
   }
   const int sizes[][2] = {{4, 8}, {8, 16}, {12, 24}, {20, 40}, {24, 120}};
-  for (int k = 0; meshes == 0 && k < 5 && !rc; ++k) rc = run(ctx, sizes[k][0], sizes[k][1], grading);
+  for (int k = 0; meshes == 0 && k < 5 && !rc; ++k)
+    rc = run(ctx, sizes[k][0], sizes[k][1], grading);
   if (rc) fprintf(stderr, "bench_factor: %s\n", csub_context_last_error(ctx));
   csub_context_free(&ctx);
 #ifdef CSUB_HAVE_MPI_MUMPS
