@@ -150,11 +150,12 @@ typedef struct csub_study_path_result {
   csub_real max_load;         /**< largest load magnitude reached [N] */
   int n_limit, n_bifurcation; /**< critical points (the first 16 kept) */
   csub_real limit_load[16];   /**< [N] */
-  csub_real limit_deflection[16];       /**< tip deflection along the load [m] */
-  int limit_is_max[16];                 /**< 1 for a load maximum, 0 for a minimum */
-  csub_real bifurcation_load[16];       /**< [N] */
-  csub_real bifurcation_deflection[16]; /**< [m] */
-  int have_c, have_d;                   /**< state C (first limit maximum) / D found */
+  csub_real limit_deflection[16];            /**< tip deflection along the load [m] */
+  int limit_is_max[16];                      /**< 1 for a load maximum, 0 for a minimum */
+  csub_real bifurcation_load[16];            /**< [N] */
+  csub_real bifurcation_deflection[16];      /**< [m] */
+  long limit_step[16], bifurcation_step[16]; /**< their points' steps (path order) */
+  int have_c, have_d;                        /**< state C (first limit maximum) / D found */
   csub_real lambda_c, deflection_c, lambda_d, deflection_d; /**< their λ and tip deflection [m] */
   csub_real max_ovalization;   /**< ovalization of largest magnitude along the path (signed) */
   csub_real max_ovalization_x; /**< its ring's x [m] */
@@ -228,6 +229,17 @@ CSUB_API int csub_study_path_states(csub_context *ctx, const csub_model *model, 
 CSUB_API int csub_study_path_state_read(csub_context *ctx, const char *file, csub_index n,
                                         csub_real *z, csub_real *lambda, csub_real *load,
                                         csub_real *deflection);
+
+/**
+ * The first critical point along the path (the smallest step among the limit and the
+ * bifurcation points of a result): where the primary path first loses stability or
+ * turns, the critical load a user is given (docs/path-study.md, "The first critical
+ * point"). *is_bifurcation = 1 and *index into bifurcation_load, or 0 and an index into
+ * limit_load.
+ * @return 1 if there is one, 0 if the path has no critical point (or r is NULL).
+ */
+CSUB_API int csub_study_path_first_critical(const csub_study_path_result *r, int *is_bifurcation,
+                                            int *index);
 
 /* ------------------------------------------------------------- stiffness */
 

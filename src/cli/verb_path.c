@@ -21,16 +21,31 @@ static void print_summary(const csub_study_path_result *rp)
     printf("path: bifurcation_N = %.6g, tip_m = %.6g\n", r.bifurcation_load[i],
            r.bifurcation_deflection[i]);
   printf("path: max_ovalization = %.4g, x_m = %.4g\n", r.max_ovalization, r.max_ovalization_x);
-  /* the critical points as a table (CalculiX .dat style) */
+  int fbif = 0, fk = 0;
+  if (csub_study_path_first_critical(&r, &fbif, &fk))
+    printf("path: first_critical = %s, load_N = %.6g, tip_m = %.6g\n",
+           fbif                 ? "bifurcation"
+           : r.limit_is_max[fk] ? "limit_max"
+                                : "limit_min",
+           fbif ? r.bifurcation_load[fk] : r.limit_load[fk],
+           fbif ? r.bifurcation_deflection[fk] : r.limit_deflection[fk]);
+  /* the critical points as a table (CalculiX .dat style), in path order */
   printf("\n     C R I T I C A L   P O I N T S   O F   T H E   P A T H\n\n"
-         "  %-14s %16s %16s\n\n",
-         "kind", "load_N", "tip_m");
-  for (int i = 0; i < r.n_limit; i++)
-    printf("  %-14s %16.6g %16.6g\n", r.limit_is_max[i] ? "limit_max" : "limit_min",
-           r.limit_load[i], r.limit_deflection[i]);
-  for (int i = 0; i < r.n_bifurcation; i++)
-    printf("  %-14s %16.6g %16.6g\n", "bifurcation", r.bifurcation_load[i],
-           r.bifurcation_deflection[i]);
+         "  %-14s %16s %16s %8s\n\n",
+         "kind", "load_N", "tip_m", "step");
+  const int nl = r.n_limit < 16 ? r.n_limit : 16, nb = r.n_bifurcation < 16 ? r.n_bifurcation : 16;
+  for (int i = 0, j = 0; i < nl || j < nb;) {
+    const int lim = j >= nb || (i < nl && r.limit_step[i] <= r.bifurcation_step[j]);
+    if (lim) {
+      printf("  %-14s %16.6g %16.6g %8ld\n", r.limit_is_max[i] ? "limit_max" : "limit_min",
+             r.limit_load[i], r.limit_deflection[i], r.limit_step[i]);
+      i++;
+    } else {
+      printf("  %-14s %16.6g %16.6g %8ld\n", "bifurcation", r.bifurcation_load[j],
+             r.bifurcation_deflection[j], r.bifurcation_step[j]);
+      j++;
+    }
+  }
   if (r.n_limit + r.n_bifurcation == 0) printf("  (none up to the end of the path)\n");
   printf("\n");
   printf("path: newton_iters = %ld\npath: time_s = %.2f\n", r.newton_iters, r.time_s);

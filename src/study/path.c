@@ -97,3 +97,18 @@ int csub_study_path_states(csub_context *ctx, const csub_model *model, int isub,
                                   : "");
   return CSUB_OK;
 }
+
+int csub_study_path_first_critical(const csub_study_path_result *r, int *is_bifurcation, int *index)
+{
+  if (!r) return 0;
+  long best = -1;
+  int bif = 0, at = -1;
+  for (int k = 0; k < r->n_limit && k < 16; k++)
+    if (best < 0 || r->limit_step[k] < best) best = r->limit_step[k], bif = 0, at = k;
+  for (int k = 0; k < r->n_bifurcation && k < 16; k++)
+    if (best < 0 || r->bifurcation_step[k] < best) best = r->bifurcation_step[k], bif = 1, at = k;
+  if (at < 0) return 0;
+  if (is_bifurcation) *is_bifurcation = bif;
+  if (index) *index = at;
+  return 1;
+}

@@ -64,6 +64,8 @@ int csub_study_path_collect(ps_run *r, int rc)
     res->bifurcation_deflection[k] = r->mon_sign * pr->bifurcation_points[i].monitor;
     r->bif_step[k] = pr->bifurcation_points[i].step;
   }
+  for (int k = 0; k < res->n_limit && k < 16; k++) res->limit_step[k] = r->lim_step[k];
+  for (int k = 0; k < res->n_bifurcation && k < 16; k++) res->bifurcation_step[k] = r->bif_step[k];
   if (rc == CSUB_OK && pr->stop == CSUB_PATH_STEP_FAILED) {
     char why[600];
     snprintf(why, sizeof why, "%s", csub_context_last_error(r->ctx));

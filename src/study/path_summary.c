@@ -90,6 +90,19 @@ int csub_study_path_summary(ps_run *r, int rc)
       critical_point(js, NULL, res->bifurcation_load[i], r->load_ref,
                      res->bifurcation_deflection[i], r->bif_step[i]);
     csub_json_end_array(js);
+    int fbif = 0, fk = 0;
+    if (csub_study_path_first_critical(res, &fbif, &fk)) { /* the load a user is given */
+      csub_json_begin_object(js, "first_critical");
+      csub_json_string(js, "type",
+                       fbif                    ? "bifurcation"
+                       : res->limit_is_max[fk] ? "limit_max"
+                                               : "limit_min");
+      csub_json_real(js, "load_N", fbif ? res->bifurcation_load[fk] : res->limit_load[fk]);
+      csub_json_real(js, "tip_deflection_m",
+                     fbif ? res->bifurcation_deflection[fk] : res->limit_deflection[fk]);
+      csub_json_int(js, "step", fbif ? r->bif_step[fk] : r->lim_step[fk]);
+      csub_json_end_object(js);
+    }
     csub_json_real(js, "max_ovalization", res->max_ovalization);
     csub_json_real(js, "max_ovalization_x_m", res->max_ovalization_x);
     if (res->have_c) {

@@ -83,6 +83,11 @@ int main(void)
     printf("test_pathstudy_branch: bifurcation P = %.4f N (Euler %.4f, %+.2e)\n",
            r.bifurcation_load[0], PCR, r.bifurcation_load[0] / PCR - 1);
     CHECK_CLOSE(r.bifurcation_load[0], PCR, 1e-3, 0);
+    /* the first critical point a user is given: that bifurcation (the strut has no limit
+     * point before it) */
+    int fbif = 0, fk = -1;
+    CHECK(csub_study_path_first_critical(&r, &fbif, &fk) == 1);
+    CHECK(fbif == 1 && fk == 0);
   }
 
   /* secondary branch, both sides of the mode */

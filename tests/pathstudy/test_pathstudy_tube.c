@@ -83,6 +83,9 @@ int main(void)
   csub_study_path_options o1 = {.point_cb = record, .point_user = &rec_m};
   CHECK_OK(csub_study_path(ctx, mm, dir, &o1, &rm));
   CHECK(rm.n_limit >= 1 && rm.limit_is_max[0]);
+  int fbif = -1, fk = -1; /* the first critical point: the limit maximum (no bifurcation) */
+  CHECK(csub_study_path_first_critical(&rm, &fbif, &fk) == 1 && fbif == 0 && fk == 0);
+  CHECK(csub_study_path_first_critical(NULL, &fbif, &fk) == 0);
   CHECK(file_exists(dir, "path.csv") && file_exists(dir, "summary.json"));
   CHECK(file_exists(dir, "state_C.bin") && file_exists(dir, "state_0000.vtu"));
   CHECK(!file_exists(dir, "path.csv.partial"));
