@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 cmake_minimum_required(VERSION 3.25)
-project(corosub VERSION 0.1.0 LANGUAGES C
+project(corosub VERSION 0.2.0 LANGUAGES C
         DESCRIPTION "Corotational substructure dynamics of thin-walled elastic structures")
 
 set(CMAKE_C_STANDARD 11)
@@ -52,7 +52,14 @@ target_include_directories(corosub PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(corosub PRIVATE csub_deps)
-set_target_properties(corosub PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# SOVERSION: the major version; while it is 0 every minor release may change the ABI
+# (semantic versioning's 0.y), so it is "0.y" then: libcorosub.so.0.2
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(CSUB_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(CSUB_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+set_target_properties(corosub PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${CSUB_SOVERSION})
 
 add_subdirectory(src/cli)
 

@@ -3,6 +3,6 @@
 #   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=<prefix> && cmake --build build-examples
 cmake_minimum_required(VERSION 3.25)
 project(corosub_examples LANGUAGES C)
-find_package(corosub 0.1 REQUIRED)
+find_package(corosub 0.2 REQUIRED)
 add_executable(modes_example modes_example.c)
 target_link_libraries(modes_example PRIVATE corosub::corosub)
