@@ -35,8 +35,9 @@ int csub_fe_mode_classify(const csub_fe_model *m, const csub_real *shape, csub_f
     xmax = fmax(xmax, ord[i].x);
     rmax = fmax(rmax, hypot(m->X[3 * i + 1], m->X[3 * i + 2]));
   }
+  /* a node on the x axis (also every node, as on a beam along x: rmax = 0) */
   for (csub_index i = 0; i < nn; i++)
-    if (hypot(m->X[3 * i + 1], m->X[3 * i + 2]) < 1e-6 * rmax) {
+    if (hypot(m->X[3 * i + 1], m->X[3 * i + 2]) <= 1e-6 * rmax) {
       free(ord); /* not a tube: the classes do not apply; nothing to report (fe.h) */
       return CSUB_EUNAVAIL;
     }

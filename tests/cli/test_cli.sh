@@ -154,6 +154,12 @@ ov() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i } NR == 3 { print 
 awk -v a="$(ov "$tmp/ov1")" -v b="$(ov "$tmp/ov0")" 'BEGIN { exit !(a + 0 < 0 && b == "nan") }' \
   && echo "ok: ovalization measured (auto), NaN (off)" || { echo "FAIL: ovalization auto '$(ov "$tmp/ov1")' off '$(ov "$tmp/ov0")'"; fail=1; }
 
+# a beam's modes are not given the tube's classes (a beam along x: every node on the axis)
+expect 0 "modes of a beam" -- "$exe" modes models/spinup-beam.yaml -o "$tmp/bm"
+grep -E "^ +beam +[0-9]+ " "$tmp/out" | grep -qvE " unclassified " \
+  && { echo "FAIL: beam modes given tube classes"; grep -E "^ +beam " "$tmp/out" | head -3; fail=1; } \
+  || echo "ok: beam modes unclassified"
+
 # modes of several full substructures: shapes named by substructure, none overwritten
 expect 0 "modes of two substructures" -- "$exe" modes tests/cli/data/two-plates.yaml -q -o "$tmp/dp"
 for sub in left right; do
