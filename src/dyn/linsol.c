@@ -56,13 +56,22 @@ static void gather_velocity_couplings(csub_dyn *d)
  * (5 membrane stresses per shell element, 1 axial force per beam element). */
 #define SCHUR_MAX_BLOCK 32
 
+/* The options of an unsymmetric factorization of R by `backend` with `ordering`. */
+static void unsymmetric_options(csub_factor_backend backend, csub_factor_ordering ordering,
+                                csub_factor_options *o)
+{
+  csub_factor_options_default(o);
+  o->backend = backend;
+  o->kind = CSUB_FACTOR_UNSYMMETRIC;
+  o->ordering = ordering;
+}
+
 /* KLU on R with AMD (ordering AUTO or AMD, the default; with threads ≥ 2 as two
  * substructures on two threads when R is large and a thin separator splits it: csub_klu_dd,
  * docs/la.md), COLAMD (ordering COLAMD), or on R with its local algebraic blocks condensed
  * (condense LOCAL, when they form at least two blocks of at most SCHUR_MAX_BLOCK), or
  * MUMPS's LU (linear_solver mumps): the csub_factor of la, so another backend is a file
- * there. Why AMD and the stresses kept: on
- * the 20×40 half tube AMD gives 1.12 M entries in L+U and 0.12 Gflop per factorization
+ * there. Why AMD and the stresses kept: on the 20×40 half tube AMD gives 1.12 M entries in L+U and 0.12 Gflop per factorization
  * against COLAMD's 2.59 M and 0.41 Gflop, and the 0–3 s maneuver runs in 88 s (6 395
  * steps). Condensing the stresses cuts that to 0.90 M / 0.11 Gflop, but the
  * displacement-only Schur complement of a thin shell is ill-conditioned (membrane
@@ -76,11 +85,11 @@ static int create_factorization(csub_dyn *d)
     rc = csub_klu_schur_largest_block(d->R, d->alg, &largest, &blocks);
   if (rc) return rc;
   csub_factor_options o;
-  csub_factor_options_default(&o);
-  o.backend = d->opts.linear_solver == CSUB_DYN_LINSOL_MUMPS ? CSUB_FACTOR_MUMPS : CSUB_FACTOR_KLU;
-  o.kind = CSUB_FACTOR_UNSYMMETRIC;
-  o.ordering = d->opts.ordering == CSUB_FACTOR_ORDERING_COLAMD ? CSUB_FACTOR_ORDERING_COLAMD
-                                                               : CSUB_FACTOR_ORDERING_AMD;
+  unsymmetric_options(d->opts.linear_solver == CSUB_DYN_LINSOL_MUMPS ? CSUB_FACTOR_MUMPS
+                                                                     : CSUB_FACTOR_KLU,
+                      d->opts.ordering == CSUB_FACTOR_ORDERING_COLAMD ? CSUB_FACTOR_ORDERING_COLAMD
+                                                                      : CSUB_FACTOR_ORDERING_AMD,
+                      &o);
   if (o.backend == CSUB_FACTOR_MUMPS) return csub_factor_create(d->ctx, d->R, &o, &d->fac);
   if (blocks >= 2 && largest <= SCHUR_MAX_BLOCK) {
     o.condense = CSUB_FACTOR_CONDENSE_LOCAL;
@@ -104,10 +113,7 @@ static int drop_split(csub_dyn *d)
   csub_klu_dd_free(&d->dd);
   d->split_dropped = 1;
   csub_factor_options o;
-  csub_factor_options_default(&o);
-  o.backend = CSUB_FACTOR_KLU;
-  o.kind = CSUB_FACTOR_UNSYMMETRIC;
-  o.ordering = CSUB_FACTOR_ORDERING_AMD;
+  unsymmetric_options(CSUB_FACTOR_KLU, CSUB_FACTOR_ORDERING_AMD, &o);
   return csub_factor_create(d->ctx, d->R, &o, &d->fac);
 }
 

@@ -80,12 +80,14 @@ int read_solver(mreader *r, const ynode *root)
   /* the dynamic iteration matrix (csub_dyn_options), in the order of csub_dyn_linsol,
    * csub_factor_ordering (KLU's three) and csub_factor_condense */
   static const char *const lnames[] = {"klu", "sundials-klu", "mumps"};
+  static const int lvalues[] = {CSUB_DYN_LINSOL_KLU, CSUB_DYN_LINSOL_SUNDIALS_KLU,
+                                CSUB_DYN_LINSOL_MUMPS}; /* csub_dyn_linsol of each name */
   static const char *const onames[] = {"auto", "amd", "colamd"};
   static const char *const cnames[] = {"none", "local"};
   {
     int de = 0;
     if ((st = sch_enum(r, v, P, "dynamic_linear_solver", 0, 0, lnames, 3, &de))) return st;
-    s->dyn_linear_solver = de == 2 ? CSUB_DYN_LINSOL_MUMPS : de; /* csub_dyn_linsol's values */
+    s->dyn_linear_solver = lvalues[de];
     if ((st = sch_enum(r, v, P, "dynamic_ordering", 0, 0, onames, 3, &de))) return st;
     s->dyn_ordering = (csub_factor_ordering)de;
     if ((st = sch_enum(r, v, P, "dynamic_condense", 0, 0, cnames, 2, &de))) return st;
