@@ -3,10 +3,13 @@
  * point and the limit load, per mesh, traced to just past the first limit point.
  * Usage: bench_pathstudy [MODEL] [NCIRCxNAXIAL[@GRADING] ...] (default: models/tube.yaml,
  * the paper-like 20x40 half tube and the 4x finer 40x80). Prints `bench_pathstudy: key = value`.
- * Environment: BENCH_PATHSTUDY_SIGN (+1/-1), BENCH_PATHSTUDY_VERBOSE, BENCH_PATHSTUDY_ARC,
+ * Environment: BENCH_PATHSTUDY_SIGN (+1/-1), BENCH_PATHSTUDY_VERBOSE (1, or the log level),
+ * BENCH_PATHSTUDY_ARC,
  * BENCH_PATHSTUDY_FACTORIZATION (auto | klu | mumps: solver.factorization),
  * BENCH_PATHSTUDY_FULL (1: do not stop past the first limit; the model's own bounds),
  * BENCH_PATHSTUDY_CORRECTOR (auto | full | modified: solver.path.corrector),
+ * BENCH_PATHSTUDY_TRACE (1: one line per point with its load, tip, count and the CPU so
+ * far, so that a run stopped early still says how far it got and what a point cost),
  * BENCH_PATHSTUDY_MODES=k: at every critical point and wherever n_unstable changes, the k
  * eigenpairs of K(z) x = ω² M x nearest ω² = −1 (consistent mass, ARPACK shift-invert),
  * each described: signed ω², tube class and wave number, where its largest radial
@@ -24,10 +27,13 @@
 #include "corosub/study.h"
 
 typedef struct watch {
-  int after_limit; /* points after the first limit maximum */
-  int full;        /* 1: trace the whole path */
-  int modes;       /* eigenpairs per described point (0: none) */
-  long n_unstable; /* count of the last point */
+  int after_limit;     /* points after the first limit maximum */
+  int full;            /* 1: trace the whole path */
+  int modes;           /* eigenpairs per described point (0: none) */
+  int trace;           /* 1: a line per point */
+  long n_unstable;     /* count of the last point */
+  long limit_unstable; /* count at the first limit maximum (-2: none reached) */
+  double cpu0;         /* CPU seconds at the start of the path */
   csub_context *ctx;
   csub_study_fe *s; /* the path's fe model (joints fixed) */
   csub_sparse *K, *M;
@@ -101,6 +107,13 @@ static int on_point(void *user, const csub_study_path_sample *s)
   if (w->modes > 0 && (strcmp(s->type, "regular") != 0 || s->n_unstable != w->n_unstable))
     describe(w, s);
   w->n_unstable = s->n_unstable;
+  if (w->trace)
+    printf("bench_pathstudy: point %ld %s load_N = %.6f tip_m = %.6g n_unstable = %ld "
+           "newton = %d cpu_s = %.1f\n",
+           s->step, s->type, s->load, s->deflection, (long)s->n_unstable, s->newton_iters,
+           csub_cpu_seconds() - w->cpu0);
+  if (w->trace) fflush(stdout);
+  if (w->after_limit == 0 && strcmp(s->type, "limit_max") == 0) w->limit_unstable = s->n_unstable;
   if (w->after_limit > 0 || strcmp(s->type, "limit_max") == 0) w->after_limit++;
   if (w->full) return 0;
   return w->after_limit > 2; /* stop two points past the limit */
@@ -161,7 +174,8 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
     }
     model->solver.path.corrector = k; /* in the order of csub_path_corrector */
   }
-  watch w = {.ctx = ctx, .n_unstable = 0};
+  watch w = {.ctx = ctx, .n_unstable = 0, .limit_unstable = -2};
+  w.trace = getenv("BENCH_PATHSTUDY_TRACE") && atoi(getenv("BENCH_PATHSTUDY_TRACE"));
   w.full = getenv("BENCH_PATHSTUDY_FULL") && atoi(getenv("BENCH_PATHSTUDY_FULL"));
   w.modes = getenv("BENCH_PATHSTUDY_MODES") ? atoi(getenv("BENCH_PATHSTUDY_MODES")) : 0;
   if (w.modes > 0) {
@@ -178,6 +192,7 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
     w.vec = malloc((size_t)n * (size_t)w.modes * sizeof *w.vec);
   }
   double c0 = csub_cpu_seconds();
+  w.cpu0 = c0;
   csub_study_path_options o = {.vtu_every = -1, .point_cb = on_point, .point_user = &w};
   csub_study_path_result r;
   rc = csub_study_path(ctx, model, NULL, &o, &r);
@@ -200,6 +215,7 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
   printf("bench_pathstudy: %s_limit_N = %.9g\n", label, r.n_limit ? r.limit_load[0] : 0.0);
   printf("bench_pathstudy: %s_limit_tip_m = %.6g\n", label,
          r.n_limit ? r.limit_deflection[0] : 0.0);
+  printf("bench_pathstudy: %s_limit_n_unstable = %ld\n", label, w.limit_unstable);
   printf("bench_pathstudy: %s_ovalization = %.4g\n", label, r.max_ovalization);
   printf("bench_pathstudy: %s_ovalization_x_m = %.4g\n", label, r.max_ovalization_x);
   fflush(stdout);
@@ -211,13 +227,18 @@ static int run(csub_context *ctx, const char *file, const char *mesh, int sign)
   return rc ? 1 : 0;
 }
 
+void openblas_set_num_threads(int n);
+
 int main(int argc, char **argv)
 {
+  /* one OpenBLAS thread, as `corosub path` runs (src/cli/verb_path.c) */
+  openblas_set_num_threads(1);
   const char *file = argc > 1 ? argv[1] : "models/tube.yaml";
   static const char *const defaults[] = {"20x40", "40x80"};
   csub_context *ctx = NULL;
   if (csub_context_create(&ctx)) return 1;
-  csub_context_set_verbosity(ctx, getenv("BENCH_PATHSTUDY_VERBOSE") ? 1 : 0);
+  const char *verbose = getenv("BENCH_PATHSTUDY_VERBOSE"); /* 1, or the level */
+  csub_context_set_verbosity(ctx, verbose ? (atoi(verbose) > 1 ? atoi(verbose) : 1) : 0);
   int sign = getenv("BENCH_PATHSTUDY_SIGN") ? atoi(getenv("BENCH_PATHSTUDY_SIGN")) : -1;
   int fails = 0;
   if (argc > 2)
