@@ -65,18 +65,6 @@ static char *slurp(const char *dir, const char *name)
   return buf;
 }
 
-static void remove_dir(const char *dir)
-{
-  static const char *const names[] = {"path.csv",    "path.csv.partial", "summary.json",
-                                      "state_C.bin", "state_D.bin",      "path.ckpt"};
-  char p[1024];
-  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
-    snprintf(p, sizeof p, "%s/%s", dir, names[i]);
-    remove(p);
-  }
-  rmdir(dir);
-}
-
 int main(void)
 {
   csub_context_create(&ctx);
@@ -96,8 +84,8 @@ int main(void)
   csub_model_free(&mf);
 
   /* model 2 as `corosub path --set reduction=model2` traces it, into a result folder */
-  char dir[] = "/tmp/csub_pathstudy_reduced_XXXXXX";
-  CHECK(mkdtemp(dir) != NULL);
+  char dir[512];
+  CHECK(csub_test_tmpdir(dir, sizeof dir, "pathstudy_reduced") == 0);
   const char *m2_sets[] = {"reduction=model2"};
   csub_model *m2 = load("models/tube.yaml", 1, m2_sets);
   at_limit a2 = {0};
@@ -127,7 +115,7 @@ int main(void)
   CHECK(csv && strncmp(csv, "step,branch,load_factor,load_N", 30) == 0);
   CHECK(csv && strstr(csv, "limit_max"));
   free(js), free(csv);
-  remove_dir(dir);
+  csub_test_rmtree(dir);
   csub_model_free(&m2);
 
   /* model 1: stiffer (no limit before the deflection bound, load far above the limit) */

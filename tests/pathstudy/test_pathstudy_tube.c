@@ -49,29 +49,13 @@ static int file_exists(const char *dir, const char *name)
   return access(p, R_OK) == 0;
 }
 
-static void remove_dir(const char *dir)
-{
-  static const char *const names[] = {"path.csv",    "path.csv.partial", "summary.json",
-                                      "state_C.bin", "state_D.bin",      "path.ckpt"};
-  char p[1024];
-  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
-    snprintf(p, sizeof p, "%s/%s", dir, names[i]);
-    remove(p);
-  }
-  for (int k = 0; k < 400; k++) {
-    snprintf(p, sizeof p, "%s/state_%04d.vtu", dir, k);
-    remove(p);
-  }
-  rmdir(dir);
-}
-
 int main(void)
 {
   csub_context *ctx = NULL;
   CHECK_OK(csub_context_create(&ctx));
   csub_context_set_verbosity(ctx, getenv("CSUB_TEST_VERBOSE") ? 1 : 0);
-  char dir[] = "/tmp/csub_pathstudy_XXXXXX";
-  CHECK(mkdtemp(dir) != NULL);
+  char dir[512];
+  CHECK(csub_test_tmpdir(dir, sizeof dir, "pathstudy") == 0);
 
   /* (1) −P (the model's default sign) with files */
   csub_model *mm = load(ctx, -1, NULL);
@@ -158,8 +142,8 @@ int main(void)
    * point. The default corrector here is the modified one (MUMPS above 400 unknowns);
    * before KINSOL's residual-monitoring state was reset per corrector, this resume took
    * other steps from point 11 on (docs/path.md, "Modified Newton and resume"). */
-  char dir2[] = "/tmp/csub_pathstudy_XXXXXX";
-  CHECK(mkdtemp(dir2) != NULL);
+  char dir2[512];
+  CHECK(csub_test_tmpdir(dir2, sizeof dir2, "pathstudy") == 0);
   csub_study_path_options o = {.max_points = 5};
   csub_study_path_result r1, r2;
   CHECK_OK(csub_study_path(ctx, mm, dir2, &o, &r1));
@@ -204,8 +188,8 @@ int main(void)
   free(zc), free(zd), free(zf), free(f), free(p);
   csub_study_fe_free(&s);
   csub_model_free(&mm);
-  remove_dir(dir);
-  remove_dir(dir2);
+  csub_test_rmtree(dir);
+  csub_test_rmtree(dir2);
   csub_context_free(&ctx);
   return csub_test_summary("test_pathstudy_tube");
 }

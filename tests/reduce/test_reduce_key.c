@@ -84,8 +84,8 @@ int main(void)
   CHECK(csub_study_reduce_key(ctx, m, 1, -1, k) == CSUB_EINVAL);
 
   /* the cache: build, then cached for the same model and for a sweep point */
-  char dir[] = "/tmp/csub_reduce_key_XXXXXX", file[256], other[256];
-  CHECK(mkdtemp(dir) != NULL);
+  char dir[512], file[600], other[600];
+  CHECK(csub_test_tmpdir(dir, sizeof dir, "reduce_key") == 0);
   snprintf(file, sizeof file, "%s/tube.csubred", dir);
   snprintf(other, sizeof other, "%s/tube-other-name.csubred", dir);
   csub_reduced *red = NULL;
@@ -120,7 +120,7 @@ int main(void)
   CHECK_OK(csub_study_reduce(ctx, mt, 0, file, 0, &red, NULL, &cached));
   CHECK(cached == 0);
   csub_reduced_free(&red);
-  remove(file), remove(other), rmdir(dir);
+  csub_test_rmtree(dir);
   csub_model_free(&m), csub_model_free(&ms), csub_model_free(&mt);
   csub_context_free(&ctx);
   return csub_test_summary("test_reduce_key");

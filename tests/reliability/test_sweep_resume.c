@@ -70,8 +70,8 @@ int main(void)
   CHECK_OK(csub_context_create(&ctx));
   csub_context_set_verbosity(ctx, getenv("CSUB_TEST_VERBOSE") ? 1 : 0);
   char ref[512], dir[512], path[600];
-  CHECK(sweep_tmp_make(ref, sizeof ref, "resume_ref") == 0);
-  CHECK(sweep_tmp_make(dir, sizeof dir, "resume_int") == 0);
+  CHECK(csub_test_tmpdir(ref, sizeof ref, "resume_ref") == 0);
+  CHECK(csub_test_tmpdir(dir, sizeof dir, "resume_int") == 0);
 
   /* uninterrupted */
   analytic a = {.pstar = 1.2345678, .die_at = -1};
@@ -170,7 +170,7 @@ int main(void)
 
   /* resume without a journal */
   char none[512];
-  CHECK(sweep_tmp_make(none, sizeof none, "resume_none") == 0);
+  CHECK(csub_test_tmpdir(none, sizeof none, "resume_none") == 0);
   CHECK(csub_sweep_search(ctx, &o, eval, &a, none, NULL) == CSUB_EIO);
   CHECK(strstr(csub_context_last_error(ctx), "no sweep journal") != NULL);
 
@@ -179,9 +179,9 @@ int main(void)
   free(csv1);
   free(js1);
   free(jr);
-  sweep_tmp_remove(ref);
-  sweep_tmp_remove(dir);
-  sweep_tmp_remove(none);
+  csub_test_rmtree(ref);
+  csub_test_rmtree(dir);
+  csub_test_rmtree(none);
   csub_context_free(&ctx);
   return csub_test_summary("test_sweep_resume");
 }

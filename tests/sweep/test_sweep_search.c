@@ -54,7 +54,7 @@ static void run(csub_context *ctx, analytic *a, csub_sweep_options o, csub_sweep
                 char **csv)
 {
   char dir[512], path[600];
-  CHECK(sweep_tmp_make(dir, sizeof dir, "sweep_search") == 0);
+  CHECK(csub_test_tmpdir(dir, sizeof dir, "sweep_search") == 0);
   CHECK_OK(csub_sweep_search(ctx, &o, eval_analytic, a, dir, r));
   snprintf(path, sizeof path, "%s/sweep.csv", dir);
   char *text = sweep_tmp_read(path);
@@ -73,7 +73,7 @@ static void run(csub_context *ctx, analytic *a, csub_sweep_options o, csub_sweep
     *csv = text;
   else
     free(text);
-  sweep_tmp_remove(dir);
+  csub_test_rmtree(dir);
 }
 
 /* Threshold inside the initial bracket: converges to the tolerance, bracket holds p*. */

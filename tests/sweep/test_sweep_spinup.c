@@ -43,7 +43,7 @@ static char *sweep(csub_context *ctx, int workers, int n_sets, const char **sets
   o.bound = 0.04; /* 0.04 × 10 m */
   o.workers = workers;
   char dir[512], path[600];
-  CHECK(sweep_tmp_make(dir, sizeof dir, "sweep_spinup") == 0);
+  CHECK(csub_test_tmpdir(dir, sizeof dir, "sweep_spinup") == 0);
   CHECK_OK(csub_study_sweep(ctx, model, n_sets, sets, &o, dir, r));
   snprintf(path, sizeof path, "%s/sweep.csv", dir);
   char *csv = sweep_tmp_read(path);
@@ -52,7 +52,7 @@ static char *sweep(csub_context *ctx, int workers, int n_sets, const char **sets
   char *js = sweep_tmp_read(path);
   CHECK(js != NULL);
   free(js);
-  sweep_tmp_remove(dir);
+  csub_test_rmtree(dir);
   return csv;
 }
 

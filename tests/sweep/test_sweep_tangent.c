@@ -55,7 +55,7 @@ int main(void)
     o.tol = 0.05;
     o.workers = 2;
     char dir[512], path[600];
-    CHECK(sweep_tmp_make(dir, sizeof dir, "sweep_tangent") == 0);
+    CHECK(csub_test_tmpdir(dir, sizeof dir, "sweep_tangent") == 0);
     csub_sweep_result r;
     CHECK_OK(csub_study_sweep(ctx, model, 0, NULL, &o, dir, &r));
     /* the rate must stay above w1 for longer than the dwell: the lowest final rate whose
@@ -96,7 +96,7 @@ int main(void)
     }
     CHECK(n_unstable >= 1);
     free(csv);
-    sweep_tmp_remove(dir);
+    csub_test_rmtree(dir);
   }
   /* a negative dwell is refused */
   csub_sweep_options o;
@@ -104,9 +104,9 @@ int main(void)
   o.criterion = CSUB_SWEEP_TANGENT;
   o.bound = -1;
   char dir[512];
-  CHECK(sweep_tmp_make(dir, sizeof dir, "sweep_tangent_bad") == 0);
+  CHECK(csub_test_tmpdir(dir, sizeof dir, "sweep_tangent_bad") == 0);
   CHECK(csub_study_sweep(ctx, model, 0, NULL, &o, dir, NULL) == CSUB_EINPUT);
-  sweep_tmp_remove(dir);
+  csub_test_rmtree(dir);
   csub_context_free(&ctx);
   return csub_test_summary("test_sweep_tangent");
 }
