@@ -103,7 +103,28 @@ typedef struct csub_run_options {
   /** TIP: fraction of the distance frame origin–tip (0 < bound ≤ 0.25) [0.25];
    *  ENERGY: strain energy [J], required */
   csub_real stability_bound;
+  /** csub_run_error_norm: how IDA weighs the local error of a reduced model's dynamic
+   *  modal coordinates once the quasi-static ones are dynamic (after the first crossing;
+   *  docs/dynamics.md §4h) [ENERGY]; before the crossing, and with keep_error_test, every
+   *  coordinate is weighed by itself (rtol |y_i| + atol) */
+  int post_critical_error;
 } csub_run_options;
+
+/** The post-critical error norm of a reduced model (csub_run_options.post_critical_error). */
+typedef enum csub_run_error_norm {
+  /** the energy norm of the modal motion: tolerance rtol·V + atol_v on each velocity and
+   *  (rtol·V + atol_v)/ω_i on each displacement, V² = Σ v_i² + ω_i² η_i² (unit modal
+   *  masses), so a coordinate with a negligible share of the energy does not set the step */
+  CSUB_RUN_ERROR_ENERGY = 0,
+  /** each coordinate relative to itself, rtol |y_i| + atol_i (IDA's usual weights) */
+  CSUB_RUN_ERROR_COORDINATE
+} csub_run_error_norm;
+
+/** "energy" / "coordinate" for a csub_run_error_norm value; NULL if out of range. */
+CSUB_API const char *csub_run_error_norm_name(int norm);
+
+/** The csub_run_error_norm named `name` into *out: CSUB_OK, or CSUB_EINPUT (unknown name). */
+CSUB_API int csub_run_error_norm_parse(const char *name, int *out);
 
 /** The criterion of a run's `stable` (summary.json, csub_run_result; docs/dynamics.md §4g). */
 typedef enum csub_run_stability {

@@ -136,7 +136,7 @@ class RunOptions(ctypes.Structure):  # csub_run_options (dyn.h; sig_atomic_t is 
                 ("threads", ctypes.c_int), ("stop_on_instability", ctypes.c_int),
                 ("instability_dwell", c_real), ("stability", ctypes.c_int),
                 ("keep_error_test", ctypes.c_int), ("post_critical_damping", c_real),
-                ("stability_bound", c_real)]
+                ("stability_bound", c_real), ("post_critical_error", ctypes.c_int)]
 
 
 class SweepOptions(ctypes.Structure):  # csub_sweep_options (study.h)

@@ -42,6 +42,11 @@ static int run_option(csub_run_options *ro, const char *kv)
     fprintf(stderr, "corosub: run.stability '%s': expected tangent, tip or energy\n", v);
     return CSUB_EINPUT;
   }
+  if (strncmp(kv, "post_critical_error=", 20) == 0) {
+    if (csub_run_error_norm_parse(v, &ro->post_critical_error) == CSUB_OK) return CSUB_OK;
+    fprintf(stderr, "corosub: run.post_critical_error '%s': expected energy or coordinate\n", v);
+    return CSUB_EINPUT;
+  }
   char *end = NULL;
   double x = strtod(v, &end);
   int ok = end != v && *end == '\0' && x >= 0 && x <= 1e12;
@@ -84,7 +89,8 @@ static int run_option(csub_run_options *ro, const char *kv)
     fprintf(stderr,
             "corosub: unknown run option 'run.%.*s' (checkpoint_rows, "
             "checkpoint_wall, stop_on_instability, instability_dwell, stability, "
-            "stability_bound, keep_error_test, post_critical_damping, stop_time)\n",
+            "stability_bound, keep_error_test, post_critical_damping, post_critical_error, "
+            "stop_time)\n",
             (int)(eq - kv), kv);
   else
     fprintf(stderr,

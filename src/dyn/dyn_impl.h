@@ -45,6 +45,8 @@ struct csub_dyn {
   /* the step controller through an instability (modal.c, docs/dynamics.md §4h) */
   csub_real *modal_f;     /* [n] pencil frequencies [Hz] of modal coordinates, else NULL */
   csub_real error_cut_hz; /* > 0: modal coordinates above it out of the error test */
+  int energy_error;       /* ≠ 0: after the switch, the error weights of the dynamic modal
+                             coordinates from the state's energy (csub_dyn_modal_energy_error) */
   csub_index *diagTL, *diagTR, *diagBR; /* [n] */
   csub_index diagW;
   /* workspaces */

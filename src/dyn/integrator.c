@@ -96,12 +96,15 @@ static void err_fn(int code, const char *module, const char *function, char *msg
   csub_log(d->ctx, 2, "dyn: ida = %s", d->ida_message);
 }
 
+static int error_weights(N_Vector yv, N_Vector wv, void *user);
+
 /* One absolute tolerance, or atol_velocity on the velocity block v of y = [q, v, w]; the
  * modal coordinates above error_cut_hz out of the error test (csub_dyn_modal_error_cut). */
 static int set_tolerances(csub_dyn *d)
 {
   const csub_real av = d->opts.atol_velocity;
   int cut = d->error_cut_hz > 0 && d->modal_f != NULL;
+  if (cut && d->energy_error) return IDAWFtolerances(d->ida, error_weights);
   if (!cut && (!(av > 0) || av == d->opts.atol))
     return IDASStolerances(d->ida, d->opts.rtol, d->opts.atol);
   N_Vector a = N_VClone(d->y);
@@ -116,6 +119,49 @@ static int set_tolerances(csub_dyn *d)
   int f = IDASVtolerances(d->ida, d->opts.rtol, a); /* IDA keeps its own copy */
   N_VDestroy(a);
   return f;
+}
+
+/* IDA's error weights w_i = 1/(rtol |y_i| + atol_i) with the atol_i of set_tolerances, and,
+ * once the coordinates above the cut-off are dynamic (after the crossing) and energy_error
+ * is on, the weights of the dynamic modal coordinates below it from the energy norm of
+ * their motion (docs/dynamics.md §4h): with unit modal masses the linear energy is
+ * E = ½ Σ (v_i² + ω_i² η_i²) =: ½ V², and a local error δ costs (δv_i² + ω_i² δη_i²) in it,
+ * so the tolerances are rtol V + atol_v on every velocity and (rtol V + atol_v)/ω_i on η_i:
+ * a coordinate with a negligible share of the energy no longer sets the step by its own
+ * size, while the coordinates that carry the motion keep rtol relative to themselves
+ * (|v_i|, ω_i |η_i| ≤ V). */
+static int error_weights(N_Vector yv, N_Vector wv, void *user)
+{
+  csub_dyn *d = user;
+  const csub_index n = d->n, ny = d->ny;
+  const csub_real rtol = d->opts.rtol, atol = d->opts.atol;
+  const csub_real av = d->opts.atol_velocity > 0 ? d->opts.atol_velocity : atol;
+  const csub_real *y = N_VGetArrayPointer(yv);
+  csub_real *w = N_VGetArrayPointer(wv);
+  const csub_real cut = d->error_cut_hz;
+  int post = 0;
+  for (csub_index i = 0; i < n && !post; i++) post = d->modal_f[i] > cut && !d->alg[i];
+  csub_real V2 = 0;
+  for (csub_index i = 0; post && i < n; i++)
+    if (!d->alg[i] && d->modal_f[i] <= cut) {
+      const csub_real om = 6.283185307179586 * d->modal_f[i];
+      V2 += y[n + i] * y[n + i] + om * om * y[i] * y[i];
+    }
+  const csub_real V = sqrt(V2);
+  for (csub_index i = 0; i < ny; i++)
+    w[i] = 1 / (rtol * fabs(y[i]) + (i >= n && i < 2 * n ? av : atol));
+  for (csub_index i = 0; i < n; i++) {
+    if (d->alg[i]) continue;
+    if (d->modal_f[i] > cut) {
+      w[i] = w[n + i] = 1e-20; /* out of the error test (csub_dyn_modal_error_cut) */
+    } else if (post && V > 0) {
+      const csub_real om = 6.283185307179586 * d->modal_f[i];
+      const csub_real tv = rtol * V + av;
+      w[n + i] = 1 / tv;
+      if (om > 0) w[i] = 1 / (tv / om + atol);
+    }
+  }
+  return 0;
 }
 
 int csub_dyn_ida_tolerances(csub_dyn *d)

@@ -146,17 +146,19 @@ csub_real csub_dyn_modal_auto_cutoff(const csub_reduced *red)
   return 1.5 * fmax_nat;
 }
 
-int csub_dyn_modal_error_cut(csub_dyn *d, csub_real f_cut_hz)
+int csub_dyn_modal_error_cut(csub_dyn *d, csub_real f_cut_hz, int energy)
 {
   /* before csub_dyn_init only: IDA's tolerances set after its initial set-up (IDACalcIC,
    * or a checkpoint's restored history) would lose the error weights' data pointer */
   if (d == NULL || d->modal_f == NULL || d->initialized || !(f_cut_hz >= 0)) return CSUB_EINVAL;
   d->error_cut_hz = f_cut_hz;
+  d->energy_error = energy != 0;
   if (d->ida == NULL) return CSUB_OK; /* applied when IDA is set up */
   int n_out = 0;
   for (csub_index i = 0; i < d->n; i++) n_out += d->modal_f[i] > f_cut_hz;
-  csub_log(d->ctx, 2, "dyn: error_test_cut_hz = %g, coordinates out of the error test = %d",
-           f_cut_hz, n_out);
+  csub_log(d->ctx, 2,
+           "dyn: error_test_cut_hz = %g, coordinates out of the error test = %d, norm = %s",
+           f_cut_hz, n_out, energy ? "energy" : "coordinate");
   return csub_dyn_ida_tolerances(d);
 }
 

@@ -70,9 +70,13 @@ csub_real csub_dyn_modal_auto_quasistatic(const csub_reduced *red);
  * (or a checkpoint's layout) has made them dynamic: they keep their inertia, so the DAE
  * stays regular where their static equations turn singular. Persists through
  * csub_dyn_relayout; 0 = none. After csub_dyn_modal_condense (the frequencies), before
- * csub_dyn_init. Returns CSUB_OK, CSUB_EINVAL (no modal coordinates, or initialized).
+ * csub_dyn_init. energy ≠ 0: from then on the dynamic coordinates below f_cut_hz are weighed
+ * in the energy norm of their motion (tolerance rtol·V + atol_v on each velocity,
+ * (rtol·V + atol_v)/ω_i on each displacement, V² = Σ v_i² + ω_i² η_i²), not each by itself;
+ * before that every weight is IDA's usual 1/(rtol |y_i| + atol_i).
+ * Returns CSUB_OK, CSUB_EINVAL (no modal coordinates, or initialized).
  */
-int csub_dyn_modal_error_cut(csub_dyn *dyn, csub_real f_cut_hz);
+int csub_dyn_modal_error_cut(csub_dyn *dyn, csub_real f_cut_hz, int energy);
 
 /**
  * Freeze λ_1's root function (csub_dyn_options.tangent_root) at the sign `sign` (±1) once

@@ -28,20 +28,41 @@ const char *csub_run_stability_name(int c)
   return c >= 0 && c <= CSUB_RUN_STABILITY_ENERGY ? stability_names[c] : NULL;
 }
 
-int csub_run_stability_parse(const char *name, int *out)
+/* The index of `name` in names[0..count-1] into *out: CSUB_OK, or CSUB_EINPUT. */
+static int parse_name(const char *const *names, int count, const char *name, int *out)
 {
-  for (int c = 0; name && c <= CSUB_RUN_STABILITY_ENERGY; c++)
-    if (strcmp(name, stability_names[c]) == 0) {
+  for (int c = 0; name && c < count; c++)
+    if (strcmp(name, names[c]) == 0) {
       *out = c;
       return CSUB_OK;
     }
   return CSUB_EINPUT;
 }
 
+int csub_run_stability_parse(const char *name, int *out)
+{
+  return parse_name(stability_names, CSUB_RUN_STABILITY_ENERGY + 1, name, out);
+}
+
+static const char *const error_norm_names[] = {"energy", "coordinate"};
+
+const char *csub_run_error_norm_name(int norm)
+{
+  return norm >= 0 && norm <= CSUB_RUN_ERROR_COORDINATE ? error_norm_names[norm] : NULL;
+}
+
+int csub_run_error_norm_parse(const char *name, int *out)
+{
+  return parse_name(error_norm_names, CSUB_RUN_ERROR_COORDINATE + 1, name, out);
+}
+
 static int check_options(csub_context *ctx, csub_run_options *ro)
 {
   if (csub_run_stability_name(ro->stability) == NULL)
     return CSUB_ERROR(ctx, CSUB_EINVAL, "run: unknown stability criterion %d", ro->stability);
+  if (csub_run_error_norm_name(ro->post_critical_error) == NULL)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "run: unknown post-critical error norm %d",
+                      ro->post_critical_error);
   if (!(ro->post_critical_damping >= 0 && isfinite(ro->post_critical_damping)))
     return CSUB_ERROR(ctx, CSUB_EINPUT,
                       "run: post_critical_damping %g: expected a damping "

@@ -63,6 +63,7 @@ typedef struct csub_run {
   int post_full;                   /**< 1: β K_lin switched on at the first unstable count */
   csub_real beta_model;            /**< the model's own β [s] */
   csub_real beta_post, f_cut_full; /**< β after the switch [s], its cut-off [Hz] (NaN) */
+  const char *post_error_norm;     /**< reduced: the error norm after the switch, NULL none */
   int nf;                          /**< frame coordinates of the reduced basis */
   int n_eta;                       /**< η columns: internal modes */
   int eta_coord[CSUB_RUN_MAXETA];  /**< dyn coordinate of each η column */

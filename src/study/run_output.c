@@ -143,6 +143,7 @@ int csub_run_output_summary(csub_run *r, int rc, int reached, int stable, csub_r
       .post_beta_s = r->beta_post,
       .post_cutoff_hz = r->f_cut_full,
       .post_from_s = r->reduced ? NAN : p->t_switch,
+      .post_error_norm = r->post_error_norm ? r->post_error_norm : "none",
       .tip_bound_m = r->o.tip_bound,
       .strain_energy_max_J = r->strain_max,
       .stopped_unstable = r->stopped_unstable,

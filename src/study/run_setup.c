@@ -136,12 +136,14 @@ static int modal_setup(csub_run *r)
   csub_real zeta = r->ro.post_critical_damping;
   if (mrc == CSUB_OK && n_stiff > 0 && !r->ro.keep_error_test) {
     int nd = 0, rc;
-    if ((rc = csub_dyn_modal_error_cut(r->d, f_cut))) return rc;
+    int energy = r->ro.post_critical_error == CSUB_RUN_ERROR_ENERGY;
+    if ((rc = csub_dyn_modal_error_cut(r->d, f_cut, energy))) return rc;
+    r->post_error_norm = csub_run_error_norm_name(r->ro.post_critical_error);
     if (zeta > 0 && (rc = csub_dyn_modal_damp_above(r->d, f_cut, zeta, &nd))) return rc;
     csub_log(ctx, 1,
              "run: post_critical = error test off above %.6g Hz, damping ratio %g "
-             "(%d coordinates, once dynamic)",
-             f_cut, zeta, n_stiff);
+             "(%d coordinates, once dynamic), error norm %s below",
+             f_cut, zeta, n_stiff, csub_run_error_norm_name(r->ro.post_critical_error));
   }
   return CSUB_OK;
 }

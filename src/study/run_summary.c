@@ -45,6 +45,7 @@ static void frame_tangent(csub_json *js, const csub_run_summary_frame *f)
   if (f->reduced) { /* quasi-static coordinates left at the end, and when they turned dynamic */
     csub_json_int(js, "quasi_static_coordinates", f->quasi_static);
     csub_json_real(js, "dynamic_switch_s", f->dynamic_switch_s);
+    csub_json_string(js, "post_critical_error_norm", f->post_error_norm);
   }
 }
 

@@ -33,6 +33,8 @@ typedef struct csub_run_summary_frame {
   csub_real instability_s, unstable_longest_s;
   long unstable_count, unstable_count_max; /**< negative tangent eigenvalues (−1: none) */
   csub_real post_beta_s, post_cutoff_hz, post_from_s; /**< full: post-critical damping */
+  const char *post_error_norm; /**< reduced: the error norm once dynamic ("energy",
+                                  "coordinate"), "none" if every coordinate stays in the test */
   csub_real tip_bound_m, strain_energy_max_J;
   int stopped_unstable;
   csub_real unstable_since_s;

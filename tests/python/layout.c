@@ -100,6 +100,7 @@ int main(void)
   F(csub_run_options, keep_error_test);
   F(csub_run_options, post_critical_damping);
   F(csub_run_options, stability_bound);
+  F(csub_run_options, post_critical_error);
   S(csub_sweep_options);
   F(csub_sweep_options, param);
   F(csub_sweep_options, lo);
