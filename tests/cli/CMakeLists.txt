@@ -14,3 +14,6 @@ set_tests_properties(verify_brazier PROPERTIES LABELS "verify" TIMEOUT 900)
 add_test(NAME test_cli_stability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_stability.sh $<TARGET_FILE:corosub_cli>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_cli_stability PROPERTIES LABELS "unit;nomemcheck" TIMEOUT 600)
+add_test(NAME verify_full_buckle COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_full_buckle.sh $<TARGET_FILE:corosub_cli>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(verify_full_buckle PROPERTIES LABELS "verify" TIMEOUT 300)

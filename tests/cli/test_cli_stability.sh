@@ -8,13 +8,7 @@
 # Usage: test_cli_stability.sh COROSUB_EXE   (run from the repository root)
 set -u
 exe=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-ok() { echo "ok: $1"; }
-bad() { echo "FAIL: $1"; fail=1; }
-# json FILE KEY: the value of "KEY" in our own summary.json
-json() { sed -n "s/^ *\"$2\": \(.*\),\{0,1\}$/\1/p" "$1" | sed 's/,$//' | head -1; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 # the time the rate reaches ω_1 (× $3) for the final rate $1 and spin-up time $2 (bisection)
 t_cross() { # [$3: a multiple of ω_1]
   awk -v ws="$1" -v ts="$2" -v f="${3:-1}" 'BEGIN { pi = atan2(0, -1); w1 = f * 1.875104068711961^2 * sqrt(1.4e4 / 1.2e4);
@@ -22,8 +16,6 @@ t_cross() { # [$3: a multiple of ω_1]
       if (ws * (c - ts / (2 * pi) * sin(2 * pi * c / ts)) / ts < w1) a = c; else b = c }
     printf "%.9f", (a + b) / 2 }'
 }
-# close A B RELTOL
-close() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= r * (b < 0 ? -b : b)) }'; }
 
 shaft_r=tests/dyn/shaft-reduced.yaml       # model 1 of the shaft, λ_1 as IDA root function
 shaft_f=tests/sweep/axial-shaft.yaml       # the full beam model, det sign at output rows
