@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 
 #include "cli/cli.h"
+#include "cli/plot_shape.h"
 #include "corosub/model.h"
 #include "corosub/output.h"
 
@@ -101,7 +102,7 @@ typedef struct series {
   int panel;         /* 0 the main panel, 1 the lower one */
 } series;
 
-enum { MAX_MARKS = 4 };
+enum { MAX_MARKS = MAX_DIRS };
 typedef struct figure {
   char name[64]; /* file stem */
   char title[160];
@@ -114,6 +115,7 @@ typedef struct figure {
   int n_marks, n_bands;
   double mark[MAX_MARKS], band[MAX_MARKS][2];
   char mark_label[MAX_MARKS][96];
+  const cli_shape *shape; /* non-NULL: the buckled-shape map (put_shape_script) */
 } figure;
 
 typedef struct plotter {
@@ -236,7 +238,8 @@ static void put_script(FILE *g, const plotter *pl, const figure *fig, long *rows
         m + 1, fig->mark[m], fig->mark[m]);
     fprintf(g, "set label %d ", m + 1);
     put_quoted(g, fig->mark_label[m]);
-    fprintf(g, " at %.10g, graph 0.95 left offset 0.5,0\n", fig->mark[m]);
+    /* staggered: the crossings of several folders are often close */
+    fprintf(g, " at %.10g, graph %.2f left offset 0.5,0\n", fig->mark[m], 0.95 - 0.06 * m);
   }
   fprintf(g, "set terminal %s size 960,%d noenhanced font ',12'\nset output '%s.png'\n",
           pl->terminal, 640, fig->name);
@@ -245,6 +248,59 @@ static void put_script(FILE *g, const plotter *pl, const figure *fig, long *rows
     fprintf(g, "set terminal svg size 960,640 noenhanced font ',12'\nset output '%s.svg'\n",
             fig->name);
     put_plots(g, fig, overlaid, has);
+  }
+  fprintf(g, "unset output\n");
+}
+
+/* The buckled-shape figure (seed Fig. 11): the radial deflection w [mm] over the axial
+ * position and the angle about the axis, a colour map (pm3d), one datablock row per node,
+ * the sections separated by blank lines (gnuplot's grid form). */
+static void put_shape_map(FILE *g)
+{
+  fprintf(g, "splot $d0 using 1:2:3 with pm3d notitle, \\\n"
+             "      $m0 using 1:2:3 with points pt 6 ps 2 lw 2 lc rgb '#000000' notitle\n");
+}
+
+static void put_shape_script(FILE *g, const plotter *pl, const figure *fig, long *rows_drawn)
+{
+  const cli_shape *sh = fig->shape;
+  fprintf(g, "# corosub plot: ");
+  put_quoted(g, fig->title);
+  fprintf(g, "\n# `gnuplot %s.gp` in this folder redraws %s.png%s%s%s from the data below.\n",
+          fig->name, fig->name, pl->svg ? " and " : "", pl->svg ? fig->name : "",
+          pl->svg ? ".svg" : "");
+  fprintf(g, "# state: %s, t = %.10g s; columns: x [m], angle [deg], w [mm]\n$d0 << EOD\n",
+          sh->file, sh->time);
+  for (long j = 0; j < sh->n_rings; j++) {
+    for (long i = 0; i < sh->n_ring; i++)
+      fprintf(g, "%.10g %.10g %.10g\n", sh->x[j], sh->theta[j * sh->n_ring + i],
+              1e3 * sh->w[j * sh->n_ring + i]);
+    fprintf(g, "\n");
+  }
+  fprintf(g, "EOD\n$m0 << EOD\n%.10g %.10g %.10g\nEOD\n", sh->w_max_x, sh->w_max_theta,
+          1e3 * sh->w_max);
+  *rows_drawn = 1;
+  double range = 1e3 * sh->w_max > 0 ? 1e3 * sh->w_max : 1;
+  fprintf(g, "set title ");
+  put_quoted(g, fig->title);
+  fprintf(g, "\nset xlabel ");
+  put_quoted(g, fig->xlabel);
+  fprintf(g, "\nset ylabel ");
+  put_quoted(g, fig->ylabel);
+  fprintf(g,
+          "\nset cblabel 'radial deflection w relative to the section''s rigid motion [mm]'\n"
+          "set autoscale fix\n"
+          "set view map\nset pm3d map corners2color c1\n"
+          "set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')\n"
+          "set cbrange [%.10g:%.10g]\nset ytics 45\n",
+          -range, range);
+  fprintf(g, "set terminal %s size 960,640 noenhanced font ',12'\nset output '%s.png'\n",
+          pl->terminal, fig->name);
+  put_shape_map(g);
+  if (pl->svg) {
+    fprintf(g, "set terminal svg size 960,640 noenhanced font ',12'\nset output '%s.svg'\n",
+            fig->name);
+    put_shape_map(g);
   }
   fprintf(g, "unset output\n");
 }
@@ -265,7 +321,10 @@ static void draw(plotter *pl, const figure *fig)
     return;
   }
   long drawn = 0;
-  put_script(f, pl, fig, &drawn);
+  if (fig->shape)
+    put_shape_script(f, pl, fig, &drawn);
+  else
+    put_script(f, pl, fig, &drawn);
   if (drawn == 0) { /* tables without a drawable row: no script, no figure */
     fclose(f);
     remove(tmp);
@@ -414,6 +473,59 @@ static void fig_paths(plotter *pl, folder *fd, int nd)
   draw(pl, &f);
 }
 
+/* The crossing time of each folder whose run lost stability (summary.json instability_s)
+ * as a dashed vertical line (seed Figs. 9-10). */
+static void mark_instability(figure *f, const folder *fd, int nd)
+{
+  for (int i = 0; i < nd && f->n_marks < MAX_MARKS; i++) {
+    double t;
+    if (!json_number(fd[i].summary, "instability_s", &t)) continue;
+    f->mark[f->n_marks] = t;
+    snprintf(f->mark_label[f->n_marks++], sizeof f->mark_label[0], "%s%sinstability %.4g s",
+             nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "", t);
+  }
+}
+
+/* The buckled shape (seed Fig. 11) of each run folder with a tube's VTU series: the state
+ * of the largest local radial deflection after the loss of stability (summary.json
+ * instability_s; the whole series for a run without one). Drawn into the output folder
+ * as buckled_shape.png (several folders: buckled_shape_<label>.png). */
+static void fig_buckled_shape(plotter *pl, folder *fd, int nd)
+{
+  for (int i = 0; i < nd; i++) {
+    if (fd[i].history.table == NULL) continue; /* only runs */
+    double from = NAN;
+    json_number(fd[i].summary, "instability_s", &from);
+    cli_shape sh;
+    char why[160];
+    int rc = cli_shape_buckled(fd[i].dir, from, &sh, why, sizeof why);
+    if (rc < 0) {
+      pl->failed = 1;
+      continue;
+    }
+    if (rc > 0) {
+      if (strcmp(why, "no run.pvd") != 0)
+        fprintf(stderr, "plot: %s: no buckled shape (%s)\n", fd[i].dir, why);
+      continue;
+    }
+    figure f;
+    char name[64], title[160];
+    snprintf(name, sizeof name, nd > 1 ? "buckled_shape_%.40s" : "buckled_shape", fd[i].label);
+    snprintf(title, sizeof title,
+             "%s%sbuckled shape at t = %.4g s (%.48s), largest |w| = %.3g mm (circled)",
+             nd > 1 ? fd[i].label : "", nd > 1 ? ": " : "", sh.time, sh.file, 1e3 * sh.w_max);
+    fig_init(&f, name, title, "axial position x [m]", "angle about the axis [deg]");
+    f.shape = &sh;
+    f.n = 1; /* drawn (draw skips empty figures) */
+    draw(pl, &f);
+    fprintf(stderr,
+            "plot: buckled shape = %s at t = %.6g s (largest |w| = %.4g mm at x = %.4g m, "
+            "angle %.4g deg; %ld states searched)\n",
+            sh.file, sh.time, 1e3 * sh.w_max, sh.w_max_x, sh.w_max_theta, sh.n_states);
+    cli_shape_free(&sh);
+  }
+}
+
 static void fig_history(plotter *pl, folder *fd, int nd)
 {
   static const char *const comp[3] = {"tip_ux_m", "tip_uy_m", "tip_uz_m"};
@@ -444,6 +556,7 @@ static void fig_history(plotter *pl, folder *fd, int nd)
       add_series(&e, t, x, csv_col(t, en[c]), title, "lines");
     }
   }
+  mark_instability(&f, fd, nd);
   draw(pl, &f);
   draw(pl, &e);
 }
@@ -482,6 +595,7 @@ static void fig_participation(plotter *pl, folder *fd, int nd)
       (void)tnames;
     }
   }
+  mark_instability(&f, fd, nd);
   draw(pl, &f);
 }
 
@@ -784,6 +898,7 @@ static int plot_folders(const char *spec, const char *out_dir, const char *term,
   fig_stiffness(&pl, fd, nd);
   fig_modes(&pl, fd, nd);
   fig_work_precision(&pl, fd, nd);
+  fig_buckled_shape(&pl, fd, nd);
   for (int i = 0; i < nd; i++) free_folder(&fd[i]);
   if (pl.n_written == 0 && !pl.failed) {
     fprintf(stderr,

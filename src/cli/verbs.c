@@ -92,7 +92,10 @@ const cli_verb cli_verbs[] = {
      "same folder rule and --set overrides) and draws each one's figures into it.\n"
      "corosub plot DIR draws DIR/<figure>.png from the tables DIR holds: path.png (load vs tip\n"
      "deflection), history.png, energy.png, participation.png (eta_* columns),\n"
-     "sweep.png, stiffness_<kind>.png, modes.png, buckling.png, work_precision.png.\n"
+     "sweep.png, stiffness_<kind>.png, modes.png, buckling.png, work_precision.png,\n"
+     "buckled_shape.png (a run's VTU series of a tube: the radial deflection relative to\n"
+     "each cross-section's rigid motion at the state of the largest one after the loss of\n"
+     "stability). A run that lost stability has its crossing time marked.\n"
      "DIR may be a comma-separated list of folders (e.g. full and reduced paths):\n"
      "their curves are overlaid and the figures written into the first folder, or\n"
      "into -o DIR. Needs gnuplot (Debian package gnuplot-nox); exit 2 without it.\n",
