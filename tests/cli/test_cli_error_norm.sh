@@ -12,11 +12,7 @@
 # Usage: test_cli_error_norm.sh COROSUB_EXE   (run from the repository root)
 set -u
 exe=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-ok() { echo "ok: $1"; }
-bad() { echo "FAIL: $1"; fail=1; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 model=tests/dyn/shaft-reduced.yaml
 run() { # DIR SETS...
   local d=$1
@@ -31,7 +27,7 @@ grep -q '"post_critical_error_norm": "energy"' "$tmp/energy/summary.json" &&
   ok "default norm: energy" || bad "summary.json: no energy norm by default"
 grep -q '"post_critical_error_norm": "coordinate"' "$tmp/coordinate/summary.json" &&
   ok "run.post_critical_error=coordinate" || bad "summary.json: the coordinate norm not recorded"
-switch=$(sed -n 's/^ *"dynamic_switch_s": \([0-9.e+-]*\).*/\1/p' "$tmp/energy/summary.json")
+switch=$(json "$tmp/energy/summary.json" dynamic_switch_s)
 [ -n "$switch" ] && ok "switch at $switch s" || bad "no dynamic_switch_s"
 python3 - "$tmp" "$switch" <<'PY' || fail=1
 import csv, sys
