@@ -4,7 +4,8 @@
  * maneuver (short window). Writes benchmarks/out/accuracy-<case>/accuracy.csv and
  * summary.json; prints `bench_accuracy: key = value` lines.
  * Usage: bench_accuracy [MODEL T_END [--set NAME=VALUE ...] [--rtol R1,R2,...]
- *        [--ref-rtol R] [--max-steps N] [--ga-steps N1,N2,...] [--rho RHO] [--samples N] [--label L]]
+ *        [--ref-rtol R] [--max-steps N] [--ga-steps N1,N2,...] [--rho RHO] [--samples N] [--label L]
+ *        [--controller undamped|run] [--checkpoint PATH]]
  * (default: both cases) */
 #include <stdio.h>
 #include <stdlib.h>
@@ -37,6 +38,10 @@ static int bench(csub_context *ctx, const char *label, const char *path, double 
     printf("bench_accuracy: %s.t_end = %g s\n", label, t_end);
     printf("bench_accuracy: %s.reference_wall_time = %.3f s\n", label, r.ref_wall_time_s);
     printf("bench_accuracy: %s.reference_steps = %ld\n", label, r.ref_steps);
+    printf("bench_accuracy: %s.reference_energy_residual = %.3e J\n", label,
+           r.ref.energy_residual_j);
+    printf("bench_accuracy: %s.reference_dissipated = %.6g J\n", label, r.ref.dissipated_j);
+    printf("bench_accuracy: %s.reference_switch = %.9g s\n", label, r.ref.switch_s);
     for (int i = 0; i < r.n_rows; i++) {
       const csub_accuracy_row *w = &r.rows[i];
       char key[96];
@@ -54,6 +59,9 @@ static int bench(csub_context *ctx, const char *label, const char *path, double 
       printf("bench_accuracy: %s.steps = %ld\n", key, w->steps);
       printf("bench_accuracy: %s.residual_evals = %ld\n", key, w->residual_evals);
       printf("bench_accuracy: %s.jacobian_evals = %ld\n", key, w->jacobian_evals);
+      printf("bench_accuracy: %s.energy_residual = %.3e J\n", key, w->energy_residual_j);
+      printf("bench_accuracy: %s.dissipated = %.6g J\n", key, w->dissipated_j);
+      printf("bench_accuracy: %s.switch = %.9g s\n", key, w->switch_s);
     }
   }
   csub_model_free(&m);
@@ -107,6 +115,11 @@ int main(int argc, char **argv)
         label = v;
       else if (strcmp(k, "--max-steps") == 0)
         max_steps = atol(v);
+      else if (strcmp(k, "--checkpoint") == 0)
+        o.start_checkpoint = v;
+      else if (strcmp(k, "--controller") == 0 &&
+               (strcmp(v, "run") == 0 || strcmp(v, "undamped") == 0))
+        o.controller = strcmp(v, "run") == 0 ? CSUB_ACCURACY_RUN : CSUB_ACCURACY_UNDAMPED;
       else {
         fprintf(stderr, "bench_accuracy: unknown option %s\n", k);
         csub_context_free(&ctx);

@@ -482,6 +482,21 @@ CSUB_API int csub_study_sweep(csub_context *ctx, const char *model_path, int n_s
 /* ------------------------------------------------------------------ accuracy
  * Adaptive-step accuracy benchmark (docs/accuracy.md). */
 
+/** Which equations every run of csub_study_accuracy solves (docs/accuracy.md). */
+typedef enum csub_accuracy_controller {
+  CSUB_ACCURACY_CONTROLLER_MODEL = 0, /**< the model parameter `accuracy_controller`
+                                           ("undamped" or "run"), else UNDAMPED */
+  CSUB_ACCURACY_UNDAMPED,             /**< every coordinate dynamic, undamped, in the error
+                                           test; no switch at the crossing */
+  CSUB_ACCURACY_RUN /**< the equations of `corosub run` with its defaults: its dyn options
+                         (solver.*, damping), a reduced model's quasi-static coordinates
+                         made dynamic at the first located zero of λ_1, out of the error test
+                         and damped with ζ = 1 (docs/dynamics.md §4d, §4h); a full model's
+                         stiffness-proportional damping switched on at the first sample
+                         whose tangent has a negative eigenvalue. Generalized-α rows switch
+                         at the first step end at or after the reference's switch time */
+} csub_accuracy_controller;
+
 /** Options of csub_study_accuracy (zero fields take the defaults in brackets). */
 typedef struct csub_accuracy_options {
   int n_rtol;            /**< IDA relative tolerances in rtol [7] */
@@ -500,6 +515,7 @@ typedef struct csub_accuracy_options {
    *  dynamic there. NULL: the model parameter `accuracy_start_checkpoint` (a string path)
    *  if the model declares one, else from rest [NULL] */
   const char *start_checkpoint;
+  csub_accuracy_controller controller; /**< [CSUB_ACCURACY_CONTROLLER_MODEL] */
 } csub_accuracy_options;
 
 /** One row of the work-precision table. */
@@ -514,6 +530,16 @@ typedef struct csub_accuracy_row {
   csub_real wall_time_s;
   long steps, residual_evals, jacobian_evals, newton_iters;
   int failed; /**< 1 if the run did not reach t_end (errors are NaN) */
+  /** max over the samples of |B(t) − B(t0)|, B = T + W − W_drive + D (the energy balance of
+   *  the modelled part, zero for the exact solution) [J] */
+  csub_real energy_residual_j;
+  csub_real energy_max_j; /**< max of T + W over the samples (the residual's scale) [J] */
+  csub_real dissipated_j; /**< D(t_end) − D(t0) [J] */
+  csub_real tip_peak_m;   /**< max |u_tip| over the samples [m] */
+  csub_real tip_peak_s;   /**< its time [s] */
+  csub_real switch_s;     /**< time of the controller's switch (NaN: none) [s] */
+  csub_real deviation_s;  /**< first sample time with |u_tip − u_tip,ref| > 1 % of
+                                 max |u_tip,ref| (NaN: never) [s] */
 } csub_accuracy_row;
 
 /** Result of csub_study_accuracy: rows of IDA runs first, then generalized-α. */
@@ -524,6 +550,8 @@ typedef struct csub_accuracy_result {
   long ref_steps;
   csub_real tip_ref_max_m; /**< max |u_tip,ref| over the samples [m] */
   csub_real t_start_s;     /**< start time of every run [s]: 0, or the checkpoint's t0 */
+  csub_accuracy_row ref;   /**< the reference run's row (its errors are 0) */
+  int controller;          /**< the csub_accuracy_controller used (UNDAMPED or RUN) */
 } csub_accuracy_result;
 
 /**
@@ -535,7 +563,8 @@ typedef struct csub_accuracy_result {
  * first relative_displacement output (its component).
  * Writes into dir (existing; NULL: no files) accuracy.csv (method, rtol, step_s,
  * err_tip_rel, err_final_rel, wall_time_s, steps, residual_evals, jacobian_evals,
- * newton_iters, err_tip_end_rel), reference.csv (time_s, tip_ref_m: the reference's tip
+ * newton_iters, err_tip_end_rel, energy_residual_J, energy_max_J, dissipated_J, tip_peak_m,
+ * tip_peak_s, switch_s, deviation_s), reference.csv (time_s, tip_ref_m: the reference's tip
  * samples) and summary.json (the same rows, the reference's statistics, t_start_s and
  * start_checkpoint). With opts->start_checkpoint (or the model parameter
  * accuracy_start_checkpoint) every run starts from that checkpoint's state and time.

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Stiffness-proportional damping of a full system switched during a run (modal.h
  * csub_dyn_damping_beta_set): the post-critical step controller of full models
- * (docs/dynamics.md §4h). */
+ * (docs/dynamics.md §4h); and the restart at a given state that it and a fixed-step
+ * integrator switching the same controller (study/accuracy_controller.c) share. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,23 +12,19 @@
 #include "dyn/dyn_impl.h"
 #include "dyn/modal.h"
 
-int csub_dyn_damping_beta_set(csub_dyn *d, csub_real beta)
+int csub_dyn_restart(csub_dyn *d, csub_real t, const csub_real *y_in)
 {
-  if (d == NULL || !d->opts.damping_beta_switch || !(beta >= 0 && isfinite(beta)) ||
-      d->kind->set_damping == NULL)
-    return CSUB_EINVAL;
-  int rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, beta);
-  if (rc || !d->initialized) return rc;
-  /* the velocities are continuous, the accelerations and stresses are not (the damping
+  if (d == NULL || y_in == NULL) return CSUB_EINVAL;
+  /* the velocities are continuous, the accelerations and stresses are not (a damping
    * force β K_lin u̇ appears at once): consistent ones at the same state (IDACalcIC), the
    * drive work, the dissipated energy and the counters kept */
   csub_index n = d->n, ny = d->ny;
-  csub_real *y = malloc((size_t)ny * sizeof *y), t = d->t;
+  csub_real *y = malloc((size_t)ny * sizeof *y);
   if (y == NULL) return CSUB_ENOMEM;
-  memcpy(y, N_VGetArrayPointer(d->y), (size_t)ny * sizeof *y);
+  memcpy(y, y_in, (size_t)ny * sizeof *y); /* y_in may be IDA's own vector */
   csub_dyn_stats st;
   csub_dyn_get_stats(d, &st);
-  rc = csub_dyn_init(d, t, y, y + n);
+  int rc = csub_dyn_init(d, t, y, y + n);
   if (rc == CSUB_OK) {
     csub_real *yy = N_VGetArrayPointer(d->y);
     yy[2 * n] = y[2 * n];
@@ -37,4 +34,14 @@ int csub_dyn_damping_beta_set(csub_dyn *d, csub_real beta)
   }
   free(y);
   return rc;
+}
+
+int csub_dyn_damping_beta_set(csub_dyn *d, csub_real beta)
+{
+  if (d == NULL || !d->opts.damping_beta_switch || !(beta >= 0 && isfinite(beta)) ||
+      d->kind->set_damping == NULL)
+    return CSUB_EINVAL;
+  int rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, beta);
+  if (rc || !d->initialized) return rc;
+  return csub_dyn_restart(d, d->t, N_VGetArrayPointer(d->y));
 }

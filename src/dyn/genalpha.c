@@ -83,6 +83,11 @@ int csub_ga_init(csub_ga *g, csub_real t0, const csub_real *y0, const csub_real 
   return CSUB_OK;
 }
 
+void csub_ga_new_pattern(csub_ga *g)
+{
+  if (g) csub_klu_free(&g->klu); /* created again at the next factorization */
+}
+
 /* Intermediate states of the scheme from the iterate (y1, yp1). */
 static void midpoints(csub_ga *g)
 {

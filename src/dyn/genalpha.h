@@ -51,6 +51,9 @@ int csub_ga_create(csub_context *ctx, csub_index n, csub_real rho_inf, csub_real
 void csub_ga_free(csub_ga **ga);
 /* Start at t0 from a consistent (y0, y0') (copied); counters reset. */
 int csub_ga_init(csub_ga *ga, csub_real t0, const csub_real *y0, const csub_real *yp0);
+/* The iteration matrix's pattern has changed (a relayout of the system, e.g. quasi-static
+ * coordinates made dynamic): the next step analyses the new one (KLU symbolic). */
+void csub_ga_new_pattern(csub_ga *ga);
 /* One step of size h [s]. CSUB_OK; CSUB_ECONV (Newton failed in 25 iterations or a
  * bad state; the state is unchanged); CSUB_ESINGULAR; callback codes. */
 int csub_ga_step(csub_ga *ga, csub_real h);

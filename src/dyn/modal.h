@@ -105,4 +105,14 @@ int csub_dyn_modal_damp_above(csub_dyn *dyn, csub_real f_cut_hz, csub_real zeta,
  */
 int csub_dyn_damping_beta_set(csub_dyn *dyn, csub_real beta);
 
+/*
+ * Restart IDA at time t and state y_in (ny values: positions, velocities, w_hub and the
+ * dissipated energy are taken from it; stresses, quasi-static coordinates and all
+ * derivatives made consistent by csub_dyn_init), the counters continued. For a switch of
+ * the equations at a state that another integrator reached (a generalized-α run of the
+ * accuracy study switching the post-critical controller). CSUB_OK, CSUB_EINVAL,
+ * CSUB_ENOMEM, the codes of csub_dyn_init.
+ */
+int csub_dyn_restart(csub_dyn *dyn, csub_real t, const csub_real *y_in);
+
 #endif

@@ -5,36 +5,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "corosub/dyn.h"
 #include "corosub/output.h"
-#include "corosub/reduce.h"
-#include "corosub/study.h"
 #include "dyn/modal.h"
-#include "dyn/genalpha.h"
+#include "study/accuracy_impl.h"
 
 static int model_law(void *user, csub_real t, csub_real out[3])
 {
   return csub_model_motion_eval(user, t, &out[0], &out[1], &out[2]);
 }
-
-/* The set-up of the run study (run.c): frame on the first interface's node driven by
- * a prescribed rotation, tip output, symmetry share. */
-typedef struct acc_setup {
-  csub_study_fe *s;
-  csub_reduced *red; /* model1/model2/custom: the cached basis of `run`; NULL if full */
-  csub_dyn_frame_motion fm;
-  csub_dyn_options o;
-  int component; /* tip component, -1 = magnitude */
-  csub_real t_end;
-  int ns;             /* samples */
-  csub_real *tip_ref; /* [ns + 1] */
-  csub_real *q_ref;   /* [n] final state of the reference */
-  csub_real *tip;     /* [ns + 1] scratch */
-  csub_index n;
-  const char *ckpt; /* start checkpoint (NULL: from rest at 0) */
-  csub_real t0;     /* start time of every run [s] */
-  csub_real f_qs;   /* reduced + ckpt: the run's quasi-static cutoff [Hz] (its layout) */
-} acc_setup;
 
 static int setup(csub_context *ctx, const csub_model *m, acc_setup *a)
 {
@@ -86,7 +64,10 @@ static int setup(csub_context *ctx, const csub_model *m, acc_setup *a)
   memcpy(a->fm.origin, m->nodes[frame].position, sizeof a->fm.origin);
   a->fm.eval = model_law;
   a->fm.user = (void *)mo;
-  csub_dyn_options_default(&a->o);
+  if (a->run_ctl)
+    csub_acc_ctl_options(a); /* the run's equations (docs/accuracy.md) */
+  else
+    csub_dyn_options_default(&a->o);
   a->o.max_steps = m->solver.max_steps > 0 ? m->solver.max_steps : 100000;
   a->o.max_step = m->solver.max_step;
   a->o.tip_point = a->s->node_point[tip];
@@ -117,8 +98,14 @@ static int make_dyn(csub_context *ctx, const acc_setup *a, const csub_dyn_option
  * there (csub_dyn_modal_dynamic), as this study integrates all of them. */
 static int start(csub_context *ctx, const acc_setup *a, csub_dyn *d)
 {
-  if (!a->ckpt) return csub_dyn_init(d, 0, NULL, NULL);
   int rc = CSUB_OK;
+  if (a->run_ctl) { /* the run's layout and controller; a checkpoint's layout is read */
+    if ((rc = csub_acc_ctl_prepare(a, d))) return rc;
+    if (!a->ckpt) return csub_dyn_init(d, 0, NULL, NULL);
+    csub_real extra[1024];
+    return csub_dyn_checkpoint_read(d, a->ckpt, extra, 1024, NULL);
+  }
+  if (!a->ckpt) return csub_dyn_init(d, 0, NULL, NULL);
   if (a->red) {
     rc = csub_dyn_modal_condense(d, a->f_qs, NULL, NULL);
     if (rc == CSUB_EINPUT) { /* massless coordinates: the run had no modal coordinates */
@@ -139,7 +126,40 @@ static csub_real tip_of(const acc_setup *a, const csub_dyn_quantities *q)
   return sqrt(q->tip[0] * q->tip[0] + q->tip[1] * q->tip[1] + q->tip[2] * q->tip[2]);
 }
 
-/* One IDA run at rtol/atol: the tip at the sample times into a->tip, the final q into q. */
+/* Per-sample bookkeeping of a row: the tip, the energy balance B = T + W − W_drive + D
+ * against its start value, the dissipated energy, the tip's peak. */
+typedef struct acc_track {
+  csub_real b0, d0, eres, emax, diss, peak, t_peak;
+} acc_track;
+
+static void track(const acc_setup *a, acc_track *tr, int k, const csub_dyn_quantities *q,
+                  csub_accuracy_row *row)
+{
+  csub_real b = q->kinetic + q->strain - q->work + q->dissipated;
+  a->tip[k] = tip_of(a, q);
+  if (k == 0) {
+    tr->b0 = b;
+    tr->d0 = q->dissipated;
+    tr->eres = tr->peak = tr->emax = 0;
+    tr->t_peak = q->t;
+  }
+  tr->eres = fmax(tr->eres, fabs(b - tr->b0));
+  tr->emax = fmax(tr->emax, q->kinetic + q->strain);
+  tr->diss = q->dissipated - tr->d0;
+  if (fabs(a->tip[k]) > tr->peak) {
+    tr->peak = fabs(a->tip[k]);
+    tr->t_peak = q->t;
+  }
+  row->energy_residual_j = tr->eres;
+  row->energy_max_j = tr->emax;
+  row->dissipated_j = tr->diss;
+  row->tip_peak_m = tr->peak;
+  row->tip_peak_s = tr->t_peak;
+}
+
+/* One IDA run at rtol/atol: the tip at the sample times into a->tip, the final q into q.
+ * With the run's controller the switch happens at IDA's own event (a reduced model's
+ * located zero of λ_1) or sample (a full model's tangent count). */
 static int run_ida(csub_context *ctx, acc_setup *a, csub_real rtol, csub_real atol,
                    csub_real *q_final, csub_accuracy_row *row)
 {
@@ -147,6 +167,8 @@ static int run_ida(csub_context *ctx, acc_setup *a, csub_real rtol, csub_real at
   csub_dyn_options o = a->o;
   o.rtol = rtol;
   o.atol = atol;
+  acc_switch sw = {0, 0, NAN};
+  acc_track tk;
   double w0 = csub_wall_seconds();
   int rc = make_dyn(ctx, a, &o, &d);
   if (rc == CSUB_OK) rc = start(ctx, a, d);
@@ -154,14 +176,20 @@ static int run_ida(csub_context *ctx, acc_setup *a, csub_real rtol, csub_real at
   memset(&s0, 0, sizeof s0);
   if (rc == CSUB_OK) csub_dyn_get_stats(d, &s0);
   csub_dyn_quantities q;
-  if (rc == CSUB_OK && (rc = csub_dyn_get_quantities(d, &q)) == CSUB_OK) a->tip[0] = tip_of(a, &q);
+  if (rc == CSUB_OK && (rc = csub_dyn_get_quantities(d, &q)) == CSUB_OK) track(a, &tk, 0, &q, row);
   for (int k = 1; k <= a->ns && rc == CSUB_OK; k++) {
-    csub_real tr;
+    csub_real tr, tk_out = a->t0 + (a->t_end - a->t0) * k / a->ns;
     int ev;
-    rc = csub_dyn_advance(d, a->t0 + (a->t_end - a->t0) * k / a->ns, &tr, &ev);
+    rc = csub_dyn_advance(d, tk_out, &tr, &ev);
+    while (rc == CSUB_OK && ev == CSUB_DYN_TANGENT_CROSSING) {
+      if ((rc = csub_acc_ctl_crossing(a, d, tr, &sw))) break;
+      rc = csub_dyn_advance(d, tk_out, &tr, &ev);
+    }
     if (rc == CSUB_OK) rc = csub_dyn_get_quantities(d, &q);
-    if (rc == CSUB_OK) a->tip[k] = tip_of(a, &q);
+    if (rc == CSUB_OK) track(a, &tk, k, &q, row);
+    if (rc == CSUB_OK && a->run_ctl) rc = csub_acc_ctl_sample(a, d, tr, &sw);
   }
+  row->switch_s = sw.t;
   if (rc == CSUB_OK) {
     const csub_real *y;
     csub_dyn_state(d, &y, NULL);
@@ -191,12 +219,17 @@ static int ga_jac(void *u, csub_real t, const csub_real *y, const csub_real *yp,
   return csub_dyn_jacobian(u, t, y, yp, cj, J);
 }
 
-/* One generalized-α run with nsteps fixed steps, from IDA's consistent initial state. */
+/* One generalized-α run with nsteps fixed steps, from IDA's consistent initial state;
+ * with the run's controller the switch at the first step end at or after the
+ * reference's switch time. */
 static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho, csub_real *q_final,
                   csub_accuracy_row *row)
 {
   csub_dyn *d = NULL;
   csub_ga *g = NULL;
+  acc_switch sw = {0, 0, NAN};
+  acc_track tk;
+  csub_ga_stats st = {0}; /* counters before a restart at the switch */
   double w0 = csub_wall_seconds();
   int rc = make_dyn(ctx, a, &a->o, &d);
   if (rc == CSUB_OK) rc = start(ctx, a, d);
@@ -208,7 +241,7 @@ static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho, c
   csub_dyn_quantities q;
   const csub_real *y, *yp;
   csub_real t;
-  if (rc == CSUB_OK && (rc = csub_dyn_get_quantities(d, &q)) == CSUB_OK) a->tip[0] = tip_of(a, &q);
+  if (rc == CSUB_OK && (rc = csub_dyn_get_quantities(d, &q)) == CSUB_OK) track(a, &tk, 0, &q, row);
   long per = nsteps / a->ns;
   csub_real h = (a->t_end - a->t0) / (csub_real)nsteps;
   for (long s = 1; s <= nsteps && rc == CSUB_OK; s++) {
@@ -216,21 +249,23 @@ static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho, c
     if (rc == CSUB_OK && s % per == 0) {
       csub_ga_state(g, &t, &y, &yp);
       rc = csub_dyn_eval_quantities(d, t, y, yp, &q);
-      if (rc == CSUB_OK) a->tip[s / per] = tip_of(a, &q);
+      if (rc == CSUB_OK) track(a, &tk, (int)(s / per), &q, row);
     }
+    if (rc == CSUB_OK && a->run_ctl) rc = csub_acc_ctl_ga(a, d, g, &sw, &st);
   }
+  row->switch_s = sw.t;
   if (rc == CSUB_OK) {
     csub_ga_state(g, &t, &y, &yp);
     memcpy(q_final, y, (size_t)a->n * sizeof *q_final);
   }
   row->wall_time_s = csub_wall_seconds() - w0;
   if (g) {
-    csub_ga_stats st;
-    csub_ga_get_stats(g, &st);
-    row->steps = st.steps;
-    row->residual_evals = st.residual_evals;
-    row->jacobian_evals = st.jacobian_evals;
-    row->newton_iters = st.newton_iters;
+    csub_ga_stats s1;
+    csub_ga_get_stats(g, &s1);
+    row->steps = st.steps + s1.steps;
+    row->residual_evals = st.residual_evals + s1.residual_evals;
+    row->jacobian_evals = st.jacobian_evals + s1.jacobian_evals;
+    row->newton_iters = st.newton_iters + s1.newton_iters;
   }
   row->step = h;
   csub_ga_free(&g);
@@ -243,7 +278,13 @@ static void errors(const acc_setup *a, const csub_real *q, csub_accuracy_row *ro
                    csub_real tip_ref_max, csub_real *err_tip_end)
 {
   csub_real et = 0, eq = 0, nq = 0;
-  for (int k = 0; k <= a->ns; k++) et = fmax(et, fabs(a->tip[k] - a->tip_ref[k]));
+  row->deviation_s = NAN; /* the end of this row's window of 1 % agreement */
+  for (int k = 0; k <= a->ns; k++) {
+    csub_real e = fabs(a->tip[k] - a->tip_ref[k]);
+    et = fmax(et, e);
+    if (isnan(row->deviation_s) && e > 0.01 * tip_ref_max)
+      row->deviation_s = a->t0 + (a->t_end - a->t0) * k / a->ns;
+  }
   for (csub_index i = 0; i < a->n; i++) {
     eq = fmax(eq, fabs(q[i] - a->q_ref[i]));
     nq = fmax(nq, fabs(a->q_ref[i]));
@@ -258,12 +299,15 @@ static int write_files(csub_context *ctx, const csub_accuracy_result *r, const c
                        const csub_real *err_tip_end, const acc_setup *a)
 {
   static const char *const cols[] = {
-      "method", "rtol",           "step_s",         "err_tip_rel",  "err_final_rel",  "wall_time_s",
-      "steps",  "residual_evals", "jacobian_evals", "newton_iters", "err_tip_end_rel"};
+      "method",         "rtol",         "step_s",          "err_tip_rel",
+      "err_final_rel",  "wall_time_s",  "steps",           "residual_evals",
+      "jacobian_evals", "newton_iters", "err_tip_end_rel", "energy_residual_J",
+      "energy_max_J",   "dissipated_J", "tip_peak_m",      "tip_peak_s",
+      "switch_s",       "deviation_s"};
   char path[4200];
   snprintf(path, sizeof path, "%s/accuracy.csv", dir);
   csub_table *t = NULL;
-  int rc = csub_table_open(ctx, path, 11, cols, &t);
+  int rc = csub_table_open(ctx, path, 18, cols, &t);
   if (rc) return rc;
   for (int i = 0; i < r->n_rows && !rc; i++) {
     const csub_accuracy_row *w = &r->rows[i];
@@ -278,6 +322,13 @@ static int write_files(csub_context *ctx, const csub_accuracy_result *r, const c
     csub_table_put_int(t, w->jacobian_evals);
     csub_table_put_int(t, w->newton_iters);
     csub_table_put_real(t, err_tip_end[i]);
+    csub_table_put_real(t, w->energy_residual_j);
+    csub_table_put_real(t, w->energy_max_j);
+    csub_table_put_real(t, w->dissipated_j);
+    csub_table_put_real(t, w->tip_peak_m);
+    csub_table_put_real(t, w->tip_peak_s);
+    csub_table_put_real(t, w->switch_s);
+    csub_table_put_real(t, w->deviation_s);
     rc = csub_table_end_row(t);
   }
   int rc2 = csub_table_close(&t, rc == CSUB_OK);
@@ -305,6 +356,12 @@ static int write_files(csub_context *ctx, const csub_accuracy_result *r, const c
   csub_json_real(js, "reference_wall_time_s", r->ref_wall_time_s);
   csub_json_int(js, "reference_steps", r->ref_steps);
   csub_json_real(js, "tip_ref_max_m", r->tip_ref_max_m);
+  csub_json_string(js, "controller", a->run_ctl ? "run" : "undamped");
+  csub_json_real(js, "reference_energy_residual_J", r->ref.energy_residual_j);
+  csub_json_real(js, "reference_dissipated_J", r->ref.dissipated_j);
+  csub_json_real(js, "reference_energy_max_J", r->ref.energy_max_j);
+  csub_json_real(js, "reference_tip_peak_s", r->ref.tip_peak_s);
+  csub_json_real(js, "reference_switch_s", r->ref.switch_s);
   csub_json_begin_array(js, "runs");
   for (int i = 0; i < r->n_rows; i++) {
     const csub_accuracy_row *w = &r->rows[i];
@@ -320,6 +377,13 @@ static int write_files(csub_context *ctx, const csub_accuracy_result *r, const c
     csub_json_int(js, "jacobian_evals", w->jacobian_evals);
     csub_json_int(js, "newton_iters", w->newton_iters);
     csub_json_real(js, "err_tip_end_rel", err_tip_end[i]);
+    csub_json_real(js, "energy_residual_J", w->energy_residual_j);
+    csub_json_real(js, "energy_max_J", w->energy_max_j);
+    csub_json_real(js, "dissipated_J", w->dissipated_j);
+    csub_json_real(js, "tip_peak_m", w->tip_peak_m);
+    csub_json_real(js, "tip_peak_s", w->tip_peak_s);
+    csub_json_real(js, "switch_s", w->switch_s);
+    csub_json_real(js, "deviation_s", w->deviation_s);
     csub_json_bool(js, "failed", w->failed);
     csub_json_end_object(js);
   }
@@ -328,6 +392,25 @@ static int write_files(csub_context *ctx, const csub_accuracy_result *r, const c
   rc = csub_json_write(ctx, js, path);
   csub_json_free(&js);
   return rc;
+}
+
+/* The controller: the option, else the model parameter accuracy_controller, else undamped. */
+static int controller_of(csub_context *ctx, const csub_model *m, csub_accuracy_controller c,
+                         int *run_ctl)
+{
+  *run_ctl = c == CSUB_ACCURACY_RUN;
+  if (c == CSUB_ACCURACY_UNDAMPED || c == CSUB_ACCURACY_RUN) return CSUB_OK;
+  if (c != CSUB_ACCURACY_CONTROLLER_MODEL)
+    return CSUB_ERROR(ctx, CSUB_EINVAL, "accuracy: controller %d: expected 0, 1 or 2", (int)c);
+  const csub_model_param *p = NULL;
+  if (csub_model_parameter(m, "accuracy_controller", &p) != CSUB_OK || !p) return CSUB_OK;
+  if (p->is_string && (strcmp(p->string, "run") == 0 || strcmp(p->string, "undamped") == 0)) {
+    *run_ctl = strcmp(p->string, "run") == 0;
+    return CSUB_OK;
+  }
+  return csub_model_report(ctx, CSUB_EINPUT, &p->loc, "parameters.accuracy_controller",
+                           "expected undamped (every coordinate dynamic, no damping) or run "
+                           "(the post-critical controller of `corosub run`)");
 }
 
 int csub_study_accuracy(csub_context *ctx, const csub_model *model,
@@ -370,8 +453,18 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
   csub_real *q = NULL;
   csub_real err_tip_end[32]; /* |u_tip − u_tip,ref| at t_end / max |u_tip,ref| per row */
   for (int i = 0; i < 32; i++) err_tip_end[i] = NAN;
-  int rc = setup(ctx, model, &a);
+  a.ctx = ctx;
+  a.m = model;
+  a.t_switch_ref = NAN;
+  int rc = controller_of(ctx, model, o.controller, &a.run_ctl);
   if (rc) goto done;
+  {
+    csub_run_options ro; /* the run's defaults: ζ and the dwell */
+    csub_run_options_default(&ro);
+    a.zeta = ro.post_critical_damping;
+    a.dwell = ro.instability_dwell;
+  }
+  if ((rc = setup(ctx, model, &a))) goto done;
   /* the start checkpoint: the option, else the model's parameter accuracy_start_checkpoint */
   a.ckpt = o.start_checkpoint && o.start_checkpoint[0] ? o.start_checkpoint : NULL;
   const csub_model_param *pc = NULL;
@@ -408,6 +501,7 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
     if (rc) goto done;
   }
   r.t_start_s = a.t0;
+  r.controller = a.run_ctl ? CSUB_ACCURACY_RUN : CSUB_ACCURACY_UNDAMPED;
   a.tip_ref = malloc((size_t)(a.ns + 1) * sizeof *a.tip_ref);
   a.tip = malloc((size_t)(a.ns + 1) * sizeof *a.tip);
   a.q_ref = malloc((size_t)a.n * sizeof *a.q_ref);
@@ -424,13 +518,19 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
     goto done;
   }
   memcpy(a.tip_ref, a.tip, (size_t)(a.ns + 1) * sizeof *a.tip);
+  a.t_switch_ref = ref.switch_s;
+  ref.method = "ida";
+  ref.rtol = o.ref_rtol;
+  r.ref = ref;
   r.ref_wall_time_s = ref.wall_time_s;
   r.ref_steps = ref.steps;
   for (int k = 0; k <= a.ns; k++) r.tip_ref_max_m = fmax(r.tip_ref_max_m, fabs(a.tip_ref[k]));
   csub_log(ctx, 1,
            "accuracy: reference rtol = %g, steps = %ld, wall_time_s = %.3f, "
-           "tip_ref_max_m = %.6g",
-           o.ref_rtol, ref.steps, ref.wall_time_s, r.tip_ref_max_m);
+           "tip_ref_max_m = %.6g, controller = %s, switch_s = %.9g, energy_residual_J = %.3e, "
+           "dissipated_J = %.6g",
+           o.ref_rtol, ref.steps, ref.wall_time_s, r.tip_ref_max_m, a.run_ctl ? "run" : "undamped",
+           ref.switch_s, ref.energy_residual_j, ref.dissipated_j);
   csub_real tip_scale = r.tip_ref_max_m > 0 ? r.tip_ref_max_m : 1;
   for (int i = 0; i < o.n_rtol + o.n_ga; i++) {
     csub_accuracy_row *w = &r.rows[r.n_rows++];
@@ -444,7 +544,7 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
     if (is_ida && w->steps > 0) w->step = (a.t_end - a.t0) / (csub_real)w->steps;
     if (rr == CSUB_ECONV || rr == CSUB_ESOLVER || rr == CSUB_ESINGULAR) {
       w->failed = 1;
-      w->err_tip = w->err_final = NAN;
+      w->err_tip = w->err_final = w->deviation_s = NAN;
       csub_log(ctx, 1, "accuracy: %s run failed: %s", w->method, csub_context_last_error(ctx));
       continue;
     }
@@ -456,10 +556,12 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
     csub_log(ctx, 1,
              "accuracy: method = %s, rtol = %g, step_s = %.4g, err_tip_rel = %.3e, "
              "err_tip_end_rel = %.3e, err_final_rel = %.3e, wall_time_s = %.3f, steps = %ld, "
-             "residual_evals = %ld, "
-             "jacobian_evals = %ld",
+             "residual_evals = %ld, jacobian_evals = %ld, energy_residual_J = %.3e, "
+             "dissipated_J = %.6g, tip_peak_m = %.6g at %.6g s, switch_s = %.9g, "
+             "deviation_s = %.6g",
              w->method, w->rtol, w->step, w->err_tip, err_tip_end[r.n_rows - 1], w->err_final,
-             w->wall_time_s, w->steps, w->residual_evals, w->jacobian_evals);
+             w->wall_time_s, w->steps, w->residual_evals, w->jacobian_evals, w->energy_residual_j,
+             w->dissipated_j, w->tip_peak_m, w->tip_peak_s, w->switch_s, w->deviation_s);
   }
   if (dir) rc = write_files(ctx, &r, dir, &o, model, err_tip_end, &a);
 done:

@@ -10,3 +10,4 @@ add_test(NAME test_sweep_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep
 # 300 s as every test (csub_add_test): a timeout only catches hangs, not a loaded machine
 set_tests_properties(test_sweep_mpi PROPERTIES LABELS "verify;mpi" TIMEOUT 300 SKIP_RETURN_CODE 77)
 csub_add_test(test_accuracy_checkpoint SOURCES test_accuracy_checkpoint.c LIBS csub_study LABELS verify TIMEOUT 120)
+csub_add_test(test_accuracy_controller SOURCES test_accuracy_controller.c LIBS csub_study LABELS verify TIMEOUT 120)
