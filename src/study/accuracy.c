@@ -462,6 +462,7 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
     csub_run_options ro; /* the run's defaults: ζ and the dwell */
     csub_run_options_default(&ro);
     a.zeta = ro.post_critical_damping;
+    a.error_energy = ro.post_critical_error == CSUB_RUN_ERROR_ENERGY;
     a.dwell = ro.instability_dwell;
   }
   if ((rc = setup(ctx, model, &a))) goto done;

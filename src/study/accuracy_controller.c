@@ -31,7 +31,7 @@ int csub_acc_ctl_prepare(const acc_setup *a, csub_dyn *d)
     return CSUB_OK;
   }
   if (rc || n_stiff == 0) return rc;
-  if ((rc = csub_dyn_modal_error_cut(d, a->f_qs))) return rc;
+  if ((rc = csub_dyn_modal_error_cut(d, a->f_qs, a->error_energy))) return rc;
   int nd = 0;
   return a->zeta > 0 ? csub_dyn_modal_damp_above(d, a->f_qs, a->zeta, &nd) : CSUB_OK;
 }

@@ -31,6 +31,7 @@ typedef struct acc_setup {
   csub_real f_qs;   /* reduced: the run's quasi-static cutoff [Hz] (its layout) */
   int run_ctl;      /* 1: CSUB_ACCURACY_RUN (the run's controller), 0: undamped */
   csub_real zeta;   /* the run's post-critical damping ratio */
+  int error_energy; /* the run's post-critical error norm is the energy norm (§4h) */
   csub_real dwell;  /* the run's instability dwell [s]: λ_1's root held after it */
   csub_real beta_model, beta_post, f_cut_full; /* full: β before/after the switch */
   csub_real t_switch_ref; /* the reference's switch time (generalized-α rows), NaN: none */
