@@ -69,8 +69,8 @@ static void statistics(csub_json *js, const csub_run_counters *c)
   } k[] = {{"steps", c->steps},
            {"residual_evals", c->residual_evals},
            {"jacobian_evals", c->jacobian_evals},
-           {"klu_factorizations", c->klu_factorizations},
-           {"klu_refactorizations", c->klu_refactorizations},
+           {"factorizations", c->factorizations},
+           {"refactorizations", c->refactorizations},
            {"newton_iters", c->newton_iters},
            {"newton_fails", c->newton_fails},
            {"error_test_fails", c->error_test_fails},
@@ -103,6 +103,7 @@ int csub_run_summary_write(csub_context *ctx, const char *dir, const csub_run_su
   csub_json_bool(js, "resumed", s->resumed);
   if (f) frame_tangent(js, f);
   if (s->solver) csub_json_string(js, "solver", s->solver);
+  if (s->linear_solver) csub_json_string(js, "linear_solver", s->linear_solver);
   csub_json_real(js, "wall_time_s", s->wall_time_s);
   csub_json_real(js, "setup_s", s->setup_s);
   csub_json_real(js, "integration_wall_s", s->integration_wall_s);

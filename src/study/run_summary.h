@@ -16,7 +16,7 @@
  *  reports it, e.g. KLU counters of SUNDIALS' own KLU). */
 typedef struct csub_run_counters {
   long steps, residual_evals, jacobian_evals;
-  long klu_factorizations, klu_refactorizations;
+  long factorizations, refactorizations; /**< of the Newton matrix, by its linear solver */
   long newton_iters, newton_fails, error_test_fails;
   long refused_states; /**< states the residual refused (prescribed frame; NOT_COUNTED multibody) */
   long rebases;        /**< chart re-basings (multibody; NOT_COUNTED prescribed frame) */
@@ -69,7 +69,8 @@ typedef struct csub_run_summary {
   csub_real tip_displacement_max_m;
   int stable, t_end_reached, stopped, resumed;
   csub_real t_reached_s;
-  const char *solver; /**< NULL: not written (the prescribed-frame run) */
+  const char *solver;        /**< NULL: not written (the prescribed-frame run) */
+  const char *linear_solver; /**< the Newton matrix's solver (csub_dyn_linsol_name); NULL none */
   double wall_time_s, setup_s, integration_wall_s;
   const csub_run_summary_frame *frame;         /**< NULL for a multibody run */
   const csub_run_summary_multibody *multibody; /**< NULL for a prescribed-frame run */

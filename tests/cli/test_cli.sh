@@ -120,6 +120,13 @@ expect 2 "output path is a file" -- "$exe" modes models/tube.yaml $S -o "$tmp/af
 contains err "afile" "unwritable path named"
 expect 0 "--resume before any checkpoint starts afresh" -- "$exe" run models/tube.yaml $S --set solver.t_end=0.02 -o "$tmp/r0" --resume
 contains err "starting from the beginning" "notice for a missing checkpoint"
+grep -q '"linear_solver": "klu"' "$tmp/r0/summary.json" && grep -q '"refactorizations": ' "$tmp/r0/summary.json" &&
+  echo "ok: summary.json names the Newton matrix's solver and counts its factorizations" ||
+  { echo "FAIL: no linear_solver / refactorizations in summary.json"; fail=1; }
+expect 0 "a run on MUMPS" -- "$exe" run models/tube.yaml $S --set solver.t_end=0.02 \
+  --set solver.dynamic_linear_solver=mumps -o "$tmp/r0m"
+grep -q '"linear_solver": "mumps"' "$tmp/r0m/summary.json" && echo "ok: summary.json says mumps" ||
+  { echo "FAIL: summary.json does not name mumps"; fail=1; }
 "$exe" run models/tube.yaml --set n_circ=8 --set n_axial=16 -o "$tmp/r1" >"$tmp/out" 2>"$tmp/err" &
 pid=$!
 for _ in $(seq 100); do grep -q "run: t = " "$tmp/err" && break; sleep 0.1; done
