@@ -5,7 +5,7 @@
  * summary.json; prints `bench_accuracy: key = value` lines.
  * Usage: bench_accuracy [MODEL T_END [--set NAME=VALUE ...] [--rtol R1,R2,...]
  *        [--ref-rtol R] [--max-steps N] [--ga-steps N1,N2,...] [--rho RHO] [--samples N] [--label L]
- *        [--controller undamped|run] [--checkpoint PATH]]
+ *        [--controller undamped|run] [--checkpoint PATH] [--ga-newton-rtol R]]
  * (default: both cases) */
 #include <stdio.h>
 #include <stdlib.h>
@@ -115,6 +115,8 @@ int main(int argc, char **argv)
         label = v;
       else if (strcmp(k, "--max-steps") == 0)
         max_steps = atol(v);
+      else if (strcmp(k, "--ga-newton-rtol") == 0)
+        o.ga_newton_rtol = atof(v);
       else if (strcmp(k, "--checkpoint") == 0)
         o.start_checkpoint = v;
       else if (strcmp(k, "--controller") == 0 &&

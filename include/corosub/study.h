@@ -494,7 +494,8 @@ typedef enum csub_accuracy_controller {
                          and damped with ζ = 1 (docs/dynamics.md §4d, §4h); a full model's
                          stiffness-proportional damping switched on at the first sample
                          whose tangent has a negative eigenvalue. Generalized-α rows switch
-                         at the first step end at or after the reference's switch time */
+                         at the reference's switch time (the step containing it split
+                         there: one step more) */
 } csub_accuracy_controller;
 
 /** Options of csub_study_accuracy (zero fields take the defaults in brackets). */
@@ -516,6 +517,10 @@ typedef struct csub_accuracy_options {
    *  if the model declares one, else from rest [NULL] */
   const char *start_checkpoint;
   csub_accuracy_controller controller; /**< [CSUB_ACCURACY_CONTROLLER_MODEL] */
+  /** generalized-α's Newton test: |δ_i| ≤ ga_newton_rtol max(|y_i|) + 1e-14 [1e-10]. A full
+   *  shell model needs ~1e-6: its mixed iteration matrix is too ill-conditioned for the
+   *  increments to reach 1e-10 (measured on the 12 × 24 tube, docs/accuracy.md) */
+  csub_real ga_newton_rtol;
 } csub_accuracy_options;
 
 /** One row of the work-precision table. */

@@ -12,16 +12,17 @@
 #include "dyn/dyn_impl.h"
 #include "dyn/modal.h"
 
-int csub_dyn_restart(csub_dyn *d, csub_real t, const csub_real *y_in)
+int csub_dyn_restart(csub_dyn *d, csub_real t, const csub_real *y_in, const csub_real *yp_in)
 {
   if (d == NULL || y_in == NULL) return CSUB_EINVAL;
   /* the velocities are continuous, the accelerations and stresses are not (a damping
    * force β K_lin u̇ appears at once): consistent ones at the same state (IDACalcIC), the
    * drive work, the dissipated energy and the counters kept */
   csub_index n = d->n, ny = d->ny;
-  csub_real *y = malloc((size_t)ny * sizeof *y);
+  csub_real *y = malloc(2 * (size_t)ny * sizeof *y), *yp = y + ny;
   if (y == NULL) return CSUB_ENOMEM;
-  memcpy(y, y_in, (size_t)ny * sizeof *y); /* y_in may be IDA's own vector */
+  memcpy(y, y_in, (size_t)ny * sizeof *y); /* y_in, yp_in may be IDA's own vectors */
+  if (yp_in) memcpy(yp, yp_in, (size_t)ny * sizeof *yp);
   csub_dyn_stats st;
   csub_dyn_get_stats(d, &st);
   int rc = csub_dyn_init(d, t, y, y + n);
@@ -29,6 +30,11 @@ int csub_dyn_restart(csub_dyn *d, csub_real t, const csub_real *y_in)
     csub_real *yy = N_VGetArrayPointer(d->y);
     yy[2 * n] = y[2 * n];
     if (d->idiss >= 0) yy[d->idiss] = y[d->idiss];
+    /* IDACalcIC leaves the rates of algebraic coordinates (quasi-static modal ones) as it
+     * found them; csub_dyn_modal_dynamic turns them into velocities, so take the caller's */
+    csub_real *yyp = N_VGetArrayPointer(d->yp);
+    for (csub_index i = 0; yp_in && i < n; i++)
+      if (d->alg[i]) yyp[i] = yp[i];
     if (IDAReInit(d->ida, t, d->y, d->yp) != IDA_SUCCESS) rc = CSUB_ESOLVER;
     d->base = st;
   }
@@ -43,5 +49,5 @@ int csub_dyn_damping_beta_set(csub_dyn *d, csub_real beta)
     return CSUB_EINVAL;
   int rc = d->kind->set_damping(d->sub, d->opts.damping_alpha, beta);
   if (rc || !d->initialized) return rc;
-  return csub_dyn_restart(d, d->t, N_VGetArrayPointer(d->y));
+  return csub_dyn_restart(d, d->t, N_VGetArrayPointer(d->y), NULL);
 }

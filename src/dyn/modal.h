@@ -114,9 +114,11 @@ int csub_dyn_damping_beta_set(csub_dyn *dyn, csub_real beta);
  * dissipated energy are taken from it; stresses, quasi-static coordinates and all
  * derivatives made consistent by csub_dyn_init), the counters continued. For a switch of
  * the equations at a state that another integrator reached (a generalized-α run of the
- * accuracy study switching the post-critical controller). CSUB_OK, CSUB_EINVAL,
- * CSUB_ENOMEM, the codes of csub_dyn_init.
+ * accuracy study switching the post-critical controller). yp_in (may be NULL): the rates
+ * of the algebraic coordinates, which csub_dyn_init does not compute and
+ * csub_dyn_modal_dynamic turns into the velocities of quasi-static coordinates made
+ * dynamic, are taken from it. CSUB_OK, CSUB_EINVAL, CSUB_ENOMEM, the codes of csub_dyn_init.
  */
-int csub_dyn_restart(csub_dyn *dyn, csub_real t, const csub_real *y_in);
+int csub_dyn_restart(csub_dyn *dyn, csub_real t, const csub_real *y_in, const csub_real *yp_in);
 
 #endif

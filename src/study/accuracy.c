@@ -220,8 +220,7 @@ static int ga_jac(void *u, csub_real t, const csub_real *y, const csub_real *yp,
 }
 
 /* One generalized-α run with nsteps fixed steps, from IDA's consistent initial state;
- * with the run's controller the switch at the first step end at or after the
- * reference's switch time. */
+ * with the run's controller the switch at the reference's switch time. */
 static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho, csub_real *q_final,
                   csub_accuracy_row *row)
 {
@@ -236,7 +235,8 @@ static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho, c
   const csub_real *y0 = NULL, *yp0 = NULL;
   if (rc == CSUB_OK) rc = csub_dyn_state(d, &y0, &yp0);
   if (rc == CSUB_OK)
-    rc = csub_ga_create(ctx, csub_dyn_n_state(d), rho, 1e-10, 1e-14, ga_res, ga_jac, d, &g);
+    rc = csub_ga_create(ctx, csub_dyn_n_state(d), rho, a->ga_newton_rtol, 1e-14, ga_res, ga_jac, d,
+                        &g);
   if (rc == CSUB_OK) rc = csub_ga_init(g, a->t0, y0, yp0);
   csub_dyn_quantities q;
   const csub_real *y, *yp;
@@ -245,7 +245,17 @@ static int run_ga(csub_context *ctx, acc_setup *a, long nsteps, csub_real rho, c
   long per = nsteps / a->ns;
   csub_real h = (a->t_end - a->t0) / (csub_real)nsteps;
   for (long s = 1; s <= nsteps && rc == CSUB_OK; s++) {
-    rc = csub_ga_step(g, h);
+    /* the step that contains the reference's switch is split there (one step more): the
+     * switch at the same time as the reference, not up to h later, and the grid kept */
+    csub_real hs = h, tn;
+    csub_ga_state(g, &tn, NULL, NULL);
+    if (a->run_ctl && !sw.on && a->t_switch_ref > tn + 1e-6 * h &&
+        a->t_switch_ref < tn + h * (1 - 1e-6)) {
+      rc = csub_ga_step(g, a->t_switch_ref - tn);
+      if (rc == CSUB_OK) rc = csub_acc_ctl_ga(a, d, g, &sw, &st);
+      hs = tn + h - a->t_switch_ref;
+    }
+    if (rc == CSUB_OK) rc = csub_ga_step(g, hs);
     if (rc == CSUB_OK && s % per == 0) {
       csub_ga_state(g, &t, &y, &yp);
       rc = csub_dyn_eval_quantities(d, t, y, yp, &q);
@@ -352,6 +362,7 @@ static int write_files(csub_context *ctx, const csub_accuracy_result *r, const c
   csub_json_real(js, "t_end_s", o->t_end);
   csub_json_int(js, "samples", o->n_samples);
   csub_json_real(js, "rho_inf", o->rho_inf);
+  csub_json_real(js, "ga_newton_rtol", o->ga_newton_rtol);
   csub_json_real(js, "reference_rtol", o->ref_rtol);
   csub_json_real(js, "reference_wall_time_s", r->ref_wall_time_s);
   csub_json_int(js, "reference_steps", r->ref_steps);
@@ -430,6 +441,7 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
   if (o.rho_inf <= 0) o.rho_inf = 0.9;
   if (o.t_end <= 0) o.t_end = model->solver.t_end;
   if (o.n_samples <= 0) o.n_samples = 200;
+  if (!(o.ga_newton_rtol > 0)) o.ga_newton_rtol = 1e-10;
   long ga_default[4];
   if (!o.ga_steps) {
     for (int i = 0; i < 4; i++) ga_default[i] = (long)o.n_samples << i;
@@ -448,6 +460,7 @@ int csub_study_accuracy(csub_context *ctx, const csub_model *model,
   memset(&a, 0, sizeof a);
   a.t_end = o.t_end;
   a.ns = o.n_samples;
+  a.ga_newton_rtol = o.ga_newton_rtol;
   csub_accuracy_result r;
   memset(&r, 0, sizeof r);
   csub_real *q = NULL;

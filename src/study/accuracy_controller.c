@@ -98,7 +98,7 @@ int csub_acc_ctl_ga(acc_setup *a, csub_dyn *d, csub_ga *g, acc_switch *sw, csub_
   if (sw->on || !(t >= a->t_switch_ref * (1 - 1e-12))) return CSUB_OK;
   /* the system at generalized-α's state, then the switch (which restarts it with
    * consistent accelerations and stresses), then generalized-α from there */
-  int rc = csub_dyn_restart(d, t, y);
+  int rc = csub_dyn_restart(d, t, y, yp);
   if (rc == CSUB_OK && a->red) rc = csub_dyn_modal_dynamic(d, NULL);
   if (rc == CSUB_OK && !a->red) rc = full_beta(a);
   if (rc == CSUB_OK && !a->red) rc = csub_dyn_damping_beta_set(d, a->beta_post);

@@ -34,7 +34,8 @@ typedef struct acc_setup {
   int error_energy; /* the run's post-critical error norm is the energy norm (§4h) */
   csub_real dwell;  /* the run's instability dwell [s]: λ_1's root held after it */
   csub_real beta_model, beta_post, f_cut_full; /* full: β before/after the switch */
-  csub_real t_switch_ref; /* the reference's switch time (generalized-α rows), NaN: none */
+  csub_real t_switch_ref;   /* the reference's switch time (generalized-α rows), NaN: none */
+  csub_real ga_newton_rtol; /* generalized-α's Newton increment tolerance */
 } acc_setup;
 
 /* The controller's state in one run. */
@@ -57,7 +58,7 @@ int csub_acc_ctl_crossing(acc_setup *a, csub_dyn *d, csub_real t, acc_switch *sw
  * negative eigenvalue; a reduced model's λ_1 root held once the dwell has passed. */
 int csub_acc_ctl_sample(acc_setup *a, csub_dyn *d, csub_real t, acc_switch *sw);
 /* After a generalized-α step: at the first step end at or after the reference's switch
- * time, the same switch at generalized-α's state, the integrator restarted there with the
+ * time (accuracy.c lands a step on it), the same switch at generalized-α's state, the integrator restarted there with the
  * system's consistent state; *st accumulates the counters of the finished part. */
 int csub_acc_ctl_ga(acc_setup *a, csub_dyn *d, csub_ga *g, acc_switch *sw, csub_ga_stats *st);
 
