@@ -83,9 +83,15 @@ const cli_verb cli_verbs[] = {
      "1, 2, 4, 8 steps per sample against a tight IDA reference (rtol 1e-10). Errors of\n"
      "the tip history and of the final state vs wall time, steps, residual and Jacobian\n"
      "evaluations. Writes accuracy.csv, reference.csv and summary.json; `corosub plot\n"
-     "DIR` draws work_precision.png. To start every run from a saved state (e.g. just\n"
-     "before a bifurcation), declare the model parameter accuracy_start_checkpoint\n"
-     "(the path of a checkpoint.bin written by `corosub run --checkpoint-every`).\n",
+     "DIR` draws work_precision.png. Options, --set accuracy.NAME=VALUE:\n"
+     "  controller=undamped|run  undamped and all-dynamic (default), or the equations of\n"
+     "                           `corosub run` with its post-critical controller\n"
+     "  start_checkpoint=PATH    every run from a checkpoint.bin of `corosub run` (e.g.\n"
+     "                           --set run.stop_time=1.5, just before a bifurcation)\n"
+     "  t_end=S  samples=N  rtol=R1,R2,...|none  ref_rtol=R  ga_steps=N1,...|none\n"
+     "  rho_inf=RHO  ga_newton_rtol=R\n"
+     "The model parameters accuracy_controller / accuracy_start_checkpoint, if declared,\n"
+     "are used when the option is not given.\n",
      NULL, cli_verb_accuracy},
     {"plot", "PNG figures of result folders (gnuplot)",
      "corosub plot MODEL [--set ...] finds the folders the verbs wrote for MODEL (the\n"

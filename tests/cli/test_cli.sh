@@ -48,6 +48,16 @@ expect 0 "accuracy verb help" -- "$exe" accuracy --help
 contains out "generalized-alpha" "accuracy help names the reference integrator"
 expect 2 "accuracy on a bad file" -- "$exe" accuracy "$tmp/bad.yaml" -o "$tmp/acc"
 [ -e "$tmp/acc" ] && { echo "FAIL: accuracy wrote output for bad input"; fail=1; } || echo "ok: accuracy wrote nothing for bad input"
+expect 2 "accuracy: unknown option" -- "$exe" accuracy tests/dyn/shaft-reduced.yaml --set accuracy.tolerance=1 -o "$tmp/acc"
+contains err "unknown accuracy option 'accuracy.tolerance'" "accuracy names the unknown option"
+expect 2 "accuracy: bad list" -- "$exe" accuracy tests/dyn/shaft-reduced.yaml --set accuracy.rtol=1e-3,x -o "$tmp/acc"
+contains err "accuracy.rtol: bad value '1e-3,x'" "accuracy names the bad value"
+expect 0 "accuracy with options" -- "$exe" accuracy tests/dyn/shaft-reduced.yaml --set omega_s=6 \
+  --set accuracy.controller=run --set accuracy.t_end=2 --set accuracy.samples=40 \
+  --set accuracy.rtol=1e-3,1e-5 --set accuracy.ga_steps=none --set accuracy.ref_rtol=1e-9 -o "$tmp/acc"
+[ "$(($(wc -l < "$tmp/acc/accuracy.csv") - 1))" = 2 ] && grep -q '"controller": "run"' "$tmp/acc/summary.json" &&
+  grep -q '"samples": 40' "$tmp/acc/summary.json" && echo "ok: accuracy options reach the study" ||
+  { echo "FAIL: accuracy options not applied"; fail=1; }
 expect 2 "missing file" -- "$exe" check "$tmp/none.yaml"
 contains err "none.yaml" "missing file named"
 
