@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* corosub command line: argument parsing, help, dispatch to the verbs. */
+#include <cblas.h> /* Debian's OpenBLAS cblas.h declares openblas_set_num_threads */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -108,6 +109,14 @@ int main(int argc, char **argv)
   }
   const cli_verb *verb = find_verb(argv[1]);
   if (verb == NULL) return usage_error("unknown verb '%s'", argv[1]);
+  /* One OpenBLAS thread for every verb unless the user sets OPENBLAS_NUM_THREADS: the
+   * dense blocks (reduced models, MUMPS' fronts of the shell tangents, LAPACK on a few
+   * hundred unknowns) are too small for a second BLAS thread, which then spins in
+   * sched_yield. Measured: a reduced 0.02 s window 25x slower with threads on a loaded
+   * machine (docs/dynamics.md §6); the 24x60@4 path 10.5 s CPU with one thread against
+   * 13.0 s with two, the same path, and 27 % of the 48x240@4 path's CPU samples in the
+   * idle thread's yields (docs/path-study.md, Speed). Verbs that fork (sweep) pass it on. */
+  if (getenv("OPENBLAS_NUM_THREADS") == NULL) openblas_set_num_threads(1);
 
   cli_args args = {.verb = verb->name, .verbosity = 1};
   int available_query = 0;

@@ -1,6 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `corosub accuracy MODEL`: IDA over tolerances vs fixed-step generalized-α, work-precision table. */
-#include <cblas.h> /* Debian's OpenBLAS cblas.h declares openblas_set_num_threads */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -145,9 +144,6 @@ int cli_verb_accuracy(csub_context *ctx, const cli_args *args)
     else if (accuracy_option(&a, args->sets[i] + 9))
       return CSUB_EXIT_INPUT;
   }
-  /* as `run`: the dynamics work on small dense blocks or one sparse KLU, where OpenBLAS'
-   * threads only cost (docs/accuracy.md: a 0.02 s window 25× slower on a loaded machine) */
-  openblas_set_num_threads(1);
   int rc = csub_model_load(ctx, args->model_path, n_sets, sets, &model);
   if (rc == CSUB_OK) {
     cli_result_dir_name(args, model, dir, sizeof dir);

@@ -2,8 +2,6 @@
 /* `corosub path MODEL`: the static equilibrium path study and its printed summary. */
 #include <stdio.h>
 
-#include <cblas.h> /* Debian's OpenBLAS cblas.h declares openblas_set_num_threads */
-
 #include "cli/cli.h"
 #include "corosub/model.h"
 #include "corosub/output.h"
@@ -95,12 +93,6 @@ int cli_verb_path(csub_context *ctx, const cli_args *args)
     return refused;
   }
   if (size > 1) csub_log(ctx, 1, "path: mpi_ranks = %d", size);
-  /* One OpenBLAS thread (the process is ours, as in `run`): MUMPS' fronts of the path's
-   * tangent are too small for a second BLAS thread, which then spins in sched_yield.
-   * Measured (docs/path-study.md, Speed): 24x60@4 to the limit 10.5 s CPU with one
-   * thread against 13.0 s with two, the same path; 27 % of the 48x240@4 path's CPU
-   * samples were the idle thread's yields */
-  openblas_set_num_threads(1);
   csub_model *model = NULL;
   char dir[4096];
   csub_study_path_result r = {.stop = "none"};

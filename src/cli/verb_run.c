@@ -5,8 +5,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cblas.h> /* Debian's OpenBLAS cblas.h declares openblas_set_num_threads */
-
 #include "cli/cli.h"
 #include "corosub/dyn.h"
 #include "corosub/model.h"
@@ -116,9 +114,6 @@ int cli_verb_run(csub_context *ctx, const cli_args *args)
     else if (run_option(&ro, args->sets[i] + 4))
       return CSUB_EXIT_INPUT;
   }
-  /* The dynamics work on n ≈ 20 dense blocks (reduced) or one sparse KLU (full): OpenBLAS'
-   * threads cost ×20 there on a loaded machine (docs/dynamics.md §6); the process is ours. */
-  openblas_set_num_threads(1);
   int rc = csub_model_load(ctx, args->model_path, n_sets, sets, &model);
   /* what the study would refuse, before the folder exists */
   if (rc == CSUB_OK && model->n_substructures > 0)
