@@ -19,8 +19,9 @@ int csub_dyn_restart(csub_dyn *d, csub_real t, const csub_real *y_in, const csub
    * force β K_lin u̇ appears at once): consistent ones at the same state (IDACalcIC), the
    * drive work, the dissipated energy and the counters kept */
   csub_index n = d->n, ny = d->ny;
-  csub_real *y = malloc(2 * (size_t)ny * sizeof *y), *yp = y + ny;
+  csub_real *y = malloc(2 * (size_t)ny * sizeof *y);
   if (y == NULL) return CSUB_ENOMEM;
+  csub_real *yp = y + ny;
   memcpy(y, y_in, (size_t)ny * sizeof *y); /* y_in, yp_in may be IDA's own vectors */
   if (yp_in) memcpy(yp, yp_in, (size_t)ny * sizeof *yp);
   csub_dyn_stats st;
