@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* `corosub accuracy MODEL`: IDA over tolerances vs fixed-step generalized-α, work-precision table. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -61,6 +62,8 @@ static int accuracy_option(accuracy_cli *a, const char *kv)
              (k == 8 && strncmp(kv, "ga_steps", k) == 0)) {
     int whole = kv[0] == 'g', n = number_list(v, list, whole);
     if (n >= 0) {
+      /* the arrays, also for an empty list: the study reads NULL as "the default list",
+       * n = 0 with an array as "no rows of this kind" */
       for (int i = 0; i < n; i++) {
         if (whole)
           a->ga_steps[i] = (long)list[i];
@@ -69,55 +72,42 @@ static int accuracy_option(accuracy_cli *a, const char *kv)
       }
       if (whole) {
         a->o.n_ga = n;
-        a->o.ga_steps = n ? a->ga_steps : NULL;
+        a->o.ga_steps = a->ga_steps;
       } else {
         a->o.n_rtol = n;
-        a->o.rtol = n ? a->rtol : NULL;
-      }
-      /* an empty list means none: the study's NULL is "the default list", so n = 0 with a
-       * non-NULL pointer says "no rows of this kind" */
-      if (n == 0) {
-        if (whole)
-          a->o.ga_steps = a->ga_steps;
-        else
-          a->o.rtol = a->rtol;
+        a->o.rtol = a->rtol;
       }
       return CSUB_OK;
     }
   } else {
-    x = strtod(v, &end);
-    int num = end != v && *end == '\0' && x > 0;
-    if (num && k == 5 && strncmp(kv, "t_end", k) == 0) {
-      a->o.t_end = x;
-      return CSUB_OK;
-    }
-    if (num && k == 8 && strncmp(kv, "ref_rtol", k) == 0) {
-      a->o.ref_rtol = x;
-      return CSUB_OK;
-    }
-    if (num && k == 7 && strncmp(kv, "samples", k) == 0 && x == (double)(long)x) {
-      a->o.n_samples = (int)x;
-      return CSUB_OK;
-    }
-    if (num && k == 7 && strncmp(kv, "rho_inf", k) == 0 && x <= 1) {
-      a->o.rho_inf = x;
-      return CSUB_OK;
-    }
-    if (num && k == 14 && strncmp(kv, "ga_newton_rtol", k) == 0) {
-      a->o.ga_newton_rtol = x;
-      return CSUB_OK;
-    }
-    static const char *const known[] = {"t_end", "ref_rtol", "samples", "rho_inf",
-                                        "ga_newton_rtol"};
-    int is_known = 0;
-    for (size_t i = 0; i < sizeof known / sizeof known[0]; i++)
-      is_known |= strlen(known[i]) == k && strncmp(kv, known[i], k) == 0;
-    if (!is_known) {
+    /* the numeric options: > 0; samples whole, rho_inf ≤ 1 */
+    const struct {
+      const char *name;
+      csub_real *real;
+      int *whole;
+      csub_real max;
+    } num[] = {{"t_end", &a->o.t_end, NULL, HUGE_VAL},
+               {"ref_rtol", &a->o.ref_rtol, NULL, HUGE_VAL},
+               {"samples", NULL, &a->o.n_samples, 1e9},
+               {"rho_inf", &a->o.rho_inf, NULL, 1},
+               {"ga_newton_rtol", &a->o.ga_newton_rtol, NULL, HUGE_VAL}};
+    size_t m = 0, nn = sizeof num / sizeof num[0];
+    while (m < nn && !(strlen(num[m].name) == k && strncmp(kv, num[m].name, k) == 0)) m++;
+    if (m == nn) {
       fprintf(stderr,
               "corosub: unknown accuracy option 'accuracy.%.*s' (controller, start_checkpoint, "
               "t_end, rtol, ref_rtol, ga_steps, rho_inf, samples, ga_newton_rtol)\n",
               (int)k, kv);
       return CSUB_EINPUT;
+    }
+    x = strtod(v, &end);
+    if (end != v && *end == '\0' && x > 0 && x <= num[m].max &&
+        (!num[m].whole || x == (double)(long)x)) {
+      if (num[m].whole)
+        *num[m].whole = (int)x;
+      else
+        *num[m].real = x;
+      return CSUB_OK;
     }
   }
   fprintf(stderr,

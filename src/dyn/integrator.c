@@ -98,8 +98,24 @@ static void err_fn(int code, const char *module, const char *function, char *msg
 
 static int error_weights(N_Vector yv, N_Vector wv, void *user);
 
-/* One absolute tolerance, or atol_velocity on the velocity block v of y = [q, v, w]; the
- * modal coordinates above error_cut_hz out of the error test (csub_dyn_modal_error_cut). */
+/* The absolute tolerance of y_i, y = [q, v, w]: atol, or atol_velocity on the velocity
+ * block v; 1e20 (weight ≈ 0, out of the error test) on a dynamic modal coordinate above
+ * error_cut_hz (csub_dyn_modal_error_cut). Dynamic coordinates only: an algebraic
+ * (quasi-static) one is out of the error test anyway (IDASetSuppressAlg), but its weight
+ * still scales Newton's convergence test. */
+static csub_real atol_of(const csub_dyn *d, csub_index i)
+{
+  const csub_index n = d->n;
+  const csub_index c = i < n ? i : i - n; /* the coordinate of a q or v entry */
+  if (i < 2 * n && d->error_cut_hz > 0 && d->modal_f && !d->alg[c] &&
+      d->modal_f[c] > d->error_cut_hz)
+    return 1e20;
+  const csub_real av = d->opts.atol_velocity;
+  return i >= n && i < 2 * n && av > 0 ? av : d->opts.atol;
+}
+
+/* IDA's tolerances: one absolute tolerance when every atol_of is atol, else a vector of
+ * them, or the weight function error_weights for the post-critical energy norm. */
 static int set_tolerances(csub_dyn *d)
 {
   const csub_real av = d->opts.atol_velocity;
@@ -109,19 +125,14 @@ static int set_tolerances(csub_dyn *d)
     return IDASStolerances(d->ida, d->opts.rtol, d->opts.atol);
   N_Vector a = N_VClone(d->y);
   if (a == NULL) return IDA_MEM_FAIL;
-  N_VConst(d->opts.atol, a);
   csub_real *x = N_VGetArrayPointer(a);
-  for (csub_index i = 0; i < d->n; i++) x[d->n + i] = av > 0 ? av : d->opts.atol;
-  /* dynamic coordinates only: an algebraic (quasi-static) one is out of the error test
-   * anyway (IDASetSuppressAlg), but its weight still scales Newton's convergence test */
-  for (csub_index i = 0; cut && i < d->n; i++)
-    if (!d->alg[i] && d->modal_f[i] > d->error_cut_hz) x[i] = x[d->n + i] = 1e20; /* w ≈ 0 */
+  for (csub_index i = 0; i < d->ny; i++) x[i] = atol_of(d, i);
   int f = IDASVtolerances(d->ida, d->opts.rtol, a); /* IDA keeps its own copy */
   N_VDestroy(a);
   return f;
 }
 
-/* IDA's error weights w_i = 1/(rtol |y_i| + atol_i) with the atol_i of set_tolerances, and,
+/* IDA's error weights w_i = 1/(rtol |y_i| + atol_of(i)) and,
  * once the coordinates above the cut-off are dynamic (after the crossing) and energy_error
  * is on, the weights of the dynamic modal coordinates below it from the energy norm of
  * their motion (docs/dynamics.md §4h): with unit modal masses the linear energy is
@@ -139,28 +150,23 @@ static int error_weights(N_Vector yv, N_Vector wv, void *user)
   const csub_real *y = N_VGetArrayPointer(yv);
   csub_real *w = N_VGetArrayPointer(wv);
   const csub_real cut = d->error_cut_hz;
-  int post = 0;
+  for (csub_index i = 0; i < ny; i++) w[i] = 1 / (rtol * fabs(y[i]) + atol_of(d, i));
+  int post = 0; /* the coordinates above the cut-off are dynamic: after the crossing */
   for (csub_index i = 0; i < n && !post; i++) post = d->modal_f[i] > cut && !d->alg[i];
+  if (!post) return 0;
   csub_real V2 = 0;
-  for (csub_index i = 0; post && i < n; i++)
+  for (csub_index i = 0; i < n; i++)
     if (!d->alg[i] && d->modal_f[i] <= cut) {
       const csub_real om = 6.283185307179586 * d->modal_f[i];
       V2 += y[n + i] * y[n + i] + om * om * y[i] * y[i];
     }
-  const csub_real V = sqrt(V2);
-  for (csub_index i = 0; i < ny; i++)
-    w[i] = 1 / (rtol * fabs(y[i]) + (i >= n && i < 2 * n ? av : atol));
-  for (csub_index i = 0; i < n; i++) {
-    if (d->alg[i]) continue;
-    if (d->modal_f[i] > cut) {
-      w[i] = w[n + i] = 1e-20; /* out of the error test (csub_dyn_modal_error_cut) */
-    } else if (post && V > 0) {
+  const csub_real tv = rtol * sqrt(V2) + av;
+  for (csub_index i = 0; V2 > 0 && i < n; i++)
+    if (!d->alg[i] && d->modal_f[i] <= cut) {
       const csub_real om = 6.283185307179586 * d->modal_f[i];
-      const csub_real tv = rtol * V + av;
       w[n + i] = 1 / tv;
       if (om > 0) w[i] = 1 / (tv / om + atol);
     }
-  }
   return 0;
 }
 

@@ -317,7 +317,7 @@ static int write_files(csub_context *ctx, const csub_accuracy_result *r, const c
   char path[4200];
   snprintf(path, sizeof path, "%s/accuracy.csv", dir);
   csub_table *t = NULL;
-  int rc = csub_table_open(ctx, path, 18, cols, &t);
+  int rc = csub_table_open(ctx, path, (int)(sizeof cols / sizeof cols[0]), cols, &t);
   if (rc) return rc;
   for (int i = 0; i < r->n_rows && !rc; i++) {
     const csub_accuracy_row *w = &r->rows[i];

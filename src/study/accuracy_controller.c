@@ -13,8 +13,7 @@ void csub_acc_ctl_options(acc_setup *a)
   csub_dyn_options *o = &a->o;
   csub_study_dyn_options(m, o); /* as run_setup.c; rtol/atol are set per row */
   if (m->solver.threads > 0) o->threads = m->solver.threads;
-  o->damping_alpha = m->solver.damping.given ? m->solver.damping.alpha : m->damping_alpha;
-  o->damping_beta = m->solver.damping.given ? m->solver.damping.beta : m->damping_beta;
+  csub_study_rayleigh(m, &o->damping_alpha, &o->damping_beta);
   o->tangent_root = a->red != NULL;
   a->beta_model = o->damping_beta;
   /* full: the damping's pattern and the dissipated-energy state from the start (one
@@ -54,8 +53,7 @@ static int full_beta(acc_setup *a)
   if (a->f_cut_full > 0 || a->beta_post > 0) return CSUB_OK;
   int rc = csub_study_run_cutoff_hz(a->ctx, a->m, &a->f_cut_full);
   if (rc) return rc;
-  a->beta_post = a->f_cut_full > 0 ? fmax(a->beta_model, 2 * a->zeta / (2 * M_PI * a->f_cut_full))
-                                   : a->beta_model;
+  a->beta_post = csub_study_post_critical_beta(a->beta_model, a->zeta, a->f_cut_full);
   csub_log(a->ctx, 1, "accuracy: post_critical = beta %.6g s (cut-off %.6g Hz)", a->beta_post,
            a->f_cut_full);
   return CSUB_OK;

@@ -308,6 +308,12 @@ void csub_study_fe_free(csub_study_fe **sub)
   *sub = NULL;
 }
 
+void csub_study_rayleigh(const csub_model *m, csub_real *alpha, csub_real *beta)
+{
+  *alpha = m->solver.damping.given ? m->solver.damping.alpha : m->damping_alpha;
+  *beta = m->solver.damping.given ? m->solver.damping.beta : m->damping_beta;
+}
+
 void csub_study_dyn_options(const csub_model *m, csub_dyn_options *o)
 {
   csub_dyn_options_default(o);

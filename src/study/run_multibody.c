@@ -247,10 +247,7 @@ int csub_study_run_multibody_ex(csub_context *ctx, const struct csub_model *mode
     const csub_model_substructure *sub = &model->substructures[i];
     csub_rigid_flex_desc d = {
         .reduced = red[i], .fe = sfe[i]->fe, .rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}};
-    /* Rayleigh damping as run.c: solver.damping, else the top-level damping key */
-    d.damping_alpha =
-        model->solver.damping.given ? model->solver.damping.alpha : model->damping_alpha;
-    d.damping_beta = model->solver.damping.given ? model->solver.damping.beta : model->damping_beta;
+    csub_study_rayleigh(model, &d.damping_alpha, &d.damping_beta);
     /* the fe model is in placed (global) coordinates: the frame starts at the identity */
     const csub_real *O = model->nodes[sub->interfaces[0].node_index].position;
     memcpy(d.origin, O, sizeof d.origin);

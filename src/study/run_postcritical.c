@@ -11,6 +11,11 @@
 #include "reduce/placed.h"
 #include "study/study_impl.h"
 
+csub_real csub_study_post_critical_beta(csub_real beta_model, csub_real zeta, csub_real f_cut_hz)
+{
+  return f_cut_hz > 0 ? fmax(beta_model, 2 * zeta / (2 * M_PI * f_cut_hz)) : beta_model;
+}
+
 int csub_study_run_cutoff_hz(csub_context *ctx, const csub_model *model, csub_real *f_cut_hz)
 {
   *f_cut_hz = 0;

@@ -180,10 +180,7 @@ int csub_run_setup(csub_run *r)
   csub_fe_point_coords(r->s->fe, o->tip_point, Xt);
   for (int c = 0; c < 3; c++) dist += (Xt[c] - fm->origin[c]) * (Xt[c] - fm->origin[c]);
   o->tip_bound = 0.25 * sqrt(dist);
-  /* Rayleigh damping: solver.damping, else the top-level damping key */
-  o->damping_alpha =
-      model->solver.damping.given ? model->solver.damping.alpha : model->damping_alpha;
-  o->damping_beta = model->solver.damping.given ? model->solver.damping.beta : model->damping_beta;
+  csub_study_rayleigh(model, &o->damping_alpha, &o->damping_beta);
   o->tangent_root = r->reduced; /* λ_1 of the reduced tangent as a root function */
   /* full models' step controller through the instability (§4h): stiffness-proportional
    * damping β K_lin switched on when the tangent first turns unstable, β such that the
@@ -219,16 +216,13 @@ int csub_run_setup(csub_run *r)
   return CSUB_OK;
 }
 
-/* β of a full model's post-critical damping (§4h): ζ = β ω / 2 = post_critical_damping at
- * the cut-off (csub_study_run_cutoff_hz), never below the model's own β; the model's when
- * there is no cut-off (solver.quasi_static_above_hz < 0). Then on in the system. */
+/* β of a full model's post-critical damping (§4h) at the cut-off csub_study_run_cutoff_hz
+ * (csub_study_post_critical_beta), then on in the system. */
 int csub_run_post_critical_on(csub_run *r)
 {
   int rc = csub_study_run_cutoff_hz(r->ctx, r->model, &r->f_cut_full);
   if (rc) return rc;
   r->beta_post =
-      r->f_cut_full > 0
-          ? fmax(r->beta_model, 2 * r->ro.post_critical_damping / (2 * M_PI * r->f_cut_full))
-          : r->beta_model;
+      csub_study_post_critical_beta(r->beta_model, r->ro.post_critical_damping, r->f_cut_full);
   return csub_dyn_damping_beta_set(r->d, r->beta_post);
 }

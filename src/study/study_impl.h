@@ -55,12 +55,19 @@ int csub_study_cells_fill(csub_context *ctx, const csub_study_fe *s, const csub_
 void csub_study_cells_free(csub_study_cells *c);
 
 struct csub_table;
-/** On resume: move DIR/history.csv.partial (else history.csv) to `moved` (removed first);
- *  nothing to move is not an error. Returns CSUB_OK or CSUB_EIO (rename failed). */
 /* The cut-off of a full model's post-critical damping [Hz] (run_postcritical.c):
  * solver.quasi_static_above_hz when > 0, else 0.9 × the lowest fixed-interface natural
  * frequency (a one-mode basis build), 0 when the model asks for none (< 0). */
 int csub_study_run_cutoff_hz(csub_context *ctx, const csub_model *model, csub_real *f_cut_hz);
+/* β of a full model's post-critical damping (docs/dynamics.md §4h): ζ = β ω / 2 = zeta at
+ * the cut-off f_cut_hz, never below the model's own beta_model; beta_model without a
+ * cut-off (f_cut_hz ≤ 0). */
+csub_real csub_study_post_critical_beta(csub_real beta_model, csub_real zeta, csub_real f_cut_hz);
+/* The Rayleigh damping of a dynamic run: solver.damping when given, else the top-level
+ * damping key (docs/model-format.md "Damping"). */
+void csub_study_rayleigh(const csub_model *m, csub_real *alpha, csub_real *beta);
+/** On resume: move DIR/history.csv.partial (else history.csv) to `moved` (removed first);
+ *  nothing to move is not an error. Returns CSUB_OK or CSUB_EIO (rename failed). */
 int csub_study_history_move_aside(csub_context *ctx, const char *dir, const char *moved);
 /** Copy the rows of the earlier history `old` with time ≤ t_stop into `table` (ncol
  *  columns, `row` workspace); stops at the first row that does not parse; a missing file
